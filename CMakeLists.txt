@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.20)
+project(gl_course_labs VERSION 0.1.0 LANGUAGES C CXX)
+
+# A course lab suite: one executable per chapter of the course, all built on common/.
+option(LAB_BUILD_TESTS "Build unit tests and register the CTest suite" ON)
+option(LAB_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+
+include(cmake/Deps.cmake)
+include(cmake/Glad.cmake)
+include(cmake/AddLab.cmake)
+
+# Where the programs find their shaders: configured at build time, overridable at run time by
+# LAB_SHADER_DIR. Never relative to the working directory.
+set(LAB_SHADER_ROOT "${CMAKE_SOURCE_DIR}/shaders")
+set(LAB_REFERENCE_ROOT "${CMAKE_SOURCE_DIR}/reference_images")
+
+add_subdirectory(common)
+add_subdirectory(tools)
+
+if(LAB_BUILD_TESTS)
+  enable_testing()
+endif()
+
+# The chapters. Each is one add_lab() call in labs/<chapter>/CMakeLists.txt.
+add_subdirectory(labs/primitives)
+
+if(LAB_BUILD_TESTS)
+  add_subdirectory(ctest)
+endif()
+if(LAB_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+# Regenerates reference images on purpose (never done by a test run); see README.
+add_custom_target(update-references
+  COMMAND "${CMAKE_SOURCE_DIR}/tools/update-references.sh" "${CMAKE_BINARY_DIR}" ${LAB_CHAPTERS}
+  USES_TERMINAL
+  COMMENT "Regenerating reference images (proven against the legacy twins)")

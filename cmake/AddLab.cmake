@@ -1,0 +1,39 @@
+# add_lab(<chapter> SOURCES ... [LEGACY_SOURCES ...])
+#
+# Creates the chapter's executable in <build>/bin/<chapter> and registers its tests:
+# every scene rendered headless (osmesa, egl, softpipe, legacy twin, a window under Xvfb) and
+# compared with reference_images/<chapter>/<scene>.png. The per-scene tests are discovered when
+# ctest runs, from `<chapter> --list-scenes`, so adding a scene needs no CMake change.
+set(LAB_CHAPTERS "" CACHE INTERNAL "chapters built")
+
+function(add_lab chapter)
+  cmake_parse_arguments(LAB "" "" "SOURCES;LEGACY_SOURCES" ${ARGN})
+  add_executable(${chapter} ${LAB_SOURCES} ${LAB_LEGACY_SOURCES})
+  target_link_libraries(${chapter} PRIVATE lab::common)
+  target_compile_definitions(${chapter} PRIVATE LAB_CHAPTER_NAME="${chapter}")
+  if(LAB_LEGACY_SOURCES)
+    # The legacy twin is the course's own fixed-function code: it includes <GL/gl.h> and
+    # <GL/glu.h> (never glad) and calls OSMesa's exported entry points directly. OSMesa must
+    # come ahead of GLU so that GLU's gl* calls resolve to OSMesa too.
+    set_source_files_properties(${LAB_LEGACY_SOURCES} PROPERTIES COMPILE_DEFINITIONS LAB_LEGACY_TU=1)
+    target_link_libraries(${chapter} PRIVATE PkgConfig::OSMESA PkgConfig::GLU)
+  endif()
+  set(LAB_CHAPTERS ${LAB_CHAPTERS} ${chapter} CACHE INTERNAL "chapters built")
+
+  if(LAB_BUILD_TESTS)
+    set(script "${CMAKE_CURRENT_BINARY_DIR}/${chapter}_image_tests.cmake")
+    file(WRITE "${script}"
+      "set(LAB_CHAPTER ${chapter})\n"
+      "set(LAB_EXE \"$<TARGET_FILE:${chapter}>\")\n")
+    file(GENERATE OUTPUT "${script}.gen" INPUT "${script}")
+    file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/${chapter}_include.cmake"
+      "include(\"${script}.gen\")\n"
+      "set(LAB_GRADE \"${CMAKE_BINARY_DIR}/bin/labgrade\")\n"
+      "set(LAB_REFS \"${LAB_REFERENCE_ROOT}\")\n"
+      "set(LAB_OUT \"${CMAKE_BINARY_DIR}/test-output\")\n"
+      "set(LAB_SOURCE_DIR \"${CMAKE_SOURCE_DIR}\")\n"
+      "include(\"${CMAKE_SOURCE_DIR}/cmake/LabImageTests.cmake\")\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+      "${CMAKE_CURRENT_BINARY_DIR}/${chapter}_include.cmake")
+  endif()
+endfunction()

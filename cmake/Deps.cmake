@@ -1,0 +1,66 @@
+# Finds every packaged dependency the CMake way. A missing one stops configure with a message
+# that names the Debian 12 package to install (scripts/install-deps.sh installs them all).
+
+function(lab_require found what package)
+  if(NOT ${found})
+    message(FATAL_ERROR "${what} not found: install the Debian package '${package}' "
+                        "(or run scripts/install-deps.sh, which installs every dependency)")
+  endif()
+endfunction()
+
+find_package(PkgConfig QUIET)
+lab_require(PKG_CONFIG_FOUND "pkg-config" "pkg-config")
+
+find_package(glfw3 3.3 QUIET)
+lab_require(glfw3_FOUND "GLFW 3" "libglfw3-dev")
+
+pkg_check_modules(OSMESA QUIET IMPORTED_TARGET osmesa)
+lab_require(OSMESA_FOUND "OSMesa" "libosmesa6-dev")
+
+pkg_check_modules(EGL QUIET IMPORTED_TARGET egl)
+lab_require(EGL_FOUND "EGL" "libegl-dev")
+
+pkg_check_modules(GLU QUIET IMPORTED_TARGET glu)
+lab_require(GLU_FOUND "GLU" "libglu1-mesa-dev")
+
+find_package(glm QUIET CONFIG)
+lab_require(glm_FOUND "GLM" "libglm-dev")
+
+find_package(OpenImageIO QUIET CONFIG)
+lab_require(OpenImageIO_FOUND "OpenImageIO" "libopenimageio-dev")
+# Debian's OpenImageIO target names /usr/include/opencv4 although OpenCV's headers are not a
+# dependency of the -dev package; keep only the include folders that exist.
+foreach(_oiio_target OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
+  if(TARGET ${_oiio_target})
+    get_target_property(_dirs ${_oiio_target} INTERFACE_INCLUDE_DIRECTORIES)
+    if(_dirs)
+      set(_kept "")
+      foreach(_d IN LISTS _dirs)
+        if(EXISTS "${_d}")
+          list(APPEND _kept "${_d}")
+        endif()
+      endforeach()
+      set_target_properties(${_oiio_target} PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_kept}")
+    endif()
+  endif()
+endforeach()
+
+pkg_check_modules(IMGUI QUIET IMPORTED_TARGET imgui)
+lab_require(IMGUI_FOUND "Dear ImGui" "libimgui-dev")
+
+find_package(CLI11 QUIET CONFIG)
+lab_require(CLI11_FOUND "CLI11" "libcli11-dev")
+
+find_package(Threads REQUIRED)
+
+find_program(GLAD_EXECUTABLE glad)
+lab_require(GLAD_EXECUTABLE "glad 2 (the GL loader generator)" "python3-glad")
+
+if(LAB_BUILD_TESTS)
+  find_package(GTest QUIET)
+  lab_require(GTest_FOUND "GoogleTest" "libgtest-dev")
+endif()
+if(LAB_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  lab_require(benchmark_FOUND "Google Benchmark" "libbenchmark-dev")
+endif()

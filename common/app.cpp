@@ -1,0 +1,473 @@
+// The framework's main: the shared command line, headless rendering, screenshots, exercises.
+#include "common/app.hpp"
+
+#include <CLI/CLI.hpp>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <regex>
+#include <sstream>
+
+#include "common/gpu.hpp"
+#include "common/keys.hpp"
+#include "common/text.hpp"
+
+namespace fs = std::filesystem;
+
+namespace lab {
+
+std::vector<SceneInfo>& sceneRegistry() {
+  static std::vector<SceneInfo> all;
+  return all;
+}
+SceneRegistrar::SceneRegistrar(SceneInfo info) {
+  info.legacy = info.make()->hasLegacy();
+  sceneRegistry().push_back(std::move(info));
+}
+std::vector<ExerciseInfo>& exerciseRegistry() {
+  static std::vector<ExerciseInfo> all;
+  return all;
+}
+ExerciseRegistrar::ExerciseRegistrar(ExerciseInfo info) { exerciseRegistry().push_back(std::move(info)); }
+
+namespace {
+
+// Course sections compare as version numbers: 2.3.10 comes after 2.3.4.
+bool sectionLess(const std::string& a, const std::string& b) {
+  std::stringstream sa(a), sb(b);
+  std::string x, y;
+  while (true) {
+    bool ha = bool(std::getline(sa, x, '.')), hb = bool(std::getline(sb, y, '.'));
+    if (!ha || !hb) return !ha && hb;
+    int ix = std::atoi(x.c_str()), iy = std::atoi(y.c_str());
+    if (ix != iy) return ix < iy;
+  }
+}
+
+std::vector<const SceneInfo*> orderedScenes() {
+  std::vector<const SceneInfo*> v;
+  for (const auto& s : sceneRegistry()) v.push_back(&s);
+  std::stable_sort(v.begin(), v.end(), [](const SceneInfo* a, const SceneInfo* b) {
+    return sectionLess(a->section, b->section);
+  });
+  return v;
+}
+
+std::string sceneNames(bool legacyOnly) {
+  std::string s;
+  for (const auto* i : orderedScenes())
+    if (!legacyOnly || i->legacy) s += (s.empty() ? "" : ", ") + i->name;
+  return s;
+}
+
+void parseSize(const std::string& text, int& w, int& h) {
+  static const std::regex re(R"((\d{1,6})x(\d{1,6}))");
+  std::smatch m;
+  if (!std::regex_match(text, m, re))
+    throw UsageError("invalid size '" + text + "' (expected WxH, e.g. 1200x700, each 1.." +
+                     std::to_string(kMaxImageSide) + ")");
+  w = std::stoi(m[1]);
+  h = std::stoi(m[2]);
+  if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide)
+    throw UsageError("invalid size '" + text + "' (each side must be 1.." + std::to_string(kMaxImageSide) + ")");
+}
+
+void applySets(SceneSlot& slot, const std::vector<std::string>& sets, bool strict) {
+  for (const auto& kv : sets) {
+    auto eq = kv.find('=');
+    std::string key = kv.substr(0, eq);
+    Param* p = slot.params.find(key);
+    if (!p) {
+      if (strict) {
+        std::string keys;
+        for (const auto& q : slot.params.all()) keys += (keys.empty() ? "" : ", ") + q.key;
+        throw UsageError("unknown parameter '" + key + "' for scene " + slot.info->name +
+                         " (allowed: " + (keys.empty() ? "none" : keys) + ")");
+      }
+      continue;
+    }
+    std::string err = p->assign(kv.substr(eq + 1));
+    if (!err.empty()) throw UsageError(err);
+  }
+}
+
+void printExercise(const ExerciseInfo& e, bool json) {
+  Answer a = e.solve();
+  if (json) {
+    Json j = Json::object();
+    j.set("id", e.id).set("question", e.question).set("answer", a.answer);
+    j.set("steps", Json::array(a.steps));
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  std::cout << (e.example ? "Example " : "Exercise ") << e.id << "\n" << e.question << "\n\n";
+  for (const auto& s : a.steps) std::cout << s << "\n";
+  std::cout << "\nAnswer: " << a.answer.dump() << "\n";
+}
+
+std::string keysHelp() {
+  std::string s = "Window keys (every chapter):\n";
+  for (const auto& k : keyTable()) {
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "  %-10s %s\n", k.name, k.help);
+    s += buf;
+  }
+  s += "  (each scene's own keys are listed by --list-params and in the panel)\n";
+  return s;
+}
+
+}  // namespace
+
+double nowMs() {
+  using namespace std::chrono;
+  return duration<double, std::milli>(steady_clock::now().time_since_epoch()).count();
+}
+
+std::string FrameStats::line(const std::string& scene) const {
+  if (ms.empty()) return "";
+  std::vector<double> s = ms;
+  std::sort(s.begin(), s.end());
+  double mean = 0;
+  for (double v : s) mean += v;
+  mean /= double(s.size());
+  auto pct = [&](double p) { return s[std::min(s.size() - 1, size_t(p * double(s.size() - 1) + 0.5))]; };
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "benchmark %s: %zu frames, mean %.3f ms, p50 %.3f ms, p99 %.3f ms", scene.c_str(),
+                s.size(), mean, pct(0.5), pct(0.99));
+  return buf;
+}
+
+void instantiate(SceneSlot& slot, const RunConfig& cfg) {
+  slot.scene = slot.info->make();
+  slot.params = ParamList();
+  slot.scene->declare(slot.params);
+  applySets(slot, cfg.sets, false);
+  slot.width = cfg.sizeGiven ? cfg.width : slot.info->width;
+  slot.height = cfg.sizeGiven ? cfg.height : slot.info->height;
+}
+
+std::string screenshotPathFor(const RunConfig& cfg, const SceneSlot& slot) {
+  if (cfg.screenshot.empty()) return "";
+  if (cfg.screenshotDir) return (fs::path(cfg.screenshot) / (slot.info->name + ".png")).string();
+  return cfg.screenshot;
+}
+
+void saveScreenshot(const std::string& path, Image img, const SceneSlot& slot, const RunConfig& cfg,
+                    const Frame& frame, const std::string& backend, const std::string& renderer, bool legacy) {
+  drawLabels(img, frame.labels);
+  for (size_t i = 3; i < img.pixels.size(); i += 4) img.pixels[i] = 255;  // screenshots are opaque
+  char t[32];
+  std::snprintf(t, sizeof t, "%.6g", frame.time);
+  img.metadata = {{"lab:chapter", cfg.chapter},
+                  {"lab:scene", slot.info->name},
+                  {"lab:section", slot.info->section},
+                  {"lab:parameters", slot.params.summary()},
+                  {"lab:backend", backend},
+                  {"lab:renderer", renderer},
+                  {"lab:legacy", legacy ? "true" : "false"},
+                  {"lab:time", t},
+                  {"lab:frames", std::to_string(frame.index + 1)},
+                  {"Software", std::string("gl-course-labs ") + LAB_PROJECT_VERSION}};
+  std::string err = writePng(path, img);
+  if (!err.empty()) throw UsageError(err);
+}
+
+static int renderHeadless(RunConfig& cfg, Context* ctx) {
+  const std::string backend = cfg.legacy ? "osmesa-legacy" : backendName(ctx->backend());
+  for (auto& slot : cfg.scenes) {
+    Frame frame;
+    frame.width = slot.width;
+    frame.height = slot.height;
+    FrameStats stats;
+    Image img;
+    img.width = slot.width;
+    img.height = slot.height;
+    std::string renderer;
+    if (cfg.legacy) {
+      LegacyContext lc(slot.width, slot.height);
+      renderer = lc.renderer;
+      for (int i = 0; i < cfg.frames; ++i) {
+        frame.index = i;
+        frame.time = cfg.time + i / 60.0;
+        frame.labels.clear();
+        double t0 = nowMs();
+        slot.scene->drawLegacy(frame);
+        lc.finish();
+        stats.ms.push_back(nowMs() - t0);
+      }
+      img.pixels = lc.read();
+    } else {
+      renderer = ctx->renderer;
+      Framebuffer fb(slot.width, slot.height);
+      slot.scene->init();
+      checkGl(("initialising scene " + slot.info->name).c_str());
+      for (int i = 0; i < cfg.frames; ++i) {
+        frame.index = i;
+        frame.time = cfg.time + i / 60.0;
+        frame.labels.clear();
+        double t0 = nowMs();
+        fb.bind();
+        slot.scene->update(frame);
+        slot.scene->draw(frame);
+        glFinish();
+        stats.ms.push_back(nowMs() - t0);
+        checkGl(("drawing scene " + slot.info->name).c_str());
+      }
+      img.pixels = fb.read();
+    }
+    if (cfg.benchmark) std::cout << stats.line(slot.info->name) << "\n";
+    std::string path = screenshotPathFor(cfg, slot);
+    if (!path.empty()) {
+      saveScreenshot(path, img, slot, cfg, frame, backend, renderer, cfg.legacy);
+      std::cerr << cfg.chapter << ": " << slot.info->name << " -> " << path << "\n";
+    }
+    slot.scene.reset();  // GL objects are freed while the context is still current
+  }
+  return kExitOk;
+}
+
+int runChapter(int argc, char** argv, const char* chapter, const char* title) {
+  RunConfig cfg;
+  cfg.chapter = chapter;
+  cfg.title = title;
+  const std::string prog = chapter;
+  auto fail = [&](int code, const std::string& msg) {
+    std::cerr << prog << ": error: " << msg << "\n";
+    return code;
+  };
+
+  CLI::App app{std::string(title) + "\n", chapter};
+  app.set_help_flag("-h,--help", "Print this help (with the window keys) and exit");
+  bool listScenes = false, listParams = false, json = false, listExercises = false;
+  std::string scene, size, backend = "auto", exercise, example;
+  std::vector<std::string> sets;
+  app.add_flag("--list-scenes", listScenes, "One line per scene: name, course section, description");
+  app.add_option("--scene", scene, "Scene to show: a name from --list-scenes, or 'all' (default: the first)");
+  app.add_flag("--headless", cfg.headless, "No window: render offscreen");
+  app.add_option("--backend", backend, "auto|window|osmesa|egl (auto: a window when there is a display, else osmesa, else egl)");
+  app.add_option("--size", size, "Offscreen size WxH (default: the scene's own)");
+  app.add_option("--screenshot", cfg.screenshot, "PNG path for one scene, or a folder ending in / receiving <scene>.png");
+  auto* framesOpt = app.add_option("--frames", cfg.frames, "Render N frames, then exit (window mode too)");
+  app.add_option("--time", cfg.time, "Clock value in seconds for animated scenes (each further frame adds 1/60 s)");
+  app.add_option("--set", sets, "KEY=VALUE: a scene parameter (repeatable; see --list-params)");
+  app.add_flag("--list-params", listParams, "The scene's parameters with defaults and ranges, and its keys");
+  app.add_flag("--benchmark", cfg.benchmark, "Print frame-time statistics (frames, mean, p50, p99 ms)");
+  app.add_flag("--legacy", cfg.legacy, "Draw the course's own fixed-function code (the legacy twin)");
+  app.add_option("--exercise", exercise, "Worked answer to a numbered exercise of the course, e.g. 2.4.1");
+  app.add_option("--example", example, "Worked answer to a numbered example of the course, e.g. 2.1");
+  app.add_flag("--json", json, "With --exercise/--example: print {id, question, answer, steps} as JSON");
+  app.add_flag("--list-exercises", listExercises, "The exercises and examples this chapter answers");
+  app.footer("\n" + keysHelp());
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << app.help();
+    return kExitOk;
+  } catch (const CLI::ParseError& e) {
+    std::string msg = e.what();
+    std::replace(msg.begin(), msg.end(), '\n', ' ');
+    return fail(kExitUsage, msg + " (see --help)");
+  }
+
+  try {
+    if (listScenes) {
+      for (const auto* s : orderedScenes())
+        if (!cfg.legacy || s->legacy) std::cout << s->name << "  " << s->section << "  " << s->description << "\n";
+      return kExitOk;
+    }
+    if (listExercises) {
+      for (const auto& e : exerciseRegistry())
+        std::cout << (e.example ? "--example " : "--exercise ") << e.id << "  " << e.question << "\n";
+      return kExitOk;
+    }
+    if (!exercise.empty() || !example.empty()) {
+      const bool isExample = exercise.empty();
+      const std::string id = isExample ? example : exercise;
+      std::string known;
+      for (const auto& e : exerciseRegistry()) {
+        if (e.example != isExample) continue;
+        if (e.id == id) { printExercise(e, json); return kExitOk; }
+        known += (known.empty() ? "" : ", ") + e.id;
+      }
+      throw UsageError(std::string("unknown ") + (isExample ? "example" : "exercise") + " '" + id +
+                       "' (allowed: " + (known.empty() ? "none in this chapter" : known) + ")");
+    }
+    if (json) throw UsageError("--json goes with --exercise or --example");
+
+    // Which backend.
+    if (backend == "auto") cfg.backend = Backend::Auto;
+    else if (backend == "window") cfg.backend = Backend::Window;
+    else if (backend == "osmesa") cfg.backend = Backend::OSMesa;
+    else if (backend == "egl") cfg.backend = Backend::EGL;
+    else throw UsageError("unknown backend '" + backend + "' (allowed: auto, window, osmesa, egl)");
+    if (cfg.backend == Backend::Window && cfg.headless) throw UsageError("--backend window contradicts --headless");
+    if (framesOpt->count()) {
+      cfg.framesGiven = true;
+      if (cfg.frames < 1 || cfg.frames > 1000000)
+        throw UsageError("invalid frame count '" + std::to_string(cfg.frames) + "' (allowed: 1..1000000)");
+    }
+    if (!(cfg.time >= 0 && cfg.time <= 1e6)) throw UsageError("invalid time '" + std::to_string(cfg.time) + "' (allowed: 0..1000000 seconds)");
+    if (!size.empty()) { parseSize(size, cfg.width, cfg.height); cfg.sizeGiven = true; }
+    for (const auto& kv : sets)
+      if (kv.find('=') == std::string::npos || kv.front() == '=')
+        throw UsageError("invalid --set '" + kv + "' (expected KEY=VALUE; see --list-params)");
+    cfg.sets = sets;
+
+    // Which scenes.
+    auto ordered = orderedScenes();
+    if (ordered.empty()) throw UsageError("this chapter has no scenes yet");
+    std::vector<const SceneInfo*> chosen;
+    if (scene.empty()) {
+      chosen.push_back(ordered.front());
+      if (cfg.legacy && !ordered.front()->legacy) {
+        chosen.clear();
+        for (auto* s : ordered) if (s->legacy) { chosen.push_back(s); break; }
+      }
+    } else if (scene == "all") {
+      for (auto* s : ordered) if (!cfg.legacy || s->legacy) chosen.push_back(s);
+    } else {
+      for (auto* s : ordered) if (s->name == scene) chosen.push_back(s);
+      if (chosen.empty()) throw UsageError("unknown scene '" + scene + "' (allowed: " + sceneNames(false) + ", all)");
+      if (cfg.legacy && !chosen.front()->legacy)
+        throw UsageError("scene '" + scene + "' has no legacy twin (scenes with one: " + sceneNames(true) + ")");
+    }
+    if (chosen.empty()) throw UsageError("no scene of this chapter has a legacy twin");
+    for (auto* info : chosen) {
+      SceneSlot slot;
+      slot.info = info;
+      instantiate(slot, cfg);
+      cfg.scenes.push_back(std::move(slot));
+    }
+    // Every --set key must belong to a chosen scene (all of them, for a single scene).
+    for (const auto& kv : sets) {
+      std::string key = kv.substr(0, kv.find('='));
+      bool any = false;
+      for (auto& s : cfg.scenes) any = any || s.params.find(key);
+      if (!any) {
+        if (cfg.scenes.size() == 1) applySets(cfg.scenes.front(), {kv}, true);
+        throw UsageError("unknown parameter '" + key + "' (no chosen scene has it; see --list-params)");
+      }
+    }
+    if (listParams) {
+      for (auto& s : cfg.scenes) {
+        std::cout << s.info->name << " (" << s.info->section << "): " << s.info->description << "\n";
+        if (s.params.all().empty()) std::cout << "  (no parameters)\n";
+        for (const auto& p : s.params.all()) {
+          char buf[512];
+          std::snprintf(buf, sizeof buf, "  %-16s %-14s %-28s %s\n", p.key.c_str(), p.defaultText.c_str(),
+                        p.rangeText().c_str(), p.help.c_str());
+          std::cout << buf;
+        }
+        for (const auto& k : s.scene->keys())
+          std::cout << "  key " << keyName(k.key) << ": " << k.help << " (" << k.param << ")\n";
+      }
+      return kExitOk;
+    }
+
+    // Where screenshots go: checked before any rendering, so a bad path leaves no file.
+    if (!cfg.screenshot.empty()) {
+      cfg.screenshotDir = cfg.screenshot.back() == '/';
+      fs::path dir = cfg.screenshotDir ? fs::path(cfg.screenshot) : fs::path(cfg.screenshot).parent_path();
+      if (dir.empty()) dir = ".";
+      if (!cfg.screenshotDir) {
+        if (cfg.scenes.size() > 1)
+          throw UsageError("--screenshot '" + cfg.screenshot + "' names one file but " +
+                           std::to_string(cfg.scenes.size()) + " scenes are chosen (end the path with / for a folder)");
+        if (fs::path(cfg.screenshot).extension() != ".png")
+          throw UsageError("--screenshot '" + cfg.screenshot + "' must end in .png (or / for a folder)");
+        std::error_code ec;
+        if (fs::is_directory(cfg.screenshot, ec)) throw UsageError("--screenshot '" + cfg.screenshot + "' is a folder (end it with /)");
+      }
+      std::error_code ec;
+      if (cfg.screenshotDir && !fs::exists(dir, ec)) {
+        fs::path parent = dir.parent_path().parent_path().empty() ? fs::path(".") : dir.parent_path();
+        (void)parent;
+        fs::create_directories(dir, ec);
+        if (ec) throw UsageError("cannot create screenshot folder '" + dir.string() + "': " + ec.message());
+      }
+      if (!fs::is_directory(dir, ec)) throw UsageError("screenshot folder '" + dir.string() + "' does not exist");
+      if (access(dir.c_str(), W_OK) != 0) throw UsageError("screenshot folder '" + dir.string() + "' is not writable");
+    }
+
+    // Which context.
+    const bool display = Window::displayAvailable();
+    Backend want = cfg.backend;
+    if (want == Backend::Auto) want = (!cfg.headless && !cfg.legacy && display) ? Backend::Window : Backend::OSMesa;
+    if (want == Backend::Window) {
+      if (!display) throw UsageError("--backend window needs a display (DISPLAY is not set; use --headless)");
+      std::string err;
+      int w = cfg.scenes.front().width, h = cfg.scenes.front().height;
+      auto window = Window::create(std::min(w, 1600), std::min(h, 1000), prog + " - " + cfg.scenes.front().info->name, err);
+      if (!window) return fail(kExitRuntime, err + " (is the display reachable? try --headless)");
+      std::cerr << prog << ": backend window, renderer " << window->renderer << "\n";
+      installDebugOutput();
+      GLint maxDims[2] = {0, 0}, maxRb = 0;
+      glGetIntegerv(GL_MAX_VIEWPORT_DIMS, maxDims);
+      glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxRb);
+      for (auto& s : cfg.scenes)
+        if (s.width > std::min(maxDims[0], maxRb) || s.height > std::min(maxDims[1], maxRb))
+          throw UsageError("size " + std::to_string(s.width) + "x" + std::to_string(s.height) +
+                           " is beyond this GL's limit " + std::to_string(std::min(maxDims[0], maxRb)) + "x" +
+                           std::to_string(std::min(maxDims[1], maxRb)));
+      // A window given one scene shows the whole chapter, starting there, so the scene keys
+      // walk through every scene; with --frames it renders just the chosen ones.
+      if (cfg.scenes.size() == 1 && !cfg.framesGiven && !cfg.legacy) {
+        const std::string first = cfg.scenes.front().info->name;
+        cfg.scenes.clear();
+        for (auto* info : ordered) {
+          if (info->name == first) cfg.firstScene = cfg.scenes.size();
+          SceneSlot slot;
+          slot.info = info;
+          instantiate(slot, cfg);
+          cfg.scenes.push_back(std::move(slot));
+        }
+      }
+      return runWindow(cfg, *window);
+    }
+
+    if (!cfg.framesGiven) cfg.frames = 1;
+    if (cfg.screenshot.empty()) {
+      cfg.screenshot = "screenshots/" + cfg.chapter + "/";
+      cfg.screenshotDir = true;
+      std::error_code ec;
+      fs::create_directories(cfg.screenshot, ec);
+      if (ec) throw UsageError("cannot create '" + cfg.screenshot + "': " + ec.message());
+    }
+    if (cfg.legacy) {
+      std::cerr << prog << ": backend osmesa (compatibility profile: the legacy twin)\n";
+      return renderHeadless(cfg, nullptr);
+    }
+    std::string err;
+    std::unique_ptr<Context> ctx = createHeadless(want, err);
+    if (!ctx && cfg.backend == Backend::Auto) {
+      std::string err2;
+      ctx = createHeadless(Backend::EGL, err2);
+      if (!ctx) err += "; " + err2;
+    }
+    if (!ctx) return fail(kExitRuntime, err);
+    std::cerr << prog << ": backend " << backendName(ctx->backend()) << ", renderer " << ctx->renderer << "\n";
+    installDebugOutput();
+    GLint maxDims[2] = {0, 0}, maxRb = 0;
+    glGetIntegerv(GL_MAX_VIEWPORT_DIMS, maxDims);
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxRb);
+    const int lw = std::min(maxDims[0], maxRb), lh = std::min(maxDims[1], maxRb);
+    for (auto& s : cfg.scenes)
+      if (s.width > lw || s.height > lh)
+        throw UsageError("size " + std::to_string(s.width) + "x" + std::to_string(s.height) +
+                         " is beyond this GL's limit " + std::to_string(lw) + "x" + std::to_string(lh) +
+                         " (GL_MAX_VIEWPORT_DIMS / GL_MAX_RENDERBUFFER_SIZE)");
+    return renderHeadless(cfg, ctx.get());
+  } catch (const UsageError& e) {
+    return fail(kExitUsage, e.what());
+  } catch (const GlFailure& e) {
+    return fail(kExitRuntime, e.what());
+  } catch (const std::exception& e) {
+    return fail(kExitRuntime, e.what());
+  }
+}
+
+}  // namespace lab

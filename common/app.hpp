@@ -1,0 +1,64 @@
+// Internal to the framework: what the command line decided, and the two run loops.
+#pragma once
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "common/context.hpp"
+#include "common/image.hpp"
+#include "common/scene.hpp"
+
+namespace lab {
+
+// Exit codes, the same in every chapter.
+constexpr int kExitOk = 0, kExitUsage = 2, kExitRuntime = 3;
+
+// A usage error: one line, exit 2.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// One scene, instantiated with its parameters bound and --set applied.
+struct SceneSlot {
+  const SceneInfo* info = nullptr;
+  std::unique_ptr<Scene> scene;
+  ParamList params;
+  int width = 0, height = 0;
+};
+
+struct RunConfig {
+  std::string chapter, title;
+  std::vector<SceneSlot> scenes;
+  std::vector<std::string> sets;  // --set KEY=VALUE, re-applied when the window recreates a scene
+  bool sizeGiven = false;
+  int width = 0, height = 0;
+  std::string screenshot;   // "" none; ends with '/': a folder
+  bool screenshotDir = false;
+  int frames = 1;
+  bool framesGiven = false;
+  double time = 0;
+  bool benchmark = false;
+  bool legacy = false;
+  Backend backend = Backend::Auto;
+  bool headless = false;
+  size_t firstScene = 0;  // the window starts here
+};
+
+// Makes and binds a fresh scene of the slot's kind (used when the window switches scenes).
+void instantiate(SceneSlot& slot, const RunConfig& cfg);
+
+// Screenshot metadata + labels, then an atomic PNG write. Throws UsageError on a write failure.
+void saveScreenshot(const std::string& path, Image img, const SceneSlot& slot, const RunConfig& cfg,
+                    const Frame& frame, const std::string& backend, const std::string& renderer, bool legacy);
+
+std::string screenshotPathFor(const RunConfig& cfg, const SceneSlot& slot);
+
+int runWindow(RunConfig& cfg, Window& window);
+
+struct FrameStats {
+  std::vector<double> ms;
+  std::string line(const std::string& scene) const;
+};
+
+}  // namespace lab

@@ -1,0 +1,341 @@
+#include "common/compare.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace lab {
+
+const char* CompareResult::verdictName() const {
+  switch (verdict) {
+    case Verdict::Pass: return "pass";
+    case Verdict::Warn: return "warn";
+    case Verdict::Fail: return "fail";
+  }
+  return "?";
+}
+
+std::string CompareOptions::load(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) return "cannot read tolerance file '" + path + "'";
+  std::string line;
+  int n = 0;
+  while (std::getline(f, line)) {
+    ++n;
+    auto hash = line.find('#');
+    if (hash != std::string::npos) line.resize(hash);
+    auto eq = line.find('=');
+    auto trim = [](std::string s) {
+      s.erase(0, s.find_first_not_of(" \t\r"));
+      s.erase(s.find_last_not_of(" \t\r") + 1);
+      return s;
+    };
+    if (trim(line).empty()) continue;
+    if (eq == std::string::npos) return path + ":" + std::to_string(n) + ": expected key = value";
+    std::string k = trim(line.substr(0, eq)), v = trim(line.substr(eq + 1));
+    char* end = nullptr;
+    double d = std::strtod(v.c_str(), &end);
+    if (v.empty() || *end) return path + ":" + std::to_string(n) + ": '" + v + "' is not a number";
+    if (k == "threshold") threshold = int(d);
+    else if (k == "radius") radius = int(d);
+    else if (k == "max_bad_fraction") maxBadFraction = d;
+    else if (k == "min_content") minContent = int(d);
+    else if (k == "window") window = int(d);
+    else if (k == "max_window_bad") maxWindowBad = int(d);
+    else if (k == "max_cluster") maxCluster = int(d);
+    else if (k == "max_mean_shift") maxMeanShift = d;
+    else if (k == "warn_mean_shift") warnMeanShift = d;
+    else
+      return path + ":" + std::to_string(n) + ": unknown key '" + k +
+             "' (allowed: threshold, radius, max_bad_fraction, min_content, window, max_window_bad, "
+             "max_cluster, max_mean_shift, warn_mean_shift)";
+  }
+  return "";
+}
+
+Json CompareOptions::toJson() const {
+  Json j = Json::object();
+  j.set("threshold", threshold).set("radius", radius).set("max_bad_fraction", maxBadFraction);
+  j.set("min_content", minContent).set("window", window).set("max_window_bad", maxWindowBad);
+  j.set("max_cluster", maxCluster).set("max_mean_shift", maxMeanShift).set("warn_mean_shift", warnMeanShift);
+  return j;
+}
+
+namespace {
+
+inline bool near(const uint8_t* a, const uint8_t* b, int t) {
+  return std::abs(int(a[0]) - int(b[0])) <= t && std::abs(int(a[1]) - int(b[1])) <= t &&
+         std::abs(int(a[2]) - int(b[2])) <= t;
+}
+
+// True when pixel (x, y) of `a` has a match within `t` in `b`'s neighbourhood of radius r.
+inline bool matched(const Image& a, const Image& b, int x, int y, int r, int t) {
+  const uint8_t* p = a.at(x, y);
+  for (int dy = -r; dy <= r; ++dy) {
+    int yy = y + dy;
+    if (yy < 0 || yy >= b.height) continue;
+    for (int dx = -r; dx <= r; ++dx) {
+      int xx = x + dx;
+      if (xx < 0 || xx >= b.width) continue;
+      if (near(p, b.at(xx, yy), t)) return true;
+    }
+  }
+  return false;
+}
+
+// The background: the most common colour along the reference's border.
+uint32_t backgroundOf(const Image& img) {
+  std::map<uint32_t, int> count;
+  auto add = [&](int x, int y) {
+    const uint8_t* p = img.at(x, y);
+    count[(uint32_t(p[0]) << 16) | (uint32_t(p[1]) << 8) | p[2]]++;
+  };
+  for (int x = 0; x < img.width; ++x) { add(x, 0); add(x, img.height - 1); }
+  for (int y = 0; y < img.height; ++y) { add(0, y); add(img.width - 1, y); }
+  uint32_t best = 0;
+  int bestN = -1;
+  for (const auto& kv : count)
+    if (kv.second > bestN) { best = kv.first; bestN = kv.second; }
+  return best;
+}
+
+}  // namespace
+
+CompareResult compareImages(const Image& ref, const Image& test, const CompareOptions& opt) {
+  CompareResult r;
+  r.width = ref.width;
+  r.height = ref.height;
+  if (ref.width != test.width || ref.height != test.height) {
+    r.sizeMismatch = true;
+    r.verdict = CompareResult::Verdict::Fail;
+    r.reason = "size mismatch: reference " + std::to_string(ref.width) + "x" + std::to_string(ref.height) +
+               ", test " + std::to_string(test.width) + "x" + std::to_string(test.height);
+    return r;
+  }
+  const int W = ref.width, H = ref.height, t = opt.threshold, rad = opt.radius;
+  const size_t N = size_t(W) * size_t(H);
+  r.mask.assign(N, 0);
+  const uint32_t bg = backgroundOf(ref);
+  const uint8_t bgc[3] = {uint8_t(bg >> 16), uint8_t(bg >> 8), uint8_t(bg)};
+
+  double sumAbs[3] = {0, 0, 0}, sumSigned[3] = {0, 0, 0}, sumSq = 0;
+  for (int y = 0; y < H; ++y) {
+    for (int x = 0; x < W; ++x) {
+      const uint8_t* a = ref.at(x, y);
+      const uint8_t* b = test.at(x, y);
+      const bool isContent = !near(a, bgc, t) || !near(b, bgc, t);
+      if (isContent) r.content++;
+      for (int c = 0; c < 3; ++c) {
+        int d = int(b[c]) - int(a[c]);
+        sumAbs[c] += std::abs(d);
+        sumSq += double(d) * d;
+        if (isContent) sumSigned[c] += d;
+        if (std::abs(d) > r.channel[c].maxAbs) {
+          r.channel[c].maxAbs = std::abs(d);
+          r.channel[c].maxX = x;
+          r.channel[c].maxY = y;
+        }
+      }
+      if (near(a, b, t)) continue;
+      r.differing++;
+      const bool ok = matched(ref, test, x, y, rad, t) && matched(test, ref, x, y, rad, t);
+      unsigned char& m = r.mask[size_t(y) * size_t(W) + size_t(x)];
+      if (ok) {
+        m = 1;
+        r.forgiven++;
+      } else {
+        m = (int(b[0]) + b[1] + b[2] >= int(a[0]) + a[1] + a[2]) ? 2 : 3;
+        r.bad++;
+      }
+    }
+  }
+  for (int c = 0; c < 3; ++c) {
+    r.channel[c].meanAbs = sumAbs[c] / double(N);
+    r.channel[c].meanSigned = r.content ? sumSigned[c] / double(r.content) : 0.0;
+  }
+  r.rmse = std::sqrt(sumSq / (3.0 * double(N)));
+  r.psnr = r.rmse > 0 ? 20.0 * std::log10(255.0 / r.rmse) : 99.0;
+  r.badFraction = double(r.bad) / double(std::max<long long>(r.content, opt.minContent));
+
+  // The densest window: an integral image over the bad mask.
+  if (r.bad) {
+    const int win = std::max(1, std::min({opt.window, W, H}));
+    std::vector<int> sat(size_t(W + 1) * size_t(H + 1), 0);
+    for (int y = 0; y < H; ++y) {
+      int row = 0;
+      for (int x = 0; x < W; ++x) {
+        row += r.mask[size_t(y) * size_t(W) + size_t(x)] >= 2;
+        sat[size_t(y + 1) * size_t(W + 1) + size_t(x + 1)] = sat[size_t(y) * size_t(W + 1) + size_t(x + 1)] + row;
+      }
+    }
+    auto S = [&](int x, int y) { return sat[size_t(y) * size_t(W + 1) + size_t(x)]; };
+    for (int y = 0; y + win <= H; ++y)
+      for (int x = 0; x + win <= W; ++x) {
+        int n = S(x + win, y + win) - S(x, y + win) - S(x + win, y) + S(x, y);
+        if (n > r.worstWindowBad) { r.worstWindowBad = n; r.worstWindowX = x; r.worstWindowY = y; }
+      }
+
+    // 8-connected clusters of bad pixels.
+    std::vector<int> label(N, 0);
+    std::vector<int> stack;
+    for (size_t i = 0; i < N; ++i) {
+      if (r.mask[i] < 2 || label[i]) continue;
+      Box b;
+      b.x0 = W; b.y0 = H;
+      label[i] = ++r.clusters;
+      stack.push_back(int(i));
+      while (!stack.empty()) {
+        int p = stack.back();
+        stack.pop_back();
+        int px = p % W, py = p / W;
+        b.pixels++;
+        b.x0 = std::min(b.x0, px); b.x1 = std::max(b.x1, px);
+        b.y0 = std::min(b.y0, py); b.y1 = std::max(b.y1, py);
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            int qx = px + dx, qy = py + dy;
+            if (qx < 0 || qy < 0 || qx >= W || qy >= H) continue;
+            size_t q = size_t(qy) * size_t(W) + size_t(qx);
+            if (r.mask[q] >= 2 && !label[q]) { label[q] = r.clusters; stack.push_back(int(q)); }
+          }
+      }
+      r.clusterBoxes.push_back(b);
+    }
+    std::sort(r.clusterBoxes.begin(), r.clusterBoxes.end(),
+              [](const Box& a, const Box& b) { return a.pixels > b.pixels; });
+    if (r.clusterBoxes.size() > 32) r.clusterBoxes.resize(32);
+    r.largestCluster = r.clusterBoxes.front();
+  }
+
+  // The verdict, with the figures that decided it.
+  char buf[256];
+  std::vector<std::string> fails, warns;
+  if (r.badFraction > opt.maxBadFraction) {
+    std::snprintf(buf, sizeof buf, "%lld bad pixels = %.3f%% of %lld drawn (limit %.3f%%)", r.bad,
+                  100 * r.badFraction, r.content, 100 * opt.maxBadFraction);
+    fails.push_back(buf);
+  }
+  if (r.worstWindowBad > opt.maxWindowBad) {
+    std::snprintf(buf, sizeof buf, "dense window: %d bad pixels in %dx%d at (%d,%d) (limit %d)", r.worstWindowBad,
+                  opt.window, opt.window, r.worstWindowX, r.worstWindowY, opt.maxWindowBad);
+    fails.push_back(buf);
+  }
+  if (r.largestCluster.pixels > opt.maxCluster) {
+    const Box& b = r.largestCluster;
+    std::snprintf(buf, sizeof buf, "cluster of %d bad pixels in (%d,%d)-(%d,%d) (limit %d)", b.pixels, b.x0, b.y0,
+                  b.x1, b.y1, opt.maxCluster);
+    fails.push_back(buf);
+  }
+  static const char* names[3] = {"R", "G", "B"};
+  for (int c = 0; c < 3; ++c) {
+    double m = r.channel[c].meanSigned;
+    std::snprintf(buf, sizeof buf, "mean %s shift %+.2f levels over the drawn content (limit %.2f)", names[c], m,
+                  opt.maxMeanShift);
+    if (std::fabs(m) > opt.maxMeanShift) fails.push_back(buf);
+    else if (std::fabs(m) > opt.warnMeanShift) warns.push_back(buf);
+  }
+  if (fails.empty() && r.bad > 0) {
+    std::snprintf(buf, sizeof buf, "%lld bad pixels (%.3f%% of drawn), largest cluster %d", r.bad,
+                  100 * r.badFraction, r.largestCluster.pixels);
+    warns.push_back(buf);
+  }
+  auto join = [](const std::vector<std::string>& v) {
+    std::string s;
+    for (const auto& x : v) s += (s.empty() ? "" : "; ") + x;
+    return s;
+  };
+  if (!fails.empty()) {
+    r.verdict = CompareResult::Verdict::Fail;
+    r.reason = join(fails);
+  } else if (!warns.empty()) {
+    r.verdict = CompareResult::Verdict::Warn;
+    r.reason = join(warns);
+  } else {
+    std::snprintf(buf, sizeof buf, "%lld bad, %lld forgiven, %lld drawn pixels; max diff %d/%d/%d", r.bad,
+                  r.forgiven, r.content, r.channel[0].maxAbs, r.channel[1].maxAbs, r.channel[2].maxAbs);
+    r.reason = buf;
+  }
+  return r;
+}
+
+std::string summaryLine(const CompareResult& r) {
+  std::string v = r.verdictName();
+  for (auto& c : v) c = char(std::toupper(static_cast<unsigned char>(c)));
+  return v + ": " + r.reason;
+}
+
+Image diffImage(const Image& ref, const Image& test, const CompareResult& r) {
+  const int W = std::max(ref.width, test.width), H = std::max(ref.height, test.height);
+  Image out = Image::blank(W * 3, H, 0x202020ff);
+  auto put = [&](int x, int y, uint8_t cr, uint8_t cg, uint8_t cb) {
+    uint8_t* p = out.at(x, y);
+    p[0] = cr; p[1] = cg; p[2] = cb; p[3] = 255;
+  };
+  auto fade = [](const uint8_t* p) {
+    int g = (p[0] * 30 + p[1] * 59 + p[2] * 11) / 100;
+    return uint8_t(160 + g * 95 / 255);  // faded toward white, so the marks stand out
+  };
+  for (int y = 0; y < ref.height; ++y)
+    for (int x = 0; x < ref.width; ++x) {
+      const uint8_t* p = ref.at(x, y);
+      put(x, y, p[0], p[1], p[2]);
+    }
+  for (int y = 0; y < test.height; ++y)
+    for (int x = 0; x < test.width; ++x) {
+      const uint8_t* p = test.at(x, y);
+      put(W + x, y, p[0], p[1], p[2]);
+    }
+  if (r.sizeMismatch) return out;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const uint8_t f = fade(ref.at(x, y));
+      switch (r.mask[size_t(y) * size_t(W) + size_t(x)]) {
+        case 0: put(2 * W + x, y, f, f, f); break;
+        case 1: put(2 * W + x, y, 255, 210, 0); break;    // forgiven: yellow
+        case 2: put(2 * W + x, y, 230, 0, 0); break;      // bad, test brighter: red
+        default: put(2 * W + x, y, 0, 60, 255); break;    // bad, test darker: blue
+      }
+    }
+  for (const Box& b : r.clusterBoxes) {
+    if (b.pixels < 3) continue;
+    int x0 = std::max(0, b.x0 - 2), y0 = std::max(0, b.y0 - 2);
+    int x1 = std::min(W - 1, b.x1 + 2), y1 = std::min(H - 1, b.y1 + 2);
+    for (int x = x0; x <= x1; ++x) { put(2 * W + x, y0, 200, 0, 200); put(2 * W + x, y1, 200, 0, 200); }
+    for (int y = y0; y <= y1; ++y) { put(2 * W + x0, y, 200, 0, 200); put(2 * W + x1, y, 200, 0, 200); }
+  }
+  return out;
+}
+
+Json toJson(const CompareResult& r) {
+  Json j = Json::object();
+  j.set("verdict", r.verdictName()).set("reason", r.reason);
+  j.set("size_mismatch", r.sizeMismatch).set("width", r.width).set("height", r.height);
+  j.set("differing_pixels", (long long)r.differing).set("forgiven_pixels", (long long)r.forgiven);
+  j.set("bad_pixels", (long long)r.bad).set("content_pixels", (long long)r.content);
+  j.set("bad_fraction_of_content", r.badFraction);
+  Json w = Json::object();
+  w.set("bad", r.worstWindowBad).set("x", r.worstWindowX).set("y", r.worstWindowY);
+  j.set("worst_window", w);
+  j.set("clusters", r.clusters);
+  Json c = Json::object();
+  c.set("pixels", r.largestCluster.pixels);
+  c.set("box", Json::array().push(r.largestCluster.x0).push(r.largestCluster.y0).push(r.largestCluster.x1).push(r.largestCluster.y1));
+  j.set("largest_cluster", c);
+  Json ch = Json::object();
+  static const char* names[3] = {"r", "g", "b"};
+  for (int i = 0; i < 3; ++i) {
+    Json s = Json::object();
+    s.set("max_abs", r.channel[i].maxAbs).set("max_at", Json::array().push(r.channel[i].maxX).push(r.channel[i].maxY));
+    s.set("mean_abs", r.channel[i].meanAbs).set("mean_signed_over_content", r.channel[i].meanSigned);
+    ch.set(names[i], s);
+  }
+  j.set("channels", ch);
+  j.set("rmse", r.rmse).set("psnr", r.psnr);
+  return j;
+}
+
+}  // namespace lab

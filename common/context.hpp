@@ -1,0 +1,72 @@
+// GL contexts: one interface, three backends (window, osmesa, egl), one loader (glad) fed with
+// each backend's GetProcAddress; plus the compatibility-profile OSMesa context that runs the
+// legacy twins. Only common/ includes GLFW, OSMesa or EGL.
+#pragma once
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace lab {
+
+enum class Backend { Auto, Window, OSMesa, EGL };
+const char* backendName(Backend b);
+
+class Context {
+public:
+  virtual ~Context() = default;
+  virtual Backend backend() const = 0;
+  virtual void makeCurrent() = 0;
+  // GL_RENDERER / GL_VERSION of the loaded context.
+  std::string renderer, version;
+};
+
+// Headless OpenGL 3.3 core: OSMesa (OSMesaCreateContextAttribs, core profile) or EGL
+// (an EGL device where a GPU offers one, else Mesa's surfaceless platform). Loads glad.
+// Returns null and sets `error` when the backend cannot give a 3.3 core context.
+std::unique_ptr<Context> createHeadless(Backend which, std::string& error);
+
+// A GLFW window with an OpenGL 3.3 core, forward-compatible context, and the ImGui backends.
+class Window : public Context {
+public:
+  static std::unique_ptr<Window> create(int width, int height, const std::string& title, std::string& error);
+  static bool displayAvailable();
+  ~Window() override;
+  Backend backend() const override { return Backend::Window; }
+  void makeCurrent() override;
+  bool shouldClose() const;
+  void requestClose();
+  void poll();
+  void swap();
+  void framebufferSize(int& w, int& h) const;
+  void setTitle(const std::string& title);
+  struct KeyEvent { int key; int mods; };
+  std::vector<KeyEvent> takeKeys();  // presses since the last call (ImGui may claim them)
+  void imguiNewFrame();              // platform half of ImGui's frame
+  void imguiRender();                // renders ImGui's draw data into the default framebuffer
+
+  struct Impl;  // GLFW state, in context_window.cpp
+
+private:
+  Window() = default;
+  std::unique_ptr<Impl> impl_;
+};
+
+// The legacy twin's context: OSMesa, compatibility profile, drawing into its own RGBA buffer.
+// glBegin / glLight / glFog / GLU all work here; nothing in it goes through glad.
+class LegacyContext {
+public:
+  LegacyContext(int width, int height);  // throws std::runtime_error when OSMesa refuses
+  ~LegacyContext();
+  void makeCurrent();
+  void finish();                          // glFinish in this context
+  std::vector<unsigned char> read();      // RGBA8, top row first
+  std::string renderer;
+
+private:
+  void* ctx_ = nullptr;
+  std::vector<unsigned char> buffer_;
+  int w_, h_;
+};
+
+}  // namespace lab

@@ -1,0 +1,120 @@
+// The window backend: GLFW, OpenGL 3.3 core, forward-compatible (so it runs on macOS too),
+// with Dear ImGui's GLFW and OpenGL 3 backends (compiled into Debian's libimgui).
+#include "common/gl.hpp"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include <cstdlib>
+
+#include "common/context.hpp"
+#include "common/keys.hpp"
+
+namespace lab {
+
+struct Window::Impl {
+  GLFWwindow* win = nullptr;
+  std::vector<KeyEvent> keys;
+  bool imgui = false;
+};
+
+static std::string g_glfwError;
+static void onGlfwError(int, const char* msg) { g_glfwError = msg; }
+
+static void onKey(GLFWwindow* w, int key, int, int action, int mods) {
+  auto* impl = static_cast<Window::Impl*>(glfwGetWindowUserPointer(w));
+  if (impl && (action == GLFW_PRESS || action == GLFW_REPEAT)) impl->keys.push_back({key, mods});
+}
+
+bool Window::displayAvailable() {
+  const char* x = std::getenv("DISPLAY");
+  const char* wl = std::getenv("WAYLAND_DISPLAY");
+  return (x && *x) || (wl && *wl);
+}
+
+std::unique_ptr<Window> Window::create(int width, int height, const std::string& title, std::string& error) {
+  glfwSetErrorCallback(onGlfwError);
+  if (!glfwInit()) {
+    error = "GLFW could not start: " + g_glfwError;
+    return nullptr;
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  GLFWwindow* win = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
+  if (!win) {
+    error = "GLFW could not open an OpenGL 3.3 core window: " + g_glfwError;
+    glfwTerminate();
+    return nullptr;
+  }
+  std::unique_ptr<Window> w(new Window());
+  w->impl_ = std::make_unique<Impl>();
+  w->impl_->win = win;
+  glfwSetWindowUserPointer(win, w->impl_.get());
+  glfwSetKeyCallback(win, onKey);  // ImGui chains to it (install_callbacks = true below)
+  glfwMakeContextCurrent(win);
+  glfwSwapInterval(1);
+  if (!gladLoadGL(reinterpret_cast<GLADloadfunc>(glfwGetProcAddress))) {
+    error = "glad could not load OpenGL 3.3 core entry points in the window";
+    return nullptr;
+  }
+  w->renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  w->version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini in the student's folder
+  ImGui::StyleColorsDark();
+  ImGui_ImplGlfw_InitForOpenGL(win, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+  w->impl_->imgui = true;
+  return w;
+}
+
+Window::~Window() {
+  if (!impl_) return;
+  if (impl_->imgui) {
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+  }
+  if (impl_->win) glfwDestroyWindow(impl_->win);
+  glfwTerminate();
+}
+
+void Window::makeCurrent() { glfwMakeContextCurrent(impl_->win); }
+bool Window::shouldClose() const { return glfwWindowShouldClose(impl_->win); }
+void Window::requestClose() { glfwSetWindowShouldClose(impl_->win, GLFW_TRUE); }
+void Window::poll() { glfwPollEvents(); }
+void Window::swap() { glfwSwapBuffers(impl_->win); }
+void Window::framebufferSize(int& w, int& h) const { glfwGetFramebufferSize(impl_->win, &w, &h); }
+void Window::setTitle(const std::string& t) { glfwSetWindowTitle(impl_->win, t.c_str()); }
+
+std::vector<Window::KeyEvent> Window::takeKeys() {
+  std::vector<KeyEvent> k;
+  std::swap(k, impl_->keys);
+  return k;
+}
+
+void Window::imguiNewFrame() {
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+}
+
+void Window::imguiRender() {
+  ImGui::Render();
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+std::string keyName(int key) {
+  for (const auto& k : keyTable()) if (k.key == key) return k.name;
+  if (key >= 32 && key < 127) return std::string(1, char(key));
+  if (key >= GLFW_KEY_F1 && key <= GLFW_KEY_F25) return "F" + std::to_string(key - GLFW_KEY_F1 + 1);
+  return "key " + std::to_string(key);
+}
+
+}  // namespace lab

@@ -1,0 +1,283 @@
+#include "common/gpu.hpp"
+
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+
+#include <glm/gtc/type_ptr.hpp>
+
+namespace lab {
+
+std::string shaderRoot() {
+  if (const char* env = std::getenv("LAB_SHADER_DIR"); env && *env) return env;
+  return LAB_SHADER_ROOT_DEFAULT;
+}
+
+static const char* glErrorName(GLenum e) {
+  switch (e) {
+    case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
+    case GL_INVALID_VALUE: return "GL_INVALID_VALUE";
+    case GL_INVALID_OPERATION: return "GL_INVALID_OPERATION";
+    case GL_INVALID_FRAMEBUFFER_OPERATION: return "GL_INVALID_FRAMEBUFFER_OPERATION";
+    case GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY";
+    default: return "GL error";
+  }
+}
+
+static std::string& debugLog() {
+  static std::string log;
+  return log;
+}
+
+static void GLAD_API_PTR onDebug(GLenum, GLenum type, GLuint, GLenum severity, GLsizei, const GLchar* msg,
+                                 const void*) {
+  if (type == GL_DEBUG_TYPE_ERROR || severity == GL_DEBUG_SEVERITY_HIGH) {
+    debugLog() += std::string(debugLog().empty() ? "" : "; ") + msg;
+  }
+}
+
+void installDebugOutput() {
+  if (GLAD_GL_KHR_debug && glDebugMessageCallback) {
+    glEnable(GL_DEBUG_OUTPUT);
+    glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
+    glDebugMessageCallback(onDebug, nullptr);
+  }
+}
+
+std::string takeDebugErrors() {
+  std::string s;
+  std::swap(s, debugLog());
+  return s;
+}
+
+void checkGl(const char* where) {
+  std::string errors;
+  for (int i = 0; i < 16; ++i) {
+    GLenum e = glGetError();
+    if (e == GL_NO_ERROR) break;
+    errors += std::string(errors.empty() ? "" : ", ") + glErrorName(e);
+  }
+  std::string debug = takeDebugErrors();
+  if (!errors.empty()) {
+    throw GlFailure(std::string("OpenGL error during ") + where + ": " + errors +
+                    (debug.empty() ? "" : " (" + debug + ")"));
+  }
+}
+
+static std::string readFile(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw GlFailure("cannot read shader '" + path + "' (set LAB_SHADER_DIR to the shaders/ folder?)");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+// Driver logs say "0:12(5): error: ..." (Mesa) or "0(12) : error" (NVIDIA): pull out the line.
+static std::string firstLine(const std::string& log) {
+  std::smatch m;
+  static const std::regex mesa(R"(\d+:(\d+)\(\d+\))"), nv(R"(\d+\((\d+)\))");
+  if (std::regex_search(log, m, mesa) || std::regex_search(log, m, nv)) return m[1];
+  return "?";
+}
+
+static GLuint compile(GLenum type, const std::string& file) {
+  const std::string path = shaderRoot() + "/" + file;
+  const std::string src = readFile(path);
+  GLuint s = glCreateShader(type);
+  const char* p = src.c_str();
+  glShaderSource(s, 1, &p, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    GLint n = 0;
+    glGetShaderiv(s, GL_INFO_LOG_LENGTH, &n);
+    std::string log(size_t(std::max(n, 1)), '\0');
+    glGetShaderInfoLog(s, n, nullptr, log.data());
+    glDeleteShader(s);
+    while (!log.empty() && (log.back() == '\0' || log.back() == '\n')) log.pop_back();
+    throw GlFailure("shader " + path + ":" + firstLine(log) + ": compile error: " + log);
+  }
+  return s;
+}
+
+GLuint buildProgram(const std::string& vertexFile, const std::string& fragmentFile) {
+  GLuint vs = compile(GL_VERTEX_SHADER, vertexFile);
+  GLuint fs = 0;
+  try {
+    fs = compile(GL_FRAGMENT_SHADER, fragmentFile);
+  } catch (...) {
+    glDeleteShader(vs);
+    throw;
+  }
+  GLuint prog = glCreateProgram();
+  glAttachShader(prog, vs);
+  glAttachShader(prog, fs);
+  glLinkProgram(prog);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint ok = 0;
+  glGetProgramiv(prog, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    GLint n = 0;
+    glGetProgramiv(prog, GL_INFO_LOG_LENGTH, &n);
+    std::string log(size_t(std::max(n, 1)), '\0');
+    glGetProgramInfoLog(prog, n, nullptr, log.data());
+    glDeleteProgram(prog);
+    throw GlFailure("shader program " + vertexFile + " + " + fragmentFile + ": link error: " + log);
+  }
+  return prog;
+}
+
+std::vector<Program*>& Program::live() {
+  static std::vector<Program*> all;
+  return all;
+}
+
+Program::Program(const std::string& vertexFile, const std::string& fragmentFile)
+    : vs_(vertexFile), fs_(fragmentFile) {
+  id_ = buildProgram(vs_, fs_);
+  live().push_back(this);
+}
+
+Program& Program::operator=(Program&& o) noexcept {
+  if (this == &o) return *this;
+  if (id_) glDeleteProgram(id_);
+  auto& l = live();
+  l.erase(std::remove(l.begin(), l.end(), &o), l.end());
+  l.erase(std::remove(l.begin(), l.end(), this), l.end());
+  id_ = std::exchange(o.id_, 0);
+  vs_ = std::move(o.vs_);
+  fs_ = std::move(o.fs_);
+  locations_ = std::move(o.locations_);
+  if (id_) l.push_back(this);
+  return *this;
+}
+
+Program::~Program() {
+  auto& l = live();
+  l.erase(std::remove(l.begin(), l.end(), this), l.end());
+  if (id_) glDeleteProgram(id_);
+}
+
+std::string Program::reload() {
+  try {
+    GLuint fresh = buildProgram(vs_, fs_);
+    glDeleteProgram(id_);
+    id_ = fresh;
+    locations_.clear();
+    return "";
+  } catch (const GlFailure& e) {
+    return e.what();
+  }
+}
+
+void Program::use() const { glUseProgram(id_); }
+
+GLint Program::uniform(const char* name) const {
+  auto it = locations_.find(name);
+  if (it != locations_.end()) return it->second;
+  GLint loc = glGetUniformLocation(id_, name);
+  const_cast<Program*>(this)->locations_.emplace(name, loc);
+  return loc;
+}
+
+void Program::set(const char* n, float v) const { glUniform1f(uniform(n), v); }
+void Program::set(const char* n, int v) const { glUniform1i(uniform(n), v); }
+void Program::set(const char* n, const glm::vec2& v) const { glUniform2fv(uniform(n), 1, glm::value_ptr(v)); }
+void Program::set(const char* n, const glm::vec3& v) const { glUniform3fv(uniform(n), 1, glm::value_ptr(v)); }
+void Program::set(const char* n, const glm::vec4& v) const { glUniform4fv(uniform(n), 1, glm::value_ptr(v)); }
+void Program::set(const char* n, const glm::mat4& m) const {
+  glUniformMatrix4fv(uniform(n), 1, GL_FALSE, glm::value_ptr(m));
+}
+void Program::setArray(const char* n, const int* v, int count) const { glUniform1iv(uniform(n), count, v); }
+
+Mesh::Mesh(std::vector<Attr> layout) {
+  glGenVertexArrays(1, &vao_);
+  glGenBuffers(1, &vbo_);
+  glBindVertexArray(vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+  for (const auto& a : layout) stride_ += a.components;
+  size_t offset = 0;
+  for (const auto& a : layout) {
+    glEnableVertexAttribArray(GLuint(a.location));
+    glVertexAttribPointer(GLuint(a.location), a.components, GL_FLOAT, GL_FALSE, GLsizei(stride_ * sizeof(float)),
+                          reinterpret_cast<void*>(offset * sizeof(float)));
+    offset += size_t(a.components);
+  }
+  glBindVertexArray(0);
+}
+
+Mesh& Mesh::operator=(Mesh&& o) noexcept {
+  if (this == &o) return *this;
+  if (vao_) glDeleteVertexArrays(1, &vao_);
+  if (vbo_) glDeleteBuffers(1, &vbo_);
+  vao_ = std::exchange(o.vao_, 0);
+  vbo_ = std::exchange(o.vbo_, 0);
+  stride_ = o.stride_;
+  count_ = o.count_;
+  return *this;
+}
+
+Mesh::~Mesh() {
+  if (vao_) glDeleteVertexArrays(1, &vao_);
+  if (vbo_) glDeleteBuffers(1, &vbo_);
+}
+
+void Mesh::upload(const std::vector<float>& data) {
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(), GL_DYNAMIC_DRAW);
+  count_ = stride_ ? int(data.size()) / stride_ : 0;
+}
+
+void Mesh::draw(GLenum mode, int first, int count) const {
+  if (count < 0) count = count_ - first;
+  if (count <= 0) return;
+  glBindVertexArray(vao_);
+  glDrawArrays(mode, first, count);
+  glBindVertexArray(0);
+}
+
+Framebuffer::Framebuffer(int w, int h) : w_(w), h_(h) {
+  glGenFramebuffers(1, &fbo_);
+  glGenRenderbuffers(1, &color_);
+  glGenRenderbuffers(1, &depth_);
+  glBindRenderbuffer(GL_RENDERBUFFER, color_);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+  glBindRenderbuffer(GL_RENDERBUFFER, depth_);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, w, h);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth_);
+  GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  if (status != GL_FRAMEBUFFER_COMPLETE)
+    throw GlFailure("offscreen framebuffer " + std::to_string(w) + "x" + std::to_string(h) + " is incomplete");
+  checkGl("creating the offscreen framebuffer");
+}
+
+Framebuffer::~Framebuffer() {
+  if (fbo_) glDeleteFramebuffers(1, &fbo_);
+  if (color_) glDeleteRenderbuffers(1, &color_);
+  if (depth_) glDeleteRenderbuffers(1, &depth_);
+}
+
+void Framebuffer::bind() const {
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glViewport(0, 0, w_, h_);
+}
+
+std::vector<unsigned char> Framebuffer::read() const {
+  std::vector<unsigned char> px(size_t(w_) * size_t(h_) * 4);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w_, h_, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+  const size_t row = size_t(w_) * 4;
+  std::vector<unsigned char> flipped(px.size());
+  for (int y = 0; y < h_; ++y) std::memcpy(&flipped[size_t(y) * row], &px[size_t(h_ - 1 - y) * row], row);
+  return flipped;
+}
+
+}  // namespace lab

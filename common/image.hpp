@@ -1,0 +1,41 @@
+// RGBA8 images, top row first, read and written through OpenImageIO.
+#pragma once
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace lab {
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<uint8_t> pixels;  // RGBA8, row 0 is the top row
+  std::map<std::string, std::string> metadata;  // PNG text chunks
+
+  bool empty() const { return width == 0 || height == 0; }
+  uint8_t* at(int x, int y) { return &pixels[(size_t(y) * size_t(width) + size_t(x)) * 4]; }
+  const uint8_t* at(int x, int y) const { return &pixels[(size_t(y) * size_t(width) + size_t(x)) * 4]; }
+  static Image blank(int w, int h, uint32_t rgba = 0x000000ff);
+};
+
+// Largest image we read: guards against decompression bombs (a tiny PNG claiming 100k x 100k).
+constexpr long long kMaxImagePixels = 64ll * 1024 * 1024;
+constexpr int kMaxImageSide = 16384;
+
+struct ReadResult {
+  bool ok = false;
+  std::string error;  // why it could not be read
+  std::string note;   // how it was converted (16-bit, grey, no alpha, JPEG ...), if it was
+};
+
+// Reads any image OpenImageIO can read into RGBA8 (alpha 255 where the file has none).
+ReadResult readImage(const std::string& path, Image& out);
+
+// Writes a PNG atomically (temporary file in the same folder, then rename): a reader never
+// sees half a file. Returns "" or the reason it failed; on failure nothing is left behind.
+std::string writePng(const std::string& path, const Image& img);
+
+// Flips rows (GL reads bottom row first).
+void flipRows(Image& img);
+
+}  // namespace lab

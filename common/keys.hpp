@@ -1,0 +1,42 @@
+// The one key table every chapter shares. Key codes equal GLFW's (printable keys are their
+// upper-case ASCII code), so labs name keys without including GLFW.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace lab {
+
+namespace key {
+constexpr int Space = 32, Escape = 256, Enter = 257, Tab = 258, Right = 262, Left = 263,
+              Down = 264, Up = 265, PageUp = 266, PageDown = 267, F1 = 290, F5 = 294, F12 = 301;
+}
+
+enum class Action { NextScene, PrevScene, Screenshot, ReloadShaders, TogglePanel, ToggleLegacy, Quit };
+
+struct KeyBinding {
+  int key;
+  const char* name;
+  Action action;
+  const char* help;
+};
+
+inline const std::vector<KeyBinding>& keyTable() {
+  static const std::vector<KeyBinding> table = {
+      {key::Right, "Right", Action::NextScene, "next scene"},
+      {key::PageDown, "PageDown", Action::NextScene, "next scene"},
+      {key::Left, "Left", Action::PrevScene, "previous scene"},
+      {key::PageUp, "PageUp", Action::PrevScene, "previous scene"},
+      {key::F12, "F12", Action::Screenshot, "save a screenshot (into ./screenshots/)"},
+      {'P', "P", Action::Screenshot, "save a screenshot (into ./screenshots/)"},
+      {'R', "R", Action::ReloadShaders, "reload shaders (keeps the last good program on error)"},
+      {key::Tab, "Tab", Action::TogglePanel, "show / hide the panel"},
+      {'L', "L", Action::ToggleLegacy, "switch between the modern scene and its legacy twin"},
+      {key::Escape, "Esc", Action::Quit, "quit"},
+      {'Q', "Q", Action::Quit, "quit"},
+  };
+  return table;
+}
+
+std::string keyName(int key);
+
+}  // namespace lab

@@ -1,0 +1,209 @@
+#include "common/params.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+namespace lab {
+
+static std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+static std::string lower(std::string s) {
+  for (auto& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+static bool parseDouble(const std::string& s, double& out) {
+  if (s.empty()) return false;
+  errno = 0;
+  char* end = nullptr;
+  out = std::strtod(s.c_str(), &end);
+  return errno == 0 && end && *end == '\0' && std::isfinite(out);
+}
+
+static bool parseLong(const std::string& s, long& out) {
+  if (s.empty()) return false;
+  errno = 0;
+  char* end = nullptr;
+  out = std::strtol(s.c_str(), &end, 0);  // base 0: 0x00FF and 255 both work
+  return errno == 0 && end && *end == '\0';
+}
+
+std::string Param::valueText() const {
+  switch (type) {
+    case Type::Bool: return *static_cast<bool*>(ptr) ? "true" : "false";
+    case Type::Int: {
+      int v = *static_cast<int*>(ptr);
+      if (hex) {
+        char buf[16];
+        std::snprintf(buf, sizeof buf, "0x%04X", unsigned(v));
+        return buf;
+      }
+      return std::to_string(v);
+    }
+    case Type::Float: return fmt(*static_cast<float*>(ptr));
+    case Type::Choice: {
+      int v = *static_cast<int*>(ptr);
+      for (const auto& c : choices)
+        if (c.second == v) return c.first;
+      return std::to_string(v);
+    }
+    case Type::Color: {
+      const auto& c = *static_cast<Color*>(ptr);
+      return fmt(c[0]) + "," + fmt(c[1]) + "," + fmt(c[2]) + "," + fmt(c[3]);
+    }
+    case Type::Vec3: {
+      const auto& c = *static_cast<Vec3*>(ptr);
+      return fmt(c[0]) + "," + fmt(c[1]) + "," + fmt(c[2]);
+    }
+  }
+  return "";
+}
+
+std::string Param::rangeText() const {
+  switch (type) {
+    case Type::Bool: return "true|false";
+    case Type::Int:
+      if (hex) {
+        char buf[40];
+        std::snprintf(buf, sizeof buf, "0x%04X..0x%04X", unsigned(lo), unsigned(hi));
+        return buf;
+      }
+      return fmt(lo) + ".." + fmt(hi);
+    case Type::Float: return fmt(lo) + ".." + fmt(hi);
+    case Type::Choice: {
+      std::string s;
+      for (const auto& c : choices) s += (s.empty() ? "" : "|") + c.first;
+      return s;
+    }
+    case Type::Color: return "R,G,B[,A] each 0..1";
+    case Type::Vec3: return "X,Y,Z each " + fmt(lo) + ".." + fmt(hi);
+  }
+  return "";
+}
+
+static std::vector<std::string> splitComma(const std::string& s) {
+  std::vector<std::string> parts;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) parts.push_back(item);
+  if (!s.empty() && s.back() == ',') parts.push_back("");
+  return parts;
+}
+
+std::string Param::assign(const std::string& text) {
+  const std::string bad = "invalid value '" + text + "' for " + key + " (allowed: " + rangeText() + ")";
+  switch (type) {
+    case Type::Bool: {
+      std::string t = lower(text);
+      if (t == "true" || t == "1" || t == "on" || t == "yes") *static_cast<bool*>(ptr) = true;
+      else if (t == "false" || t == "0" || t == "off" || t == "no") *static_cast<bool*>(ptr) = false;
+      else return bad;
+      return "";
+    }
+    case Type::Int: {
+      long v;
+      if (!parseLong(text, v) || v < lo || v > hi) return bad;
+      *static_cast<int*>(ptr) = int(v);
+      return "";
+    }
+    case Type::Float: {
+      double v;
+      if (!parseDouble(text, v) || v < lo || v > hi) return bad;
+      *static_cast<float*>(ptr) = float(v);
+      return "";
+    }
+    case Type::Choice: {
+      // Case-insensitive, with or without the GL_ prefix: GL_LINES, lines, Lines.
+      std::string t = lower(text);
+      for (const auto& c : choices) {
+        std::string n = lower(c.first);
+        if (t == n || "gl_" + t == n || (n.rfind("gl_", 0) == 0 && n.substr(3) == t)) {
+          *static_cast<int*>(ptr) = c.second;
+          return "";
+        }
+      }
+      return bad;
+    }
+    case Type::Color:
+    case Type::Vec3: {
+      auto parts = splitComma(text);
+      size_t need = type == Type::Color ? 3 : 3;
+      size_t most = type == Type::Color ? 4 : 3;
+      if (parts.size() < need || parts.size() > most) return bad;
+      double v[4] = {0, 0, 0, 1};
+      double lo_ = type == Type::Color ? 0.0 : lo, hi_ = type == Type::Color ? 1.0 : hi;
+      for (size_t i = 0; i < parts.size(); ++i)
+        if (!parseDouble(parts[i], v[i]) || v[i] < lo_ || v[i] > hi_) return bad;
+      if (type == Type::Color) {
+        auto& c = *static_cast<Color*>(ptr);
+        for (int i = 0; i < 4; ++i) c[size_t(i)] = float(v[i]);
+      } else {
+        auto& c = *static_cast<Vec3*>(ptr);
+        for (int i = 0; i < 3; ++i) c[size_t(i)] = float(v[i]);
+      }
+      return "";
+    }
+  }
+  return bad;
+}
+
+Param& ParamList::push(Param p) {
+  p.defaultText = p.valueText();
+  params_.push_back(std::move(p));
+  return params_.back();
+}
+
+Param& ParamList::add(const std::string& key, bool& v, const std::string& help) {
+  Param p; p.key = key; p.help = help; p.type = Param::Type::Bool; p.ptr = &v;
+  return push(std::move(p));
+}
+Param& ParamList::add(const std::string& key, int& v, int lo, int hi, const std::string& help) {
+  Param p; p.key = key; p.help = help; p.type = Param::Type::Int; p.ptr = &v; p.lo = lo; p.hi = hi;
+  return push(std::move(p));
+}
+Param& ParamList::hex(const std::string& key, int& v, int lo, int hi, const std::string& help) {
+  Param p; p.key = key; p.help = help; p.type = Param::Type::Int; p.ptr = &v; p.lo = lo; p.hi = hi;
+  p.hex = true;
+  return push(std::move(p));
+}
+Param& ParamList::add(const std::string& key, float& v, float lo, float hi, const std::string& help) {
+  Param p; p.key = key; p.help = help; p.type = Param::Type::Float; p.ptr = &v; p.lo = lo; p.hi = hi;
+  return push(std::move(p));
+}
+Param& ParamList::choice(const std::string& key, int& v, std::vector<std::pair<std::string, int>> choices,
+                         const std::string& help) {
+  Param p; p.key = key; p.help = help; p.type = Param::Type::Choice; p.ptr = &v;
+  p.choices = std::move(choices);
+  return push(std::move(p));
+}
+Param& ParamList::color(const std::string& key, Color& v, const std::string& help) {
+  Param p; p.key = key; p.help = help; p.type = Param::Type::Color; p.ptr = &v;
+  return push(std::move(p));
+}
+Param& ParamList::vec3(const std::string& key, Vec3& v, float lo, float hi, const std::string& help) {
+  Param p; p.key = key; p.help = help; p.type = Param::Type::Vec3; p.ptr = &v; p.lo = lo; p.hi = hi;
+  return push(std::move(p));
+}
+
+Param* ParamList::find(const std::string& key) {
+  for (auto& p : params_)
+    if (p.key == key) return &p;
+  return nullptr;
+}
+
+std::string ParamList::summary() const {
+  std::string s;
+  for (const auto& p : params_) s += (s.empty() ? "" : " ") + p.key + "=" + p.valueText();
+  return s;
+}
+
+}  // namespace lab

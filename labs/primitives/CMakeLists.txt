@@ -1,0 +1,3 @@
+add_lab(primitives
+  SOURCES main.cpp intro.cpp
+  LEGACY_SOURCES legacy.cpp)

@@ -1,0 +1,133 @@
+// What the modern scenes and their legacy twins share: each scene's parameters (plain fields,
+// GL enums as their numeric values), its fixed data, and its labels. GL-free on purpose: the
+// legacy twin (legacy.cpp) is compiled against <GL/gl.h>, the scenes against glad.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "common/raster.hpp"
+#include "common/scene.hpp"
+
+namespace primitives {
+
+// GL enum values used as parameter values (identical in <GL/gl.h> and glad).
+enum : int {
+  kPoints = 0x0000, kLines = 0x0001, kLineLoop = 0x0002, kLineStrip = 0x0003, kTriangles = 0x0004,
+  kTriangleStrip = 0x0005, kTriangleFan = 0x0006, kQuads = 0x0007, kQuadStrip = 0x0008, kPolygon = 0x0009,
+  kModePoint = 0x1B00, kModeLine = 0x1B01, kModeFill = 0x1B02,
+  kFront = 0x0404, kBack = 0x0405, kFrontAndBack = 0x0408, kCW = 0x0900, kCCW = 0x0901,
+  kFlat = 0x1D00, kSmooth = 0x1D01,
+};
+std::vector<std::pair<std::string, int>> lineModeChoices();
+std::vector<std::pair<std::string, int>> polygonModeChoices();
+std::vector<std::pair<std::string, int>> shadeChoices();
+std::vector<std::pair<std::string, int>> faceChoices();
+
+struct Point2 { int x, y; };
+
+// ---- intro (1.1) ----------------------------------------------------------------------------
+struct IntroParams {
+  float pointSize = 1;  // the course's program leaves glPointSize at its default, 1
+};
+void legacyIntro(const IntroParams&, lab::Frame&);
+
+// ---- points (2.3.2) -------------------------------------------------------------------------
+struct PointsParams {
+  float pointSize = 6;
+  bool vectorForm = false;  // Example 2.2: glVertex2i(50, 100) vs glVertex2iv(p1): the same points
+};
+void pointsLabels(const PointsParams&, lab::Frame&);
+void legacyPoints(const PointsParams&, lab::Frame&);
+
+// ---- lines (2.3.3) --------------------------------------------------------------------------
+struct LinesParams {
+  float width = 1;
+  int shade = kSmooth;
+  int vertices = 5;  // an odd count shows GL_LINES leaving the last vertex alone
+};
+extern const Point2 kLineVertices[8];
+extern const std::array<float, 3> kLineColors[8];
+void linesLabels(const LinesParams&, lab::Frame&);
+void legacyLines(const LinesParams&, lab::Frame&);
+
+// ---- stipple (2.3.3) ------------------------------------------------------------------------
+struct StippleParams {
+  int pattern = 0x00FF;  // the pattern of the last row (user row)
+  int factor = 2;
+  float width = 1;
+};
+struct StippleRow { int factor; uint16_t pattern; const char* note; };
+extern const StippleRow kStippleRows[6];
+void stippleLabels(const StippleParams&, lab::Frame&);
+void legacyStipple(const StippleParams&, lab::Frame&);
+
+// ---- shading (2.3.3, 2.3.4) -----------------------------------------------------------------
+struct ShadingParams {
+  int shade = kFlat;
+};
+void shadingLabels(const ShadingParams&, lab::Frame&);
+void legacyShading(const ShadingParams&, lab::Frame&);
+
+// ---- polygons (2.3.4) -----------------------------------------------------------------------
+struct PolygonsParams {
+  int extra = 0;       // vertices beyond a full primitive: exercise 2.4.16's leftovers
+  int mode = kModeFill;
+};
+struct PolyPanel { int mode; const char* name; int x, y; };
+extern const PolyPanel kPolyPanels[8];
+std::vector<Point2> polygonVertices(int mode, int extra, int ox, int oy);
+void polygonsLabels(const PolygonsParams&, lab::Frame&);
+void legacyPolygons(const PolygonsParams&, lab::Frame&);
+
+// ---- faces (2.3.4) --------------------------------------------------------------------------
+struct FacesParams {
+  int frontMode = kModeFill, backMode = kModeLine;
+  int frontFace = kCCW;
+  bool cull = false;
+  int cullFace = kBack;
+};
+void facesLabels(const FacesParams&, lab::Frame&);
+void legacyFaces(const FacesParams&, lab::Frame&);
+
+// ---- polygon_stipple (2.3.4) ----------------------------------------------------------------
+struct PolygonStippleParams {
+  int pattern = 0;  // 0 checker, 1 diagonal, 2 halftone, 3 letter
+  bool enabled = true;
+};
+std::array<uint8_t, 128> stipplePattern(int which);
+void polygonStippleLabels(const PolygonStippleParams&, lab::Frame&);
+void legacyPolygonStipple(const PolygonStippleParams&, lab::Frame&);
+
+// ---- geometry (2.1.1, 2.1.2) ----------------------------------------------------------------
+struct GeometryParams {
+  bool showLines = true;  // draw the supporting lines of the segments
+};
+struct SegmentCase { const char* title; double a[2], b[2], c[2], d[2]; };
+extern const SegmentCase kSegmentCases[4];
+extern const double kTurnPolygon[6][2];  // exercise 2.4.5
+void geometryLabels(const GeometryParams&, lab::Frame&);
+void legacyGeometry(const GeometryParams&, lab::Frame&);
+
+// ---- orientation (2.1.3) --------------------------------------------------------------------
+struct OrientationParams {
+  bool reversed = false;  // list the vertices the other way round
+};
+void orientationLabels(const OrientationParams&, lab::Frame&);
+void legacyOrientation(const OrientationParams&, lab::Frame&);
+
+// ---- raster (2.2) ---------------------------------------------------------------------------
+struct RasterParams {
+  int algorithm = 2;  // 0 direct, 1 DDA, 2 Bresenham
+  int x0 = 10, y0 = 20, x1 = 20, y1 = 28;  // the course's figure 2.2
+  bool circle = false;                     // exercise 2.4.13: the midpoint circle instead
+  int radius = 9;
+};
+struct GridView { int originX, originY, cell, cols, rows; };
+GridView rasterGrid(const RasterParams&, int width, int height);
+std::vector<lab::raster::Pixel> rasterPixels(const RasterParams&);
+void rasterLabels(const RasterParams&, lab::Frame&);
+void legacyRaster(const RasterParams&, lab::Frame&);
+
+}  // namespace primitives

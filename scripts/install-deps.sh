@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package the lab suite needs to build, test and grade.
+# Idempotent: packages already present are skipped, so running it twice is cheap.
+# Usage: scripts/install-deps.sh            (as root, or with sudo available)
+set -euo pipefail
+
+PACKAGES=(
+  build-essential cmake pkg-config python3
+  libglfw3-dev            # window backend
+  libosmesa6-dev          # headless backend (core 3.3) and the legacy twin (compat)
+  libegl-dev libegl-mesa0 libgl1-mesa-dri   # headless EGL (surfaceless / device)
+  libglu1-mesa-dev        # GLU: the legacy twin's quadrics and gluOrtho2D
+  libglm-dev              # vector / matrix maths
+  libopenimageio-dev openimageio-tools      # PNG I/O with metadata; idiff for the benchmark
+  libimgui-dev            # Dear ImGui with the GLFW + OpenGL 3 backends
+  libcli11-dev            # command line
+  python3-glad            # glad 2: generates the GL 3.3 core loader at build time
+  libgtest-dev libgmock-dev libbenchmark-dev
+  xvfb xauth              # real windows for window-mode tests
+  chromium                # headless screenshot of the grading report (browser test)
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#PACKAGES[@]} packages already installed"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+echo "install-deps: done"

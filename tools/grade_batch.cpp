@@ -1,0 +1,367 @@
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "common/compare.hpp"
+#include "tools/grade.hpp"
+
+namespace fs = std::filesystem;
+
+namespace lab {
+
+std::string base64(const std::string& in) {
+  static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((in.size() + 2) / 3 * 4);
+  size_t i = 0;
+  for (; i + 2 < in.size(); i += 3) {
+    unsigned v = (unsigned char)in[i] << 16 | (unsigned char)in[i + 1] << 8 | (unsigned char)in[i + 2];
+    out += t[v >> 18]; out += t[(v >> 12) & 63]; out += t[(v >> 6) & 63]; out += t[v & 63];
+  }
+  if (i + 1 == in.size()) {
+    unsigned v = (unsigned char)in[i] << 16;
+    out += t[v >> 18]; out += t[(v >> 12) & 63]; out += "==";
+  } else if (i + 2 == in.size()) {
+    unsigned v = (unsigned char)in[i] << 16 | (unsigned char)in[i + 1] << 8;
+    out += t[v >> 18]; out += t[(v >> 12) & 63]; out += t[(v >> 6) & 63]; out += '=';
+  }
+  return out;
+}
+
+std::string htmlEscape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '&': o += "&amp;"; break;
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '"': o += "&quot;"; break;
+      case '\'': o += "&#39;"; break;
+      default: o += c;
+    }
+  }
+  return o;
+}
+
+namespace {
+
+struct Row {
+  std::string student, chapter, scene, file;  // file: path inside the student's folder
+  std::string verdict = "error", reason, matchedBy;
+  fs::path fullPath;
+  Json metrics;
+  std::string diffPath;  // relative to --out
+};
+
+struct Reference {
+  Image image;
+  CompareOptions options;
+  std::string path;
+};
+
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string o = "\"";
+  for (char c : s) o += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return o + "\"";
+}
+
+std::string xmlEscape(const std::string& s) { return htmlEscape(s); }
+
+std::string readBytes(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+void writeText(const fs::path& p, const std::string& text) {
+  fs::path tmp = p;
+  tmp += ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary);
+    if (!f) throw std::runtime_error("cannot write '" + p.string() + "'");
+    f << text;
+    if (!f) throw std::runtime_error("cannot write '" + p.string() + "'");
+  }
+  fs::rename(tmp, p);
+}
+
+bool isInside(const fs::path& child, const fs::path& parent) {
+  auto c = fs::weakly_canonical(child), p = fs::weakly_canonical(parent);
+  auto ci = c.begin();
+  for (auto pi = p.begin(); pi != p.end(); ++pi, ++ci)
+    if (ci == c.end() || *ci != *pi) return false;
+  return true;
+}
+
+std::string safeName(std::string s) {
+  for (auto& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.') c = '_';
+  return s;
+}
+
+}  // namespace
+
+int gradeBatch(const BatchOptions& opt) {
+  std::error_code ec;
+  if (!fs::is_directory(opt.submissions, ec))
+    throw std::invalid_argument("--submissions '" + opt.submissions + "' is not a folder");
+  if (!fs::is_directory(opt.references, ec))
+    throw std::invalid_argument("--references '" + opt.references + "' is not a folder");
+  if (isInside(opt.out, opt.submissions))
+    throw std::invalid_argument("--out '" + opt.out + "' is inside --submissions (it would be graded next time)");
+  if (opt.jobs < 0 || opt.jobs > 256) throw std::invalid_argument("--jobs " + std::to_string(opt.jobs) + " (allowed: 1..256)");
+  fs::create_directories(fs::path(opt.out) / "diffs", ec);
+  if (ec) throw std::invalid_argument("cannot create --out '" + opt.out + "': " + ec.message());
+
+  // References: <chapter>/<scene>.png, read once, shared by every worker.
+  std::map<std::string, Reference> refs;  // "chapter/scene"
+  for (const auto& ch : fs::directory_iterator(opt.references)) {
+    if (!ch.is_directory()) continue;
+    for (const auto& f : fs::directory_iterator(ch.path())) {
+      if (f.path().extension() != ".png") continue;
+      Reference r;
+      r.path = f.path().string();
+      ReadResult rr = readImage(r.path, r.image);
+      if (!rr.ok) throw std::runtime_error("reference '" + r.path + "' is unreadable: " + rr.error);
+      fs::path tol = f.path();
+      tol.replace_extension(".tolerance");
+      if (fs::exists(tol)) {
+        std::string e = r.options.load(tol.string());
+        if (!e.empty()) throw std::runtime_error(e);
+      }
+      refs[ch.path().filename().string() + "/" + f.path().stem().string()] = std::move(r);
+    }
+  }
+  if (refs.empty()) throw std::invalid_argument("--references '" + opt.references + "' holds no <chapter>/<scene>.png");
+
+  // Every file in every student's folder is one row.
+  std::vector<Row> rows;
+  std::vector<std::string> students;
+  std::vector<fs::directory_entry> top(fs::directory_iterator(opt.submissions), fs::directory_iterator());
+  std::sort(top.begin(), top.end());
+  for (const auto& s : top) {
+    if (!s.is_directory()) {
+      Row r;
+      r.student = "";
+      r.file = s.path().filename().string();
+      r.reason = "not inside a student's folder";
+      rows.push_back(r);
+      continue;
+    }
+    students.push_back(s.path().filename().string());
+    std::vector<fs::path> files;
+    for (auto it = fs::recursive_directory_iterator(s.path()); it != fs::recursive_directory_iterator(); ++it)
+      if (it->is_regular_file() || it->is_symlink()) files.push_back(it->path());
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) {
+      Row r;
+      r.student = students.back();
+      r.file = fs::relative(f, s.path()).generic_string();
+      r.fullPath = f;
+      rows.push_back(r);
+    }
+  }
+
+  // Grade, one worker per core.
+  const unsigned jobs = opt.jobs > 0 ? unsigned(opt.jobs) : std::max(1u, std::thread::hardware_concurrency());
+  std::atomic<size_t> next{0}, done{0};
+  std::mutex ioMutex;
+  auto t0 = std::chrono::steady_clock::now();
+  auto lastReport = t0;
+  auto work = [&]() {
+    for (size_t i = next++; i < rows.size(); i = next++) {
+      Row& r = rows[i];
+      if (!r.fullPath.empty()) {
+        Image img;
+        ReadResult rr;
+        if (fs::is_symlink(r.fullPath)) {
+          rr.error = "a symbolic link (submit the file itself)";
+        } else {
+          rr = readImage(r.fullPath.string(), img);
+        }
+        if (!rr.ok) {
+          r.reason = rr.error;
+        } else {
+          // Match: the PNG's own metadata first, then the path <chapter>/<scene>.png.
+          std::string key;
+          auto ch = img.metadata.find("lab:chapter"), sc = img.metadata.find("lab:scene");
+          if (ch != img.metadata.end() && sc != img.metadata.end() && refs.count(ch->second + "/" + sc->second)) {
+            key = ch->second + "/" + sc->second;
+            r.matchedBy = "metadata";
+          } else {
+            fs::path rel(r.file);
+            std::string k2 = rel.parent_path().filename().string() + "/" + rel.stem().string();
+            if (refs.count(k2)) { key = k2; r.matchedBy = "path"; }
+          }
+          if (key.empty()) {
+            r.reason = "no reference matches (no lab:chapter/lab:scene metadata and the path is not <chapter>/<scene>.png)";
+          } else {
+            r.chapter = key.substr(0, key.find('/'));
+            r.scene = key.substr(key.find('/') + 1);
+            const Reference& ref = refs.at(key);
+            CompareResult cr = compareImages(ref.image, img, ref.options);
+            r.metrics = toJson(cr);
+            r.verdict = cr.verdict == CompareResult::Verdict::Fail ? "fail" : "pass";
+            r.reason = (cr.verdict == CompareResult::Verdict::Warn ? "warn: " : "") + cr.reason;
+            if (!rr.note.empty()) r.reason += " [" + rr.note + "]";
+            if (cr.verdict != CompareResult::Verdict::Pass) {
+              r.diffPath = "diffs/" + safeName(r.student) + "/" + safeName(r.chapter + "-" + r.scene + "-" + r.file) + ".png";
+              fs::create_directories(fs::path(opt.out) / "diffs" / safeName(r.student));
+              std::string e = writePng((fs::path(opt.out) / r.diffPath).string(), diffImage(ref.image, img, cr));
+              if (!e.empty()) r.diffPath.clear();
+            }
+          }
+        }
+      }
+      size_t d = ++done;
+      if (!opt.quiet) {
+        std::lock_guard<std::mutex> lock(ioMutex);
+        auto now = std::chrono::steady_clock::now();
+        if (now - lastReport > std::chrono::seconds(1) || d == rows.size()) {
+          lastReport = now;
+          std::cerr << "labgrade: " << d << "/" << rows.size() << " files graded\n";
+        }
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned i = 0; i < jobs; ++i) pool.emplace_back(work);
+  for (auto& t : pool) t.join();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  // ---- Outputs ----
+  const fs::path out(opt.out);
+  int pass = 0, failN = 0, errorN = 0;
+  for (const auto& r : rows) (r.verdict == "pass" ? pass : r.verdict == "fail" ? failN : errorN)++;
+
+  std::string csv = "student,chapter,scene,file,verdict,reason,matched_by\n";
+  for (const auto& r : rows)
+    csv += csvField(r.student) + "," + csvField(r.chapter) + "," + csvField(r.scene) + "," + csvField(r.file) + "," +
+           r.verdict + "," + csvField(r.reason) + "," + r.matchedBy + "\n";
+  writeText(out / "grades.csv", csv);
+
+  Json all = Json::object();
+  all.set("submissions", opt.submissions).set("references", opt.references);
+  all.set("summary", Json::object().set("files", (long long)rows.size()).set("pass", pass).set("fail", failN).set("error", errorN).set("seconds", seconds));
+  Json arr = Json::array();
+  for (const auto& r : rows) {
+    Json j = Json::object();
+    j.set("student", r.student).set("chapter", r.chapter).set("scene", r.scene).set("file", r.file);
+    j.set("verdict", r.verdict).set("reason", r.reason).set("matched_by", r.matchedBy);
+    if (!r.diffPath.empty()) j.set("diff", r.diffPath);
+    if (r.metrics.kind() != Json::Kind::Null) j.set("metrics", r.metrics);
+    arr.push(j);
+  }
+  all.set("rows", arr);
+  writeText(out / "grades.json", all.dump(2) + "\n");
+
+  // JUnit XML: one suite per student, one case per file.
+  std::map<std::string, std::vector<const Row*>> byStudent;
+  for (const auto& r : rows) byStudent[r.student].push_back(&r);
+  std::string xml = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"labgrade\" tests=\"" +
+                    std::to_string(rows.size()) + "\" failures=\"" + std::to_string(failN) + "\" errors=\"" +
+                    std::to_string(errorN) + "\">\n";
+  for (const auto& [student, list] : byStudent) {
+    int f = 0, e = 0;
+    for (auto* r : list) { f += r->verdict == "fail"; e += r->verdict == "error"; }
+    xml += "  <testsuite name=\"" + xmlEscape(student.empty() ? "(no student)" : student) + "\" tests=\"" +
+           std::to_string(list.size()) + "\" failures=\"" + std::to_string(f) + "\" errors=\"" + std::to_string(e) + "\">\n";
+    for (auto* r : list) {
+      std::string name = r->chapter.empty() ? r->file : r->chapter + "/" + r->scene + " (" + r->file + ")";
+      xml += "    <testcase classname=\"" + xmlEscape(student) + "\" name=\"" + xmlEscape(name) + "\"";
+      if (r->verdict == "pass") xml += "/>\n";
+      else xml += ">\n      <" + std::string(r->verdict == "fail" ? "failure" : "error") + " message=\"" +
+                  xmlEscape(r->reason) + "\"/>\n    </testcase>\n";
+    }
+    xml += "  </testsuite>\n";
+  }
+  xml += "</testsuites>\n";
+  writeText(out / "junit.xml", xml);
+
+  // Gradescope-style results: one point per passed screenshot.
+  Json gs = Json::object();
+  Json gsStudents = Json::array();
+  fs::create_directories(out / "gradescope");
+  for (const auto& [student, list] : byStudent) {
+    if (student.empty()) continue;
+    Json s = Json::object();
+    Json tests = Json::array();
+    int score = 0;
+    for (auto* r : list) {
+      score += r->verdict == "pass";
+      Json t = Json::object();
+      t.set("name", r->chapter.empty() ? r->file : r->chapter + "/" + r->scene);
+      t.set("score", r->verdict == "pass" ? 1 : 0).set("max_score", 1);
+      t.set("status", r->verdict == "pass" ? "passed" : "failed").set("output", r->verdict + ": " + r->reason);
+      tests.push(t);
+    }
+    s.set("score", score).set("max_score", (long long)list.size()).set("tests", tests);
+    writeText(out / "gradescope" / (safeName(student) + ".json"), s.dump(2) + "\n");
+    Json entry = Json::object();
+    entry.set("student", student).set("score", score).set("max_score", (long long)list.size()).set("tests", tests);
+    gsStudents.push(entry);
+  }
+  gs.set("students", gsStudents);
+  writeText(out / "results.json", gs.dump(2) + "\n");
+
+  // report.html: self-contained (styles inline, diff images embedded as data: URIs).
+  std::string h;
+  h += "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>labgrade report</title>\n<style>\n"
+       "body{font-family:sans-serif;margin:24px;color:#222}table{border-collapse:collapse;margin:8px 0 24px}"
+       "td,th{border:1px solid #ccc;padding:4px 8px;text-align:left;font-size:14px}th{background:#f0f0f0}"
+       ".pass{color:#176c2c;font-weight:bold}.fail{color:#b3261e;font-weight:bold}.error{color:#8a5a00;font-weight:bold}"
+       "img{max-width:100%;border:1px solid #999}.failure{margin:16px 0 32px}.legend span{padding:0 6px}"
+       "</style></head><body>\n<h1>labgrade report</h1>\n";
+  char sum[256];
+  std::snprintf(sum, sizeof sum, "<p>%zu files from %zu students: <span class=\"pass\">%d pass</span>, "
+                "<span class=\"fail\">%d fail</span>, <span class=\"error\">%d error</span> (graded in %.2f s).</p>\n",
+                rows.size(), students.size(), pass, failN, errorN, seconds);
+  h += sum;
+  h += "<h2>Students</h2>\n<table><tr><th>student</th><th>pass</th><th>fail</th><th>error</th><th>score</th></tr>\n";
+  for (const auto& [student, list] : byStudent) {
+    int p = 0, f = 0, e = 0;
+    for (auto* r : list) { p += r->verdict == "pass"; f += r->verdict == "fail"; e += r->verdict == "error"; }
+    h += "<tr><td>" + htmlEscape(student.empty() ? "(no student)" : student) + "</td><td>" + std::to_string(p) +
+         "</td><td>" + std::to_string(f) + "</td><td>" + std::to_string(e) + "</td><td>" + std::to_string(p) + "/" +
+         std::to_string(list.size()) + "</td></tr>\n";
+  }
+  h += "</table>\n<h2>Scenes</h2>\n<table><tr><th>chapter/scene</th><th>pass</th><th>fail</th></tr>\n";
+  std::map<std::string, std::pair<int, int>> byScene;
+  for (const auto& r : rows)
+    if (!r.chapter.empty()) (r.verdict == "pass" ? byScene[r.chapter + "/" + r.scene].first : byScene[r.chapter + "/" + r.scene].second)++;
+  for (const auto& [k, v] : byScene)
+    h += "<tr><td>" + htmlEscape(k) + "</td><td>" + std::to_string(v.first) + "</td><td>" + std::to_string(v.second) + "</td></tr>\n";
+  h += "</table>\n<h2>Every file</h2>\n<table><tr><th>student</th><th>file</th><th>scene</th><th>verdict</th><th>reason</th></tr>\n";
+  for (const auto& r : rows)
+    h += "<tr><td>" + htmlEscape(r.student) + "</td><td>" + htmlEscape(r.file) + "</td><td>" +
+         htmlEscape(r.chapter.empty() ? "" : r.chapter + "/" + r.scene) + "</td><td class=\"" + r.verdict + "\">" +
+         r.verdict + "</td><td>" + htmlEscape(r.reason) + "</td></tr>\n";
+  h += "</table>\n<h2>Failures</h2>\n<p class=\"legend\">Each image: reference | submission | difference "
+       "(<span style=\"color:#e60000\">red</span>: brighter than the reference, "
+       "<span style=\"color:#003cff\">blue</span>: darker, <span style=\"color:#c9a400\">yellow</span>: forgiven "
+       "edge differences, <span style=\"color:#c800c8\">magenta</span> boxes: clusters).</p>\n";
+  for (const auto& r : rows) {
+    if (r.diffPath.empty()) continue;
+    h += "<div class=\"failure\"><h3>" + htmlEscape(r.student) + ": " + htmlEscape(r.chapter + "/" + r.scene) +
+         " (" + htmlEscape(r.file) + ")</h3><p>" + htmlEscape(r.reason) + "</p><img alt=\"reference, submission and difference\" src=\"data:image/png;base64," +
+         base64(readBytes(out / r.diffPath)) + "\"></div>\n";
+  }
+  h += "</body></html>\n";
+  writeText(out / "report.html", h);
+
+  std::cout << "labgrade: " << rows.size() << " files, " << pass << " pass, " << failN << " fail, " << errorN
+            << " error; wrote " << (out / "grades.csv").string() << ", grades.json, junit.xml, results.json, report.html\n";
+  return (failN || errorN) ? 1 : 0;
+}
+
+}  // namespace lab

@@ -1,0 +1,151 @@
+// labgrade — compares screenshots with reference images, and grades a class folder.
+//
+//   labgrade compare REF TEST [--diff OUT.png] [--json] [--tolerance FILE]
+//   labgrade identical A B          (pixel-for-pixel equality, e.g. osmesa vs egl)
+//   labgrade batch --submissions DIR --references DIR --out DIR [--jobs N]
+//
+// Exit status: 0 pass, 1 fail, 2 usage error, 3 unreadable input.
+#include <CLI/CLI.hpp>
+#include <OpenImageIO/imageio.h>
+
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <stdexcept>
+
+#include "common/compare.hpp"
+#include "tools/grade.hpp"
+
+namespace fs = std::filesystem;
+using namespace lab;
+
+namespace {
+
+int readOrFail(const std::string& path, Image& img, std::string& note) {
+  ReadResult r = readImage(path, img);
+  if (!r.ok) {
+    std::cerr << "labgrade: error: cannot read '" << path << "': " << r.error << "\n";
+    return 3;
+  }
+  note = r.note;
+  return 0;
+}
+
+// The per-scene tolerance file beside a reference: <scene>.tolerance.
+std::string toleranceFor(const std::string& ref) {
+  fs::path p(ref);
+  p.replace_extension(".tolerance");
+  std::error_code ec;
+  return fs::exists(p, ec) ? p.string() : "";
+}
+
+int cmdCompare(const std::string& ref, const std::string& test, const std::string& diff, bool json,
+               std::string tolerance) {
+  CompareOptions opt;
+  if (tolerance.empty()) tolerance = toleranceFor(ref);
+  if (!tolerance.empty()) {
+    std::string e = opt.load(tolerance);
+    if (!e.empty()) { std::cerr << "labgrade: error: " << e << "\n"; return 2; }
+  }
+  if (!diff.empty() && fs::path(diff).extension() != ".png") {
+    std::cerr << "labgrade: error: --diff '" << diff << "' must end in .png\n";
+    return 2;
+  }
+  Image a, b;
+  std::string na, nb;
+  if (int rc = readOrFail(ref, a, na)) return rc;
+  if (int rc = readOrFail(test, b, nb)) return rc;
+  CompareResult r = compareImages(a, b, opt);
+  if (!diff.empty() && r.verdict != CompareResult::Verdict::Pass) {
+    std::string e = writePng(diff, diffImage(a, b, r));
+    if (!e.empty()) { std::cerr << "labgrade: error: " << e << "\n"; return 2; }
+  }
+  if (json) {
+    Json j = toJson(r);
+    j.set("reference", ref).set("test", test);
+    if (!na.empty()) j.set("reference_note", na);
+    if (!nb.empty()) j.set("test_note", nb);
+    j.set("options", opt.toJson());
+    if (!tolerance.empty()) j.set("tolerance_file", tolerance);
+    if (!diff.empty() && r.verdict != CompareResult::Verdict::Pass) j.set("diff", diff);
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << summaryLine(r) << (nb.empty() ? "" : " [test " + nb + "]") << "\n";
+    if (!diff.empty() && r.verdict != CompareResult::Verdict::Pass) std::cout << "diff image: " << diff << "\n";
+  }
+  return r.verdict == CompareResult::Verdict::Fail ? 1 : 0;
+}
+
+int cmdIdentical(const std::string& pa, const std::string& pb) {
+  Image a, b;
+  std::string n;
+  if (int rc = readOrFail(pa, a, n)) return rc;
+  if (int rc = readOrFail(pb, b, n)) return rc;
+  if (a.width != b.width || a.height != b.height) {
+    std::cout << "DIFFERENT: size " << a.width << "x" << a.height << " vs " << b.width << "x" << b.height << "\n";
+    return 1;
+  }
+  long long differ = 0;
+  int fx = -1, fy = -1;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x)
+      if (std::memcmp(a.at(x, y), b.at(x, y), 4) != 0) {
+        if (!differ++) { fx = x; fy = y; }
+      }
+  if (differ) {
+    const uint8_t *p = a.at(fx, fy), *q = b.at(fx, fy);
+    std::cout << "DIFFERENT: " << differ << " pixels differ; first at (" << fx << "," << fy << "): " << int(p[0])
+              << "," << int(p[1]) << "," << int(p[2]) << " vs " << int(q[0]) << "," << int(q[1]) << "," << int(q[2])
+              << "\n";
+    return 1;
+  }
+  std::cout << "IDENTICAL: " << a.width << "x" << a.height << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  OIIO::attribute("threads", 1);  // we parallelise over files ourselves
+  CLI::App app{"labgrade: compare screenshots with reference images, and grade a class folder", "labgrade"};
+  app.require_subcommand(1);
+  std::string ref, test, diff, tolerance, a, b;
+  bool json = false;
+  auto* compare = app.add_subcommand("compare", "Compare TEST with REF; exit 0 pass, 1 fail, 2 usage, 3 unreadable");
+  compare->add_option("REF", ref, "reference image")->required();
+  compare->add_option("TEST", test, "image to check")->required();
+  compare->add_option("--diff", diff, "write reference | test | difference here (PNG) unless it passes");
+  compare->add_flag("--json", json, "print every metric as JSON");
+  compare->add_option("--tolerance", tolerance, "threshold overrides (default: <REF without .png>.tolerance if present)");
+  auto* identical = app.add_subcommand("identical", "Exit 0 when A and B have identical pixels");
+  identical->add_option("A", a)->required();
+  identical->add_option("B", b)->required();
+  BatchOptions bo;
+  auto* batch = app.add_subcommand("batch", "Grade a folder with one folder of screenshots per student");
+  batch->add_option("--submissions", bo.submissions, "folder of student folders")->required();
+  batch->add_option("--references", bo.references, "reference_images/ (holding <chapter>/<scene>.png)")->required();
+  batch->add_option("--out", bo.out, "where grades.csv, grades.json, junit.xml, results.json, report.html go")->required();
+  batch->add_option("--jobs", bo.jobs, "worker threads (default: one per core)");
+  batch->add_flag("--quiet", bo.quiet, "no progress lines");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help (of a subcommand too)
+    std::string msg = e.what();
+    std::replace(msg.begin(), msg.end(), '\n', ' ');
+    std::cerr << "labgrade: error: " << msg << " (see --help)\n";
+    return 2;
+  }
+  try {
+    if (*compare) return cmdCompare(ref, test, diff, json, tolerance);
+    if (*identical) return cmdIdentical(a, b);
+    if (*batch) return gradeBatch(bo);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "labgrade: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "labgrade: error: " << e.what() << "\n";
+    return 3;
+  }
+  return 2;
+}
