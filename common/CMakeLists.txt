@@ -5,12 +5,18 @@ target_include_directories(lab_compare PUBLIC "${CMAKE_SOURCE_DIR}")
 target_compile_options(lab_compare PRIVATE -Wall -Wextra)
 target_link_libraries(lab_compare PUBLIC OpenImageIO::OpenImageIO Threads::Threads)
 
-# lab::common — the framework (contexts, scenes, CLI, screenshots), the comparator, and the
-# course's algorithms as plain functions (geometry, rasterization).
+# The course's algorithms, GL-free: geometry (2.1), rasterization (2.2), primitive assembly.
+add_library(lab_algorithms STATIC geometry.cpp raster.cpp assembly.cpp)
+add_library(lab::algorithms ALIAS lab_algorithms)
+target_include_directories(lab_algorithms PUBLIC "${CMAKE_SOURCE_DIR}")
+target_compile_options(lab_algorithms PRIVATE -Wall -Wextra)
+target_link_libraries(lab_algorithms PUBLIC glm::glm)
+
+# lab::common — the framework: contexts, scenes, CLI, screenshots, the primitive renderer.
 add_library(lab_common STATIC
   app.cpp window_loop.cpp params.cpp text.cpp gpu.cpp
   context_headless.cpp context_window.cpp
-  draw2d.cpp geometry.cpp raster.cpp)
+  draw2d.cpp)
 add_library(lab::common ALIAS lab_common)
 target_include_directories(lab_common PUBLIC "${CMAKE_SOURCE_DIR}")
 target_compile_definitions(lab_common PRIVATE
@@ -18,7 +24,7 @@ target_compile_definitions(lab_common PRIVATE
   LAB_PROJECT_VERSION="${PROJECT_VERSION}")
 target_compile_options(lab_common PRIVATE -Wall -Wextra)
 target_link_libraries(lab_common
-  PUBLIC lab::compare glad glm::glm Threads::Threads
+  PUBLIC lab::compare lab::algorithms glad glm::glm Threads::Threads
   PRIVATE glfw PkgConfig::OSMESA PkgConfig::EGL PkgConfig::IMGUI OpenImageIO::OpenImageIO CLI11::CLI11 ${CMAKE_DL_LIBS})
 
 # Debian's libimgui puts the GLFW / OpenGL 3 backend headers in imgui/backends/.

@@ -14,16 +14,11 @@
 
 #include <glm/glm.hpp>
 
+#include "common/assembly.hpp"
 #include "common/gpu.hpp"
 
 namespace lab {
 
-// Legacy primitive modes (same values as GL's): GL_QUADS etc. are not in the core header.
-namespace legacy_mode {
-constexpr GLenum Points = 0x0000, Lines = 0x0001, LineLoop = 0x0002, LineStrip = 0x0003, Triangles = 0x0004,
-                 TriangleStrip = 0x0005, TriangleFan = 0x0006, Quads = 0x0007, QuadStrip = 0x0008,
-                 Polygon = 0x0009;
-}
 // glPolygonMode values: GL_POINT, GL_LINE, GL_FILL.
 constexpr GLenum kPoint = 0x1B00, kLine = 0x1B01, kFill = 0x1B02;
 
@@ -47,16 +42,6 @@ struct PrimitiveState {
   bool cull = false;               // glEnable(GL_CULL_FACE)
   GLenum cullFace = 0x0405;        // GL_BACK (GL_FRONT 0x0404, GL_FRONT_AND_BACK 0x0408)
 };
-
-// Counts of what a glBegin/glEnd block produces: exercise 2.4.16's question, answered by the
-// same assembly code the renderer uses.
-struct AssemblyCount {
-  int points = 0, lines = 0, polygons = 0, triangles = 0, unused = 0;  // unused: leftover vertices
-};
-AssemblyCount countPrimitives(GLenum mode, int vertexCount);
-
-// The legacy provoking vertex (GL 2.1 table 2.12): 0-based index, for primitive i of the mode.
-int provokingVertex(GLenum mode, int primitive, int vertexCount);
 
 class PrimitiveRenderer {
 public:

@@ -170,6 +170,20 @@ Side side(const Plane& plane, const V3& p) {
   return v > kEps ? Side::Front : v < -kEps ? Side::Back : Side::On;
 }
 
+std::string equation(const Plane& pl) {
+  std::string out;
+  const double c[4] = {pl.A, pl.B, pl.C, pl.D};
+  const char* var[4] = {"x", "y", "z", ""};
+  for (int i = 0; i < 4; ++i) {
+    if (std::fabs(c[i]) < kEps) continue;
+    double v = c[i];
+    std::string mag = (std::fabs(std::fabs(v) - 1) < kEps && i < 3) ? "" : fmt(std::fabs(v));
+    if (out.empty()) out += (v < 0 ? "-" : "") + mag + var[i];
+    else out += std::string(v < 0 ? " - " : " + ") + mag + var[i];
+  }
+  return (out.empty() ? "0" : out) + " = 0";
+}
+
 const char* sideName(Side s) {
   switch (s) {
     case Side::Front: return "front";

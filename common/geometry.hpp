@@ -62,7 +62,9 @@ struct Plane {
 };
 Plane planeThrough(const V3& P1, const V3& P2, const V3& P3);
 enum class Side { Front, Back, On };
-Side side(const Plane& plane, const V3& p);  // front: pi(p) > 0 (2.1.3)
+Side side(const Plane& plane, const V3& p);
+// "4z - 4 = 0": the equation as a student writes it (zero terms dropped).
+std::string equation(const Plane& plane);  // front: pi(p) > 0 (2.1.3)
 const char* sideName(Side s);
 
 double det3Rows(double a, double b, double c, double d, double e, double f, double g, double h, double i);

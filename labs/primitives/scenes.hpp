@@ -124,7 +124,9 @@ struct RasterParams {
   bool circle = false;                     // exercise 2.4.13: the midpoint circle instead
   int radius = 9;
 };
-struct GridView { int originX, originY, cell, cols, rows; };
+// The magnified grid: pixel (i, j) is drawn as the cell with lower-left corner
+// (originX + i cell, originY + j cell); the grid spans columns firstX.. and rows firstY..
+struct GridView { int originX, originY, cell, cols, rows, firstX, firstY; };
 GridView rasterGrid(const RasterParams&, int width, int height);
 std::vector<lab::raster::Pixel> rasterPixels(const RasterParams&);
 void rasterLabels(const RasterParams&, lab::Frame&);

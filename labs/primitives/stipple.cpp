@@ -1,0 +1,42 @@
+// stipple — course section 2.3.3: glLineStipple(factor, pattern).
+//
+// Concept: a 16-bit pattern decides which fragments of a line are drawn: fragment s (counted
+// along the line from 0) is drawn when bit floor(s / factor) mod 16 is 1 — bit 0, the lowest,
+// first. The counter runs on along a GL_LINE_STRIP but restarts with each GL_LINES segment.
+// The core profile dropped stipple; shaders/common/prim.frag does it from a per-vertex counter.
+// Controls: F factor (Shift+F back), W width; the last row uses 'pattern' and 'factor'.
+#include "labs/primitives/prim_scene.hpp"
+
+namespace primitives {
+
+class Stipple : public PrimScene<StippleParams, legacyStipple> {
+public:
+  void declare(lab::ParamList& l) override {
+    l.hex("pattern", p_.pattern, 0, 0xFFFF, "glLineStipple pattern of the last row");
+    l.add("factor", p_.factor, 1, 256, "glLineStipple repeat factor of the last row");
+    l.add("width", p_.width, 1, 8, "glLineWidth");
+  }
+  std::vector<lab::SceneKey> keys() const override { return {{'F', "factor", "repeat factor +1"}, {'W', "width", "width +1"}}; }
+
+  void draw(lab::Frame& f) override {
+    auto& st = begin2D(f, 800, 420);
+    st.lineWidth = p_.width;
+    st.lineStipple = true;  // glEnable(GL_LINE_STIPPLE)
+    const glm::vec4 ink(0.1f, 0.1f, 0.5f, 1);
+    for (int r = 0; r < 6; ++r) {
+      st.stippleFactor = r == 5 ? p_.factor : kStippleRows[r].factor;
+      st.stipplePattern = uint16_t(r == 5 ? p_.pattern : kStippleRows[r].pattern);
+      const float y = 350.0f - 62.0f * float(r);
+      // Three segments as one strip (the counter continues) ...
+      prim_->draw(LineStrip, {V(330, y, ink), V(410, y, ink), V(460, y - 25, ink), V(540, y - 25, ink)});
+      // ... and the same three as separate GL_LINES (each restarts the pattern).
+      prim_->draw(Lines, {V(570, y, ink), V(650, y, ink), V(650, y, ink), V(700, y - 25, ink), V(700, y - 25, ink),
+                          V(780, y - 25, ink)});
+    }
+    stippleLabels(p_, f);
+  }
+};
+
+LAB_SCENE(Stipple, "stipple", "2.3.3", "glLineStipple: patterns, repeat factors, bit order, restart per GL_LINES segment", 800, 420);
+
+}  // namespace primitives
