@@ -27,11 +27,13 @@ function(add_lab chapter)
       "set(LAB_EXE \"$<TARGET_FILE:${chapter}>\")\n")
     file(GENERATE OUTPUT "${script}.gen" INPUT "${script}")
     file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/${chapter}_include.cmake"
+      "cmake_policy(VERSION 3.20)\n"
       "include(\"${script}.gen\")\n"
       "set(LAB_GRADE \"${CMAKE_BINARY_DIR}/bin/labgrade\")\n"
       "set(LAB_REFS \"${LAB_REFERENCE_ROOT}\")\n"
       "set(LAB_OUT \"${CMAKE_BINARY_DIR}/test-output\")\n"
       "set(LAB_SOURCE_DIR \"${CMAKE_SOURCE_DIR}\")\n"
+      "set(LAB_CMAKE \"${CMAKE_COMMAND}\")\n"
       "include(\"${CMAKE_SOURCE_DIR}/cmake/LabImageTests.cmake\")\n")
     set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
       "${CMAKE_CURRENT_BINARY_DIR}/${chapter}_include.cmake")

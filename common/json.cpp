@@ -58,6 +58,7 @@ void Json::write(std::string& out, int indent, int depth) const {
     case Kind::Bool: out += b_ ? "true" : "false"; break;
     case Kind::Number: {
       if (!std::isfinite(n_)) { out += "null"; break; }
+      if (n_ == 0) { out += "0"; break; }  // never "-0"
       char buf[32];
       if (n_ == std::floor(n_) && std::fabs(n_) < 1e15)
         std::snprintf(buf, sizeof buf, "%.0f", n_);

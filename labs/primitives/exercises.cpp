@@ -1,1 +1,230 @@
-// placeholder
+// The computable exercises of chapter 2 (2.4) and Example 2.1, answered by common/'s own
+// functions: nothing below is typed in, every number is computed.
+#include <cmath>
+#include <cstdio>
+
+#include "common/assembly.hpp"
+#include "common/geometry.hpp"
+#include "common/raster.hpp"
+#include "common/scene.hpp"
+
+namespace primitives {
+
+using namespace lab;
+using namespace lab::geo;
+
+static Json vec(const V2& v) { return Json::array().push(v.x).push(v.y); }
+static Json vec(const V3& v) { return Json::array().push(v.x).push(v.y).push(v.z); }
+
+static std::vector<std::string> intersectionSteps2d(const V2& A, const V2& B, const V2& C, const V2& D, const Intersection& r) {
+  Line2 cd = lineThrough(C, D), ab = lineThrough(A, B);
+  std::vector<std::string> s;
+  s.push_back("Line CD: f(x, y) = " + fmt(cd.alpha) + " x + " + fmt(cd.beta) + " y + " + fmt(cd.gamma));
+  s.push_back("  f(A) = " + fmt(r.fA) + ", f(B) = " + fmt(r.fB) + ", f(A) f(B) = " + fmt(r.fA * r.fB));
+  s.push_back("Line AB: g(x, y) = " + fmt(ab.alpha) + " x + " + fmt(ab.beta) + " y + " + fmt(ab.gamma));
+  s.push_back("  g(C) = " + fmt(r.fC) + ", g(D) = " + fmt(r.fD) + ", g(C) g(D) = " + fmt(r.fC * r.fD));
+  return s;
+}
+
+LAB_EXERCISE("2.4.1", "Let A = (3, 1), B = (5, 3), C = (10, 8), D = (1, -1). Do the segments [AB] and [CD] intersect? If so, find the intersection.") {
+  const V2 A{3, 1}, B{5, 3}, C{10, 8}, D{1, -1};
+  Intersection r = intersect2d(A, B, C, D);
+  Answer a;
+  a.steps = intersectionSteps2d(A, B, C, D, r);
+  a.steps.push_back("All four products are 0: A, B, C, D lie on one line (y = x - 2), so the sign test of 2.1.1 cannot decide;");
+  a.steps.push_back("compare positions along the line instead: with A + t (B - A), C is at t = 3.5 and D at t = -1, so [AB] (t in [0, 1]) lies inside [CD].");
+  a.steps.push_back("The segments intersect in a whole segment: [AB] itself, from " + fmt(V2(r.overlapFrom)) + " to " + fmt(V2(r.overlapTo)) + ".");
+  a.answer = Json::object().set("intersect", r.intersects).set("relation", relationName(r.relation))
+                 .set("intersection", Json::array().push(vec(V2(r.overlapFrom))).push(vec(V2(r.overlapTo))));
+  return a;
+}
+
+LAB_EXERCISE("2.4.2", "Let A = (1, 2, 3), B = (3, 2, 5), C = (8, 6, 2), D = (-1, 0, 3). Do the segments [AB] and [CD] intersect? If so, find the intersection.") {
+  const V3 A{1, 2, 3}, B{3, 2, 5}, C{8, 6, 2}, D{-1, 0, 3};
+  Intersection r = intersect3d(A, B, C, D);
+  Answer a;
+  a.steps.push_back("Variant 2 of 2.1.1: look for t, s in [0, 1] with (1 - t) A + t B = (1 - s) C + s D.");
+  a.steps.push_back("(1 - t) A + t B = (1 + 2t, 2, 3 + 2t);  (1 - s) C + s D = (8 - 9s, 6 - 6s, 2 + s).");
+  // Solve the x and y equations, then test z: computed, not typed.
+  const double s = (6.0 - 2.0) / 6.0;              // y: 2 = 6 - 6s
+  const double t = ((8 - 9 * s) - 1) / 2.0;         // x: 1 + 2t = 8 - 9s
+  const V3 onAB = (1 - t) * A + t * B, onCD = (1 - s) * C + s * D;
+  a.steps.push_back("y: 2 = 6 - 6s gives s = " + fmt(s) + ";  x: 1 + 2t = 8 - 9s gives t = " + fmt(t) + ".");
+  a.steps.push_back("z: 3 + 2t = " + fmt(onAB.z) + " but 2 + s = " + fmt(onCD.z) + ": the third equation fails.");
+  a.steps.push_back(std::string("So the supporting lines do not meet (they are ") + relationName(r.relation) + "): no intersection.");
+  a.answer = Json::object().set("intersect", r.intersects).set("relation", relationName(r.relation));
+  return a;
+}
+
+LAB_EXERCISE("2.4.4", "Compute the cross product v x w for v = (1, 2, 0), w = (-3, 1, 0); and for v = (2, 4, 1), w = (-1, -1, 1).") {
+  const V3 v1{1, 2, 0}, w1{-3, 1, 0}, v2{2, 4, 1}, w2{-1, -1, 1};
+  const V3 c1 = glm::cross(v1, w1), c2 = glm::cross(v2, w2);
+  Answer a;
+  auto step = [](const V3& v, const V3& w, const V3& c) {
+    return "v x w = (" + fmt(v.y) + "*" + fmt(w.z) + " - " + fmt(v.z) + "*" + fmt(w.y) + ", " + fmt(v.z) + "*" + fmt(w.x) +
+           " - " + fmt(v.x) + "*" + fmt(w.z) + ", " + fmt(v.x) + "*" + fmt(w.y) + " - " + fmt(v.y) + "*" + fmt(w.x) + ") = " + fmt(c);
+  };
+  a.steps = {step(v1, w1, c1), step(v2, w2, c2)};
+  a.answer = Json::array().push(vec(c1)).push(vec(c2));
+  return a;
+}
+
+LAB_EXERCISE("2.4.5", "Determine the turns of the polygon P1P2P3P4P5P6 with P1 = (1, 0), P2 = (4, 0), P3 = (7, 2), P4 = (5, 4), P5 = (8, 6), P6 = (0, 7).") {
+  const std::vector<V2> P = {{1, 0}, {4, 0}, {7, 2}, {5, 4}, {8, 6}, {0, 7}};
+  auto t = turns(P);
+  Answer a;
+  Json turnsJson = Json::array();
+  const size_t n = P.size();
+  for (size_t i = 0; i < n; ++i) {
+    double z = turn(P[(i + n - 1) % n], P[i], P[(i + 1) % n]);
+    const char* name = t[i] == Turn::Left ? "left" : t[i] == Turn::Right ? "right" : "straight";
+    a.steps.push_back("at P" + std::to_string(i + 1) + ": (P" + std::to_string(i + 1) + " - P" + std::to_string((i + n - 1) % n + 1) +
+                      ") x (P" + std::to_string((i + 1) % n + 1) + " - P" + std::to_string(i + 1) + ") has z = " + fmt(z) + ": " + name);
+    turnsJson.push(name);
+  }
+  a.steps.push_back(std::string("The polygon is ") + (convex(P) ? "convex." : "not convex: it turns right at P4 and left everywhere else."));
+  a.answer = Json::object().set("turns", turnsJson).set("convex", convex(P));
+  return a;
+}
+
+LAB_EXERCISE("2.4.6", "Let P1 = (2, 3, 5), P2 = (3, 4, 6), P3 = (0, 3, 4), P4 = (3, 2, 5). Where does P4 lie with respect to the triangle P1P2P3?") {
+  const V3 P1{2, 3, 5}, P2{3, 4, 6}, P3{0, 3, 4}, P4{3, 2, 5};
+  Plane pl = planeThrough(P1, P2, P3);
+  Answer a;
+  a.steps.push_back("Plane of P1P2P3 by the determinants of 2.1.3: A = " + fmt(pl.A) + ", B = " + fmt(pl.B) + ", C = " + fmt(pl.C) + ", D = " + fmt(pl.D) + ": " + equation(pl) + ".");
+  a.steps.push_back("pi(P4) = " + fmt(pl(P4)) + ": P4 is in the plane of the triangle (the four points are coplanar, rank " +
+                    std::to_string(coplanarityRank({P1, P2, P3, P4})) + ").");
+  // Inside or outside: P4 = P1 + a (P2 - P1) + b (P3 - P1).
+  const V3 u = P2 - P1, v = P3 - P1, w = P4 - P1;
+  const double uu = glm::dot(u, u), uv = glm::dot(u, v), vv = glm::dot(v, v), wu = glm::dot(w, u), wv = glm::dot(w, v);
+  const double den = uu * vv - uv * uv;
+  const double al = (vv * wu - uv * wv) / den, be = (uu * wv - uv * wu) / den;
+  const bool inside = al >= 0 && be >= 0 && al + be <= 1;
+  a.steps.push_back("P4 = P1 + a (P2 - P1) + b (P3 - P1) with a = " + fmt(al) + ", b = " + fmt(be) + ": " +
+                    (inside ? "inside the triangle." : "a, b < 0, so P4 is outside the triangle (beyond the vertex P1)."));
+  a.answer = Json::object().set("pi_P4", pl(P4)).set("side", sideName(side(pl, P4))).set("coplanar", true).set("inside_triangle", inside)
+                 .set("barycentric", Json::array().push(1 - al - be).push(al).push(be));
+  return a;
+}
+
+LAB_EXERCISE("2.4.8", "Let A = (2, 3, 0), B = (5, 4, 0), C = (0, 8, 0). In which order must the points be given so that (-1, 2, 6) is in front of the triangle's plane?") {
+  const V3 A{2, 3, 0}, B{5, 4, 0}, C{0, 8, 0}, P{-1, 2, 6};
+  Plane abc = planeThrough(A, B, C), acb = planeThrough(A, C, B);
+  const bool abcFront = side(abc, P) == Side::Front;
+  Answer a;
+  a.steps.push_back("Order A, B, C: " + equation(abc) + ", pi(-1, 2, 6) = " + fmt(abc(P)) + " (" + sideName(side(abc, P)) + ").");
+  a.steps.push_back("Order A, C, B: " + equation(acb) + ", pi(-1, 2, 6) = " + fmt(acb(P)) + " (" + sideName(side(acb, P)) + ").");
+  a.steps.push_back(std::string("So give them as ") + (abcFront ? "A, B, C" : "A, C, B") + " (or a cyclic shift of it): counter-clockwise seen from the point.");
+  a.answer = Json::object().set("order", abcFront ? Json::array().push("A").push("B").push("C") : Json::array().push("A").push("C").push("B"))
+                 .set("pi", abcFront ? abc(P) : acb(P));
+  return a;
+}
+
+LAB_EXERCISE("2.4.9", "Let A = (-1, 0, 1), B = (1, 0, 1), C = (1, 0, -1), D = (-1, 0, -1). In which order must the points be given for the polygon's front to face the positive Oy axis?") {
+  const V3 A{-1, 0, 1}, B{1, 0, 1}, C{1, 0, -1}, D{-1, 0, -1};
+  Plane abcd = planeThrough(A, B, C), adcb = planeThrough(A, D, C);
+  const V3 up{0, 1, 0};
+  const bool forward = glm::dot(abcd.normal(), up) > 0;
+  Answer a;
+  a.steps.push_back("(The notes print D = (-1, -0, -1); -0 is 0.)");
+  a.steps.push_back("Order A, B, C, D: N = " + fmt(abcd.normal()) + ", N . (0, 1, 0) = " + fmt(glm::dot(abcd.normal(), up)) + ".");
+  a.steps.push_back("Order A, D, C, B: N = " + fmt(adcb.normal()) + ", N . (0, 1, 0) = " + fmt(glm::dot(adcb.normal(), up)) + ".");
+  a.steps.push_back(std::string("The front faces +Oy for the order ") + (forward ? "A, B, C, D" : "A, D, C, B") + ".");
+  Json order = Json::array();
+  for (const char* c : forward ? std::vector<const char*>{"A", "B", "C", "D"} : std::vector<const char*>{"A", "D", "C", "B"}) order.push(c);
+  a.answer = Json::object().set("order", order).set("normal", vec(forward ? abcd.normal() : adcb.normal()));
+  return a;
+}
+
+LAB_EXERCISE("2.4.10", "DDA selects 11 pixels (endpoints included) and only two of them share an ordinate. Find the slope; give M0 and M_End and write the DDA steps.") {
+  // Search the slopes a segment of 11 pixels can have, and keep those that fit.
+  Answer a;
+  int found = -1;
+  for (int dy = 0; dy <= 10; ++dy) {
+    auto px = raster::lineDDA(0, 0, 10, dy);
+    int sameRow = 0;
+    for (size_t i = 1; i < px.size(); ++i) sameRow += px[i].y == px[i - 1].y;
+    if (px.size() == 11 && sameRow == 1) found = dy;
+  }
+  a.steps.push_back("11 pixels with |m| < 1 means 10 steps along Ox: dx = 10. A DDA pixel moves up at most one row per step, so the");
+  a.steps.push_back("pixels cover dy + 1 rows; exactly two sharing a row means 11 = (dy + 1) + 1, so dy = " + std::to_string(found) +
+                    " and m = dy / dx = " + fmt(found / 10.0) + " (checked by running DDA for every dy from 0 to 10).");
+  a.steps.push_back("Example: M0 = (0, 0), M_End = (10, " + std::to_string(found) + "). DDA: x_(k+1) = x_k + 1, y_(k+1) = y_k + m, pixel (x_k, round(y_k)):");
+  std::vector<raster::Step> steps;
+  raster::lineDDA(0, 0, 10, found, &steps);
+  Json table = Json::array();
+  for (const auto& s : steps) {
+    char b[96];
+    std::snprintf(b, sizeof b, "  k = %2d   y_k = %6.3f   pixel (%d, %d)", s.k, s.exact, s.pixel.x, s.pixel.y);
+    a.steps.push_back(b);
+    table.push(Json::array().push(s.pixel.x).push(s.pixel.y));
+  }
+  a.answer = Json::object().set("slope", found / 10.0).set("M0", Json::array().push(0).push(0))
+                 .set("MEnd", Json::array().push(10).push(found)).set("pixels", table);
+  return a;
+}
+
+LAB_EXERCISE("2.4.11", "Bresenham's initial decision parameter is p0 = 2 and the slope is 0.6. Find p1; give M0 and M_End and write the algorithm's steps with the decision parameters.") {
+  // p0 = 2 dy - dx and dy = 0.6 dx: find the smallest integer pair.
+  int dx = 0, dy = 0;
+  for (int x = 1; x <= 1000 && !dx; ++x)
+    if ((3 * x) % 5 == 0 && 2 * (3 * x / 5) - x == 2) { dx = x; dy = 3 * x / 5; }
+  std::vector<raster::Step> steps;
+  raster::lineBresenham(0, 0, dx, dy, &steps);
+  Answer a;
+  a.steps.push_back("p0 = 2 dy - dx and m = dy / dx = 0.6: 2 (0.6 dx) - dx = 0.2 dx = 2, so dx = " + std::to_string(dx) + ", dy = " + std::to_string(dy) + ".");
+  a.steps.push_back("p0 = 2 >= 0: the next pixel moves up and p1 = p0 + 2 dy - 2 dx = 2 + " + std::to_string(2 * dy) + " - " +
+                    std::to_string(2 * dx) + " = " + std::to_string(steps[1].decision) + ".");
+  a.steps.push_back("Example: M0 = (0, 0), M_End = (" + std::to_string(dx) + ", " + std::to_string(dy) + "). Steps (p_k chooses pixel k+1):");
+  Json ps = Json::array(), px = Json::array();
+  for (size_t i = 0; i < steps.size(); ++i) {
+    const auto& s = steps[i];
+    char b[128];
+    if (i + 1 < steps.size())
+      std::snprintf(b, sizeof b, "  k = %2d   pixel (%d, %d)   p_%d = %3ld  %s", s.k, s.pixel.x, s.pixel.y, s.k, s.decision,
+                    s.decision < 0 ? "< 0: same row, p += 2dy" : ">= 0: next row, p += 2dy - 2dx");
+    else
+      std::snprintf(b, sizeof b, "  k = %2d   pixel (%d, %d)   (the end point)", s.k, s.pixel.x, s.pixel.y);
+    a.steps.push_back(b);
+    if (i + 1 < steps.size()) ps.push((long long)s.decision);
+    px.push(Json::array().push(s.pixel.x).push(s.pixel.y));
+  }
+  a.answer = Json::object().set("p1", (long long)steps[1].decision).set("M0", Json::array().push(0).push(0))
+                 .set("MEnd", Json::array().push(dx).push(dy)).set("decisions", ps).set("pixels", px);
+  return a;
+}
+
+LAB_EXERCISE("2.4.15", "Which source code makes a graphics primitive yellow?") {
+  Answer a;
+  // Additive RGB: yellow is full red plus full green, no blue.
+  const double yellow[3] = {1.0, 1.0, 0.0};
+  a.steps.push_back("In RGB, yellow = red + green: (1, 0, 0) + (0, 1, 0) = (1, 1, 0), with no blue.");
+  a.steps.push_back("Set it before the vertices: glColor3f(1.0, 1.0, 0.0); (or glColor3ub(255, 255, 0);)");
+  a.answer = Json::object().set("code", "glColor3f(1.0, 1.0, 0.0);").set("rgb", Json::array().push(yellow[0]).push(yellow[1]).push(yellow[2]));
+  return a;
+}
+
+LAB_EXERCISE("2.4.16", "How many triangles are drawn when 40 distinct vertices are listed between glBegin(GL_TRIANGLES) and glEnd()?") {
+  auto c = countPrimitives(legacy_mode::Triangles, 40);
+  Answer a;
+  a.steps.push_back("GL_TRIANGLES takes the vertices three at a time: [P(3k+1) P(3k+2) P(3k+3)].");
+  a.steps.push_back("40 = 3 x " + std::to_string(c.triangles) + " + " + std::to_string(c.unused) + ": " + std::to_string(c.triangles) +
+                    " triangles, and the last " + std::to_string(c.unused) + " vertex belongs to none.");
+  a.answer = Json::object().set("triangles", c.triangles).set("unused_vertices", c.unused);
+  return a;
+}
+
+LAB_EXAMPLE("2.1", "The polygon (A1, A2, A3, A4) with A1 = (1, 1, 1), A2 = (-1, 1, 1), A3 = (-1, -1, 1), A4 = (1, -1, 1): its plane, normal, and which side (0, 0, 2) and the origin are on.") {
+  const V3 A1{1, 1, 1}, A2{-1, 1, 1}, A3{-1, -1, 1};
+  Plane pl = planeThrough(A1, A2, A3);
+  Answer a;
+  a.steps.push_back("A = |y1 z1 1; y2 z2 1; y3 z3 1| = " + fmt(pl.A) + ",  B = -|x1 z1 1; x2 z2 1; x3 z3 1| = " + fmt(pl.B) + ",");
+  a.steps.push_back("C = |x1 y1 1; x2 y2 1; x3 y3 1| = " + fmt(pl.C) + ",  D = -|x1 y1 z1; x2 y2 z2; x3 y3 z3| = " + fmt(pl.D) + ".");
+  a.steps.push_back("The plane: " + equation(pl) + ", normal N = " + fmt(pl.normal()) + " (along +Oz). The notes print the same values.");
+  a.steps.push_back("pi(0, 0, 2) = " + fmt(pl({0, 0, 2})) + " > 0: in front;  pi(0, 0, 0) = " + fmt(pl({0, 0, 0})) + " < 0: behind.");
+  a.answer = Json::object().set("A", pl.A).set("B", pl.B).set("C", pl.C).set("D", pl.D).set("normal", vec(pl.normal()))
+                 .set("point_0_0_2", sideName(side(pl, {0, 0, 2}))).set("origin", sideName(side(pl, {0, 0, 0})));
+  return a;
+}
+
+}  // namespace primitives

@@ -286,7 +286,7 @@ GridView rasterGrid(const RasterParams& p, int width, int height) {
   GridView g;
   g.cols = maxX - minX + 3;
   g.rows = maxY - minY + 3;
-  const int top = 60, bottom = 30;  // room for the labels
+  const int top = 60, bottom = 50;  // room for the labels
   g.cell = std::max(2, std::min((width - 40) / g.cols, (height - top - bottom) / g.rows));
   g.originX = (width - g.cell * g.cols) / 2 - (minX - 1) * g.cell;
   g.originY = bottom + ((height - top - bottom) - g.cell * g.rows) / 2 - (minY - 1) * g.cell;
