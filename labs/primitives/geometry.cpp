@@ -16,28 +16,26 @@ using namespace lab::geo;
 
 class Geometry : public PrimScene<GeometryParams, legacyGeometry> {
 public:
-  void declare(lab::ParamList& l) override { l.add("lines", p_.showLines, "draw the supporting lines (dotted)"); }
+  void declare(lab::ParamList& l) override { l.add("lines", p_.showLines, "draw the supporting lines (light grey)"); }
   std::vector<lab::SceneKey> keys() const override { return {{'L', "lines", "supporting lines on / off"}}; }
 
   void draw(lab::Frame& f) override {
     auto& st = begin2D(f, 1010, 500);
-    const glm::vec4 ab(0.1f, 0.3f, 0.9f, 1), cd(0.9f, 0.4f, 0.1f, 1), grey(0.7f, 0.7f, 0.7f, 1), hit(0.8f, 0, 0.6f, 1);
+    const glm::vec4 ab(0.1f, 0.3f, 0.9f, 1), cd(0.9f, 0.4f, 0.1f, 1), grey(0.85f, 0.85f, 0.85f, 1), hit(0.8f, 0, 0.6f, 1);
     for (int i = 0; i < 4; ++i) {
       const auto& c = kSegmentCases[i];
       const float ox = 10.0f + 200.0f * float(i) + 20, oy = 290, s = 18;  // one unit = 18 pixels
       auto P = [&](const double* p, const glm::vec4& col) { return V(ox + float(p[0]) * s, oy + float(p[1]) * s, col); };
       if (p_.showLines) {
-        st.lineStipple = true;
-        st.stipplePattern = 0x3333;
-        // The supporting lines, extended 3 units past the endpoints.
+        // The supporting lines, 3 units past each endpoint.
         auto ext = [&](const double* a, const double* b) {
           V2 d = glm::normalize(V2(b[0] - a[0], b[1] - a[1]));
           double p0[2] = {a[0] - 3 * d.x, a[1] - 3 * d.y}, p1[2] = {b[0] + 3 * d.x, b[1] + 3 * d.y};
-          prim_->draw(Lines, {P(p0, grey), P(p1, grey)});
+          // Only the extensions beyond the endpoints: the segment itself is drawn on top.
+          prim_->draw(Lines, {P(p0, grey), P(a, grey), P(b, grey), P(p1, grey)});
         };
         ext(c.a, c.b);
         ext(c.c, c.d);
-        st.lineStipple = false;
       }
       st.lineWidth = 3;
       prim_->draw(Lines, {P(c.a, ab), P(c.b, ab)});

@@ -278,19 +278,18 @@ void legacyGeometry(const GeometryParams& p, lab::Frame& f) {
     const double ox = 10.0 + 200.0 * i + 20, oy = 290, s = 18;
     auto vtx = [&](double x, double y) { glVertex2f(GLfloat(ox + x * s), GLfloat(oy + y * s)); };
     if (p.showLines) {
-      glEnable(GL_LINE_STIPPLE);
-      glLineStipple(1, 0x3333);
-      glColor3f(0.7f, 0.7f, 0.7f);
+      glColor3f(0.85f, 0.85f, 0.85f);
       auto ext = [&](const double* a, const double* b) {
         V2 d = glm::normalize(V2(b[0] - a[0], b[1] - a[1]));
         glBegin(GL_LINES);
         vtx(a[0] - 3 * d.x, a[1] - 3 * d.y);
+        vtx(a[0], a[1]);
+        vtx(b[0], b[1]);
         vtx(b[0] + 3 * d.x, b[1] + 3 * d.y);
         glEnd();
       };
       ext(c.a, c.b);
       ext(c.c, c.d);
-      glDisable(GL_LINE_STIPPLE);
     }
     glLineWidth(3);
     glColor3f(0.1f, 0.3f, 0.9f);

@@ -239,7 +239,8 @@ void geometryLabels(const GeometryParams&, lab::Frame& f) {
   put(f, 1010, 500, 820, 454, convex(poly) ? "convex" : "not convex", {0.2f, 0.2f, 0.6f, 1});
   for (size_t i = 0; i < poly.size(); ++i)
     put(f, 1010, 500, 840 + float(poly[i].x) * 18 + 6, 270 + float(poly[i].y) * 20 + 5, "P" + std::to_string(i + 1));
-  put(f, 1010, 500, 820, 250, "green: left, red: right turn", {0.3f, 0.3f, 0.3f, 1});
+  put(f, 1010, 500, 820, 250, "green: a left turn", {0, 0.5f, 0, 1});
+  put(f, 1010, 500, 820, 234, "red: a right turn", {0.8f, 0, 0, 1});
   put(f, 1010, 500, 20, 170, "2.1.1: [AB] and [CD] meet <=> A, B lie on both sides of CD and C, D on both sides of AB:");
   put(f, 1010, 500, 20, 152, "f(M) f(N) < 0 for f(x, y) = alpha x + beta y + gamma, the line's equation.  Products 0: a point on the line.");
   put(f, 1010, 500, 20, 120, "Exercise 2.4.1: A, B, C, D all satisfy y = x - 2: the sign test gives 0 four times, and [AB] lies inside [CD].");
