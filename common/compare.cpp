@@ -122,7 +122,7 @@ CompareResult compareImages(const Image& ref, const Image& test, const CompareOp
   const uint32_t bg = backgroundOf(ref);
   const uint8_t bgc[3] = {uint8_t(bg >> 16), uint8_t(bg >> 8), uint8_t(bg)};
 
-  double sumAbs[3] = {0, 0, 0}, sumSigned[3] = {0, 0, 0}, sumSq = 0;
+  double sumAbs[3] = {0, 0, 0}, sumSigned[3] = {0, 0, 0}, sumSignedAll[3] = {0, 0, 0}, sumSq = 0;
   for (int y = 0; y < H; ++y) {
     for (int x = 0; x < W; ++x) {
       const uint8_t* a = ref.at(x, y);
@@ -133,6 +133,7 @@ CompareResult compareImages(const Image& ref, const Image& test, const CompareOp
         int d = int(b[c]) - int(a[c]);
         sumAbs[c] += std::abs(d);
         sumSq += double(d) * d;
+        sumSignedAll[c] += d;
         if (isContent) sumSigned[c] += d;
         if (std::abs(d) > r.channel[c].maxAbs) {
           r.channel[c].maxAbs = std::abs(d);
@@ -155,7 +156,11 @@ CompareResult compareImages(const Image& ref, const Image& test, const CompareOp
   }
   for (int c = 0; c < 3; ++c) {
     r.channel[c].meanAbs = sumAbs[c] / double(N);
-    r.channel[c].meanSigned = r.content ? sumSigned[c] / double(r.content) : 0.0;
+    // Over the content, but never over fewer than minContent pixels: one changed pixel of a
+    // tiny drawing is a speck, not a shift. Over the whole image: a uniform shift of a picture
+    // that is all background (or all content) shows there.
+    r.channel[c].meanSigned = sumSigned[c] / double(std::max<long long>(r.content, opt.minContent));
+    r.channel[c].meanSignedAll = sumSignedAll[c] / double(N);
   }
   r.rmse = std::sqrt(sumSq / (3.0 * double(N)));
   r.psnr = r.rmse > 0 ? 20.0 * std::log10(255.0 / r.rmse) : 99.0;
@@ -232,9 +237,10 @@ CompareResult compareImages(const Image& ref, const Image& test, const CompareOp
   }
   static const char* names[3] = {"R", "G", "B"};
   for (int c = 0; c < 3; ++c) {
-    double m = r.channel[c].meanSigned;
-    std::snprintf(buf, sizeof buf, "mean %s shift %+.2f levels over the drawn content (limit %.2f)", names[c], m,
-                  opt.maxMeanShift);
+    const bool overAll = std::fabs(r.channel[c].meanSignedAll) > std::fabs(r.channel[c].meanSigned);
+    double m = overAll ? r.channel[c].meanSignedAll : r.channel[c].meanSigned;
+    std::snprintf(buf, sizeof buf, "mean %s shift %+.2f levels over the %s (limit %.2f)", names[c], m,
+                  overAll ? "whole image" : "drawn content", opt.maxMeanShift);
     if (std::fabs(m) > opt.maxMeanShift) fails.push_back(buf);
     else if (std::fabs(m) > opt.warnMeanShift) warns.push_back(buf);
   }
@@ -331,6 +337,7 @@ Json toJson(const CompareResult& r) {
     Json s = Json::object();
     s.set("max_abs", r.channel[i].maxAbs).set("max_at", Json::array().push(r.channel[i].maxX).push(r.channel[i].maxY));
     s.set("mean_abs", r.channel[i].meanAbs).set("mean_signed_over_content", r.channel[i].meanSigned);
+    s.set("mean_signed_over_image", r.channel[i].meanSignedAll);
     ch.set(names[i], s);
   }
   j.set("channels", ch);

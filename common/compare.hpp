@@ -41,7 +41,8 @@ struct Box {
 struct ChannelStats {
   int maxAbs = 0, maxX = 0, maxY = 0;  // largest |test - ref| and where (first found)
   double meanAbs = 0;                  // over the whole image
-  double meanSigned = 0;               // over the drawn content: test - ref
+  double meanSigned = 0;               // test - ref over the drawn content (at least minContent pixels)
+  double meanSignedAll = 0;            // test - ref over the whole image
 };
 
 struct CompareResult {

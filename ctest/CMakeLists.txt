@@ -1,1 +1,62 @@
+# The test suite beyond the per-scene image tests (those are registered by add_lab()).
+# Labels: unit, cli, exercises, grading, browser, and the chapter name.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+include(GoogleTest)
 
+add_executable(unit_tests unit/test_geometry.cpp unit/test_raster.cpp unit/test_assembly.cpp
+               unit/test_compare.cpp unit/test_params.cpp unit/test_probes.cpp)
+target_sources(unit_tests PRIVATE "${CMAKE_SOURCE_DIR}/common/params.cpp")
+target_link_libraries(unit_tests PRIVATE lab::algorithms lab::compare GTest::gtest_main)
+target_compile_definitions(unit_tests PRIVATE LAB_REFERENCE_DIR="${LAB_REFERENCE_ROOT}")
+gtest_discover_tests(unit_tests PROPERTIES LABELS "unit")
+
+set(T "${CMAKE_CURRENT_SOURCE_DIR}")
+set(W "${CMAKE_BINARY_DIR}/test-output/cli")
+
+add_test(NAME exercises.primitives COMMAND Python3::Interpreter "${T}/test_exercises.py" $<TARGET_FILE:primitives>)
+set_tests_properties(exercises.primitives PROPERTIES LABELS "exercises;primitives")
+
+# Bad input: one line naming the value and what is allowed, exit 2 (3 for runtime failures),
+# and no file written.
+function(lab_bad_input name code)
+  add_test(NAME cli.${name} COMMAND "${T}/expect.sh" ${code} "${W}/${name}" -- ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES LABELS "cli")
+endfunction()
+set(P $<TARGET_FILE:primitives>)
+lab_bad_input(unknown_scene 2 ${P} --headless --scene nosuch --screenshot out.png)
+lab_bad_input(unknown_flag 2 ${P} --headless --no-such-flag)
+lab_bad_input(unknown_backend 2 ${P} --backend vulkan --screenshot out.png)
+lab_bad_input(unknown_param 2 ${P} --headless --scene lines --set colour=red --screenshot out.png)
+lab_bad_input(param_out_of_range 2 ${P} --headless --scene lines --set width=99 --screenshot out.png)
+lab_bad_input(param_malformed 2 ${P} --headless --scene lines --set width=wide --screenshot out.png)
+lab_bad_input(param_bad_choice 2 ${P} --headless --scene lines --set shade=GL_PHONG --screenshot out.png)
+lab_bad_input(set_without_value 2 ${P} --headless --set width --screenshot out.png)
+lab_bad_input(size_zero 2 ${P} --headless --size 0x600 --screenshot out.png)
+lab_bad_input(size_negative 2 ${P} --headless --size -5x600 --screenshot out.png)
+lab_bad_input(size_malformed 2 ${P} --headless --size big --screenshot out.png)
+lab_bad_input(size_too_large 2 ${P} --headless --size 20000x20000 --screenshot out.png)
+lab_bad_input(frames_zero 2 ${P} --headless --frames 0 --screenshot out.png)
+lab_bad_input(time_negative 2 ${P} --headless --time -1 --screenshot out.png)
+lab_bad_input(screenshot_unwritable 2 ${P} --headless --screenshot /proc/nope/out.png)
+lab_bad_input(screenshot_missing_folder 2 ${P} --headless --screenshot no/such/dir/out.png)
+lab_bad_input(screenshot_not_png 2 ${P} --headless --screenshot out.jpg)
+lab_bad_input(screenshot_file_for_all 2 ${P} --headless --scene all --screenshot out.png)
+lab_bad_input(window_and_headless 2 ${P} --headless --backend window --screenshot out.png)
+lab_bad_input(unknown_exercise 2 ${P} --exercise 9.9.9)
+lab_bad_input(unknown_example 2 ${P} --example 2.9)
+lab_bad_input(legacy_without_twin 2 ${P} --legacy --scene nosuch)
+lab_bad_input(labgrade_missing_args 2 $<TARGET_FILE:labgrade> compare only-one.png)
+lab_bad_input(labgrade_unreadable 3 $<TARGET_FILE:labgrade> compare "${LAB_REFERENCE_ROOT}/primitives/intro.png" missing.png)
+lab_bad_input(labgrade_batch_no_folder 2 $<TARGET_FILE:labgrade> batch --submissions nosuch --references nosuch --out out)
+# A shader that does not compile: exit 3, naming the file and line.
+file(MAKE_DIRECTORY "${W}/broken-shaders/common")
+file(WRITE "${W}/broken-shaders/common/prim.vert" "#version 330 core\nvoid main() { gl_Position = vec4(undefined_thing); }\n")
+file(COPY "${CMAKE_SOURCE_DIR}/shaders/common/prim.frag" DESTINATION "${W}/broken-shaders/common")
+lab_bad_input(shader_compile_error 3 ${CMAKE_COMMAND} -E env LAB_SHADER_DIR=${W}/broken-shaders ${P} --headless --screenshot out.png)
+set_tests_properties(cli.shader_compile_error PROPERTIES PASS_REGULAR_EXPRESSION "prim.vert:2:")
+
+# The help text lists the shared keys; --list-scenes prints one line per scene.
+add_test(NAME cli.help COMMAND ${P} --help)
+set_tests_properties(cli.help PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "F12 +save a screenshot")
+add_test(NAME cli.list_params COMMAND ${P} --scene stipple --list-params)
+set_tests_properties(cli.list_params PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "pattern +0x00FF +0x0000..0xFFFF")

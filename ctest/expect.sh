@@ -1,0 +1,17 @@
+#!/bin/sh
+# expect.sh CODE WORKDIR -- CMD...: bad input must give exit status CODE, exactly one line on
+# stderr that says "error", and leave WORKDIR without any new file (no half-written PNG).
+code="$1"; dir="$2"; shift 3
+rm -rf "$dir" && mkdir -p "$dir" || exit 1
+cd "$dir" || exit 1
+"$@" >stdout.txt 2>stderr.txt
+rc=$?
+fail=0
+[ "$rc" -eq "$code" ] || { echo "exit status $rc, expected $code"; fail=1; }
+lines=$(wc -l < stderr.txt)
+[ "$lines" -eq 1 ] || { echo "stderr has $lines lines, expected 1:"; cat stderr.txt; fail=1; }
+grep -q "error" stderr.txt || { echo "stderr does not say error:"; cat stderr.txt; fail=1; }
+extra=$(find . -type f ! -name stdout.txt ! -name stderr.txt | head -5)
+[ -z "$extra" ] || { echo "files left behind: $extra"; fail=1; }
+[ $fail -eq 0 ] && echo "ok: exit $rc: $(cat stderr.txt)"
+exit $fail

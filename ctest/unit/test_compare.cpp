@@ -1,0 +1,161 @@
+// The comparator's metrics on small synthetic images: each failure rule fires on its own
+// evidence and not on rasterizer-sized differences.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "common/compare.hpp"
+
+using namespace lab;
+
+static Image white(int w = 64, int h = 48) { return Image::blank(w, h, 0xffffffff); }
+static void set(Image& img, int x, int y, uint8_t r, uint8_t g, uint8_t b) {
+  uint8_t* p = img.at(x, y);
+  p[0] = r; p[1] = g; p[2] = b; p[3] = 255;
+}
+static Image lineAt(int y, int w = 200, int h = 100) {
+  Image img = white(w, h);
+  for (int x = 20; x < 180; ++x) set(img, x, y, 0, 0, 255);
+  return img;
+}
+
+TEST(Compare, IdenticalPasses) {
+  Image a = lineAt(50);
+  auto r = compareImages(a, a);
+  EXPECT_EQ(r.verdict, CompareResult::Verdict::Pass);
+  EXPECT_EQ(r.bad, 0);
+  EXPECT_EQ(r.differing, 0);
+  EXPECT_EQ(r.content, 160);
+  EXPECT_EQ(r.psnr, 99.0);
+}
+
+TEST(Compare, OnePixelShiftIsForgiven) {
+  auto r = compareImages(lineAt(50), lineAt(51));
+  EXPECT_EQ(r.verdict, CompareResult::Verdict::Pass);
+  EXPECT_EQ(r.bad, 0);
+  EXPECT_EQ(r.forgiven, 320);
+}
+
+TEST(Compare, ThinLineMovedByFourPixelsFailsInAnEmptyPicture) {
+  // 320 changed pixels of 20000 (1.6% of the image) but 100% of the drawn content.
+  auto r = compareImages(lineAt(50), lineAt(54));
+  EXPECT_EQ(r.verdict, CompareResult::Verdict::Fail);
+  EXPECT_EQ(r.bad, 320);
+  EXPECT_EQ(r.content, 320);
+  EXPECT_NEAR(r.badFraction, 320.0 / 400.0, 1e-12);  // the minContent floor is 400
+  EXPECT_EQ(r.largestCluster.pixels, 160);
+  EXPECT_EQ(r.largestCluster.x0, 20);
+  EXPECT_EQ(r.largestCluster.x1, 179);
+}
+
+TEST(Compare, PlusMinusOneNoisePasses) {
+  Image a = white(), b = white();
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x) {
+      set(a, x, y, uint8_t(100 + x), uint8_t(50 + y), 30);
+      int n = (x * 7 + y * 3) % 3 - 1;  // -1, 0, +1
+      set(b, x, y, uint8_t(100 + x + n), uint8_t(50 + y - n), uint8_t(30 + n));
+    }
+  auto r = compareImages(a, b);
+  EXPECT_EQ(r.verdict, CompareResult::Verdict::Pass);
+  EXPECT_EQ(r.bad, 0);
+  EXPECT_EQ(r.channel[0].maxAbs, 1);
+  EXPECT_LT(std::fabs(r.channel[0].meanSigned), 0.75);
+}
+
+TEST(Compare, SmallGlobalShiftFailsOnTheMeanAlone) {
+  // +2 on red everywhere: within the per-pixel threshold, but a systematic shift.
+  Image a = white(), b = white();
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x) { set(a, x, y, 120, 80, 40); set(b, x, y, 122, 80, 40); }
+  auto r = compareImages(a, b);
+  EXPECT_EQ(r.bad, 0);
+  EXPECT_EQ(r.content, 0);  // every pixel is the (shifted) background
+  EXPECT_DOUBLE_EQ(r.channel[0].meanSignedAll, 2.0);
+  EXPECT_EQ(r.verdict, CompareResult::Verdict::Fail);
+  EXPECT_NE(r.reason.find("mean R shift +2.00 levels over the whole image"), std::string::npos) << r.reason;
+}
+
+TEST(Compare, EightLevelsOnOneChannelFails) {
+  Image a = white(), b = white();
+  for (int y = 10; y < 30; ++y)
+    for (int x = 10; x < 50; ++x) { set(a, x, y, 200, 100, 50); set(b, x, y, 200, 108, 50); }
+  auto r = compareImages(a, b);
+  EXPECT_EQ(r.verdict, CompareResult::Verdict::Fail);
+  EXPECT_EQ(r.bad, 800);
+  EXPECT_EQ(r.channel[1].maxAbs, 8);
+}
+
+TEST(Compare, DenseWindowFailsWhereTheFractionWouldNot) {
+  // A large busy picture with 30 scattered-but-close bad pixels in one 16x16 window.
+  CompareOptions o;
+  o.maxBadFraction = 1.0;  // switch the fraction rule off: only the window can decide
+  o.maxCluster = 1000;
+  Image a = Image::blank(400, 400, 0x808080ff), b = a;
+  for (int i = 0; i < 30; ++i) set(b, 100 + (i % 6) * 2, 100 + (i / 6) * 2, 255, 0, 0);
+  auto r = compareImages(a, b, o);
+  EXPECT_EQ(r.worstWindowBad, 30);
+  EXPECT_EQ(r.largestCluster.pixels, 1);  // isolated pixels: no cluster
+  EXPECT_EQ(r.verdict, CompareResult::Verdict::Fail);
+}
+
+TEST(Compare, IsolatedSpeckWarnsButPasses) {
+  Image a = Image::blank(100, 100, 0x808080ff), b = a;
+  set(b, 50, 50, 255, 255, 255);
+  CompareOptions o;
+  o.minContent = 1000;
+  auto r = compareImages(a, b, o);
+  EXPECT_EQ(r.bad, 1);
+  EXPECT_EQ(r.verdict, CompareResult::Verdict::Warn);
+}
+
+TEST(Compare, SizeMismatchFailsWithItsOwnReason) {
+  auto r = compareImages(white(64, 48), white(48, 64));
+  EXPECT_TRUE(r.sizeMismatch);
+  EXPECT_EQ(r.verdict, CompareResult::Verdict::Fail);
+  EXPECT_NE(r.reason.find("size mismatch"), std::string::npos);
+}
+
+TEST(Compare, AlphaIsNotCompared) {
+  Image a = lineAt(50), b = a;
+  for (size_t i = 3; i < b.pixels.size(); i += 4) b.pixels[i] = 0;
+  EXPECT_EQ(compareImages(a, b).verdict, CompareResult::Verdict::Pass);
+}
+
+TEST(Compare, DiffImageMarksBrighterRedAndDarkerBlue) {
+  Image a = white(), b = white();
+  for (int x = 0; x < 20; ++x) set(a, x, 10, 0, 0, 0);  // the test misses a black line: brighter
+  for (int x = 0; x < 20; ++x) set(b, x, 30, 0, 0, 0);  // and has one where none was: darker
+  auto r = compareImages(a, b);
+  Image d = diffImage(a, b, r);
+  EXPECT_EQ(d.width, 3 * a.width);
+  const uint8_t* red = d.at(2 * a.width + 5, 10);
+  const uint8_t* blue = d.at(2 * a.width + 5, 30);
+  EXPECT_EQ(red[0], 230);
+  EXPECT_EQ(red[2], 0);
+  EXPECT_EQ(blue[2], 255);
+}
+
+TEST(Compare, RmseAndPsnr) {
+  Image a = Image::blank(10, 10, 0x000000ff), b = Image::blank(10, 10, 0x0a0a0aff);
+  auto r = compareImages(a, b);
+  EXPECT_NEAR(r.rmse, 10.0, 1e-9);
+  EXPECT_NEAR(r.psnr, 20 * std::log10(25.5), 1e-9);
+}
+
+TEST(CompareOptions, LoadsOverridesAndRejectsUnknownKeys) {
+  auto p = std::filesystem::temp_directory_path() / "lab_tol_test.tolerance";
+  { std::ofstream(p) << "# comment\nthreshold = 5\nmax_cluster=20\n"; }
+  CompareOptions o;
+  EXPECT_EQ(o.load(p.string()), "");
+  EXPECT_EQ(o.threshold, 5);
+  EXPECT_EQ(o.maxCluster, 20);
+  { std::ofstream(p) << "thresold = 5\n"; }
+  EXPECT_NE(o.load(p.string()).find("unknown key 'thresold'"), std::string::npos);
+  { std::ofstream(p) << "threshold = five\n"; }
+  EXPECT_NE(o.load(p.string()).find("not a number"), std::string::npos);
+  std::filesystem::remove(p);
+}

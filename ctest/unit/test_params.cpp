@@ -1,0 +1,52 @@
+// Scene parameters: parsing, ranges, GL enum names; and the JSON writer.
+#include <gtest/gtest.h>
+
+#include "common/json.hpp"
+#include "common/params.hpp"
+
+using namespace lab;
+
+TEST(Params, TypedAssignAndRanges) {
+  float w = 1;
+  int n = 5, pattern = 0x00FF, mode = 1;
+  bool on = false;
+  Color c{0, 0, 0, 1};
+  ParamList l;
+  l.add("width", w, 1, 10, "");
+  l.add("vertices", n, 2, 8, "");
+  l.hex("pattern", pattern, 0, 0xFFFF, "");
+  l.choice("mode", mode, {{"GL_LINES", 1}, {"GL_LINE_STRIP", 3}}, "");
+  l.add("on", on, "");
+  l.color("color", c, "");
+  EXPECT_EQ(l.find("width")->assign("2.5"), "");
+  EXPECT_FLOAT_EQ(w, 2.5f);
+  EXPECT_NE(l.find("width")->assign("11"), "");
+  EXPECT_NE(l.find("width")->assign("abc"), "");
+  EXPECT_NE(l.find("width")->assign("nan"), "");
+  EXPECT_FLOAT_EQ(w, 2.5f);  // unchanged on error
+  EXPECT_EQ(l.find("pattern")->assign("0x0C0F"), "");
+  EXPECT_EQ(pattern, 0x0C0F);
+  EXPECT_EQ(l.find("pattern")->valueText(), "0x0C0F");
+  EXPECT_EQ(l.find("mode")->assign("line_strip"), "");
+  EXPECT_EQ(mode, 3);
+  EXPECT_EQ(l.find("mode")->assign("GL_LINES"), "");
+  EXPECT_EQ(mode, 1);
+  std::string err = l.find("mode")->assign("GL_TRIANGLES");
+  EXPECT_NE(err.find("GL_LINES|GL_LINE_STRIP"), std::string::npos) << err;
+  EXPECT_EQ(l.find("on")->assign("yes"), "");
+  EXPECT_TRUE(on);
+  EXPECT_EQ(l.find("color")->assign("1,0.5,0"), "");
+  EXPECT_FLOAT_EQ(c[1], 0.5f);
+  EXPECT_FLOAT_EQ(c[3], 1.0f);
+  EXPECT_NE(l.find("color")->assign("1,2,0"), "");
+  EXPECT_NE(l.find("vertices")->assign("3.5"), "");
+  EXPECT_EQ(l.find("width")->defaultText, "1");
+}
+
+TEST(Json, Dump) {
+  Json j = Json::object();
+  j.set("id", "2.4.1").set("n", 13).set("x", 0.5).set("neg0", -0.0).set("ok", true);
+  j.set("v", Json::array().push(1).push(2));
+  EXPECT_EQ(j.dump(), R"({"id": "2.4.1", "n": 13, "x": 0.5, "neg0": 0, "ok": true, "v": [1, 2]})");
+  EXPECT_EQ(Json("a\"b\n").dump(), R"("a\"b\n")");
+}
