@@ -105,7 +105,8 @@ ReadResult readImage(const std::string& path, Image& out) {
   return r;
 }
 
-std::string writePng(const std::string& path, const Image& img) {
+static std::string writeAtomic(const std::string& path, int w, int h, int channels, const uint8_t* data,
+                               const std::map<std::string, std::string>& metadata) {
   namespace fs = std::filesystem;
   fs::path target(path);
   fs::path dir = target.parent_path();
@@ -121,10 +122,10 @@ std::string writePng(const std::string& path, const Image& img) {
 
   auto out = OIIO::ImageOutput::create("png");
   if (!out) { std::remove(tmp.c_str()); return "OpenImageIO has no PNG writer"; }
-  OIIO::ImageSpec spec(img.width, img.height, 4, OIIO::TypeDesc::UINT8);
-  for (const auto& kv : img.metadata) spec.attribute(kv.first, kv.second);
+  OIIO::ImageSpec spec(w, h, channels, OIIO::TypeDesc::UINT8);
+  for (const auto& kv : metadata) spec.attribute(kv.first, kv.second);
   spec.attribute("png:compressionLevel", 6);
-  bool ok = out->open(tmp, spec) && out->write_image(OIIO::TypeDesc::UINT8, img.pixels.data()) && out->close();
+  bool ok = out->open(tmp, spec) && out->write_image(OIIO::TypeDesc::UINT8, data) && out->close();
   if (!ok) {
     std::string e = out->geterror();
     std::remove(tmp.c_str());
@@ -137,6 +138,14 @@ std::string writePng(const std::string& path, const Image& img) {
     return "cannot write '" + path + "': " + ec.message();
   }
   return "";
+}
+
+std::string writePng(const std::string& path, const Image& img) {
+  return writeAtomic(path, img.width, img.height, 4, img.pixels.data(), img.metadata);
+}
+
+std::string writeRgbPng(const std::string& path, int width, int height, const std::vector<uint8_t>& rgb) {
+  return writeAtomic(path, width, height, 3, rgb.data(), {});
 }
 
 }  // namespace lab

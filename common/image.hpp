@@ -34,6 +34,8 @@ ReadResult readImage(const std::string& path, Image& out);
 // Writes a PNG atomically (temporary file in the same folder, then rename): a reader never
 // sees half a file. Returns "" or the reason it failed; on failure nothing is left behind.
 std::string writePng(const std::string& path, const Image& img);
+// The same, for 8-bit RGB data without alpha (tests write the forms students' files come in).
+std::string writeRgbPng(const std::string& path, int width, int height, const std::vector<uint8_t>& rgb);
 
 // Flips rows (GL reads bottom row first).
 void flipRows(Image& img);

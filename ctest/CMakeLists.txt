@@ -60,3 +60,46 @@ add_test(NAME cli.help COMMAND ${P} --help)
 set_tests_properties(cli.help PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "F12 +save a screenshot")
 add_test(NAME cli.list_params COMMAND ${P} --scene stipple --list-params)
 set_tests_properties(cli.list_params PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "pattern +0x00FF +0x0000..0xFFFF")
+
+# ---- Grading: the comparator over every reference, and labgrade batch over a generated class.
+add_executable(comparator_validation grading/validate_comparator.cpp)
+target_link_libraries(comparator_validation PRIVATE lab::compare)
+set(_fixtures "")
+foreach(ch IN LISTS LAB_CHAPTERS)
+  list(APPEND _fixtures ${ch}_softpipe ${ch}_egl)
+endforeach()
+add_test(NAME grading.comparator_validation
+         COMMAND comparator_validation "${LAB_REFERENCE_ROOT}" "${CMAKE_BINARY_DIR}/test-output")
+set_tests_properties(grading.comparator_validation PROPERTIES LABELS "grading" FIXTURES_REQUIRED "${_fixtures}")
+
+set(G "${CMAKE_BINARY_DIR}/test-output/grading")
+add_test(NAME grading.batch COMMAND Python3::Interpreter "${T}/grading/test_batch.py" $<TARGET_FILE:labgrade>
+         $<TARGET_FILE:primitives> "${LAB_REFERENCE_ROOT}" "${G}/batch")
+set_tests_properties(grading.batch PROPERTIES LABELS "grading" FIXTURES_SETUP grading_report)
+add_test(NAME browser.report COMMAND "${T}/grading/test_report_browser.sh" "${G}/batch/out/report.html" "${G}/report.png")
+set_tests_properties(browser.report PROPERTIES LABELS "browser;grading" FIXTURES_REQUIRED grading_report SKIP_RETURN_CODE 77)
+
+# GL-level mistakes made through scene parameters must fail against the reference.
+function(lab_mistake chapter scene)
+  string(REPLACE ";" "_" _n "${ARGN}")
+  string(REPLACE "=" "-" _n "${_n}")
+  add_test(NAME grading.mistake.${chapter}.${scene}.${_n}
+           COMMAND "${T}/grading/mistake.sh" $<TARGET_FILE:labgrade> "${LAB_REFERENCE_ROOT}/${chapter}/${scene}.png"
+                   "${G}/mistakes" $<TARGET_FILE:${chapter}> ${scene} ${ARGN})
+  set_tests_properties(grading.mistake.${chapter}.${scene}.${_n} PROPERTIES LABELS "grading;${chapter}")
+endfunction()
+lab_mistake(primitives faces front_face=GL_CW)        # front and back swapped
+lab_mistake(primitives faces cull=true)               # back faces culled
+lab_mistake(primitives faces back_mode=GL_FILL)       # wrong polygon mode
+lab_mistake(primitives shading shade=GL_SMOOTH)       # wrong shade model
+lab_mistake(primitives polygons mode=GL_LINE)
+lab_mistake(primitives orientation reversed=true)     # vertex order reversed
+lab_mistake(primitives stipple factor=3)              # wrong repeat factor (one row)
+lab_mistake(primitives stipple pattern=0xFF00)        # pattern bit order reversed
+lab_mistake(primitives lines width=2)                 # line width
+lab_mistake(primitives lines vertices=4)              # a vertex missing
+lab_mistake(primitives points point_size=7)           # point size
+lab_mistake(primitives intro point_size=2)            # the first program's points too big
+lab_mistake(primitives raster x1=21)                  # an endpoint moved by one pixel
+lab_mistake(primitives polygon_stipple pattern=halftone)
+lab_mistake(primitives polygon_stipple enabled=false)
