@@ -135,9 +135,11 @@ std::string FrameStats::line(const std::string& scene) const {
   for (double v : s) mean += v;
   mean /= double(s.size());
   auto pct = [&](double p) { return s[std::min(s.size() - 1, size_t(p * double(s.size() - 1) + 0.5))]; };
-  char buf[200];
-  std::snprintf(buf, sizeof buf, "benchmark %s: %zu frames, mean %.3f ms, p50 %.3f ms, p99 %.3f ms", scene.c_str(),
-                s.size(), mean, pct(0.5), pct(0.99));
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "benchmark %s: %zu frames, mean %.3f ms, p50 %.3f ms, p99 %.3f ms; init (shaders, buffers) %.2f ms, "
+                "readback %.2f ms, PNG %.2f ms",
+                scene.c_str(), s.size(), mean, pct(0.5), pct(0.99), initMs, readMs, pngMs);
   return buf;
 }
 
@@ -202,9 +204,11 @@ static int renderHeadless(RunConfig& cfg, Context* ctx) {
       img.pixels = lc.read();
     } else {
       renderer = ctx->renderer;
+      double tInit = nowMs();
       Framebuffer fb(slot.width, slot.height);
       slot.scene->init();
       checkGl(("initialising scene " + slot.info->name).c_str());
+      stats.initMs = nowMs() - tInit;
       for (int i = 0; i < cfg.frames; ++i) {
         frame.index = i;
         frame.time = cfg.time + i / 60.0;
@@ -217,14 +221,18 @@ static int renderHeadless(RunConfig& cfg, Context* ctx) {
         stats.ms.push_back(nowMs() - t0);
         checkGl(("drawing scene " + slot.info->name).c_str());
       }
+      double tRead = nowMs();
       img.pixels = fb.read();
+      stats.readMs = nowMs() - tRead;
     }
-    if (cfg.benchmark) std::cout << stats.line(slot.info->name) << "\n";
     std::string path = screenshotPathFor(cfg, slot);
     if (!path.empty()) {
+      double tPng = nowMs();
       saveScreenshot(path, img, slot, cfg, frame, backend, renderer, cfg.legacy);
+      stats.pngMs = nowMs() - tPng;
       std::cerr << cfg.chapter << ": " << slot.info->name << " -> " << path << "\n";
     }
+    if (cfg.benchmark) std::cout << stats.line(slot.info->name) << "\n";
     slot.scene.reset();  // GL objects are freed while the context is still current
   }
   return kExitOk;
@@ -274,6 +282,13 @@ int runChapter(int argc, char** argv, const char* chapter, const char* title) {
   }
 
   try {
+    // A scene key that the shared table already uses would never reach the scene.
+    for (const auto& info : sceneRegistry())
+      for (const auto& k : info.make()->keys())
+        for (const auto& shared : keyTable())
+          if (shared.key == k.key)
+            return fail(kExitRuntime, "scene " + info.name + " binds key " + keyName(k.key) + " for '" + k.help +
+                                          "', but every chapter uses it to " + shared.help + "; pick another key");
     if (listScenes) {
       for (const auto* s : orderedScenes())
         if (!cfg.legacy || s->legacy) std::cout << s->name << "  " << s->section << "  " << s->description << "\n";
@@ -442,6 +457,7 @@ int runChapter(int argc, char** argv, const char* chapter, const char* title) {
       return renderHeadless(cfg, nullptr);
     }
     std::string err;
+    const double tCtx = nowMs();
     std::unique_ptr<Context> ctx = createHeadless(want, err);
     if (!ctx && cfg.backend == Backend::Auto) {
       std::string err2;
@@ -450,6 +466,7 @@ int runChapter(int argc, char** argv, const char* chapter, const char* title) {
     }
     if (!ctx) return fail(kExitRuntime, err);
     std::cerr << prog << ": backend " << backendName(ctx->backend()) << ", renderer " << ctx->renderer << "\n";
+    if (cfg.benchmark) std::cout << "benchmark context: " << backendName(ctx->backend()) << " created in " << (nowMs() - tCtx) << " ms\n";
     installDebugOutput();
     GLint maxDims[2] = {0, 0}, maxRb = 0;
     glGetIntegerv(GL_MAX_VIEWPORT_DIMS, maxDims);

@@ -58,6 +58,7 @@ int runWindow(RunConfig& cfg, Window& window);
 
 struct FrameStats {
   std::vector<double> ms;
+  double initMs = 0, readMs = 0, pngMs = 0;
   std::string line(const std::string& scene) const;
 };
 

@@ -6,7 +6,7 @@
 // [AB] lies inside [CD]), parallel segments and segments touching at an endpoint. The fifth shows
 // exercise 2.4.5's polygon with each turn marked (green left, red right): one right turn at P4,
 // so it is not convex. Everything drawn is computed by common/geometry.
-// Controls: L supporting lines on/off.
+// Controls: G supporting lines on/off.
 #include "common/geometry.hpp"
 #include "labs/primitives/prim_scene.hpp"
 
@@ -17,7 +17,7 @@ using namespace lab::geo;
 class Geometry : public PrimScene<GeometryParams, legacyGeometry> {
 public:
   void declare(lab::ParamList& l) override { l.add("lines", p_.showLines, "draw the supporting lines (light grey)"); }
-  std::vector<lab::SceneKey> keys() const override { return {{'L', "lines", "supporting lines on / off"}}; }
+  std::vector<lab::SceneKey> keys() const override { return {{'G', "lines", "supporting lines on / off"}}; }
 
   void draw(lab::Frame& f) override {
     auto& st = begin2D(f, 1010, 500);

@@ -4,9 +4,9 @@
 // 2.1.3); a point is in front when pi(x, y, z) > 0. N = (A, B, C) points to the front, the way a
 // right-handed screw advances when turned along the listing. Example 2.1's square (z = 1) and
 // exercise 2.4.8's triangle (z = 0) are drawn as the viewer of gluOrtho2D sees them, from +z:
-// glPolygonMode fills front faces and outlines back faces, so reversing the listing (R) turns
+// glPolygonMode fills front faces and outlines back faces, so reversing the listing (O) turns
 // the fill into an outline, exactly as the plane's sign says.
-// Controls: R reverse the vertex order.
+// Controls: O reverse the vertex order.
 #include "common/geometry.hpp"
 #include "labs/primitives/prim_scene.hpp"
 
@@ -15,7 +15,7 @@ namespace primitives {
 class Orientation : public PrimScene<OrientationParams, legacyOrientation> {
 public:
   void declare(lab::ParamList& l) override { l.add("reversed", p_.reversed, "list the vertices in the opposite order"); }
-  std::vector<lab::SceneKey> keys() const override { return {{'R', "reversed", "reverse the vertex order"}}; }
+  std::vector<lab::SceneKey> keys() const override { return {{'O', "reversed", "reverse the vertex order"}}; }
 
   void draw(lab::Frame& f) override {
     auto& st = begin2D(f, 800, 400);
