@@ -416,7 +416,9 @@ int runChapter(int argc, char** argv, const char* chapter, const char* title) {
       if (!display) throw UsageError("--backend window needs a display (DISPLAY is not set; use --headless)");
       std::string err;
       int w = cfg.scenes.front().width, h = cfg.scenes.front().height;
-      auto window = Window::create(std::min(w, 1600), std::min(h, 1000), prog + " - " + cfg.scenes.front().info->name, err);
+      // Room for the scene at its own size, and the panel's column on the left.
+      auto window = Window::create(std::min(w + 330, 1600), std::min(std::max(h, 560), 1000),
+                                   prog + " - " + cfg.scenes.front().info->name, err);
       if (!window) return fail(kExitRuntime, err + " (is the display reachable? try --headless)");
       std::cerr << prog << ": backend window, renderer " << window->renderer << "\n";
       installDebugOutput();

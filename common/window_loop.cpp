@@ -21,6 +21,8 @@ double nowMs();
 
 namespace {
 
+constexpr float kPanelWidth = 330;  // window units
+
 // Shows a CPU image (the legacy twin's render) through a texture-backed framebuffer.
 class Upload {
 public:
@@ -236,9 +238,13 @@ int runWindow(RunConfig& cfg, Window& window) {
     glDisable(GL_SCISSOR_TEST);
     glClearColor(0.12f, 0.12f, 0.12f, 1);
     glClear(GL_COLOR_BUFFER_BIT);
-    const float scale = std::min(float(ww) / float(s.width), float(wh) / float(s.height));
+    // The panel takes a column on the left; the picture is fitted into the rest.
+    const float fbScale = ImGui::GetIO().DisplayFramebufferScale.x > 0 ? ImGui::GetIO().DisplayFramebufferScale.x : 1;
+    const int panelW = panel ? int(kPanelWidth * fbScale) : 0;
+    const int areaW = std::max(1, ww - panelW);
+    const float scale = std::min({float(areaW) / float(s.width), float(wh) / float(s.height), 1.0f});
     const int dw = int(float(s.width) * scale), dh = int(float(s.height) * scale);
-    const int dx = (ww - dw) / 2, dy = (wh - dh) / 2;
+    const int dx = panelW + (areaW - dw) / 2, dy = (wh - dh) / 2;
     glBindFramebuffer(GL_READ_FRAMEBUFFER, source);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
     glBlitFramebuffer(0, 0, s.width, s.height, dx, dy, dx + dw, dy + dh, GL_COLOR_BUFFER_BIT,
@@ -260,9 +266,9 @@ int runWindow(RunConfig& cfg, Window& window) {
       }
     }
     if (panel) {
-      ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
-      ImGui::SetNextWindowBgAlpha(0.85f);
-      ImGui::Begin(cfg.chapter.c_str(), nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+      ImGui::SetNextWindowPos(ImVec2(0, 0));
+      ImGui::SetNextWindowSize(ImVec2(kPanelWidth, ImGui::GetIO().DisplaySize.y));
+      ImGui::Begin(cfg.chapter.c_str(), nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
       ImGui::Text("%s  (course %s)%s", s.info->name.c_str(), s.info->section.c_str(), showLegacy ? "  [legacy twin]" : "");
       ImGui::TextWrapped("%s", s.info->description.c_str());
       ImGui::Text("scene %zu/%zu  %dx%d  t=%.3f s  %.2f ms", current + 1, cfg.scenes.size(), s.width, s.height,
@@ -272,9 +278,9 @@ int runWindow(RunConfig& cfg, Window& window) {
         paramWidget(p);
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (%s)", p.help.c_str(), p.rangeText().c_str());
       }
-      if (ImGui::CollapsingHeader("Keys")) {
-        for (const auto& k : keyTable()) ImGui::Text("%-9s %s", k.name, k.help);
-        for (const auto& k : s.scene->keys()) ImGui::Text("%-9s %s (Shift: back)", keyName(k.key).c_str(), k.help.c_str());
+      if (ImGui::CollapsingHeader("Keys", ImGuiTreeNodeFlags_DefaultOpen)) {
+        for (const auto& k : keyTable()) ImGui::TextWrapped("%-9s %s", k.name, k.help);
+        for (const auto& k : s.scene->keys()) ImGui::TextWrapped("%-9s %s (Shift: back)", keyName(k.key).c_str(), k.help.c_str());
       }
       if (!message.empty()) ImGui::TextWrapped("%s", message.c_str());
       ImGui::End();
