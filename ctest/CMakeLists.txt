@@ -103,3 +103,10 @@ lab_mistake(primitives intro point_size=2)            # the first program's poin
 lab_mistake(primitives raster x1=21)                  # an endpoint moved by one pixel
 lab_mistake(primitives polygon_stipple pattern=halftone)
 lab_mistake(primitives polygon_stipple enabled=false)
+
+# GLU's own output, captured without a context (see ctest/glu/test_glu_quadrics.cpp).
+add_executable(glu_quadric_tests glu/test_glu_quadrics.cpp)
+target_include_directories(glu_quadric_tests PRIVATE "${CMAKE_SOURCE_DIR}")
+target_link_libraries(glu_quadric_tests PRIVATE lab::algorithms PkgConfig::GLU GTest::gtest_main)
+set_target_properties(glu_quadric_tests PROPERTIES ENABLE_EXPORTS ON)
+gtest_discover_tests(glu_quadric_tests PROPERTIES LABELS "unit;glu")
