@@ -31,6 +31,7 @@ endif()
 
 # The chapters. Each is one add_lab() call in labs/<chapter>/CMakeLists.txt.
 add_subdirectory(labs/primitives)
+add_subdirectory(labs/lighting)
 
 if(LAB_BUILD_TESTS)
   add_subdirectory(ctest)

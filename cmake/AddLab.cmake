@@ -8,15 +8,22 @@ set(LAB_CHAPTERS "" CACHE INTERNAL "chapters built")
 
 function(add_lab chapter)
   cmake_parse_arguments(LAB "" "" "SOURCES;LEGACY_SOURCES" ${ARGN})
-  add_executable(${chapter} ${LAB_SOURCES} ${LAB_LEGACY_SOURCES})
-  target_link_libraries(${chapter} PRIVATE lab::common)
+  # Everything but main.cpp goes into <chapter>_scenes, which the tests link too (the CPU
+  # probes build a scene's description without running the program).
+  set(_scene_sources ${LAB_SOURCES} ${LAB_LEGACY_SOURCES})
+  list(REMOVE_ITEM _scene_sources main.cpp)
+  add_library(${chapter}_scenes OBJECT ${_scene_sources})
+  target_link_libraries(${chapter}_scenes PUBLIC lab::common)
+  target_compile_options(${chapter}_scenes PRIVATE -Wall -Wextra)
+  add_executable(${chapter} main.cpp)
+  target_link_libraries(${chapter} PRIVATE ${chapter}_scenes lab::common)
   target_compile_definitions(${chapter} PRIVATE LAB_CHAPTER_NAME="${chapter}")
   if(LAB_LEGACY_SOURCES)
     # The legacy twin is the course's own fixed-function code: it includes <GL/gl.h> and
     # <GL/glu.h> (never glad) and calls OSMesa's exported entry points directly. OSMesa must
     # come ahead of GLU so that GLU's gl* calls resolve to OSMesa too.
     set_source_files_properties(${LAB_LEGACY_SOURCES} PROPERTIES COMPILE_DEFINITIONS LAB_LEGACY_TU=1)
-    target_link_libraries(${chapter} PRIVATE PkgConfig::OSMESA PkgConfig::GLU)
+    target_link_libraries(${chapter}_scenes PUBLIC PkgConfig::OSMESA PkgConfig::GLU)
   endif()
   set(LAB_CHAPTERS ${LAB_CHAPTERS} ${chapter} CACHE INTERNAL "chapters built")
 

@@ -78,7 +78,7 @@ void PrimitiveRenderer::emitLine(const Vertex& a, const Vertex& b, float dist0, 
 }
 
 void PrimitiveRenderer::emitPolygon(const std::vector<Vertex>& poly, const std::vector<bool>& boundary,
-                                    const glm::vec4* flat) {
+                                    const glm::vec4* flat, bool quad) {
   // Orientation from the signed area in window coordinates (GL 2.1, 2.14.1 / 3.5.1).
   float area = 0;
   std::vector<glm::vec2> w(poly.size());
@@ -99,8 +99,18 @@ void PrimitiveRenderer::emitPolygon(const std::vector<Vertex>& poly, const std::
   } else if (mode == kLine) {
     for (size_t i = 0; i < poly.size(); ++i)
       if (boundary[i]) emitLine(poly[i], poly[(i + 1) % poly.size()], 0, flat);
+  } else if (quad) {
+    // A GL_QUADS quad (a, b, c, d) is split as GL splits it, (a, b, d) and (b, c, d): both
+    // triangles hold d, its provoking vertex, and the diagonal b-d decides how smooth colours
+    // blend across it.
+    const Vertex* t[2][3] = {{&poly[0], &poly[1], &poly[3]}, {&poly[1], &poly[2], &poly[3]}};
+    for (const auto& tri : t) {
+      GpuVertex g[3];
+      for (int k = 0; k < 3; ++k) g[k] = gpu(state.mvp * glm::vec4(tri[k]->position, 1), flat ? *flat : tri[k]->color, 0);
+      push(kTriangles, state.polygonStipple ? kPolygonStipple : kNoStipple, {g[0], g[1], g[2]});
+    }
   } else {
-    // A convex polygon is filled as a fan of triangles around its first vertex.
+    // A convex polygon (and a quad-strip quad) is filled as a fan around its first vertex.
     for (size_t i = 1; i + 1 < poly.size(); ++i) {
       const Vertex* t[3] = {&poly[0], &poly[i], &poly[i + 1]};
       GpuVertex g[3];
@@ -155,7 +165,7 @@ void PrimitiveRenderer::draw(GLenum mode, const std::vector<Vertex>& v) {
         std::vector<Vertex> q;
         if (mode == Quads) q = {v[size_t(4 * i)], v[size_t(4 * i + 1)], v[size_t(4 * i + 2)], v[size_t(4 * i + 3)]};
         else q = {v[size_t(2 * i)], v[size_t(2 * i + 1)], v[size_t(2 * i + 3)], v[size_t(2 * i + 2)]};
-        emitPolygon(q, {true, true, true, true}, flatOf(i));
+        emitPolygon(q, {true, true, true, true}, flatOf(i), mode == Quads);
       }
       break;
     case Polygon:

@@ -63,7 +63,8 @@ private:
   glm::vec2 toWindow(const glm::vec3& p) const;
   void emitPoint(const Vertex& v);
   void emitLine(const Vertex& a, const Vertex& b, float dist0, const glm::vec4* flat);
-  void emitPolygon(const std::vector<Vertex>& poly, const std::vector<bool>& boundary, const glm::vec4* flat);
+  void emitPolygon(const std::vector<Vertex>& poly, const std::vector<bool>& boundary, const glm::vec4* flat,
+                   bool quad = false);
   void flush();
   Program program_;
   Mesh mesh_;

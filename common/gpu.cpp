@@ -75,6 +75,30 @@ static std::string readFile(const std::string& path) {
   return ss.str();
 }
 
+// GLSL has no #include; ours expands `#include "file"` (relative to the shader root) in place,
+// with #line directives so that compile errors still name the right line: source string 0 is
+// the file itself, string N the N-th included file.
+static std::string expandIncludes(const std::string& src, const std::string& path, int depth = 0) {
+  if (depth > 4) throw GlFailure("shader " + path + ": #include nested too deeply");
+  std::stringstream in(src);
+  std::string line, out;
+  int lineNo = 0, included = 0;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    static const std::regex inc(R"(^\s*#include\s+"([^"]+)\"\s*$)");
+    std::smatch m;
+    if (std::regex_match(line, m, inc)) {
+      const std::string file = shaderRoot() + "/" + std::string(m[1]);
+      out += "#line 1 " + std::to_string(++included) + "\n";
+      out += expandIncludes(readFile(file), file, depth + 1);
+      out += "\n#line " + std::to_string(lineNo + 1) + " 0\n";
+    } else {
+      out += line + "\n";
+    }
+  }
+  return out;
+}
+
 // Driver logs say "0:12(5): error: ..." (Mesa) or "0(12) : error" (NVIDIA): pull out the line.
 static std::string firstLine(const std::string& log) {
   std::smatch m;
@@ -85,7 +109,7 @@ static std::string firstLine(const std::string& log) {
 
 static GLuint compile(GLenum type, const std::string& file) {
   const std::string path = shaderRoot() + "/" + file;
-  const std::string src = readFile(path);
+  const std::string src = expandIncludes(readFile(path), path);
   GLuint s = glCreateShader(type);
   const char* p = src.c_str();
   glShaderSource(s, 1, &p, nullptr);
@@ -190,6 +214,9 @@ void Program::set(const char* n, int v) const { glUniform1i(uniform(n), v); }
 void Program::set(const char* n, const glm::vec2& v) const { glUniform2fv(uniform(n), 1, glm::value_ptr(v)); }
 void Program::set(const char* n, const glm::vec3& v) const { glUniform3fv(uniform(n), 1, glm::value_ptr(v)); }
 void Program::set(const char* n, const glm::vec4& v) const { glUniform4fv(uniform(n), 1, glm::value_ptr(v)); }
+void Program::set(const char* n, const glm::mat3& m) const {
+  glUniformMatrix3fv(uniform(n), 1, GL_FALSE, glm::value_ptr(m));
+}
 void Program::set(const char* n, const glm::mat4& m) const {
   glUniformMatrix4fv(uniform(n), 1, GL_FALSE, glm::value_ptr(m));
 }

@@ -51,7 +51,12 @@ public:
   void set(const char* name, const glm::vec2& v) const;
   void set(const char* name, const glm::vec3& v) const;
   void set(const char* name, const glm::vec4& v) const;
+  void set(const char* name, const glm::mat3& m) const;
   void set(const char* name, const glm::mat4& m) const;
+  void set(const std::string& name, float v) const { set(name.c_str(), v); }
+  void set(const std::string& name, int v) const { set(name.c_str(), v); }
+  void set(const std::string& name, const glm::vec3& v) const { set(name.c_str(), v); }
+  void set(const std::string& name, const glm::vec4& v) const { set(name.c_str(), v); }
   void setArray(const char* name, const int* v, int count) const;
 
   // All the programs alive, so the window's reload key can reach every one of them.

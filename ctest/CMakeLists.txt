@@ -15,6 +15,8 @@ set(W "${CMAKE_BINARY_DIR}/test-output/cli")
 
 add_test(NAME exercises.primitives COMMAND Python3::Interpreter "${T}/test_exercises.py" $<TARGET_FILE:primitives>)
 set_tests_properties(exercises.primitives PROPERTIES LABELS "exercises;primitives")
+add_test(NAME exercises.lighting COMMAND Python3::Interpreter "${T}/test_exercises_lighting.py" $<TARGET_FILE:lighting>)
+set_tests_properties(exercises.lighting PROPERTIES LABELS "exercises;lighting")
 
 # Bad input: one line naming the value and what is allowed, exit 2 (3 for runtime failures),
 # and no file written.
@@ -103,6 +105,21 @@ lab_mistake(primitives intro point_size=2)            # the first program's poin
 lab_mistake(primitives raster x1=21)                  # an endpoint moved by one pixel
 lab_mistake(primitives polygon_stipple pattern=halftone)
 lab_mistake(primitives polygon_stipple enabled=false)
+lab_mistake(lighting defaults per_fragment=true)        # Phong where Gouraud is expected (smooth diffuse: subtle)
+lab_mistake(lighting defaults slices=12)                # a coarser sphere
+lab_mistake(lighting positional positional=false)       # w = 0 instead of 1
+lab_mistake(lighting positional light=0,0.6,2.0)         # the light moved
+lab_mistake(lighting attenuation linear=0.3)            # attenuation a1 off by 20%
+lab_mistake(lighting attenuation quadratic=0)
+lab_mistake(lighting spot cutoff=38)                    # a cone 3 degrees wider
+lab_mistake(lighting spot exponent=4)
+lab_mistake(lighting materials diffuse=0.7,0.15,0.25)    # a wrong material colour
+lab_mistake(lighting local_viewer local_viewer=false)
+lab_mistake(lighting two_sided two_side=false)
+lab_mistake(lighting emission emission=1,0.8,0.5)
+lab_mistake(lighting coloured_lights count=2)           # a light missing
+lab_mistake(lighting gouraud_phong shininess=40)
+lab_mistake(lighting shadows light=-2.5,5.5,2)          # the shadow's light moved
 
 # GLU's own output, captured without a context (see ctest/glu/test_glu_quadrics.cpp).
 add_executable(glu_quadric_tests glu/test_glu_quadrics.cpp)
@@ -110,3 +127,9 @@ target_include_directories(glu_quadric_tests PRIVATE "${CMAKE_SOURCE_DIR}")
 target_link_libraries(glu_quadric_tests PRIVATE lab::algorithms PkgConfig::GLU GTest::gtest_main)
 set_target_properties(glu_quadric_tests PROPERTIES ENABLE_EXPORTS ON)
 gtest_discover_tests(glu_quadric_tests PROPERTIES LABELS "unit;glu")
+
+# Formula 5.1 and the lighting references' CPU probes (they build scenes from the registry).
+add_executable(lighting_tests unit/test_lighting.cpp)
+target_link_libraries(lighting_tests PRIVATE lighting_scenes lab::common GTest::gtest_main)
+target_compile_definitions(lighting_tests PRIVATE LAB_REFERENCE_DIR="${LAB_REFERENCE_ROOT}")
+gtest_discover_tests(lighting_tests PROPERTIES LABELS "unit;lighting")

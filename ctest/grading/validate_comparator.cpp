@@ -39,13 +39,12 @@ bool isBg(const uint8_t* p, uint32_t bg) {
   return p[0] == uint8_t(bg >> 16) && p[1] == uint8_t(bg >> 8) && p[2] == uint8_t(bg);
 }
 
+// The picture moved by (dx, dy); the strip it uncovers repeats the edge (as if the scene went on).
 Image shifted(const Image& a, int dx, int dy) {
-  const uint32_t bg = background(a);
-  Image b = Image::blank(a.width, a.height, (bg << 8) | 0xff);
+  Image b = a;
   for (int y = 0; y < a.height; ++y)
     for (int x = 0; x < a.width; ++x) {
-      int sx = x - dx, sy = y - dy;
-      if (sx < 0 || sy < 0 || sx >= a.width || sy >= a.height) continue;
+      const int sx = std::clamp(x - dx, 0, a.width - 1), sy = std::clamp(y - dy, 0, a.height - 1);
       std::copy_n(a.at(sx, sy), 4, b.at(x, y));
     }
   return b;

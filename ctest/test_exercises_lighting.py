@@ -1,0 +1,32 @@
+#!/usr/bin/env python3
+"""Each answer of `lighting --exercise ID --json` against the value worked out by hand."""
+import json
+import subprocess
+import sys
+
+exe = sys.argv[1]
+failures = 0
+
+
+def answer(ident):
+    out = subprocess.run([exe, "--exercise", ident, "--json"], capture_output=True, text=True, check=True).stdout
+    j = json.loads(out)
+    assert j["id"] == ident and j["question"] and j["steps"], j
+    return j["answer"]
+
+
+def check(name, got, want, tol=1e-6):
+    global failures
+    ok = all(abs(a - b) <= tol for a, b in zip(got, want)) and len(got) == len(want) if isinstance(want, list) else abs(got - want) <= tol
+    print(("ok   " if ok else "FAIL ") + f"{name}: got {got!r}, want {want!r}")
+    failures += not ok
+
+
+check("5.6.1 default position", answer("5.6.1"), [0, 0, 1, 0])
+# emission + model ambient * material ambient = (0.3,0.4,0.1) + (0.4,0.2,0.1)
+check("5.6.2 colour", answer("5.6.2"), [0.7, 0.6, 0.2])
+a = answer("5.6.3")  # L = (1,1,-1)/sqrt(3): L . n = -0.57735 < 0, so no diffuse light
+check("5.6.3 L.n", a["L_dot_n"], -0.5773503, 1e-6)
+check("5.6.3 diffuse term", a["diffuse_term"], [0, 0, 0])
+check("5.6.4 attenuation", answer("5.6.4"), 1.0)
+sys.exit(1 if failures else 0)

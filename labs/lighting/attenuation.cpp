@@ -1,0 +1,67 @@
+// attenuation — course 5.4: the attenuation factor 1 / (a0 + a1 d + a2 d^2) of a point light.
+//
+// Concept: five equal spheres at growing distance d from a point light on the left (marked in
+// yellow). With GL's defaults (a0 = 1, a1 = a2 = 0) all would be as bright; here a1 and a2 dim
+// the far ones. Directional lights are never attenuated.
+// Controls: the panel's constant / linear / quadratic.
+#include "labs/lighting/setup.hpp"
+
+namespace lighting {
+
+class Attenuation : public LitScene {
+public:
+  void declare(lab::ParamList& l) override {
+    l.add("constant", a0_, 0.01f, 10, "GL_CONSTANT_ATTENUATION a0");
+    l.add("linear", a1_, 0, 5, "GL_LINEAR_ATTENUATION a1");
+    l.add("quadratic", a2_, 0, 5, "GL_QUADRATIC_ATTENUATION a2");
+    declareCommon(l);
+  }
+  Setup build(const lab::Frame&) const override {
+    Setup s;
+    s.camera.eye = {0, 0, 11};
+    s.model.ambient = {0.05f, 0.05f, 0.05f, 1};
+    Light& L = s.lights[0];
+    L.enabled = true;
+    L.position = {-3.6f, 0.8f, 1.5f, 1};
+    L.constantAttenuation = a0_;
+    L.linearAttenuation = a1_;
+    L.quadraticAttenuation = a2_;
+    for (int i = 0; i < 5; ++i) {
+      Object o;
+      o.radius = 0.55f;
+      o.model = glm::translate(glm::mat4(1), glm::vec3(centre(i), 0, 0));
+      o.front = o.back = material({0.95f, 0.85f, 0.7f});
+      s.objects.push_back(o);
+    }
+    Object m;
+    m.radius = 0.1f;
+    m.slices = 12;
+    m.stacks = 8;
+    m.model = glm::translate(glm::mat4(1), glm::vec3(L.position));
+    m.front = m.back = material({0, 0, 0});
+    m.front.ambient = m.back.ambient = {0, 0, 0, 1};
+    m.front.emission = m.back.emission = {1, 0.9f, 0.3f, 1};
+    s.objects.push_back(m);
+    return s;
+  }
+  void labels(const Setup& s, lab::Frame& f) const override {
+    char b[160];
+    std::snprintf(b, sizeof b, "attenuation = 1 / (%g + %g d + %g d^2)", double(a0_), double(a1_), double(a2_));
+    label(f, 20, 575, b);
+    for (int i = 0; i < 5; ++i) {
+      const glm::vec3 c(centre(i), 0, 0);
+      const float d = glm::length(glm::vec3(s.lights[0].position) - c) - 0.55f;  // to the nearest point
+      std::snprintf(b, sizeof b, "d=%.1f: %.2f", double(d), double(1 / (a0_ + a1_ * d + a2_ * d * d)));
+      const glm::vec2 w = toWindow(s, f, c - glm::vec3(0, 0.9f, 0));
+      f.label(w.x - 40, w.y, b, {1, 1, 1, 1});
+    }
+  }
+
+private:
+  static float centre(int i) { return -2.3f + 1.3f * float(i); }
+  float a0_ = 1, a1_ = 0.25f, a2_ = 0.05f;
+};
+
+LAB_SCENE(Attenuation, "attenuation", "5.4", "A point light's attenuation 1 / (a0 + a1 d + a2 d^2) over five spheres", 800, 600);
+
+}  // namespace lighting

@@ -1,0 +1,43 @@
+// materials — course 5.3: a grid of materials, shininess across, specular colour down.
+//
+// Concept: the specular term (n . H)^shininess * specular_light * specular_material. Across,
+// GL_SHININESS 5, 20, 60, 128: the highlight narrows. Down, GL_SPECULAR 0.15, 0.5, 1.0: it
+// brightens. Diffuse and ambient stay the same.
+// Controls: the panel's diffuse colour.
+#include "labs/lighting/setup.hpp"
+
+namespace lighting {
+
+class Materials : public LitScene {
+public:
+  void declare(lab::ParamList& l) override {
+    l.color("diffuse", diffuse_, "GL_DIFFUSE of every sphere");
+    declareCommon(l);
+  }
+  Setup build(const lab::Frame&) const override {
+    Setup s;
+    s.camera.eye = {0, 0, 10};
+    s.lights[0].enabled = true;
+    s.lights[0].position = {1, 1, 1, 0};
+    const float shininess[4] = {5, 20, 60, 128}, specular[3] = {1.0f, 0.5f, 0.15f};
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 4; ++c) {
+        Object o;
+        o.radius = 0.7f;
+        o.model = glm::translate(glm::mat4(1), glm::vec3(-2.7f + 1.8f * float(c), 1.75f - 1.75f * float(r), 0));
+        o.front = o.back = material({diffuse_[0], diffuse_[1], diffuse_[2]}, glm::vec3(specular[r]), shininess[c]);
+        s.objects.push_back(o);
+      }
+    return s;
+  }
+  void labels(const Setup&, lab::Frame& f) const override {
+    label(f, 20, 575, "GL_SHININESS 5, 20, 60, 128 (across); GL_SPECULAR 1.0, 0.5, 0.15 (down)");
+  }
+
+private:
+  lab::Color diffuse_{0.7f, 0.15f, 0.15f, 1};
+};
+
+LAB_SCENE(Materials, "materials", "5.3", "A material grid: shininess across, specular colour down", 800, 600);
+
+}  // namespace lighting

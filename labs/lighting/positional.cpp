@@ -1,0 +1,58 @@
+// positional — course 5.1: a directional light (w = 0) vs a positional one (w = 1).
+//
+// Concept: GL_POSITION (x, y, z, w). With w = 0 the light is infinitely far, every point sees it
+// from the same direction, and both spheres are lit alike. With w = 1 it is a point between
+// the spheres: each is lit from its inner side. The small yellow sphere marks the point.
+// Controls: W positional on / off.
+#include "labs/lighting/setup.hpp"
+
+namespace lighting {
+
+class Positional : public LitScene {
+public:
+  void declare(lab::ParamList& l) override {
+    l.add("positional", positional_, "w = 1 (a point light) instead of w = 0 (a direction)");
+    l.vec3("light", light_, -5, 5, "the light's (x, y, z)");
+    declareCommon(l);
+  }
+  std::vector<lab::SceneKey> keys() const override { return {{'W', "positional", "positional / directional"}}; }
+  Setup build(const lab::Frame&) const override {
+    Setup s;
+    s.lights[0].enabled = true;
+    s.lights[0].position = glm::vec4(light_[0], light_[1], light_[2], positional_ ? 1.0f : 0.0f);
+    for (float x : {-1.7f, 1.7f}) {
+      Object o;
+      o.radius = 1.1f;
+      o.model = glm::translate(glm::mat4(1), glm::vec3(x, 0, 0));
+      o.front = o.back = material({0.3f, 0.55f, 0.9f}, {0.5f, 0.5f, 0.5f}, 30);
+      s.objects.push_back(o);
+    }
+    if (positional_) {  // a marker at the light: emission only
+      Object m;
+      m.radius = 0.12f;
+      m.slices = 16;
+      m.stacks = 12;
+      m.model = glm::translate(glm::mat4(1), glm::vec3(light_[0], light_[1], light_[2]));
+      m.front = m.back = material({0, 0, 0});
+      m.front.ambient = m.back.ambient = {0, 0, 0, 1};
+      m.front.emission = m.back.emission = {1, 0.9f, 0.3f, 1};
+      s.objects.push_back(m);
+    }
+    return s;
+  }
+  void labels(const Setup& s, lab::Frame& f) const override {
+    const glm::vec4 p = s.lights[0].position;
+    char b[120];
+    std::snprintf(b, sizeof b, "GL_POSITION (%g, %g, %g, %g): %s", double(p.x), double(p.y), double(p.z), double(p.w),
+                  p.w == 0 ? "directional, the same direction everywhere" : "positional, a point between the spheres");
+    label(f, 20, 575, b);
+  }
+
+private:
+  bool positional_ = true;
+  lab::Vec3 light_{0, 0.6f, 1.6f};
+};
+
+LAB_SCENE(Positional, "positional", "5.1", "Directional (w = 0) vs positional (w = 1) light", 800, 600);
+
+}  // namespace lighting

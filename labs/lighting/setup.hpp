@@ -1,0 +1,97 @@
+// What a lighting scene is, GL-free: a camera, the light model, up to 8 lights, and objects
+// (GLU quadrics or a ground grid) each with its front and back material. The modern renderer
+// (renderer.cpp, shaders/lighting/) and the legacy twin (legacy.cpp: glLight, glMaterial,
+// gluSphere) draw the same Setup, and the CPU probes shade it with common/lighting.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <cstdio>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "common/lighting.hpp"
+#include "common/scene.hpp"
+
+namespace lighting {
+
+using lab::light::Light;
+using lab::light::LightModel;
+using lab::light::Material;
+
+struct Object {
+  enum Kind { Sphere, Cylinder, Disk, Grid } kind = Sphere;
+  float radius = 1, topRadius = 1, height = 1;  // sphere / cylinder / disk (radius: outer)
+  int slices = 48, stacks = 32;                 // grid: stacks = divisions per side
+  glm::mat4 model{1.0f};                        // applied after the camera (glMultMatrix)
+  Material front, back;
+};
+
+struct Camera {
+  float fovy = 35, znear = 1, zfar = 100;  // gluPerspective (aspect = frame width / height)
+  glm::vec3 eye{0, 0, 8}, center{0, 0, 0}, up{0, 1, 0};
+};
+
+struct Setup {
+  Camera camera;
+  LightModel model;
+  // Positions and spot directions in *world* coordinates: the lights are set right after
+  // gluLookAt, so GL transforms them by the viewing matrix, as the course does.
+  std::array<Light, lab::light::kMaxLights> lights = lab::light::Lighting::defaultLights();
+  std::vector<Object> objects;
+  glm::vec3 background{0, 0, 0};
+  bool perFragment = false;  // Phong instead of the fixed-function Gouraud
+  // Planar shadows (5.5): objects squashed onto the plane by the shadow matrix of one light.
+  bool shadows = false;
+  glm::vec4 shadowPlane{0, 1, 0, 0};  // a x + b y + c z + d = 0, world coordinates
+  int shadowLight = 0;
+  glm::vec4 shadowColor{0.1f, 0.1f, 0.12f, 1};
+};
+
+glm::mat4 viewMatrix(const Camera& c);                        // gluLookAt
+glm::mat4 projectionMatrix(const Camera& c, float aspect);    // gluPerspective
+// The planar projected shadow matrix: points -> their shadow on `plane` seen from `light`.
+glm::mat4 shadowMatrix(const glm::vec4& plane, const glm::vec4& light);
+// The lights moved to eye coordinates, as glLight stores them.
+lab::light::Lighting eyeLighting(const Setup& s);
+
+// Drawn by renderer.cpp (core profile) and legacy.cpp (fixed function).
+struct ModernRenderer;
+struct ModernRendererDeleter {
+  void operator()(ModernRenderer*) const;
+};
+using ModernRendererPtr = std::unique_ptr<ModernRenderer, ModernRendererDeleter>;
+ModernRendererPtr makeModernRenderer();
+void drawModern(ModernRenderer&, const Setup&, const lab::Frame&);
+void drawLegacySetup(const Setup&, const lab::Frame&);
+
+// The base of every lighting scene: a scene builds its Setup from its parameters; the
+// framework draws it modern or legacy.
+class LitScene : public lab::Scene {
+public:
+  void init() override;
+  void draw(lab::Frame& f) override;
+  bool hasLegacy() const override { return true; }
+  void drawLegacy(lab::Frame& f) override;
+  virtual Setup build(const lab::Frame& f) const = 0;
+  virtual void labels(const Setup&, lab::Frame&) const {}
+
+protected:
+  // The parameters every lighting scene has (per-fragment lighting, tessellation).
+  void declareCommon(lab::ParamList& l);
+  bool perFragment_ = false;
+
+private:
+  ModernRendererPtr renderer_;
+};
+
+// Where a world point lands in the frame, in label coordinates (pixels, origin bottom-left).
+glm::vec2 toWindow(const Setup& s, const lab::Frame& f, const glm::vec3& world);
+
+// Named materials for the scenes.
+Material material(glm::vec3 diffuse, glm::vec3 specular = glm::vec3(0), float shininess = 0);
+void label(lab::Frame& f, float x, float y, const std::string& text);  // white, design units 800x600
+
+}  // namespace lighting

@@ -1,0 +1,58 @@
+// spot — course 5.4: the spotlight effect, cutoff and exponent.
+//
+// Concept: a light at (0, 3, 0) aimed down. Outside the cone (v_obj . v_light < cos cutoff) it
+// gives nothing; inside, (v_obj . v_light)^exponent: the exponent concentrates the light
+// towards the axis. The ground is a fine grid, because fixed-function GL lights vertices.
+// Controls: the panel's cutoff, exponent and direction.
+#include "labs/lighting/setup.hpp"
+
+namespace lighting {
+
+class Spot : public LitScene {
+public:
+  void declare(lab::ParamList& l) override {
+    l.add("cutoff", cutoff_, 0, 90, "GL_SPOT_CUTOFF in degrees (the notes' theta_l)");
+    l.add("exponent", exponent_, 0, 128, "GL_SPOT_EXPONENT (the notes' a_l)");
+    l.vec3("direction", direction_, -1, 1, "GL_SPOT_DIRECTION");
+    declareCommon(l);
+  }
+  Setup build(const lab::Frame&) const override {
+    Setup s;
+    s.camera.eye = {0, 5.5f, 7.5f};
+    s.camera.center = {0, 0, 0};
+    s.model.ambient = {0.08f, 0.08f, 0.08f, 1};
+    Light& L = s.lights[0];
+    L.enabled = true;
+    L.position = {0, 3, 0, 1};
+    L.spotDirection = {direction_[0], direction_[1], direction_[2]};
+    L.spotCutoff = cutoff_;
+    L.spotExponent = exponent_;
+    Object ground;
+    ground.kind = Object::Grid;
+    ground.radius = 3.5f;
+    ground.stacks = 70;
+    ground.front = ground.back = material({0.8f, 0.8f, 0.8f});
+    s.objects.push_back(ground);
+    Object ball;
+    ball.radius = 0.6f;
+    ball.model = glm::translate(glm::mat4(1), glm::vec3(0.9f, 0.6f, 0.4f));
+    ball.front = ball.back = material({0.9f, 0.4f, 0.2f}, {0.6f, 0.6f, 0.6f}, 40);
+    s.objects.push_back(ball);
+    return s;
+  }
+  void labels(const Setup&, lab::Frame& f) const override {
+    char b[160];
+    std::snprintf(b, sizeof b, "spot: cutoff %g degrees, exponent %g, direction (%g, %g, %g)", double(cutoff_),
+                  double(exponent_), double(direction_[0]), double(direction_[1]), double(direction_[2]));
+    label(f, 20, 575, b);
+    label(f, 20, 557, "0 outside the cone; (v_obj . v_light)^exponent inside");
+  }
+
+private:
+  float cutoff_ = 35, exponent_ = 8;
+  lab::Vec3 direction_{0, -1, 0};
+};
+
+LAB_SCENE(Spot, "spot", "5.4", "A spot light: cutoff and exponent on a finely tessellated floor", 800, 600);
+
+}  // namespace lighting
