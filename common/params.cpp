@@ -78,13 +78,17 @@ std::string Param::rangeText() const {
         return buf;
       }
       return fmt(lo) + ".." + fmt(hi);
-    case Type::Float: return fmt(lo) + ".." + fmt(hi);
+    case Type::Float: {
+      std::string r = fmt(lo) + ".." + fmt(hi);
+      for (double a : alsoAllowed) r += " or " + fmt(a);
+      return r;
+    }
     case Type::Choice: {
       std::string s;
       for (const auto& c : choices) s += (s.empty() ? "" : "|") + c.first;
       return s;
     }
-    case Type::Color: return "R,G,B[,A] each 0..1";
+    case Type::Color: return lo == 0 && hi == 0 ? "R,G,B[,A] each 0..1" : "X,Y,Z,W each " + fmt(lo) + ".." + fmt(hi);
     case Type::Vec3: return "X,Y,Z each " + fmt(lo) + ".." + fmt(hi);
   }
   return "";
@@ -117,7 +121,8 @@ std::string Param::assign(const std::string& text) {
     }
     case Type::Float: {
       double v;
-      if (!parseDouble(text, v) || v < lo || v > hi) return bad;
+      const bool extra = parseDouble(text, v) && std::find(alsoAllowed.begin(), alsoAllowed.end(), v) != alsoAllowed.end();
+      if (!extra && (!parseDouble(text, v) || v < lo || v > hi)) return bad;
       *static_cast<float*>(ptr) = float(v);
       return "";
     }
@@ -140,7 +145,8 @@ std::string Param::assign(const std::string& text) {
       size_t most = type == Type::Color ? 4 : 3;
       if (parts.size() < need || parts.size() > most) return bad;
       double v[4] = {0, 0, 0, 1};
-      double lo_ = type == Type::Color ? 0.0 : lo, hi_ = type == Type::Color ? 1.0 : hi;
+      const bool unitColor = type == Type::Color && lo == 0 && hi == 0;
+      double lo_ = unitColor ? 0.0 : lo, hi_ = unitColor ? 1.0 : hi;
       for (size_t i = 0; i < parts.size(); ++i)
         if (!parseDouble(parts[i], v[i]) || v[i] < lo_ || v[i] > hi_) return bad;
       if (type == Type::Color) {
@@ -191,6 +197,11 @@ Param& ParamList::color(const std::string& key, Color& v, const std::string& hel
 }
 Param& ParamList::vec3(const std::string& key, Vec3& v, float lo, float hi, const std::string& help) {
   Param p; p.key = key; p.help = help; p.type = Param::Type::Vec3; p.ptr = &v; p.lo = lo; p.hi = hi;
+  return push(std::move(p));
+}
+
+Param& ParamList::vec4(const std::string& key, Color& v, float lo, float hi, const std::string& help) {
+  Param p; p.key = key; p.help = help; p.type = Param::Type::Color; p.ptr = &v; p.lo = lo; p.hi = hi;
   return push(std::move(p));
 }
 

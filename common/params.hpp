@@ -21,6 +21,8 @@ struct Param {
   double lo = 0, hi = 0;                             // Int / Float / Vec3 range
   std::vector<std::pair<std::string, int>> choices;  // Choice: name -> value (e.g. GL enums)
   bool hex = false;                                  // Int shown as 0x.... (bit patterns)
+  std::vector<double> alsoAllowed;                   // Float: values allowed outside [lo, hi] (e.g. 180)
+  bool changed() const { return valueText() != defaultText; }
   std::string defaultText;                           // captured when added
 
   std::string valueText() const;
@@ -39,6 +41,7 @@ public:
                 const std::string& help);
   Param& color(const std::string& key, Color& v, const std::string& help);
   Param& vec3(const std::string& key, Vec3& v, float lo, float hi, const std::string& help);
+  Param& vec4(const std::string& key, Color& v, float lo, float hi, const std::string& help);
 
   Param* find(const std::string& key);
   std::vector<Param>& all() { return params_; }

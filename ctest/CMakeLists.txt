@@ -133,3 +133,20 @@ add_executable(lighting_tests unit/test_lighting.cpp)
 target_link_libraries(lighting_tests PRIVATE lighting_scenes lab::common GTest::gtest_main)
 target_compile_definitions(lighting_tests PRIVATE LAB_REFERENCE_DIR="${LAB_REFERENCE_ROOT}")
 gtest_discover_tests(lighting_tests PROPERTIES LABELS "unit;lighting")
+
+# Every light, light-model and material property, set through the common parameters: the
+# modern render must still agree with the fixed-function twin.
+function(lab_twin chapter scene)
+  string(REPLACE ";" "_" _n "${ARGN}")
+  string(REGEX REPLACE "[=,]" "-" _n "${_n}")
+  add_test(NAME ${chapter}.twin.${scene}.${_n}
+           COMMAND "${T}/twin_agrees.sh" $<TARGET_FILE:labgrade> $<TARGET_FILE:${chapter}> "${G}/twins" ${scene} ${ARGN})
+  set_tests_properties(${chapter}.twin.${scene}.${_n} PROPERTIES LABELS "image;${chapter}")
+endfunction()
+lab_twin(lighting defaults light0.ambient=0.3,0.1,0.1 light0.diffuse=0.2,0.9,0.4 light0.specular=1,0.5,0)
+lab_twin(lighting defaults light0.position=2,3,4 light0.w=1 light0.linear=0.1 light0.quadratic=0.02)
+lab_twin(lighting defaults light0.position=0,0,6 light0.w=1 light0.spot_direction=0.1,0,-1 light0.spot_cutoff=12 light0.spot_exponent=4)
+lab_twin(lighting materials material.specular=1,1,1 material.shininess=12 model.separate_specular=true)
+lab_twin(lighting defaults material.ambient=0.5,0.2,0.1 material.diffuse=0.1,0.3,0.9 material.emission=0.1,0.1,0 model.ambient=0.5,0.5,0.5)
+lab_twin(lighting two_sided model.two_side=false model.local_viewer=true)
+lab_twin(lighting coloured_lights count=8)

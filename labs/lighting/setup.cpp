@@ -52,19 +52,106 @@ void label(lab::Frame& f, float x, float y, const std::string& text) {
 
 void LitScene::declareCommon(lab::ParamList& l) {
   l.add("per_fragment", perFragment_, "evaluate formula 5.1 per fragment (Phong) instead of per vertex (Gouraud)");
+  // 5.1: light 0.
+  l.color("light0.ambient", lightAmbient_, "GL_AMBIENT of light 0");
+  l.color("light0.diffuse", lightDiffuse_, "GL_DIFFUSE of light 0");
+  l.color("light0.specular", lightSpecular_, "GL_SPECULAR of light 0");
+  l.vec3("light0.position", lightPosition_, -20, 20, "GL_POSITION x, y, z of light 0 (world)");
+  l.add("light0.w", lightW_, 0, 1, "GL_POSITION w of light 0: 0 directional, 1 positional");
+  l.vec3("light0.spot_direction", spotDirection_, -1, 1, "GL_SPOT_DIRECTION of light 0");
+  l.add("light0.spot_exponent", light_.spotExponent, 0, 128, "GL_SPOT_EXPONENT of light 0");
+  l.add("light0.spot_cutoff", light_.spotCutoff, 0, 90, "GL_SPOT_CUTOFF of light 0 (degrees)").alsoAllowed = {180};
+  l.add("light0.constant", light_.constantAttenuation, 0, 10, "GL_CONSTANT_ATTENUATION of light 0");
+  l.add("light0.linear", light_.linearAttenuation, 0, 10, "GL_LINEAR_ATTENUATION of light 0");
+  l.add("light0.quadratic", light_.quadraticAttenuation, 0, 10, "GL_QUADRATIC_ATTENUATION of light 0");
+  // 5.2: the lighting model.
+  l.color("model.ambient", modelAmbient_, "GL_LIGHT_MODEL_AMBIENT");
+  l.add("model.local_viewer", model_.localViewer, "GL_LIGHT_MODEL_LOCAL_VIEWER");
+  l.add("model.two_side", model_.twoSide, "GL_LIGHT_MODEL_TWO_SIDE");
+  l.add("model.separate_specular", model_.separateSpecular, "GL_LIGHT_MODEL_COLOR_CONTROL = GL_SEPARATE_SPECULAR_COLOR");
+  // 5.3: the material (front and back of every object).
+  l.color("material.ambient", matAmbient_, "GL_AMBIENT of every object");
+  l.color("material.diffuse", matDiffuse_, "GL_DIFFUSE of every object");
+  l.color("material.specular", matSpecular_, "GL_SPECULAR of every object");
+  l.color("material.emission", matEmission_, "GL_EMISSION of every object");
+  l.add("material.shininess", material_.shininess, 0, 128, "GL_SHININESS of every object");
+}
+
+static glm::vec4 v4(const lab::Color& c) { return {c[0], c[1], c[2], c[3]}; }
+
+Setup LitScene::withOverrides(Setup s) const {
+  // A property counts as set when it no longer holds GL's default (the parameter's own value
+  // is the field; the scene object outlives any copy of its parameter list).
+  const Light d0 = Light::defaults(0);
+  const Material dm;
+  const LightModel dl;
+  auto eq = [](const lab::Color& c, const glm::vec4& v) { return c[0] == v.x && c[1] == v.y && c[2] == v.z && c[3] == v.w; };
+  auto changed = [&](const std::string& key) -> bool {
+    if (key == "light0.ambient") return !eq(lightAmbient_, d0.ambient);
+    if (key == "light0.diffuse") return !eq(lightDiffuse_, d0.diffuse);
+    if (key == "light0.specular") return !eq(lightSpecular_, d0.specular);
+    if (key == "light0.position") return lightPosition_ != lab::Vec3{0, 0, 1};
+    if (key == "light0.w") return lightW_ != 0;
+    if (key == "light0.spot_direction") return spotDirection_ != lab::Vec3{0, 0, -1};
+    if (key == "light0.spot_exponent") return light_.spotExponent != d0.spotExponent;
+    if (key == "light0.spot_cutoff") return light_.spotCutoff != d0.spotCutoff;
+    if (key == "light0.constant") return light_.constantAttenuation != d0.constantAttenuation;
+    if (key == "light0.linear") return light_.linearAttenuation != d0.linearAttenuation;
+    if (key == "light0.quadratic") return light_.quadraticAttenuation != d0.quadraticAttenuation;
+    if (key == "model.ambient") return !eq(modelAmbient_, dl.ambient);
+    if (key == "model.local_viewer") return model_.localViewer != dl.localViewer;
+    if (key == "model.two_side") return model_.twoSide != dl.twoSide;
+    if (key == "model.separate_specular") return model_.separateSpecular != dl.separateSpecular;
+    if (key == "material.ambient") return !eq(matAmbient_, dm.ambient);
+    if (key == "material.diffuse") return !eq(matDiffuse_, dm.diffuse);
+    if (key == "material.specular") return !eq(matSpecular_, dm.specular);
+    if (key == "material.emission") return !eq(matEmission_, dm.emission);
+    if (key == "material.shininess") return material_.shininess != dm.shininess;
+    return false;
+  };
+  Light& L = s.lights[0];
+  bool touched = false;
+  auto light = [&](const char* key, auto& dst, const auto& src) { if (changed(key)) { dst = src; touched = true; } };
+  light("light0.ambient", L.ambient, v4(lightAmbient_));
+  light("light0.diffuse", L.diffuse, v4(lightDiffuse_));
+  light("light0.specular", L.specular, v4(lightSpecular_));
+  if (changed("light0.position") || changed("light0.w")) {
+    L.position = glm::vec4(lightPosition_[0], lightPosition_[1], lightPosition_[2], lightW_);
+    touched = true;
+  }
+  light("light0.spot_direction", L.spotDirection, glm::vec3(spotDirection_[0], spotDirection_[1], spotDirection_[2]));
+  light("light0.spot_exponent", L.spotExponent, light_.spotExponent);
+  light("light0.spot_cutoff", L.spotCutoff, light_.spotCutoff);
+  light("light0.constant", L.constantAttenuation, light_.constantAttenuation);
+  light("light0.linear", L.linearAttenuation, light_.linearAttenuation);
+  light("light0.quadratic", L.quadraticAttenuation, light_.quadraticAttenuation);
+  if (touched) L.enabled = true;
+  if (changed("model.ambient")) s.model.ambient = v4(modelAmbient_);
+  if (changed("model.local_viewer")) s.model.localViewer = model_.localViewer;
+  if (changed("model.two_side")) s.model.twoSide = model_.twoSide;
+  if (changed("model.separate_specular")) s.model.separateSpecular = model_.separateSpecular;
+  for (Object& o : s.objects)
+    for (Material* m : {&o.front, &o.back}) {
+      if (changed("material.ambient")) m->ambient = v4(matAmbient_);
+      if (changed("material.diffuse")) m->diffuse = v4(matDiffuse_);
+      if (changed("material.specular")) m->specular = v4(matSpecular_);
+      if (changed("material.emission")) m->emission = v4(matEmission_);
+      if (changed("material.shininess")) m->shininess = material_.shininess;
+    }
+  return s;
 }
 
 void LitScene::init() { renderer_ = makeModernRenderer(); }
 
 void LitScene::draw(lab::Frame& f) {
-  Setup s = build(f);
+  Setup s = withOverrides(build(f));
   s.perFragment = perFragment_;
   drawModern(*renderer_, s, f);
   labels(s, f);
 }
 
 void LitScene::drawLegacy(lab::Frame& f) {
-  Setup s = build(f);
+  Setup s = withOverrides(build(f));
   drawLegacySetup(s, f);  // the fixed-function pipeline lights per vertex only
   labels(s, f);
 }

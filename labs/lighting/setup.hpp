@@ -79,12 +79,26 @@ public:
   virtual void labels(const Setup&, lab::Frame&) const {}
 
 protected:
-  // The parameters every lighting scene has (per-fragment lighting, tessellation).
+  // The parameters every lighting scene has: per-fragment lighting, and every property of
+  // light 0, the light model and the material (GL's defaults unless set). A property that is
+  // set (--set or the panel) overrides what the scene chose, for light 0 and every object.
   void declareCommon(lab::ParamList& l);
   bool perFragment_ = false;
+  Setup withOverrides(Setup s) const;
 
 private:
   ModernRendererPtr renderer_;
+  // GL's defaults (light 0, the light model, the material), bound to the common parameters.
+  Light light_ = Light::defaults(0);
+  lab::Color lightAmbient_{0, 0, 0, 1}, lightDiffuse_{1, 1, 1, 1}, lightSpecular_{1, 1, 1, 1};
+  lab::Vec3 lightPosition_{0, 0, 1}, spotDirection_{0, 0, -1};
+  float lightW_ = 0;
+  LightModel model_;
+  lab::Color modelAmbient_{0.2f, 0.2f, 0.2f, 1};
+  Material material_;
+  lab::Color matAmbient_{0.2f, 0.2f, 0.2f, 1}, matDiffuse_{0.8f, 0.8f, 0.8f, 1}, matSpecular_{0, 0, 0, 1},
+      matEmission_{0, 0, 0, 1};
+
 };
 
 // Where a world point lands in the frame, in label coordinates (pixels, origin bottom-left).
