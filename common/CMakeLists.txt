@@ -7,6 +7,12 @@ target_link_libraries(lab_compare PUBLIC OpenImageIO::OpenImageIO Threads::Threa
 
 # The course's algorithms, GL-free: geometry (2.1), rasterization (2.2), primitive assembly.
 add_library(lab_algorithms STATIC geometry.cpp raster.cpp assembly.cpp quadric.cpp lighting.cpp)
+
+# Texture rules and images (uses the image reader).
+add_library(lab_texture STATIC texture.cpp)
+add_library(lab::texture ALIAS lab_texture)
+target_link_libraries(lab_texture PUBLIC lab::compare glm::glm)
+target_compile_options(lab_texture PRIVATE -Wall -Wextra)
 add_library(lab::algorithms ALIAS lab_algorithms)
 target_include_directories(lab_algorithms PUBLIC "${CMAKE_SOURCE_DIR}")
 target_compile_options(lab_algorithms PRIVATE -Wall -Wextra)
@@ -24,7 +30,7 @@ target_compile_definitions(lab_common PRIVATE
   LAB_PROJECT_VERSION="${PROJECT_VERSION}")
 target_compile_options(lab_common PRIVATE -Wall -Wextra)
 target_link_libraries(lab_common
-  PUBLIC lab::compare lab::algorithms glad glm::glm Threads::Threads
+  PUBLIC lab::compare lab::algorithms lab::texture glad glm::glm Threads::Threads
   PRIVATE glfw PkgConfig::OSMESA PkgConfig::EGL PkgConfig::IMGUI OpenImageIO::OpenImageIO CLI11::CLI11 ${CMAKE_DL_LIBS})
 
 # Debian's libimgui puts the GLFW / OpenGL 3 backend headers in imgui/backends/.

@@ -383,6 +383,9 @@ int runChapter(int argc, char** argv, const char* chapter, const char* title) {
       return kExitOk;
     }
 
+    // Files the scenes read (textures): before any context, so a bad one is the only line.
+    for (auto& s : cfg.scenes) s.scene->prepare();
+
     // Where screenshots go: checked before any rendering, so a bad path leaves no file.
     if (!cfg.screenshot.empty()) {
       cfg.screenshotDir = cfg.screenshot.back() == '/';
@@ -440,6 +443,7 @@ int runChapter(int argc, char** argv, const char* chapter, const char* title) {
           SceneSlot slot;
           slot.info = info;
           instantiate(slot, cfg);
+          slot.scene->prepare();
           cfg.scenes.push_back(std::move(slot));
         }
       }
@@ -482,6 +486,8 @@ int runChapter(int argc, char** argv, const char* chapter, const char* title) {
     return renderHeadless(cfg, ctx.get());
   } catch (const UsageError& e) {
     return fail(kExitUsage, e.what());
+  } catch (const InputError& e) {
+    return fail(e.exitCode, e.what());
   } catch (const GlFailure& e) {
     return fail(kExitRuntime, e.what());
   } catch (const std::exception& e) {

@@ -64,6 +64,7 @@ std::string Param::valueText() const {
       const auto& c = *static_cast<Vec3*>(ptr);
       return fmt(c[0]) + "," + fmt(c[1]) + "," + fmt(c[2]);
     }
+    case Type::Text: return *static_cast<std::string*>(ptr);
   }
   return "";
 }
@@ -90,6 +91,7 @@ std::string Param::rangeText() const {
     }
     case Type::Color: return lo == 0 && hi == 0 ? "R,G,B[,A] each 0..1" : "X,Y,Z,W each " + fmt(lo) + ".." + fmt(hi);
     case Type::Vec3: return "X,Y,Z each " + fmt(lo) + ".." + fmt(hi);
+    case Type::Text: return "text";
   }
   return "";
 }
@@ -104,6 +106,10 @@ static std::vector<std::string> splitComma(const std::string& s) {
 }
 
 std::string Param::assign(const std::string& text) {
+  if (type == Type::Text) {
+    *static_cast<std::string*>(ptr) = text;
+    return "";
+  }
   const std::string bad = "invalid value '" + text + "' for " + key + " (allowed: " + rangeText() + ")";
   switch (type) {
     case Type::Bool: {
@@ -158,6 +164,7 @@ std::string Param::assign(const std::string& text) {
       }
       return "";
     }
+    case Type::Text: return "";
   }
   return bad;
 }
@@ -202,6 +209,11 @@ Param& ParamList::vec3(const std::string& key, Vec3& v, float lo, float hi, cons
 
 Param& ParamList::vec4(const std::string& key, Color& v, float lo, float hi, const std::string& help) {
   Param p; p.key = key; p.help = help; p.type = Param::Type::Color; p.ptr = &v; p.lo = lo; p.hi = hi;
+  return push(std::move(p));
+}
+
+Param& ParamList::text(const std::string& key, std::string& v, const std::string& help) {
+  Param p; p.key = key; p.help = help; p.type = Param::Type::Text; p.ptr = &v;
   return push(std::move(p));
 }
 

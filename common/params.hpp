@@ -13,7 +13,7 @@ using Color = std::array<float, 4>;  // RGBA in [0, 1], as glColor4f takes it
 using Vec3 = std::array<float, 3>;
 
 struct Param {
-  enum class Type { Bool, Int, Float, Choice, Color, Vec3 };
+  enum class Type { Bool, Int, Float, Choice, Color, Vec3, Text };
   std::string key;
   std::string help;
   Type type = Type::Float;
@@ -42,6 +42,7 @@ public:
   Param& color(const std::string& key, Color& v, const std::string& help);
   Param& vec3(const std::string& key, Vec3& v, float lo, float hi, const std::string& help);
   Param& vec4(const std::string& key, Color& v, float lo, float hi, const std::string& help);
+  Param& text(const std::string& key, std::string& v, const std::string& help);
 
   Param* find(const std::string& key);
   std::vector<Param>& all() { return params_; }

@@ -7,6 +7,7 @@
 #pragma once
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,13 @@ struct SceneKey {
   double step = 1;    // for Int / Float parameters
 };
 
+// Thrown by a scene for bad input it can only see when it loads (a texture file that is
+// missing, unreadable, or of a size GL cannot take): one line, exit status `code` (2 or 3).
+struct InputError : std::runtime_error {
+  InputError(const std::string& what, int code = 2) : std::runtime_error(what), exitCode(code) {}
+  int exitCode;
+};
+
 class Scene {
 public:
   virtual ~Scene() = default;
@@ -51,6 +59,9 @@ public:
   virtual void declare(ParamList&) {}
   // Scene-specific keys (window mode).
   virtual std::vector<SceneKey> keys() const { return {}; }
+  // Read files and check inputs, before any GL context exists (so a bad file is reported in
+  // one line, before anything else): throw InputError. Called once, after --set.
+  virtual void prepare() {}
   // Create GL objects. An OpenGL 3.3 core context is current; shaders are loaded here.
   virtual void init() {}
   // Advance animation to frame.time (fixed step: the same time always gives the same frame).

@@ -80,6 +80,9 @@ bool paramWidget(Param& p) {
     case Param::Type::Color: return ImGui::ColorEdit4(k, static_cast<Color*>(p.ptr)->data());
     case Param::Type::Vec3:
       return ImGui::SliderFloat3(k, static_cast<Vec3*>(p.ptr)->data(), float(p.lo), float(p.hi));
+    case Param::Type::Text:
+      ImGui::Text("%s: %s", k, static_cast<std::string*>(p.ptr)->c_str());
+      return false;
   }
   return false;
 }
@@ -133,7 +136,10 @@ int runWindow(RunConfig& cfg, Window& window) {
   auto startScene = [&](size_t i) {
     current = i;
     SceneSlot& s = cfg.scenes[current];
-    if (!s.scene) instantiate(s, cfg);
+    if (!s.scene) {
+      instantiate(s, cfg);
+      s.scene->prepare();
+    }
     fb = std::make_unique<Framebuffer>(s.width, s.height);
     legacyCtx.reset();
     s.scene->init();

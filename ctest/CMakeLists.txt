@@ -17,6 +17,8 @@ add_test(NAME exercises.primitives COMMAND Python3::Interpreter "${T}/test_exerc
 set_tests_properties(exercises.primitives PROPERTIES LABELS "exercises;primitives")
 add_test(NAME exercises.lighting COMMAND Python3::Interpreter "${T}/test_exercises_lighting.py" $<TARGET_FILE:lighting>)
 set_tests_properties(exercises.lighting PROPERTIES LABELS "exercises;lighting")
+add_test(NAME exercises.textures COMMAND Python3::Interpreter "${T}/test_exercises_textures.py" $<TARGET_FILE:textures>)
+set_tests_properties(exercises.textures PROPERTIES LABELS "exercises;textures")
 
 # Bad input: one line naming the value and what is allowed, exit 2 (3 for runtime failures),
 # and no file written.
@@ -50,6 +52,11 @@ lab_bad_input(legacy_without_twin 2 ${P} --legacy --scene nosuch)
 lab_bad_input(labgrade_missing_args 2 $<TARGET_FILE:labgrade> compare only-one.png)
 lab_bad_input(labgrade_unreadable 3 $<TARGET_FILE:labgrade> compare "${LAB_REFERENCE_ROOT}/primitives/intro.png" missing.png)
 lab_bad_input(labgrade_batch_no_folder 2 $<TARGET_FILE:labgrade> batch --submissions nosuch --references nosuch --out out)
+# Texture files: missing, not an image, beyond GL_MAX_TEXTURE_SIZE (exit 2, one line, no PNG).
+file(WRITE "${W}/not-an-image.png" "hello\n")
+lab_bad_input(texture_missing 2 $<TARGET_FILE:textures> --headless --scene texture2d --set image=/no/such/file.png --screenshot out.png)
+lab_bad_input(texture_not_an_image 2 $<TARGET_FILE:textures> --headless --scene texture2d --set image=${W}/not-an-image.png --screenshot out.png)
+lab_bad_input(texture_missing_legacy 2 $<TARGET_FILE:textures> --legacy --scene texture2d --set image=/no/such/file.png --screenshot out.png)
 # A shader that does not compile: exit 3, naming the file and line.
 file(MAKE_DIRECTORY "${W}/broken-shaders/common")
 file(WRITE "${W}/broken-shaders/common/prim.vert" "#version 330 core\nvoid main() { gl_Position = vec4(undefined_thing); }\n")
@@ -120,6 +127,13 @@ lab_mistake(lighting emission emission=1,0.8,0.5)
 lab_mistake(lighting coloured_lights count=2)           # a light missing
 lab_mistake(lighting gouraud_phong shininess=40)
 lab_mistake(lighting shadows light=-2.5,5.5,2)          # the shadow's light moved
+lab_mistake(textures texture1d filter=GL_LINEAR)        # a wrong texture filter
+lab_mistake(textures wrap filter=GL_NEAREST)
+lab_mistake(textures subimage xoffset=6)                # the sub-image two texels off
+lab_mistake(textures subimage yoffset=8)                # measured from the top instead of the bottom
+lab_mistake(textures sphere angle=40)                   # the sphere turned 10 degrees
+lab_mistake(textures affine point=10.5,11,0)
+lab_mistake(textures texture1d texels=16)
 
 # GLU's own output, captured without a context (see ctest/glu/test_glu_quadrics.cpp).
 add_executable(glu_quadric_tests glu/test_glu_quadrics.cpp)
@@ -150,3 +164,8 @@ lab_twin(lighting materials material.specular=1,1,1 material.shininess=12 model.
 lab_twin(lighting defaults material.ambient=0.5,0.2,0.1 material.diffuse=0.1,0.3,0.9 material.emission=0.1,0.1,0 model.ambient=0.5,0.5,0.5)
 lab_twin(lighting two_sided model.two_side=false model.local_viewer=true)
 lab_twin(lighting coloured_lights count=8)
+
+add_executable(texture_tests unit/test_textures.cpp)
+target_link_libraries(texture_tests PRIVATE lab::texture GTest::gtest_main)
+target_compile_definitions(texture_tests PRIVATE LAB_REFERENCE_DIR="${LAB_REFERENCE_ROOT}")
+gtest_discover_tests(texture_tests PROPERTIES LABELS "unit;textures")

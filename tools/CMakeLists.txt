@@ -1,3 +1,11 @@
 add_executable(labgrade labgrade.cpp grade_batch.cpp)
 target_link_libraries(labgrade PRIVATE lab::compare CLI11::CLI11)
 target_compile_options(labgrade PRIVATE -Wall -Wextra)
+
+# The small images the textures chapter reads with OpenImageIO, made at build time.
+add_executable(make-textures make_textures.cpp)
+target_link_libraries(make-textures PRIVATE lab::texture)
+add_custom_command(OUTPUT "${CMAKE_BINARY_DIR}/textures/bricks.png" "${CMAKE_BINARY_DIR}/textures/earth-grid.png"
+  COMMAND make-textures "${CMAKE_BINARY_DIR}/textures"
+  DEPENDS make-textures COMMENT "Making the texture images")
+add_custom_target(texture_images DEPENDS "${CMAKE_BINARY_DIR}/textures/bricks.png")

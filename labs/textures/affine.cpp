@@ -1,0 +1,63 @@
+// affine — course 7.3.3 and exercise 7.4.2: three points fix the map from modelling to texture
+// coordinates.
+//
+// Concept: three non-collinear model points a, b, c with texture coordinates A, B, C determine
+// one affine map (s, t) = M (x, y, 1), so every other point of the primitive gets its texture
+// coordinates from it. Exercise 7.4.2: (8, 7) -> (0.2, 0.4), (6, 11) -> (0.6, 0.8),
+// (13, 13) -> (0.2, 0.2); the point (10, 11) lands at (0.3, 0.4). The triangle is drawn with a
+// grid texture whose lines are at s, t = 0.1, 0.2, ...; the marked point sits on s = 0.3, t = 0.4.
+// Controls: the panel's point.
+#include "common/texture.hpp"
+#include "labs/textures/setup.hpp"
+
+namespace textures {
+
+class Affine : public TexScene {
+public:
+  void declare(lab::ParamList& l) override { l.vec3("point", point_, 0, 20, "the model point (x, y; z unused)"); }
+  Setup build(const lab::Frame&) const override {
+    Setup s;
+    Texture grid;
+    // 100 x 100 texels, a line every 10 texels (s, t multiples of 0.1), 0.3 and 0.4 in red.
+    grid.image = Texels::filled(100, 100, {235, 235, 235, 255});
+    for (int y = 0; y < 100; ++y)
+      for (int x = 0; x < 100; ++x) {
+        uint8_t* p = grid.image.at(x, y);
+        if (x == 30 || y == 40) { p[0] = 220; p[1] = 40; p[2] = 40; }
+        else if (x % 10 == 0 || y % 10 == 0) { p[0] = 90; p[1] = 110; p[2] = 160; }
+      }
+    grid.magFilter = grid.minFilter = lab::tex::Nearest;
+    s.textures.push_back(grid);
+    // The triangle as a degenerate quad (c repeated): GL_QUADS (a, b, c, c) draws it.
+    const glm::vec2 a = toScreen({8, 7}), b = toScreen({6, 11}), c = toScreen({13, 13});
+    Quad q;
+    q.corners[0] = a; q.corners[1] = c; q.corners[2] = b; q.corners[3] = b;
+    q.texcoords[0] = {0.2f, 0.4f}; q.texcoords[1] = {0.2f, 0.2f}; q.texcoords[2] = {0.6f, 0.8f}; q.texcoords[3] = {0.6f, 0.8f};
+    q.texture = 0;
+    s.quads.push_back(q);
+    return s;
+  }
+  void labels(const Setup& s, lab::Frame& f) const override {
+    const glm::dvec2 model[3] = {{8, 7}, {6, 11}, {13, 13}}, tex[3] = {{0.2, 0.4}, {0.6, 0.8}, {0.2, 0.2}};
+    lab::tex::Affine2 m;
+    lab::tex::affineFromPoints(model, tex, m);
+    const glm::dvec2 st = m({point_[0], point_[1]});
+    char b[160];
+    std::snprintf(b, sizeof b, "(%g, %g) -> (s, t) = (%.4g, %.4g)", double(point_[0]), double(point_[1]), st.x, st.y);
+    label(s, f, 20, 575, "exercise 7.4.2: (8,7) -> (0.2,0.4), (6,11) -> (0.6,0.8), (13,13) -> (0.2,0.2)");
+    label(s, f, 20, 557, b);
+    const glm::vec2 p = toScreen({point_[0], point_[1]});
+    label(s, f, p.x - 3, p.y - 4, "+", {0, 0, 0, 1});
+    label(s, f, p.x + 8, p.y - 4, "(10, 11)", {0, 0, 0, 1});
+    label(s, f, 20, 40, "red lines: s = 0.3 and t = 0.4 in the texture; the point sits where they cross");
+  }
+
+private:
+  // Model units to the view: x in [4, 15], y in [5, 15], 50 pixels per unit.
+  static glm::vec2 toScreen(glm::vec2 m) { return {150 + (m.x - 4) * 50, 40 + (m.y - 5) * 48}; }
+  lab::Vec3 point_{10, 11, 0};
+};
+
+LAB_SCENE(Affine, "affine", "7.3.3", "Three points fix the affine map to texture coordinates (exercise 7.4.2)", 800, 600);
+
+}  // namespace textures

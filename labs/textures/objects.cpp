@@ -1,0 +1,46 @@
+// objects — course 7.3.1: texture objects.
+//
+// Concept: glGenTextures(n, names) reserves n names; the first glBindTexture of a name creates
+// its object, which then holds its own texels and rules; glBindTexture later only makes it the
+// active one. Four objects, each with its own texture; the second is deleted with
+// glDeleteTextures and glGenTextures hands out a name again, for a new fourth texture.
+// Here the pictures show what each object holds; the labels, what the GL calls mean.
+// Controls: none of its own.
+#include "labs/textures/setup.hpp"
+
+namespace textures {
+
+class Objects : public TexScene {
+public:
+  Setup build(const lab::Frame&) const override {
+    Setup s;
+    Texture a, b, c, d;
+    a.image = lab::tex::checker(32, 32, 4, {230, 80, 60, 255}, {250, 220, 200, 255});
+    b.image = lab::tex::checker(32, 32, 2, {60, 160, 80, 255}, {210, 240, 210, 255});
+    c.image = lab::tex::numberedGrid(8, 8);
+    c.magFilter = c.minFilter = lab::tex::Nearest;
+    d.image = lab::tex::checker(32, 32, 8, {60, 90, 200, 255}, {210, 220, 250, 255});
+    s.textures = {a, b, c, d};
+    // Object 2 was deleted: its quad shows the object created in its place (the fourth texture).
+    s.quads.push_back(rect(40, 250, 210, 420, 0, 0, 1, 1, 0));
+    s.quads.push_back(rect(230, 250, 400, 420, 0, 0, 1, 1, 3));
+    s.quads.push_back(rect(420, 250, 590, 420, 0, 0, 1, 1, 2));
+    s.quads.push_back(rect(610, 250, 780, 420, 0, 0, 2, 2, 1));
+    return s;
+  }
+  void labels(const Setup& s, lab::Frame& f) const override {
+    label(s, f, 40, 560, "GLuint names[3]; glGenTextures(3, names);  glBindTexture(GL_TEXTURE_2D, names[i]); glTexImage2D(...)");
+    label(s, f, 40, 540, "glDeleteTextures(1, &names[1]);  glGenTextures(1, &names[1]): the freed name may come back");
+    label(s, f, 40, 225, "names[0]: red 4x4");
+    label(s, f, 230, 225, "names[1] again: blue");
+    label(s, f, 420, 225, "names[2]: 8x8 texels");
+    label(s, f, 610, 225, "a 4th object:");
+    label(s, f, 610, 209, "green, s, t to 2");
+    label(s, f, 40, 150, "Each object keeps its own texels, wrap and filter rules; binding switches between them");
+    label(s, f, 40, 132, "without uploading anything again (7.3.1).");
+  }
+};
+
+LAB_SCENE(Objects, "objects", "7.3.1", "Texture objects: generated, bound, filled, one deleted and its name reused", 800, 600);
+
+}  // namespace textures

@@ -1,0 +1,40 @@
+// sphere — course 7.3: a texture on a lit GLU sphere.
+//
+// Concept: gluQuadricTexture(q, GL_TRUE) makes gluSphere give every vertex (s, t): s goes once
+// around (1 - slice / slices), t from the south pole (0) to the north (1). GL_MODULATE
+// multiplies the texel by the lit colour (formula 5.1, GL_LIGHT0 at its defaults): the
+// texture is shaded like the surface.
+// Controls: the panel's angle.
+#include "labs/textures/setup.hpp"
+
+namespace textures {
+
+class Sphere : public TexScene {
+public:
+  void declare(lab::ParamList& l) override { l.add("angle", angle_, -180, 180, "rotation about the vertical axis (degrees)"); }
+  Setup build(const lab::Frame&) const override {
+    Setup s;
+    Texture t;
+    t.image = lab::tex::checker(128, 64, 8, {240, 200, 60, 255}, {30, 110, 60, 255});
+    // A red band along t = 0.5 (the equator) and a blue one at s = 0 (the seam).
+    for (int x = 0; x < 128; ++x)
+      for (int y = 30; y < 34; ++y) { uint8_t* p = t.image.at(x, y); p[0] = 220; p[1] = 40; p[2] = 40; }
+    for (int y = 0; y < 64; ++y)
+      for (int x = 0; x < 3; ++x) { uint8_t* p = t.image.at(x, y); p[0] = 40; p[1] = 60; p[2] = 220; }
+    s.textures.push_back(t);
+    s.sphere = true;
+    s.sphereAngle = angle_;
+    return s;
+  }
+  void labels(const Setup& s, lab::Frame& f) const override {
+    label(s, f, 20, 575, "gluSphere with gluQuadricTexture(GL_TRUE), lit, GL_MODULATE");
+    label(s, f, 20, 557, "red band: t = 0.5 (the equator); blue line: s = 0 (the seam)");
+  }
+
+private:
+  float angle_ = 30;
+};
+
+LAB_SCENE(Sphere, "sphere", "7.3", "A texture on a lit GLU sphere: GLU's texture coordinates, GL_MODULATE", 800, 600);
+
+}  // namespace textures

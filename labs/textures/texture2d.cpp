@@ -1,0 +1,52 @@
+// texture2d — course 7.3: 2D textures on quads, from code and from an image file.
+//
+// Concept: a 2D texture is a rectangle of texels addressed by (s, t) in [0, 1] x [0, 1]; the
+// four glTexCoord2f / glVertex pairs of a quad pin its corners. Left: a checkerboard made in
+// code. Right: an image file read with OpenImageIO (`image`, default the project's own
+// bricks.png, made at build time); t = 0 is the image's bottom row, as in glTexImage2D.
+// Controls: the panel's image path.
+#include "labs/textures/setup.hpp"
+
+namespace textures {
+
+class Texture2D : public TexScene {
+public:
+  void declare(lab::ParamList& l) override {
+    l.text("image", image_, "an image file for the right quad (PNG, JPEG, ...); default: textures/bricks.png");
+  }
+  void prepare() override {
+    // Read once, before any GL context: a missing or unusable file is one line, exit 2.
+    const std::string path = image_.empty() ? textureDir() + "/bricks.png" : image_;
+    std::string err = lab::tex::load(path, file_, 4096);
+    if (!err.empty()) throw lab::InputError(err);
+  }
+  Setup build(const lab::Frame&) const override {
+    Setup s;
+    Texture checker;
+    checker.image = lab::tex::checker(64, 64, 8, {235, 235, 235, 255}, {40, 90, 170, 255});
+    s.textures.push_back(checker);
+    Texture file;
+    file.image = file_;
+    s.textures.push_back(file);
+    s.quads.push_back(rect(40, 120, 380, 460, 0, 0, 1, 1, 0));
+    s.quads.push_back(rect(420, 120, 760, 460, 0, 0, 1, 1, 1));
+    return s;
+  }
+  void labels(const Setup& s, lab::Frame& f) const override {
+    label(s, f, 40, 560, "glTexImage2D: (s, t) in [0, 1] x [0, 1]; glTexCoord2f before each glVertex");
+    label(s, f, 40, 95, "a checkerboard made in code (64 x 64)");
+    char b[200];
+    std::snprintf(b, sizeof b, "an image file (%d x %d): %s", file_.width, file_.height, image_.empty() ? "bricks.png" : image_.c_str());
+    label(s, f, 420, 95, b);
+    label(s, f, 28, 112, "(0,0)", {0.8f, 0.8f, 0.8f, 1});
+    label(s, f, 366, 466, "(1,1)", {0.8f, 0.8f, 0.8f, 1});
+  }
+
+private:
+  std::string image_;
+  Texels file_;
+};
+
+LAB_SCENE(Texture2D, "texture2d", "7.3", "2D textures on quads: a checkerboard from code, an image file read with OpenImageIO", 800, 600);
+
+}  // namespace textures

@@ -1,0 +1,53 @@
+// wrap — course 7.3.2: what lies outside [0, 1]: GL_TEXTURE_WRAP_S and _T.
+//
+// Concept: each quad maps s, t from -0.5 to 1.5 over a 4 x 4 texel texture. GL_REPEAT uses the
+// fractional part; GL_MIRRORED_REPEAT mirrors every other copy; GL_CLAMP_TO_EDGE stretches the
+// edge texels; GL_CLAMP_TO_BORDER shows the border colour (magenta) beyond the texture; the
+// course's GL_CLAMP clamps (s, t) to [0, 1], so beyond it linear filtering blends the edge texel
+// half with the border. The core profile has no GL_CLAMP: shaders/textures/tex.frag clamps the
+// coordinate itself and samples with GL_CLAMP_TO_BORDER (linear) or _TO_EDGE (nearest).
+// Controls: F nearest / linear.
+#include "labs/textures/setup.hpp"
+
+namespace textures {
+
+class Wrap : public TexScene {
+public:
+  void declare(lab::ParamList& l) override {
+    l.choice("filter", filter_, {{"GL_NEAREST", lab::tex::Nearest}, {"GL_LINEAR", lab::tex::Linear}}, "mag and min filter");
+  }
+  std::vector<lab::SceneKey> keys() const override { return {{'F', "filter", "nearest / linear"}}; }
+  Setup build(const lab::Frame&) const override {
+    Setup s;
+    const int modes[5] = {lab::tex::Repeat, lab::tex::MirroredRepeat, lab::tex::ClampToEdge, lab::tex::ClampToBorder, lab::tex::Clamp};
+    for (int i = 0; i < 5; ++i) {
+      Texture t;
+      t.image = lab::tex::numberedGrid(4, 4);
+      t.wrapS = t.wrapT = modes[i];
+      t.magFilter = t.minFilter = filter_;
+      t.border = {1, 0, 1, 1};
+      s.textures.push_back(t);
+      const float x = 20.0f + 156.0f * float(i);
+      s.quads.push_back(rect(x, 200, x + 140, 340, -0.5f, -0.5f, 1.5f, 1.5f, i));
+    }
+    return s;
+  }
+  void labels(const Setup& s, lab::Frame& f) const override {
+    label(s, f, 20, 560, "s, t from -0.5 to 1.5 over 4 x 4 texels; border colour magenta");
+    const char* names[5] = {"GL_REPEAT", "GL_MIRRORED_", "GL_CLAMP_TO_", "GL_CLAMP_TO_", "GL_CLAMP"};
+    const char* names2[5] = {"", "REPEAT", "EDGE", "BORDER", "(core: see below)"};
+    for (int i = 0; i < 5; ++i) {
+      label(s, f, 20.0f + 156.0f * float(i), 370, names[i]);
+      label(s, f, 20.0f + 156.0f * float(i), 354, names2[i]);
+    }
+    label(s, f, 20, 150, "GL_CLAMP left the core profile: the shader clamps (s, t) to [0, 1] and samples");
+    label(s, f, 20, 132, "with GL_CLAMP_TO_BORDER (linear: half border at the edge) or _TO_EDGE (nearest).");
+  }
+
+private:
+  int filter_ = lab::tex::Linear;
+};
+
+LAB_SCENE(Wrap, "wrap", "7.3.2", "Wrap rules: repeat, mirrored repeat, clamp to edge, clamp to border, and GL_CLAMP", 800, 600);
+
+}  // namespace textures
