@@ -2,9 +2,9 @@
 //
 // Concept: glGenTextures(n, names) reserves n names; the first glBindTexture of a name creates
 // its object, which then holds its own texels and rules; glBindTexture later only makes it the
-// active one. Four objects, each with its own texture; the second is deleted with
-// glDeleteTextures and glGenTextures hands out a name again, for a new fourth texture.
-// Here the pictures show what each object holds; the labels, what the GL calls mean.
+// active one. Three objects are made (red, green, a texel grid); the green one is deleted with
+// glDeleteTextures, and glGenTextures hands out a name again for a new, blue texture. Both
+// renderers really do this (Setup::deleteIndex / replacementIndex); the green one is gone.
 // Controls: none of its own.
 #include "labs/textures/setup.hpp"
 
@@ -21,21 +21,24 @@ public:
     c.magFilter = c.minFilter = lab::tex::Nearest;
     d.image = lab::tex::checker(32, 32, 8, {60, 90, 200, 255}, {210, 220, 250, 255});
     s.textures = {a, b, c, d};
-    // Object 2 was deleted: its quad shows the object created in its place (the fourth texture).
+    // names[0..2] hold a, b, c; names[1] (b, green) is deleted, and a new object (d, blue) gets a
+    // name from glGenTextures: no quad can show b any more.
+    s.deleteIndex = 1;
+    s.replacementIndex = 3;
     s.quads.push_back(rect(40, 250, 210, 420, 0, 0, 1, 1, 0));
     s.quads.push_back(rect(230, 250, 400, 420, 0, 0, 1, 1, 3));
     s.quads.push_back(rect(420, 250, 590, 420, 0, 0, 1, 1, 2));
-    s.quads.push_back(rect(610, 250, 780, 420, 0, 0, 2, 2, 1));
+    s.quads.push_back(rect(610, 250, 780, 420, 0, 0, 2, 2, 0));  // names[0] bound again: nothing re-uploaded
     return s;
   }
   void labels(const Setup& s, lab::Frame& f) const override {
     label(s, f, 40, 560, "GLuint names[3]; glGenTextures(3, names);  glBindTexture(GL_TEXTURE_2D, names[i]); glTexImage2D(...)");
     label(s, f, 40, 540, "glDeleteTextures(1, &names[1]);  glGenTextures(1, &names[1]): the freed name may come back");
-    label(s, f, 40, 225, "names[0]: red 4x4");
-    label(s, f, 230, 225, "names[1] again: blue");
+    label(s, f, 40, 225, "names[0]: red");
+    label(s, f, 230, 225, "deleted green; new: blue");
     label(s, f, 420, 225, "names[2]: 8x8 texels");
-    label(s, f, 610, 225, "a 4th object:");
-    label(s, f, 610, 209, "green, s, t to 2");
+    label(s, f, 610, 225, "names[0] again,");
+    label(s, f, 610, 209, "s, t to 2: repeated");
     label(s, f, 40, 150, "Each object keeps its own texels, wrap and filter rules; binding switches between them");
     label(s, f, 40, 132, "without uploading anything again (7.3.1).");
   }

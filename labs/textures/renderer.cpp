@@ -54,8 +54,15 @@ GLuint makeTexture(const Texture& t) {
 void drawModern(ModernRenderer& r, const Setup& s, const lab::Frame& f) {
   glClearColor(s.background.r, s.background.g, s.background.b, 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  std::vector<GLuint> ids;
-  for (const Texture& t : s.textures) ids.push_back(makeTexture(t));
+  std::vector<GLuint> ids(s.textures.size(), 0);
+  for (size_t i = 0; i < s.textures.size(); ++i)
+    if (int(i) != s.replacementIndex) ids[i] = makeTexture(s.textures[i]);
+  if (s.deleteIndex >= 0) {
+    // glDeleteTextures frees the name; the next glGenTextures may hand it out again.
+    glDeleteTextures(1, &ids[size_t(s.deleteIndex)]);
+    ids[size_t(s.deleteIndex)] = 0;
+  }
+  if (s.replacementIndex >= 0) ids[size_t(s.replacementIndex)] = makeTexture(s.textures[size_t(s.replacementIndex)]);
   const lab::Program& p = r.program;
   p.use();
   p.set("uTexture1D", 0);

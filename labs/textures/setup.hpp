@@ -44,6 +44,9 @@ struct Setup {
   glm::vec3 background{0.12f, 0.12f, 0.14f};
   std::vector<Texture> textures;
   std::vector<Quad> quads;
+  // 7.3.1: after all textures are made, delete texture `deleteIndex`'s object and make texture
+  // `replacementIndex` only then, with glGenTextures handing out a name again (-1: none).
+  int deleteIndex = -1, replacementIndex = -1;
   // A lit, textured gluSphere (GLU's texture coordinates), GL_MODULATE with the lit colour.
   bool sphere = false;
   int sphereTexture = 0;
