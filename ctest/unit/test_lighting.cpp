@@ -110,17 +110,25 @@ std::unique_ptr<Scene> makeScene(const std::string& name, ParamList& params) {
 
 // Ray-casts every sphere of the scene at a grid of pixels well inside its outline and compares
 // the reference pixel with formula 5.1 at the hit point. Returns the largest difference seen.
-int probeSpheres(const std::string& scene, int minSlices, int& probes) {
+// A scene's Setup at its default parameters (800 x 600), and its committed reference image.
+struct Probed {
+  lighting::Setup setup;
+  Image reference;
+};
+Probed probed(const std::string& scene) {
   ParamList params;
   auto sc = makeScene(scene, params);
   EXPECT_TRUE(sc) << scene;
-  auto* lit = dynamic_cast<lighting::LitScene*>(sc.get());
   Frame f;
   f.width = 800;
   f.height = 600;
-  lighting::Setup s = lit->build(f);
-  Image img;
-  EXPECT_TRUE(readImage(std::string(LAB_REFERENCE_DIR) + "/lighting/" + scene + ".png", img).ok);
+  Probed p{dynamic_cast<lighting::LitScene*>(sc.get())->build(f), {}};
+  EXPECT_TRUE(readImage(std::string(LAB_REFERENCE_DIR) + "/lighting/" + scene + ".png", p.reference).ok) << scene;
+  return p;
+}
+
+int probeSpheres(const std::string& scene, int minSlices, int& probes) {
+  const auto [s, img] = probed(scene);
   const glm::mat4 view = lighting::viewMatrix(s.camera), proj = lighting::projectionMatrix(s.camera, 800.0f / 600.0f);
   const glm::mat4 invProj = glm::inverse(proj);
   const Lighting eye = lighting::eyeLighting(s);
@@ -164,15 +172,7 @@ namespace {
 // pixels where the sphere's own vertices (GLU-exact, common/quadric) land: there the picture
 // shows the vertex's colour, up to the colour change across a fraction of a pixel.
 int probeVertices(const std::string& scene, int& probes) {
-  ParamList params;
-  auto sc = makeScene(scene, params);
-  auto* lit = dynamic_cast<lighting::LitScene*>(sc.get());
-  Frame f;
-  f.width = 800;
-  f.height = 600;
-  lighting::Setup s = lit->build(f);
-  Image img;
-  EXPECT_TRUE(readImage(std::string(LAB_REFERENCE_DIR) + "/lighting/" + scene + ".png", img).ok);
+  const auto [s, img] = probed(scene);
   const glm::mat4 view = lighting::viewMatrix(s.camera), proj = lighting::projectionMatrix(s.camera, 800.0f / 600.0f);
   const Lighting eye = lighting::eyeLighting(s);
   int worst = 0;
