@@ -57,12 +57,23 @@ file(WRITE "${W}/not-an-image.png" "hello\n")
 lab_bad_input(texture_missing 2 $<TARGET_FILE:textures> --headless --scene texture2d --set image=/no/such/file.png --screenshot out.png)
 lab_bad_input(texture_not_an_image 2 $<TARGET_FILE:textures> --headless --scene texture2d --set image=${W}/not-an-image.png --screenshot out.png)
 lab_bad_input(texture_missing_legacy 2 $<TARGET_FILE:textures> --legacy --scene texture2d --set image=/no/such/file.png --screenshot out.png)
+find_program(LAB_OIIOTOOL oiiotool)
+if(LAB_OIIOTOOL)
+  add_test(NAME cli.make_oversized_texture COMMAND "${LAB_OIIOTOOL}" --create 5000x4 3 -o "${W}/oversized.png")
+  set_tests_properties(cli.make_oversized_texture PROPERTIES LABELS "cli" FIXTURES_SETUP oversized_texture)
+  lab_bad_input(texture_too_large 2 $<TARGET_FILE:textures> --headless --scene texture2d --set image=${W}/oversized.png --screenshot out.png)
+  set_tests_properties(cli.texture_too_large PROPERTIES FIXTURES_REQUIRED oversized_texture)
+endif()
 # A shader that does not compile: exit 3, naming the file and line.
 file(MAKE_DIRECTORY "${W}/broken-shaders/common")
 file(WRITE "${W}/broken-shaders/common/prim.vert" "#version 330 core\nvoid main() { gl_Position = vec4(undefined_thing); }\n")
 file(COPY "${CMAKE_SOURCE_DIR}/shaders/common/prim.frag" DESTINATION "${W}/broken-shaders/common")
 lab_bad_input(shader_compile_error 3 ${CMAKE_COMMAND} -E env LAB_SHADER_DIR=${W}/broken-shaders ${P} --headless --screenshot out.png)
 set_tests_properties(cli.shader_compile_error PROPERTIES PASS_REGULAR_EXPRESSION "prim.vert:2:")
+
+# The issue's own form: one scene, a real window under Xvfb, 30 frames, one PNG, equal to headless.
+add_test(NAME window.single_scene COMMAND sh -c "command -v xvfb-run >/dev/null || exit 77; rm -f '${W}/w.png' '${W}/h.png' && mkdir -p '${W}' && xvfb-run -a -s '-screen 0 1600x1200x24' '$<TARGET_FILE:lighting>' --scene spot --frames 30 --screenshot '${W}/w.png' && '$<TARGET_FILE:lighting>' --headless --scene spot --frames 30 --screenshot '${W}/h.png' && '$<TARGET_FILE:labgrade>' identical '${W}/h.png' '${W}/w.png'")
+set_tests_properties(window.single_scene PROPERTIES LABELS "image;lighting" SKIP_RETURN_CODE 77)
 
 # The help text lists the shared keys; --list-scenes prints one line per scene.
 add_test(NAME cli.help COMMAND ${P} --help)
