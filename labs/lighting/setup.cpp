@@ -79,7 +79,8 @@ void LitScene::declareCommon(lab::ParamList& l) {
 
 static glm::vec4 v4(const lab::Color& c) { return {c[0], c[1], c[2], c[3]}; }
 
-Setup LitScene::withOverrides(Setup s) const {
+Setup LitScene::adjust(Setup s) const {
+  s.perFragment = perFragment_;  // the legacy twin ignores it: fixed-function GL lights vertices
   // A property counts as set when it no longer holds GL's default (the parameter's own value
   // is the field; the scene object outlives any copy of its parameter list).
   const Light d0 = Light::defaults(0);
@@ -139,21 +140,6 @@ Setup LitScene::withOverrides(Setup s) const {
       if (changed("material.shininess")) m->shininess = material_.shininess;
     }
   return s;
-}
-
-void LitScene::init() { renderer_ = makeModernRenderer(); }
-
-void LitScene::draw(lab::Frame& f) {
-  Setup s = withOverrides(build(f));
-  s.perFragment = perFragment_;
-  drawModern(*renderer_, s, f);
-  labels(s, f);
-}
-
-void LitScene::drawLegacy(lab::Frame& f) {
-  Setup s = withOverrides(build(f));
-  drawLegacySetup(s, f);  // the fixed-function pipeline lights per vertex only
-  labels(s, f);
 }
 
 }  // namespace lighting

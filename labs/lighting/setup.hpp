@@ -12,6 +12,7 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "common/described_scene.hpp"
 #include "common/lighting.hpp"
 #include "common/scene.hpp"
 
@@ -67,27 +68,27 @@ ModernRendererPtr makeModernRenderer();
 void drawModern(ModernRenderer&, const Setup&, const lab::Frame&);
 void drawLegacySetup(const Setup&, const lab::Frame&);
 
-// The base of every lighting scene: a scene builds its Setup from its parameters; the
-// framework draws it modern or legacy.
-class LitScene : public lab::Scene {
-public:
-  void init() override;
-  void draw(lab::Frame& f) override;
-  bool hasLegacy() const override { return true; }
-  void drawLegacy(lab::Frame& f) override;
-  virtual Setup build(const lab::Frame& f) const = 0;
-  virtual void labels(const Setup&, lab::Frame&) const {}
+// The lighting chapter's two pipelines, for lab::DescribedScene.
+struct Pipelines {
+  using Setup = lighting::Setup;
+  using RendererPtr = ModernRendererPtr;
+  static RendererPtr makeRenderer() { return makeModernRenderer(); }
+  static void drawModern(ModernRenderer& r, const Setup& s, const lab::Frame& f) { lighting::drawModern(r, s, f); }
+  static void drawLegacy(const Setup& s, const lab::Frame& f) { drawLegacySetup(s, f); }
+};
 
+// The base of every lighting scene: a scene builds its Setup from its parameters; the
+// framework draws it modern or legacy (the fixed-function pipeline lights per vertex only).
+class LitScene : public lab::DescribedScene<Pipelines> {
 protected:
   // The parameters every lighting scene has: per-fragment lighting, and every property of
   // light 0, the light model and the material (GL's defaults unless set). A property that is
   // set (--set or the panel) overrides what the scene chose, for light 0 and every object.
   void declareCommon(lab::ParamList& l);
   bool perFragment_ = false;
-  Setup withOverrides(Setup s) const;
+  Setup adjust(Setup s) const override;
 
 private:
-  ModernRendererPtr renderer_;
   // GL's defaults (light 0, the light model, the material), bound to the common parameters.
   Light light_ = Light::defaults(0);
   lab::Color lightAmbient_{0, 0, 0, 1}, lightDiffuse_{1, 1, 1, 1}, lightSpecular_{1, 1, 1, 1};
@@ -98,7 +99,6 @@ private:
   Material material_;
   lab::Color matAmbient_{0.2f, 0.2f, 0.2f, 1}, matDiffuse_{0.8f, 0.8f, 0.8f, 1}, matSpecular_{0, 0, 0, 1},
       matEmission_{0, 0, 0, 1};
-
 };
 
 // Where a world point lands in the frame, in label coordinates (pixels, origin bottom-left).

@@ -10,7 +10,7 @@
 
 #include <glm/glm.hpp>
 
-#include "common/scene.hpp"
+#include "common/described_scene.hpp"
 #include "common/texture.hpp"
 
 namespace textures {
@@ -63,18 +63,15 @@ ModernRendererPtr makeModernRenderer();
 void drawModern(ModernRenderer&, const Setup&, const lab::Frame&);
 void drawLegacySetup(const Setup&, const lab::Frame&);
 
-class TexScene : public lab::Scene {
-public:
-  void init() override { renderer_ = makeModernRenderer(); }
-  void draw(lab::Frame& f) override;
-  bool hasLegacy() const override { return true; }
-  void drawLegacy(lab::Frame& f) override;
-  virtual Setup build(const lab::Frame& f) const = 0;
-  virtual void labels(const Setup&, lab::Frame&) const {}
-
-private:
-  ModernRendererPtr renderer_;
+// The textures chapter's two pipelines, for lab::DescribedScene.
+struct Pipelines {
+  using Setup = textures::Setup;
+  using RendererPtr = ModernRendererPtr;
+  static RendererPtr makeRenderer() { return makeModernRenderer(); }
+  static void drawModern(ModernRenderer& r, const Setup& s, const lab::Frame& f) { textures::drawModern(r, s, f); }
+  static void drawLegacy(const Setup& s, const lab::Frame& f) { drawLegacySetup(s, f); }
 };
+using TexScene = lab::DescribedScene<Pipelines>;
 
 // An axis-aligned quad (x0, y0)-(x1, y1) with texture coordinates (s0, t0)-(s1, t1).
 Quad rect(float x0, float y0, float x1, float y1, float s0, float t0, float s1, float t1, int texture);
