@@ -33,15 +33,7 @@ public:
       o.front = o.back = material({0.95f, 0.85f, 0.7f});
       s.objects.push_back(o);
     }
-    Object m;
-    m.radius = 0.1f;
-    m.slices = 12;
-    m.stacks = 8;
-    m.model = glm::translate(glm::mat4(1), glm::vec3(L.position));
-    m.front = m.back = material({0, 0, 0});
-    m.front.ambient = m.back.ambient = {0, 0, 0, 1};
-    m.front.emission = m.back.emission = {1, 0.9f, 0.3f, 1};
-    s.objects.push_back(m);
+    s.objects.push_back(lampMarker(glm::vec3(L.position), 0.1f, 12, 8));
     return s;
   }
   void labels(const Setup& s, lab::Frame& f) const override {

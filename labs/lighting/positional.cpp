@@ -27,17 +27,7 @@ public:
       o.front = o.back = material({0.3f, 0.55f, 0.9f}, {0.5f, 0.5f, 0.5f}, 30);
       s.objects.push_back(o);
     }
-    if (positional_) {  // a marker at the light: emission only
-      Object m;
-      m.radius = 0.12f;
-      m.slices = 16;
-      m.stacks = 12;
-      m.model = glm::translate(glm::mat4(1), glm::vec3(light_[0], light_[1], light_[2]));
-      m.front = m.back = material({0, 0, 0});
-      m.front.ambient = m.back.ambient = {0, 0, 0, 1};
-      m.front.emission = m.back.emission = {1, 0.9f, 0.3f, 1};
-      s.objects.push_back(m);
-    }
+    if (positional_) s.objects.push_back(lampMarker({light_[0], light_[1], light_[2]}, 0.12f, 16, 12));
     return s;
   }
   void labels(const Setup& s, lab::Frame& f) const override {

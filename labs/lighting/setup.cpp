@@ -37,6 +37,18 @@ glm::vec2 toWindow(const Setup& s, const lab::Frame& f, const glm::vec3& world) 
   return {(c.x / c.w * 0.5f + 0.5f) * float(f.width), (c.y / c.w * 0.5f + 0.5f) * float(f.height)};
 }
 
+Object lampMarker(const glm::vec3& at, float radius, int slices, int stacks) {
+  Object m;
+  m.radius = radius;
+  m.slices = slices;
+  m.stacks = stacks;
+  m.model = glm::translate(glm::mat4(1), at);
+  m.front = m.back = material({0, 0, 0});
+  m.front.ambient = m.back.ambient = {0, 0, 0, 1};
+  m.front.emission = m.back.emission = {1, 0.9f, 0.3f, 1};
+  return m;
+}
+
 Material material(glm::vec3 diffuse, glm::vec3 specular, float shininess) {
   Material m;
   m.ambient = glm::vec4(diffuse * 0.25f, 1);

@@ -104,6 +104,9 @@ private:
 // Where a world point lands in the frame, in label coordinates (pixels, origin bottom-left).
 glm::vec2 toWindow(const Setup& s, const lab::Frame& f, const glm::vec3& world);
 
+// A small sphere that marks where a point light is: emission only, lit by nothing.
+Object lampMarker(const glm::vec3& at, float radius, int slices, int stacks);
+
 // Named materials for the scenes.
 Material material(glm::vec3 diffuse, glm::vec3 specular = glm::vec3(0), float shininess = 0);
 void label(lab::Frame& f, float x, float y, const std::string& text);  // white, design units 800x600
