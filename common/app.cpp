@@ -402,8 +402,6 @@ int runChapter(int argc, char** argv, const char* chapter, const char* title) {
       }
       std::error_code ec;
       if (cfg.screenshotDir && !fs::exists(dir, ec)) {
-        fs::path parent = dir.parent_path().parent_path().empty() ? fs::path(".") : dir.parent_path();
-        (void)parent;
         fs::create_directories(dir, ec);
         if (ec) throw UsageError("cannot create screenshot folder '" + dir.string() + "': " + ec.message());
       }

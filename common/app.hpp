@@ -56,6 +56,9 @@ std::string screenshotPathFor(const RunConfig& cfg, const SceneSlot& slot);
 
 int runWindow(RunConfig& cfg, Window& window);
 
+// Milliseconds on a steady clock, for frame times.
+double nowMs();
+
 struct FrameStats {
   std::vector<double> ms;
   double initMs = 0, readMs = 0, pngMs = 0;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -55,6 +56,13 @@ std::string CompareOptions::load(const std::string& path) {
              "max_cluster, max_mean_shift, warn_mean_shift)";
   }
   return "";
+}
+
+std::string CompareOptions::fileFor(const std::string& referencePng) {
+  std::filesystem::path p(referencePng);
+  p.replace_extension(".tolerance");
+  std::error_code ec;
+  return std::filesystem::exists(p, ec) ? p.string() : "";
 }
 
 Json CompareOptions::toJson() const {

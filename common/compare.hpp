@@ -30,6 +30,8 @@ struct CompareOptions {
   double warnMeanShift = 0.75;
   // Reads "key = value" lines (# comments) from a file beside the reference; "" or the error.
   std::string load(const std::string& path);
+  // The per-scene override file beside a reference (<scene>.tolerance), or "" when there is none.
+  static std::string fileFor(const std::string& referencePng);
   Json toJson() const;
 };
 

@@ -18,12 +18,6 @@ Json& Json::operator[](const std::string& key) {
   return o_.back().second;
 }
 
-const Json* Json::find(const std::string& key) const {
-  for (const auto& m : o_)
-    if (m.first == key) return &m.second;
-  return nullptr;
-}
-
 std::string jsonEscape(const std::string& s) {
   std::string out = "\"";
   for (unsigned char c : s) {

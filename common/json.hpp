@@ -40,12 +40,6 @@ public:
   Json& operator[](const std::string& key);
 
   Kind kind() const { return kind_; }
-  const std::vector<Json>& items() const { return a_; }
-  const std::vector<std::pair<std::string, Json>>& members() const { return o_; }
-  const Json* find(const std::string& key) const;
-  double number() const { return n_; }
-  bool boolean() const { return b_; }
-  const std::string& string() const { return s_; }
 
   // indent < 0: one line.
   std::string dump(int indent = -1) const;

@@ -89,7 +89,7 @@ std::string Param::rangeText() const {
       for (const auto& c : choices) s += (s.empty() ? "" : "|") + c.first;
       return s;
     }
-    case Type::Color: return lo == 0 && hi == 0 ? "R,G,B[,A] each 0..1" : "X,Y,Z,W each " + fmt(lo) + ".." + fmt(hi);
+    case Type::Color: return "R,G,B[,A] each 0..1";
     case Type::Vec3: return "X,Y,Z each " + fmt(lo) + ".." + fmt(hi);
     case Type::Text: return "text";
   }
@@ -151,8 +151,7 @@ std::string Param::assign(const std::string& text) {
       size_t most = type == Type::Color ? 4 : 3;
       if (parts.size() < need || parts.size() > most) return bad;
       double v[4] = {0, 0, 0, 1};
-      const bool unitColor = type == Type::Color && lo == 0 && hi == 0;
-      double lo_ = unitColor ? 0.0 : lo, hi_ = unitColor ? 1.0 : hi;
+      double lo_ = type == Type::Color ? 0.0 : lo, hi_ = type == Type::Color ? 1.0 : hi;
       for (size_t i = 0; i < parts.size(); ++i)
         if (!parseDouble(parts[i], v[i]) || v[i] < lo_ || v[i] > hi_) return bad;
       if (type == Type::Color) {
@@ -204,11 +203,6 @@ Param& ParamList::color(const std::string& key, Color& v, const std::string& hel
 }
 Param& ParamList::vec3(const std::string& key, Vec3& v, float lo, float hi, const std::string& help) {
   Param p; p.key = key; p.help = help; p.type = Param::Type::Vec3; p.ptr = &v; p.lo = lo; p.hi = hi;
-  return push(std::move(p));
-}
-
-Param& ParamList::vec4(const std::string& key, Color& v, float lo, float hi, const std::string& help) {
-  Param p; p.key = key; p.help = help; p.type = Param::Type::Color; p.ptr = &v; p.lo = lo; p.hi = hi;
   return push(std::move(p));
 }
 

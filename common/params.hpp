@@ -41,7 +41,6 @@ public:
                 const std::string& help);
   Param& color(const std::string& key, Color& v, const std::string& help);
   Param& vec3(const std::string& key, Vec3& v, float lo, float hi, const std::string& help);
-  Param& vec4(const std::string& key, Color& v, float lo, float hi, const std::string& help);
   Param& text(const std::string& key, std::string& v, const std::string& help);
 
   Param* find(const std::string& key);

@@ -7,29 +7,6 @@
 
 namespace lab::tex {
 
-const char* wrapName(int m) {
-  switch (m) {
-    case Repeat: return "GL_REPEAT";
-    case Clamp: return "GL_CLAMP";
-    case ClampToEdge: return "GL_CLAMP_TO_EDGE";
-    case ClampToBorder: return "GL_CLAMP_TO_BORDER";
-    case MirroredRepeat: return "GL_MIRRORED_REPEAT";
-  }
-  return "?";
-}
-
-const char* filterName(int m) {
-  switch (m) {
-    case Nearest: return "GL_NEAREST";
-    case Linear: return "GL_LINEAR";
-    case NearestMipmapNearest: return "GL_NEAREST_MIPMAP_NEAREST";
-    case LinearMipmapNearest: return "GL_LINEAR_MIPMAP_NEAREST";
-    case NearestMipmapLinear: return "GL_NEAREST_MIPMAP_LINEAR";
-    case LinearMipmapLinear: return "GL_LINEAR_MIPMAP_LINEAR";
-  }
-  return "?";
-}
-
 Texels Texels::filled(int w, int h, glm::u8vec4 c) {
   Texels t;
   t.width = w;

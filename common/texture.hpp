@@ -16,8 +16,6 @@ enum : int {
   Nearest = 0x2600, Linear = 0x2601, NearestMipmapNearest = 0x2700, LinearMipmapNearest = 0x2701,
   NearestMipmapLinear = 0x2702, LinearMipmapLinear = 0x2703,
 };
-const char* wrapName(int mode);
-const char* filterName(int mode);
 
 // RGBA8 texels, row 0 first: row 0 is the *bottom* row (t = 0), as glTexImage2D reads them.
 struct Texels {

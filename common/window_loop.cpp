@@ -17,8 +17,6 @@
 
 namespace lab {
 
-double nowMs();
-
 namespace {
 
 constexpr float kPanelWidth = 330;  // window units

@@ -133,10 +133,8 @@ int gradeBatch(const BatchOptions& opt) {
       r.path = f.path().string();
       ReadResult rr = readImage(r.path, r.image);
       if (!rr.ok) throw std::runtime_error("reference '" + r.path + "' is unreadable: " + rr.error);
-      fs::path tol = f.path();
-      tol.replace_extension(".tolerance");
-      if (fs::exists(tol)) {
-        std::string e = r.options.load(tol.string());
+      if (const std::string tol = CompareOptions::fileFor(r.path); !tol.empty()) {
+        std::string e = r.options.load(tol);
         if (!e.empty()) throw std::runtime_error(e);
       }
       refs[ch.path().filename().string() + "/" + f.path().stem().string()] = std::move(r);

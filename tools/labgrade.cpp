@@ -31,18 +31,10 @@ int readOrFail(const std::string& path, Image& img, std::string& note) {
   return 0;
 }
 
-// The per-scene tolerance file beside a reference: <scene>.tolerance.
-std::string toleranceFor(const std::string& ref) {
-  fs::path p(ref);
-  p.replace_extension(".tolerance");
-  std::error_code ec;
-  return fs::exists(p, ec) ? p.string() : "";
-}
-
 int cmdCompare(const std::string& ref, const std::string& test, const std::string& diff, bool json,
                std::string tolerance) {
   CompareOptions opt;
-  if (tolerance.empty()) tolerance = toleranceFor(ref);
+  if (tolerance.empty()) tolerance = CompareOptions::fileFor(ref);
   if (!tolerance.empty()) {
     std::string e = opt.load(tolerance);
     if (!e.empty()) { std::cerr << "labgrade: error: " << e << "\n"; return 2; }

@@ -144,9 +144,7 @@ int main(int argc, char** argv) {
     Image ref;
     if (!readImage(file.string(), ref).ok) { std::fprintf(stderr, "cannot read %s\n", file.c_str()); return 2; }
     CompareOptions opt;
-    fs::path tol = file;
-    tol.replace_extension(".tolerance");
-    if (fs::exists(tol)) opt.load(tol.string());
+    if (const std::string tol = CompareOptions::fileFor(file.string()); !tol.empty()) opt.load(tol);
     const std::string name = file.parent_path().filename().string() + "/" + file.stem().string();
 
     auto expectPass = [&](const std::string& kind, const Image& test) {

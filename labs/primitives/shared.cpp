@@ -1,6 +1,7 @@
 // Data and labels shared by each modern scene and its legacy twin (GL-free).
 #include <cstdio>
 
+#include "common/assembly.hpp"
 #include "common/geometry.hpp"
 #include "labs/primitives/scenes.hpp"
 
@@ -135,25 +136,22 @@ void polygonsLabels(const PolygonsParams& p, lab::Frame& f) {
     for (size_t i = 0; i < v.size(); ++i)
       put(f, 1010, 520, float(v[i].x) + 4, float(v[i].y) + 4, std::to_string(i + 1), {0.2f, 0.2f, 0.2f, 1});
     const int n = int(v.size());
-    int prims = 0, tris = 0, unused = 0;
-    switch (panel.mode) {
-      case kTriangles: prims = tris = n / 3; unused = n % 3; break;
-      case kTriangleStrip: case kTriangleFan: prims = tris = n - 2; break;
-      case kQuads: prims = n / 4; tris = 2 * prims; unused = n % 4; break;
-      case kQuadStrip: prims = (n - 2) / 2; tris = 2 * prims; unused = n % 2; break;
-      case kPolygon: prims = 1; tris = n - 2; break;
-    }
-    char b[96];
-    std::snprintf(b, sizeof b, "%d vertices: %d %s%s", n, prims,
-                  panel.mode == kQuads || panel.mode == kQuadStrip ? "quads" : panel.mode == kPolygon ? "polygon" : "triangles",
-                  unused ? (", " + std::to_string(unused) + " unused").c_str() : "");
+    // The same assembly rules the renderer draws with (common/assembly).
+    const lab::AssemblyCount c = lab::countPrimitives(unsigned(panel.mode), n);
+    const bool quads = panel.mode == kQuads || panel.mode == kQuadStrip;
+    std::string b = std::to_string(n) + " vertices: " + std::to_string(c.polygons) +
+                    (quads ? " quads" : panel.mode == kPolygon ? " polygon" : " triangles");
+    if (c.unused) b += ", " + std::to_string(c.unused) + " unused";
     put(f, 1010, 520, float(panel.x) + 8, float(panel.y) + 212, b, {0.3f, 0.3f, 0.3f, 1});
   }
   // Exercise 2.4.16: 40 vertices between glBegin(GL_TRIANGLES) and glEnd().
   const auto& ex = kPolyPanels[7];
+  const lab::AssemblyCount forty = lab::countPrimitives(kTriangles, 40);
   put(f, 1010, 520, float(ex.x) + 8, float(ex.y) + 180, "40 vertices in GL_TRIANGLES:");
-  put(f, 1010, 520, float(ex.x) + 8, float(ex.y) + 160, "40 = 3 x 13 + 1");
-  put(f, 1010, 520, float(ex.x) + 8, float(ex.y) + 140, "-> 13 triangles, 1 vertex unused");
+  put(f, 1010, 520, float(ex.x) + 8, float(ex.y) + 160,
+      "40 = 3 x " + std::to_string(forty.triangles) + " + " + std::to_string(forty.unused));
+  put(f, 1010, 520, float(ex.x) + 8, float(ex.y) + 140,
+      "-> " + std::to_string(forty.triangles) + " triangles, " + std::to_string(forty.unused) + " vertex unused");
   put(f, 1010, 520, float(ex.x) + 8, float(ex.y) + 110, "polygon mode: " +
       std::string(p.mode == kModeFill ? "GL_FILL" : p.mode == kModeLine ? "GL_LINE" : "GL_POINT"));
   put(f, 1010, 520, float(ex.x) + 8, float(ex.y) + 90, "glShadeModel(GL_FLAT): one colour");

@@ -14,7 +14,7 @@ static GLuint makeTexture(const Texture& t) {
   const GLenum target = t.dim == 1 ? GL_TEXTURE_1D : GL_TEXTURE_2D;
   glBindTexture(target, id);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  auto levels = t.mipmaps ? lab::tex::mipmaps(t.image) : std::vector<Texels>{t.image};
+  const std::vector<Texels> levels = textures::levels(t);
   for (size_t l = 0; l < levels.size(); ++l) {
     const Texels& L = levels[l];
     if (t.dim == 1) glTexImage1D(target, GLint(l), GL_RGBA, L.width, 0, GL_RGBA, GL_UNSIGNED_BYTE, L.rgba.data());

@@ -4,6 +4,10 @@
 
 namespace textures {
 
+std::vector<Texels> levels(const Texture& t) {
+  return t.mipmaps ? lab::tex::mipmaps(t.image) : std::vector<Texels>{t.image};
+}
+
 Quad rect(float x0, float y0, float x1, float y1, float s0, float t0, float s1, float t1, int texture) {
   Quad q;
   q.corners[0] = {x0, y0}; q.corners[1] = {x1, y0}; q.corners[2] = {x1, y1}; q.corners[3] = {x0, y1};

@@ -53,6 +53,9 @@ struct Setup {
   float sphereAngle = 0;  // degrees about the vertical axis
 };
 
+// The texel levels both pipelines upload: level 0, and with mipmaps every halving down to 1 x 1.
+std::vector<Texels> levels(const Texture& t);
+
 // Drawn by renderer.cpp (core profile) and legacy.cpp (fixed function).
 struct ModernRenderer;
 struct ModernRendererDeleter {
