@@ -1,5 +1,8 @@
 // The modern renderer of a lighting Setup: GLU-exact quadric meshes (common/quadric), one lit
 // program (shaders/lighting/lit.*) implementing formula 5.1, and planar shadows.
+#include <map>
+#include <tuple>
+
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include "common/gpu.hpp"
@@ -10,7 +13,12 @@ namespace lighting {
 
 struct ModernRenderer {
   lab::Program program{"lighting/lit.vert", "lighting/lit.frag"};
-  lab::Mesh mesh{{{0, 3}, {1, 3}}};
+  // One mesh per distinct shape, built the first time it is drawn (not every frame): the key is
+  // what the geometry depends on. Parameters dragged in the panel add shapes; past 64 the cache
+  // starts over.
+  using Key = std::tuple<int, float, float, float, int, int>;
+  std::map<Key, lab::Mesh> meshes;
+  const lab::Mesh& mesh(const Object& o);
 };
 
 void ModernRendererDeleter::operator()(ModernRenderer* r) const { delete r; }
@@ -56,6 +64,19 @@ void setMaterial(const lab::Program& p, const char* name, const Material& m) {
 
 }  // namespace
 
+const lab::Mesh& ModernRenderer::mesh(const Object& o) {
+  const Key key{int(o.kind), o.radius, o.topRadius, o.height, o.slices, o.stacks};
+  auto it = meshes.find(key);
+  if (it != meshes.end()) return it->second;
+  if (meshes.size() >= 64) meshes.clear();
+  std::vector<float> data;
+  for (const auto& v : geometry(o))
+    data.insert(data.end(), {v.position.x, v.position.y, v.position.z, v.normal.x, v.normal.y, v.normal.z});
+  lab::Mesh m({{0, 3}, {1, 3}});
+  m.upload(data);
+  return meshes.emplace(key, std::move(m)).first->second;
+}
+
 void drawModern(ModernRenderer& r, const Setup& s, const lab::Frame& f) {
   glEnable(GL_DEPTH_TEST);
   glClearColor(s.background.r, s.background.g, s.background.b, 1);
@@ -87,14 +108,9 @@ void drawModern(ModernRenderer& r, const Setup& s, const lab::Frame& f) {
     p.set(n + ".quadraticAttenuation", L.quadraticAttenuation);
   }
   auto drawObject = [&](const Object& o, const glm::mat4& modelView) {
-    auto tris = geometry(o);
-    std::vector<float> data;
-    data.reserve(tris.size() * 6);
-    for (const auto& v : tris) data.insert(data.end(), {v.position.x, v.position.y, v.position.z, v.normal.x, v.normal.y, v.normal.z});
-    r.mesh.upload(data);
     p.set("uModelView", modelView);
     p.set("uNormalMatrix", glm::inverseTranspose(glm::mat3(modelView)));
-    r.mesh.draw(GL_TRIANGLES);
+    r.mesh(o).draw(GL_TRIANGLES);
   };
   // The ground first, then the shadows on it, then everything else (the same order as legacy.cpp).
   auto litPass = [&](bool ground) {

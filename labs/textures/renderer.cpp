@@ -1,6 +1,8 @@
 // The modern renderer of a texturing Setup: texture objects made with glTexImage1D/2D (every
 // mipmap level uploaded from common/texture's halve()), glTexSubImage2D, glTexParameter with
 // GL_CLAMP rebuilt in shaders/textures/tex.frag, and quads split as GL splits GL_QUADS.
+#include <cstdint>
+
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -11,8 +13,16 @@
 namespace textures {
 
 struct ModernRenderer {
+  ~ModernRenderer() {
+    if (!ids.empty()) glDeleteTextures(GLsizei(ids.size()), ids.data());
+  }
   lab::Program program{"textures/tex.vert", "textures/tex.frag"};
-  lab::Mesh mesh{{{0, 3}, {1, 2}, {2, 3}}};
+  lab::Mesh mesh{{{0, 3}, {1, 2}, {2, 3}}};    // the quads, a few vertices each frame
+  lab::Mesh sphere{{{0, 3}, {1, 2}, {2, 3}}};  // gluSphere's triangles, built once
+  // The texture objects of the last Setup drawn, and a fingerprint of what they hold: they are
+  // made again only when a parameter changed what the textures are, not every frame.
+  uint64_t texturesKey = 0;
+  std::vector<GLuint> ids;
 };
 
 void ModernRendererDeleter::operator()(ModernRenderer* r) const { delete r; }
@@ -20,7 +30,35 @@ ModernRendererPtr makeModernRenderer() { return ModernRendererPtr(new ModernRend
 
 namespace {
 
-// One texture object per Texture, made and deleted each frame (a scene is small).
+// FNV-1a over everything a Setup's texture objects depend on.
+uint64_t fingerprint(const Setup& s) {
+  uint64_t h = 1469598103934665603ull;
+  auto mix = [&](const void* data, size_t n) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
+  };
+  auto texels = [&](const Texels& t) {
+    mix(&t.width, sizeof t.width);
+    mix(&t.height, sizeof t.height);
+    mix(t.rgba.data(), t.rgba.size());
+  };
+  for (const Texture& t : s.textures) {
+    const int rules[6] = {t.dim, t.wrapS, t.wrapT, t.magFilter, t.minFilter, int(t.mipmaps)};
+    mix(rules, sizeof rules);
+    mix(&t.border[0], sizeof(float) * 4);
+    texels(t.image);
+    for (const SubImage& sub : t.subImages) {
+      mix(&sub.x, sizeof sub.x);
+      mix(&sub.y, sizeof sub.y);
+      texels(sub.texels);
+    }
+  }
+  const int order[3] = {int(s.textures.size()), s.deleteIndex, s.replacementIndex};
+  mix(order, sizeof order);
+  return h;
+}
+
+// One texture object per Texture.
 GLuint makeTexture(const Texture& t) {
   GLuint id = 0;
   glGenTextures(1, &id);
@@ -54,15 +92,21 @@ GLuint makeTexture(const Texture& t) {
 void drawModern(ModernRenderer& r, const Setup& s, const lab::Frame& f) {
   glClearColor(s.background.r, s.background.g, s.background.b, 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  std::vector<GLuint> ids(s.textures.size(), 0);
-  for (size_t i = 0; i < s.textures.size(); ++i)
-    if (int(i) != s.replacementIndex) ids[i] = makeTexture(s.textures[i]);
-  if (s.deleteIndex >= 0) {
-    // glDeleteTextures frees the name; the next glGenTextures may hand it out again.
-    glDeleteTextures(1, &ids[size_t(s.deleteIndex)]);
-    ids[size_t(s.deleteIndex)] = 0;
+  const uint64_t key = fingerprint(s);
+  if (key != r.texturesKey || r.ids.size() != s.textures.size()) {
+    if (!r.ids.empty()) glDeleteTextures(GLsizei(r.ids.size()), r.ids.data());
+    r.ids.assign(s.textures.size(), 0);
+    for (size_t i = 0; i < s.textures.size(); ++i)
+      if (int(i) != s.replacementIndex) r.ids[i] = makeTexture(s.textures[i]);
+    if (s.deleteIndex >= 0) {
+      // glDeleteTextures frees the name; the next glGenTextures may hand it out again.
+      glDeleteTextures(1, &r.ids[size_t(s.deleteIndex)]);
+      r.ids[size_t(s.deleteIndex)] = 0;
+    }
+    if (s.replacementIndex >= 0) r.ids[size_t(s.replacementIndex)] = makeTexture(s.textures[size_t(s.replacementIndex)]);
+    r.texturesKey = key;
   }
-  if (s.replacementIndex >= 0) ids[size_t(s.replacementIndex)] = makeTexture(s.textures[size_t(s.replacementIndex)]);
+  const std::vector<GLuint>& ids = r.ids;
   const lab::Program& p = r.program;
   p.use();
   p.set("uTexture1D", 0);
@@ -80,12 +124,14 @@ void drawModern(ModernRenderer& r, const Setup& s, const lab::Frame& f) {
     const glm::mat4 mv = glm::rotate(glm::rotate(glm::lookAt(glm::vec3(0, 0, 7), glm::vec3(0), glm::vec3(0, 1, 0)),
                                                  glm::radians(s.sphereAngle), glm::vec3(0, 1, 0)),
                                      glm::radians(-90.0f), glm::vec3(1, 0, 0));
-    lab::QuadricStyle style;
-    style.texture = true;  // gluQuadricTexture(q, GL_TRUE)
-    std::vector<float> data;
-    for (const auto& v : lab::triangles(lab::sphere(style, 2.0, 48, 32)))
-      data.insert(data.end(), {v.position.x, v.position.y, v.position.z, v.texcoord.x, v.texcoord.y, v.normal.x, v.normal.y, v.normal.z});
-    r.mesh.upload(data);
+    if (r.sphere.vertexCount() == 0) {
+      lab::QuadricStyle style;
+      style.texture = true;  // gluQuadricTexture(q, GL_TRUE)
+      std::vector<float> data;
+      for (const auto& v : lab::triangles(lab::sphere(style, 2.0, 48, 32)))
+        data.insert(data.end(), {v.position.x, v.position.y, v.position.z, v.texcoord.x, v.texcoord.y, v.normal.x, v.normal.y, v.normal.z});
+      r.sphere.upload(data);
+    }
     p.set("uProjection", proj);
     p.set("uModelView", mv);
     p.set("uNormalMatrix", glm::inverseTranspose(glm::mat3(mv)));
@@ -107,7 +153,7 @@ void drawModern(ModernRenderer& r, const Setup& s, const lab::Frame& f) {
     p.set("uMaterial.emission", glm::vec4(0, 0, 0, 1));
     p.set("uMaterial.shininess", 0.0f);
     bind(s.sphereTexture);
-    r.mesh.draw(GL_TRIANGLES);
+    r.sphere.draw(GL_TRIANGLES);
     glDisable(GL_DEPTH_TEST);
   }
   p.set("uLit", 0);
@@ -122,7 +168,6 @@ void drawModern(ModernRenderer& r, const Setup& s, const lab::Frame& f) {
     r.mesh.draw(GL_TRIANGLES);
   }
   glActiveTexture(GL_TEXTURE0);
-  glDeleteTextures(GLsizei(ids.size()), ids.data());
 }
 
 }  // namespace textures
