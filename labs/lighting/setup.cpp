@@ -87,39 +87,20 @@ void LitScene::declareCommon(lab::ParamList& l) {
   l.color("material.specular", matSpecular_, "GL_SPECULAR of every object");
   l.color("material.emission", matEmission_, "GL_EMISSION of every object");
   l.add("material.shininess", material_.shininess, 0, 128, "GL_SHININESS of every object");
+  // Keep copies of these parameters: they point at this scene's fields, so they tell what was
+  // set wherever the list itself moves.
+  for (const auto& p : l.all())
+    if (p.key.find('.') != std::string::npos) common_.push_back(p);
 }
 
 static glm::vec4 v4(const lab::Color& c) { return {c[0], c[1], c[2], c[3]}; }
 
 Setup LitScene::adjust(Setup s) const {
   s.perFragment = perFragment_;  // the legacy twin ignores it: fixed-function GL lights vertices
-  // A property counts as set when it no longer holds GL's default (the parameter's own value
-  // is the field; the scene object outlives any copy of its parameter list).
-  const Light d0 = Light::defaults(0);
-  const Material dm;
-  const LightModel dl;
-  auto eq = [](const lab::Color& c, const glm::vec4& v) { return c[0] == v.x && c[1] == v.y && c[2] == v.z && c[3] == v.w; };
-  auto changed = [&](const std::string& key) -> bool {
-    if (key == "light0.ambient") return !eq(lightAmbient_, d0.ambient);
-    if (key == "light0.diffuse") return !eq(lightDiffuse_, d0.diffuse);
-    if (key == "light0.specular") return !eq(lightSpecular_, d0.specular);
-    if (key == "light0.position") return lightPosition_ != lab::Vec3{0, 0, 1};
-    if (key == "light0.w") return lightW_ != 0;
-    if (key == "light0.spot_direction") return spotDirection_ != lab::Vec3{0, 0, -1};
-    if (key == "light0.spot_exponent") return light_.spotExponent != d0.spotExponent;
-    if (key == "light0.spot_cutoff") return light_.spotCutoff != d0.spotCutoff;
-    if (key == "light0.constant") return light_.constantAttenuation != d0.constantAttenuation;
-    if (key == "light0.linear") return light_.linearAttenuation != d0.linearAttenuation;
-    if (key == "light0.quadratic") return light_.quadraticAttenuation != d0.quadraticAttenuation;
-    if (key == "model.ambient") return !eq(modelAmbient_, dl.ambient);
-    if (key == "model.local_viewer") return model_.localViewer != dl.localViewer;
-    if (key == "model.two_side") return model_.twoSide != dl.twoSide;
-    if (key == "model.separate_specular") return model_.separateSpecular != dl.separateSpecular;
-    if (key == "material.ambient") return !eq(matAmbient_, dm.ambient);
-    if (key == "material.diffuse") return !eq(matDiffuse_, dm.diffuse);
-    if (key == "material.specular") return !eq(matSpecular_, dm.specular);
-    if (key == "material.emission") return !eq(matEmission_, dm.emission);
-    if (key == "material.shininess") return material_.shininess != dm.shininess;
+  // A property counts as set when its parameter no longer holds its default text.
+  auto changed = [&](const std::string& key) {
+    for (const auto& p : common_)
+      if (p.key == key) return p.changed();
     return false;
   };
   Light& L = s.lights[0];

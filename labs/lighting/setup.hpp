@@ -99,6 +99,7 @@ private:
   Material material_;
   lab::Color matAmbient_{0.2f, 0.2f, 0.2f, 1}, matDiffuse_{0.8f, 0.8f, 0.8f, 1}, matSpecular_{0, 0, 0, 1},
       matEmission_{0, 0, 0, 1};
+  std::vector<lab::Param> common_;  // the light0.*, model.* and material.* parameters
 };
 
 // Where a world point lands in the frame, in label coordinates (pixels, origin bottom-left).
