@@ -25,7 +25,14 @@ std::vector<SceneInfo>& sceneRegistry() {
   return all;
 }
 SceneRegistrar::SceneRegistrar(SceneInfo info) {
-  info.legacy = info.make()->hasLegacy();
+  // One look at a fresh instance (no GL needed): does it have a twin, do its keys collide?
+  const auto scene = info.make();
+  info.legacy = scene->hasLegacy();
+  for (const auto& k : scene->keys())
+    for (const auto& shared : keyTable())
+      if (shared.key == k.key && info.keyConflict.empty())
+        info.keyConflict = "scene " + info.name + " binds key " + keyName(k.key) + " for '" + k.help +
+                           "', but every chapter uses it to " + shared.help + "; pick another key";
   sceneRegistry().push_back(std::move(info));
 }
 std::vector<ExerciseInfo>& exerciseRegistry() {
@@ -284,11 +291,7 @@ int runChapter(int argc, char** argv, const char* chapter, const char* title) {
   try {
     // A scene key that the shared table already uses would never reach the scene.
     for (const auto& info : sceneRegistry())
-      for (const auto& k : info.make()->keys())
-        for (const auto& shared : keyTable())
-          if (shared.key == k.key)
-            return fail(kExitRuntime, "scene " + info.name + " binds key " + keyName(k.key) + " for '" + k.help +
-                                          "', but every chapter uses it to " + shared.help + "; pick another key");
+      if (!info.keyConflict.empty()) return fail(kExitRuntime, info.keyConflict);
     if (listScenes) {
       for (const auto* s : orderedScenes())
         if (!cfg.legacy || s->legacy) std::cout << s->name << "  " << s->section << "  " << s->description << "\n";

@@ -78,6 +78,7 @@ struct SceneInfo {
   int width = 800, height = 600;  // default offscreen size
   std::function<std::unique_ptr<Scene>()> make;
   bool legacy = false;
+  std::string keyConflict;  // set when a scene key shadows a shared key (the program refuses to start)
 };
 
 std::vector<SceneInfo>& sceneRegistry();
@@ -112,7 +113,7 @@ int runChapter(int argc, char** argv, const char* chapter, const char* title);
 // LAB_SCENE(Type, "name", "section", "one-line description", width, height)
 #define LAB_SCENE(Type, name, section, description, w, h)                                \
   static ::lab::SceneRegistrar LAB_CONCAT(lab_scene_, __LINE__)(::lab::SceneInfo{        \
-      name, section, description, w, h, [] { return std::unique_ptr<::lab::Scene>(new Type); }})
+      name, section, description, w, h, [] { return std::unique_ptr<::lab::Scene>(new Type); }, false, {}})
 
 // LAB_EXERCISE("2.4.1", "question") { ... return answer; }
 #define LAB_ANSWER_(kind, id, question, fn)                                              \
