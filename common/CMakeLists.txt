@@ -22,7 +22,10 @@ target_link_libraries(lab_algorithms PUBLIC glm::glm)
 add_library(lab_common STATIC
   app.cpp window_loop.cpp params.cpp text.cpp gpu.cpp
   context_headless.cpp context_window.cpp
-  draw2d.cpp)
+  draw2d.cpp
+  ff/model.cpp ff/walk.cpp ff/print.cpp ff/modern.cpp ff/scene.cpp ff/legacy.cpp)
+# The legacy twin's emitter is fixed-function code: <GL/gl.h> and <GL/glu.h>, never glad.
+set_source_files_properties(ff/legacy.cpp PROPERTIES COMPILE_DEFINITIONS LAB_LEGACY_TU=1)
 add_library(lab::common ALIAS lab_common)
 target_include_directories(lab_common PUBLIC "${CMAKE_SOURCE_DIR}")
 target_compile_definitions(lab_common PRIVATE
@@ -31,7 +34,9 @@ target_compile_definitions(lab_common PRIVATE
 target_compile_options(lab_common PRIVATE -Wall -Wextra)
 target_link_libraries(lab_common
   PUBLIC lab::compare lab::algorithms lab::texture glad glm::glm Threads::Threads
-  PRIVATE glfw PkgConfig::OSMESA PkgConfig::EGL PkgConfig::IMGUI OpenImageIO::OpenImageIO CLI11::CLI11 ${CMAKE_DL_LIBS})
+  # OSMesa ahead of GLU, so that GLU's gl* calls resolve to OSMesa too (the legacy twin).
+  PkgConfig::OSMESA PkgConfig::GLU
+  PRIVATE glfw PkgConfig::EGL PkgConfig::IMGUI OpenImageIO::OpenImageIO CLI11::CLI11 ${CMAKE_DL_LIBS})
 
 # Debian's libimgui puts the GLFW / OpenGL 3 backend headers in imgui/backends/.
 target_include_directories(lab_common SYSTEM PRIVATE "${IMGUI_INCLUDEDIR}/backends")

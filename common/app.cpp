@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <regex>
 #include <sstream>
@@ -167,7 +168,7 @@ std::string screenshotPathFor(const RunConfig& cfg, const SceneSlot& slot) {
 
 void saveScreenshot(const std::string& path, Image img, const SceneSlot& slot, const RunConfig& cfg,
                     const Frame& frame, const std::string& backend, const std::string& renderer, bool legacy) {
-  drawLabels(img, frame.labels);
+  if (!cfg.noLabels) drawLabels(img, frame.labels);
   for (size_t i = 3; i < img.pixels.size(); i += 4) img.pixels[i] = 255;  // screenshots are opaque
   char t[32];
   std::snprintf(t, sizeof t, "%.6g", frame.time);
@@ -276,6 +277,11 @@ int runChapter(int argc, char** argv, const char* chapter, const char* title) {
   app.add_option("--example", example, "Worked answer to a numbered example of the course, e.g. 2.1");
   app.add_flag("--json", json, "With --exercise/--example: print {id, question, answer, steps} as JSON");
   app.add_flag("--list-exercises", listExercises, "The exercises and examples this chapter answers");
+  bool printGl = false;
+  std::string exportGlut;
+  app.add_flag("--print-gl", printGl, "Print the scene's fixed-function code (the course's calls) for the current parameters");
+  app.add_option("--export-glut", exportGlut, "FILE.c: write the scene as a complete freeglut program in the course's style");
+  app.add_flag("--no-labels", cfg.noLabels, "Render without the text labels (what an exported program draws)");
   app.footer("\n" + keysHelp());
   try {
     app.parse(argc, argv);
@@ -388,6 +394,59 @@ int runChapter(int argc, char** argv, const char* chapter, const char* title) {
 
     // Files the scenes read (textures): before any context, so a bad one is the only line.
     for (auto& s : cfg.scenes) s.scene->prepare();
+
+    // The fixed-function code, printed or exported: no context needed.
+    if (printGl || !exportGlut.empty()) {
+      for (auto& s : cfg.scenes)
+        if (!s.scene->printable())
+          throw UsageError("scene '" + s.info->name + "' is not described by the fixed-function model (no code to print)");
+      auto frameOf = [&](const SceneSlot& s) {
+        Frame f;
+        f.width = s.width;
+        f.height = s.height;
+        f.time = cfg.time;
+        return f;
+      };
+      if (!exportGlut.empty()) {
+        if (cfg.scenes.size() != 1) throw UsageError("--export-glut writes one scene (choose it with --scene)");
+        const fs::path out(exportGlut);
+        const std::string ext = out.extension().string();
+        if (ext != ".c" && ext != ".cpp" && ext != ".cc")
+          throw UsageError("--export-glut '" + exportGlut + "' must end in .c, .cc or .cpp");
+        std::error_code ec;
+        const fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
+        if (!fs::is_directory(dir, ec)) throw UsageError("--export-glut folder '" + dir.string() + "' does not exist");
+        SceneSlot& s = cfg.scenes.front();
+        Frame f = frameOf(s);
+        std::string header = s.info->section + ": " + s.info->description + "\n" + cfg.chapter + " --scene " + s.info->name;
+        for (const auto& kv : cfg.sets) header += " --set " + kv;
+        const std::string text = s.scene->exportGlut(f, cfg.chapter + " " + s.info->name, header);
+        // Atomic: a temporary file renamed over the target, so a failure leaves no half-written file.
+        const std::string tmp = exportGlut + ".tmp";
+        {
+          std::ofstream o(tmp, std::ios::binary);
+          o << text;
+          if (!o) {
+            fs::remove(tmp, ec);
+            throw UsageError("cannot write '" + exportGlut + "'");
+          }
+        }
+        fs::rename(tmp, out, ec);
+        if (ec) {
+          fs::remove(tmp, ec);
+          throw UsageError("cannot write '" + exportGlut + "'");
+        }
+        std::cerr << cfg.chapter << ": " << s.info->name << " -> " << exportGlut << "\n";
+      }
+      if (printGl)
+        for (auto& s : cfg.scenes) {
+          Frame f = frameOf(s);
+          std::cout << "/* " << cfg.chapter << " --scene " << s.info->name << " (" << s.info->section << "), "
+                    << s.width << " x " << s.height << " */\n"
+                    << s.scene->printGl(f);
+        }
+      return kExitOk;
+    }
 
     // Where screenshots go: checked before any rendering, so a bad path leaves no file.
     if (!cfg.screenshot.empty()) {

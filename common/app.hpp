@@ -40,6 +40,7 @@ struct RunConfig {
   double time = 0;
   bool benchmark = false;
   bool legacy = false;
+  bool noLabels = false;  // --no-labels: the picture an exported program draws
   Backend backend = Backend::Auto;
   bool headless = false;
   size_t firstScene = 0;  // the window starts here

@@ -107,9 +107,14 @@ static std::string firstLine(const std::string& log) {
   return "?";
 }
 
-static GLuint compile(GLenum type, const std::string& file) {
+static GLuint compile(GLenum type, const std::string& file, const std::string& defines) {
   const std::string path = shaderRoot() + "/" + file;
-  const std::string src = expandIncludes(readFile(path), path);
+  std::string src = expandIncludes(readFile(path), path);
+  if (!defines.empty()) {
+    // Specialisation: the defines go right after #version; #line keeps error lines right.
+    const size_t eol = src.find('\n');
+    if (eol != std::string::npos) src.insert(eol + 1, defines + "#line 2 0\n");
+  }
   GLuint s = glCreateShader(type);
   const char* p = src.c_str();
   glShaderSource(s, 1, &p, nullptr);
@@ -128,11 +133,11 @@ static GLuint compile(GLenum type, const std::string& file) {
   return s;
 }
 
-GLuint buildProgram(const std::string& vertexFile, const std::string& fragmentFile) {
-  GLuint vs = compile(GL_VERTEX_SHADER, vertexFile);
+GLuint buildProgram(const std::string& vertexFile, const std::string& fragmentFile, const std::string& defines) {
+  GLuint vs = compile(GL_VERTEX_SHADER, vertexFile, defines);
   GLuint fs = 0;
   try {
-    fs = compile(GL_FRAGMENT_SHADER, fragmentFile);
+    fs = compile(GL_FRAGMENT_SHADER, fragmentFile, defines);
   } catch (...) {
     glDeleteShader(vs);
     throw;
@@ -161,9 +166,9 @@ std::vector<Program*>& Program::live() {
   return all;
 }
 
-Program::Program(const std::string& vertexFile, const std::string& fragmentFile)
-    : vs_(vertexFile), fs_(fragmentFile) {
-  id_ = buildProgram(vs_, fs_);
+Program::Program(const std::string& vertexFile, const std::string& fragmentFile, const std::string& defines)
+    : vs_(vertexFile), fs_(fragmentFile), defines_(defines) {
+  id_ = buildProgram(vs_, fs_, defines_);
   live().push_back(this);
 }
 
@@ -176,6 +181,7 @@ Program& Program::operator=(Program&& o) noexcept {
   id_ = std::exchange(o.id_, 0);
   vs_ = std::move(o.vs_);
   fs_ = std::move(o.fs_);
+  defines_ = std::move(o.defines_);
   locations_ = std::move(o.locations_);
   if (id_) l.push_back(this);
   return *this;
@@ -189,7 +195,7 @@ Program::~Program() {
 
 std::string Program::reload() {
   try {
-    GLuint fresh = buildProgram(vs_, fs_);
+    GLuint fresh = buildProgram(vs_, fs_, defines_);
     glDeleteProgram(id_);
     id_ = fresh;
     locations_.clear();

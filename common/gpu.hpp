@@ -33,7 +33,8 @@ std::string takeDebugErrors();
 class Program {
 public:
   Program() = default;
-  Program(const std::string& vertexFile, const std::string& fragmentFile);
+  // `defines`: lines such as "#define LIGHTING 1\n" placed after #version (specialised programs).
+  Program(const std::string& vertexFile, const std::string& fragmentFile, const std::string& defines = "");
   ~Program();
   Program(Program&& o) noexcept { *this = std::move(o); }
   Program& operator=(Program&& o) noexcept;
@@ -64,12 +65,12 @@ public:
 
 private:
   GLuint id_ = 0;
-  std::string vs_, fs_;
+  std::string vs_, fs_, defines_;
   std::unordered_map<std::string, GLint> locations_;
 };
 
 // Compiles and links; throws GlFailure with file, line and driver log on error.
-GLuint buildProgram(const std::string& vertexFile, const std::string& fragmentFile);
+GLuint buildProgram(const std::string& vertexFile, const std::string& fragmentFile, const std::string& defines = "");
 
 // A vertex array with one interleaved float buffer: position (location 0) and whatever other
 // attributes the layout names. Re-uploading is cheap, so scenes rebuild geometry when a

@@ -1,7 +1,7 @@
 // The fixed-function lighting of course chapter 5 (formula 5.1) on the CPU, exactly as the
 // OpenGL 2.1 specification (section 2.14.1) defines it, with GL's defaults for every light,
 // material and light-model parameter. GL-free: the exercises, the CPU probes of the lit
-// references and the tests use it; shaders/lighting/lighting.glsl is its GPU twin.
+// references and the tests use it; shaders/common/ff_lighting.glsl is its GPU twin.
 #pragma once
 #include <array>
 

@@ -71,6 +71,11 @@ public:
   // The legacy twin: the course's fixed-function code, drawn in a compatibility context.
   virtual bool hasLegacy() const { return false; }
   virtual void drawLegacy(Frame&) {}
+  // Scenes described by the fixed-function model (common/ff/scene.hpp): the frame's calls as
+  // the course's C code (--print-gl), and as a complete freeglut program (--export-glut).
+  virtual bool printable() const { return false; }
+  virtual std::string printGl(Frame&) const { return {}; }
+  virtual std::string exportGlut(Frame&, const std::string& /*title*/, const std::string& /*header*/) const { return {}; }
 };
 
 struct SceneInfo {

@@ -262,7 +262,7 @@ int runWindow(RunConfig& cfg, Window& window) {
       const float sx = io.DisplayFramebufferScale.x > 0 ? io.DisplayFramebufferScale.x : 1;
       const float sy = io.DisplayFramebufferScale.y > 0 ? io.DisplayFramebufferScale.y : 1;
       ImDrawList* dl = ImGui::GetBackgroundDrawList();
-      for (const auto& l : frame.labels) {
+      for (const auto& l : cfg.noLabels ? std::vector<Label>{} : frame.labels) {
         float px = (float(dx) + l.x * scale) / sx;
         float py = (float(wh - dy) - l.y * scale) / sy - kLabelHeight * 0.8f;
         dl->AddText(ImVec2(px, py), ImGui::ColorConvertFloat4ToU32(ImVec4(l.color[0], l.color[1], l.color[2], l.color[3])),

@@ -180,3 +180,25 @@ add_executable(texture_tests unit/test_textures.cpp)
 target_link_libraries(texture_tests PRIVATE lab::texture GTest::gtest_main)
 target_compile_definitions(texture_tests PRIVATE LAB_REFERENCE_DIR="${LAB_REFERENCE_ROOT}")
 gtest_discover_tests(texture_tests PROPERTIES LABELS "unit;textures")
+
+# ---- The fixed-function model: --print-gl, --export-glut, and the values in effect.
+foreach(ch lighting textures)
+  add_test(NAME model.print_gl.${ch} COMMAND $<TARGET_FILE:${ch}> --scene all --print-gl)
+  set_tests_properties(model.print_gl.${ch} PROPERTIES LABELS "model;cli;${ch}" PASS_REGULAR_EXPRESSION "glClear \\(GL_COLOR_BUFFER_BIT")
+endforeach()
+# The spot scene's light as it is drawn: positional at (0, 3, 0) with a 35-degree cone, not GL's
+# default light (0, 0, 1, 0) with cutoff 180 — in the printed code and in --list-params.
+add_test(NAME model.print_gl_in_effect COMMAND $<TARGET_FILE:lighting> --scene spot --print-gl)
+set_tests_properties(model.print_gl_in_effect PROPERTIES LABELS "model;cli;lighting"
+  PASS_REGULAR_EXPRESSION "light0_position\\[\\] = \\{0\\.0, 3\\.0, 0\\.0, 1\\.0\\}.*GL_SPOT_CUTOFF, 35\\.0")
+add_test(NAME model.print_gl_set COMMAND $<TARGET_FILE:lighting> --scene spot --set cutoff=20 --print-gl)
+set_tests_properties(model.print_gl_set PROPERTIES LABELS "model;cli;lighting" PASS_REGULAR_EXPRESSION "GL_SPOT_CUTOFF, 20\\.0")
+add_test(NAME model.list_params_in_effect COMMAND $<TARGET_FILE:lighting> --scene spot --list-params)
+set_tests_properties(model.list_params_in_effect PROPERTIES LABELS "model;cli;lighting"
+  PASS_REGULAR_EXPRESSION "light0.position +0,3,0 .*light0.w +1 .*light0.spot_cutoff +35 ")
+add_test(NAME model.export_glut.lighting COMMAND "${T}/export_compiles.sh" $<TARGET_FILE:lighting> "${W}/export" spot)
+add_test(NAME model.export_glut.textures COMMAND "${T}/export_compiles.sh" $<TARGET_FILE:textures> "${W}/export" sphere)
+set_tests_properties(model.export_glut.lighting model.export_glut.textures PROPERTIES LABELS "model;cli" SKIP_RETURN_CODE 77)
+lab_bad_input(export_bad_extension 2 $<TARGET_FILE:lighting> --scene spot --export-glut out.txt)
+lab_bad_input(export_two_scenes 2 $<TARGET_FILE:lighting> --scene all --export-glut out.c)
+lab_bad_input(print_gl_not_described 2 ${P} --scene intro --print-gl)

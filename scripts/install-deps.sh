@@ -18,6 +18,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth              # real windows for window-mode tests
   chromium                # headless screenshot of the grading report (browser test)
+  freeglut3-dev           # the headers exported freeglut programs compile against (--export-glut)
 )
 
 missing=()

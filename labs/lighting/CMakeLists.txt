@@ -1,5 +1,4 @@
 add_lab(lighting
-  SOURCES main.cpp setup.cpp renderer.cpp exercises.cpp
+  SOURCES main.cpp setup.cpp exercises.cpp
           defaults.cpp positional.cpp attenuation.cpp spot.cpp materials.cpp local_viewer.cpp
-          two_sided.cpp emission.cpp coloured_lights.cpp gouraud_phong.cpp shadows.cpp
-  LEGACY_SOURCES legacy.cpp)
+          two_sided.cpp emission.cpp coloured_lights.cpp gouraud_phong.cpp shadows.cpp)

@@ -37,6 +37,96 @@ glm::vec2 toWindow(const Setup& s, const lab::Frame& f, const glm::vec3& world) 
   return {(c.x / c.w * 0.5f + 0.5f) * float(f.width), (c.y / c.w * 0.5f + 0.5f) * float(f.height)};
 }
 
+static lab::ff::Geometry geometry(const Object& o) {
+  using lab::ff::Quadric;
+  Quadric q;
+  q.radius = o.radius;
+  q.slices = o.slices;
+  q.stacks = o.stacks;
+  switch (o.kind) {
+    case Object::Sphere: q.kind = Quadric::Sphere; return q;
+    case Object::Cylinder:
+      q.kind = Quadric::Cylinder;
+      q.topRadius = o.topRadius;
+      q.height = o.height;
+      return q;
+    case Object::Disk: q.kind = Quadric::Disk; return q;
+    case Object::Grid: {
+      // The ground: a square of side 2 radius in the plane y = 0, in n x n quads, normal +y, each
+      // quad listed counter-clockwise seen from above.
+      lab::ff::Immediate b;
+      b.mode = lab::ff::gl::Quads;
+      b.attribs = lab::ff::Immediate::BlockNormal;
+      b.normal = {0, 1, 0};
+      const int n = o.stacks;
+      const float s = 2 * o.radius / float(n);
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+          const float x0 = -o.radius + float(i) * s, z0 = -o.radius + float(j) * s;
+          for (glm::vec2 c : {glm::vec2(x0, z0), glm::vec2(x0, z0 + s), glm::vec2(x0 + s, z0 + s), glm::vec2(x0 + s, z0)})
+            b.vertices.push_back({{c.x, 0, c.y, 1}, {1, 1, 1, 1}, {0, 1, 0}, {0, 0, 0, 1}});
+        }
+      return b;
+    }
+  }
+  return q;
+}
+
+lab::ff::FrameDesc describe(const Setup& s, const lab::Frame& f) {
+  namespace ff = lab::ff;
+  ff::FrameDesc d;
+  d.clearColor = glm::vec4(s.background, 1);
+  d.phong = s.perFragment;  // the legacy twin ignores it: fixed-function GL lights vertices
+  ff::View v;
+  const Camera& c = s.camera;
+  v.projection = {ff::perspective(c.fovy, double(f.width) / double(f.height), c.znear, c.zfar)};
+  v.view = {ff::lookAt(c.eye, c.center, c.up)};
+  v.lightModel = s.model;
+  v.lights = s.lights;
+  ff::State lit;
+  lit.depthTest = true;
+  lit.lighting = true;
+  auto object = [&](const Object& o, ff::Transform t, const ff::State& st) {
+    ff::Draw dr;
+    // A translation is written as glTranslatef, anything else as glMultMatrixf.
+    glm::mat4 m = o.model;
+    const glm::vec3 move(m[3]);
+    m[3] = glm::vec4(0, 0, 0, 1);
+    if (m == glm::mat4(1.0f)) {
+      if (move != glm::vec3(0)) t.push_back(ff::translate(move.x, move.y, move.z));
+    } else {
+      t.push_back(ff::multMatrix(o.model));
+    }
+    dr.transform = t;
+    dr.state = st;
+    dr.geometry = geometry(o);
+    v.draws.push_back(std::move(dr));
+  };
+  // The ground first, then the shadows on it, then everything else.
+  auto litPass = [&](bool ground) {
+    for (const Object& o : s.objects) {
+      if ((o.kind == Object::Grid) != ground) continue;
+      ff::State st = lit;
+      st.front = o.front;  // 5.3: the material of each face
+      st.back = o.back;
+      object(o, {}, st);
+    }
+  };
+  litPass(true);
+  if (s.shadows) {
+    // 5.5: planar shadows, unlit and dark, squashed onto the ground by the shadow matrix, drawn
+    // without the depth test (so that they cannot fight the ground's depth).
+    ff::State st;
+    st.color = s.shadowColor;
+    const glm::mat4 shadow = shadowMatrix(s.shadowPlane, s.lights[size_t(s.shadowLight)].position);
+    for (const Object& o : s.objects)
+      if (o.kind != Object::Grid) object(o, {ff::multMatrix(shadow)}, st);
+  }
+  litPass(false);
+  d.views.push_back(std::move(v));
+  return d;
+}
+
 Object lampMarker(const glm::vec3& at, float radius, int slices, int stacks) {
   Object m;
   m.radius = radius;
@@ -63,6 +153,30 @@ void label(lab::Frame& f, float x, float y, const std::string& text) {
 }
 
 void LitScene::declareCommon(lab::ParamList& l) {
+  // The values in effect: light 0, the light model and the first object's material as this scene
+  // draws them by default, so that the panel and --list-params show what is drawn (a spot's
+  // position and cutoff), not GL's initial values.
+  lab::Frame f;
+  f.width = 800;
+  f.height = 600;
+  const Setup s0 = build(f);
+  auto c = [](const glm::vec4& v) { return lab::Color{v.r, v.g, v.b, v.a}; };
+  light_ = s0.lights[0];
+  lightAmbient_ = c(light_.ambient);
+  lightDiffuse_ = c(light_.diffuse);
+  lightSpecular_ = c(light_.specular);
+  lightPosition_ = {light_.position.x, light_.position.y, light_.position.z};
+  lightW_ = light_.position.w;
+  spotDirection_ = {light_.spotDirection.x, light_.spotDirection.y, light_.spotDirection.z};
+  model_ = s0.model;
+  modelAmbient_ = c(model_.ambient);
+  if (!s0.objects.empty()) {
+    material_ = s0.objects.front().front;
+    matAmbient_ = c(material_.ambient);
+    matDiffuse_ = c(material_.diffuse);
+    matSpecular_ = c(material_.specular);
+    matEmission_ = c(material_.emission);
+  }
   l.add("per_fragment", perFragment_, "evaluate formula 5.1 per fragment (Phong) instead of per vertex (Gouraud)");
   // 5.1: light 0.
   l.color("light0.ambient", lightAmbient_, "GL_AMBIENT of light 0");

@@ -1,7 +1,8 @@
 // What a lighting scene is, GL-free: a camera, the light model, up to 8 lights, and objects
-// (GLU quadrics or a ground grid) each with its front and back material. The modern renderer
-// (renderer.cpp, shaders/lighting/) and the legacy twin (legacy.cpp: glLight, glMaterial,
-// gluSphere) draw the same Setup, and the CPU probes shade it with common/lighting.
+// (GLU quadrics or a ground grid) each with its front and back material. describe() turns it
+// into the fixed-function model (common/ff), which the framework draws with the modern renderer
+// and the legacy twin (glLight, glMaterial, gluSphere); the CPU probes shade the same Setup with
+// common/lighting.
 #pragma once
 #include <memory>
 #include <string>
@@ -58,23 +59,13 @@ glm::mat4 shadowMatrix(const glm::vec4& plane, const glm::vec4& light);
 // The lights moved to eye coordinates, as glLight stores them.
 lab::light::Lighting eyeLighting(const Setup& s);
 
-// Drawn by renderer.cpp (core profile) and legacy.cpp (fixed function).
-struct ModernRenderer;
-struct ModernRendererDeleter {
-  void operator()(ModernRenderer*) const;
-};
-using ModernRendererPtr = std::unique_ptr<ModernRenderer, ModernRendererDeleter>;
-ModernRendererPtr makeModernRenderer();
-void drawModern(ModernRenderer&, const Setup&, const lab::Frame&);
-void drawLegacySetup(const Setup&, const lab::Frame&);
-
-// The lighting chapter's two pipelines, for lab::DescribedScene.
+// The lighting chapter's description, for lab::DescribedScene: the Setup as the fixed-function
+// model (gluPerspective, gluLookAt, glLight after the view, glMaterial, GLU quadrics, the ground
+// as GL_QUADS with one normal, planar shadows unlit without the depth test).
+lab::ff::FrameDesc describe(const Setup& s, const lab::Frame& f);
 struct Pipelines {
   using Setup = lighting::Setup;
-  using RendererPtr = ModernRendererPtr;
-  static RendererPtr makeRenderer() { return makeModernRenderer(); }
-  static void drawModern(ModernRenderer& r, const Setup& s, const lab::Frame& f) { lighting::drawModern(r, s, f); }
-  static void drawLegacy(const Setup& s, const lab::Frame& f) { drawLegacySetup(s, f); }
+  static lab::ff::FrameDesc describe(const Setup& s, const lab::Frame& f) { return lighting::describe(s, f); }
 };
 
 // The base of every lighting scene: a scene builds its Setup from its parameters; the

@@ -1,7 +1,8 @@
 // What a texturing scene is, GL-free: textures (texels from code or a file, wrap and filter
 // rules, border colour, mipmap levels, sub-images) and textured quads in a 2D view — or one lit,
-// textured GLU sphere. renderer.cpp draws a Setup with shaders, legacy.cpp with glTexImage2D,
-// glTexParameter and glTexCoord; the CPU probes sample it with common/texture.
+// textured GLU sphere. describe() turns it into the fixed-function model (common/ff), drawn by
+// the modern renderer and the legacy twin (glTexImage2D, glTexParameter, glTexCoord); the CPU
+// probes sample the same Setup with common/texture.
 #pragma once
 #include <cstdio>
 #include <memory>
@@ -17,21 +18,10 @@ namespace textures {
 
 using lab::tex::Texels;
 
-struct SubImage {  // glTexSubImage2D(GL_TEXTURE_2D, 0, x, y, w, h, ...): (0, 0) is bottom-left
-  int x = 0, y = 0;
-  Texels texels;
-};
-
-struct Texture {
-  int dim = 2;                                 // GL_TEXTURE_1D or GL_TEXTURE_2D
-  Texels image;
-  int wrapS = lab::tex::Repeat, wrapT = lab::tex::Repeat;  // GL's defaults
-  int magFilter = lab::tex::Linear;
-  int minFilter = lab::tex::Linear;            // (GL's default is GL_NEAREST_MIPMAP_LINEAR)
-  bool mipmaps = false;                        // upload levels 1.. as well (common/texture halve())
-  glm::vec4 border{0, 0, 0, 0};                // GL_TEXTURE_BORDER_COLOR
-  std::vector<SubImage> subImages;             // applied in order after glTexImage
-};
+// Texture objects are the model's own (common/ff/model.hpp): texels, wrap and filter rules,
+// border colour, mipmap levels, sub-images.
+using lab::ff::SubImage;
+using lab::ff::Texture;
 
 struct Quad {
   glm::vec2 corners[4];    // counter-clockwise, in design units (gluOrtho2D(0, width, 0, height))
@@ -53,26 +43,15 @@ struct Setup {
   float sphereAngle = 0;  // degrees about the vertical axis
 };
 
-// The texel levels both pipelines upload: level 0, and with mipmaps every halving down to 1 x 1.
-std::vector<Texels> levels(const Texture& t);
+// The texel levels every pipeline uploads: level 0, and with mipmaps every halving to 1 x 1.
+inline std::vector<Texels> levels(const Texture& t) { return lab::ff::levels(t); }
 
-// Drawn by renderer.cpp (core profile) and legacy.cpp (fixed function).
-struct ModernRenderer;
-struct ModernRendererDeleter {
-  void operator()(ModernRenderer*) const;
-};
-using ModernRendererPtr = std::unique_ptr<ModernRenderer, ModernRendererDeleter>;
-ModernRendererPtr makeModernRenderer();
-void drawModern(ModernRenderer&, const Setup&, const lab::Frame&);
-void drawLegacySetup(const Setup&, const lab::Frame&);
-
-// The textures chapter's two pipelines, for lab::DescribedScene.
+// The textures chapter's description, for lab::DescribedScene: the quads in gluOrtho2D with
+// glTexCoord before each glVertex in glBegin(GL_QUADS), after the lit, textured gluSphere.
+lab::ff::FrameDesc describe(const Setup& s, const lab::Frame& f);
 struct Pipelines {
   using Setup = textures::Setup;
-  using RendererPtr = ModernRendererPtr;
-  static RendererPtr makeRenderer() { return makeModernRenderer(); }
-  static void drawModern(ModernRenderer& r, const Setup& s, const lab::Frame& f) { textures::drawModern(r, s, f); }
-  static void drawLegacy(const Setup& s, const lab::Frame& f) { drawLegacySetup(s, f); }
+  static lab::ff::FrameDesc describe(const Setup& s, const lab::Frame& f) { return textures::describe(s, f); }
 };
 using TexScene = lab::DescribedScene<Pipelines>;
 

@@ -4,7 +4,7 @@
 // fractional part; GL_MIRRORED_REPEAT mirrors every other copy; GL_CLAMP_TO_EDGE stretches the
 // edge texels; GL_CLAMP_TO_BORDER shows the border colour (magenta) beyond the texture; the
 // course's GL_CLAMP clamps (s, t) to [0, 1], so beyond it linear filtering blends the edge texel
-// half with the border. The core profile has no GL_CLAMP: shaders/textures/tex.frag clamps the
+// half with the border. The core profile has no GL_CLAMP: shaders/common/ff.frag clamps the
 // coordinate itself and samples with GL_CLAMP_TO_BORDER (linear) or _TO_EDGE (nearest).
 // Controls: F nearest / linear.
 #include "labs/textures/setup.hpp"

@@ -1,0 +1,183 @@
+// The legacy twin's emitter: each call of the walk is the fixed-function call of the same name
+// (print.cpp writes the same calls as text). Compiled against <GL/gl.h> and <GL/glu.h>, never glad.
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <GL/glu.h>
+
+#include <vector>
+
+#include "common/ff/emitter.hpp"
+#include "common/ff/legacy.hpp"
+#include "common/ff/walk.hpp"
+
+namespace lab::ff {
+
+namespace {
+
+class Executor : public Emitter {
+public:
+  void beginFrame(int w, int h) override {
+    glPushAttrib(GL_ALL_ATTRIB_BITS);
+    glViewport(0, 0, w, h);
+  }
+  void endFrame() override {
+    if (quadric_) gluDeleteQuadric(quadric_);
+    quadric_ = nullptr;
+    glFlush();
+    glPopAttrib();
+    for (GLuint& t : textures_)
+      if (t) glDeleteTextures(1, &t);
+    textures_.clear();
+  }
+  void viewport(int x, int y, int w, int h) override { glViewport(x, y, w, h); }
+  void scissor(int x, int y, int w, int h) override { glScissor(x, y, w, h); }
+  void clearColor(const glm::vec4& c) override { glClearColor(c.r, c.g, c.b, c.a); }
+  void clearDepth(double d) override { glClearDepth(d); }
+  void clear(unsigned mask) override { glClear(mask); }
+  void enable(unsigned cap, bool on) override { on ? glEnable(cap) : glDisable(cap); }
+  void matrixMode(unsigned m) override { glMatrixMode(m); }
+  void matrix(const MatrixOp& o) override {
+    const auto& v = o.v;
+    auto f = [&](size_t i) { return GLfloat(v[i]); };
+    switch (o.kind) {
+      case MatrixOp::Identity: glLoadIdentity(); break;
+      case MatrixOp::Translate: glTranslatef(f(0), f(1), f(2)); break;
+      case MatrixOp::Rotate: glRotatef(f(0), f(1), f(2), f(3)); break;
+      case MatrixOp::Scale: glScalef(f(0), f(1), f(2)); break;
+      case MatrixOp::Mult:
+      case MatrixOp::Load: {
+        GLfloat m[16];
+        for (size_t i = 0; i < 16; ++i) m[i] = f(i);
+        o.kind == MatrixOp::Mult ? glMultMatrixf(m) : glLoadMatrixf(m);
+        break;
+      }
+      case MatrixOp::Push: glPushMatrix(); break;
+      case MatrixOp::Pop: glPopMatrix(); break;
+      case MatrixOp::Ortho2D: gluOrtho2D(v[0], v[1], v[2], v[3]); break;
+      case MatrixOp::Ortho: glOrtho(v[0], v[1], v[2], v[3], v[4], v[5]); break;
+      case MatrixOp::Frustum: glFrustum(v[0], v[1], v[2], v[3], v[4], v[5]); break;
+      case MatrixOp::Perspective: gluPerspective(v[0], v[1], v[2], v[3]); break;
+      case MatrixOp::LookAt: gluLookAt(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]); break;
+    }
+  }
+  void light(int i, unsigned pname, const float* v, int n) override {
+    n == 1 ? glLightf(GLenum(GL_LIGHT0 + i), pname, v[0]) : glLightfv(GLenum(GL_LIGHT0 + i), pname, v);
+  }
+  void lightModel(unsigned pname, const float* v, int n) override {
+    n == 4 ? glLightModelfv(pname, v) : glLightModeli(pname, GLint(v[0]));
+  }
+  void material(unsigned face, unsigned pname, const float* v, int n) override {
+    n == 1 ? glMaterialf(face, pname, v[0]) : glMaterialfv(face, pname, v);
+  }
+  void color(const glm::vec4& c) override { c.a == 1 ? glColor3f(c.r, c.g, c.b) : glColor4f(c.r, c.g, c.b, c.a); }
+  void shadeModel(unsigned m) override { glShadeModel(m); }
+  void polygonMode(unsigned face, unsigned m) override { glPolygonMode(face, m); }
+  void frontFace(unsigned m) override { glFrontFace(m); }
+  void cullFace(unsigned m) override { glCullFace(m); }
+  void pointSize(float s) override { glPointSize(s); }
+  void lineWidth(float w) override { glLineWidth(w); }
+  void lineStipple(int factor, uint16_t pattern) override { glLineStipple(factor, pattern); }
+  void polygonStipple(const std::array<uint8_t, 128>& m) override { glPolygonStipple(m.data()); }
+  void texEnv(unsigned pname, const float* v, int n) override {
+    n == 1 ? glTexEnvi(GL_TEXTURE_ENV, pname, GLint(v[0])) : glTexEnvfv(GL_TEXTURE_ENV, pname, v);
+  }
+  void fog(unsigned pname, const float* v, int n) override {
+    if (pname == GL_FOG_MODE) glFogi(pname, GLint(v[0]));
+    else n == 1 ? glFogf(pname, v[0]) : glFogfv(pname, v);
+  }
+  void blendFunc(unsigned s, unsigned d, unsigned sa, unsigned da) override {
+    if (s == sa && d == da) glBlendFunc(s, d);
+    else glBlendFuncSeparate(s, d, sa, da);
+  }
+  void blendEquation(unsigned e) override { glBlendEquation(e); }
+  void blendColor(const glm::vec4& c) override { glBlendColor(c.r, c.g, c.b, c.a); }
+  void logicOp(unsigned op) override { glLogicOp(op); }
+  void depthFunc(unsigned f) override { glDepthFunc(f); }
+  void depthMask(bool on) override { glDepthMask(on ? GL_TRUE : GL_FALSE); }
+  void depthRange(double n, double f) override { glDepthRange(n, f); }
+  void alphaFunc(unsigned f, float ref) override { glAlphaFunc(f, ref); }
+  void colorMask(const std::array<bool, 4>& m) override { glColorMask(m[0], m[1], m[2], m[3]); }
+  void genTexture(int index, const Texture& t) override {
+    if (textures_.size() <= size_t(index)) textures_.resize(size_t(index) + 1, 0);
+    GLuint& id = textures_[size_t(index)];
+    glGenTextures(1, &id);
+    const GLenum target = t.dim == 1 ? GL_TEXTURE_1D : GL_TEXTURE_2D;
+    glBindTexture(target, id);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    const std::vector<tex::Texels> ls = levels(t);
+    for (size_t l = 0; l < ls.size(); ++l) {
+      const tex::Texels& L = ls[l];
+      if (t.dim == 1) glTexImage1D(target, GLint(l), GL_RGBA, L.width, 0, GL_RGBA, GL_UNSIGNED_BYTE, L.rgba.data());
+      else glTexImage2D(target, GLint(l), GL_RGBA, L.width, L.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, L.rgba.data());
+    }
+    if (ls.size() > 1) glTexParameteri(target, GL_TEXTURE_MAX_LEVEL, GLint(ls.size() - 1));
+    for (const SubImage& s : t.subImages)
+      glTexSubImage2D(target, 0, s.x, s.y, s.texels.width, s.texels.height, GL_RGBA, GL_UNSIGNED_BYTE, s.texels.rgba.data());
+    if (t.wrapS != tex::Repeat) glTexParameteri(target, GL_TEXTURE_WRAP_S, t.wrapS);
+    if (t.dim == 2 && t.wrapT != tex::Repeat) glTexParameteri(target, GL_TEXTURE_WRAP_T, t.wrapT);
+    if (t.magFilter != tex::Linear) glTexParameteri(target, GL_TEXTURE_MAG_FILTER, t.magFilter);
+    if (t.minFilter != tex::NearestMipmapLinear) glTexParameteri(target, GL_TEXTURE_MIN_FILTER, t.minFilter);
+    if (t.border != glm::vec4(0)) glTexParameterfv(target, GL_TEXTURE_BORDER_COLOR, &t.border[0]);
+  }
+  void deleteTexture(int index) override {
+    glDeleteTextures(1, &textures_[size_t(index)]);
+    textures_[size_t(index)] = 0;
+  }
+  void bindTexture(unsigned target, int index) override { glBindTexture(target, textures_[size_t(index)]); }
+  void immediate(const Immediate& b, const State&) override {
+    glBegin(b.mode);
+    if (b.attribs & Immediate::BlockNormal) glNormal3f(b.normal.x, b.normal.y, b.normal.z);
+    for (const Vertex& v : b.vertices) {
+      if (b.attribs & Immediate::Color) color(v.color);
+      if (b.attribs & Immediate::Normal) glNormal3f(v.normal.x, v.normal.y, v.normal.z);
+      if (b.attribs & Immediate::TexCoord1) glTexCoord1f(v.texcoord.s);
+      if (b.attribs & Immediate::TexCoord2) glTexCoord2f(v.texcoord.s, v.texcoord.t);
+      const glm::vec4& p = v.position;
+      if (b.integer) {
+        if (b.positionSize == 2) glVertex2i(GLint(p.x), GLint(p.y));
+        else if (b.positionSize == 3) glVertex3i(GLint(p.x), GLint(p.y), GLint(p.z));
+        else glVertex4i(GLint(p.x), GLint(p.y), GLint(p.z), GLint(p.w));
+      } else {
+        if (b.positionSize == 2) glVertex2f(p.x, p.y);
+        else if (b.positionSize == 3) glVertex3f(p.x, p.y, p.z);
+        else glVertex4f(p.x, p.y, p.z, p.w);
+      }
+    }
+    glEnd();
+  }
+  void rect(const Rect& r) override {
+    if (r.integer) glRecti(GLint(r.x1), GLint(r.y1), GLint(r.x2), GLint(r.y2));
+    else glRectf(r.x1, r.y1, r.x2, r.y2);
+  }
+  void quadric(const Quadric& q) override {
+    if (!quadric_) quadric_ = gluNewQuadric();
+    if (style_.drawStyle != q.style.drawStyle) gluQuadricDrawStyle(quadric_, GLenum(q.style.drawStyle));
+    if (style_.normals != q.style.normals) gluQuadricNormals(quadric_, GLenum(q.style.normals));
+    if (style_.orientation != q.style.orientation) gluQuadricOrientation(quadric_, GLenum(q.style.orientation));
+    if (style_.texture != q.style.texture) gluQuadricTexture(quadric_, q.style.texture ? GL_TRUE : GL_FALSE);
+    style_ = q.style;
+    switch (q.kind) {
+      case Quadric::Sphere: gluSphere(quadric_, q.radius, q.slices, q.stacks); break;
+      case Quadric::Cylinder: gluCylinder(quadric_, q.radius, q.topRadius, q.height, q.slices, q.stacks); break;
+      case Quadric::Disk: gluDisk(quadric_, q.innerRadius, q.radius, q.slices, q.stacks); break;
+      case Quadric::PartialDisk:
+        gluPartialDisk(quadric_, q.innerRadius, q.radius, q.slices, q.stacks, q.startAngle, q.sweepAngle);
+        break;
+    }
+  }
+
+private:
+  std::vector<GLuint> textures_;
+  GLUquadric* quadric_ = nullptr;
+  QuadricStyle style_;
+};
+
+}  // namespace
+
+void drawLegacy(const FrameDesc& frame, int width, int height) {
+  Executor e;
+  walk(frame, e, width, height);
+}
+
+}  // namespace lab::ff

@@ -1,0 +1,420 @@
+#include "common/ff/print.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "common/ff/emitter.hpp"
+#include "common/ff/walk.hpp"
+
+namespace lab::ff {
+
+namespace {
+
+// The shortest text that reads back as the same float, written as the course writes numbers
+// (1.0, 0.5, 1200.0).
+std::string num(float x) {
+  char b[32];
+  for (int p = 6; p <= 9; ++p) {
+    std::snprintf(b, sizeof b, "%.*g", p, double(x));
+    if (std::strtof(b, nullptr) == x) break;
+  }
+  std::string s = b;
+  if (s == "-0") s = "0";
+  if (s.find_first_of(".e") == std::string::npos && s.find("inf") == std::string::npos) s += ".0";
+  return s;
+}
+std::string num(double x) {
+  if (double(float(x)) == x) return num(float(x));  // a float passed on as a double: its own digits
+  char b[40];
+  for (int p = 6; p <= 17; ++p) {
+    std::snprintf(b, sizeof b, "%.*g", p, x);
+    if (std::strtod(b, nullptr) == x) break;
+  }
+  std::string s = b;
+  if (s == "-0") s = "0";
+  if (s.find_first_of(".e") == std::string::npos) s += ".0";
+  return s;
+}
+std::string integer(float x) { return std::to_string(long(x)); }
+
+struct Name { unsigned v; const char* n; };
+const std::map<std::string, std::vector<Name>>& names() {
+  static const std::map<std::string, std::vector<Name>> t = {
+      {"mode", {{0, "GL_POINTS"}, {1, "GL_LINES"}, {2, "GL_LINE_LOOP"}, {3, "GL_LINE_STRIP"}, {4, "GL_TRIANGLES"},
+                {5, "GL_TRIANGLE_STRIP"}, {6, "GL_TRIANGLE_FAN"}, {7, "GL_QUADS"}, {8, "GL_QUAD_STRIP"}, {9, "GL_POLYGON"}}},
+      {"cap", {{gl::Lighting, "GL_LIGHTING"}, {gl::Normalize, "GL_NORMALIZE"}, {gl::CullFace, "GL_CULL_FACE"},
+               {gl::LineStippleCap, "GL_LINE_STIPPLE"}, {gl::PolygonStippleCap, "GL_POLYGON_STIPPLE"},
+               {gl::FogCap, "GL_FOG"}, {gl::BlendCap, "GL_BLEND"}, {gl::ColorLogicOp, "GL_COLOR_LOGIC_OP"},
+               {gl::DepthTest, "GL_DEPTH_TEST"}, {gl::AlphaTest, "GL_ALPHA_TEST"}, {gl::ScissorTest, "GL_SCISSOR_TEST"},
+               {gl::Texture1D, "GL_TEXTURE_1D"}, {gl::Texture2D, "GL_TEXTURE_2D"},
+               {gl::Light0, "GL_LIGHT0"}, {gl::Light0 + 1, "GL_LIGHT1"}, {gl::Light0 + 2, "GL_LIGHT2"},
+               {gl::Light0 + 3, "GL_LIGHT3"}, {gl::Light0 + 4, "GL_LIGHT4"}, {gl::Light0 + 5, "GL_LIGHT5"},
+               {gl::Light0 + 6, "GL_LIGHT6"}, {gl::Light0 + 7, "GL_LIGHT7"}}},
+      {"face", {{gl::Front, "GL_FRONT"}, {gl::Back, "GL_BACK"}, {gl::FrontAndBack, "GL_FRONT_AND_BACK"}}},
+      {"polygon", {{gl::Point, "GL_POINT"}, {gl::Line, "GL_LINE"}, {gl::Fill, "GL_FILL"}}},
+      {"frontface", {{gl::CW, "GL_CW"}, {gl::CCW, "GL_CCW"}}},
+      {"shade", {{gl::Flat, "GL_FLAT"}, {gl::Smooth, "GL_SMOOTH"}}},
+      {"func", {{gl::Never, "GL_NEVER"}, {gl::Less, "GL_LESS"}, {gl::Equal, "GL_EQUAL"}, {gl::Lequal, "GL_LEQUAL"},
+                {gl::Greater, "GL_GREATER"}, {gl::Notequal, "GL_NOTEQUAL"}, {gl::Gequal, "GL_GEQUAL"},
+                {gl::Always, "GL_ALWAYS"}}},
+      {"blend", {{gl::Zero, "GL_ZERO"}, {gl::One, "GL_ONE"}, {gl::SrcColor, "GL_SRC_COLOR"},
+                 {gl::OneMinusSrcColor, "GL_ONE_MINUS_SRC_COLOR"}, {gl::SrcAlpha, "GL_SRC_ALPHA"},
+                 {gl::OneMinusSrcAlpha, "GL_ONE_MINUS_SRC_ALPHA"}, {gl::DstAlpha, "GL_DST_ALPHA"},
+                 {gl::OneMinusDstAlpha, "GL_ONE_MINUS_DST_ALPHA"}, {gl::DstColor, "GL_DST_COLOR"},
+                 {gl::OneMinusDstColor, "GL_ONE_MINUS_DST_COLOR"}, {gl::SrcAlphaSaturate, "GL_SRC_ALPHA_SATURATE"},
+                 {gl::ConstantColor, "GL_CONSTANT_COLOR"}, {gl::OneMinusConstantColor, "GL_ONE_MINUS_CONSTANT_COLOR"},
+                 {gl::ConstantAlpha, "GL_CONSTANT_ALPHA"}, {gl::OneMinusConstantAlpha, "GL_ONE_MINUS_CONSTANT_ALPHA"}}},
+      {"equation", {{gl::FuncAdd, "GL_FUNC_ADD"}, {gl::FuncSubtract, "GL_FUNC_SUBTRACT"},
+                    {gl::FuncReverseSubtract, "GL_FUNC_REVERSE_SUBTRACT"}, {gl::Min, "GL_MIN"}, {gl::Max, "GL_MAX"}}},
+      {"logic", {{0x1500, "GL_CLEAR"}, {0x1501, "GL_AND"}, {0x1502, "GL_AND_REVERSE"}, {0x1503, "GL_COPY"},
+                 {0x1504, "GL_AND_INVERTED"}, {0x1505, "GL_NOOP"}, {0x1506, "GL_XOR"}, {0x1507, "GL_OR"},
+                 {0x1508, "GL_NOR"}, {0x1509, "GL_EQUIV"}, {0x150A, "GL_INVERT"}, {0x150B, "GL_OR_REVERSE"},
+                 {0x150C, "GL_COPY_INVERTED"}, {0x150D, "GL_OR_INVERTED"}, {0x150E, "GL_NAND"}, {0x150F, "GL_SET"}}},
+      {"env", {{gl::Modulate, "GL_MODULATE"}, {gl::Decal, "GL_DECAL"}, {gl::Blend, "GL_BLEND"},
+               {gl::Replace, "GL_REPLACE"}, {gl::Add, "GL_ADD"}}},
+      {"fogmode", {{gl::Exp, "GL_EXP"}, {gl::Exp2, "GL_EXP2"}, {gl::Linear, "GL_LINEAR"}}},
+      {"fog", {{gl::FogMode, "GL_FOG_MODE"}, {gl::FogDensity, "GL_FOG_DENSITY"}, {gl::FogStart, "GL_FOG_START"},
+               {gl::FogEnd, "GL_FOG_END"}, {gl::FogColor, "GL_FOG_COLOR"}}},
+      {"light", {{gl::Ambient, "GL_AMBIENT"}, {gl::Diffuse, "GL_DIFFUSE"}, {gl::Specular, "GL_SPECULAR"},
+                 {gl::Position, "GL_POSITION"}, {gl::SpotDirection, "GL_SPOT_DIRECTION"},
+                 {gl::SpotExponent, "GL_SPOT_EXPONENT"}, {gl::SpotCutoff, "GL_SPOT_CUTOFF"},
+                 {gl::ConstantAttenuation, "GL_CONSTANT_ATTENUATION"}, {gl::LinearAttenuation, "GL_LINEAR_ATTENUATION"},
+                 {gl::QuadraticAttenuation, "GL_QUADRATIC_ATTENUATION"}, {gl::Emission, "GL_EMISSION"},
+                 {gl::Shininess, "GL_SHININESS"}}},
+      {"model", {{gl::LightModelAmbient, "GL_LIGHT_MODEL_AMBIENT"}, {gl::LightModelLocalViewer, "GL_LIGHT_MODEL_LOCAL_VIEWER"},
+                 {gl::LightModelTwoSide, "GL_LIGHT_MODEL_TWO_SIDE"}, {gl::LightModelColorControl, "GL_LIGHT_MODEL_COLOR_CONTROL"},
+                 {gl::SingleColor, "GL_SINGLE_COLOR"}, {gl::SeparateSpecularColor, "GL_SEPARATE_SPECULAR_COLOR"}}},
+      {"wrap", {{tex::Repeat, "GL_REPEAT"}, {tex::Clamp, "GL_CLAMP"}, {tex::ClampToEdge, "GL_CLAMP_TO_EDGE"},
+                {tex::ClampToBorder, "GL_CLAMP_TO_BORDER"}, {tex::MirroredRepeat, "GL_MIRRORED_REPEAT"}}},
+      {"filter", {{tex::Nearest, "GL_NEAREST"}, {tex::Linear, "GL_LINEAR"}, {tex::NearestMipmapNearest, "GL_NEAREST_MIPMAP_NEAREST"},
+                  {tex::LinearMipmapNearest, "GL_LINEAR_MIPMAP_NEAREST"}, {tex::NearestMipmapLinear, "GL_NEAREST_MIPMAP_LINEAR"},
+                  {tex::LinearMipmapLinear, "GL_LINEAR_MIPMAP_LINEAR"}}},
+      {"target", {{gl::Texture1D, "GL_TEXTURE_1D"}, {gl::Texture2D, "GL_TEXTURE_2D"}}},
+      {"glu", {{glu::Smooth, "GLU_SMOOTH"}, {glu::Flat, "GLU_FLAT"}, {glu::None, "GLU_NONE"}, {glu::Point, "GLU_POINT"},
+               {glu::Line, "GLU_LINE"}, {glu::Fill, "GLU_FILL"}, {glu::Silhouette, "GLU_SILHOUETTE"},
+               {glu::Outside, "GLU_OUTSIDE"}, {glu::Inside, "GLU_INSIDE"}}},
+  };
+  return t;
+}
+
+std::string texelsArray(const std::string& name, const tex::Texels& t) {
+  std::ostringstream o;
+  o << "static const GLubyte " << name << "[" << t.rgba.size() << "] = {  /* " << t.width << " x " << t.height
+    << " RGBA texels, bottom row first */";
+  for (size_t i = 0; i < t.rgba.size(); ++i) o << (i % 16 == 0 ? "\n    " : " ") << int(t.rgba[i]) << ",";
+  o << "\n};\n";
+  return o.str();
+}
+
+class Printer : public Emitter {
+public:
+  explicit Printer(size_t maxVertices) : maxVertices_(maxVertices) {}
+  std::string init, display;
+  std::vector<std::pair<std::string, tex::Texels>> arrays;  // texel arrays the code names
+  int textureCount = 0;
+  bool usesQuadric = false;
+
+  void beginFrame(int, int) override {}
+  void endFrame() override {
+    if (quadric_) line("gluDeleteQuadric (quadric);");
+    line("glFlush ( );");
+  }
+  void comment(const std::string& c) override { line("/* " + c + " */"); }
+  void section(const std::string& s) override { out_ = s == "init" ? &init : &display; }
+
+  void viewport(int x, int y, int w, int h) override { call("glViewport", {ints(x), ints(y), ints(w), ints(h)}); }
+  void scissor(int x, int y, int w, int h) override { call("glScissor", {ints(x), ints(y), ints(w), ints(h)}); }
+  void clearColor(const glm::vec4& c) override { call("glClearColor", {num(c.r), num(c.g), num(c.b), num(c.a)}); }
+  void clearDepth(double d) override { call("glClearDepth", {num(d)}); }
+  void clear(unsigned mask) override {
+    std::string m;
+    if (mask & gl::ColorBufferBit) m = "GL_COLOR_BUFFER_BIT";
+    if (mask & gl::DepthBufferBit) m += std::string(m.empty() ? "" : " | ") + "GL_DEPTH_BUFFER_BIT";
+    call("glClear", {m});
+  }
+  void enable(unsigned cap, bool on) override { call(on ? "glEnable" : "glDisable", {enumName("cap", cap)}); }
+  void matrixMode(unsigned m) override { call("glMatrixMode", {m == gl::Projection ? "GL_PROJECTION" : "GL_MODELVIEW"}); }
+  void matrix(const MatrixOp& o) override {
+    const auto& v = o.v;
+    auto f = [&](size_t i) { return num(float(v[i])); };
+    auto d = [&](size_t i) { return num(v[i]); };
+    switch (o.kind) {
+      case MatrixOp::Identity: call("glLoadIdentity", {" "}); break;
+      case MatrixOp::Translate: call("glTranslatef", {f(0), f(1), f(2)}); break;
+      case MatrixOp::Rotate: call("glRotatef", {f(0), f(1), f(2), f(3)}); break;
+      case MatrixOp::Scale: call("glScalef", {f(0), f(1), f(2)}); break;
+      case MatrixOp::Mult:
+      case MatrixOp::Load: {
+        const std::string n = fresh("matrix");
+        std::string list;
+        for (size_t i = 0; i < 16; ++i) list += (i ? ", " : "") + f(i);
+        line("GLfloat " + n + "[16] = {" + list + "};  /* column by column */");
+        call(o.kind == MatrixOp::Mult ? "glMultMatrixf" : "glLoadMatrixf", {n});
+        break;
+      }
+      case MatrixOp::Push: call("glPushMatrix", {" "}); ++indent_; break;
+      case MatrixOp::Pop: if (indent_ > 1) --indent_; call("glPopMatrix", {" "}); break;
+      case MatrixOp::Ortho2D: call("gluOrtho2D", {d(0), d(1), d(2), d(3)}); break;
+      case MatrixOp::Ortho: call("glOrtho", {d(0), d(1), d(2), d(3), d(4), d(5)}); break;
+      case MatrixOp::Frustum: call("glFrustum", {d(0), d(1), d(2), d(3), d(4), d(5)}); break;
+      case MatrixOp::Perspective: call("gluPerspective", {d(0), d(1), d(2), d(3)}); break;
+      case MatrixOp::LookAt: call("gluLookAt", {d(0), d(1), d(2), d(3), d(4), d(5), d(6), d(7), d(8)}); break;
+    }
+  }
+  void light(int i, unsigned pname, const float* v, int n) override {
+    const std::string id = "GL_LIGHT" + std::to_string(i);
+    if (n == 1) return call("glLightf", {id, enumName("light", pname), num(v[0])});
+    std::string p = enumName("light", pname).substr(3);
+    for (auto& ch : p) ch = char(std::tolower(ch));
+    call("glLightfv", {id, enumName("light", pname), array("light" + std::to_string(i) + "_" + p, v, n)});
+  }
+  void lightModel(unsigned pname, const float* v, int n) override {
+    if (n == 4) return call("glLightModelfv", {enumName("model", pname), array("global_ambient", v, n)});
+    const std::string value = pname == gl::LightModelColorControl ? enumName("model", unsigned(v[0]))
+                                                                  : (v[0] != 0 ? "GL_TRUE" : "GL_FALSE");
+    call("glLightModeli", {enumName("model", pname), value});
+  }
+  void material(unsigned face, unsigned pname, const float* v, int n) override {
+    if (n == 1) return call("glMaterialf", {enumName("face", face), enumName("light", pname), num(v[0])});
+    std::string p = enumName("light", pname).substr(3);
+    for (auto& ch : p) ch = char(std::tolower(ch));
+    const std::string f = face == gl::Front ? "front_" : face == gl::Back ? "back_" : "mat_";
+    call("glMaterialfv", {enumName("face", face), enumName("light", pname), array(f + p, v, n)});
+  }
+  void color(const glm::vec4& c) override {
+    if (c.a == 1) call("glColor3f", {num(c.r), num(c.g), num(c.b)});
+    else call("glColor4f", {num(c.r), num(c.g), num(c.b), num(c.a)});
+  }
+  void shadeModel(unsigned m) override { call("glShadeModel", {enumName("shade", m)}); }
+  void polygonMode(unsigned face, unsigned m) override { call("glPolygonMode", {enumName("face", face), enumName("polygon", m)}); }
+  void frontFace(unsigned m) override { call("glFrontFace", {enumName("frontface", m)}); }
+  void cullFace(unsigned m) override { call("glCullFace", {enumName("face", m)}); }
+  void pointSize(float s) override { call("glPointSize", {num(s)}); }
+  void lineWidth(float w) override { call("glLineWidth", {num(w)}); }
+  void lineStipple(int factor, uint16_t pattern) override {
+    char b[16];
+    std::snprintf(b, sizeof b, "0x%04X", unsigned(pattern));
+    call("glLineStipple", {std::to_string(factor), b});
+  }
+  void polygonStipple(const std::array<uint8_t, 128>& m) override {
+    const std::string n = fresh("mask");
+    std::string s = "GLubyte " + n + "[128] = {  /* 32 rows of 32 bits, bottom row first */";
+    for (size_t i = 0; i < 128; ++i) {
+      char b[8];
+      std::snprintf(b, sizeof b, "0x%02X", unsigned(m[i]));
+      s += std::string(i % 8 == 0 ? "\n" + pad(indent_ + 1) : " ") + b + (i + 1 < 128 ? "," : "");
+    }
+    line(s + "};");
+    call("glPolygonStipple", {n});
+  }
+  void texEnv(unsigned pname, const float* v, int n) override {
+    if (n == 1) call("glTexEnvi", {"GL_TEXTURE_ENV", "GL_TEXTURE_ENV_MODE", enumName("env", unsigned(v[0]))});
+    else call("glTexEnvfv", {"GL_TEXTURE_ENV", "GL_TEXTURE_ENV_COLOR", array("env_color", v, n)});
+    (void)pname;
+  }
+  void fog(unsigned pname, const float* v, int n) override {
+    if (pname == gl::FogMode) call("glFogi", {"GL_FOG_MODE", enumName("fogmode", unsigned(v[0]))});
+    else if (n == 1) call("glFogf", {enumName("fog", pname), num(v[0])});
+    else call("glFogfv", {"GL_FOG_COLOR", array("fog_color", v, n)});
+  }
+  void blendFunc(unsigned s, unsigned d, unsigned sa, unsigned da) override {
+    if (s == sa && d == da) call("glBlendFunc", {enumName("blend", s), enumName("blend", d)});
+    else call("glBlendFuncSeparate", {enumName("blend", s), enumName("blend", d), enumName("blend", sa), enumName("blend", da)});
+  }
+  void blendEquation(unsigned e) override { call("glBlendEquation", {enumName("equation", e)}); }
+  void blendColor(const glm::vec4& c) override { call("glBlendColor", {num(c.r), num(c.g), num(c.b), num(c.a)}); }
+  void logicOp(unsigned op) override { call("glLogicOp", {enumName("logic", op)}); }
+  void depthFunc(unsigned f) override { call("glDepthFunc", {enumName("func", f)}); }
+  void depthMask(bool on) override { call("glDepthMask", {on ? "GL_TRUE" : "GL_FALSE"}); }
+  void depthRange(double n, double f) override { call("glDepthRange", {num(n), num(f)}); }
+  void alphaFunc(unsigned f, float ref) override { call("glAlphaFunc", {enumName("func", f), num(ref)}); }
+  void colorMask(const std::array<bool, 4>& m) override {
+    std::vector<std::string> a;
+    for (bool b : m) a.push_back(b ? "GL_TRUE" : "GL_FALSE");
+    call("glColorMask", a);
+  }
+  void genTexture(int index, const Texture& t) override {
+    textureCount = std::max(textureCount, index + 1);
+    const std::string obj = "texture[" + std::to_string(index) + "]";
+    const std::string target = t.dim == 1 ? "GL_TEXTURE_1D" : "GL_TEXTURE_2D";
+    call("glGenTextures", {"1", "&" + obj});
+    call("glBindTexture", {target, obj});
+    call("glPixelStorei", {"GL_UNPACK_ALIGNMENT", "1"});
+    const std::vector<tex::Texels> ls = levels(t);
+    const std::string base = t.name.empty() ? "texels" + std::to_string(index) : t.name;
+    for (size_t l = 0; l < ls.size(); ++l) {
+      const std::string n = ls.size() > 1 ? base + "_level" + std::to_string(l) : base;
+      arrays.emplace_back(n, ls[l]);
+      if (t.dim == 1)
+        call("glTexImage1D", {target, std::to_string(l), "GL_RGBA", ints(ls[l].width), "0", "GL_RGBA", "GL_UNSIGNED_BYTE", n});
+      else
+        call("glTexImage2D", {target, std::to_string(l), "GL_RGBA", ints(ls[l].width), ints(ls[l].height), "0", "GL_RGBA",
+                              "GL_UNSIGNED_BYTE", n});
+    }
+    if (ls.size() > 1) call("glTexParameteri", {target, "GL_TEXTURE_MAX_LEVEL", std::to_string(ls.size() - 1)});
+    for (size_t k = 0; k < t.subImages.size(); ++k) {
+      const SubImage& s = t.subImages[k];
+      const std::string n = base + "_sub" + std::to_string(k);
+      arrays.emplace_back(n, s.texels);
+      call("glTexSubImage2D", {target, "0", ints(s.x), ints(s.y), ints(s.texels.width), ints(s.texels.height), "GL_RGBA",
+                               "GL_UNSIGNED_BYTE", n});
+    }
+    if (t.wrapS != tex::Repeat) call("glTexParameteri", {target, "GL_TEXTURE_WRAP_S", enumName("wrap", unsigned(t.wrapS))});
+    if (t.dim == 2 && t.wrapT != tex::Repeat)
+      call("glTexParameteri", {target, "GL_TEXTURE_WRAP_T", enumName("wrap", unsigned(t.wrapT))});
+    if (t.magFilter != tex::Linear)
+      call("glTexParameteri", {target, "GL_TEXTURE_MAG_FILTER", enumName("filter", unsigned(t.magFilter))});
+    if (t.minFilter != tex::NearestMipmapLinear)
+      call("glTexParameteri", {target, "GL_TEXTURE_MIN_FILTER", enumName("filter", unsigned(t.minFilter))});
+    if (t.border != glm::vec4(0))
+      call("glTexParameterfv", {target, "GL_TEXTURE_BORDER_COLOR", array("border" + std::to_string(index), &t.border[0], 4)});
+  }
+  void deleteTexture(int index) override {
+    call("glDeleteTextures", {"1", "&texture[" + std::to_string(index) + "]"});
+  }
+  void bindTexture(unsigned target, int index) override {
+    call("glBindTexture", {enumName("target", target), "texture[" + std::to_string(index) + "]"});
+  }
+  void immediate(const Immediate& b, const State&) override {
+    call("glBegin", {enumName("mode", b.mode)});
+    ++indent_;
+    if (b.attribs & Immediate::BlockNormal) call("glNormal3f", {num(b.normal.x), num(b.normal.y), num(b.normal.z)});
+    size_t shown = 0;
+    for (const Vertex& v : b.vertices) {
+      if (++shown > maxVertices_) {
+        line("/* ... " + std::to_string(b.vertices.size() - maxVertices_) + " more vertices (--export-glut writes them all) */");
+        break;
+      }
+      if (b.attribs & Immediate::Color) color(v.color);
+      if (b.attribs & Immediate::Normal) call("glNormal3f", {num(v.normal.x), num(v.normal.y), num(v.normal.z)});
+      if (b.attribs & Immediate::TexCoord1) call("glTexCoord1f", {num(v.texcoord.s)});
+      if (b.attribs & Immediate::TexCoord2) call("glTexCoord2f", {num(v.texcoord.s), num(v.texcoord.t)});
+      std::vector<std::string> a;
+      for (int k = 0; k < b.positionSize; ++k) a.push_back(b.integer ? integer(v.position[k]) : num(v.position[k]));
+      call("glVertex" + std::to_string(b.positionSize) + (b.integer ? "i" : "f"), a);
+    }
+    --indent_;
+    call("glEnd", {" "});
+  }
+  void rect(const Rect& r) override {
+    if (r.integer) call("glRecti", {integer(r.x1), integer(r.y1), integer(r.x2), integer(r.y2)});
+    else call("glRectf", {num(r.x1), num(r.y1), num(r.x2), num(r.y2)});
+  }
+  void quadric(const Quadric& q) override {
+    if (!quadric_) {
+      line("GLUquadric *quadric = gluNewQuadric ( );");
+      quadric_ = true;
+      usesQuadric = true;
+    }
+    if (style_.drawStyle != q.style.drawStyle) call("gluQuadricDrawStyle", {"quadric", enumName("glu", unsigned(q.style.drawStyle))});
+    if (style_.normals != q.style.normals) call("gluQuadricNormals", {"quadric", enumName("glu", unsigned(q.style.normals))});
+    if (style_.orientation != q.style.orientation)
+      call("gluQuadricOrientation", {"quadric", enumName("glu", unsigned(q.style.orientation))});
+    if (style_.texture != q.style.texture) call("gluQuadricTexture", {"quadric", q.style.texture ? "GL_TRUE" : "GL_FALSE"});
+    style_ = q.style;
+    switch (q.kind) {
+      case Quadric::Sphere: call("gluSphere", {"quadric", num(q.radius), ints(q.slices), ints(q.stacks)}); break;
+      case Quadric::Cylinder:
+        call("gluCylinder", {"quadric", num(q.radius), num(q.topRadius), num(q.height), ints(q.slices), ints(q.stacks)});
+        break;
+      case Quadric::Disk: call("gluDisk", {"quadric", num(q.innerRadius), num(q.radius), ints(q.slices), ints(q.stacks)}); break;
+      case Quadric::PartialDisk:
+        call("gluPartialDisk", {"quadric", num(q.innerRadius), num(q.radius), ints(q.slices), ints(q.stacks),
+                                num(q.startAngle), num(q.sweepAngle)});
+        break;
+    }
+  }
+
+private:
+  static std::string ints(int v) { return std::to_string(v); }
+  static std::string pad(int n) { return std::string(size_t(n) * 4, ' '); }
+  void line(const std::string& s) { *out_ += pad(indent_) + s + "\n"; }
+  void call(const std::string& fn, const std::vector<std::string>& args) {
+    std::string a;
+    for (size_t i = 0; i < args.size(); ++i) a += (i ? ", " : "") + args[i];
+    line(fn + " (" + a + ");");
+  }
+  // A fresh C name for an array, numbered when one is needed twice in a function.
+  std::string fresh(const std::string& base) {
+    const int n = used_[base]++;
+    return n == 0 ? base : base + "_" + std::to_string(n + 1);
+  }
+  std::string array(const std::string& base, const float* v, int n) {
+    const std::string name = fresh(base);
+    std::string list;
+    for (int i = 0; i < n; ++i) list += (i ? ", " : "") + num(v[i]);
+    line("GLfloat " + name + "[] = {" + list + "};");
+    return name;
+  }
+  size_t maxVertices_;
+  std::string* out_ = &display;
+  int indent_ = 1;
+  std::map<std::string, int> used_;
+  bool quadric_ = false;
+  QuadricStyle style_;
+};
+
+}  // namespace
+
+std::string enumName(const char* context, unsigned value) {
+  const auto& t = names();
+  auto it = t.find(context);
+  if (it != t.end())
+    for (const Name& n : it->second)
+      if (n.v == value) return n.n;
+  char b[16];
+  std::snprintf(b, sizeof b, "0x%04X", value);
+  return b;
+}
+
+static std::string unindent(const std::string& s) {
+  std::istringstream in(s);
+  std::string l, out;
+  while (std::getline(in, l)) out += (l.rfind("    ", 0) == 0 ? l.substr(4) : l) + "\n";
+  return out;
+}
+
+std::string printGl(const FrameDesc& f, int width, int height) {
+  Printer p(24);
+  walk(f, p, width, height);
+  std::string s;
+  if (p.textureCount) s += "GLuint texture[" + std::to_string(p.textureCount) + "];\n";
+  if (!p.init.empty()) s += "/* once, in init () */\n" + unindent(p.init);
+  s += "/* every frame, in the display function */\n" + unindent(p.display);
+  return s;
+}
+
+std::string exportGlut(const FrameDesc& f, int width, int height, const ExportOptions& o) {
+  Printer p(~size_t(0));
+  walk(f, p, width, height);
+  std::ostringstream out;
+  out << "/* " << o.title << "\n";
+  if (!o.source.empty()) out << " * Exported from: " << o.source << "\n";
+  std::istringstream h(o.header);
+  for (std::string l; std::getline(h, l);) out << " * " << l << "\n";
+  out << " * Build: cc prog.c -o prog -lglut -lGLU -lGL -lm  (C99 or C++)\n */\n";
+  out << "#include <GL/freeglut.h>\n\n";
+  for (const auto& a : p.arrays) out << texelsArray(a.first, a.second) << "\n";
+  if (p.textureCount) out << "GLuint texture[" << p.textureCount << "];\n\n";
+  out << "void init (void)\n{\n" << p.init << "}\n\n";
+  out << "void desen (void)\n{\n";
+  out << "    glPushAttrib (GL_ALL_ATTRIB_BITS);  /* every redraw starts from the same state */\n";
+  out << p.display;
+  out << "    glPopAttrib ( );\n}\n\n";
+  out << "int main (int argc, char** argv)\n{\n"
+      << "    glutInit (&argc, argv);\n"
+      << "    glutInitDisplayMode (GLUT_SINGLE | GLUT_RGB | GLUT_DEPTH);\n"
+      << "    glutInitWindowPosition (100, 100);\n"
+      << "    glutInitWindowSize (" << width << ", " << height << ");\n"
+      << "    glutCreateWindow (\"" << o.title << "\");\n"
+      << "    init ( );\n"
+      << "    glutDisplayFunc (desen);\n"
+      << "    glutMainLoop ( );\n"
+      << "    return 0;\n}\n";
+  return out.str();
+}
+
+}  // namespace lab::ff

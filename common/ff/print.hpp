@@ -1,0 +1,26 @@
+// The printer: the model's calls written out as the course writes them (section 1.1's style:
+// `glColor3f (0.0, 0.0, 1.0);`), with the current values. --print-gl prints a scene's frame;
+// --export-glut wraps it into a complete freeglut program (init / desen / main). GL-free.
+#pragma once
+#include <string>
+
+#include "common/ff/model.hpp"
+
+namespace lab::ff {
+
+// The calls of one frame (init section, then the display section), as C statements.
+std::string printGl(const FrameDesc& frame, int width, int height);
+
+struct ExportOptions {
+  std::string title = "lab";
+  std::string source;  // what the program was exported from (a comment at the top)
+  std::string header;  // more comment lines (the scene's description, its parameters)
+};
+// A self-contained C program (C99 and C++) in the course's shape: #include <GL/freeglut.h>,
+// init (), desen (), main () with glutInit ... glutMainLoop; textures as arrays.
+std::string exportGlut(const FrameDesc& frame, int width, int height, const ExportOptions& o);
+
+// GL names, for printing and for the panel.
+std::string enumName(const char* context, unsigned value);
+
+}  // namespace lab::ff

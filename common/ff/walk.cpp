@@ -1,0 +1,295 @@
+#include "common/ff/walk.hpp"
+
+#include <glm/gtc/type_ptr.hpp>
+
+namespace lab::ff {
+
+namespace {
+
+void materials(Emitter& e, const Material& curF, const Material& curB, const Material& f, const Material& b) {
+  // 5.3: one call per property that changed; GL_FRONT_AND_BACK when both faces take one value.
+  auto prop = [&](unsigned pname, const float* cf, const float* cb, const float* wf, const float* wb, int n) {
+    auto same = [n](const float* x, const float* y) {
+      for (int i = 0; i < n; ++i)
+        if (x[i] != y[i]) return false;
+      return true;
+    };
+    const bool df = !same(cf, wf), db = !same(cb, wb);
+    if (!df && !db) return;
+    if (same(wf, wb)) e.material(gl::FrontAndBack, pname, wf, n);
+    else {
+      if (df) e.material(gl::Front, pname, wf, n);
+      if (db) e.material(gl::Back, pname, wb, n);
+    }
+  };
+  prop(gl::Ambient, glm::value_ptr(curF.ambient), glm::value_ptr(curB.ambient), glm::value_ptr(f.ambient),
+       glm::value_ptr(b.ambient), 4);
+  prop(gl::Diffuse, glm::value_ptr(curF.diffuse), glm::value_ptr(curB.diffuse), glm::value_ptr(f.diffuse),
+       glm::value_ptr(b.diffuse), 4);
+  prop(gl::Specular, glm::value_ptr(curF.specular), glm::value_ptr(curB.specular), glm::value_ptr(f.specular),
+       glm::value_ptr(b.specular), 4);
+  prop(gl::Emission, glm::value_ptr(curF.emission), glm::value_ptr(curB.emission), glm::value_ptr(f.emission),
+       glm::value_ptr(b.emission), 4);
+  prop(gl::Shininess, &curF.shininess, &curB.shininess, &f.shininess, &b.shininess, 1);
+}
+
+unsigned targetOf(const FrameDesc& d, int texture) {
+  return d.textures[size_t(texture)].dim == 1 ? gl::Texture1D : gl::Texture2D;
+}
+
+// Brings GL from `cur` to `want`, emitting each call that changes something.
+void applyState(const FrameDesc& d, Emitter& e, State& cur, const State& want) {
+  auto cap = [&](unsigned c, bool& have, bool w) {
+    if (have != w) e.enable(c, w);
+    have = w;
+  };
+  if (cur.color != want.color) e.color(want.color);
+  if (cur.shadeModel != want.shadeModel) e.shadeModel(want.shadeModel);
+  if (want.lighting || cur.lighting) materials(e, cur.front, cur.back, want.front, want.back);
+  cap(gl::Lighting, cur.lighting, want.lighting);
+  cap(gl::Normalize, cur.normalize, want.normalize);
+  if (cur.polygonFront != want.polygonFront || cur.polygonBack != want.polygonBack) {
+    if (want.polygonFront == want.polygonBack) e.polygonMode(gl::FrontAndBack, want.polygonFront);
+    else {
+      if (cur.polygonFront != want.polygonFront) e.polygonMode(gl::Front, want.polygonFront);
+      if (cur.polygonBack != want.polygonBack) e.polygonMode(gl::Back, want.polygonBack);
+    }
+  }
+  if (cur.frontFace != want.frontFace) e.frontFace(want.frontFace);
+  if (want.cull && cur.cullFace != want.cullFace) { e.cullFace(want.cullFace); cur.cullFace = want.cullFace; }
+  cap(gl::CullFace, cur.cull, want.cull);
+  if (cur.pointSize != want.pointSize) e.pointSize(want.pointSize);
+  if (cur.lineWidth != want.lineWidth) e.lineWidth(want.lineWidth);
+  if (want.lineStipple && (cur.stippleFactor != want.stippleFactor || cur.stipplePattern != want.stipplePattern)) {
+    e.lineStipple(want.stippleFactor, want.stipplePattern);
+    cur.stippleFactor = want.stippleFactor;
+    cur.stipplePattern = want.stipplePattern;
+  }
+  cap(gl::LineStippleCap, cur.lineStipple, want.lineStipple);
+  if (want.polygonStipple && cur.polygonPattern != want.polygonPattern) {
+    e.polygonStipple(want.polygonPattern);
+    cur.polygonPattern = want.polygonPattern;
+  }
+  cap(gl::PolygonStippleCap, cur.polygonStipple, want.polygonStipple);
+  // 7.1 step 3: texturing on for the texture's target, its object bound.
+  if (cur.texture != want.texture) {
+    const unsigned had = cur.texture >= 0 ? targetOf(d, cur.texture) : 0;
+    const unsigned wants = want.texture >= 0 ? targetOf(d, want.texture) : 0;
+    if (had && had != wants) e.enable(had, false);
+    if (wants) {
+      e.bindTexture(wants, want.texture);
+      if (had != wants) e.enable(wants, true);
+    }
+  }
+  if (want.texture >= 0 && cur.texEnv != want.texEnv) {
+    const float m = float(want.texEnv);
+    e.texEnv(gl::TextureEnvMode, &m, 1);
+    cur.texEnv = want.texEnv;
+  }
+  if (want.texture >= 0 && cur.texEnvColor != want.texEnvColor) {
+    e.texEnv(gl::TextureEnvColor, glm::value_ptr(want.texEnvColor), 4);
+    cur.texEnvColor = want.texEnvColor;
+  }
+  // 6.3: fog.
+  if (want.fog) {
+    const Fog& f = want.fogParams;
+    Fog& c = cur.fogParams;
+    if (c.mode != f.mode) { const float m = float(f.mode); e.fog(gl::FogMode, &m, 1); }
+    if (c.density != f.density) e.fog(gl::FogDensity, &f.density, 1);
+    if (c.start != f.start) e.fog(gl::FogStart, &f.start, 1);
+    if (c.end != f.end) e.fog(gl::FogEnd, &f.end, 1);
+    if (c.color != f.color) e.fog(gl::FogColor, glm::value_ptr(f.color), 4);
+    c = f;
+  }
+  cap(gl::FogCap, cur.fog, want.fog);
+  // 6.1: blending and logic operations.
+  if (want.blend) {
+    if (cur.blendSrcRGB != want.blendSrcRGB || cur.blendDstRGB != want.blendDstRGB ||
+        cur.blendSrcAlpha != want.blendSrcAlpha || cur.blendDstAlpha != want.blendDstAlpha) {
+      e.blendFunc(want.blendSrcRGB, want.blendDstRGB, want.blendSrcAlpha, want.blendDstAlpha);
+      cur.blendSrcRGB = want.blendSrcRGB;
+      cur.blendDstRGB = want.blendDstRGB;
+      cur.blendSrcAlpha = want.blendSrcAlpha;
+      cur.blendDstAlpha = want.blendDstAlpha;
+    }
+    if (cur.blendEquation != want.blendEquation) { e.blendEquation(want.blendEquation); cur.blendEquation = want.blendEquation; }
+    if (cur.blendColor != want.blendColor) { e.blendColor(want.blendColor); cur.blendColor = want.blendColor; }
+  }
+  cap(gl::BlendCap, cur.blend, want.blend);
+  if (want.logicOp && cur.logicOpMode != want.logicOpMode) { e.logicOp(want.logicOpMode); cur.logicOpMode = want.logicOpMode; }
+  cap(gl::ColorLogicOp, cur.logicOp, want.logicOp);
+  // 6.2: the depth test.
+  if (want.depthTest && cur.depthFunc != want.depthFunc) { e.depthFunc(want.depthFunc); cur.depthFunc = want.depthFunc; }
+  cap(gl::DepthTest, cur.depthTest, want.depthTest);
+  if (cur.depthMask != want.depthMask) e.depthMask(want.depthMask);
+  if (cur.depthNear != want.depthNear || cur.depthFar != want.depthFar) e.depthRange(want.depthNear, want.depthFar);
+  if (want.alphaTest && (cur.alphaFunc != want.alphaFunc || cur.alphaRef != want.alphaRef)) {
+    e.alphaFunc(want.alphaFunc, want.alphaRef);
+    cur.alphaFunc = want.alphaFunc;
+    cur.alphaRef = want.alphaRef;
+  }
+  cap(gl::AlphaTest, cur.alphaTest, want.alphaTest);
+  if (cur.colorMask != want.colorMask) e.colorMask(want.colorMask);
+  // What is now in force (fields emitted only when enabled keep what GL holds).
+  State next = want;
+  next.cullFace = cur.cullFace;
+  next.stippleFactor = cur.stippleFactor;
+  next.stipplePattern = cur.stipplePattern;
+  next.polygonPattern = cur.polygonPattern;
+  next.texEnv = cur.texEnv;
+  next.texEnvColor = cur.texEnvColor;
+  next.fogParams = cur.fogParams;
+  next.blendSrcRGB = cur.blendSrcRGB;
+  next.blendDstRGB = cur.blendDstRGB;
+  next.blendSrcAlpha = cur.blendSrcAlpha;
+  next.blendDstAlpha = cur.blendDstAlpha;
+  next.blendEquation = cur.blendEquation;
+  next.blendColor = cur.blendColor;
+  next.logicOpMode = cur.logicOpMode;
+  next.depthFunc = cur.depthFunc;
+  next.alphaFunc = cur.alphaFunc;
+  next.alphaRef = cur.alphaRef;
+  if (!want.lighting && !cur.lighting) { next.front = cur.front; next.back = cur.back; }
+  cur = next;
+}
+
+void lights(Emitter& e, const View& v, std::array<Light, lab::light::kMaxLights>& have, LightModel& model) {
+  // 5.2: the lighting model.
+  if (model.ambient != v.lightModel.ambient) e.lightModel(gl::LightModelAmbient, glm::value_ptr(v.lightModel.ambient), 4);
+  auto flag = [&](unsigned pname, bool h, bool w, float on) {
+    if (h != w) { const float x = w ? on : 0.0f; e.lightModel(pname, &x, 1); }
+  };
+  flag(gl::LightModelLocalViewer, model.localViewer, v.lightModel.localViewer, 1);
+  flag(gl::LightModelTwoSide, model.twoSide, v.lightModel.twoSide, 1);
+  if (model.separateSpecular != v.lightModel.separateSpecular) {
+    const float x = float(v.lightModel.separateSpecular ? gl::SeparateSpecularColor : gl::SingleColor);
+    e.lightModel(gl::LightModelColorControl, &x, 1);
+  }
+  model = v.lightModel;
+  // 5.1: each light, set after the view so that GL moves its position into eye coordinates.
+  for (int i = 0; i < lab::light::kMaxLights; ++i) {
+    const Light& w = v.lights[size_t(i)];
+    Light& h = have[size_t(i)];
+    if (!w.enabled) {
+      if (h.enabled) e.enable(gl::Light0 + unsigned(i), false);
+      h.enabled = false;
+      continue;
+    }
+    auto v4 = [&](unsigned pname, glm::vec4& hv, const glm::vec4& wv, bool always) {
+      if (always || hv != wv) e.light(i, pname, glm::value_ptr(wv), 4);
+      hv = wv;
+    };
+    auto f1 = [&](unsigned pname, float& hv, float wv) {
+      if (hv != wv) e.light(i, pname, &wv, 1);
+      hv = wv;
+    };
+    v4(gl::Ambient, h.ambient, w.ambient, false);
+    v4(gl::Diffuse, h.diffuse, w.diffuse, false);
+    v4(gl::Specular, h.specular, w.specular, false);
+    v4(gl::Position, h.position, w.position, true);
+    if (w.spotDirection != glm::vec3(0, 0, -1) || h.spotDirection != w.spotDirection)
+      e.light(i, gl::SpotDirection, glm::value_ptr(w.spotDirection), 3);
+    h.spotDirection = w.spotDirection;
+    f1(gl::SpotExponent, h.spotExponent, w.spotExponent);
+    f1(gl::SpotCutoff, h.spotCutoff, w.spotCutoff);
+    f1(gl::ConstantAttenuation, h.constantAttenuation, w.constantAttenuation);
+    f1(gl::LinearAttenuation, h.linearAttenuation, w.linearAttenuation);
+    f1(gl::QuadraticAttenuation, h.quadraticAttenuation, w.quadraticAttenuation);
+    if (!h.enabled) e.enable(gl::Light0 + unsigned(i), true);
+    h.enabled = true;
+  }
+}
+
+// What the current normal, texture coordinate and colour are after `g` was drawn.
+void afterGeometry(const Geometry& g, State& cur, glm::vec3& normal, glm::vec4& texcoord) {
+  if (const auto* im = std::get_if<Immediate>(&g)) {
+    if (im->vertices.empty()) return;
+    const Vertex& last = im->vertices.back();
+    if (im->attribs & Immediate::Color) cur.color = last.color;
+    if (im->attribs & Immediate::BlockNormal) normal = im->normal;
+    else if (im->attribs & Immediate::Normal) normal = last.normal;
+    if (im->attribs & (Immediate::TexCoord1 | Immediate::TexCoord2)) texcoord = last.texcoord;
+  } else if (const auto* q = std::get_if<Quadric>(&g)) {
+    const QuadricMesh m = mesh(*q);
+    if (m.empty() || m.back().vertices.empty()) return;
+    const QuadricVertex& last = m.back().vertices.back();
+    if (q->style.normals != glu::None) normal = last.normal;
+    if (q->style.texture) texcoord = glm::vec4(last.texcoord, 0, 1);
+  }
+}
+
+}  // namespace
+
+void walk(const FrameDesc& d, Emitter& e, int width, int height) {
+  e.beginFrame(width, height);
+  // 7.1 step 1: the texture objects, made once.
+  e.section("init");
+  for (size_t i = 0; i < d.textures.size(); ++i)
+    if (int(i) != d.replacementIndex) e.genTexture(int(i), d.textures[i]);
+  if (d.deleteIndex >= 0) e.deleteTexture(d.deleteIndex);
+  if (d.replacementIndex >= 0) e.genTexture(d.replacementIndex, d.textures[size_t(d.replacementIndex)]);
+  if (d.clearColor != glm::vec4(0)) e.clearColor(d.clearColor);
+  if (d.clearDepth != 1) e.clearDepth(d.clearDepth);
+
+  e.section("display");
+  e.clear(gl::ColorBufferBit | (d.clearDepthBuffer ? gl::DepthBufferBit : 0));
+  State cur;
+  glm::vec3 normal(0, 0, 1);
+  glm::vec4 texcoord(0, 0, 0, 1);
+  std::array<Light, lab::light::kMaxLights> have = lab::light::Lighting::defaultLights();
+  LightModel model;
+  bool projectionSet = false, viewportSet = false;
+  for (const View& v : d.views) {
+    const int vw = v.width > 0 ? v.width : width, vh = v.height > 0 ? v.height : height;
+    const bool whole = v.x == 0 && v.y == 0 && vw == width && vh == height;
+    if (!whole || viewportSet) { e.viewport(v.x, v.y, vw, vh); viewportSet = true; }
+    if (v.clear) {
+      // Only this viewport's pixels: glClear ignores the viewport, the scissor box does not.
+      e.enable(gl::ScissorTest, true);
+      e.scissor(v.x, v.y, vw, vh);
+      e.clearColor(v.clearColor);
+      e.clear(gl::ColorBufferBit | gl::DepthBufferBit);
+      e.enable(gl::ScissorTest, false);
+      e.clearColor(d.clearColor);
+    }
+    if (!v.projection.empty() || projectionSet) {
+      e.matrixMode(gl::Projection);
+      e.matrix(identity());
+      for (const MatrixOp& o : v.projection) e.matrix(o);
+      e.matrixMode(gl::Modelview);
+      projectionSet = true;
+    }
+    e.matrix(identity());
+    for (const MatrixOp& o : v.view) e.matrix(o);
+    lights(e, v, have, model);
+    for (const Draw& dr : v.draws) {
+      if (!dr.comment.empty()) e.comment(dr.comment);
+      applyState(d, e, cur, dr.state);
+      if (!dr.transform.empty()) {
+        e.matrix(push());
+        for (const MatrixOp& o : dr.transform) e.matrix(o);
+      }
+      if (const auto* im = std::get_if<Immediate>(&dr.geometry)) {
+        const State& current = cur;
+        // The block's attributes not given per vertex come from the current values.
+        Immediate block = *im;
+        for (Vertex& vx : block.vertices) {
+          if (!(im->attribs & Immediate::Color)) vx.color = cur.color;
+          if (im->attribs & Immediate::BlockNormal) vx.normal = im->normal;
+          else if (!(im->attribs & Immediate::Normal)) vx.normal = normal;
+          if (!(im->attribs & (Immediate::TexCoord1 | Immediate::TexCoord2))) vx.texcoord = texcoord;
+        }
+        e.immediate(block, current);
+      } else if (const auto* r = std::get_if<Rect>(&dr.geometry)) {
+        e.rect(*r);
+      } else if (const auto* q = std::get_if<Quadric>(&dr.geometry)) {
+        e.quadric(*q);
+      }
+      afterGeometry(dr.geometry, cur, normal, texcoord);
+      if (!dr.transform.empty()) e.matrix(pop());
+    }
+  }
+  e.endFrame();
+}
+
+}  // namespace lab::ff

@@ -1,0 +1,66 @@
+#version 330 core
+// The fixed-function vertex stage, specialised per state (common/ff/modern.cpp sets the defines).
+// CPU_INPUT: the vertices were assembled on the CPU (glBegin blocks: quads, polygons, polygon
+// modes, wide lines, points) and arrive in clip and eye coordinates; otherwise a cached mesh
+// (a GLU quadric) arrives in object coordinates with the modelview and projection matrices.
+// LIGHTING (per vertex, as fixed-function GL): formula 5.1 for the front and back faces.
+#ifdef LIGHTING
+#include "common/ff_lighting.glsl"
+uniform FFMaterial uFront, uBack;
+#endif
+
+#ifdef CPU_INPUT
+layout(location = 0) in vec4 aClip;
+layout(location = 1) in vec3 aEye;
+#else
+layout(location = 0) in vec3 aPosition;
+uniform mat4 uModelView, uProjection;
+uniform mat3 uNormalMatrix;  // the inverse transpose of the modelview's upper 3x3
+#endif
+layout(location = 2) in vec3 aNormal;
+layout(location = 3) in vec4 aColor;     // glColor (a constant when the mesh has none)
+layout(location = 4) in vec4 aTexCoord;
+layout(location = 5) in float aStipple;  // pixels along a line's major axis (2.3.3)
+
+uniform float uPointSize;
+
+#ifdef FLAT
+#define SHADE flat
+#else
+#define SHADE smooth
+#endif
+out vec3 vEye, vNormal;
+SHADE out vec4 vFront, vFrontSpec, vBack, vBackSpec;
+out vec4 vTexCoord;
+out float vFog;
+noperspective out float vStipple;  // counted in window pixels, so not perspective-corrected
+
+void main() {
+#ifdef CPU_INPUT
+  gl_Position = aClip;
+  vec3 eye = aEye, n = aNormal;
+#else
+  vec4 e = uModelView * vec4(aPosition, 1.0);
+  gl_Position = uProjection * e;
+  vec3 eye = e.xyz, n = uNormalMatrix * aNormal;
+#endif
+#ifdef NORMALIZE
+  n = normalize(n);
+#endif
+  gl_PointSize = uPointSize;
+  vEye = eye;
+  vNormal = n;
+  vTexCoord = aTexCoord;
+  vStipple = aStipple;
+  vFog = abs(eye.z);  // Mesa's fog coordinate: the eye-plane distance
+  vFront = aColor;
+  vFrontSpec = vec4(0.0);
+  vBack = vFront;
+  vBackSpec = vFrontSpec;
+#if defined(LIGHTING) && !defined(PER_FRAGMENT)
+  shade(uFront, eye, n, vFront, vFrontSpec);
+#ifdef TWO_SIDE
+  shade(uBack, eye, -n, vBack, vBackSpec);  // back faces: the back material, the normal reversed
+#endif
+#endif
+}
