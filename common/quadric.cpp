@@ -398,18 +398,28 @@ QuadricMesh sphere(const QuadricStyle& st, double radius, int slices, int stacks
   return r.take();
 }
 
-std::vector<QuadricVertex> triangles(const QuadricMesh& mesh) {
-  std::vector<QuadricVertex> out;
+std::vector<unsigned> triangleIndices(const QuadricMesh& mesh) {
+  std::vector<unsigned> out;
+  unsigned base = 0;
   for (const auto& p : mesh) {
-    const auto& v = p.vertices;
+    const unsigned n = unsigned(p.vertices.size());
     if (p.mode == QuadStrip) {
-      for (size_t i = 0; i + 3 < v.size(); i += 2) out.insert(out.end(), {v[i], v[i + 1], v[i + 3], v[i], v[i + 3], v[i + 2]});
+      for (unsigned i = 0; i + 3 < n; i += 2)
+        out.insert(out.end(), {base + i, base + i + 1, base + i + 3, base + i, base + i + 3, base + i + 2});
     } else if (p.mode == TriangleFan) {
-      for (size_t i = 1; i + 1 < v.size(); ++i) out.insert(out.end(), {v[0], v[i], v[i + 1]});
+      for (unsigned i = 1; i + 1 < n; ++i) out.insert(out.end(), {base, base + i, base + i + 1});
     } else if (p.mode == Triangles) {
-      out.insert(out.end(), v.begin(), v.end());
+      for (unsigned i = 0; i < n; ++i) out.push_back(base + i);
     }
+    base += n;
   }
+  return out;
+}
+
+std::vector<QuadricVertex> triangles(const QuadricMesh& mesh) {
+  std::vector<QuadricVertex> all, out;
+  for (const auto& p : mesh) all.insert(all.end(), p.vertices.begin(), p.vertices.end());
+  for (unsigned i : triangleIndices(mesh)) out.push_back(all[i]);
   return out;
 }
 

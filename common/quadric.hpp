@@ -49,5 +49,7 @@ QuadricMesh partialDisk(const QuadricStyle& s, double innerRadius, double outerR
 // Triangles (for filled primitives), each vertex keeping its normal and texture coordinate:
 // GL_QUAD_STRIP quad i is (2i, 2i+1, 2i+3, 2i+2) split into two triangles; a fan around vertex 0.
 std::vector<QuadricVertex> triangles(const QuadricMesh& mesh);
+// The same triangles as indices into the mesh's vertices taken in order (each vertex once).
+std::vector<unsigned> triangleIndices(const QuadricMesh& mesh);
 
 }  // namespace lab

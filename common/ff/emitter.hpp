@@ -31,6 +31,7 @@ constexpr unsigned LightModelAmbient = 0x0B53, LightModelLocalViewer = 0x0B51, L
                    LightModelColorControl = 0x81F8, SingleColor = 0x81F9, SeparateSpecularColor = 0x81FA;
 constexpr unsigned FogMode = 0x0B65, FogDensity = 0x0B62, FogStart = 0x0B63, FogEnd = 0x0B64, FogColor = 0x0B66;
 constexpr unsigned TextureEnv = 0x2300, TextureEnvMode = 0x2200, TextureEnvColor = 0x2201;
+constexpr unsigned UnpackAlignment = 0x0CF5;
 constexpr unsigned TextureMagFilter = 0x2800, TextureMinFilter = 0x2801, TextureWrapS = 0x2802,
                    TextureWrapT = 0x2803, TextureBorderColor = 0x1004, TextureMaxLevel = 0x813D;
 }  // namespace gl
@@ -82,12 +83,20 @@ public:
   virtual void alphaFunc(unsigned f, float ref) = 0;
   virtual void colorMask(const std::array<bool, 4>& m) = 0;
 
-  // Texture objects, named by their index in FrameDesc::textures.
-  virtual void genTexture(int index, const Texture& t) = 0;  // glGenTextures + glBindTexture + images + parameters
+  // Texture objects, named by their index in FrameDesc::textures. genTexture is 7.1's step 1 for
+  // one texture; it issues the calls below in GL's order, setting only the parameters that
+  // differ from GL's initial values (walk.cpp). `name`: what printed code calls the texel array.
+  virtual void genTexture(int index, const Texture& t);
+  virtual void newTexture(int index, unsigned target) = 0;  // glGenTextures (1, &texture[index]) + glBindTexture
+  virtual void pixelStore(unsigned pname, int value) = 0;
+  virtual void texImage(unsigned target, int level, const tex::Texels& t, const std::string& name) = 0;
+  virtual void texSubImage(unsigned target, int x, int y, const tex::Texels& t, const std::string& name) = 0;
+  virtual void texParameter(unsigned target, unsigned pname, const float* v, int n) = 0;
   virtual void deleteTexture(int index) = 0;
   virtual void bindTexture(unsigned target, int index) = 0;
 
-  virtual void immediate(const Immediate& block, const State& current) = 0;  // glBegin .. glEnd
+  // glBegin .. glEnd: the attributes not in block.attribs stay GL's current values.
+  virtual void immediate(const Immediate& block) = 0;
   virtual void rect(const Rect& r) = 0;
   virtual void quadric(const Quadric& q) = 0;
 };

@@ -98,34 +98,28 @@ public:
   void depthRange(double n, double f) override { glDepthRange(n, f); }
   void alphaFunc(unsigned f, float ref) override { glAlphaFunc(f, ref); }
   void colorMask(const std::array<bool, 4>& m) override { glColorMask(m[0], m[1], m[2], m[3]); }
-  void genTexture(int index, const Texture& t) override {
+  void newTexture(int index, unsigned target) override {
     if (textures_.size() <= size_t(index)) textures_.resize(size_t(index) + 1, 0);
-    GLuint& id = textures_[size_t(index)];
-    glGenTextures(1, &id);
-    const GLenum target = t.dim == 1 ? GL_TEXTURE_1D : GL_TEXTURE_2D;
-    glBindTexture(target, id);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    const std::vector<tex::Texels> ls = levels(t);
-    for (size_t l = 0; l < ls.size(); ++l) {
-      const tex::Texels& L = ls[l];
-      if (t.dim == 1) glTexImage1D(target, GLint(l), GL_RGBA, L.width, 0, GL_RGBA, GL_UNSIGNED_BYTE, L.rgba.data());
-      else glTexImage2D(target, GLint(l), GL_RGBA, L.width, L.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, L.rgba.data());
-    }
-    if (ls.size() > 1) glTexParameteri(target, GL_TEXTURE_MAX_LEVEL, GLint(ls.size() - 1));
-    for (const SubImage& s : t.subImages)
-      glTexSubImage2D(target, 0, s.x, s.y, s.texels.width, s.texels.height, GL_RGBA, GL_UNSIGNED_BYTE, s.texels.rgba.data());
-    if (t.wrapS != tex::Repeat) glTexParameteri(target, GL_TEXTURE_WRAP_S, t.wrapS);
-    if (t.dim == 2 && t.wrapT != tex::Repeat) glTexParameteri(target, GL_TEXTURE_WRAP_T, t.wrapT);
-    if (t.magFilter != tex::Linear) glTexParameteri(target, GL_TEXTURE_MAG_FILTER, t.magFilter);
-    if (t.minFilter != tex::NearestMipmapLinear) glTexParameteri(target, GL_TEXTURE_MIN_FILTER, t.minFilter);
-    if (t.border != glm::vec4(0)) glTexParameterfv(target, GL_TEXTURE_BORDER_COLOR, &t.border[0]);
+    glGenTextures(1, &textures_[size_t(index)]);
+    glBindTexture(target, textures_[size_t(index)]);
+  }
+  void pixelStore(unsigned pname, int value) override { glPixelStorei(pname, value); }
+  void texImage(unsigned target, int level, const tex::Texels& t, const std::string&) override {
+    if (target == GL_TEXTURE_1D) glTexImage1D(target, level, GL_RGBA, t.width, 0, GL_RGBA, GL_UNSIGNED_BYTE, t.rgba.data());
+    else glTexImage2D(target, level, GL_RGBA, t.width, t.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, t.rgba.data());
+  }
+  void texSubImage(unsigned target, int x, int y, const tex::Texels& t, const std::string&) override {
+    glTexSubImage2D(target, 0, x, y, t.width, t.height, GL_RGBA, GL_UNSIGNED_BYTE, t.rgba.data());
+  }
+  void texParameter(unsigned target, unsigned pname, const float* v, int n) override {
+    n == 1 ? glTexParameteri(target, pname, GLint(v[0])) : glTexParameterfv(target, pname, v);
   }
   void deleteTexture(int index) override {
     glDeleteTextures(1, &textures_[size_t(index)]);
     textures_[size_t(index)] = 0;
   }
   void bindTexture(unsigned target, int index) override { glBindTexture(target, textures_[size_t(index)]); }
-  void immediate(const Immediate& b, const State&) override {
+  void immediate(const Immediate& b) override {
     glBegin(b.mode);
     if (b.attribs & Immediate::BlockNormal) glNormal3f(b.normal.x, b.normal.y, b.normal.z);
     for (const Vertex& v : b.vertices) {

@@ -154,9 +154,6 @@ struct Immediate {
   glm::vec3 normal{0, 0, 1};  // with BlockNormal
   int positionSize = 3;  // glVertex2 / glVertex3 / glVertex4
   bool integer = false;  // glVertex2i / glVertex3i: the coordinates are whole numbers
-  // What printed code calls the vertex array (the course names them, e.g. "p1" in 2.3.2):
-  // non-empty, glVertex2iv(p[i]) with the array declared before the block.
-  std::string arrayName;
 };
 
 // glRect(x1, y1, x2, y2): GL_POLYGON (x1, y1), (x2, y1), (x2, y2), (x1, y2).

@@ -68,25 +68,15 @@ enum Kind { kPoints, kLines, kTriangles };
 struct IndexedMesh {
   GLuint vao = 0, vbo = 0, ebo = 0;
   GLsizei count = 0;
+  QuadricVertex last;  // GLU's last vertex: the current normal and texture coordinate after the call
   explicit IndexedMesh(const QuadricMesh& mesh) {
     std::vector<float> data;
-    std::vector<GLuint> idx;
-    for (const auto& p : mesh) {
-      const GLuint base = GLuint(data.size() / 8);
+    for (const auto& p : mesh)
       for (const auto& v : p.vertices)
         data.insert(data.end(), {v.position.x, v.position.y, v.position.z, v.normal.x, v.normal.y, v.normal.z,
                                  v.texcoord.x, v.texcoord.y});
-      const GLuint n = GLuint(p.vertices.size());
-      // The same triangles as lab::triangles(): quad i of a strip (2i, 2i+1, 2i+3, 2i+2) as
-      // (2i, 2i+1, 2i+3), (2i, 2i+3, 2i+2); a fan around its first vertex.
-      if (p.mode == gl::QuadStrip) {
-        for (GLuint i = 0; i + 3 < n; i += 2) idx.insert(idx.end(), {base + i, base + i + 1, base + i + 3, base + i, base + i + 3, base + i + 2});
-      } else if (p.mode == gl::TriangleFan) {
-        for (GLuint i = 1; i + 1 < n; ++i) idx.insert(idx.end(), {base, base + i, base + i + 1});
-      } else if (p.mode == gl::Triangles) {
-        for (GLuint i = 0; i < n; ++i) idx.push_back(base + i);
-      }
-    }
+    const std::vector<unsigned> idx = triangleIndices(mesh);
+    if (!mesh.empty() && !mesh.back().vertices.empty()) last = mesh.back().vertices.back();
     count = GLsizei(idx.size());
     glGenVertexArrays(1, &vao);
     glGenBuffers(1, &vbo);
@@ -139,7 +129,6 @@ struct ProgramEntry {
 struct ModernRenderer::Impl : Emitter {
   // ---- GL state as the walk left it ----
   State s;
-  glm::vec4 clearColor_{0};
   unsigned matrixMode_ = gl::Modelview;
   std::vector<glm::dmat4> modelview_{glm::dmat4(1.0)}, projection_{glm::dmat4(1.0)};
   std::array<Light, lab::light::kMaxLights> lights_ = lab::light::Lighting::defaultLights();  // eye coordinates
@@ -189,12 +178,11 @@ struct ModernRenderer::Impl : Emitter {
     lights_ = lab::light::Lighting::defaultLights();
     model_ = LightModel();
     ++vMatrices_; ++vLighting_; ++vMaterial_; ++vMisc_;
-    clearColor_ = glm::vec4(0);
+  }
+  // GL's initial state for what the renderer sets directly: at the start, and after every frame.
+  void resetGl() {
     glClearColor(0, 0, 0, 0);
     glClearDepth(1);
-    resetGl();
-  }
-  void resetGl() {
     glDisable(GL_BLEND);
     glBlendFunc(GL_ONE, GL_ZERO);
     glBlendEquation(GL_FUNC_ADD);
@@ -232,7 +220,7 @@ struct ModernRenderer::Impl : Emitter {
     glViewport(x, y, w, h);
   }
   void scissor(int x, int y, int w, int h) override { glScissor(x, y, w, h); }
-  void clearColor(const glm::vec4& c) override { clearColor_ = c; glClearColor(c.r, c.g, c.b, c.a); }
+  void clearColor(const glm::vec4& c) override { glClearColor(c.r, c.g, c.b, c.a); }
   void clearDepth(double d) override { glClearDepth(d); }
   void clear(unsigned mask) override { glClear(mask); }
   void enable(unsigned cap, bool on) override {
@@ -347,6 +335,7 @@ struct ModernRenderer::Impl : Emitter {
 
   // Textures: made again only when the init section's calls changed (7.3.1: names freed by
   // glDeleteTextures come back from glGenTextures, so the whole sequence is replayed).
+  // Textures are made once and kept while the init section asks for the same ones.
   void genTexture(int index, const Texture& t) override { texCalls_.push_back({index, &t}); }
   void deleteTexture(int index) override { texCalls_.push_back({index, nullptr}); }
   void syncTextures() {
@@ -369,38 +358,37 @@ struct ModernRenderer::Impl : Emitter {
         t = Tex();
         continue;
       }
-      t.id = makeTexture(*c.t);
+      Emitter::genTexture(c.index, *c.t);
+      t.id = creating_;
       t.target = c.t->dim == 1 ? GL_TEXTURE_1D : GL_TEXTURE_2D;
+      // GL_CLAMP: the shader clamps the coordinate, the sampler then takes the border (linear
+      // filters: half the border colour blends in at the edge, as GL_CLAMP did) or the edge texel.
+      const GLint clamp = c.t->magFilter == tex::Nearest ? GL_CLAMP_TO_EDGE : GL_CLAMP_TO_BORDER;
+      if (c.t->wrapS == tex::Clamp) glTexParameteri(t.target, GL_TEXTURE_WRAP_S, clamp);
+      if (c.t->dim == 2 && c.t->wrapT == tex::Clamp) glTexParameteri(t.target, GL_TEXTURE_WRAP_T, clamp);
       wraps_[t.id] = {c.t->wrapS == tex::Clamp, c.t->dim == 2 && c.t->wrapT == tex::Clamp};
     }
     texCallsKey_ = key;
   }
-  GLuint makeTexture(const Texture& t) {
-    GLuint id = 0;
-    glGenTextures(1, &id);
-    const GLenum target = t.dim == 1 ? GL_TEXTURE_1D : GL_TEXTURE_2D;
-    glBindTexture(target, id);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    const std::vector<tex::Texels> ls = levels(t);
-    for (size_t l = 0; l < ls.size(); ++l) {
-      const tex::Texels& L = ls[l];
-      if (t.dim == 1) glTexImage1D(target, GLint(l), GL_RGBA8, L.width, 0, GL_RGBA, GL_UNSIGNED_BYTE, L.rgba.data());
-      else glTexImage2D(target, GLint(l), GL_RGBA8, L.width, L.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, L.rgba.data());
-    }
-    glTexParameteri(target, GL_TEXTURE_MAX_LEVEL, GLint(ls.size() - 1));
-    for (const SubImage& s : t.subImages)
-      glTexSubImage2D(target, 0, s.x, s.y, s.texels.width, s.texels.height, GL_RGBA, GL_UNSIGNED_BYTE, s.texels.rgba.data());
-    // GL_CLAMP is not a core wrap mode: the shader clamps the coordinate, the sampler does the rest.
-    auto wrap = [&](int w) -> GLint {
-      if (w != tex::Clamp) return w;
-      return t.magFilter == tex::Nearest ? GL_CLAMP_TO_EDGE : GL_CLAMP_TO_BORDER;
-    };
-    glTexParameteri(target, GL_TEXTURE_WRAP_S, wrap(t.wrapS));
-    if (t.dim == 2) glTexParameteri(target, GL_TEXTURE_WRAP_T, wrap(t.wrapT));
-    glTexParameteri(target, GL_TEXTURE_MAG_FILTER, t.magFilter);
-    glTexParameteri(target, GL_TEXTURE_MIN_FILTER, t.minFilter);
-    glTexParameterfv(target, GL_TEXTURE_BORDER_COLOR, &t.border[0]);
-    return id;
+  // The calls of one texture's creation (Emitter::genTexture), run for real during syncTextures.
+  GLuint creating_ = 0;
+  void newTexture(int, unsigned target) override {
+    glGenTextures(1, &creating_);
+    glBindTexture(target, creating_);
+  }
+  void pixelStore(unsigned pname, int value) override { glPixelStorei(pname, value); }
+  void texImage(unsigned target, int level, const tex::Texels& t, const std::string&) override {
+    if (target == gl::Texture1D) glTexImage1D(target, level, GL_RGBA8, t.width, 0, GL_RGBA, GL_UNSIGNED_BYTE, t.rgba.data());
+    else glTexImage2D(target, level, GL_RGBA8, t.width, t.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, t.rgba.data());
+  }
+  void texSubImage(unsigned target, int x, int y, const tex::Texels& t, const std::string&) override {
+    glTexSubImage2D(target, 0, x, y, t.width, t.height, GL_RGBA, GL_UNSIGNED_BYTE, t.rgba.data());
+  }
+  void texParameter(unsigned target, unsigned pname, const float* v, int n) override {
+    if (n == 4) return glTexParameterfv(target, pname, v);
+    // GL_CLAMP is not a core wrap mode: syncTextures sets its stand-in once the filters are known.
+    if ((pname == gl::TextureWrapS || pname == gl::TextureWrapT) && int(v[0]) == tex::Clamp) return;
+    glTexParameteri(target, pname, GLint(v[0]));
   }
   void bindTexture(unsigned target, int index) override {
     const GLuint id = size_t(index) < textures_.size() ? textures_[size_t(index)].id : 0;
@@ -409,36 +397,44 @@ struct ModernRenderer::Impl : Emitter {
   }
 
   // ---- geometry ----
-  void immediate(const Immediate& b, const State&) override {
-    std::vector<Vertex> v = b.vertices;
-    assemble(b.mode, v);
+  void immediate(const Immediate& b) override {
+    // What the block does not give per vertex comes from GL's current values; what it gives
+    // becomes current (the colour through the walk's glColor tracking).
+    const bool color = b.attribs & Immediate::Color, normal = b.attribs & (Immediate::Normal | Immediate::BlockNormal),
+               tex = b.attribs & (Immediate::TexCoord1 | Immediate::TexCoord2);
+    if (b.attribs & Immediate::BlockNormal) currentNormal_ = b.normal;
+    assemble(b.mode, b.vertices, color, normal && !(b.attribs & Immediate::BlockNormal), tex);
+    if (!b.vertices.empty()) {
+      if (color) s.color = b.vertices.back().color;
+      if (b.attribs & Immediate::Normal) currentNormal_ = b.vertices.back().normal;
+      if (tex) currentTex_ = b.vertices.back().texcoord;
+    }
   }
   void rect(const Rect& r) override {
     // glRect: a GL_POLYGON (x1, y1), (x2, y1), (x2, y2), (x1, y2), normal (0, 0, 1) current.
     std::vector<Vertex> v(4);
     const float xs[4] = {r.x1, r.x2, r.x2, r.x1}, ys[4] = {r.y1, r.y1, r.y2, r.y2};
-    for (int i = 0; i < 4; ++i) {
-      v[size_t(i)].position = {xs[i], ys[i], 0, 1};
-      v[size_t(i)].color = s.color;
-      v[size_t(i)].normal = currentNormal_;
-      v[size_t(i)].texcoord = currentTex_;
-    }
-    assemble(gl::Polygon, v);
+    for (int i = 0; i < 4; ++i) v[size_t(i)].position = {xs[i], ys[i], 0, 1};
+    assemble(gl::Polygon, v, false, false, false);
   }
   void quadric(const Quadric& q) override {
     const bool gpuPath = q.style.drawStyle == glu::Fill && s.polygonFront == gl::Fill && s.polygonBack == gl::Fill &&
                          s.shadeModel == gl::Smooth && !s.polygonStipple;
     if (!gpuPath) {
       // Points, lines, silhouettes, polygon modes, flat shading: GLU's own blocks, assembled as GL would.
+      const bool normals = q.style.normals != glu::None;
       for (const QuadricPrimitive& p : mesh(q)) {
         std::vector<Vertex> v(p.vertices.size());
         for (size_t i = 0; i < v.size(); ++i) {
           v[i].position = glm::vec4(p.vertices[i].position, 1);
-          v[i].color = s.color;
-          v[i].normal = q.style.normals == glu::None ? currentNormal_ : p.vertices[i].normal;
-          v[i].texcoord = q.style.texture ? glm::vec4(p.vertices[i].texcoord, 0, 1) : currentTex_;
+          v[i].normal = p.vertices[i].normal;
+          v[i].texcoord = glm::vec4(p.vertices[i].texcoord, 0, 1);
         }
-        assemble(p.mode, v);
+        assemble(p.mode, v, false, normals, q.style.texture);
+        if (!v.empty()) {
+          if (normals) currentNormal_ = v.back().normal;
+          if (q.style.texture) currentTex_ = v.back().texcoord;
+        }
       }
       return;
     }
@@ -449,7 +445,7 @@ struct ModernRenderer::Impl : Emitter {
       if (meshes_.size() >= 64) meshes_.clear();  // parameters dragged in the panel make new shapes
       it = meshes_.emplace(key, std::make_unique<IndexedMesh>(mesh(q))).first;
     }
-    ProgramEntry& p = program(kTriangles, false, false);
+    program(kTriangles, false, false);
     glVertexAttrib4f(3, s.color.r, s.color.g, s.color.b, s.color.a);
     if (!q.style.texture) glVertexAttrib4f(4, currentTex_.s, currentTex_.t, currentTex_.p, currentTex_.q);
     glVertexAttrib1f(5, 0);
@@ -457,9 +453,10 @@ struct ModernRenderer::Impl : Emitter {
       glEnable(GL_CULL_FACE);
       glCullFace(s.cullFace);
     }
-    (void)p;
     it->second->draw();
     if (s.cull) glDisable(GL_CULL_FACE);
+    if (q.style.normals != glu::None) currentNormal_ = it->second->last.normal;
+    if (q.style.texture) currentTex_ = glm::vec4(it->second->last.texcoord, 0, 1);
   }
 
   glm::vec3 currentNormal_{0, 0, 1};
@@ -681,14 +678,16 @@ struct ModernRenderer::Impl : Emitter {
   // In float, as Mesa keeps its matrices: the combined matrix P * MV takes vertices to clip space.
   glm::mat4 blockMv_{1.0f}, blockMvp_{1.0f};
   glm::mat3 blockNormal_{1.0f};
+  // Attributes the block does not give take GL's current values.
+  bool hasColor_ = false, hasNormal_ = false, hasTex_ = false;
   XVertex transform(const Vertex& v) const {
     XVertex x;
     const glm::vec4 e = blockMv_ * v.position;
     x.clip = blockMvp_ * v.position;
     x.eye = glm::vec3(e) / (e.w != 0 ? e.w : 1.0f);
-    x.normal = blockNormal_ * v.normal;
-    x.color = v.color;
-    x.tex = v.texcoord;
+    x.normal = blockNormal_ * (hasNormal_ ? v.normal : currentNormal_);
+    x.color = hasColor_ ? v.color : s.color;
+    x.tex = hasTex_ ? v.texcoord : currentTex_;
     x.win = toWindow(x.clip);
     return x;
   }
@@ -798,17 +797,16 @@ struct ModernRenderer::Impl : Emitter {
     }
   }
 
-  void assemble(unsigned mode, const std::vector<Vertex>& in) {
+  void assemble(unsigned mode, const std::vector<Vertex>& in, bool color, bool normal, bool tex) {
+    hasColor_ = color;
+    hasNormal_ = normal;
+    hasTex_ = tex;
     const int n = int(in.size());
     std::vector<XVertex> v(in.size());
     blockMv_ = glm::mat4(mv());
     blockMvp_ = glm::mat4(proj()) * blockMv_;
     blockNormal_ = glm::inverseTranspose(glm::mat3(blockMv_));
     for (size_t i = 0; i < in.size(); ++i) v[i] = transform(in[i]);
-    if (!in.empty()) {
-      currentNormal_ = in.back().normal;
-      currentTex_ = in.back().texcoord;
-    }
     const AssemblyCount count = countPrimitives(mode, n);
     // Unlit flat shading: every primitive takes its provoking vertex's colour. (Lit, the
     // program's flat outputs do it with the lit colour.)
@@ -881,9 +879,8 @@ struct ModernRenderer::Impl : Emitter {
   }
 };
 
-ModernRenderer::ModernRenderer() : impl_(new Impl) {}
+ModernRenderer::ModernRenderer() : impl_(new Impl) { impl_->resetGl(); }
 ModernRenderer::~ModernRenderer() = default;
-int ModernRenderer::programCount() const { return int(impl_->programs_.size()); }
 
 void ModernRenderer::draw(const FrameDesc& frame, int width, int height) {
   impl_->phong_ = frame.phong;

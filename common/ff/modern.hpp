@@ -21,8 +21,6 @@ public:
   ModernRenderer& operator=(const ModernRenderer&) = delete;
   // Draws into the bound framebuffer of width x height pixels.
   void draw(const FrameDesc& frame, int width, int height);
-  // How many programs have been compiled (each combination of state once).
-  int programCount() const;
 
   struct Impl;
 

@@ -111,11 +111,11 @@ std::string texelsArray(const std::string& name, const tex::Texels& t) {
 
 class Printer : public Emitter {
 public:
-  explicit Printer(size_t maxVertices) : maxVertices_(maxVertices) {}
+  // indent: the nesting of the code (1 inside a C function, 0 for --print-gl).
+  Printer(size_t maxVertices, int indent) : maxVertices_(maxVertices), indent_(indent), base_(indent) {}
   std::string init, display;
   std::vector<std::pair<std::string, tex::Texels>> arrays;  // texel arrays the code names
   int textureCount = 0;
-  bool usesQuadric = false;
 
   void beginFrame(int, int) override {}
   void endFrame() override {
@@ -156,7 +156,7 @@ public:
         break;
       }
       case MatrixOp::Push: call("glPushMatrix", {" "}); ++indent_; break;
-      case MatrixOp::Pop: if (indent_ > 1) --indent_; call("glPopMatrix", {" "}); break;
+      case MatrixOp::Pop: if (indent_ > base_) --indent_; call("glPopMatrix", {" "}); break;
       case MatrixOp::Ortho2D: call("gluOrtho2D", {d(0), d(1), d(2), d(3)}); break;
       case MatrixOp::Ortho: call("glOrtho", {d(0), d(1), d(2), d(3), d(4), d(5)}); break;
       case MatrixOp::Frustum: call("glFrustum", {d(0), d(1), d(2), d(3), d(4), d(5)}); break;
@@ -236,41 +236,37 @@ public:
     for (bool b : m) a.push_back(b ? "GL_TRUE" : "GL_FALSE");
     call("glColorMask", a);
   }
-  void genTexture(int index, const Texture& t) override {
+  void newTexture(int index, unsigned target) override {
     textureCount = std::max(textureCount, index + 1);
     const std::string obj = "texture[" + std::to_string(index) + "]";
-    const std::string target = t.dim == 1 ? "GL_TEXTURE_1D" : "GL_TEXTURE_2D";
     call("glGenTextures", {"1", "&" + obj});
-    call("glBindTexture", {target, obj});
-    call("glPixelStorei", {"GL_UNPACK_ALIGNMENT", "1"});
-    const std::vector<tex::Texels> ls = levels(t);
-    const std::string base = t.name.empty() ? "texels" + std::to_string(index) : t.name;
-    for (size_t l = 0; l < ls.size(); ++l) {
-      const std::string n = ls.size() > 1 ? base + "_level" + std::to_string(l) : base;
-      arrays.emplace_back(n, ls[l]);
-      if (t.dim == 1)
-        call("glTexImage1D", {target, std::to_string(l), "GL_RGBA", ints(ls[l].width), "0", "GL_RGBA", "GL_UNSIGNED_BYTE", n});
-      else
-        call("glTexImage2D", {target, std::to_string(l), "GL_RGBA", ints(ls[l].width), ints(ls[l].height), "0", "GL_RGBA",
-                              "GL_UNSIGNED_BYTE", n});
+    call("glBindTexture", {enumName("target", target), obj});
+  }
+  void pixelStore(unsigned, int value) override { call("glPixelStorei", {"GL_UNPACK_ALIGNMENT", ints(value)}); }
+  void texImage(unsigned target, int level, const tex::Texels& t, const std::string& name) override {
+    arrays.emplace_back(name, t);
+    if (target == gl::Texture1D)
+      call("glTexImage1D", {"GL_TEXTURE_1D", ints(level), "GL_RGBA", ints(t.width), "0", "GL_RGBA", "GL_UNSIGNED_BYTE", name});
+    else
+      call("glTexImage2D", {"GL_TEXTURE_2D", ints(level), "GL_RGBA", ints(t.width), ints(t.height), "0", "GL_RGBA",
+                            "GL_UNSIGNED_BYTE", name});
+  }
+  void texSubImage(unsigned target, int x, int y, const tex::Texels& t, const std::string& name) override {
+    arrays.emplace_back(name, t);
+    call("glTexSubImage2D", {enumName("target", target), "0", ints(x), ints(y), ints(t.width), ints(t.height), "GL_RGBA",
+                             "GL_UNSIGNED_BYTE", name});
+  }
+  void texParameter(unsigned target, unsigned pname, const float* v, int n) override {
+    const std::string t = enumName("target", target);
+    if (n == 4) return call("glTexParameterfv", {t, "GL_TEXTURE_BORDER_COLOR", array("border", v, n)});
+    const unsigned value = unsigned(v[0]);
+    switch (pname) {
+      case gl::TextureWrapS: call("glTexParameteri", {t, "GL_TEXTURE_WRAP_S", enumName("wrap", value)}); break;
+      case gl::TextureWrapT: call("glTexParameteri", {t, "GL_TEXTURE_WRAP_T", enumName("wrap", value)}); break;
+      case gl::TextureMagFilter: call("glTexParameteri", {t, "GL_TEXTURE_MAG_FILTER", enumName("filter", value)}); break;
+      case gl::TextureMinFilter: call("glTexParameteri", {t, "GL_TEXTURE_MIN_FILTER", enumName("filter", value)}); break;
+      default: call("glTexParameteri", {t, "GL_TEXTURE_MAX_LEVEL", ints(int(value))}); break;
     }
-    if (ls.size() > 1) call("glTexParameteri", {target, "GL_TEXTURE_MAX_LEVEL", std::to_string(ls.size() - 1)});
-    for (size_t k = 0; k < t.subImages.size(); ++k) {
-      const SubImage& s = t.subImages[k];
-      const std::string n = base + "_sub" + std::to_string(k);
-      arrays.emplace_back(n, s.texels);
-      call("glTexSubImage2D", {target, "0", ints(s.x), ints(s.y), ints(s.texels.width), ints(s.texels.height), "GL_RGBA",
-                               "GL_UNSIGNED_BYTE", n});
-    }
-    if (t.wrapS != tex::Repeat) call("glTexParameteri", {target, "GL_TEXTURE_WRAP_S", enumName("wrap", unsigned(t.wrapS))});
-    if (t.dim == 2 && t.wrapT != tex::Repeat)
-      call("glTexParameteri", {target, "GL_TEXTURE_WRAP_T", enumName("wrap", unsigned(t.wrapT))});
-    if (t.magFilter != tex::Linear)
-      call("glTexParameteri", {target, "GL_TEXTURE_MAG_FILTER", enumName("filter", unsigned(t.magFilter))});
-    if (t.minFilter != tex::NearestMipmapLinear)
-      call("glTexParameteri", {target, "GL_TEXTURE_MIN_FILTER", enumName("filter", unsigned(t.minFilter))});
-    if (t.border != glm::vec4(0))
-      call("glTexParameterfv", {target, "GL_TEXTURE_BORDER_COLOR", array("border" + std::to_string(index), &t.border[0], 4)});
   }
   void deleteTexture(int index) override {
     call("glDeleteTextures", {"1", "&texture[" + std::to_string(index) + "]"});
@@ -278,7 +274,7 @@ public:
   void bindTexture(unsigned target, int index) override {
     call("glBindTexture", {enumName("target", target), "texture[" + std::to_string(index) + "]"});
   }
-  void immediate(const Immediate& b, const State&) override {
+  void immediate(const Immediate& b) override {
     call("glBegin", {enumName("mode", b.mode)});
     ++indent_;
     if (b.attribs & Immediate::BlockNormal) call("glNormal3f", {num(b.normal.x), num(b.normal.y), num(b.normal.z)});
@@ -307,7 +303,6 @@ public:
     if (!quadric_) {
       line("GLUquadric *quadric = gluNewQuadric ( );");
       quadric_ = true;
-      usesQuadric = true;
     }
     if (style_.drawStyle != q.style.drawStyle) call("gluQuadricDrawStyle", {"quadric", enumName("glu", unsigned(q.style.drawStyle))});
     if (style_.normals != q.style.normals) call("gluQuadricNormals", {"quadric", enumName("glu", unsigned(q.style.normals))});
@@ -351,7 +346,7 @@ private:
   }
   size_t maxVertices_;
   std::string* out_ = &display;
-  int indent_ = 1;
+  int indent_, base_;
   std::map<std::string, int> used_;
   bool quadric_ = false;
   QuadricStyle style_;
@@ -370,29 +365,21 @@ std::string enumName(const char* context, unsigned value) {
   return b;
 }
 
-static std::string unindent(const std::string& s) {
-  std::istringstream in(s);
-  std::string l, out;
-  while (std::getline(in, l)) out += (l.rfind("    ", 0) == 0 ? l.substr(4) : l) + "\n";
-  return out;
-}
-
 std::string printGl(const FrameDesc& f, int width, int height) {
-  Printer p(24);
+  Printer p(24, 0);
   walk(f, p, width, height);
   std::string s;
   if (p.textureCount) s += "GLuint texture[" + std::to_string(p.textureCount) + "];\n";
-  if (!p.init.empty()) s += "/* once, in init () */\n" + unindent(p.init);
-  s += "/* every frame, in the display function */\n" + unindent(p.display);
+  if (!p.init.empty()) s += "/* once, in init () */\n" + p.init;
+  s += "/* every frame, in the display function */\n" + p.display;
   return s;
 }
 
 std::string exportGlut(const FrameDesc& f, int width, int height, const ExportOptions& o) {
-  Printer p(~size_t(0));
+  Printer p(~size_t(0), 1);
   walk(f, p, width, height);
   std::ostringstream out;
   out << "/* " << o.title << "\n";
-  if (!o.source.empty()) out << " * Exported from: " << o.source << "\n";
   std::istringstream h(o.header);
   for (std::string l; std::getline(h, l);) out << " * " << l << "\n";
   out << " * Build: cc prog.c -o prog -lglut -lGLU -lGL -lm  (C99 or C++)\n */\n";

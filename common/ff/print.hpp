@@ -13,7 +13,6 @@ std::string printGl(const FrameDesc& frame, int width, int height);
 
 struct ExportOptions {
   std::string title = "lab";
-  std::string source;  // what the program was exported from (a comment at the top)
   std::string header;  // more comment lines (the scene's description, its parameters)
 };
 // A self-contained C program (C99 and C++) in the course's shape: #include <GL/freeglut.h>,

@@ -200,25 +200,34 @@ void lights(Emitter& e, const View& v, std::array<Light, lab::light::kMaxLights>
   }
 }
 
-// What the current normal, texture coordinate and colour are after `g` was drawn.
-void afterGeometry(const Geometry& g, State& cur, glm::vec3& normal, glm::vec4& texcoord) {
-  if (const auto* im = std::get_if<Immediate>(&g)) {
-    if (im->vertices.empty()) return;
-    const Vertex& last = im->vertices.back();
-    if (im->attribs & Immediate::Color) cur.color = last.color;
-    if (im->attribs & Immediate::BlockNormal) normal = im->normal;
-    else if (im->attribs & Immediate::Normal) normal = last.normal;
-    if (im->attribs & (Immediate::TexCoord1 | Immediate::TexCoord2)) texcoord = last.texcoord;
-  } else if (const auto* q = std::get_if<Quadric>(&g)) {
-    const QuadricMesh m = mesh(*q);
-    if (m.empty() || m.back().vertices.empty()) return;
-    const QuadricVertex& last = m.back().vertices.back();
-    if (q->style.normals != glu::None) normal = last.normal;
-    if (q->style.texture) texcoord = glm::vec4(last.texcoord, 0, 1);
-  }
+// glColor inside a block leaves the current colour at the block's last colour: the next draw
+// that wants another colour must say so.
+void afterGeometry(const Geometry& g, State& cur) {
+  if (const auto* im = std::get_if<Immediate>(&g))
+    if ((im->attribs & Immediate::Color) && !im->vertices.empty()) cur.color = im->vertices.back().color;
 }
 
 }  // namespace
+
+void Emitter::genTexture(int index, const Texture& t) {
+  const unsigned target = t.dim == 1 ? gl::Texture1D : gl::Texture2D;
+  newTexture(index, target);
+  pixelStore(gl::UnpackAlignment, 1);  // texel rows are packed: RGBA8 rows of any width
+  const std::vector<tex::Texels> ls = levels(t);
+  const std::string base = t.name.empty() ? "texels" + std::to_string(index) : t.name;
+  for (size_t l = 0; l < ls.size(); ++l)
+    texImage(target, int(l), ls[l], ls.size() > 1 ? base + "_level" + std::to_string(l) : base);
+  auto param = [&](unsigned pname, float v) { texParameter(target, pname, &v, 1); };
+  if (ls.size() > 1) param(gl::TextureMaxLevel, float(ls.size() - 1));
+  for (size_t k = 0; k < t.subImages.size(); ++k)
+    texSubImage(target, t.subImages[k].x, t.subImages[k].y, t.subImages[k].texels, base + "_sub" + std::to_string(k));
+  // 7.1 step 2: how texels meet pixels (GL's initial values are not repeated).
+  if (t.wrapS != tex::Repeat) param(gl::TextureWrapS, float(t.wrapS));
+  if (t.dim == 2 && t.wrapT != tex::Repeat) param(gl::TextureWrapT, float(t.wrapT));
+  if (t.magFilter != tex::Linear) param(gl::TextureMagFilter, float(t.magFilter));
+  if (t.minFilter != tex::NearestMipmapLinear) param(gl::TextureMinFilter, float(t.minFilter));
+  if (t.border != glm::vec4(0)) texParameter(target, gl::TextureBorderColor, &t.border[0], 4);
+}
 
 void walk(const FrameDesc& d, Emitter& e, int width, int height) {
   e.beginFrame(width, height);
@@ -234,8 +243,6 @@ void walk(const FrameDesc& d, Emitter& e, int width, int height) {
   e.section("display");
   e.clear(gl::ColorBufferBit | (d.clearDepthBuffer ? gl::DepthBufferBit : 0));
   State cur;
-  glm::vec3 normal(0, 0, 1);
-  glm::vec4 texcoord(0, 0, 0, 1);
   std::array<Light, lab::light::kMaxLights> have = lab::light::Lighting::defaultLights();
   LightModel model;
   bool projectionSet = false, viewportSet = false;
@@ -269,23 +276,10 @@ void walk(const FrameDesc& d, Emitter& e, int width, int height) {
         e.matrix(push());
         for (const MatrixOp& o : dr.transform) e.matrix(o);
       }
-      if (const auto* im = std::get_if<Immediate>(&dr.geometry)) {
-        const State& current = cur;
-        // The block's attributes not given per vertex come from the current values.
-        Immediate block = *im;
-        for (Vertex& vx : block.vertices) {
-          if (!(im->attribs & Immediate::Color)) vx.color = cur.color;
-          if (im->attribs & Immediate::BlockNormal) vx.normal = im->normal;
-          else if (!(im->attribs & Immediate::Normal)) vx.normal = normal;
-          if (!(im->attribs & (Immediate::TexCoord1 | Immediate::TexCoord2))) vx.texcoord = texcoord;
-        }
-        e.immediate(block, current);
-      } else if (const auto* r = std::get_if<Rect>(&dr.geometry)) {
-        e.rect(*r);
-      } else if (const auto* q = std::get_if<Quadric>(&dr.geometry)) {
-        e.quadric(*q);
-      }
-      afterGeometry(dr.geometry, cur, normal, texcoord);
+      if (const auto* im = std::get_if<Immediate>(&dr.geometry)) e.immediate(*im);
+      else if (const auto* r = std::get_if<Rect>(&dr.geometry)) e.rect(*r);
+      else if (const auto* q = std::get_if<Quadric>(&dr.geometry)) e.quadric(*q);
+      afterGeometry(dr.geometry, cur);
       if (!dr.transform.empty()) e.matrix(pop());
     }
   }

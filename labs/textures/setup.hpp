@@ -43,9 +43,6 @@ struct Setup {
   float sphereAngle = 0;  // degrees about the vertical axis
 };
 
-// The texel levels every pipeline uploads: level 0, and with mipmaps every halving to 1 x 1.
-inline std::vector<Texels> levels(const Texture& t) { return lab::ff::levels(t); }
-
 // The textures chapter's description, for lab::DescribedScene: the quads in gluOrtho2D with
 // glTexCoord before each glVertex in glBegin(GL_QUADS), after the lit, textured gluSphere.
 lab::ff::FrameDesc describe(const Setup& s, const lab::Frame& f);
