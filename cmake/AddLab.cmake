@@ -1,4 +1,4 @@
-# add_lab(<chapter> SOURCES ... [LEGACY_SOURCES ...])
+# add_lab(<chapter> SOURCES ...)
 #
 # Creates the chapter's executable in <build>/bin/<chapter> and registers its tests:
 # every scene rendered headless (osmesa, egl, softpipe, legacy twin, a window under Xvfb) and
@@ -7,10 +7,10 @@
 set(LAB_CHAPTERS "" CACHE INTERNAL "chapters built")
 
 function(add_lab chapter)
-  cmake_parse_arguments(LAB "" "" "SOURCES;LEGACY_SOURCES" ${ARGN})
+  cmake_parse_arguments(LAB "" "" "SOURCES" ${ARGN})
   # Everything but main.cpp goes into <chapter>_scenes, which the tests link too (the CPU
   # probes build a scene's description without running the program).
-  set(_scene_sources ${LAB_SOURCES} ${LAB_LEGACY_SOURCES})
+  set(_scene_sources ${LAB_SOURCES})
   list(REMOVE_ITEM _scene_sources main.cpp)
   add_library(${chapter}_scenes OBJECT ${_scene_sources})
   target_link_libraries(${chapter}_scenes PUBLIC lab::common)
@@ -18,13 +18,6 @@ function(add_lab chapter)
   add_executable(${chapter} main.cpp)
   target_link_libraries(${chapter} PRIVATE ${chapter}_scenes lab::common)
   target_compile_definitions(${chapter} PRIVATE LAB_CHAPTER_NAME="${chapter}")
-  if(LAB_LEGACY_SOURCES)
-    # The legacy twin is the course's own fixed-function code: it includes <GL/gl.h> and
-    # <GL/glu.h> (never glad) and calls OSMesa's exported entry points directly. OSMesa must
-    # come ahead of GLU so that GLU's gl* calls resolve to OSMesa too.
-    set_source_files_properties(${LAB_LEGACY_SOURCES} PROPERTIES COMPILE_DEFINITIONS LAB_LEGACY_TU=1)
-    target_link_libraries(${chapter}_scenes PUBLIC PkgConfig::OSMESA PkgConfig::GLU)
-  endif()
   set(LAB_CHAPTERS ${LAB_CHAPTERS} ${chapter} CACHE INTERNAL "chapters built")
 
   if(LAB_BUILD_TESTS)

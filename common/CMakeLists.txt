@@ -18,12 +18,11 @@ target_include_directories(lab_algorithms PUBLIC "${CMAKE_SOURCE_DIR}")
 target_compile_options(lab_algorithms PRIVATE -Wall -Wextra)
 target_link_libraries(lab_algorithms PUBLIC glm::glm)
 
-# lab::common — the framework: contexts, scenes, CLI, screenshots, the primitive renderer.
+# lab::common — the framework: contexts, scenes, CLI, screenshots, the fixed-function model.
 add_library(lab_common STATIC
   app.cpp window_loop.cpp params.cpp text.cpp gpu.cpp
   context_headless.cpp context_window.cpp
-  draw2d.cpp
-  ff/model.cpp ff/walk.cpp ff/print.cpp ff/modern.cpp ff/scene.cpp ff/legacy.cpp)
+  ff/model.cpp ff/builder.cpp ff/walk.cpp ff/print.cpp ff/modern.cpp ff/scene.cpp ff/legacy.cpp)
 # The legacy twin's emitter is fixed-function code: <GL/gl.h> and <GL/glu.h>, never glad.
 set_source_files_properties(ff/legacy.cpp PROPERTIES COMPILE_DEFINITIONS LAB_LEGACY_TU=1)
 add_library(lab::common ALIAS lab_common)

@@ -66,10 +66,11 @@ if(LAB_OIIOTOOL)
 endif()
 # A shader that does not compile: exit 3, naming the file and line.
 file(MAKE_DIRECTORY "${W}/broken-shaders/common")
-file(WRITE "${W}/broken-shaders/common/prim.vert" "#version 330 core\nvoid main() { gl_Position = vec4(undefined_thing); }\n")
-file(COPY "${CMAKE_SOURCE_DIR}/shaders/common/prim.frag" DESTINATION "${W}/broken-shaders/common")
+file(WRITE "${W}/broken-shaders/common/ff.vert" "#version 330 core\nvoid main() { gl_Position = vec4(undefined_thing); }\n")
+file(COPY "${CMAKE_SOURCE_DIR}/shaders/common/ff.frag" "${CMAKE_SOURCE_DIR}/shaders/common/ff_lighting.glsl"
+     DESTINATION "${W}/broken-shaders/common")
 lab_bad_input(shader_compile_error 3 ${CMAKE_COMMAND} -E env LAB_SHADER_DIR=${W}/broken-shaders ${P} --headless --screenshot out.png)
-set_tests_properties(cli.shader_compile_error PROPERTIES PASS_REGULAR_EXPRESSION "prim.vert:2:")
+set_tests_properties(cli.shader_compile_error PROPERTIES PASS_REGULAR_EXPRESSION "ff.vert:2:")
 
 # The issue's own form: one scene, a real window under Xvfb, 30 frames, one PNG, equal to headless.
 add_test(NAME window.single_scene COMMAND sh -c "command -v xvfb-run >/dev/null || exit 77; rm -f '${W}/w.png' '${W}/h.png' && mkdir -p '${W}' && xvfb-run -a -s '-screen 0 1600x1200x24' '$<TARGET_FILE:lighting>' --scene spot --frames 30 --screenshot '${W}/w.png' && '$<TARGET_FILE:lighting>' --headless --scene spot --frames 30 --screenshot '${W}/h.png' && '$<TARGET_FILE:labgrade>' identical '${W}/h.png' '${W}/w.png'")
@@ -182,7 +183,7 @@ target_compile_definitions(texture_tests PRIVATE LAB_REFERENCE_DIR="${LAB_REFERE
 gtest_discover_tests(texture_tests PROPERTIES LABELS "unit;textures")
 
 # ---- The fixed-function model: --print-gl, --export-glut, and the values in effect.
-foreach(ch lighting textures)
+foreach(ch primitives lighting textures)
   add_test(NAME model.print_gl.${ch} COMMAND $<TARGET_FILE:${ch}> --scene all --print-gl)
   set_tests_properties(model.print_gl.${ch} PROPERTIES LABELS "model;cli;${ch}" PASS_REGULAR_EXPRESSION "glClear \\(GL_COLOR_BUFFER_BIT")
 endforeach()
@@ -198,7 +199,19 @@ set_tests_properties(model.list_params_in_effect PROPERTIES LABELS "model;cli;li
   PASS_REGULAR_EXPRESSION "light0.position +0,3,0 .*light0.w +1 .*light0.spot_cutoff +35 ")
 add_test(NAME model.export_glut.lighting COMMAND "${T}/export_compiles.sh" $<TARGET_FILE:lighting> "${W}/export" spot)
 add_test(NAME model.export_glut.textures COMMAND "${T}/export_compiles.sh" $<TARGET_FILE:textures> "${W}/export" sphere)
-set_tests_properties(model.export_glut.lighting model.export_glut.textures PROPERTIES LABELS "model;cli" SKIP_RETURN_CODE 77)
+add_test(NAME model.export_glut.primitives COMMAND "${T}/export_compiles.sh" ${P} "${W}/export" intro)
+set_tests_properties(model.export_glut.primitives model.export_glut.lighting model.export_glut.textures PROPERTIES
+  LABELS "model;cli" SKIP_RETURN_CODE 77)
+# The export of 1.1's scene reads like the course's program: its points, strip and lines as printed.
+add_test(NAME model.export_reads_like_1_1 COMMAND ${P} --scene intro --print-gl)
+set_tests_properties(model.export_reads_like_1_1 PROPERTIES LABELS "model;cli;primitives" PASS_REGULAR_EXPRESSION
+  "glClearColor \\(1\\.0, 1\\.0, 1\\.0, 0\\.0\\);.*gluOrtho2D \\(0\\.0, 1200\\.0, 0\\.0, 700\\.0\\);.*glColor3f \\(0\\.0, 0\\.0, 1\\.0\\);\nglBegin \\(GL_POINTS\\);\n    glVertex2i \\(20, 20\\);")
+# Every scene with a twin, exported, compiled with a GLUT stand-in over OSMesa, run: its picture
+# must pass the comparator against the scene's --no-labels render.
+foreach(ch primitives lighting textures)
+  add_test(NAME model.export_matches.${ch} COMMAND "${T}/export_matches.sh" $<TARGET_FILE:${ch}> $<TARGET_FILE:labgrade>
+           "${W}/export-run/${ch}" "${CMAKE_SOURCE_DIR}")
+  set_tests_properties(model.export_matches.${ch} PROPERTIES LABELS "model;${ch}" SKIP_RETURN_CODE 77)
+endforeach()
 lab_bad_input(export_bad_extension 2 $<TARGET_FILE:lighting> --scene spot --export-glut out.txt)
 lab_bad_input(export_two_scenes 2 $<TARGET_FILE:lighting> --scene all --export-glut out.c)
-lab_bad_input(print_gl_not_described 2 ${P} --scene intro --print-gl)

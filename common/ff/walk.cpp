@@ -271,12 +271,20 @@ void walk(const FrameDesc& d, Emitter& e, int width, int height) {
     lights(e, v, have, model);
     for (const Draw& dr : v.draws) {
       if (!dr.comment.empty()) e.comment(dr.comment);
-      applyState(d, e, cur, dr.state);
+      // A block that colours its own vertices needs no glColor before it.
+      const auto* im = std::get_if<Immediate>(&dr.geometry);
+      if (im && (im->attribs & Immediate::Color)) {
+        State want = dr.state;
+        want.color = cur.color;
+        applyState(d, e, cur, want);
+      } else {
+        applyState(d, e, cur, dr.state);
+      }
       if (!dr.transform.empty()) {
         e.matrix(push());
         for (const MatrixOp& o : dr.transform) e.matrix(o);
       }
-      if (const auto* im = std::get_if<Immediate>(&dr.geometry)) e.immediate(*im);
+      if (im) e.immediate(*im);
       else if (const auto* r = std::get_if<Rect>(&dr.geometry)) e.rect(*r);
       else if (const auto* q = std::get_if<Quadric>(&dr.geometry)) e.quadric(*q);
       afterGeometry(dr.geometry, cur);

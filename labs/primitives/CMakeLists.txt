@@ -1,4 +1,3 @@
 add_lab(primitives
   SOURCES main.cpp shared.cpp intro.cpp points.cpp lines.cpp stipple.cpp shading.cpp polygons.cpp
-          faces.cpp polygon_stipple.cpp geometry.cpp orientation.cpp raster.cpp exercises.cpp
-  LEGACY_SOURCES legacy.cpp)
+          faces.cpp polygon_stipple.cpp geometry.cpp orientation.cpp raster.cpp exercises.cpp)

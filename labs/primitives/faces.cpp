@@ -10,7 +10,7 @@
 
 namespace primitives {
 
-class Faces : public PrimScene<FacesParams, legacyFaces> {
+class Faces : public PrimScene<FacesParams> {
 public:
   void declare(lab::ParamList& l) override {
     l.choice("front_mode", p_.frontMode, polygonModeChoices(), "glPolygonMode(GL_FRONT, mode)");
@@ -24,22 +24,32 @@ public:
             {'M', "front_mode", "front face mode"}, {'B', "back_mode", "back face mode"}};
   }
 
-  void draw(lab::Frame& f) override {
-    auto& st = begin2D(f, 800, 400);
-    st.frontMode = GLenum(p_.frontMode);
-    st.backMode = GLenum(p_.backMode);
-    st.frontFaceCCW = p_.frontFace == kCCW;
-    st.cull = p_.cull;
-    st.cullFace = GLenum(p_.cullFace);
-    st.lineWidth = 2;
-    st.pointSize = 6;
-    const glm::vec4 a(0.2f, 0.45f, 0.85f, 1), b(0.85f, 0.35f, 0.2f, 1);
-    // Left: listed counter-clockwise (as we see them).
-    prim_->draw(Polygon, {V(60, 100, a), V(300, 100, a), V(300, 330, a), V(60, 330, a)});
-    prim_->draw(Triangles, {V(120, 150, b), V(250, 150, b), V(185, 280, b)});
-    // Right: the same shapes listed clockwise.
-    prim_->draw(Polygon, {V(460, 100, a), V(460, 330, a), V(700, 330, a), V(700, 100, a)});
-    prim_->draw(Triangles, {V(520, 150, b), V(585, 280, b), V(650, 150, b)});
+protected:
+  void build(Builder& b, lab::Frame& f) const override {
+    ortho2D(b, 800, 400);
+    b.state.polygonFront = unsigned(p_.frontMode);
+    b.state.polygonBack = unsigned(p_.backMode);
+    b.state.frontFace = unsigned(p_.frontFace);
+    b.state.cull = p_.cull;
+    b.state.cullFace = unsigned(p_.cullFace);
+    b.state.lineWidth = 2;
+    b.state.pointSize = 6;
+    b.color(0.2f, 0.45f, 0.85f);
+    b.begin(gl::Polygon);  // counter-clockwise
+    b.vertex2i(60, 100); b.vertex2i(300, 100); b.vertex2i(300, 330); b.vertex2i(60, 330);
+    b.end();
+    b.color(0.85f, 0.35f, 0.2f);
+    b.begin(gl::Triangles);
+    b.vertex2i(120, 150); b.vertex2i(250, 150); b.vertex2i(185, 280);
+    b.end();
+    b.color(0.2f, 0.45f, 0.85f);
+    b.begin(gl::Polygon);  // clockwise
+    b.vertex2i(460, 100); b.vertex2i(460, 330); b.vertex2i(700, 330); b.vertex2i(700, 100);
+    b.end();
+    b.color(0.85f, 0.35f, 0.2f);
+    b.begin(gl::Triangles);
+    b.vertex2i(520, 150); b.vertex2i(585, 280); b.vertex2i(650, 150);
+    b.end();
     facesLabels(p_, f);
   }
 };

@@ -14,63 +14,74 @@ namespace primitives {
 
 using namespace lab::geo;
 
-class Geometry : public PrimScene<GeometryParams, legacyGeometry> {
+class Geometry : public PrimScene<GeometryParams> {
 public:
   void declare(lab::ParamList& l) override { l.add("lines", p_.showLines, "draw the supporting lines (light grey)"); }
   std::vector<lab::SceneKey> keys() const override { return {{'G', "lines", "supporting lines on / off"}}; }
 
-  void draw(lab::Frame& f) override {
-    auto& st = begin2D(f, 1010, 500);
-    const glm::vec4 ab(0.1f, 0.3f, 0.9f, 1), cd(0.9f, 0.4f, 0.1f, 1), grey(0.85f, 0.85f, 0.85f, 1), hit(0.8f, 0, 0.6f, 1);
+protected:
+  void build(Builder& b, lab::Frame& f) const override {
+    ortho2D(b, 1010, 500);
     for (int i = 0; i < 4; ++i) {
       const auto& c = kSegmentCases[i];
-      const float ox = 10.0f + 200.0f * float(i) + 20, oy = 290, s = 18;  // one unit = 18 pixels
-      auto P = [&](const double* p, const glm::vec4& col) { return V(ox + float(p[0]) * s, oy + float(p[1]) * s, col); };
+      const double ox = 10.0 + 200.0 * i + 20, oy = 290, s = 18;  // one unit = 18 pixels
+      auto vtx = [&](double x, double y) { b.vertex2f(float(ox + x * s), float(oy + y * s)); };
       if (p_.showLines) {
-        // The supporting lines, 3 units past each endpoint.
-        auto ext = [&](const double* a, const double* b) {
-          V2 d = glm::normalize(V2(b[0] - a[0], b[1] - a[1]));
-          double p0[2] = {a[0] - 3 * d.x, a[1] - 3 * d.y}, p1[2] = {b[0] + 3 * d.x, b[1] + 3 * d.y};
-          // Only the extensions beyond the endpoints: the segment itself is drawn on top.
-          prim_->draw(Lines, {P(p0, grey), P(a, grey), P(b, grey), P(p1, grey)});
+        // The supporting lines, only 3 units past each endpoint: the segment is drawn on top.
+        b.color(0.85f, 0.85f, 0.85f);
+        auto ext = [&](const double* p, const double* q) {
+          V2 d = glm::normalize(V2(q[0] - p[0], q[1] - p[1]));
+          b.begin(gl::Lines);
+          vtx(p[0] - 3 * d.x, p[1] - 3 * d.y);
+          vtx(p[0], p[1]);
+          vtx(q[0], q[1]);
+          vtx(q[0] + 3 * d.x, q[1] + 3 * d.y);
+          b.end();
         };
         ext(c.a, c.b);
         ext(c.c, c.d);
       }
-      st.lineWidth = 3;
-      prim_->draw(Lines, {P(c.a, ab), P(c.b, ab)});
-      st.lineWidth = 1;
-      prim_->draw(Lines, {P(c.c, cd), P(c.d, cd)});
+      b.state.lineWidth = 3;
+      b.color(0.1f, 0.3f, 0.9f);
+      b.begin(gl::Lines); vtx(c.a[0], c.a[1]); vtx(c.b[0], c.b[1]); b.end();
+      b.state.lineWidth = 1;
+      b.color(0.9f, 0.4f, 0.1f);
+      b.begin(gl::Lines); vtx(c.c[0], c.c[1]); vtx(c.d[0], c.d[1]); b.end();
       Intersection r = intersect2d({c.a[0], c.a[1]}, {c.b[0], c.b[1]}, {c.c[0], c.c[1]}, {c.d[0], c.d[1]});
-      st.pointSize = 9;
       if (r.relation == Relation::CollinearOverlap) {
         // The common part of two collinear segments is itself a segment.
-        double q0[2] = {r.overlapFrom.x, r.overlapFrom.y}, q1[2] = {r.overlapTo.x, r.overlapTo.y};
-        st.lineWidth = 5;
-        prim_->draw(Lines, {P(q0, hit), P(q1, hit)});
-        st.lineWidth = 1;
+        b.state.lineWidth = 5;
+        b.color(0.8f, 0, 0.6f);
+        b.begin(gl::Lines); vtx(r.overlapFrom.x, r.overlapFrom.y); vtx(r.overlapTo.x, r.overlapTo.y); b.end();
+        b.state.lineWidth = 1;
       } else if (r.intersects) {
-        double q[2] = {r.point.x, r.point.y};
-        prim_->draw(Points, {P(q, hit)});
+        b.state.pointSize = 9;
+        b.color(0.8f, 0, 0.6f);
+        b.begin(gl::Points); vtx(r.point.x, r.point.y); b.end();
       }
-      st.pointSize = 5;
-      prim_->draw(Points, {P(c.a, ab), P(c.b, ab), P(c.c, cd), P(c.d, cd)});
+      b.state.pointSize = 5;
+      b.begin(gl::Points);
+      b.color(0.1f, 0.3f, 0.9f); vtx(c.a[0], c.a[1]); vtx(c.b[0], c.b[1]);
+      b.color(0.9f, 0.4f, 0.1f); vtx(c.c[0], c.c[1]); vtx(c.d[0], c.d[1]);
+      b.end();
     }
-    // Exercise 2.4.5.
+    // Exercise 2.4.5: the polygon, each vertex green for a left turn, red for a right turn.
     std::vector<V2> poly;
-    for (const auto& p : kTurnPolygon) poly.push_back({p[0], p[1]});
-    auto t = turns(poly);
-    std::vector<Vertex> loop, marks;
+    for (const auto& q : kTurnPolygon) poly.push_back({q[0], q[1]});
+    const auto t = turns(poly);
+    b.state.lineWidth = 2;
+    b.color(0.2f, 0.2f, 0.2f);
+    b.begin(gl::LineLoop);
+    for (const auto& q : poly) b.vertex2f(float(840 + q.x * 18), float(270 + q.y * 20));
+    b.end();
+    b.state.pointSize = 9;
+    b.begin(gl::Points);
     for (size_t i = 0; i < poly.size(); ++i) {
-      Vertex v = V(840 + float(poly[i].x) * 18, 270 + float(poly[i].y) * 20, {0.2f, 0.2f, 0.2f, 1});
-      loop.push_back(v);
-      v.color = t[i] == Turn::Left ? glm::vec4(0, 0.65f, 0, 1) : glm::vec4(0.9f, 0, 0, 1);
-      marks.push_back(v);
+      if (t[i] == Turn::Left) b.color(0, 0.65f, 0);
+      else b.color(0.9f, 0, 0);
+      b.vertex2f(float(840 + poly[i].x * 18), float(270 + poly[i].y * 20));
     }
-    st.lineWidth = 2;
-    prim_->draw(LineLoop, loop);
-    st.pointSize = 9;
-    prim_->draw(Points, marks);
+    b.end();
     geometryLabels(p_, f);
   }
 };

@@ -9,7 +9,7 @@
 
 namespace primitives {
 
-class LinesScene : public PrimScene<LinesParams, legacyLines> {
+class LinesScene : public PrimScene<LinesParams> {
 public:
   void declare(lab::ParamList& l) override {
     l.add("vertices", p_.vertices, 2, 8, "how many of P1..P8 are given (odd: GL_LINES leaves the last alone)");
@@ -20,21 +20,26 @@ public:
     return {{'N', "vertices", "one more vertex"}, {'S', "shade", "smooth / flat"}, {'W', "width", "line width +1"}};
   }
 
-  void draw(lab::Frame& f) override {
-    auto& st = begin2D(f, 900, 400);
-    st.lineWidth = p_.width;
-    st.smooth = p_.shade == kSmooth;
-    const int modes[3] = {Lines, LineStrip, LineLoop};
+protected:
+  void build(Builder& b, lab::Frame& f) const override {
+    ortho2D(b, 900, 400);
+    b.state.lineWidth = p_.width;
+    b.state.shadeModel = unsigned(p_.shade);
+    const unsigned modes[3] = {gl::Lines, gl::LineStrip, gl::LineLoop};
     for (int panel = 0; panel < 3; ++panel) {
-      const float ox = 10.0f + 300.0f * float(panel), oy = 60;
-      std::vector<Vertex> v;
-      for (int i = 0; i < p_.vertices; ++i)
-        v.push_back(V(ox + float(kLineVertices[i].x), oy + float(kLineVertices[i].y), rgb(kLineColors[i])));
-      prim_->draw(GLenum(modes[panel]), v);
+      const int ox = 10 + 300 * panel, oy = 60;
+      b.begin(modes[panel]);
+      for (int i = 0; i < p_.vertices; ++i) {
+        b.color(kLineColors[i][0], kLineColors[i][1], kLineColors[i][2]);
+        b.vertex2i(ox + kLineVertices[i].x, oy + kLineVertices[i].y);
+      }
+      b.end();
       // The vertices themselves, as 5-pixel grey points, so the lone one shows too.
-      st.pointSize = 5;
-      for (auto& x : v) x.color = {0.45f, 0.45f, 0.45f, 1};
-      prim_->draw(Points, v);
+      b.state.pointSize = 5;
+      b.color(0.45f, 0.45f, 0.45f);
+      b.begin(gl::Points);
+      for (int i = 0; i < p_.vertices; ++i) b.vertex2i(ox + kLineVertices[i].x, oy + kLineVertices[i].y);
+      b.end();
     }
     linesLabels(p_, f);
   }

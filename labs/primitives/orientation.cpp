@@ -12,30 +12,32 @@
 
 namespace primitives {
 
-class Orientation : public PrimScene<OrientationParams, legacyOrientation> {
+class Orientation : public PrimScene<OrientationParams> {
 public:
   void declare(lab::ParamList& l) override { l.add("reversed", p_.reversed, "list the vertices in the opposite order"); }
   std::vector<lab::SceneKey> keys() const override { return {{'O', "reversed", "reverse the vertex order"}}; }
 
-  void draw(lab::Frame& f) override {
-    auto& st = begin2D(f, 800, 400);
-    st.frontMode = lab::kFill;  // glPolygonMode(GL_FRONT, GL_FILL)
-    st.backMode = lab::kLine;   // glPolygonMode(GL_BACK, GL_LINE)
-    st.lineWidth = 2;
-    const glm::vec4 sq(0.25f, 0.5f, 0.85f, 1), tri(0.85f, 0.45f, 0.15f, 1);
-    // Example 2.1: A1 (1,1,1), A2 (-1,1,1), A3 (-1,-1,1), A4 (1,-1,1), 110 pixels per unit.
-    std::vector<Vertex> square = {V(310, 310, sq), V(90, 310, sq), V(90, 90, sq), V(310, 90, sq)};
-    // Exercise 2.4.8: A (2,3,0), B (5,4,0), C (0,8,0): x 50 px, y 30 px per unit.
-    std::vector<Vertex> triangle = {V(560, 170, tri), V(710, 200, tri), V(460, 320, tri)};
-    if (p_.reversed) {
-      std::reverse(square.begin(), square.end());
-      triangle = {triangle[0], triangle[2], triangle[1]};
-    }
-    prim_->draw(Polygon, square);
-    prim_->draw(Triangles, triangle);
-    // The point (-1, 2, 6) of exercise 2.4.8 projects to (-1, 2).
-    st.pointSize = 7;
-    prim_->draw(Points, {V(410, 140, {0, 0, 0, 1})});
+protected:
+  void build(Builder& b, lab::Frame& f) const override {
+    ortho2D(b, 800, 400);
+    b.state.polygonFront = gl::Fill;  // front faces filled, back faces outlined
+    b.state.polygonBack = gl::Line;
+    b.state.lineWidth = 2;
+    b.color(0.25f, 0.5f, 0.85f);
+    b.begin(gl::Polygon);  // A1 A2 A3 A4 (or reversed)
+    if (!p_.reversed) { b.vertex2i(310, 310); b.vertex2i(90, 310); b.vertex2i(90, 90); b.vertex2i(310, 90); }
+    else { b.vertex2i(310, 90); b.vertex2i(90, 90); b.vertex2i(90, 310); b.vertex2i(310, 310); }
+    b.end();
+    b.color(0.85f, 0.45f, 0.15f);
+    b.begin(gl::Triangles);  // A B C (or A C B)
+    b.vertex2i(560, 170);
+    if (!p_.reversed) { b.vertex2i(710, 200); b.vertex2i(460, 320); }
+    else { b.vertex2i(460, 320); b.vertex2i(710, 200); }
+    b.end();
+    b.state.polygonBack = gl::Fill;
+    b.state.pointSize = 7;
+    b.color(0, 0, 0);
+    b.begin(gl::Points); b.vertex2i(410, 140); b.end();
     orientationLabels(p_, f);
   }
 };

@@ -8,7 +8,7 @@
 
 namespace primitives {
 
-class PointsScene : public PrimScene<PointsParams, legacyPoints> {
+class PointsScene : public PrimScene<PointsParams> {
 public:
   void declare(lab::ParamList& l) override {
     l.add("point_size", p_.pointSize, 1, 20, "glPointSize of Example 2.2's three points");
@@ -16,16 +16,25 @@ public:
   }
   std::vector<lab::SceneKey> keys() const override { return {{'=', "point_size", "point size +1"}, {'-', "point_size", "point size -1", -1}}; }
 
-  void draw(lab::Frame& f) override {
-    auto& st = begin2D(f, 640, 360);
-    const glm::vec4 black(0, 0, 0, 1), blue(0, 0, 1, 1);
+protected:
+  void build(Builder& b, lab::Frame& f) const override {
+    ortho2D(b, 640, 360);
     // Example 2.2: (50,100), (70,80), (90,150), shifted right by 100 so the labels fit.
-    st.pointSize = p_.pointSize;
-    prim_->draw(Points, {V(150, 100, black), V(170, 80, black), V(190, 150, black)});
-    // The sizes 1..10, one point each.
+    b.state.pointSize = p_.pointSize;
+    b.color(0, 0, 0);
+    if (p_.vectorForm) b.comment("Example 2.2 II: int p1[] = {150, 100}; glVertex2iv (p1); ... gives these vertices");
+    b.begin(gl::Points);
+    b.vertex2i(150, 100);
+    b.vertex2i(170, 80);
+    b.vertex2i(190, 150);
+    b.end();
+    // The sizes 1..10, one point each: a w x w square of pixels.
+    b.color(0, 0, 1);
     for (int i = 1; i <= 10; ++i) {
-      st.pointSize = float(i);
-      prim_->draw(Points, {V(200.0f + 40.0f * float(i), 220, blue)});
+      b.state.pointSize = float(i);
+      b.begin(gl::Points);
+      b.vertex2i(200 + 40 * i, 220);
+      b.end();
     }
     pointsLabels(p_, f);
   }

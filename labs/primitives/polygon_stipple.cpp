@@ -9,7 +9,7 @@
 
 namespace primitives {
 
-class PolygonStipple : public PrimScene<PolygonStippleParams, legacyPolygonStipple> {
+class PolygonStipple : public PrimScene<PolygonStippleParams> {
 public:
   void declare(lab::ParamList& l) override {
     l.choice("pattern", p_.pattern, {{"checker", 0}, {"diagonal", 1}, {"halftone", 2}, {"letter", 3}}, "the 32x32 mask");
@@ -17,13 +17,17 @@ public:
   }
   std::vector<lab::SceneKey> keys() const override { return {{'T', "pattern", "next pattern"}, {'S', "enabled", "stipple on / off"}}; }
 
-  void draw(lab::Frame& f) override {
-    auto& st = begin2D(f, 640, 400);
-    st.polygonStipple = p_.enabled;
-    st.polygonPattern = stipplePattern(p_.pattern);
-    const glm::vec4 c1(0.15f, 0.35f, 0.75f, 1), c2(0.8f, 0.3f, 0.1f, 1);
-    prim_->draw(Polygon, {V(60, 60, c1), V(280, 60, c1), V(330, 200, c1), V(170, 340, c1), V(30, 210, c1)});
-    prim_->rect(360, 60, 600, 340, c2);
+protected:
+  void build(Builder& b, lab::Frame& f) const override {
+    ortho2D(b, 640, 400);
+    b.state.polygonPattern = stipplePattern(p_.pattern);
+    b.state.polygonStipple = p_.enabled;
+    b.color(0.15f, 0.35f, 0.75f);
+    b.begin(gl::Polygon);
+    b.vertex2i(60, 60); b.vertex2i(280, 60); b.vertex2i(330, 200); b.vertex2i(170, 340); b.vertex2i(30, 210);
+    b.end();
+    b.color(0.8f, 0.3f, 0.1f);
+    b.recti(360, 60, 600, 340);
     polygonStippleLabels(p_, f);
   }
 };

@@ -7,6 +7,7 @@
 // polygon; glRect a rectangle. Flat shading paints each primitive in its own colour, so the
 // count shows; 'extra' adds vertices that complete nothing; 'mode' is glPolygonMode.
 // Controls: E extra vertices, M polygon mode.
+#include "common/assembly.hpp"
 #include "labs/primitives/prim_scene.hpp"
 
 namespace primitives {
@@ -15,7 +16,7 @@ namespace primitives {
 static const glm::vec4 kPalette[6] = {{0.85f, 0.2f, 0.2f, 1}, {0.2f, 0.6f, 0.9f, 1}, {0.3f, 0.75f, 0.3f, 1},
                                       {0.95f, 0.7f, 0.1f, 1}, {0.6f, 0.35f, 0.8f, 1}, {0.1f, 0.7f, 0.7f, 1}};
 
-class Polygons : public PrimScene<PolygonsParams, legacyPolygons> {
+class Polygons : public PrimScene<PolygonsParams> {
 public:
   void declare(lab::ParamList& l) override {
     l.add("extra", p_.extra, 0, 3, "vertices beyond the last full primitive (drawn as grey dots)");
@@ -23,34 +24,40 @@ public:
   }
   std::vector<lab::SceneKey> keys() const override { return {{'E', "extra", "one more leftover vertex"}, {'M', "mode", "polygon mode"}}; }
 
-  void draw(lab::Frame& f) override {
-    auto& st = begin2D(f, 1010, 520);
-    st.smooth = false;  // glShadeModel(GL_FLAT)
-    st.frontMode = st.backMode = GLenum(p_.mode);
-    st.pointSize = 5;
+protected:
+  void build(Builder& b, lab::Frame& f) const override {
+    static const float palette[6][3] = {{0.85f, 0.2f, 0.2f}, {0.2f, 0.6f, 0.9f}, {0.3f, 0.75f, 0.3f},
+                                        {0.95f, 0.7f, 0.1f}, {0.6f, 0.35f, 0.8f}, {0.1f, 0.7f, 0.7f}};
+    auto colour = [&](int k) { b.color(palette[k][0], palette[k][1], palette[k][2]); };
+    ortho2D(b, 1010, 520);
+    b.state.shadeModel = gl::Flat;  // each primitive in the colour of its provoking vertex
+    b.state.pointSize = 5;
     for (const auto& panel : kPolyPanels) {
-      if (panel.mode == -1) {
-        // glRecti(x1, y1, x2, y2) is the polygon (x1,y1) (x2,y1) (x2,y2) (x1,y2).
-        prim_->rect(float(panel.x) + 40, float(panel.y) + 40, float(panel.x) + 200, float(panel.y) + 160, kPalette[3]);
+      b.state.polygonFront = b.state.polygonBack = unsigned(p_.mode);
+      if (panel.mode == -1) {  // glRect: a GL_POLYGON of four vertices
+        colour(3);
+        b.recti(panel.x + 40, panel.y + 40, panel.x + 200, panel.y + 160);
         continue;
       }
       if (panel.mode < 0) continue;
-      auto pts = polygonVertices(panel.mode, p_.extra, panel.x, panel.y);
-      std::vector<Vertex> v;
-      for (size_t i = 0; i < pts.size(); ++i) v.push_back(V(float(pts[i].x), float(pts[i].y), kPalette[0]));
-      // Give the provoking vertex of primitive k the k-th colour.
+      const auto v = polygonVertices(panel.mode, p_.extra, panel.x, panel.y);
       const int n = int(v.size());
-      const auto count = lab::countPrimitives(GLenum(panel.mode), n);
-      for (int k = 0; k < count.polygons; ++k)
-        v[size_t(lab::provokingVertex(GLenum(panel.mode), k, n))].color = kPalette[k % 6];
-      prim_->draw(GLenum(panel.mode), v);
-      // Every vertex as a dark dot, the unused ones too.
-      std::vector<Vertex> dots;
-      for (const auto& p : pts) dots.push_back(V(float(p.x), float(p.y), {0.25f, 0.25f, 0.25f, 1}));
-      lab::PrimitiveState saved = st;
-      st.frontMode = st.backMode = lab::kFill;
-      prim_->draw(Points, dots);
-      st = saved;
+      // Vertex i gets colour k when it is the provoking vertex of primitive k.
+      std::vector<int> colours(size_t(n), 0);
+      const auto count = lab::countPrimitives(unsigned(panel.mode), n);
+      for (int k = 0; k < count.polygons; ++k) colours[size_t(lab::provokingVertex(unsigned(panel.mode), k, n))] = k % 6;
+      b.begin(unsigned(panel.mode));
+      for (int i = 0; i < n; ++i) {
+        colour(colours[size_t(i)]);
+        b.vertex2i(v[size_t(i)].x, v[size_t(i)].y);
+      }
+      b.end();
+      // Every vertex as a grey dot, the leftovers included.
+      b.state.polygonFront = b.state.polygonBack = gl::Fill;
+      b.color(0.25f, 0.25f, 0.25f);
+      b.begin(gl::Points);
+      for (const auto& q : v) b.vertex2i(q.x, q.y);
+      b.end();
     }
     polygonsLabels(p_, f);
   }

@@ -1,38 +1,35 @@
-// The base every primitives scene shares: its parameters, the primitive renderer, a 2D
-// gluOrtho2D-style projection, and the legacy twin hook. (Modern code only: includes glad.)
+// The base every primitives scene shares: its parameters, and a frame that starts like the
+// course's init(): a white background (the colour buffer cleared) and gluOrtho2D over the scene's
+// design size. A scene writes its frame with lab::ff::Builder in the course's own calls; the
+// framework draws it modern, runs it as the legacy twin, prints it and exports it. GL-free.
 #pragma once
-#include <memory>
-
-#include "common/draw2d.hpp"
+#include "common/ff/builder.hpp"
+#include "common/ff/scene.hpp"
 #include "labs/primitives/scenes.hpp"
 
 namespace primitives {
 
-using lab::Vertex;
-using namespace lab::legacy_mode;
+namespace gl = lab::ff::gl;
+using lab::ff::Builder;
 
-inline Vertex V(float x, float y, const glm::vec4& c) { return {{x, y, 0}, c}; }
-inline glm::vec4 rgb(const std::array<float, 3>& c) { return {c[0], c[1], c[2], 1}; }
-
-template <class Params, void (*Legacy)(const Params&, lab::Frame&)>
-class PrimScene : public lab::Scene {
+template <class Params>
+class PrimScene : public lab::ModelScene {
 public:
-  void init() override { prim_ = std::make_unique<lab::PrimitiveRenderer>(); }
-  bool hasLegacy() const override { return true; }
-  void drawLegacy(lab::Frame& f) override { Legacy(p_, f); }
+  lab::ff::FrameDesc describe(lab::Frame& f) const override {
+    lab::ff::FrameDesc d;
+    d.clearColor = {1, 1, 1, 1};
+    d.clearDepthBuffer = false;  // 2D: no depth buffer in use
+    Builder b(d);
+    build(b, f);
+    return d;
+  }
 
 protected:
-  // Clear to `background` and set up gluOrtho2D(0, designW, 0, designH) over the whole frame.
-  lab::PrimitiveState& begin2D(const lab::Frame& f, float designW, float designH, glm::vec3 background = {1, 1, 1}) {
-    glClearColor(background.r, background.g, background.b, 1);
-    glClear(GL_COLOR_BUFFER_BIT);
-    prim_->viewport(f.width, f.height);
-    prim_->state = lab::PrimitiveState();
-    prim_->state.mvp = lab::ortho2D(0, designW, 0, designH);
-    return prim_->state;
-  }
+  // The frame's draws, in the course's calls; the labels are added to `f`.
+  virtual void build(Builder& b, lab::Frame& f) const = 0;
+  // gluOrtho2D (0, w, 0, h): one unit is one pixel of the design size, origin bottom-left.
+  static void ortho2D(Builder& b, double w, double h) { b.view().projection = {lab::ff::ortho2D(0, w, 0, h)}; }
   Params p_;
-  std::unique_ptr<lab::PrimitiveRenderer> prim_;
 };
 
 }  // namespace primitives

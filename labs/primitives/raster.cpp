@@ -12,7 +12,7 @@
 
 namespace primitives {
 
-class Raster : public PrimScene<RasterParams, legacyRaster> {
+class Raster : public PrimScene<RasterParams> {
 public:
   void declare(lab::ParamList& l) override {
     l.choice("algorithm", p_.algorithm, {{"direct", 0}, {"dda", 1}, {"bresenham", 2}}, "which of 2.2's three variants");
@@ -25,41 +25,43 @@ public:
   }
   std::vector<lab::SceneKey> keys() const override { return {{'A', "algorithm", "next algorithm"}, {'C', "circle", "segment / circle"}}; }
 
-  void draw(lab::Frame& f) override {
-    auto& st = begin2D(f, float(f.width), float(f.height));  // one unit = one window pixel
+protected:
+  void build(Builder& b, lab::Frame& f) const override {
+    ortho2D(b, f.width, f.height);
     const GridView g = rasterGrid(p_, f.width, f.height);
-    auto cellX = [&](int x) { return float(g.originX + x * g.cell); };
-    auto cellY = [&](int y) { return float(g.originY + y * g.cell); };
-    // The selected pixels, each a filled cell (glRect).
-    for (const auto& p : rasterPixels(p_))
-      prim_->rect(cellX(p.x), cellY(p.y), cellX(p.x) + float(g.cell), cellY(p.y) + float(g.cell), {0.95f, 0.25f, 0.2f, 1});
-    // The grid: pixel (i, j) is the cell whose lower-left corner is (i, j) times the cell size.
-    // The grid lines, on pixel centres (+0.5) so that every rasterizer lights the same pixels.
-    std::vector<Vertex> grid;
-    const glm::vec4 line(0.75f, 0.75f, 0.75f, 1);
-    const float gx0 = cellX(g.firstX), gx1 = cellX(g.firstX + g.cols), gy0 = cellY(g.firstY), gy1 = cellY(g.firstY + g.rows);
+    auto cx = [&](int x) { return float(g.originX + x * g.cell); };
+    auto cy = [&](int y) { return float(g.originY + y * g.cell); };
+    // The selected pixels, each a magnified cell (glRect).
+    b.color(0.95f, 0.25f, 0.2f);
+    for (const auto& px : rasterPixels(p_)) b.rect(cx(px.x), cy(px.y), cx(px.x) + float(g.cell), cy(px.y) + float(g.cell));
+    // The grid lines, on pixel centres.
+    b.color(0.75f, 0.75f, 0.75f);
+    b.begin(gl::Lines);
     for (int i = 0; i <= g.cols; ++i) {
-      grid.push_back(V(cellX(g.firstX + i) + 0.5f, gy0, line));
-      grid.push_back(V(cellX(g.firstX + i) + 0.5f, gy1, line));
+      b.vertex2f(cx(g.firstX + i) + 0.5f, cy(g.firstY));
+      b.vertex2f(cx(g.firstX + i) + 0.5f, cy(g.firstY + g.rows));
     }
     for (int j = 0; j <= g.rows; ++j) {
-      grid.push_back(V(gx0, cellY(g.firstY + j) + 0.5f, line));
-      grid.push_back(V(gx1, cellY(g.firstY + j) + 0.5f, line));
+      b.vertex2f(cx(g.firstX), cy(g.firstY + j) + 0.5f);
+      b.vertex2f(cx(g.firstX + g.cols), cy(g.firstY + j) + 0.5f);
     }
-    prim_->draw(Lines, grid);
-    // The ideal curve, through the pixel centres.
-    const glm::vec4 ink(0, 0, 0, 1);
-    st.lineWidth = 2;
+    b.end();
+    // The ideal segment (or circle) through the cells' centres.
+    b.color(0, 0, 0);
+    b.state.lineWidth = 2;
     const float h = float(g.cell) * 0.5f;
     if (p_.circle) {
-      std::vector<Vertex> c;
+      b.begin(gl::LineLoop);
       for (int k = 0; k < 96; ++k) {
-        double a = 2 * M_PI * k / 96;
-        c.push_back(V(cellX(0) + h + float(p_.radius * std::cos(a)) * float(g.cell), cellY(0) + h + float(p_.radius * std::sin(a)) * float(g.cell), ink));
+        const double a = 2 * M_PI * k / 96;
+        b.vertex2f(cx(0) + h + float(p_.radius * std::cos(a)) * float(g.cell), cy(0) + h + float(p_.radius * std::sin(a)) * float(g.cell));
       }
-      prim_->draw(LineLoop, c);
+      b.end();
     } else {
-      prim_->draw(Lines, {V(cellX(p_.x0) + h, cellY(p_.y0) + h, ink), V(cellX(p_.x1) + h, cellY(p_.y1) + h, ink)});
+      b.begin(gl::Lines);
+      b.vertex2f(cx(p_.x0) + h, cy(p_.y0) + h);
+      b.vertex2f(cx(p_.x1) + h, cy(p_.y1) + h);
+      b.end();
     }
     rasterLabels(p_, f);
   }

@@ -1,6 +1,5 @@
-// What the modern scenes and their legacy twins share: each scene's parameters (plain fields,
-// GL enums as their numeric values), its fixed data, and its labels. GL-free on purpose: the
-// legacy twin (legacy.cpp) is compiled against <GL/gl.h>, the scenes against glad.
+// What the scenes of the primitives chapter share: each scene's parameters (plain fields,
+// GL enums as their numeric values), its fixed data, and its labels. GL-free.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -31,7 +30,6 @@ struct Point2 { int x, y; };
 struct IntroParams {
   float pointSize = 1;  // the course's program leaves glPointSize at its default, 1
 };
-void legacyIntro(const IntroParams&, lab::Frame&);
 
 // ---- points (2.3.2) -------------------------------------------------------------------------
 struct PointsParams {
@@ -39,7 +37,6 @@ struct PointsParams {
   bool vectorForm = false;  // Example 2.2: glVertex2i(50, 100) vs glVertex2iv(p1): the same points
 };
 void pointsLabels(const PointsParams&, lab::Frame&);
-void legacyPoints(const PointsParams&, lab::Frame&);
 
 // ---- lines (2.3.3) --------------------------------------------------------------------------
 struct LinesParams {
@@ -50,7 +47,6 @@ struct LinesParams {
 extern const Point2 kLineVertices[8];
 extern const std::array<float, 3> kLineColors[8];
 void linesLabels(const LinesParams&, lab::Frame&);
-void legacyLines(const LinesParams&, lab::Frame&);
 
 // ---- stipple (2.3.3) ------------------------------------------------------------------------
 struct StippleParams {
@@ -61,14 +57,12 @@ struct StippleParams {
 struct StippleRow { int factor; uint16_t pattern; const char* note; };
 extern const StippleRow kStippleRows[6];
 void stippleLabels(const StippleParams&, lab::Frame&);
-void legacyStipple(const StippleParams&, lab::Frame&);
 
 // ---- shading (2.3.3, 2.3.4) -----------------------------------------------------------------
 struct ShadingParams {
   int shade = kFlat;
 };
 void shadingLabels(const ShadingParams&, lab::Frame&);
-void legacyShading(const ShadingParams&, lab::Frame&);
 
 // ---- polygons (2.3.4) -----------------------------------------------------------------------
 struct PolygonsParams {
@@ -79,7 +73,6 @@ struct PolyPanel { int mode; const char* name; int x, y; };
 extern const PolyPanel kPolyPanels[8];
 std::vector<Point2> polygonVertices(int mode, int extra, int ox, int oy);
 void polygonsLabels(const PolygonsParams&, lab::Frame&);
-void legacyPolygons(const PolygonsParams&, lab::Frame&);
 
 // ---- faces (2.3.4) --------------------------------------------------------------------------
 struct FacesParams {
@@ -89,7 +82,6 @@ struct FacesParams {
   int cullFace = kBack;
 };
 void facesLabels(const FacesParams&, lab::Frame&);
-void legacyFaces(const FacesParams&, lab::Frame&);
 
 // ---- polygon_stipple (2.3.4) ----------------------------------------------------------------
 struct PolygonStippleParams {
@@ -98,7 +90,6 @@ struct PolygonStippleParams {
 };
 std::array<uint8_t, 128> stipplePattern(int which);
 void polygonStippleLabels(const PolygonStippleParams&, lab::Frame&);
-void legacyPolygonStipple(const PolygonStippleParams&, lab::Frame&);
 
 // ---- geometry (2.1.1, 2.1.2) ----------------------------------------------------------------
 struct GeometryParams {
@@ -108,14 +99,12 @@ struct SegmentCase { const char* title; double a[2], b[2], c[2], d[2]; };
 extern const SegmentCase kSegmentCases[4];
 extern const double kTurnPolygon[6][2];  // exercise 2.4.5
 void geometryLabels(const GeometryParams&, lab::Frame&);
-void legacyGeometry(const GeometryParams&, lab::Frame&);
 
 // ---- orientation (2.1.3) --------------------------------------------------------------------
 struct OrientationParams {
   bool reversed = false;  // list the vertices the other way round
 };
 void orientationLabels(const OrientationParams&, lab::Frame&);
-void legacyOrientation(const OrientationParams&, lab::Frame&);
 
 // ---- raster (2.2) ---------------------------------------------------------------------------
 struct RasterParams {
@@ -130,6 +119,5 @@ struct GridView { int originX, originY, cell, cols, rows, firstX, firstY; };
 GridView rasterGrid(const RasterParams&, int width, int height);
 std::vector<lab::raster::Pixel> rasterPixels(const RasterParams&);
 void rasterLabels(const RasterParams&, lab::Frame&);
-void legacyRaster(const RasterParams&, lab::Frame&);
 
 }  // namespace primitives

@@ -9,21 +9,38 @@
 
 namespace primitives {
 
-class Shading : public PrimScene<ShadingParams, legacyShading> {
+class Shading : public PrimScene<ShadingParams> {
 public:
   void declare(lab::ParamList& l) override { l.choice("shade", p_.shade, shadeChoices(), "glShadeModel"); }
   std::vector<lab::SceneKey> keys() const override { return {{'S', "shade", "smooth / flat"}}; }
 
-  void draw(lab::Frame& f) override {
-    auto& st = begin2D(f, 900, 360);
-    st.smooth = p_.shade == kSmooth;
-    st.lineWidth = 3;
-    const glm::vec4 R(1, 0, 0, 1), G(0, 0.75f, 0, 1), B(0, 0, 1, 1), Y(0.95f, 0.8f, 0, 1), M(0.8f, 0, 0.8f, 1), C(0, 0.7f, 0.8f, 1);
-    prim_->draw(LineStrip, {V(20, 80, R), V(80, 280, G), V(140, 80, B), V(200, 280, Y)});
-    prim_->draw(TriangleStrip, {V(240, 80, R), V(240, 280, G), V(320, 80, B), V(320, 280, Y), V(400, 80, M), V(400, 280, C)});
-    prim_->draw(Quads, {V(460, 80, R), V(560, 80, G), V(560, 180, B), V(460, 180, Y),
-                        V(470, 200, M), V(570, 200, C), V(570, 290, R), V(470, 290, G)});
-    prim_->draw(Polygon, {V(720, 70, R), V(840, 130, G), V(850, 240, B), V(740, 300, Y), V(660, 190, M)});
+protected:
+  void build(Builder& b, lab::Frame& f) const override {
+    ortho2D(b, 900, 360);
+    b.state.shadeModel = unsigned(p_.shade);
+    b.state.lineWidth = 3;
+    auto R = [&] { b.color(1, 0, 0); };
+    auto G = [&] { b.color(0, 0.75f, 0); };
+    auto B = [&] { b.color(0, 0, 1); };
+    auto Y = [&] { b.color(0.95f, 0.8f, 0); };
+    auto M = [&] { b.color(0.8f, 0, 0.8f); };
+    auto C = [&] { b.color(0, 0.7f, 0.8f); };
+    // Flat: a segment takes its 2nd vertex's colour, a triangle its 3rd, a quad its 4th, a polygon its 1st.
+    b.begin(gl::LineStrip);
+    R(); b.vertex2i(20, 80); G(); b.vertex2i(80, 280); B(); b.vertex2i(140, 80); Y(); b.vertex2i(200, 280);
+    b.end();
+    b.begin(gl::TriangleStrip);
+    R(); b.vertex2i(240, 80); G(); b.vertex2i(240, 280); B(); b.vertex2i(320, 80);
+    Y(); b.vertex2i(320, 280); M(); b.vertex2i(400, 80); C(); b.vertex2i(400, 280);
+    b.end();
+    b.begin(gl::Quads);
+    R(); b.vertex2i(460, 80); G(); b.vertex2i(560, 80); B(); b.vertex2i(560, 180); Y(); b.vertex2i(460, 180);
+    M(); b.vertex2i(470, 200); C(); b.vertex2i(570, 200); R(); b.vertex2i(570, 290); G(); b.vertex2i(470, 290);
+    b.end();
+    b.begin(gl::Polygon);
+    R(); b.vertex2i(720, 70); G(); b.vertex2i(840, 130); B(); b.vertex2i(850, 240); Y(); b.vertex2i(740, 300);
+    M(); b.vertex2i(660, 190);
+    b.end();
     shadingLabels(p_, f);
   }
 };

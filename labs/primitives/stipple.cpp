@@ -9,7 +9,7 @@
 
 namespace primitives {
 
-class Stipple : public PrimScene<StippleParams, legacyStipple> {
+class Stipple : public PrimScene<StippleParams> {
 public:
   void declare(lab::ParamList& l) override {
     l.hex("pattern", p_.pattern, 0, 0xFFFF, "glLineStipple pattern of the last row");
@@ -18,20 +18,31 @@ public:
   }
   std::vector<lab::SceneKey> keys() const override { return {{'F', "factor", "repeat factor +1"}, {'W', "width", "width +1"}}; }
 
-  void draw(lab::Frame& f) override {
-    auto& st = begin2D(f, 800, 420);
-    st.lineWidth = p_.width;
-    st.lineStipple = true;  // glEnable(GL_LINE_STIPPLE)
-    const glm::vec4 ink(0.1f, 0.1f, 0.5f, 1);
+protected:
+  void build(Builder& b, lab::Frame& f) const override {
+    ortho2D(b, 800, 420);
+    b.state.lineWidth = p_.width;
+    b.state.lineStipple = true;
+    b.color(0.1f, 0.1f, 0.5f);
     for (int r = 0; r < 6; ++r) {
-      st.stippleFactor = r == 5 ? p_.factor : kStippleRows[r].factor;
-      st.stipplePattern = uint16_t(r == 5 ? p_.pattern : kStippleRows[r].pattern);
+      // The counter runs on along a strip and restarts with each GL_LINES segment.
+      b.state.stippleFactor = r == 5 ? p_.factor : kStippleRows[r].factor;
+      b.state.stipplePattern = uint16_t(r == 5 ? p_.pattern : kStippleRows[r].pattern);
       const float y = 350.0f - 62.0f * float(r);
-      // Three segments as one strip (the counter continues) ...
-      prim_->draw(LineStrip, {V(330, y, ink), V(410, y, ink), V(460, y - 25, ink), V(540, y - 25, ink)});
-      // ... and the same three as separate GL_LINES (each restarts the pattern).
-      prim_->draw(Lines, {V(570, y, ink), V(650, y, ink), V(650, y, ink), V(700, y - 25, ink), V(700, y - 25, ink),
-                          V(780, y - 25, ink)});
+      b.begin(gl::LineStrip);
+      b.vertex2f(330, y);
+      b.vertex2f(410, y);
+      b.vertex2f(460, y - 25);
+      b.vertex2f(540, y - 25);
+      b.end();
+      b.begin(gl::Lines);
+      b.vertex2f(570, y);
+      b.vertex2f(650, y);
+      b.vertex2f(650, y);
+      b.vertex2f(700, y - 25);
+      b.vertex2f(700, y - 25);
+      b.vertex2f(780, y - 25);
+      b.end();
     }
     stippleLabels(p_, f);
   }

@@ -1,0 +1,80 @@
+#include "common/ff/builder.hpp"
+
+#include <stdexcept>
+
+namespace lab::ff {
+
+Builder::Builder(FrameDesc& d) : d_(d) {
+  if (d_.views.empty()) d_.views.emplace_back();
+}
+
+void Builder::newView(int x, int y, int width, int height) {
+  View v;
+  v.x = x;
+  v.y = y;
+  v.width = width;
+  v.height = height;
+  d_.views.push_back(v);
+}
+
+void Builder::color(float r, float g, float b, float a) {
+  state.color = {r, g, b, a};  // GL's current colour, which a block's glColor changes too
+  if (inBlock_) block_.attribs |= Immediate::Color;
+}
+void Builder::normal(float x, float y, float z) {
+  current_.normal = {x, y, z};
+  if (inBlock_) block_.attribs |= Immediate::Normal;
+}
+void Builder::texCoord1(float s) {
+  current_.texcoord = {s, 0, 0, 1};
+  if (inBlock_) block_.attribs |= Immediate::TexCoord1;
+}
+void Builder::texCoord2(float s, float t) {
+  current_.texcoord = {s, t, 0, 1};
+  if (inBlock_) block_.attribs |= Immediate::TexCoord2;
+}
+
+void Builder::begin(unsigned mode) {
+  if (inBlock_) throw std::logic_error("glBegin inside glBegin");
+  inBlock_ = true;
+  block_ = Immediate();
+  block_.mode = mode;
+  block_.integer = true;
+}
+
+void Builder::vertex(glm::vec4 p, int size, bool integer) {
+  if (!inBlock_) throw std::logic_error("glVertex outside glBegin / glEnd");
+  Vertex v = current_;
+  v.position = p;
+  v.color = state.color;
+  if (block_.vertices.empty()) block_.positionSize = size;
+  block_.positionSize = std::max(block_.positionSize, size);
+  block_.integer = block_.integer && integer;
+  block_.vertices.push_back(v);
+}
+void Builder::vertex2i(int x, int y) { vertex({float(x), float(y), 0, 1}, 2, true); }
+void Builder::vertex2f(float x, float y) { vertex({x, y, 0, 1}, 2, false); }
+void Builder::vertex3f(float x, float y, float z) { vertex({x, y, z, 1}, 3, false); }
+
+void Builder::end() {
+  if (!inBlock_) throw std::logic_error("glEnd without glBegin");
+  inBlock_ = false;
+  if (block_.vertices.empty()) block_.integer = false;
+  add(block_);
+}
+
+void Builder::rect(float x1, float y1, float x2, float y2) { add(Rect{x1, y1, x2, y2, false}); }
+void Builder::recti(int x1, int y1, int x2, int y2) { add(Rect{float(x1), float(y1), float(x2), float(y2), true}); }
+void Builder::quadric(const Quadric& q) { add(q); }
+
+void Builder::add(Geometry g) {
+  Draw dr;
+  dr.transform = transform;
+  dr.state = state;
+  dr.geometry = std::move(g);
+  dr.comment = std::move(comment_);
+  comment_.clear();
+  view().draws.push_back(std::move(dr));
+}
+
+}  // namespace lab::ff

@@ -1,0 +1,45 @@
+// Writing a frame of the model the way the course writes GL: glColor, glBegin, glVertex, glEnd,
+// glRect, with the state (glPointSize, glPolygonMode, glEnable, ...) set on `state` in between.
+// Each glEnd (glRect, quadric) appends one Draw with the state in force. GL-free.
+#pragma once
+#include <string>
+
+#include "common/ff/model.hpp"
+
+namespace lab::ff {
+
+class Builder {
+public:
+  explicit Builder(FrameDesc& d);  // one view over the whole frame
+  FrameDesc& frame() { return d_; }
+  View& view() { return d_.views.back(); }
+  void newView(int x, int y, int width, int height);
+
+  State state;          // what the next draw is drawn with
+  Transform transform;  // the next draw's modelling transform (after the view)
+  void comment(std::string c) { comment_ = std::move(c); }
+
+  void color(float r, float g, float b, float a = 1);  // glColor: the state's, or the vertex's in a block
+  void normal(float x, float y, float z);
+  void texCoord1(float s);
+  void texCoord2(float s, float t);
+  void begin(unsigned mode);
+  void vertex2i(int x, int y);
+  void vertex2f(float x, float y);
+  void vertex3f(float x, float y, float z);
+  void end();
+  void rect(float x1, float y1, float x2, float y2);  // glRectf
+  void recti(int x1, int y1, int x2, int y2);
+  void quadric(const Quadric& q);
+
+private:
+  void vertex(glm::vec4 p, int size, bool integer);
+  void add(Geometry g);
+  FrameDesc& d_;
+  bool inBlock_ = false;
+  Immediate block_;
+  Vertex current_;
+  std::string comment_;
+};
+
+}  // namespace lab::ff

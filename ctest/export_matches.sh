@@ -1,0 +1,23 @@
+#!/bin/sh
+# export_matches.sh EXE LABGRADE OUTDIR SOURCE_DIR: every scene with a legacy twin is exported
+# (--export-glut), compiled as C99 with the GLUT stand-in (ctest/export/glut_standin.c, an OSMesa
+# context), run, and its picture must pass the comparator against the scene's --no-labels render.
+exe="$1"; grade="$2"; out="$3"; src="$4"
+[ -f /usr/include/GL/freeglut.h ] || { echo "freeglut3-dev is not installed"; exit 77; }
+rm -rf "$out" && mkdir -p "$out" || exit 1
+fail=0; n=0
+for scene in $("$exe" --list-scenes --legacy | cut -d' ' -f1); do
+  n=$((n + 1))
+  "$exe" --scene "$scene" --export-glut "$out/$scene.c" 2>/dev/null || { echo "$scene: export failed"; fail=1; continue; }
+  cc -std=c99 -O0 -w "$out/$scene.c" "$src/ctest/export/glut_standin.c" -o "$out/$scene" -lOSMesa -lGLU -lm \
+    || { echo "$scene: does not compile"; fail=1; continue; }
+  GLUT_STANDIN_OUT="$out/$scene.ppm" "$out/$scene" || { echo "$scene: the program failed"; fail=1; continue; }
+  "$exe" --headless --scene "$scene" --no-labels --screenshot "$out/$scene.png" 2>/dev/null || { echo "$scene: render failed"; fail=1; continue; }
+  if r=$("$grade" compare "$out/$scene.png" "$out/$scene.ppm" --diff "$out/$scene.diff.png"); then
+    echo "$scene: $(echo "$r" | head -1)"
+  else
+    echo "$scene: the exported program draws something else:"; echo "$r"; fail=1
+  fi
+done
+[ "$n" -gt 0 ] || { echo "no scene with a twin"; exit 1; }
+exit $fail
