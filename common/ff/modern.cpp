@@ -111,18 +111,62 @@ struct IndexedMesh {
 
 struct ProgramEntry {
   Program program;
-  GLint modelView = -1, projection = -1, normalMatrix = -1, pointSize = -1, modelAmbient = -1;
+  GLint modelView = -1, projection = -1, normalMatrix = -1, pointSize = -1;
   GLint stippleFactor = -1, stipplePattern = -1, polygonRows = -1, texture = -1, envColor = -1;
   GLint fogColor = -1, fogDensity = -1, fogStart = -1, fogEnd = -1, alphaRef = -1;
-  struct MaterialLoc { GLint ambient, diffuse, specular, emission, shininess; } front{}, back{};
+  struct FaceLoc { GLint scene, alpha, shininess; } front{}, back{};
   struct LightLoc {
-    GLint ambient, diffuse, specular, position, spotDirection, spotExponent, spotCutoff, c, l, q;
+    GLint position, direction, halfVector, spotDirection, spotExponent, spotCosCutoff, attenuation;
+    GLint products[2][3];  // front / back: ambient, diffuse, specular
   };
   std::vector<LightLoc> lights;
   std::vector<int> lightIndex;  // slot -> GL light number
   // The version of each group of uniforms this program last received.
   uint64_t matrices = ~0ull, lighting = ~0ull, material = ~0ull, misc = ~0ull;
 };
+
+// The CPU-assembled vertices of a block and the indices of its primitives: a filled polygon's
+// vertices are stored (and lit) once, however many triangles share them.
+struct Stream {
+  GLuint vao = 0, vbo = 0, ebo = 0;
+  Stream() {
+    glGenVertexArrays(1, &vao);
+    glGenBuffers(1, &vbo);
+    glGenBuffers(1, &ebo);
+    glBindVertexArray(vao);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo);
+    const std::pair<int, int> layout[] = {{0, 4}, {1, 3}, {2, 3}, {3, 4}, {4, 4}, {5, 1}};
+    size_t offset = 0;
+    for (auto [loc, n] : layout) {
+      glEnableVertexAttribArray(GLuint(loc));
+      glVertexAttribPointer(GLuint(loc), n, GL_FLOAT, GL_FALSE, sizeof(GpuVertex), reinterpret_cast<void*>(offset));
+      offset += size_t(n) * sizeof(float);
+    }
+    glBindVertexArray(0);
+  }
+  ~Stream() {
+    glDeleteVertexArrays(1, &vao);
+    glDeleteBuffers(1, &vbo);
+    glDeleteBuffers(1, &ebo);
+  }
+  Stream(const Stream&) = delete;
+  Stream& operator=(const Stream&) = delete;
+};
+
+// A word-at-a-time hash of raw bytes (the keys of cached blocks).
+uint64_t hashBytes(uint64_t h, const void* data, size_t n) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    uint64_t w;
+    std::memcpy(&w, p + i, 8);
+    h = (h ^ w) * 0x100000001b3ull;
+    h ^= h >> 29;
+  }
+  for (; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
+  return h;
+}
 
 }  // namespace
 
@@ -142,9 +186,22 @@ struct ModernRenderer::Impl : Emitter {
   // ---- caches ----
   std::map<uint64_t, ProgramEntry> programs_;
   std::map<std::tuple<int, double, double, double, double, double, double, int, int, int, int, int, bool>, std::unique_ptr<IndexedMesh>> meshes_;
-  Mesh stream_{{{0, 4}, {1, 3}, {2, 3}, {3, 4}, {4, 4}, {5, 1}}};
+  // The CPU-assembled vertices of one block and the indices of its primitives: a filled
+  // polygon's vertices are stored (and lit) once, however many triangles share them.
+  struct Batch { Kind kind; bool stipple; size_t first, count; };  // a run of indices drawn with one program
+  Stream stream_;
   std::vector<GpuVertex> data_;
-  struct Batch { Kind kind; bool stipple; size_t first, count; };
+  std::vector<GLuint> indices_;
+  // Large blocks (a tessellated floor) are assembled once and kept while nothing they depend on
+  // changes: their vertices, the matrices, the viewport and the state that assembly reads.
+  struct CachedBlock {
+    std::unique_ptr<Stream> buffers;
+    std::vector<Batch> batches;
+  };
+  std::map<uint64_t, CachedBlock> blocks_;
+  uint64_t caching_ = 0;  // the key of the block being assembled into the cache (0: none)
+  std::vector<GLint> slot_;  // block vertex -> its index in data_ (-1: not stored yet)
+  const XVertex* blockBase_ = nullptr;
   std::vector<Batch> batches_;
   // Texture objects by index, with the fingerprint of what they hold.
   struct Tex { GLuint id = 0; uint64_t key = 0; unsigned target = 0; };
@@ -539,7 +596,7 @@ struct ModernRenderer::Impl : Emitter {
             positional && (L.constantAttenuation != 1 || L.linearAttenuation != 0 || L.quadraticAttenuation != 0);
         calls += "light(" + std::to_string(slots.size()) + ", " + (positional ? "true" : "false") + ", " +
                  (L.spotCutoff != 180 ? "true" : "false") + ", " + (attenuated ? "true" : "false") +
-                 ", m, V, n, sum, spec); ";
+                 ", back, V, n, sum, spec); ";
         slots.push_back(i);
       }
       def("NUM_LIGHTS", std::to_string(slots.size()));
@@ -577,7 +634,6 @@ struct ModernRenderer::Impl : Emitter {
     p.projection = loc("uProjection");
     p.normalMatrix = loc("uNormalMatrix");
     p.pointSize = loc("uPointSize");
-    p.modelAmbient = loc("uModelAmbient");
     p.stippleFactor = loc("uStippleFactor");
     p.stipplePattern = loc("uStipplePattern");
     p.polygonRows = loc("uPolygonRows[0]");
@@ -588,15 +644,21 @@ struct ModernRenderer::Impl : Emitter {
     p.fogStart = loc("uFogStart");
     p.fogEnd = loc("uFogEnd");
     p.alphaRef = loc("uAlphaRef");
-    for (auto [name, m] : {std::make_pair("uFront", &p.front), std::make_pair("uBack", &p.back)}) {
+    for (auto [name, f] : {std::make_pair("uFrontFace.", &p.front), std::make_pair("uBackFace.", &p.back)}) {
       const std::string n = name;
-      *m = {loc(n + ".ambient"), loc(n + ".diffuse"), loc(n + ".specular"), loc(n + ".emission"), loc(n + ".shininess")};
+      *f = {loc(n + "scene"), loc(n + "alpha"), loc(n + "shininess")};
     }
     for (size_t k = 0; k < slots.size(); ++k) {
-      const std::string n = "uLight[" + std::to_string(k) + "].";
-      p.lights.push_back({loc(n + "ambient"), loc(n + "diffuse"), loc(n + "specular"), loc(n + "position"),
-                          loc(n + "spotDirection"), loc(n + "spotExponent"), loc(n + "spotCutoff"),
-                          loc(n + "constantAttenuation"), loc(n + "linearAttenuation"), loc(n + "quadraticAttenuation")});
+      const std::string n = "uLight[" + std::to_string(k) + "].", idx = "[" + std::to_string(k) + "].";
+      ProgramEntry::LightLoc l{loc(n + "position"), loc(n + "direction"), loc(n + "halfVector"), loc(n + "spotDirection"),
+                               loc(n + "spotExponent"), loc(n + "spotCosCutoff"), loc(n + "attenuation"), {}};
+      for (int face = 0; face < 2; ++face) {
+        const std::string pre = (face ? "uBackProducts" : "uFrontProducts") + idx;
+        l.products[face][0] = loc(pre + "ambient");
+        l.products[face][1] = loc(pre + "diffuse");
+        l.products[face][2] = loc(pre + "specular");
+      }
+      p.lights.push_back(l);
     }
     p.lightIndex = slots;
     p.program.use();
@@ -615,30 +677,40 @@ struct ModernRenderer::Impl : Emitter {
       p.matrices = vMatrices_;
     }
     if (s.lighting && p.lighting != vLighting_) {
-      glUniform4fv(p.modelAmbient, 1, glm::value_ptr(model_.ambient));
+      // What a light contributes that no vertex changes (Mesa precomputes the same).
       for (size_t k = 0; k < p.lights.size(); ++k) {
         const Light& L = lights_[size_t(p.lightIndex[k])];
         const auto& l = p.lights[k];
-        glUniform4fv(l.ambient, 1, glm::value_ptr(L.ambient));
-        glUniform4fv(l.diffuse, 1, glm::value_ptr(L.diffuse));
-        glUniform4fv(l.specular, 1, glm::value_ptr(L.specular));
         glUniform4fv(l.position, 1, glm::value_ptr(L.position));
-        glUniform3fv(l.spotDirection, 1, glm::value_ptr(L.spotDirection));
+        const glm::vec3 dir = glm::normalize(glm::vec3(L.position));
+        glUniform3fv(l.direction, 1, glm::value_ptr(dir));
+        const glm::vec3 half = glm::normalize(dir + glm::vec3(0, 0, 1));
+        glUniform3fv(l.halfVector, 1, glm::value_ptr(half));
+        const glm::vec3 spot = glm::normalize(L.spotDirection);
+        glUniform3fv(l.spotDirection, 1, glm::value_ptr(spot));
         glUniform1f(l.spotExponent, L.spotExponent);
-        glUniform1f(l.spotCutoff, L.spotCutoff);
-        glUniform1f(l.c, L.constantAttenuation);
-        glUniform1f(l.l, L.linearAttenuation);
-        glUniform1f(l.q, L.quadraticAttenuation);
+        glUniform1f(l.spotCosCutoff, float(std::cos(double(L.spotCutoff) * M_PI / 180.0)));
+        glUniform3f(l.attenuation, L.constantAttenuation, L.linearAttenuation, L.quadraticAttenuation);
       }
       p.lighting = vLighting_;
+      p.material = ~0ull;  // the products depend on the lights' colours too
     }
     if (s.lighting && p.material != vMaterial_) {
-      for (auto [m, l] : {std::make_pair(&s.front, &p.front), std::make_pair(&s.back, &p.back)}) {
-        glUniform4fv(l->ambient, 1, glm::value_ptr(m->ambient));
-        glUniform4fv(l->diffuse, 1, glm::value_ptr(m->diffuse));
-        glUniform4fv(l->specular, 1, glm::value_ptr(m->specular));
-        glUniform4fv(l->emission, 1, glm::value_ptr(m->emission));
-        glUniform1f(l->shininess, m->shininess);
+      int face = 0;
+      for (auto [m, f] : {std::make_pair(&s.front, &p.front), std::make_pair(&s.back, &p.back)}) {
+        const glm::vec3 scene = glm::vec3(m->emission) + glm::vec3(model_.ambient) * glm::vec3(m->ambient);
+        glUniform3fv(f->scene, 1, glm::value_ptr(scene));
+        glUniform1f(f->alpha, m->diffuse.a);
+        glUniform1f(f->shininess, m->shininess);
+        for (size_t k = 0; k < p.lights.size(); ++k) {
+          const Light& L = lights_[size_t(p.lightIndex[k])];
+          const glm::vec3 a = glm::vec3(L.ambient) * glm::vec3(m->ambient), d = glm::vec3(L.diffuse) * glm::vec3(m->diffuse),
+                          sp = glm::vec3(L.specular) * glm::vec3(m->specular);
+          glUniform3fv(p.lights[k].products[face][0], 1, glm::value_ptr(a));
+          glUniform3fv(p.lights[k].products[face][1], 1, glm::value_ptr(d));
+          glUniform3fv(p.lights[k].products[face][2], 1, glm::value_ptr(sp));
+        }
+        ++face;
       }
       p.material = vMaterial_;
     }
@@ -698,11 +770,29 @@ struct ModernRenderer::Impl : Emitter {
     return {{clip.x, clip.y, clip.z, clip.w}, {v.eye.x, v.eye.y, v.eye.z}, {v.normal.x, v.normal.y, v.normal.z},
             {color.r, color.g, color.b, color.a}, {v.tex.x, v.tex.y, v.tex.z, v.tex.w}, dist};
   }
-  void push(Kind k, bool stipple, std::initializer_list<GpuVertex> vs) {
+  void batch(Kind k, bool stipple, size_t count) {
     if (batches_.empty() || batches_.back().kind != k || batches_.back().stipple != stipple)
-      batches_.push_back({k, stipple, data_.size(), 0});
-    for (const auto& v : vs) data_.push_back(v);
-    batches_.back().count += vs.size();
+      batches_.push_back({k, stipple, indices_.size(), 0});
+    batches_.back().count += count;
+  }
+  // A filled triangle of the block's own vertices, by index.
+  void pushShared(bool stipple, std::initializer_list<const XVertex*> vs) {
+    batch(kTriangles, stipple, vs.size());
+    for (const XVertex* x : vs) {
+      GLint& i = slot_[size_t(x - blockBase_)];
+      if (i < 0) {
+        i = GLint(data_.size());
+        data_.push_back(gpu(*x, x->clip, x->color, 0));
+      }
+      indices_.push_back(GLuint(i));
+    }
+  }
+  void push(Kind k, bool stipple, std::initializer_list<GpuVertex> vs) {
+    batch(k, stipple, vs.size());
+    for (const auto& v : vs) {
+      indices_.push_back(GLuint(data_.size()));
+      data_.push_back(v);
+    }
   }
 
   void emitPoint(const XVertex& v, const glm::vec4& color) {
@@ -748,7 +838,15 @@ struct ModernRenderer::Impl : Emitter {
   }
 
   // provoking: the index in `poly` of the legacy provoking vertex (flat shading).
-  void emitPolygon(const std::vector<const XVertex*>& poly, const glm::vec4* flat, bool quad, size_t provoking) {
+  struct Poly {  // a polygon's vertices, by address (no allocation for triangles and quads)
+    const XVertex* const* v;
+    size_t n;
+    size_t size() const { return n; }
+    const XVertex* operator[](size_t i) const { return v[i]; }
+    const XVertex* const* begin() const { return v; }
+    const XVertex* const* end() const { return v + n; }
+  };
+  void emitPolygon(Poly poly, const glm::vec4* flat, bool quad, size_t provoking) {
     // Orientation from the signed area in window coordinates (GL 2.1, 2.14.1 / 3.5.1).
     float area = 0;
     for (size_t i = 0; i < poly.size(); ++i) {
@@ -768,9 +866,8 @@ struct ModernRenderer::Impl : Emitter {
       for (size_t i = 0; i < poly.size(); ++i) emitLine(*poly[i], *poly[(i + 1) % poly.size()], 0, flat);
     } else {
       auto tri = [&](const XVertex* a, const XVertex* b, const XVertex* c) {
-        push(kTriangles, s.polygonStipple,
-             {gpu(*a, a->clip, flat ? *flat : a->color, 0), gpu(*b, b->clip, flat ? *flat : b->color, 0),
-              gpu(*c, c->clip, flat ? *flat : c->color, 0)});
+        if (!flat) return pushShared(s.polygonStipple, {a, b, c});
+        push(kTriangles, s.polygonStipple, {gpu(*a, a->clip, *flat, 0), gpu(*b, b->clip, *flat, 0), gpu(*c, c->clip, *flat, 0)});
       };
       const bool litFlat = s.lighting && s.shadeModel == gl::Flat;
       if (quad) {
@@ -806,7 +903,16 @@ struct ModernRenderer::Impl : Emitter {
     blockMv_ = glm::mat4(mv());
     blockMvp_ = glm::mat4(proj()) * blockMv_;
     blockNormal_ = glm::inverseTranspose(glm::mat3(blockMv_));
+    if (in.size() >= 256) {
+      const uint64_t key = blockKey(mode, in);
+      auto it = blocks_.find(key);
+      if (it != blocks_.end()) return drawBatches(*it->second.buffers, it->second.batches);
+      if (blocks_.size() >= 16) blocks_.clear();  // parameters dragged in the panel make new blocks
+      caching_ = key;
+    }
     for (size_t i = 0; i < in.size(); ++i) v[i] = transform(in[i]);
+    blockBase_ = v.data();
+    slot_.assign(v.size(), -1);
     const AssemblyCount count = countPrimitives(mode, n);
     // Unlit flat shading: every primitive takes its provoking vertex's colour. (Lit, the
     // program's flat outputs do it with the lit colour.)
@@ -842,40 +948,74 @@ struct ModernRenderer::Impl : Emitter {
           else if (mode == gl::TriangleFan) { a = 0; b = i + 1; c = i + 2; }
           else if (i % 2 == 0) { a = i; b = i + 1; c = i + 2; }
           else { a = i + 1; b = i; c = i + 2; }  // odd strip triangles keep the strip's orientation
-          emitPolygon({&v[size_t(a)], &v[size_t(b)], &v[size_t(c)]}, flatOf(i), false, 2);
+          const XVertex* t[3] = {&v[size_t(a)], &v[size_t(b)], &v[size_t(c)]};
+          emitPolygon({t, 3}, flatOf(i), false, 2);
         }
         break;
       case gl::Quads:
       case gl::QuadStrip:
         for (int i = 0; i < count.polygons; ++i) {
-          std::vector<const XVertex*> q;
-          if (mode == gl::Quads) q = {&v[size_t(4 * i)], &v[size_t(4 * i + 1)], &v[size_t(4 * i + 2)], &v[size_t(4 * i + 3)]};
-          else q = {&v[size_t(2 * i)], &v[size_t(2 * i + 1)], &v[size_t(2 * i + 3)], &v[size_t(2 * i + 2)]};
-          emitPolygon(q, flatOf(i), mode == gl::Quads, mode == gl::Quads ? 3 : 2);
+          const size_t k = size_t(mode == gl::Quads ? 4 * i : 2 * i);
+          const XVertex* q[4] = {&v[k], &v[k + 1], &v[mode == gl::Quads ? k + 2 : k + 3], &v[mode == gl::Quads ? k + 3 : k + 2]};
+          emitPolygon({q, 4}, flatOf(i), mode == gl::Quads, mode == gl::Quads ? 3 : 2);
         }
         break;
       case gl::Polygon:
         if (count.polygons) {
           std::vector<const XVertex*> p;
           for (const auto& x : v) p.push_back(&x);
-          emitPolygon(p, flatOf(0), false, 0);
+          emitPolygon({p.data(), p.size()}, flatOf(0), false, 0);
         }
         break;
     }
     flush();
   }
 
-  void flush() {
-    if (data_.empty()) { batches_.clear(); return; }
-    std::vector<float> flat(data_.size() * 19);
-    std::memcpy(flat.data(), data_.data(), flat.size() * sizeof(float));
-    stream_.upload(flat);
-    for (const Batch& b : batches_) {
+  uint64_t blockKey(unsigned mode, const std::vector<Vertex>& in) const {
+    uint64_t h = 1469598103934665603ull;
+    h = hashBytes(h, in.data(), in.size() * sizeof(Vertex));
+    const int ints[] = {int(mode), hasColor_, hasNormal_, hasTex_, vx_, vy_, vw_, vh_, int(s.polygonFront),
+                        int(s.polygonBack), int(s.frontFace), s.cull, int(s.cullFace), int(s.shadeModel), s.lighting,
+                        s.lineStipple, s.polygonStipple};
+    h = hashBytes(h, ints, sizeof ints);
+    const float floats[] = {s.pointSize, s.lineWidth};
+    h = hashBytes(h, floats, sizeof floats);
+    h = hashBytes(h, &blockMvp_, sizeof blockMvp_);
+    h = hashBytes(h, &blockMv_, sizeof blockMv_);
+    h = hashBytes(h, &s.color, sizeof s.color);
+    h = hashBytes(h, &currentNormal_, sizeof currentNormal_);
+    h = hashBytes(h, &currentTex_, sizeof currentTex_);
+    return h | 1;  // never 0
+  }
+  void drawBatches(const Stream& buf, const std::vector<Batch>& batches) {
+    glBindVertexArray(buf.vao);
+    for (const Batch& b : batches) {
       program(b.kind, true, b.stipple);
-      stream_.draw(b.kind == kPoints ? GL_POINTS : b.kind == kLines ? GL_LINES : GL_TRIANGLES, int(b.first), int(b.count));
+      glDrawElements(b.kind == kPoints ? GL_POINTS : b.kind == kLines ? GL_LINES : GL_TRIANGLES, GLsizei(b.count),
+                     GL_UNSIGNED_INT, reinterpret_cast<void*>(b.first * sizeof(GLuint)));
     }
+    glBindVertexArray(0);
+  }
+  void flush() {
+    if (!data_.empty()) {
+      Stream* buf = &stream_;
+      if (caching_) {
+        CachedBlock& c = blocks_[caching_];
+        c.buffers = std::make_unique<Stream>();
+        c.batches = batches_;
+        buf = c.buffers.get();
+      }
+      glBindVertexArray(buf->vao);
+      glBindBuffer(GL_ARRAY_BUFFER, buf->vbo);
+      const GLenum usage = caching_ ? GL_STATIC_DRAW : GL_STREAM_DRAW;
+      glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data_.size() * sizeof(GpuVertex)), data_.data(), usage);
+      glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices_.size() * sizeof(GLuint)), indices_.data(), usage);
+      drawBatches(*buf, batches_);
+    }
+    caching_ = 0;
     batches_.clear();
     data_.clear();
+    indices_.clear();
   }
 };
 

@@ -5,7 +5,6 @@
 // the same GL state in the core profile.
 #if defined(LIGHTING) && defined(PER_FRAGMENT)
 #include "common/ff_lighting.glsl"
-uniform FFMaterial uFront, uBack;
 #endif
 
 #ifdef FLAT
@@ -48,10 +47,10 @@ void main() {
 #if defined(LIGHTING) && defined(PER_FRAGMENT)
   vec3 n = normalize(vNormal);
 #ifdef TWO_SIDE
-  if (!gl_FrontFacing) shade(uBack, vEye, -n, primary, secondary);
+  if (!gl_FrontFacing) shade(true, vEye, -n, primary, secondary);
   else
 #endif
-  shade(uFront, vEye, n, primary, secondary);
+  shade(false, vEye, n, primary, secondary);
 #else
 #ifdef TWO_SIDE
   primary = gl_FrontFacing ? vFront : vBack;

@@ -6,7 +6,6 @@
 // LIGHTING (per vertex, as fixed-function GL): formula 5.1 for the front and back faces.
 #ifdef LIGHTING
 #include "common/ff_lighting.glsl"
-uniform FFMaterial uFront, uBack;
 #endif
 
 #ifdef CPU_INPUT
@@ -58,9 +57,9 @@ void main() {
   vBack = vFront;
   vBackSpec = vFrontSpec;
 #if defined(LIGHTING) && !defined(PER_FRAGMENT)
-  shade(uFront, eye, n, vFront, vFrontSpec);
+  shade(false, eye, n, vFront, vFrontSpec);
 #ifdef TWO_SIDE
-  shade(uBack, eye, -n, vBack, vBackSpec);  // back faces: the back material, the normal reversed
+  shade(true, eye, -n, vBack, vBackSpec);  // back faces: the back material, the normal reversed
 #endif
 #endif
 }
