@@ -4,6 +4,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <sstream>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -120,7 +121,57 @@ void applySceneKey(SceneSlot& slot, const SceneKey& k, bool backwards) {
 
 }  // namespace
 
+// The panel's view of the scene's fixed-function code: printed again only when a parameter or
+// the clock changed; a line is marked when it is not in the longest common run of lines with the
+// code of the scene's defaults (a line diff), so a changed glPointSize is marked even where the
+// defaults print the same call elsewhere.
+struct CodeView {
+  std::string key, defaultsOf;
+  std::vector<std::string> defaults;
+  std::vector<std::pair<std::string, bool>> lines;
+  static std::vector<std::string> split(const std::string& text) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    for (std::string l; std::getline(in, l);) out.push_back(l);
+    return out;
+  }
+  void update(SceneSlot& s, const Frame& frame) {
+    if (defaultsOf != s.info->name) {
+      defaultsOf = s.info->name;
+      defaults.clear();
+      try {  // a fresh scene with its own defaults: no --set, no panel changes
+        std::unique_ptr<Scene> fresh = s.info->make();
+        ParamList unused;
+        fresh->declare(unused);
+        fresh->prepare();
+        Frame f = frame;
+        defaults = split(fresh->printGl(f));
+      } catch (const std::exception&) {
+      }
+    }
+    const std::string k = s.info->name + "|" + s.params.summary() + "|" + std::to_string(frame.time);
+    if (k == key) return;
+    key = k;
+    lines.clear();
+    Frame f = frame;
+    const std::vector<std::string> now = split(s.scene->printGl(f));
+    const size_t n = defaults.size(), m = now.size();
+    std::vector<std::vector<unsigned>> lcs(n + 1, std::vector<unsigned>(m + 1, 0));
+    for (size_t i = n; i-- > 0;)
+      for (size_t j = m; j-- > 0;)
+        lcs[i][j] = defaults[i] == now[j] ? lcs[i + 1][j + 1] + 1 : std::max(lcs[i + 1][j], lcs[i][j + 1]);
+    size_t i = 0;
+    for (size_t j = 0; j < m; ++j) {
+      while (i < n && defaults[i] != now[j] && lcs[i + 1][j] >= lcs[i][j + 1]) ++i;
+      const bool common = i < n && defaults[i] == now[j] && lcs[i][j] == lcs[i + 1][j + 1] + 1;
+      lines.emplace_back(now[j], !defaults.empty() && !common);
+      if (common) ++i;
+    }
+  }
+};
+
 int runWindow(RunConfig& cfg, Window& window) {
+  CodeView code;
   size_t current = 0;
   bool panel = true, showLegacy = cfg.legacy;
   std::string message;
@@ -281,6 +332,17 @@ int runWindow(RunConfig& cfg, Window& window) {
       for (auto& p : s.params.all()) {
         paramWidget(p);
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (%s)", p.help.c_str(), p.rangeText().c_str());
+      }
+      if (s.scene->printable() && ImGui::CollapsingHeader("Fixed-function code (--print-gl)", ImGuiTreeNodeFlags_DefaultOpen)) {
+        code.update(s, frame);
+        ImGui::TextWrapped("* marks the lines your parameters changed");
+        ImGui::BeginChild("code", ImVec2(0, ImGui::GetTextLineHeightWithSpacing() * 18), true,
+                          ImGuiWindowFlags_HorizontalScrollbar);
+        for (const auto& [text, changed] : code.lines) {
+          if (changed) ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.3f, 1.0f), "* %s", text.c_str());
+          else ImGui::Text("  %s", text.c_str());
+        }
+        ImGui::EndChild();
       }
       if (ImGui::CollapsingHeader("Keys", ImGuiTreeNodeFlags_DefaultOpen)) {
         for (const auto& k : keyTable()) ImGui::TextWrapped("%-9s %s", k.name, k.help);

@@ -215,3 +215,15 @@ foreach(ch primitives lighting textures)
 endforeach()
 lab_bad_input(export_bad_extension 2 $<TARGET_FILE:lighting> --scene spot --export-glut out.txt)
 lab_bad_input(export_two_scenes 2 $<TARGET_FILE:lighting> --scene all --export-glut out.c)
+# One scene per chapter in a real freeglut window under Xvfb, built as the README says.
+foreach(pair "primitives;intro" "lighting;spot" "textures;sphere")
+  list(GET pair 0 ch)
+  list(GET pair 1 sc)
+  add_test(NAME model.glut_window.${ch} COMMAND "${T}/glut_window.sh" $<TARGET_FILE:${ch}> $<TARGET_FILE:labgrade>
+           "${W}/glut-window/${ch}" "${CMAKE_SOURCE_DIR}" ${sc})
+  set_tests_properties(model.glut_window.${ch} PROPERTIES LABELS "model;${ch}" SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+endforeach()
+# A property the student did not set follows the scene: spot's `cutoff` moves light0.spot_cutoff,
+# which the screenshot's parameters (what the panel shows) then report.
+add_test(NAME model.panel_follows_scene COMMAND sh -c "rm -f '${W}/spot20.png' && mkdir -p '${W}' && '$<TARGET_FILE:lighting>' --headless --scene spot --set cutoff=20 --screenshot '${W}/spot20.png' 2>/dev/null && oiiotool --info -v '${W}/spot20.png'")
+set_tests_properties(model.panel_follows_scene PROPERTIES LABELS "model;lighting" PASS_REGULAR_EXPRESSION "light0.spot_cutoff=20 ")

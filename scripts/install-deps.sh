@@ -19,6 +19,7 @@ PACKAGES=(
   xvfb xauth              # real windows for window-mode tests
   chromium                # headless screenshot of the grading report (browser test)
   freeglut3-dev           # the headers exported freeglut programs compile against (--export-glut)
+  libx11-dev              # ctest/export/xcapture.c reads a freeglut window back from Xvfb
 )
 
 missing=()

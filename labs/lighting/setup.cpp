@@ -152,14 +152,7 @@ void label(lab::Frame& f, float x, float y, const std::string& text) {
   f.label(x * float(f.width) / 800.0f, y * float(f.height) / 600.0f, text, {1, 1, 1, 1});
 }
 
-void LitScene::declareCommon(lab::ParamList& l) {
-  // The values in effect: light 0, the light model and the first object's material as this scene
-  // draws them by default, so that the panel and --list-params show what is drawn (a spot's
-  // position and cutoff), not GL's initial values.
-  lab::Frame f;
-  f.width = 800;
-  f.height = 600;
-  const Setup s0 = build(f);
+void LitScene::show(const Setup& s0) const {
   auto c = [](const glm::vec4& v) { return lab::Color{v.r, v.g, v.b, v.a}; };
   light_ = s0.lights[0];
   lightAmbient_ = c(light_.ambient);
@@ -177,6 +170,16 @@ void LitScene::declareCommon(lab::ParamList& l) {
     matSpecular_ = c(material_.specular);
     matEmission_ = c(material_.emission);
   }
+}
+
+void LitScene::declareCommon(lab::ParamList& l) {
+  // The values in effect: light 0, the light model and the first object's material as this scene
+  // draws them by default, so that the panel and --list-params show what is drawn (a spot's
+  // position and cutoff), not GL's initial values.
+  lab::Frame f;
+  f.width = 800;
+  f.height = 600;
+  show(build(f));
   l.add("per_fragment", perFragment_, "evaluate formula 5.1 per fragment (Phong) instead of per vertex (Gouraud)");
   // 5.1: light 0.
   l.color("light0.ambient", lightAmbient_, "GL_AMBIENT of light 0");
@@ -246,6 +249,13 @@ Setup LitScene::adjust(Setup s) const {
       if (changed("material.emission")) m->emission = v4(matEmission_);
       if (changed("material.shininess")) m->shininess = material_.shininess;
     }
+  // What is drawn is what the parameters show: a property the student did not set follows the
+  // scene (spot's `cutoff` moves light0.spot_cutoff too), and stays unset.
+  std::vector<bool> set;
+  for (const auto& p : common_) set.push_back(p.changed());
+  show(s);
+  for (size_t i = 0; i < common_.size(); ++i)
+    if (!set[i]) common_[i].defaultText = common_[i].valueText();
   return s;
 }
 

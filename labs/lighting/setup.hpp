@@ -80,17 +80,20 @@ protected:
   Setup adjust(Setup s) const override;
 
 private:
-  // GL's defaults (light 0, the light model, the material), bound to the common parameters.
-  Light light_ = Light::defaults(0);
-  lab::Color lightAmbient_{0, 0, 0, 1}, lightDiffuse_{1, 1, 1, 1}, lightSpecular_{1, 1, 1, 1};
-  lab::Vec3 lightPosition_{0, 0, 1}, spotDirection_{0, 0, -1};
-  float lightW_ = 0;
-  LightModel model_;
-  lab::Color modelAmbient_{0.2f, 0.2f, 0.2f, 1};
-  Material material_;
-  lab::Color matAmbient_{0.2f, 0.2f, 0.2f, 1}, matDiffuse_{0.8f, 0.8f, 0.8f, 1}, matSpecular_{0, 0, 0, 1},
+  // The values of light 0, the light model and the first object's material as `s` draws them,
+  // into the fields the common parameters show (the panel and --list-params).
+  void show(const Setup& s) const;
+  // Light 0, the light model and the material in effect, bound to the common parameters.
+  mutable Light light_ = Light::defaults(0);
+  mutable lab::Color lightAmbient_{0, 0, 0, 1}, lightDiffuse_{1, 1, 1, 1}, lightSpecular_{1, 1, 1, 1};
+  mutable lab::Vec3 lightPosition_{0, 0, 1}, spotDirection_{0, 0, -1};
+  mutable float lightW_ = 0;
+  mutable LightModel model_;
+  mutable lab::Color modelAmbient_{0.2f, 0.2f, 0.2f, 1};
+  mutable Material material_;
+  mutable lab::Color matAmbient_{0.2f, 0.2f, 0.2f, 1}, matDiffuse_{0.8f, 0.8f, 0.8f, 1}, matSpecular_{0, 0, 0, 1},
       matEmission_{0, 0, 0, 1};
-  std::vector<lab::Param> common_;  // the light0.*, model.* and material.* parameters
+  mutable std::vector<lab::Param> common_;  // the light0.*, model.* and material.* parameters
 };
 
 // Where a world point lands in the frame, in label coordinates (pixels, origin bottom-left).
