@@ -95,7 +95,8 @@ private:
   int stride_ = 0, count_ = 0;
 };
 
-// The offscreen target every scene renders into: RGBA8 colour + 24-bit depth + 8-bit stencil.
+// The offscreen target every scene renders into: RGBA8 colour + 24-bit depth (no stencil: nothing
+// uses one, and a packed depth-stencil buffer costs llvmpipe about 15% of a lit full-screen frame).
 class Framebuffer {
 public:
   Framebuffer() = default;

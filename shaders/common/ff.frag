@@ -12,11 +12,28 @@
 #else
 #define SHADE smooth
 #endif
+#if defined(LIGHTING) && defined(PER_FRAGMENT)
 in vec3 vEye, vNormal;
-SHADE in vec4 vFront, vFrontSpec, vBack, vBackSpec;
+#endif
+SHADE in vec4 vFront;
+#ifdef SEPARATE_SPECULAR
+SHADE in vec4 vFrontSpec;
+#endif
+#ifdef TWO_SIDE
+SHADE in vec4 vBack;
+#ifdef SEPARATE_SPECULAR
+SHADE in vec4 vBackSpec;
+#endif
+#endif
+#ifdef TEXTURE
 in vec4 vTexCoord;
+#endif
+#ifdef FOG
 in float vFog;
+#endif
+#ifdef LINE_STIPPLE
 noperspective in float vStipple;
+#endif
 
 // glLineStipple(factor, pattern): fragment s along the line is drawn when bit floor(s / factor)
 // mod 16 of the pattern is 1; bit 0 first.
@@ -52,12 +69,18 @@ void main() {
 #endif
   shade(false, vEye, n, primary, secondary);
 #else
-#ifdef TWO_SIDE
-  primary = gl_FrontFacing ? vFront : vBack;
-  secondary = gl_FrontFacing ? vFrontSpec : vBackSpec;
-#else
   primary = vFront;
+  secondary = vec4(0.0);
+#ifdef SEPARATE_SPECULAR
   secondary = vFrontSpec;
+#endif
+#ifdef TWO_SIDE
+  if (!gl_FrontFacing) {
+    primary = vBack;
+#ifdef SEPARATE_SPECULAR
+    secondary = vBackSpec;
+#endif
+  }
 #endif
 #endif
   vec4 c = primary;

@@ -28,11 +28,29 @@ uniform float uPointSize;
 #else
 #define SHADE smooth
 #endif
+// Only what the fragment stage of this program reads is passed on.
+#if defined(LIGHTING) && defined(PER_FRAGMENT)
 out vec3 vEye, vNormal;
-SHADE out vec4 vFront, vFrontSpec, vBack, vBackSpec;
+#endif
+SHADE out vec4 vFront;
+#ifdef SEPARATE_SPECULAR
+SHADE out vec4 vFrontSpec;
+#endif
+#ifdef TWO_SIDE
+SHADE out vec4 vBack;
+#ifdef SEPARATE_SPECULAR
+SHADE out vec4 vBackSpec;
+#endif
+#endif
+#ifdef TEXTURE
 out vec4 vTexCoord;
+#endif
+#ifdef FOG
 out float vFog;
+#endif
+#ifdef LINE_STIPPLE
 noperspective out float vStipple;  // counted in window pixels, so not perspective-corrected
+#endif
 
 void main() {
 #ifdef CPU_INPUT
@@ -47,19 +65,34 @@ void main() {
   n = normalize(n);
 #endif
   gl_PointSize = uPointSize;
+#if defined(LIGHTING) && defined(PER_FRAGMENT)
   vEye = eye;
   vNormal = n;
+#endif
+#ifdef TEXTURE
   vTexCoord = aTexCoord;
+#endif
+#ifdef LINE_STIPPLE
   vStipple = aStipple;
+#endif
+#ifdef FOG
   vFog = abs(eye.z);  // Mesa's fog coordinate: the eye-plane distance
-  vFront = aColor;
-  vFrontSpec = vec4(0.0);
-  vBack = vFront;
-  vBackSpec = vFrontSpec;
+#endif
+  vec4 front = aColor, frontSpec = vec4(0.0), back = aColor, backSpec = vec4(0.0);
 #if defined(LIGHTING) && !defined(PER_FRAGMENT)
-  shade(false, eye, n, vFront, vFrontSpec);
+  shade(false, eye, n, front, frontSpec);
 #ifdef TWO_SIDE
-  shade(true, eye, -n, vBack, vBackSpec);  // back faces: the back material, the normal reversed
+  shade(true, eye, -n, back, backSpec);  // back faces: the back material, the normal reversed
+#endif
+#endif
+  vFront = front;
+#ifdef SEPARATE_SPECULAR
+  vFrontSpec = frontSpec;
+#endif
+#ifdef TWO_SIDE
+  vBack = back;
+#ifdef SEPARATE_SPECULAR
+  vBackSpec = backSpec;
 #endif
 #endif
 }
