@@ -6,7 +6,7 @@ target_compile_options(lab_compare PRIVATE -Wall -Wextra)
 target_link_libraries(lab_compare PUBLIC OpenImageIO::OpenImageIO Threads::Threads)
 
 # The course's algorithms, GL-free: geometry (2.1), rasterization (2.2), primitive assembly.
-add_library(lab_algorithms STATIC geometry.cpp raster.cpp assembly.cpp quadric.cpp lighting.cpp)
+add_library(lab_algorithms STATIC geometry.cpp raster.cpp assembly.cpp quadric.cpp lighting.cpp evaluator.cpp)
 
 # Texture rules and images (uses the image reader).
 add_library(lab_texture STATIC texture.cpp)

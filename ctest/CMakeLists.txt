@@ -10,6 +10,11 @@ target_link_libraries(unit_tests PRIVATE lab::algorithms lab::compare GTest::gte
 target_compile_definitions(unit_tests PRIVATE LAB_REFERENCE_DIR="${LAB_REFERENCE_ROOT}")
 gtest_discover_tests(unit_tests PROPERTIES LABELS "unit")
 
+# The model drawn modern and by its legacy twin beyond what the chapters use yet.
+add_executable(model_twin_tests model/test_model_twin.cpp)
+target_link_libraries(model_twin_tests PRIVATE lab::common GTest::gtest_main)
+gtest_discover_tests(model_twin_tests PROPERTIES LABELS "model")
+
 set(T "${CMAKE_CURRENT_SOURCE_DIR}")
 set(W "${CMAKE_BINARY_DIR}/test-output/cli")
 

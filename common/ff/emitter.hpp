@@ -99,6 +99,8 @@ public:
   virtual void immediate(const Immediate& block) = 0;
   virtual void rect(const Rect& r) = 0;
   virtual void quadric(const Quadric& q) = 0;
+  // glMap, glEnable of each map (and GL_AUTO_NORMAL), the evaluation, glDisable again.
+  virtual void evaluator(const Evaluator& ev) = 0;
 };
 
 }  // namespace lab::ff

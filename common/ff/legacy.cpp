@@ -161,6 +161,33 @@ public:
     }
   }
 
+  void evaluator(const Evaluator& ev) override {
+    const bool two = ev.surface();
+    for (const Map& m : ev.maps) {
+      const int n = mapSize(m.target);
+      if (two) glMap2f(m.target, m.u1, m.u2, n * m.vorder, m.uorder, m.v1, m.v2, n, m.vorder, m.points.data());
+      else glMap1f(m.target, m.u1, m.u2, n, m.uorder, m.points.data());
+      glEnable(m.target);
+    }
+    if (ev.autoNormal) glEnable(GL_AUTO_NORMAL);
+    if (ev.grid) {
+      const int i2 = ev.i2 < 0 ? ev.nu : ev.i2, j2 = ev.j2 < 0 ? ev.nv : ev.j2;
+      if (two) {
+        glMapGrid2f(ev.nu, ev.gu1, ev.gu2, ev.nv, ev.gv1, ev.gv2);
+        glEvalMesh2(ev.meshMode, ev.i1, i2, ev.j1, j2);
+      } else {
+        glMapGrid1f(ev.nu, ev.gu1, ev.gu2);
+        glEvalMesh1(ev.meshMode, ev.i1, i2);
+      }
+    } else {
+      glBegin(ev.mode);
+      for (const glm::vec2& c : ev.coords) two ? glEvalCoord2f(c.x, c.y) : glEvalCoord1f(c.x);
+      glEnd();
+    }
+    if (ev.autoNormal) glDisable(GL_AUTO_NORMAL);
+    for (const Map& m : ev.maps) glDisable(m.target);
+  }
+
 private:
   std::vector<GLuint> textures_;
   GLUquadric* quadric_ = nullptr;

@@ -174,6 +174,16 @@ lab::light::Lighting eyeLighting(const View& v) {
   return l;
 }
 
+int mapSize(unsigned t) {
+  switch (t) {
+    case gl::Map1Color4: case gl::Map2Color4: case gl::Map1Vertex4: case gl::Map2Vertex4: return 4;
+    case gl::Map1Normal: case gl::Map2Normal: case gl::Map1Vertex3: case gl::Map2Vertex3: return 3;
+    case gl::Map1TexCoord2: case gl::Map2TexCoord2: return 2;
+    default: return 1;
+  }
+}
+bool isMap2(unsigned t) { return t >= gl::Map2Color4 && t <= gl::Map2Vertex4; }
+
 QuadricMesh mesh(const Quadric& q) {
   switch (q.kind) {
     case Quadric::Sphere: return sphere(q.style, q.radius, q.slices, q.stacks);

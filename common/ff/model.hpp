@@ -173,7 +173,40 @@ struct Quadric {
   int slices = 16, stacks = 8;            // disks: stacks = loops
 };
 
-using Geometry = std::variant<Immediate, Rect, Quadric>;
+// An evaluator map (glMap1f / glMap2f) with its control points, u-major and packed: point (i, j)
+// of a surface at (i vorder + j) size(target).
+namespace gl {
+constexpr unsigned Map1Color4 = 0x0D90, Map1Normal = 0x0D92, Map1TexCoord1 = 0x0D93, Map1TexCoord2 = 0x0D94,
+                   Map1Vertex3 = 0x0D97, Map1Vertex4 = 0x0D98, Map2Color4 = 0x0DB0, Map2Normal = 0x0DB2,
+                   Map2TexCoord1 = 0x0DB3, Map2TexCoord2 = 0x0DB4, Map2Vertex3 = 0x0DB7, Map2Vertex4 = 0x0DB8,
+                   AutoNormal = 0x0D80;
+}  // namespace gl
+struct Map {
+  unsigned target = gl::Map1Vertex3;
+  float u1 = 0, u2 = 1, v1 = 0, v2 = 1;
+  int uorder = 2, vorder = 1;  // a curve: vorder 1
+  std::vector<float> points;
+};
+int mapSize(unsigned target);   // floats per control point (GL_MAP1_VERTEX_3: 3)
+bool isMap2(unsigned target);
+
+// Points of a Bézier curve or surface made by GL's evaluators (8.2.2): the maps are enabled,
+// then either glEvalCoord1f / glEvalCoord2f inside glBegin(mode) at `coords`, or glMapGrid and
+// glEvalMesh over the grid (meshMode GL_POINT, GL_LINE, or GL_FILL for surfaces).
+struct Evaluator {
+  std::vector<Map> maps;  // all glMap1 or all glMap2; a vertex map among them
+  bool autoNormal = false;  // glEnable(GL_AUTO_NORMAL): surface normals from the partials
+  bool grid = true;
+  int nu = 10, nv = 10;     // glMapGrid1f (nu, gu1, gu2) / glMapGrid2f (nu, gu1, gu2, nv, gv1, gv2)
+  float gu1 = 0, gu2 = 1, gv1 = 0, gv2 = 1;
+  unsigned meshMode = gl::Line;
+  int i1 = 0, i2 = -1, j1 = 0, j2 = -1;  // glEvalMesh's range; -1: nu / nv
+  unsigned mode = gl::LineStrip;          // without a grid: the block of glEvalCoord calls
+  std::vector<glm::vec2> coords;
+  bool surface() const { return !maps.empty() && isMap2(maps.front().target); }
+};
+
+using Geometry = std::variant<Immediate, Rect, Quadric, Evaluator>;
 
 struct Draw {
   Transform transform;  // after the view, inside glPushMatrix / glPopMatrix

@@ -93,6 +93,11 @@ const std::map<std::string, std::vector<Name>>& names() {
                   {tex::LinearMipmapNearest, "GL_LINEAR_MIPMAP_NEAREST"}, {tex::NearestMipmapLinear, "GL_NEAREST_MIPMAP_LINEAR"},
                   {tex::LinearMipmapLinear, "GL_LINEAR_MIPMAP_LINEAR"}}},
       {"target", {{gl::Texture1D, "GL_TEXTURE_1D"}, {gl::Texture2D, "GL_TEXTURE_2D"}}},
+      {"map", {{gl::Map1Color4, "GL_MAP1_COLOR_4"}, {gl::Map1Normal, "GL_MAP1_NORMAL"}, {gl::Map1TexCoord1, "GL_MAP1_TEXTURE_COORD_1"},
+               {gl::Map1TexCoord2, "GL_MAP1_TEXTURE_COORD_2"}, {gl::Map1Vertex3, "GL_MAP1_VERTEX_3"},
+               {gl::Map1Vertex4, "GL_MAP1_VERTEX_4"}, {gl::Map2Color4, "GL_MAP2_COLOR_4"}, {gl::Map2Normal, "GL_MAP2_NORMAL"},
+               {gl::Map2TexCoord1, "GL_MAP2_TEXTURE_COORD_1"}, {gl::Map2TexCoord2, "GL_MAP2_TEXTURE_COORD_2"},
+               {gl::Map2Vertex3, "GL_MAP2_VERTEX_3"}, {gl::Map2Vertex4, "GL_MAP2_VERTEX_4"}}},
       {"glu", {{glu::Smooth, "GLU_SMOOTH"}, {glu::Flat, "GLU_FLAT"}, {glu::None, "GLU_NONE"}, {glu::Point, "GLU_POINT"},
                {glu::Line, "GLU_LINE"}, {glu::Fill, "GLU_FILL"}, {glu::Silhouette, "GLU_SILHOUETTE"},
                {glu::Outside, "GLU_OUTSIDE"}, {glu::Inside, "GLU_INSIDE"}}},
@@ -321,6 +326,42 @@ public:
                                 num(q.startAngle), num(q.sweepAngle)});
         break;
     }
+  }
+
+  void evaluator(const Evaluator& ev) override {
+    const bool two = ev.surface();
+    for (const Map& m : ev.maps) {
+      const int n = mapSize(m.target);
+      const std::string name = array("ctrlpoints", m.points.data(), int(m.points.size()));
+      if (two)
+        call("glMap2f", {enumName("map", m.target), num(m.u1), num(m.u2), ints(n * m.vorder), ints(m.uorder), num(m.v1),
+                         num(m.v2), ints(n), ints(m.vorder), name});
+      else
+        call("glMap1f", {enumName("map", m.target), num(m.u1), num(m.u2), ints(n), ints(m.uorder), name});
+      call("glEnable", {enumName("map", m.target)});
+    }
+    if (ev.autoNormal) call("glEnable", {"GL_AUTO_NORMAL"});
+    if (ev.grid) {
+      const int i2 = ev.i2 < 0 ? ev.nu : ev.i2, j2 = ev.j2 < 0 ? ev.nv : ev.j2;
+      if (two) {
+        call("glMapGrid2f", {ints(ev.nu), num(ev.gu1), num(ev.gu2), ints(ev.nv), num(ev.gv1), num(ev.gv2)});
+        call("glEvalMesh2", {enumName("polygon", ev.meshMode), ints(ev.i1), ints(i2), ints(ev.j1), ints(j2)});
+      } else {
+        call("glMapGrid1f", {ints(ev.nu), num(ev.gu1), num(ev.gu2)});
+        call("glEvalMesh1", {enumName("polygon", ev.meshMode), ints(ev.i1), ints(i2)});
+      }
+    } else {
+      call("glBegin", {enumName("mode", ev.mode)});
+      ++indent_;
+      for (const glm::vec2& c : ev.coords) {
+        if (two) call("glEvalCoord2f", {num(c.x), num(c.y)});
+        else call("glEvalCoord1f", {num(c.x)});
+      }
+      --indent_;
+      call("glEnd", {" "});
+    }
+    if (ev.autoNormal) call("glDisable", {"GL_AUTO_NORMAL"});
+    for (const Map& m : ev.maps) call("glDisable", {enumName("map", m.target)});
   }
 
 private:

@@ -205,6 +205,11 @@ void lights(Emitter& e, const View& v, std::array<Light, lab::light::kMaxLights>
 void afterGeometry(const Geometry& g, State& cur) {
   if (const auto* im = std::get_if<Immediate>(&g))
     if ((im->attribs & Immediate::Color) && !im->vertices.empty()) cur.color = im->vertices.back().color;
+  // A colour map leaves the current colour at its last value: unknown here, so the next draw
+  // sets its own.
+  if (const auto* ev = std::get_if<Evaluator>(&g))
+    for (const Map& m : ev->maps)
+      if (m.target == gl::Map1Color4 || m.target == gl::Map2Color4) cur.color = glm::vec4(-1);
 }
 
 }  // namespace
@@ -287,6 +292,7 @@ void walk(const FrameDesc& d, Emitter& e, int width, int height) {
       if (im) e.immediate(*im);
       else if (const auto* r = std::get_if<Rect>(&dr.geometry)) e.rect(*r);
       else if (const auto* q = std::get_if<Quadric>(&dr.geometry)) e.quadric(*q);
+      else if (const auto* ev = std::get_if<Evaluator>(&dr.geometry)) e.evaluator(*ev);
       afterGeometry(dr.geometry, cur);
       if (!dr.transform.empty()) e.matrix(pop());
     }

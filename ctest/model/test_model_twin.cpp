@@ -1,0 +1,349 @@
+// The fixed-function model beyond what the three chapters draw today: evaluators (glMap1 /
+// glMap2, glEvalCoord, glMapGrid + glEvalMesh, GL_AUTO_NORMAL), fog in its three modes,
+// blending (factors, equations, glBlendColor), the depth functions with glClearDepth, the alpha
+// test, logic operations, the colour mask, texture environments and split viewports. Each frame
+// is drawn by the modern renderer and by the legacy twin (Mesa's fixed-function pipeline) and the
+// comparator must accept the modern picture against the twin's; a deliberate mistake must fail.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <memory>
+
+#include "common/compare.hpp"
+#include "common/image.hpp"
+#include "common/context.hpp"
+#include "common/ff/builder.hpp"
+#include "common/ff/legacy.hpp"
+#include "common/ff/modern.hpp"
+#include "common/ff/print.hpp"
+#include "common/gpu.hpp"
+
+namespace ff = lab::ff;
+namespace gl = lab::ff::gl;
+
+namespace {
+
+constexpr int W = 240, H = 180;
+
+struct Renderers {
+  std::unique_ptr<lab::Context> core;
+  std::unique_ptr<lab::Framebuffer> fb;
+  std::unique_ptr<ff::ModernRenderer> modern;
+  std::unique_ptr<lab::LegacyContext> legacy;
+  std::string error;
+  Renderers() {
+    core = lab::createHeadless(lab::Backend::OSMesa, error);
+    if (!core) return;
+    fb = std::make_unique<lab::Framebuffer>(W, H);
+    modern = std::make_unique<ff::ModernRenderer>();
+    legacy = std::make_unique<lab::LegacyContext>(W, H);
+  }
+  lab::Image drawModern(const ff::FrameDesc& d) {
+    core->makeCurrent();
+    fb->bind();
+    for (int i = 0; i < 2; ++i) modern->draw(d, W, H);  // the second frame takes the cached paths
+    glFinish();
+    lab::checkGl("model test");
+    return {W, H, fb->read(), {}};
+  }
+  lab::Image drawLegacy(const ff::FrameDesc& d) {
+    legacy->makeCurrent();
+    ff::drawLegacy(d, W, H);
+    legacy->finish();
+    return {W, H, legacy->read(), {}};
+  }
+};
+
+Renderers& renderers() {
+  static Renderers r;
+  return r;
+}
+
+// The modern picture against the twin's: the comparator's verdict, and some content drawn.
+void expectTwin(const ff::FrameDesc& d, bool same = true) {
+  Renderers& r = renderers();
+  if (!r.core) GTEST_SKIP() << "no OSMesa core context: " << r.error;
+  const lab::Image twin = r.drawLegacy(d), modern = r.drawModern(d);
+  const lab::CompareResult c = lab::compareImages(twin, modern);
+  // LAB_MODEL_TEST_OUT=DIR keeps both pictures (and the diff), to look at.
+  if (const char* dir = std::getenv("LAB_MODEL_TEST_OUT")) {
+    static int n = 0;
+    const std::string base = std::string(dir) + "/" + ::testing::UnitTest::GetInstance()->current_test_info()->name() +
+                             "_" + std::to_string(n++);
+    lab::writePng(base + ".twin.png", twin);
+    lab::writePng(base + ".modern.png", modern);
+    lab::writePng(base + ".diff.png", lab::diffImage(twin, modern, c));
+  }
+  EXPECT_GT(c.content, 500) << "nothing drawn";
+  if (same) EXPECT_NE(c.verdict, lab::CompareResult::Verdict::Fail) << lab::summaryLine(c);
+  else EXPECT_EQ(c.verdict, lab::CompareResult::Verdict::Fail) << "a deliberate mistake passed: " << lab::summaryLine(c);
+}
+
+
+// A 3D view: gluPerspective (40, 4/3, 1, 50), gluLookAt from (0, 0, 6).
+void look(ff::View& v) {
+  v.projection = {ff::perspective(40, double(W) / H, 1, 50)};
+  v.view = {ff::lookAt({0, 0, 6}, {0, 0, 0}, {0, 1, 0})};
+}
+
+ff::Map cubicCurve() {  // a cubic Bézier curve in the plane z = 0 (course 8.2.1)
+  ff::Map m;
+  m.target = gl::Map1Vertex3;
+  m.uorder = 4;
+  m.points = {-2.0f, -1.2f, 0, -1.0f, 1.8f, 0, 1.0f, -1.8f, 0, 2.0f, 1.2f, 0};
+  return m;
+}
+
+ff::Map bicubicPatch() {  // a 4 x 4 patch with a bump in the middle
+  ff::Map m;
+  m.target = gl::Map2Vertex3;
+  m.uorder = m.vorder = 4;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) {
+      const float x = -1.5f + float(i), y = -1.5f + float(j);
+      const float z = (i == 1 || i == 2) && (j == 1 || j == 2) ? 1.6f : -0.4f;
+      m.points.insert(m.points.end(), {x, y, z});
+    }
+  return m;
+}
+
+TEST(ModelTwin, EvaluatorCurveMesh) {
+  ff::FrameDesc d;
+  d.clearColor = {1, 1, 1, 1};
+  ff::Builder b(d);
+  look(b.view());
+  ff::Evaluator ev;
+  ev.maps = {cubicCurve()};
+  ev.nu = 30;
+  b.state.lineWidth = 2;
+  b.color(0.1f, 0.2f, 0.8f);
+  b.view().draws.push_back({{}, b.state, ev, "glMapGrid1f + glEvalMesh1"});
+  ff::Evaluator pts = ev;  // the same curve's grid as points
+  pts.meshMode = gl::Point;
+  pts.nu = 12;
+  b.state.pointSize = 5;
+  b.color(0.8f, 0.1f, 0.1f);
+  b.view().draws.push_back({{}, b.state, pts, ""});
+  expectTwin(d);
+  const std::string code = ff::printGl(d, W, H);
+  EXPECT_NE(code.find("glMap1f (GL_MAP1_VERTEX_3, 0.0, 1.0, 3, 4, ctrlpoints);"), std::string::npos) << code;
+  EXPECT_NE(code.find("glMapGrid1f (30, 0.0, 1.0);\nglEvalMesh1 (GL_LINE, 0, 30);"), std::string::npos) << code;
+}
+
+TEST(ModelTwin, EvaluatorCoordsWithColourMap) {
+  ff::FrameDesc d;
+  d.clearColor = {1, 1, 1, 1};
+  ff::Builder b(d);
+  look(b.view());
+  ff::Evaluator ev;
+  ff::Map colours;  // red to blue along the curve
+  colours.target = gl::Map1Color4;
+  colours.uorder = 2;
+  colours.points = {1, 0, 0, 1, 0, 0, 1, 1};
+  ev.maps = {cubicCurve(), colours};
+  ev.grid = false;
+  ev.mode = gl::LineStrip;
+  for (int k = 0; k <= 40; ++k) ev.coords.push_back({float(k) / 40.0f, 0});
+  b.state.lineWidth = 3;
+  b.view().draws.push_back({{}, b.state, ev, ""});
+  expectTwin(d);
+}
+
+TEST(ModelTwin, EvaluatorSurfaceLitWithAutoNormal) {
+  ff::FrameDesc d;
+  ff::Builder b(d);
+  look(b.view());
+  b.view().lights[0].enabled = true;
+  b.view().lights[0].position = {1, 1, 2, 0};
+  ff::Evaluator ev;
+  ev.maps = {bicubicPatch()};
+  ev.autoNormal = true;
+  ev.meshMode = gl::Fill;
+  ev.nu = ev.nv = 16;
+  b.state.lighting = true;
+  b.state.depthTest = true;
+  b.state.front.diffuse = b.state.back.diffuse = {0.9f, 0.6f, 0.2f, 1};
+  b.state.front.specular = b.state.back.specular = {0.5f, 0.5f, 0.5f, 1};
+  b.state.front.shininess = b.state.back.shininess = 30;
+  b.transform = {ff::rotate(-50, 1, 0, 0)};
+  b.view().draws.push_back({b.transform, b.state, ev, ""});
+  expectTwin(d);
+  ev.meshMode = gl::Line;  // the same patch as its grid of curves
+  b.view().draws.back().geometry = ev;
+  expectTwin(d);
+}
+
+ff::FrameDesc fogFrame(unsigned mode, float density) {
+  ff::FrameDesc d;
+  d.clearColor = {0.6f, 0.6f, 0.7f, 1};
+  ff::Builder b(d);
+  look(b.view());
+  b.state.fog = true;
+  b.state.fogParams.mode = mode;
+  b.state.fogParams.density = density;
+  b.state.fogParams.start = 4;
+  b.state.fogParams.end = 16;
+  b.state.fogParams.color = {0.6f, 0.6f, 0.7f, 1};
+  b.state.depthTest = true;
+  // A floor running away from the eye, and three quads at growing distance (6.3, formula 6.2).
+  b.color(0.2f, 0.5f, 0.2f);
+  b.begin(gl::Quads);
+  b.vertex3f(-4, -1, 4);
+  b.vertex3f(4, -1, 4);
+  b.vertex3f(4, -1, -30);
+  b.vertex3f(-4, -1, -30);
+  b.end();
+  for (int k = 0; k < 3; ++k) {
+    const float z = -2.0f - 6.0f * float(k), x = -1.6f + 1.6f * float(k);
+    b.color(0.8f, 0.1f, 0.1f);
+    b.begin(gl::Quads);
+    b.vertex3f(x - 0.5f, -0.5f, z);
+    b.vertex3f(x + 0.5f, -0.5f, z);
+    b.vertex3f(x + 0.5f, 0.8f, z);
+    b.vertex3f(x - 0.5f, 0.8f, z);
+    b.end();
+  }
+  return d;
+}
+
+TEST(ModelTwin, FogLinear) { expectTwin(fogFrame(gl::Linear, 1)); }
+TEST(ModelTwin, FogExp) { expectTwin(fogFrame(gl::Exp, 0.12f)); }
+TEST(ModelTwin, FogExp2) { expectTwin(fogFrame(gl::Exp2, 0.1f)); }
+
+// The comparator sees a fog density the twin was not given.
+TEST(ModelTwin, DeliberateMistakeIsCaught) {
+  Renderers& r = renderers();
+  if (!r.core) GTEST_SKIP() << r.error;
+  const lab::Image twin = r.drawLegacy(fogFrame(gl::Exp, 0.12f)), modern = r.drawModern(fogFrame(gl::Exp, 0.2f));
+  EXPECT_EQ(lab::compareImages(twin, modern).verdict, lab::CompareResult::Verdict::Fail);
+}
+
+// Two overlapping squares with the given blend state over a coloured background (6.1).
+ff::FrameDesc blendFrame(unsigned src, unsigned dst, unsigned equation, glm::vec4 constant = {0.3f, 0.6f, 0.9f, 0.5f}) {
+  ff::FrameDesc d;
+  d.clearColor = {0.2f, 0.4f, 0.6f, 1};
+  ff::Builder b(d);
+  b.view().projection = {ff::ortho2D(0, W, 0, H)};
+  b.color(0, 0.9f, 0, 0.5f);
+  b.recti(30, 30, 150, 130);
+  b.state.blend = true;
+  b.state.blendSrcRGB = b.state.blendSrcAlpha = src;
+  b.state.blendDstRGB = b.state.blendDstAlpha = dst;
+  b.state.blendEquation = equation;
+  b.state.blendColor = constant;
+  b.color(0.9f, 0.1f, 0.1f, 0.5f);
+  b.recti(90, 60, 210, 160);
+  return d;
+}
+
+TEST(ModelTwin, BlendSourceAlpha) { expectTwin(blendFrame(gl::SrcAlpha, gl::OneMinusSrcAlpha, gl::FuncAdd)); }
+TEST(ModelTwin, BlendReverseSubtract) { expectTwin(blendFrame(gl::One, gl::One, gl::FuncReverseSubtract)); }
+TEST(ModelTwin, BlendMinMax) {
+  expectTwin(blendFrame(gl::One, gl::One, gl::Min));
+  expectTwin(blendFrame(gl::One, gl::One, gl::Max));
+}
+TEST(ModelTwin, BlendConstantAndSaturate) {
+  expectTwin(blendFrame(gl::ConstantColor, gl::OneMinusConstantAlpha, gl::FuncAdd));
+  expectTwin(blendFrame(gl::SrcAlphaSaturate, gl::One, gl::FuncAdd));
+}
+
+TEST(ModelTwin, DepthGreaterWithClearDepthZero) {
+  // glClearDepth (0.0) and GL_GREATER: the farther of two crossing quads wins (6.2).
+  ff::FrameDesc d;
+  d.clearDepth = 0;
+  ff::Builder b(d);
+  look(b.view());
+  b.state.depthTest = true;
+  b.state.depthFunc = gl::Greater;
+  b.color(0.9f, 0.3f, 0.1f);
+  b.begin(gl::Quads);
+  b.vertex3f(-1.5f, -1, -1); b.vertex3f(1.5f, -1, 1); b.vertex3f(1.5f, 1, 1); b.vertex3f(-1.5f, 1, -1);
+  b.end();
+  b.color(0.1f, 0.4f, 0.9f);
+  b.begin(gl::Quads);
+  b.vertex3f(-1.5f, -1, 1); b.vertex3f(1.5f, -1, -1); b.vertex3f(1.5f, 1, -1); b.vertex3f(-1.5f, 1, 1);
+  b.end();
+  expectTwin(d);
+}
+
+TEST(ModelTwin, AlphaTestLogicOpColourMask) {
+  ff::FrameDesc d;
+  d.clearColor = {1, 1, 1, 1};
+  ff::Builder b(d);
+  b.view().projection = {ff::ortho2D(0, W, 0, H)};
+  // GL_ALPHA_TEST with GL_GREATER 0.5 on an alpha ramp: the left half is discarded.
+  b.state.alphaTest = true;
+  b.state.alphaFunc = gl::Greater;
+  b.state.alphaRef = 0.5f;
+  b.begin(gl::Quads);
+  b.color(0.2f, 0.2f, 0.8f, 0); b.vertex2i(10, 10);
+  b.color(0.2f, 0.2f, 0.8f, 1); b.vertex2i(230, 10);
+  b.color(0.2f, 0.2f, 0.8f, 1); b.vertex2i(230, 60);
+  b.color(0.2f, 0.2f, 0.8f, 0); b.vertex2i(10, 60);
+  b.end();
+  b.state.alphaTest = false;
+  // GL_XOR over what is there.
+  b.state.logicOp = true;
+  b.state.logicOpMode = 0x1506;
+  b.color(0.5f, 0.75f, 0.25f);
+  b.recti(60, 30, 180, 110);
+  b.state.logicOp = false;
+  // glColorMask: only green is written.
+  b.state.colorMask = {false, true, false, true};
+  b.color(0.9f, 0.1f, 0.9f);
+  b.recti(20, 120, 220, 170);
+  expectTwin(d);
+}
+
+TEST(ModelTwin, TextureEnvironments) {
+  for (unsigned env : {gl::Replace, gl::Decal, gl::Blend, gl::Add, gl::Modulate}) {
+    ff::FrameDesc d;
+    d.clearColor = {0.1f, 0.1f, 0.1f, 1};
+    ff::Texture t;
+    t.image = lab::tex::checker(8, 8, 2, {250, 200, 40, 120}, {30, 120, 220, 255});
+    t.magFilter = t.minFilter = lab::tex::Nearest;
+    d.textures = {t};
+    ff::Builder b(d);
+    b.view().projection = {ff::ortho2D(0, W, 0, H)};
+    b.state.texture = 0;
+    b.state.texEnv = env;
+    b.state.texEnvColor = {0.9f, 0.2f, 0.6f, 1};
+    b.begin(gl::Quads);
+    b.color(0.2f, 0.9f, 0.3f, 0.7f);
+    b.texCoord2(0, 0); b.vertex2i(20, 20);
+    b.texCoord2(1, 0); b.vertex2i(220, 20);
+    b.texCoord2(1, 1); b.vertex2i(220, 160);
+    b.texCoord2(0, 1); b.vertex2i(20, 160);
+    b.end();
+    SCOPED_TRACE(ff::enumName("env", env));
+    expectTwin(d);
+  }
+}
+
+TEST(ModelTwin, SplitViewports) {
+  // A scene seen by its camera on the left, and from outside on the right (chapter 4's split view).
+  ff::FrameDesc d;
+  ff::Builder b(d);
+  b.view().width = W / 2;
+  b.view().clear = true;
+  b.view().clearColor = {0.15f, 0.15f, 0.2f, 1};
+  b.view().projection = {ff::perspective(40, 1.0 * (W / 2) / H, 1, 50)};
+  b.view().view = {ff::lookAt({0, 0, 5}, {0, 0, 0}, {0, 1, 0})};
+  b.state.depthTest = true;
+  auto scene = [&](ff::Builder& bb) {
+    bb.color(0.9f, 0.5f, 0.1f);
+    bb.begin(gl::Triangles);
+    bb.vertex3f(-1, -1, 0); bb.vertex3f(1, -1, 0); bb.vertex3f(0, 1, -1);
+    bb.end();
+  };
+  scene(b);
+  b.newView(W / 2, 0, W / 2, H);
+  b.view().clear = true;
+  b.view().clearColor = {0.25f, 0.25f, 0.25f, 1};
+  b.view().projection = {ff::ortho(-3, 3, -3, 3, -10, 10)};
+  b.view().view = {ff::rotate(60, 0, 1, 0)};
+  scene(b);
+  expectTwin(d);
+}
+
+}  // namespace
