@@ -5,7 +5,7 @@
 #include <random>
 #include <vector>
 
-#include "common/raster.hpp"
+#include "common/math/raster.hpp"
 
 using namespace lab::raster;
 

@@ -1,41 +1,56 @@
-# The comparator alone (labgrade and tests link it without the GL framework).
-add_library(lab_compare STATIC compare.cpp image.cpp json.cpp)
+# common/ by concern, one target each; a target links only what its concern needs.
+#
+#   math/   lab::math     the course's GL-free mathematics (2.1 geometry, 2.2 rasterization,
+#                         primitive assembly, GLU's quadrics, formula 5.1, texture rules,
+#                         Bézier evaluation): GLM only
+#   image/  lab::compare  image files, the comparator, JSON, texture files: the grader's core, no GL
+#   ff/     lab::model    the fixed-function model, its walk, the builder and the printer: GL-free
+#           lab::ff       its two GL emitters: the modern renderer (core profile) and the legacy twin
+#   gl/     lab::gl       contexts (window, OSMesa, EGL, the twin's compatibility context), glad,
+#                         programs, buffers, framebuffers
+#   app/    lab::common   scenes, parameters, keys, the command line, the window loop, screenshots
+
+add_library(lab_math STATIC
+  math/geometry.cpp math/raster.cpp math/assembly.cpp math/quadric.cpp math/lighting.cpp math/evaluator.cpp
+  math/texture.cpp)
+add_library(lab::math ALIAS lab_math)
+target_include_directories(lab_math PUBLIC "${CMAKE_SOURCE_DIR}")
+target_compile_options(lab_math PRIVATE -Wall -Wextra)
+target_link_libraries(lab_math PUBLIC glm::glm)
+
+add_library(lab_compare STATIC image/compare.cpp image/image.cpp image/json.cpp image/texture_file.cpp)
 add_library(lab::compare ALIAS lab_compare)
 target_include_directories(lab_compare PUBLIC "${CMAKE_SOURCE_DIR}")
 target_compile_options(lab_compare PRIVATE -Wall -Wextra)
-target_link_libraries(lab_compare PUBLIC OpenImageIO::OpenImageIO Threads::Threads)
+target_link_libraries(lab_compare PUBLIC lab::math OpenImageIO::OpenImageIO Threads::Threads)
 
-# The course's algorithms, GL-free: geometry (2.1), rasterization (2.2), primitive assembly.
-add_library(lab_algorithms STATIC geometry.cpp raster.cpp assembly.cpp quadric.cpp lighting.cpp evaluator.cpp)
+add_library(lab_model STATIC ff/model.cpp ff/builder.cpp ff/walk.cpp ff/print.cpp)
+add_library(lab::model ALIAS lab_model)
+target_compile_options(lab_model PRIVATE -Wall -Wextra)
+target_link_libraries(lab_model PUBLIC lab::math)
 
-# Texture rules and images (uses the image reader).
-add_library(lab_texture STATIC texture.cpp)
-add_library(lab::texture ALIAS lab_texture)
-target_link_libraries(lab_texture PUBLIC lab::compare glm::glm)
-target_compile_options(lab_texture PRIVATE -Wall -Wextra)
-add_library(lab::algorithms ALIAS lab_algorithms)
-target_include_directories(lab_algorithms PUBLIC "${CMAKE_SOURCE_DIR}")
-target_compile_options(lab_algorithms PRIVATE -Wall -Wextra)
-target_link_libraries(lab_algorithms PUBLIC glm::glm)
+add_library(lab_gl STATIC gl/gpu.cpp gl/context_headless.cpp gl/context_window.cpp)
+add_library(lab::gl ALIAS lab_gl)
+target_include_directories(lab_gl PUBLIC "${CMAKE_SOURCE_DIR}")
+target_compile_definitions(lab_gl PRIVATE LAB_SHADER_ROOT_DEFAULT="${LAB_SHADER_ROOT}")
+target_compile_options(lab_gl PRIVATE -Wall -Wextra)
+target_link_libraries(lab_gl PUBLIC glad glm::glm PRIVATE glfw PkgConfig::OSMESA PkgConfig::EGL PkgConfig::IMGUI ${CMAKE_DL_LIBS})
+# Debian's libimgui puts the GLFW / OpenGL 3 backend headers in imgui/backends/.
+target_include_directories(lab_gl SYSTEM PRIVATE "${IMGUI_INCLUDEDIR}/backends")
 
-# lab::common — the framework: contexts, scenes, CLI, screenshots, the fixed-function model.
-add_library(lab_common STATIC
-  app.cpp window_loop.cpp params.cpp text.cpp gpu.cpp
-  context_headless.cpp context_window.cpp
-  ff/model.cpp ff/builder.cpp ff/walk.cpp ff/print.cpp ff/modern.cpp ff/scene.cpp ff/legacy.cpp)
+add_library(lab_ff STATIC ff/modern.cpp ff/legacy.cpp ff/scene.cpp)
+add_library(lab::ff ALIAS lab_ff)
 # The legacy twin's emitter is fixed-function code: <GL/gl.h> and <GL/glu.h>, never glad.
 set_source_files_properties(ff/legacy.cpp PROPERTIES COMPILE_DEFINITIONS LAB_LEGACY_TU=1)
+target_compile_options(lab_ff PRIVATE -Wall -Wextra)
+# OSMesa ahead of GLU, so that GLU's gl* calls resolve to OSMesa too (the legacy twin).
+target_link_libraries(lab_ff PUBLIC lab::model lab::gl PkgConfig::OSMESA PkgConfig::GLU)
+
+add_library(lab_common STATIC app/app.cpp app/window_loop.cpp app/params.cpp app/text.cpp)
 add_library(lab::common ALIAS lab_common)
-target_include_directories(lab_common PUBLIC "${CMAKE_SOURCE_DIR}")
-target_compile_definitions(lab_common PRIVATE
-  LAB_SHADER_ROOT_DEFAULT="${LAB_SHADER_ROOT}"
-  LAB_PROJECT_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(lab_common PRIVATE LAB_PROJECT_VERSION="${PROJECT_VERSION}")
 target_compile_options(lab_common PRIVATE -Wall -Wextra)
 target_link_libraries(lab_common
-  PUBLIC lab::compare lab::algorithms lab::texture glad glm::glm Threads::Threads
-  # OSMesa ahead of GLU, so that GLU's gl* calls resolve to OSMesa too (the legacy twin).
-  PkgConfig::OSMESA PkgConfig::GLU
-  PRIVATE glfw PkgConfig::EGL PkgConfig::IMGUI OpenImageIO::OpenImageIO CLI11::CLI11 ${CMAKE_DL_LIBS})
-
-# Debian's libimgui puts the GLFW / OpenGL 3 backend headers in imgui/backends/.
+  PUBLIC lab::ff lab::compare Threads::Threads
+  PRIVATE glfw PkgConfig::IMGUI OpenImageIO::OpenImageIO CLI11::CLI11)
 target_include_directories(lab_common SYSTEM PRIVATE "${IMGUI_INCLUDEDIR}/backends")

@@ -5,8 +5,8 @@ include(GoogleTest)
 
 add_executable(unit_tests unit/test_geometry.cpp unit/test_raster.cpp unit/test_assembly.cpp
                unit/test_compare.cpp unit/test_params.cpp unit/test_probes.cpp)
-target_sources(unit_tests PRIVATE "${CMAKE_SOURCE_DIR}/common/params.cpp")
-target_link_libraries(unit_tests PRIVATE lab::algorithms lab::compare GTest::gtest_main)
+target_sources(unit_tests PRIVATE "${CMAKE_SOURCE_DIR}/common/app/params.cpp")
+target_link_libraries(unit_tests PRIVATE lab::math lab::compare GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE LAB_REFERENCE_DIR="${LAB_REFERENCE_ROOT}")
 gtest_discover_tests(unit_tests PROPERTIES LABELS "unit")
 
@@ -155,7 +155,7 @@ lab_mistake(textures texture1d texels=16)
 # GLU's own output, captured without a context (see ctest/glu/test_glu_quadrics.cpp).
 add_executable(glu_quadric_tests glu/test_glu_quadrics.cpp)
 target_include_directories(glu_quadric_tests PRIVATE "${CMAKE_SOURCE_DIR}")
-target_link_libraries(glu_quadric_tests PRIVATE lab::algorithms PkgConfig::GLU GTest::gtest_main)
+target_link_libraries(glu_quadric_tests PRIVATE lab::math PkgConfig::GLU GTest::gtest_main)
 set_target_properties(glu_quadric_tests PROPERTIES ENABLE_EXPORTS ON)
 gtest_discover_tests(glu_quadric_tests PROPERTIES LABELS "unit;glu")
 
@@ -183,7 +183,7 @@ lab_twin(lighting two_sided model.two_side=false model.local_viewer=true)
 lab_twin(lighting coloured_lights count=8)
 
 add_executable(texture_tests unit/test_textures.cpp)
-target_link_libraries(texture_tests PRIVATE lab::texture GTest::gtest_main)
+target_link_libraries(texture_tests PRIVATE lab::math lab::compare GTest::gtest_main)
 target_compile_definitions(texture_tests PRIVATE LAB_REFERENCE_DIR="${LAB_REFERENCE_ROOT}")
 gtest_discover_tests(texture_tests PROPERTIES LABELS "unit;textures")
 

@@ -4,7 +4,7 @@ target_compile_options(labgrade PRIVATE -Wall -Wextra)
 
 # The small images the textures chapter reads with OpenImageIO, made at build time.
 add_executable(make-textures make_textures.cpp)
-target_link_libraries(make-textures PRIVATE lab::texture)
+target_link_libraries(make-textures PRIVATE lab::math lab::compare)
 add_custom_command(OUTPUT "${CMAKE_BINARY_DIR}/textures/bricks.png" "${CMAKE_BINARY_DIR}/textures/earth-grid.png"
   COMMAND make-textures "${CMAKE_BINARY_DIR}/textures"
   DEPENDS make-textures COMMENT "Making the texture images")

@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "common/compare.hpp"
+#include "common/image/compare.hpp"
 #include "tools/grade.hpp"
 
 namespace fs = std::filesystem;

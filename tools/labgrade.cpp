@@ -13,7 +13,7 @@
 #include <iostream>
 #include <stdexcept>
 
-#include "common/compare.hpp"
+#include "common/image/compare.hpp"
 #include "tools/grade.hpp"
 
 namespace fs = std::filesystem;

@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "common/image.hpp"
+#include "common/image/image.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 2) { std::fprintf(stderr, "usage: make-textures OUTDIR\n"); return 2; }

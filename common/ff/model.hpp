@@ -18,9 +18,9 @@
 
 #include <glm/glm.hpp>
 
-#include "common/lighting.hpp"
-#include "common/quadric.hpp"
-#include "common/texture.hpp"
+#include "common/math/lighting.hpp"
+#include "common/math/quadric.hpp"
+#include "common/math/texture.hpp"
 
 namespace lab::ff {
 

@@ -9,11 +9,11 @@
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
-#include "common/assembly.hpp"
-#include "common/evaluator.hpp"
+#include "common/math/assembly.hpp"
+#include "common/math/evaluator.hpp"
 #include "common/ff/emitter.hpp"
 #include "common/ff/walk.hpp"
-#include "common/gpu.hpp"
+#include "common/gl/gpu.hpp"
 
 namespace lab::ff {
 

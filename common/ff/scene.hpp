@@ -7,7 +7,7 @@
 
 #include "common/ff/model.hpp"
 #include "common/ff/modern.hpp"
-#include "common/scene.hpp"
+#include "common/app/scene.hpp"
 
 namespace lab {
 

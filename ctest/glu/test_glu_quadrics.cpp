@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "common/quadric.hpp"
+#include "common/math/quadric.hpp"
 
 using namespace lab;
 

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "common/compare.hpp"
+#include "common/image/compare.hpp"
 
 namespace fs = std::filesystem;
 using namespace lab;

@@ -9,14 +9,14 @@
 #include <cstdlib>
 #include <memory>
 
-#include "common/compare.hpp"
-#include "common/image.hpp"
-#include "common/context.hpp"
+#include "common/image/compare.hpp"
+#include "common/image/image.hpp"
+#include "common/gl/context.hpp"
 #include "common/ff/builder.hpp"
 #include "common/ff/legacy.hpp"
 #include "common/ff/modern.hpp"
 #include "common/ff/print.hpp"
-#include "common/gpu.hpp"
+#include "common/gl/gpu.hpp"
 
 namespace ff = lab::ff;
 namespace gl = lab::ff::gl;

@@ -1,7 +1,7 @@
 // Primitive assembly of legacy GL (2.3.3, 2.3.4): counts (exercise 2.4.16) and provoking vertices.
 #include <gtest/gtest.h>
 
-#include "common/assembly.hpp"
+#include "common/math/assembly.hpp"
 
 using namespace lab;
 using namespace lab::legacy_mode;

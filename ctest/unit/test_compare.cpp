@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "common/compare.hpp"
+#include "common/image/compare.hpp"
 
 using namespace lab;
 

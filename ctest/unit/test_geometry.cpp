@@ -2,7 +2,7 @@
 // coplanarity rank, the plane equation and front/back. Expected values worked out by hand.
 #include <gtest/gtest.h>
 
-#include "common/geometry.hpp"
+#include "common/math/geometry.hpp"
 
 using namespace lab::geo;
 

@@ -5,9 +5,9 @@
 
 #include <cmath>
 
-#include "common/image.hpp"
-#include "common/lighting.hpp"
-#include "common/quadric.hpp"
+#include "common/image/image.hpp"
+#include "common/math/lighting.hpp"
+#include "common/math/quadric.hpp"
 #include "labs/lighting/setup.hpp"
 
 using namespace lab;

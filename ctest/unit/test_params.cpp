@@ -1,8 +1,8 @@
 // Scene parameters: parsing, ranges, GL enum names; and the JSON writer.
 #include <gtest/gtest.h>
 
-#include "common/json.hpp"
-#include "common/params.hpp"
+#include "common/image/json.hpp"
+#include "common/app/params.hpp"
 
 using namespace lab;
 

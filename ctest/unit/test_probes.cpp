@@ -5,9 +5,9 @@
 
 #include <cmath>
 
-#include "common/assembly.hpp"
-#include "common/image.hpp"
-#include "common/raster.hpp"
+#include "common/math/assembly.hpp"
+#include "common/image/image.hpp"
+#include "common/math/raster.hpp"
 
 using namespace lab;
 

@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <set>
 
-#include "common/raster.hpp"
+#include "common/math/raster.hpp"
 
 using namespace lab::raster;
 

@@ -2,8 +2,8 @@
 // probes of the textures references.
 #include <gtest/gtest.h>
 
-#include "common/image.hpp"
-#include "common/texture.hpp"
+#include "common/image/image.hpp"
+#include "common/math/texture.hpp"
 
 using namespace lab;
 using namespace lab::tex;

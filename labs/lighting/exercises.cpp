@@ -2,9 +2,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "common/geometry.hpp"
-#include "common/lighting.hpp"
-#include "common/scene.hpp"
+#include "common/math/geometry.hpp"
+#include "common/math/lighting.hpp"
+#include "common/app/scene.hpp"
 
 namespace lighting {
 

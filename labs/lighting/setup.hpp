@@ -13,9 +13,9 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "common/described_scene.hpp"
-#include "common/lighting.hpp"
-#include "common/scene.hpp"
+#include "common/app/described_scene.hpp"
+#include "common/math/lighting.hpp"
+#include "common/app/scene.hpp"
 
 namespace lighting {
 

@@ -3,10 +3,10 @@
 #include <cmath>
 #include <cstdio>
 
-#include "common/assembly.hpp"
-#include "common/geometry.hpp"
-#include "common/raster.hpp"
-#include "common/scene.hpp"
+#include "common/math/assembly.hpp"
+#include "common/math/geometry.hpp"
+#include "common/math/raster.hpp"
+#include "common/app/scene.hpp"
 
 namespace primitives {
 

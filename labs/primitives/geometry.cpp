@@ -7,7 +7,7 @@
 // exercise 2.4.5's polygon with each turn marked (green left, red right): one right turn at P4,
 // so it is not convex. Everything drawn is computed by common/geometry.
 // Controls: G supporting lines on/off.
-#include "common/geometry.hpp"
+#include "common/math/geometry.hpp"
 #include "labs/primitives/prim_scene.hpp"
 
 namespace primitives {

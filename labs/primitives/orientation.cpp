@@ -7,7 +7,7 @@
 // glPolygonMode fills front faces and outlines back faces, so reversing the listing (O) turns
 // the fill into an outline, exactly as the plane's sign says.
 // Controls: O reverse the vertex order.
-#include "common/geometry.hpp"
+#include "common/math/geometry.hpp"
 #include "labs/primitives/prim_scene.hpp"
 
 namespace primitives {

@@ -7,7 +7,7 @@
 // polygon; glRect a rectangle. Flat shading paints each primitive in its own colour, so the
 // count shows; 'extra' adds vertices that complete nothing; 'mode' is glPolygonMode.
 // Controls: E extra vertices, M polygon mode.
-#include "common/assembly.hpp"
+#include "common/math/assembly.hpp"
 #include "labs/primitives/prim_scene.hpp"
 
 namespace primitives {

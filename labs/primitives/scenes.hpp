@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "common/raster.hpp"
-#include "common/scene.hpp"
+#include "common/math/raster.hpp"
+#include "common/app/scene.hpp"
 
 namespace primitives {
 

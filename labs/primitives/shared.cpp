@@ -1,8 +1,8 @@
 // Data and labels shared by each modern scene and its legacy twin (GL-free).
 #include <cstdio>
 
-#include "common/assembly.hpp"
-#include "common/geometry.hpp"
+#include "common/math/assembly.hpp"
+#include "common/math/geometry.hpp"
 #include "labs/primitives/scenes.hpp"
 
 namespace primitives {

@@ -7,7 +7,7 @@
 // (13, 13) -> (0.2, 0.2); the point (10, 11) lands at (0.3, 0.4). The triangle is drawn with a
 // grid texture whose lines are at s, t = 0.1, 0.2, ...; the marked point sits on s = 0.3, t = 0.4.
 // Controls: the panel's point.
-#include "common/texture.hpp"
+#include "common/math/texture.hpp"
 #include "labs/textures/setup.hpp"
 
 namespace textures {

@@ -2,8 +2,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "common/scene.hpp"
-#include "common/texture.hpp"
+#include "common/app/scene.hpp"
+#include "common/math/texture.hpp"
 
 namespace textures {
 

@@ -11,8 +11,8 @@
 
 #include <glm/glm.hpp>
 
-#include "common/described_scene.hpp"
-#include "common/texture.hpp"
+#include "common/app/described_scene.hpp"
+#include "common/math/texture.hpp"
 
 namespace textures {
 

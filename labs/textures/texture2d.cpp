@@ -5,6 +5,7 @@
 // code. Right: an image file read with OpenImageIO (`image`, default the project's own
 // bricks.png, made at build time); t = 0 is the image's bottom row, as in glTexImage2D.
 // Controls: the panel's image path.
+#include "common/image/texture_file.hpp"
 #include "labs/textures/setup.hpp"
 
 namespace textures {

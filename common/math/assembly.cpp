@@ -1,4 +1,4 @@
-#include "common/assembly.hpp"
+#include "common/math/assembly.hpp"
 
 namespace lab {
 

@@ -4,8 +4,8 @@
 #pragma once
 #include <vector>
 
-#include "common/image.hpp"
-#include "common/scene.hpp"
+#include "common/image/image.hpp"
+#include "common/app/scene.hpp"
 
 namespace lab {
 

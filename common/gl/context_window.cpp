@@ -1,6 +1,6 @@
 // The window backend: GLFW, OpenGL 3.3 core, forward-compatible (so it runs on macOS too),
 // with Dear ImGui's GLFW and OpenGL 3 backends (compiled into Debian's libimgui).
-#include "common/gl.hpp"
+#include "common/gl/gl.hpp"
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -10,8 +10,8 @@
 
 #include <cstdlib>
 
-#include "common/context.hpp"
-#include "common/keys.hpp"
+#include "common/gl/context.hpp"
+#include "common/app/keys.hpp"
 
 namespace lab {
 

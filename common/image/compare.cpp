@@ -1,4 +1,4 @@
-#include "common/compare.hpp"
+#include "common/image/compare.hpp"
 
 #include <algorithm>
 #include <cmath>

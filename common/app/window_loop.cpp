@@ -11,10 +11,10 @@
 #include <filesystem>
 #include <iostream>
 
-#include "common/app.hpp"
-#include "common/gpu.hpp"
-#include "common/keys.hpp"
-#include "common/text.hpp"
+#include "common/app/app.hpp"
+#include "common/gl/gpu.hpp"
+#include "common/app/keys.hpp"
+#include "common/app/text.hpp"
 
 namespace lab {
 

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "common/image.hpp"
-#include "common/json.hpp"
+#include "common/image/image.hpp"
+#include "common/image/json.hpp"
 
 namespace lab {
 

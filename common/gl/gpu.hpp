@@ -10,7 +10,7 @@
 
 #include <glm/glm.hpp>
 
-#include "common/gl.hpp"
+#include "common/gl/gl.hpp"
 
 namespace lab {
 

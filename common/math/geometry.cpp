@@ -1,4 +1,4 @@
-#include "common/geometry.hpp"
+#include "common/math/geometry.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // The framework's main: the shared command line, headless rendering, screenshots, exercises.
-#include "common/app.hpp"
+#include "common/app/app.hpp"
 
 #include <CLI/CLI.hpp>
 #include <unistd.h>
@@ -13,9 +13,9 @@
 #include <regex>
 #include <sstream>
 
-#include "common/gpu.hpp"
-#include "common/keys.hpp"
-#include "common/text.hpp"
+#include "common/gl/gpu.hpp"
+#include "common/app/keys.hpp"
+#include "common/app/text.hpp"
 
 namespace fs = std::filesystem;
 

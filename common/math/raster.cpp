@@ -1,4 +1,4 @@
-#include "common/raster.hpp"
+#include "common/math/raster.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "common/context.hpp"
-#include "common/image.hpp"
-#include "common/scene.hpp"
+#include "common/gl/context.hpp"
+#include "common/image/image.hpp"
+#include "common/app/scene.hpp"
 
 namespace lab {
 

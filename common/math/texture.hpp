@@ -53,8 +53,5 @@ bool affineFromPoints(const glm::dvec2 model[3], const glm::dvec2 texture[3], Af
 Texels checker(int w, int h, int cells, glm::u8vec4 a, glm::u8vec4 b);
 Texels numberedGrid(int w, int h);       // each texel a distinct colour: its index visible by hue
 Texels rainbow1D(int n);                  // n texels: red .. violet
-// Reads an image file into texels (bottom row first). "" or the reason it cannot be used:
-// missing, unreadable, or a size GL cannot take (not 1..maxSize; not a power of two if required).
-std::string load(const std::string& path, Texels& out, int maxSize);
 
 }  // namespace lab::tex

@@ -1,4 +1,4 @@
-#include "common/lighting.hpp"
+#include "common/math/lighting.hpp"
 
 #include <cmath>
 

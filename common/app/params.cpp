@@ -1,4 +1,4 @@
-#include "common/params.hpp"
+#include "common/app/params.hpp"
 
 #include <algorithm>
 #include <cctype>

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "common/json.hpp"
-#include "common/params.hpp"
+#include "common/image/json.hpp"
+#include "common/app/params.hpp"
 
 namespace lab {
 

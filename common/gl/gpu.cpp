@@ -1,4 +1,4 @@
-#include "common/gpu.hpp"
+#include "common/gl/gpu.hpp"
 
 #include <cstdlib>
 #include <cstring>

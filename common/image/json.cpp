@@ -1,4 +1,4 @@
-#include "common/json.hpp"
+#include "common/image/json.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -1,11 +1,11 @@
 // The quadrics as libGLU generates them. Arithmetic follows GLU's types: angles and caches are
 // single-precision floats computed from double expressions (sin and cos in double), so our
 // floats equal GLU's bit for bit.
-#include "common/quadric.hpp"
+#include "common/math/quadric.hpp"
 
 #include <cmath>
 
-#include "common/assembly.hpp"
+#include "common/math/assembly.hpp"
 
 namespace lab {
 

@@ -1,4 +1,4 @@
-#include "common/evaluator.hpp"
+#include "common/math/evaluator.hpp"
 
 #include <vector>
 

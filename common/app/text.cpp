@@ -1,4 +1,4 @@
-#include "common/text.hpp"
+#include "common/app/text.hpp"
 
 #include <imgui.h>
 

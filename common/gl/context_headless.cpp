@@ -1,6 +1,6 @@
 // Headless backends: OSMesa core profile and EGL (device or surfaceless).
 // glad first: it guards <GL/gl.h>, which osmesa.h pulls in.
-#include "common/gl.hpp"
+#include "common/gl/gl.hpp"
 
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
@@ -9,7 +9,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "common/context.hpp"
+#include "common/gl/context.hpp"
 
 namespace lab {
 

@@ -1,0 +1,13 @@
+// Texture images from files (course 7.3: an image file as a texture), read with OpenImageIO.
+#pragma once
+#include <string>
+
+#include "common/math/texture.hpp"
+
+namespace lab::tex {
+
+// Reads an image file into texels (bottom row first). "" or the reason it cannot be used:
+// missing, unreadable, or a size GL cannot take (not 1..maxSize; not a power of two if required).
+std::string load(const std::string& path, Texels& out, int maxSize);
+
+}  // namespace lab::tex
