@@ -4,7 +4,8 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 include(GoogleTest)
 
 add_executable(unit_tests unit/test_geometry.cpp unit/test_raster.cpp unit/test_assembly.cpp
-               unit/test_compare.cpp unit/test_params.cpp unit/test_probes.cpp)
+               unit/test_compare.cpp unit/test_params.cpp unit/test_probes.cpp
+               unit/test_projective.cpp)
 target_sources(unit_tests PRIVATE "${CMAKE_SOURCE_DIR}/common/app/params.cpp")
 target_link_libraries(unit_tests PRIVATE lab::math lab::compare GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE LAB_REFERENCE_DIR="${LAB_REFERENCE_ROOT}")
