@@ -34,6 +34,14 @@ SceneRegistrar::SceneRegistrar(SceneInfo info) {
       if (shared.key == k.key && info.keyConflict.empty())
         info.keyConflict = "scene " + info.name + " binds key " + keyName(k.key) + " for '" + k.help +
                            "', but every chapter uses it to " + shared.help + "; pick another key";
+  ParamList params;
+  scene->declare(params);
+  for (const auto& d : scene->drags())
+    for (const std::string& key : {d.paramX, d.paramY}) {
+      const Param* p = key.empty() ? nullptr : params.find(key);
+      if (!key.empty() && (!p || (p->type != Param::Type::Float && p->type != Param::Type::Int)) && info.keyConflict.empty())
+        info.keyConflict = "scene " + info.name + " drags '" + key + "', which is not one of its number parameters";
+    }
   sceneRegistry().push_back(std::move(info));
 }
 std::vector<ExerciseInfo>& exerciseRegistry() {
@@ -388,6 +396,9 @@ int runChapter(int argc, char** argv, const char* chapter, const char* title) {
         }
         for (const auto& k : s.scene->keys())
           std::cout << "  key " << keyName(k.key) << ": " << k.help << " (" << k.param << ")\n";
+        for (const auto& d : s.scene->drags())
+          std::cout << "  " << (d.button ? "right" : "left") << "-drag: " << d.help << " ("
+                    << d.paramX << (d.paramX.empty() || d.paramY.empty() ? "" : ", ") << d.paramY << ")\n";
       }
       return kExitOk;
     }

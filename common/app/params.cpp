@@ -223,4 +223,16 @@ std::string ParamList::summary() const {
   return s;
 }
 
+bool ParamList::nudge(const std::string& key, double delta) {
+  Param* p = find(key);
+  if (!p || (p->type != Param::Type::Float && p->type != Param::Type::Int)) return false;
+  const double now = p->type == Param::Type::Float ? double(*static_cast<float*>(p->ptr)) : double(*static_cast<int*>(p->ptr));
+  double v = now + delta;
+  if (p->hi - p->lo == 360) v = p->lo + std::fmod(std::fmod(v - p->lo, 360.0) + 360.0, 360.0);
+  v = std::clamp(v, p->lo, p->hi);
+  if (p->type == Param::Type::Float) *static_cast<float*>(p->ptr) = float(v);
+  else *static_cast<int*>(p->ptr) = int(std::lround(v));
+  return true;
+}
+
 }  // namespace lab

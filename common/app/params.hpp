@@ -44,6 +44,9 @@ public:
   Param& text(const std::string& key, std::string& v, const std::string& help);
 
   Param* find(const std::string& key);
+  // Moves a Float or Int parameter by `delta` (a mouse drag): clamped to its range, or wrapped
+  // when the range is a full turn (360 wide, an angle). False for an unknown key or another type.
+  bool nudge(const std::string& key, double delta);
   std::vector<Param>& all() { return params_; }
   const std::vector<Param>& all() const { return params_; }
   // "key=value" pairs, for screenshot metadata and test names.

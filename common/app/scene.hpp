@@ -52,6 +52,17 @@ struct InputError : std::runtime_error {
   int exitCode;
 };
 
+// A mouse drag in the window: moving the mouse with the button held changes up to two Float or
+// Int parameters, `perPixel` per pixel moved (right: +x, up: +y). Data only, like SceneKey: the
+// help text and the panel list it, and every drag is also a parameter (--set) headless.
+struct SceneDrag {
+  int button = 0;       // 0 left, 1 right
+  std::string paramX;   // changed by horizontal motion ("" for none)
+  std::string paramY;   // changed by vertical motion ("" for none)
+  double perPixel = 0.5;
+  std::string help;
+};
+
 class Scene {
 public:
   virtual ~Scene() = default;
@@ -59,6 +70,8 @@ public:
   virtual void declare(ParamList&) {}
   // Scene-specific keys (window mode).
   virtual std::vector<SceneKey> keys() const { return {}; }
+  // Mouse drags (window mode).
+  virtual std::vector<SceneDrag> drags() const { return {}; }
   // Read files and check inputs, before any GL context exists (so a bad file is reported in
   // one line, before anything else): throw InputError. Called once, after --set.
   virtual void prepare() {}

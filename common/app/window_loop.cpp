@@ -259,6 +259,12 @@ int runWindow(RunConfig& cfg, Window& window) {
         for (const auto& sk : slot.scene->keys())
           if (sk.key == ev.key) applySceneKey(slot, sk, (ev.mods & 1) != 0);  // Shift steps back
     }
+    // Mouse drags: each moves its parameters by its rate per pixel.
+    for (const auto& d : cfg.scenes[current].scene->drags()) {
+      const Window::Motion m = window.takeDrag(d.button);
+      if (m.dx != 0 && !d.paramX.empty()) cfg.scenes[current].params.nudge(d.paramX, m.dx * d.perPixel);
+      if (m.dy != 0 && !d.paramY.empty()) cfg.scenes[current].params.nudge(d.paramY, m.dy * d.perPixel);
+    }
     SceneSlot& s = cfg.scenes[current];
 
     // Draw the frame (fixed-step clock: frame i shows time T + i/60, as headless does).
@@ -347,6 +353,8 @@ int runWindow(RunConfig& cfg, Window& window) {
       if (ImGui::CollapsingHeader("Keys", ImGuiTreeNodeFlags_DefaultOpen)) {
         for (const auto& k : keyTable()) ImGui::TextWrapped("%-9s %s", k.name, k.help);
         for (const auto& k : s.scene->keys()) ImGui::TextWrapped("%-9s %s (Shift: back)", keyName(k.key).c_str(), k.help.c_str());
+        for (const auto& d : s.scene->drags())
+          ImGui::TextWrapped("%-9s %s", d.button ? "R-drag" : "L-drag", d.help.c_str());
       }
       if (!message.empty()) ImGui::TextWrapped("%s", message.c_str());
       ImGui::End();

@@ -9,6 +9,9 @@ Builder::Builder(FrameDesc& d) : d_(d) {
 }
 
 void Builder::newView(int x, int y, int width, int height) {
+  flush();
+  if (depth_ != 0) throw std::logic_error("a view ends with glPushMatrix not popped");
+  chained_ = false;
   View v;
   v.x = x;
   v.y = y;
@@ -55,6 +58,22 @@ void Builder::vertex(glm::vec4 p, int size, bool integer) {
 void Builder::vertex2i(int x, int y) { vertex({float(x), float(y), 0, 1}, 2, true); }
 void Builder::vertex2f(float x, float y) { vertex({x, y, 0, 1}, 2, false); }
 void Builder::vertex3f(float x, float y, float z) { vertex({x, y, z, 1}, 3, false); }
+void Builder::vertex4f(float x, float y, float z, float w) { vertex({x, y, z, w}, 4, false); }
+
+void Builder::matrix(MatrixOp op) {
+  if (inBlock_) throw std::logic_error("a matrix call between glBegin and glEnd");
+  chained_ = true;
+  if (op.kind == MatrixOp::Push) ++depth_;
+  if (op.kind == MatrixOp::Pop && --depth_ < 0) throw std::logic_error("glPopMatrix with nothing pushed");
+  pending_.push_back(op);
+}
+
+void Builder::flush() {
+  if (pending_.empty()) return;
+  if (view().draws.empty() || !view().draws.back().chained) throw std::logic_error("matrix calls after the view's last draw only");
+  for (const MatrixOp& o : pending_) view().draws.back().after.push_back(o);
+  pending_.clear();
+}
 
 void Builder::end() {
   if (!inBlock_) throw std::logic_error("glEnd without glBegin");
@@ -69,7 +88,14 @@ void Builder::quadric(const Quadric& q) { add(q); }
 
 void Builder::add(Geometry g) {
   Draw dr;
-  dr.transform = transform;
+  if (chained_) {
+    if (!transform.empty()) throw std::logic_error("Builder::transform set inside a hierarchy: use the stack calls");
+    dr.chained = true;
+    dr.transform = std::move(pending_);
+    pending_.clear();
+  } else {
+    dr.transform = transform;
+  }
   dr.state = state;
   dr.geometry = std::move(g);
   dr.comment = std::move(comment_);

@@ -31,6 +31,21 @@ public:
   void rect(float x1, float y1, float x2, float y2);  // glRectf
   void recti(int x1, int y1, int x2, int y2);
   void quadric(const Quadric& q);
+  void vertex4f(float x, float y, float z, float w);  // w = 0: a point at infinity (3.1)
+
+  // The matrix stack written as the course writes a hierarchy (3.3): glPushMatrix,
+  // glTranslatef, ... glPopMatrix between the draws. Once one of these is called, the view's
+  // draws are chained (Draw::chained): each continues the modelview the previous one left, and
+  // `transform` must stay empty. flush() (or newView) ends the view's hierarchy.
+  void pushMatrix() { matrix(ff::push()); }
+  void popMatrix() { matrix(ff::pop()); }
+  void translate(double x, double y, double z) { matrix(ff::translate(x, y, z)); }
+  void rotate(double degrees, double x, double y, double z) { matrix(ff::rotate(degrees, x, y, z)); }
+  void scale(double x, double y, double z) { matrix(ff::scale(x, y, z)); }
+  void multMatrix(const glm::mat4& m) { matrix(ff::multMatrix(m)); }
+  void matrix(MatrixOp op);
+  void flush();
+  int stackDepth() const { return depth_; }  // pushes not yet popped
 
 private:
   void vertex(glm::vec4 p, int size, bool integer);
@@ -40,6 +55,9 @@ private:
   Immediate block_;
   Vertex current_;
   std::string comment_;
+  bool chained_ = false;
+  Transform pending_;  // stack ops since the last draw
+  int depth_ = 0;
 };
 
 }  // namespace lab::ff

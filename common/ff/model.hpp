@@ -213,6 +213,12 @@ struct Draw {
   State state;
   Geometry geometry;
   std::string comment;  // printed above the draw
+  // A hierarchy (3.3, the matrix stack): the transform continues the modelview the previous
+  // draw left, with no glPushMatrix / glPopMatrix around it; the draws write their own push and
+  // pop ops, and `after` holds the ops that follow the geometry (the last pops). A view's
+  // chained draws must leave the stack as they found it (the walk throws std::logic_error).
+  bool chained = false;
+  Transform after;
 };
 
 // ---- textures ---------------------------------------------------------------------------------

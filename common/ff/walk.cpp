@@ -1,10 +1,20 @@
 #include "common/ff/walk.hpp"
 
+#include <stdexcept>
+#include <string>
+
 #include <glm/gtc/type_ptr.hpp>
 
 namespace lab::ff {
 
 namespace {
+
+// How many levels a run of matrix ops pushes (negative: pops).
+int stackChange(const Transform& t) {
+  int d = 0;
+  for (const MatrixOp& o : t) d += o.kind == MatrixOp::Push ? 1 : o.kind == MatrixOp::Pop ? -1 : 0;
+  return d;
+}
 
 void materials(Emitter& e, const Material& curF, const Material& curB, const Material& f, const Material& b) {
   // 5.3: one call per property that changed; GL_FRONT_AND_BACK when both faces take one value.
@@ -274,8 +284,14 @@ void walk(const FrameDesc& d, Emitter& e, int width, int height) {
     e.matrix(identity());
     for (const MatrixOp& o : v.view) e.matrix(o);
     lights(e, v, have, model);
+    int depth = 0;  // the chained draws' own glPushMatrix depth
     for (const Draw& dr : v.draws) {
       if (!dr.comment.empty()) e.comment(dr.comment);
+      // A hierarchy's matrix calls come first, so that its state changes read as the next part's.
+      if (dr.chained) {
+        for (const MatrixOp& o : dr.transform) e.matrix(o);
+        depth += stackChange(dr.transform);
+      }
       // A block that colours its own vertices needs no glColor before it.
       const auto* im = std::get_if<Immediate>(&dr.geometry);
       if (im && (im->attribs & Immediate::Color)) {
@@ -285,7 +301,7 @@ void walk(const FrameDesc& d, Emitter& e, int width, int height) {
       } else {
         applyState(d, e, cur, dr.state);
       }
-      if (!dr.transform.empty()) {
+      if (!dr.chained && !dr.transform.empty()) {
         e.matrix(push());
         for (const MatrixOp& o : dr.transform) e.matrix(o);
       }
@@ -294,8 +310,15 @@ void walk(const FrameDesc& d, Emitter& e, int width, int height) {
       else if (const auto* q = std::get_if<Quadric>(&dr.geometry)) e.quadric(*q);
       else if (const auto* ev = std::get_if<Evaluator>(&dr.geometry)) e.evaluator(*ev);
       afterGeometry(dr.geometry, cur);
-      if (!dr.transform.empty()) e.matrix(pop());
+      if (dr.chained) {
+        for (const MatrixOp& o : dr.after) e.matrix(o);
+        depth += stackChange(dr.after);
+      } else if (!dr.transform.empty()) {
+        e.matrix(pop());
+      }
+      if (depth < 0) throw std::logic_error("glPopMatrix with nothing pushed in a view's draws");
     }
+    if (depth != 0) throw std::logic_error("a view's draws leave " + std::to_string(depth) + " glPushMatrix without glPopMatrix");
   }
   e.endFrame();
 }

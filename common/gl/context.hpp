@@ -42,6 +42,10 @@ public:
   void setTitle(const std::string& title);
   struct KeyEvent { int key; int mods; };
   std::vector<KeyEvent> takeKeys();  // presses since the last call (ImGui may claim them)
+  // How far the mouse moved (pixels, right and up positive) with `button` (0 left, 1 right) held
+  // since the last call; zero when the button is up or ImGui wants the mouse.
+  struct Motion { double dx = 0, dy = 0; };
+  Motion takeDrag(int button);
   void imguiNewFrame();              // platform half of ImGui's frame
   void imguiRender();                // renders ImGui's draw data into the default framebuffer
 

@@ -19,6 +19,8 @@ struct Window::Impl {
   GLFWwindow* win = nullptr;
   std::vector<KeyEvent> keys;
   bool imgui = false;
+  double lastX[2] = {0, 0}, lastY[2] = {0, 0};
+  bool held[2] = {false, false};
 };
 
 static std::string g_glfwError;
@@ -97,6 +99,20 @@ std::vector<Window::KeyEvent> Window::takeKeys() {
   std::vector<KeyEvent> k;
   std::swap(k, impl_->keys);
   return k;
+}
+
+Window::Motion Window::takeDrag(int button) {
+  const int b = button == 1 ? 1 : 0;
+  double x = 0, y = 0;
+  glfwGetCursorPos(impl_->win, &x, &y);
+  const bool down = glfwGetMouseButton(impl_->win, b == 1 ? GLFW_MOUSE_BUTTON_RIGHT : GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS &&
+                    !(impl_->imgui && ImGui::GetIO().WantCaptureMouse);
+  Motion m;
+  if (down && impl_->held[b]) m = {x - impl_->lastX[b], impl_->lastY[b] - y};  // GLFW's y grows downwards
+  impl_->held[b] = down;
+  impl_->lastX[b] = x;
+  impl_->lastY[b] = y;
+  return m;
 }
 
 void Window::imguiNewFrame() {

@@ -88,6 +88,15 @@ glm::dmat4 scaling(const glm::dvec3& s);
 // An affine map (3.1): x -> a x + b as its 4x4 matrix M_f.
 glm::dmat4 affineMap(const glm::dmat3& a, const glm::dvec3& b);
 
+// gluPerspective's matrix with the far plane moved to infinity (the limit zFar -> infinity):
+//   [ f/aspect 0  0    0     ]
+//   [ 0        f  0    0     ]      f = cot(fovy / 2)
+//   [ 0        0 -1   -2 zNear ]
+//   [ 0        0 -1    0     ]
+// A point at infinity [d, 0] in front of the eye lands at depth exactly 1 (clip z = clip w)
+// instead of beyond the far plane, so GL draws it: where parallel lines vanish (3.1).
+glm::dmat4 infinitePerspective(double fovyDegrees, double aspect, double zNear);
+
 // Rows of a matrix as text, for the screen and the steps: "[ 1  0  0  2 ]".
 std::vector<std::string> rows(const glm::dmat4& m, int decimals = 3);
 // One number as the course prints it: integers without decimals, others with `decimals`.

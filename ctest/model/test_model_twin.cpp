@@ -17,6 +17,7 @@
 #include "common/ff/modern.hpp"
 #include "common/ff/print.hpp"
 #include "common/gl/gpu.hpp"
+#include "common/math/projective.hpp"
 
 namespace ff = lab::ff;
 namespace gl = lab::ff::gl;
@@ -344,6 +345,69 @@ TEST(ModelTwin, SplitViewports) {
   b.view().view = {ff::rotate(60, 0, 1, 0)};
   scene(b);
   expectTwin(d);
+}
+
+// 3.3's matrix stack: a hierarchy written with the draws' own glPushMatrix / glPopMatrix (chained
+// draws), and 3.1's points at infinity drawn with glVertex4f (w = 0: the vanishing point).
+ff::FrameDesc armFrame(bool forgetPop) {
+  ff::FrameDesc d;
+  ff::Builder b(d);
+  look(b.view());
+  // The far plane at infinity, or the point at infinity would lie beyond it and be clipped.
+  b.view().projection = {ff::loadMatrix(glm::mat4(lab::proj::infinitePerspective(40, double(W) / H, 1)))};
+  auto box = [&](float r, float g, float bl) {
+    b.color(r, g, bl);
+    b.begin(gl::Quads);
+    b.vertex3f(0, -0.15f, 0); b.vertex3f(1, -0.15f, 0); b.vertex3f(1, 0.15f, 0); b.vertex3f(0, 0.15f, 0);
+    b.end();
+  };
+  b.translate(-1.5, -0.5, 0);
+  b.pushMatrix();
+  b.rotate(40, 0, 0, 1);
+  box(0.9f, 0.3f, 0.2f);         // the upper arm
+  b.translate(1, 0, 0);
+  b.pushMatrix();
+  b.rotate(-70, 0, 0, 1);
+  box(0.2f, 0.7f, 0.3f);         // the forearm, in the upper arm's frame
+  if (!forgetPop) b.popMatrix();
+  b.rotate(30, 0, 0, 1);
+  box(0.2f, 0.4f, 0.9f);         // a second finger, in the upper arm's frame again
+  if (forgetPop) b.popMatrix();
+  b.popMatrix();
+  b.color(0, 0, 0);
+  b.state.pointSize = 9;
+  b.begin(gl::Points);
+  b.vertex4f(0.3f, 0.2f, -1, 0);  // a direction: it lands where every line along it vanishes
+  b.end();
+  b.translate(1.5, 0.5, 0);      // undo the first translate: the stack is balanced again
+  b.flush();
+  return d;
+}
+
+TEST(ModelTwin, MatrixStackHierarchyAndPointAtInfinity) {
+  expectTwin(armFrame(false));
+  // A pop in the wrong place moves the second finger: the grader must see it.
+  Renderers& r = renderers();
+  if (!r.core) GTEST_SKIP();
+  const lab::CompareResult c = lab::compareImages(r.drawLegacy(armFrame(false)), r.drawModern(armFrame(true)));
+  EXPECT_EQ(c.verdict, lab::CompareResult::Verdict::Fail) << lab::summaryLine(c);
+  // The printed code nests like the course's: the forearm indented inside two pushes.
+  const std::string code = ff::printGl(armFrame(false), W, H);
+  EXPECT_NE(code.find("glPushMatrix ( );\n    glRotatef (40.0, 0.0, 0.0, 1.0);"), std::string::npos) << code;
+  EXPECT_NE(code.find("glVertex4f (0.3, 0.2, -1.0, 0.0);"), std::string::npos) << code;
+}
+
+TEST(ModelTwin, UnbalancedStackIsRefused) {
+  ff::FrameDesc d;
+  ff::Builder b(d);
+  b.pushMatrix();
+  b.begin(gl::Points);
+  b.vertex3f(0, 0, 0);
+  b.end();
+  b.flush();
+  EXPECT_THROW(ff::printGl(d, W, H), std::logic_error);
+  ff::Builder b2(d);
+  EXPECT_THROW(b2.popMatrix(), std::logic_error);
 }
 
 }  // namespace

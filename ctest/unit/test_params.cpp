@@ -43,6 +43,28 @@ TEST(Params, TypedAssignAndRanges) {
   EXPECT_EQ(l.find("width")->defaultText, "1");
 }
 
+TEST(Params, NudgeClampsAndWrapsAngles) {
+  // What a mouse drag does: numbers move, clamped to their range; a full-turn angle wraps.
+  float yaw = 170, zoom = 9;
+  int n = 3;
+  bool on = false;
+  ParamList l;
+  l.add("yaw", yaw, -180, 180, "");
+  l.add("zoom", zoom, 1, 10, "");
+  l.add("n", n, 0, 5, "");
+  l.add("on", on, "");
+  EXPECT_TRUE(l.nudge("yaw", 20));
+  EXPECT_FLOAT_EQ(yaw, -170);
+  EXPECT_TRUE(l.nudge("yaw", -380));
+  EXPECT_FLOAT_EQ(yaw, 170);
+  EXPECT_TRUE(l.nudge("zoom", 5));
+  EXPECT_FLOAT_EQ(zoom, 10);
+  EXPECT_TRUE(l.nudge("n", 1.6));
+  EXPECT_EQ(n, 5);
+  EXPECT_FALSE(l.nudge("on", 1));
+  EXPECT_FALSE(l.nudge("nosuch", 1));
+}
+
 TEST(Json, Dump) {
   Json j = Json::object();
   j.set("id", "2.4.1").set("n", 13).set("x", 0.5).set("neg0", -0.0).set("ok", true);
