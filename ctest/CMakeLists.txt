@@ -23,6 +23,8 @@ add_test(NAME exercises.primitives COMMAND Python3::Interpreter "${T}/test_exerc
 set_tests_properties(exercises.primitives PROPERTIES LABELS "exercises;primitives")
 add_test(NAME exercises.lighting COMMAND Python3::Interpreter "${T}/test_exercises_lighting.py" $<TARGET_FILE:lighting>)
 set_tests_properties(exercises.lighting PROPERTIES LABELS "exercises;lighting")
+add_test(NAME exercises.transforms COMMAND Python3::Interpreter "${T}/test_exercises_transforms.py" $<TARGET_FILE:transforms>)
+set_tests_properties(exercises.transforms PROPERTIES LABELS "exercises;transforms")
 add_test(NAME exercises.textures COMMAND Python3::Interpreter "${T}/test_exercises_textures.py" $<TARGET_FILE:textures>)
 set_tests_properties(exercises.textures PROPERTIES LABELS "exercises;textures")
 
@@ -152,6 +154,14 @@ lab_mistake(textures subimage yoffset=8)                # measured from the top 
 lab_mistake(textures sphere angle=40)                   # the sphere turned 10 degrees
 lab_mistake(textures affine point=10.5,11,0)
 lab_mistake(textures texture1d texels=16)
+lab_mistake(transforms composition swap=true)           # the composition order swapped (3.4.4)
+lab_mistake(transforms matrices axis=1,0,0)             # a rotation about the wrong axis
+lab_mistake(transforms matrices transform=rotate_y)     # Ox2 where the axis (1, 1, 0) was asked
+lab_mistake(transforms projective transpose=true)       # A's rows passed as glMultMatrixf's columns
+lab_mistake(transforms hierarchy forget_pop=true)       # a glPushMatrix without its glPopMatrix
+lab_mistake(transforms hierarchy elbow=-50)             # a joint 10 degrees off
+lab_mistake(transforms homogeneous angle=80)            # the rails' direction 5 degrees off
+lab_mistake(transforms quaternions angle=110)           # the quaternion's angle 10 degrees off
 
 # GLU's own output, captured without a context (see ctest/glu/test_glu_quadrics.cpp).
 add_executable(glu_quadric_tests glu/test_glu_quadrics.cpp)
@@ -183,13 +193,19 @@ lab_twin(lighting defaults material.ambient=0.5,0.2,0.1 material.diffuse=0.1,0.3
 lab_twin(lighting two_sided model.two_side=false model.local_viewer=true)
 lab_twin(lighting coloured_lights count=8)
 
+# The transforms references' CPU probes: markers where the course's matrices send them.
+add_executable(transforms_tests unit/test_transforms.cpp)
+target_link_libraries(transforms_tests PRIVATE transforms_scenes lab::common GTest::gtest_main)
+target_compile_definitions(transforms_tests PRIVATE LAB_REFERENCE_DIR="${LAB_REFERENCE_ROOT}")
+gtest_discover_tests(transforms_tests PROPERTIES LABELS "unit;transforms")
+
 add_executable(texture_tests unit/test_textures.cpp)
 target_link_libraries(texture_tests PRIVATE lab::math lab::compare GTest::gtest_main)
 target_compile_definitions(texture_tests PRIVATE LAB_REFERENCE_DIR="${LAB_REFERENCE_ROOT}")
 gtest_discover_tests(texture_tests PROPERTIES LABELS "unit;textures")
 
 # ---- The fixed-function model: --print-gl, --export-glut, and the values in effect.
-foreach(ch primitives lighting textures)
+foreach(ch primitives transforms lighting textures)
   add_test(NAME model.print_gl.${ch} COMMAND $<TARGET_FILE:${ch}> --scene all --print-gl)
   set_tests_properties(model.print_gl.${ch} PROPERTIES LABELS "model;cli;${ch}" PASS_REGULAR_EXPRESSION "glClear \\(GL_COLOR_BUFFER_BIT")
 endforeach()
@@ -206,7 +222,8 @@ set_tests_properties(model.list_params_in_effect PROPERTIES LABELS "model;cli;li
 add_test(NAME model.export_glut.lighting COMMAND "${T}/export_compiles.sh" $<TARGET_FILE:lighting> "${W}/export" spot)
 add_test(NAME model.export_glut.textures COMMAND "${T}/export_compiles.sh" $<TARGET_FILE:textures> "${W}/export" sphere)
 add_test(NAME model.export_glut.primitives COMMAND "${T}/export_compiles.sh" ${P} "${W}/export" intro)
-set_tests_properties(model.export_glut.primitives model.export_glut.lighting model.export_glut.textures PROPERTIES
+add_test(NAME model.export_glut.transforms COMMAND "${T}/export_compiles.sh" $<TARGET_FILE:transforms> "${W}/export" hierarchy)
+set_tests_properties(model.export_glut.primitives model.export_glut.lighting model.export_glut.textures model.export_glut.transforms PROPERTIES
   LABELS "model;cli" SKIP_RETURN_CODE 77)
 # The export of 1.1's scene reads like the course's program: its points, strip and lines as printed.
 add_test(NAME model.export_reads_like_1_1 COMMAND ${P} --scene intro --print-gl)
@@ -214,7 +231,7 @@ set_tests_properties(model.export_reads_like_1_1 PROPERTIES LABELS "model;cli;pr
   "glClearColor \\(1\\.0, 1\\.0, 1\\.0, 0\\.0\\);.*gluOrtho2D \\(0\\.0, 1200\\.0, 0\\.0, 700\\.0\\);.*glColor3f \\(0\\.0, 0\\.0, 1\\.0\\);\nglBegin \\(GL_POINTS\\);\n    glVertex2i \\(20, 20\\);")
 # Every scene with a twin, exported, compiled with a GLUT stand-in over OSMesa, run: its picture
 # must pass the comparator against the scene's --no-labels render.
-foreach(ch primitives lighting textures)
+foreach(ch primitives transforms lighting textures)
   add_test(NAME model.export_matches.${ch} COMMAND "${T}/export_matches.sh" $<TARGET_FILE:${ch}> $<TARGET_FILE:labgrade>
            "${W}/export-run/${ch}" "${CMAKE_SOURCE_DIR}")
   set_tests_properties(model.export_matches.${ch} PROPERTIES LABELS "model;${ch}" SKIP_RETURN_CODE 77)
@@ -222,7 +239,7 @@ endforeach()
 lab_bad_input(export_bad_extension 2 $<TARGET_FILE:lighting> --scene spot --export-glut out.txt)
 lab_bad_input(export_two_scenes 2 $<TARGET_FILE:lighting> --scene all --export-glut out.c)
 # One scene per chapter in a real freeglut window under Xvfb, built as the README says.
-foreach(pair "primitives;intro" "lighting;spot" "textures;sphere")
+foreach(pair "primitives;intro" "transforms;composition" "lighting;spot" "textures;sphere")
   list(GET pair 0 ch)
   list(GET pair 1 sc)
   add_test(NAME model.glut_window.${ch} COMMAND "${T}/glut_window.sh" $<TARGET_FILE:${ch}> $<TARGET_FILE:labgrade>

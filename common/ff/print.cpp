@@ -284,15 +284,19 @@ public:
     ++indent_;
     if (b.attribs & Immediate::BlockNormal) call("glNormal3f", {num(b.normal.x), num(b.normal.y), num(b.normal.z)});
     size_t shown = 0;
+    const Vertex* prev = nullptr;  // a current attribute is written again only when it changes
     for (const Vertex& v : b.vertices) {
       if (++shown > maxVertices_) {
         line("/* ... " + std::to_string(b.vertices.size() - maxVertices_) + " more vertices (--export-glut writes them all) */");
         break;
       }
-      if (b.attribs & Immediate::Color) color(v.color);
-      if (b.attribs & Immediate::Normal) call("glNormal3f", {num(v.normal.x), num(v.normal.y), num(v.normal.z)});
-      if (b.attribs & Immediate::TexCoord1) call("glTexCoord1f", {num(v.texcoord.s)});
-      if (b.attribs & Immediate::TexCoord2) call("glTexCoord2f", {num(v.texcoord.s), num(v.texcoord.t)});
+      if ((b.attribs & Immediate::Color) && (!prev || prev->color != v.color)) color(v.color);
+      if ((b.attribs & Immediate::Normal) && (!prev || prev->normal != v.normal))
+        call("glNormal3f", {num(v.normal.x), num(v.normal.y), num(v.normal.z)});
+      if ((b.attribs & Immediate::TexCoord1) && (!prev || prev->texcoord.s != v.texcoord.s)) call("glTexCoord1f", {num(v.texcoord.s)});
+      if ((b.attribs & Immediate::TexCoord2) && (!prev || prev->texcoord != v.texcoord))
+        call("glTexCoord2f", {num(v.texcoord.s), num(v.texcoord.t)});
+      prev = &v;
       std::vector<std::string> a;
       for (int k = 0; k < b.positionSize; ++k) a.push_back(b.integer ? integer(v.position[k]) : num(v.position[k]));
       call("glVertex" + std::to_string(b.positionSize) + (b.integer ? "i" : "f"), a);

@@ -269,14 +269,14 @@ glm::dmat4 affineMap(const glm::dmat3& a, const glm::dvec3& b) {
   return m;
 }
 
-glm::dmat4 infinitePerspective(double fovy, double aspect, double zNear) {
+glm::dmat4 infinitePerspective(double fovy, double aspect, double zNear, double e) {
   const double f = 1.0 / std::tan(fovy * 3.14159265358979323846 / 360.0);
   glm::dmat4 m(0.0);
   m[0][0] = f / aspect;
   m[1][1] = f;
-  m[2][2] = -1;
+  m[2][2] = e - 1;
   m[2][3] = -1;
-  m[3][2] = -2 * zNear;
+  m[3][2] = (e - 2) * zNear;
   return m;
 }
 

@@ -91,11 +91,13 @@ glm::dmat4 affineMap(const glm::dmat3& a, const glm::dvec3& b);
 // gluPerspective's matrix with the far plane moved to infinity (the limit zFar -> infinity):
 //   [ f/aspect 0  0    0     ]
 //   [ 0        f  0    0     ]      f = cot(fovy / 2)
-//   [ 0        0 -1   -2 zNear ]
+//   [ 0        0 e-1  (e-2) zNear ]
 //   [ 0        0 -1    0     ]
-// A point at infinity [d, 0] in front of the eye lands at depth exactly 1 (clip z = clip w)
-// instead of beyond the far plane, so GL draws it: where parallel lines vanish (3.1).
-glm::dmat4 infinitePerspective(double fovyDegrees, double aspect, double zNear);
+// A point at infinity [d, 0] in front of the eye lands at depth 1 - e instead of beyond the far
+// plane, so GL draws it: where parallel lines vanish (3.1). e = 0 is the exact limit, where a
+// point at infinity sits on the far plane itself and float rounding decides whether it is
+// clipped; the small e > 0 (Lengyel's tweak) keeps it safely inside.
+glm::dmat4 infinitePerspective(double fovyDegrees, double aspect, double zNear, double e = 1e-5);
 
 // Rows of a matrix as text, for the screen and the steps: "[ 1  0  0  2 ]".
 std::vector<std::string> rows(const glm::dmat4& m, int decimals = 3);

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "common/image/image.hpp"
+#include "ctest/unit/scene_registry.hpp"
 #include "common/math/lighting.hpp"
 #include "common/math/quadric.hpp"
 #include "labs/lighting/setup.hpp"
@@ -98,15 +99,7 @@ TEST(ShadowMatrix, ProjectsOntoThePlane) {
 
 namespace {
 
-std::unique_ptr<Scene> makeScene(const std::string& name, ParamList& params) {
-  for (const auto& s : sceneRegistry())
-    if (s.name == name) {
-      auto sc = s.make();
-      sc->declare(params);
-      return sc;
-    }
-  return nullptr;
-}
+using lab::test::makeScene;
 
 // Ray-casts every sphere of the scene at a grid of pixels well inside its outline and compares
 // the reference pixel with formula 5.1 at the hit point. Returns the largest difference seen.
