@@ -127,9 +127,11 @@ protected:
                           forgetPop_ ? "  glPushMatrix ();                     depth 3" : "  glPushMatrix ();                     depth 2",
                           "    glRotatef (-finger, 0, 0, 1); finger 2",
                           "  glPopMatrix ();",
+                          forgetPop_ ? "  glPopMatrix ();   the missing pop, too late" : "",
                           "glPopMatrix ();                        depth 0"};
     float y = 540;
     for (const char* line : code) {
+      if (!*line) continue;
       label(f, x, y, line, {0.15f, 0.15f, 0.45f, 1});
       y -= 16;
     }
