@@ -32,6 +32,7 @@ endif()
 # The chapters. Each is one add_lab() call in labs/<chapter>/CMakeLists.txt.
 add_subdirectory(labs/primitives)
 add_subdirectory(labs/transforms)
+add_subdirectory(labs/viewing)
 add_subdirectory(labs/lighting)
 add_subdirectory(labs/textures)
 

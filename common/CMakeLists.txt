@@ -3,17 +3,18 @@
 #   math/   lab::math     the course's GL-free mathematics (2.1 geometry, 2.2 rasterization,
 #                         primitive assembly, GLU's quadrics, formula 5.1, texture rules,
 #                         Bézier evaluation, chapter 3's projective space, matrices and
-#                         quaternions): GLM only
+#                         quaternions, chapter 4's viewing and projections): GLM only
 #   image/  lab::compare  image files, the comparator, JSON, texture files: the grader's core, no GL
 #   ff/     lab::model    the fixed-function model, its walk, the builder and the printer: GL-free
 #           lab::ff       its two GL emitters: the modern renderer (core profile) and the legacy twin
 #   gl/     lab::gl       contexts (window, OSMesa, EGL, the twin's compatibility context), glad,
 #                         programs, buffers, framebuffers
-#   app/    lab::common   scenes, parameters, keys, the command line, the window loop, screenshots
+#   app/    lab::common   scenes, parameters, keys, the command line, the window loop, screenshots,
+#                         the 3D chapters' kit (camera, axes, cube, markers, probes)
 
 add_library(lab_math STATIC
   math/geometry.cpp math/raster.cpp math/assembly.cpp math/quadric.cpp math/lighting.cpp math/evaluator.cpp
-  math/texture.cpp math/projective.cpp math/quaternion.cpp)
+  math/texture.cpp math/projective.cpp math/quaternion.cpp math/viewing.cpp)
 add_library(lab::math ALIAS lab_math)
 target_include_directories(lab_math PUBLIC "${CMAKE_SOURCE_DIR}")
 target_compile_options(lab_math PRIVATE -Wall -Wextra)
@@ -47,7 +48,7 @@ target_compile_options(lab_ff PRIVATE -Wall -Wextra)
 # OSMesa ahead of GLU, so that GLU's gl* calls resolve to OSMesa too (the legacy twin).
 target_link_libraries(lab_ff PUBLIC lab::model lab::gl PkgConfig::OSMESA PkgConfig::GLU)
 
-add_library(lab_common STATIC app/app.cpp app/window_loop.cpp app/params.cpp app/text.cpp)
+add_library(lab_common STATIC app/app.cpp app/window_loop.cpp app/params.cpp app/text.cpp app/kit.cpp)
 add_library(lab::common ALIAS lab_common)
 target_compile_definitions(lab_common PRIVATE LAB_PROJECT_VERSION="${PROJECT_VERSION}")
 target_compile_options(lab_common PRIVATE -Wall -Wextra)

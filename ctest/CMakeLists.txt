@@ -5,7 +5,7 @@ include(GoogleTest)
 
 add_executable(unit_tests unit/test_geometry.cpp unit/test_raster.cpp unit/test_assembly.cpp
                unit/test_compare.cpp unit/test_params.cpp unit/test_probes.cpp
-               unit/test_projective.cpp)
+               unit/test_projective.cpp unit/test_viewing.cpp)
 target_sources(unit_tests PRIVATE "${CMAKE_SOURCE_DIR}/common/app/params.cpp")
 target_link_libraries(unit_tests PRIVATE lab::math lab::compare GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE LAB_REFERENCE_DIR="${LAB_REFERENCE_ROOT}")
@@ -25,6 +25,8 @@ add_test(NAME exercises.lighting COMMAND Python3::Interpreter "${T}/test_exercis
 set_tests_properties(exercises.lighting PROPERTIES LABELS "exercises;lighting")
 add_test(NAME exercises.transforms COMMAND Python3::Interpreter "${T}/test_exercises_transforms.py" $<TARGET_FILE:transforms>)
 set_tests_properties(exercises.transforms PROPERTIES LABELS "exercises;transforms")
+add_test(NAME exercises.viewing COMMAND Python3::Interpreter "${T}/test_exercises_viewing.py" $<TARGET_FILE:viewing>)
+set_tests_properties(exercises.viewing PROPERTIES LABELS "exercises;viewing")
 add_test(NAME exercises.textures COMMAND Python3::Interpreter "${T}/test_exercises_textures.py" $<TARGET_FILE:textures>)
 set_tests_properties(exercises.textures PROPERTIES LABELS "exercises;textures")
 
@@ -162,6 +164,13 @@ lab_mistake(transforms hierarchy forget_pop=true)       # a glPushMatrix without
 lab_mistake(transforms hierarchy elbow=-50)             # a joint 10 degrees off
 lab_mistake(transforms homogeneous angle=80)            # the rails' direction 5 degrees off
 lab_mistake(transforms quaternions angle=110)           # the quaternion's angle 10 degrees off
+lab_mistake(viewing look_at up=1,1,0)                   # the up vector wrong
+lab_mistake(viewing ortho near=12.5 far=8.3)            # near and far swapped
+lab_mistake(viewing ortho call=glFrustum)               # a perspective where glOrtho was asked
+lab_mistake(viewing perspective left=0.6 right=-1.2)    # glFrustum's left and right swapped
+lab_mistake(viewing perspective mode=glOrtho)           # glOrtho for the perspective
+lab_mistake(viewing oblique factor=1)                   # a cabinet drawn with the cavalier factor 1
+lab_mistake(viewing depth near_left=1)                  # the wrong near plane
 
 # GLU's own output, captured without a context (see ctest/glu/test_glu_quadrics.cpp).
 add_executable(glu_quadric_tests glu/test_glu_quadrics.cpp)
@@ -199,13 +208,18 @@ target_link_libraries(transforms_tests PRIVATE transforms_scenes lab::common GTe
 target_compile_definitions(transforms_tests PRIVATE LAB_REFERENCE_DIR="${LAB_REFERENCE_ROOT}")
 gtest_discover_tests(transforms_tests PROPERTIES LABELS "unit;transforms")
 
+add_executable(viewing_tests unit/test_viewing_probes.cpp)
+target_link_libraries(viewing_tests PRIVATE viewing_scenes lab::common GTest::gtest_main)
+target_compile_definitions(viewing_tests PRIVATE LAB_REFERENCE_DIR="${LAB_REFERENCE_ROOT}")
+gtest_discover_tests(viewing_tests PROPERTIES LABELS "unit;viewing")
+
 add_executable(texture_tests unit/test_textures.cpp)
 target_link_libraries(texture_tests PRIVATE lab::math lab::compare GTest::gtest_main)
 target_compile_definitions(texture_tests PRIVATE LAB_REFERENCE_DIR="${LAB_REFERENCE_ROOT}")
 gtest_discover_tests(texture_tests PROPERTIES LABELS "unit;textures")
 
 # ---- The fixed-function model: --print-gl, --export-glut, and the values in effect.
-foreach(ch primitives transforms lighting textures)
+foreach(ch primitives transforms viewing lighting textures)
   add_test(NAME model.print_gl.${ch} COMMAND $<TARGET_FILE:${ch}> --scene all --print-gl)
   set_tests_properties(model.print_gl.${ch} PROPERTIES LABELS "model;cli;${ch}" PASS_REGULAR_EXPRESSION "glClear \\(GL_COLOR_BUFFER_BIT")
 endforeach()
@@ -231,7 +245,7 @@ set_tests_properties(model.export_reads_like_1_1 PROPERTIES LABELS "model;cli;pr
   "glClearColor \\(1\\.0, 1\\.0, 1\\.0, 0\\.0\\);.*gluOrtho2D \\(0\\.0, 1200\\.0, 0\\.0, 700\\.0\\);.*glColor3f \\(0\\.0, 0\\.0, 1\\.0\\);\nglBegin \\(GL_POINTS\\);\n    glVertex2i \\(20, 20\\);")
 # Every scene with a twin, exported, compiled with a GLUT stand-in over OSMesa, run: its picture
 # must pass the comparator against the scene's --no-labels render.
-foreach(ch primitives transforms lighting textures)
+foreach(ch primitives transforms viewing lighting textures)
   add_test(NAME model.export_matches.${ch} COMMAND "${T}/export_matches.sh" $<TARGET_FILE:${ch}> $<TARGET_FILE:labgrade>
            "${W}/export-run/${ch}" "${CMAKE_SOURCE_DIR}")
   set_tests_properties(model.export_matches.${ch} PROPERTIES LABELS "model;${ch}" SKIP_RETURN_CODE 77)
@@ -239,7 +253,7 @@ endforeach()
 lab_bad_input(export_bad_extension 2 $<TARGET_FILE:lighting> --scene spot --export-glut out.txt)
 lab_bad_input(export_two_scenes 2 $<TARGET_FILE:lighting> --scene all --export-glut out.c)
 # One scene per chapter in a real freeglut window under Xvfb, built as the README says.
-foreach(pair "primitives;intro" "transforms;composition" "lighting;spot" "textures;sphere")
+foreach(pair "primitives;intro" "transforms;composition" "viewing;perspective" "lighting;spot" "textures;sphere")
   list(GET pair 0 ch)
   list(GET pair 1 sc)
   add_test(NAME model.glut_window.${ch} COMMAND "${T}/glut_window.sh" $<TARGET_FILE:${ch}> $<TARGET_FILE:labgrade>

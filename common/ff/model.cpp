@@ -1,5 +1,7 @@
 #include "common/ff/model.hpp"
 
+#include "common/math/viewing.hpp"
+
 #include <cmath>
 
 namespace lab::ff {
@@ -40,28 +42,11 @@ MatrixOp lookAt(glm::dvec3 e, glm::dvec3 c, glm::dvec3 u) {
   return op(MatrixOp::LookAt, {e.x, e.y, e.z, c.x, c.y, c.z, u.x, u.y, u.z});
 }
 
-static glm::dmat4 orthoMatrix(double l, double r, double b, double t, double n, double f) {
-  // glOrtho (OpenGL 2.1, 2.11.2): the box [l, r] x [b, t] x [-n, -f] onto the cube [-1, 1]^3.
-  glm::dmat4 m(1.0);
-  m[0][0] = 2 / (r - l);
-  m[1][1] = 2 / (t - b);
-  m[2][2] = -2 / (f - n);
-  m[3][0] = -(r + l) / (r - l);
-  m[3][1] = -(t + b) / (t - b);
-  m[3][2] = -(f + n) / (f - n);
-  return m;
-}
-
+// glOrtho and glFrustum (OpenGL 2.1, 2.11.2) are the course's matrices (4.1) and (4.2.3):
+// common/math/viewing.
+static glm::dmat4 orthoMatrix(double l, double r, double b, double t, double n, double f) { return lab::view::ortho(l, r, b, t, n, f); }
 static glm::dmat4 frustumMatrix(double l, double r, double b, double t, double n, double f) {
-  glm::dmat4 m(0.0);
-  m[0][0] = 2 * n / (r - l);
-  m[1][1] = 2 * n / (t - b);
-  m[2][0] = (r + l) / (r - l);
-  m[2][1] = (t + b) / (t - b);
-  m[2][2] = -(f + n) / (f - n);
-  m[2][3] = -1;
-  m[3][2] = -2 * f * n / (f - n);
-  return m;
+  return lab::view::frustum(l, r, b, t, n, f);
 }
 
 glm::dmat4 matrixOf(const MatrixOp& o) {

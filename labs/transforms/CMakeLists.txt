@@ -1,2 +1,2 @@
 add_lab(transforms
-  SOURCES main.cpp transforms.cpp exercises.cpp homogeneous.cpp matrices.cpp composition.cpp projective.cpp hierarchy.cpp quaternions.cpp)
+  SOURCES main.cpp exercises.cpp homogeneous.cpp matrices.cpp composition.cpp projective.cpp hierarchy.cpp quaternions.cpp)

@@ -1,87 +1,11 @@
-// What every transforms scene shares (course chapter 3): a white frame with a depth buffer, an
-// orbiting camera (gluPerspective + gluLookAt, dragged with the mouse), the objects the matrices
-// move (axes, the unit cube, big points that mark a vertex), labels laid out in design units,
-// and the CPU probes: points whose window position the tests predict from the course's own
-// matrices (common/math/projective) and find in the reference picture. GL-free: the scenes write
-// the course's calls with lab::ff::Builder; the framework draws them modern and as the twin.
+// What every transforms scene shares: the 3D kit (common/app/kit.hpp: the orbiting camera, axes,
+// the unit cube, markers, labels in design units, probes), under the chapter's names.
 #pragma once
-#include <string>
-#include <vector>
-
-#include <glm/glm.hpp>
-
-#include "common/ff/builder.hpp"
-#include "common/ff/scene.hpp"
-#include "common/math/projective.hpp"
+#include "common/app/kit.hpp"
 
 namespace transforms {
 
-namespace gl = lab::ff::gl;
-using lab::ff::Builder;
-
-// A point a test can find: drawn by GL through the scene's transforms, predicted on the CPU.
-struct Probe {
-  size_t view = 0;       // which viewport
-  glm::dvec4 world;      // where the course's matrices send it (world coordinates, w may be 0)
-  lab::Color color;      // the marker's colour
-  std::string what;
-};
-
-// The camera of a 3D view: it orbits `target` (yaw about Oy, pitch above the ground plane).
-struct Camera {
-  double yaw = 30, pitch = 20, distance = 10;
-  glm::dvec3 target{0, 0, 0};
-  double fovy = 40, zNear = 0.5, zFar = 200;
-  bool farAtInfinity = false;  // 3.1: a projection that draws points at infinity
-  glm::dvec3 eye() const;
-  static Camera orbit(double yaw, double pitch, double distance, const glm::dvec3& target, double fovy = 40);
-  static Camera looking(const glm::dvec3& eye, const glm::dvec3& target, double fovy = 40);  // from an eye point
-};
-// glViewport's view `v`: gluPerspective (or the infinite-far matrix) and gluLookAt of `c`.
-void setCamera(lab::ff::View& v, const Camera& c, double aspect);
-
-// Marker colours: nothing else in the chapter is drawn in them.
-constexpr lab::Color kMagenta{1, 0, 1, 1}, kOrange{1, 0.5f, 0, 1}, kCyan{0, 0.75f, 1, 1};
-
-// Ox1 red, Ox2 green, Ox3 blue, `length` long, from the origin of the current frame.
-void axes(Builder& b, float length, float width = 2);
-// The unit cube [0, 1]^3 of the current frame: faces in soft colours (x faces pink, y faces
-// green, z faces blue, each pair in two shades), or its 12 edges only (ghost: grey lines,
-// writing no depth: draw it before what may lie on its edges).
-void cube(Builder& b, bool ghost);
-// A big point at p (homogeneous: w = 0 is a point at infinity), drawn over everything.
-void marker(Builder& b, const glm::vec4& p, const lab::Color& c, float size = 9);
-// A ground grid in the plane x2 = 0: n x n cells of side `cell`, centred at the origin, drawn
-// with glDepthMask (GL_FALSE) so that it hides nothing drawn after it.
-void grid(Builder& b, int n, float cell, const lab::Color& c);
-
-// The base of every transforms scene.
-class TransformScene : public lab::ModelScene {
-public:
-  TransformScene(float designW, float designH) : w_(designW), h_(designH) {}
-  lab::ff::FrameDesc describe(lab::Frame& f) const override;
-  // Dragging with the left button orbits the camera of scenes that declare yaw / pitch.
-  std::vector<lab::SceneDrag> drags() const override { return {{0, "yaw", "pitch", -0.4, "orbit the camera"}}; }
-  // The points a test predicts (for the current parameters and a frame of this size).
-  virtual std::vector<Probe> probes(const lab::Frame& f) const = 0;
-
-protected:
-  virtual void build(Builder& b, lab::Frame& f) const = 0;
-  // A label at (x, y) in design units (origin bottom-left), scaled with the frame.
-  void label(lab::Frame& f, float x, float y, const std::string& text, lab::Color c = {0, 0, 0, 1}) const;
-  // A 4x4 matrix as four label rows under a title, the first row at y.
-  void matrixLabel(lab::Frame& f, float x, float y, const std::string& title, const glm::dmat4& m) const;
-  // The view rectangle (x, y, w, h) in pixels of a design-unit rectangle.
-  void newView(Builder& b, const lab::Frame& f, float x, float y, float w, float h) const;
-  float w_, h_;
-};
-
-// Where a homogeneous world point lands in view `v` (pixels, origin bottom-left): the view's
-// projection and viewing matrices, the perspective division, the viewport.
-glm::dvec2 windowOf(const lab::ff::View& v, const glm::dvec4& world);
-
-// "(1, 2.5, -3)"
-std::string str(const glm::dvec3& v, int decimals = 3);
-std::string str(const glm::dvec4& v, int decimals = 3);  // "[1, 2.5, -3, 1]"
+using namespace lab::kit;
+using TransformScene = lab::kit::KitScene;
 
 }  // namespace transforms

@@ -1,8 +1,8 @@
-#include "labs/transforms/transforms.hpp"
+#include "common/app/kit.hpp"
 
 #include <cmath>
 
-namespace transforms {
+namespace lab::kit {
 
 namespace ff = lab::ff;
 
@@ -107,7 +107,7 @@ void grid(Builder& b, int n, float cell, const lab::Color& c) {
   b.state.depthMask = mask;
 }
 
-ff::FrameDesc TransformScene::describe(lab::Frame& f) const {
+ff::FrameDesc KitScene::describe(lab::Frame& f) const {
   ff::FrameDesc d;
   d.clearColor = {1, 1, 1, 1};
   Builder b(d);
@@ -116,17 +116,17 @@ ff::FrameDesc TransformScene::describe(lab::Frame& f) const {
   return d;
 }
 
-void TransformScene::label(lab::Frame& f, float x, float y, const std::string& text, lab::Color c) const {
+void KitScene::label(lab::Frame& f, float x, float y, const std::string& text, lab::Color c) const {
   f.label(x * float(f.width) / w_, y * float(f.height) / h_, text, c);
 }
 
-void TransformScene::matrixLabel(lab::Frame& f, float x, float y, const std::string& title, const glm::dmat4& m) const {
+void KitScene::matrixLabel(lab::Frame& f, float x, float y, const std::string& title, const glm::dmat4& m) const {
   label(f, x, y, title);
   const auto r = lab::proj::rows(m, 3);
   for (size_t i = 0; i < r.size(); ++i) label(f, x, y - 15 * float(i + 1), r[i]);
 }
 
-void TransformScene::newView(Builder& b, const lab::Frame& f, float x, float y, float w, float h) const {
+void KitScene::newView(Builder& b, const lab::Frame& f, float x, float y, float w, float h) const {
   const float sx = float(f.width) / w_, sy = float(f.height) / h_;
   const int x0 = int(std::lround(x * sx)), y0 = int(std::lround(y * sy));
   const int x1 = int(std::lround((x + w) * sx)), y1 = int(std::lround((y + h) * sy));
@@ -138,10 +138,12 @@ void TransformScene::newView(Builder& b, const lab::Frame& f, float x, float y, 
   }
 }
 
-glm::dvec2 windowOf(const ff::View& v, const glm::dvec4& p) {
-  const glm::dvec4 c = ff::projectionMatrix(v) * ff::viewMatrix(v) * p;
+glm::dvec2 windowOf(const ff::View& v, const glm::dmat4& m, const glm::dvec4& p) {
+  const glm::dvec4 c = m * p;
   return {v.x + (c.x / c.w * 0.5 + 0.5) * v.width, v.y + (c.y / c.w * 0.5 + 0.5) * v.height};
 }
+glm::dvec2 windowOf(const ff::View& v, const glm::dvec4& p) { return windowOf(v, ff::projectionMatrix(v) * ff::viewMatrix(v), p); }
+glm::dvec2 windowOf(const ff::View& v, const Probe& p) { return p.clipFromWorld ? windowOf(v, *p.clipFromWorld, p.world) : windowOf(v, p.world); }
 
 std::string str(const glm::dvec3& v, int d) {
   return "(" + lab::proj::num(v.x, d) + ", " + lab::proj::num(v.y, d) + ", " + lab::proj::num(v.z, d) + ")";
@@ -151,4 +153,4 @@ std::string str(const glm::dvec4& v, int d) {
          lab::proj::num(v.w, d) + "]";
 }
 
-}  // namespace transforms
+}  // namespace lab::kit

@@ -1,0 +1,45 @@
+#!/usr/bin/env python3
+"""Each answer of `viewing --exercise ID --json` against values worked by hand.
+
+  4.3.1 gluLookAt (1, 1, 1, 2, 1, 1, 0, 1, 0): N = (-1, 0, 0) = n, u = V x n = (0, 0, 1),
+        v = n x u = (0, 1, 0)
+  4.3.2 V = (0, 1, 0)
+  4.3.3 glOrtho (10, 30, 20, 40, 5, 10): 2/20 + 2/20 - 2/5 + 1 = 0.8
+  4.3.4 6 = 4 + 2; gluPerspective fixes xwmin = -xwmax, ywmin = -ywmax: 4;
+        gluPerspective (50, 4/3, 1, 30) = glFrustum (-0.62174, 0.62174, -0.46631, 0.46631, 1, 30)
+"""
+import json
+import math
+import subprocess
+import sys
+
+exe = sys.argv[1]
+failures = 0
+
+
+def answer(ident):
+    out = subprocess.run([exe, "--exercise", ident, "--json"], capture_output=True, text=True, check=True).stdout
+    j = json.loads(out)
+    assert j["id"] == ident and j["question"] and j["steps"], j
+    return j["answer"]
+
+
+def close(a, b, tol=1e-6):
+    return len(a) == len(b) and all(abs(x - y) <= tol for x, y in zip(a, b))
+
+
+def check(name, ok, got):
+    global failures
+    print(("ok   " if ok else "FAIL ") + f"{name}: {got!r}")
+    failures += not ok
+
+
+a = answer("4.3.1")
+check("4.3.1 frame", close(a["v"], [0, 1, 0]) and close(a["n"], [-1, 0, 0]) and close(a["u"], [0, 0, 1]), a)
+check("4.3.2 default vertical", close(answer("4.3.2"), [0, 1, 0]), answer("4.3.2"))
+check("4.3.3 trace", abs(answer("4.3.3") - 0.8) < 1e-12, answer("4.3.3"))
+a = answer("4.3.4")
+t = math.tan(math.radians(25))
+check("4.3.4 counts", a["frustum_parameters"] == 6 and a["perspective_parameters"] == 4 and a["fixed_by_symmetry"] == 2, a)
+check("4.3.4 frustum", close(a["example_frustum"], [-4 / 3 * t, 4 / 3 * t, -t, t, 1, 30], 1e-9), a["example_frustum"])
+sys.exit(1 if failures else 0)
