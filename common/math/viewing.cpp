@@ -15,7 +15,9 @@ ViewFrame lookAtFrame(const glm::dvec3& eye, const glm::dvec3& ref, const glm::d
   const double lenC = glm::length(c);
   f.uNotes = c / lenV;
   f.uNotesLength = lenC / lenV;
-  if (lenC < 1e-12 * lenV) { f.why = "V is parallel to N: V x n = 0, so there is no u and no frame"; return f; }
+  // sin(V, N) below 1e-6: parallel, up to the rounding of the numbers given (GL would normalise
+  // the rounding noise of V x n into a frame pointing anywhere).
+  if (lenC < 1e-6 * lenV) { f.why = "V is parallel to N: V x n = 0, so there is no u and no frame"; return f; }
   f.u = c / lenC;
   f.v = glm::cross(f.n, f.u);
   f.ok = true;

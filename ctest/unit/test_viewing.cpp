@@ -45,6 +45,8 @@ TEST(Viewing, NotesDivideByVAndParallelVHasNoFrame) {
   const ViewFrame bad = lookAtFrame({0, 5, 0}, {0, 0, 0}, {0, 1, 0});
   EXPECT_FALSE(bad.ok);
   EXPECT_NE(bad.why.find("parallel"), std::string::npos);
+  // Parallel up to float rounding (a parameter typed as 0.5, 0.25, 0.8 for N = (5, 2.5, 8)): still no frame.
+  EXPECT_FALSE(lookAtFrame({5, 3, 7}, {0, 0.5, -1}, {double(0.5f), double(0.25f), double(0.8f)}).ok);
 }
 
 TEST(Viewing, OrthoIsFormula41AndExercise433) {

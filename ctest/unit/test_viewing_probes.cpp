@@ -47,3 +47,22 @@ TEST(ViewingProbes, DepthStepsGrowAsDistanceSquaredOverNear) {
   const glm::dmat4 p = view::perspective(50, 1, 2, 50);
   EXPECT_NEAR(view::depthResolution(p, 40) / view::depthResolution(p, 5), 64, 0.5);
 }
+
+TEST(ViewingProbes, NoFrameNoPicture) {
+  // V parallel to N: the camera view draws nothing (GL would draw with a frame made of rounding
+  // noise) and names the reason; the outside view still shows the camera.
+  ParamList params;
+  auto sc = lab::test::makeScene("look_at", params);
+  ASSERT_TRUE(sc);
+  ASSERT_EQ(params.find("up")->assign("0.5,0.25,0.8"), "");  // N = (5, 2.5, 8) = 10 V
+  Frame f;
+  f.width = 1000;
+  f.height = 600;
+  const ff::FrameDesc d = dynamic_cast<kit::KitScene*>(sc.get())->describe(f);
+  ASSERT_EQ(d.views.size(), 2u);
+  EXPECT_TRUE(d.views[0].draws.empty());
+  EXPECT_FALSE(d.views[1].draws.empty());
+  bool said = false;
+  for (const Label& l : f.labels) said = said || l.text.find("V is parallel to N") != std::string::npos;
+  EXPECT_TRUE(said);
+}

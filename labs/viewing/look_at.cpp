@@ -42,7 +42,7 @@ protected:
     const lab::view::ViewFrame fr = lab::view::lookAtFrame(c.eye, c.ref, c.up);
     label(f, 12, 250, "N = P0 - Pref = " + str(fr.N, 3));
     if (!fr.ok) {
-      label(f, 12, 232, "V = " + str(c.up, 3) + ": " + fr.why, {0.8f, 0, 0, 1});
+      label(f, 12, 232, "V = " + str(c.up, 3) + " = " + lab::proj::num(glm::length(c.up) / glm::length(fr.N), 3) + " N", {0.8f, 0, 0, 1});
       return;
     }
     label(f, 12, 232, "n = N / |N| = " + str(fr.n, 3), {0.1f, 0.2f, 0.85f, 1});
