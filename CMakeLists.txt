@@ -33,6 +33,8 @@ endif()
 add_subdirectory(labs/primitives)
 add_subdirectory(labs/transforms)
 add_subdirectory(labs/viewing)
+add_subdirectory(labs/blending)
+add_subdirectory(labs/fog)
 add_subdirectory(labs/lighting)
 add_subdirectory(labs/textures)
 

@@ -3,7 +3,8 @@
 #   math/   lab::math     the course's GL-free mathematics (2.1 geometry, 2.2 rasterization,
 #                         primitive assembly, GLU's quadrics, formula 5.1, texture rules,
 #                         Bézier evaluation, chapter 3's projective space, matrices and
-#                         quaternions, chapter 4's viewing and projections): GLM only
+#                         quaternions, chapter 4's viewing and projections, chapter 6's
+#                         blending and fog): GLM only
 #   image/  lab::compare  image files, the comparator, JSON, texture files: the grader's core, no GL
 #   ff/     lab::model    the fixed-function model, its walk, the builder and the printer: GL-free
 #           lab::ff       its two GL emitters: the modern renderer (core profile) and the legacy twin
@@ -14,7 +15,7 @@
 
 add_library(lab_math STATIC
   math/geometry.cpp math/raster.cpp math/assembly.cpp math/quadric.cpp math/lighting.cpp math/evaluator.cpp
-  math/texture.cpp math/projective.cpp math/quaternion.cpp math/viewing.cpp)
+  math/texture.cpp math/projective.cpp math/quaternion.cpp math/viewing.cpp math/blend.cpp)
 add_library(lab::math ALIAS lab_math)
 target_include_directories(lab_math PUBLIC "${CMAKE_SOURCE_DIR}")
 target_compile_options(lab_math PRIVATE -Wall -Wextra)

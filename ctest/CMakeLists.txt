@@ -5,7 +5,7 @@ include(GoogleTest)
 
 add_executable(unit_tests unit/test_geometry.cpp unit/test_raster.cpp unit/test_assembly.cpp
                unit/test_compare.cpp unit/test_params.cpp unit/test_probes.cpp
-               unit/test_projective.cpp unit/test_viewing.cpp)
+               unit/test_projective.cpp unit/test_viewing.cpp unit/test_blend.cpp)
 target_sources(unit_tests PRIVATE "${CMAKE_SOURCE_DIR}/common/app/params.cpp")
 target_link_libraries(unit_tests PRIVATE lab::math lab::compare GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE LAB_REFERENCE_DIR="${LAB_REFERENCE_ROOT}")
@@ -27,6 +27,10 @@ add_test(NAME exercises.transforms COMMAND Python3::Interpreter "${T}/test_exerc
 set_tests_properties(exercises.transforms PROPERTIES LABELS "exercises;transforms")
 add_test(NAME exercises.viewing COMMAND Python3::Interpreter "${T}/test_exercises_viewing.py" $<TARGET_FILE:viewing>)
 set_tests_properties(exercises.viewing PROPERTIES LABELS "exercises;viewing")
+add_test(NAME exercises.blending COMMAND Python3::Interpreter "${T}/test_exercises_blending.py" $<TARGET_FILE:blending>)
+set_tests_properties(exercises.blending PROPERTIES LABELS "exercises;blending")
+add_test(NAME exercises.fog COMMAND Python3::Interpreter "${T}/test_exercises_fog.py" $<TARGET_FILE:fog>)
+set_tests_properties(exercises.fog PROPERTIES LABELS "exercises;fog")
 add_test(NAME exercises.textures COMMAND Python3::Interpreter "${T}/test_exercises_textures.py" $<TARGET_FILE:textures>)
 set_tests_properties(exercises.textures PROPERTIES LABELS "exercises;textures")
 
@@ -171,6 +175,14 @@ lab_mistake(viewing perspective left=0.6 right=-1.2)    # glFrustum's left and r
 lab_mistake(viewing perspective mode=glOrtho)           # glOrtho for the perspective
 lab_mistake(viewing oblique factor=1)                   # a cabinet drawn with the cavalier factor 1
 lab_mistake(viewing depth near_left=1)                  # the wrong near plane
+lab_mistake(blending exercise swap=true alpha=0.4)      # one factor swapped (at alpha 0.5 it would not show)
+lab_mistake(blending equations equation=GL_FUNC_SUBTRACT)  # SUBTRACT for REVERSE_SUBTRACT
+lab_mistake(blending depth_test func=GL_LESS)           # the depth func off by one (LESS for LEQUAL)
+lab_mistake(blending transparency mask=true)            # the depth mask left on for translucent objects
+lab_mistake(blending factors equation=GL_FUNC_REVERSE_SUBTRACT)
+lab_mistake(fog lit_textured mode=GL_EXP)                # another fog mode
+lab_mistake(fog modes density=0.144)                     # density off by 20%
+lab_mistake(fog modes start=20 end=2)                    # start and end swapped
 
 # GLU's own output, captured without a context (see ctest/glu/test_glu_quadrics.cpp).
 add_executable(glu_quadric_tests glu/test_glu_quadrics.cpp)
@@ -202,16 +214,20 @@ lab_twin(lighting defaults material.ambient=0.5,0.2,0.1 material.diffuse=0.1,0.3
 lab_twin(lighting two_sided model.two_side=false model.local_viewer=true)
 lab_twin(lighting coloured_lights count=8)
 
-# The transforms references' CPU probes: markers where the course's matrices send them.
-add_executable(transforms_tests unit/test_transforms.cpp)
-target_link_libraries(transforms_tests PRIVATE transforms_scenes lab::common GTest::gtest_main)
-target_compile_definitions(transforms_tests PRIVATE LAB_REFERENCE_DIR="${LAB_REFERENCE_ROOT}")
-gtest_discover_tests(transforms_tests PROPERTIES LABELS "unit;transforms")
+# The kit chapters' CPU probes (ctest/unit/kit_probes.hpp): <chapter>_tests against the references.
+function(lab_probe_tests chapter source)
+  add_executable(${chapter}_tests ${source})
+  target_link_libraries(${chapter}_tests PRIVATE ${chapter}_scenes lab::common GTest::gtest_main)
+  target_compile_definitions(${chapter}_tests PRIVATE LAB_REFERENCE_DIR="${LAB_REFERENCE_ROOT}")
+  gtest_discover_tests(${chapter}_tests PROPERTIES LABELS "unit;${chapter}")
+endfunction()
+lab_probe_tests(transforms unit/test_transforms.cpp)
 
-add_executable(viewing_tests unit/test_viewing_probes.cpp)
-target_link_libraries(viewing_tests PRIVATE viewing_scenes lab::common GTest::gtest_main)
-target_compile_definitions(viewing_tests PRIVATE LAB_REFERENCE_DIR="${LAB_REFERENCE_ROOT}")
-gtest_discover_tests(viewing_tests PROPERTIES LABELS "unit;viewing")
+lab_probe_tests(viewing unit/test_viewing_probes.cpp)
+
+lab_probe_tests(blending unit/test_blending_probes.cpp)
+
+lab_probe_tests(fog unit/test_fog_probes.cpp)
 
 add_executable(texture_tests unit/test_textures.cpp)
 target_link_libraries(texture_tests PRIVATE lab::math lab::compare GTest::gtest_main)
@@ -219,7 +235,7 @@ target_compile_definitions(texture_tests PRIVATE LAB_REFERENCE_DIR="${LAB_REFERE
 gtest_discover_tests(texture_tests PROPERTIES LABELS "unit;textures")
 
 # ---- The fixed-function model: --print-gl, --export-glut, and the values in effect.
-foreach(ch primitives transforms viewing lighting textures)
+foreach(ch primitives transforms viewing blending fog lighting textures)
   add_test(NAME model.print_gl.${ch} COMMAND $<TARGET_FILE:${ch}> --scene all --print-gl)
   set_tests_properties(model.print_gl.${ch} PROPERTIES LABELS "model;cli;${ch}" PASS_REGULAR_EXPRESSION "glClear \\(GL_COLOR_BUFFER_BIT")
 endforeach()
@@ -245,7 +261,7 @@ set_tests_properties(model.export_reads_like_1_1 PROPERTIES LABELS "model;cli;pr
   "glClearColor \\(1\\.0, 1\\.0, 1\\.0, 0\\.0\\);.*gluOrtho2D \\(0\\.0, 1200\\.0, 0\\.0, 700\\.0\\);.*glColor3f \\(0\\.0, 0\\.0, 1\\.0\\);\nglBegin \\(GL_POINTS\\);\n    glVertex2i \\(20, 20\\);")
 # Every scene with a twin, exported, compiled with a GLUT stand-in over OSMesa, run: its picture
 # must pass the comparator against the scene's --no-labels render.
-foreach(ch primitives transforms viewing lighting textures)
+foreach(ch primitives transforms viewing blending fog lighting textures)
   add_test(NAME model.export_matches.${ch} COMMAND "${T}/export_matches.sh" $<TARGET_FILE:${ch}> $<TARGET_FILE:labgrade>
            "${W}/export-run/${ch}" "${CMAKE_SOURCE_DIR}")
   set_tests_properties(model.export_matches.${ch} PROPERTIES LABELS "model;${ch}" SKIP_RETURN_CODE 77)

@@ -113,6 +113,8 @@ ff::FrameDesc KitScene::describe(lab::Frame& f) const {
   Builder b(d);
   build(b, f);
   b.flush();
+  for (ff::View& v : d.views)  // a view over the whole frame says so in pixels (for the probes)
+    if (v.width == 0) { v.width = f.width; v.height = f.height; }
   return d;
 }
 

@@ -62,10 +62,14 @@ void grid(Builder& b, int n, float cell, const lab::Color& c);
 // The base of a kit scene: it builds its frame with the Builder, in design units.
 class KitScene : public lab::ModelScene {
 public:
-  KitScene(float designW, float designH) : w_(designW), h_(designH) {}
+  // `orbit`: the scene has `yaw` and `pitch` parameters for its camera, dragged with the mouse.
+  KitScene(float designW, float designH, bool orbit = true) : w_(designW), h_(designH), orbit_(orbit) {}
   lab::ff::FrameDesc describe(lab::Frame& f) const override;
   // Dragging with the left button orbits the camera of scenes that declare yaw / pitch.
-  std::vector<lab::SceneDrag> drags() const override { return {{0, "yaw", "pitch", -0.4, "orbit the camera"}}; }
+  std::vector<lab::SceneDrag> drags() const override {
+    if (!orbit_) return {};
+    return {{0, "yaw", "pitch", -0.4, "orbit the camera"}};
+  }
   // The points a test predicts (for the current parameters and a frame of this size).
   virtual std::vector<Probe> probes(const lab::Frame& f) const = 0;
 
@@ -78,6 +82,7 @@ protected:
   // The view rectangle (x, y, w, h) in pixels of a design-unit rectangle.
   void newView(Builder& b, const lab::Frame& f, float x, float y, float w, float h) const;
   float w_, h_;
+  bool orbit_;
 };
 
 // Where a homogeneous world point lands in view `v` (pixels, origin bottom-left): the view's

@@ -249,6 +249,7 @@ struct View {
   int x = 0, y = 0, width = 0, height = 0;  // pixels; width 0: the whole frame
   bool clear = false;                       // clear this viewport only (glScissor + glClear)
   glm::vec4 clearColor{0, 0, 0, 0};
+  double clearDepth = -1;                   // glClearDepth for this viewport's clear (< 0: the frame's)
   Transform projection;                     // on GL_PROJECTION after glLoadIdentity
   Transform view;                           // on GL_MODELVIEW after glLoadIdentity
   LightModel lightModel;

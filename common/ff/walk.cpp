@@ -270,9 +270,11 @@ void walk(const FrameDesc& d, Emitter& e, int width, int height) {
       e.enable(gl::ScissorTest, true);
       e.scissor(v.x, v.y, vw, vh);
       e.clearColor(v.clearColor);
+      if (v.clearDepth >= 0) e.clearDepth(v.clearDepth);
       e.clear(gl::ColorBufferBit | gl::DepthBufferBit);
       e.enable(gl::ScissorTest, false);
       e.clearColor(d.clearColor);
+      if (v.clearDepth >= 0) e.clearDepth(d.clearDepth);
     }
     if (!v.projection.empty() || projectionSet) {
       e.matrixMode(gl::Projection);

@@ -33,8 +33,8 @@ inline std::unique_ptr<Case> load(const std::string& chapter, const std::string&
   return c;
 }
 
-// Is a pixel of colour `c` (within 10 levels) within 2 pixels of the window point p?
-inline bool found(const Image& img, glm::dvec2 p, const Color& c) {
+// Is a pixel of colour `c` (within `levels` of 255 per channel) within 2 pixels of the point p?
+inline bool found(const Image& img, glm::dvec2 p, const Color& c, int levels = 10) {
   const int cx = int(std::floor(p.x)), cy = img.height - 1 - int(std::floor(p.y));
   for (int dy = -2; dy <= 2; ++dy)
     for (int dx = -2; dx <= 2; ++dx) {
@@ -42,14 +42,14 @@ inline bool found(const Image& img, glm::dvec2 p, const Color& c) {
       if (x < 0 || y < 0 || x >= img.width || y >= img.height) continue;
       const uint8_t* px = img.at(x, y);
       bool same = true;
-      for (int k = 0; k < 3; ++k) same = same && std::abs(int(px[k]) - int(std::lround(c[size_t(k)] * 255))) <= 10;
+      for (int k = 0; k < 3; ++k) same = same && std::abs(int(px[k]) - int(std::lround(c[size_t(k)] * 255))) <= levels;
       if (same) return true;
     }
   return false;
 }
 
 // Every scene of the registry: each probe found in its reference. Returns (scenes, probes).
-inline std::pair<int, int> probeEveryScene(const std::string& chapter) {
+inline std::pair<int, int> probeEveryScene(const std::string& chapter, int levels = 10) {
   int scenes = 0, probes = 0;
   for (const auto& info : sceneRegistry()) {
     auto c = load(chapter, info.name);
@@ -60,7 +60,7 @@ inline std::pair<int, int> probeEveryScene(const std::string& chapter) {
       EXPECT_LT(p.view, c->desc.views.size()) << info.name;
       if (p.view >= c->desc.views.size()) continue;
       const glm::dvec2 w = kit::windowOf(c->desc.views[p.view], p);
-      EXPECT_TRUE(found(c->reference, w, p.color))
+      EXPECT_TRUE(found(c->reference, w, p.color, levels))
           << info.name << ": " << p.what << " predicted at (" << w.x << ", " << w.y << ") is not in the reference";
       ++probes;
     }

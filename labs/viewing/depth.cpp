@@ -17,13 +17,12 @@ namespace viewing {
 
 class Depth : public KitScene {
 public:
-  Depth() : KitScene(1000, 600) {}
+  Depth() : KitScene(1000, 600, false) {}
   void declare(lab::ParamList& l) override {
     l.add("near_left", nearA_, 0.01f, 10, "dnear of the left camera");
     l.add("near_right", nearB_, 0.01f, 10, "dnear of the right camera");
     l.add("far", far_, 11, 200, "dfar of both cameras");
   }
-  std::vector<lab::SceneDrag> drags() const override { return {}; }
 
   glm::dmat4 pv(double zNear) const {
     const glm::dvec3 eye(0, 3, 6), ref(0, 0, -10);

@@ -1,0 +1,30 @@
+// Chapter 6's blending exercise (6.4.1), computed by common/math/blend.
+#include "common/app/scene.hpp"
+#include "common/math/blend.hpp"
+#include "common/math/projective.hpp"
+
+namespace blending {
+
+using namespace lab;
+using lab::proj::num;
+
+LAB_EXERCISE("6.4.1", "With glBlendFunc (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA), a green square then a red one are drawn, both with alpha 0.5, over the background (0, 0, 0, 1). What RGB is in the overlap?") {
+  blend::Func f{0x0302, 0x0303, 0x0302, 0x0303, 0x8006, {}};  // GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_FUNC_ADD
+  const glm::vec4 D0(0, 0, 0, 1), green(0, 1, 0, 0.5f), red(1, 0, 0, 0.5f);
+  const glm::vec4 D1 = blend::blend(f, green, D0), D2 = blend::blend(f, red, D1);
+  auto v = [](const glm::vec4& c) { return "(" + num(c.r, 3) + ", " + num(c.g, 3) + ", " + num(c.b, 3) + ", " + num(c.a, 3) + ")"; };
+  Answer a;
+  a.steps.push_back("Formula 6.1: phi = Fs S + Fd D, with Fs = (As, As, As, As) and Fd = (1 - As, ...), then clamped.");
+  a.steps.push_back("Green over the background: 0.5 (0, 1, 0, 0.5) + 0.5 (0, 0, 0, 1) = " + v(D1) + ".");
+  a.steps.push_back("Red over that: 0.5 (1, 0, 0, 0.5) + 0.5 " + v(D1) + " = " + v(D2) + ".");
+  const blend::Pixel p = blend::blendPixel(f, red, blend::blendPixel(f, green, blend::toPixel(D0)));
+  a.steps.push_back("RGB in the overlap: (0.5, 0.25, 0) (in an 8-bit framebuffer: 0.5 is stored as 128, so (" + std::to_string(p.r) + ", " +
+                    std::to_string(p.g) + ", " + std::to_string(p.b) + ") / 255; `blending --scene exercise` shows it).");
+  a.answer = Json::object()
+                 .set("rgb", Json::array().push(double(D2.r)).push(double(D2.g)).push(double(D2.b)))
+                 .set("alpha", double(D2.a))
+                 .set("stored", Json::array().push(int(p.r)).push(int(p.g)).push(int(p.b)));
+  return a;
+}
+
+}  // namespace blending

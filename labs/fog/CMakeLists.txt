@@ -1,0 +1,2 @@
+add_lab(fog
+  SOURCES main.cpp fog.cpp exercises.cpp modes.cpp lit_textured.cpp)

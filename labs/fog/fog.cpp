@@ -1,0 +1,73 @@
+#include "labs/fog/fog.hpp"
+
+#include "common/math/viewing.hpp"
+
+#include <cmath>
+
+namespace fogscenes {
+
+namespace gl = lab::ff::gl;
+
+const std::vector<glm::dvec2>& cubes() {
+  static const std::vector<glm::dvec2> c = {{0, 2}, {1.6, -1}, {3.2, -4}, {4.8, -7}, {6.4, -10}, {8, -13}};
+  return c;
+}
+double eyeDistance(const glm::dvec3& p) {
+  const glm::dmat4 v = lab::view::viewingMatrix(lab::view::lookAtFrame(kEye, kTarget, {0, 1, 0}), kEye);
+  return -(v * glm::dvec4(p, 1)).z;
+}
+glm::dvec3 faceCentre(const glm::dvec2& c) { return {c.x + 0.5, 0.5, c.y + 1}; }
+glm::vec4 faceColour() { return {0.35f, 0.45f, 0.9f, 1}; }  // kit::cube's +z face
+glm::vec4 fogged(const ff::Fog& fog, double d, const glm::vec4& c) {
+  return lab::fog::apply(lab::fog::factor(fog.mode, d, fog.density, fog.start, fog.end), c, fog.color);
+}
+std::vector<std::pair<std::string, int>> modeChoices() {
+  return {{"GL_LINEAR", int(gl::Linear)}, {"GL_EXP", int(gl::Exp)}, {"GL_EXP2", int(gl::Exp2)}};
+}
+std::string modeName(unsigned mode) { return mode == gl::Linear ? "GL_LINEAR" : mode == gl::Exp2 ? "GL_EXP2" : "GL_EXP"; }
+
+void camera(ff::View& v, double aspect) {
+  v.projection = {ff::perspective(55, std::round(aspect * 10000) / 10000, 0.5, 60)};
+  v.view = {ff::lookAt(kEye, kTarget, {0, 1, 0})};
+}
+
+void row(Builder& b, const ff::Fog& fog) {
+  b.state.depthTest = true;
+  b.state.fog = true;
+  b.state.fogParams = fog;
+  for (const glm::dvec2& c : cubes()) {
+    b.transform = {ff::translate(c.x, 0, c.y)};
+    cube(b, false);
+  }
+  b.transform.clear();
+  b.state.fog = false;
+}
+
+void plot(Builder& b, const ff::Fog& fog, double zMax) {
+  b.state = ff::State();
+  b.view().projection = {ff::ortho2D(-0.05 * zMax, 1.05 * zMax, -0.1, 1.1)};
+  b.color(0.6f, 0.6f, 0.6f);
+  b.begin(gl::LineLoop);
+  b.vertex2f(0, 0); b.vertex2f(float(zMax), 0); b.vertex2f(float(zMax), 1); b.vertex2f(0, 1);
+  b.end();
+  b.state.lineWidth = 2;
+  b.color(0.1f, 0.1f, 0.1f);
+  b.begin(gl::LineStrip);
+  for (int k = 0; k <= 100; ++k) {
+    const double z = zMax * k / 100.0;
+    b.vertex2f(float(z), float(lab::fog::factor(fog.mode, z, fog.density, fog.start, fog.end)));
+  }
+  b.end();
+  b.state.lineWidth = 1;
+  b.state.pointSize = 6;
+  b.color(0.35f, 0.45f, 0.9f);
+  b.begin(gl::Points);
+  for (const glm::dvec2& c : cubes()) {
+    const double d = eyeDistance(faceCentre(c));
+    if (d <= zMax) b.vertex2f(float(d), float(lab::fog::factor(fog.mode, d, fog.density, fog.start, fog.end)));
+  }
+  b.end();
+  b.state = ff::State();
+}
+
+}  // namespace fogscenes
