@@ -11,7 +11,8 @@
 // GL_LESS everywhere; the
 // same square drawn twice at the same depth, the second pass (yellow) with `func` (GL_LEQUAL keeps
 // it, GL_LESS rejects it: the off-by-one); glDepthMask (GL_FALSE) for the blue square, so the red
-// one is drawn everywhere. Orthographic views (glOrtho, near 0, far 1), so depth is linear.
+// one is drawn everywhere; and the depth buffer itself as a picture (grey = the depth GL_LESS's
+// panel stores, black 0, white 1). Orthographic views (glOrtho, near 0, far 1), so depth is linear.
 // Controls: `func` (the second pass), `max_depth`.
 #include "labs/blending/blending.hpp"
 
@@ -30,7 +31,7 @@ public:
 
   static const unsigned kFuncs[8];
   // Panel k's rectangle in design units, and the world point (panel coordinates -1..1) of a probe.
-  static glm::vec2 origin(int k) { return {10 + 123.0f * float(k % 8), k < 8 ? 330.0f : 40.0f}; }
+  static glm::vec2 origin(int k) { return {10 + 123.0f * float(k < 8 ? k : k - 8), k < 8 ? 330.0f : 40.0f}; }
   std::vector<Probe> probes(const lab::Frame&) const override {
     std::vector<Probe> out;
     const lab::Color red{0.9f, 0.2f, 0.2f, 1}, blue{0.2f, 0.4f, 0.9f, 1}, yellow{0.95f, 0.85f, 0.2f, 1};
@@ -45,6 +46,10 @@ public:
     out.push_back({9, {0.5, 0, 0, 1}, lab::Color{0.93f, 0.93f, 0.93f, 1}, "max depth: nothing beyond it"});
     out.push_back({10, {0, 0, 0, 1}, pass(unsigned(func_), 0.5, 0.5) ? yellow : blue, "the second pass"});
     out.push_back({11, {0.5, 0, 0, 1}, red, "mask off: red everywhere"});
+    // The depth buffer as a picture: grey = the depth the LESS panel stores (red 0.24 at x = -0.5,
+    // blue 0.5 outside the red square).
+    out.push_back({12, {-0.5, 0, 0, 1}, lab::Color{0.24f, 0.24f, 0.24f, 1}, "stored depth 0.24"});
+    out.push_back({12, {0.7, 0, 0, 1}, lab::Color{0.5f, 0.5f, 0.5f, 1}, "stored depth 0.5"});
     return out;
   }
   static bool pass(unsigned f, double z, double stored) {
@@ -74,7 +79,7 @@ protected:
   }
   void build(Builder& b, lab::Frame& f) const override {
     const glm::vec3 red(0.9f, 0.2f, 0.2f), blue(0.2f, 0.4f, 0.9f), yellow(0.95f, 0.85f, 0.2f);
-    for (int k = 0; k < 12; ++k) {
+    for (int k = 0; k < 13; ++k) {
       const glm::vec2 o = origin(k);
       newView(b, f, o.x, o.y, 115, 180);
       b.view().clear = true;
@@ -101,6 +106,21 @@ protected:
         b.state.depthFunc = unsigned(func_);
         square(b, 0.5f, 0.5f, false, yellow);
         label(f, o.x, o.y + 186, "again: " + name("func", unsigned(func_)));
+      } else if (k == 12) {
+        // The GL_LESS panel again, every vertex coloured by its own depth (exact here: glOrtho
+        // makes depth linear across each square): what the depth buffer holds after it.
+        auto graySquare = [&](float sz, float d, bool tilt) {
+          const float dl = tilt ? d - 0.31f : d, dr = tilt ? d + 0.29f : d;
+          b.begin(gl::Quads);
+          b.color(dl, dl, dl); b.vertex3f(-sz, -sz, -dl);
+          b.color(dr, dr, dr); b.vertex3f(sz, -sz, -dr);
+          b.color(dr, dr, dr); b.vertex3f(sz, sz, -dr);
+          b.color(dl, dl, dl); b.vertex3f(-sz, sz, -dl);
+          b.end();
+        };
+        graySquare(0.8f, 0.5f, false);
+        graySquare(0.6f, 0.5f, true);
+        label(f, o.x, o.y + 186, "GL_LESS's depths");
       } else {
         b.state.depthMask = false;
         square(b, 0.8f, 0.5f, false, blue);
@@ -111,7 +131,7 @@ protected:
     }
     b.state = ff::State();
     label(f, 12, 580, "6.2: blue at depth 0.5 (GL_LESS), then red tilted through it (0.2 .. 0.8) with glDepthFunc (test):");
-    label(f, 12, 290, "the test off; glClearDepth (maxDepth); the same square twice (the yellow pass's func); glDepthMask (GL_FALSE)");
+    label(f, 12, 290, "the test off; glClearDepth (maxDepth); the same square twice (yellow: func); glDepthMask (GL_FALSE); the depths");
     label(f, 12, 16, "glEnable (GL_DEPTH_TEST) needs GLUT_DEPTH in glutInitDisplayMode and glClear (GL_DEPTH_BUFFER_BIT)");
   }
 
