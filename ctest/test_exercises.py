@@ -57,5 +57,27 @@ check("2.4.16", (a["triangles"], a["unused_vertices"]), (13, 1))
 a = answer("example", "2.1")
 check("Example 2.1", (a["A"], a["B"], a["C"], a["D"], a["point_0_0_2"], a["origin"]), (0, 0, 4, -4, "front", "back"))
 
+# 2.4.3: (2.1) rank 3 <=> (2.2) dim 2; 2.4.6's points coplanar (det 0), Example 2.1's square with
+# (0, 0, 2): rank 4, det = pi(0, 0, 2) = 4 z - 4 at z = 2 = 4.
+a = answer("exercise", "2.4.3")
+check("2.4.3 coplanar case", (a["cases"][0]["rank_2_1"], a["cases"][0]["dim_2_2"], a["cases"][0]["det"]), (3, 2, 0))
+check("2.4.3 off-plane case", (a["cases"][1]["rank_2_1"], a["cases"][1]["dim_2_2"], abs(a["cases"][1]["det"]), a["cases"][1]["plane_value"]), (4, 3, 4, 4))
+# 2.4.7: on 2.4.6's P1, P2, P3: (1, 1, 1) x (-3, -1, -2) = (1*-2 - 1*-1, 1*-3 - 1*-2, 1*-1 - 1*-3) = (-1, -1, 2)
+a = answer("exercise", "2.4.7")
+check("2.4.7 ABC = P1P2 x P2P3", (a["ABC"], a["cross"]), ([-1, -1, 2], [-1, -1, 2]))
+check("2.4.7 random triples", a["random_equal"], a["random_checked"])
+# 2.4.12 b): (10, 10) - (14, 20): x = 10 + 0.4 k rounded half up: 10 10 11 11 12 12 12 13 13 14 14
+a = answer("exercise", "2.4.12")
+check("2.4.12 steep DDA", [p[0] for p in a["steep_dda"]], [10, 10, 11, 11, 12, 12, 12, 13, 13, 14, 14])
+check("2.4.12 steep rows", [p[1] for p in a["steep_dda"]], list(range(10, 21)))
+check("2.4.12 right to left", (a["right_to_left_dda_same"], a["right_to_left_bresenham_same"], a["octants"]), (True, True, 8))
+# 2.4.13: r = 5: p0 = -4 -> (1, 5), p = -4 + 3 = -1 -> (2, 5), p = -1 + 5 = 4 -> (3, 4), p = 4 + 7 - 8 = 3
+check("2.4.13 octant", answer("exercise", "2.4.13")["octant"], [[0, 5, -4], [1, 5, -1], [2, 5, 4], [3, 4, 3]])
+# 2.4.14: the three algorithms draw the same number of pixels (max(|dx|, |dy|) + 1 each); times are reported.
+a = answer("exercise", "2.4.14")
+check("2.4.14 same pixel counts", (a["pixels"][0] == a["pixels"][1] == a["pixels"][2], a["segments"]), (True, 10000))
+check("2.4.14 times measured", all(t > 0 for t in a["ms"]), True)
+check("2.4.14 long segments", a["long_pixels"] > 20000000 and a["dda_differs"] >= 0, True)
+
 
 sys.exit(1 if failures else 0)

@@ -1,0 +1,223 @@
+// Chapter 2's exercises 2.4.3, 2.4.7, 2.4.12, 2.4.13 and 2.4.14: conditions (2.1) and (2.2), the
+// plane's normal, the other octants of the line algorithms, the midpoint circle, and the line
+// algorithms' robustness and speed. Computed by common/math (geometry, raster, projective).
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "common/app/scene.hpp"
+#include "common/math/geometry.hpp"
+#include "common/math/projective.hpp"
+#include "common/math/raster.hpp"
+
+namespace primitives {
+
+using namespace lab;
+using namespace lab::geo;
+
+namespace {
+
+// The 4 x N matrix of (2.1): rows 1, x, y, z, exactly.
+proj::Mat matrix21(const std::vector<V3>& p) {
+  proj::Mat m(4);
+  for (const V3& q : p) {
+    m[0].push_back(1);
+    m[1].push_back((long long)std::llround(q.x));
+    m[2].push_back((long long)std::llround(q.y));
+    m[3].push_back((long long)std::llround(q.z));
+  }
+  return m;
+}
+// The dimension of <P1P2, ..., P1PN> (2.2): the rank of the 3 x (N - 1) matrix of the vectors.
+int dim22(const std::vector<V3>& p) {
+  proj::Mat m(3);
+  for (size_t i = 1; i < p.size(); ++i)
+    for (int k = 0; k < 3; ++k) m[size_t(k)].push_back((long long)std::llround(p[i][k] - p[0][k]));
+  return proj::eliminate(m, {}).rank();
+}
+std::string pixels(const std::vector<raster::Pixel>& px) {
+  std::string s;
+  for (const auto& p : px) s += (s.empty() ? "" : " ") + ("(" + std::to_string(p.x) + "," + std::to_string(p.y) + ")");
+  return s;
+}
+Json json(const std::vector<raster::Pixel>& px) {
+  Json j = Json::array();
+  for (const auto& p : px) j.push(Json::array().push(p.x).push(p.y));
+  return j;
+}
+
+}  // namespace
+
+LAB_EXERCISE("2.4.3", "Show that conditions (2.1) and (2.2) are equivalent. What does it mean geometrically when the equality in (2.1) becomes an inequality?") {
+  Answer a;
+  a.steps.push_back("(2.1): rank [1 ... 1; x_P1 ... x_PN; y_P1 ... y_PN; z_P1 ... z_PN] = 3. Subtract column 1 from every other "
+                    "column (the rank does not change): the columns become (1, P1) and (0, P1Pi), i = 2..N.");
+  a.steps.push_back("The first row is now (1, 0, ..., 0), so the rank is 1 + rank [P1P2 ... P1PN] = 1 + dim <P1P2, ..., P1PN>: "
+                    "rank 3 in (2.1) exactly when the dimension in (2.2) is 2.");
+  // On the chapter's own points: exercise 2.4.6's four points (coplanar) and Example 2.1's square
+  // with the point (0, 0, 2) (not coplanar).
+  Json cases = Json::array();
+  const std::vector<std::pair<std::string, std::vector<V3>>> sets = {
+      {"2.4.6's P1..P4", {{2, 3, 5}, {3, 4, 6}, {0, 3, 4}, {3, 2, 5}}},
+      {"Example 2.1's A1, A2, A3 and (0, 0, 2)", {{1, 1, 1}, {-1, 1, 1}, {-1, -1, 1}, {0, 0, 2}}}};
+  for (const auto& [name, pts] : sets) {
+    const proj::Mat m = matrix21(pts);
+    const int rank = proj::eliminate(m, {}).rank(), dim = dim22(pts);
+    const proj::Rational det = proj::det(m);
+    const Plane pl = planeThrough(pts[0], pts[1], pts[2]);
+    const double pi4 = pl(pts[3]);
+    a.steps.push_back(name + ": rank (2.1) = " + std::to_string(rank) + ", dim (2.2) = " + std::to_string(dim) +
+                      "; the 4 x 4 determinant = " + det.str() + ", the plane of the first three at the fourth: pi = " + fmt(pi4) +
+                      (det.isZero() && pi4 == 0 ? " (both 0: the fourth point is on the plane)"
+                       : det.value() == pi4 || det.value() == -pi4 ? " (the same up to sign: the determinant is the plane equation)" : ""));
+    cases.push(Json::object().set("points", name).set("rank_2_1", rank).set("dim_2_2", dim).set("det", det.value()).set("plane_value", pi4));
+  }
+  a.steps.push_back("An inequality: rank 4 (dim 3): the points are not coplanar; for four points the determinant is not 0, and its "
+                    "sign tells on which side of the plane of the first three the fourth lies: the front (pi > 0) or the back "
+                    "(pi < 0) of 2.1.3. Rank < 3 (dim < 2) instead: the points are collinear (or all equal): no plane at all.");
+  a.answer = Json::object().set("equivalent", true).set("cases", cases);
+  return a;
+}
+
+LAB_EXERCISE("2.4.7", "For three non-collinear points P1, P2, P3, expand the determinant of (2.1) into A x + B y + C z + D = 0 and check that P1P2 x P2P3 = (A, B, C).") {
+  Answer a;
+  a.steps.push_back("Expanding det [1 1 1 1; x x1 x2 x3; y y1 y2 y3; z z1 z2 z3] along its first column, the coefficient of x is "
+                    "A = y1 (z2 - z3) + y2 (z3 - z1) + y3 (z1 - z2), and cyclically B = z1 (x2 - x3) + z2 (x3 - x1) + z3 (x1 - x2), "
+                    "C = x1 (y2 - y3) + x2 (y3 - y1) + x3 (y1 - y2) (2.1.3's determinants, with the sign that makes the front "
+                    "counter-clockwise).");
+  a.steps.push_back("P1P2 x P2P3 has first coordinate (y2 - y1)(z3 - z2) - (z2 - z1)(y3 - y2) = y2 z3 - y2 z2 - y1 z3 + y1 z2 - z2 y3 + "
+                    "z2 y2 + z1 y3 - z1 y2 = y1 (z2 - z3) + y2 (z3 - z1) + y3 (z1 - z2) = A (the y2 z2 terms cancel); B and C "
+                    "follow by the cyclic change x -> y -> z -> x.");
+  const V3 P1{2, 3, 5}, P2{3, 4, 6}, P3{0, 3, 4};
+  const Plane pl = planeThrough(P1, P2, P3);
+  const V3 c = glm::cross(P2 - P1, P3 - P2);
+  a.steps.push_back("On exercise 2.4.6's P1, P2, P3: (A, B, C) = " + fmt(pl.normal()) + ", P1P2 x P2P3 = " + fmt(c) + ".");
+  // And on many integer triples: exact in double for these sizes.
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> d(-50, 50);
+  int checked = 0, agree = 0;
+  while (checked < 1000) {
+    const V3 a1(d(rng), d(rng), d(rng)), a2(d(rng), d(rng), d(rng)), a3(d(rng), d(rng), d(rng));
+    if (glm::length(glm::cross(a2 - a1, a3 - a1)) == 0) continue;  // collinear: no plane
+    ++checked;
+    agree += planeThrough(a1, a2, a3).normal() == glm::cross(a2 - a1, a3 - a2);
+  }
+  a.steps.push_back("And on " + std::to_string(checked) + " random non-collinear integer triples: equal " + std::to_string(agree) + " times.");
+  a.answer = Json::object().set("ABC", Json::array().push(pl.A).push(pl.B).push(pl.C)).set("cross", Json::array().push(c.x).push(c.y).push(c.z))
+                 .set("random_checked", checked).set("random_equal", agree);
+  return a;
+}
+
+LAB_EXERCISE("2.4.12", "a) How do DDA and Bresenham run from right to left? b) Write them for 0 < dx < dy. What other cases can occur?") {
+  Answer a;
+  Json j = Json::object();
+  // a) Right to left: figure 2.2's segment (10, 20) - (20, 28), given from its right end.
+  const auto ltrD = raster::lineDDA(10, 20, 20, 28), rtlD = raster::lineDDA(20, 28, 10, 20);
+  const auto ltrB = raster::lineBresenham(10, 20, 20, 28), rtlB = raster::lineBresenham(20, 28, 10, 20);
+  auto sameSet = [](std::vector<raster::Pixel> p, std::vector<raster::Pixel> q) {
+    auto less = [](const raster::Pixel& u, const raster::Pixel& v) { return u.x < v.x || (u.x == v.x && u.y < v.y); };
+    std::sort(p.begin(), p.end(), less);
+    std::sort(q.begin(), q.end(), less);
+    return p == q;
+  };
+  a.steps.push_back("a) From right to left the major coordinate decreases: DDA takes x_(k+1) = x_k - 1, y_(k+1) = y_k - m; Bresenham "
+                    "keeps its integer test with dx = x_End - x_0 < 0 handled by stepping -1 (or simply swaps the two end points and "
+                    "runs left to right).");
+  a.steps.push_back("Figure 2.2's segment from (20, 28) to (10, 20): DDA " + pixels(rtlD) + (sameSet(ltrD, rtlD) ? " (the same pixels as left to right)" : " (differs from left to right at a tie)") + ".");
+  a.steps.push_back("Bresenham " + pixels(rtlB) + (sameSet(ltrB, rtlB) ? " (the same pixels as left to right)" : " (differs from left to right where the decision is 0: the tie goes the other way)") + ".");
+  j.set("right_to_left_dda_same", sameSet(ltrD, rtlD)).set("right_to_left_bresenham_same", sameSet(ltrB, rtlB));
+  // b) Steep: (10, 10) - (14, 20): dx = 4 < dy = 10.
+  std::vector<raster::Step> sd, sb;
+  const auto dda = raster::lineDDA(10, 10, 14, 20, &sd), bres = raster::lineBresenham(10, 10, 14, 20, &sb);
+  a.steps.push_back("b) 0 < dx < dy: the roles of x and y swap: y steps by 1, DDA adds 1/m = dx / dy to x and rounds it; Bresenham "
+                    "uses p_0 = 2 dx - dy, p < 0: same column, p += 2 dx; else next column, p += 2 dx - 2 dy.");
+  a.steps.push_back("On (10, 10) - (14, 20): dx = 4, dy = 10, 1/m = 0.4, p_0 = 2*4 - 10 = -2.");
+  for (size_t k = 0; k < sd.size(); ++k) {
+    char b[160];
+    std::snprintf(b, sizeof b, "  k = %2zu   DDA x = %5.2f -> (%d, %d)   Bresenham p = %3ld -> (%d, %d)", k, sd[k].exact, sd[k].pixel.x,
+                  sd[k].pixel.y, sb[k].decision, sb[k].pixel.x, sb[k].pixel.y);
+    a.steps.push_back(b);
+  }
+  a.steps.push_back("The other cases: the eight octants by the sign of dx, the sign of dy and |m| < 1 or > 1 (and the special "
+                    "cases dx = 0, dy = 0, |m| = 1). Each reduces to the first octant (0 < dy < dx) by swapping x and y when "
+                    "|m| > 1 and by stepping -1 instead of +1 along an axis whose difference is negative.");
+  j.set("steep_dda", json(dda)).set("steep_bresenham", json(bres)).set("octants", 8);
+  a.answer = j;
+  return a;
+}
+
+LAB_EXERCISE("2.4.13", "Explain how Bresenham's method adapts to other curves (circle, ellipse, ...).") {
+  Answer a;
+  const int r = 5;
+  std::vector<raster::Step> oct;
+  raster::circleMidpoint(0, 0, r, &oct);
+  a.steps.push_back("Bresenham's idea: step along the major axis and decide the other coordinate by the sign of an integer decision "
+                    "parameter: the curve's implicit function F at the midpoint between the two candidate pixels, updated by "
+                    "increments.");
+  a.steps.push_back("Circle: F(x, y) = x^2 + y^2 - r^2. In the octant from (0, r) while x <= y, x steps by 1 and y stays or drops by "
+                    "1: p_0 = F(1, r - 1/2) = 5/4 - r, taken as 1 - r in integers; p < 0: keep y, p += 2 x_(k+1) + 1; else y -= 1, "
+                    "p += 2 x_(k+1) + 1 - 2 y_(k+1). The other seven octants are mirror images (x, y) -> (+-x, +-y), (+-y, +-x).");
+  a.steps.push_back("For r = 5:");
+  Json table = Json::array();
+  for (const auto& s : oct) {
+    char b[96];
+    std::snprintf(b, sizeof b, "  k = %d   pixel (%d, %d)   p = %ld", s.k, s.pixel.x, s.pixel.y, s.decision);
+    a.steps.push_back(b);
+    table.push(Json::array().push(s.pixel.x).push(s.pixel.y).push((long long)s.decision));
+  }
+  a.steps.push_back("Ellipse: F(x, y) = b^2 x^2 + a^2 y^2 - a^2 b^2. Only the four quadrants are symmetric, so each quadrant has two "
+                    "regions: while the slope is above -1 (2 b^2 x < 2 a^2 y) x steps by 1 with p_0 = b^2 - a^2 b + a^2 / 4; then y "
+                    "steps by -1 with a second decision parameter started at the last point of region 1. The same increments idea "
+                    "gives parabolas and other conics.");
+  a.answer = Json::object().set("radius", r).set("octant", table);
+  return a;
+}
+
+LAB_EXERCISE("2.4.14", "Show the difference in robustness and efficiency of the three algorithms of 2.2.") {
+  Answer a;
+  // The same random segments for every algorithm: speed as ratios within this run.
+  std::mt19937 rng(2024);
+  std::uniform_int_distribution<int> d(0, 500);
+  std::vector<std::array<int, 4>> segs(10000);
+  for (auto& s : segs) s = {d(rng), d(rng), d(rng), d(rng)};
+  double ms[3];
+  size_t total[3];
+  for (int alg = 0; alg < 3; ++alg) {
+    const auto t0 = std::chrono::steady_clock::now();
+    size_t n = 0;
+    for (const auto& s : segs) n += raster::line(raster::Algorithm(alg), s[0], s[1], s[2], s[3]).size();
+    ms[alg] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    total[alg] = n;
+  }
+  // Robustness: long segments, DDA's accumulated floating-point additions against Bresenham's integers.
+  size_t differ = 0, pixelsLong = 0;
+  for (int k = 0; k < 200; ++k) {
+    const int x1 = 100000 + k * 37, y1 = 61803 + k * 101;
+    const auto p = raster::lineDDA(0, 0, x1, y1), q = raster::lineBresenham(0, 0, x1, y1);
+    pixelsLong += q.size();
+    for (size_t i = 0; i < p.size() && i < q.size(); ++i) differ += !(p[i] == q[i]);
+  }
+  char s[240];
+  a.steps.push_back("Efficiency, on 10,000 random segments of up to 500 pixels (this run; compare ratios, not times):");
+  std::snprintf(s, sizeof s, "  direct %.2f ms, DDA %.2f ms, Bresenham %.2f ms: DDA / Bresenham = %.2f, direct / Bresenham = %.2f", ms[0],
+                ms[1], ms[2], ms[1] / ms[2], ms[0] / ms[2]);
+  a.steps.push_back(s);
+  a.steps.push_back("  The direct equation multiplies at every step; DDA adds a float and rounds; Bresenham adds integers and tests a "
+                    "sign. The ratios move with the machine (bench/bench_lines measures them with Google Benchmark); what does not "
+                    "move is that Bresenham needs no floating point at all.");
+  std::snprintf(s, sizeof s, "Robustness: 200 segments of about 100,000 pixels each (%zu pixels): DDA's pixel differs from Bresenham's "
+                             "exact integer choice %zu times.", pixelsLong, differ);
+  a.steps.push_back(s);
+  a.steps.push_back("  DDA adds m to y at each step, so the rounding error of m (and of every sum) accumulates over a long segment "
+                    "and can flip a pixel near a tie; Bresenham's integer decision parameter is exact on every length.");
+  a.answer = Json::object()
+                 .set("segments", 10000)
+                 .set("pixels", Json::array().push((long long)total[0]).push((long long)total[1]).push((long long)total[2]))
+                 .set("ms", Json::array().push(ms[0]).push(ms[1]).push(ms[2]))
+                 .set("long_pixels", (long long)pixelsLong)
+                 .set("dda_differs", (long long)differ);
+  return a;
+}
+
+}  // namespace primitives
