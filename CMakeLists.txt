@@ -45,6 +45,13 @@ if(LAB_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
+# Every scene rendered into one gallery page: build/gallery/gallery.html (scripts/gallery.sh).
+add_custom_target(gallery
+  COMMAND "${CMAKE_SOURCE_DIR}/scripts/gallery.sh" "${CMAKE_BINARY_DIR}" "${CMAKE_BINARY_DIR}/gallery"
+  DEPENDS ${LAB_CHAPTERS}
+  USES_TERMINAL
+  COMMENT "Rendering every scene into build/gallery/gallery.html")
+
 # Regenerates reference images on purpose (never done by a test run); see README.
 add_custom_target(update-references
   COMMAND "${CMAKE_SOURCE_DIR}/tools/update-references.sh" "${CMAKE_BINARY_DIR}" ${LAB_CHAPTERS}

@@ -114,6 +114,13 @@ set_tests_properties(grading.batch PROPERTIES LABELS "grading" FIXTURES_SETUP gr
 add_test(NAME browser.report COMMAND "${T}/grading/test_report_browser.sh" "${G}/batch/out/report.html" "${G}/report.png")
 set_tests_properties(browser.report PROPERTIES LABELS "browser;grading" FIXTURES_REQUIRED grading_report SKIP_RETURN_CODE 77)
 
+# The gallery of every scene, built by scripts/gallery.sh and opened in headless Chromium.
+add_test(NAME browser.gallery COMMAND "${T}/gallery_test.sh" "${CMAKE_SOURCE_DIR}" "${CMAKE_BINARY_DIR}" "${CMAKE_BINARY_DIR}/test-output/gallery")
+set_tests_properties(browser.gallery PROPERTIES LABELS "browser" SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+add_test(NAME cli.readme_gallery COMMAND Python3::Interpreter "${T}/readme_gallery.py" "${CMAKE_SOURCE_DIR}")
+set_tests_properties(cli.readme_gallery PROPERTIES LABELS "cli")
+
 # GL-level mistakes made through scene parameters must fail against the reference.
 function(lab_mistake chapter scene)
   string(REPLACE ";" "_" _n "${ARGN}")

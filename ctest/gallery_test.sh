@@ -1,0 +1,29 @@
+#!/bin/sh
+# gallery_test.sh SOURCE_DIR BUILD_DIR OUT_DIR: builds the gallery as a student would
+# (scripts/gallery.sh), checks that every scene has its picture, then opens the page in headless
+# Chromium: no console error (the page logs any image that fails to load), every image loaded
+# (the page's title says how many), and a screenshot kept to look at.
+src="$1"; build="$2"; out="$3"
+rm -rf "$out"
+"$src/scripts/gallery.sh" "$build" "$out" || { echo "gallery.sh failed"; exit 1; }
+page="$out/gallery.html"
+[ -f "$page" ] || { echo "no $page"; exit 1; }
+scenes=0
+for exe in primitives transforms viewing lighting blending fog textures quadrics bezier; do
+  [ -x "$build/bin/$exe" ] || continue
+  n=$("$build/bin/$exe" --list-scenes | wc -l)
+  scenes=$((scenes + n))
+done
+pngs=$(find "$out" -name '*.png' | wc -l)
+cards=$(grep -o 'class="card"' "$page" | wc -l)
+[ "$pngs" -eq "$scenes" ] && [ "$cards" -eq "$scenes" ] || { echo "scenes $scenes, pictures $pngs, cards $cards"; exit 1; }
+echo "gallery: $scenes scenes, $pngs pictures, $cards cards"
+browser="$(command -v chromium || command -v chromium-browser)"
+[ -n "$browser" ] || { echo "chromium not installed: browser part skipped"; exit 77; }
+"$src/ctest/grading/test_report_browser.sh" "$page" "$out/gallery-page.png" || exit 1
+profile="$(mktemp -d)"
+dom="$(timeout 120 "$browser" --headless --no-sandbox --disable-gpu --no-first-run --disable-background-networking \
+  --user-data-dir="$profile" --dump-dom "file://$page" 2>/dev/null)"
+rm -rf "$profile"
+echo "$dom" | grep -q "<title>gallery: $scenes images</title>" || { echo "not every image loaded: $(echo "$dom" | grep -o '<title>[^<]*</title>')"; exit 1; }
+echo "every image loaded; screenshot: $out/gallery-page.png"
