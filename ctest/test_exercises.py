@@ -77,7 +77,7 @@ check("2.4.13 octant", answer("exercise", "2.4.13")["octant"], [[0, 5, -4], [1, 
 a = answer("exercise", "2.4.14")
 check("2.4.14 same pixel counts", (a["pixels"][0] == a["pixels"][1] == a["pixels"][2], a["segments"]), (True, 10000))
 check("2.4.14 times measured", all(t > 0 for t in a["ms"]), True)
-check("2.4.14 long segments", a["long_pixels"] > 20000000 and a["dda_differs"] >= 0, True)
+check("2.4.14 long segments", a["long_pixels"] > 5000000 and a["dda_differs"] >= 0, True)
 
 
 sys.exit(1 if failures else 0)

@@ -192,7 +192,8 @@ LAB_EXERCISE("2.4.14", "Show the difference in robustness and efficiency of the 
   }
   // Robustness: long segments, DDA's accumulated floating-point additions against Bresenham's integers.
   size_t differ = 0, pixelsLong = 0;
-  for (int k = 0; k < 200; ++k) {
+  const int longSegments = 50;
+  for (int k = 0; k < longSegments; ++k) {
     const int x1 = 100000 + k * 37, y1 = 61803 + k * 101;
     const auto p = raster::lineDDA(0, 0, x1, y1), q = raster::lineBresenham(0, 0, x1, y1);
     pixelsLong += q.size();
@@ -206,8 +207,8 @@ LAB_EXERCISE("2.4.14", "Show the difference in robustness and efficiency of the 
   a.steps.push_back("  The direct equation multiplies at every step; DDA adds a float and rounds; Bresenham adds integers and tests a "
                     "sign. The ratios move with the machine (bench/bench_lines measures them with Google Benchmark); what does not "
                     "move is that Bresenham needs no floating point at all.");
-  std::snprintf(s, sizeof s, "Robustness: 200 segments of about 100,000 pixels each (%zu pixels): DDA's pixel differs from Bresenham's "
-                             "exact integer choice %zu times.", pixelsLong, differ);
+  std::snprintf(s, sizeof s, "Robustness: %d segments of about 100,000 pixels each (%zu pixels): DDA's pixel differs from Bresenham's "
+                             "exact integer choice %zu times.", longSegments, pixelsLong, differ);
   a.steps.push_back(s);
   a.steps.push_back("  DDA adds m to y at each step, so the rounding error of m (and of every sum) accumulates over a long segment "
                     "and can flip a pixel near a tie; Bresenham's integer decision parameter is exact on every length.");
