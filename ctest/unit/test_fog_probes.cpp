@@ -12,7 +12,7 @@ using namespace lab;
 TEST(FogProbes, EveryFoggedFaceIsInTheReference) {
   const auto [scenes, probes] = lab::test::probeEveryScene("fog", 2);
   EXPECT_EQ(scenes, 2);
-  EXPECT_EQ(probes, 3 * 6 + 1);
+  EXPECT_EQ(probes, 3 * 5 + 1);
 }
 
 TEST(FogProbes, TheWrongDensityIsNotFound) {
@@ -27,5 +27,5 @@ TEST(FogProbes, TheWrongDensityIsNotFound) {
     const glm::vec4 wrong = fogscenes::fogged(fog, fogscenes::eyeDistance(p), fogscenes::faceColour());
     missed += !lab::test::found(c->reference, kit::windowOf(c->desc.views[2], glm::dvec4(p, 1)), {wrong.r, wrong.g, wrong.b, 1}, 2);
   }
-  EXPECT_GE(missed, 4);  // the nearest faces differ by several levels; the farthest are all fog either way
+  EXPECT_GE(missed, 3);  // the nearest faces differ by several levels; the farthest are all fog either way
 }

@@ -9,7 +9,7 @@ namespace fogscenes {
 namespace gl = lab::ff::gl;
 
 const std::vector<glm::dvec2>& cubes() {
-  static const std::vector<glm::dvec2> c = {{0, 2}, {1.6, -1}, {3.2, -4}, {4.8, -7}, {6.4, -10}, {8, -13}};
+  static const std::vector<glm::dvec2> c = {{1.6, -1}, {3.2, -4}, {4.8, -7}, {6.4, -10}, {8, -13}};
   return c;
 }
 double eyeDistance(const glm::dvec3& p) {
@@ -27,7 +27,7 @@ std::vector<std::pair<std::string, int>> modeChoices() {
 std::string modeName(unsigned mode) { return mode == gl::Linear ? "GL_LINEAR" : mode == gl::Exp2 ? "GL_EXP2" : "GL_EXP"; }
 
 void camera(ff::View& v, double aspect) {
-  v.projection = {ff::perspective(55, std::round(aspect * 10000) / 10000, 0.5, 60)};
+  v.projection = {ff::perspective(40, std::round(aspect * 10000) / 10000, 0.5, 60)};
   v.view = {ff::lookAt(kEye, kTarget, {0, 1, 0})};
 }
 

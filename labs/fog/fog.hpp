@@ -16,7 +16,7 @@ namespace ff = lab::ff;
 
 // The row of cubes: (x, z) of each, receding to the right; the row camera looks along it.
 const std::vector<glm::dvec2>& cubes();
-const glm::dvec3 kEye{4, 3, 13}, kTarget{4.5, 0.5, -4};
+const glm::dvec3 kEye{3, 2.5, 7}, kTarget{5, 0.5, -7};
 // The eye distance of a world point (-z in eye coordinates), by the course's R T (4.1).
 double eyeDistance(const glm::dvec3& p);
 // A front face's centre: the probed point.
@@ -27,7 +27,7 @@ glm::vec4 fogged(const ff::Fog& fog, double d, const glm::vec4& c);
 std::vector<std::pair<std::string, int>> modeChoices();
 std::string modeName(unsigned mode);
 
-// The row camera (gluPerspective 55, gluLookAt from kEye to kTarget), and the row, fogged.
+// The row camera (gluPerspective 40, gluLookAt from kEye to kTarget), and the row, fogged.
 void camera(ff::View& v, double aspect);
 void row(Builder& b, const ff::Fog& fog);
 // A plot of f(z) for z in [0, zMax] in the current view (gluOrtho2D over [0, zMax] x [0, 1]),

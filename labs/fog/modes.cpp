@@ -3,7 +3,7 @@
 // Concept: fog blends each fragment's colour Ci towards the fog colour Cf by a factor f of its
 // eye distance z: GL_LINEAR f = (end - z) / (end - start), GL_EXP f = e^(-density z), GL_EXP2
 // f = e^(-(density z)^2), clamped to [0, 1] (f = 1: no fog). The same row of equal cubes
-// receding from the eye (their front faces 8 to 20 units away), three times, with the same density, start, end and colour; under each
+// receding from the eye (their front faces 7 to 20 units away), three times, with the same density, start, end and colour; under each
 // row the curve f(z) with the current numbers and the cubes' distances marked (blue dots), so the
 // number and the picture are side by side.
 // Controls: the panel's density, start, end and colour.
