@@ -5,6 +5,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdlib>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -270,25 +272,26 @@ int runChapter(int argc, char** argv, const char* chapter, const char* title) {
   std::string scene, size, backend = "auto", exercise, example;
   std::vector<std::string> sets;
   app.add_flag("--list-scenes", listScenes, "One line per scene: name, course section, description");
-  app.add_option("--scene", scene, "Scene to show: a name from --list-scenes, or 'all' (default: the first)");
+  auto* sceneOpt = app.add_option("--scene", scene, "Scene to show: a name from --list-scenes, or 'all' (default: the first)");
   app.add_flag("--headless", cfg.headless, "No window: render offscreen");
-  app.add_option("--backend", backend, "auto|window|osmesa|egl (auto: a window when there is a display, else osmesa, else egl)");
-  app.add_option("--size", size, "Offscreen size WxH (default: the scene's own)");
-  app.add_option("--screenshot", cfg.screenshot, "PNG path for one scene, or a folder ending in / receiving <scene>.png");
-  auto* framesOpt = app.add_option("--frames", cfg.frames, "Render N frames, then exit (window mode too)");
-  app.add_option("--time", cfg.time, "Clock value in seconds for animated scenes (each further frame adds 1/60 s)");
+  auto* backendOpt = app.add_option("--backend", backend, "auto|window|osmesa|egl (auto: a window when there is a display, else osmesa, else egl)");
+  auto* sizeOpt = app.add_option("--size", size, "Offscreen size WxH (default: the scene's own)");
+  auto* shotOpt = app.add_option("--screenshot", cfg.screenshot, "PNG path for one scene, or a folder ending in / receiving <scene>.png");
+  std::string framesText, timeText;  // as typed, so that messages quote them
+  auto* framesOpt = app.add_option("--frames", framesText, "Render N frames, then exit (window mode too)");
+  auto* timeOpt = app.add_option("--time", timeText, "Clock value in seconds for animated scenes (each further frame adds 1/60 s)");
   app.add_option("--set", sets, "KEY=VALUE: a scene parameter (repeatable; see --list-params)");
   app.add_flag("--list-params", listParams, "The scene's parameters with defaults and ranges, and its keys");
   app.add_flag("--benchmark", cfg.benchmark, "Print frame-time statistics (frames, mean, p50, p99 ms)");
   app.add_flag("--legacy", cfg.legacy, "Draw the course's own fixed-function code (the legacy twin)");
-  app.add_option("--exercise", exercise, "Worked answer to a numbered exercise of the course, e.g. 2.4.1");
-  app.add_option("--example", example, "Worked answer to a numbered example of the course, e.g. 2.1");
+  auto* exerciseOpt = app.add_option("--exercise", exercise, "Worked answer to a numbered exercise of the course, e.g. 2.4.1");
+  auto* exampleOpt = app.add_option("--example", example, "Worked answer to a numbered example of the course, e.g. 2.1");
   app.add_flag("--json", json, "With --exercise/--example: print {id, question, answer, steps} as JSON");
   app.add_flag("--list-exercises", listExercises, "The exercises and examples this chapter answers");
   bool printGl = false;
   std::string exportGlut;
   app.add_flag("--print-gl", printGl, "Print the scene's fixed-function code (the course's calls) for the current parameters");
-  app.add_option("--export-glut", exportGlut, "FILE.c: write the scene as a complete freeglut program in the course's style");
+  auto* exportOpt = app.add_option("--export-glut", exportGlut, "FILE.c: write the scene as a complete freeglut program in the course's style");
   app.add_flag("--no-labels", cfg.noLabels, "Render without the text labels (what an exported program draws)");
   app.footer("\n" + keysHelp());
   try {
@@ -303,6 +306,24 @@ int runChapter(int argc, char** argv, const char* chapter, const char* title) {
   }
 
   try {
+    // An option given with an empty value is a mistake, not "not given".
+    for (CLI::Option* o : {sceneOpt, backendOpt, sizeOpt, shotOpt, framesOpt, timeOpt, exerciseOpt, exampleOpt, exportOpt})
+      for (const std::string& r : o->results())
+        if (r.empty()) throw UsageError("empty value for " + o->get_name() + " (it needs one; see --help)");
+    if (framesOpt->count()) {
+      char* end = nullptr;
+      errno = 0;
+      const long long n = std::strtoll(framesText.c_str(), &end, 10);
+      if (*end || errno || n < 1 || n > 1000000)
+        throw UsageError("invalid frame count '" + framesText + "' (allowed: whole numbers 1..1000000)");
+      cfg.frames = int(n);
+    }
+    if (timeOpt->count()) {
+      char* end = nullptr;
+      const double t = std::strtod(timeText.c_str(), &end);
+      if (*end || !(t >= 0 && t <= 1e6)) throw UsageError("invalid time '" + timeText + "' (allowed: 0..1000000 seconds)");
+      cfg.time = t;
+    }
     // A scene key that the shared table already uses would never reach the scene.
     for (const auto& info : sceneRegistry())
       if (!info.keyConflict.empty()) return fail(kExitRuntime, info.keyConflict);
@@ -337,12 +358,7 @@ int runChapter(int argc, char** argv, const char* chapter, const char* title) {
     else if (backend == "egl") cfg.backend = Backend::EGL;
     else throw UsageError("unknown backend '" + backend + "' (allowed: auto, window, osmesa, egl)");
     if (cfg.backend == Backend::Window && cfg.headless) throw UsageError("--backend window contradicts --headless");
-    if (framesOpt->count()) {
-      cfg.framesGiven = true;
-      if (cfg.frames < 1 || cfg.frames > 1000000)
-        throw UsageError("invalid frame count '" + std::to_string(cfg.frames) + "' (allowed: 1..1000000)");
-    }
-    if (!(cfg.time >= 0 && cfg.time <= 1e6)) throw UsageError("invalid time '" + std::to_string(cfg.time) + "' (allowed: 0..1000000 seconds)");
+    if (framesOpt->count()) cfg.framesGiven = true;
     if (!size.empty()) { parseSize(size, cfg.width, cfg.height); cfg.sizeGiven = true; }
     for (const auto& kv : sets)
       if (kv.find('=') == std::string::npos || kv.front() == '=')
