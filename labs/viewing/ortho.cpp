@@ -42,16 +42,10 @@ protected:
     c.projection.zFar = far_;
     return c;
   }
-  void build(Builder& b, lab::Frame& f) const override {
-    if (!normalised_) return ViewingScene::build(b, f);
+  void outside(Builder& b, const CameraSpec& c, const lab::view::ViewFrame& fr, bool valid) const override {
+    if (!normalised_ || !valid) return ViewingScene::outside(b, c, fr, valid);
     // The outside view in normalised coordinates: the world through P (R T), and the cube.
-    ViewingScene::build(b, f);
-    const CameraSpec c = camera(f);
-    const lab::view::ViewFrame fr = lab::view::lookAtFrame(c.eye, c.ref, c.up);
-    if (!fr.ok || !c.projection.invalid().empty()) return;
-    lab::ff::View& v = b.frame().views.back();
-    v.draws.clear();
-    v.view = {ff::lookAt(Camera::orbit(yaw_, pitch_, 7, {0, 0, 0}).eye(), glm::dvec3(0), glm::dvec3(0, 1, 0))};
+    setCamera(b.view(), Camera::orbit(yaw_, pitch_, 7, {0, 0, 0}, 45), 500.0 / 600.0);
     b.comment("the world after glOrtho's matrix (4.1) and R T: inside the cube [-1, 1]^3 is what is kept");
     world(b, {ff::multMatrix(glm::mat4(c.projection.matrix() * lab::view::viewingMatrix(fr, c.eye)))});
     b.state.lineWidth = 2;

@@ -91,24 +91,7 @@ std::vector<Probe> ViewingScene::probes(const lab::Frame& f) const {
   return out;
 }
 
-void ViewingScene::build(Builder& b, lab::Frame& f) const {
-  const CameraSpec c = camera(f);
-  const lab::view::ViewFrame fr = lab::view::lookAtFrame(c.eye, c.ref, c.up);
-  const std::string bad = !fr.ok ? fr.why : c.projection.invalid();
-
-  // ---- Left: what the camera sees.
-  newView(b, f, 0, 0, 500, 600);
-  if (bad.empty()) {
-    b.view().projection = c.projection.calls();
-    b.view().view = {ff::lookAt(c.eye, c.ref, c.up)};
-    b.comment("the world, seen by the camera");
-    world(b);
-  }
-
-  // ---- Right: the outside observer, the camera, its frame and its view volume.
-  newView(b, f, 500, 0, 500, 600);
-  b.view().clear = true;
-  b.view().clearColor = {0.94f, 0.95f, 0.98f, 1};
+void ViewingScene::outside(Builder& b, const CameraSpec& c, const lab::view::ViewFrame& fr, bool valid) const {
   setCamera(b.view(), Camera::orbit(yaw_, pitch_, outsideDistance_, outsideTarget_, 45), 500.0 / 600.0);
   world(b);
   b.comment("the camera: P0 (black), Pref (orange) and the line of sight");
@@ -135,7 +118,7 @@ void ViewingScene::build(Builder& b, lab::Frame& f) const {
     b.end();
     b.state.lineWidth = 1;
   }
-  if (bad.empty()) {
+  if (valid) {
     b.comment("the view volume: the cube [-1, 1]^3 pulled back by (P (R T))^-1 = (R T)^-1 P^-1");
     const glm::dmat4 V = lab::view::viewingMatrix(fr, c.eye), P = c.projection.matrix();
     b.transform = {ff::multMatrix(glm::mat4(glm::inverse(V))), ff::multMatrix(glm::mat4(glm::inverse(P)))};
@@ -160,6 +143,28 @@ void ViewingScene::build(Builder& b, lab::Frame& f) const {
     b.state.lineWidth = 1;
     b.transform.clear();
   }
+
+}
+
+void ViewingScene::build(Builder& b, lab::Frame& f) const {
+  const CameraSpec c = camera(f);
+  const lab::view::ViewFrame fr = lab::view::lookAtFrame(c.eye, c.ref, c.up);
+  const std::string bad = !fr.ok ? fr.why : c.projection.invalid();
+
+  // ---- Left: what the camera sees.
+  newView(b, f, 0, 0, 500, 600);
+  if (bad.empty()) {
+    b.view().projection = c.projection.calls();
+    b.view().view = {ff::lookAt(c.eye, c.ref, c.up)};
+    b.comment("the world, seen by the camera");
+    world(b);
+  }
+
+  // ---- Right: the outside observer, the camera, its frame and its view volume.
+  newView(b, f, 500, 0, 500, 600);
+  b.view().clear = true;
+  b.view().clearColor = {0.94f, 0.95f, 0.98f, 1};
+  outside(b, c, fr, bad.empty());
 
   // ---- The shared numbers.
   label(f, 12, 582, "the camera's view:");

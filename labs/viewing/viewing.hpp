@@ -49,6 +49,9 @@ protected:
   // Labels of the scene's own (the shared part prints the frame and the matrices).
   virtual void explain(const CameraSpec& c, lab::Frame& f) const = 0;
   void build(Builder& b, lab::Frame& f) const override;
+  // The outside view's content (its viewport is set): by default the world, the camera, its frame
+  // and, when the camera is `valid`, its view volume.
+  virtual void outside(Builder& b, const CameraSpec& c, const lab::view::ViewFrame& fr, bool valid) const;
   // The outside observer: yaw / pitch (dragged), distance and what it looks at.
   double outsideDistance_ = 30;
   glm::dvec3 outsideTarget_{1, 1, 0};
