@@ -15,7 +15,7 @@
 
 add_library(lab_math STATIC
   math/geometry.cpp math/raster.cpp math/assembly.cpp math/quadric.cpp math/lighting.cpp math/evaluator.cpp
-  math/texture.cpp math/projective.cpp math/quaternion.cpp math/viewing.cpp math/blend.cpp)
+  math/texture.cpp math/projective.cpp math/quaternion.cpp math/viewing.cpp math/blend.cpp math/conic.cpp)
 add_library(lab::math ALIAS lab_math)
 target_include_directories(lab_math PUBLIC "${CMAKE_SOURCE_DIR}")
 target_compile_options(lab_math PRIVATE -Wall -Wextra)

@@ -5,7 +5,8 @@ include(GoogleTest)
 
 add_executable(unit_tests unit/test_geometry.cpp unit/test_raster.cpp unit/test_assembly.cpp
                unit/test_compare.cpp unit/test_params.cpp unit/test_probes.cpp
-               unit/test_projective.cpp unit/test_viewing.cpp unit/test_blend.cpp)
+               unit/test_projective.cpp unit/test_viewing.cpp unit/test_blend.cpp
+               unit/test_conic.cpp unit/test_bezier.cpp)
 target_sources(unit_tests PRIVATE "${CMAKE_SOURCE_DIR}/common/app/params.cpp")
 target_link_libraries(unit_tests PRIVATE lab::math lab::compare GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE LAB_REFERENCE_DIR="${LAB_REFERENCE_ROOT}")

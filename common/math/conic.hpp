@@ -1,0 +1,106 @@
+// Conics and quadrics, course 8.1.1, GL-free: the equation (8.1) a11 x1^2 + 2 a12 x1 x2 + a22 x2^2
+// + 2 a13 x1 + 2 a23 x2 + a33 = 0 (and its analogue in x1, x2, x3), its matrices a and A, the
+// numbers delta = det a, Delta = det A, r = rank a, R = rank A (exact fractions), the centres
+// (solutions of a x + b = 0: none, a point, a line or a plane), the affine type from Proposition
+// 8.1's tables, and the real points of the curve or surface for drawing.
+//
+// Drawing goes through the canonical form: a = Q diag(lambda) Q^T (Jacobi), then completing the
+// squares moves the origin to a centre (or a vertex) and leaves
+//     sum lambda_i z_i^2 + k = 0        or        sum lambda_i z_i^2 + 2 beta w = 0,
+// which Proposition 8.1 reduces further by scaling. Each type has an exact parametrisation in z
+// (cos / sin for ellipses, cosh / sinh for both branches of a hyperbola, a graph for a
+// parabola), sampled adaptively so that no chord strays from the curve by more than a tolerance:
+// no gaps where the curvature is high, degenerate cases as lines or a point.
+#pragma once
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "common/math/projective.hpp"
+
+namespace lab::conic {
+
+using lab::proj::Mat;
+using lab::proj::Rational;
+
+// The equation as its extended matrix A ((n + 1) x (n + 1), symmetric); n = 2 (a conic) or 3.
+struct Equation {
+  int n = 2;
+  Mat A;
+  Mat a() const;  // the top-left n x n block
+  double at(int i, int j) const { return A[size_t(i)][size_t(j)].value(); }
+  // The left-hand side at x (n coordinates).
+  double value(const std::vector<double>& x) const;
+  std::string text() const;  // "2 x1^2 + 8 x1 x2 + 10 x2^2 - 2 x1 + 2 x2 - 5 = 0"
+};
+// (8.1) from its six coefficients, in the notes' order.
+Equation conic(Rational a11, Rational a12, Rational a22, Rational a13, Rational a23, Rational a33);
+// The quadric a11 x1^2 + a22 x2^2 + a33 x3^2 + 2 a12 x1 x2 + 2 a13 x1 x3 + 2 a23 x2 x3
+//   + 2 a14 x1 + 2 a24 x2 + 2 a34 x3 + a44 = 0.
+Equation quadric(Rational a11, Rational a22, Rational a33, Rational a12, Rational a13, Rational a23, Rational a14,
+                 Rational a24, Rational a34, Rational a44);
+// The nearest fraction with a denominator up to 10000 (a panel's 0.1111111 is 1/9).
+Rational approx(double v);
+
+struct Invariants {
+  Rational delta, Delta;
+  int r = 0, R = 0;
+};
+Invariants invariants(const Equation& e);
+
+// The centres: the solutions of a x = -b (b: A's last column without its last entry).
+struct Centres {
+  int dimension = -1;                 // -1 none, 0 a point, 1 a line, 2 a plane
+  std::vector<Rational> point;        // one centre (dimension >= 0)
+  std::vector<std::vector<Rational>> directions;  // a basis of the directions of the set
+  std::string text;                   // "the point (1, -1/2)", "the line (0, 0) + s (1, -1)", "none"
+};
+Centres centres(const Equation& e, std::vector<std::string>* steps = nullptr);
+
+// The affine canonical form (numerical): x = origin + sum z_i axes_i + w linearAxis + sum f_j free_j.
+struct Canonical {
+  int n = 2;
+  std::vector<double> lambda;        // the squared terms' coefficients
+  std::vector<glm::dvec3> axes;      // their directions (unit, in x coordinates)
+  bool linear = false;               // a term 2 beta w remains (parabola, paraboloids)
+  double beta = 0;
+  glm::dvec3 linearAxis{0};
+  double k = 0;                      // the constant (0 when linear)
+  std::vector<glm::dvec3> free;      // directions the equation does not see (cylinders, planes)
+  glm::dvec3 origin{0};
+  int r() const { return int(lambda.size()); }
+  int R() const { return r() + (linear ? 2 : (k != 0 ? 1 : 0)); }
+  std::string form() const;          // "1 z1^2 - 0.5 z2^2 + 3 = 0" with the numbers
+};
+Canonical canonical(const Equation& e);
+
+// Proposition 8.1's name (conics) or the quadrics table's name (quadrics), from the canonical
+// signs: "ellipse", "hyperbola", "imaginary ellipse", "parabola", "double point", "secant lines",
+// "parallel lines", "imaginary parallel lines", "double line"; for quadrics "ellipsoid",
+// "hyperboloid of one sheet", "hyperboloid of two sheets", "imaginary ellipsoid", "elliptic
+// paraboloid", "hyperbolic paraboloid", "cone", "imaginary cone" (a point), "elliptic cylinder",
+// "hyperbolic cylinder", "imaginary cylinder", "parabolic cylinder", "secant planes",
+// "double line" (two imaginary planes meeting in a real line), "parallel planes", "imaginary
+// parallel planes", "double plane". `canonicalForm` gets the table's canonical equation.
+std::string type(const Canonical& c, std::string* canonicalForm = nullptr);
+bool realPointsExist(const Canonical& c);
+
+// The real curve of a conic inside the square [centre - half, centre + half]^2: polylines whose
+// chords stay within `tolerance` of the curve, and isolated points (a double point).
+struct Curve {
+  std::vector<std::vector<glm::dvec2>> pieces;
+  std::vector<glm::dvec2> points;
+};
+Curve curve(const Canonical& c, glm::dvec2 centre, double half, double tolerance);
+
+// The real surface of a quadric inside the cube [centre - half, centre + half]^3 as triangles,
+// with the gradient's direction as normal; lines (a double line) and points (imaginary cone).
+struct Surface {
+  std::vector<glm::dvec3> positions, normals;  // three per triangle
+  std::vector<std::vector<glm::dvec3>> lines;
+  std::vector<glm::dvec3> points;
+};
+Surface surface(const Equation& e, const Canonical& c, glm::dvec3 centre, double half, int resolution);
+
+}  // namespace lab::conic
