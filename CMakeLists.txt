@@ -37,6 +37,8 @@ add_subdirectory(labs/blending)
 add_subdirectory(labs/fog)
 add_subdirectory(labs/lighting)
 add_subdirectory(labs/textures)
+add_subdirectory(labs/quadrics)
+add_subdirectory(labs/bezier)
 
 if(LAB_BUILD_TESTS)
   add_subdirectory(ctest)

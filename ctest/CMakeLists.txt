@@ -32,6 +32,10 @@ add_test(NAME exercises.blending COMMAND Python3::Interpreter "${T}/test_exercis
 set_tests_properties(exercises.blending PROPERTIES LABELS "exercises;blending")
 add_test(NAME exercises.fog COMMAND Python3::Interpreter "${T}/test_exercises_fog.py" $<TARGET_FILE:fog>)
 set_tests_properties(exercises.fog PROPERTIES LABELS "exercises;fog")
+add_test(NAME exercises.quadrics COMMAND Python3::Interpreter "${T}/test_exercises_quadrics.py" $<TARGET_FILE:quadrics>)
+set_tests_properties(exercises.quadrics PROPERTIES LABELS "exercises;quadrics")
+add_test(NAME exercises.bezier COMMAND Python3::Interpreter "${T}/test_exercises_bezier.py" $<TARGET_FILE:bezier>)
+set_tests_properties(exercises.bezier PROPERTIES LABELS "exercises;bezier")
 add_test(NAME exercises.textures COMMAND Python3::Interpreter "${T}/test_exercises_textures.py" $<TARGET_FILE:textures>)
 set_tests_properties(exercises.textures PROPERTIES LABELS "exercises;textures")
 
@@ -205,6 +209,17 @@ lab_mistake(blending factors equation=GL_FUNC_REVERSE_SUBTRACT)
 lab_mistake(fog lit_textured mode=GL_EXP)                # another fog mode
 lab_mistake(fog modes density=0.144)                     # density off by 20%
 lab_mistake(fog modes start=20 end=2)                    # start and end swapped
+lab_mistake(quadrics conics a22=9)                       # a conic coefficient changed (10 -> 9)
+lab_mistake(quadrics conics a13=1)                       # the sign of a linear term
+lab_mistake(quadrics draw_styles style=GLU_LINE)         # GLU_LINE where GLU_SILHOUETTE was asked
+lab_mistake(quadrics objects orientation=GLU_INSIDE)     # the normals inside instead of outside
+lab_mistake(quadrics objects slices=16)                  # a coarser mesh
+lab_mistake(quadrics quadric a33=1)                      # another quadric (an ellipsoid)
+lab_mistake(bezier curve x1=2.8)                         # a control point moved
+lab_mistake(bezier curve count=3)                        # the wrong degree (a quadratic)
+lab_mistake(bezier surface m=2)                          # the surface's degree in u wrong
+lab_mistake(bezier bernstein n=4)                        # the wrong degree
+lab_mistake(bezier evaluators segments=6)                # a coarse glMapGrid1f
 
 # GLU's own output, captured without a context (see ctest/glu/test_glu_quadrics.cpp).
 add_executable(glu_quadric_tests glu/test_glu_quadrics.cpp)
@@ -251,13 +266,17 @@ lab_probe_tests(blending unit/test_blending_probes.cpp)
 
 lab_probe_tests(fog unit/test_fog_probes.cpp)
 
+lab_probe_tests(quadrics unit/test_quadrics_probes.cpp)
+
+lab_probe_tests(bezier unit/test_bezier_probes.cpp)
+
 add_executable(texture_tests unit/test_textures.cpp)
 target_link_libraries(texture_tests PRIVATE lab::math lab::compare GTest::gtest_main)
 target_compile_definitions(texture_tests PRIVATE LAB_REFERENCE_DIR="${LAB_REFERENCE_ROOT}")
 gtest_discover_tests(texture_tests PROPERTIES LABELS "unit;textures")
 
 # ---- The fixed-function model: --print-gl, --export-glut, and the values in effect.
-foreach(ch primitives transforms viewing blending fog lighting textures)
+foreach(ch primitives transforms viewing blending fog lighting textures quadrics bezier)
   add_test(NAME model.print_gl.${ch} COMMAND $<TARGET_FILE:${ch}> --scene all --print-gl)
   set_tests_properties(model.print_gl.${ch} PROPERTIES LABELS "model;cli;${ch}" PASS_REGULAR_EXPRESSION "glClear \\(GL_COLOR_BUFFER_BIT")
 endforeach()
@@ -283,7 +302,7 @@ set_tests_properties(model.export_reads_like_1_1 PROPERTIES LABELS "model;cli;pr
   "glClearColor \\(1\\.0, 1\\.0, 1\\.0, 0\\.0\\);.*gluOrtho2D \\(0\\.0, 1200\\.0, 0\\.0, 700\\.0\\);.*glColor3f \\(0\\.0, 0\\.0, 1\\.0\\);\nglBegin \\(GL_POINTS\\);\n    glVertex2i \\(20, 20\\);")
 # Every scene with a twin, exported, compiled with a GLUT stand-in over OSMesa, run: its picture
 # must pass the comparator against the scene's --no-labels render.
-foreach(ch primitives transforms viewing blending fog lighting textures)
+foreach(ch primitives transforms viewing blending fog lighting textures quadrics bezier)
   add_test(NAME model.export_matches.${ch} COMMAND "${T}/export_matches.sh" $<TARGET_FILE:${ch}> $<TARGET_FILE:labgrade>
            "${W}/export-run/${ch}" "${CMAKE_SOURCE_DIR}")
   set_tests_properties(model.export_matches.${ch} PROPERTIES LABELS "model;${ch}" SKIP_RETURN_CODE 77)
@@ -291,7 +310,7 @@ endforeach()
 lab_bad_input(export_bad_extension 2 $<TARGET_FILE:lighting> --scene spot --export-glut out.txt)
 lab_bad_input(export_two_scenes 2 $<TARGET_FILE:lighting> --scene all --export-glut out.c)
 # One scene per chapter in a real freeglut window under Xvfb, built as the README says.
-foreach(pair "primitives;intro" "transforms;composition" "viewing;perspective" "lighting;spot" "textures;sphere")
+foreach(pair "primitives;intro" "transforms;composition" "viewing;perspective" "lighting;spot" "textures;sphere" "bezier;evaluators")
   list(GET pair 0 ch)
   list(GET pair 1 sc)
   add_test(NAME model.glut_window.${ch} COMMAND "${T}/glut_window.sh" $<TARGET_FILE:${ch}> $<TARGET_FILE:labgrade>

@@ -31,6 +31,7 @@ public:
   void rect(float x1, float y1, float x2, float y2);  // glRectf
   void recti(int x1, int y1, int x2, int y2);
   void quadric(const Quadric& q);
+  void evaluator(const Evaluator& e);  // glMap1f / glMap2f + glEvalCoord or glMapGrid + glEvalMesh (8.2.2)
   void vertex4f(float x, float y, float z, float w);  // w = 0: a point at infinity (3.1)
 
   // The matrix stack written as the course writes a hierarchy (3.3): glPushMatrix,

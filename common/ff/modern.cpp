@@ -62,7 +62,8 @@ uint64_t fingerprint(const Texture& t) {
   return h;
 }
 
-enum Kind { kPoints, kLines, kTriangles };
+// kWideLines: a wide line's parallelograms, drawn as triangles but stippled as a line.
+enum Kind { kPoints, kLines, kTriangles, kWideLines };
 
 // A cached quadric: GLU's vertices once each, and the triangles of its fans and strips as
 // indices, so that each vertex is lit once (as GL lights each vertex of a strip once).
@@ -676,7 +677,7 @@ struct ModernRenderer::Impl : Emitter {
     }
     put(s.fog ? (s.fogParams.mode == gl::Linear ? 1 : s.fogParams.mode == gl::Exp ? 2 : 3) : 0, 2);
     put(s.alphaTest && s.alphaFunc != gl::Always ? (s.alphaFunc - gl::Never + 1) : 0, 4);
-    put(kind == kLines && stipple, 1);
+    put((kind == kLines || kind == kWideLines) && stipple, 1);
     put(kind == kTriangles && stipple, 1);
     auto it = programs_.find(k);
     if (it == programs_.end()) it = programs_.emplace(k, compile(kind, cpu, stipple, target)).first;
@@ -736,7 +737,7 @@ struct ModernRenderer::Impl : Emitter {
       std::snprintf(m, sizeof m, "0x%04X", s.alphaFunc);
       def("ALPHA_FUNC", m);
     }
-    if (kind == kLines && stipple) def("LINE_STIPPLE");
+    if ((kind == kLines || kind == kWideLines) && stipple) def("LINE_STIPPLE");
     if (kind == kTriangles && stipple) def("POLYGON_STIPPLE");
     ProgramEntry p;
     p.program = Program("common/ff.vert", "common/ff.frag", d);
@@ -946,7 +947,7 @@ struct ModernRenderer::Impl : Emitter {
     };
     const auto v0 = gpu(a, shift(a.clip, -off), ca, dist0), v1 = gpu(b, shift(b.clip, -off), cb, dist0 + len);
     const auto v2 = gpu(b, shift(b.clip, off), cb, dist0 + len), v3 = gpu(a, shift(a.clip, off), ca, dist0);
-    push(kTriangles, s.lineStipple, {v0, v1, v2, v0, v2, v3});
+    push(kWideLines, s.lineStipple, {v0, v1, v2, v0, v2, v3});  // glLineStipple applies, not the polygon stipple
   }
 
   // provoking: the index in `poly` of the legacy provoking vertex (flat shading).

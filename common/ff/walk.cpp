@@ -49,6 +49,7 @@ unsigned targetOf(const FrameDesc& d, int texture) {
 
 // Brings GL from `cur` to `want`, emitting each call that changes something.
 void applyState(const FrameDesc& d, Emitter& e, State& cur, const State& want) {
+  const bool wasLit = cur.lighting;  // cap() below updates cur.lighting
   auto cap = [&](unsigned c, bool& have, bool w) {
     if (have != w) e.enable(c, w);
     have = w;
@@ -159,7 +160,10 @@ void applyState(const FrameDesc& d, Emitter& e, State& cur, const State& want) {
   next.depthFunc = cur.depthFunc;
   next.alphaFunc = cur.alphaFunc;
   next.alphaRef = cur.alphaRef;
-  if (!want.lighting && !cur.lighting) { next.front = cur.front; next.back = cur.back; }
+  // Materials are emitted only while lighting is (or was) on: an unlit draw after an unlit one
+  // leaves GL's materials as they were. (Testing cur.lighting here, already updated, kept the
+  // old material in the tracker after a lit draw's materials had been reset: issue 13's table.)
+  if (!want.lighting && !wasLit) { next.front = cur.front; next.back = cur.back; }
   cur = next;
 }
 

@@ -69,6 +69,7 @@ void jacobi(int n, double m[3][3], double values[3], glm::dvec3 vectors[3]) {
 }
 
 std::string signedNum(double v, bool first) {
+  v = std::round(v * 1e4) / 1e4;  // 4 decimals; whole numbers without any
   const std::string s = lab::proj::num(std::abs(v), 4);
   if (first) return (v < 0 ? "-" : "") + s;
   return (v < 0 ? " - " : " + ") + s;
@@ -386,13 +387,34 @@ void grid(Surface& out, const Equation& e, const Param3& p, double u0, double u1
   std::vector<glm::dvec3> pts(size_t((nu + 1) * (nv + 1)));
   for (int i = 0; i <= nu; ++i)
     for (int j = 0; j <= nv; ++j) pts[size_t(i * (nv + 1) + j)] = p(u0 + (u1 - u0) * i / nu, v0 + (v1 - v0) * j / nv);
-  auto tri = [&](glm::dvec3 a, glm::dvec3 b, glm::dvec3 c) {
-    if (!inside(a) || !inside(b) || !inside(c)) return;
-    if (glm::length(glm::cross(b - a, c - a)) < 1e-14) return;  // collapsed at a pole
+  auto emit = [&](glm::dvec3 a, glm::dvec3 b, glm::dvec3 c) {
+    const glm::dvec3 n = glm::cross(b - a, c - a);
+    if (glm::length(n) < 1e-14) return;  // collapsed (at a pole, or cut to a sliver)
+    // Counter-clockwise seen from the gradient's side: that side is the front face (GL_CCW).
+    if (glm::dot(n, normal((a + b + c) / 3.0)) < 0) std::swap(b, c);
     for (const glm::dvec3& q : {a, b, c}) {
       out.positions.push_back(q);
       out.normals.push_back(normal(q));
     }
+  };
+  // Each triangle clipped by the cube's six planes (Sutherland-Hodgman), so the surface ends
+  // cleanly at the box; the pieces are fanned back into triangles.
+  auto tri = [&](glm::dvec3 a, glm::dvec3 b, glm::dvec3 c) {
+    if (inside(a) && inside(b) && inside(c)) return emit(a, b, c);
+    std::vector<glm::dvec3> poly{a, b, c};
+    for (int axis = 0; axis < 3 && !poly.empty(); ++axis)
+      for (double sgn : {-1.0, 1.0}) {
+        std::vector<glm::dvec3> kept;
+        for (size_t i = 0; i < poly.size(); ++i) {
+          const glm::dvec3 p = poly[i], q = poly[(i + 1) % poly.size()];
+          const double dp = sgn * (p[axis] - centre[axis]) - half, dq = sgn * (q[axis] - centre[axis]) - half;
+          if (dp <= 0) kept.push_back(p);
+          if ((dp <= 0) != (dq <= 0)) kept.push_back(p + (q - p) * (dp / (dp - dq)));
+        }
+        poly = kept;
+        if (poly.empty()) break;
+      }
+    for (size_t k = 1; k + 1 < poly.size(); ++k) emit(poly[0], poly[k], poly[k + 1]);
   };
   for (int i = 0; i < nu; ++i)
     for (int j = 0; j < nv; ++j) {
@@ -426,14 +448,14 @@ Surface surface(const Equation& e, const Canonical& c, glm::dvec3 centre, double
     const double V = std::asinh(D / s(w));
     grid(out, e, [=](double th, double v) {
       return o + s(a) * std::cosh(v) * std::cos(th) * ax(a) + s(b) * std::cosh(v) * std::sin(th) * ax(b) + s(w) * std::sinh(v) * ax(w);
-    }, 0, 2 * pi, -V, V, 2 * res, 2 * res, centre, half);
+    }, 0, 2 * pi, -V, V, 2 * res, 4 * res, centre, half);
   } else if (t == "hyperboloid of two sheets") {
     const size_t w = pos[0], a = neg[0], b = neg[1];
     const double V = std::acosh(std::max(1.0, D / s(w))) + std::asinh(D / std::min(s(a), s(b)));
     for (double sheet : {1.0, -1.0})
       grid(out, e, [=](double th, double v) {
         return o + sheet * s(w) * std::cosh(v) * ax(w) + s(a) * std::sinh(v) * std::cos(th) * ax(a) + s(b) * std::sinh(v) * std::sin(th) * ax(b);
-      }, 0, 2 * pi, 0, V, 2 * res, 2 * res, centre, half);
+      }, 0, 2 * pi, 0, V, 2 * res, 4 * res, centre, half);
   } else if (t == "cone") {
     const bool fewPos = pos.size() == 1;
     const size_t w = fewPos ? pos[0] : neg[0];
@@ -441,7 +463,7 @@ Surface surface(const Equation& e, const Canonical& c, glm::dvec3 centre, double
     const double V = D / s(w);
     grid(out, e, [=](double th, double v) {
       return o + v * (s(w) * ax(w) + s(a) * std::cos(th) * ax(a) + s(b) * std::sin(th) * ax(b));
-    }, 0, 2 * pi, -V, V, 2 * res, 2 * res, centre, half);
+    }, 0, 2 * pi, -V, V, 2 * res, 4 * res, centre, half);
   } else if (t == "elliptic paraboloid" || t == "hyperbolic paraboloid") {
     const glm::dvec3 w = c.linearAxis;
     const double l0 = c.lambda[0], l1 = c.lambda[1], beta = c.beta;
@@ -479,7 +501,18 @@ Surface surface(const Equation& e, const Canonical& c, glm::dvec3 centre, double
       grid(out, e, [=](double a, double h) { return o + sg * z * ax(0) + a * f + h * g; }, -D, D, -D, D, 2 * res, 2 * res, centre, half);
   } else if (t == "double line") {
     const glm::dvec3 f = c.free.at(0);
-    out.lines.push_back({o - D * f, o + D * f});
+    double t0 = -D, t1 = D;  // the part of the line o + t f inside the cube (slab by slab)
+    for (int i = 0; i < 3; ++i) {
+      if (std::abs(f[i]) < 1e-12) {
+        if (std::abs(o[i] - centre[i]) > half) t1 = t0 - 1;
+        continue;
+      }
+      double a = (centre[i] - half - o[i]) / f[i], b = (centre[i] + half - o[i]) / f[i];
+      if (a > b) std::swap(a, b);
+      t0 = std::max(t0, a);
+      t1 = std::min(t1, b);
+    }
+    if (t1 > t0) out.lines.push_back({o + t0 * f, o + t1 * f});
   } else if (t == "imaginary cone") {
     out.points.push_back(o);
   }

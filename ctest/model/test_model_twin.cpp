@@ -174,6 +174,34 @@ TEST(ModelTwin, EvaluatorSurfaceLitWithAutoNormal) {
   expectTwin(d);
 }
 
+// A wide stippled line: glLineStipple applies to it as to a thin one (the modern renderer draws
+// it as a parallelogram, which must take the line's stipple, not the polygon stipple).
+TEST(ModelTwin, WideStippledLines) {
+  ff::FrameDesc d;
+  d.clearColor = {1, 1, 1, 1};
+  ff::Builder b(d);
+  b.view().projection = {ff::ortho2D(0, W, 0, H)};
+  b.state.lineStipple = true;
+  b.state.stippleFactor = 2;
+  b.state.stipplePattern = 0x0F0F;
+  b.state.lineWidth = 3;
+  b.color(0.1f, 0.1f, 0.6f);
+  for (int k = 0; k < 4; ++k) {
+    b.begin(gl::Lines);
+    b.vertex2f(20, 30.5f + 40 * k);
+    b.vertex2f(220, 30.5f + 40 * k + 10 * k);
+    b.end();
+  }
+  expectTwin(d);
+  // A deliberate mistake: one line left unstippled must fail against the twin's stippled picture.
+  Renderers& r = renderers();
+  if (!r.core) GTEST_SKIP();
+  const lab::Image twin = r.drawLegacy(d);
+  ff::FrameDesc wrong = d;
+  wrong.views[0].draws[0].state.stipplePattern = 0xFFFF;
+  EXPECT_EQ(lab::compareImages(twin, r.drawModern(wrong)).verdict, lab::CompareResult::Verdict::Fail);
+}
+
 ff::FrameDesc fogFrame(unsigned mode, float density) {
   ff::FrameDesc d;
   d.clearColor = {0.6f, 0.6f, 0.7f, 1};

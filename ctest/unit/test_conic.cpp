@@ -154,8 +154,14 @@ TEST(Conic, SurfacePointsLieOnTheQuadric) {
   const Equation saddle = quadric(1, -1, 0, 0, 0, 0, 0, 0, -1, 0);
   const Surface h = surface(saddle, canonical(saddle), {0, 0, 0}, 2, 12);
   ASSERT_GT(h.positions.size(), 300u);
+  int cut = 0;
   for (const glm::dvec3& p : h.positions) {
-    EXPECT_NEAR(saddle.value({p.x, p.y, p.z}), 0, 1e-9);
-    EXPECT_LE(std::abs(p.x), 2.001);
+    // points where the cube's faces cut a triangle lie on its chord: near the surface only
+    const bool onBox = std::abs(std::abs(p.x) - 2) < 1e-9 || std::abs(std::abs(p.y) - 2) < 1e-9 || std::abs(std::abs(p.z) - 2) < 1e-9;
+    cut += onBox;
+    EXPECT_NEAR(saddle.value({p.x, p.y, p.z}), 0, onBox ? 0.05 : 1e-9);
+    EXPECT_LE(std::abs(p.x), 2 + 1e-9);
+    EXPECT_LE(std::abs(p.z), 2 + 1e-9);
   }
+  EXPECT_GT(cut, 20);  // the saddle leaves the cube through its faces
 }

@@ -1,0 +1,130 @@
+#include "labs/bezier/bezier.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace bezier {
+
+namespace gl = lab::ff::gl;
+
+lab::Color levelColour(int r) {
+  static const lab::Color c[] = {{0.35f, 0.35f, 0.35f, 1}, {0.1f, 0.6f, 0.2f, 1}, {0.9f, 0.5f, 0.05f, 1}, {0.6f, 0.2f, 0.75f, 1},
+                                 {0.0f, 0.6f, 0.65f, 1},   {0.75f, 0.55f, 0.1f, 1}, {0.5f, 0.3f, 0.2f, 1}};
+  return c[size_t(std::min(r, 6))];
+}
+
+bz::Polygon<double> polygon(const std::vector<P2>& pts) {
+  bz::Polygon<double> b;
+  for (const P2& p : pts) b.push_back({p.x, p.y});
+  return b;
+}
+
+P2 at(const std::vector<P2>& pts, double t) {
+  const auto p = bz::curve(polygon(pts), t);
+  return {p[0], p[1]};
+}
+
+void plane(Builder& b, double x0, double x1, double y0, double y1) {
+  b.state = ff::State();
+  b.view().projection = {ff::ortho2D(x0, x1, y0, y1)};
+  b.color(0.9f, 0.9f, 0.9f);
+  b.begin(gl::Lines);
+  // Grid lines strictly inside the view: one on its very edge is half clipped, and two
+  // rasterizers may disagree about which half.
+  for (double g = std::floor(x0) + 1; g < x1; ++g) { b.vertex2f(float(g), float(y0)); b.vertex2f(float(g), float(y1)); }
+  for (double g = std::floor(y0) + 1; g < y1; ++g) { b.vertex2f(float(x0), float(g)); b.vertex2f(float(x1), float(g)); }
+  b.end();
+  b.color(0.6f, 0.6f, 0.6f);
+  b.begin(gl::Lines);
+  b.vertex2f(float(x0), 0); b.vertex2f(float(x1), 0);
+  b.vertex2f(0, float(y0)); b.vertex2f(0, float(y1));
+  b.end();
+}
+
+std::vector<P2> hull(std::vector<P2> pts) {
+  std::sort(pts.begin(), pts.end(), [](P2 a, P2 c) { return a.x < c.x || (a.x == c.x && a.y < c.y); });
+  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+  if (pts.size() < 3) return pts;
+  auto cross = [](P2 o, P2 a, P2 c) { return (a.x - o.x) * (c.y - o.y) - (a.y - o.y) * (c.x - o.x); };
+  std::vector<P2> h(2 * pts.size());
+  size_t k = 0;
+  for (size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && cross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
+    h[k++] = pts[i];
+  }
+  for (size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && cross(h[k - 2], h[k - 1], pts[i - 1]) <= 0) --k;
+    h[k++] = pts[i - 1];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
+void drawHull(Builder& b, const std::vector<P2>& pts) {
+  const std::vector<P2> h = hull(pts);
+  if (h.size() < 3) return;
+  b.comment("the convex hull of the control points (8.2.1 (iii))");
+  b.color(0.88f, 0.92f, 1.0f);
+  b.begin(gl::Polygon);
+  for (const P2& p : h) b.vertex2f(float(p.x), float(p.y));
+  b.end();
+}
+
+void dot(Builder& b, P2 p, const lab::Color& c, float size) {
+  const float saved = b.state.pointSize;
+  b.state.pointSize = size;
+  b.color(c[0], c[1], c[2]);
+  b.begin(gl::Points);
+  b.vertex2f(float(p.x), float(p.y));
+  b.end();
+  b.state.pointSize = saved;
+}
+
+void drawPolygon(Builder& b, const std::vector<P2>& pts, bool) {
+  b.comment("the control polygon (b0, ..., bn)");
+  b.color(kPolygon[0], kPolygon[1], kPolygon[2]);
+  b.begin(gl::LineStrip);
+  for (const P2& p : pts) b.vertex2f(float(p.x), float(p.y));
+  b.end();
+  b.state.pointSize = 7;
+  b.begin(gl::Points);
+  for (const P2& p : pts) b.vertex2f(float(p.x), float(p.y));
+  b.end();
+  b.state.pointSize = 1;
+}
+
+void drawCurve(Builder& b, const std::vector<P2>& pts, int segments, const lab::Color& c, float width) {
+  const bz::Polygon<double> poly = polygon(pts);
+  b.comment("the Bezier curve (8.2), " + std::to_string(segments) + " chords, each point by de Casteljau (8.3)");
+  b.state.lineWidth = width;
+  b.color(c[0], c[1], c[2]);
+  b.begin(gl::LineStrip);
+  for (int k = 0; k <= segments; ++k) {
+    const auto p = bz::casteljau(poly, double(k) / segments).back()[0];
+    b.vertex2f(float(p[0]), float(p[1]));
+  }
+  b.end();
+  b.state.lineWidth = 1;
+}
+
+void drawCasteljau(Builder& b, const std::vector<P2>& pts, double t) {
+  const auto levels = bz::casteljau(polygon(pts), t);
+  for (size_t r = 1; r < levels.size(); ++r) {
+    const lab::Color c = levelColour(int(r));
+    b.comment("de Casteljau level r = " + std::to_string(r) + ": b_i^" + std::to_string(r) + "(t)");
+    b.color(c[0], c[1], c[2]);
+    if (levels[r].size() > 1) {
+      b.begin(gl::LineStrip);
+      for (const auto& p : levels[r]) b.vertex2f(float(p[0]), float(p[1]));
+      b.end();
+    }
+    b.state.pointSize = r + 1 == levels.size() ? 11 : 6;
+    if (r + 1 == levels.size()) b.color(kPoint[0], kPoint[1], kPoint[2]);
+    b.begin(gl::Points);
+    for (const auto& p : levels[r]) b.vertex2f(float(p[0]), float(p[1]));
+    b.end();
+    b.state.pointSize = 1;
+  }
+}
+
+}  // namespace bezier

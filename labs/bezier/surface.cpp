@@ -1,0 +1,177 @@
+// surface — course 8.2.1: a tensor-product Bézier surface from its (m + 1) x (n + 1) net.
+//
+// Concept: s(u, v) = sum_i sum_j B_i^m(u) B_j^n(v) b_ij. The net (grey) is the control
+// polyhedron; the surface (lit: orange on the side ds/du x ds/dv points to, blue on the other) passes through its four corners,
+// and its boundary curves s(0, .), s(1, .), s(., 0), s(., 1) (red) are the Bézier curves of the
+// net's outer rows and columns. The notes' bilinear example (m = n = 1, b00 = (0, 0, 0),
+// b01 = (1, 0, 0), b10 = (0, 1, 0), b11 = (1, 1, 1)) is s(u, v) = (v, u, uv), a hyperbolic
+// paraboloid; the marked point is s(u, v) at the panel's u, v.
+// Controls: drag to orbit; the panel's net, m, n, lift and twist, u and v.
+#include <cmath>
+
+#include "labs/bezier/bezier.hpp"
+
+namespace bezier {
+
+namespace gl = lab::ff::gl;
+using P3 = glm::dvec3;
+
+constexpr lab::Color kBoundary{0.85f, 0.1f, 0.1f, 1};
+
+class Surface : public KitScene {
+public:
+  Surface() : KitScene(1000, 650) {}
+  void declare(lab::ParamList& l) override {
+    l.choice("net", net_, {{"bilinear", 0}, {"dome", 1}}, "the notes' bilinear example, or an m x n dome with a twist");
+    l.add("m", m_, 1, 5, "the degree in u (the dome: m + 1 rows)");
+    l.add("n", n_, 1, 5, "the degree in v (the dome: n + 1 columns)");
+    l.add("lift", lift_, -2, 2, "the dome's height");
+    l.add("twist", twist_, -2, 2, "the dome's twist");
+    l.add("u", u_, 0, 1, "the marked point's u");
+    l.add("v", v_, 0, 1, "the marked point's v");
+    l.add("yaw", yaw_, -180, 180, "camera angle about the vertical x3 axis (degrees)");
+    l.add("pitch", pitch_, -89, 89, "camera height angle (degrees)");
+  }
+  bz::Net<double> net() const {
+    if (net_ == 0) return {{{0, 0, 0}, {1, 0, 0}}, {{0, 1, 0}, {1, 1, 1}}};
+    bz::Net<double> out;
+    for (int i = 0; i <= m_; ++i) {
+      bz::Polygon<double> row;
+      for (int j = 0; j <= n_; ++j) {
+        const double x = 2.0 * i / m_ - 1, y = 2.0 * j / n_ - 1;
+        row.push_back({1.5 * x, 1.5 * y, lift_ * (1 - x * x - y * y) + twist_ * x * y});
+      }
+      out.push_back(row);
+    }
+    return out;
+  }
+  static P3 p3(const bz::Point<double>& p) { return {p[0], p[1], p[2]}; }
+  // The scene's coordinates (x3 up) as world coordinates: glRotatef (-90, 1, 0, 0).
+  static glm::dvec4 world(const P3& p) { return {p.x, p.z, -p.y, 1}; }
+  std::vector<Probe> probes(const lab::Frame&) const override {
+    std::vector<Probe> out;
+    const bz::Net<double> nt = net();
+    const bz::Polygon<double> edges[4] = {nt.front(), nt.back(), bz::column(nt, 0), bz::column(nt, nt[0].size() - 1)};
+    for (const auto& e : edges)
+      for (int k = 1; k < 8; ++k) out.push_back({0, world(p3(bz::curve(e, k / 8.0))), kBoundary, "a boundary curve's point (Bernstein)"});
+    out.push_back({0, world(p3(bz::surface(nt, double(u_), double(v_)))), kPoint, "s(u, v)"});
+    return out;
+  }
+
+protected:
+  void build(Builder& b, lab::Frame& f) const override {
+    const bz::Net<double> nt = net();
+    newView(b, f, 10, 10, 620, 630);
+    b.view().clear = true;
+    b.view().clearColor = {0.97f, 0.97f, 0.97f, 1};
+    const P3 centre = net_ == 0 ? P3(0.5, 0.5, 0.4) : P3(0, 0, -0.3);
+    setCamera(b.view(), Camera::orbit(yaw_, pitch_, net_ == 0 ? 3.6 : 9.5, glm::dvec3(world(centre)), 40), 620.0 / 630.0);
+    b.view().lightModel.twoSide = true;
+    b.view().lights[0].enabled = true;
+    b.view().lights[0].position = {0.3f, 1, 0.7f, 0};
+    b.transform = {ff::rotate(-90, 1, 0, 0)};
+    // The surface: a 24 x 24 grid of points s(u, v) with the normal ds/du x ds/dv.
+    const int N = 24;
+    b.comment("the surface s(u, v) on a 24 x 24 grid, normals ds/du x ds/dv");
+    b.state.depthTest = true;
+    b.state.lighting = true;
+    b.state.front.ambient = {0.4f, 0.28f, 0.15f, 1};
+    b.state.front.diffuse = {0.95f, 0.6f, 0.25f, 1};
+    b.state.back.ambient = {0.15f, 0.25f, 0.45f, 1};
+    b.state.back.diffuse = {0.35f, 0.55f, 0.95f, 1};
+    auto vertex = [&](double u, double v) {
+      bz::Point<double> du, dv;
+      bz::surfacePartials(nt, u, v, du, dv);
+      P3 n = glm::cross(p3(du), p3(dv));
+      n = glm::length(n) > 1e-12 ? glm::normalize(n) : P3(0, 0, 1);
+      const P3 p = p3(bz::surface(nt, u, v));
+      b.normal(float(n.x), float(n.y), float(n.z));
+      b.vertex3f(float(p.x), float(p.y), float(p.z));
+    };
+    b.begin(gl::Triangles);
+    for (int i = 0; i < N; ++i)
+      for (int j = 0; j < N; ++j) {
+        const double u0 = double(i) / N, u1 = double(i + 1) / N, v0 = double(j) / N, v1 = double(j + 1) / N;
+        vertex(u0, v0); vertex(u1, v0); vertex(u1, v1);
+        vertex(u0, v0); vertex(u1, v1); vertex(u0, v1);
+      }
+    b.end();
+    b.state.lighting = false;
+    // The net: its rows and columns, and its points.
+    b.comment("the Bezier net (control polyhedron): rows and columns");
+    b.color(0.3f, 0.3f, 0.3f);
+    for (const auto& row : nt) {
+      b.begin(gl::LineStrip);
+      for (const auto& p : row) b.vertex3f(float(p[0]), float(p[1]), float(p[2]));
+      b.end();
+    }
+    for (size_t j = 0; j < nt[0].size(); ++j) {
+      b.begin(gl::LineStrip);
+      for (const auto& p : bz::column(nt, j)) b.vertex3f(float(p[0]), float(p[1]), float(p[2]));
+      b.end();
+    }
+    b.state.pointSize = 7;
+    b.begin(gl::Points);
+    for (const auto& row : nt)
+      for (const auto& p : row) b.vertex3f(float(p[0]), float(p[1]), float(p[2]));
+    b.end();
+    // The boundary curves, over everything.
+    b.comment("the boundary curves s(0, .), s(1, .), s(., 0), s(., 1): Bezier curves of the outer rows and columns");
+    b.state.depthTest = false;
+    b.state.lineWidth = 3;
+    b.color(kBoundary[0], kBoundary[1], kBoundary[2]);
+    const bz::Polygon<double> edges[4] = {nt.front(), nt.back(), bz::column(nt, 0), bz::column(nt, nt[0].size() - 1)};
+    for (const auto& e : edges) {
+      b.begin(gl::LineStrip);
+      for (int k = 0; k <= 40; ++k) {
+        const auto p = bz::curve(e, k / 40.0);
+        b.vertex3f(float(p[0]), float(p[1]), float(p[2]));
+      }
+      b.end();
+    }
+    b.state.lineWidth = 1;
+    const P3 s = p3(bz::surface(nt, double(u_), double(v_)));
+    b.state.pointSize = 11;
+    b.color(kPoint[0], kPoint[1], kPoint[2]);
+    b.begin(gl::Points);
+    b.vertex3f(float(s.x), float(s.y), float(s.z));
+    b.end();
+    b.state = ff::State();
+    b.transform.clear();
+    // The numbers.
+    using lab::proj::num;
+    float y = 620;
+    auto line = [&](const std::string& t, lab::Color c = {0, 0, 0, 1}) { label(f, 650, y, t, c); y -= 17; };
+    line("s(u, v) = sum_i sum_j B_i^m(u) B_j^n(v) b_ij");
+    line("m = " + std::to_string(nt.size() - 1) + ", n = " + std::to_string(nt[0].size() - 1) + ": a " +
+         std::to_string(nt.size()) + " x " + std::to_string(nt[0].size()) + " net");
+    y -= 6;
+    for (size_t i = 0; i < nt.size() && i < 6; ++i) {
+      std::string r;
+      for (size_t j = 0; j < nt[i].size() && j < 2; ++j) r += "(" + num(nt[i][j][0], 1) + "," + num(nt[i][j][1], 1) + "," + num(nt[i][j][2], 1) + ") ";
+      if (nt[i].size() > 2) r += "...";
+      line("b" + std::to_string(i) + "j: " + r, {0.3f, 0.3f, 0.3f, 1});
+    }
+    y -= 6;
+    line("s(" + num(u_, 3) + ", " + num(v_, 3) + ") = (" + num(s.x, 4) + ", " + num(s.y, 4) + ", " + num(s.z, 4) + ")", kPoint);
+    if (net_ == 0) {
+      line("notes: s = (1-u, u) [b00 b01; b10 b11] (1-v, v)^T");
+      line("       = (v, u, uv) = (" + num(v_, 3) + ", " + num(u_, 3) + ", " + num(double(u_) * v_, 4) + ")");
+    }
+    y -= 6;
+    line("corners: s(0,0) = b00, s(0,1) = b0n,");
+    line("         s(1,0) = bm0, s(1,1) = bmn");
+    line("red: the boundary curves, the Bezier", kBoundary);
+    line("curves of the net's outer rows / columns", kBoundary);
+    line("grey: the net; orange: the side ds/du x ds/dv", {0.4f, 0.4f, 0.4f, 1});
+    line("points to, blue: the other", {0.4f, 0.4f, 0.4f, 1});
+  }
+
+private:
+  int net_ = 1, m_ = 3, n_ = 3;
+  float lift_ = 1.2f, twist_ = 0.8f, u_ = 0.3f, v_ = 0.6f, yaw_ = 30, pitch_ = 35;
+};
+
+LAB_SCENE(Surface, "surface", "8.2.1", "A tensor-product Bezier surface: its net, the lit surface, the boundary curves, the notes' bilinear example", 1000, 650);
+
+}  // namespace bezier
