@@ -199,6 +199,8 @@ struct ModernRenderer::Impl : Emitter {
   struct CachedBlock {
     std::unique_ptr<Stream> buffers;
     std::vector<Batch> batches;
+    glm::vec3 lastNormal{0, 0, 1};  // a cached quadric: the current normal and texture
+    glm::vec4 lastTex{0, 0, 0, 1};  // coordinate GLU leaves behind
   };
   std::map<uint64_t, CachedBlock> blocks_;
   uint64_t caching_ = 0;  // the key of the block being assembled into the cache (0: none)
@@ -488,19 +490,38 @@ struct ModernRenderer::Impl : Emitter {
     if (!gpuPath) {
       // Points, lines, silhouettes, polygon modes, flat shading: GLU's own blocks, assembled as GL would.
       const bool normals = q.style.normals != glu::None;
-      for (const QuadricPrimitive& p : mesh(q)) {
+      // The whole quadric's assembly is kept like a large block's, keyed by its GLU parameters
+      // and everything assembly reads, so a wireframe sphere is not rebuilt every frame.
+      const uint64_t key = quadricKey(q);
+      if (auto hit = blocks_.find(key); hit != blocks_.end()) {
+        drawBatches(*hit->second.buffers, hit->second.batches);
+        if (normals) currentNormal_ = hit->second.lastNormal;
+        if (q.style.texture) currentTex_ = hit->second.lastTex;
+        return;
+      }
+      if (blocks_.size() >= 64) blocks_.clear();
+      const QuadricMesh m = mesh(q);
+      for (size_t k = 0; k < m.size(); ++k) {
+        const QuadricPrimitive& p = m[k];
         std::vector<Vertex> v(p.vertices.size());
         for (size_t i = 0; i < v.size(); ++i) {
           v[i].position = glm::vec4(p.vertices[i].position, 1);
           v[i].normal = p.vertices[i].normal;
           v[i].texcoord = glm::vec4(p.vertices[i].texcoord, 0, 1);
         }
-        assemble(p.mode, v, false, normals, q.style.texture);
+        assemble(p.mode, v, false, normals, q.style.texture, false);
         if (!v.empty()) {
           if (normals) currentNormal_ = v.back().normal;
           if (q.style.texture) currentTex_ = v.back().texcoord;
         }
       }
+      if (!data_.empty()) {
+        caching_ = key;
+        CachedBlock& c = blocks_[key];
+        c.lastNormal = currentNormal_;
+        c.lastTex = currentTex_;
+      }
+      flush();
       return;
     }
     auto key = std::make_tuple(int(q.kind), q.radius, q.topRadius, q.height, q.innerRadius, q.startAngle, q.sweepAngle,
@@ -1007,7 +1028,9 @@ struct ModernRenderer::Impl : Emitter {
     }
   }
 
-  void assemble(unsigned mode, const std::vector<Vertex>& in, bool color, bool normal, bool tex) {
+  // `last`: flush (upload and draw) after this block; a quadric's many small GLU blocks are
+  // assembled into one upload and flushed once (one upload per block made GLU_LINE slow).
+  void assemble(unsigned mode, const std::vector<Vertex>& in, bool color, bool normal, bool tex, bool last = true) {
     hasColor_ = color;
     hasNormal_ = normal;
     hasTex_ = tex;
@@ -1016,7 +1039,7 @@ struct ModernRenderer::Impl : Emitter {
     blockMv_ = glm::mat4(mv());
     blockMvp_ = glm::mat4(proj()) * blockMv_;
     blockNormal_ = glm::inverseTranspose(glm::mat3(blockMv_));
-    if (in.size() >= 256) {
+    if (in.size() >= 256 && last && data_.empty()) {
       const uint64_t key = blockKey(mode, in);
       auto it = blocks_.find(key);
       if (it != blocks_.end()) return drawBatches(*it->second.buffers, it->second.batches);
@@ -1081,9 +1104,28 @@ struct ModernRenderer::Impl : Emitter {
         }
         break;
     }
-    flush();
+    if (last) flush();
   }
 
+  uint64_t quadricKey(const Quadric& q) {
+    blockMv_ = glm::mat4(mv());
+    blockMvp_ = glm::mat4(proj()) * blockMv_;
+    uint64_t h = 7809847782465536322ull;
+    const double d[] = {q.radius, q.topRadius, q.height, q.innerRadius, q.startAngle, q.sweepAngle};
+    h = hashBytes(h, d, sizeof d);
+    const int qi[] = {int(q.kind), q.slices, q.stacks, q.style.drawStyle, q.style.normals, q.style.orientation, q.style.texture,
+                      vx_, vy_, vw_, vh_, int(s.polygonFront), int(s.polygonBack), int(s.frontFace), s.cull, int(s.cullFace),
+                      int(s.shadeModel), s.lighting, s.lineStipple, s.polygonStipple, s.stippleFactor, int(s.stipplePattern)};
+    h = hashBytes(h, qi, sizeof qi);
+    const float floats[] = {s.pointSize, s.lineWidth};
+    h = hashBytes(h, floats, sizeof floats);
+    h = hashBytes(h, &blockMvp_, sizeof blockMvp_);
+    h = hashBytes(h, &blockMv_, sizeof blockMv_);
+    h = hashBytes(h, &s.color, sizeof s.color);
+    h = hashBytes(h, &currentNormal_, sizeof currentNormal_);
+    h = hashBytes(h, &currentTex_, sizeof currentTex_);
+    return h | 1;
+  }
   uint64_t blockKey(unsigned mode, const std::vector<Vertex>& in) const {
     uint64_t h = 1469598103934665603ull;
     h = hashBytes(h, in.data(), in.size() * sizeof(Vertex));
