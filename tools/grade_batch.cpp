@@ -36,9 +36,16 @@ std::string base64(const std::string& in) {
   return out;
 }
 
-std::string htmlEscape(const std::string& s) {
+std::string htmlEscape(const std::string& raw) {
+  // Valid UTF-8 (a folder name in another encoding becomes U+FFFD), and no control characters:
+  // XML 1.0 allows none but tab, newline and carriage return, even escaped.
+  const std::string s = validUtf8(raw);
   std::string o;
   for (char c : s) {
+    if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r') {
+      o += "\xEF\xBF\xBD";
+      continue;
+    }
     switch (c) {
       case '&': o += "&amp;"; break;
       case '<': o += "&lt;"; break;
@@ -67,7 +74,11 @@ struct Reference {
   std::string path;
 };
 
-std::string csvField(const std::string& s) {
+std::string csvField(const std::string& raw) {
+  // A cell a spreadsheet would read as a formula (=, +, -, @, tab, CR first) is neutralised
+  // with a leading apostrophe, as OWASP's CSV injection advice says.
+  std::string s = validUtf8(raw);
+  if (!s.empty() && std::string("=+-@\t\r").find(s[0]) != std::string::npos) s = "'" + s;
   if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
   std::string o = "\"";
   for (char c : s) o += c == '"' ? std::string("\"\"") : std::string(1, c);
@@ -103,10 +114,48 @@ bool isInside(const fs::path& child, const fs::path& parent) {
   return true;
 }
 
-std::string safeName(std::string s) {
+// A file name made of [A-Za-z0-9._-] for a student or a file. Names that had to change get the
+// FNV-1a hash of the real name appended, so that "a b" and "a_b" (or two names in another
+// script) never share an output file; the real name stays inside the file.
+std::string safeName(const std::string& real) {
+  std::string s = real;
   for (auto& c : s)
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.') c = '_';
-  return s;
+  if (s == real && !s.empty() && s != "." && s != "..") return s;
+  uint32_t h = 2166136261u;
+  for (unsigned char c : real) h = (h ^ c) * 16777619u;
+  char tag[16];
+  std::snprintf(tag, sizeof tag, "-%08x", h);
+  return s + tag;
+}
+
+// The files under a student's folder, walked without following links; what cannot be graded
+// (an unreadable folder, a link, a FIFO, a folder named like an image) is listed too, so that
+// it becomes an error row instead of stopping the batch or vanishing.
+void listFiles(const fs::path& dir, std::vector<fs::path>& files, std::vector<std::pair<fs::path, std::string>>& problems) {
+  std::error_code ec;
+  fs::directory_iterator it(dir, ec), end;
+  if (ec) {
+    problems.push_back({dir, "cannot read the folder: " + ec.message()});
+    return;
+  }
+  std::vector<fs::path> entries;
+  for (; it != end; it.increment(ec)) {
+    if (ec) break;
+    entries.push_back(it->path());
+  }
+  if (ec) problems.push_back({dir, "cannot read the whole folder: " + ec.message()});
+  std::sort(entries.begin(), entries.end());
+  for (const fs::path& p : entries) {
+    const auto st = fs::symlink_status(p, ec);
+    if (fs::is_symlink(st)) files.push_back(p);  // readImage says why it is not graded
+    else if (fs::is_directory(st)) {
+      if (p.extension() == ".png" || p.extension() == ".jpg") problems.push_back({p, "a folder named like an image"});
+      listFiles(p, files, problems);
+    } else {
+      files.push_back(p);  // regular files, and FIFOs and sockets (readImage names them)
+    }
+  }
 }
 
 }  // namespace
@@ -148,6 +197,15 @@ int gradeBatch(const BatchOptions& opt) {
   std::vector<fs::directory_entry> top(fs::directory_iterator(opt.submissions), fs::directory_iterator());
   std::sort(top.begin(), top.end());
   for (const auto& s : top) {
+    if (s.is_symlink()) {  // a link to someone else's folder (or to the references) is not graded
+      Row r;
+      r.student = s.path().filename().string();
+      r.file = "";
+      r.reason = "the student folder is a symbolic link (not graded: submit a real folder)";
+      students.push_back(r.student);
+      rows.push_back(r);
+      continue;
+    }
     if (!s.is_directory()) {
       Row r;
       r.student = "";
@@ -158,9 +216,15 @@ int gradeBatch(const BatchOptions& opt) {
     }
     students.push_back(s.path().filename().string());
     std::vector<fs::path> files;
-    for (auto it = fs::recursive_directory_iterator(s.path()); it != fs::recursive_directory_iterator(); ++it)
-      if (it->is_regular_file() || it->is_symlink()) files.push_back(it->path());
-    std::sort(files.begin(), files.end());
+    std::vector<std::pair<fs::path, std::string>> problems;
+    listFiles(s.path(), files, problems);
+    for (const auto& [p, why] : problems) {
+      Row r;
+      r.student = students.back();
+      r.file = fs::relative(p, s.path()).generic_string();
+      r.reason = why;
+      rows.push_back(r);
+    }
     for (const auto& f : files) {
       Row r;
       r.student = students.back();
@@ -176,51 +240,63 @@ int gradeBatch(const BatchOptions& opt) {
   std::mutex ioMutex;
   auto t0 = std::chrono::steady_clock::now();
   auto lastReport = t0;
+  // One file: its header first (format, channels, size, metadata), the pixels only when its
+  // size is the reference's, then the comparator.
+  auto gradeOne = [&](Row& r) {
+    if (r.fullPath.empty()) return;
+    Image img;
+    ReadResult rr = probeImage(r.fullPath.string(), img);
+    if (!rr.ok) {
+      r.reason = rr.error;
+      return;
+    }
+    // Match: the PNG's own metadata first, then the path <chapter>/<scene>.png.
+    std::string key;
+    auto ch = img.metadata.find("lab:chapter"), sc = img.metadata.find("lab:scene");
+    if (ch != img.metadata.end() && sc != img.metadata.end() && refs.count(ch->second + "/" + sc->second)) {
+      key = ch->second + "/" + sc->second;
+      r.matchedBy = "metadata";
+    } else {
+      fs::path rel(r.file);
+      std::string k2 = rel.parent_path().filename().string() + "/" + rel.stem().string();
+      if (refs.count(k2)) { key = k2; r.matchedBy = "path"; }
+    }
+    if (key.empty()) {
+      r.reason = "no reference matches (no lab:chapter/lab:scene metadata and the path is not <chapter>/<scene>.png)";
+      return;
+    }
+    r.chapter = key.substr(0, key.find('/'));
+    r.scene = key.substr(key.find('/') + 1);
+    const Reference& ref = refs.at(key);
+    if (img.width != ref.image.width || img.height != ref.image.height) {
+      // Decided from the headers (the comparator looks at the sizes first): no pixels
+      // decoded, no diff image of mismatched sizes.
+      const CompareResult cr = compareImages(ref.image, img, ref.options);
+      r.metrics = toJson(cr);
+      r.verdict = "fail";
+      r.reason = cr.reason;
+      return;
+    }
+    rr = readImage(r.fullPath.string(), img);
+    if (!rr.ok) {
+      r.reason = rr.error;
+      return;
+    }
+    CompareResult cr = compareImages(ref.image, img, ref.options);
+    r.metrics = toJson(cr);
+    r.verdict = cr.verdict == CompareResult::Verdict::Fail ? "fail" : "pass";
+    r.reason = (cr.verdict == CompareResult::Verdict::Warn ? "warn: " : "") + cr.reason;
+    if (!rr.note.empty()) r.reason += " [" + rr.note + "]";
+    if (cr.verdict != CompareResult::Verdict::Pass) {
+      r.diffPath = "diffs/" + safeName(r.student) + "/" + safeName(r.chapter + "-" + r.scene + "-" + r.file) + ".png";
+      fs::create_directories(fs::path(opt.out) / "diffs" / safeName(r.student));
+      std::string e = writePng((fs::path(opt.out) / r.diffPath).string(), diffImage(ref.image, img, cr));
+      if (!e.empty()) r.diffPath.clear();
+    }
+  };
   auto work = [&]() {
     for (size_t i = next++; i < rows.size(); i = next++) {
-      Row& r = rows[i];
-      if (!r.fullPath.empty()) {
-        Image img;
-        ReadResult rr;
-        if (fs::is_symlink(r.fullPath)) {
-          rr.error = "a symbolic link (submit the file itself)";
-        } else {
-          rr = readImage(r.fullPath.string(), img);
-        }
-        if (!rr.ok) {
-          r.reason = rr.error;
-        } else {
-          // Match: the PNG's own metadata first, then the path <chapter>/<scene>.png.
-          std::string key;
-          auto ch = img.metadata.find("lab:chapter"), sc = img.metadata.find("lab:scene");
-          if (ch != img.metadata.end() && sc != img.metadata.end() && refs.count(ch->second + "/" + sc->second)) {
-            key = ch->second + "/" + sc->second;
-            r.matchedBy = "metadata";
-          } else {
-            fs::path rel(r.file);
-            std::string k2 = rel.parent_path().filename().string() + "/" + rel.stem().string();
-            if (refs.count(k2)) { key = k2; r.matchedBy = "path"; }
-          }
-          if (key.empty()) {
-            r.reason = "no reference matches (no lab:chapter/lab:scene metadata and the path is not <chapter>/<scene>.png)";
-          } else {
-            r.chapter = key.substr(0, key.find('/'));
-            r.scene = key.substr(key.find('/') + 1);
-            const Reference& ref = refs.at(key);
-            CompareResult cr = compareImages(ref.image, img, ref.options);
-            r.metrics = toJson(cr);
-            r.verdict = cr.verdict == CompareResult::Verdict::Fail ? "fail" : "pass";
-            r.reason = (cr.verdict == CompareResult::Verdict::Warn ? "warn: " : "") + cr.reason;
-            if (!rr.note.empty()) r.reason += " [" + rr.note + "]";
-            if (cr.verdict != CompareResult::Verdict::Pass) {
-              r.diffPath = "diffs/" + safeName(r.student) + "/" + safeName(r.chapter + "-" + r.scene + "-" + r.file) + ".png";
-              fs::create_directories(fs::path(opt.out) / "diffs" / safeName(r.student));
-              std::string e = writePng((fs::path(opt.out) / r.diffPath).string(), diffImage(ref.image, img, cr));
-              if (!e.empty()) r.diffPath.clear();
-            }
-          }
-        }
-      }
+      gradeOne(rows[i]);
       size_t d = ++done;
       if (!opt.quiet) {
         std::lock_guard<std::mutex> lock(ioMutex);

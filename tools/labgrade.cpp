@@ -43,12 +43,31 @@ int cmdCompare(const std::string& ref, const std::string& test, const std::strin
     std::cerr << "labgrade: error: --diff '" << diff << "' must end in .png\n";
     return 2;
   }
+  if (!diff.empty()) {  // the diff must never overwrite what it compares
+    std::error_code ec;
+    for (const std::string& in : {ref, test})
+      if (fs::weakly_canonical(diff, ec) == fs::weakly_canonical(in, ec)) {
+        std::cerr << "labgrade: error: --diff '" << diff << "' is the file '" << in << "' being compared (choose another path)\n";
+        return 2;
+      }
+  }
   Image a, b;
   std::string na, nb;
-  if (int rc = readOrFail(ref, a, na)) return rc;
-  if (int rc = readOrFail(test, b, nb)) return rc;
+  // The headers first: images of different sizes are not decoded (a huge PNG costs nothing).
+  for (const auto& [path, img] : {std::pair<const std::string&, Image&>{ref, a}, {test, b}}) {
+    const ReadResult pr = probeImage(path, img);
+    if (!pr.ok) {
+      std::cerr << "labgrade: error: cannot read '" << path << "': " << pr.error << "\n";
+      return 3;
+    }
+  }
+  const bool sameSize = a.width == b.width && a.height == b.height;
+  if (sameSize) {
+    if (int rc = readOrFail(ref, a, na)) return rc;
+    if (int rc = readOrFail(test, b, nb)) return rc;
+  }
   CompareResult r = compareImages(a, b, opt);
-  if (!diff.empty() && r.verdict != CompareResult::Verdict::Pass) {
+  if (!diff.empty() && r.verdict != CompareResult::Verdict::Pass && !r.sizeMismatch) {
     std::string e = writePng(diff, diffImage(a, b, r));
     if (!e.empty()) { std::cerr << "labgrade: error: " << e << "\n"; return 2; }
   }
@@ -59,11 +78,11 @@ int cmdCompare(const std::string& ref, const std::string& test, const std::strin
     if (!nb.empty()) j.set("test_note", nb);
     j.set("options", opt.toJson());
     if (!tolerance.empty()) j.set("tolerance_file", tolerance);
-    if (!diff.empty() && r.verdict != CompareResult::Verdict::Pass) j.set("diff", diff);
+    if (!diff.empty() && r.verdict != CompareResult::Verdict::Pass && !r.sizeMismatch) j.set("diff", diff);
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << summaryLine(r) << (nb.empty() ? "" : " [test " + nb + "]") << "\n";
-    if (!diff.empty() && r.verdict != CompareResult::Verdict::Pass) std::cout << "diff image: " << diff << "\n";
+    if (!diff.empty() && r.verdict != CompareResult::Verdict::Pass && !r.sizeMismatch) std::cout << "diff image: " << diff << "\n";
   }
   return r.verdict == CompareResult::Verdict::Fail ? 1 : 0;
 }

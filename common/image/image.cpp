@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <memory>
 
 namespace lab {
 
@@ -39,31 +40,94 @@ void flipRows(Image& img) {
   }
 }
 
-ReadResult readImage(const std::string& path, Image& out) {
+namespace {
+
+// Opens `path` and checks its header; on success `in` is open and r.width / r.height are set.
+ReadResult openChecked(const std::string& path, std::unique_ptr<OIIO::ImageInput>& in) {
   ReadResult r;
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
+  const auto st = std::filesystem::symlink_status(path, ec);
+  if (ec || !std::filesystem::exists(st)) {
     r.error = "not a readable file";
     return r;
   }
-  auto in = OIIO::ImageInput::open(path);
+  if (std::filesystem::is_symlink(st)) {
+    r.error = "a symbolic link (submit the file itself)";
+    return r;
+  }
+  if (std::filesystem::is_directory(st)) {
+    r.error = "a folder, not an image file";
+    return r;
+  }
+  if (!std::filesystem::is_regular_file(st)) {
+    r.error = "not a regular file (a FIFO, socket or device)";
+    return r;
+  }
+  if (access(path.c_str(), R_OK) != 0) {
+    r.error = std::string("cannot read: ") + std::strerror(errno);
+    return r;
+  }
+  in = OIIO::ImageInput::open(path);
   if (!in) {
-    std::string e = OIIO::geterror();
+    (void)OIIO::geterror();  // cleared: its text is libpng's or OIIO's, not ours
     r.error = "not an image OpenImageIO can read";
-    (void)e;
+    return r;
+  }
+  const std::string fmt = in->format_name();
+  if (fmt != "png" && fmt != "jpeg") {
+    r.error = "a " + fmt + " file, not a PNG (PNG or JPEG allowed)";
+    in.reset();
     return r;
   }
   const OIIO::ImageSpec& spec = in->spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) {
     r.error = "image has no pixels";
+    in.reset();
+    return r;
+  }
+  if (spec.nchannels > 4) {
+    r.error = std::to_string(spec.nchannels) + " channels (1 to 4 allowed)";
+    in.reset();
     return r;
   }
   if (spec.width > kMaxImageSide || spec.height > kMaxImageSide ||
       (long long)spec.width * spec.height > kMaxImagePixels) {
     r.error = "absurd dimensions " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
               " (at most " + std::to_string(kMaxImageSide) + " per side)";
+    in.reset();
     return r;
   }
+  r.width = spec.width;
+  r.height = spec.height;
+  r.ok = true;
+  return r;
+}
+
+void textChunks(const OIIO::ImageSpec& spec, Image& out) {
+  for (const auto& p : spec.extra_attribs)
+    if (p.type() == OIIO::TypeDesc::STRING) out.metadata[p.name().string()] = p.get_string();
+}
+
+}  // namespace
+
+ReadResult probeImage(const std::string& path, Image& out) {
+  std::unique_ptr<OIIO::ImageInput> in;
+  ReadResult r = openChecked(path, in);
+  if (!r.ok) return r;
+  out = Image();
+  out.width = r.width;
+  out.height = r.height;
+  textChunks(in->spec(), out);
+  in->close();
+  return r;
+}
+
+ReadResult readImage(const std::string& path, Image& out) {
+  std::unique_ptr<OIIO::ImageInput> in;
+  ReadResult r = openChecked(path, in);
+  if (!r.ok) return r;
+  r.ok = false;
+  const OIIO::ImageSpec& spec = in->spec();
   const int w = spec.width, h = spec.height, nc = spec.nchannels;
   std::vector<uint8_t> buf(size_t(w) * size_t(h) * size_t(nc));
   // OIIO converts any stored type (16-bit, float) to UINT8 for us.
@@ -79,7 +143,6 @@ ReadResult readImage(const std::string& path, Image& out) {
   if (nc == 1) notes.push_back("grey image expanded to RGB");
   else if (nc == 2) notes.push_back("grey+alpha image expanded to RGBA");
   else if (nc == 3) notes.push_back("no alpha channel");
-  else if (nc > 4) notes.push_back("extra channels ignored");
 
   out = Image();
   out.width = w;
@@ -96,9 +159,7 @@ ReadResult readImage(const std::string& path, Image& out) {
       d[3] = nc >= 4 ? s[3] : 255;
     }
   }
-  for (const auto& p : spec.extra_attribs) {
-    if (p.type() == OIIO::TypeDesc::STRING) out.metadata[p.name().string()] = p.get_string();
-  }
+  textChunks(spec, out);
   for (size_t i = 0; i < notes.size(); ++i) r.note += (i ? "; " : "") + notes[i];
   r.ok = true;
   in->close();

@@ -26,10 +26,17 @@ struct ReadResult {
   bool ok = false;
   std::string error;  // why it could not be read
   std::string note;   // how it was converted (16-bit, grey, no alpha, JPEG ...), if it was
+  int width = 0, height = 0;  // from the header
 };
 
-// Reads any image OpenImageIO can read into RGBA8 (alpha 255 where the file has none).
+// Reads a PNG (or a JPEG, with a note) into RGBA8 (alpha 255 where the file has none). Everything
+// that decides whether to read it is taken from the header first, before any pixel memory is
+// allocated: the format (PNG or JPEG, whatever the file is named), 1 to 4 channels, at most
+// kMaxImageSide per side and kMaxImagePixels in all.
 ReadResult readImage(const std::string& path, Image& out);
+// Only the header's checks, its size and its text chunks (no pixels decoded): `out` gets the
+// size and metadata, no pixels.
+ReadResult probeImage(const std::string& path, Image& out);
 
 // Writes a PNG atomically (temporary file in the same folder, then rename): a reader never
 // sees half a file. Returns "" or the reason it failed; on failure nothing is left behind.

@@ -18,7 +18,33 @@ Json& Json::operator[](const std::string& key) {
   return o_.back().second;
 }
 
-std::string jsonEscape(const std::string& s) {
+std::string validUtf8(const std::string& s) {
+  // Well-formed UTF-8 (RFC 3629: no overlongs, no surrogates, at most U+10FFFF) is kept; every
+  // other byte becomes U+FFFD, so a folder name in another encoding cannot make the file invalid.
+  std::string out;
+  out.reserve(s.size());
+  const auto* p = reinterpret_cast<const unsigned char*>(s.data());
+  const size_t n = s.size();
+  for (size_t i = 0; i < n;) {
+    const unsigned c = p[i];
+    size_t len = c < 0x80 ? 1 : (c >= 0xC2 && c <= 0xDF) ? 2 : (c >= 0xE0 && c <= 0xEF) ? 3 : (c >= 0xF0 && c <= 0xF4) ? 4 : 0;
+    bool ok = len > 0 && i + len <= n;
+    for (size_t k = 1; ok && k < len; ++k) ok = (p[i + k] & 0xC0) == 0x80;
+    if (ok && len == 3) ok = !(c == 0xE0 && p[i + 1] < 0xA0) && !(c == 0xED && p[i + 1] >= 0xA0);
+    if (ok && len == 4) ok = !(c == 0xF0 && p[i + 1] < 0x90) && !(c == 0xF4 && p[i + 1] >= 0x90);
+    if (ok) {
+      out.append(s, i, len);
+      i += len;
+    } else {
+      out += "\xEF\xBF\xBD";
+      ++i;
+    }
+  }
+  return out;
+}
+
+std::string jsonEscape(const std::string& raw) {
+  const std::string s = validUtf8(raw);
   std::string out = "\"";
   for (unsigned char c : s) {
     switch (c) {

@@ -55,5 +55,7 @@ private:
 };
 
 std::string jsonEscape(const std::string& s);
+// `s` with every byte that is not part of well-formed UTF-8 replaced by U+FFFD.
+std::string validUtf8(const std::string& s);
 
 }  // namespace lab

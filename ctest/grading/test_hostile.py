@@ -1,0 +1,175 @@
+#!/usr/bin/env python3
+"""labgrade batch against hostile submissions (issue 14, "a grader no submission can break"):
+each one is an error or fail row with its reason, the batch goes on and finishes quickly, every
+output parses, and no submission is modified.
+
+- a 4 KB TIFF named intro.png declaring 8192 x 4096 pixels of 1024 channels (it made the whole
+  batch abort with std::bad_alloc): refused from its header, "a tiff file, not a PNG";
+- a valid 8192 x 8192 PNG (about 200 KB) under a 1200 x 700 scene's name: "size mismatch" from the
+  headers, no pixels decoded and no diff image;
+- a student folder that is a symbolic link to the references: an error row, nothing graded;
+- a folder and a FIFO named *.png: error rows, not skipped; an unreadable folder (when the test
+  can drop root to check it): an error row, the batch goes on;
+- student names "=HYPERLINK(...)" (a spreadsheet formula), "a b" and "a_b" (one safe name), one
+  with invalid UTF-8 and one with a control character: grades.csv neutralises the formula,
+  gradescope/ gets one file per student, grades.json and results.json are valid JSON,
+  junit.xml valid XML;
+- labgrade compare REF T.png --diff T.png is refused (exit 2) and T.png is unchanged.
+"""
+import csv
+import hashlib
+import json
+import os
+import shutil
+import struct
+import subprocess
+import sys
+import time
+import xml.etree.ElementTree as ET
+import zlib
+
+labgrade, exe, refs, work = sys.argv[1:5]
+shutil.rmtree(work, ignore_errors=True)
+subs = os.path.join(work, "submissions")
+out = os.path.join(work, "out")
+os.makedirs(subs)
+failures = []
+
+
+def check(cond, what):
+    print(("ok   " if cond else "FAIL ") + what)
+    if not cond:
+        failures.append(what)
+
+
+def student(name):
+    d = os.path.join(os.fsencode(subs), os.fsencode(name) if isinstance(name, str) else name)
+    os.makedirs(d, exist_ok=True)
+    return d
+
+
+def chunk(kind, data):
+    return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
+
+
+# The TIFF bomb: a little-endian TIFF whose one IFD claims 8192 x 4096 x 1024 channels.
+def tiff_bomb():
+    entries = [(256, 3, 1, 8192), (257, 3, 1, 4096), (258, 3, 1, 8), (259, 3, 1, 1), (262, 3, 1, 1),
+               (273, 4, 1, 4096), (277, 3, 1, 1024), (278, 3, 1, 1), (279, 4, 1, 8192 * 1024)]
+    ifd = struct.pack("<H", len(entries))
+    for tag, typ, count, value in entries:
+        ifd += struct.pack("<HHII", tag, typ, count, value)
+    ifd += struct.pack("<I", 0)
+    data = b"II*\x00" + struct.pack("<I", 8) + ifd
+    return data + b"\0" * (4096 - len(data))
+
+
+m = student("mallory")
+os.makedirs(os.path.join(m, b"primitives"))
+with open(os.path.join(m, b"primitives", b"intro.png"), "wb") as f:
+    f.write(tiff_bomb())
+ihdr = struct.pack(">IIBBBBB", 8192, 8192, 8, 2, 0, 0, 0)
+raw = zlib.compress(b"\0" * (8192 * 3 + 1) * 8192, 9)
+with open(os.path.join(m, b"primitives", b"lines.png"), "wb") as f:
+    f.write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", ihdr) + chunk(b"IDAT", raw) + chunk(b"IEND", b""))
+os.makedirs(os.path.join(m, b"folder.png"))
+os.mkfifo(os.path.join(m, b"pipe.png"))
+os.symlink(os.path.join(refs, "primitives"), os.path.join(subs, "linked"))
+# Names: a formula, two names that sanitise alike, invalid UTF-8, a control character.
+for name in ["=HYPERLINK(\"x\")", "a b", "a_b", b"caf\xe9-latin1", "tab\x01name"]:
+    d = student(name)
+    shutil.copy(os.path.join(refs, "primitives", "points.png"), os.path.join(d, b"points.png"))
+# An unreadable folder: root reads it anyway, so that part runs only where the batch can run as
+# an ordinary user (setpriv, as root) or already does.
+blocked = os.path.join(m, b"blocked")
+os.makedirs(blocked)
+shutil.copy(os.path.join(refs, "primitives", "points.png"), os.path.join(blocked, b"points.png"))
+os.chmod(blocked, 0)
+as_user = []
+if os.geteuid() == 0 and shutil.which("setpriv"):
+    as_user = ["setpriv", "--reuid=65534", "--regid=65534", "--clear-groups"]
+    for root, dirs, files in os.walk(work):
+        for x in dirs + files:
+            p = os.path.join(root, x)
+            if p != os.fsdecode(blocked) and not os.path.islink(p):
+                os.chmod(p, 0o777 if os.path.isdir(p) else 0o666)
+    os.chmod(work, 0o777)
+    os.chmod(subs, 0o777)
+check_blocked = bool(as_user) or os.geteuid() != 0
+
+
+def digest():
+    h = {}
+    for root, dirs, files in os.walk(os.fsencode(subs)):
+        for x in files:
+            p = os.path.join(root, x)
+            if os.path.isfile(p) and not os.path.islink(p) and os.access(p, os.R_OK):
+                h[p] = hashlib.sha256(open(p, "rb").read()).hexdigest()
+    return h
+
+
+before = digest()
+t0 = time.time()
+proc = subprocess.run(as_user + [labgrade, "batch", "--submissions", subs, "--references", refs, "--out", out, "--quiet"],
+                      capture_output=True)
+seconds = time.time() - t0
+check(proc.returncode == 1, f"the batch finishes with exit 1 (failures present), not a crash: {proc.returncode} {proc.stderr[-300:]!r}")
+check(seconds < 30, f"in {seconds:.1f} s")
+check(digest() == before, "no submission modified")
+
+rows = list(csv.DictReader(open(os.path.join(out, "grades.csv"), encoding="utf-8", errors="strict")))
+
+
+def row(student, file):
+    for r in rows:
+        if r["student"].lstrip("'") == student and r["file"] == file:
+            return r
+    return None
+
+
+def expect(student, file, verdict, reason):
+    r = row(student, file)
+    check(r is not None and r["verdict"] == verdict and reason in r["reason"],
+          f"{student}/{file}: {verdict}, '{reason}' ({r['verdict'] + ': ' + r['reason'] if r else 'no row'})")
+
+
+expect("mallory", "primitives/intro.png", "error", "a tiff file, not a PNG")
+expect("mallory", "primitives/lines.png", "fail", "size mismatch")
+check(not os.path.exists(os.path.join(out, "diffs", "mallory")) or not any("lines" in f for f in os.listdir(os.path.join(out, "diffs", "mallory"))),
+      "no diff image for the size mismatch")
+expect("mallory", "folder.png", "error", "a folder named like an image")
+expect("mallory", "pipe.png", "error", "not a regular file")
+expect("linked", "", "error", "symbolic link")
+if check_blocked:
+    expect("mallory", "blocked", "error", "ermission denied")
+else:
+    print("skip the unreadable folder: running as root without setpriv")
+formula = [r for r in rows if "HYPERLINK" in r["student"]]
+check(len(formula) == 1 and formula[0]["student"].startswith("'="), f"the formula is neutralised: {formula[0]['student'] if formula else None!r}")
+check(row("a b", "points.png")["verdict"] == "pass" and row("a_b", "points.png")["verdict"] == "pass", "a b and a_b both graded")
+gs = os.listdir(os.path.join(out, "gradescope"))
+names = set()
+for f in gs:
+    names.add(json.load(open(os.path.join(out, "gradescope", f), encoding="utf-8")).get("student", f))
+check(len(gs) == len({r["student"] for r in rows if r["student"]}), f"one gradescope file per student ({len(gs)}: {sorted(gs)})")
+for f in ["grades.json", "results.json"]:
+    try:
+        json.loads(open(os.path.join(out, f), "rb").read().decode("utf-8", errors="strict"))
+        check(True, f + " is valid UTF-8 JSON")
+    except (ValueError, UnicodeDecodeError) as e:
+        check(False, f"{f} is valid UTF-8 JSON: {e}")
+try:
+    ET.parse(os.path.join(out, "junit.xml"))
+    check(True, "junit.xml parses")
+except ET.ParseError as e:
+    check(False, f"junit.xml parses: {e}")
+
+# compare must not overwrite what it compares.
+t = os.path.join(work, "t.png")
+shutil.copy(os.path.join(refs, "primitives", "lines.png"), t)
+h = hashlib.sha256(open(t, "rb").read()).hexdigest()
+p = subprocess.run([labgrade, "compare", os.path.join(refs, "primitives", "points.png"), t, "--diff", t], capture_output=True, text=True)
+check(p.returncode == 2 and "being compared" in p.stderr and len(p.stderr.strip().splitlines()) == 1, f"--diff onto the test image refused: {p.returncode} {p.stderr!r}")
+check(hashlib.sha256(open(t, "rb").read()).hexdigest() == h, "the test image is unchanged")
+os.chmod(blocked, 0o755)
+sys.exit(1 if failures else 0)
