@@ -1,6 +1,9 @@
+#include <signal.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -160,6 +163,13 @@ void listFiles(const fs::path& dir, std::vector<fs::path>& files, std::vector<st
 
 }  // namespace
 
+namespace {
+// SIGINT / SIGTERM during a batch: the workers finish the file in hand (its diff image is
+// written whole, by rename) and take no other; nothing half-written stays behind.
+volatile std::sig_atomic_t gStop = 0;
+extern "C" void onStopSignal(int sig) { gStop = sig; }
+}  // namespace
+
 int gradeBatch(const BatchOptions& opt) {
   std::error_code ec;
   if (!fs::is_directory(opt.submissions, ec))
@@ -171,6 +181,16 @@ int gradeBatch(const BatchOptions& opt) {
   if (opt.jobs < 0 || opt.jobs > 256) throw std::invalid_argument("--jobs " + std::to_string(opt.jobs) + " (allowed: 1..256)");
   fs::create_directories(fs::path(opt.out) / "diffs", ec);
   if (ec) throw std::invalid_argument("cannot create --out '" + opt.out + "': " + ec.message());
+  gStop = 0;  // from here on, SIGINT / SIGTERM stop the batch between files
+  struct sigaction sa {}, oldInt {}, oldTerm {};
+  sa.sa_handler = onStopSignal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, &oldInt);
+  sigaction(SIGTERM, &sa, &oldTerm);
+  struct RestoreSignals {
+    struct sigaction i, t;
+    ~RestoreSignals() { sigaction(SIGINT, &i, nullptr); sigaction(SIGTERM, &t, nullptr); }
+  } restore{oldInt, oldTerm};
 
   // References: <chapter>/<scene>.png, read once, shared by every worker.
   std::map<std::string, Reference> refs;  // "chapter/scene"
@@ -295,7 +315,7 @@ int gradeBatch(const BatchOptions& opt) {
     }
   };
   auto work = [&]() {
-    for (size_t i = next++; i < rows.size(); i = next++) {
+    for (size_t i = next++; i < rows.size() && !gStop; i = next++) {
       gradeOne(rows[i]);
       size_t d = ++done;
       if (!opt.quiet) {
@@ -311,6 +331,11 @@ int gradeBatch(const BatchOptions& opt) {
   std::vector<std::thread> pool;
   for (unsigned i = 0; i < jobs; ++i) pool.emplace_back(work);
   for (auto& t : pool) t.join();
+  if (gStop) {
+    std::cerr << "labgrade: interrupted (" << (gStop == SIGINT ? "SIGINT" : "SIGTERM") << ") after " << done.load() << " of "
+              << rows.size() << " files: no grades written\n";
+    return 128 + int(gStop);
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   // ---- Outputs ----
@@ -424,12 +449,27 @@ int gradeBatch(const BatchOptions& opt) {
        "(<span style=\"color:#e60000\">red</span>: brighter than the reference, "
        "<span style=\"color:#003cff\">blue</span>: darker, <span style=\"color:#c9a400\">yellow</span>: forgiven "
        "edge differences, <span style=\"color:#c800c8\">magenta</span> boxes: clusters).</p>\n";
+  // The first kInlined diff images are embedded (the page stands alone); the rest are linked
+  // from diffs/, so that a class of thousands of failures stays a page a browser opens.
+  constexpr int kInlined = 60;
+  int inlined = 0, linked = 0;
   for (const auto& r : rows) {
     if (r.diffPath.empty()) continue;
-    h += "<div class=\"failure\"><h3>" + htmlEscape(r.student) + ": " + htmlEscape(r.chapter + "/" + r.scene) +
-         " (" + htmlEscape(r.file) + ")</h3><p>" + htmlEscape(r.reason) + "</p><img alt=\"reference, submission and difference\" src=\"data:image/png;base64," +
-         base64(readBytes(out / r.diffPath)) + "\"></div>\n";
+    const std::string title = "<h3>" + htmlEscape(r.student) + ": " + htmlEscape(r.chapter + "/" + r.scene) + " (" +
+                              htmlEscape(r.file) + ")</h3><p>" + htmlEscape(r.reason) + "</p>";
+    if (inlined < kInlined) {
+      ++inlined;
+      h += "<div class=\"failure\">" + title + "<img alt=\"reference, submission and difference\" src=\"data:image/png;base64," +
+           base64(readBytes(out / r.diffPath)) + "\"></div>\n";
+    } else {
+      if (linked++ == 0)
+        h += "<h3>More failures</h3><p>Beyond the first " + std::to_string(kInlined) +
+             ", each diff image is linked (the files are in diffs/ beside this page).</p>\n<ul>\n";
+      h += "<li><a href=\"" + htmlEscape(r.diffPath) + "\">" + htmlEscape(r.student) + ": " + htmlEscape(r.chapter + "/" + r.scene) +
+           " (" + htmlEscape(r.file) + ")</a>: " + htmlEscape(r.reason) + "</li>\n";
+    }
   }
+  if (linked) h += "</ul>\n";
   h += "</body></html>\n";
   writeText(out / "report.html", h);
 

@@ -172,4 +172,31 @@ p = subprocess.run([labgrade, "compare", os.path.join(refs, "primitives", "point
 check(p.returncode == 2 and "being compared" in p.stderr and len(p.stderr.strip().splitlines()) == 1, f"--diff onto the test image refused: {p.returncode} {p.stderr!r}")
 check(hashlib.sha256(open(t, "rb").read()).hexdigest() == h, "the test image is unchanged")
 os.chmod(blocked, 0o755)
+
+# Many failures: SIGINT stops the batch cleanly (exit 130, no temporary file left), and a full
+# run's report links the diff images beyond the first ones instead of embedding them all.
+many = os.path.join(work, "many")
+one = os.path.join(work, "wrong-faces.png")
+subprocess.run([exe, "--headless", "--scene", "faces", "--set", "front_face=GL_CW", "--screenshot", one], check=True, capture_output=True)
+for k in range(300):
+    d = os.path.join(many, f"s{k:03d}")
+    os.makedirs(d)
+    shutil.copy(one, os.path.join(d, "faces.png"))
+stop_out = os.path.join(work, "stopped")
+p = subprocess.Popen([labgrade, "batch", "--submissions", many, "--references", refs, "--out", stop_out],
+                     stderr=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
+first = p.stderr.readline()  # "labgrade: N/300 files graded": the workers are busy
+p.send_signal(2)
+_, err = p.communicate(timeout=60)
+err = first + err
+left = [os.path.join(r, f) for r, _, fs in os.walk(stop_out) for f in fs if f.startswith(".") or f.endswith(".tmp")]
+check(p.returncode == 130 and "interrupted (SIGINT)" in err and "files graded" in first, f"SIGINT stops the batch: exit {p.returncode}, {err.strip().splitlines()[-1:]}")
+check(not left, f"no temporary files left behind ({left[:3]})")
+check(not os.path.exists(os.path.join(stop_out, "grades.csv")), "no grades written by an interrupted batch")
+full_out = os.path.join(work, "full")
+p = subprocess.run([labgrade, "batch", "--submissions", many, "--references", refs, "--out", full_out, "--quiet"], capture_output=True, text=True)
+report = open(os.path.join(full_out, "report.html"), encoding="utf-8").read()
+check(p.returncode == 1 and report.count("data:image/png;base64") == 60 and report.count('<li><a href="diffs/') == 240,
+      f"300 failures: 60 diff images embedded, 240 linked ({report.count('data:image/png;base64')}, {report.count('<li><a href=')})")
+check(len(report) < 8_000_000, f"the report stays small: {len(report) // 1000} KB")
 sys.exit(1 if failures else 0)
