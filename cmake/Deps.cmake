@@ -51,6 +51,11 @@ lab_require(IMGUI_FOUND "Dear ImGui" "libimgui-dev")
 find_package(CLI11 QUIET CONFIG)
 lab_require(CLI11_FOUND "CLI11" "libcli11-dev")
 
+find_package(tomlplusplus QUIET CONFIG)
+lab_require(tomlplusplus_FOUND "toml++ (labgrade's assignment files)" "libtomlplusplus-dev")
+find_package(nlohmann_json QUIET CONFIG)
+lab_require(nlohmann_json_FOUND "nlohmann-json (labgrade's JSON)" "nlohmann-json3-dev")
+
 find_package(Threads REQUIRED)
 
 find_program(GLAD_EXECUTABLE glad)

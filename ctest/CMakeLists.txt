@@ -133,6 +133,9 @@ set_tests_properties(grading.batch PROPERTIES LABELS "grading" FIXTURES_SETUP gr
 add_test(NAME grading.hostile COMMAND Python3::Interpreter "${T}/grading/test_hostile.py" $<TARGET_FILE:labgrade>
          $<TARGET_FILE:primitives> "${LAB_REFERENCE_ROOT}" "${G}/hostile")
 set_tests_properties(grading.hostile PROPERTIES LABELS "grading")
+add_test(NAME grading.assignment COMMAND Python3::Interpreter "${T}/grading/test_assignment.py" $<TARGET_FILE:labgrade>
+         "${CMAKE_BINARY_DIR}/bin" "${G}/assignment")
+set_tests_properties(grading.assignment PROPERTIES LABELS "grading")
 add_test(NAME browser.report COMMAND "${T}/grading/test_report_browser.sh" "${G}/batch/out/report.html" "${G}/report.png")
 set_tests_properties(browser.report PROPERTIES LABELS "browser;grading" FIXTURES_REQUIRED grading_report SKIP_RETURN_CODE 77)
 

@@ -14,6 +14,8 @@ PACKAGES=(
   libopenimageio-dev openimageio-tools      # PNG I/O with metadata; idiff for the benchmark
   libimgui-dev            # Dear ImGui with the GLFW + OpenGL 3 backends
   libcli11-dev            # command line
+  libtomlplusplus-dev     # labgrade: the instructor's assignment files (TOML)
+  nlohmann-json3-dev      # labgrade: JSON output of assignments
   python3-glad            # glad 2: generates the GL 3.3 core loader at build time
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth              # real windows for window-mode tests

@@ -1,5 +1,5 @@
-add_executable(labgrade labgrade.cpp grade_batch.cpp)
-target_link_libraries(labgrade PRIVATE lab::compare CLI11::CLI11)
+add_executable(labgrade labgrade.cpp grade_batch.cpp assignment.cpp)
+target_link_libraries(labgrade PRIVATE lab::compare CLI11::CLI11 tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 target_compile_options(labgrade PRIVATE -Wall -Wextra)
 
 # The small images the textures chapter reads with OpenImageIO, made at build time.

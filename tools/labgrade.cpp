@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "common/image/compare.hpp"
+#include "tools/assignment.hpp"
 #include "tools/grade.hpp"
 
 namespace fs = std::filesystem;
@@ -138,6 +139,12 @@ int main(int argc, char** argv) {
   batch->add_option("--out", bo.out, "where grades.csv, grades.json, junit.xml, results.json, report.html go")->required();
   batch->add_option("--jobs", bo.jobs, "worker threads (default: one per core)");
   batch->add_flag("--quiet", bo.quiet, "no progress lines");
+  std::string assignmentFile, student;
+  bool assignmentJson = false;
+  auto* assignment = app.add_subcommand("assignment", "Print what one student must render for an assignment file (TOML)");
+  assignment->add_option("FILE", assignmentFile, "the assignment file ([assignment] and [[task]] tables; README)")->required();
+  assignment->add_option("--student", student, "the student's id (their folder's name)")->required();
+  assignment->add_flag("--json", assignmentJson, "print the tasks as JSON");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -151,6 +158,12 @@ int main(int argc, char** argv) {
     if (*compare) return cmdCompare(ref, test, diff, json, tolerance);
     if (*identical) return cmdIdentical(a, b);
     if (*batch) return gradeBatch(bo);
+    if (*assignment) {
+      // The chapter programs sit beside labgrade (build/bin/), whatever the working folder.
+      std::error_code ec;
+      const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+      return cmdAssignment(assignmentFile, student, assignmentJson, ec ? "." : self.parent_path().string());
+    }
   } catch (const std::invalid_argument& e) {
     std::cerr << "labgrade: error: " << e.what() << "\n";
     return 2;

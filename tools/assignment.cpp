@@ -1,0 +1,246 @@
+#include "tools/assignment.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <stdexcept>
+#include <toml++/toml.h>
+
+namespace lab {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+[[noreturn]] void fail(const std::string& file, const std::string& what) { throw std::invalid_argument(file + ": " + what); }
+
+std::string where(const toml::node& n) {
+  const auto& s = n.source();
+  return s.begin.line ? " (line " + std::to_string(s.begin.line) + ")" : "";
+}
+
+// A TOML value as the text --set takes: strings as they are, numbers and booleans written out.
+std::string valueText(const std::string& file, const std::string& ctx, const toml::node& n) {
+  if (const auto* s = n.as_string()) return s->get();
+  if (const auto* i = n.as_integer()) return std::to_string(i->get());
+  if (const auto* b = n.as_boolean()) return b->get() ? "true" : "false";
+  if (const auto* f = n.as_floating_point()) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%g", f->get());
+    return buf;
+  }
+  fail(file, ctx + ": a value must be a string, a number or a boolean" + where(n));
+}
+
+// Runs `exe args...` with its output discarded; returns its exit status and its first stderr line.
+std::pair<int, std::string> run(const std::string& exe, const std::vector<std::string>& args) {
+  int pipeFd[2];
+  if (pipe(pipeFd) != 0) return {-1, "cannot create a pipe"};
+  const pid_t pid = fork();
+  if (pid < 0) return {-1, "cannot fork"};
+  if (pid == 0) {
+    dup2(pipeFd[1], 2);
+    close(pipeFd[0]);
+    close(pipeFd[1]);
+    FILE* null = std::fopen("/dev/null", "w");
+    if (null) dup2(fileno(null), 1);
+    std::vector<char*> argv{const_cast<char*>(exe.c_str())};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(exe.c_str(), argv.data());
+    _exit(127);
+  }
+  close(pipeFd[1]);
+  std::string err;
+  char buf[512];
+  for (ssize_t n; (n = read(pipeFd[0], buf, sizeof buf)) > 0;) err.append(buf, size_t(n));
+  close(pipeFd[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  const size_t nl = err.find('\n');
+  if (nl != std::string::npos) err.resize(nl);
+  // "primitives: error: invalid value '999' for factor (allowed: 1..256)" -> the part after "error: "
+  const size_t e = err.find("error: ");
+  if (e != std::string::npos) err = err.substr(e + 7);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), err};
+}
+
+uint64_t fnv1a(const std::string& s) {
+  uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+}  // namespace
+
+Assignment loadAssignment(const std::string& path, const std::string& binDir) {
+  Assignment a;
+  a.path = path;
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) fail(path, "not a readable file");
+  toml::table doc;
+  try {
+    doc = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    fail(path, "line " + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
+  }
+  for (const auto& [k, v] : doc)
+    if (k != "assignment" && k != "task") fail(path, "unknown key '" + std::string(k.str()) + "'" + where(v) + " (allowed: [assignment], [[task]])");
+  const toml::table* head = doc["assignment"].as_table();
+  if (!head) fail(path, "no [assignment] table (it needs name and seed)");
+  for (const auto& [k, v] : *head)
+    if (k != "name" && k != "seed") fail(path, "[assignment]: unknown key '" + std::string(k.str()) + "'" + where(v) + " (allowed: name, seed)");
+  const auto name = (*head)["name"].value<std::string>();
+  const auto seed = (*head)["seed"].value<std::string>();
+  if (!name || name->empty()) fail(path, "[assignment]: name must be a non-empty string");
+  if (!seed) fail(path, "[assignment]: seed must be a string (variants are drawn from it)");
+  a.name = *name;
+  a.seed = *seed;
+  const toml::array* tasks = doc["task"].as_array();
+  if (!tasks || tasks->empty()) fail(path, "no [[task]] entries");
+  std::set<std::string> names;
+  for (const toml::node& node : *tasks) {
+    const toml::table* t = node.as_table();
+    if (!t) fail(path, "a [[task]] must be a table" + where(node));
+    Task task;
+    const auto tname = (*t)["name"].value<std::string>();
+    if (!tname || tname->empty()) fail(path, "a task" + where(node) + " has no name");
+    task.name = *tname;
+    const std::string ctx = "task '" + task.name + "'";
+    if (!names.insert(task.name).second) fail(path, ctx + ": the name is used twice (task names are unique)");
+    for (const auto& [k, v] : *t) {
+      const std::string key(k.str());
+      if (key != "name" && key != "points" && key != "chapter" && key != "scene" && key != "size" && key != "set" && key != "vary")
+        fail(path, ctx + ": unknown key '" + key + "'" + where(v) + " (allowed: name, points, chapter, scene, size, set, vary)");
+    }
+    if (const auto p = (*t)["points"].value<double>(); p && *p > 0) task.points = *p;
+    else fail(path, ctx + ": points must be a number above 0");
+    const auto ch = (*t)["chapter"].value<std::string>(), sc = (*t)["scene"].value<std::string>();
+    if (!ch || ch->empty()) fail(path, ctx + ": chapter must be a string (a chapter executable: primitives, lighting, ...)");
+    if (!sc || sc->empty()) fail(path, ctx + ": scene must be a string");
+    task.chapter = *ch;
+    task.scene = *sc;
+    if (task.chapter.find('/') != std::string::npos || task.chapter[0] == '.' || task.chapter == "labgrade")
+      fail(path, ctx + ": unknown chapter '" + task.chapter + "'");
+    if (const toml::node* s = t->get("size")) {
+      const auto v = s->value<std::string>();
+      if (!v) fail(path, ctx + ": size must be a string such as \"800x600\"");
+      task.size = *v;
+    }
+    if (const toml::node* s = t->get("set")) {
+      const toml::table* st = s->as_table();
+      if (!st) fail(path, ctx + ": set must be a table { key = \"value\", ... }");
+      for (const auto& [k, v] : *st) task.set.push_back({std::string(k.str()), valueText(path, ctx + ": set." + std::string(k.str()), v)});
+    }
+    if (const toml::node* s = t->get("vary")) {
+      const toml::table* vt = s->as_table();
+      if (!vt) fail(path, ctx + ": vary must be a table { key = [\"a\", \"b\"], ... }");
+      for (const auto& [k, v] : *vt) {
+        const std::string key(k.str());
+        const toml::array* list = v.as_array();
+        if (!list || list->empty()) fail(path, ctx + ": vary." + key + " must be a non-empty list of values");
+        std::vector<std::string> values;
+        for (const toml::node& x : *list) values.push_back(valueText(path, ctx + ": vary." + key, x));
+        for (const auto& [sk, sv] : task.set)
+          if (sk == key) fail(path, ctx + ": '" + key + "' is both in set and in vary");
+        task.vary.push_back({key, values});
+      }
+    }
+    // The chapter itself says whether it knows the scene and takes each value.
+    const std::string exe = (fs::path(binDir) / task.chapter).string();
+    if (access(exe.c_str(), X_OK) != 0) fail(path, ctx + ": unknown chapter '" + task.chapter + "' (no program " + exe + ")");
+    auto check = [&](const KeyValues& params) {
+      std::vector<std::string> args{"--scene", task.scene};
+      if (!task.size.empty()) args.insert(args.end(), {"--size", task.size});
+      for (const auto& [k, v] : params) args.insert(args.end(), {"--set", k + "=" + v});
+      args.push_back("--list-params");
+      const auto [rc, err] = run(exe, args);
+      if (rc != 0) fail(path, ctx + ": " + (err.empty() ? task.chapter + " refused it (exit " + std::to_string(rc) + ")" : err));
+    };
+    // One run per task: every --set is checked as it is read, so each value of a vary list is
+    // given in turn (the last one wins, and each was checked on the way).
+    KeyValues params = task.set;
+    for (const auto& [k, values] : task.vary)
+      for (const std::string& v : values) params.push_back({k, v});
+    check(params);
+    a.tasks.push_back(task);
+  }
+  return a;
+}
+
+KeyValues parametersFor(const Assignment& a, const Task& t, const std::string& student) {
+  KeyValues p = t.set;
+  for (const auto& [key, values] : t.vary) {
+    // Reproducible: the same (seed, student, task, parameter) always draws the same value.
+    const uint64_t h = fnv1a(a.seed + '\0' + student + '\0' + t.name + '\0' + key);
+    p.push_back({key, values[size_t(h % values.size())]});
+  }
+  return p;
+}
+
+std::vector<std::string> commandFor(const Task& t, const KeyValues& params) {
+  std::vector<std::string> c{t.chapter, "--headless", "--scene", t.scene};
+  if (!t.size.empty()) c.insert(c.end(), {"--size", t.size});
+  for (const auto& [k, v] : params) c.insert(c.end(), {"--set", k + "=" + v});
+  c.insert(c.end(), {"--screenshot", t.name + ".png"});
+  return c;
+}
+
+namespace {
+// A word as a shell reads it: quoted only when it needs to be.
+std::string shellWord(const std::string& w) {
+  if (!w.empty() && w.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.,=/:+") == std::string::npos) return w;
+  std::string q = "'";
+  for (char c : w) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+}  // namespace
+
+int cmdAssignment(const std::string& file, const std::string& student, bool json, const std::string& binDir) {
+  if (student.empty()) throw std::invalid_argument("--student: empty value (a student's id, as their folder is named)");
+  const Assignment a = loadAssignment(file, binDir);
+  double total = 0;
+  for (const Task& t : a.tasks) total += t.points;
+  if (json) {
+    nlohmann::ordered_json j;
+    j["assignment"] = a.name;
+    j["student"] = student;
+    j["max_score"] = total;
+    j["tasks"] = nlohmann::ordered_json::array();
+    for (const Task& t : a.tasks) {
+      const KeyValues p = parametersFor(a, t, student);
+      nlohmann::ordered_json task;
+      task["name"] = t.name;
+      task["points"] = t.points;
+      task["chapter"] = t.chapter;
+      task["scene"] = t.scene;
+      if (!t.size.empty()) task["size"] = t.size;
+      task["parameters"] = nlohmann::ordered_json::object();
+      for (const auto& [k, v] : p) task["parameters"][k] = v;
+      task["screenshot"] = t.name + ".png";
+      task["command"] = commandFor(t, p);
+      j["tasks"].push_back(task);
+    }
+    std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    return 0;
+  }
+  char pts[32];
+  std::snprintf(pts, sizeof pts, "%g", total);
+  std::cout << "# " << a.name << " - " << student << " (" << a.tasks.size() << " tasks, " << pts << " points)\n";
+  for (const Task& t : a.tasks) {
+    std::snprintf(pts, sizeof pts, "%g", t.points);
+    std::cout << "# " << t.name << " (" << pts << (t.points == 1 ? " point" : " points") << ")\n";
+    std::string line;
+    for (const std::string& w : commandFor(t, parametersFor(a, t, student))) line += (line.empty() ? "" : " ") + shellWord(w);
+    std::cout << line << "\n";
+  }
+  return 0;
+}
+
+}  // namespace lab

@@ -1,0 +1,38 @@
+// labgrade's assignments (issue 14): an instructor's TOML file of tasks with points, fixed
+// parameters and per-student variants drawn reproducibly from (seed, student, task). Read with
+// toml++; checked against the chapters themselves (each chapter executable is asked whether it
+// knows the scene and accepts every parameter value) before anything is graded or printed.
+#pragma once
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace lab {
+
+using KeyValues = std::vector<std::pair<std::string, std::string>>;
+
+struct Task {
+  std::string name;
+  double points = 0;
+  std::string chapter, scene, size;  // size "" : the scene's own
+  KeyValues set;                     // fixed parameters, in the file's order
+  std::vector<std::pair<std::string, std::vector<std::string>>> vary;  // one value drawn per student
+};
+
+struct Assignment {
+  std::string path, name, seed;
+  std::vector<Task> tasks;
+};
+
+// Reads and checks the file; the chapter executables are looked up in `binDir`. Throws
+// std::invalid_argument with one line naming the file, the task and the problem.
+Assignment loadAssignment(const std::string& path, const std::string& binDir);
+// The parameters a student renders a task with: `set`, then one value of each `vary` list.
+KeyValues parametersFor(const Assignment& a, const Task& t, const std::string& student);
+// The command line a student runs: "primitives --headless --scene stipple --size 800x600
+// --set factor=2 --set width=3 --screenshot stipple.png".
+std::vector<std::string> commandFor(const Task& t, const KeyValues& params);
+// `labgrade assignment FILE --student ID [--json]`.
+int cmdAssignment(const std::string& file, const std::string& student, bool json, const std::string& binDir);
+
+}  // namespace lab
