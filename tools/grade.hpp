@@ -1,11 +1,17 @@
 // labgrade's batch grading: a class folder of screenshots against the reference images.
 #pragma once
+#include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace lab {
 
 struct BatchOptions {
   std::string submissions, references, out;
+  std::string assignment;  // an assignment file: grade against its tasks (references rendered on the fly)
+  std::string cache;       // where rendered references are kept ("" : $XDG_CACHE_HOME/labgrade or ~/.cache/labgrade)
+  std::string binDir;      // the chapter programs (labgrade's own folder)
   int jobs = 0;  // 0: one per core
   bool quiet = false;
 };
@@ -13,8 +19,22 @@ struct BatchOptions {
 // Returns the exit status: 0 all passed, 1 something failed or was in error.
 // Throws std::invalid_argument for usage errors (exit 2).
 int gradeBatch(const BatchOptions& opt);
+// batch --assignment: one row per (student, task), scores out of the assignment's points.
+int gradeAssignment(const BatchOptions& opt);
 
 std::string base64(const std::string& bytes);
 std::string htmlEscape(const std::string& s);
+
+// What batch grading and assignment grading share.
+namespace grade {
+std::string csvField(const std::string& raw);          // a CSV cell: quoted, formulas neutralised
+std::string readBytes(const std::filesystem::path& p);
+void writeText(const std::filesystem::path& p, const std::string& text);  // atomic (temp + rename)
+bool isInside(const std::filesystem::path& child, const std::filesystem::path& parent);
+std::string safeName(const std::string& real);         // a unique [A-Za-z0-9._-] file name
+// The files under a student's folder (links not followed), and what cannot be graded there.
+void listFiles(const std::filesystem::path& dir, std::vector<std::filesystem::path>& files,
+               std::vector<std::pair<std::filesystem::path, std::string>>& problems);
+}  // namespace grade
 
 }  // namespace lab

@@ -77,6 +77,10 @@ struct Reference {
   std::string path;
 };
 
+}  // namespace
+
+namespace grade {
+
 std::string csvField(const std::string& raw) {
   // A cell a spreadsheet would read as a formula (=, +, -, @, tab, CR first) is neutralised
   // with a leading apostrophe, as OWASP's CSV injection advice says.
@@ -88,7 +92,6 @@ std::string csvField(const std::string& raw) {
   return o + "\"";
 }
 
-std::string xmlEscape(const std::string& s) { return htmlEscape(s); }
 
 std::string readBytes(const fs::path& p) {
   std::ifstream f(p, std::ios::binary);
@@ -161,6 +164,12 @@ void listFiles(const fs::path& dir, std::vector<fs::path>& files, std::vector<st
   }
 }
 
+}  // namespace grade
+
+using namespace grade;
+
+namespace {
+std::string xmlEscape(const std::string& s) { return htmlEscape(s); }
 }  // namespace
 
 namespace {

@@ -135,7 +135,9 @@ int main(int argc, char** argv) {
   BatchOptions bo;
   auto* batch = app.add_subcommand("batch", "Grade a folder with one folder of screenshots per student");
   batch->add_option("--submissions", bo.submissions, "folder of student folders")->required();
-  batch->add_option("--references", bo.references, "reference_images/ (holding <chapter>/<scene>.png)")->required();
+  batch->add_option("--references", bo.references, "reference_images/ (holding <chapter>/<scene>.png); not with --assignment");
+  batch->add_option("--assignment", bo.assignment, "grade against an assignment file's tasks (references rendered on the fly)");
+  batch->add_option("--cache", bo.cache, "where --assignment keeps its rendered references (default ~/.cache/labgrade)");
   batch->add_option("--out", bo.out, "where grades.csv, grades.json, junit.xml, results.json, report.html go")->required();
   batch->add_option("--jobs", bo.jobs, "worker threads (default: one per core)");
   batch->add_flag("--quiet", bo.quiet, "no progress lines");
@@ -157,7 +159,15 @@ int main(int argc, char** argv) {
   try {
     if (*compare) return cmdCompare(ref, test, diff, json, tolerance);
     if (*identical) return cmdIdentical(a, b);
-    if (*batch) return gradeBatch(bo);
+    if (*batch) {
+      if (bo.assignment.empty() && bo.references.empty())
+        throw std::invalid_argument("batch needs --references DIR (or --assignment FILE)");
+      std::error_code ec;
+      const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+      bo.binDir = ec ? "." : self.parent_path().string();
+      if (!bo.assignment.empty()) return gradeAssignment(bo);
+      return gradeBatch(bo);
+    }
     if (*assignment) {
       // The chapter programs sit beside labgrade (build/bin/), whatever the working folder.
       std::error_code ec;

@@ -9,17 +9,12 @@ import shutil
 import subprocess
 import sys
 
+from gradecheck import check, finish
+
 labgrade, bindir, work = sys.argv[1:4]
 bindir = os.path.abspath(bindir)
 shutil.rmtree(work, ignore_errors=True)
 os.makedirs(work)
-failures = []
-
-
-def check(cond, what):
-    print(("ok   " if cond else "FAIL ") + what)
-    if not cond:
-        failures.append(what)
 
 
 EXAMPLE = '''[assignment]
@@ -101,4 +96,4 @@ for what, (text, want) in bad.items():
     check(p.returncode == 2 and p.stdout == "" and len(err) == 1 and want in err[0] and f in err[0], f"{what}: {err}")
 p = subprocess.run([labgrade, "assignment", os.path.join(work, "missing.toml"), "--student", "a"], capture_output=True, text=True)
 check(p.returncode == 2 and "not a readable file" in p.stderr, f"a missing file: {p.stderr.strip()}")
-sys.exit(1 if failures else 0)
+finish()

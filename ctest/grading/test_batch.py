@@ -9,6 +9,8 @@ import shutil
 import struct
 import subprocess
 import sys
+
+from gradecheck import check, failures, finish
 import xml.etree.ElementTree as ET
 import zlib
 
@@ -18,13 +20,6 @@ shutil.rmtree(work, ignore_errors=True)
 subs = os.path.join(work, "submissions")
 out = os.path.join(work, "out")
 os.makedirs(subs)
-failures = []
-
-
-def check(cond, what):
-    print(("ok   " if cond else "FAIL ") + what)
-    if not cond:
-        failures.append(what)
 
 
 def student(name):
@@ -167,4 +162,4 @@ res3 = subprocess.run([labgrade, "batch", "--submissions", subs, "--references",
 check(res3.returncode == 2 and res3.stderr.count("\n") == 1, "--out inside --submissions is a usage error")
 
 print(f"{len(failures)} failed" if failures else "all batch checks passed")
-sys.exit(1 if failures else 0)
+finish()

@@ -24,6 +24,8 @@ import shutil
 import struct
 import subprocess
 import sys
+
+from gradecheck import check, finish
 import time
 import xml.etree.ElementTree as ET
 import zlib
@@ -33,13 +35,6 @@ shutil.rmtree(work, ignore_errors=True)
 subs = os.path.join(work, "submissions")
 out = os.path.join(work, "out")
 os.makedirs(subs)
-failures = []
-
-
-def check(cond, what):
-    print(("ok   " if cond else "FAIL ") + what)
-    if not cond:
-        failures.append(what)
 
 
 def student(name):
@@ -199,4 +194,4 @@ report = open(os.path.join(full_out, "report.html"), encoding="utf-8").read()
 check(p.returncode == 1 and report.count("data:image/png;base64") == 60 and report.count('<li><a href="diffs/') == 240,
       f"300 failures: 60 diff images embedded, 240 linked ({report.count('data:image/png;base64')}, {report.count('<li><a href=')})")
 check(len(report) < 8_000_000, f"the report stays small: {len(report) // 1000} KB")
-sys.exit(1 if failures else 0)
+finish()

@@ -1,0 +1,422 @@
+// labgrade batch --assignment: a class graded against an assignment's tasks (issue 14).
+//
+// Each (student, task) is one row: the student's variant of the task (assignment.hpp), its
+// reference rendered on the fly by the chapter program (cached by chapter, scene, size,
+// parameters and the program's build), never taken from a public file. A submission is matched to
+// its task by its metadata (lab:chapter, lab:scene, and lab:parameters must be the variant's);
+// a missing task scores 0, a task submitted twice counts once (the better), extra files score
+// nothing. Copy detection adds flags, not verdicts.
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <stdexcept>
+#include <thread>
+
+#include "common/image/compare.hpp"
+#include "common/image/image.hpp"
+#include "common/image/json.hpp"
+#include "tools/assignment.hpp"
+#include "tools/grade.hpp"
+
+namespace lab {
+
+namespace fs = std::filesystem;
+using namespace grade;
+
+namespace {
+
+uint64_t fnv(const std::string& s, uint64_t h = 1469598103934665603ull) {
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+std::string hex(uint64_t h) {
+  char b[20];
+  std::snprintf(b, sizeof b, "%016llx", (unsigned long long)h);
+  return b;
+}
+uint64_t pixelHash(const Image& img) {
+  uint64_t h = fnv(std::to_string(img.width) + "x" + std::to_string(img.height));
+  for (uint8_t c : img.pixels) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+// One rendered reference: a task's variant.
+struct Variant {
+  std::string chapter, scene, size;
+  KeyValues params;
+  std::string key;   // the cache key
+  std::string path;  // the rendered PNG
+  Image image;
+  std::string parameters;  // its lab:parameters (the program's own spelling of the values)
+  std::string error;
+};
+
+// Runs the chapter program to render `v` into the cache (unless it is there already).
+void render(Variant& v, const std::string& binDir, const fs::path& cache) {
+  v.path = (cache / (v.key + ".png")).string();
+  std::error_code ec;
+  if (!fs::exists(v.path, ec)) {
+    const std::string exe = (fs::path(binDir) / v.chapter).string();
+    const std::string tmp = (cache / ("." + v.key + "." + std::to_string(getpid()) + ".png")).string();
+    std::vector<std::string> args{exe, "--headless", "--backend", "osmesa", "--scene", v.scene};
+    if (!v.size.empty()) args.insert(args.end(), {"--size", v.size});
+    for (const auto& [k, val] : v.params) args.insert(args.end(), {"--set", k + "=" + val});
+    args.insert(args.end(), {"--screenshot", tmp});
+    const pid_t pid = fork();
+    if (pid == 0) {
+      FILE* null = std::fopen("/dev/null", "w");
+      if (null) { dup2(fileno(null), 1); dup2(fileno(null), 2); }
+      std::vector<char*> argv;
+      for (auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+      argv.push_back(nullptr);
+      execv(exe.c_str(), argv.data());
+      _exit(127);
+    }
+    int status = 0;
+    if (pid < 0 || waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+      std::remove(tmp.c_str());
+      v.error = "the reference could not be rendered (" + v.chapter + " --scene " + v.scene + " failed)";
+      return;
+    }
+    fs::rename(tmp, v.path, ec);
+    if (ec) { v.error = "cannot keep the reference in " + cache.string() + ": " + ec.message(); return; }
+  }
+  const ReadResult r = readImage(v.path, v.image);
+  if (!r.ok) { v.error = "the rendered reference is unreadable: " + r.error; return; }
+  v.parameters = v.image.metadata["lab:parameters"];
+}
+
+// "width=2 factor=3" -> {width: 2, factor: 3}
+std::map<std::string, std::string> parseParameters(const std::string& s) {
+  std::map<std::string, std::string> m;
+  size_t i = 0;
+  while (i < s.size()) {
+    size_t j = s.find(' ', i);
+    if (j == std::string::npos) j = s.size();
+    const std::string kv = s.substr(i, j - i);
+    const size_t eq = kv.find('=');
+    if (eq != std::string::npos) m[kv.substr(0, eq)] = kv.substr(eq + 1);
+    i = j + 1;
+  }
+  return m;
+}
+// How `got` differs from `want`: "width=2 where the task asks width=3"; "" when they agree.
+std::string parameterDifference(const std::string& got, const std::string& want) {
+  const auto g = parseParameters(got), w = parseParameters(want);
+  std::string d;
+  for (const auto& [k, v] : w) {
+    auto it = g.find(k);
+    const std::string have = it == g.end() ? "(none)" : it->second;
+    if (have != v) d += std::string(d.empty() ? "" : ", ") + k + "=" + have + " where the task asks " + k + "=" + v;
+  }
+  return d;
+}
+
+struct Submission {
+  std::string student, file;
+  fs::path path;
+  Image image;     // header + metadata; pixels once compared
+  std::string error;
+};
+
+struct Result {
+  std::string student, task, chapter, scene, file, verdict = "missing", reason = "missing";
+  double score = 0, max = 0;
+  std::vector<std::string> flags;
+  std::string diffPath;
+  uint64_t pixels = 0;  // the submission's pixel hash (copy detection)
+  const Variant* variant = nullptr;
+};
+
+int rank(const std::string& verdict) { return verdict == "pass" ? 3 : verdict == "fail" ? 2 : verdict == "error" ? 1 : 0; }
+
+std::string defaultCache() {
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return (fs::path(x) / "labgrade").string();
+  if (const char* h = std::getenv("HOME"); h && *h) return (fs::path(h) / ".cache" / "labgrade").string();
+  return (fs::temp_directory_path() / "labgrade-cache").string();
+}
+
+}  // namespace
+
+int gradeAssignment(const BatchOptions& opt) {
+  std::error_code ec;
+  if (!fs::is_directory(opt.submissions, ec)) throw std::invalid_argument("--submissions '" + opt.submissions + "' is not a folder");
+  if (isInside(opt.out, opt.submissions))
+    throw std::invalid_argument("--out '" + opt.out + "' is inside --submissions (it would be graded next time)");
+  const Assignment a = loadAssignment(opt.assignment, opt.binDir);
+  const fs::path out(opt.out), cache(opt.cache.empty() ? defaultCache() : opt.cache);
+  fs::create_directories(out / "diffs", ec);
+  if (ec) throw std::invalid_argument("cannot create --out '" + opt.out + "': " + ec.message());
+  fs::create_directories(cache, ec);
+  if (ec) throw std::invalid_argument("cannot create the reference cache '" + cache.string() + "': " + ec.message());
+
+  // The students and their files.
+  std::vector<std::string> students;
+  std::vector<Submission> subs;
+  std::vector<std::pair<std::string, std::string>> extras;  // (student, file: why it scores nothing)
+  std::vector<fs::directory_entry> top(fs::directory_iterator(opt.submissions), fs::directory_iterator());
+  std::sort(top.begin(), top.end());
+  std::map<std::string, std::vector<std::string>> refusedFolders;
+  for (const auto& s : top) {
+    const std::string name = s.path().filename().string();
+    if (s.is_symlink()) { refusedFolders[name].push_back("the student folder is a symbolic link (not graded: submit a real folder)"); students.push_back(name); continue; }
+    if (!s.is_directory()) { extras.push_back({"", name + ": not inside a student's folder"}); continue; }
+    students.push_back(name);
+    std::vector<fs::path> files;
+    std::vector<std::pair<fs::path, std::string>> problems;
+    listFiles(s.path(), files, problems);
+    for (const auto& [p, why] : problems) extras.push_back({name, fs::relative(p, s.path()).generic_string() + ": " + why});
+    for (const auto& f : files) subs.push_back({name, fs::relative(f, s.path()).generic_string(), f, {}, {}});
+  }
+
+  // Every distinct variant, rendered once (in parallel), and each student's variant of each task.
+  std::map<std::string, Variant> variants;
+  std::map<std::pair<std::string, std::string>, std::string> variantOf;  // (student, task) -> key
+  auto keyOf = [&](const Task& t, const KeyValues& p) {
+    std::string k = t.chapter + '\0' + t.scene + '\0' + t.size;
+    for (const auto& [pk, pv] : p) k += '\0' + pk + '=' + pv;
+    struct stat st {};
+    const std::string exe = (fs::path(opt.binDir) / t.chapter).string();
+    if (stat(exe.c_str(), &st) == 0) k += '\0' + std::to_string(st.st_size) + '.' + std::to_string(st.st_mtime);
+    return t.chapter + "-" + t.scene + "-" + hex(fnv(k + '\0' + LAB_VERSION));
+  };
+  for (const std::string& s : students)
+    for (const Task& t : a.tasks) {
+      const KeyValues p = parametersFor(a, t, s);
+      const std::string k = keyOf(t, p);
+      variantOf[{s, t.name}] = k;
+      if (!variants.count(k)) variants[k] = Variant{t.chapter, t.scene, t.size, p, k, "", {}, "", ""};
+    }
+  // The public reference's variant (the scene at its defaults), for copy detection.
+  std::map<std::string, std::string> publicOf;  // task -> key of the default render
+  for (const Task& t : a.tasks) {
+    const std::string k = keyOf(t, {});
+    publicOf[t.name] = k;
+    if (!variants.count(k)) variants[k] = Variant{t.chapter, t.scene, t.size, {}, k, "", {}, "", ""};
+  }
+  {
+    std::vector<Variant*> todo;
+    for (auto& [k, v] : variants) todo.push_back(&v);
+    std::atomic<size_t> next{0};
+    const unsigned jobs = opt.jobs > 0 ? unsigned(opt.jobs) : std::max(1u, std::thread::hardware_concurrency());
+    std::vector<std::thread> pool;
+    for (unsigned i = 0; i < jobs; ++i)
+      pool.emplace_back([&] { for (size_t j = next++; j < todo.size(); j = next++) render(*todo[j], opt.binDir, cache); });
+    for (auto& t : pool) t.join();
+  }
+  if (!opt.quiet) std::cerr << "labgrade: " << variants.size() << " references (one per variant) in " << cache.string() << "\n";
+
+  // Match each submission to a task by its metadata; grade it against the student's variant.
+  std::map<std::pair<std::string, std::string>, std::vector<Result>> byTask;  // (student, task)
+  std::mutex m;
+  std::atomic<size_t> next{0};
+  auto gradeOne = [&](Submission& sub) {
+    ReadResult rr = probeImage(sub.path.string(), sub.image);
+    if (!rr.ok) { std::lock_guard<std::mutex> l(m); extras.push_back({sub.student, sub.file + ": " + rr.error}); return; }
+    const std::string ch = sub.image.metadata["lab:chapter"], sc = sub.image.metadata["lab:scene"];
+    const Task* task = nullptr;
+    for (const Task& t : a.tasks)
+      if (t.chapter == ch && t.scene == sc && (!task || parameterDifference(sub.image.metadata["lab:parameters"],
+                                                                              variants.at(variantOf.at({sub.student, t.name})).parameters).empty()))
+        task = &t;
+    if (!task) {
+      std::lock_guard<std::mutex> l(m);
+      extras.push_back({sub.student, sub.file + ": matches no task" + (ch.empty() ? " (no lab:chapter / lab:scene metadata)" : " (" + ch + "/" + sc + ")")});
+      return;
+    }
+    const Variant& v = variants.at(variantOf.at({sub.student, task->name}));
+    Result r;
+    r.student = sub.student;
+    r.task = task->name;
+    r.chapter = task->chapter;
+    r.scene = task->scene;
+    r.file = sub.file;
+    r.max = task->points;
+    r.variant = &v;
+    if (!v.error.empty()) { r.verdict = "error"; r.reason = v.error; }
+    else if (const std::string d = parameterDifference(sub.image.metadata["lab:parameters"], v.parameters); !d.empty()) {
+      r.verdict = "fail";
+      r.reason = "another variant: rendered with " + d;
+      // Its pixels still tell where they came from (copy detection), when they can be read.
+      Image pixels;
+      if (sub.image.width == v.image.width && sub.image.height == v.image.height && readImage(sub.path.string(), pixels).ok)
+        r.pixels = pixelHash(pixels);
+    } else if (sub.image.width != v.image.width || sub.image.height != v.image.height) {
+      r.verdict = "fail";
+      r.reason = compareImages(v.image, sub.image).reason;
+    } else if (!(rr = readImage(sub.path.string(), sub.image)).ok) {
+      r.verdict = "error";
+      r.reason = rr.error;
+    } else {
+      const CompareResult cr = compareImages(v.image, sub.image);
+      r.verdict = cr.verdict == CompareResult::Verdict::Fail ? "fail" : "pass";
+      r.reason = (cr.verdict == CompareResult::Verdict::Warn ? "warn: " : "") + cr.reason;
+      r.pixels = pixelHash(sub.image);
+      if (r.verdict == "fail") {
+        // Edited metadata: the pixels are another variant's (or the default scene's).
+        for (const auto& [k, other] : variants)
+          if (&other != &v && other.chapter == v.chapter && other.scene == v.scene && other.error.empty() &&
+              other.image.width == sub.image.width && other.image.height == sub.image.height &&
+              compareImages(other.image, sub.image).verdict != CompareResult::Verdict::Fail) {
+            r.flags.push_back("metadata edited: its parameters say " + v.parameters + " but its pixels are those of " +
+                              (other.params.empty() ? std::string("the scene's defaults") : other.parameters));
+            break;
+          }
+        r.diffPath = "diffs/" + safeName(r.student) + "/" + safeName(r.task + "-" + r.file) + ".png";
+        fs::create_directories(out / "diffs" / safeName(r.student));
+        if (!writePng((out / r.diffPath).string(), diffImage(v.image, sub.image, cr)).empty()) r.diffPath.clear();
+      }
+    }
+    r.score = r.verdict == "pass" ? task->points : 0;
+    std::lock_guard<std::mutex> l(m);
+    byTask[{r.student, r.task}].push_back(r);
+  };
+  {
+    const unsigned jobs = opt.jobs > 0 ? unsigned(opt.jobs) : std::max(1u, std::thread::hardware_concurrency());
+    std::vector<std::thread> pool;
+    for (unsigned i = 0; i < jobs; ++i)
+      pool.emplace_back([&] { for (size_t j = next++; j < subs.size(); j = next++) gradeOne(subs[j]); });
+    for (auto& t : pool) t.join();
+  }
+
+  // One row per (student, task): the best submission, duplicates noted, missing tasks at 0.
+  std::vector<Result> rows;
+  for (const std::string& s : students)
+    for (const Task& t : a.tasks) {
+      auto it = byTask.find({s, t.name});
+      Result best;
+      best.student = s;
+      best.task = t.name;
+      best.chapter = t.chapter;
+      best.scene = t.scene;
+      best.max = t.points;
+      if (refusedFolders.count(s)) { best.verdict = "error"; best.reason = refusedFolders[s].front(); rows.push_back(best); continue; }
+      if (it == byTask.end()) { rows.push_back(best); continue; }
+      auto& list = it->second;
+      std::sort(list.begin(), list.end(), [](const Result& x, const Result& y) {
+        return rank(x.verdict) != rank(y.verdict) ? rank(x.verdict) > rank(y.verdict) : x.file < y.file;
+      });
+      best = list.front();
+      if (list.size() > 1) {
+        std::string others;
+        for (size_t i = 1; i < list.size(); ++i) others += (i > 1 ? ", " : "") + list[i].file + " (" + list[i].verdict + ")";
+        best.reason += "; submitted " + std::to_string(list.size()) + " times, counted once (the best); also: " + others;
+      }
+      rows.push_back(best);
+    }
+  // Copy detection: identical pixels across students, and the public reference of a varied task.
+  std::map<std::pair<std::string, uint64_t>, std::vector<Result*>> same;  // (task, pixels)
+  for (Result& r : rows)
+    if (r.pixels) same[{r.task, r.pixels}].push_back(&r);
+  // (The renderer is deterministic: students given the same variant make identical pictures, so
+  // only identity between students of different variants says anything, and it is flagged on
+  // the submission that is not its own variant's picture.)
+  for (auto& [k, list] : same)
+    for (Result* r : list) {
+      if (r->verdict == "pass") continue;  // its pixels are its own variant's: the other one copied
+      std::string others;
+      for (Result* o : list)
+        if (o != r && o->variant != r->variant) others += (others.empty() ? "" : ", ") + o->student;
+      if (!others.empty()) r->flags.push_back("pixel-identical to the submission of " + others + " (another variant)");
+    }
+  for (Result& r : rows) {
+    const Task* t = nullptr;
+    for (const Task& x : a.tasks)
+      if (x.name == r.task) t = &x;
+    const Variant& pub = variants.at(publicOf.at(r.task));
+    if (t && r.pixels && r.variant && r.variant->parameters != pub.parameters && pub.error.empty() && pixelHash(pub.image) == r.pixels)
+      r.flags.push_back("identical to the public reference of the scene (the task asked for a variant)");
+  }
+
+  // ---- Outputs ----
+  std::string csv = "student,task,chapter,scene,file,verdict,score,max_score,reason,flags\n";
+  auto num = [](double v) { char b[32]; std::snprintf(b, sizeof b, "%g", v); return std::string(b); };
+  std::map<std::string, std::pair<double, double>> totals;
+  for (const std::string& s : students) totals[s] = {0, 0};
+  for (const Result& r : rows) {
+    std::string flags;
+    for (const auto& f : r.flags) flags += (flags.empty() ? "" : "; ") + f;
+    csv += csvField(r.student) + "," + csvField(r.task) + "," + csvField(r.chapter) + "," + csvField(r.scene) + "," + csvField(r.file) +
+           "," + r.verdict + "," + num(r.score) + "," + num(r.max) + "," + csvField(r.reason) + "," + csvField(flags) + "\n";
+    totals[r.student].first += r.score;
+    totals[r.student].second += r.max;
+  }
+  writeText(out / "grades.csv", csv);
+  std::string tot = "student,score,max_score\n";
+  for (const auto& [s, sc] : totals) tot += csvField(s) + "," + num(sc.first) + "," + num(sc.second) + "\n";
+  writeText(out / "totals.csv", tot);
+  std::string ex = "student,file,reason\n";
+  for (const auto& [s, what] : extras) {
+    const size_t c = what.find(": ");
+    ex += csvField(s) + "," + csvField(what.substr(0, c)) + "," + csvField(c == std::string::npos ? "" : what.substr(c + 2)) + "\n";
+  }
+  writeText(out / "extras.csv", ex);
+  // Gradescope's results.json: one test per task (per student: gradescope/<name>.json too).
+  nlohmann::ordered_json all = nlohmann::ordered_json::array();
+  fs::create_directories(out / "gradescope", ec);
+  for (const std::string& s : students) {
+    nlohmann::ordered_json g;
+    g["student"] = validUtf8(s);
+    g["score"] = totals[s].first;
+    g["max_score"] = totals[s].second;
+    g["tests"] = nlohmann::ordered_json::array();
+    for (const Result& r : rows)
+      if (r.student == s) {
+        std::string output = r.verdict + ": " + r.reason;
+        for (const auto& f : r.flags) output += " [flag: " + f + "]";
+        g["tests"].push_back({{"name", validUtf8(r.task)}, {"score", r.score}, {"max_score", r.max}, {"output", validUtf8(output)}});
+      }
+    writeText(out / "gradescope" / (safeName(s) + ".json"), g.dump(2) + "\n");
+    all.push_back(g);
+  }
+  nlohmann::ordered_json results;
+  results["assignment"] = validUtf8(a.name);
+  results["students"] = all;
+  writeText(out / "results.json", results.dump(2) + "\n");
+  // report.html: per-task and per-student tables, then every row.
+  std::string h = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" + htmlEscape(a.name) +
+                  "</title>\n<style>body{font-family:sans-serif;margin:24px}table{border-collapse:collapse;margin:8px 0 24px}"
+                  "td,th{border:1px solid #ccc;padding:4px 8px;text-align:left;font-size:14px}th{background:#f0f0f0}"
+                  ".pass{color:#176c2c}.fail{color:#b3261e}.error,.missing{color:#8a5a00}</style></head><body>\n<h1>" +
+                  htmlEscape(a.name) + "</h1>\n<h2>Students</h2>\n<table><tr><th>student</th><th>score</th><th>of</th></tr>\n";
+  for (const auto& [s, sc] : totals) h += "<tr><td>" + htmlEscape(s) + "</td><td>" + num(sc.first) + "</td><td>" + num(sc.second) + "</td></tr>\n";
+  h += "</table>\n<h2>Tasks</h2>\n<table><tr><th>task</th><th>points</th><th>pass</th><th>fail</th><th>missing</th><th>error</th></tr>\n";
+  for (const Task& t : a.tasks) {
+    int c[4] = {0, 0, 0, 0};
+    for (const Result& r : rows)
+      if (r.task == t.name) ++c[r.verdict == "pass" ? 0 : r.verdict == "fail" ? 1 : r.verdict == "missing" ? 2 : 3];
+    h += "<tr><td>" + htmlEscape(t.name) + "</td><td>" + num(t.points) + "</td><td>" + std::to_string(c[0]) + "</td><td>" +
+         std::to_string(c[1]) + "</td><td>" + std::to_string(c[2]) + "</td><td>" + std::to_string(c[3]) + "</td></tr>\n";
+  }
+  h += "</table>\n<h2>Every task of every student</h2>\n<table><tr><th>student</th><th>task</th><th>file</th><th>verdict</th><th>score</th><th>reason</th><th>flags</th></tr>\n";
+  for (const Result& r : rows) {
+    std::string flags;
+    for (const auto& f : r.flags) flags += (flags.empty() ? "" : "; ") + f;
+    h += "<tr><td>" + htmlEscape(r.student) + "</td><td>" + htmlEscape(r.task) + "</td><td>" +
+         (r.diffPath.empty() ? htmlEscape(r.file) : "<a href=\"" + htmlEscape(r.diffPath) + "\">" + htmlEscape(r.file) + "</a>") +
+         "</td><td class=\"" + r.verdict + "\">" + r.verdict + "</td><td>" + num(r.score) + "/" + num(r.max) + "</td><td>" +
+         htmlEscape(r.reason) + "</td><td>" + htmlEscape(flags) + "</td></tr>\n";
+  }
+  h += "</table>\n<h2>Files that score nothing</h2>\n<table><tr><th>student</th><th>file and why</th></tr>\n";
+  for (const auto& [s, what] : extras) h += "<tr><td>" + htmlEscape(s) + "</td><td>" + htmlEscape(what) + "</td></tr>\n";
+  h += "</table>\n</body></html>\n";
+  writeText(out / "report.html", h);
+  int pass = 0, missing = 0;
+  for (const Result& r : rows) { pass += r.verdict == "pass"; missing += r.verdict == "missing"; }
+  std::cout << "labgrade: " << a.name << ": " << students.size() << " students x " << a.tasks.size() << " tasks, " << pass
+            << " pass, " << missing << " missing, " << extras.size() << " extra files; wrote " << (out / "grades.csv").string()
+            << ", totals.csv, extras.csv, results.json, report.html\n";
+  return pass == int(rows.size()) ? 0 : 1;
+}
+
+}  // namespace lab
