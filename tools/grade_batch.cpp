@@ -435,6 +435,8 @@ int gradeBatch(const BatchOptions& opt) {
                 "<span class=\"fail\">%d fail</span>, <span class=\"error\">%d error</span> (graded in %.2f s).</p>\n",
                 rows.size(), students.size(), pass, failN, errorN, seconds);
   h += sum;
+  h += "<p>Scores are out of the files each student submitted, not out of what was asked: grade with "
+       "<code>labgrade batch --assignment FILE</code> for that.</p>\n";
   h += "<h2>Students</h2>\n<table><tr><th>student</th><th>pass</th><th>fail</th><th>error</th><th>score</th></tr>\n";
   for (const auto& [student, list] : byStudent) {
     int p = 0, f = 0, e = 0;
@@ -483,7 +485,8 @@ int gradeBatch(const BatchOptions& opt) {
   writeText(out / "report.html", h);
 
   std::cout << "labgrade: " << rows.size() << " files, " << pass << " pass, " << failN << " fail, " << errorN
-            << " error; wrote " << (out / "grades.csv").string() << ", grades.json, junit.xml, results.json, report.html\n";
+            << " error; wrote " << (out / "grades.csv").string() << ", grades.json, junit.xml, results.json, report.html\n"
+            << "labgrade: scores are out of the files submitted; to score out of what was asked, grade with --assignment FILE\n";
   return (failN || errorN) ? 1 : 0;
 }
 

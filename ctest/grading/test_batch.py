@@ -120,6 +120,7 @@ print(res.stdout, res.stderr)
 check(res.returncode == 1, f"exit status 1 when something failed (got {res.returncode})")
 check(fingerprints() == before, "no submission was modified")
 check("files graded" in res.stderr, "a progress line was printed")
+check("scores are out of the files submitted" in res.stdout, "the summary says scores are out of the files submitted")
 
 rows = list(csv.DictReader(open(os.path.join(out, "grades.csv"))))
 check(set(rows[0].keys()) >= {"student", "chapter", "scene", "file", "verdict", "reason"}, "grades.csv has the required columns")
