@@ -139,6 +139,9 @@ set_tests_properties(grading.assignment PROPERTIES LABELS "grading")
 add_test(NAME grading.assignment_batch COMMAND Python3::Interpreter "${T}/grading/test_assignment_batch.py" $<TARGET_FILE:labgrade>
          "${CMAKE_BINARY_DIR}/bin" "${LAB_REFERENCE_ROOT}" "${G}/assignment-batch")
 set_tests_properties(grading.assignment_batch PROPERTIES LABELS "grading")
+add_test(NAME grading.gradescope_bundle COMMAND Python3::Interpreter "${T}/grading/test_gradescope.py" $<TARGET_FILE:labgrade>
+         "${CMAKE_BINARY_DIR}/bin" "${G}/gradescope-bundle")
+set_tests_properties(grading.gradescope_bundle PROPERTIES LABELS "grading")
 add_test(NAME browser.report COMMAND "${T}/grading/test_report_browser.sh" "${G}/batch/out/report.html" "${G}/report.png")
 set_tests_properties(browser.report PROPERTIES LABELS "browser;grading" FIXTURES_REQUIRED grading_report SKIP_RETURN_CODE 77)
 

@@ -1,5 +1,5 @@
 add_executable(labgrade labgrade.cpp grade_batch.cpp grade_assignment.cpp assignment.cpp)
-target_compile_definitions(labgrade PRIVATE LAB_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(labgrade PRIVATE LAB_VERSION="${PROJECT_VERSION}" LAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(labgrade PRIVATE lab::compare CLI11::CLI11 tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 target_compile_options(labgrade PRIVATE -Wall -Wextra)
 

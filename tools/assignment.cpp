@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -240,6 +241,39 @@ int cmdAssignment(const std::string& file, const std::string& student, bool json
     for (const std::string& w : commandFor(t, parametersFor(a, t, student))) line += (line.empty() ? "" : " ") + shellWord(w);
     std::cout << line << "\n";
   }
+  return 0;
+}
+
+int cmdGradescopeBundle(const std::string& file, const std::string& out, const std::string& binDir, const std::string& sourceDir) {
+  const Assignment a = loadAssignment(file, binDir);  // a bad file is refused before anything is written
+  std::error_code ec;
+  if (fs::exists(out, ec) && !fs::is_empty(out, ec))
+    throw std::invalid_argument("--out '" + out + "' is not empty (the bundle is made in a new folder)");
+  const fs::path o(out), src(sourceDir);
+  if (!fs::is_regular_file(src / "tools" / "gradescope" / "setup.sh", ec))
+    throw std::runtime_error("the suite's source is not at '" + sourceDir + "' (tools/gradescope/setup.sh is missing)");
+  fs::create_directories(o / "suite", ec);
+  if (ec) throw std::invalid_argument("cannot create --out '" + out + "': " + ec.message());
+  // The suite: what git tracks (no build output, no .git), or the source folders as they are.
+  const std::string cmd = "git -C '" + sourceDir + "' archive --format=tar HEAD | tar -x -C '" + (o / "suite").string() + "'";
+  if (std::system(cmd.c_str()) != 0 || !fs::exists(o / "suite" / "CMakeLists.txt")) {
+    for (const char* d : {"CMakeLists.txt", "cmake", "common", "labs", "shaders", "tools", "scripts", "reference_images"})
+      fs::copy(src / d, o / "suite" / d, fs::copy_options::recursive | fs::copy_options::overwrite_existing, ec);
+  }
+  fs::copy_file(src / "tools" / "gradescope" / "setup.sh", o / "setup.sh", ec);
+  fs::copy_file(src / "tools" / "gradescope" / "run_autograder", o / "run_autograder", ec);
+  fs::copy_file(file, o / "assignment.toml", ec);
+  if (ec) throw std::runtime_error("cannot write the bundle into '" + out + "': " + ec.message());
+  std::set<std::string> chapters;
+  for (const Task& t : a.tasks) chapters.insert(t.chapter);
+  std::string list;
+  for (const std::string& c : chapters) list += c + "\n";
+  FILE* f = std::fopen((o / "chapters.txt").c_str(), "w");
+  if (!f || std::fputs(list.c_str(), f) < 0 || std::fclose(f) != 0) throw std::runtime_error("cannot write chapters.txt");
+  for (const char* x : {"setup.sh", "run_autograder"})
+    fs::permissions(o / x, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec | fs::perms::others_read | fs::perms::others_exec);
+  std::cout << "labgrade: Gradescope bundle for '" << a.name << "' in " << out << ": setup.sh, run_autograder, assignment.toml, chapters.txt, suite/\n"
+            << "labgrade: zip its contents (cd " << out << " && zip -r ../autograder.zip .) and upload it as the autograder\n";
   return 0;
 }
 

@@ -32,6 +32,9 @@ KeyValues parametersFor(const Assignment& a, const Task& t, const std::string& s
 // The command line a student runs: "primitives --headless --scene stipple --size 800x600
 // --set factor=2 --set width=3 --screenshot stipple.png".
 std::vector<std::string> commandFor(const Task& t, const KeyValues& params);
+// `labgrade gradescope-bundle FILE --out DIR`: Gradescope's setup.sh and run_autograder, the
+// assignment file and the suite's source (from `sourceDir`), ready to zip and upload.
+int cmdGradescopeBundle(const std::string& file, const std::string& out, const std::string& binDir, const std::string& sourceDir);
 // `labgrade assignment FILE --student ID [--json]`.
 int cmdAssignment(const std::string& file, const std::string& student, bool json, const std::string& binDir);
 

@@ -147,6 +147,10 @@ int main(int argc, char** argv) {
   assignment->add_option("FILE", assignmentFile, "the assignment file ([assignment] and [[task]] tables; README)")->required();
   assignment->add_option("--student", student, "the student's id (their folder's name)")->required();
   assignment->add_flag("--json", assignmentJson, "print the tasks as JSON");
+  std::string bundleFile, bundleOut;
+  auto* bundle = app.add_subcommand("gradescope-bundle", "Make a Gradescope autograder (setup.sh, run_autograder, the suite) for an assignment");
+  bundle->add_option("FILE", bundleFile, "the assignment file")->required();
+  bundle->add_option("--out", bundleOut, "a new folder for the bundle")->required();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -167,6 +171,11 @@ int main(int argc, char** argv) {
       bo.binDir = ec ? "." : self.parent_path().string();
       if (!bo.assignment.empty()) return gradeAssignment(bo);
       return gradeBatch(bo);
+    }
+    if (*bundle) {
+      std::error_code ec;
+      const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+      return cmdGradescopeBundle(bundleFile, bundleOut, ec ? "." : self.parent_path().string(), LAB_SOURCE_DIR);
     }
     if (*assignment) {
       // The chapter programs sit beside labgrade (build/bin/), whatever the working folder.

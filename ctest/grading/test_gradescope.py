@@ -1,0 +1,76 @@
+#!/usr/bin/env python3
+"""labgrade gradescope-bundle: the bundle is made from an assignment file, then run as Gradescope
+runs it in a fresh folder (AUTOGRADER_ROOT instead of /autograder): setup.sh (with the suite's
+programs already built: LAB_PREBUILT_BIN), a student's files in submission/ with Gradescope's
+submission_metadata.json naming the student, run_autograder, and results/results.json with one
+test per task, scored out of the assignment's points. The submission is not modified."""
+import hashlib
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+from gradecheck import check, finish
+
+labgrade, bindir, work = sys.argv[1:4]
+bindir = os.path.abspath(bindir)
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(work)
+asg = os.path.join(work, "lab.toml")
+open(asg, "w").write('''[assignment]
+name = "Lab 2 (gradescope)"
+seed = "gs"
+
+[[task]]
+name = "first-program"
+points = 2
+chapter = "primitives"
+scene = "intro"
+
+[[task]]
+name = "stipple"
+points = 3
+chapter = "primitives"
+scene = "stipple"
+vary = { width = ["1", "2", "3"] }
+''')
+bundle = os.path.join(work, "bundle")
+p = subprocess.run([labgrade, "gradescope-bundle", asg, "--out", bundle], capture_output=True, text=True)
+check(p.returncode == 0, f"the bundle is made: {p.stdout.strip()[-200:]} {p.stderr.strip()}")
+for f in ["setup.sh", "run_autograder", "assignment.toml", "chapters.txt", "suite/CMakeLists.txt", "suite/scripts/install-deps.sh"]:
+    check(os.path.exists(os.path.join(bundle, f)), f"bundle/{f}")
+check(open(os.path.join(bundle, "chapters.txt")).read() == "primitives\n", "chapters.txt names the assignment's chapters")
+check(not os.path.exists(os.path.join(bundle, "suite", "build")), "no build output in the bundle")
+p = subprocess.run([labgrade, "gradescope-bundle", asg, "--out", bundle], capture_output=True, text=True)
+check(p.returncode == 2 and "is not empty" in p.stderr, "a non-empty --out is refused")
+
+
+def gradescope(student_email, tasks):
+    """A fresh /autograder: source/ (the bundle), submission/ (the student's files), then setup and run."""
+    root = os.path.join(work, "ag-" + student_email.split("@")[0])
+    shutil.copytree(bundle, os.path.join(root, "source"))
+    sub = os.path.join(root, "submission")
+    os.makedirs(sub)
+    json.dump({"users": [{"email": student_email, "name": "A Student"}]}, open(os.path.join(root, "submission_metadata.json"), "w"))
+    sheet = json.loads(subprocess.run([labgrade, "assignment", asg, "--student", student_email, "--json"], capture_output=True, text=True, check=True).stdout)
+    for t in sheet["tasks"]:
+        if t["name"] in tasks:
+            cmd = [os.path.join(bindir, t["command"][0])] + t["command"][1:-1] + [os.path.join(sub, t["screenshot"])]
+            subprocess.run(cmd, check=True, capture_output=True)
+    digest = {f: hashlib.sha256(open(os.path.join(sub, f), "rb").read()).hexdigest() for f in os.listdir(sub)}
+    env = dict(os.environ, AUTOGRADER_ROOT=root, LAB_PREBUILT_BIN=bindir)
+    s = subprocess.run([os.path.join(root, "source", "setup.sh")], env=env, capture_output=True, text=True)
+    check(s.returncode == 0, f"setup.sh: {s.stdout.strip()[-200:]} {s.stderr.strip()[-200:]}")
+    r = subprocess.run([os.path.join(root, "source", "run_autograder")], env=env, capture_output=True, text=True)
+    check(r.returncode == 0, f"run_autograder exits 0: {r.stderr.strip()[-300:]}")
+    check({f: hashlib.sha256(open(os.path.join(sub, f), "rb").read()).hexdigest() for f in os.listdir(sub)} == digest, "the submission is untouched")
+    return json.load(open(os.path.join(root, "results", "results.json")))
+
+
+res = gradescope("ana@example.edu", ["first-program", "stipple"])
+check(res["score"] == 5 and res["max_score"] == 5 and [t["name"] for t in res["tests"]] == ["first-program", "stipple"]
+      and all(t["score"] == t["max_score"] for t in res["tests"]), f"a complete submission: 5 of 5, one test per task ({res.get('score')})")
+res = gradescope("dan@example.edu", ["first-program"])
+check(res["score"] == 2 and res["max_score"] == 5 and "missing" in res["tests"][1]["output"], f"a missing task: 2 of 5 ({res.get('score')})")
+finish()
