@@ -3,6 +3,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -11,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <stdexcept>
+#include <thread>
 #include <toml++/toml.h>
 
 namespace lab {
@@ -153,25 +156,34 @@ Assignment loadAssignment(const std::string& path, const std::string& binDir) {
         task.vary.push_back({key, values});
       }
     }
-    // The chapter itself says whether it knows the scene and takes each value.
     const std::string exe = (fs::path(binDir) / task.chapter).string();
     if (access(exe.c_str(), X_OK) != 0) fail(path, ctx + ": unknown chapter '" + task.chapter + "' (no program " + exe + ")");
-    auto check = [&](const KeyValues& params) {
-      std::vector<std::string> args{"--scene", task.scene};
-      if (!task.size.empty()) args.insert(args.end(), {"--size", task.size});
-      for (const auto& [k, v] : params) args.insert(args.end(), {"--set", k + "=" + v});
-      args.push_back("--list-params");
-      const auto [rc, err] = run(exe, args);
-      if (rc != 0) fail(path, ctx + ": " + (err.empty() ? task.chapter + " refused it (exit " + std::to_string(rc) + ")" : err));
-    };
-    // One run per task: every --set is checked as it is read, so each value of a vary list is
-    // given in turn (the last one wins, and each was checked on the way).
-    KeyValues params = task.set;
-    for (const auto& [k, values] : task.vary)
-      for (const std::string& v : values) params.push_back({k, v});
-    check(params);
     a.tasks.push_back(task);
   }
+  // The chapter itself says whether it knows the scene and takes each value: one run per task
+  // (every --set is checked as it is read, so each value of a vary list is given in turn; the
+  // last one wins, and each was checked on the way), the tasks in parallel, the first error in
+  // the file's order reported.
+  std::vector<std::string> errors(a.tasks.size());
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t i = next++; i < a.tasks.size(); i = next++) {
+      const Task& task = a.tasks[i];
+      std::vector<std::string> args{"--scene", task.scene};
+      if (!task.size.empty()) args.insert(args.end(), {"--size", task.size});
+      for (const auto& [k, v] : task.set) args.insert(args.end(), {"--set", k + "=" + v});
+      for (const auto& [k, values] : task.vary)
+        for (const std::string& v : values) args.insert(args.end(), {"--set", k + "=" + v});
+      args.push_back("--list-params");
+      const auto [rc, err] = run((fs::path(binDir) / task.chapter).string(), args);
+      if (rc != 0) errors[i] = "task '" + task.name + "': " + (err.empty() ? task.chapter + " refused it (exit " + std::to_string(rc) + ")" : err);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned i = 0; i < std::max(1u, std::thread::hardware_concurrency()); ++i) pool.emplace_back(work);
+  for (auto& t : pool) t.join();
+  for (const std::string& e : errors)
+    if (!e.empty()) fail(path, e);
   return a;
 }
 
