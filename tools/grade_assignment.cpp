@@ -45,8 +45,15 @@ std::string hex(uint64_t h) {
   return b;
 }
 uint64_t pixelHash(const Image& img) {
+  // FNV-1a over 64-bit words (the pixels are RGBA8: 8 bytes are two pixels), then the tail.
   uint64_t h = fnv(std::to_string(img.width) + "x" + std::to_string(img.height));
-  for (uint8_t c : img.pixels) h = (h ^ c) * 1099511628211ull;
+  const size_t n = img.pixels.size(), words = n / 8;
+  for (size_t i = 0; i < words; ++i) {
+    uint64_t w;
+    std::memcpy(&w, img.pixels.data() + 8 * i, 8);
+    h = (h ^ w) * 1099511628211ull;
+  }
+  for (size_t i = 8 * words; i < n; ++i) h = (h ^ img.pixels[i]) * 1099511628211ull;
   return h;
 }
 
@@ -278,6 +285,7 @@ int gradeAssignment(const BatchOptions& opt) {
       }
     }
     r.score = r.verdict == "pass" ? task->points : 0;
+    sub.image = Image();  // its pixels are not kept: a class of 9,000 pictures would need 25 GB
     std::lock_guard<std::mutex> l(m);
     byTask[{r.student, r.task}].push_back(r);
   };
@@ -329,12 +337,15 @@ int gradeAssignment(const BatchOptions& opt) {
         if (o != r && o->variant != r->variant) others += (others.empty() ? "" : ", ") + o->student;
       if (!others.empty()) r->flags.push_back("pixel-identical to the submission of " + others + " (another variant)");
     }
+  std::map<std::string, uint64_t> publicHash;  // task -> the default render's pixels (hashed once)
+  for (const Task& t : a.tasks) {
+    const Variant& pub = variants.at(publicOf.at(t.name));
+    if (pub.error.empty()) publicHash[t.name] = pixelHash(pub.image);
+  }
   for (Result& r : rows) {
-    const Task* t = nullptr;
-    for (const Task& x : a.tasks)
-      if (x.name == r.task) t = &x;
     const Variant& pub = variants.at(publicOf.at(r.task));
-    if (t && r.pixels && r.variant && r.variant->parameters != pub.parameters && pub.error.empty() && pixelHash(pub.image) == r.pixels)
+    auto ph = publicHash.find(r.task);
+    if (r.pixels && r.variant && r.variant->parameters != pub.parameters && ph != publicHash.end() && ph->second == r.pixels)
       r.flags.push_back("identical to the public reference of the scene (the task asked for a variant)");
   }
 
@@ -362,6 +373,8 @@ int gradeAssignment(const BatchOptions& opt) {
   }
   writeText(out / "extras.csv", ex);
   // Gradescope's results.json: one test per task (per student: gradescope/<name>.json too).
+  std::map<std::string, std::vector<Result>> rowsOf;
+  for (const Result& r : rows) rowsOf[r.student].push_back(r);
   nlohmann::ordered_json all = nlohmann::ordered_json::array();
   fs::create_directories(out / "gradescope", ec);
   for (const std::string& s : students) {
@@ -370,12 +383,11 @@ int gradeAssignment(const BatchOptions& opt) {
     g["score"] = totals[s].first;
     g["max_score"] = totals[s].second;
     g["tests"] = nlohmann::ordered_json::array();
-    for (const Result& r : rows)
-      if (r.student == s) {
-        std::string output = r.verdict + ": " + r.reason;
-        for (const auto& f : r.flags) output += " [flag: " + f + "]";
-        g["tests"].push_back({{"name", validUtf8(r.task)}, {"score", r.score}, {"max_score", r.max}, {"output", validUtf8(output)}});
-      }
+    for (const Result& r : rowsOf[s]) {
+      std::string output = r.verdict + ": " + r.reason;
+      for (const auto& f : r.flags) output += " [flag: " + f + "]";
+      g["tests"].push_back({{"name", validUtf8(r.task)}, {"score", r.score}, {"max_score", r.max}, {"output", validUtf8(output)}});
+    }
     writeText(out / "gradescope" / (safeName(s) + ".json"), g.dump(2) + "\n");
     all.push_back(g);
   }
