@@ -13,7 +13,9 @@ for scene in $("$exe" --list-scenes --legacy | cut -d' ' -f1); do
     || { echo "$scene: does not compile"; fail=1; continue; }
   GLUT_STANDIN_OUT="$out/$scene.ppm" "$out/$scene" || { echo "$scene: the program failed"; fail=1; continue; }
   "$exe" --headless --scene "$scene" --no-labels --screenshot "$out/$scene.png" 2>/dev/null || { echo "$scene: render failed"; fail=1; continue; }
-  if r=$("$grade" compare "$out/$scene.png" "$out/$scene.ppm" --diff "$out/$scene.diff.png"); then
+  # labgrade reads PNG (and JPEG) only, as it does for submissions: the PPM becomes a PNG first.
+  oiiotool "$out/$scene.ppm" -o "$out/$scene.exported.png" || { echo "$scene: the program's PPM is unreadable"; fail=1; continue; }
+  if r=$("$grade" compare "$out/$scene.png" "$out/$scene.exported.png" --diff "$out/$scene.diff.png"); then
     echo "$scene: $(echo "$r" | head -1)"
   else
     echo "$scene: the exported program draws something else:"; echo "$r"; fail=1

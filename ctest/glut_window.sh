@@ -18,7 +18,7 @@ xvfb-run -a -s "-screen 0 1600x1200x24" sh -c "
   ok=1
   for i in 1 2 3 4 5 6 7 8 9 10; do
     sleep 1
-    '$out/xcapture' 100 100 $size '$out/window.ppm' && '$grade' compare '$out/expected.png' '$out/window.ppm' --diff '$out/diff.png' > '$out/result.txt' && { ok=0; break; }
+    '$out/xcapture' 100 100 $size '$out/window.ppm' && oiiotool '$out/window.ppm' -o '$out/window.png' && '$grade' compare '$out/expected.png' '$out/window.png' --diff '$out/diff.png' > '$out/result.txt' && { ok=0; break; }
   done
   kill \$pid 2>/dev/null
   exit \$ok" && { echo "ok: $(head -1 "$out/result.txt")"; exit 0; }
