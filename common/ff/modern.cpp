@@ -1107,31 +1107,12 @@ struct ModernRenderer::Impl : Emitter {
     if (last) flush();
   }
 
-  uint64_t quadricKey(const Quadric& q) {
-    blockMv_ = glm::mat4(mv());
-    blockMvp_ = glm::mat4(proj()) * blockMv_;
-    uint64_t h = 7809847782465536322ull;
-    const double d[] = {q.radius, q.topRadius, q.height, q.innerRadius, q.startAngle, q.sweepAngle};
-    h = hashBytes(h, d, sizeof d);
-    const int qi[] = {int(q.kind), q.slices, q.stacks, q.style.drawStyle, q.style.normals, q.style.orientation, q.style.texture,
-                      vx_, vy_, vw_, vh_, int(s.polygonFront), int(s.polygonBack), int(s.frontFace), s.cull, int(s.cullFace),
-                      int(s.shadeModel), s.lighting, s.lineStipple, s.polygonStipple, s.stippleFactor, int(s.stipplePattern)};
-    h = hashBytes(h, qi, sizeof qi);
-    const float floats[] = {s.pointSize, s.lineWidth};
-    h = hashBytes(h, floats, sizeof floats);
-    h = hashBytes(h, &blockMvp_, sizeof blockMvp_);
-    h = hashBytes(h, &blockMv_, sizeof blockMv_);
-    h = hashBytes(h, &s.color, sizeof s.color);
-    h = hashBytes(h, &currentNormal_, sizeof currentNormal_);
-    h = hashBytes(h, &currentTex_, sizeof currentTex_);
-    return h | 1;
-  }
-  uint64_t blockKey(unsigned mode, const std::vector<Vertex>& in) const {
-    uint64_t h = 1469598103934665603ull;
-    h = hashBytes(h, in.data(), in.size() * sizeof(Vertex));
-    const int ints[] = {int(mode), hasColor_, hasNormal_, hasTex_, vx_, vy_, vw_, vh_, int(s.polygonFront),
-                        int(s.polygonBack), int(s.frontFace), s.cull, int(s.cullFace), int(s.shadeModel), s.lighting,
-                        s.lineStipple, s.polygonStipple};
+  // Everything assembly reads besides the geometry: the viewport, the state that changes how
+  // primitives are assembled, the matrices and GL's current values. Shared by the block and the
+  // quadric caches' keys.
+  uint64_t assemblyStateHash(uint64_t h) const {
+    const int ints[] = {hasColor_, hasNormal_, hasTex_, vx_, vy_, vw_, vh_, int(s.polygonFront), int(s.polygonBack),
+                        int(s.frontFace), s.cull, int(s.cullFace), int(s.shadeModel), s.lighting, s.lineStipple, s.polygonStipple};
     h = hashBytes(h, ints, sizeof ints);
     const float floats[] = {s.pointSize, s.lineWidth};
     h = hashBytes(h, floats, sizeof floats);
@@ -1141,6 +1122,21 @@ struct ModernRenderer::Impl : Emitter {
     h = hashBytes(h, &currentNormal_, sizeof currentNormal_);
     h = hashBytes(h, &currentTex_, sizeof currentTex_);
     return h | 1;  // never 0
+  }
+  uint64_t quadricKey(const Quadric& q) {
+    blockMv_ = glm::mat4(mv());
+    blockMvp_ = glm::mat4(proj()) * blockMv_;
+    uint64_t h = 7809847782465536322ull;
+    const double d[] = {q.radius, q.topRadius, q.height, q.innerRadius, q.startAngle, q.sweepAngle};
+    h = hashBytes(h, d, sizeof d);
+    const int qi[] = {int(q.kind), q.slices, q.stacks, q.style.drawStyle, q.style.normals, q.style.orientation, q.style.texture};
+    return assemblyStateHash(hashBytes(h, qi, sizeof qi));
+  }
+  uint64_t blockKey(unsigned mode, const std::vector<Vertex>& in) const {
+    uint64_t h = 1469598103934665603ull;
+    h = hashBytes(h, in.data(), in.size() * sizeof(Vertex));
+    const int m = int(mode);
+    return assemblyStateHash(hashBytes(h, &m, sizeof m));
   }
   void drawBatches(const Stream& buf, const std::vector<Batch>& batches) {
     glBindVertexArray(buf.vao);

@@ -80,7 +80,7 @@ void dot(Builder& b, P2 p, const lab::Color& c, float size) {
   b.state.pointSize = saved;
 }
 
-void drawPolygon(Builder& b, const std::vector<P2>& pts, bool) {
+void drawPolygon(Builder& b, const std::vector<P2>& pts) {
   b.comment("the control polygon (b0, ..., bn)");
   b.color(kPolygon[0], kPolygon[1], kPolygon[2]);
   b.begin(gl::LineStrip);

@@ -28,7 +28,7 @@ void plane(Builder& b, double x0, double x1, double y0, double y1);
 // The convex hull of the points (Andrew's monotone chain), counter-clockwise.
 std::vector<P2> hull(std::vector<P2> pts);
 void drawHull(Builder& b, const std::vector<P2>& pts);  // filled, pale
-void drawPolygon(Builder& b, const std::vector<P2>& pts, bool labels);  // the polygon and its points
+void drawPolygon(Builder& b, const std::vector<P2>& pts);  // the polygon and its points
 // The curve as a line strip of `segments` chords, de Casteljau at each point (8.3).
 void drawCurve(Builder& b, const std::vector<P2>& pts, int segments, const lab::Color& c, float width = 2);
 // Every de Casteljau point b_i^r(t) and the segments between them, level by level, and b(t).

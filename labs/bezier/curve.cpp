@@ -68,7 +68,7 @@ protected:
     newView(b, f, 20, 100, 640, 480);
     plane(b, -1, 11, -1, 8);
     drawHull(b, pts);
-    drawPolygon(b, pts, true);
+    drawPolygon(b, pts);
     drawCurve(b, pts, 120, kCurve);
     drawCasteljau(b, pts, t);
     // The selected point, ringed.

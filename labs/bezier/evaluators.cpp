@@ -40,7 +40,7 @@ protected:
   void build(Builder& b, lab::Frame& f) const override {
     newView(b, f, 10, 60, 480, 360);
     plane(b, -1, 11, -1, 8);
-    drawPolygon(b, polygon2(), false);
+    drawPolygon(b, polygon2());
     ff::Map curve;
     curve.target = gl::Map1Vertex3;
     curve.uorder = 4;

@@ -73,20 +73,20 @@ protected:
         std::vector<P2> closed = pts;
         closed.back() = closed.front();
         plane(b, -1.50625, 10.49375, -1.00625, 6.74375);  // grid lines a quarter pixel off the pixel edges
-        drawPolygon(b, closed, false);
+        drawPolygon(b, closed);
         drawCurve(b, closed, 100, kCurve);
         dot(b, closed.front(), kPoint, 11);
       } else if (v == 1) {
         plane(b, -1.50625, 10.49375, -1.00625, 6.74375);  // grid lines a quarter pixel off the pixel edges
         drawHull(b, pts);
-        drawPolygon(b, pts, false);
+        drawPolygon(b, pts);
         drawCurve(b, pts, 100, kCurve);
       } else if (v == 2) {
         std::vector<P2> moved;
         for (const P2& p : pts) moved.push_back(tau(p));
         plane(b, -6, 12, -4.5, 7.125);
         b.comment("tau(b_i): the moved control polygon, and its curve (wide)");
-        drawPolygon(b, moved, false);
+        drawPolygon(b, moved);
         wideCurve(b, moved);
         std::vector<P2> image;
         for (int k = 0; k <= 10; ++k) image.push_back(tau(at(pts, k / 10.0)));
@@ -95,7 +95,7 @@ protected:
       } else {
         std::vector<P2> rev(pts.rbegin(), pts.rend());
         plane(b, -1.50625, 10.49375, -1.00625, 6.74375);  // grid lines a quarter pixel off the pixel edges
-        drawPolygon(b, rev, false);
+        drawPolygon(b, rev);
         wideCurve(b, rev);
         std::vector<P2> image;
         for (int k = 0; k <= 10; ++k) image.push_back(at(pts, 1 - k / 10.0));
