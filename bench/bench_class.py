@@ -42,7 +42,8 @@ def fnv(s):
     return h
 
 
-work = tempfile.mkdtemp(prefix="bench-class-")
+work = os.environ.get("BENCH_CLASS_KEEP") or tempfile.mkdtemp(prefix="bench-class-")
+os.makedirs(work, exist_ok=True)
 try:
     toml = ['[assignment]\nname = "bench"\nseed = "bench"\n']
     for k, (ch, sc, vary) in enumerate(tasks):
@@ -92,4 +93,5 @@ try:
     print(f"bench_class: {n} screenshots graded in {cold:.1f} s with a cold reference cache ({1000 * cold / n:.1f} ms each), "
           f"{warm:.1f} s warm ({1000 * warm / n:.1f} ms each), {os.cpu_count()} cores")
 finally:
-    shutil.rmtree(work, ignore_errors=True)
+    if not os.environ.get("BENCH_CLASS_KEEP"):
+        shutil.rmtree(work, ignore_errors=True)

@@ -26,24 +26,13 @@ lab_require(GLU_FOUND "GLU" "libglu1-mesa-dev")
 find_package(glm QUIET CONFIG)
 lab_require(glm_FOUND "GLM" "libglm-dev")
 
-find_package(OpenImageIO QUIET CONFIG)
-lab_require(OpenImageIO_FOUND "OpenImageIO" "libopenimageio-dev")
-# Debian's OpenImageIO target names /usr/include/opencv4 although OpenCV's headers are not a
-# dependency of the -dev package; keep only the include folders that exist.
-foreach(_oiio_target OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
-  if(TARGET ${_oiio_target})
-    get_target_property(_dirs ${_oiio_target} INTERFACE_INCLUDE_DIRECTORIES)
-    if(_dirs)
-      set(_kept "")
-      foreach(_d IN LISTS _dirs)
-        if(EXISTS "${_d}")
-          list(APPEND _kept "${_d}")
-        endif()
-      endforeach()
-      set_target_properties(${_oiio_target} PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_kept}")
-    endif()
-  endif()
-endforeach()
+# Image files through libpng and libjpeg directly: linking OpenImageIO brought ~250 shared
+# libraries into every program (0.4 s of dynamic loading per start, measured; README). Its
+# command-line tools (openimageio-tools) still make the tests' odd files.
+find_package(PNG QUIET)
+lab_require(PNG_FOUND "libpng" "libpng-dev")
+find_package(JPEG QUIET)
+lab_require(JPEG_FOUND "libjpeg" "libjpeg62-turbo-dev")
 
 pkg_check_modules(IMGUI QUIET IMPORTED_TARGET imgui)
 lab_require(IMGUI_FOUND "Dear ImGui" "libimgui-dev")

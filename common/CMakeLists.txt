@@ -25,7 +25,7 @@ add_library(lab_compare STATIC image/compare.cpp image/image.cpp image/json.cpp 
 add_library(lab::compare ALIAS lab_compare)
 target_include_directories(lab_compare PUBLIC "${CMAKE_SOURCE_DIR}")
 target_compile_options(lab_compare PRIVATE -Wall -Wextra)
-target_link_libraries(lab_compare PUBLIC lab::math OpenImageIO::OpenImageIO Threads::Threads)
+target_link_libraries(lab_compare PUBLIC lab::math Threads::Threads PRIVATE PNG::PNG JPEG::JPEG)
 
 add_library(lab_model STATIC ff/model.cpp ff/builder.cpp ff/walk.cpp ff/print.cpp)
 add_library(lab::model ALIAS lab_model)
@@ -55,5 +55,5 @@ target_compile_definitions(lab_common PRIVATE LAB_PROJECT_VERSION="${PROJECT_VER
 target_compile_options(lab_common PRIVATE -Wall -Wextra)
 target_link_libraries(lab_common
   PUBLIC lab::ff lab::compare Threads::Threads
-  PRIVATE glfw PkgConfig::IMGUI OpenImageIO::OpenImageIO CLI11::CLI11)
+  PRIVATE glfw PkgConfig::IMGUI CLI11::CLI11)
 target_include_directories(lab_common SYSTEM PRIVATE "${IMGUI_INCLUDEDIR}/backends")

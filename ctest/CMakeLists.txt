@@ -6,9 +6,9 @@ include(GoogleTest)
 add_executable(unit_tests unit/test_geometry.cpp unit/test_raster.cpp unit/test_assembly.cpp
                unit/test_compare.cpp unit/test_params.cpp unit/test_probes.cpp
                unit/test_projective.cpp unit/test_viewing.cpp unit/test_blend.cpp
-               unit/test_conic.cpp unit/test_bezier.cpp)
+               unit/test_conic.cpp unit/test_bezier.cpp unit/test_image_files.cpp)
 target_sources(unit_tests PRIVATE "${CMAKE_SOURCE_DIR}/common/app/params.cpp")
-target_link_libraries(unit_tests PRIVATE lab::math lab::compare GTest::gtest_main)
+target_link_libraries(unit_tests PRIVATE lab::math lab::compare PNG::PNG GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE LAB_REFERENCE_DIR="${LAB_REFERENCE_ROOT}")
 gtest_discover_tests(unit_tests PROPERTIES LABELS "unit")
 
@@ -90,6 +90,15 @@ file(WRITE "${W}/not-an-image.png" "hello\n")
 lab_bad_input(texture_missing 2 $<TARGET_FILE:textures> --headless --scene texture2d --set image=/no/such/file.png --screenshot out.png)
 lab_bad_input(texture_not_an_image 2 $<TARGET_FILE:textures> --headless --scene texture2d --set image=${W}/not-an-image.png --screenshot out.png)
 lab_bad_input(texture_missing_legacy 2 $<TARGET_FILE:textures> --legacy --scene texture2d --set image=/no/such/file.png --screenshot out.png)
+# A PNG cut in half: libpng's own complaint becomes part of our one line, never a line of its own.
+add_test(NAME cli.make_truncated_png COMMAND Python3::Interpreter -c
+         "import sys; d = open(sys.argv[1], 'rb').read(); open(sys.argv[2], 'wb').write(d[:len(d) // 2])"
+         "${LAB_REFERENCE_ROOT}/primitives/intro.png" "${W}/truncated.png")
+set_tests_properties(cli.make_truncated_png PROPERTIES LABELS "cli" FIXTURES_SETUP truncated_png)
+lab_bad_input(texture_truncated 2 $<TARGET_FILE:textures> --headless --scene texture2d --set image=${W}/truncated.png --screenshot out.png)
+lab_bad_input(labgrade_truncated 3 $<TARGET_FILE:labgrade> compare "${LAB_REFERENCE_ROOT}/primitives/intro.png" "${W}/truncated.png")
+set_tests_properties(cli.texture_truncated cli.labgrade_truncated PROPERTIES FIXTURES_REQUIRED truncated_png
+                     PASS_REGULAR_EXPRESSION "truncated or corrupt image data")
 find_program(LAB_OIIOTOOL oiiotool)
 if(LAB_OIIOTOOL)
   add_test(NAME cli.make_oversized_texture COMMAND "${LAB_OIIOTOOL}" --create 5000x4 3 -o "${W}/oversized.png")

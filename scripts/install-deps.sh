@@ -11,7 +11,8 @@ PACKAGES=(
   libegl-dev libegl-mesa0 libgl1-mesa-dri   # headless EGL (surfaceless / device)
   libglu1-mesa-dev        # GLU: the legacy twin's quadrics and gluOrtho2D
   libglm-dev              # vector / matrix maths
-  libopenimageio-dev openimageio-tools      # PNG I/O with metadata; idiff for the benchmark
+  libpng-dev libjpeg62-turbo-dev            # PNG (with text metadata) and JPEG files
+  openimageio-tools       # oiiotool / idiff: the tests' odd image files, the benchmark
   libimgui-dev            # Dear ImGui with the GLFW + OpenGL 3 backends
   libcli11-dev            # command line
   libtomlplusplus-dev     # labgrade: the instructor's assignment files (TOML)

@@ -3,7 +3,7 @@ target_compile_definitions(labgrade PRIVATE LAB_VERSION="${PROJECT_VERSION}" LAB
 target_link_libraries(labgrade PRIVATE lab::compare CLI11::CLI11 tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 target_compile_options(labgrade PRIVATE -Wall -Wextra)
 
-# The small images the textures chapter reads with OpenImageIO, made at build time.
+# The small images the textures chapter reads (PNG), made at build time.
 add_executable(make-textures make_textures.cpp)
 target_link_libraries(make-textures PRIVATE lab::math lab::compare)
 add_custom_command(OUTPUT "${CMAKE_BINARY_DIR}/textures/bricks.png" "${CMAKE_BINARY_DIR}/textures/earth-grid.png"

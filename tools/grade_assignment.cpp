@@ -423,10 +423,11 @@ int gradeAssignment(const BatchOptions& opt) {
   for (const auto& [s, what] : extras) h += "<tr><td>" + htmlEscape(s) + "</td><td>" + htmlEscape(what) + "</td></tr>\n";
   h += "</table>\n</body></html>\n";
   writeText(out / "report.html", h);
-  int pass = 0, missing = 0;
-  for (const Result& r : rows) { pass += r.verdict == "pass"; missing += r.verdict == "missing"; }
+  int pass = 0, fail = 0, error = 0, missing = 0;
+  for (const Result& r : rows) { pass += r.verdict == "pass"; fail += r.verdict == "fail"; error += r.verdict == "error"; missing += r.verdict == "missing"; }
   std::cout << "labgrade: " << a.name << ": " << students.size() << " students x " << a.tasks.size() << " tasks, " << pass
-            << " pass, " << missing << " missing, " << extras.size() << " extra files; wrote " << (out / "grades.csv").string()
+            << " pass, " << fail << " fail, " << error << " error, " << missing << " missing, " << extras.size()
+            << " extra files; wrote " << (out / "grades.csv").string()
             << ", totals.csv, extras.csv, results.json, report.html\n";
   return pass == int(rows.size()) ? 0 : 1;
 }

@@ -6,7 +6,6 @@
 //
 // Exit status: 0 pass, 1 fail, 2 usage error, 3 unreadable input.
 #include <CLI/CLI.hpp>
-#include <OpenImageIO/imageio.h>
 
 #include <cstring>
 #include <filesystem>
@@ -118,7 +117,6 @@ int cmdIdentical(const std::string& pa, const std::string& pb) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  OIIO::attribute("threads", 1);  // we parallelise over files ourselves
   CLI::App app{"labgrade: compare screenshots with reference images, and grade a class folder", "labgrade"};
   app.require_subcommand(1);
   std::string ref, test, diff, tolerance, a, b;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -132,6 +133,13 @@ CompareResult compareImages(const Image& ref, const Image& test, const CompareOp
 
   double sumAbs[3] = {0, 0, 0}, sumSigned[3] = {0, 0, 0}, sumSignedAll[3] = {0, 0, 0}, sumSq = 0;
   for (int y = 0; y < H; ++y) {
+    // A row identical in every byte adds only to the content count: every difference is 0, so
+    // no sum, maximum or mask changes (the usual case: most rows of most submissions).
+    if (std::memcmp(ref.at(0, y), test.at(0, y), size_t(W) * 4) == 0) {
+      for (int x = 0; x < W; ++x)
+        if (!near(ref.at(x, y), bgc, t)) r.content++;
+      continue;
+    }
     for (int x = 0; x < W; ++x) {
       const uint8_t* a = ref.at(x, y);
       const uint8_t* b = test.at(x, y);

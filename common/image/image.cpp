@@ -1,18 +1,18 @@
 #include "common/image/image.hpp"
 
-#include <OpenImageIO/imageio.h>
+#include <jpeglib.h>
+#include <png.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <csetjmp>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <memory>
 
 namespace lab {
-
-namespace OIIO = OIIO_NAMESPACE;
 
 Image Image::blank(int w, int h, uint32_t rgba) {
   Image img;
@@ -42,129 +42,292 @@ void flipRows(Image& img) {
 
 namespace {
 
-// Opens `path` and checks its header; on success `in` is open and r.width / r.height are set.
-ReadResult openChecked(const std::string& path, std::unique_ptr<OIIO::ImageInput>& in) {
-  ReadResult r;
+// --- What a file is, from its first bytes (whatever it is named) ---------------------------
+std::string formatOf(const unsigned char* b, size_t n) {
+  auto is = [&](const char* magic, size_t len, size_t at = 0) { return n >= at + len && std::memcmp(b + at, magic, len) == 0; };
+  if (is("\x89PNG\r\n\x1a\n", 8)) return "png";
+  if (is("\xff\xd8\xff", 3)) return "jpeg";
+  if (is("II*\0", 4) || is("MM\0*", 4)) return "tiff";
+  if (is("GIF8", 4)) return "gif";
+  if (is("BM", 2)) return "bmp";
+  if (is("RIFF", 4) && is("WEBP", 4, 8)) return "webp";
+  if (is("v/1\x01", 4)) return "openexr";
+  if (is("8BPS", 4)) return "psd";
+  if (n >= 2 && b[0] == 'P' && b[1] >= '1' && b[1] <= '7') return "pnm";
+  return "";
+}
+
+// The checks that come before a byte of the file is decoded: what the path is, and whether we
+// may read it.
+std::string pathProblem(const std::string& path) {
   std::error_code ec;
   const auto st = std::filesystem::symlink_status(path, ec);
-  if (ec || !std::filesystem::exists(st)) {
-    r.error = "not a readable file";
+  if (ec || !std::filesystem::exists(st)) return "not a readable file";
+  if (std::filesystem::is_symlink(st)) return "a symbolic link (submit the file itself)";
+  if (std::filesystem::is_directory(st)) return "a folder, not an image file";
+  if (!std::filesystem::is_regular_file(st)) return "not a regular file (a FIFO, socket or device)";
+  if (access(path.c_str(), R_OK) != 0) return std::string("cannot read: ") + std::strerror(errno);
+  return "";
+}
+
+// The header's checks, shared by both formats: "" or why the file is refused.
+std::string sizeProblem(long long w, long long h, int channels) {
+  if (w <= 0 || h <= 0 || channels <= 0) return "image has no pixels";
+  if (channels > 4) return std::to_string(channels) + " channels (1 to 4 allowed)";
+  if (w > kMaxImageSide || h > kMaxImageSide || w * h > kMaxImagePixels)
+    return "absurd dimensions " + std::to_string(w) + "x" + std::to_string(h) + " (at most " +
+           std::to_string(kMaxImageSide) + " per side)";
+  return "";
+}
+
+struct File {
+  FILE* f = nullptr;
+  explicit File(const std::string& path, const char* mode) : f(std::fopen(path.c_str(), mode)) {}
+  ~File() { if (f) std::fclose(f); }
+};
+
+// --- PNG through libpng ----------------------------------------------------------------------
+// libpng reports errors by calling a function that must not return: ours keeps the message
+// (it becomes part of our one line, never a line of libpng's own on stderr) and jumps back.
+struct PngErrors {
+  jmp_buf jump;
+  char message[200] = "";
+};
+[[noreturn]] void pngError(png_structp png, png_const_charp msg) {
+  auto* e = static_cast<PngErrors*>(png_get_error_ptr(png));
+  std::snprintf(e->message, sizeof e->message, "%s", msg);
+  longjmp(e->jump, 1);
+}
+void pngWarning(png_structp, png_const_charp) {}  // warnings (a bad gamma chunk...) change nothing we show
+
+void pngText(png_structp png, png_infop info, Image& out) {
+  png_textp text = nullptr;
+  int n = 0;
+  png_get_text(png, info, &text, &n);
+  for (int i = 0; i < n; ++i)
+    if (text[i].key && text[i].text) out.metadata[text[i].key] = std::string(text[i].text, text[i].text_length ? text[i].text_length : text[i].itxt_length);
+}
+
+// The decoding steps between setjmp and the end; only plain data here (a longjmp out of libpng
+// skips this frame's destructors): the pixels go into `out`, which the caller owns.
+enum class PngStep { Ok, Refused };
+PngStep pngDecode(png_structp png, png_infop info, FILE* f, bool pixels, Image& out, ReadResult& r,
+                  std::vector<png_bytep>& rows, int& channels, int& depth) {
+  png_init_io(png, f);
+  png_set_user_limits(png, 0x7fffffff, 0x7fffffff);  // our own limits, with our own message, below
+  png_read_info(png, info);
+  const png_uint_32 w = png_get_image_width(png, info), h = png_get_image_height(png, info);
+  const int type = png_get_color_type(png, info);
+  depth = png_get_bit_depth(png, info);
+  channels = type == PNG_COLOR_TYPE_GRAY ? 1 : type == PNG_COLOR_TYPE_GRAY_ALPHA ? 2 : type == PNG_COLOR_TYPE_RGB_ALPHA ? 4 : 3;
+  if (type == PNG_COLOR_TYPE_PALETTE && png_get_valid(png, info, PNG_INFO_tRNS)) channels = 4;
+  r.error = sizeProblem(w, h, channels);
+  if (!r.error.empty()) return PngStep::Refused;
+  r.width = int(w);
+  r.height = int(h);
+  out.width = int(w);
+  out.height = int(h);
+  pngText(png, info, out);
+  if (!pixels) return PngStep::Ok;
+  // Every stored form becomes RGBA8: 16-bit samples rounded down to 8, palettes and low-bit
+  // greys expanded, grey copied into R, G and B, alpha 255 where the file has none.
+  if (depth == 16) png_set_strip_16(png);
+  if (type == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
+  if (type == PNG_COLOR_TYPE_GRAY && depth < 8) png_set_expand_gray_1_2_4_to_8(png);
+  if (png_get_valid(png, info, PNG_INFO_tRNS)) png_set_tRNS_to_alpha(png);
+  if (type == PNG_COLOR_TYPE_GRAY || type == PNG_COLOR_TYPE_GRAY_ALPHA) png_set_gray_to_rgb(png);
+  if (!(type & PNG_COLOR_MASK_ALPHA) && !png_get_valid(png, info, PNG_INFO_tRNS)) png_set_filler(png, 0xff, PNG_FILLER_AFTER);
+  png_set_interlace_handling(png);
+  png_read_update_info(png, info);
+  if (png_get_rowbytes(png, info) != size_t(w) * 4) { r.error = "unexpected PNG layout"; return PngStep::Refused; }
+  out.pixels.resize(size_t(w) * size_t(h) * 4);
+  rows.resize(h);
+  for (png_uint_32 y = 0; y < h; ++y) rows[y] = out.pixels.data() + size_t(y) * size_t(w) * 4;
+  png_read_image(png, rows.data());
+  png_read_end(png, info);
+  pngText(png, info, out);  // text chunks after the pixels too
+  return PngStep::Ok;
+}
+
+ReadResult readPng(FILE* f, bool pixels, Image& out) {
+  ReadResult r;
+  PngErrors errors;
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &errors, pngError, pngWarning);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!info) {
+    png_destroy_read_struct(&png, nullptr, nullptr);
+    r.error = "out of memory reading a PNG";
     return r;
   }
-  if (std::filesystem::is_symlink(st)) {
-    r.error = "a symbolic link (submit the file itself)";
+  std::vector<png_bytep> rows;
+  int channels = 0, depth = 0;
+  if (setjmp(errors.jump)) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    out = Image();
+    r.ok = false;
+    r.error = std::string(pixels ? "truncated or corrupt image data" : "a damaged PNG header") + " (" + errors.message + ")";
     return r;
   }
-  if (std::filesystem::is_directory(st)) {
-    r.error = "a folder, not an image file";
-    return r;
-  }
-  if (!std::filesystem::is_regular_file(st)) {
-    r.error = "not a regular file (a FIFO, socket or device)";
-    return r;
-  }
-  if (access(path.c_str(), R_OK) != 0) {
-    r.error = std::string("cannot read: ") + std::strerror(errno);
-    return r;
-  }
-  in = OIIO::ImageInput::open(path);
-  if (!in) {
-    (void)OIIO::geterror();  // cleared: its text is libpng's or OIIO's, not ours
-    r.error = "not an image OpenImageIO can read";
-    return r;
-  }
-  const std::string fmt = in->format_name();
-  if (fmt != "png" && fmt != "jpeg") {
-    r.error = "a " + fmt + " file, not a PNG (PNG or JPEG allowed)";
-    in.reset();
-    return r;
-  }
-  const OIIO::ImageSpec& spec = in->spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) {
-    r.error = "image has no pixels";
-    in.reset();
-    return r;
-  }
-  if (spec.nchannels > 4) {
-    r.error = std::to_string(spec.nchannels) + " channels (1 to 4 allowed)";
-    in.reset();
-    return r;
-  }
-  if (spec.width > kMaxImageSide || spec.height > kMaxImageSide ||
-      (long long)spec.width * spec.height > kMaxImagePixels) {
-    r.error = "absurd dimensions " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-              " (at most " + std::to_string(kMaxImageSide) + " per side)";
-    in.reset();
-    return r;
-  }
-  r.width = spec.width;
-  r.height = spec.height;
+  const PngStep step = pngDecode(png, info, f, pixels, out, r, rows, channels, depth);
+  png_destroy_read_struct(&png, &info, nullptr);
+  if (step != PngStep::Ok) { out = Image(); return r; }
+  std::vector<std::string> notes;
+  if (depth == 16) notes.push_back("converted from uint16 samples");
+  if (channels == 1) notes.push_back("grey image expanded to RGB");
+  else if (channels == 2) notes.push_back("grey+alpha image expanded to RGBA");
+  else if (channels == 3) notes.push_back("no alpha channel");
+  for (size_t i = 0; i < notes.size(); ++i) r.note += (i ? "; " : "") + notes[i];
   r.ok = true;
   return r;
 }
 
-void textChunks(const OIIO::ImageSpec& spec, Image& out) {
-  for (const auto& p : spec.extra_attribs)
-    if (p.type() == OIIO::TypeDesc::STRING) out.metadata[p.name().string()] = p.get_string();
+// --- JPEG through libjpeg(-turbo) ------------------------------------------------------------
+struct JpegErrors {
+  jpeg_error_mgr mgr;
+  jmp_buf jump;
+  char message[JMSG_LENGTH_MAX] = "";
+};
+[[noreturn]] void jpegError(j_common_ptr cinfo) {
+  auto* e = reinterpret_cast<JpegErrors*>(cinfo->err);
+  (*cinfo->err->format_message)(cinfo, e->message);
+  longjmp(e->jump, 1);
+}
+void jpegMessage(j_common_ptr) {}  // libjpeg's warnings and traces: never on our stderr
+
+enum class JpegStep { Ok, Refused };
+JpegStep jpegDecode(jpeg_decompress_struct& cinfo, FILE* f, bool pixels, Image& out, ReadResult& r, int& channels,
+                    std::vector<unsigned char>& row) {
+  jpeg_stdio_src(&cinfo, f);
+  jpeg_read_header(&cinfo, TRUE);
+  channels = cinfo.num_components;
+  if (cinfo.jpeg_color_space == JCS_CMYK || cinfo.jpeg_color_space == JCS_YCCK) {
+    r.error = "a CMYK JPEG (RGB or grey allowed)";
+    return JpegStep::Refused;
+  }
+  r.error = sizeProblem(cinfo.image_width, cinfo.image_height, channels);
+  if (!r.error.empty()) return JpegStep::Refused;
+  r.width = int(cinfo.image_width);
+  r.height = int(cinfo.image_height);
+  out.width = r.width;
+  out.height = r.height;
+  if (!pixels) return JpegStep::Ok;
+  cinfo.out_color_space = JCS_RGB;  // grey too: libjpeg copies it into R, G and B
+  jpeg_start_decompress(&cinfo);
+  if (cinfo.output_components != 3 || int(cinfo.output_width) != r.width || int(cinfo.output_height) != r.height) {
+    r.error = "unexpected JPEG layout";
+    return JpegStep::Refused;
+  }
+  out.pixels.resize(size_t(r.width) * size_t(r.height) * 4);
+  row.resize(size_t(r.width) * 3);
+  while (cinfo.output_scanline < cinfo.output_height) {
+    JSAMPROW p = row.data();
+    const int y = int(cinfo.output_scanline);
+    jpeg_read_scanlines(&cinfo, &p, 1);
+    uint8_t* d = &out.pixels[size_t(y) * size_t(r.width) * 4];
+    for (int x = 0; x < r.width; ++x, d += 4) {
+      d[0] = row[size_t(x) * 3];
+      d[1] = row[size_t(x) * 3 + 1];
+      d[2] = row[size_t(x) * 3 + 2];
+      d[3] = 255;
+    }
+  }
+  jpeg_finish_decompress(&cinfo);
+  return JpegStep::Ok;
+}
+
+ReadResult readJpeg(FILE* f, bool pixels, Image& out) {
+  ReadResult r;
+  jpeg_decompress_struct cinfo;
+  JpegErrors errors;
+  cinfo.err = jpeg_std_error(&errors.mgr);
+  errors.mgr.error_exit = jpegError;
+  errors.mgr.output_message = jpegMessage;
+  std::vector<unsigned char> row;
+  int channels = 0;
+  if (setjmp(errors.jump)) {
+    jpeg_destroy_decompress(&cinfo);
+    out = Image();
+    r.ok = false;
+    r.error = std::string(pixels ? "truncated or corrupt image data" : "a damaged JPEG header") + " (" + errors.message + ")";
+    return r;
+  }
+  jpeg_create_decompress(&cinfo);
+  const JpegStep step = jpegDecode(cinfo, f, pixels, out, r, channels, row);
+  jpeg_destroy_decompress(&cinfo);
+  if (step != JpegStep::Ok) { out = Image(); return r; }
+  r.note = channels == 1 ? "converted from jpeg; grey image expanded to RGB" : "converted from jpeg; no alpha channel";
+  r.ok = true;
+  return r;
+}
+
+// The file's checks, its format, then the reader for that format.
+ReadResult readAny(const std::string& path, bool pixels, Image& out) {
+  ReadResult r;
+  out = Image();
+  r.error = pathProblem(path);
+  if (!r.error.empty()) return r;
+  File file(path, "rb");
+  if (!file.f) { r.error = std::string("cannot read: ") + std::strerror(errno); return r; }
+  unsigned char head[16] = {};
+  const size_t n = std::fread(head, 1, sizeof head, file.f);
+  std::rewind(file.f);
+  const std::string fmt = formatOf(head, n);
+  if (fmt == "png") return readPng(file.f, pixels, out);
+  if (fmt == "jpeg") return readJpeg(file.f, pixels, out);
+  r.error = n == 0 ? "an empty file, not a PNG (PNG or JPEG allowed)"
+            : fmt.empty() ? "not an image file (PNG or JPEG allowed)"
+                          : "a " + fmt + " file, not a PNG (PNG or JPEG allowed)";
+  return r;
 }
 
 }  // namespace
+ReadResult probeImage(const std::string& path, Image& out) { return readAny(path, false, out); }
+ReadResult readImage(const std::string& path, Image& out) { return readAny(path, true, out); }
 
-ReadResult probeImage(const std::string& path, Image& out) {
-  std::unique_ptr<OIIO::ImageInput> in;
-  ReadResult r = openChecked(path, in);
-  if (!r.ok) return r;
-  out = Image();
-  out.width = r.width;
-  out.height = r.height;
-  textChunks(in->spec(), out);
-  in->close();
-  return r;
+namespace {
+
+// Rows go straight from `data` (top row first) to the file; text chunks before the pixels, so
+// that probeImage finds them without decoding.
+std::string pngEncodeSteps(png_structp png, png_infop info, FILE* f, int w, int h, int channels, const uint8_t* data,
+                           std::vector<png_text>& text, std::vector<png_bytep>& rows) {
+  png_init_io(png, f);
+  png_set_IHDR(png, info, png_uint_32(w), png_uint_32(h), 8, channels == 4 ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_compression_level(png, 6);
+  if (!text.empty()) png_set_text(png, info, text.data(), int(text.size()));
+  png_write_info(png, info);
+  rows.resize(size_t(h));
+  for (int y = 0; y < h; ++y) rows[size_t(y)] = const_cast<png_bytep>(data + size_t(y) * size_t(w) * size_t(channels));
+  png_write_image(png, rows.data());
+  png_write_end(png, info);
+  return "";
 }
 
-ReadResult readImage(const std::string& path, Image& out) {
-  std::unique_ptr<OIIO::ImageInput> in;
-  ReadResult r = openChecked(path, in);
-  if (!r.ok) return r;
-  r.ok = false;
-  const OIIO::ImageSpec& spec = in->spec();
-  const int w = spec.width, h = spec.height, nc = spec.nchannels;
-  std::vector<uint8_t> buf(size_t(w) * size_t(h) * size_t(nc));
-  // OIIO converts any stored type (16-bit, float) to UINT8 for us.
-  if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::UINT8, buf.data())) {
-    r.error = "truncated or corrupt image data";
-    in->geterror();
-    return r;
+std::string encodePng(FILE* f, int w, int h, int channels, const uint8_t* data, const std::map<std::string, std::string>& metadata) {
+  PngErrors errors;
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &errors, pngError, pngWarning);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!info) { png_destroy_write_struct(&png, nullptr); return "out of memory"; }
+  std::vector<png_text> text;
+  for (const auto& [k, v] : metadata) {
+    png_text t{};
+    t.compression = PNG_TEXT_COMPRESSION_NONE;
+    t.key = const_cast<char*>(k.c_str());
+    t.text = const_cast<char*>(v.c_str());
+    t.text_length = v.size();
+    text.push_back(t);
   }
-  std::vector<std::string> notes;
-  std::string fmt = in->format_name();
-  if (fmt != "png") notes.push_back("converted from " + fmt);
-  if (spec.format != OIIO::TypeDesc::UINT8) notes.push_back("converted from " + std::string(spec.format.c_str()) + " samples");
-  if (nc == 1) notes.push_back("grey image expanded to RGB");
-  else if (nc == 2) notes.push_back("grey+alpha image expanded to RGBA");
-  else if (nc == 3) notes.push_back("no alpha channel");
-
-  out = Image();
-  out.width = w;
-  out.height = h;
-  out.pixels.resize(size_t(w) * size_t(h) * 4);
-  for (size_t i = 0, n = size_t(w) * size_t(h); i < n; ++i) {
-    const uint8_t* s = &buf[i * size_t(nc)];
-    uint8_t* d = &out.pixels[i * 4];
-    if (nc <= 2) {
-      d[0] = d[1] = d[2] = s[0];
-      d[3] = nc == 2 ? s[1] : 255;
-    } else {
-      d[0] = s[0]; d[1] = s[1]; d[2] = s[2];
-      d[3] = nc >= 4 ? s[3] : 255;
-    }
+  std::vector<png_bytep> rows;
+  if (setjmp(errors.jump)) {
+    png_destroy_write_struct(&png, &info);
+    return errors.message;
   }
-  textChunks(spec, out);
-  for (size_t i = 0; i < notes.size(); ++i) r.note += (i ? "; " : "") + notes[i];
-  r.ok = true;
-  in->close();
-  return r;
+  pngEncodeSteps(png, info, f, w, h, channels, data, text, rows);
+  png_destroy_write_struct(&png, &info);
+  return "";
 }
+
+}  // namespace
 
 static std::string writeAtomic(const std::string& path, int w, int h, int channels, const uint8_t* data,
                                const std::map<std::string, std::string>& metadata) {
@@ -178,17 +341,13 @@ static std::string writeAtomic(const std::string& path, int w, int h, int channe
   int fd = mkstemp(name.data());
   if (fd < 0) return "cannot write to folder '" + dir.string() + "': " + std::strerror(errno);
   fchmod(fd, 0644);  // mkstemp makes 0600; a screenshot is an ordinary file
-  close(fd);
-  std::string tmp(name.data());
+  const std::string tmp(name.data());
 
-  auto out = OIIO::ImageOutput::create("png");
-  if (!out) { std::remove(tmp.c_str()); return "OpenImageIO has no PNG writer"; }
-  OIIO::ImageSpec spec(w, h, channels, OIIO::TypeDesc::UINT8);
-  for (const auto& kv : metadata) spec.attribute(kv.first, kv.second);
-  spec.attribute("png:compressionLevel", 6);
-  bool ok = out->open(tmp, spec) && out->write_image(OIIO::TypeDesc::UINT8, data) && out->close();
-  if (!ok) {
-    std::string e = out->geterror();
+  std::string e;
+  FILE* f = fdopen(fd, "wb");
+  if (!f) { e = std::strerror(errno); close(fd); }
+  else { e = encodePng(f, w, h, channels, data, metadata); if (std::fclose(f) != 0 && e.empty()) e = std::strerror(errno); }
+  if (!e.empty()) {
     std::remove(tmp.c_str());
     return "PNG write failed for '" + path + "': " + e;
   }

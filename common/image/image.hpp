@@ -1,4 +1,5 @@
-// RGBA8 images, top row first, read and written through OpenImageIO.
+// RGBA8 images, top row first, read and written with libpng (and JPEG read with libjpeg):
+// their messages become ours, one line, never a line of their own on stderr.
 #pragma once
 #include <cstdint>
 #include <map>

@@ -1,4 +1,4 @@
-// Texture images from files (course 7.3: an image file as a texture), read with OpenImageIO.
+// Texture images from files (course 7.3: an image file as a texture), read as PNG or JPEG (common/image/image.hpp).
 #pragma once
 #include <string>
 

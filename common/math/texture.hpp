@@ -49,7 +49,7 @@ struct Affine2 {
 // Returns false when the three model points are collinear (no unique map).
 bool affineFromPoints(const glm::dvec2 model[3], const glm::dvec2 texture[3], Affine2& out);
 
-// Procedural textures (every scene's texels come from code or from a file read with OIIO).
+// Procedural textures (every scene's texels come from code or from a PNG or JPEG file).
 Texels checker(int w, int h, int cells, glm::u8vec4 a, glm::u8vec4 b);
 Texels numberedGrid(int w, int h);       // each texel a distinct colour: its index visible by hue
 Texels rainbow1D(int n);                  // n texels: red .. violet
