@@ -160,6 +160,11 @@ int gradeAssignment(const BatchOptions& opt) {
   if (!fs::is_directory(opt.submissions, ec)) throw std::invalid_argument("--submissions '" + opt.submissions + "' is not a folder");
   if (isInside(opt.out, opt.submissions))
     throw std::invalid_argument("--out '" + opt.out + "' is inside --submissions (it would be graded next time)");
+  // The public references, for copy detection only (never graded against).
+  fs::path publicDir = opt.references.empty() ? fs::path(LAB_SOURCE_DIR) / "reference_images" : fs::path(opt.references);
+  if (!opt.references.empty() && !fs::is_directory(publicDir, ec))
+    throw std::invalid_argument("--references '" + opt.references + "' is not a folder");
+  if (!fs::is_directory(publicDir, ec)) publicDir.clear();
   const Assignment a = loadAssignment(opt.assignment, opt.binDir);
   const fs::path out(opt.out), cache(opt.cache.empty() ? defaultCache() : opt.cache);
   fs::create_directories(out / "diffs", ec);
@@ -337,15 +342,21 @@ int gradeAssignment(const BatchOptions& opt) {
         if (o != r && o->variant != r->variant) others += (others.empty() ? "" : ", ") + o->student;
       if (!others.empty()) r->flags.push_back("pixel-identical to the submission of " + others + " (another variant)");
     }
-  std::map<std::string, uint64_t> publicHash;  // task -> the default render's pixels (hashed once)
+  // The public pictures of each task's scene: the default render, and the file of the public
+  // references (the repository's reference_images/ unless --references names another folder),
+  // which another renderer may have made, so that it differs from our default render.
+  std::map<std::string, std::vector<uint64_t>> publicHash;  // task -> pixels (hashed once)
   for (const Task& t : a.tasks) {
     const Variant& pub = variants.at(publicOf.at(t.name));
-    if (pub.error.empty()) publicHash[t.name] = pixelHash(pub.image);
+    if (pub.error.empty()) publicHash[t.name].push_back(pixelHash(pub.image));
+    Image file;
+    if (!publicDir.empty() && readImage((publicDir / t.chapter / (t.scene + ".png")).string(), file).ok)
+      publicHash[t.name].push_back(pixelHash(file));
   }
   for (Result& r : rows) {
     const Variant& pub = variants.at(publicOf.at(r.task));
-    auto ph = publicHash.find(r.task);
-    if (r.pixels && r.variant && r.variant->parameters != pub.parameters && ph != publicHash.end() && ph->second == r.pixels)
+    const auto& ph = publicHash[r.task];
+    if (r.pixels && r.variant && r.variant->parameters != pub.parameters && std::count(ph.begin(), ph.end(), r.pixels))
       r.flags.push_back("identical to the public reference of the scene (the task asked for a variant)");
   }
 

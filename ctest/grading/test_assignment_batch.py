@@ -9,7 +9,9 @@ students: honest (everything right: 6/6), lazy (only first-program: 2/6, two "mi
 reference_images/primitives/stipple.png for stipple: fail, flagged), other (stipple of another
 width: fail "another variant"), forger (another width with lab:parameters edited to its own:
 fail, flagged "metadata edited"), extra (an unrelated scene besides: listed in extras.csv),
-cheat (honest's stipple, honest having another width: fail, flagged pixel-identical).
+cheat (honest's stipple, honest having another width: fail, flagged pixel-identical), copier2
+(the file of the public references given with --references, which here is not the scene's
+default render: fail, flagged as identical to the public reference all the same).
 """
 import csv
 import json
@@ -89,7 +91,7 @@ def other_width(student):
     return str(1 + int(w) % 3)
 
 
-for s in ["honest", "lazy", "twice", "copier", "other", "forger", "extra", "cheat"]:
+for s in ["honest", "lazy", "twice", "copier", "other", "forger", "extra", "cheat", "copier2"]:
     d = folder(s)
     if s != "lazy":
         render(s, "first-program", os.path.join(d, "first-program.png"))
@@ -112,6 +114,12 @@ for s in ["honest", "lazy", "twice", "copier", "other", "forger", "extra", "chea
         forged = " ".join(("width=" + t["parameters"]["width"]) if kv.startswith("width=") else kv for kv in params.split())
         subprocess.run(["oiiotool", os.path.join(d, "raw.png"), "--attrib", "lab:parameters", forged, "-o", os.path.join(d, "stipple.png")], check=True)
         os.remove(os.path.join(d, "raw.png"))
+    if s == "copier2":  # first-program and points right, stipple copied from the public references
+        public = os.path.join(work, "public", "primitives")
+        os.makedirs(public)
+        subprocess.run([os.path.join(bindir, "primitives"), "--headless", "--scene", "stipple", "--set", "factor=5", "--screenshot",
+                        os.path.join(public, "stipple.png")], check=True, capture_output=True)
+        shutil.copy(os.path.join(public, "stipple.png"), os.path.join(d, "stipple.png"))
     if s == "extra":
         subprocess.run([os.path.join(bindir, "primitives"), "--headless", "--scene", "shading", "--screenshot", os.path.join(d, "shading.png")],
                        check=True, capture_output=True)
@@ -121,11 +129,12 @@ source = [s for s in ("honest", "extra") if sheet(s)["tasks"][1]["parameters"]["
 check(bool(source), "a classmate with another width to copy from")
 shutil.copy(os.path.join(subs, source[0], "stipple.png"), os.path.join(subs, "cheat", "stipple.png"))
 
-p = subprocess.run([labgrade, "batch", "--assignment", asg, "--submissions", subs, "--out", out, "--cache", os.path.join(work, "cache"), "--quiet"],
+p = subprocess.run([labgrade, "batch", "--assignment", asg, "--submissions", subs, "--out", out, "--cache", os.path.join(work, "cache"), "--quiet",
+                    "--references", os.path.join(work, "public")],
                    capture_output=True, text=True)
 check(p.returncode == 1, f"exit 1 (not everything passed): {p.returncode} {p.stderr.strip()[-300:]}")
 rows = list(csv.DictReader(open(os.path.join(out, "grades.csv"), encoding="utf-8")))
-check(len(rows) == 8 * 3, f"one row per (student, task): {len(rows)}")
+check(len(rows) == 9 * 3, f"one row per (student, task): {len(rows)}")
 check(list(rows[0].keys()) == ["student", "task", "chapter", "scene", "file", "verdict", "score", "max_score", "reason", "flags"], "the columns")
 
 
@@ -146,6 +155,7 @@ expect("lazy", "stipple", "missing", 0, "missing")
 expect("lazy", "points", "missing", 0, "missing")
 expect("twice", "stipple", "pass", 3, "submitted 2 times, counted once")
 expect("copier", "stipple", "fail", 0, "another variant", "identical to the public reference")
+expect("copier2", "stipple", "fail", 0, "another variant", "identical to the public reference")
 expect("other", "stipple", "fail", 0, "another variant: rendered with width=")
 expect("forger", "stipple", "fail", 0, None, "metadata edited")
 expect("extra", "stipple", "pass", 3)
@@ -165,8 +175,8 @@ report = open(os.path.join(out, "report.html"), encoding="utf-8").read()
 check("<h2>Tasks</h2>" in report and "<h2>Students</h2>" in report, "the report has per-task and per-student tables")
 # The cache: a second run renders nothing new and gives the same grades.
 before = sorted(os.listdir(os.path.join(work, "cache")))
-subprocess.run([labgrade, "batch", "--assignment", asg, "--submissions", subs, "--out", out + "2", "--cache", os.path.join(work, "cache"), "--quiet"],
-               capture_output=True)
+subprocess.run([labgrade, "batch", "--assignment", asg, "--submissions", subs, "--out", out + "2", "--cache", os.path.join(work, "cache"), "--quiet",
+                "--references", os.path.join(work, "public")], capture_output=True)
 check(sorted(os.listdir(os.path.join(work, "cache"))) == before and open(os.path.join(out + "2", "grades.csv")).read() == open(os.path.join(out, "grades.csv")).read(),
       f"cached references reused ({len(before)} renders: one per distinct variant)")
 finish()
