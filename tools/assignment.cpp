@@ -1,5 +1,7 @@
 #include "tools/assignment.hpp"
+#include "tools/grade.hpp"
 
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -42,10 +44,12 @@ std::string valueText(const std::string& file, const std::string& ctx, const tom
   fail(file, ctx + ": a value must be a string, a number or a boolean" + where(n));
 }
 
-// Runs `exe args...` with its output discarded; returns its exit status and its first stderr line.
-std::pair<int, std::string> run(const std::string& exe, const std::vector<std::string>& args) {
+}  // namespace
+
+std::pair<int, std::string> grade::runProgram(const std::string& exe, const std::vector<std::string>& args) {
   int pipeFd[2];
-  if (pipe(pipeFd) != 0) return {-1, "cannot create a pipe"};
+  // Close-on-exec: a program started by another thread meanwhile must not hold our pipe open.
+  if (pipe2(pipeFd, O_CLOEXEC) != 0) return {-1, "cannot create a pipe"};
   const pid_t pid = fork();
   if (pid < 0) return {-1, "cannot fork"};
   if (pid == 0) {
@@ -75,11 +79,7 @@ std::pair<int, std::string> run(const std::string& exe, const std::vector<std::s
   return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), err};
 }
 
-uint64_t fnv1a(const std::string& s) {
-  uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
-  return h;
-}
+namespace {
 
 }  // namespace
 
@@ -175,7 +175,7 @@ Assignment loadAssignment(const std::string& path, const std::string& binDir) {
       for (const auto& [k, values] : task.vary)
         for (const std::string& v : values) args.insert(args.end(), {"--set", k + "=" + v});
       args.push_back("--list-params");
-      const auto [rc, err] = run((fs::path(binDir) / task.chapter).string(), args);
+      const auto [rc, err] = grade::runProgram((fs::path(binDir) / task.chapter).string(), args);
       if (rc != 0) errors[i] = "task '" + task.name + "': " + (err.empty() ? task.chapter + " refused it (exit " + std::to_string(rc) + ")" : err);
     }
   };
@@ -191,7 +191,7 @@ KeyValues parametersFor(const Assignment& a, const Task& t, const std::string& s
   KeyValues p = t.set;
   for (const auto& [key, values] : t.vary) {
     // Reproducible: the same (seed, student, task, parameter) always draws the same value.
-    const uint64_t h = fnv1a(a.seed + '\0' + student + '\0' + t.name + '\0' + key);
+    const uint64_t h = grade::fnv1a(a.seed + '\0' + student + '\0' + t.name + '\0' + key);
     p.push_back({key, values[size_t(h % values.size())]});
   }
   return p;

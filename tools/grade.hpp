@@ -1,5 +1,6 @@
 // labgrade's batch grading: a class folder of screenshots against the reference images.
 #pragma once
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <utility>
@@ -27,6 +28,11 @@ std::string htmlEscape(const std::string& s);
 
 // What batch grading and assignment grading share.
 namespace grade {
+// FNV-1a, 64 bits: variant draws, cache keys, pixel hashes and output-name tags use this one.
+uint64_t fnv1a(const std::string& s, uint64_t h = 1469598103934665603ull);
+// Runs `exe args...` (its stdout discarded); its exit status (128 + signal when killed) and the
+// first line of its stderr, without the "program: error: " prefix.
+std::pair<int, std::string> runProgram(const std::string& exe, const std::vector<std::string>& args);
 std::string csvField(const std::string& raw);          // a CSV cell: quoted, formulas neutralised
 std::string readBytes(const std::filesystem::path& p);
 void writeText(const std::filesystem::path& p, const std::string& text);  // atomic (temp + rename)

@@ -35,10 +35,6 @@ using namespace grade;
 
 namespace {
 
-uint64_t fnv(const std::string& s, uint64_t h = 1469598103934665603ull) {
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
-  return h;
-}
 std::string hex(uint64_t h) {
   char b[20];
   std::snprintf(b, sizeof b, "%016llx", (unsigned long long)h);
@@ -46,7 +42,7 @@ std::string hex(uint64_t h) {
 }
 uint64_t pixelHash(const Image& img) {
   // FNV-1a over 64-bit words (the pixels are RGBA8: 8 bytes are two pixels), then the tail.
-  uint64_t h = fnv(std::to_string(img.width) + "x" + std::to_string(img.height));
+  uint64_t h = fnv1a(std::to_string(img.width) + "x" + std::to_string(img.height));
   const size_t n = img.pixels.size(), words = n / 8;
   for (size_t i = 0; i < words; ++i) {
     uint64_t w;
@@ -75,24 +71,14 @@ void render(Variant& v, const std::string& binDir, const fs::path& cache) {
   if (!fs::exists(v.path, ec)) {
     const std::string exe = (fs::path(binDir) / v.chapter).string();
     const std::string tmp = (cache / ("." + v.key + "." + std::to_string(getpid()) + ".png")).string();
-    std::vector<std::string> args{exe, "--headless", "--backend", "osmesa", "--scene", v.scene};
+    std::vector<std::string> args{"--headless", "--backend", "osmesa", "--scene", v.scene};
     if (!v.size.empty()) args.insert(args.end(), {"--size", v.size});
     for (const auto& [k, val] : v.params) args.insert(args.end(), {"--set", k + "=" + val});
     args.insert(args.end(), {"--screenshot", tmp});
-    const pid_t pid = fork();
-    if (pid == 0) {
-      FILE* null = std::fopen("/dev/null", "w");
-      if (null) { dup2(fileno(null), 1); dup2(fileno(null), 2); }
-      std::vector<char*> argv;
-      for (auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-      argv.push_back(nullptr);
-      execv(exe.c_str(), argv.data());
-      _exit(127);
-    }
-    int status = 0;
-    if (pid < 0 || waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    const auto [rc, err] = runProgram(exe, args);
+    if (rc != 0) {
       std::remove(tmp.c_str());
-      v.error = "the reference could not be rendered (" + v.chapter + " --scene " + v.scene + " failed)";
+      v.error = "the reference could not be rendered (" + v.chapter + " --scene " + v.scene + " failed" + (err.empty() ? "" : ": " + err) + ")";
       return;
     }
     fs::rename(tmp, v.path, ec);
@@ -200,7 +186,7 @@ int gradeAssignment(const BatchOptions& opt) {
     struct stat st {};
     const std::string exe = (fs::path(opt.binDir) / t.chapter).string();
     if (stat(exe.c_str(), &st) == 0) k += '\0' + std::to_string(st.st_size) + '.' + std::to_string(st.st_mtime);
-    return t.chapter + "-" + t.scene + "-" + hex(fnv(k + '\0' + LAB_VERSION));
+    return t.chapter + "-" + t.scene + "-" + hex(fnv1a(k + '\0' + LAB_VERSION));
   };
   for (const std::string& s : students)
     for (const Task& t : a.tasks) {

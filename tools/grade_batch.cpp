@@ -120,6 +120,11 @@ bool isInside(const fs::path& child, const fs::path& parent) {
   return true;
 }
 
+uint64_t fnv1a(const std::string& s, uint64_t h) {
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
 // A file name made of [A-Za-z0-9._-] for a student or a file. Names that had to change get the
 // FNV-1a hash of the real name appended, so that "a b" and "a_b" (or two names in another
 // script) never share an output file; the real name stays inside the file.
@@ -128,10 +133,8 @@ std::string safeName(const std::string& real) {
   for (auto& c : s)
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.') c = '_';
   if (s == real && !s.empty() && s != "." && s != "..") return s;
-  uint32_t h = 2166136261u;
-  for (unsigned char c : real) h = (h ^ c) * 16777619u;
   char tag[16];
-  std::snprintf(tag, sizeof tag, "-%08x", h);
+  std::snprintf(tag, sizeof tag, "-%08x", unsigned(fnv1a(real) & 0xffffffffu));
   return s + tag;
 }
 
