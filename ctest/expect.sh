@@ -13,5 +13,5 @@ lines=$(wc -l < stderr.txt)
 grep -q "error" stderr.txt || { echo "stderr does not say error:"; cat stderr.txt; fail=1; }
 extra=$(find . -type f ! -name stdout.txt ! -name stderr.txt | head -5)
 [ -z "$extra" ] || { echo "files left behind: $extra"; fail=1; }
-[ $fail -eq 0 ] && echo "ok: exit $rc: $(cat stderr.txt)"
+[ $fail -eq 0 ] && printf "ok: exit %s: %s\n" "$rc" "$(cat stderr.txt)"  # printf: dash's echo would expand \n
 exit $fail

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstdlib>
 #include <chrono>
@@ -82,16 +83,34 @@ std::string sceneNames(bool legacyOnly) {
   return s;
 }
 
+// A message stays one line whatever was typed: control characters are shown escaped (\n, \t,
+// \x1B), as a C string would write them.
+std::string printable(const std::string& s) {
+  std::string out;
+  for (unsigned char c : s) {
+    if (c == '\n') out += "\\n";
+    else if (c == '\t') out += "\\t";
+    else if (c == '\r') out += "\\r";
+    else if (c < 0x20 || c == 0x7f) {
+      char b[8];
+      std::snprintf(b, sizeof b, "\\x%02X", c);
+      out += b;
+    } else out += char(c);
+  }
+  return out;
+}
+
 void parseSize(const std::string& text, int& w, int& h) {
   static const std::regex re(R"((\d{1,6})x(\d{1,6}))");
   std::smatch m;
   if (!std::regex_match(text, m, re))
     throw UsageError("invalid size '" + text + "' (expected WxH, e.g. 1200x700, each 1.." +
-                     std::to_string(kMaxImageSide) + ")");
+                     std::to_string(kMaxRenderSide) + ")");
   w = std::stoi(m[1]);
   h = std::stoi(m[2]);
-  if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide)
-    throw UsageError("invalid size '" + text + "' (each side must be 1.." + std::to_string(kMaxImageSide) + ")");
+  if (w < 1 || h < 1 || w > kMaxRenderSide || h > kMaxRenderSide)
+    throw UsageError("invalid size '" + text + "' (each side must be 1.." + std::to_string(kMaxRenderSide) +
+                     ": a larger picture takes gigabytes and minutes on a laptop)");
 }
 
 void applySets(SceneSlot& slot, const std::vector<std::string>& sets, bool strict) {
@@ -198,7 +217,20 @@ void saveScreenshot(const std::string& path, Image img, const SceneSlot& slot, c
 
 static int renderHeadless(RunConfig& cfg, Context* ctx) {
   const std::string backend = cfg.legacy ? "osmesa-legacy" : backendName(ctx->backend());
+  // A long run says how far it is (stderr, at most once a second, after the first 2 s), so
+  // that a big --frames or --scene all is not mistaken for a hang.
+  const double start = nowMs();
+  double lastNote = start;
+  size_t sceneNo = 0;
+  auto progress = [&](const SceneSlot& slot, int frame) {
+    const double now = nowMs();
+    if (now - start < 2000 || now - lastNote < 1000) return;
+    lastNote = now;
+    std::cerr << cfg.chapter << ": " << slot.info->name << " (scene " << sceneNo << " of " << cfg.scenes.size()
+              << "), frame " << frame + 1 << " of " << cfg.frames << ", " << int((now - start) / 1000) << " s\n";
+  };
   for (auto& slot : cfg.scenes) {
+    ++sceneNo;
     Frame frame;
     frame.width = slot.width;
     frame.height = slot.height;
@@ -218,6 +250,7 @@ static int renderHeadless(RunConfig& cfg, Context* ctx) {
         slot.scene->drawLegacy(frame);
         lc.finish();
         stats.ms.push_back(nowMs() - t0);
+        progress(slot, i);
       }
       img.pixels = lc.read();
     } else {
@@ -238,6 +271,7 @@ static int renderHeadless(RunConfig& cfg, Context* ctx) {
         glFinish();
         stats.ms.push_back(nowMs() - t0);
         checkGl(("drawing scene " + slot.info->name).c_str());
+        progress(slot, i);
       }
       double tRead = nowMs();
       img.pixels = fb.read();
@@ -262,7 +296,7 @@ int runChapter(int argc, char** argv, const char* chapter, const char* title) {
   cfg.title = title;
   const std::string prog = chapter;
   auto fail = [&](int code, const std::string& msg) {
-    std::cerr << prog << ": error: " << msg << "\n";
+    std::cerr << prog << ": error: " << printable(msg) << "\n";
     return code;
   };
 
@@ -314,8 +348,8 @@ int runChapter(int argc, char** argv, const char* chapter, const char* title) {
       char* end = nullptr;
       errno = 0;
       const long long n = std::strtoll(framesText.c_str(), &end, 10);
-      if (*end || errno || n < 1 || n > 1000000)
-        throw UsageError("invalid frame count '" + framesText + "' (allowed: whole numbers 1..1000000)");
+      if (*end || errno || n < 1 || n > kMaxFrames || !std::isdigit(static_cast<unsigned char>(framesText[0])))
+        throw UsageError("invalid frame count '" + framesText + "' (allowed: whole numbers 1.." + std::to_string(kMaxFrames) + ")");
       cfg.frames = int(n);
     }
     if (timeOpt->count()) {
@@ -327,6 +361,48 @@ int runChapter(int argc, char** argv, const char* chapter, const char* title) {
     // A scene key that the shared table already uses would never reach the scene.
     for (const auto& info : sceneRegistry())
       if (!info.keyConflict.empty()) return fail(kExitRuntime, info.keyConflict);
+
+    // Every flag is checked, whatever else is asked (an informational flag included).
+    if (backend == "auto") cfg.backend = Backend::Auto;
+    else if (backend == "window") cfg.backend = Backend::Window;
+    else if (backend == "osmesa") cfg.backend = Backend::OSMesa;
+    else if (backend == "egl") cfg.backend = Backend::EGL;
+    else throw UsageError("unknown backend '" + backend + "' (allowed: auto, window, osmesa, egl)");
+    if (cfg.backend == Backend::Window && cfg.headless) throw UsageError("--backend window contradicts --headless");
+    if (cfg.legacy && (cfg.backend == Backend::Window || cfg.backend == Backend::EGL))
+      throw UsageError("--legacy draws offscreen in OSMesa's compatibility context; --backend " + backend +
+                       " cannot carry it (allowed with --legacy: auto, osmesa)");
+    if (framesOpt->count()) cfg.framesGiven = true;
+    if (!size.empty()) { parseSize(size, cfg.width, cfg.height); cfg.sizeGiven = true; }
+    for (const auto& kv : sets) {
+      const size_t eq = kv.find('=');
+      if (eq == std::string::npos || eq == 0)
+        throw UsageError("invalid --set '" + kv + "' (expected KEY=VALUE; see --list-params)");
+      if (eq + 1 == kv.size())
+        throw UsageError("empty value in --set '" + kv + "' (expected KEY=VALUE; see --list-params)");
+    }
+    cfg.sets = sets;
+
+    // The informational flags answer alone: anything else given with them would mean nothing
+    // (and would look as if it had been done).
+    auto given = [&](const char* name) { return app.count(name) > 0; };
+    auto refuseWith = [&](const char* what, std::initializer_list<const char*> allowed) {
+      static const char* all[] = {"--list-scenes", "--scene", "--headless", "--backend", "--size", "--screenshot",
+                                  "--frames", "--time", "--set", "--list-params", "--benchmark", "--legacy",
+                                  "--exercise", "--example", "--json", "--list-exercises", "--print-gl",
+                                  "--export-glut", "--no-labels"};
+      for (const char* o : all) {
+        if (std::string(o) == what || !given(o)) continue;
+        if (std::find_if(allowed.begin(), allowed.end(), [&](const char* x) { return std::string(x) == o; }) != allowed.end()) continue;
+        throw UsageError(std::string(o) + " means nothing with " + what + " (it only prints; give it alone)");
+      }
+    };
+    if (given("--exercise") && given("--example")) throw UsageError("--exercise and --example: one at a time");
+    if (listScenes) refuseWith("--list-scenes", {"--legacy"});
+    if (listExercises) refuseWith("--list-exercises", {});
+    if (!exercise.empty()) refuseWith("--exercise", {"--json"});
+    if (!example.empty()) refuseWith("--example", {"--json"});
+    if (listParams) refuseWith("--list-params", {"--scene", "--set", "--size", "--legacy", "--headless", "--backend"});
     if (listScenes) {
       for (const auto* s : orderedScenes())
         if (!cfg.legacy || s->legacy) std::cout << s->name << "  " << s->section << "  " << s->description << "\n";
@@ -350,20 +426,6 @@ int runChapter(int argc, char** argv, const char* chapter, const char* title) {
                        "' (allowed: " + (known.empty() ? "none in this chapter" : known) + ")");
     }
     if (json) throw UsageError("--json goes with --exercise or --example");
-
-    // Which backend.
-    if (backend == "auto") cfg.backend = Backend::Auto;
-    else if (backend == "window") cfg.backend = Backend::Window;
-    else if (backend == "osmesa") cfg.backend = Backend::OSMesa;
-    else if (backend == "egl") cfg.backend = Backend::EGL;
-    else throw UsageError("unknown backend '" + backend + "' (allowed: auto, window, osmesa, egl)");
-    if (cfg.backend == Backend::Window && cfg.headless) throw UsageError("--backend window contradicts --headless");
-    if (framesOpt->count()) cfg.framesGiven = true;
-    if (!size.empty()) { parseSize(size, cfg.width, cfg.height); cfg.sizeGiven = true; }
-    for (const auto& kv : sets)
-      if (kv.find('=') == std::string::npos || kv.front() == '=')
-        throw UsageError("invalid --set '" + kv + "' (expected KEY=VALUE; see --list-params)");
-    cfg.sets = sets;
 
     // Which scenes.
     auto ordered = orderedScenes();
@@ -401,6 +463,8 @@ int runChapter(int argc, char** argv, const char* chapter, const char* title) {
       }
     }
     if (listParams) {
+      std::cout << "values: integers as 12 or -3, hex parameters also as 0x00FF; numbers as 2, 0.5 or 1e-3; "
+                   "booleans true or false; choices exactly as listed; no spaces\n";
       for (auto& s : cfg.scenes) {
         std::cout << s.info->name << " (" << s.info->section << "): " << s.info->description << "\n";
         if (s.params.all().empty()) std::cout << "  (no parameters)\n";
@@ -443,6 +507,8 @@ int runChapter(int argc, char** argv, const char* chapter, const char* title) {
         std::error_code ec;
         const fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
         if (!fs::is_directory(dir, ec)) throw UsageError("--export-glut folder '" + dir.string() + "' does not exist");
+        if (const std::string why = checkWritable(exportGlut); !why.empty())
+          throw UsageError("cannot write --export-glut '" + exportGlut + "': " + why);
         SceneSlot& s = cfg.scenes.front();
         Frame f = frameOf(s);
         std::string header = s.info->section + ": " + s.info->description + "\n" + cfg.chapter + " --scene " + s.info->name;
@@ -495,7 +561,11 @@ int runChapter(int argc, char** argv, const char* chapter, const char* title) {
         if (ec) throw UsageError("cannot create screenshot folder '" + dir.string() + "': " + ec.message());
       }
       if (!fs::is_directory(dir, ec)) throw UsageError("screenshot folder '" + dir.string() + "' does not exist");
-      if (access(dir.c_str(), W_OK) != 0) throw UsageError("screenshot folder '" + dir.string() + "' is not writable");
+      // Tried for real (a file created and removed), as root too, where access() says yes to
+      // /sys and /proc: the error is the only line, before any context opens.
+      const std::string first = screenshotPathFor(cfg, cfg.scenes.front());
+      if (const std::string why = checkWritable(first); !why.empty())
+        throw UsageError("cannot write --screenshot '" + first + "': " + why);
     }
 
     // Which context.
@@ -544,6 +614,8 @@ int runChapter(int argc, char** argv, const char* chapter, const char* title) {
       std::error_code ec;
       fs::create_directories(cfg.screenshot, ec);
       if (ec) throw UsageError("cannot create '" + cfg.screenshot + "': " + ec.message());
+      const std::string first = screenshotPathFor(cfg, cfg.scenes.front());
+      if (const std::string why = checkWritable(first); !why.empty()) throw UsageError("cannot write '" + first + "': " + why);
     }
     if (cfg.legacy) {
       std::cerr << prog << ": backend osmesa (compatibility profile: the legacy twin)\n";

@@ -14,6 +14,12 @@ namespace lab {
 // Exit codes, the same in every chapter.
 constexpr int kExitOk = 0, kExitUsage = 2, kExitRuntime = 3;
 
+// What a 2-core laptop without a GPU can honour: a render of 8192 x 8192 takes about 1 GB and
+// several seconds on llvmpipe (16384 x 16384 took 4.4 GB and 30 s); 10,000 frames of the
+// heaviest scene (lighting spot) take one to two minutes, with progress lines on stderr.
+constexpr int kMaxRenderSide = 8192;
+constexpr int kMaxFrames = 10000;
+
 // A usage error: one line, exit 2.
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;

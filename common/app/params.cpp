@@ -16,25 +16,54 @@ static std::string fmt(double v) {
   return buf;
 }
 
-static std::string lower(std::string s) {
-  for (auto& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
+
+// One grammar per type, the same for every parameter (README, "Scene parameters"), so that a
+// value means the same thing wherever it is typed: no spaces, no locale.
+//   integer   -?[0-9]+                        (hex parameters also 0x[0-9A-Fa-f]+)
+//   number    -?[0-9]+(.[0-9]*)?([eE][-+]?[0-9]+)?  or  -?.[0-9]+(...)   (no hex, inf, nan)
+static bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
 static bool parseDouble(const std::string& s, double& out) {
-  if (s.empty()) return false;
+  size_t i = 0, n = s.size();
+  if (i < n && s[i] == '-') ++i;
+  size_t digits = 0;
+  while (i < n && isDigit(s[i])) ++i, ++digits;
+  if (i < n && s[i] == '.') {
+    ++i;
+    while (i < n && isDigit(s[i])) ++i, ++digits;
+  }
+  if (digits == 0) return false;
+  if (i < n && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    if (i < n && (s[i] == '+' || s[i] == '-')) ++i;
+    size_t e = 0;
+    while (i < n && isDigit(s[i])) ++i, ++e;
+    if (e == 0) return false;
+  }
+  if (i != n) return false;
   errno = 0;
-  char* end = nullptr;
-  out = std::strtod(s.c_str(), &end);
-  return errno == 0 && end && *end == '\0' && std::isfinite(out);
+  out = std::strtod(s.c_str(), nullptr);
+  return errno == 0 && std::isfinite(out);
 }
 
-static bool parseLong(const std::string& s, long& out) {
-  if (s.empty()) return false;
+static bool parseLong(const std::string& s, long& out, bool hex) {
+  size_t i = 0, n = s.size();
+  int base = 10;
+  if (hex && n > 2 && s[0] == '0' && (s[1] == 'x' || s[1] == 'X')) {
+    base = 16;
+    i = 2;
+    for (size_t j = i; j < n; ++j)
+      if (!std::isxdigit(static_cast<unsigned char>(s[j]))) return false;
+  } else {
+    if (i < n && s[i] == '-') ++i;
+    if (i == n) return false;
+    for (size_t j = i; j < n; ++j)
+      if (!isDigit(s[j])) return false;
+  }
+  if (i == n || n - i > 12) return false;
   errno = 0;
-  char* end = nullptr;
-  out = std::strtol(s.c_str(), &end, 0);  // base 0: 0x00FF and 255 both work
-  return errno == 0 && end && *end == '\0';
+  out = std::strtol(s.c_str(), nullptr, base);
+  return errno == 0;
 }
 
 std::string Param::valueText() const {
@@ -106,6 +135,7 @@ static std::vector<std::string> splitComma(const std::string& s) {
 }
 
 std::string Param::assign(const std::string& text) {
+  if (text.empty()) return "empty value for " + key + " (allowed: " + rangeText() + ")";
   if (type == Type::Text) {
     *static_cast<std::string*>(ptr) = text;
     return "";
@@ -113,15 +143,15 @@ std::string Param::assign(const std::string& text) {
   const std::string bad = "invalid value '" + text + "' for " + key + " (allowed: " + rangeText() + ")";
   switch (type) {
     case Type::Bool: {
-      std::string t = lower(text);
-      if (t == "true" || t == "1" || t == "on" || t == "yes") *static_cast<bool*>(ptr) = true;
-      else if (t == "false" || t == "0" || t == "off" || t == "no") *static_cast<bool*>(ptr) = false;
+      // Exactly the two words listed: a typed "yes" or "TRUE" would look like it worked.
+      if (text == "true") *static_cast<bool*>(ptr) = true;
+      else if (text == "false") *static_cast<bool*>(ptr) = false;
       else return bad;
       return "";
     }
     case Type::Int: {
       long v;
-      if (!parseLong(text, v) || v < lo || v > hi) return bad;
+      if (!parseLong(text, v, hex) || v < lo || v > hi) return bad;
       *static_cast<int*>(ptr) = int(v);
       return "";
     }
@@ -133,15 +163,12 @@ std::string Param::assign(const std::string& text) {
       return "";
     }
     case Type::Choice: {
-      // Case-insensitive, with or without the GL_ prefix: GL_LINES, lines, Lines.
-      std::string t = lower(text);
-      for (const auto& c : choices) {
-        std::string n = lower(c.first);
-        if (t == n || "gl_" + t == n || (n.rfind("gl_", 0) == 0 && n.substr(3) == t)) {
+      // Exactly as listed, as the course writes them (GL_LINES, not lines or gl_lines).
+      for (const auto& c : choices)
+        if (text == c.first) {
           *static_cast<int*>(ptr) = c.second;
           return "";
         }
-      }
       return bad;
     }
     case Type::Color:

@@ -335,7 +335,8 @@ static std::string writeAtomic(const std::string& path, int w, int h, int channe
   fs::path target(path);
   fs::path dir = target.parent_path();
   if (dir.empty()) dir = ".";
-  std::string tmpl = (dir / ("." + target.filename().string() + ".XXXXXX")).string();
+  // A short temporary name: a file name near the system's limit must not fail for its suffix.
+  std::string tmpl = (dir / ".lab-png-XXXXXX").string();
   std::vector<char> name(tmpl.begin(), tmpl.end());
   name.push_back('\0');
   int fd = mkstemp(name.data());
@@ -357,6 +358,27 @@ static std::string writeAtomic(const std::string& path, int w, int h, int channe
     std::remove(tmp.c_str());
     return "cannot write '" + path + "': " + ec.message();
   }
+  return "";
+}
+
+std::string checkWritable(const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  fs::path dir = target.parent_path();
+  if (dir.empty()) dir = ".";
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return "folder '" + dir.string() + "' does not exist";
+  const long most = pathconf(dir.c_str(), _PC_NAME_MAX);
+  const size_t len = target.filename().string().size();
+  if (most > 0 && len > size_t(most))
+    return "its name has " + std::to_string(len) + " characters (at most " + std::to_string(most) + ")";
+  std::string tmpl = (dir / ".lab-png-XXXXXX").string();
+  std::vector<char> name(tmpl.begin(), tmpl.end());
+  name.push_back('\0');
+  const int fd = mkstemp(name.data());
+  if (fd < 0) return "cannot create a file in '" + dir.string() + "': " + std::strerror(errno);
+  close(fd);
+  std::remove(name.data());
   return "";
 }
 

@@ -45,6 +45,11 @@ std::string writePng(const std::string& path, const Image& img);
 // The same, for 8-bit RGB data without alpha (tests write the forms students' files come in).
 std::string writeRgbPng(const std::string& path, int width, int height, const std::vector<uint8_t>& rgb);
 
+// Whether a file could be written at `path` (what writePng does: a temporary file in the same
+// folder, renamed): "" or why not, e.g. "Permission denied" or "its name has 10004 characters
+// (at most 255)". Checked before any rendering, so that a bad path is the only message.
+std::string checkWritable(const std::string& path);
+
 // Flips rows (GL reads bottom row first).
 void flipRows(Image& img);
 

@@ -27,13 +27,19 @@ TEST(Params, TypedAssignAndRanges) {
   EXPECT_EQ(l.find("pattern")->assign("0x0C0F"), "");
   EXPECT_EQ(pattern, 0x0C0F);
   EXPECT_EQ(l.find("pattern")->valueText(), "0x0C0F");
-  EXPECT_EQ(l.find("mode")->assign("line_strip"), "");
+  EXPECT_NE(l.find("mode")->assign("line_strip"), "");  // choices exactly as listed
+  EXPECT_NE(l.find("mode")->assign("gl_line_strip"), "");
+  EXPECT_EQ(l.find("mode")->assign("GL_LINE_STRIP"), "");
   EXPECT_EQ(mode, 3);
   EXPECT_EQ(l.find("mode")->assign("GL_LINES"), "");
   EXPECT_EQ(mode, 1);
   std::string err = l.find("mode")->assign("GL_TRIANGLES");
   EXPECT_NE(err.find("GL_LINES|GL_LINE_STRIP"), std::string::npos) << err;
-  EXPECT_EQ(l.find("on")->assign("yes"), "");
+  EXPECT_NE(l.find("on")->assign("yes"), "");  // booleans: exactly true or false
+  EXPECT_NE(l.find("on")->assign("TRUE"), "");
+  EXPECT_NE(l.find("on")->assign("1"), "");
+  EXPECT_FALSE(on);
+  EXPECT_EQ(l.find("on")->assign("true"), "");
   EXPECT_TRUE(on);
   EXPECT_EQ(l.find("color")->assign("1,0.5,0"), "");
   EXPECT_FLOAT_EQ(c[1], 0.5f);
@@ -41,6 +47,23 @@ TEST(Params, TypedAssignAndRanges) {
   EXPECT_NE(l.find("color")->assign("1,2,0"), "");
   EXPECT_NE(l.find("vertices")->assign("3.5"), "");
   EXPECT_EQ(l.find("width")->defaultText, "1");
+  // One grammar per type, whatever the parameter: no spaces, no hex floats, no exponent for
+  // integers, hex only where the parameter is a bit pattern; an empty value is an error.
+  EXPECT_NE(l.find("width")->assign(" 5"), "");
+  EXPECT_NE(l.find("vertices")->assign(" 5"), "");
+  EXPECT_NE(l.find("width")->assign("5 "), "");
+  EXPECT_EQ(l.find("width")->assign("1e0"), "");
+  EXPECT_NE(l.find("vertices")->assign("5e0"), "");
+  EXPECT_NE(l.find("width")->assign("0x5"), "");
+  EXPECT_NE(l.find("vertices")->assign("0x5"), "");
+  EXPECT_NE(l.find("width")->assign("inf"), "");
+  EXPECT_NE(l.find("width")->assign("+5"), "");
+  EXPECT_NE(l.find("width")->assign(""), "");
+  EXPECT_NE(l.find("pattern")->assign("0x"), "");
+  EXPECT_EQ(l.find("pattern")->assign("255"), "");
+  EXPECT_EQ(pattern, 255);
+  EXPECT_EQ(l.find("width")->assign(".5e1"), "");
+  EXPECT_FLOAT_EQ(w, 5.0f);
 }
 
 TEST(Params, NudgeClampsAndWrapsAngles) {
