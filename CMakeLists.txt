@@ -42,6 +42,7 @@ add_subdirectory(labs/bezier)
 
 if(LAB_BUILD_TESTS)
   add_subdirectory(ctest)
+  add_subdirectory(fuzz)
 endif()
 if(LAB_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -23,6 +23,7 @@ PACKAGES=(
   chromium                # headless screenshot of the grading report (browser test)
   freeglut3-dev           # the headers exported freeglut programs compile against (--export-glut)
   libx11-dev              # ctest/export/xcapture.c reads a freeglut window back from Xvfb
+  clang libclang-rt-14-dev   # bench/fuzz.sh: libFuzzer targets (fuzz/)
 )
 
 missing=()

@@ -1,6 +1,11 @@
-add_executable(labgrade labgrade.cpp grade_batch.cpp grade_assignment.cpp assignment.cpp)
+# The grader's logic as a library: labgrade's command line over it, and the fuzz targets.
+add_library(lab_grade STATIC grade_batch.cpp grade_assignment.cpp assignment.cpp)
+target_compile_definitions(lab_grade PRIVATE LAB_VERSION="${PROJECT_VERSION}" LAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(lab_grade PUBLIC lab::compare PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+target_compile_options(lab_grade PRIVATE -Wall -Wextra)
+add_executable(labgrade labgrade.cpp)
 target_compile_definitions(labgrade PRIVATE LAB_VERSION="${PROJECT_VERSION}" LAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-target_link_libraries(labgrade PRIVATE lab::compare CLI11::CLI11 tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+target_link_libraries(labgrade PRIVATE lab_grade CLI11::CLI11)
 target_compile_options(labgrade PRIVATE -Wall -Wextra)
 
 # The small images the textures chapter reads (PNG), made at build time.

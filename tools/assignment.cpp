@@ -11,6 +11,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -83,14 +85,12 @@ namespace {
 
 }  // namespace
 
-Assignment loadAssignment(const std::string& path, const std::string& binDir) {
+Assignment parseAssignment(const std::string& text, const std::string& path) {
   Assignment a;
   a.path = path;
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) fail(path, "not a readable file");
   toml::table doc;
   try {
-    doc = toml::parse_file(path);
+    doc = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     fail(path, "line " + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
   }
@@ -156,9 +156,23 @@ Assignment loadAssignment(const std::string& path, const std::string& binDir) {
         task.vary.push_back({key, values});
       }
     }
-    const std::string exe = (fs::path(binDir) / task.chapter).string();
-    if (access(exe.c_str(), X_OK) != 0) fail(path, ctx + ": unknown chapter '" + task.chapter + "' (no program " + exe + ")");
     a.tasks.push_back(task);
+  }
+  return a;
+}
+
+Assignment loadAssignment(const std::string& path, const std::string& binDir) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) fail(path, "not a readable file");
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in) fail(path, "not a readable file");
+  Assignment a = parseAssignment(text.str(), path);
+  for (const Task& task : a.tasks) {
+    const std::string exe = (fs::path(binDir) / task.chapter).string();
+    if (access(exe.c_str(), X_OK) != 0)
+      fail(path, "task '" + task.name + "': unknown chapter '" + task.chapter + "' (no program " + exe + ")");
   }
   // The chapter itself says whether it knows the scene and takes each value: one run per task
   // (every --set is checked as it is read, so each value of a vary list is given in turn; the

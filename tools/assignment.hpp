@@ -24,6 +24,9 @@ struct Assignment {
   std::vector<Task> tasks;
 };
 
+// Only the file's own checks (TOML, keys, types, names, sizes): no program is started. What
+// the fuzz target feeds with arbitrary text.
+Assignment parseAssignment(const std::string& text, const std::string& path);
 // Reads and checks the file; the chapter executables are looked up in `binDir`. Throws
 // std::invalid_argument with one line naming the file, the task and the problem.
 Assignment loadAssignment(const std::string& path, const std::string& binDir);

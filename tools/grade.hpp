@@ -2,6 +2,7 @@
 #pragma once
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -30,6 +31,10 @@ std::string htmlEscape(const std::string& s);
 namespace grade {
 // FNV-1a, 64 bits: variant draws, cache keys, pixel hashes and output-name tags use this one.
 uint64_t fnv1a(const std::string& s, uint64_t h = 1469598103934665603ull);
+// A screenshot's lab:parameters ("width=2 factor=3") as a map, and how `got` differs from
+// `want` ("width=2 where the task asks width=3"; "" when they agree).
+std::map<std::string, std::string> parseParameters(const std::string& s);
+std::string parameterDifference(const std::string& got, const std::string& want);
 // Runs `exe args...` (its stdout discarded); its exit status (128 + signal when killed) and the
 // first line of its stderr, without the "program: error: " prefix.
 std::pair<int, std::string> runProgram(const std::string& exe, const std::vector<std::string>& args);

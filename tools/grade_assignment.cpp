@@ -33,6 +33,33 @@ namespace lab {
 namespace fs = std::filesystem;
 using namespace grade;
 
+// "width=2 factor=3" -> {width: 2, factor: 3}
+std::map<std::string, std::string> grade::parseParameters(const std::string& s) {
+  std::map<std::string, std::string> m;
+  size_t i = 0;
+  while (i < s.size()) {
+    size_t j = s.find(' ', i);
+    if (j == std::string::npos) j = s.size();
+    const std::string kv = s.substr(i, j - i);
+    const size_t eq = kv.find('=');
+    if (eq != std::string::npos) m[kv.substr(0, eq)] = kv.substr(eq + 1);
+    i = j + 1;
+  }
+  return m;
+}
+// How `got` differs from `want`: "width=2 where the task asks width=3"; "" when they agree.
+std::string grade::parameterDifference(const std::string& got, const std::string& want) {
+  const auto g = parseParameters(got), w = parseParameters(want);
+  std::string d;
+  for (const auto& [k, v] : w) {
+    auto it = g.find(k);
+    const std::string have = it == g.end() ? "(none)" : it->second;
+    if (have != v) d += std::string(d.empty() ? "" : ", ") + k + "=" + have + " where the task asks " + k + "=" + v;
+  }
+  return d;
+}
+
+
 namespace {
 
 std::string hex(uint64_t h) {
@@ -87,32 +114,6 @@ void render(Variant& v, const std::string& binDir, const fs::path& cache) {
   const ReadResult r = readImage(v.path, v.image);
   if (!r.ok) { v.error = "the rendered reference is unreadable: " + r.error; return; }
   v.parameters = v.image.metadata["lab:parameters"];
-}
-
-// "width=2 factor=3" -> {width: 2, factor: 3}
-std::map<std::string, std::string> parseParameters(const std::string& s) {
-  std::map<std::string, std::string> m;
-  size_t i = 0;
-  while (i < s.size()) {
-    size_t j = s.find(' ', i);
-    if (j == std::string::npos) j = s.size();
-    const std::string kv = s.substr(i, j - i);
-    const size_t eq = kv.find('=');
-    if (eq != std::string::npos) m[kv.substr(0, eq)] = kv.substr(eq + 1);
-    i = j + 1;
-  }
-  return m;
-}
-// How `got` differs from `want`: "width=2 where the task asks width=3"; "" when they agree.
-std::string parameterDifference(const std::string& got, const std::string& want) {
-  const auto g = parseParameters(got), w = parseParameters(want);
-  std::string d;
-  for (const auto& [k, v] : w) {
-    auto it = g.find(k);
-    const std::string have = it == g.end() ? "(none)" : it->second;
-    if (have != v) d += std::string(d.empty() ? "" : ", ") + k + "=" + have + " where the task asks " + k + "=" + v;
-  }
-  return d;
 }
 
 struct Submission {

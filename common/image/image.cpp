@@ -260,7 +260,22 @@ ReadResult readJpeg(FILE* f, bool pixels, Image& out) {
   return r;
 }
 
-// The file's checks, its format, then the reader for that format.
+// The format from the first bytes, then the reader for that format.
+ReadResult readStream(FILE* f, bool pixels, Image& out) {
+  ReadResult r;
+  unsigned char head[16] = {};
+  const size_t n = std::fread(head, 1, sizeof head, f);
+  std::rewind(f);
+  const std::string fmt = formatOf(head, n);
+  if (fmt == "png") return readPng(f, pixels, out);
+  if (fmt == "jpeg") return readJpeg(f, pixels, out);
+  r.error = n == 0 ? "an empty file, not a PNG (PNG or JPEG allowed)"
+            : fmt.empty() ? "not an image file (PNG or JPEG allowed)"
+                          : "a " + fmt + " file, not a PNG (PNG or JPEG allowed)";
+  return r;
+}
+
+// The file's checks, then its contents.
 ReadResult readAny(const std::string& path, bool pixels, Image& out) {
   ReadResult r;
   out = Image();
@@ -268,21 +283,22 @@ ReadResult readAny(const std::string& path, bool pixels, Image& out) {
   if (!r.error.empty()) return r;
   File file(path, "rb");
   if (!file.f) { r.error = std::string("cannot read: ") + std::strerror(errno); return r; }
-  unsigned char head[16] = {};
-  const size_t n = std::fread(head, 1, sizeof head, file.f);
-  std::rewind(file.f);
-  const std::string fmt = formatOf(head, n);
-  if (fmt == "png") return readPng(file.f, pixels, out);
-  if (fmt == "jpeg") return readJpeg(file.f, pixels, out);
-  r.error = n == 0 ? "an empty file, not a PNG (PNG or JPEG allowed)"
-            : fmt.empty() ? "not an image file (PNG or JPEG allowed)"
-                          : "a " + fmt + " file, not a PNG (PNG or JPEG allowed)";
-  return r;
+  return readStream(file.f, pixels, out);
 }
 
 }  // namespace
 ReadResult probeImage(const std::string& path, Image& out) { return readAny(path, false, out); }
 ReadResult readImage(const std::string& path, Image& out) { return readAny(path, true, out); }
+ReadResult readImageBytes(const std::string& bytes, Image& out) {
+  out = Image();
+  ReadResult r;
+  if (bytes.empty()) { r.error = "an empty file, not a PNG (PNG or JPEG allowed)"; return r; }
+  FILE* f = fmemopen(const_cast<char*>(bytes.data()), bytes.size(), "rb");
+  if (!f) { r.error = "out of memory"; return r; }
+  r = readStream(f, true, out);
+  std::fclose(f);
+  return r;
+}
 
 namespace {
 

@@ -35,6 +35,8 @@ struct ReadResult {
 // allocated: the format (PNG or JPEG, whatever the file is named), 1 to 4 channels, at most
 // kMaxImageSide per side and kMaxImagePixels in all.
 ReadResult readImage(const std::string& path, Image& out);
+// The same, from bytes in memory (the fuzz target's way in: everything after the path checks).
+ReadResult readImageBytes(const std::string& bytes, Image& out);
 // Only the header's checks, its size and its text chunks (no pixels decoded): `out` gets the
 // size and metadata, no pixels.
 ReadResult probeImage(const std::string& path, Image& out);
