@@ -22,6 +22,13 @@
 
 namespace fs = std::filesystem;
 
+// Under AddressSanitizer (the asan preset): the chapter programs do not report leaks. Mesa's
+// llvmpipe allocates from the shader code it compiles at run time, whose frames have no symbol
+// or module name that a suppression could match, so every program that opens a context would
+// "leak" there. Memory errors and undefined behaviour are still reported, and labgrade, the unit
+// tests and the fuzz targets (no GL) keep leak detection. ASAN_OPTIONS can still override this.
+extern "C" const char* __asan_default_options() { return "detect_leaks=0"; }
+
 namespace lab {
 
 std::vector<SceneInfo>& sceneRegistry() {
