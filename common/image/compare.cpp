@@ -182,32 +182,37 @@ CompareResult compareImages(const Image& ref, const Image& test, const CompareOp
   r.psnr = r.rmse > 0 ? 20.0 * std::log10(255.0 / r.rmse) : 99.0;
   r.badFraction = double(r.bad) / double(std::max<long long>(r.content, opt.minContent));
 
-  // The densest window: an integral image over the bad mask.
+  // The densest window: per-column counts of bad pixels over the last `win` rows, slid across
+  // each row (no integral image: a grader compares thousands of pictures, and allocating and
+  // zeroing 4 bytes a pixel cost more than the counting).
   if (r.bad) {
     const int win = std::max(1, std::min({opt.window, W, H}));
-    std::vector<int> sat(size_t(W + 1) * size_t(H + 1), 0);
+    auto bad = [&](int x, int y) { return r.mask[size_t(y) * size_t(W) + size_t(x)] >= 2; };
+    std::vector<int> column(size_t(W), 0);
     for (int y = 0; y < H; ++y) {
-      int row = 0;
+      for (int x = 0; x < W; ++x) column[size_t(x)] += bad(x, y) - (y >= win ? bad(x, y - win) : 0);
+      if (y + 1 < win) continue;
+      int n = 0;
       for (int x = 0; x < W; ++x) {
-        row += r.mask[size_t(y) * size_t(W) + size_t(x)] >= 2;
-        sat[size_t(y + 1) * size_t(W + 1) + size_t(x + 1)] = sat[size_t(y) * size_t(W + 1) + size_t(x + 1)] + row;
+        n += column[size_t(x)] - (x >= win ? column[size_t(x - win)] : 0);
+        if (x + 1 >= win && n > r.worstWindowBad) {
+          r.worstWindowBad = n;
+          r.worstWindowX = x + 1 - win;
+          r.worstWindowY = y + 1 - win;
+        }
       }
     }
-    auto S = [&](int x, int y) { return sat[size_t(y) * size_t(W + 1) + size_t(x)]; };
-    for (int y = 0; y + win <= H; ++y)
-      for (int x = 0; x + win <= W; ++x) {
-        int n = S(x + win, y + win) - S(x, y + win) - S(x + win, y) + S(x, y);
-        if (n > r.worstWindowBad) { r.worstWindowBad = n; r.worstWindowX = x; r.worstWindowY = y; }
-      }
 
-    // 8-connected clusters of bad pixels.
-    std::vector<int> label(N, 0);
+    // 8-connected clusters of bad pixels; a visited pixel carries bit 0x80 in the mask until the
+    // end (no label image).
+    constexpr unsigned char kSeen = 0x80;
     std::vector<int> stack;
     for (size_t i = 0; i < N; ++i) {
-      if (r.mask[i] < 2 || label[i]) continue;
+      if (r.mask[i] < 2 || (r.mask[i] & kSeen)) continue;
       Box b;
       b.x0 = W; b.y0 = H;
-      label[i] = ++r.clusters;
+      ++r.clusters;
+      r.mask[i] |= kSeen;
       stack.push_back(int(i));
       while (!stack.empty()) {
         int p = stack.back();
@@ -221,11 +226,12 @@ CompareResult compareImages(const Image& ref, const Image& test, const CompareOp
             int qx = px + dx, qy = py + dy;
             if (qx < 0 || qy < 0 || qx >= W || qy >= H) continue;
             size_t q = size_t(qy) * size_t(W) + size_t(qx);
-            if (r.mask[q] >= 2 && !label[q]) { label[q] = r.clusters; stack.push_back(int(q)); }
+            if (r.mask[q] >= 2 && !(r.mask[q] & kSeen)) { r.mask[q] |= kSeen; stack.push_back(int(q)); }
           }
       }
       r.clusterBoxes.push_back(b);
     }
+    for (auto& m : r.mask) m &= static_cast<unsigned char>(~kSeen);
     std::sort(r.clusterBoxes.begin(), r.clusterBoxes.end(),
               [](const Box& a, const Box& b) { return a.pixels > b.pixels; });
     if (r.clusterBoxes.size() > 32) r.clusterBoxes.resize(32);

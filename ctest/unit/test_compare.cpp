@@ -2,7 +2,9 @@
 // evidence and not on rasterizer-sized differences.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -158,4 +160,69 @@ TEST(CompareOptions, LoadsOverridesAndRejectsUnknownKeys) {
   { std::ofstream(p) << "threshold = five\n"; }
   EXPECT_NE(o.load(p.string()).find("not a number"), std::string::npos);
   std::filesystem::remove(p);
+}
+
+// The densest window and the clusters, counted the slow, obvious way over the comparator's own
+// mask (every window position, a flood fill with a label image), must equal what the comparator
+// reports for random blobs of bad pixels on a picture wider than tall and on one taller than wide.
+TEST(Compare, WindowAndClustersEqualBruteForce) {
+  uint32_t seed = 7;
+  auto rnd = [&seed](int n) { seed = seed * 1664525u + 1013904223u; return int((seed >> 8) % uint32_t(n)); };
+  for (auto [w, h] : {std::pair{90, 40}, std::pair{33, 70}}) {
+    for (int round = 0; round < 6; ++round) {
+      Image a = Image::blank(w, h, 0x808080ff), b = a;
+      const int blobs = 3 + rnd(10);
+      for (int k = 0; k < blobs; ++k) {
+        const int cx = rnd(w), cy = rnd(h), s = 1 + rnd(5);
+        for (int j = 0; j < s; ++j)
+          for (int i = 0; i < s; ++i)
+            if (cx + i < w && cy + j < h && rnd(3)) set(b, cx + i, cy + j, 255, 0, 0);
+      }
+      CompareOptions o;
+      o.window = 5 + round;
+      auto r = compareImages(a, b, o);
+      auto bad = [&](int x, int y) { return r.mask[size_t(y) * size_t(w) + size_t(x)] >= 2; };
+      for (unsigned char m : r.mask) ASSERT_LE(m, 3);  // no working bits left behind
+      int best = 0, bx = 0, by = 0;
+      const int win = std::min({o.window, w, h});
+      for (int y = 0; y + win <= h; ++y)
+        for (int x = 0; x + win <= w; ++x) {
+          int n = 0;
+          for (int j = 0; j < win; ++j)
+            for (int i = 0; i < win; ++i) n += bad(x + i, y + j);
+          if (n > best) { best = n; bx = x; by = y; }
+        }
+      EXPECT_EQ(r.worstWindowBad, best);
+      if (best) {
+        EXPECT_EQ(r.worstWindowX, bx);
+        EXPECT_EQ(r.worstWindowY, by);
+      }
+      std::vector<int> label(size_t(w) * size_t(h), 0);
+      int clusters = 0, largest = 0;
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+          if (!bad(x, y) || label[size_t(y) * size_t(w) + size_t(x)]) continue;
+          ++clusters;
+          int size = 0;
+          std::vector<std::pair<int, int>> todo{{x, y}};
+          label[size_t(y) * size_t(w) + size_t(x)] = clusters;
+          while (!todo.empty()) {
+            auto [px, py] = todo.back();
+            todo.pop_back();
+            ++size;
+            for (int dy = -1; dy <= 1; ++dy)
+              for (int dx = -1; dx <= 1; ++dx) {
+                const int qx = px + dx, qy = py + dy;
+                if (qx < 0 || qy < 0 || qx >= w || qy >= h || !bad(qx, qy)) continue;
+                int& l = label[size_t(qy) * size_t(w) + size_t(qx)];
+                if (!l) { l = clusters; todo.push_back({qx, qy}); }
+              }
+          }
+          largest = std::max(largest, size);
+        }
+      EXPECT_EQ(r.clusters, clusters);
+      EXPECT_EQ(r.largestCluster.pixels, largest);
+      EXPECT_GT(r.bad, 0);
+    }
+  }
 }
