@@ -4,6 +4,9 @@ project(gl_course_labs VERSION 0.1.0 LANGUAGES C CXX)
 # A course lab suite: one executable per chapter of the course, all built on common/.
 option(LAB_BUILD_TESTS "Build unit tests and register the CTest suite" ON)
 option(LAB_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# Mesa 25.1 removed OSMesa. OFF (or OSMesa not found) builds the same suite on EGL alone: EGL is
+# the headless backend and the legacy twins draw in an EGL compatibility-profile context.
+option(LAB_WITH_OSMESA "Use OSMesa for headless renders and the legacy twins (where Mesa still has it)" ON)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

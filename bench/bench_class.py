@@ -59,7 +59,7 @@ try:
     for k, (ch, sc, vary) in enumerate(tasks):
         for v in (vary[1] if vary else [None]):
             path = os.path.join(renders, f"t{k:02d}-{v}.png")
-            cmd = [os.path.join(bindir, ch), "--headless", "--backend", "osmesa", "--scene", sc, "--screenshot", path]
+            cmd = [os.path.join(bindir, ch), "--headless", "--scene", sc, "--screenshot", path]
             if v is not None:
                 cmd[-2:-2] = ["--set", f"{vary[0]}={v}"]
             subprocess.run(cmd, check=True, capture_output=True)

@@ -11,7 +11,7 @@ tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 command -v idiff >/dev/null || { echo "idiff not installed (openimageio-tools)"; exit 1; }
 for ch in $(ls "$refs"); do
-  GALLIUM_DRIVER=softpipe "$build/bin/$ch" --headless --backend osmesa --scene all --screenshot "$tmp/render/$ch/" 2>/dev/null
+  GALLIUM_DRIVER=softpipe "$build/bin/$ch" --headless --scene all --screenshot "$tmp/render/$ch/" 2>/dev/null
 done
 i=0
 while [ $i -lt "$n" ]; do

@@ -1,7 +1,7 @@
 # add_lab(<chapter> SOURCES ...)
 #
 # Creates the chapter's executable in <build>/bin/<chapter> and registers its tests:
-# every scene rendered headless (osmesa, egl, softpipe, legacy twin, a window under Xvfb) and
+# every scene rendered headless (osmesa where built, egl, softpipe, legacy twin, a window under Xvfb) and
 # compared with reference_images/<chapter>/<scene>.png. The per-scene tests are discovered when
 # ctest runs, from `<chapter> --list-scenes`, so adding a scene needs no CMake change.
 set(LAB_CHAPTERS "" CACHE INTERNAL "chapters built")
@@ -34,6 +34,7 @@ function(add_lab chapter)
       "set(LAB_OUT \"${CMAKE_BINARY_DIR}/test-output\")\n"
       "set(LAB_SOURCE_DIR \"${CMAKE_SOURCE_DIR}\")\n"
       "set(LAB_CMAKE \"${CMAKE_COMMAND}\")\n"
+      "set(LAB_HAVE_OSMESA ${LAB_HAVE_OSMESA})\n"
       "include(\"${CMAKE_SOURCE_DIR}/cmake/LabImageTests.cmake\")\n")
     set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
       "${CMAKE_CURRENT_BINARY_DIR}/${chapter}_include.cmake")

@@ -14,8 +14,22 @@ lab_require(PKG_CONFIG_FOUND "pkg-config" "pkg-config")
 find_package(glfw3 3.3 QUIET)
 lab_require(glfw3_FOUND "GLFW 3" "libglfw3-dev")
 
-pkg_check_modules(OSMESA QUIET IMPORTED_TARGET osmesa)
-lab_require(OSMESA_FOUND "OSMesa" "libosmesa6-dev")
+# OSMesa is optional (LAB_HAVE_OSMESA): without it, EGL carries the headless renders and the
+# legacy twins, whose fixed-function calls then go through GLVND's libOpenGL to the EGL context.
+set(LAB_HAVE_OSMESA OFF)
+if(LAB_WITH_OSMESA)
+  pkg_check_modules(OSMESA QUIET IMPORTED_TARGET osmesa)
+  if(OSMESA_FOUND)
+    set(LAB_HAVE_OSMESA ON)
+  else()
+    message(STATUS "OSMesa not found (Debian package libosmesa6-dev; Mesa 25.1 and later have none): "
+                   "building without it, EGL carries the headless renders and the legacy twins")
+  endif()
+else()
+  message(STATUS "LAB_WITH_OSMESA=OFF: EGL carries the headless renders and the legacy twins")
+endif()
+pkg_check_modules(OPENGL QUIET IMPORTED_TARGET opengl)
+lab_require(OPENGL_FOUND "libOpenGL (GLVND)" "libopengl-dev")
 
 pkg_check_modules(EGL QUIET IMPORTED_TARGET egl)
 lab_require(EGL_FOUND "EGL" "libegl-dev")

@@ -37,7 +37,11 @@ add_library(lab::gl ALIAS lab_gl)
 target_include_directories(lab_gl PUBLIC "${CMAKE_SOURCE_DIR}")
 target_compile_definitions(lab_gl PRIVATE LAB_SHADER_ROOT_DEFAULT="${LAB_SHADER_ROOT}")
 target_compile_options(lab_gl PRIVATE -Wall -Wextra)
-target_link_libraries(lab_gl PUBLIC glad glm::glm PRIVATE glfw PkgConfig::OSMESA PkgConfig::EGL PkgConfig::IMGUI ${CMAKE_DL_LIBS})
+target_link_libraries(lab_gl PUBLIC glad glm::glm PRIVATE glfw PkgConfig::EGL PkgConfig::IMGUI ${CMAKE_DL_LIBS})
+if(LAB_HAVE_OSMESA)
+  target_compile_definitions(lab_gl PRIVATE LAB_HAVE_OSMESA=1)
+  target_link_libraries(lab_gl PRIVATE PkgConfig::OSMESA)
+endif()
 # Debian's libimgui puts the GLFW / OpenGL 3 backend headers in imgui/backends/.
 target_include_directories(lab_gl SYSTEM PRIVATE "${IMGUI_INCLUDEDIR}/backends")
 
@@ -46,8 +50,13 @@ add_library(lab::ff ALIAS lab_ff)
 # The legacy twin's emitter is fixed-function code: <GL/gl.h> and <GL/glu.h>, never glad.
 set_source_files_properties(ff/legacy.cpp PROPERTIES COMPILE_DEFINITIONS LAB_LEGACY_TU=1)
 target_compile_options(lab_ff PRIVATE -Wall -Wextra)
-# OSMesa ahead of GLU, so that GLU's gl* calls resolve to OSMesa too (the legacy twin).
-target_link_libraries(lab_ff PUBLIC lab::model lab::gl PkgConfig::OSMESA PkgConfig::GLU)
+# The twin's gl* calls: OSMesa ahead of GLU, so that GLU's gl* calls resolve to OSMesa too; without
+# OSMesa, GLVND's libOpenGL, which dispatches to the current (EGL) context, as GLU's libGL does.
+if(LAB_HAVE_OSMESA)
+  target_link_libraries(lab_ff PUBLIC lab::model lab::gl PkgConfig::OSMESA PkgConfig::GLU)
+else()
+  target_link_libraries(lab_ff PUBLIC lab::model lab::gl PkgConfig::OPENGL PkgConfig::GLU)
+endif()
 
 add_library(lab_common STATIC app/app.cpp app/window_loop.cpp app/params.cpp app/text.cpp app/kit.cpp)
 add_library(lab::common ALIAS lab_common)

@@ -103,7 +103,13 @@ lab_bad_input(exercise_with_scene 2 ${P} --exercise 2.4.1 --scene bogus)
 lab_bad_input(exercise_with_screenshot 2 ${P} --exercise 2.4.1 --screenshot ex.png)
 lab_bad_input(list_exercises_bad_backend 2 ${P} --list-exercises --backend bogus)
 lab_bad_input(list_scenes_bad_size 2 ${P} --list-scenes --size 0x0)
-lab_bad_input(legacy_backend_egl 2 ${P} --legacy --backend egl --screenshot out.png)
+# The twin draws in the build's compatibility context (OSMesa, or EGL without it): the other headless
+# backend cannot carry --legacy.
+if(LAB_HAVE_OSMESA)
+  lab_bad_input(legacy_backend_egl 2 ${P} --legacy --backend egl --screenshot out.png)
+else()
+  lab_bad_input(backend_osmesa_absent 2 ${P} --headless --backend osmesa --screenshot out.png)
+endif()
 lab_bad_input(frames_beyond_limit 2 ${P} --headless --frames 1000000 --screenshot out.png)
 lab_bad_input(size_beyond_limit 2 ${P} --headless --size 16384x16384 --screenshot out.png)
 set_tests_properties(cli.frames_beyond_limit PROPERTIES PASS_REGULAR_EXPRESSION "1..10000")
@@ -145,6 +151,15 @@ set_tests_properties(cli.shader_compile_error PROPERTIES PASS_REGULAR_EXPRESSION
 # The issue's own form: one scene, a real window under Xvfb, 30 frames, one PNG, equal to headless.
 add_test(NAME window.single_scene COMMAND sh -c "command -v xvfb-run >/dev/null || exit 77; rm -f '${W}/w.png' '${W}/h.png' && mkdir -p '${W}' && xvfb-run -a -s '-screen 0 1600x1200x24' '$<TARGET_FILE:lighting>' --scene spot --frames 30 --screenshot '${W}/w.png' && '$<TARGET_FILE:lighting>' --headless --scene spot --frames 30 --screenshot '${W}/h.png' && '$<TARGET_FILE:labgrade>' identical '${W}/h.png' '${W}/w.png'")
 set_tests_properties(window.single_scene PROPERTIES LABELS "image;lighting" SKIP_RETURN_CODE 77)
+# The legacy twin shown in a window: its compatibility context (OSMesa or EGL) and the window's GLX
+# context take turns on one thread, each released before the other is made current (it crashed in
+# the window's swap when they did not). The window shows the same pixels as the offscreen twin.
+foreach(pair "lighting;spot" "textures;sphere")
+  list(GET pair 0 ch)
+  list(GET pair 1 sc)
+  add_test(NAME window.legacy_twin.${ch} COMMAND sh -c "command -v xvfb-run >/dev/null || exit 77; rm -f '${W}/wl-${ch}.png' '${W}/hl-${ch}.png' && mkdir -p '${W}' && xvfb-run -a -s '-screen 0 1600x1200x24' '$<TARGET_FILE:${ch}>' --legacy --backend window --scene ${sc} --frames 3 --screenshot '${W}/wl-${ch}.png' && '$<TARGET_FILE:${ch}>' --legacy --scene ${sc} --frames 3 --screenshot '${W}/hl-${ch}.png' && '$<TARGET_FILE:labgrade>' identical '${W}/hl-${ch}.png' '${W}/wl-${ch}.png'")
+  set_tests_properties(window.legacy_twin.${ch} PROPERTIES LABELS "image;${ch}" SKIP_RETURN_CODE 77)
+endforeach()
 
 # The help text lists the shared keys; --list-scenes prints one line per scene.
 add_test(NAME cli.help COMMAND ${P} --help)
@@ -349,7 +364,7 @@ set_tests_properties(model.export_glut.primitives model.export_glut.lighting mod
 add_test(NAME model.export_reads_like_1_1 COMMAND ${P} --scene intro --print-gl)
 set_tests_properties(model.export_reads_like_1_1 PROPERTIES LABELS "model;cli;primitives" PASS_REGULAR_EXPRESSION
   "glClearColor \\(1\\.0, 1\\.0, 1\\.0, 0\\.0\\);.*gluOrtho2D \\(0\\.0, 1200\\.0, 0\\.0, 700\\.0\\);.*glColor3f \\(0\\.0, 0\\.0, 1\\.0\\);\nglBegin \\(GL_POINTS\\);\n    glVertex2i \\(20, 20\\);")
-# Every scene with a twin, exported, compiled with a GLUT stand-in over OSMesa, run: its picture
+# Every scene with a twin, exported, compiled with a GLUT stand-in over EGL, run: its picture
 # must pass the comparator against the scene's --no-labels render.
 foreach(ch primitives transforms viewing blending fog lighting textures quadrics bezier)
   add_test(NAME model.export_matches.${ch} COMMAND "${T}/export_matches.sh" $<TARGET_FILE:${ch}> $<TARGET_FILE:labgrade>

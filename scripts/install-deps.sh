@@ -7,11 +7,12 @@ set -euo pipefail
 PACKAGES=(
   build-essential cmake pkg-config python3
   libglfw3-dev            # window backend
-  libosmesa6-dev          # headless backend (core 3.3) and the legacy twin (compat)
+  libosmesa6-dev          # headless backend (core 3.3) and the legacy twin (compat); optional (LAB_WITH_OSMESA)
   libegl-dev libegl-mesa0 libgl1-mesa-dri   # headless EGL (surfaceless / device)
+  libopengl-dev           # GLVND's libOpenGL: the twin's calls without OSMesa, the GLUT stand-in
   libglu1-mesa-dev        # GLU: the legacy twin's quadrics and gluOrtho2D
   libglm-dev              # vector / matrix maths
-  libpng-dev libjpeg62-turbo-dev            # PNG (with text metadata) and JPEG files
+  libjpeg62-turbo-dev libpng-dev            # PNG (with text metadata) and JPEG files
   openimageio-tools       # oiiotool / idiff: the tests' odd image files, the benchmark
   libimgui-dev            # Dear ImGui with the GLFW + OpenGL 3 backends
   libcli11-dev            # command line

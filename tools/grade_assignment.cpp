@@ -98,7 +98,7 @@ void render(Variant& v, const std::string& binDir, const fs::path& cache) {
   if (!fs::exists(v.path, ec)) {
     const std::string exe = (fs::path(binDir) / v.chapter).string();
     const std::string tmp = (cache / ("." + v.key + "." + std::to_string(getpid()) + ".png")).string();
-    std::vector<std::string> args{"--headless", "--backend", "osmesa", "--scene", v.scene};
+    std::vector<std::string> args{"--headless", "--scene", v.scene};
     if (!v.size.empty()) args.insert(args.end(), {"--size", v.size});
     for (const auto& [k, val] : v.params) args.insert(args.end(), {"--set", k + "=" + val});
     args.insert(args.end(), {"--screenshot", tmp});

@@ -17,7 +17,7 @@ status=0
 for ch in "$@"; do
   exe="$build/bin/$ch"
   mkdir -p "$tmp/$ch/modern" "$tmp/$ch/legacy" "$refs/$ch"
-  "$exe" --headless --backend osmesa --scene all --screenshot "$tmp/$ch/modern/" 2>/dev/null || { echo "$ch: render failed"; status=1; continue; }
+  "$exe" --headless --scene all --screenshot "$tmp/$ch/modern/" 2>/dev/null || { echo "$ch: render failed"; status=1; continue; }
   legacy="$("$exe" --list-scenes --legacy | awk '{print $1}')"
   [ -n "$legacy" ] && "$exe" --legacy --scene all --screenshot "$tmp/$ch/legacy/" 2>/dev/null
   for png in "$tmp/$ch/modern/"*.png; do

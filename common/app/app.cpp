@@ -222,8 +222,13 @@ void saveScreenshot(const std::string& path, Image img, const SceneSlot& slot, c
   if (!err.empty()) throw UsageError(err);
 }
 
+// The backends this build has, as --backend takes them.
+static std::string backendChoices() { return haveOSMesa() ? "auto, window, osmesa, egl" : "auto, window, egl"; }
+// What a twin's screenshot says it was drawn by: osmesa-legacy, or egl-legacy without OSMesa.
+std::string legacyBackendLabel() { return std::string(backendName(legacyBackend())) + "-legacy"; }
+
 static int renderHeadless(RunConfig& cfg, Context* ctx) {
-  const std::string backend = cfg.legacy ? "osmesa-legacy" : backendName(ctx->backend());
+  const std::string backend = cfg.legacy ? legacyBackendLabel() : backendName(ctx->backend());
   // A long run says how far it is (stderr, at most once a second, after the first 2 s), so
   // that a big --frames or --scene all is not mistaken for a hang.
   const double start = nowMs();
@@ -315,7 +320,9 @@ int runChapter(int argc, char** argv, const char* chapter, const char* title) {
   app.add_flag("--list-scenes", listScenes, "One line per scene: name, course section, description");
   auto* sceneOpt = app.add_option("--scene", scene, "Scene to show: a name from --list-scenes, or 'all' (default: the first)");
   app.add_flag("--headless", cfg.headless, "No window: render offscreen");
-  auto* backendOpt = app.add_option("--backend", backend, "auto|window|osmesa|egl (auto: a window when there is a display, else osmesa, else egl)");
+  auto* backendOpt = app.add_option("--backend", backend,
+      haveOSMesa() ? "auto|window|osmesa|egl (auto: a window when there is a display, else osmesa, else egl)"
+                   : "auto|window|egl (auto: a window when there is a display, else egl; this build has no OSMesa)");
   auto* sizeOpt = app.add_option("--size", size, "Offscreen size WxH (default: the scene's own)");
   auto* shotOpt = app.add_option("--screenshot", cfg.screenshot, "PNG path for one scene, or a folder ending in / receiving <scene>.png");
   std::string framesText, timeText;  // as typed, so that messages quote them
@@ -324,7 +331,7 @@ int runChapter(int argc, char** argv, const char* chapter, const char* title) {
   app.add_option("--set", sets, "KEY=VALUE: a scene parameter (repeatable; see --list-params)");
   app.add_flag("--list-params", listParams, "The scene's parameters with defaults and ranges, and its keys");
   app.add_flag("--benchmark", cfg.benchmark, "Print frame-time statistics (frames, mean, p50, p99 ms)");
-  app.add_flag("--legacy", cfg.legacy, "Draw the course's own fixed-function code (the legacy twin)");
+  app.add_flag("--legacy", cfg.legacy, "Draw the course's own fixed-function code (the legacy twin): offscreen, or in a window with --backend window (key L switches there)");
   auto* exerciseOpt = app.add_option("--exercise", exercise, "Worked answer to a numbered exercise of the course, e.g. 2.4.1");
   auto* exampleOpt = app.add_option("--example", example, "Worked answer to a numbered example of the course, e.g. 2.1");
   app.add_flag("--json", json, "With --exercise/--example: print {id, question, answer, steps} as JSON");
@@ -372,13 +379,17 @@ int runChapter(int argc, char** argv, const char* chapter, const char* title) {
     // Every flag is checked, whatever else is asked (an informational flag included).
     if (backend == "auto") cfg.backend = Backend::Auto;
     else if (backend == "window") cfg.backend = Backend::Window;
-    else if (backend == "osmesa") cfg.backend = Backend::OSMesa;
+    else if (backend == "osmesa" && haveOSMesa()) cfg.backend = Backend::OSMesa;
     else if (backend == "egl") cfg.backend = Backend::EGL;
-    else throw UsageError("unknown backend '" + backend + "' (allowed: auto, window, osmesa, egl)");
+    else if (backend == "osmesa")
+      throw UsageError("backend 'osmesa' is not in this build (configured without OSMesa; allowed: auto, window, egl)");
+    else throw UsageError("unknown backend '" + backend + "' (allowed: " + backendChoices() + ")");
     if (cfg.backend == Backend::Window && cfg.headless) throw UsageError("--backend window contradicts --headless");
-    if (cfg.legacy && (cfg.backend == Backend::Window || cfg.backend == Backend::EGL))
-      throw UsageError("--legacy draws offscreen in OSMesa's compatibility context; --backend " + backend +
-                       " cannot carry it (allowed with --legacy: auto, osmesa)");
+    const std::string twin = backendName(legacyBackend());
+    // The twin draws in the build's compatibility context; a window (asked for by name) shows it.
+    if (cfg.legacy && cfg.backend != Backend::Auto && cfg.backend != Backend::Window && cfg.backend != legacyBackend())
+      throw UsageError("--legacy draws in " + twin + "'s compatibility context; --backend " + backend +
+                       " cannot carry it (allowed with --legacy: auto, window, " + twin + ")");
     if (framesOpt->count()) cfg.framesGiven = true;
     if (!size.empty()) { parseSize(size, cfg.width, cfg.height); cfg.sizeGiven = true; }
     for (const auto& kv : sets) {
@@ -578,7 +589,7 @@ int runChapter(int argc, char** argv, const char* chapter, const char* title) {
     // Which context.
     const bool display = Window::displayAvailable();
     Backend want = cfg.backend;
-    if (want == Backend::Auto) want = (!cfg.headless && !cfg.legacy && display) ? Backend::Window : Backend::OSMesa;
+    if (want == Backend::Auto) want = (!cfg.headless && !cfg.legacy && display) ? Backend::Window : defaultHeadless();
     if (want == Backend::Window) {
       if (!display) throw UsageError("--backend window needs a display (DISPLAY is not set; use --headless)");
       std::string err;
@@ -625,7 +636,7 @@ int runChapter(int argc, char** argv, const char* chapter, const char* title) {
       if (const std::string why = checkWritable(first); !why.empty()) throw UsageError("cannot write '" + first + "': " + why);
     }
     if (cfg.legacy) {
-      std::cerr << prog << ": backend osmesa (compatibility profile: the legacy twin)\n";
+      std::cerr << prog << ": backend " << backendName(legacyBackend()) << " (compatibility profile: the legacy twin)\n";
       return renderHeadless(cfg, nullptr);
     }
     std::string err;

@@ -244,7 +244,7 @@ int runWindow(RunConfig& cfg, Window& window) {
             img.pixels = showLegacy && legacyCtx ? legacyCtx->read() : fb->read();
             if (showLegacy) window.makeCurrent();
             try {
-              saveScreenshot(name, img, slot, cfg, frame, showLegacy ? "osmesa-legacy" : "window", window.renderer, showLegacy);
+              saveScreenshot(name, img, slot, cfg, frame, showLegacy ? legacyBackendLabel() : std::string("window"), window.renderer, showLegacy);
               message = std::string("saved ") + std::filesystem::absolute(name).string();
             } catch (const std::exception& e) {
               message = e.what();
@@ -373,7 +373,7 @@ int runWindow(RunConfig& cfg, Window& window) {
         img.width = s.width;
         img.height = s.height;
         img.pixels = showLegacy ? legacyCtx->read() : fb->read();
-        saveScreenshot(path, img, s, cfg, frame, showLegacy ? "osmesa-legacy" : "window", window.renderer, showLegacy);
+        saveScreenshot(path, img, s, cfg, frame, showLegacy ? legacyBackendLabel() : std::string("window"), window.renderer, showLegacy);
         std::cerr << cfg.chapter << ": " << s.info->name << " -> " << path << "\n";
       }
       if (cfg.benchmark) std::cout << stats.line(s.info->name) << "\n";

@@ -1,17 +1,57 @@
-// Headless backends: OSMesa core profile and EGL (device or surfaceless).
+// Headless backends: OSMesa core profile (where the build has OSMesa) and EGL (device or
+// surfaceless); the legacy twin's compatibility context on OSMesa, or else on EGL.
 // glad first: it guards <GL/gl.h>, which osmesa.h pulls in.
 #include "common/gl/gl.hpp"
 
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
+#if LAB_HAVE_OSMESA
 #include <GL/osmesa.h>
+#endif
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
 
 #include <cstring>
+#include <map>
 #include <stdexcept>
 
 #include "common/gl/context.hpp"
 
 namespace lab {
+
+#if LAB_HAVE_OSMESA
+bool haveOSMesa() { return true; }
+#else
+bool haveOSMesa() { return false; }
+#endif
+Backend defaultHeadless() { return haveOSMesa() ? Backend::OSMesa : Backend::EGL; }
+Backend legacyBackend() { return haveOSMesa() ? Backend::OSMesa : Backend::EGL; }
+
+// One EGL display serves every context of its platform in a process (the core backend and the
+// twin may both be open on the surfaceless one), so it is terminated when its last user goes.
+static std::map<EGLDisplay, int>& displayUsers() {
+  static std::map<EGLDisplay, int> users;
+  return users;
+}
+static bool useDisplay(EGLDisplay d) {
+  if (displayUsers()[d] == 0) {
+    EGLint major = 0, minor = 0;
+    if (!eglInitialize(d, &major, &minor)) {
+      displayUsers().erase(d);
+      return false;
+    }
+  }
+  ++displayUsers()[d];
+  return true;
+}
+static void leaveDisplay(EGLDisplay d) {
+  auto it = displayUsers().find(d);
+  if (it == displayUsers().end()) return;
+  if (--it->second == 0) {
+    displayUsers().erase(it);
+    eglTerminate(d);
+  }
+}
 
 const char* backendName(Backend b) {
   switch (b) {
@@ -34,6 +74,7 @@ static bool loadGl(GLADloadfunc getProc, Context& c, std::string& error) {
 }
 
 // ---- OSMesa, core profile -------------------------------------------------------------------
+#if LAB_HAVE_OSMESA
 class OSMesaCore : public Context {
 public:
   ~OSMesaCore() override {
@@ -63,6 +104,7 @@ private:
   OSMesaContext ctx_ = nullptr;
   unsigned char dummy_[4] = {};
 };
+#endif
 
 // ---- EGL ------------------------------------------------------------------------------------
 class EglCore : public Context {
@@ -71,7 +113,7 @@ public:
     if (display_ != EGL_NO_DISPLAY) {
       eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
       if (ctx_ != EGL_NO_CONTEXT) eglDestroyContext(display_, ctx_);
-      eglTerminate(display_);
+      leaveDisplay(display_);
     }
   }
   Backend backend() const override { return Backend::EGL; }
@@ -114,9 +156,8 @@ public:
 
 private:
   bool tryDisplay(EGLDisplay d) {
-    EGLint major = 0, minor = 0;
-    if (!eglInitialize(d, &major, &minor)) return false;
-    if (!eglBindAPI(EGL_OPENGL_API)) { eglTerminate(d); return false; }
+    if (!useDisplay(d)) return false;
+    if (!eglBindAPI(EGL_OPENGL_API)) { leaveDisplay(d); return false; }
     const EGLint cfgAttribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
                                  EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_NONE};
     EGLConfig cfg = nullptr;
@@ -127,7 +168,7 @@ private:
     EGLContext c = eglCreateContext(d, count > 0 ? cfg : EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, ctxAttribs);
     if (c == EGL_NO_CONTEXT || !eglMakeCurrent(d, EGL_NO_SURFACE, EGL_NO_SURFACE, c)) {
       if (c != EGL_NO_CONTEXT) eglDestroyContext(d, c);
-      eglTerminate(d);
+      leaveDisplay(d);
       return false;
     }
     ctx_ = c;
@@ -139,8 +180,12 @@ private:
 
 std::unique_ptr<Context> createHeadless(Backend which, std::string& error) {
   if (which == Backend::OSMesa) {
+#if LAB_HAVE_OSMESA
     auto c = std::make_unique<OSMesaCore>();
     if (c->open(error)) return c;
+#else
+    error = "this build has no OSMesa (configured with LAB_WITH_OSMESA=OFF or without libosmesa6-dev); use egl";
+#endif
   } else if (which == Backend::EGL) {
     auto c = std::make_unique<EglCore>();
     if (c->open(error)) return c;
@@ -150,7 +195,19 @@ std::unique_ptr<Context> createHeadless(Backend which, std::string& error) {
   return nullptr;
 }
 
-// ---- The legacy twin's compatibility context ------------------------------------------------
+// ---- The legacy twin's compatibility context: OSMesa -----------------------------------------
+#if LAB_HAVE_OSMESA
+struct LegacyContext::Egl {};
+// OSMesa and a GLX window's Mesa driver share libglapi's current context: each must be released
+// before the other is made current, or the window's swap runs on OSMesa's context (a crash).
+static bool g_twinCurrent = false;
+
+void releaseLegacyCurrent() {
+  if (!g_twinCurrent) return;
+  OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+  g_twinCurrent = false;
+}
+
 LegacyContext::LegacyContext(int w, int h) : w_(w), h_(h) {
   // OSMesaCreateContextExt gives a compatibility context: the fixed-function pipeline.
   OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
@@ -163,12 +220,16 @@ LegacyContext::LegacyContext(int w, int h) : w_(w), h_(h) {
 }
 
 LegacyContext::~LegacyContext() {
-  if (ctx_) OSMesaDestroyContext(static_cast<OSMesaContext>(ctx_));
+  if (!ctx_) return;
+  if (g_twinCurrent && OSMesaGetCurrentContext() == static_cast<OSMesaContext>(ctx_)) releaseLegacyCurrent();
+  OSMesaDestroyContext(static_cast<OSMesaContext>(ctx_));
 }
 
 void LegacyContext::makeCurrent() {
+  if (glfwGetCurrentContext()) glfwMakeContextCurrent(nullptr);  // a window's context, released first
   if (!OSMesaMakeCurrent(static_cast<OSMesaContext>(ctx_), buffer_.data(), GL_UNSIGNED_BYTE, w_, h_))
     throw std::runtime_error("OSMesaMakeCurrent failed for the legacy context");
+  g_twinCurrent = true;
 }
 
 void LegacyContext::finish() {
@@ -184,5 +245,150 @@ std::vector<unsigned char> LegacyContext::read() {
   for (int y = 0; y < h_; ++y) std::memcpy(&out[size_t(y) * row], &buffer_[size_t(h_ - 1 - y) * row], row);
   return out;
 }
+
+#else
+// ---- The legacy twin's compatibility context: EGL -------------------------------------------
+// Mesa's surfaceless platform (the same llvmpipe as OSMesa), a compatibility-profile context and
+// a framebuffer object of the twin's size with 24 depth and 8 stencil bits, as OSMesa gave. The
+// few framebuffer calls come through eglGetProcAddress: glad may hold no context here.
+struct LegacyContext::Egl {
+  EGLDisplay display = EGL_NO_DISPLAY;
+  EGLContext context = EGL_NO_CONTEXT;
+  GLuint fbo = 0, color = 0, depth = 0;
+  bool framed = false;
+  PFNGLGENFRAMEBUFFERSPROC genFramebuffers = nullptr;
+  PFNGLBINDFRAMEBUFFERPROC bindFramebuffer = nullptr;
+  PFNGLGENRENDERBUFFERSPROC genRenderbuffers = nullptr;
+  PFNGLBINDRENDERBUFFERPROC bindRenderbuffer = nullptr;
+  PFNGLRENDERBUFFERSTORAGEPROC renderbufferStorage = nullptr;
+  PFNGLFRAMEBUFFERRENDERBUFFERPROC framebufferRenderbuffer = nullptr;
+  PFNGLCHECKFRAMEBUFFERSTATUSPROC checkFramebufferStatus = nullptr;
+  PFNGLDELETEFRAMEBUFFERSPROC deleteFramebuffers = nullptr;
+  PFNGLDELETERENDERBUFFERSPROC deleteRenderbuffers = nullptr;
+  PFNGLVIEWPORTPROC viewport = nullptr;
+  PFNGLSCISSORPROC scissor = nullptr;
+  PFNGLPIXELSTOREIPROC pixelStorei = nullptr;
+  PFNGLREADPIXELSPROC readPixels = nullptr;
+  PFNGLFINISHPROC finish = nullptr;
+  PFNGLGETSTRINGPROC getString = nullptr;
+};
+
+static LegacyContext::Egl* g_currentTwin = nullptr;  // the EGL twin context this thread has current
+
+void releaseLegacyCurrent() {
+  if (!g_currentTwin) return;
+  if (eglGetCurrentContext() == g_currentTwin->context)  // not since replaced by another EGL context
+    eglMakeCurrent(g_currentTwin->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+  g_currentTwin = nullptr;
+}
+
+template <class F>
+static void loadProc(F& f, const char* name) {
+  f = reinterpret_cast<F>(eglGetProcAddress(name));
+  if (!f) throw std::runtime_error(std::string("EGL has no ") + name + " for the legacy twin's framebuffer");
+}
+
+LegacyContext::LegacyContext(int w, int h) : egl_(std::make_unique<Egl>()), w_(w), h_(h) {
+  Egl& e = *egl_;
+  auto getPlatformDisplay =
+      reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  if (getPlatformDisplay) e.display = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+  if (e.display == EGL_NO_DISPLAY || !useDisplay(e.display)) {
+    e.display = EGL_NO_DISPLAY;
+    throw std::runtime_error("EGL has no surfaceless display for the legacy twin (install libegl-mesa0)");
+  }
+  // Compatibility profile, no version asked: Mesa gives its highest (4.5 here), fixed function included.
+  const EGLint attribs[] = {EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT, EGL_NONE};
+  if (eglBindAPI(EGL_OPENGL_API)) e.context = eglCreateContext(e.display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attribs);
+  if (e.context == EGL_NO_CONTEXT) {
+    leaveDisplay(e.display);
+    e.display = EGL_NO_DISPLAY;
+    throw std::runtime_error("EGL could not create a compatibility-profile context for the legacy twin");
+  }
+  makeCurrent();
+  renderer = reinterpret_cast<const char*>(e.getString(0x1F01 /* GL_RENDERER */));
+}
+
+LegacyContext::~LegacyContext() {
+  Egl& e = *egl_;
+  if (e.context == EGL_NO_CONTEXT) return;
+  if (e.framed) {
+    makeCurrent();
+    e.deleteFramebuffers(1, &e.fbo);
+    e.deleteRenderbuffers(1, &e.color);
+    e.deleteRenderbuffers(1, &e.depth);
+  }
+  if (g_currentTwin == &e) releaseLegacyCurrent();
+  eglDestroyContext(e.display, e.context);
+  leaveDisplay(e.display);
+}
+
+void LegacyContext::makeCurrent() {
+  Egl& e = *egl_;
+  // A window's GLX context and an EGL context cannot both be current on one thread (GLVND).
+  if (glfwGetCurrentContext()) glfwMakeContextCurrent(nullptr);
+  if (!eglMakeCurrent(e.display, EGL_NO_SURFACE, EGL_NO_SURFACE, e.context))
+    throw std::runtime_error("eglMakeCurrent failed for the legacy context");
+  g_currentTwin = &e;
+  if (e.framed) return;
+  // First time current: the framebuffer, and the state OSMesa gives a fresh context of this size.
+  loadProc(e.genFramebuffers, "glGenFramebuffers");
+  loadProc(e.bindFramebuffer, "glBindFramebuffer");
+  loadProc(e.genRenderbuffers, "glGenRenderbuffers");
+  loadProc(e.bindRenderbuffer, "glBindRenderbuffer");
+  loadProc(e.renderbufferStorage, "glRenderbufferStorage");
+  loadProc(e.framebufferRenderbuffer, "glFramebufferRenderbuffer");
+  loadProc(e.checkFramebufferStatus, "glCheckFramebufferStatus");
+  loadProc(e.deleteFramebuffers, "glDeleteFramebuffers");
+  loadProc(e.deleteRenderbuffers, "glDeleteRenderbuffers");
+  loadProc(e.viewport, "glViewport");
+  loadProc(e.scissor, "glScissor");
+  loadProc(e.pixelStorei, "glPixelStorei");
+  loadProc(e.readPixels, "glReadPixels");
+  loadProc(e.finish, "glFinish");
+  loadProc(e.getString, "glGetString");
+  e.genFramebuffers(1, &e.fbo);
+  e.bindFramebuffer(GL_FRAMEBUFFER, e.fbo);
+  e.genRenderbuffers(1, &e.color);
+  e.bindRenderbuffer(GL_RENDERBUFFER, e.color);
+  e.renderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w_, h_);
+  e.framebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, e.color);
+  e.genRenderbuffers(1, &e.depth);
+  e.bindRenderbuffer(GL_RENDERBUFFER, e.depth);
+  e.renderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, w_, h_);
+  e.framebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, e.depth);
+  e.bindRenderbuffer(GL_RENDERBUFFER, 0);
+  if (e.checkFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error("the legacy twin's framebuffer is incomplete at " + std::to_string(w_) + "x" +
+                             std::to_string(h_));
+  // A surfaceless context starts with a 0x0 viewport; OSMesa's first MakeCurrent sets both boxes
+  // to the buffer.
+  e.viewport(0, 0, w_, h_);
+  e.scissor(0, 0, w_, h_);
+  e.framed = true;
+}
+
+void LegacyContext::finish() { egl_->finish(); }
+
+std::vector<unsigned char> LegacyContext::read() {
+  Egl& e = *egl_;
+  // The pixels live in the twin's framebuffer, not in client memory as OSMesa's do: read them in
+  // the twin's context, and give a window back the context it had (a screenshot is taken there).
+  GLFWwindow* window = glfwGetCurrentContext();
+  if (g_currentTwin != &e || eglGetCurrentContext() != e.context) makeCurrent();
+  finish();
+  // glReadPixels gives the bottom row first; flip to top-first.
+  std::vector<unsigned char> rows(size_t(w_) * size_t(h_) * 4), out(rows.size());
+  e.pixelStorei(GL_PACK_ALIGNMENT, 4);
+  e.readPixels(0, 0, w_, h_, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+  const size_t row = size_t(w_) * 4;
+  for (int y = 0; y < h_; ++y) std::memcpy(&out[size_t(y) * row], &rows[size_t(h_ - 1 - y) * row], row);
+  if (window) {
+    releaseLegacyCurrent();
+    glfwMakeContextCurrent(window);
+  }
+  return out;
+}
+#endif
 
 }  // namespace lab

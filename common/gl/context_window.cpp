@@ -87,7 +87,10 @@ Window::~Window() {
   glfwTerminate();
 }
 
-void Window::makeCurrent() { glfwMakeContextCurrent(impl_->win); }
+void Window::makeCurrent() {
+  releaseLegacyCurrent();  // the twin's context (OSMesa or EGL), where one is current
+  glfwMakeContextCurrent(impl_->win);
+}
 bool Window::shouldClose() const { return glfwWindowShouldClose(impl_->win); }
 void Window::requestClose() { glfwSetWindowShouldClose(impl_->win, GLFW_TRUE); }
 void Window::poll() { glfwPollEvents(); }

@@ -33,7 +33,7 @@ struct Renderers {
   std::unique_ptr<lab::LegacyContext> legacy;
   std::string error;
   Renderers() {
-    core = lab::createHeadless(lab::Backend::OSMesa, error);
+    core = lab::createHeadless(lab::defaultHeadless(), error);
     if (!core) return;
     fb = std::make_unique<lab::Framebuffer>(W, H);
     modern = std::make_unique<ff::ModernRenderer>();
@@ -63,7 +63,7 @@ Renderers& renderers() {
 // The modern picture against the twin's: the comparator's verdict, and some content drawn.
 void expectTwin(const ff::FrameDesc& d, bool same = true) {
   Renderers& r = renderers();
-  if (!r.core) GTEST_SKIP() << "no OSMesa core context: " << r.error;
+  if (!r.core) GTEST_SKIP() << "no headless core context: " << r.error;
   const lab::Image twin = r.drawLegacy(d), modern = r.drawModern(d);
   const lab::CompareResult c = lab::compareImages(twin, modern);
   // LAB_MODEL_TEST_OUT=DIR keeps both pictures (and the diff), to look at.

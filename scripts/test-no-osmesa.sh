@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# The suite built without OSMesa (CMakePresets.json, preset "no-osmesa": -DLAB_WITH_OSMESA=OFF),
+# as on Mesa 25.1 and later: EGL is the headless backend and the legacy twins draw in an EGL
+# compatibility context. Builds into build-no-osmesa/ and runs every test there. .ci/run runs it.
+#   scripts/test-no-osmesa.sh [ctest options]
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+cd "$root"
+cmake --preset no-osmesa >/dev/null
+cmake --build --preset no-osmesa -j"$(nproc)"
+ctest --preset no-osmesa "$@"
