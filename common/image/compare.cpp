@@ -131,6 +131,8 @@ CompareResult compareImages(const Image& ref, const Image& test, const CompareOp
   const uint32_t bg = backgroundOf(ref);
   const uint8_t bgc[3] = {uint8_t(bg >> 16), uint8_t(bg >> 8), uint8_t(bg)};
 
+  // Sums in integers, one row at a time (exact, and faster than adding doubles per pixel);
+  // a row's sums fit easily: 8192 pixels x 255^2.
   double sumAbs[3] = {0, 0, 0}, sumSigned[3] = {0, 0, 0}, sumSignedAll[3] = {0, 0, 0}, sumSq = 0;
   for (int y = 0; y < H; ++y) {
     // A row identical in every byte adds only to the content count: every difference is 0, so
@@ -140,19 +142,25 @@ CompareResult compareImages(const Image& ref, const Image& test, const CompareOp
         if (!near(ref.at(x, y), bgc, t)) r.content++;
       continue;
     }
-    for (int x = 0; x < W; ++x) {
-      const uint8_t* a = ref.at(x, y);
-      const uint8_t* b = test.at(x, y);
+    long long rowAbs[3] = {0, 0, 0}, rowSigned[3] = {0, 0, 0}, rowSignedAll[3] = {0, 0, 0}, rowSq = 0;
+    const uint8_t* a = ref.at(0, y);
+    const uint8_t* b = test.at(0, y);
+    for (int x = 0; x < W; ++x, a += 4, b += 4) {
+      const int d[3] = {int(b[0]) - int(a[0]), int(b[1]) - int(a[1]), int(b[2]) - int(a[2])};
+      if (d[0] == 0 && d[1] == 0 && d[2] == 0) {  // the same pixel: content or not, nothing else
+        if (!near(a, bgc, t)) r.content++;
+        continue;
+      }
       const bool isContent = !near(a, bgc, t) || !near(b, bgc, t);
       if (isContent) r.content++;
       for (int c = 0; c < 3; ++c) {
-        int d = int(b[c]) - int(a[c]);
-        sumAbs[c] += std::abs(d);
-        sumSq += double(d) * d;
-        sumSignedAll[c] += d;
-        if (isContent) sumSigned[c] += d;
-        if (std::abs(d) > r.channel[c].maxAbs) {
-          r.channel[c].maxAbs = std::abs(d);
+        const int ad = std::abs(d[c]);
+        rowAbs[c] += ad;
+        rowSq += ad * ad;
+        rowSignedAll[c] += d[c];
+        if (isContent) rowSigned[c] += d[c];
+        if (ad > r.channel[c].maxAbs) {
+          r.channel[c].maxAbs = ad;
           r.channel[c].maxX = x;
           r.channel[c].maxY = y;
         }
@@ -169,6 +177,12 @@ CompareResult compareImages(const Image& ref, const Image& test, const CompareOp
         r.bad++;
       }
     }
+    for (int c = 0; c < 3; ++c) {
+      sumAbs[c] += double(rowAbs[c]);
+      sumSigned[c] += double(rowSigned[c]);
+      sumSignedAll[c] += double(rowSignedAll[c]);
+    }
+    sumSq += double(rowSq);
   }
   for (int c = 0; c < 3; ++c) {
     r.channel[c].meanAbs = sumAbs[c] / double(N);
