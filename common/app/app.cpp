@@ -302,7 +302,12 @@ static int renderHeadless(RunConfig& cfg, Context* ctx) {
   return kExitOk;
 }
 
-int runChapter(int argc, char** argv, const char* chapter, const char* title) {
+// --render-list keeps one headless context for all its lines (loading Mesa's driver and creating
+// a context is most of a small render's time).
+static bool g_keepContext = false;
+static std::unique_ptr<Context> g_keptContext;
+
+static int runOnce(int argc, char** argv, const char* chapter, const char* title) {
   RunConfig cfg;
   cfg.chapter = chapter;
   cfg.title = title;
@@ -339,7 +344,11 @@ int runChapter(int argc, char** argv, const char* chapter, const char* title) {
   bool printGl = false;
   std::string exportGlut;
   app.add_flag("--print-gl", printGl, "Print the scene's fixed-function code (the course's calls) for the current parameters");
-  auto* exportOpt = app.add_option("--export-glut", exportGlut, "FILE.c: write the scene as a complete freeglut program in the course's style");
+  std::string renderList;  // taken by runChapter before this parser; listed here for --help
+  app.add_option("--render-list", renderList,
+                 "FILE: one headless render per line, each line a command's options (--scene S --set K=V --screenshot OUT.png), in one process; given alone");
+  auto* exportOpt = app.add_option("--export-glut", exportGlut,
+      "FILE.c: write the scene as a complete freeglut program in the course's style; a folder (ending in /) receives <scene>.c for every scene chosen");
   app.add_flag("--no-labels", cfg.noLabels, "Render without the text labels (what an exported program draws)");
   app.footer("\n" + keysHelp());
   try {
@@ -404,15 +413,13 @@ int runChapter(int argc, char** argv, const char* chapter, const char* title) {
     // The informational flags answer alone: anything else given with them would mean nothing
     // (and would look as if it had been done).
     auto given = [&](const char* name) { return app.count(name) > 0; };
+    // Every option CLI11 knows is walked (not a hand-kept list), so a new flag is covered too.
     auto refuseWith = [&](const char* what, std::initializer_list<const char*> allowed) {
-      static const char* all[] = {"--list-scenes", "--scene", "--headless", "--backend", "--size", "--screenshot",
-                                  "--frames", "--time", "--set", "--list-params", "--benchmark", "--legacy",
-                                  "--exercise", "--example", "--json", "--list-exercises", "--print-gl",
-                                  "--export-glut", "--no-labels"};
-      for (const char* o : all) {
-        if (std::string(o) == what || !given(o)) continue;
-        if (std::find_if(allowed.begin(), allowed.end(), [&](const char* x) { return std::string(x) == o; }) != allowed.end()) continue;
-        throw UsageError(std::string(o) + " means nothing with " + what + " (it only prints; give it alone)");
+      for (const CLI::Option* opt : app.get_options()) {
+        const std::string o = opt->get_name();  // "--long" (the first long name)
+        if (o == what || opt->count() == 0 || o == "--help") continue;
+        if (std::find_if(allowed.begin(), allowed.end(), [&](const char* x) { return o == x; }) != allowed.end()) continue;
+        throw UsageError(o + " means nothing with " + what + " (it only prints; give it alone)");
       }
     };
     if (given("--exercise") && given("--example")) throw UsageError("--exercise and --example: one at a time");
@@ -517,37 +524,48 @@ int runChapter(int argc, char** argv, const char* chapter, const char* title) {
         return f;
       };
       if (!exportGlut.empty()) {
-        if (cfg.scenes.size() != 1) throw UsageError("--export-glut writes one scene (choose it with --scene)");
-        const fs::path out(exportGlut);
-        const std::string ext = out.extension().string();
-        if (ext != ".c" && ext != ".cpp" && ext != ".cc")
-          throw UsageError("--export-glut '" + exportGlut + "' must end in .c, .cc or .cpp");
+        // One file, or a folder receiving <scene>.c for each scene (as --screenshot does).
+        const bool toFolder = exportGlut.back() == '/';
+        if (!toFolder && cfg.scenes.size() != 1)
+          throw UsageError("--export-glut FILE.c writes one scene (choose it with --scene, or give a folder ending in /)");
         std::error_code ec;
-        const fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
-        if (!fs::is_directory(dir, ec)) throw UsageError("--export-glut folder '" + dir.string() + "' does not exist");
-        if (const std::string why = checkWritable(exportGlut); !why.empty())
-          throw UsageError("cannot write --export-glut '" + exportGlut + "': " + why);
-        SceneSlot& s = cfg.scenes.front();
-        Frame f = frameOf(s);
-        std::string header = s.info->section + ": " + s.info->description + "\n" + cfg.chapter + " --scene " + s.info->name;
-        for (const auto& kv : cfg.sets) header += " --set " + kv;
-        const std::string text = s.scene->exportGlut(f, cfg.chapter + " " + s.info->name, header);
-        // Atomic: a temporary file renamed over the target, so a failure leaves no half-written file.
-        const std::string tmp = exportGlut + ".tmp";
-        {
-          std::ofstream o(tmp, std::ios::binary);
-          o << text;
-          if (!o) {
-            fs::remove(tmp, ec);
-            throw UsageError("cannot write '" + exportGlut + "'");
+        auto pathFor = [&](const SceneSlot& s) { return toFolder ? exportGlut + s.info->name + ".c" : exportGlut; };
+        if (toFolder) {
+          if (!fs::is_directory(exportGlut, ec)) throw UsageError("--export-glut folder '" + exportGlut + "' does not exist");
+        } else {
+          const fs::path out(exportGlut);
+          const std::string ext = out.extension().string();
+          if (ext != ".c" && ext != ".cpp" && ext != ".cc")
+            throw UsageError("--export-glut '" + exportGlut + "' must end in .c, .cc or .cpp (or / for a folder)");
+          const fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
+          if (!fs::is_directory(dir, ec)) throw UsageError("--export-glut folder '" + dir.string() + "' does not exist");
+        }
+        for (const auto& s : cfg.scenes)
+          if (const std::string why = checkWritable(pathFor(s)); !why.empty())
+            throw UsageError("cannot write --export-glut '" + pathFor(s) + "': " + why);
+        for (auto& s : cfg.scenes) {
+          const std::string path = pathFor(s);
+          Frame f = frameOf(s);
+          std::string header = s.info->section + ": " + s.info->description + "\n" + cfg.chapter + " --scene " + s.info->name;
+          for (const auto& kv : cfg.sets) header += " --set " + kv;
+          const std::string text = s.scene->exportGlut(f, cfg.chapter + " " + s.info->name, header);
+          // Atomic: a temporary file renamed over the target, so a failure leaves no half-written file.
+          const std::string tmp = path + ".tmp";
+          {
+            std::ofstream o(tmp, std::ios::binary);
+            o << text;
+            if (!o) {
+              fs::remove(tmp, ec);
+              throw UsageError("cannot write '" + path + "'");
+            }
           }
+          fs::rename(tmp, path, ec);
+          if (ec) {
+            fs::remove(tmp, ec);
+            throw UsageError("cannot write '" + path + "'");
+          }
+          std::cerr << cfg.chapter << ": " << s.info->name << " -> " << path << "\n";
         }
-        fs::rename(tmp, out, ec);
-        if (ec) {
-          fs::remove(tmp, ec);
-          throw UsageError("cannot write '" + exportGlut + "'");
-        }
-        std::cerr << cfg.chapter << ": " << s.info->name << " -> " << exportGlut << "\n";
       }
       if (printGl)
         for (auto& s : cfg.scenes) {
@@ -641,14 +659,26 @@ int runChapter(int argc, char** argv, const char* chapter, const char* title) {
     }
     std::string err;
     const double tCtx = nowMs();
-    std::unique_ptr<Context> ctx = createHeadless(want, err);
+    std::unique_ptr<Context> ctx;
+    const bool reused = g_keepContext && g_keptContext && (cfg.backend == Backend::Auto || g_keptContext->backend() == want);
+    if (reused) {
+      ctx = std::move(g_keptContext);
+      ctx->makeCurrent();
+    } else {
+      g_keptContext.reset();
+      ctx = createHeadless(want, err);
+    }
+    struct Keep {  // hands the context back to the next line of a render list, whatever happens
+      std::unique_ptr<Context>& ctx;
+      ~Keep() { if (g_keepContext) g_keptContext = std::move(ctx); }
+    } keep{ctx};
     if (!ctx && cfg.backend == Backend::Auto) {
       std::string err2;
       ctx = createHeadless(Backend::EGL, err2);
       if (!ctx) err += "; " + err2;
     }
     if (!ctx) return fail(kExitRuntime, err);
-    std::cerr << prog << ": backend " << backendName(ctx->backend()) << ", renderer " << ctx->renderer << "\n";
+    if (!reused) std::cerr << prog << ": backend " << backendName(ctx->backend()) << ", renderer " << ctx->renderer << "\n";
     if (cfg.benchmark) std::cout << "benchmark context: " << backendName(ctx->backend()) << " created in " << (nowMs() - tCtx) << " ms\n";
     installDebugOutput();
     GLint maxDims[2] = {0, 0}, maxRb = 0;
@@ -670,6 +700,57 @@ int runChapter(int argc, char** argv, const char* chapter, const char* title) {
   } catch (const std::exception& e) {
     return fail(kExitRuntime, e.what());
   }
+}
+
+// --render-list FILE: one headless render per line, each line the options of one command
+// (`--scene faces --set front_face=GL_CW --screenshot out/faces-cw.png`), split at blanks, with
+// `#` comments; all in one process and one GL context. Every line runs, and the first failing
+// line's exit status is the program's.
+int runChapter(int argc, char** argv, const char* chapter, const char* title) {
+  int listAt = 0;
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]) == "--render-list") listAt = i;
+  if (!listAt) return runOnce(argc, argv, chapter, title);
+  const std::string prog = chapter;
+  auto fail = [&](const std::string& msg) {
+    std::cerr << prog << ": error: " << printable(msg) << "\n";
+    return kExitUsage;
+  };
+  if (argc != 3 || listAt != 1) return fail("--render-list FILE takes no other option (each line has its own)");
+  const std::string file = argv[2];
+  std::ifstream in(file);
+  if (file.empty() || !in) return fail("cannot read --render-list '" + file + "'");
+  std::vector<std::vector<std::string>> lines;
+  std::vector<int> numbers;
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (const size_t hash = line.find('#'); hash != std::string::npos) line.erase(hash);
+    std::istringstream words(line);
+    std::vector<std::string> args{prog};
+    for (std::string w; words >> w;) args.push_back(w);
+    if (args.size() == 1) continue;
+    if (std::find(args.begin(), args.end(), "--headless") == args.end()) args.insert(args.begin() + 1, "--headless");
+    lines.push_back(args);
+    numbers.push_back(n);
+  }
+  if (lines.empty()) return fail("--render-list '" + file + "' has no line to render");
+  g_keepContext = true;
+  int status = kExitOk, failed = 0;
+  for (size_t k = 0; k < lines.size(); ++k) {
+    std::vector<char*> av;
+    for (auto& a : lines[k]) av.push_back(a.data());
+    av.push_back(nullptr);
+    const int rc = runOnce(int(lines[k].size()), av.data(), chapter, title);
+    if (rc != kExitOk) {
+      std::cerr << prog << ": --render-list line " << numbers[k] << " failed (exit " << rc << ")\n";
+      if (status == kExitOk) status = rc;
+      ++failed;
+    }
+  }
+  g_keptContext.reset();
+  g_keepContext = false;
+  if (failed) std::cerr << prog << ": " << failed << " of " << lines.size() << " render-list lines failed\n";
+  return status;
 }
 
 }  // namespace lab
