@@ -48,7 +48,8 @@ std::string valueText(const std::string& file, const std::string& ctx, const tom
 
 }  // namespace
 
-std::pair<int, std::string> grade::runProgram(const std::string& exe, const std::vector<std::string>& args) {
+std::pair<int, std::string> grade::runProgram(const std::string& exe, const std::vector<std::string>& args,
+                                              std::string* allErr) {
   int pipeFd[2];
   // Close-on-exec: a program started by another thread meanwhile must not hold our pipe open.
   if (pipe2(pipeFd, O_CLOEXEC) != 0) return {-1, "cannot create a pipe"};
@@ -73,6 +74,7 @@ std::pair<int, std::string> grade::runProgram(const std::string& exe, const std:
   close(pipeFd[0]);
   int status = 0;
   waitpid(pid, &status, 0);
+  if (allErr) *allErr = err;
   const size_t nl = err.find('\n');
   if (nl != std::string::npos) err.resize(nl);
   // "primitives: error: invalid value '999' for factor (allowed: 1..256)" -> the part after "error: "

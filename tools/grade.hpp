@@ -37,7 +37,10 @@ std::map<std::string, std::string> parseParameters(const std::string& s);
 std::string parameterDifference(const std::string& got, const std::string& want);
 // Runs `exe args...` (its stdout discarded); its exit status (128 + signal when killed) and the
 // first line of its stderr, without the "program: error: " prefix.
-std::pair<int, std::string> runProgram(const std::string& exe, const std::vector<std::string>& args);
+// Runs exe with args: its exit status and the message of its first stderr line (the part after
+// "error: "); allErr, when given, receives the whole of stderr.
+std::pair<int, std::string> runProgram(const std::string& exe, const std::vector<std::string>& args,
+                                       std::string* allErr = nullptr);
 std::string csvField(const std::string& raw);          // a CSV cell: quoted, formulas neutralised
 std::string readBytes(const std::filesystem::path& p);
 void writeText(const std::filesystem::path& p, const std::string& text);  // atomic (temp + rename)

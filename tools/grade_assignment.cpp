@@ -13,12 +13,15 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -91,29 +94,86 @@ struct Variant {
   std::string error;
 };
 
-// Runs the chapter program to render `v` into the cache (unless it is there already).
-void render(Variant& v, const std::string& binDir, const fs::path& cache) {
-  v.path = (cache / (v.key + ".png")).string();
+// The chapter program's arguments that render `v` into `out`.
+std::vector<std::string> renderArgs(const Variant& v, const std::string& out) {
+  std::vector<std::string> args{"--headless", "--scene", v.scene};
+  if (!v.size.empty()) args.insert(args.end(), {"--size", v.size});
+  for (const auto& [k, val] : v.params) args.insert(args.end(), {"--set", k + "=" + val});
+  args.insert(args.end(), {"--screenshot", out});
+  return args;
+}
+
+std::string renderFailed(const Variant& v, const std::string& err) {
+  return "the reference could not be rendered (" + v.chapter + " --scene " + v.scene + " failed" +
+         (err.empty() ? "" : ": " + err) + ")";
+}
+
+// Renders the variants of one chapter that are not in the cache yet, all with one process of the
+// chapter program (--render-list: Mesa's driver is loaded and a context made once, most of a
+// small render's time), then reads every variant's picture.
+void renderChapter(const std::vector<Variant*>& vs, const std::string& binDir, const fs::path& cache) {
   std::error_code ec;
-  if (!fs::exists(v.path, ec)) {
-    const std::string exe = (fs::path(binDir) / v.chapter).string();
-    const std::string tmp = (cache / ("." + v.key + "." + std::to_string(getpid()) + ".png")).string();
-    std::vector<std::string> args{"--headless", "--scene", v.scene};
-    if (!v.size.empty()) args.insert(args.end(), {"--size", v.size});
-    for (const auto& [k, val] : v.params) args.insert(args.end(), {"--set", k + "=" + val});
-    args.insert(args.end(), {"--screenshot", tmp});
-    const auto [rc, err] = runProgram(exe, args);
-    if (rc != 0) {
-      std::remove(tmp.c_str());
-      v.error = "the reference could not be rendered (" + v.chapter + " --scene " + v.scene + " failed" + (err.empty() ? "" : ": " + err) + ")";
-      return;
-    }
-    fs::rename(tmp, v.path, ec);
-    if (ec) { v.error = "cannot keep the reference in " + cache.string() + ": " + ec.message(); return; }
+  std::vector<Variant*> missing;
+  for (Variant* v : vs) {
+    v->path = (cache / (v->key + ".png")).string();
+    if (!fs::exists(v->path, ec)) missing.push_back(v);
   }
-  const ReadResult r = readImage(v.path, v.image);
-  if (!r.ok) { v.error = "the rendered reference is unreadable: " + r.error; return; }
-  v.parameters = v.image.metadata["lab:parameters"];
+  static std::atomic<int> lists{0};  // a name of its own for each list of this process
+  const std::string tag = std::to_string(getpid()) + "-" + std::to_string(lists++);
+  auto tmpOf = [&](const Variant& v) { return (cache / ("." + v.key + "." + tag + ".png")).string(); };
+  // A list line is split at blanks: a cache folder with blanks in its name renders one by one.
+  const std::string where = cache.string();
+  const bool listable = where.find_first_of(" \t#") == std::string::npos;
+  if (!missing.empty()) {
+    const std::string exe = (fs::path(binDir) / missing.front()->chapter).string();
+    std::map<size_t, std::string> lineError;  // list line (1-based) -> its message
+    if (listable && missing.size() > 1) {
+      const fs::path list = cache / (".render-" + tag + ".list");
+      std::string text;
+      for (const Variant* v : missing) {
+        for (const std::string& a : renderArgs(*v, tmpOf(*v))) text += a + " ";
+        text += "\n";
+      }
+      { std::ofstream(list, std::ios::binary) << text; }
+      std::string all;
+      const auto [rc, first] = runProgram(exe, {"--render-list", list.string()}, &all);
+      fs::remove(list, ec);
+      // "chapter: --render-list line N failed": its message is the error line before it.
+      std::istringstream lines(all);
+      std::string line, lastError = first;
+      for (std::string l; std::getline(lines, l);) {
+        if (const size_t e = l.find("error: "); e != std::string::npos) lastError = l.substr(e + 7);
+        if (const size_t k = l.find("--render-list line "); k != std::string::npos)
+          lineError[size_t(std::atol(l.c_str() + k + 19))] = lastError;
+      }
+      for (size_t i = 0; i < missing.size(); ++i) {
+        Variant& v = *missing[i];
+        if (!fs::exists(tmpOf(v), ec)) {
+          v.error = renderFailed(v, lineError.count(i + 1) ? lineError[i + 1] : (rc ? first : "no picture written"));
+          continue;
+        }
+        fs::rename(tmpOf(v), v.path, ec);
+        if (ec) v.error = "cannot keep the reference in " + where + ": " + ec.message();
+      }
+    } else {
+      for (Variant* v : missing) {
+        const auto [rc, err] = runProgram(exe, renderArgs(*v, tmpOf(*v)));
+        if (rc != 0) {
+          std::remove(tmpOf(*v).c_str());
+          v->error = renderFailed(*v, err);
+          continue;
+        }
+        fs::rename(tmpOf(*v), v->path, ec);
+        if (ec) v->error = "cannot keep the reference in " + where + ": " + ec.message();
+      }
+    }
+  }
+  for (Variant* v : vs) {
+    if (!v->error.empty()) continue;
+    const ReadResult r = readImage(v->path, v->image);
+    if (!r.ok) { v->error = "the rendered reference is unreadable: " + r.error; continue; }
+    v->parameters = v->image.metadata["lab:parameters"];
+  }
 }
 
 struct Submission {
@@ -204,13 +264,24 @@ int gradeAssignment(const BatchOptions& opt) {
     if (!variants.count(k)) variants[k] = Variant{t.chapter, t.scene, t.size, {}, k, "", {}, "", ""};
   }
   {
-    std::vector<Variant*> todo;
-    for (auto& [k, v] : variants) todo.push_back(&v);
-    std::atomic<size_t> next{0};
+    // Each chapter's variants in as many lists as there are workers, one process per list.
     const unsigned jobs = opt.jobs > 0 ? unsigned(opt.jobs) : std::max(1u, std::thread::hardware_concurrency());
+    std::map<std::string, std::vector<std::vector<Variant*>>> byChapter;
+    for (auto& [k, v] : variants) {
+      auto& lists = byChapter[v.chapter];
+      if (lists.empty()) lists.resize(jobs);
+      size_t n = 0;
+      for (auto& l : lists) n += l.size();
+      lists[n % jobs].push_back(&v);
+    }
+    std::vector<std::vector<Variant*>> todo;
+    for (auto& [ch, lists] : byChapter)
+      for (auto& l : lists)
+        if (!l.empty()) todo.push_back(l);
+    std::atomic<size_t> next{0};
     std::vector<std::thread> pool;
     for (unsigned i = 0; i < jobs; ++i)
-      pool.emplace_back([&] { for (size_t j = next++; j < todo.size(); j = next++) render(*todo[j], opt.binDir, cache); });
+      pool.emplace_back([&] { for (size_t j = next++; j < todo.size(); j = next++) renderChapter(todo[j], opt.binDir, cache); });
     for (auto& t : pool) t.join();
   }
   if (!opt.quiet) std::cerr << "labgrade: " << variants.size() << " references (one per variant) in " << cache.string() << "\n";

@@ -1,0 +1,70 @@
+#!/usr/bin/env python3
+"""A reference that cannot be rendered is an error row naming the program's own message, for the
+right variants only. labgrade renders each chapter's variants with one --render-list process
+(per worker: --jobs 1 here, so one list holds them all) and maps each failing line back to its variant: here a stand-in chapter program (a wrapper
+around the real one) spoils every line of the scene `points` with `--size 0x0`, so every
+`points` row is an error quoting "invalid size '0x0'", while `intro`, rendered in the same
+lists, passes."""
+import csv
+import os
+import shutil
+import subprocess
+import sys
+
+from gradecheck import check, finish
+
+labgrade, bindir, work = sys.argv[1:4]
+shutil.rmtree(work, ignore_errors=True)
+fake = os.path.join(work, "bin")
+os.makedirs(fake)
+# labgrade finds the chapter programs beside itself.
+shutil.copy(labgrade, os.path.join(fake, "labgrade"))
+real = os.path.join(os.path.abspath(bindir), "primitives")
+wrapper = os.path.join(fake, "primitives")
+with open(wrapper, "w") as f:
+    f.write(f"""#!/bin/sh
+if [ "$1" = "--render-list" ]; then
+  sed -i 's/--scene points /--scene points --size 0x0 /' "$2"
+fi
+exec '{real}' "$@"
+""")
+os.chmod(wrapper, 0o755)
+
+asg = os.path.join(work, "lab.toml")
+open(asg, "w").write('''[assignment]
+name = "reference failure (test)"
+seed = "ctest"
+
+[[task]]
+name = "first"
+points = 1
+chapter = "primitives"
+scene = "intro"
+
+[[task]]
+name = "points"
+points = 1
+chapter = "primitives"
+scene = "points"
+vary = { point_size = ["4", "8", "12"] }
+''')
+subs = os.path.join(work, "submissions")
+for s in ["ana", "bogdan", "carmen", "dan", "elena", "florin"]:
+    d = os.path.join(subs, s)
+    os.makedirs(d)
+    subprocess.run([real, "--headless", "--scene", "intro", "--screenshot", os.path.join(d, "intro.png")], check=True, capture_output=True)
+    subprocess.run([real, "--headless", "--scene", "points", "--screenshot", os.path.join(d, "points.png")], check=True, capture_output=True)
+out = os.path.join(work, "out")
+p = subprocess.run([os.path.join(fake, "labgrade"), "batch", "--assignment", asg, "--submissions", subs, "--out", out,
+                    "--cache", os.path.join(work, "cache"), "--quiet", "--jobs", "1"], capture_output=True, text=True)
+check(p.returncode == 1, f"the batch ends with exit 1 (errors present), not a crash: {p.returncode} {p.stderr[-300:]!r}")
+rows = list(csv.DictReader(open(os.path.join(out, "grades.csv"), encoding="utf-8")))
+first = [r for r in rows if r["task"] == "first"]
+pts = [r for r in rows if r["task"] == "points"]
+check(len(first) == 6 and all(r["verdict"] == "pass" for r in first), f"intro, rendered in the same lists, passes: {[r['verdict'] for r in first]}")
+check(len(pts) == 6 and all(r["verdict"] == "error" for r in pts), f"every points row is an error: {[r['verdict'] for r in pts]}")
+want = "the reference could not be rendered (primitives --scene points failed: invalid size '0x0'"
+check(all(want in r["reason"] for r in pts), f"each names the line's own message: {pts[0]['reason'] if pts else None!r}")
+left = [f for f in os.listdir(os.path.join(work, "cache")) if f.startswith(".")]
+check(not left, f"no list or temporary picture left in the cache: {left}")
+finish()
