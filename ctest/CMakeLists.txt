@@ -191,6 +191,9 @@ set_tests_properties(grading.assignment PROPERTIES LABELS "grading")
 add_test(NAME grading.assignment_batch COMMAND Python3::Interpreter "${T}/grading/test_assignment_batch.py" $<TARGET_FILE:labgrade>
          "${CMAKE_BINARY_DIR}/bin" "${LAB_REFERENCE_ROOT}" "${G}/assignment-batch")
 set_tests_properties(grading.assignment_batch PROPERTIES LABELS "grading")
+add_test(NAME grading.reference_failure COMMAND Python3::Interpreter "${T}/grading/test_reference_failure.py" $<TARGET_FILE:labgrade>
+         "${CMAKE_BINARY_DIR}/bin" "${G}/reference-failure")
+set_tests_properties(grading.reference_failure PROPERTIES LABELS "grading")
 add_test(NAME grading.gradescope_bundle COMMAND Python3::Interpreter "${T}/grading/test_gradescope.py" $<TARGET_FILE:labgrade>
          "${CMAKE_BINARY_DIR}/bin" "${G}/gradescope-bundle")
 set_tests_properties(grading.gradescope_bundle PROPERTIES LABELS "grading")
@@ -204,14 +207,26 @@ set_tests_properties(browser.gallery PROPERTIES LABELS "browser" SKIP_RETURN_COD
 add_test(NAME cli.readme_gallery COMMAND Python3::Interpreter "${T}/readme_gallery.py" "${CMAKE_SOURCE_DIR}")
 set_tests_properties(cli.readme_gallery PROPERTIES LABELS "cli")
 
-# GL-level mistakes made through scene parameters must fail against the reference.
+# GL-level mistakes made through scene parameters must fail against the reference. Each chapter
+# renders all its mistakes in one process (--render-list, a fixture); each mistake is its own test.
+set(_mistake_chapters "")
 function(lab_mistake chapter scene)
   string(REPLACE ";" "_" _n "${ARGN}")
   string(REPLACE "=" "-" _n "${_n}")
+  set(_png "${G}/mistakes/${chapter}/${scene}.${_n}.png")
+  set(_line "--scene ${scene}")
+  foreach(kv IN LISTS ARGN)
+    string(APPEND _line " --set ${kv}")
+  endforeach()
+  set_property(GLOBAL APPEND PROPERTY lab_mistakes_${chapter} "${_line} --screenshot ${_png}")
+  list(APPEND _mistake_chapters ${chapter})
+  list(REMOVE_DUPLICATES _mistake_chapters)
+  set(_mistake_chapters "${_mistake_chapters}" PARENT_SCOPE)
   add_test(NAME grading.mistake.${chapter}.${scene}.${_n}
            COMMAND "${T}/grading/mistake.sh" $<TARGET_FILE:labgrade> "${LAB_REFERENCE_ROOT}/${chapter}/${scene}.png"
-                   "${G}/mistakes" $<TARGET_FILE:${chapter}> ${scene} ${ARGN})
-  set_tests_properties(grading.mistake.${chapter}.${scene}.${_n} PROPERTIES LABELS "grading;${chapter}")
+                   "${_png}" "${scene} with ${ARGN}")
+  set_tests_properties(grading.mistake.${chapter}.${scene}.${_n} PROPERTIES LABELS "grading;${chapter}"
+                       FIXTURES_REQUIRED mistakes_${chapter})
 endfunction()
 lab_mistake(primitives faces front_face=GL_CW)        # front and back swapped
 lab_mistake(primitives faces cull=true)               # back faces culled
@@ -284,6 +299,14 @@ lab_mistake(bezier curve count=3)                        # the wrong degree (a q
 lab_mistake(bezier surface m=2)                          # the surface's degree in u wrong
 lab_mistake(bezier bernstein n=4)                        # the wrong degree
 lab_mistake(bezier evaluators segments=6)                # a coarse glMapGrid1f
+foreach(ch IN LISTS _mistake_chapters)
+  get_property(_lines GLOBAL PROPERTY lab_mistakes_${ch})
+  string(REPLACE ";" "\n" _lines "${_lines}")
+  file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/mistakes_${ch}.list" "# written by ctest/CMakeLists.txt: one render per mistake\n${_lines}\n")
+  add_test(NAME grading.mistakes_render.${ch} COMMAND "${T}/render.sh" "${G}/mistakes/${ch}" $<TARGET_FILE:${ch}>
+           --render-list "${CMAKE_CURRENT_BINARY_DIR}/mistakes_${ch}.list")
+  set_tests_properties(grading.mistakes_render.${ch} PROPERTIES LABELS "grading;${ch}" FIXTURES_SETUP mistakes_${ch})
+endforeach()
 
 # GLU's own output, captured without a context (see ctest/glu/test_glu_quadrics.cpp).
 add_executable(glu_quadric_tests glu/test_glu_quadrics.cpp)
@@ -373,13 +396,18 @@ foreach(ch primitives transforms viewing blending fog lighting textures quadrics
 endforeach()
 lab_bad_input(export_bad_extension 2 $<TARGET_FILE:lighting> --scene spot --export-glut out.txt)
 lab_bad_input(export_two_scenes 2 $<TARGET_FILE:lighting> --scene all --export-glut out.c)
+lab_bad_input(export_folder_missing 2 $<TARGET_FILE:lighting> --scene all --export-glut nosuch/)
+# A folder receives one program per scene, each the same as the scene's own export.
+add_test(NAME model.export_glut_folder COMMAND sh -c "rm -rf '${W}/export-folder' && mkdir -p '${W}/export-folder' && '$<TARGET_FILE:lighting>' --scene all --export-glut '${W}/export-folder/' 2>/dev/null && test $('$<TARGET_FILE:lighting>' --list-scenes | wc -l) -eq $(ls '${W}/export-folder' | wc -l) && '$<TARGET_FILE:lighting>' --scene materials --export-glut '${W}/materials-alone.c' 2>/dev/null && cmp '${W}/export-folder/materials.c' '${W}/materials-alone.c' && echo ok")
+set_tests_properties(model.export_glut_folder PROPERTIES LABELS "model;cli;lighting" PASS_REGULAR_EXPRESSION "^ok")
 # One scene per chapter in a real freeglut window under Xvfb, built as the README says.
-foreach(pair "primitives;intro" "transforms;composition" "viewing;perspective" "lighting;spot" "textures;sphere" "bezier;evaluators")
+# (lighting's materials rather than spot: spot's 850 KB floor takes gcc 2 s; export_matches runs it.)
+foreach(pair "primitives;intro" "transforms;composition" "viewing;perspective" "lighting;materials" "textures;sphere" "bezier;evaluators")
   list(GET pair 0 ch)
   list(GET pair 1 sc)
   add_test(NAME model.glut_window.${ch} COMMAND "${T}/glut_window.sh" $<TARGET_FILE:${ch}> $<TARGET_FILE:labgrade>
            "${W}/glut-window/${ch}" "${CMAKE_SOURCE_DIR}" ${sc})
-  set_tests_properties(model.glut_window.${ch} PROPERTIES LABELS "model;${ch}" SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+  set_tests_properties(model.glut_window.${ch} PROPERTIES LABELS "model;${ch}" SKIP_RETURN_CODE 77)
 endforeach()
 # A property the student did not set follows the scene: spot's `cutoff` moves light0.spot_cutoff,
 # which the screenshot's parameters (what the panel shows) then report.

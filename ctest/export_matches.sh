@@ -10,10 +10,12 @@ rm -rf "$out" && mkdir -p "$out/render" || exit 1
 cc -std=c99 -O0 -Wall -Werror -c "$src/ctest/export/glut_standin.c" -o "$out/glut_standin.o" \
   || { echo "the GLUT stand-in does not compile"; exit 1; }
 "$exe" --headless --scene all --no-labels --screenshot "$out/render/" 2>/dev/null || { echo "render failed"; exit 1; }
+# Every scene with a twin exported by one process (a folder receives <scene>.c).
+"$exe" --scene all --legacy --export-glut "$out/" 2>/dev/null || { echo "export failed"; exit 1; }
 fail=0; n=0
 for scene in $("$exe" --list-scenes --legacy | cut -d' ' -f1); do
   n=$((n + 1))
-  "$exe" --scene "$scene" --export-glut "$out/$scene.c" 2>/dev/null || { echo "$scene: export failed"; fail=1; continue; }
+  [ -f "$out/$scene.c" ] || { echo "$scene: not exported"; fail=1; continue; }
   cc -std=c99 -O0 -w "$out/$scene.c" "$out/glut_standin.o" -o "$out/$scene" -lEGL -lOpenGL -lGLU -lpng -lm \
     || { echo "$scene: does not compile"; fail=1; continue; }
   GLUT_STANDIN_OUT="$out/$scene.exported.png" "$out/$scene" || { echo "$scene: the program failed"; fail=1; continue; }

@@ -6,6 +6,7 @@ their defaults, the command line that renders it, and its fixed-function code (-
 under the picture. Self-contained: no network, no script from elsewhere."""
 import html
 import os
+import re
 import subprocess
 import sys
 
@@ -43,9 +44,18 @@ def main():
             elif current and line.strip() and not line.strip().startswith(("key ", "left-drag", "right-drag", "(no parameters)")):
                 parts = line.split(None, 2)
                 params[current].append((parts[0], parts[1] if len(parts) > 1 else ""))
+        # Every scene's code from one process: each begins with its own "/* CHAPTER --scene NAME (" line.
+        codes, current = {}, None
+        for line in run([exe, "--scene", "all", "--print-gl"]).splitlines(keepends=True):
+            m = re.match(r"/\* " + re.escape(ch) + r" --scene (\S+) \(", line)
+            if m:
+                current = m.group(1)
+                codes[current] = ""
+            if current:
+                codes[current] += line
         cards = []
         for name, section, desc in scenes:
-            code = run([exe, "--scene", name, "--print-gl"])
+            code = codes.get(name, "")
             rows = "".join(f"<tr><td>{html.escape(k)}</td><td>{html.escape(v)}</td></tr>" for k, v in params.get(name, []))
             img = f"{ch}/{name}.png"
             cmd = f"build/bin/{ch} --headless --scene {name} --screenshot {name}.png"

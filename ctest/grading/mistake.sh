@@ -1,16 +1,13 @@
 #!/bin/sh
-# mistake.sh LABGRADE REF OUTDIR EXE SCENE KEY=VALUE...: renders SCENE with a deliberate GL-level
-# mistake (a scene parameter) and passes only when the comparator fails it against REF.
-grade="$1"; ref="$2"; out="$3"; exe="$4"; scene="$5"; shift 5
-mkdir -p "$out" || exit 1
-name="$(echo "$scene $*" | tr ' =/' '_-_')"
-sets=""
-for kv in "$@"; do sets="$sets --set $kv"; done
-# shellcheck disable=SC2086
-"$exe" --headless --scene "$scene" $sets --screenshot "$out/$name.png" 2>/dev/null || { echo "render failed"; exit 1; }
-verdict="$("$grade" compare "$ref" "$out/$name.png" --diff "$out/$name.diff.png")"
+# mistake.sh LABGRADE REF RENDERED WHAT: RENDERED is a scene drawn with a deliberate GL-level
+# mistake (a scene parameter; grading.mistakes_render.<chapter> renders them all); passes only
+# when the comparator fails it against REF.
+grade="$1"; ref="$2"; png="$3"; what="$4"
+[ -f "$png" ] || { echo "$what: not rendered ($png; see grading.mistakes_render)"; exit 1; }
+diff="${png%.png}.diff.png"
+verdict="$("$grade" compare "$ref" "$png" --diff "$diff")"
 rc=$?
-echo "$scene with $*: $verdict"
+echo "$what: $verdict"
 if [ $rc -eq 1 ]; then echo "caught"; exit 0; fi
-echo "MISSED: the comparator did not fail this mistake (diff: $out/$name.diff.png)"
+echo "MISSED: the comparator did not fail this mistake (diff: $diff)"
 exit 1
