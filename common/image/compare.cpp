@@ -134,6 +134,7 @@ CompareResult compareImages(const Image& ref, const Image& test, const CompareOp
   // Sums in integers, one row at a time (exact, and faster than adding doubles per pixel);
   // a row's sums fit easily: 8192 pixels x 255^2.
   double sumAbs[3] = {0, 0, 0}, sumSigned[3] = {0, 0, 0}, sumSignedAll[3] = {0, 0, 0}, sumSq = 0;
+  std::vector<int> rowBad(size_t(H), 0);  // bad pixels per row: the passes below skip clean rows
   for (int y = 0; y < H; ++y) {
     // A row identical in every byte adds only to the content count: every difference is 0, so
     // no sum, maximum or mask changes (the usual case: most rows of most submissions).
@@ -175,6 +176,7 @@ CompareResult compareImages(const Image& ref, const Image& test, const CompareOp
       } else {
         m = (int(b[0]) + b[1] + b[2] >= int(a[0]) + a[1] + a[2]) ? 2 : 3;
         r.bad++;
+        rowBad[size_t(y)]++;
       }
     }
     for (int c = 0; c < 3; ++c) {
@@ -203,9 +205,13 @@ CompareResult compareImages(const Image& ref, const Image& test, const CompareOp
     const int win = std::max(1, std::min({opt.window, W, H}));
     auto bad = [&](int x, int y) { return r.mask[size_t(y) * size_t(W) + size_t(x)] >= 2; };
     std::vector<int> column(size_t(W), 0);
+    int inWindow = 0;  // bad pixels in rows y-win+1 .. y
     for (int y = 0; y < H; ++y) {
-      for (int x = 0; x < W; ++x) column[size_t(x)] += bad(x, y) - (y >= win ? bad(x, y - win) : 0);
-      if (y + 1 < win) continue;
+      const int leaving = y >= win ? rowBad[size_t(y - win)] : 0;
+      inWindow += rowBad[size_t(y)] - leaving;
+      if (rowBad[size_t(y)] || leaving)  // a row entering or leaving with bad pixels changes the columns
+        for (int x = 0; x < W; ++x) column[size_t(x)] += bad(x, y) - (y >= win ? bad(x, y - win) : 0);
+      if (y + 1 < win || inWindow <= r.worstWindowBad) continue;  // no window here can beat the best
       int n = 0;
       for (int x = 0; x < W; ++x) {
         n += column[size_t(x)] - (x >= win ? column[size_t(x - win)] : 0);
@@ -222,6 +228,7 @@ CompareResult compareImages(const Image& ref, const Image& test, const CompareOp
     constexpr unsigned char kSeen = 0x80;
     std::vector<int> stack;
     for (size_t i = 0; i < N; ++i) {
+      if (!rowBad[i / size_t(W)]) { i += size_t(W) - 1 - i % size_t(W); continue; }  // a clean row
       if (r.mask[i] < 2 || (r.mask[i] & kSeen)) continue;
       Box b;
       b.x0 = W; b.y0 = H;
@@ -245,7 +252,9 @@ CompareResult compareImages(const Image& ref, const Image& test, const CompareOp
       }
       r.clusterBoxes.push_back(b);
     }
-    for (auto& m : r.mask) m &= static_cast<unsigned char>(~kSeen);
+    for (int y = 0; y < H; ++y)
+      if (rowBad[size_t(y)])
+        for (int x = 0; x < W; ++x) r.mask[size_t(y) * size_t(W) + size_t(x)] &= static_cast<unsigned char>(~kSeen);
     std::sort(r.clusterBoxes.begin(), r.clusterBoxes.end(),
               [](const Box& a, const Box& b) { return a.pixels > b.pixels; });
     if (r.clusterBoxes.size() > 32) r.clusterBoxes.resize(32);
