@@ -161,6 +161,9 @@ foreach(pair "lighting;spot" "textures;sphere")
   set_tests_properties(window.legacy_twin.${ch} PROPERTIES LABELS "image;${ch}" SKIP_RETURN_CODE 77)
 endforeach()
 
+# --exercise all --json: one array with every exercise --list-exercises names, in its order.
+add_test(NAME cli.exercise_all COMMAND sh -c "'${P}' --exercise all --json | python3 -c 'import json,sys; print(\" \".join(j[\"id\"] for j in json.load(sys.stdin)), end=\"\")' > '${W}/exercise_all.txt' && '${P}' --list-exercises | sed -n 's/^--exercise \\([^ ]*\\) .*/\\1/p' | tr '\\n' ' ' | sed 's/ $//' > '${W}/exercise_list.txt' && cmp '${W}/exercise_all.txt' '${W}/exercise_list.txt' && echo same-ids")
+set_tests_properties(cli.exercise_all PROPERTIES LABELS "cli;exercises" PASS_REGULAR_EXPRESSION "same-ids")
 # The help text lists the shared keys; --list-scenes prints one line per scene.
 add_test(NAME cli.help COMMAND ${P} --help)
 set_tests_properties(cli.help PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "F12 +save a screenshot")

@@ -2,6 +2,8 @@
 """Each answer of `primitives --exercise ID --json` against the value worked out by hand."""
 import json
 import subprocess
+
+from exercise_cache import run_json
 import sys
 
 exe = sys.argv[1]
@@ -9,7 +11,7 @@ failures = 0
 
 
 def answer(kind, ident):
-    out = subprocess.run([exe, "--" + kind, ident, "--json"], capture_output=True, text=True, check=True).stdout
+    out = run_json(exe, "--" + kind, ident)
     j = json.loads(out)
     assert j["id"] == ident and j["question"] and isinstance(j["steps"], list) and j["steps"], j
     return j["answer"]

@@ -13,13 +13,15 @@
 import json
 import math
 import subprocess
+
+from exercise_cache import run_json
 import sys
 
 exe = sys.argv[1]
 
 
 def run(kind, i):
-    out = subprocess.run([exe, kind, i, "--json"], capture_output=True, text=True, check=True).stdout
+    out = run_json(exe, kind, i)
     j = json.loads(out)
     assert j["id"] == i and j["steps"], i
     return j["answer"], j["steps"]

@@ -16,6 +16,8 @@
 """
 import json
 import subprocess
+
+from exercise_cache import run_json
 import sys
 
 exe = sys.argv[1]
@@ -28,7 +30,7 @@ want = {
 }
 ok = True
 for ex, (d, D, dt, Dt, r, R, typ, centre, agree) in want.items():
-    out = subprocess.run([exe, "--example", ex, "--json"], capture_output=True, text=True, check=True).stdout
+    out = run_json(exe, "--example", ex)
     j = json.loads(out)
     a = j["answer"]
     good = (j["id"] == ex and len(j["steps"]) >= 6 and abs(a["delta"] - d) < 1e-9 and abs(a["Delta"] - D) < 1e-9

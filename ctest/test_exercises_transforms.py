@@ -12,6 +12,8 @@ Hand work (see also ctest/unit/test_projective.cpp):
 """
 import json
 import subprocess
+
+from exercise_cache import run_json
 import sys
 
 exe = sys.argv[1]
@@ -19,7 +21,7 @@ failures = 0
 
 
 def answer(kind, ident):
-    out = subprocess.run([exe, kind, ident, "--json"], capture_output=True, text=True, check=True).stdout
+    out = run_json(exe, kind, ident)
     j = json.loads(out)
     assert j["id"] == ident and j["question"] and j["steps"], j
     return j["answer"]

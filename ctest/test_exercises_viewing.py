@@ -11,6 +11,8 @@
 import json
 import math
 import subprocess
+
+from exercise_cache import run_json
 import sys
 
 exe = sys.argv[1]
@@ -18,7 +20,7 @@ failures = 0
 
 
 def answer(ident):
-    out = subprocess.run([exe, "--exercise", ident, "--json"], capture_output=True, text=True, check=True).stdout
+    out = run_json(exe, "--exercise", ident)
     j = json.loads(out)
     assert j["id"] == ident and j["question"] and j["steps"], j
     return j["answer"]

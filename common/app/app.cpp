@@ -139,13 +139,17 @@ void applySets(SceneSlot& slot, const std::vector<std::string>& sets, bool stric
   }
 }
 
+static Json exerciseJson(const ExerciseInfo& e, const Answer& a) {
+  Json j = Json::object();
+  j.set("id", e.id).set("question", e.question).set("answer", a.answer);
+  j.set("steps", Json::array(a.steps));
+  return j;
+}
+
 void printExercise(const ExerciseInfo& e, bool json) {
   Answer a = e.solve();
   if (json) {
-    Json j = Json::object();
-    j.set("id", e.id).set("question", e.question).set("answer", a.answer);
-    j.set("steps", Json::array(a.steps));
-    std::cout << j.dump(2) << "\n";
+    std::cout << exerciseJson(e, a).dump(2) << "\n";
     return;
   }
   std::cout << (e.example ? "Example " : "Exercise ") << e.id << "\n" << e.question << "\n\n";
@@ -337,7 +341,7 @@ static int runOnce(int argc, char** argv, const char* chapter, const char* title
   app.add_flag("--list-params", listParams, "The scene's parameters with defaults and ranges, and its keys");
   app.add_flag("--benchmark", cfg.benchmark, "Print frame-time statistics (frames, mean, p50, p99 ms)");
   app.add_flag("--legacy", cfg.legacy, "Draw the course's own fixed-function code (the legacy twin): offscreen, or in a window with --backend window (key L switches there)");
-  auto* exerciseOpt = app.add_option("--exercise", exercise, "Worked answer to a numbered exercise of the course, e.g. 2.4.1");
+  auto* exerciseOpt = app.add_option("--exercise", exercise, "Worked answer to a numbered exercise of the course, e.g. 2.4.1 (all: every one of the chapter)");
   auto* exampleOpt = app.add_option("--example", example, "Worked answer to a numbered example of the course, e.g. 2.1");
   app.add_flag("--json", json, "With --exercise/--example: print {id, question, answer, steps} as JSON");
   app.add_flag("--list-exercises", listExercises, "The exercises and examples this chapter answers");
@@ -442,13 +446,29 @@ static int runOnce(int argc, char** argv, const char* chapter, const char* title
       const bool isExample = exercise.empty();
       const std::string id = isExample ? example : exercise;
       std::string known;
+      if (id == "all") {  // every exercise (or example) of the chapter; with --json, one array
+        Json all = Json::array();
+        bool first = true;
+        for (const auto& e : exerciseRegistry()) {
+          if (e.example != isExample) continue;
+          if (json) {
+            all.push(exerciseJson(e, e.solve()));
+          } else {
+            if (!first) std::cout << "\n";
+            printExercise(e, false);
+          }
+          first = false;
+        }
+        if (json) std::cout << all.dump(2) << "\n";
+        return kExitOk;
+      }
       for (const auto& e : exerciseRegistry()) {
         if (e.example != isExample) continue;
         if (e.id == id) { printExercise(e, json); return kExitOk; }
         known += (known.empty() ? "" : ", ") + e.id;
       }
       throw UsageError(std::string("unknown ") + (isExample ? "example" : "exercise") + " '" + id +
-                       "' (allowed: " + (known.empty() ? "none in this chapter" : known) + ")");
+                       "' (allowed: " + (known.empty() ? "none in this chapter" : known + ", all") + ")");
     }
     if (json) throw UsageError("--json goes with --exercise or --example");
 
