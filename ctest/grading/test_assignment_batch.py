@@ -71,13 +71,27 @@ def _sheet(student):
     return json.loads(subprocess.run([labgrade, "assignment", asg, "--student", student, "--json"], capture_output=True, text=True, check=True).stdout)
 
 
+QUEUE = []  # the students' renders: all drawn by one --render-list process (flush)
+
+
 def render(student, task, path, override=None):
     t = [x for x in sheet(student)["tasks"] if x["name"] == task][0]
     cmd = [os.path.join(bindir, t["command"][0])] + t["command"][1:-1] + [path]
     if override:
         cmd = cmd[:-2] + ["--set", override] + cmd[-2:]
-    subprocess.run(cmd, check=True, capture_output=True)
+    QUEUE.append(cmd)
     return t
+
+
+def flush():
+    by_program = {}
+    for cmd in QUEUE:  # a list line is split at blanks: the screenshot path relative to `work`
+        by_program.setdefault(cmd[0], []).append(" ".join(cmd[1:-1] + [os.path.relpath(cmd[-1], work)]))
+    for exe, lines in by_program.items():
+        listing = os.path.join(work, "renders.list")
+        open(listing, "w").write("\n".join(lines) + "\n")
+        subprocess.run([exe, "--render-list", listing], check=True, capture_output=True, cwd=work)
+    QUEUE.clear()
 
 
 def folder(name):
@@ -109,6 +123,7 @@ for s in ["honest", "lazy", "twice", "copier", "other", "forger", "extra", "chea
         render(s, "stipple", os.path.join(d, "stipple.png"), "width=" + other_width(s))
     if s == "forger":
         t = render(s, "stipple", os.path.join(d, "raw.png"), "width=" + other_width(s))
+        flush()
         real = subprocess.run(["oiiotool", "--info", "-v", os.path.join(d, "raw.png")], capture_output=True, text=True).stdout
         params = [l for l in real.splitlines() if "lab:parameters" in l][0].split('"')[1]
         forged = " ".join(("width=" + t["parameters"]["width"]) if kv.startswith("width=") else kv for kv in params.split())
@@ -123,6 +138,7 @@ for s in ["honest", "lazy", "twice", "copier", "other", "forger", "extra", "chea
     if s == "extra":
         subprocess.run([os.path.join(bindir, "primitives"), "--headless", "--scene", "shading", "--screenshot", os.path.join(d, "shading.png")],
                        check=True, capture_output=True)
+flush()
 # cheat submits the stipple of a classmate given another width (honest's or extra's).
 cheat_w = sheet("cheat")["tasks"][1]["parameters"]["width"]
 source = [s for s in ("honest", "extra") if sheet(s)["tasks"][1]["parameters"]["width"] != cheat_w]

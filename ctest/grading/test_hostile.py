@@ -168,8 +168,8 @@ check(p.returncode == 2 and "being compared" in p.stderr and len(p.stderr.strip(
 check(hashlib.sha256(open(t, "rb").read()).hexdigest() == h, "the test image is unchanged")
 os.chmod(blocked, 0o755)
 
-# Many failures: SIGINT stops the batch cleanly (exit 130, no temporary file left), and a full
-# run's report links the diff images beyond the first ones instead of embedding them all.
+# Many failures: SIGINT stops a batch of 300 cleanly (exit 130, no temporary file left), and a
+# full run's report links the diff images beyond the first 60 instead of embedding them all.
 many = os.path.join(work, "many")
 one = os.path.join(work, "wrong-faces.png")
 subprocess.run([exe, "--headless", "--scene", "faces", "--set", "front_face=GL_CW", "--screenshot", one], check=True, capture_output=True)
@@ -188,10 +188,14 @@ left = [os.path.join(r, f) for r, _, fs in os.walk(stop_out) for f in fs if f.st
 check(p.returncode == 130 and "interrupted (SIGINT)" in err and "files graded" in first, f"SIGINT stops the batch: exit {p.returncode}, {err.strip().splitlines()[-1:]}")
 check(not left, f"no temporary files left behind ({left[:3]})")
 check(not os.path.exists(os.path.join(stop_out, "grades.csv")), "no grades written by an interrupted batch")
+# The full run needs more failures than the report embeds, not 300: the first 100 students.
+some = os.path.join(work, "some")
+for k in range(100):
+    shutil.copytree(os.path.join(many, f"s{k:03d}"), os.path.join(some, f"s{k:03d}"))
 full_out = os.path.join(work, "full")
-p = subprocess.run([labgrade, "batch", "--submissions", many, "--references", refs, "--out", full_out, "--quiet"], capture_output=True, text=True)
+p = subprocess.run([labgrade, "batch", "--submissions", some, "--references", refs, "--out", full_out, "--quiet"], capture_output=True, text=True)
 report = open(os.path.join(full_out, "report.html"), encoding="utf-8").read()
-check(p.returncode == 1 and report.count("data:image/png;base64") == 60 and report.count('<li><a href="diffs/') == 240,
-      f"300 failures: 60 diff images embedded, 240 linked ({report.count('data:image/png;base64')}, {report.count('<li><a href=')})")
+check(p.returncode == 1 and report.count("data:image/png;base64") == 60 and report.count('<li><a href="diffs/') == 40,
+      f"100 failures: 60 diff images embedded, 40 linked ({report.count('data:image/png;base64')}, {report.count('<li><a href=')})")
 check(len(report) < 8_000_000, f"the report stays small: {len(report) // 1000} KB")
 finish()
