@@ -400,6 +400,14 @@ endforeach()
 lab_bad_input(export_bad_extension 2 $<TARGET_FILE:lighting> --scene spot --export-glut out.txt)
 lab_bad_input(export_two_scenes 2 $<TARGET_FILE:lighting> --scene all --export-glut out.c)
 lab_bad_input(export_folder_missing 2 $<TARGET_FILE:lighting> --scene all --export-glut nosuch/)
+# --render-list: an unreadable file, other options beside it, an empty list: one line, exit 2.
+lab_bad_input(render_list_missing 2 ${P} --render-list nosuch.list)
+lab_bad_input(render_list_with_options 2 ${P} --render-list nosuch.list --headless)
+lab_bad_input(render_list_empty 2 sh -c "echo '# nothing' > ../render_list_empty.list && '${P}' --render-list ../render_list_empty.list")
+# A list with a bad line: the other lines are rendered (and equal their own commands' pictures),
+# the bad line says why and which line it was, and the exit status is the bad line's.
+add_test(NAME cli.render_list COMMAND sh -c "cd '${W}' && rm -rf rl && mkdir rl && printf '%s\\n' '--scene lines --set width=3 --screenshot rl/a.png' '--scene nosuch --screenshot rl/b.png  # a bad line' '' '--scene points --screenshot rl/c.png' > rl/list && '${P}' --render-list rl/list 2> rl/err; rc=\$?; '${P}' --headless --scene lines --set width=3 --screenshot rl/a1.png 2>/dev/null && test \$rc -eq 2 && test ! -e rl/b.png && cmp rl/a.png rl/a1.png && test -s rl/c.png && grep -q \"unknown scene 'nosuch'\" rl/err && grep -q 'render-list line 2 failed' rl/err && grep -q '1 of 3 render-list lines failed' rl/err && echo list-ok")
+set_tests_properties(cli.render_list PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "list-ok")
 # A folder receives one program per scene, each the same as the scene's own export.
 add_test(NAME model.export_glut_folder COMMAND sh -c "rm -rf '${W}/export-folder' && mkdir -p '${W}/export-folder' && '$<TARGET_FILE:lighting>' --scene all --export-glut '${W}/export-folder/' 2>/dev/null && test $('$<TARGET_FILE:lighting>' --list-scenes | wc -l) -eq $(ls '${W}/export-folder' | wc -l) && '$<TARGET_FILE:lighting>' --scene materials --export-glut '${W}/materials-alone.c' 2>/dev/null && cmp '${W}/export-folder/materials.c' '${W}/materials-alone.c' && echo ok")
 set_tests_properties(model.export_glut_folder PROPERTIES LABELS "model;cli;lighting" PASS_REGULAR_EXPRESSION "^ok")
