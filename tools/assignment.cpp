@@ -2,6 +2,7 @@
 #include "tools/grade.hpp"
 
 #include <fcntl.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -10,6 +11,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -53,19 +55,23 @@ std::pair<int, std::string> grade::runProgram(const std::string& exe, const std:
   int pipeFd[2];
   // Close-on-exec: a program started by another thread meanwhile must not hold our pipe open.
   if (pipe2(pipeFd, O_CLOEXEC) != 0) return {-1, "cannot create a pipe"};
-  const pid_t pid = fork();
-  if (pid < 0) return {-1, "cannot fork"};
-  if (pid == 0) {
-    dup2(pipeFd[1], 2);
+  // posix_spawn, not fork: several grading threads start programs at once, and a forked child of
+  // a threaded process may only make async-signal-safe calls before exec (a malloc there can wait
+  // for ever on a lock another thread held at the fork; seen under AddressSanitizer).
+  std::vector<char*> argv{const_cast<char*>(exe.c_str())};
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, pipeFd[1], 2);  // stderr into the pipe
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  pid_t pid = -1;
+  const int spawned = posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawned != 0) {
     close(pipeFd[0]);
     close(pipeFd[1]);
-    FILE* null = std::fopen("/dev/null", "w");
-    if (null) dup2(fileno(null), 1);
-    std::vector<char*> argv{const_cast<char*>(exe.c_str())};
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(exe.c_str(), argv.data());
-    _exit(127);
+    return {127, "cannot start " + exe + ": " + std::strerror(spawned)};
   }
   close(pipeFd[1]);
   std::string err;
