@@ -127,7 +127,7 @@ void renderChapter(const std::vector<Variant*>& vs, const std::string& binDir, c
   if (!missing.empty()) {
     const std::string exe = (fs::path(binDir) / missing.front()->chapter).string();
     std::map<size_t, std::string> lineError;  // list line (1-based) -> its message
-    if (listable && missing.size() > 1) {
+    if (listable) {
       const fs::path list = cache / (".render-" + tag + ".list");
       std::string text;
       for (const Variant* v : missing) {
