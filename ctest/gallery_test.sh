@@ -2,7 +2,7 @@
 # gallery_test.sh SOURCE_DIR BUILD_DIR OUT_DIR: builds the gallery as a student would
 # (scripts/gallery.sh), checks that every scene has its picture, then opens the page in headless
 # Chromium: no console error (the page logs any image that fails to load), every image loaded
-# (the page's title says how many), and a screenshot kept to look at.
+# (the page logs how many), and a screenshot kept to look at.
 src="$1"; build="$2"; out="$3"
 rm -rf "$out"
 "$src/scripts/gallery.sh" "$build" "$out" || { echo "gallery.sh failed"; exit 1; }
@@ -20,10 +20,7 @@ cards=$(grep -o 'class="card"' "$page" | wc -l)
 echo "gallery: $scenes scenes, $pngs pictures, $cards cards"
 browser="$(command -v chromium || command -v chromium-browser)"
 [ -n "$browser" ] || { echo "chromium not installed: browser part skipped"; exit 77; }
-"$src/ctest/grading/test_report_browser.sh" "$page" "$out/gallery-page.png" || exit 1
-profile="$(mktemp -d)"
-dom="$(timeout 120 "$browser" --headless --no-sandbox --disable-gpu --no-first-run --disable-background-networking \
-  --user-data-dir="$profile" --dump-dom "file://$page" 2>/dev/null)"
-rm -rf "$profile"
-echo "$dom" | grep -q "<title>gallery: $scenes images</title>" || { echo "not every image loaded: $(echo "$dom" | grep -o '<title>[^<]*</title>')"; exit 1; }
+# One Chromium run: the screenshot, no console error, and the page's own count of loaded images
+# (its load handler logs "gallery: N images loaded" only when every image decoded).
+"$src/ctest/grading/test_report_browser.sh" "$page" "$out/gallery-page.png" "gallery: $scenes images loaded" || exit 1
 echo "every image loaded; screenshot: $out/gallery-page.png"

@@ -80,6 +80,7 @@ window.addEventListener('load', function () {{
   for (var i = 0; i < imgs.length; ++i)
     if (!imgs[i].complete || imgs[i].naturalWidth === 0) {{ bad++; console.error('image failed to load: ' + imgs[i].src); }}
   document.title = bad ? ('gallery: ' + bad + ' images failed') : ('gallery: ' + imgs.length + ' images');
+  if (!bad) console.info('gallery: ' + imgs.length + ' images loaded');  // the test looks for this line
 }});
 </script></body></html>
 """

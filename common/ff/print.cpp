@@ -283,6 +283,7 @@ public:
     call("glBegin", {enumName("mode", b.mode)});
     ++indent_;
     if (b.attribs & Immediate::BlockNormal) call("glNormal3f", {num(b.normal.x), num(b.normal.y), num(b.normal.z)});
+    if (maxVertices_ == ~size_t(0) && b.vertices.size() > kLoopFrom) return vertexLoop(b);
     size_t shown = 0;
     const Vertex* prev = nullptr;  // a current attribute is written again only when it changes
     for (const Vertex& v : b.vertices) {
@@ -368,7 +369,64 @@ public:
     for (const Map& m : ev.maps) call("glDisable", {enumName("map", m.target)});
   }
 
+  // Tessellated surfaces, in an exported program: one row of a file-scope array per vertex and a
+  // loop that sends each row (a program of 30,000 glVertex lines is slow to compile and to read).
+  std::vector<std::string> meshes;
+
 private:
+  static constexpr size_t kLoopFrom = 64;  // blocks of more vertices than this become a loop
+  void vertexLoop(const Immediate& b) {
+    struct Column { const char* call; int size; const char* what; };
+    std::vector<Column> cols;
+    if (b.attribs & Immediate::Color) cols.push_back({"glColor4fv", 4, "colour r g b a"});
+    if (b.attribs & Immediate::Normal) cols.push_back({"glNormal3fv", 3, "normal x y z"});
+    if (b.attribs & Immediate::TexCoord1) cols.push_back({"glTexCoord1fv", 1, "texture s"});
+    if (b.attribs & Immediate::TexCoord2) cols.push_back({"glTexCoord2fv", 2, "texture s t"});
+    const std::string ps = std::to_string(b.positionSize);
+    static const char* const xyzw[] = {"", "x", "x y", "x y z", "x y z w"};
+    const std::string vertexCall = "glVertex" + ps + (b.integer ? "iv" : "fv");
+    int width = 0;
+    std::string what;
+    for (const Column& c : cols) {
+      width += c.size;
+      what += std::string(c.what) + ", ";
+    }
+    const int positionAt = width;
+    width += b.positionSize;
+    what += std::string("position ") + xyzw[b.positionSize];
+    const std::string name = "mesh" + std::to_string(meshes.size() + 1);
+    // Integer positions keep their type: a GLint array, its own loop call (glVertex2iv).
+    const bool intRows = b.integer && cols.empty();
+    std::string a = std::string("static const ") + (intRows ? "GLint " : "GLfloat ") + name + "[" +
+                    std::to_string(b.vertices.size()) + "][" + std::to_string(width) + "] = {  /* one row per vertex: " +
+                    what + " */\n";
+    for (const Vertex& v : b.vertices) {
+      std::vector<std::string> row;
+      if (b.attribs & Immediate::Color) for (int k = 0; k < 4; ++k) row.push_back(num(v.color[k]));
+      if (b.attribs & Immediate::Normal) for (int k = 0; k < 3; ++k) row.push_back(num(v.normal[k]));
+      if (b.attribs & Immediate::TexCoord1) row.push_back(num(v.texcoord.s));
+      if (b.attribs & Immediate::TexCoord2) for (int k = 0; k < 2; ++k) row.push_back(num(v.texcoord[k]));
+      for (int k = 0; k < b.positionSize; ++k) row.push_back(intRows ? integer(v.position[k]) : num(v.position[k]));
+      a += "    {";
+      for (size_t k = 0; k < row.size(); ++k) a += (k ? ", " : "") + row[k];
+      a += "},\n";
+    }
+    meshes.push_back(a + "};\n");
+    line("for (int i = 0; i < " + std::to_string(b.vertices.size()) + "; i++) {  /* the rows of " + name + " */");
+    ++indent_;
+    int at = 0;
+    for (const Column& c : cols) {
+      call(c.call, {at ? name + "[i] + " + std::to_string(at) : name + "[i]"});
+      at += c.size;
+    }
+    // Integer positions beside float attributes are written as floats (the same values).
+    const std::string vc = b.integer && !intRows ? "glVertex" + ps + "fv" : vertexCall;
+    call(vc, {positionAt ? name + "[i] + " + std::to_string(positionAt) : name + "[i]"});
+    --indent_;
+    line("}");
+    --indent_;
+    call("glEnd", {" "});
+  }
   static std::string ints(int v) { return std::to_string(v); }
   static std::string pad(int n) { return std::string(size_t(n) * 4, ' '); }
   void line(const std::string& s) { *out_ += pad(indent_) + s + "\n"; }
@@ -430,6 +488,7 @@ std::string exportGlut(const FrameDesc& f, int width, int height, const ExportOp
   out << " * Build: cc prog.c -o prog -lglut -lGLU -lGL -lm  (C99 or C++)\n */\n";
   out << "#include <GL/freeglut.h>\n\n";
   for (const auto& a : p.arrays) out << texelsArray(a.first, a.second) << "\n";
+  for (const auto& m : p.meshes) out << m << "\n";
   if (p.textureCount) out << "GLuint texture[" << p.textureCount << "];\n\n";
   out << "void init (void)\n{\n" << p.init << "}\n\n";
   out << "void desen (void)\n{\n";

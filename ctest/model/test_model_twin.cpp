@@ -439,3 +439,39 @@ TEST(ModelTwin, UnbalancedStackIsRefused) {
 }
 
 }  // namespace
+
+// An exported program writes a long block (a tessellated surface) as a file-scope array, one row
+// per vertex, and a loop that sends each row: the same calls in the same order, a program that
+// compiles in a second instead of four and reads as data. Short blocks stay vertex by vertex.
+TEST(ModelTwin, ExportWritesLongBlocksAsLoops) {
+  ff::FrameDesc d;
+  ff::Builder b(d);
+  b.begin(gl::LineStrip);
+  for (int i = 0; i < 100; ++i) {
+    b.color(float(i) / 100, 0, 1 - float(i) / 100);
+    b.vertex2f(float(i) / 50 - 1, 0.5f);
+  }
+  b.end();
+  b.begin(gl::Points);  // 64 vertices: written one by one
+  for (int i = 0; i < 64; ++i) b.vertex2i(i, 2 * i);
+  b.end();
+  b.begin(gl::Points);  // 65 integer vertices: a GLint array and glVertex2iv
+  for (int i = 0; i < 65; ++i) b.vertex2i(i, 3 * i);
+  b.end();
+  b.flush();
+  const std::string code = ff::exportGlut(d, W, H, {});
+  auto has = [&](const std::string& s) { EXPECT_NE(code.find(s), std::string::npos) << "no '" << s << "' in\n" << code; };
+  has("static const GLfloat mesh1[100][6] = {  /* one row per vertex: colour r g b a, position x y */\n"
+      "    {0.0, 0.0, 1.0, 1.0, -1.0, 0.5},\n    {0.01, 0.0, 0.99, 1.0, -0.98, 0.5},\n");
+  has("for (int i = 0; i < 100; i++) {  /* the rows of mesh1 */\n");
+  has("glColor4fv (mesh1[i]);\n");
+  has("glVertex2fv (mesh1[i] + 4);\n");
+  has("glVertex2i (63, 126);\n");
+  has("static const GLint mesh2[65][2] = {  /* one row per vertex: position x y */\n    {0, 0},\n    {1, 3},\n");
+  has("glVertex2iv (mesh2[i]);\n");
+  EXPECT_EQ(code.find("glVertex2i (64, 192)"), std::string::npos) << "the 65-vertex block was written out";
+  // --print-gl still shows the first vertices of a long block and says how many it left out.
+  const std::string printed = ff::printGl(d, W, H);
+  EXPECT_NE(printed.find("more vertices (--export-glut writes them all)"), std::string::npos) << printed;
+  EXPECT_EQ(printed.find("mesh1"), std::string::npos) << printed;
+}
