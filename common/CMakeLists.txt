@@ -39,8 +39,10 @@ target_compile_definitions(lab_gl PRIVATE LAB_SHADER_ROOT_DEFAULT="${LAB_SHADER_
 target_compile_options(lab_gl PRIVATE -Wall -Wextra)
 target_link_libraries(lab_gl PUBLIC glad glm::glm PRIVATE glfw PkgConfig::EGL PkgConfig::IMGUI ${CMAKE_DL_LIBS})
 if(LAB_HAVE_OSMESA)
+  # Its header only: context_headless.cpp opens libOSMesa with dlopen when an OSMesa context is
+  # asked for (linked, its LLVM cost every process 60 ms at start).
   target_compile_definitions(lab_gl PRIVATE LAB_HAVE_OSMESA=1)
-  target_link_libraries(lab_gl PRIVATE PkgConfig::OSMESA)
+  target_include_directories(lab_gl SYSTEM PRIVATE $<TARGET_PROPERTY:PkgConfig::OSMESA,INTERFACE_INCLUDE_DIRECTORIES>)
 endif()
 # Debian's libimgui puts the GLFW / OpenGL 3 backend headers in imgui/backends/.
 target_include_directories(lab_gl SYSTEM PRIVATE "${IMGUI_INCLUDEDIR}/backends")
@@ -50,13 +52,9 @@ add_library(lab::ff ALIAS lab_ff)
 # The legacy twin's emitter is fixed-function code: <GL/gl.h> and <GL/glu.h>, never glad.
 set_source_files_properties(ff/legacy.cpp PROPERTIES COMPILE_DEFINITIONS LAB_LEGACY_TU=1)
 target_compile_options(lab_ff PRIVATE -Wall -Wextra)
-# The twin's gl* calls: OSMesa ahead of GLU, so that GLU's gl* calls resolve to OSMesa too; without
-# OSMesa, GLVND's libOpenGL, which dispatches to the current (EGL) context, as GLU's libGL does.
-if(LAB_HAVE_OSMESA)
-  target_link_libraries(lab_ff PUBLIC lab::model lab::gl PkgConfig::OSMESA PkgConfig::GLU)
-else()
-  target_link_libraries(lab_ff PUBLIC lab::model lab::gl PkgConfig::OPENGL PkgConfig::GLU)
-endif()
+# The twin's gl* calls, and GLU's: GLVND's libOpenGL, which dispatches to the current context
+# (the twin's EGL compatibility context, or a window's).
+target_link_libraries(lab_ff PUBLIC lab::model lab::gl PkgConfig::OPENGL PkgConfig::GLU)
 
 add_library(lab_common STATIC app/app.cpp app/window_loop.cpp app/params.cpp app/text.cpp app/kit.cpp)
 add_library(lab::common ALIAS lab_common)

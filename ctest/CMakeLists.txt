@@ -103,10 +103,10 @@ lab_bad_input(exercise_with_scene 2 ${P} --exercise 2.4.1 --scene bogus)
 lab_bad_input(exercise_with_screenshot 2 ${P} --exercise 2.4.1 --screenshot ex.png)
 lab_bad_input(list_exercises_bad_backend 2 ${P} --list-exercises --backend bogus)
 lab_bad_input(list_scenes_bad_size 2 ${P} --list-scenes --size 0x0)
-# The twin draws in the build's compatibility context (OSMesa, or EGL without it): the other headless
-# backend cannot carry --legacy.
+# The twin draws in EGL's compatibility context in every build: OSMesa's core context cannot carry
+# --legacy.
 if(LAB_HAVE_OSMESA)
-  lab_bad_input(legacy_backend_egl 2 ${P} --legacy --backend egl --screenshot out.png)
+  lab_bad_input(legacy_backend_osmesa 2 ${P} --legacy --backend osmesa --screenshot out.png)
 else()
   lab_bad_input(backend_osmesa_absent 2 ${P} --headless --backend osmesa --screenshot out.png)
 endif()
@@ -151,7 +151,7 @@ set_tests_properties(cli.shader_compile_error PROPERTIES PASS_REGULAR_EXPRESSION
 # The issue's own form: one scene, a real window under Xvfb, 30 frames, one PNG, equal to headless.
 add_test(NAME window.single_scene COMMAND sh -c "command -v xvfb-run >/dev/null || exit 77; rm -f '${W}/w.png' '${W}/h.png' && mkdir -p '${W}' && xvfb-run -a -s '-screen 0 1600x1200x24' '$<TARGET_FILE:lighting>' --scene spot --frames 30 --screenshot '${W}/w.png' && '$<TARGET_FILE:lighting>' --headless --scene spot --frames 30 --screenshot '${W}/h.png' && '$<TARGET_FILE:labgrade>' identical '${W}/h.png' '${W}/w.png'")
 set_tests_properties(window.single_scene PROPERTIES LABELS "image;lighting" SKIP_RETURN_CODE 77)
-# The legacy twin shown in a window: its compatibility context (OSMesa or EGL) and the window's GLX
+# The legacy twin shown in a window: its EGL compatibility context and the window's GLX
 # context take turns on one thread, each released before the other is made current (it crashed in
 # the window's swap when they did not). The window shows the same pixels as the offscreen twin.
 foreach(pair "lighting;spot" "textures;sphere")

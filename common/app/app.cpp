@@ -228,7 +228,7 @@ void saveScreenshot(const std::string& path, Image img, const SceneSlot& slot, c
 
 // The backends this build has, as --backend takes them.
 static std::string backendChoices() { return haveOSMesa() ? "auto, window, osmesa, egl" : "auto, window, egl"; }
-// What a twin's screenshot says it was drawn by: osmesa-legacy, or egl-legacy without OSMesa.
+// What a twin's screenshot says it was drawn by: egl-legacy.
 std::string legacyBackendLabel() { return std::string(backendName(legacyBackend())) + "-legacy"; }
 
 static int renderHeadless(RunConfig& cfg, Context* ctx) {

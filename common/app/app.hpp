@@ -60,7 +60,7 @@ void saveScreenshot(const std::string& path, Image img, const SceneSlot& slot, c
                     const Frame& frame, const std::string& backend, const std::string& renderer, bool legacy);
 
 std::string screenshotPathFor(const RunConfig& cfg, const SceneSlot& slot);
-std::string legacyBackendLabel();  // "osmesa-legacy", or "egl-legacy" in a build without OSMesa
+std::string legacyBackendLabel();  // "egl-legacy": the twin's compatibility context
 
 int runWindow(RunConfig& cfg, Window& window);
 

@@ -1,6 +1,6 @@
 // GL contexts: one interface, three backends (window, osmesa, egl), one loader (glad) fed with
 // each backend's GetProcAddress; plus the compatibility-profile context that runs the legacy
-// twins (OSMesa where the build has it, else EGL). Only common/ includes GLFW, OSMesa or EGL.
+// twins (EGL, in every build). Only common/ includes GLFW, OSMesa or EGL.
 #pragma once
 #include <functional>
 #include <memory>
@@ -12,12 +12,12 @@ namespace lab {
 enum class Backend { Auto, Window, OSMesa, EGL };
 const char* backendName(Backend b);
 
-// Whether this build has OSMesa (CMake LAB_WITH_OSMESA and the library found). Without it, EGL
-// is the headless backend and the legacy twins draw in an EGL compatibility context.
+// Whether this build has OSMesa (CMake LAB_WITH_OSMESA and the library found; it is loaded when
+// a context is first asked of it). Without it, EGL is the headless backend.
 bool haveOSMesa();
 // The headless backend --backend auto means: osmesa where built, else egl.
 Backend defaultHeadless();
-// The backend that carries the legacy twin (osmesa or egl), as written into screenshots.
+// The backend that carries the legacy twin (egl, in every build), as written into screenshots.
 Backend legacyBackend();
 
 class Context {
@@ -64,9 +64,10 @@ private:
   std::unique_ptr<Impl> impl_;
 };
 
-// The legacy twin's context: compatibility profile, drawing into its own RGBA buffer (OSMesa's
-// client buffer, or a framebuffer object of an EGL surfaceless context). glBegin / glLight /
-// glFog / GLU all work here; nothing in it goes through glad.
+// The legacy twin's context: compatibility profile on EGL's surfaceless platform (Mesa's
+// fixed-function pipeline on the same llvmpipe), drawing into a framebuffer object of its size.
+// glBegin / glLight / glFog / GLU all work here, through GLVND's libOpenGL; nothing goes through
+// glad.
 class LegacyContext {
 public:
   LegacyContext(int width, int height);  // throws std::runtime_error when no such context opens
@@ -76,17 +77,15 @@ public:
   std::vector<unsigned char> read();      // RGBA8, top row first
   std::string renderer;
 
-  struct Egl;  // the EGL form's display, context and framebuffer (context_headless.cpp)
+  struct Egl;  // its display, context and framebuffer (context_headless.cpp)
 
 private:
-  void* ctx_ = nullptr;
   std::unique_ptr<Egl> egl_;
-  std::vector<unsigned char> buffer_;
   int w_, h_;
 };
 
 // GLVND lets a thread have one current context across GLX and EGL: the window makes its own
-// current through this, which first releases an EGL twin context (no-OSMesa builds).
+// current through this, which first releases the twin's EGL context.
 void releaseLegacyCurrent();
 
 }  // namespace lab

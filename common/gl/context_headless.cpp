@@ -1,12 +1,15 @@
 // Headless backends: OSMesa core profile (where the build has OSMesa) and EGL (device or
-// surfaceless); the legacy twin's compatibility context on OSMesa, or else on EGL.
-// glad first: it guards <GL/gl.h>, which osmesa.h pulls in.
+// surfaceless); the legacy twin's compatibility context on EGL's surfaceless platform.
+// OSMesa is opened with dlopen when a context is first asked of it, not linked: libOSMesa brings
+// in LLVM (100 MB, 420,000 relocations), which cost every start of a chapter 60 ms, --help and
+// --list-scenes included. glad first: it guards <GL/gl.h>, which osmesa.h pulls in.
 #include "common/gl/gl.hpp"
 
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 #if LAB_HAVE_OSMESA
 #include <GL/osmesa.h>
+#include <dlfcn.h>
 #endif
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -25,7 +28,9 @@ bool haveOSMesa() { return true; }
 bool haveOSMesa() { return false; }
 #endif
 Backend defaultHeadless() { return haveOSMesa() ? Backend::OSMesa : Backend::EGL; }
-Backend legacyBackend() { return haveOSMesa() ? Backend::OSMesa : Backend::EGL; }
+// Both builds: the twin's gl* and GLU's gl* calls go through GLVND's libOpenGL, which dispatches
+// to the current EGL (or GLX) context; OSMesa's contexts are not GLVND's.
+Backend legacyBackend() { return Backend::EGL; }
 
 // One EGL display serves every context of its platform in a process (the core backend and the
 // twin may both be open on the surfaceless one), so it is terminated when its last user goes.
@@ -73,37 +78,106 @@ static bool loadGl(GLADloadfunc getProc, Context& c, std::string& error) {
   return true;
 }
 
+// An EGL context and an OSMesa one share libglapi's current context: each is released before
+// the other is made current, so that neither EGL (GLVND) nor OSMesa believes a context is current
+// that the other has replaced.
+static void releaseEglCurrent() {
+  releaseLegacyCurrent();
+  if (eglGetCurrentContext() != EGL_NO_CONTEXT)
+    eglMakeCurrent(eglGetCurrentDisplay(), EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+}
+
 // ---- OSMesa, core profile -------------------------------------------------------------------
 #if LAB_HAVE_OSMESA
+namespace {
+// The five OSMesa entry points, from libOSMesa opened local to us (its gl* symbols stay out of
+// the process's global scope, where GLU would otherwise find them).
+struct OSMesaApi {
+  decltype(&::OSMesaCreateContextAttribs) createContextAttribs = nullptr;
+  decltype(&::OSMesaMakeCurrent) makeCurrent = nullptr;
+  decltype(&::OSMesaDestroyContext) destroyContext = nullptr;
+  decltype(&::OSMesaGetProcAddress) getProcAddress = nullptr;
+  decltype(&::OSMesaGetCurrentContext) getCurrentContext = nullptr;
+  std::string error;  // why it could not be opened, or empty
+};
+const OSMesaApi& osmesa() {
+  static const OSMesaApi api = [] {
+    OSMesaApi a;
+    void* lib = nullptr;
+    for (const char* name : {"libOSMesa.so.8", "libOSMesa.so"})
+      if ((lib = dlopen(name, RTLD_NOW | RTLD_LOCAL))) break;
+    if (!lib) {
+      const char* why = dlerror();
+      a.error = std::string("cannot load OSMesa (") + (why ? why : "libOSMesa.so.8") + "; install libosmesa6, or use --backend egl)";
+      return a;
+    }
+    auto get = [&](auto& f, const char* name) {
+      f = reinterpret_cast<std::remove_reference_t<decltype(f)>>(dlsym(lib, name));
+      if (!f && a.error.empty()) a.error = std::string("libOSMesa has no ") + name;
+    };
+    get(a.createContextAttribs, "OSMesaCreateContextAttribs");
+    get(a.makeCurrent, "OSMesaMakeCurrent");
+    get(a.destroyContext, "OSMesaDestroyContext");
+    get(a.getProcAddress, "OSMesaGetProcAddress");
+    get(a.getCurrentContext, "OSMesaGetCurrentContext");
+    return a;  // the library stays open for the process
+  }();
+  return api;
+}
+OSMesaContext g_osmesaCurrent = nullptr;  // the OSMesa context we made current, if any
+}  // namespace
+
+static void releaseOSMesaCurrent() {
+  if (!g_osmesaCurrent) return;
+  if (osmesa().getCurrentContext() == g_osmesaCurrent) osmesa().makeCurrent(nullptr, nullptr, 0, 0, 0);
+  g_osmesaCurrent = nullptr;
+}
+
 class OSMesaCore : public Context {
 public:
   ~OSMesaCore() override {
-    if (ctx_) OSMesaDestroyContext(ctx_);
+    if (!ctx_) return;
+    if (g_osmesaCurrent == ctx_) releaseOSMesaCurrent();
+    osmesa().destroyContext(ctx_);
   }
   Backend backend() const override { return Backend::OSMesa; }
-  void makeCurrent() override { OSMesaMakeCurrent(ctx_, dummy_, GL_UNSIGNED_BYTE, 1, 1); }
+  void makeCurrent() override { bind(); }
   bool open(std::string& error) {
+    const OSMesaApi& api = osmesa();
+    if (!api.error.empty()) {
+      error = api.error;
+      return false;
+    }
     // OSMesa refuses forward-compatible contexts, so we ask for plain core 3.3.
     const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 8,
                            OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
                            OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
-    ctx_ = OSMesaCreateContextAttribs(attribs, nullptr);
+    ctx_ = api.createContextAttribs(attribs, nullptr);
     if (!ctx_) {
       error = "OSMesa could not create an OpenGL 3.3 core context (install libosmesa6)";
       return false;
     }
     // Scenes draw into their own framebuffer object; the context's own buffer is a 1x1 stub.
-    if (!OSMesaMakeCurrent(ctx_, dummy_, GL_UNSIGNED_BYTE, 1, 1)) {
+    if (!bind()) {
       error = "OSMesaMakeCurrent failed";
       return false;
     }
-    return loadGl(reinterpret_cast<GLADloadfunc>(OSMesaGetProcAddress), *this, error);
+    return loadGl(reinterpret_cast<GLADloadfunc>(api.getProcAddress), *this, error);
   }
 
 private:
+  bool bind() {
+    releaseEglCurrent();
+    if (glfwGetCurrentContext()) glfwMakeContextCurrent(nullptr);
+    if (!osmesa().makeCurrent(ctx_, dummy_, GL_UNSIGNED_BYTE, 1, 1)) return false;
+    g_osmesaCurrent = ctx_;
+    return true;
+  }
   OSMesaContext ctx_ = nullptr;
   unsigned char dummy_[4] = {};
 };
+#else
+static void releaseOSMesaCurrent() {}
 #endif
 
 // ---- EGL ------------------------------------------------------------------------------------
@@ -117,7 +191,10 @@ public:
     }
   }
   Backend backend() const override { return Backend::EGL; }
-  void makeCurrent() override { eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx_); }
+  void makeCurrent() override {
+    releaseOSMesaCurrent();
+    eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx_);
+  }
 
   bool open(std::string& error) {
     auto getPlatformDisplay =
@@ -158,6 +235,7 @@ private:
   bool tryDisplay(EGLDisplay d) {
     if (!useDisplay(d)) return false;
     if (!eglBindAPI(EGL_OPENGL_API)) { leaveDisplay(d); return false; }
+    releaseOSMesaCurrent();
     const EGLint cfgAttribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
                                  EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_NONE};
     EGLConfig cfg = nullptr;
@@ -195,58 +273,6 @@ std::unique_ptr<Context> createHeadless(Backend which, std::string& error) {
   return nullptr;
 }
 
-// ---- The legacy twin's compatibility context: OSMesa -----------------------------------------
-#if LAB_HAVE_OSMESA
-struct LegacyContext::Egl {};
-// OSMesa and a GLX window's Mesa driver share libglapi's current context: each must be released
-// before the other is made current, or the window's swap runs on OSMesa's context (a crash).
-static bool g_twinCurrent = false;
-
-void releaseLegacyCurrent() {
-  if (!g_twinCurrent) return;
-  OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
-  g_twinCurrent = false;
-}
-
-LegacyContext::LegacyContext(int w, int h) : w_(w), h_(h) {
-  // OSMesaCreateContextExt gives a compatibility context: the fixed-function pipeline.
-  OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
-  if (!c) throw std::runtime_error("OSMesa could not create a compatibility context for the legacy twin");
-  ctx_ = c;
-  buffer_.assign(size_t(w) * size_t(h) * 4, 0);
-  makeCurrent();
-  auto getString = reinterpret_cast<const unsigned char* (*)(unsigned)>(OSMesaGetProcAddress("glGetString"));
-  renderer = reinterpret_cast<const char*>(getString(0x1F01 /* GL_RENDERER */));
-}
-
-LegacyContext::~LegacyContext() {
-  if (!ctx_) return;
-  if (g_twinCurrent && OSMesaGetCurrentContext() == static_cast<OSMesaContext>(ctx_)) releaseLegacyCurrent();
-  OSMesaDestroyContext(static_cast<OSMesaContext>(ctx_));
-}
-
-void LegacyContext::makeCurrent() {
-  if (glfwGetCurrentContext()) glfwMakeContextCurrent(nullptr);  // a window's context, released first
-  if (!OSMesaMakeCurrent(static_cast<OSMesaContext>(ctx_), buffer_.data(), GL_UNSIGNED_BYTE, w_, h_))
-    throw std::runtime_error("OSMesaMakeCurrent failed for the legacy context");
-  g_twinCurrent = true;
-}
-
-void LegacyContext::finish() {
-  auto glFinishFn = reinterpret_cast<void (*)()>(OSMesaGetProcAddress("glFinish"));
-  glFinishFn();
-}
-
-std::vector<unsigned char> LegacyContext::read() {
-  finish();
-  // OSMesa's buffer has the bottom row first (OSMESA_Y_UP); flip to top-first.
-  std::vector<unsigned char> out(buffer_.size());
-  const size_t row = size_t(w_) * 4;
-  for (int y = 0; y < h_; ++y) std::memcpy(&out[size_t(y) * row], &buffer_[size_t(h_ - 1 - y) * row], row);
-  return out;
-}
-
-#else
 // ---- The legacy twin's compatibility context: EGL -------------------------------------------
 // Mesa's surfaceless platform (the same llvmpipe as OSMesa), a compatibility-profile context and
 // a framebuffer object of the twin's size with 24 depth and 8 stencil bits, as OSMesa gave. The
@@ -327,6 +353,7 @@ void LegacyContext::makeCurrent() {
   Egl& e = *egl_;
   // A window's GLX context and an EGL context cannot both be current on one thread (GLVND).
   if (glfwGetCurrentContext()) glfwMakeContextCurrent(nullptr);
+  releaseOSMesaCurrent();
   if (!eglMakeCurrent(e.display, EGL_NO_SURFACE, EGL_NO_SURFACE, e.context))
     throw std::runtime_error("eglMakeCurrent failed for the legacy context");
   g_currentTwin = &e;
@@ -389,6 +416,5 @@ std::vector<unsigned char> LegacyContext::read() {
   }
   return out;
 }
-#endif
 
 }  // namespace lab

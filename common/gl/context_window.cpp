@@ -88,7 +88,7 @@ Window::~Window() {
 }
 
 void Window::makeCurrent() {
-  releaseLegacyCurrent();  // the twin's context (OSMesa or EGL), where one is current
+  releaseLegacyCurrent();  // the twin's EGL context, where one is current
   glfwMakeContextCurrent(impl_->win);
 }
 bool Window::shouldClose() const { return glfwWindowShouldClose(impl_->win); }
