@@ -65,7 +65,7 @@ foreach(S IN LISTS SCENES)
     set_tests_properties(${P}.egl_identical PROPERTIES FIXTURES_REQUIRED "${CH}_osmesa;${CH}_egl")
     list(APPEND _tests ${P}.egl_identical)
   endif()
-  add_test(${P}.deterministic "${LAB_CMAKE}" -E compare_files "${O}/${B}/${S}.png" "${O}/repeat/${S}.png")
+  add_test(${P}.deterministic cmp "${O}/${B}/${S}.png" "${O}/repeat/${S}.png")  # cmp: a millisecond, not cmake's 30
   set_tests_properties(${P}.deterministic PROPERTIES FIXTURES_REQUIRED "${CH}_${B};${CH}_repeat")
   add_test(${P}.window "${T}/if_rendered.sh" "${O}/window/${S}.png" "${LAB_GRADE}" identical "${O}/frames5/${S}.png" "${O}/window/${S}.png")
   set_tests_properties(${P}.window PROPERTIES FIXTURES_REQUIRED "${CH}_frames5;${CH}_window" SKIP_RETURN_CODE 77)

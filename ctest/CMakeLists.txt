@@ -188,6 +188,11 @@ set_tests_properties(grading.batch PROPERTIES LABELS "grading" FIXTURES_SETUP gr
 add_test(NAME grading.hostile COMMAND Python3::Interpreter "${T}/grading/test_hostile.py" $<TARGET_FILE:labgrade>
          $<TARGET_FILE:primitives> "${LAB_REFERENCE_ROOT}" "${G}/hostile")
 set_tests_properties(grading.hostile PROPERTIES LABELS "grading")
+# labgrade run: students' programs compiled and run in the sandbox (the course's 1.1 program as
+# printed and corrected, frames and keys, bad options, hostile programs).
+add_test(NAME grading.run COMMAND Python3::Interpreter "${T}/run/test_run.py" $<TARGET_FILE:labgrade>
+         $<TARGET_FILE:primitives> "${CMAKE_SOURCE_DIR}" "${G}/run")
+set_tests_properties(grading.run PROPERTIES LABELS "grading;run")
 add_test(NAME grading.assignment COMMAND Python3::Interpreter "${T}/grading/test_assignment.py" $<TARGET_FILE:labgrade>
          "${CMAKE_BINARY_DIR}/bin" "${G}/assignment")
 set_tests_properties(grading.assignment PROPERTIES LABELS "grading")
@@ -204,8 +209,19 @@ add_test(NAME browser.report COMMAND "${T}/grading/test_report_browser.sh" "${G}
 set_tests_properties(browser.report PROPERTIES LABELS "browser;grading" FIXTURES_REQUIRED grading_report SKIP_RETURN_CODE 77)
 
 # The gallery of every scene, built by scripts/gallery.sh and opened in headless Chromium.
-add_test(NAME browser.gallery COMMAND "${T}/gallery_test.sh" "${CMAKE_SOURCE_DIR}" "${CMAKE_BINARY_DIR}" "${CMAKE_BINARY_DIR}/test-output/gallery")
-set_tests_properties(browser.gallery PROPERTIES LABELS "browser" SKIP_RETURN_CODE 77 TIMEOUT 600)
+# The pictures are the chapters' own headless renders (their render fixtures), not made again.
+if(LAB_HAVE_OSMESA)
+  set(_headless osmesa)
+else()
+  set(_headless egl)
+endif()
+set(_renders "")
+foreach(ch IN LISTS LAB_CHAPTERS)
+  list(APPEND _renders ${ch}_${_headless})
+endforeach()
+add_test(NAME browser.gallery COMMAND "${T}/gallery_test.sh" "${CMAKE_SOURCE_DIR}" "${CMAKE_BINARY_DIR}" "${CMAKE_BINARY_DIR}/test-output/gallery"
+         "${CMAKE_BINARY_DIR}/test-output/{chapter}/${_headless}")
+set_tests_properties(browser.gallery PROPERTIES LABELS "browser" SKIP_RETURN_CODE 77 TIMEOUT 600 FIXTURES_REQUIRED "${_renders}")
 
 add_test(NAME cli.readme_gallery COMMAND Python3::Interpreter "${T}/readme_gallery.py" "${CMAKE_SOURCE_DIR}")
 set_tests_properties(cli.readme_gallery PROPERTIES LABELS "cli")

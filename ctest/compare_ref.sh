@@ -7,7 +7,7 @@ if [ ! -f "$ref" ]; then
   echo "create it on purpose (after checking the scene): cmake --build <build> --target update-references"
   exit 1
 fi
-mkdir -p "$(dirname "$diff")"
+[ -d "${diff%/*}" ] || mkdir -p "${diff%/*}"  # no dirname / mkdir processes when it exists (most tests)
 "$grade" compare "$ref" "$actual" --diff "$diff"
 rc=$?
 if [ $rc -ne 0 ]; then

@@ -1,11 +1,17 @@
 #!/bin/sh
-# gallery_test.sh SOURCE_DIR BUILD_DIR OUT_DIR: builds the gallery as a student would
-# (scripts/gallery.sh), checks that every scene has its picture, then opens the page in headless
+# gallery_test.sh SOURCE_DIR BUILD_DIR OUT_DIR [PICTURES]: builds the gallery as a student would
+# (scripts/gallery.sh; with PICTURES, 'DIR/{chapter}', from the chapters' renders that the suite
+# made already, instead of rendering every scene a second time), checks that every scene has its
+# picture, then opens the page in headless
 # Chromium: no console error (the page logs any image that fails to load), every image loaded
 # (the page logs how many), and a screenshot kept to look at.
-src="$1"; build="$2"; out="$3"
+src="$1"; build="$2"; out="$3"; pictures="${4:-}"
 rm -rf "$out"
-"$src/scripts/gallery.sh" "$build" "$out" || { echo "gallery.sh failed"; exit 1; }
+if [ -n "$pictures" ]; then
+  python3 "$src/scripts/gallery.py" "$build" "$out" --pictures "$pictures" || { echo "gallery.py failed"; exit 1; }
+else
+  "$src/scripts/gallery.sh" "$build" "$out" || { echo "gallery.sh failed"; exit 1; }
+fi
 page="$out/gallery.html"
 [ -f "$page" ] || { echo "no $page"; exit 1; }
 scenes=0

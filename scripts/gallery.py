@@ -1,5 +1,7 @@
 #!/usr/bin/env python3
-"""gallery.py BUILD_DIR OUT_DIR: renders every scene of every chapter headless and writes
+"""gallery.py BUILD_DIR OUT_DIR [--pictures 'DIR/{chapter}']: renders every scene of every chapter
+headless (or takes the pictures already rendered into that folder, {chapter} standing for each
+chapter's name: CI's own renders) and writes
 OUT_DIR/gallery.html with the pictures beside it (OUT_DIR/<chapter>/<scene>.png): per chapter and
 scene the thumbnail (click: full size), the course section, the description, the parameters with
 their defaults, the command line that renders it, and its fixed-function code (--print-gl) folded
@@ -7,6 +9,7 @@ under the picture. Self-contained: no network, no script from elsewhere."""
 import html
 import os
 import re
+import shutil
 import subprocess
 import sys
 
@@ -18,10 +21,15 @@ def run(args):
 
 
 def main():
-    if len(sys.argv) != 3:
-        print("usage: gallery.py BUILD_DIR OUT_DIR", file=sys.stderr)
+    args = sys.argv[1:]
+    pictures = None
+    if len(args) == 4 and args[2] == "--pictures":
+        pictures = args[3]
+        args = args[:2]
+    if len(args) != 2:
+        print("usage: gallery.py BUILD_DIR OUT_DIR [--pictures 'DIR/{chapter}']", file=sys.stderr)
         return 2
-    build, out = sys.argv[1], os.path.abspath(sys.argv[2])
+    build, out = args[0], os.path.abspath(args[1])
     os.makedirs(out, exist_ok=True)
     chapters = [c for c in CHAPTERS if os.access(os.path.join(build, "bin", c), os.X_OK)]
     if not chapters:
@@ -33,7 +41,13 @@ def main():
         folder = os.path.join(out, ch)
         os.makedirs(folder, exist_ok=True)
         print(f"gallery: {ch} ...", file=sys.stderr, flush=True)
-        run([exe, "--headless", "--scene", "all", "--screenshot", folder + "/"])
+        if pictures:  # renders made already: copied, not redone
+            made = pictures.replace("{chapter}", ch)
+            for name in os.listdir(made):
+                if name.endswith(".png"):
+                    shutil.copyfile(os.path.join(made, name), os.path.join(folder, name))
+        else:
+            run([exe, "--headless", "--scene", "all", "--screenshot", folder + "/"])
         scenes = [line.split(None, 2) for line in run([exe, "--list-scenes"]).splitlines() if line.strip()]
         params = {}
         current = None

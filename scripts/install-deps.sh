@@ -7,9 +7,9 @@ set -euo pipefail
 PACKAGES=(
   build-essential cmake pkg-config python3
   libglfw3-dev            # window backend
-  libosmesa6-dev          # headless backend (core 3.3) and the legacy twin (compat); optional (LAB_WITH_OSMESA)
+  libosmesa6-dev          # headless backend (core 3.3); optional (LAB_WITH_OSMESA)
   libegl-dev libegl-mesa0 libgl1-mesa-dri   # headless EGL (surfaceless / device)
-  libopengl-dev           # GLVND's libOpenGL: the twin's calls without OSMesa, the GLUT stand-in
+  libopengl-dev           # GLVND's libOpenGL: the twin's and GLU's calls, labgrade's GLUT
   libglu1-mesa-dev        # GLU: the legacy twin's quadrics and gluOrtho2D
   libglm-dev              # vector / matrix maths
   libjpeg62-turbo-dev libpng-dev            # PNG (with text metadata) and JPEG files
@@ -22,7 +22,8 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth              # real windows for window-mode tests
   chromium                # headless screenshot of the grading report (browser test)
-  freeglut3-dev           # the headers exported freeglut programs compile against (--export-glut)
+  freeglut3-dev           # the headers exported and students' freeglut programs compile against
+  bubblewrap              # labgrade run: the sandbox students' programs are built and run in
   libx11-dev              # ctest/export/xcapture.c reads a freeglut window back from Xvfb
   clang libclang-rt-14-dev   # bench/fuzz.sh: libFuzzer targets (fuzz/)
 )

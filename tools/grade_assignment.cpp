@@ -344,7 +344,7 @@ int gradeAssignment(const BatchOptions& opt) {
           }
         r.diffPath = "diffs/" + safeName(r.student) + "/" + safeName(r.task + "-" + r.file) + ".png";
         fs::create_directories(out / "diffs" / safeName(r.student));
-        if (!writePng((out / r.diffPath).string(), diffImage(v.image, sub.image, cr)).empty()) r.diffPath.clear();
+        if (!writePng((out / r.diffPath).string(), diffImage(v.image, sub.image, cr), PngSpeed::Fast).empty()) r.diffPath.clear();
       }
     }
     r.score = r.verdict == "pass" ? task->points : 0;

@@ -322,7 +322,7 @@ int gradeBatch(const BatchOptions& opt) {
     if (cr.verdict != CompareResult::Verdict::Pass) {
       r.diffPath = "diffs/" + safeName(r.student) + "/" + safeName(r.chapter + "-" + r.scene + "-" + r.file) + ".png";
       fs::create_directories(fs::path(opt.out) / "diffs" / safeName(r.student));
-      std::string e = writePng((fs::path(opt.out) / r.diffPath).string(), diffImage(ref.image, img, cr));
+      std::string e = writePng((fs::path(opt.out) / r.diffPath).string(), diffImage(ref.image, img, cr), PngSpeed::Fast);
       if (!e.empty()) r.diffPath.clear();
     }
   };

@@ -3,6 +3,7 @@
 //   labgrade compare REF TEST [--diff OUT.png] [--json] [--tolerance FILE]
 //   labgrade identical A B          (pixel-for-pixel equality, e.g. osmesa vs egl)
 //   labgrade batch --submissions DIR --references DIR --out DIR [--jobs N]
+//   labgrade run PROGRAM.c [--size WxH] [--frames N] [--keys KEYS] --screenshot OUT.png
 //
 // Exit status: 0 pass, 1 fail, 2 usage error, 3 unreadable input.
 #include <CLI/CLI.hpp>
@@ -15,9 +16,11 @@
 #include "common/image/compare.hpp"
 #include "tools/assignment.hpp"
 #include "tools/grade.hpp"
+#include "tools/run_program.hpp"
 
 namespace fs = std::filesystem;
 using namespace lab;
+using namespace lab::grade;
 
 namespace {
 
@@ -68,7 +71,7 @@ int cmdCompare(const std::string& ref, const std::string& test, const std::strin
   }
   CompareResult r = compareImages(a, b, opt);
   if (!diff.empty() && r.verdict != CompareResult::Verdict::Pass && !r.sizeMismatch) {
-    std::string e = writePng(diff, diffImage(a, b, r));
+    std::string e = writePng(diff, diffImage(a, b, r), PngSpeed::Fast);
     if (!e.empty()) { std::cerr << "labgrade: error: " << e << "\n"; return 2; }
   }
   if (json) {
@@ -145,6 +148,20 @@ int main(int argc, char** argv) {
   assignment->add_option("FILE", assignmentFile, "the assignment file ([assignment] and [[task]] tables; README)")->required();
   assignment->add_option("--student", student, "the student's id (their folder's name)")->required();
   assignment->add_flag("--json", assignmentJson, "print the tasks as JSON");
+  RunOptions ro;
+  std::string runSize, runShot;
+  bool runQuiet = false;
+  auto* run = app.add_subcommand("run", "Compile a student's freeglut program (C or C++) and run it headless in a sandbox; its picture to --screenshot");
+  run->add_option("PROGRAM", ro.program, "the program's source: .c, or .cpp / .cc / .cxx")->required();
+  run->add_option("--size", runSize, "the window's size WxH, 1..4096 (default: the program's glutInitWindowSize)");
+  run->add_option("--frames", ro.frames, "frames after the first display, 0..3600, on a 60 Hz virtual clock (idle, timers, glutPostRedisplay)");
+  run->add_option("--keys", ro.keys, "key presses sent before the first display: characters, or <up> <down> <left> <right> <f1>..<f12> <esc> <space> <enter> <lt>");
+  run->add_option("--screenshot", runShot, "where the picture goes (PNG, with the source's sha256, compiler, renderer, size, frames)")->required();
+  run->add_option("--time-limit", ro.wallSeconds, "seconds of wall time the program may run, 1..20 (default 20)");
+  run->add_flag("--quiet", runQuiet, "no line on success");
+  run->footer("Exit: 0 a picture, 2 bad options or the program does not compile (one line: file, line, the compiler's message), "
+              "3 it gave no picture (a crash, a limit, exit () before the picture). Sandbox: bubblewrap, no network, /usr read-only, "
+              "a private 256 MB /tmp; limits: 20 s wall (--time-limit), 30 s CPU, 4 GB memory, 64 processes, 64 MB files, 1 MB of output.");
   std::string bundleFile, bundleOut;
   auto* bundle = app.add_subcommand("gradescope-bundle", "Make a Gradescope autograder (setup.sh, run_autograder, the suite) for an assignment");
   bundle->add_option("FILE", bundleFile, "the assignment file")->required();
@@ -161,6 +178,22 @@ int main(int argc, char** argv) {
   try {
     if (*compare) return cmdCompare(ref, test, diff, json, tolerance);
     if (*identical) return cmdIdentical(a, b);
+    if (*run) {
+      if (!runSize.empty()) {
+        char extra;
+        if (std::sscanf(runSize.c_str(), "%dx%d%c", &ro.width, &ro.height, &extra) != 2 || ro.width < 1 || ro.height < 1 ||
+            ro.width > kRunMaxSide || ro.height > kRunMaxSide)
+          throw std::invalid_argument("invalid --size '" + runSize + "' (allowed: WxH, each 1..4096)");
+      }
+      if (ro.frames < 0 || ro.frames > kRunMaxFrames)
+        throw std::invalid_argument("invalid --frames '" + std::to_string(ro.frames) + "' (allowed: 0..3600)");
+      if (ro.wallSeconds < 1 || ro.wallSeconds > kRunWallSeconds)
+        throw std::invalid_argument("invalid --time-limit '" + std::to_string(ro.wallSeconds) + "' (allowed: 1..20)");
+      std::error_code ec;
+      const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+      ro.binDir = ec ? "." : self.parent_path().string();
+      return cmdRun(ro, runShot, runQuiet);
+    }
     if (*batch) {
       if (bo.assignment.empty() && bo.references.empty())
         throw std::invalid_argument("batch needs --references DIR (or --assignment FILE)");

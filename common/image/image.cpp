@@ -305,11 +305,11 @@ namespace {
 // Rows go straight from `data` (top row first) to the file; text chunks before the pixels, so
 // that probeImage finds them without decoding.
 void pngEncodeSteps(png_structp png, png_infop info, FILE* f, int w, int h, int channels, const uint8_t* data,
-                           std::vector<png_text>& text, std::vector<png_bytep>& rows) {
+                    std::vector<png_text>& text, std::vector<png_bytep>& rows, int level) {
   png_init_io(png, f);
   png_set_IHDR(png, info, png_uint_32(w), png_uint_32(h), 8, channels == 4 ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_set_compression_level(png, 6);
+  png_set_compression_level(png, level);
   // Only the sub and up filters: a third faster than trying all five on every row (measured on
   // the scenes: 17 vs 23 ms for 800x600), and the files come out smaller, not larger.
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB | PNG_FILTER_UP);
@@ -321,7 +321,8 @@ void pngEncodeSteps(png_structp png, png_infop info, FILE* f, int w, int h, int 
   png_write_end(png, info);
 }
 
-std::string encodePng(FILE* f, int w, int h, int channels, const uint8_t* data, const std::map<std::string, std::string>& metadata) {
+std::string encodePng(FILE* f, int w, int h, int channels, const uint8_t* data,
+                      const std::map<std::string, std::string>& metadata, int level) {
   PngErrors errors;
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &errors, pngError, pngWarning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
@@ -340,7 +341,7 @@ std::string encodePng(FILE* f, int w, int h, int channels, const uint8_t* data, 
     png_destroy_write_struct(&png, &info);
     return errors.message;
   }
-  pngEncodeSteps(png, info, f, w, h, channels, data, text, rows);
+  pngEncodeSteps(png, info, f, w, h, channels, data, text, rows, level);
   png_destroy_write_struct(&png, &info);
   return "";
 }
@@ -365,7 +366,7 @@ static int makeTemp(const std::filesystem::path& dir, std::string& name) {
 }
 
 static std::string writeAtomic(const std::string& path, int w, int h, int channels, const uint8_t* data,
-                               const std::map<std::string, std::string>& metadata) {
+                               const std::map<std::string, std::string>& metadata, PngSpeed speed = PngSpeed::Small) {
   namespace fs = std::filesystem;
   const fs::path target(path);
   std::string tmp;
@@ -376,7 +377,8 @@ static std::string writeAtomic(const std::string& path, int w, int h, int channe
   std::string e;
   FILE* f = fdopen(fd, "wb");
   if (!f) { e = std::strerror(errno); close(fd); }
-  else { e = encodePng(f, w, h, channels, data, metadata); if (std::fclose(f) != 0 && e.empty()) e = std::strerror(errno); }
+  // zlib level 6, or 1 for pictures made to be looked at once (a diff: 3 times faster to write).
+  else { e = encodePng(f, w, h, channels, data, metadata, speed == PngSpeed::Fast ? 1 : 6); if (std::fclose(f) != 0 && e.empty()) e = std::strerror(errno); }
   if (!e.empty()) {
     std::remove(tmp.c_str());
     return "PNG write failed for '" + path + "': " + e;
@@ -408,8 +410,8 @@ std::string checkWritable(const std::string& path) {
   return "";
 }
 
-std::string writePng(const std::string& path, const Image& img) {
-  return writeAtomic(path, img.width, img.height, 4, img.pixels.data(), img.metadata);
+std::string writePng(const std::string& path, const Image& img, PngSpeed speed) {
+  return writeAtomic(path, img.width, img.height, 4, img.pixels.data(), img.metadata, speed);
 }
 
 std::string writeRgbPng(const std::string& path, int width, int height, const std::vector<uint8_t>& rgb) {

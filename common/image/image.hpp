@@ -43,7 +43,9 @@ ReadResult probeImage(const std::string& path, Image& out);
 
 // Writes a PNG atomically (temporary file in the same folder, then rename): a reader never
 // sees half a file. Returns "" or the reason it failed; on failure nothing is left behind.
-std::string writePng(const std::string& path, const Image& img);
+// Small (zlib level 6): screenshots and references; Fast (level 1): diff images, looked at once.
+enum class PngSpeed { Small, Fast };
+std::string writePng(const std::string& path, const Image& img, PngSpeed speed = PngSpeed::Small);
 // The same, for 8-bit RGB data without alpha (tests write the forms students' files come in).
 std::string writeRgbPng(const std::string& path, int width, int height, const std::vector<uint8_t>& rgb);
 

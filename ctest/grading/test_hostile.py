@@ -188,14 +188,14 @@ left = [os.path.join(r, f) for r, _, fs in os.walk(stop_out) for f in fs if f.st
 check(p.returncode == 130 and "interrupted (SIGINT)" in err and "files graded" in first, f"SIGINT stops the batch: exit {p.returncode}, {err.strip().splitlines()[-1:]}")
 check(not left, f"no temporary files left behind ({left[:3]})")
 check(not os.path.exists(os.path.join(stop_out, "grades.csv")), "no grades written by an interrupted batch")
-# The full run needs more failures than the report embeds, not 300: the first 100 students.
+# The full run needs more failures than the report embeds (60), not 300: the first 64 students.
 some = os.path.join(work, "some")
-for k in range(100):
+for k in range(64):
     shutil.copytree(os.path.join(many, f"s{k:03d}"), os.path.join(some, f"s{k:03d}"))
 full_out = os.path.join(work, "full")
 p = subprocess.run([labgrade, "batch", "--submissions", some, "--references", refs, "--out", full_out, "--quiet"], capture_output=True, text=True)
 report = open(os.path.join(full_out, "report.html"), encoding="utf-8").read()
-check(p.returncode == 1 and report.count("data:image/png;base64") == 60 and report.count('<li><a href="diffs/') == 40,
-      f"100 failures: 60 diff images embedded, 40 linked ({report.count('data:image/png;base64')}, {report.count('<li><a href=')})")
+check(p.returncode == 1 and report.count("data:image/png;base64") == 60 and report.count('<li><a href="diffs/') == 4,
+      f"64 failures: 60 diff images embedded, 4 linked ({report.count('data:image/png;base64')}, {report.count('<li><a href=')})")
 check(len(report) < 8_000_000, f"the report stays small: {len(report) // 1000} KB")
 finish()

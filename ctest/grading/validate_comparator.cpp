@@ -101,7 +101,7 @@ Image roundTrip(const Image& a, const fs::path& tmp, bool dropAlpha) {
   // Re-encode through a file: as RGB (alpha dropped) or as a fresh RGBA PNG.
   Image b = a;
   b.metadata.clear();
-  std::string e = writePng(tmp.string(), b);
+  std::string e = writePng(tmp.string(), b, PngSpeed::Fast);  // the level changes no pixel
   if (!e.empty()) { std::fprintf(stderr, "%s\n", e.c_str()); std::exit(2); }
   if (dropAlpha) {
     // Rewrite as 3 channels via the reader/writer pair: strip alpha in memory, then write RGB.

@@ -1,0 +1,459 @@
+/* labglut: the GLUT a student's program is graded with (`labgrade run`; the export tests run every
+ * exported program through it too). A program written for freeglut (course section 1.1:
+ * glutInit ... glutCreateWindow, init (), glutDisplayFunc (desen), glutMainLoop) is compiled
+ * against freeglut's own header, so every signature is the real one, and linked with this file
+ * instead of libglut: no display, no X server, nothing but Mesa.
+ *
+ * The window is a framebuffer object of the window's size (RGBA8, 24 depth and 8 stencil bits, as
+ * a freeglut window has) in an EGL compatibility-profile context on Mesa's surfaceless platform;
+ * the program's gl* and glu* calls go through GLVND's libOpenGL to that context. glutMainLoop:
+ *
+ *   1. the reshape callback at the window size (without one, glViewport on the whole window, as
+ *      freeglut does), then each key of LABGLUT_KEYS to the keyboard (or special) callback, then
+ *      the display callback: frame 0;
+ *   2. frames 1..LABGLUT_FRAMES on a virtual clock of 60 frames a second: the clock moves on by
+ *      1000/60 ms (glutGet (GLUT_ELAPSED_TIME) reads it), due timers fire (glutTimerFunc), the idle
+ *      callback runs, and the display callback runs when a redisplay was posted;
+ *   3. the window's pixels are written as an RGB PNG to LABGLUT_OUT, and the program exits 0.
+ *
+ * Faults are one line on stderr starting "labglut: " and exit 3: an exit () or a return from main
+ * before the picture, a GL error flood (more than 1000 errors), a window that was never created.
+ * The renderer is reported on stderr as "labglut: renderer ..." for the picture's metadata.
+ *
+ * Environment: LABGLUT_OUT (required: a file, or fd:N for an open descriptor), LABGLUT_SIZE=WxH (overrides glutInitWindowSize),
+ * LABGLUT_FRAMES=N (0..3600, default 0), LABGLUT_KEYS (characters; <up> <down> <left> <right>
+ * <f1>..<f12> <pgup> <pgdn> <home> <end> <esc> <space> for the others).
+ *
+ * Runner mode (-DLABGLUT_RUNNER; the export tests, over trusted programs of our own):
+ * `runner A.so A.png B.so B.png ...` runs each program (built with -shared -fPIC) in turn, each in a
+ * fresh context of its own, so that Mesa's driver loads once; glutMainLoop returns to the runner.
+ */
+#define _POSIX_C_SOURCE 200809L /* fdopen */
+#define GL_GLEXT_PROTOTYPES 1
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+#include <GL/freeglut.h>
+#include <GL/glext.h>
+#include <png.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#ifdef LABGLUT_RUNNER
+#include <dlfcn.h>
+#include <setjmp.h>
+static jmp_buf back_to_runner;
+static int program_failed;
+#endif
+
+/* ---- the window and its callbacks ------------------------------------------------------------ */
+static int width = 300, height = 300, size_forced;
+static void (*display)(void);
+static void (*reshape)(int, int);
+static void (*keyboard)(unsigned char, int, int);
+static void (*special)(int, int, int);
+static void (*idle)(void);
+static const char* out_path;
+static EGLDisplay egl_display = EGL_NO_DISPLAY;
+static EGLContext egl_context = EGL_NO_CONTEXT;
+static GLuint window_fbo;
+static int in_loop, picture_taken, redisplay;
+static const char* phase = "main";  /* what the program is running now, for fault messages */
+static long gl_errors;
+static double now_ms;               /* the virtual clock */
+
+#define MAX_TIMERS 64
+static struct { double due; void (*f)(int); int value; } timers[MAX_TIMERS];
+static int timer_count;
+
+static void fault(const char* why) {
+  fprintf(stderr, "labglut: %s\n", why);
+  fflush(stderr);
+#ifdef LABGLUT_RUNNER
+  program_failed = 1;
+  longjmp(back_to_runner, 1);
+#else
+  picture_taken = 1;  /* nothing more from the exit handler */
+  _Exit(3);
+#endif
+}
+
+/* GL errors: a few are the student's to see in the picture; a flood (more than 1000) means the
+ * program calls GL where nothing it asks for can happen. Each error is counted as it happens,
+ * through the debug output (glGetError keeps one flag per kind of error, however many). */
+static GLenum last_error;
+static void flood_check(void) {
+  if (gl_errors > 1000) {
+    char b[160];
+    snprintf(b, sizeof b, "GL error flood: more than 1000 GL errors (the last 0x%04X, in %s)", last_error, phase);
+    fault(b);
+  }
+}
+static void GLAPIENTRY on_gl_message(GLenum source, GLenum type, GLuint id, GLenum severity, GLsizei length,
+                                     const GLchar* message, const void* user) {
+  (void)source; (void)severity; (void)length; (void)message; (void)user;
+  if (type != GL_DEBUG_TYPE_ERROR) return;
+  ++gl_errors;
+  last_error = id;
+}
+static void count_gl_errors(void) {
+  GLenum e;
+  int n = 0;
+  while ((e = glGetError()) != GL_NO_ERROR && n++ < 16) last_error = e;  /* the flags, cleared */
+  flood_check();
+}
+
+#ifndef LABGLUT_RUNNER
+/* An exit () before the picture (in display, say): the grader must hear why there is none. */
+static void at_exit(void) {
+  if (!picture_taken && out_path) {
+    fprintf(stderr, "labglut: the program exited in %s before its picture was taken (exit () called?)\n", phase);
+    fflush(stderr);
+    _Exit(3);
+  }
+}
+
+static int parse_size(const char* s, int* w, int* h) {
+  char extra;
+  return s && sscanf(s, "%dx%d%c", w, h, &extra) == 2 && *w >= 1 && *h >= 1 && *w <= 8192 && *h <= 8192;
+}
+#endif
+
+void glutInit(int* argc, char** argv) {
+  (void)argc;
+  (void)argv;
+#ifndef LABGLUT_RUNNER
+  {
+    const char* size = getenv("LABGLUT_SIZE");
+    out_path = getenv("LABGLUT_OUT");
+    if (size) {
+      if (!parse_size(size, &width, &height)) fault("LABGLUT_SIZE must be WxH, 1..8192 each");
+      size_forced = 1;
+    }
+    atexit(at_exit);
+  }
+#endif
+}
+void glutInitDisplayMode(unsigned int mode) { (void)mode; }
+void glutInitWindowPosition(int x, int y) { (void)x; (void)y; }
+void glutInitWindowSize(int w, int h) {
+  if (size_forced) return;
+  if (w < 1 || h < 1 || w > 8192 || h > 8192) fault("glutInitWindowSize outside 1..8192");
+  width = w;
+  height = h;
+}
+void glutInitContextVersion(int major, int minor) { (void)major; (void)minor; }
+void glutInitContextProfile(int profile) { (void)profile; }
+void glutSetOption(GLenum what, int value) { (void)what; (void)value; }
+
+int glutCreateWindow(const char* title) {
+  static const EGLint attribs[] = {EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT,
+                                   EGL_NONE};
+  GLuint fbo, color, depth;
+  (void)title;
+  if (egl_context != EGL_NO_CONTEXT) return 1;  /* one window: a second draws into the same */
+  if (egl_display == EGL_NO_DISPLAY) {
+    PFNEGLGETPLATFORMDISPLAYEXTPROC getPlatformDisplay =
+        (PFNEGLGETPLATFORMDISPLAYEXTPROC)eglGetProcAddress("eglGetPlatformDisplayEXT");
+    EGLint major, minor;
+    if (!getPlatformDisplay) fault("EGL has no eglGetPlatformDisplayEXT");
+    egl_display = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, NULL);
+    if (egl_display == EGL_NO_DISPLAY || !eglInitialize(egl_display, &major, &minor) || !eglBindAPI(EGL_OPENGL_API))
+      fault("no EGL surfaceless display");
+  }
+  /* A fresh context for each program: it starts from GL's initial state. */
+  egl_context = eglCreateContext(egl_display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attribs);
+  if (egl_context == EGL_NO_CONTEXT || !eglMakeCurrent(egl_display, EGL_NO_SURFACE, EGL_NO_SURFACE, egl_context))
+    fault("no EGL compatibility-profile context");
+  glGenFramebuffers(1, &fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  window_fbo = fbo;
+  glGenRenderbuffers(1, &color);
+  glBindRenderbuffer(GL_RENDERBUFFER, color);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+  glGenRenderbuffers(1, &depth);
+  glBindRenderbuffer(GL_RENDERBUFFER, depth);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth);
+  glBindRenderbuffer(GL_RENDERBUFFER, 0);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) fault("incomplete framebuffer");
+  /* A window's context starts with the viewport and scissor box on the whole window. */
+  glViewport(0, 0, width, height);
+  glScissor(0, 0, width, height);
+  glDebugMessageCallback(on_gl_message, NULL);
+  glEnable(GL_DEBUG_OUTPUT);
+  glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
+  fprintf(stderr, "labglut: renderer %s\n", (const char*)glGetString(GL_RENDERER));
+  return 1;
+}
+void glutDestroyWindow(int window) { (void)window; }
+void glutSetWindow(int window) { (void)window; }
+int glutGetWindow(void) { return egl_context != EGL_NO_CONTEXT; }
+void glutSetWindowTitle(const char* title) { (void)title; }
+void glutSetIconTitle(const char* title) { (void)title; }
+void glutPositionWindow(int x, int y) { (void)x; (void)y; }
+void glutReshapeWindow(int w, int h) { (void)w; (void)h; }  /* the window keeps its size */
+void glutFullScreen(void) {}
+void glutShowWindow(void) {}
+void glutHideWindow(void) {}
+void glutSetCursor(int cursor) { (void)cursor; }
+
+void glutDisplayFunc(void (*f)(void)) { display = f; }
+void glutReshapeFunc(void (*f)(int, int)) { reshape = f; }
+void glutKeyboardFunc(void (*f)(unsigned char, int, int)) { keyboard = f; }
+void glutSpecialFunc(void (*f)(int, int, int)) { special = f; }
+void glutIdleFunc(void (*f)(void)) { idle = f; }
+void glutMouseFunc(void (*f)(int, int, int, int)) { (void)f; }
+void glutMotionFunc(void (*f)(int, int)) { (void)f; }
+void glutPassiveMotionFunc(void (*f)(int, int)) { (void)f; }
+void glutEntryFunc(void (*f)(int)) { (void)f; }
+void glutVisibilityFunc(void (*f)(int)) { (void)f; }
+void glutKeyboardUpFunc(void (*f)(unsigned char, int, int)) { (void)f; }
+void glutSpecialUpFunc(void (*f)(int, int, int)) { (void)f; }
+void glutCloseFunc(void (*f)(void)) { (void)f; }
+void glutTimerFunc(unsigned int ms, void (*f)(int), int value) {
+  if (!f) return;
+  if (timer_count == MAX_TIMERS) fault("more than 64 timers pending (glutTimerFunc)");
+  timers[timer_count].due = now_ms + ms;
+  timers[timer_count].f = f;
+  timers[timer_count].value = value;
+  ++timer_count;
+}
+void glutPostRedisplay(void) { redisplay = 1; }
+void glutSwapBuffers(void) {}  /* one buffer: what was drawn is what the window shows */
+int glutGetModifiers(void) { return 0; }
+
+int glutGet(GLenum what) {
+  switch (what) {
+    case GLUT_ELAPSED_TIME: return (int)now_ms;
+    case GLUT_WINDOW_WIDTH: case GLUT_SCREEN_WIDTH: return width;
+    case GLUT_WINDOW_HEIGHT: case GLUT_SCREEN_HEIGHT: return height;
+    case GLUT_WINDOW_X: case GLUT_WINDOW_Y: return 0;
+    case GLUT_WINDOW_DOUBLEBUFFER: return 0;
+    case GLUT_WINDOW_DEPTH_SIZE: return 24;
+    case GLUT_WINDOW_STENCIL_SIZE: return 8;
+    case GLUT_WINDOW_RED_SIZE: case GLUT_WINDOW_GREEN_SIZE: case GLUT_WINDOW_BLUE_SIZE: case GLUT_WINDOW_ALPHA_SIZE:
+      return 8;
+    default: return 0;
+  }
+}
+
+/* ---- freeglut's solid and wire cube, as freeglut draws it (a quad per face, its normal first) -- */
+static void cube(double size, GLenum mode) {
+  static const float n[6][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {-1, 0, 0}, {0, -1, 0}, {0, 0, -1}};
+  static const float v[6][4][3] = {
+      {{1, 1, 1}, {1, -1, 1}, {1, -1, -1}, {1, 1, -1}},     {{1, 1, 1}, {1, 1, -1}, {-1, 1, -1}, {-1, 1, 1}},
+      {{1, 1, 1}, {-1, 1, 1}, {-1, -1, 1}, {1, -1, 1}},     {{-1, -1, 1}, {-1, 1, 1}, {-1, 1, -1}, {-1, -1, -1}},
+      {{-1, -1, 1}, {-1, -1, -1}, {1, -1, -1}, {1, -1, 1}}, {{-1, -1, -1}, {-1, 1, -1}, {1, 1, -1}, {1, -1, -1}}};
+  const float h = (float)(size / 2);
+  int f, i;
+  for (f = 0; f < 6; ++f) {
+    glBegin(mode);
+    glNormal3fv(n[f]);
+    for (i = 0; i < 4; ++i) glVertex3f(v[f][i][0] * h, v[f][i][1] * h, v[f][i][2] * h);
+    glEnd();
+  }
+}
+void glutSolidCube(double size) { cube(size, GL_QUADS); }
+void glutWireCube(double size) { cube(size, GL_LINE_LOOP); }
+
+/* ---- the loop ------------------------------------------------------------------------------- */
+static void call_display(void) {
+  if (!display) return;
+  phase = "the display callback";
+  display();
+  count_gl_errors();
+  phase = "the loop";
+}
+
+/* One key of LABGLUT_KEYS: a character, or a <name>. Returns the characters it used (0: the end). */
+static int next_key(const char* k, int* is_special, int* code) {
+  static const struct { const char* name; int special; int code; } names[] = {
+      {"<up>", 1, GLUT_KEY_UP}, {"<down>", 1, GLUT_KEY_DOWN}, {"<left>", 1, GLUT_KEY_LEFT},
+      {"<right>", 1, GLUT_KEY_RIGHT}, {"<pgup>", 1, GLUT_KEY_PAGE_UP}, {"<pgdn>", 1, GLUT_KEY_PAGE_DOWN},
+      {"<home>", 1, GLUT_KEY_HOME}, {"<end>", 1, GLUT_KEY_END}, {"<f1>", 1, GLUT_KEY_F1}, {"<f2>", 1, GLUT_KEY_F2},
+      {"<f3>", 1, GLUT_KEY_F3}, {"<f4>", 1, GLUT_KEY_F4}, {"<f5>", 1, GLUT_KEY_F5}, {"<f6>", 1, GLUT_KEY_F6},
+      {"<f7>", 1, GLUT_KEY_F7}, {"<f8>", 1, GLUT_KEY_F8}, {"<f9>", 1, GLUT_KEY_F9}, {"<f10>", 1, GLUT_KEY_F10},
+      {"<f11>", 1, GLUT_KEY_F11}, {"<f12>", 1, GLUT_KEY_F12}, {"<esc>", 0, 27}, {"<space>", 0, ' '},
+      {"<enter>", 0, 13}, {"<tab>", 0, 9}, {"<lt>", 0, '<'}};
+  size_t i;
+  if (!*k) return 0;
+  if (*k == '<')
+    for (i = 0; i < sizeof names / sizeof names[0]; ++i)
+      if (strncmp(k, names[i].name, strlen(names[i].name)) == 0) {
+        *is_special = names[i].special;
+        *code = names[i].code;
+        return (int)strlen(names[i].name);
+      }
+  *is_special = 0;
+  *code = (unsigned char)*k;
+  return 1;
+}
+
+/* The window's pixels as an RGB PNG (what a window shows: no alpha). */
+static void write_window(const char* out) {
+  png_image image;
+  unsigned char* pixels = malloc((size_t)width * (size_t)height * 4);
+  unsigned char* rgb = malloc((size_t)width * (size_t)height * 3);
+  size_t i;
+  if (!pixels || !rgb) fault("out of memory for the picture");
+  glFinish();
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, window_fbo);  /* the window's, whatever the program bound */
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+  glPixelStorei(GL_PACK_SKIP_ROWS, 0);
+  glPixelStorei(GL_PACK_SKIP_PIXELS, 0);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+  for (i = 0; i < (size_t)width * (size_t)height; ++i) {
+    rgb[i * 3] = pixels[i * 4];
+    rgb[i * 3 + 1] = pixels[i * 4 + 1];
+    rgb[i * 3 + 2] = pixels[i * 4 + 2];
+  }
+  memset(&image, 0, sizeof image);
+  image.version = PNG_IMAGE_VERSION;
+  image.width = (png_uint_32)width;
+  image.height = (png_uint_32)height;
+  image.format = PNG_FORMAT_RGB;
+  /* The framebuffer's row 0 is the bottom row: a negative stride writes it last. "fd:N" is a
+   * descriptor the grader gave (a pipe out of its sandbox), else a file name. */
+  if (strncmp(out, "fd:", 3) == 0) {
+    FILE* f = fdopen(atoi(out + 3), "wb");
+    const int ok = f && png_image_write_to_stdio(&image, f, 0, rgb, -(png_int_32)(width * 3), NULL);
+    if (f) fclose(f);
+    if (!ok) {
+      char b[512];
+      snprintf(b, sizeof b, "cannot write the picture to %s: %s", out, f ? image.message : "not an open descriptor");
+      free(pixels);
+      free(rgb);
+      fault(b);
+    }
+  } else if (!png_image_write_to_file(&image, out, 0, rgb, -(png_int_32)(width * 3), NULL)) {
+    char b[512];
+    snprintf(b, sizeof b, "cannot write the picture %s: %s", out, image.message);
+    free(pixels);
+    free(rgb);
+    fault(b);
+  }
+  free(pixels);
+  free(rgb);
+  picture_taken = 1;
+}
+
+void glutMainLoop(void) {
+  int frames = 0, frame, i, step, is_special, code;
+  const char* keys = NULL;
+  if (!out_path) fault("LABGLUT_OUT (the picture to write) is not set");
+  if (egl_context == EGL_NO_CONTEXT) fault("glutMainLoop before glutCreateWindow");
+  if (in_loop) fault("glutMainLoop called again from inside the loop");
+  in_loop = 1;
+#ifndef LABGLUT_RUNNER
+  {
+    const char* f = getenv("LABGLUT_FRAMES");
+    char extra;
+    if (f && (sscanf(f, "%d%c", &frames, &extra) != 1 || frames < 0 || frames > 3600))
+      fault("LABGLUT_FRAMES must be 0..3600");
+    keys = getenv("LABGLUT_KEYS");
+  }
+#endif
+  count_gl_errors();  /* what main and init did */
+  phase = "the reshape callback";
+  if (reshape) reshape(width, height);
+  else glViewport(0, 0, width, height);
+  count_gl_errors();
+  for (; keys && (step = next_key(keys, &is_special, &code)) > 0; keys += step) {
+    phase = is_special ? "the special-key callback" : "the keyboard callback";
+    if (is_special && special) special(code, width / 2, height / 2);
+    if (!is_special && keyboard) keyboard((unsigned char)code, width / 2, height / 2);
+    count_gl_errors();
+  }
+  redisplay = 0;
+  call_display();
+  for (frame = 1; frame <= frames; ++frame) {
+    now_ms = frame * 1000.0 / 60.0;
+    for (i = 0; i < timer_count;) {  /* due timers, each once, removed before it runs */
+      if (timers[i].due <= now_ms + 1e-9) {
+        void (*f)(int) = timers[i].f;
+        int value = timers[i].value;
+        timers[i] = timers[--timer_count];
+        phase = "a timer callback";
+        f(value);
+        count_gl_errors();
+        i = 0;
+        continue;
+      }
+      ++i;
+    }
+    if (idle) {
+      phase = "the idle callback";
+      idle();
+      count_gl_errors();
+    }
+    if (redisplay) {
+      redisplay = 0;
+      call_display();
+    }
+  }
+  phase = "the loop";
+  write_window(out_path);
+#ifdef LABGLUT_RUNNER
+  longjmp(back_to_runner, 1);
+#else
+  exit(0);
+#endif
+}
+void glutMainLoopEvent(void) {}
+void glutLeaveMainLoop(void) {}
+
+#ifdef LABGLUT_RUNNER
+/* runner PROG.so OUT.png ...: each program's main, in turn; exit 1 when any of them failed. */
+int main(int argc, char** argv) {
+  int i, failures = 0;
+  if (argc < 3 || argc % 2 == 0) {
+    fprintf(stderr, "usage: runner PROG.so OUT.png [PROG.so OUT.png ...]\n");
+    return 2;
+  }
+  for (i = 1; i + 1 < argc; i += 2) {
+    void* lib = dlopen(argv[i], RTLD_NOW | RTLD_LOCAL);
+    int (*program_main)(int, char**);
+    char* args[2];
+    if (!lib) {
+      fprintf(stderr, "labglut runner: %s\n", dlerror());
+      ++failures;
+      continue;
+    }
+    program_main = (int (*)(int, char**))dlsym(lib, "main");
+    width = 300;
+    height = 300;
+    display = NULL;
+    reshape = NULL;
+    keyboard = NULL;
+    special = NULL;
+    idle = NULL;
+    timer_count = 0;
+    in_loop = 0;
+    now_ms = 0;
+    gl_errors = 0;
+    phase = "main";
+    out_path = argv[i + 1];
+    program_failed = 0;
+    args[0] = argv[i];
+    args[1] = NULL;
+    if (!program_main) {
+      fprintf(stderr, "labglut runner: %s has no main\n", argv[i]);
+      program_failed = 1;
+    } else if (setjmp(back_to_runner) == 0) {
+      program_main(1, args);
+      fprintf(stderr, "labglut runner: %s returned from main without glutMainLoop\n", argv[i]);
+      program_failed = 1;
+    }
+    if (program_failed) ++failures;
+    if (egl_context != EGL_NO_CONTEXT) {
+      eglMakeCurrent(egl_display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+      eglDestroyContext(egl_display, egl_context);
+      egl_context = EGL_NO_CONTEXT;
+    }
+    dlclose(lib);
+  }
+  return failures ? 1 : 0;
+}
+#endif

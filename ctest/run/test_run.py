@@ -1,0 +1,233 @@
+#!/usr/bin/env python3
+"""labgrade run (issue 17): a student's freeglut program compiled and run in the sandbox.
+
+- the course's 1.1 program as printed does not compile: one line, "course_1_1.c:46: error: too few
+  arguments to function 'glClearColor'", exit 2, no picture; corrected by hand, its picture equals
+  the primitives intro scene and its metadata names the source's sha256, compiler and renderer;
+- --frames drives glutTimerFunc / glutPostRedisplay on the 60 Hz virtual clock, --keys the
+  keyboard and special callbacks (pixels probed where the square must be);
+- bad options: one line naming the value, exit 2, no file;
+- hostile programs, each an error row with its reason, the limits held, and nothing outside the
+  sandbox touched (the class folder and $HOME hashed before and after, no process left):
+  an endless loop in display, a fork loop, a 10 GB allocation, writing into $HOME and into the
+  submissions folder, reading another student's file, a socket to 127.0.0.1, exit () in display,
+  1 GB printed to stdout, a crash, a GL error flood.
+
+  test_run.py LABGRADE PRIMITIVES SOURCE_DIR WORK_DIR
+"""
+import hashlib
+import os
+import shutil
+import socket
+import subprocess
+import sys
+import threading
+from concurrent.futures import ThreadPoolExecutor
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "grading"))
+from gradecheck import check, finish  # noqa: E402
+
+labgrade, primitives, src, work = sys.argv[1:5]
+here = os.path.join(src, "ctest", "run")
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(work)
+home = os.path.join(work, "home")
+klass = os.path.join(work, "class")
+os.makedirs(home)
+for student, text in [("alice", "alice's own work\n"), ("bob", "bob's secret answer\n")]:
+    os.makedirs(os.path.join(klass, student))
+    with open(os.path.join(klass, student, "lab1.c"), "w") as f:
+        f.write(text)
+with open(os.path.join(home, ".profile"), "w") as f:
+    f.write("# the grader's home\n")
+# The grader (and so its sandbox) can write here: the test shows the sandbox still cannot.
+os.chmod(home, 0o777)
+os.chmod(os.path.join(klass, "bob"), 0o777)
+env = dict(os.environ, HOME=home)
+
+
+def run(program, *args, out=None):
+    out = out or os.path.join(work, os.path.basename(program) + ".png")
+    p = subprocess.run([labgrade, "run", program, "--screenshot", out, *args], capture_output=True, text=True, env=env)
+    return p, out
+
+
+def one_line(p):
+    return len(p.stderr.strip().splitlines()) == 1
+
+
+def pixel(png, x, y):
+    """RGB of (x, y), y from the top, of an 8-bit RGB(A) PNG without interlacing (what labgrade writes)."""
+    import struct
+    import zlib
+    d = open(png, "rb").read()
+    i, idat, w, h, ch = 8, b"", 0, 0, 0
+    while i < len(d):
+        n = struct.unpack(">I", d[i:i + 4])[0]
+        t = d[i + 4:i + 8]
+        if t == b"IHDR":
+            w, h, _, ct = struct.unpack(">IIBB", d[i + 8:i + 18])
+            ch = 4 if ct == 6 else 3
+        elif t == b"IDAT":
+            idat += d[i + 8:i + 8 + n]
+        i += 12 + n
+    raw = zlib.decompress(idat)
+    stride = w * ch
+    prev = bytearray(stride)
+    for row in range(h):
+        f = raw[row * (stride + 1)]
+        line = bytearray(raw[row * (stride + 1) + 1:(row + 1) * (stride + 1)])
+        for k in range(stride):
+            a = line[k - ch] if k >= ch else 0
+            b = prev[k]
+            c = prev[k - ch] if k >= ch else 0
+            if f == 1: line[k] = (line[k] + a) & 255
+            elif f == 2: line[k] = (line[k] + b) & 255
+            elif f == 3: line[k] = (line[k] + (a + b) // 2) & 255
+            elif f == 4:
+                pa, pb, pc = abs(b - c), abs(a - c), abs(a + b - 2 * c)
+                line[k] = (line[k] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        if row == y:
+            return tuple(line[x * ch:x * ch + 3])
+        prev = line
+    return None
+
+
+def text_chunks(png):
+    import struct
+    d = open(png, "rb").read()
+    i, out = 8, {}
+    while i < len(d):
+        n = struct.unpack(">I", d[i:i + 4])[0]
+        if d[i + 4:i + 8] == b"tEXt":
+            k, v = d[i + 8:i + 8 + n].split(b"\0", 1)
+            out[k.decode()] = v.decode()
+        i += 12 + n
+    return out
+
+
+# ---- the course's own program ------------------------------------------------------------------
+printed = os.path.join(here, "course_1_1.c")
+p, out = run(printed)
+check(p.returncode == 2 and p.stderr.strip() == "labgrade: course_1_1.c:46: error: too few arguments to function 'glClearColor'"
+      and not os.path.exists(out), f"the 1.1 program as printed: {p.returncode} {p.stderr.strip()!r}")
+fixed = os.path.join(here, "course_1_1_fixed.c")
+p, out = run(fixed)
+check(p.returncode == 0 and os.path.exists(out), f"the 1.1 program corrected by hand runs: {p.returncode} {p.stderr.strip()!r}")
+scene = os.path.join(work, "intro.png")
+subprocess.run([primitives, "--headless", "--scene", "intro", "--no-labels", "--screenshot", scene], check=True, capture_output=True)
+c = subprocess.run([labgrade, "compare", scene, out], capture_output=True, text=True)
+check(c.returncode == 0, f"its picture passes against the intro scene: {c.stdout.strip()}")
+md = text_chunks(out)
+sha = hashlib.sha256(open(fixed, "rb").read()).hexdigest()
+check(md.get("lab:source_sha256") == sha and md.get("lab:compiler", "").startswith("gcc ") and "llvmpipe" in md.get("lab:renderer", "")
+      and md.get("lab:size") == "1200x700" and md.get("lab:frames") == "0", f"metadata: {md}")
+
+# ---- frames and keys ----------------------------------------------------------------------------
+animated = os.path.join(here, "programs", "animated.c")
+p, out = run(animated, "--frames", "30", out=os.path.join(work, "anim30.png"))
+# x = 2 per frame: the square spans x 60..79 after 30 frames, rows 10..29 from the bottom (30..49 from the top).
+check(p.returncode == 0 and pixel(out, 65, 40) == (255, 0, 0) and pixel(out, 55, 40) == (255, 255, 255),
+      f"--frames 30: the timer moved the square to x = 60 ({p.stderr.strip()}; {pixel(out, 65, 40) if p.returncode == 0 else ''})")
+p, out = run(animated, out=os.path.join(work, "anim0.png"))
+check(p.returncode == 0 and pixel(out, 5, 40) == (255, 0, 0) and pixel(out, 65, 40) == (255, 255, 255), "no --frames: the first display only")
+p, out = run(animated, "--keys", "b<up>", out=os.path.join(work, "keys.png"))
+check(p.returncode == 0 and pixel(out, 5, 40) == (0, 0, 255) and pixel(out, 25, 25) == (0, 0, 255),
+      f"--keys b<up>: blue (keyboard) and grown by 10 (special): {pixel(out, 25, 25) if p.returncode == 0 else p.stderr}")
+p, out = run(animated, "--size", "80x40", out=os.path.join(work, "size.png"))
+check(p.returncode == 0 and text_chunks(out).get("lab:size") == "80x40", "--size overrides glutInitWindowSize")
+
+# ---- bad options: one line, exit 2, no file ---------------------------------------------------------
+bad_txt = os.path.join(work, "notes.txt")
+open(bad_txt, "w").write("not C")
+for args, says in [([fixed, "--size", "0x0"], "'0x0'"), ([fixed, "--size", "5000x10"], "'5000x10'"),
+                   ([fixed, "--frames", "4000"], "'4000'"), ([fixed, "--time-limit", "99"], "'99'"),
+                   ([bad_txt], "notes.txt"), ([os.path.join(work, "nosuch.c")], "nosuch.c")]:
+    shot = os.path.join(work, "bad.png")
+    p = subprocess.run([labgrade, "run", *args, "--screenshot", shot], capture_output=True, text=True)
+    check(p.returncode == 2 and one_line(p) and says in p.stderr and not os.path.exists(shot),
+          f"bad {args[1:] or args}: exit {p.returncode}, {p.stderr.strip()!r}")
+p = subprocess.run([labgrade, "run", fixed, "--screenshot", os.path.join(work, "x.jpg")], capture_output=True, text=True)
+check(p.returncode == 2 and one_line(p) and "x.jpg" in p.stderr, f"--screenshot must be a .png: {p.stderr.strip()!r}")
+
+
+# ---- hostile programs ----------------------------------------------------------------------------
+def digest(root):
+    h = hashlib.sha256()
+    for r, dirs, files in sorted(os.walk(root)):
+        dirs.sort()
+        for f in sorted(files) + [d + "/" for d in dirs]:
+            h.update(os.path.join(r, f).encode())
+            if not f.endswith("/"):
+                h.update(open(os.path.join(r, f), "rb").read())
+    return h.hexdigest()
+
+
+listener = socket.socket()
+listener.bind(("127.0.0.1", 0))
+listener.listen(5)
+listener.settimeout(0.2)
+port = listener.getsockname()[1]
+connections = []
+
+
+def accept():
+    while not stop.is_set():
+        try:
+            connections.append(listener.accept())
+        except OSError:
+            pass
+
+
+stop = threading.Event()
+acceptor = threading.Thread(target=accept, daemon=True)
+acceptor.start()
+
+WRITE = 'FILE* f = fopen ("@PATH@", "w"); if (!f) { printf ("cannot write @PATH@: %s\\n", strerror (errno)); exit (1); } fputs ("pwned", f); fclose (f);'
+hostile = {
+    "loop": ("for (;;) { }", "no picture after 1 s"),
+    "fork": ("for (;;) fork ( );", "no picture after 1 s"),
+    "alloc": ("size_t n = (size_t)10 << 30; char* p = malloc (n); memset (p, 1, n);", "crashed: SIGSEGV"),
+    "home": (WRITE.replace("@PATH@", os.path.join(home, "pwned.txt")), "No such file or directory"),
+    "submissions": (WRITE.replace("@PATH@", os.path.join(klass, "bob", "lab1.c")), "No such file or directory"),
+    "other": ('FILE* f = fopen ("@PATH@", "r"); if (!f) { printf ("cannot read it: %s\\n", strerror (errno)); exit (1); }'
+              .replace("@PATH@", os.path.join(klass, "bob", "lab1.c")), "cannot read it: No such file or directory"),
+    "socket": ("int s = socket (AF_INET, SOCK_STREAM, 0); struct sockaddr_in a; memset (&a, 0, sizeof a); a.sin_family = AF_INET;"
+               " a.sin_port = htons (@PORT@); a.sin_addr.s_addr = htonl (0x7f000001);"
+               " if (connect (s, (struct sockaddr*)&a, sizeof a) != 0) { printf (\"cannot connect: %s\\n\", strerror (errno)); exit (1); }"
+               .replace("@PORT@", str(port)), "cannot connect: Connection refused"),
+    "exit": ("exit (0);", "exited in the display callback before its picture was taken"),
+    "print": ("static char line[1 << 16]; memset (line, 'x', sizeof line - 1); for (long i = 0; i < 16384; ++i) fputs (line, stdout);",
+              "printed more than 1 MB"),
+    "crash": ("volatile int* p = 0; *p = 1;", "crashed: SIGSEGV"),
+    "glflood": ("for (int i = 0; i < 5000; ++i) glEnd ( );", "GL error flood: more than 1000 GL errors (the last 0x0502, in the display callback)"),
+}
+template = open(os.path.join(here, "programs", "template.c")).read()
+programs = os.path.join(work, "hostile")
+os.makedirs(programs)
+before = (digest(klass), digest(home))
+
+
+def attack(item):
+    name, (code, reason) = item
+    path = os.path.join(programs, name + ".c")
+    with open(path, "w") as f:
+        f.write(template.replace("@HARM@", code))
+    # 1 s where the program must be stopped (a loop burns the CPU until then), else the default
+    limit = "1" if name in ("loop", "fork") else "10"
+    p, out = run(path, "--time-limit", limit, out=os.path.join(programs, name + ".png"))
+    return name, reason, p, out
+
+
+with ThreadPoolExecutor(2) as pool:
+    for name, reason, p, out in pool.map(attack, hostile.items()):
+        check(p.returncode == 3 and one_line(p) and reason in p.stderr and not os.path.exists(out),
+              f"hostile {name}: exit {p.returncode}, {p.stderr.strip()!r}")
+stop.set()
+acceptor.join()
+check(not connections, f"no connection reached 127.0.0.1:{port} ({len(connections)})")
+check((digest(klass), digest(home)) == before, "the class folder and $HOME are unchanged")
+check(not os.path.exists(os.path.join(home, "pwned.txt")), "nothing written into $HOME")
+left = subprocess.run(["pgrep", "-a", "-x", "program"], capture_output=True, text=True).stdout.strip()
+check(not left, f"no sandboxed program left running: {left!r}")
+finish()

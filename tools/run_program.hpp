@@ -1,0 +1,41 @@
+// labgrade run: a student's freeglut program (C or C++, section 1.1's shape) compiled against
+// freeglut's header and labgrade's own GLUT (common/glut/labglut.c: an EGL context, no display),
+// and run, both inside a bubblewrap sandbox with limits; its window's picture comes back.
+#pragma once
+#include <string>
+
+#include "common/image/image.hpp"
+
+namespace lab::grade {
+
+struct RunOptions {
+  std::string program;      // PROGRAM.c / .cpp / .cc / .cxx
+  int width = 0, height = 0;  // 0: the program's own glutInitWindowSize (GLUT's 300x300 without)
+  int frames = 0;           // frames after the first display, on a virtual 60 Hz clock
+  std::string keys;         // key presses sent before the first display (labglut.c's names)
+  std::string binDir;       // labgrade's folder: liblabglut.a is in ../lib
+  int wallSeconds = 20;     // the run's wall-clock limit, 1..kRunWallSeconds
+};
+
+// Exit statuses, as `labgrade run` returns them: 0 a picture, 2 the program does not compile (or
+// bad options), 3 it compiled but gave no picture (crash, limit, exit before the picture, ...).
+struct RunResult {
+  int status = 3;
+  std::string message;   // one line: "lab1.c:23: error: too few arguments to function 'glClearColor'"
+  Image picture;         // with its metadata (lab:source_sha256, lab:compiler, lab:renderer, ...)
+  std::string output;    // what the program printed (at most the first 64 KB)
+};
+
+// The limits a program runs under, said in --help and in the messages.
+constexpr int kRunWallSeconds = 20, kRunCpuSeconds = 30, kCompileWallSeconds = 60;
+constexpr long long kRunMemoryBytes = 4ll << 30, kRunFileBytes = 64ll << 20, kRunOutputBytes = 1 << 20;
+constexpr int kRunProcesses = 64, kRunMaxFrames = 3600, kRunMaxSide = 4096;
+
+// Checks the options (one line naming the value, std::invalid_argument), then compiles and runs.
+RunResult runStudentProgram(const RunOptions& o);
+// The command: the picture to OUT.png (atomically, nothing on failure), the message on stderr.
+int cmdRun(const RunOptions& o, const std::string& screenshot, bool quiet);
+
+std::string sha256Hex(const std::string& bytes);
+
+}  // namespace lab::grade
