@@ -193,6 +193,11 @@ set_tests_properties(grading.hostile PROPERTIES LABELS "grading")
 add_test(NAME grading.run COMMAND Python3::Interpreter "${T}/run/test_run.py" $<TARGET_FILE:labgrade>
          $<TARGET_FILE:primitives> "${CMAKE_SOURCE_DIR}" "${G}/run")
 set_tests_properties(grading.run PROPERTIES LABELS "grading;run")
+# A class of program submissions through labgrade batch: right, wrong colour, wrong primitive,
+# not compiling, crashing, looping, beside a screenshot.
+add_test(NAME grading.run_batch COMMAND Python3::Interpreter "${T}/run/test_run_batch.py" $<TARGET_FILE:labgrade>
+         $<TARGET_FILE:primitives> "${LAB_REFERENCE_ROOT}" "${G}/run_batch")
+set_tests_properties(grading.run_batch PROPERTIES LABELS "grading;run")
 add_test(NAME grading.assignment COMMAND Python3::Interpreter "${T}/grading/test_assignment.py" $<TARGET_FILE:labgrade>
          "${CMAKE_BINARY_DIR}/bin" "${G}/assignment")
 set_tests_properties(grading.assignment PROPERTIES LABELS "grading")

@@ -128,8 +128,10 @@ Assignment parseAssignment(const std::string& text, const std::string& path) {
     if (!names.insert(task.name).second) fail(path, ctx + ": the name is used twice (task names are unique)");
     for (const auto& [k, v] : *t) {
       const std::string key(k.str());
-      if (key != "name" && key != "points" && key != "chapter" && key != "scene" && key != "size" && key != "set" && key != "vary")
-        fail(path, ctx + ": unknown key '" + key + "'" + where(v) + " (allowed: name, points, chapter, scene, size, set, vary)");
+      if (key != "name" && key != "points" && key != "chapter" && key != "scene" && key != "size" && key != "set" &&
+          key != "vary" && key != "source" && key != "frames" && key != "keys")
+        fail(path, ctx + ": unknown key '" + key + "'" + where(v) +
+                       " (allowed: name, points, chapter, scene, size, set, vary, source, frames, keys)");
     }
     if (const auto p = (*t)["points"].value<double>(); p && *p > 0) task.points = *p;
     else fail(path, ctx + ": points must be a number above 0");
@@ -144,6 +146,26 @@ Assignment parseAssignment(const std::string& text, const std::string& path) {
       const auto v = s->value<std::string>();
       if (!v) fail(path, ctx + ": size must be a string such as \"800x600\"");
       task.size = *v;
+    }
+    if (const toml::node* s = t->get("source")) {
+      const auto v = s->value<std::string>();
+      const std::string ext = v ? fs::path(*v).extension().string() : "";
+      if (!v || v->empty() || v->find("..") != std::string::npos || (*v)[0] == '/' ||
+          (ext != ".c" && ext != ".cpp" && ext != ".cc" && ext != ".cxx"))
+        fail(path, ctx + ": source must name the program each student submits, a relative .c / .cpp / .cc / .cxx path such as \"lab1.c\"");
+      task.source = *v;
+    }
+    if (const toml::node* s = t->get("frames")) {
+      const auto v = s->value<int64_t>();
+      if (!v || *v < 0 || *v > 3600) fail(path, ctx + ": frames must be a whole number 0..3600");
+      if (task.source.empty()) fail(path, ctx + ": frames is for a program task (source = \"...\")");
+      task.frames = int(*v);
+    }
+    if (const toml::node* s = t->get("keys")) {
+      const auto v = s->value<std::string>();
+      if (!v) fail(path, ctx + ": keys must be a string of key presses");
+      if (task.source.empty()) fail(path, ctx + ": keys is for a program task (source = \"...\")");
+      task.keys = *v;
     }
     if (const toml::node* s = t->get("set")) {
       const toml::table* st = s->as_table();
@@ -258,7 +280,13 @@ int cmdAssignment(const std::string& file, const std::string& student, bool json
       if (!t.size.empty()) task["size"] = t.size;
       task["parameters"] = nlohmann::ordered_json::object();
       for (const auto& [k, v] : p) task["parameters"][k] = v;
-      task["screenshot"] = t.name + ".png";
+      if (!t.source.empty()) {  // a program to submit; the command renders what it must draw
+        task["source"] = t.source;
+        if (t.frames) task["frames"] = t.frames;
+        if (!t.keys.empty()) task["keys"] = t.keys;
+      } else {
+        task["screenshot"] = t.name + ".png";
+      }
       task["command"] = commandFor(t, p);
       j["tasks"].push_back(task);
     }
@@ -271,6 +299,10 @@ int cmdAssignment(const std::string& file, const std::string& student, bool json
   for (const Task& t : a.tasks) {
     std::snprintf(pts, sizeof pts, "%g", t.points);
     std::cout << "# " << t.name << " (" << pts << (t.points == 1 ? " point" : " points") << ")\n";
+    if (!t.source.empty())
+      std::cout << "# submit " << t.source << ": a freeglut program that draws what this command renders"
+                << (t.frames ? " after " + std::to_string(t.frames) + " frames" : std::string())
+                << (t.keys.empty() ? "" : " (keys pressed first: " + t.keys + ")") << "\n";
     std::string line;
     for (const std::string& w : commandFor(t, parametersFor(a, t, student))) line += (line.empty() ? "" : " ") + shellWord(w);
     std::cout << line << "\n";

@@ -17,6 +17,10 @@ struct Task {
   std::string chapter, scene, size;  // size "" : the scene's own
   KeyValues set;                     // fixed parameters, in the file's order
   std::vector<std::pair<std::string, std::vector<std::string>>> vary;  // one value drawn per student
+  // A program task: the file each student submits (e.g. "lab1.c"), built and run by labgrade run;
+  // its picture is graded against the student's variant. frames / keys drive the program.
+  std::string source, keys;
+  int frames = 0;
 };
 
 struct Assignment {

@@ -15,6 +15,7 @@ struct BatchOptions {
   std::string cache;       // where rendered references are kept ("" : $XDG_CACHE_HOME/labgrade or ~/.cache/labgrade)
   std::string binDir;      // the chapter programs (labgrade's own folder)
   int jobs = 0;  // 0: one per core
+  int timeLimit = 20;  // seconds of wall time a submitted program may run (labgrade run's limit)
   bool quiet = false;
 };
 

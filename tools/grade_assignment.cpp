@@ -28,6 +28,7 @@
 #include "common/image/compare.hpp"
 #include "common/image/image.hpp"
 #include "common/image/json.hpp"
+#include "tools/run_program.hpp"
 #include "tools/assignment.hpp"
 #include "tools/grade.hpp"
 
@@ -291,6 +292,51 @@ int gradeAssignment(const BatchOptions& opt) {
   std::mutex m;
   std::atomic<size_t> next{0};
   auto gradeOne = [&](Submission& sub) {
+    // A program: the task whose source it is, built and run (labgrade run) at the variant's size.
+    for (const Task& t : a.tasks) {
+      if (t.source.empty() || t.source != sub.file) continue;
+      const Variant& v = variants.at(variantOf.at({sub.student, t.name}));
+      Result r;
+      r.student = sub.student;
+      r.task = t.name;
+      r.chapter = t.chapter;
+      r.scene = t.scene;
+      r.file = sub.file;
+      r.max = t.points;
+      r.variant = &v;
+      if (!v.error.empty()) {
+        r.verdict = "error";
+        r.reason = v.error;
+      } else {
+        grade::RunOptions ro;
+        ro.program = sub.path.string();
+        ro.width = v.image.width;
+        ro.height = v.image.height;
+        ro.frames = t.frames;
+        ro.keys = t.keys;
+        ro.binDir = opt.binDir;
+        ro.wallSeconds = opt.timeLimit;
+        Image picture;
+        if (!grade::runForRow(ro, picture, r.reason)) {
+          r.verdict = "error";
+        } else {
+          const CompareResult cr = compareImages(v.image, picture);
+          r.verdict = cr.verdict == CompareResult::Verdict::Fail ? "fail" : "pass";
+          r.reason = (cr.verdict == CompareResult::Verdict::Warn ? "warn: " : "") + cr.reason + " [the program's picture]";
+          r.pixels = pixelHash(picture);
+          if (r.verdict == "fail") {
+            r.diffPath = "diffs/" + safeName(r.student) + "/" + safeName(r.task + "-" + r.file) + ".png";
+            fs::create_directories(out / "diffs" / safeName(r.student));
+            if (!writePng((out / r.diffPath).string(), diffImage(v.image, picture, cr), PngSpeed::Fast).empty())
+              r.diffPath.clear();
+          }
+        }
+      }
+      r.score = r.verdict == "pass" ? t.points : 0;
+      std::lock_guard<std::mutex> l(m);
+      byTask[{r.student, r.task}].push_back(r);
+      return;
+    }
     ReadResult rr = probeImage(sub.path.string(), sub.image);
     if (!rr.ok) { std::lock_guard<std::mutex> l(m); extras.push_back({sub.student, sub.file + ": " + rr.error}); return; }
     const std::string ch = sub.image.metadata["lab:chapter"], sc = sub.image.metadata["lab:scene"];

@@ -15,6 +15,7 @@
 
 #include "common/image/compare.hpp"
 #include "tools/grade.hpp"
+#include "tools/run_program.hpp"
 
 namespace fs = std::filesystem;
 
@@ -277,6 +278,38 @@ int gradeBatch(const BatchOptions& opt) {
   auto gradeOne = [&](Row& r) {
     if (r.fullPath.empty()) return;
     Image img;
+    const std::string ext = r.fullPath.extension().string();
+    if (ext == ".c" || ext == ".cpp" || ext == ".cc" || ext == ".cxx") {
+      // A program: <chapter>/<scene>.c, run at the scene's size (labgrade run), its picture graded.
+      fs::path rel(r.file);
+      const std::string key = rel.parent_path().filename().string() + "/" + rel.stem().string();
+      if (!refs.count(key)) {
+        r.reason = "no reference matches (a program is graded as <chapter>/<scene>.c, and " + key + " is no scene)";
+        return;
+      }
+      r.chapter = key.substr(0, key.find('/'));
+      r.scene = key.substr(key.find('/') + 1);
+      r.matchedBy = "path";
+      const Reference& ref = refs.at(key);
+      grade::RunOptions ro;
+      ro.program = r.fullPath.string();
+      ro.width = ref.image.width;
+      ro.height = ref.image.height;
+      ro.binDir = opt.binDir;
+      ro.wallSeconds = opt.timeLimit;
+      if (!grade::runForRow(ro, img, r.reason)) return;
+      CompareResult cr = compareImages(ref.image, img, ref.options);
+      r.metrics = toJson(cr);
+      r.verdict = cr.verdict == CompareResult::Verdict::Fail ? "fail" : "pass";
+      r.reason = (cr.verdict == CompareResult::Verdict::Warn ? "warn: " : "") + cr.reason + " [the program's picture]";
+      if (cr.verdict != CompareResult::Verdict::Pass) {
+        r.diffPath = "diffs/" + safeName(r.student) + "/" + safeName(r.chapter + "-" + r.scene + "-" + r.file) + ".png";
+        fs::create_directories(fs::path(opt.out) / "diffs" / safeName(r.student));
+        if (!writePng((fs::path(opt.out) / r.diffPath).string(), diffImage(ref.image, img, cr), PngSpeed::Fast).empty())
+          r.diffPath.clear();
+      }
+      return;
+    }
     ReadResult rr = probeImage(r.fullPath.string(), img);
     if (!rr.ok) {
       r.reason = rr.error;

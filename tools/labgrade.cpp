@@ -141,6 +141,7 @@ int main(int argc, char** argv) {
   batch->add_option("--cache", bo.cache, "where --assignment keeps its rendered references (default ~/.cache/labgrade)");
   batch->add_option("--out", bo.out, "where grades.csv, grades.json, junit.xml, results.json, report.html go")->required();
   batch->add_option("--jobs", bo.jobs, "worker threads (default: one per core)");
+  batch->add_option("--time-limit", bo.timeLimit, "seconds of wall time each submitted program (<chapter>/<scene>.c) may run, 1..20 (default 20)");
   batch->add_flag("--quiet", bo.quiet, "no progress lines");
   std::string assignmentFile, student;
   bool assignmentJson = false;
@@ -195,6 +196,8 @@ int main(int argc, char** argv) {
       return cmdRun(ro, runShot, runQuiet);
     }
     if (*batch) {
+      if (bo.timeLimit < 1 || bo.timeLimit > kRunWallSeconds)
+        throw std::invalid_argument("invalid --time-limit '" + std::to_string(bo.timeLimit) + "' (allowed: 1..20)");
       if (bo.assignment.empty() && bo.references.empty())
         throw std::invalid_argument("batch needs --references DIR (or --assignment FILE)");
       std::error_code ec;

@@ -384,12 +384,16 @@ RunResult runStudentProgram(const RunOptions& o) {
                        "-lGLU", "-lpng", "-lm"});
   JailResult c = runJailed(build, cc, o.binDir);
   if (!c.started) throw std::runtime_error(c.startError);
-  // "gcc 12.2.0": the compiler is ours, run outside the jail on no input of the student's.
+  // "gcc 12.2.0": the version the compiler wrote into the program's .comment section
+  // ("GCC: (Debian 12.2.0-14) 12.2.0"), read back, not asked of another process.
   std::string compilerVersion = isCxx(ext) ? "g++" : "gcc";
-  if (FILE* v = popen((compiler + " -dumpfullversion 2>/dev/null").c_str(), "r")) {
-    char b[64] = {};
-    if (fgets(b, sizeof b, v)) compilerVersion += " " + std::string(b, strcspn(b, "\n"));
-    pclose(v);
+  {
+    const std::string binary = readBytes(work.path / "program");
+    const size_t at = binary.find("GCC: (");
+    if (at != std::string::npos) {
+      const std::string comment = binary.substr(at, std::min<size_t>(120, binary.find('\0', at) - at));
+      compilerVersion += " " + comment.substr(comment.rfind(' ') + 1);
+    }
   }
   if (c.timedOut || c.signal || c.exitCode != 0 || !fs::exists(work.path / "program", ec)) {
     res.status = 2;
@@ -442,6 +446,21 @@ RunResult runStudentProgram(const RunOptions& o) {
   res.status = 0;
   res.message = name + ": " + md["lab:size"] + ", " + std::to_string(o.frames) + " frames, " + said;
   return res;
+}
+
+bool runForRow(const RunOptions& o, Image& picture, std::string& reason) {
+  try {
+    RunResult run = runStudentProgram(o);
+    if (run.status != 0) {
+      reason = (run.status == 2 ? "does not compile: " : "no picture: ") + run.message;
+      return false;
+    }
+    picture = std::move(run.picture);
+    return true;
+  } catch (const std::exception& e) {
+    reason = std::string("cannot run the program: ") + e.what();
+    return false;
+  }
 }
 
 int cmdRun(const RunOptions& o, const std::string& screenshot, bool quiet) {

@@ -33,6 +33,9 @@ constexpr int kRunProcesses = 64, kRunMaxFrames = 3600, kRunMaxSide = 4096;
 
 // Checks the options (one line naming the value, std::invalid_argument), then compiles and runs.
 RunResult runStudentProgram(const RunOptions& o);
+// For a grader's row (labgrade batch): the program's picture, or false with the row's reason
+// ("does not compile: ...", "no picture: ...", "cannot run the program: ..."). Never throws.
+bool runForRow(const RunOptions& o, Image& picture, std::string& reason);
 // The command: the picture to OUT.png (atomically, nothing on failure), the message on stderr.
 int cmdRun(const RunOptions& o, const std::string& screenshot, bool quiet);
 
