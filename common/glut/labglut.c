@@ -62,8 +62,8 @@ static long gl_errors;
 static double now_ms;               /* the virtual clock */
 
 #define MAX_TIMERS 64
-static struct { double due; void (*f)(int); int value; } timers[MAX_TIMERS];
-static int timer_count;
+static struct { double due; void (*f)(int); int value; int frame; } timers[MAX_TIMERS];
+static int timer_count, frame_now;  /* a timer fires from the frame after the one it was set in */
 
 static void fault(const char* why) {
   fprintf(stderr, "labglut: %s\n", why);
@@ -217,6 +217,7 @@ void glutTimerFunc(unsigned int ms, void (*f)(int), int value) {
   timers[timer_count].due = now_ms + ms;
   timers[timer_count].f = f;
   timers[timer_count].value = value;
+  timers[timer_count].frame = frame_now;
   ++timer_count;
 }
 void glutPostRedisplay(void) { redisplay = 1; }
@@ -370,8 +371,11 @@ void glutMainLoop(void) {
   call_display();
   for (frame = 1; frame <= frames; ++frame) {
     now_ms = frame * 1000.0 / 60.0;
-    for (i = 0; i < timer_count;) {  /* due timers, each once, removed before it runs */
-      if (timers[i].due <= now_ms + 1e-9) {
+    frame_now = frame;
+    /* Due timers, each once, removed before it runs; one set during this frame (glutTimerFunc
+     * (0, ...) from a timer, say) waits for the next frame, as GLUT's next loop iteration. */
+    for (i = 0; i < timer_count;) {
+      if (timers[i].due <= now_ms + 1e-9 && timers[i].frame < frame) {
         void (*f)(int) = timers[i].f;
         int value = timers[i].value;
         timers[i] = timers[--timer_count];
@@ -430,6 +434,7 @@ int main(int argc, char** argv) {
     special = NULL;
     idle = NULL;
     timer_count = 0;
+    frame_now = 0;
     in_loop = 0;
     now_ms = 0;
     gl_errors = 0;

@@ -129,6 +129,9 @@ p, out = run(animated, "--frames", "30", out=os.path.join(work, "anim30.png"))
 # x = 2 per frame: the square spans x 60..79 after 30 frames, rows 10..29 from the bottom (30..49 from the top).
 check(p.returncode == 0 and pixel(out, 65, 40) == (255, 0, 0) and pixel(out, 55, 40) == (255, 255, 255),
       f"--frames 30: the timer moved the square to x = 60 ({p.stderr.strip()}; {pixel(out, 65, 40) if p.returncode == 0 else ''})")
+# The 0 ms timer that sets itself again fired once a frame: 30 spins, a bar of rows 10..39 from the bottom.
+check(p.returncode == 0 and pixel(out, 150, 60 - 1 - 39) == (0, 0, 0) and pixel(out, 150, 60 - 1 - 40) == (255, 255, 255),
+      "a 0 ms timer set from its own callback fires once a frame (30 times in 30 frames)")
 p, out = run(animated, out=os.path.join(work, "anim0.png"))
 check(p.returncode == 0 and pixel(out, 5, 40) == (255, 0, 0) and pixel(out, 65, 40) == (255, 255, 255), "no --frames: the first display only")
 p, out = run(animated, "--keys", "b<up>", out=os.path.join(work, "keys.png"))

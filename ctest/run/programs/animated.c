@@ -14,6 +14,14 @@ void tick (int value)
     glutTimerFunc (16, tick, value);
 }
 
+/* glutTimerFunc (0, ...) from its own callback: once a frame, not for ever within one. */
+static int spins = 0;
+void spin (int value)
+{
+    ++spins;
+    glutTimerFunc (0, spin, value);
+}
+
 void keys (unsigned char key, int mx, int my)
 {
     if (key == 'b') blue = 1;
@@ -38,6 +46,8 @@ void desen (void)
     glClear (GL_COLOR_BUFFER_BIT);
     glColor3f (1.0 - blue, 0.0, blue);
     glRecti (x, 10, x + 20 + grown, 30 + grown);
+    glColor3f (0.0, 0.0, 0.0);
+    glRecti (150, 10, 152, 10 + spins);  /* a bar as tall as the spins so far */
     glFlush ( );
 }
 
@@ -51,6 +61,7 @@ void main (int argc, char** argv)
     glutKeyboardFunc (keys);
     glutSpecialFunc (special);
     glutTimerFunc (16, tick, 0);
+    glutTimerFunc (0, spin, 0);
     glutDisplayFunc (desen);
     glutMainLoop ( );
 }
