@@ -34,6 +34,7 @@
 #include <EGL/eglext.h>
 #include <GL/freeglut.h>
 #include <GL/glext.h>
+#include <GL/glu.h>
 #include <png.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -257,6 +258,31 @@ static void cube(double size, GLenum mode) {
 }
 void glutSolidCube(double size) { cube(size, GL_QUADS); }
 void glutWireCube(double size) { cube(size, GL_LINE_LOOP); }
+
+/* Spheres and cones through GLU's quadrics (freeglut's own tessellation differs by a pixel here
+ * and there: the comparator's tolerance, not a student's mistake). The cone stands on z = 0 with
+ * its tip at z = height, as freeglut's. */
+static void quadric(int fill, double radius, double top, double height, int slices, int stacks, int sphere) {
+  GLUquadric* q = gluNewQuadric();
+  if (!q) return;
+  gluQuadricDrawStyle(q, fill ? GLU_FILL : GLU_LINE);
+  gluQuadricNormals(q, GLU_SMOOTH);
+  if (sphere) gluSphere(q, radius, slices, stacks);
+  else {
+    gluCylinder(q, radius, top, height, slices, stacks);
+    if (fill) {  /* the base, facing down */
+      glPushMatrix();
+      glRotated(180, 1, 0, 0);
+      gluDisk(q, 0, radius, slices, 1);
+      glPopMatrix();
+    }
+  }
+  gluDeleteQuadric(q);
+}
+void glutSolidSphere(double radius, GLint slices, GLint stacks) { quadric(1, radius, 0, 0, slices, stacks, 1); }
+void glutWireSphere(double radius, GLint slices, GLint stacks) { quadric(0, radius, 0, 0, slices, stacks, 1); }
+void glutSolidCone(double base, double height, GLint slices, GLint stacks) { quadric(1, base, 0, height, slices, stacks, 0); }
+void glutWireCone(double base, double height, GLint slices, GLint stacks) { quadric(0, base, 0, height, slices, stacks, 0); }
 
 /* ---- the loop ------------------------------------------------------------------------------- */
 static void call_display(void) {

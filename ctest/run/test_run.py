@@ -140,6 +140,21 @@ check(p.returncode == 0 and pixel(out, 5, 40) == (0, 0, 255) and pixel(out, 25, 
 p, out = run(animated, "--size", "80x40", out=os.path.join(work, "size.png"))
 check(p.returncode == 0 and text_chunks(out).get("lab:size") == "80x40", "--size overrides glutInitWindowSize")
 
+# freeglut's shapes: a program drawing glutSolidSphere, glutWireCube and glutSolidCone links and
+# draws them (lit grey on white: something drawn where each one stands).
+shapes = os.path.join(work, "shapes.c")
+with open(shapes, "w") as f:
+    f.write(open(os.path.join(here, "programs", "template.c")).read().replace("@HARM@", "").replace(
+        "    glClear (GL_COLOR_BUFFER_BIT);\n    glColor3f (1.0, 0.0, 0.0);\n    glBegin (GL_TRIANGLES);\n"
+        "        glVertex2f (-0.5, -0.5);\n        glVertex2f (0.5, -0.5);\n        glVertex2f (0.0, 0.5);\n    glEnd ( );\n",
+        "    glClearColor (1.0, 1.0, 1.0, 1.0);\n    glClear (GL_COLOR_BUFFER_BIT);\n    glColor3f (0.0, 0.0, 0.0);\n"
+        "    glPushMatrix ( ); glTranslatef (-0.6, 0.0, 0.0); glutSolidSphere (0.3, 16, 8); glPopMatrix ( );\n"
+        "    glutWireCube (0.5);\n"
+        "    glPushMatrix ( ); glTranslatef (0.6, -0.2, 0.0); glRotatef (-90.0, 1.0, 0.0, 0.0); glutSolidCone (0.2, 0.5, 12, 2); glPopMatrix ( );\n"))
+p, out = run(shapes, out=os.path.join(work, "shapes.png"))
+check(p.returncode == 0 and pixel(out, 13, 32) == (0, 0, 0) and pixel(out, 52, 32) == (0, 0, 0) and pixel(out, 24, 24) == (0, 0, 0),
+      f"glutSolidSphere, glutWireCube and glutSolidCone draw: {p.stderr.strip()!r}")
+
 # ---- bad options: one line, exit 2, no file ---------------------------------------------------------
 bad_txt = os.path.join(work, "notes.txt")
 open(bad_txt, "w").write("not C")
