@@ -1,5 +1,6 @@
 #include "tools/assignment.hpp"
 #include "tools/grade.hpp"
+#include "tools/run_program.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -149,9 +150,8 @@ Assignment parseAssignment(const std::string& text, const std::string& path) {
     }
     if (const toml::node* s = t->get("source")) {
       const auto v = s->value<std::string>();
-      const std::string ext = v ? fs::path(*v).extension().string() : "";
       if (!v || v->empty() || v->find("..") != std::string::npos || (*v)[0] == '/' ||
-          (ext != ".c" && ext != ".cpp" && ext != ".cc" && ext != ".cxx"))
+          !grade::isProgramSource(fs::path(*v).extension().string()))
         fail(path, ctx + ": source must name the program each student submits, a relative .c / .cpp / .cc / .cxx path such as \"lab1.c\"");
       task.source = *v;
     }

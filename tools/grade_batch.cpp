@@ -278,8 +278,7 @@ int gradeBatch(const BatchOptions& opt) {
   auto gradeOne = [&](Row& r) {
     if (r.fullPath.empty()) return;
     Image img;
-    const std::string ext = r.fullPath.extension().string();
-    if (ext == ".c" || ext == ".cpp" || ext == ".cc" || ext == ".cxx") {
+    if (grade::isProgramSource(r.fullPath.extension().string())) {
       // A program: <chapter>/<scene>.c, run at the scene's size (labgrade run), its picture graded.
       fs::path rel(r.file);
       const std::string key = rel.parent_path().filename().string() + "/" + rel.stem().string();

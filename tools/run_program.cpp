@@ -260,12 +260,14 @@ struct WorkDir {
   }
 };
 
-// The last line of the output that labglut wrote ("labglut: ..."), without the prefix.
-std::string labglutLine(const std::string& output, const std::string& skipPrefix = "renderer ") {
+// The last line labglut wrote that starts with `prefix` ("labglut: " and then it), without them.
+std::string labglutLine(const std::string& output, const std::string& prefix = "") {
   std::istringstream in(output);
   std::string line, last;
+  const std::string head = "labglut: " + prefix;
   while (std::getline(in, line))
-    if (line.rfind("labglut: ", 0) == 0 && line.compare(9, skipPrefix.size(), skipPrefix) != 0) last = line.substr(9);
+    if (line.rfind(head, 0) == 0 && (!prefix.empty() || line.rfind("labglut: renderer ", 0) != 0))
+      last = line.substr(head.size());
   return last;
 }
 
@@ -308,27 +310,28 @@ std::string lastLine(const std::string& output) {
 }
 
 std::string describeRunFailure(const JailResult& r, int wallSeconds) {
-  const std::string last = lastLine(r.output);
-  const std::string said = labglutLine(r.output) + (last.empty() ? "" : " (its last line: " + last + ")");
+  const std::string last = lastLine(r.output), said = labglutLine(r.output);
+  const std::string printed = last.empty() ? "" : " (its last line: " + last + ")";
   if (r.timedOut)
     return "no picture after " + std::to_string(wallSeconds) + " s: stopped (a callback that never returns to the loop?)";
   if (r.outputOverflow) return "printed more than 1 MB to stdout / stderr: stopped";
   if (r.signal == SIGXCPU) return "used more than " + std::to_string(kRunCpuSeconds) + " s of CPU time: stopped";
   if (r.signal == SIGXFSZ) return "wrote a file larger than 64 MB: stopped";
-  if (r.signal) return "crashed: " + signalName(r.signal) + (last.empty() ? "" : " (its last line: " + last + ")");
-  if (!labglutLine(r.output).empty()) return said;
-  return "exited with status " + std::to_string(r.exitCode) + " before its picture was taken" +
-         (last.empty() ? "" : " (its last line: " + last + ")");
+  if (r.signal) return "crashed: " + signalName(r.signal) + printed;
+  if (!said.empty()) return said + printed;
+  return "exited with status " + std::to_string(r.exitCode) + " before its picture was taken" + printed;
 }
 
-bool isCxx(const std::string& ext) { return ext == ".cpp" || ext == ".cc" || ext == ".cxx" || ext == ".C"; }
+bool isCxx(const std::string& ext) { return ext == ".cpp" || ext == ".cc" || ext == ".cxx"; }
 
 }  // namespace
+
+bool isProgramSource(const std::string& ext) { return ext == ".c" || isCxx(ext); }
 
 RunResult runStudentProgram(const RunOptions& o) {
   const fs::path program(o.program);
   const std::string ext = program.extension().string();
-  if (ext != ".c" && !isCxx(ext))
+  if (!isProgramSource(ext))
     throw std::invalid_argument("program '" + o.program + "' must be C or C++ source (.c, .cpp, .cc, .cxx)");
   std::error_code ec;
   if (!fs::is_regular_file(program, ec)) throw std::invalid_argument("program '" + o.program + "' is not a readable file");
@@ -428,12 +431,8 @@ RunResult runStudentProgram(const RunOptions& o) {
     res.message = name + ": its picture could not be read: " + rr.error;
     return res;
   }
-  const std::string said = [&] {
-    const std::string key = "labglut: renderer ";
-    const size_t at = p.output.find(key);
-    return at == std::string::npos ? std::string("unknown")
-                                   : p.output.substr(at + key.size(), p.output.find('\n', at) - at - key.size());
-  }();
+  std::string said = labglutLine(p.output, "renderer ");
+  if (said.empty()) said = "unknown";
   auto& md = res.picture.metadata;
   md["lab:program"] = name;
   md["lab:source_sha256"] = sha256Hex(source);

@@ -40,5 +40,7 @@ bool runForRow(const RunOptions& o, Image& picture, std::string& reason);
 int cmdRun(const RunOptions& o, const std::string& screenshot, bool quiet);
 
 std::string sha256Hex(const std::string& bytes);
+// Whether a file's extension (".c", ".cpp", ".cc", ".cxx") makes it a program labgrade run builds.
+bool isProgramSource(const std::string& ext);
 
 }  // namespace lab::grade

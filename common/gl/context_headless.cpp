@@ -78,6 +78,8 @@ static bool loadGl(GLADloadfunc getProc, Context& c, std::string& error) {
   return true;
 }
 
+// ---- OSMesa, core profile -------------------------------------------------------------------
+#if LAB_HAVE_OSMESA
 // An EGL context and an OSMesa one share libglapi's current context: each is released before
 // the other is made current, so that neither EGL (GLVND) nor OSMesa believes a context is current
 // that the other has replaced.
@@ -87,8 +89,6 @@ static void releaseEglCurrent() {
     eglMakeCurrent(eglGetCurrentDisplay(), EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
 }
 
-// ---- OSMesa, core profile -------------------------------------------------------------------
-#if LAB_HAVE_OSMESA
 namespace {
 // The five OSMesa entry points, from libOSMesa opened local to us (its gl* symbols stay out of
 // the process's global scope, where GLU would otherwise find them).
