@@ -411,12 +411,12 @@ set_tests_properties(model.export_glut.primitives model.export_glut.lighting mod
 add_test(NAME model.export_reads_like_1_1 COMMAND ${P} --scene intro --print-gl)
 set_tests_properties(model.export_reads_like_1_1 PROPERTIES LABELS "model;cli;primitives" PASS_REGULAR_EXPRESSION
   "glClearColor \\(1\\.0, 1\\.0, 1\\.0, 0\\.0\\);.*gluOrtho2D \\(0\\.0, 1200\\.0, 0\\.0, 700\\.0\\);.*glColor3f \\(0\\.0, 0\\.0, 1\\.0\\);\nglBegin \\(GL_POINTS\\);\n    glVertex2i \\(20, 20\\);")
-# Every scene with a twin, exported, compiled with a GLUT stand-in over EGL, run: its picture
-# must pass the comparator against the scene's --no-labels render.
+# Every scene with a twin, exported, graded as a student's program is (labgrade batch: labgrade
+# run in the sandbox, then the comparator against the committed reference, its labels left out).
 foreach(ch primitives transforms viewing blending fog lighting textures quadrics bezier)
-  add_test(NAME model.export_matches.${ch} COMMAND "${T}/export_matches.sh" $<TARGET_FILE:${ch}> $<TARGET_FILE:labgrade>
-           "${W}/export-run/${ch}" "${CMAKE_SOURCE_DIR}")
-  set_tests_properties(model.export_matches.${ch} PROPERTIES LABELS "model;${ch}" SKIP_RETURN_CODE 77)
+  add_test(NAME model.export_matches.${ch} COMMAND Python3::Interpreter "${T}/export_matches.py" $<TARGET_FILE:${ch}>
+           $<TARGET_FILE:labgrade> "${LAB_REFERENCE_ROOT}" "${W}/export-run/${ch}")
+  set_tests_properties(model.export_matches.${ch} PROPERTIES LABELS "model;grading;${ch}" SKIP_RETURN_CODE 77)
 endforeach()
 lab_bad_input(export_bad_extension 2 $<TARGET_FILE:lighting> --scene spot --export-glut out.txt)
 lab_bad_input(export_two_scenes 2 $<TARGET_FILE:lighting> --scene all --export-glut out.c)

@@ -320,7 +320,7 @@ int gradeAssignment(const BatchOptions& opt) {
         if (!grade::runForRow(ro, picture, r.reason)) {
           r.verdict = "error";
         } else {
-          const CompareResult cr = compareImages(v.image, picture);
+          const CompareResult cr = grade::compareProgramPicture(v.image, picture);
           r.verdict = cr.verdict == CompareResult::Verdict::Fail ? "fail" : "pass";
           r.reason = (cr.verdict == CompareResult::Verdict::Warn ? "warn: " : "") + cr.reason + " [the program's picture]";
           r.pixels = pixelHash(picture);

@@ -72,11 +72,25 @@ struct Row {
   std::string diffPath;  // relative to --out
 };
 
+// A reference: its header read at the start (size), its pixels decoded by the first worker that
+// needs them (a class that submits one chapter decodes that chapter's references only).
 struct Reference {
-  Image image;
+  int width = 0, height = 0;
   CompareOptions options;
   std::string path;
+  std::once_flag decoded;
+  Image image;        // pixels and metadata, once decoded
+  std::string error;  // why they could not be
 };
+
+// The reference's pixels: "" or the row's reason.
+std::string decodePixels(Reference& ref) {
+  std::call_once(ref.decoded, [&ref] {
+    const ReadResult rr = readImage(ref.path, ref.image);
+    if (!rr.ok) ref.error = "the reference '" + ref.path + "' is unreadable: " + rr.error;
+  });
+  return ref.error;
+}
 
 }  // namespace
 
@@ -205,21 +219,24 @@ int gradeBatch(const BatchOptions& opt) {
     ~RestoreSignals() { sigaction(SIGINT, &i, nullptr); sigaction(SIGTERM, &t, nullptr); }
   } restore{oldInt, oldTerm};
 
-  // References: <chapter>/<scene>.png, read once, shared by every worker.
+  // References: <chapter>/<scene>.png, shared by every worker; their headers now, their pixels
+  // when first needed.
   std::map<std::string, Reference> refs;  // "chapter/scene"
   for (const auto& ch : fs::directory_iterator(opt.references)) {
     if (!ch.is_directory()) continue;
     for (const auto& f : fs::directory_iterator(ch.path())) {
       if (f.path().extension() != ".png") continue;
-      Reference r;
+      Reference& r = refs[ch.path().filename().string() + "/" + f.path().stem().string()];
       r.path = f.path().string();
-      ReadResult rr = readImage(r.path, r.image);
+      Image header;
+      ReadResult rr = probeImage(r.path, header);
       if (!rr.ok) throw std::runtime_error("reference '" + r.path + "' is unreadable: " + rr.error);
+      r.width = header.width;
+      r.height = header.height;
       if (const std::string tol = CompareOptions::fileFor(r.path); !tol.empty()) {
         std::string e = r.options.load(tol);
         if (!e.empty()) throw std::runtime_error(e);
       }
-      refs[ch.path().filename().string() + "/" + f.path().stem().string()] = std::move(r);
     }
   }
   if (refs.empty()) throw std::invalid_argument("--references '" + opt.references + "' holds no <chapter>/<scene>.png");
@@ -289,15 +306,16 @@ int gradeBatch(const BatchOptions& opt) {
       r.chapter = key.substr(0, key.find('/'));
       r.scene = key.substr(key.find('/') + 1);
       r.matchedBy = "path";
-      const Reference& ref = refs.at(key);
+      Reference& ref = refs.at(key);
       grade::RunOptions ro;
       ro.program = r.fullPath.string();
-      ro.width = ref.image.width;
-      ro.height = ref.image.height;
+      ro.width = ref.width;
+      ro.height = ref.height;
       ro.binDir = opt.binDir;
       ro.wallSeconds = opt.timeLimit;
       if (!grade::runForRow(ro, img, r.reason)) return;
-      CompareResult cr = compareImages(ref.image, img, ref.options);
+      if (std::string e = decodePixels(ref); !e.empty()) { r.reason = e; return; }
+      CompareResult cr = grade::compareProgramPicture(ref.image, img, ref.options);
       r.metrics = toJson(cr);
       r.verdict = cr.verdict == CompareResult::Verdict::Fail ? "fail" : "pass";
       r.reason = (cr.verdict == CompareResult::Verdict::Warn ? "warn: " : "") + cr.reason + " [the program's picture]";
@@ -331,11 +349,14 @@ int gradeBatch(const BatchOptions& opt) {
     }
     r.chapter = key.substr(0, key.find('/'));
     r.scene = key.substr(key.find('/') + 1);
-    const Reference& ref = refs.at(key);
-    if (img.width != ref.image.width || img.height != ref.image.height) {
+    Reference& ref = refs.at(key);
+    if (img.width != ref.width || img.height != ref.height) {
       // Decided from the headers (the comparator looks at the sizes first): no pixels
       // decoded, no diff image of mismatched sizes.
-      const CompareResult cr = compareImages(ref.image, img, ref.options);
+      Image header;
+      header.width = ref.width;
+      header.height = ref.height;
+      const CompareResult cr = compareImages(header, img, ref.options);
       r.metrics = toJson(cr);
       r.verdict = "fail";
       r.reason = cr.reason;
@@ -346,6 +367,7 @@ int gradeBatch(const BatchOptions& opt) {
       r.reason = rr.error;
       return;
     }
+    if (std::string e = decodePixels(ref); !e.empty()) { r.reason = e; return; }
     CompareResult cr = compareImages(ref.image, img, ref.options);
     r.metrics = toJson(cr);
     r.verdict = cr.verdict == CompareResult::Verdict::Fail ? "fail" : "pass";

@@ -1,6 +1,6 @@
 // labgrade — compares screenshots with reference images, and grades a class folder.
 //
-//   labgrade compare REF TEST [--diff OUT.png] [--json] [--tolerance FILE]
+//   labgrade compare REF TEST [--diff OUT.png] [--json] [--tolerance FILE] [--ignore-labels]
 //   labgrade identical A B          (pixel-for-pixel equality, e.g. osmesa vs egl)
 //   labgrade batch --submissions DIR --references DIR --out DIR [--jobs N]
 //   labgrade run PROGRAM.c [--size WxH] [--frames N] [--keys KEYS] --screenshot OUT.png
@@ -35,7 +35,7 @@ int readOrFail(const std::string& path, Image& img, std::string& note) {
 }
 
 int cmdCompare(const std::string& ref, const std::string& test, const std::string& diff, bool json,
-               std::string tolerance) {
+               std::string tolerance, bool ignoreLabels) {
   CompareOptions opt;
   if (tolerance.empty()) tolerance = CompareOptions::fileFor(ref);
   if (!tolerance.empty()) {
@@ -69,7 +69,7 @@ int cmdCompare(const std::string& ref, const std::string& test, const std::strin
     if (int rc = readOrFail(ref, a, na)) return rc;
     if (int rc = readOrFail(test, b, nb)) return rc;
   }
-  CompareResult r = compareImages(a, b, opt);
+  CompareResult r = ignoreLabels ? compareProgramPicture(a, b, opt) : compareImages(a, b, opt);
   if (!diff.empty() && r.verdict != CompareResult::Verdict::Pass && !r.sizeMismatch) {
     std::string e = writePng(diff, diffImage(a, b, r), PngSpeed::Fast);
     if (!e.empty()) { std::cerr << "labgrade: error: " << e << "\n"; return 2; }
@@ -123,13 +123,14 @@ int main(int argc, char** argv) {
   CLI::App app{"labgrade: compare screenshots with reference images, and grade a class folder", "labgrade"};
   app.require_subcommand(1);
   std::string ref, test, diff, tolerance, a, b;
-  bool json = false;
+  bool json = false, ignoreLabels = false;
   auto* compare = app.add_subcommand("compare", "Compare TEST with REF; exit 0 pass, 1 fail, 2 usage, 3 unreadable");
   compare->add_option("REF", ref, "reference image")->required();
   compare->add_option("TEST", test, "image to check")->required();
   compare->add_option("--diff", diff, "write reference | test | difference here (PNG) unless it passes");
   compare->add_flag("--json", json, "print every metric as JSON");
   compare->add_option("--tolerance", tolerance, "threshold overrides (default: <REF without .png>.tolerance if present)");
+  compare->add_flag("--ignore-labels", ignoreLabels, "TEST is a program's picture, which has no labels: leave REF's label boxes (its lab:labels) out");
   auto* identical = app.add_subcommand("identical", "Exit 0 when A and B have identical pixels");
   identical->add_option("A", a)->required();
   identical->add_option("B", b)->required();
@@ -177,7 +178,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    if (*compare) return cmdCompare(ref, test, diff, json, tolerance);
+    if (*compare) return cmdCompare(ref, test, diff, json, tolerance, ignoreLabels);
     if (*identical) return cmdIdentical(a, b);
     if (*run) {
       if (!runSize.empty()) {

@@ -326,6 +326,20 @@ bool isCxx(const std::string& ext) { return ext == ".cpp" || ext == ".cc" || ext
 
 }  // namespace
 
+CompareResult compareProgramPicture(const Image& ref, const Image& picture, CompareOptions opt) {
+  const auto labels = ref.metadata.find("lab:labels");
+  if (labels != ref.metadata.end()) {
+    const std::string err = parseBoxes(labels->second, opt.ignore);
+    if (!err.empty()) {
+      CompareResult bad;
+      bad.verdict = CompareResult::Verdict::Fail;
+      bad.reason = "the reference's lab:labels cannot be read: " + err;
+      return bad;
+    }
+  }
+  return compareImages(ref, picture, opt);
+}
+
 bool isProgramSource(const std::string& ext) { return ext == ".c" || isCxx(ext); }
 
 RunResult runStudentProgram(const RunOptions& o) {

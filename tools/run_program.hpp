@@ -4,6 +4,7 @@
 #pragma once
 #include <string>
 
+#include "common/image/compare.hpp"
 #include "common/image/image.hpp"
 
 namespace lab::grade {
@@ -38,6 +39,10 @@ RunResult runStudentProgram(const RunOptions& o);
 bool runForRow(const RunOptions& o, Image& picture, std::string& reason);
 // The command: the picture to OUT.png (atomically, nothing on failure), the message on stderr.
 int cmdRun(const RunOptions& o, const std::string& screenshot, bool quiet);
+
+// A program's picture against a reference: the reference's label boxes (its "lab:labels" text)
+// are not compared, since a program draws no labels. Unreadable boxes are a Fail that says so.
+CompareResult compareProgramPicture(const Image& ref, const Image& picture, CompareOptions opt = {});
 
 std::string sha256Hex(const std::string& bytes);
 // Whether a file's extension (".c", ".cpp", ".cc", ".cxx") makes it a program labgrade run builds.

@@ -208,7 +208,7 @@ std::string screenshotPathFor(const RunConfig& cfg, const SceneSlot& slot) {
 
 void saveScreenshot(const std::string& path, Image img, const SceneSlot& slot, const RunConfig& cfg,
                     const Frame& frame, const std::string& backend, const std::string& renderer, bool legacy) {
-  if (!cfg.noLabels) drawLabels(img, frame.labels);
+  const std::vector<Box> labelBoxes = cfg.noLabels ? std::vector<Box>{} : drawLabels(img, frame.labels);
   for (size_t i = 3; i < img.pixels.size(); i += 4) img.pixels[i] = 255;  // screenshots are opaque
   char t[32];
   std::snprintf(t, sizeof t, "%.6g", frame.time);
@@ -222,6 +222,8 @@ void saveScreenshot(const std::string& path, Image img, const SceneSlot& slot, c
                   {"lab:time", t},
                   {"lab:frames", std::to_string(frame.index + 1)},
                   {"Software", std::string("gl-course-labs ") + LAB_PROJECT_VERSION}};
+  // Where the labels are: a student's program draws none, and is graded around them.
+  if (!labelBoxes.empty()) img.metadata["lab:labels"] = formatBoxes(labelBoxes);
   std::string err = writePng(path, img);
   if (!err.empty()) throw UsageError(err);
 }

@@ -37,9 +37,12 @@ float labelWidth(const std::string& text) {
   return w;
 }
 
-void drawLabels(Image& img, const std::vector<Label>& labels) {
+std::vector<Box> drawLabels(Image& img, const std::vector<Label>& labels) {
   Font& f = font();
+  std::vector<Box> boxes;
   for (const auto& l : labels) {
+    Box box;
+    box.x0 = img.width; box.y0 = img.height;
     float penX = std::round(l.x);
     // Label y is measured upwards from the bottom edge; image rows go down from the top.
     const float baselineRow = float(img.height) - std::round(l.y);
@@ -56,6 +59,8 @@ void drawLabels(Image& img, const std::vector<Label>& labels) {
           if (x < 0 || y < 0 || x >= img.width || y >= img.height) continue;
           int cov = f.alpha[(v0 + j) * f.w + (u0 + i)];
           if (!cov) continue;
+          box.x0 = std::min(box.x0, x); box.x1 = std::max(box.x1, x);
+          box.y0 = std::min(box.y0, y); box.y1 = std::max(box.y1, y);
           const int a = int(std::lround(float(cov) * l.color[3]));
           uint8_t* p = img.at(x, y);
           for (int k = 0; k < 3; ++k) {
@@ -66,7 +71,9 @@ void drawLabels(Image& img, const std::vector<Label>& labels) {
       }
       penX += g->AdvanceX;
     }
+    if (box.x1 >= box.x0) boxes.push_back(box);
   }
+  return boxes;
 }
 
 }  // namespace lab

@@ -9,7 +9,9 @@
 
 namespace lab {
 
-void drawLabels(Image& img, const std::vector<Label>& labels);
+// Returns each label's box: the pixels it changed lie inside (a student program draws no labels:
+// the grader leaves these boxes out, from the screenshot's "lab:labels").
+std::vector<Box> drawLabels(Image& img, const std::vector<Label>& labels);
 float labelWidth(const std::string& text);  // pixels
 constexpr float kLabelHeight = 13.0f;
 

@@ -23,10 +23,7 @@
  * Environment: LABGLUT_OUT (required: a file, or fd:N for an open descriptor), LABGLUT_SIZE=WxH (overrides glutInitWindowSize),
  * LABGLUT_FRAMES=N (0..3600, default 0), LABGLUT_KEYS (characters; <up> <down> <left> <right>
  * <f1>..<f12> <pgup> <pgdn> <home> <end> <esc> <space> for the others).
- *
- * Runner mode (-DLABGLUT_RUNNER; the export tests, over trusted programs of our own):
- * `runner A.so A.png B.so B.png ...` runs each program (built with -shared -fPIC) in turn, each in a
- * fresh context of its own, so that Mesa's driver loads once; glutMainLoop returns to the runner.
+
  */
 #define _POSIX_C_SOURCE 200809L /* fdopen */
 #define GL_GLEXT_PROTOTYPES 1
@@ -39,12 +36,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#ifdef LABGLUT_RUNNER
-#include <dlfcn.h>
-#include <setjmp.h>
-static jmp_buf back_to_runner;
-static int program_failed;
-#endif
 
 /* ---- the window and its callbacks ------------------------------------------------------------ */
 static int width = 300, height = 300, size_forced;
@@ -69,13 +60,8 @@ static int timer_count, frame_now;  /* a timer fires from the frame after the on
 static void fault(const char* why) {
   fprintf(stderr, "labglut: %s\n", why);
   fflush(stderr);
-#ifdef LABGLUT_RUNNER
-  program_failed = 1;
-  longjmp(back_to_runner, 1);
-#else
   picture_taken = 1;  /* nothing more from the exit handler */
   _Exit(3);
-#endif
 }
 
 /* GL errors: a few are the student's to see in the picture; a flood (more than 1000) means the
@@ -103,7 +89,6 @@ static void count_gl_errors(void) {
   flood_check();
 }
 
-#ifndef LABGLUT_RUNNER
 /* An exit () before the picture (in display, say): the grader must hear why there is none. */
 static void at_exit(void) {
   if (!picture_taken && out_path) {
@@ -117,12 +102,10 @@ static int parse_size(const char* s, int* w, int* h) {
   char extra;
   return s && sscanf(s, "%dx%d%c", w, h, &extra) == 2 && *w >= 1 && *h >= 1 && *w <= 8192 && *h <= 8192;
 }
-#endif
 
 void glutInit(int* argc, char** argv) {
   (void)argc;
   (void)argv;
-#ifndef LABGLUT_RUNNER
   {
     const char* size = getenv("LABGLUT_SIZE");
     out_path = getenv("LABGLUT_OUT");
@@ -132,7 +115,6 @@ void glutInit(int* argc, char** argv) {
     }
     atexit(at_exit);
   }
-#endif
 }
 void glutInitDisplayMode(unsigned int mode) { (void)mode; }
 void glutInitWindowPosition(int x, int y) { (void)x; (void)y; }
@@ -373,7 +355,6 @@ void glutMainLoop(void) {
   if (egl_context == EGL_NO_CONTEXT) fault("glutMainLoop before glutCreateWindow");
   if (in_loop) fault("glutMainLoop called again from inside the loop");
   in_loop = 1;
-#ifndef LABGLUT_RUNNER
   {
     const char* f = getenv("LABGLUT_FRAMES");
     char extra;
@@ -381,7 +362,6 @@ void glutMainLoop(void) {
       fault("LABGLUT_FRAMES must be 0..3600");
     keys = getenv("LABGLUT_KEYS");
   }
-#endif
   count_gl_errors();  /* what main and init did */
   phase = "the reshape callback";
   if (reshape) reshape(width, height);
@@ -425,66 +405,7 @@ void glutMainLoop(void) {
   }
   phase = "the loop";
   write_window(out_path);
-#ifdef LABGLUT_RUNNER
-  longjmp(back_to_runner, 1);
-#else
   exit(0);
-#endif
 }
 void glutMainLoopEvent(void) {}
 void glutLeaveMainLoop(void) {}
-
-#ifdef LABGLUT_RUNNER
-/* runner PROG.so OUT.png ...: each program's main, in turn; exit 1 when any of them failed. */
-int main(int argc, char** argv) {
-  int i, failures = 0;
-  if (argc < 3 || argc % 2 == 0) {
-    fprintf(stderr, "usage: runner PROG.so OUT.png [PROG.so OUT.png ...]\n");
-    return 2;
-  }
-  for (i = 1; i + 1 < argc; i += 2) {
-    void* lib = dlopen(argv[i], RTLD_NOW | RTLD_LOCAL);
-    int (*program_main)(int, char**);
-    char* args[2];
-    if (!lib) {
-      fprintf(stderr, "labglut runner: %s\n", dlerror());
-      ++failures;
-      continue;
-    }
-    program_main = (int (*)(int, char**))dlsym(lib, "main");
-    width = 300;
-    height = 300;
-    display = NULL;
-    reshape = NULL;
-    keyboard = NULL;
-    special = NULL;
-    idle = NULL;
-    timer_count = 0;
-    frame_now = 0;
-    in_loop = 0;
-    now_ms = 0;
-    gl_errors = 0;
-    phase = "main";
-    out_path = argv[i + 1];
-    program_failed = 0;
-    args[0] = argv[i];
-    args[1] = NULL;
-    if (!program_main) {
-      fprintf(stderr, "labglut runner: %s has no main\n", argv[i]);
-      program_failed = 1;
-    } else if (setjmp(back_to_runner) == 0) {
-      program_main(1, args);
-      fprintf(stderr, "labglut runner: %s returned from main without glutMainLoop\n", argv[i]);
-      program_failed = 1;
-    }
-    if (program_failed) ++failures;
-    if (egl_context != EGL_NO_CONTEXT) {
-      eglMakeCurrent(egl_display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-      eglDestroyContext(egl_display, egl_context);
-      egl_context = EGL_NO_CONTEXT;
-    }
-    dlclose(lib);
-  }
-  return failures ? 1 : 0;
-}
-#endif

@@ -128,6 +128,27 @@ CompareResult compareImages(const Image& ref, const Image& test, const CompareOp
   const int W = ref.width, H = ref.height, t = opt.threshold, rad = opt.radius;
   const size_t N = size_t(W) * size_t(H);
   r.mask.assign(N, 0);
+  // The boxes left out (labels): a byte per pixel, and per row whether any box crosses it.
+  std::vector<unsigned char> skip;
+  std::vector<char> rowSkips(size_t(H), 0);
+  for (const Box& b0 : opt.ignore) {
+    Box b = b0;
+    b.x0 = std::max(b.x0, 0); b.y0 = std::max(b.y0, 0);
+    b.x1 = std::min(b.x1, W - 1); b.y1 = std::min(b.y1, H - 1);
+    if (b.x1 < b.x0 || b.y1 < b.y0) continue;
+    if (skip.empty()) skip.assign(N, 0);
+    for (int y = b.y0; y <= b.y1; ++y) {
+      rowSkips[size_t(y)] = 1;
+      for (int x = b.x0; x <= b.x1; ++x) {
+        unsigned char& s = skip[size_t(y) * size_t(W) + size_t(x)];
+        if (!s) { s = 1; r.ignoredPixels++; }
+      }
+    }
+    b.pixels = (b.x1 - b.x0 + 1) * (b.y1 - b.y0 + 1);
+    r.ignored.push_back(b);
+  }
+  auto skipped = [&](int x, int y) { return rowSkips[size_t(y)] && skip[size_t(y) * size_t(W) + size_t(x)]; };
+  const double compared = double(std::max<long long>(1, (long long)N - r.ignoredPixels));
   const uint32_t bg = backgroundOf(ref);
   const uint8_t bgc[3] = {uint8_t(bg >> 16), uint8_t(bg >> 8), uint8_t(bg)};
 
@@ -140,13 +161,14 @@ CompareResult compareImages(const Image& ref, const Image& test, const CompareOp
     // no sum, maximum or mask changes (the usual case: most rows of most submissions).
     if (std::memcmp(ref.at(0, y), test.at(0, y), size_t(W) * 4) == 0) {
       for (int x = 0; x < W; ++x)
-        if (!near(ref.at(x, y), bgc, t)) r.content++;
+        if (!near(ref.at(x, y), bgc, t) && !skipped(x, y)) r.content++;
       continue;
     }
     long long rowAbs[3] = {0, 0, 0}, rowSigned[3] = {0, 0, 0}, rowSignedAll[3] = {0, 0, 0}, rowSq = 0;
     const uint8_t* a = ref.at(0, y);
     const uint8_t* b = test.at(0, y);
     for (int x = 0; x < W; ++x, a += 4, b += 4) {
+      if (skipped(x, y)) continue;
       const int d[3] = {int(b[0]) - int(a[0]), int(b[1]) - int(a[1]), int(b[2]) - int(a[2])};
       if (d[0] == 0 && d[1] == 0 && d[2] == 0) {  // the same pixel: content or not, nothing else
         if (!near(a, bgc, t)) r.content++;
@@ -187,14 +209,14 @@ CompareResult compareImages(const Image& ref, const Image& test, const CompareOp
     sumSq += double(rowSq);
   }
   for (int c = 0; c < 3; ++c) {
-    r.channel[c].meanAbs = sumAbs[c] / double(N);
+    r.channel[c].meanAbs = sumAbs[c] / compared;
     // Over the content, but never over fewer than minContent pixels: one changed pixel of a
     // tiny drawing is a speck, not a shift. Over the whole image: a uniform shift of a picture
     // that is all background (or all content) shows there.
     r.channel[c].meanSigned = sumSigned[c] / double(std::max<long long>(r.content, opt.minContent));
-    r.channel[c].meanSignedAll = sumSignedAll[c] / double(N);
+    r.channel[c].meanSignedAll = sumSignedAll[c] / compared;
   }
-  r.rmse = std::sqrt(sumSq / (3.0 * double(N)));
+  r.rmse = std::sqrt(sumSq / (3.0 * compared));
   r.psnr = r.rmse > 0 ? 20.0 * std::log10(255.0 / r.rmse) : 99.0;
   r.badFraction = double(r.bad) / double(std::max<long long>(r.content, opt.minContent));
 
@@ -299,6 +321,12 @@ CompareResult compareImages(const Image& ref, const Image& test, const CompareOp
     for (const auto& x : v) s += (s.empty() ? "" : "; ") + x;
     return s;
   };
+  if (r.ignoredPixels) {
+    std::snprintf(buf, sizeof buf, " (%zu label box%s, %lld pixels, not compared)", r.ignored.size(),
+                  r.ignored.size() == 1 ? "" : "es", r.ignoredPixels);
+    for (auto* v : {&fails, &warns})
+      if (!v->empty()) v->back() += buf;
+  }
   if (!fails.empty()) {
     r.verdict = CompareResult::Verdict::Fail;
     r.reason = join(fails);
@@ -309,6 +337,9 @@ CompareResult compareImages(const Image& ref, const Image& test, const CompareOp
     std::snprintf(buf, sizeof buf, "%lld bad, %lld forgiven, %lld drawn pixels; max diff %d/%d/%d", r.bad,
                   r.forgiven, r.content, r.channel[0].maxAbs, r.channel[1].maxAbs, r.channel[2].maxAbs);
     r.reason = buf;
+    if (r.ignoredPixels)
+      r.reason += "; " + std::to_string(r.ignored.size()) + (r.ignored.size() == 1 ? " label box (" : " label boxes (") +
+                  std::to_string(r.ignoredPixels) + " pixels) not compared";
   }
   return r;
 }
@@ -351,6 +382,12 @@ Image diffImage(const Image& ref, const Image& test, const CompareResult& r) {
         default: put(2 * W + x, y, 0, 60, 255); break;    // bad, test darker: blue
       }
     }
+  for (const Box& b : r.ignored)  // not compared: hatched grey
+    for (int y = b.y0; y <= b.y1; ++y)
+      for (int x = b.x0; x <= b.x1; ++x) {
+        const uint8_t g = ((x + y) / 3) % 2 ? 110 : 150;
+        put(2 * W + x, y, g, g, g);
+      }
   for (const Box& b : r.clusterBoxes) {
     if (b.pixels < 3) continue;
     int x0 = std::max(0, b.x0 - 2), y0 = std::max(0, b.y0 - 2);
@@ -387,6 +424,11 @@ Json toJson(const CompareResult& r) {
   }
   j.set("channels", ch);
   j.set("rmse", r.rmse).set("psnr", r.psnr);
+  if (!r.ignored.empty()) {
+    Json boxes = Json::array();
+    for (const Box& b : r.ignored) boxes.push(Json::array().push(b.x0).push(b.y0).push(b.x1).push(b.y1));
+    j.set("not_compared", Json::object().set("boxes", boxes).set("pixels", (long long)r.ignoredPixels));
+  }
   return j;
 }
 

@@ -28,16 +28,14 @@ struct CompareOptions {
   int maxCluster = 12;            // pixels allowed in one 8-connected cluster of bad pixels
   double maxMeanShift = 1.5;      // per-channel mean signed difference over the content
   double warnMeanShift = 0.75;
+  // Rectangles not compared at all (neither bad nor drawn): the labels of a reference when the
+  // test is a student program's picture, which has none (the reference's "lab:labels").
+  std::vector<Box> ignore;
   // Reads "key = value" lines (# comments) from a file beside the reference; "" or the error.
   std::string load(const std::string& path);
   // The per-scene override file beside a reference (<scene>.tolerance), or "" when there is none.
   static std::string fileFor(const std::string& referencePng);
   Json toJson() const;
-};
-
-struct Box {
-  int x0 = 0, y0 = 0, x1 = -1, y1 = -1;  // inclusive; empty when x1 < x0
-  int pixels = 0;
 };
 
 struct ChannelStats {
@@ -62,6 +60,8 @@ struct CompareResult {
   int clusters = 0;
   Box largestCluster;
   std::vector<Box> clusterBoxes;  // the largest ones, for the diff image
+  std::vector<Box> ignored;       // opt.ignore, clipped to the image (hatched in the diff image)
+  long long ignoredPixels = 0;
   ChannelStats channel[3];
   double rmse = 0, psnr = 0;      // over RGB, whole image
   // Per pixel: 0 same, 1 forgiven, 2 bad and the test brighter, 3 bad and the test darker.

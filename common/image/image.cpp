@@ -28,6 +28,37 @@ Image Image::blank(int w, int h, uint32_t rgba) {
   return img;
 }
 
+std::string formatBoxes(const std::vector<Box>& boxes) {
+  std::string s;
+  for (const Box& b : boxes) {
+    if (!s.empty()) s += ';';
+    s += std::to_string(b.x0) + ',' + std::to_string(b.y0) + ',' + std::to_string(b.x1) + ',' + std::to_string(b.y1);
+  }
+  return s;
+}
+
+std::string parseBoxes(const std::string& text, std::vector<Box>& out) {
+  out.clear();
+  size_t at = 0;
+  while (at < text.size()) {
+    const size_t end = std::min(text.find(';', at), text.size());
+    const std::string one = text.substr(at, end - at);
+    int v[4];
+    char tail = 0;
+    if (std::sscanf(one.c_str(), "%d,%d,%d,%d%c", &v[0], &v[1], &v[2], &v[3], &tail) != 4 || v[0] < 0 || v[1] < 0 ||
+        v[2] < v[0] || v[3] < v[1] || v[2] >= kMaxImageSide || v[3] >= kMaxImageSide)
+      return "box '" + one.substr(0, 40) + "' is not x0,y0,x1,y1 (0 <= x0 <= x1 < " + std::to_string(kMaxImageSide) +
+             ", the same for y)";
+    Box b;
+    b.x0 = v[0]; b.y0 = v[1]; b.x1 = v[2]; b.y1 = v[3];
+    b.pixels = (b.x1 - b.x0 + 1) * (b.y1 - b.y0 + 1);
+    out.push_back(b);
+    if (out.size() > 4096) return "more than 4096 boxes";
+    at = end + 1;
+  }
+  return "";
+}
+
 void flipRows(Image& img) {
   const size_t row = size_t(img.width) * 4;
   std::vector<uint8_t> tmp(row);

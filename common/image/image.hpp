@@ -8,6 +8,13 @@
 
 namespace lab {
 
+// A rectangle of pixels, corners inclusive (empty when x1 < x0); `pixels` counts what it holds
+// where that is fewer (a cluster of bad pixels).
+struct Box {
+  int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
+  int pixels = 0;
+};
+
 struct Image {
   int width = 0, height = 0;
   std::vector<uint8_t> pixels;  // RGBA8, row 0 is the top row
@@ -53,6 +60,11 @@ std::string writeRgbPng(const std::string& path, int width, int height, const st
 // folder, renamed): "" or why not, e.g. "Permission denied" or "its name has 10004 characters
 // (at most 255)". Checked before any rendering, so that a bad path is the only message.
 std::string checkWritable(const std::string& path);
+
+// Boxes as a screenshot's "lab:labels" text holds them: "x0,y0,x1,y1;x0,y0,x1,y1" (top row 0,
+// corners inclusive). parseBoxes returns "" or what is wrong with the text.
+std::string formatBoxes(const std::vector<Box>& boxes);
+std::string parseBoxes(const std::string& text, std::vector<Box>& out);
 
 // Flips rows (GL reads bottom row first).
 void flipRows(Image& img);

@@ -4,7 +4,11 @@ right variants only. labgrade renders each chapter's variants with one --render-
 (per worker: --jobs 1 here, so one list holds them all) and maps each failing line back to its variant: here a stand-in chapter program (a wrapper
 around the real one) spoils every line of the scene `points` with `--size 0x0`, so every
 `points` row is an error quoting "invalid size '0x0'", while `intro`, rendered in the same
-lists, passes."""
+lists, passes.
+
+Without an assignment, references are read from --references: their headers at the start, their
+pixels when a row first needs them. A reference whose header reads but whose pixels are cut off is
+an error row for the rows that need it, naming it; a submission of another scene still passes."""
 import csv
 import os
 import shutil
@@ -67,4 +71,26 @@ want = "the reference could not be rendered (primitives --scene points failed: i
 check(all(want in r["reason"] for r in pts), f"each names the line's own message: {pts[0]['reason'] if pts else None!r}")
 left = [f for f in os.listdir(os.path.join(work, "cache")) if f.startswith(".")]
 check(not left, f"no list or temporary picture left in the cache: {left}")
+
+committed = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "reference_images", "primitives")
+refs = os.path.join(work, "refs")
+os.makedirs(os.path.join(refs, "primitives"))
+for scene in ("points", "lines"):
+    shutil.copy(os.path.join(committed, scene + ".png"), os.path.join(refs, "primitives", scene + ".png"))
+cut = os.path.join(refs, "primitives", "lines.png")
+data = open(cut, "rb").read()
+open(cut, "wb").write(data[: len(data) // 2])
+subs2 = os.path.join(work, "class2", "ana", "primitives")
+os.makedirs(subs2)
+for scene in ("points", "lines"):
+    shutil.copy(os.path.join(committed, scene + ".png"), os.path.join(subs2, scene + ".png"))
+out2 = os.path.join(work, "out2")
+p = subprocess.run([labgrade, "batch", "--submissions", os.path.join(work, "class2"), "--references", refs, "--out", out2,
+                    "--quiet"], capture_output=True, text=True)
+check(p.returncode == 1, f"a cut-off reference: exit 1, not a crash: {p.returncode} {p.stderr[-300:]!r}")
+rows = {r["scene"]: r for r in csv.DictReader(open(os.path.join(out2, "grades.csv"), encoding="utf-8"))}
+check(rows.get("points", {}).get("verdict") == "pass", f"points, whose reference is whole, passes: {rows.get('points')}")
+lines = rows.get("lines", {})
+check(lines.get("verdict") == "error" and "the reference '" in lines.get("reason", "") and "lines.png' is unreadable"
+      in lines.get("reason", ""), f"lines is an error naming its reference: {lines.get('reason')!r}")
 finish()

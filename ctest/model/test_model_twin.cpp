@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <cstring>
 #include <memory>
 
 #include "common/image/compare.hpp"
@@ -18,6 +19,7 @@
 #include "common/ff/print.hpp"
 #include "common/gl/gpu.hpp"
 #include "common/math/projective.hpp"
+#include "common/app/text.hpp"
 
 namespace ff = lab::ff;
 namespace gl = lab::ff::gl;
@@ -474,4 +476,47 @@ TEST(ModelTwin, ExportWritesLongBlocksAsLoops) {
   const std::string printed = ff::printGl(d, W, H);
   EXPECT_NE(printed.find("more vertices (--export-glut writes them all)"), std::string::npos) << printed;
   EXPECT_EQ(printed.find("mesh1"), std::string::npos) << printed;
+}
+
+// The boxes drawLabels returns hold every pixel a label changed, and are tight (each edge has a
+// changed pixel): the grader leaves exactly these out of a student program's picture.
+TEST(Labels, BoxesHoldExactlyTheChangedPixels) {
+  using namespace lab;
+  Image img = Image::blank(300, 120, 0x204060ff);
+  const Image before = img;
+  std::vector<Label> labels(3);
+  labels[0].x = 10; labels[0].y = 100; labels[0].text = "GL_SHININESS 5, 20 (across)"; labels[0].color = {1, 1, 1, 1};
+  labels[1].x = 200; labels[1].y = 10; labels[1].text = "d=1.6: 0.66"; labels[1].color = {1, 0.8f, 0, 1};
+  labels[2].x = 280; labels[2].y = 60; labels[2].text = "clipped at the edge"; labels[2].color = {0, 1, 0, 1};
+  const std::vector<Box> boxes = drawLabels(img, labels);
+  ASSERT_EQ(boxes.size(), 3u);
+  auto inside = [&](int x, int y) {
+    for (const Box& b : boxes)
+      if (x >= b.x0 && x <= b.x1 && y >= b.y0 && y <= b.y1) return true;
+    return false;
+  };
+  long long changed = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x)
+      if (std::memcmp(img.at(x, y), before.at(x, y), 4) != 0) {
+        ++changed;
+        EXPECT_TRUE(inside(x, y)) << x << "," << y;
+      }
+  EXPECT_GT(changed, 100);
+  for (const Box& b : boxes) {
+    EXPECT_LE(b.x1, img.width - 1);
+    bool left = false, right = false, top = false, bottom = false;
+    for (int y = b.y0; y <= b.y1; ++y) {
+      left |= std::memcmp(img.at(b.x0, y), before.at(b.x0, y), 4) != 0;
+      right |= std::memcmp(img.at(b.x1, y), before.at(b.x1, y), 4) != 0;
+    }
+    for (int x = b.x0; x <= b.x1; ++x) {
+      top |= std::memcmp(img.at(x, b.y0), before.at(x, b.y0), 4) != 0;
+      bottom |= std::memcmp(img.at(x, b.y1), before.at(x, b.y1), 4) != 0;
+    }
+    EXPECT_TRUE(left && right && top && bottom) << formatBoxes({b});
+  }
+  // Label y is from the bottom: the first label's box lies near the top rows.
+  EXPECT_LT(boxes[0].y1, 30);
+  EXPECT_GT(boxes[1].y0, 90);
 }

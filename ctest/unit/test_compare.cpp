@@ -226,3 +226,59 @@ TEST(Compare, WindowAndClustersEqualBruteForce) {
     }
   }
 }
+
+// A program's picture has no labels: the reference's label boxes are left out, and only they.
+TEST(Compare, IgnoredBoxesAreNeitherBadNorDrawn) {
+  Image ref = lineAt(50), test = lineAt(50);
+  for (int y = 10; y < 20; ++y)  // a "label" in the reference only
+    for (int x = 30; x < 90; ++x) set(ref, x, y, 0, 0, 0);
+  EXPECT_EQ(compareImages(ref, test).verdict, CompareResult::Verdict::Fail);
+  CompareOptions o;
+  Box label;
+  label.x0 = 30; label.y0 = 10; label.x1 = 89; label.y1 = 19;
+  o.ignore = {label};
+  auto r = compareImages(ref, test, o);
+  EXPECT_EQ(r.verdict, CompareResult::Verdict::Pass) << r.reason;
+  EXPECT_EQ(r.bad, 0);
+  EXPECT_EQ(r.content, 160);  // the line; the label is not drawn content
+  EXPECT_EQ(r.ignoredPixels, 600);
+  EXPECT_NE(r.reason.find("1 label box (600 pixels) not compared"), std::string::npos) << r.reason;
+  // A box one pixel too small leaves a column of the label: that column is bad.
+  o.ignore[0].x1 = 88;
+  r = compareImages(ref, test, o);
+  EXPECT_EQ(r.bad, 10);
+  // A mistake outside the box still fails, and says what was left out.
+  o.ignore[0].x1 = 89;
+  auto moved = compareImages(ref, lineAt(54), o);
+  EXPECT_EQ(moved.verdict, CompareResult::Verdict::Fail);
+  EXPECT_EQ(moved.bad, 320);
+  EXPECT_NE(moved.reason.find("(1 label box, 600 pixels, not compared)"), std::string::npos) << moved.reason;
+  // Boxes are clipped to the picture; overlapping boxes count their pixels once.
+  Box big;
+  big.x0 = 150; big.y0 = 90; big.x1 = 5000; big.y1 = 5000;
+  o.ignore = {label, label, big};
+  r = compareImages(ref, test, o);
+  EXPECT_EQ(r.ignoredPixels, 600 + 50 * 10);
+  EXPECT_EQ(r.ignored.back().x1, 199);
+  EXPECT_NE(r.reason.find("3 label boxes (1100 pixels) not compared"), std::string::npos) << r.reason;
+  // The diff image hatches them grey in its third panel.
+  const Image d = diffImage(ref, lineAt(54), moved);
+  const uint8_t* p = d.at(2 * 200 + 40, 15);
+  EXPECT_EQ(p[0], p[1]);
+  EXPECT_EQ(p[1], p[2]);
+  EXPECT_TRUE(p[0] == 110 || p[0] == 150);
+}
+
+TEST(Compare, LabelBoxesRoundTripAndBadTextIsNamed) {
+  std::vector<Box> boxes;
+  EXPECT_EQ(parseBoxes("21,17,304,27;162,370,236,378", boxes), "");
+  ASSERT_EQ(boxes.size(), 2u);
+  EXPECT_EQ(boxes[1].x0, 162);
+  EXPECT_EQ(boxes[1].y1, 378);
+  EXPECT_EQ(boxes[0].pixels, 284 * 11);
+  EXPECT_EQ(formatBoxes(boxes), "21,17,304,27;162,370,236,378");
+  EXPECT_EQ(parseBoxes("", boxes), "");
+  EXPECT_TRUE(boxes.empty());
+  for (const char* bad : {"1,2,3", "1,2,3,4,5", "5,0,4,9", "-1,0,3,3", "1,2,3,4x", "0,0,99999,1", "a,b,c,d"})
+    EXPECT_NE(parseBoxes(bad, boxes).find("is not x0,y0,x1,y1"), std::string::npos) << bad;
+}

@@ -1,0 +1,49 @@
+#!/usr/bin/env python3
+"""Every scene of a chapter that has a legacy twin, exported as a freeglut program (--export-glut),
+is graded the way a student's program is: one "student" submits <chapter>/<scene>.c for every
+scene, and `labgrade batch` compiles and runs each in the sandbox (labgrade run: freeglut's
+header, labglut over EGL, at the scene's size) and grades its picture against the committed
+reference_images/<chapter>/<scene>.png, the reference's label boxes left out (a program draws no
+labels). Every exported scene must be a row, and every row must pass.
+
+  export_matches.py CHAPTER_EXE LABGRADE REFERENCES WORK_DIR
+"""
+import csv
+import os
+import shutil
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "grading"))
+from gradecheck import check, finish  # noqa: E402
+
+exe, labgrade, refs, work = sys.argv[1:5]
+if not os.path.exists("/usr/include/GL/freeglut.h"):
+    print("freeglut3-dev is not installed")
+    sys.exit(77)
+chapter = os.path.basename(exe)
+shutil.rmtree(work, ignore_errors=True)
+folder = os.path.join(work, "class", "exported", chapter)
+os.makedirs(folder)
+listed = subprocess.run([exe, "--list-scenes", "--legacy"], capture_output=True, text=True, check=True).stdout
+scenes = [line.split()[0] for line in listed.splitlines() if line.strip()]
+check(len(scenes) > 0, f"{chapter} has scenes with a legacy twin: {scenes}")
+p = subprocess.run([exe, "--scene", "all", "--legacy", "--export-glut", folder + "/"], capture_output=True, text=True)
+check(p.returncode == 0, f"--export-glut of every twin scene: exit {p.returncode} {p.stderr[-300:]!r}")
+exported = sorted(f[:-2] for f in os.listdir(folder) if f.endswith(".c"))
+check(exported == sorted(scenes), f"one program per twin scene: {exported}")
+
+out = os.path.join(work, "graded")
+p = subprocess.run([labgrade, "batch", "--submissions", os.path.join(work, "class"), "--references", refs,
+                    "--out", out, "--quiet"], capture_output=True, text=True)
+print(p.stderr.strip().splitlines()[-1] if p.stderr.strip() else "(labgrade printed nothing)")
+check(p.returncode == 0, f"labgrade batch: exit {p.returncode} (0: every program passed)")
+rows = list(csv.DictReader(open(os.path.join(out, "grades.csv"), encoding="utf-8")))
+check(sorted(r["scene"] for r in rows) == sorted(scenes), "one row per exported program")
+for r in rows:
+    ok = r["verdict"] == "pass" and r["reason"].endswith("[the program's picture]")
+    check(ok, f"{r['file']}: {r['verdict']}: {r['reason']}")
+    # A reference with labels: its boxes were left out, and said so.
+    if ok and "lab:labels" in open(os.path.join(refs, chapter, r["scene"] + ".png"), "rb").read().decode("latin-1"):
+        check("not compared" in r["reason"], f"{r['file']}: the reference's label boxes were left out")
+finish()
