@@ -120,7 +120,7 @@ c = subprocess.run([labgrade, "compare", scene, out], capture_output=True, text=
 check(c.returncode == 0, f"its picture passes against the intro scene: {c.stdout.strip()}")
 md = text_chunks(out)
 sha = hashlib.sha256(open(fixed, "rb").read()).hexdigest()
-check(md.get("lab:source_sha256") == sha and md.get("lab:compiler", "").startswith("gcc ") and "llvmpipe" in md.get("lab:renderer", "")
+check(md.get("lab:source_sha256") == sha and md.get("lab:compiler", "").startswith("gcc ") and os.environ.get("GALLIUM_DRIVER", "llvmpipe") in md.get("lab:renderer", "")
       and md.get("lab:size") == "1200x700" and md.get("lab:frames") == "0", f"metadata: {md}")
 
 # ---- frames and keys ----------------------------------------------------------------------------
