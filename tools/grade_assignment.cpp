@@ -340,14 +340,22 @@ int gradeAssignment(const BatchOptions& opt) {
     ReadResult rr = probeImage(sub.path.string(), sub.image);
     if (!rr.ok) { std::lock_guard<std::mutex> l(m); extras.push_back({sub.student, sub.file + ": " + rr.error}); return; }
     const std::string ch = sub.image.metadata["lab:chapter"], sc = sub.image.metadata["lab:scene"];
+    // A screenshot answers a screenshot task only: a program task is its source file's alone.
     const Task* task = nullptr;
-    for (const Task& t : a.tasks)
-      if (t.chapter == ch && t.scene == sc && (!task || parameterDifference(sub.image.metadata["lab:parameters"],
-                                                                              variants.at(variantOf.at({sub.student, t.name})).parameters).empty()))
+    const Task* asProgram = nullptr;
+    for (const Task& t : a.tasks) {
+      if (t.chapter != ch || t.scene != sc) continue;
+      if (!t.source.empty()) { asProgram = &t; continue; }
+      if (!task || parameterDifference(sub.image.metadata["lab:parameters"],
+                                       variants.at(variantOf.at({sub.student, t.name})).parameters).empty())
         task = &t;
+    }
     if (!task) {
       std::lock_guard<std::mutex> l(m);
-      extras.push_back({sub.student, sub.file + ": matches no task" + (ch.empty() ? " (no lab:chapter / lab:scene metadata)" : " (" + ch + "/" + sc + ")")});
+      extras.push_back({sub.student, sub.file + ": matches no task" +
+                                         (ch.empty() ? " (no lab:chapter / lab:scene metadata)"
+                                          : asProgram ? " (" + ch + "/" + sc + " is asked as a program: submit " + asProgram->source + ")"
+                                                      : " (" + ch + "/" + sc + ")")});
       return;
     }
     const Variant& v = variants.at(variantOf.at({sub.student, task->name}));

@@ -3,7 +3,9 @@
 runs it in a fresh folder (AUTOGRADER_ROOT instead of /autograder): setup.sh (with the suite's
 programs already built: LAB_PREBUILT_BIN), a student's files in submission/ with Gradescope's
 submission_metadata.json naming the student, run_autograder, and results/results.json with one
-test per task, scored out of the assignment's points. The submission is not modified."""
+test per task, scored out of the assignment's points. One task is a program (source = "lab1.c",
+the course's 1.1 program corrected): compiled and run in the sandbox inside the autograder. The
+submission is not modified."""
 import hashlib
 import json
 import os
@@ -34,7 +36,15 @@ points = 3
 chapter = "primitives"
 scene = "stipple"
 vary = { width = ["1", "2", "3"] }
+
+[[task]]
+name = "lab1"
+points = 4
+chapter = "primitives"
+scene = "intro"
+source = "lab1.c"
 ''')
+program = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "run", "course_1_1_fixed.c")
 bundle = os.path.join(work, "bundle")
 p = subprocess.run([labgrade, "gradescope-bundle", asg, "--out", bundle], capture_output=True, text=True)
 check(p.returncode == 0, f"the bundle is made: {p.stdout.strip()[-200:]} {p.stderr.strip()}")
@@ -55,7 +65,9 @@ def gradescope(student_email, tasks):
     json.dump({"users": [{"email": student_email, "name": "A Student"}]}, open(os.path.join(root, "submission_metadata.json"), "w"))
     sheet = json.loads(subprocess.run([labgrade, "assignment", asg, "--student", student_email, "--json"], capture_output=True, text=True, check=True).stdout)
     for t in sheet["tasks"]:
-        if t["name"] in tasks:
+        if t["name"] in tasks and t["name"] == "lab1":
+            shutil.copy(program, os.path.join(sub, "lab1.c"))
+        elif t["name"] in tasks:
             cmd = [os.path.join(bindir, t["command"][0])] + t["command"][1:-1] + [os.path.join(sub, t["screenshot"])]
             subprocess.run(cmd, check=True, capture_output=True)
     digest = {f: hashlib.sha256(open(os.path.join(sub, f), "rb").read()).hexdigest() for f in os.listdir(sub)}
@@ -68,9 +80,11 @@ def gradescope(student_email, tasks):
     return json.load(open(os.path.join(root, "results", "results.json")))
 
 
-res = gradescope("ana@example.edu", ["first-program", "stipple"])
-check(res["score"] == 5 and res["max_score"] == 5 and [t["name"] for t in res["tests"]] == ["first-program", "stipple"]
-      and all(t["score"] == t["max_score"] for t in res["tests"]), f"a complete submission: 5 of 5, one test per task ({res.get('score')})")
+res = gradescope("ana@example.edu", ["first-program", "stipple", "lab1"])
+check(res["score"] == 9 and res["max_score"] == 9 and [t["name"] for t in res["tests"]] == ["first-program", "stipple", "lab1"]
+      and all(t["score"] == t["max_score"] for t in res["tests"]), f"a complete submission: 9 of 9, one test per task ({res.get('score')})")
+check("[the program's picture]" in res["tests"][2].get("output", ""), f"lab1.c was run: {res['tests'][2].get('output')!r}")
 res = gradescope("dan@example.edu", ["first-program"])
-check(res["score"] == 2 and res["max_score"] == 5 and "missing" in res["tests"][1]["output"], f"a missing task: 2 of 5 ({res.get('score')})")
+check(res["score"] == 2 and res["max_score"] == 9 and "missing" in res["tests"][1]["output"]
+      and "missing" in res["tests"][2]["output"], f"missing tasks: 2 of 9 ({res.get('score')})")
 finish()

@@ -8,7 +8,8 @@ blue), wrong primitive (GL_LINE_LOOP for the strip), not compiling, crashing, lo
 student submits a screenshot instead, one a program that is no scene. Every verdict and reason
 is checked, the report shows each program's message and the diffs, and no submission changes.
 Then the same programs as an assignment's program task (source = "lab1.c"): scores, the
-student who submitted nothing, and the task sheet saying what to submit.
+student who submitted nothing, the one who sent the scene's screenshot instead (it answers no
+program task), and the task sheet saying what to submit.
 
   test_run_batch.py LABGRADE PRIMITIVES REFERENCES WORK_DIR
 """
@@ -99,6 +100,9 @@ for student, program in [("ana", "primitives/intro.c"), ("bogdan", "primitives/i
     os.makedirs(os.path.join(asub, student))
     shutil.copy(os.path.join(subs, student, program), os.path.join(asub, student, "lab1.c"))
 os.makedirs(os.path.join(asub, "ion"))  # submitted nothing
+# gelu sends the scene's screenshot where the task asks for the program: it answers nothing.
+os.makedirs(os.path.join(asub, "gelu"))
+shutil.copy(os.path.join(refs, "primitives", "intro.png"), os.path.join(asub, "gelu", "intro.png"))
 aout = os.path.join(work, "assignment-out")
 p = subprocess.run([labgrade, "batch", "--submissions", asub, "--assignment", toml, "--cache", os.path.join(work, "cache"),
                     "--out", aout, "--time-limit", "2", "--quiet"], capture_output=True, text=True)
@@ -106,10 +110,13 @@ check(p.returncode == 1, f"the assignment batch finishes, exit 1: {p.returncode}
 arows = {r["student"]: r for r in csv.DictReader(open(os.path.join(aout, "grades.csv"), encoding="utf-8"))}
 for student, verdict, score, reason in [("ana", "pass", 2, "[the program's picture]"), ("bogdan", "fail", 0, "bad pixels"),
                                         ("dana", "error", 0, "does not compile: lab1.c:19: error: expected ';'"),
-                                        ("ion", "missing", 0, "missing")]:
+                                        ("ion", "missing", 0, "missing"), ("gelu", "missing", 0, "missing")]:
     r = arows.get(student)
     check(r is not None and r["verdict"] == verdict and float(r["score"]) == score and reason in r["reason"],
           f"assignment, {student}: {verdict} {score} ({r['verdict'] + ' ' + r['score'] + ': ' + r['reason'] if r else 'no row'})")
+extras = open(os.path.join(aout, "extras.csv"), encoding="utf-8").read()
+check("gelu,intro.png,matches no task (primitives/intro is asked as a program: submit lab1.c)" in extras,
+      f"a screenshot for a program task is an extra that says what to submit: {extras!r}")
 sheet = subprocess.run([labgrade, "assignment", toml, "--student", "ana"], capture_output=True, text=True)
 check(sheet.returncode == 0 and "submit lab1.c: a freeglut program" in sheet.stdout, f"the task sheet says what to submit: {sheet.stdout!r}")
 finish()
