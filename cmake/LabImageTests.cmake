@@ -44,7 +44,10 @@ endif()
 _lab_render(${B} ${CH}_${B} --headless --backend ${B})
 _lab_render(softpipe ${CH}_softpipe --headless --backend ${B})
 set_tests_properties(${CH}.render.softpipe PROPERTIES ENVIRONMENT "GALLIUM_DRIVER=softpipe")
-_lab_render(repeat ${CH}_repeat --headless --backend ${B})
+# The same render again, the scenes in the reverse order: identical bytes (the .deterministic
+# tests) say that each picture depends on its scene only, not on the scene drawn before it.
+add_test(${CH}.render.repeat "${T}/render_reversed.sh" "${O}/repeat" "${LAB_EXE}" --headless --backend ${B})
+set_tests_properties(${CH}.render.repeat PROPERTIES FIXTURES_SETUP ${CH}_repeat LABELS "image;${CH}")
 # A real window against headless after the same frames: 5 frames run the window loop's every
 # stage, and animated scenes move on (t = 4/60 s); window.single_scene keeps the 30 frames.
 _lab_render(frames5 ${CH}_frames5 --headless --backend ${B} --frames 5)

@@ -21,7 +21,8 @@ constexpr unsigned ColorBufferBit = 0x4000, DepthBufferBit = 0x0100;
 // glEnable capabilities
 constexpr unsigned Lighting = 0x0B50, Light0 = 0x4000, Normalize = 0x0BA1, CullFace = 0x0B44,
                    LineStippleCap = 0x0B24, PolygonStippleCap = 0x0B42, FogCap = 0x0B60, BlendCap = 0x0BE2,
-                   ColorLogicOp = 0x0BF2, DepthTest = 0x0B71, AlphaTest = 0x0BC0, ScissorTest = 0x0C11;
+                   ColorLogicOp = 0x0BF2, DepthTest = 0x0B71, AlphaTest = 0x0BC0, ScissorTest = 0x0C11,
+                   PolygonOffsetFill = 0x8037;
 // glLight / glMaterial / glLightModel parameters
 constexpr unsigned Ambient = 0x1200, Diffuse = 0x1201, Specular = 0x1202, Position = 0x1203,
                    SpotDirection = 0x1204, SpotExponent = 0x1205, SpotCutoff = 0x1206,
@@ -80,6 +81,7 @@ public:
   virtual void depthFunc(unsigned f) = 0;
   virtual void depthMask(bool on) = 0;
   virtual void depthRange(double n, double f) = 0;
+  virtual void polygonOffset(float factor, float units) = 0;
   virtual void alphaFunc(unsigned f, float ref) = 0;
   virtual void colorMask(const std::array<bool, 4>& m) = 0;
 

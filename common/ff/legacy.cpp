@@ -94,6 +94,7 @@ public:
   void blendColor(const glm::vec4& c) override { glBlendColor(c.r, c.g, c.b, c.a); }
   void logicOp(unsigned op) override { glLogicOp(op); }
   void depthFunc(unsigned f) override { glDepthFunc(f); }
+  void polygonOffset(float factor, float units) override { glPolygonOffset(factor, units); }
   void depthMask(bool on) override { glDepthMask(on ? GL_TRUE : GL_FALSE); }
   void depthRange(double n, double f) override { glDepthRange(n, f); }
   void alphaFunc(unsigned f, float ref) override { glAlphaFunc(f, ref); }

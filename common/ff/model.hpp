@@ -122,6 +122,8 @@ struct State {
   unsigned depthFunc = gl::Less;
   bool depthMask = true;
   double depthNear = 0, depthFar = 1;          // glDepthRange
+  bool polygonOffsetFill = false;              // glEnable(GL_POLYGON_OFFSET_FILL)
+  float offsetFactor = 0, offsetUnits = 0;     // glPolygonOffset
   bool alphaTest = false;
   unsigned alphaFunc = gl::Always;
   float alphaRef = 0;

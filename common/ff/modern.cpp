@@ -260,6 +260,8 @@ struct ModernRenderer::Impl : Emitter {
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
     glDepthRange(0, 1);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(0, 0);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_CULL_FACE);
@@ -304,6 +306,7 @@ struct ModernRenderer::Impl : Emitter {
       case gl::DepthTest: s.depthTest = on; gl(GL_DEPTH_TEST); break;
       case gl::AlphaTest: s.alphaTest = on; break;
       case gl::ScissorTest: gl(GL_SCISSOR_TEST); break;
+      case gl::PolygonOffsetFill: gl(GL_POLYGON_OFFSET_FILL); break;
       case gl::Texture1D: texOn1D_ = on; break;
       case gl::Texture2D: texOn2D_ = on; break;
       default:
@@ -395,6 +398,7 @@ struct ModernRenderer::Impl : Emitter {
   void blendColor(const glm::vec4& c) override { glBlendColor(c.r, c.g, c.b, c.a); }
   void logicOp(unsigned op) override { glLogicOp(op); }
   void depthFunc(unsigned f) override { glDepthFunc(f); }
+  void polygonOffset(float factor, float units) override { glPolygonOffset(factor, units); }
   void depthMask(bool on) override { s.depthMask = on; glDepthMask(on ? GL_TRUE : GL_FALSE); }
   void depthRange(double n, double f) override { glDepthRange(n, f); }
   void alphaFunc(unsigned f, float ref) override { s.alphaFunc = f; s.alphaRef = ref; ++vMisc_; }

@@ -49,6 +49,7 @@ const std::map<std::string, std::vector<Name>>& names() {
                {gl::LineStippleCap, "GL_LINE_STIPPLE"}, {gl::PolygonStippleCap, "GL_POLYGON_STIPPLE"},
                {gl::FogCap, "GL_FOG"}, {gl::BlendCap, "GL_BLEND"}, {gl::ColorLogicOp, "GL_COLOR_LOGIC_OP"},
                {gl::DepthTest, "GL_DEPTH_TEST"}, {gl::AlphaTest, "GL_ALPHA_TEST"}, {gl::ScissorTest, "GL_SCISSOR_TEST"},
+               {gl::PolygonOffsetFill, "GL_POLYGON_OFFSET_FILL"},
                {gl::Texture1D, "GL_TEXTURE_1D"}, {gl::Texture2D, "GL_TEXTURE_2D"},
                {gl::Light0, "GL_LIGHT0"}, {gl::Light0 + 1, "GL_LIGHT1"}, {gl::Light0 + 2, "GL_LIGHT2"},
                {gl::Light0 + 3, "GL_LIGHT3"}, {gl::Light0 + 4, "GL_LIGHT4"}, {gl::Light0 + 5, "GL_LIGHT5"},
@@ -233,6 +234,7 @@ public:
   void blendColor(const glm::vec4& c) override { call("glBlendColor", {num(c.r), num(c.g), num(c.b), num(c.a)}); }
   void logicOp(unsigned op) override { call("glLogicOp", {enumName("logic", op)}); }
   void depthFunc(unsigned f) override { call("glDepthFunc", {enumName("func", f)}); }
+  void polygonOffset(float factor, float units) override { call("glPolygonOffset", {num(factor), num(units)}); }
   void depthMask(bool on) override { call("glDepthMask", {on ? "GL_TRUE" : "GL_FALSE"}); }
   void depthRange(double n, double f) override { call("glDepthRange", {num(n), num(f)}); }
   void alphaFunc(unsigned f, float ref) override { call("glAlphaFunc", {enumName("func", f), num(ref)}); }

@@ -134,6 +134,14 @@ void applyState(const FrameDesc& d, Emitter& e, State& cur, const State& want) {
   cap(gl::DepthTest, cur.depthTest, want.depthTest);
   if (cur.depthMask != want.depthMask) e.depthMask(want.depthMask);
   if (cur.depthNear != want.depthNear || cur.depthFar != want.depthFar) e.depthRange(want.depthNear, want.depthFar);
+  // Filled polygons' depth moved by factor * slope + units * r before the test (a line lying on a
+  // surface is drawn in front of it, whatever the rasterizer's depth interpolation).
+  if (want.polygonOffsetFill && (cur.offsetFactor != want.offsetFactor || cur.offsetUnits != want.offsetUnits)) {
+    e.polygonOffset(want.offsetFactor, want.offsetUnits);
+    cur.offsetFactor = want.offsetFactor;
+    cur.offsetUnits = want.offsetUnits;
+  }
+  cap(gl::PolygonOffsetFill, cur.polygonOffsetFill, want.polygonOffsetFill);
   if (want.alphaTest && (cur.alphaFunc != want.alphaFunc || cur.alphaRef != want.alphaRef)) {
     e.alphaFunc(want.alphaFunc, want.alphaRef);
     cur.alphaFunc = want.alphaFunc;
@@ -158,6 +166,8 @@ void applyState(const FrameDesc& d, Emitter& e, State& cur, const State& want) {
   next.blendColor = cur.blendColor;
   next.logicOpMode = cur.logicOpMode;
   next.depthFunc = cur.depthFunc;
+  next.offsetFactor = cur.offsetFactor;
+  next.offsetUnits = cur.offsetUnits;
   next.alphaFunc = cur.alphaFunc;
   next.alphaRef = cur.alphaRef;
   // Materials are emitted only while lighting is (or was) on: an unlit draw after an unlit one

@@ -297,6 +297,45 @@ TEST(ModelTwin, DepthGreaterWithClearDepthZero) {
   expectTwin(d);
 }
 
+// A tilted quad and a line lying in it, the line drawn first: glPolygonOffset (1, 1) on the quad
+// keeps the line in front on every rasterizer (without it the two fight for the same depth).
+ff::FrameDesc lineOnSurface(bool offset) {
+  ff::FrameDesc d;
+  ff::Builder b(d);
+  look(b.view());
+  b.state.depthTest = true;
+  b.state.lineWidth = 3;
+  b.color(0.1f, 0.2f, 0.95f);
+  b.begin(gl::Lines);
+  b.vertex3f(-1.2f, -0.6f, -0.9f); b.vertex3f(1.2f, 0.6f, 0.9f);
+  b.end();
+  b.state.lineWidth = 1;
+  b.state.polygonOffsetFill = offset;
+  b.state.offsetFactor = b.state.offsetUnits = 1;
+  b.color(0.9f, 0.6f, 0.2f);
+  b.begin(gl::Quads);  // the plane z = 0.75 x (the line's plane), seen at a slant
+  b.vertex3f(-1.6f, -1.2f, -1.2f); b.vertex3f(1.6f, -1.2f, 1.2f); b.vertex3f(1.6f, 1.2f, 1.2f); b.vertex3f(-1.6f, 1.2f, -1.2f);
+  b.end();
+  return d;
+}
+
+TEST(ModelTwin, PolygonOffsetKeepsALineOnASurfaceInFront) {
+  const ff::FrameDesc d = lineOnSurface(true);
+  expectTwin(d);
+  Renderers& r = renderers();
+  if (!r.core) GTEST_SKIP() << r.error;
+  // The line's middle (the centre of the picture) is the line's blue in both.
+  for (const lab::Image& img : {r.drawModern(d), r.drawLegacy(d)}) {
+    long long blue = 0;
+    for (int y = H / 2 - 12; y <= H / 2 + 12; ++y)
+      for (int x = W / 2 - 12; x <= W / 2 + 12; ++x) blue += img.at(x, y)[2] > 200 && img.at(x, y)[0] < 60;
+    EXPECT_GT(blue, 40) << "the line's pixels near the centre";
+  }
+  // The printed program says so, in GL's order: the factors, then the capability.
+  const std::string code = ff::printGl(d, W, H);
+  EXPECT_NE(code.find("glPolygonOffset (1.0, 1.0);\nglEnable (GL_POLYGON_OFFSET_FILL);"), std::string::npos) << code;
+}
+
 TEST(ModelTwin, AlphaTestLogicOpColourMask) {
   ff::FrameDesc d;
   d.clearColor = {1, 1, 1, 1};

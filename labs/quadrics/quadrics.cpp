@@ -175,6 +175,11 @@ void drawQuadric(Builder& b, const cn::Equation& e, double half, int resolution)
     b.state.back.diffuse = {0.35f, 0.55f, 0.95f, 1};
     b.state.front.specular = b.state.back.specular = {0.3f, 0.3f, 0.3f, 1};
     b.state.front.shininess = b.state.back.shininess = 20;
+    // The surface a little behind its own depth (glPolygonOffset (1, 1)): the axes and the box's
+    // edges that lie in it (the x3 axis in both secant planes x1^2 = x2^2, the cut along the box)
+    // are drawn in front, on every rasterizer, instead of fighting it for the same depth.
+    b.state.polygonOffsetFill = true;
+    b.state.offsetFactor = b.state.offsetUnits = 1;
     b.begin(gl::Triangles);
     for (size_t i = 0; i < s.positions.size(); ++i) {
       b.normal(float(s.normals[i].x), float(s.normals[i].y), float(s.normals[i].z));
@@ -182,6 +187,7 @@ void drawQuadric(Builder& b, const cn::Equation& e, double half, int resolution)
     }
     b.end();
     b.state.lighting = false;
+    b.state.polygonOffsetFill = false;
   }
   if (!s.lines.empty() || !s.points.empty()) {
     b.state.lineWidth = 4;
