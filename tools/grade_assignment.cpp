@@ -208,11 +208,15 @@ int gradeAssignment(const BatchOptions& opt) {
   if (!fs::is_directory(opt.submissions, ec)) throw std::invalid_argument("--submissions '" + opt.submissions + "' is not a folder");
   if (isInside(opt.out, opt.submissions))
     throw std::invalid_argument("--out '" + opt.out + "' is inside --submissions (it would be graded next time)");
-  // The public references, for copy detection only (never graded against).
-  fs::path publicDir = opt.references.empty() ? fs::path(LAB_SOURCE_DIR) / "reference_images" : fs::path(opt.references);
-  if (!opt.references.empty() && !fs::is_directory(publicDir, ec))
+  // The public references, for copy detection only (never graded against): the repository's
+  // reference_images/ (what students can copy), and --references where it names another folder.
+  if (!opt.references.empty() && !fs::is_directory(opt.references, ec))
     throw std::invalid_argument("--references '" + opt.references + "' is not a folder");
-  if (!fs::is_directory(publicDir, ec)) publicDir.clear();
+  std::vector<fs::path> publicDirs;
+  for (const fs::path& d : {fs::path(LAB_SOURCE_DIR) / "reference_images", fs::path(opt.references)})
+    if (!d.empty() && fs::is_directory(d, ec) &&
+        std::none_of(publicDirs.begin(), publicDirs.end(), [&](const fs::path& o) { return fs::equivalent(o, d, ec); }))
+      publicDirs.push_back(d);
   const Assignment a = loadAssignment(opt.assignment, opt.binDir);
   const fs::path out(opt.out), cache(opt.cache.empty() ? defaultCache() : opt.cache);
   fs::create_directories(out / "diffs", ec);
@@ -455,15 +459,16 @@ int gradeAssignment(const BatchOptions& opt) {
       if (!others.empty()) r->flags.push_back("pixel-identical to the submission of " + others + " (another variant)");
     }
   // The public pictures of each task's scene: the default render, and the file of the public
-  // references (the repository's reference_images/ unless --references names another folder),
-  // which another renderer may have made, so that it differs from our default render.
+  // references (the repository's reference_images/, and the folder --references names), which
+  // another renderer may have made, so that it differs from our default render.
   std::map<std::string, std::vector<uint64_t>> publicHash;  // task -> pixels (hashed once)
   for (const Task& t : a.tasks) {
     const Variant& pub = variants.at(publicOf.at(t.name));
     if (pub.error.empty()) publicHash[t.name].push_back(pixelHash(pub.image));
-    Image file;
-    if (!publicDir.empty() && readImage((publicDir / t.chapter / (t.scene + ".png")).string(), file).ok)
-      publicHash[t.name].push_back(pixelHash(file));
+    for (const fs::path& dir : publicDirs) {
+      Image file;
+      if (readImage((dir / t.chapter / (t.scene + ".png")).string(), file).ok) publicHash[t.name].push_back(pixelHash(file));
+    }
   }
   for (Result& r : rows) {
     const Variant& pub = variants.at(publicOf.at(r.task));

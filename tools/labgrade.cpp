@@ -137,7 +137,7 @@ int main(int argc, char** argv) {
   BatchOptions bo;
   auto* batch = app.add_subcommand("batch", "Grade a folder with one folder of screenshots per student");
   batch->add_option("--submissions", bo.submissions, "folder of student folders")->required();
-  batch->add_option("--references", bo.references, "reference_images/ (holding <chapter>/<scene>.png); with --assignment, the public references that copies are looked for in (default: the source tree's)");
+  batch->add_option("--references", bo.references, "reference_images/ (holding <chapter>/<scene>.png); with --assignment, public references that copies are looked for in, beside the source tree's");
   batch->add_option("--assignment", bo.assignment, "grade against an assignment file's tasks (references rendered on the fly)");
   batch->add_option("--cache", bo.cache, "where --assignment keeps its rendered references (default ~/.cache/labgrade)");
   batch->add_option("--out", bo.out, "where grades.csv, grades.json, junit.xml, results.json, report.html go")->required();
