@@ -147,7 +147,7 @@ TEST(ModelTwin, EvaluatorCoordsWithColourMap) {
   ev.grid = false;
   ev.mode = gl::LineStrip;
   for (int k = 0; k <= 40; ++k) ev.coords.push_back({float(k) / 40.0f, 0});
-  b.state.lineWidth = 3;
+  b.state.lineWidth = 5;  // wide enough that its colours, not its edge pixels, decide
   b.view().draws.push_back({{}, b.state, ev, ""});
   expectTwin(d);
 }
@@ -188,10 +188,10 @@ TEST(ModelTwin, WideStippledLines) {
   b.state.stipplePattern = 0x0F0F;
   b.state.lineWidth = 3;
   b.color(0.1f, 0.1f, 0.6f);
-  for (int k = 0; k < 4; ++k) {
+  for (int k = 0; k < 4; ++k) {  // sloped, all inside the frame (y < 170 of 180)
     b.begin(gl::Lines);
     b.vertex2f(20, 30.5f + 40 * k);
-    b.vertex2f(220, 30.5f + 40 * k + 10 * k);
+    b.vertex2f(220, 30.5f + 40 * k + 6 * k);
     b.end();
   }
   expectTwin(d);
