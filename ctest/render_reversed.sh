@@ -7,7 +7,7 @@ out="$1"; shift
 exe="$1"; shift
 rm -rf "$out" && mkdir -p "$out" || exit 1
 "$exe" --list-scenes > "$out/scenes.txt" || exit 1
-cut -d' ' -f1 "$out/scenes.txt" | sed '1!G;h;$!d' | while read -r s; do
+cut -d' ' -f1 "$out/scenes.txt" | tac | while read -r s; do
   echo "$* --scene $s --screenshot $out/$s.png"
 done > "$out/reversed.list"
 exec "$exe" --render-list "$out/reversed.list"

@@ -326,7 +326,7 @@ int gradeAssignment(const BatchOptions& opt) {
         } else {
           const CompareResult cr = grade::compareProgramPicture(v.image, picture);
           r.verdict = cr.verdict == CompareResult::Verdict::Fail ? "fail" : "pass";
-          r.reason = (cr.verdict == CompareResult::Verdict::Warn ? "warn: " : "") + cr.reason + " [the program's picture]";
+          r.reason = grade::programReason(cr);
           r.pixels = pixelHash(picture);
           if (r.verdict == "fail") {
             r.diffPath = "diffs/" + safeName(r.student) + "/" + safeName(r.task + "-" + r.file) + ".png";

@@ -318,7 +318,7 @@ int gradeBatch(const BatchOptions& opt) {
       CompareResult cr = grade::compareProgramPicture(ref.image, img, ref.options);
       r.metrics = toJson(cr);
       r.verdict = cr.verdict == CompareResult::Verdict::Fail ? "fail" : "pass";
-      r.reason = (cr.verdict == CompareResult::Verdict::Warn ? "warn: " : "") + cr.reason + " [the program's picture]";
+      r.reason = grade::programReason(cr);
       if (cr.verdict != CompareResult::Verdict::Pass) {
         r.diffPath = "diffs/" + safeName(r.student) + "/" + safeName(r.chapter + "-" + r.scene + "-" + r.file) + ".png";
         fs::create_directories(fs::path(opt.out) / "diffs" / safeName(r.student));

@@ -340,6 +340,10 @@ CompareResult compareProgramPicture(const Image& ref, const Image& picture, Comp
   return compareImages(ref, picture, opt);
 }
 
+std::string programReason(const CompareResult& r) {
+  return (r.verdict == CompareResult::Verdict::Warn ? "warn: " : "") + r.reason + " [the program's picture]";
+}
+
 bool isProgramSource(const std::string& ext) { return ext == ".c" || isCxx(ext); }
 
 RunResult runStudentProgram(const RunOptions& o) {

@@ -43,6 +43,8 @@ int cmdRun(const RunOptions& o, const std::string& screenshot, bool quiet);
 // A program's picture against a reference: the reference's label boxes (its "lab:labels" text)
 // are not compared, since a program draws no labels. Unreadable boxes are a Fail that says so.
 CompareResult compareProgramPicture(const Image& ref, const Image& picture, CompareOptions opt = {});
+// A program row's reason: "warn: " for a warning, the comparator's reason, "[the program's picture]".
+std::string programReason(const CompareResult& r);
 
 std::string sha256Hex(const std::string& bytes);
 // Whether a file's extension (".c", ".cpp", ".cc", ".cxx") makes it a program labgrade run builds.

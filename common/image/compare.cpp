@@ -147,7 +147,6 @@ CompareResult compareImages(const Image& ref, const Image& test, const CompareOp
     b.pixels = (b.x1 - b.x0 + 1) * (b.y1 - b.y0 + 1);
     r.ignored.push_back(b);
   }
-  auto skipped = [&](int x, int y) { return rowSkips[size_t(y)] && skip[size_t(y) * size_t(W) + size_t(x)]; };
   const double compared = double(std::max<long long>(1, (long long)N - r.ignoredPixels));
   const uint32_t bg = backgroundOf(ref);
   const uint8_t bgc[3] = {uint8_t(bg >> 16), uint8_t(bg >> 8), uint8_t(bg)};
@@ -159,16 +158,17 @@ CompareResult compareImages(const Image& ref, const Image& test, const CompareOp
   for (int y = 0; y < H; ++y) {
     // A row identical in every byte adds only to the content count: every difference is 0, so
     // no sum, maximum or mask changes (the usual case: most rows of most submissions).
+    const unsigned char* skipRow = rowSkips[size_t(y)] ? &skip[size_t(y) * size_t(W)] : nullptr;  // boxes here
     if (std::memcmp(ref.at(0, y), test.at(0, y), size_t(W) * 4) == 0) {
       for (int x = 0; x < W; ++x)
-        if (!near(ref.at(x, y), bgc, t) && !skipped(x, y)) r.content++;
+        if (!near(ref.at(x, y), bgc, t) && !(skipRow && skipRow[x])) r.content++;
       continue;
     }
     long long rowAbs[3] = {0, 0, 0}, rowSigned[3] = {0, 0, 0}, rowSignedAll[3] = {0, 0, 0}, rowSq = 0;
     const uint8_t* a = ref.at(0, y);
     const uint8_t* b = test.at(0, y);
     for (int x = 0; x < W; ++x, a += 4, b += 4) {
-      if (skipped(x, y)) continue;
+      if (skipRow && skipRow[x]) continue;
       const int d[3] = {int(b[0]) - int(a[0]), int(b[1]) - int(a[1]), int(b[2]) - int(a[2])};
       if (d[0] == 0 && d[1] == 0 && d[2] == 0) {  // the same pixel: content or not, nothing else
         if (!near(a, bgc, t)) r.content++;
