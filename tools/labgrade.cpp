@@ -69,6 +69,15 @@ int cmdCompare(const std::string& ref, const std::string& test, const std::strin
     if (int rc = readOrFail(ref, a, na)) return rc;
     if (int rc = readOrFail(test, b, nb)) return rc;
   }
+  if (ignoreLabels) {  // the boxes must be readable: a one-line error, not a verdict
+    std::vector<Box> boxes;
+    const auto labels = a.metadata.find("lab:labels");
+    if (labels != a.metadata.end())
+      if (const std::string e = parseBoxes(labels->second, boxes); !e.empty()) {
+        std::cerr << "labgrade: error: cannot read the lab:labels of '" << ref << "': " << e << "\n";
+        return 3;
+      }
+  }
   CompareResult r = ignoreLabels ? compareProgramPicture(a, b, opt) : compareImages(a, b, opt);
   if (!diff.empty() && r.verdict != CompareResult::Verdict::Pass && !r.sizeMismatch) {
     std::string e = writePng(diff, diffImage(a, b, r), PngSpeed::Fast);

@@ -371,7 +371,8 @@ Image diffImage(const Image& ref, const Image& test, const CompareResult& r) {
       const uint8_t* p = test.at(x, y);
       put(W + x, y, p[0], p[1], p[2]);
     }
-  if (r.sizeMismatch) return out;
+  // No marks without a mask of this size (sizes that differ, a verdict decided before any pixel).
+  if (r.sizeMismatch || r.mask.size() != size_t(W) * size_t(H)) return out;
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
       const uint8_t f = fade(ref.at(x, y));

@@ -269,6 +269,17 @@ TEST(Compare, IgnoredBoxesAreNeitherBadNorDrawn) {
   EXPECT_TRUE(p[0] == 110 || p[0] == 150);
 }
 
+// A verdict decided before any pixel (no mask: unreadable label boxes) draws a diff without marks.
+TEST(Compare, DiffImageOfAVerdictWithoutAMask) {
+  Image a = lineAt(50), b = lineAt(54);
+  CompareResult r;
+  r.verdict = CompareResult::Verdict::Fail;
+  r.width = a.width;
+  r.height = a.height;
+  const Image d = diffImage(a, b, r);
+  EXPECT_EQ(d.width, 3 * a.width);
+}
+
 TEST(Compare, LabelBoxesRoundTripAndBadTextIsNamed) {
   std::vector<Box> boxes;
   EXPECT_EQ(parseBoxes("21,17,304,27;162,370,236,378", boxes), "");
