@@ -42,6 +42,10 @@ std::string parameterDifference(const std::string& got, const std::string& want)
 // "error: "); allErr, when given, receives the whole of stderr.
 std::pair<int, std::string> runProgram(const std::string& exe, const std::vector<std::string>& args,
                                        std::string* allErr = nullptr);
+// Text from a submission (a compiler's message, a program's output, a file or folder name) as
+// one line of at most `limit` characters: valid UTF-8, control characters (ESC, BEL, CR, a
+// newline, ...) written as \xNN, cut with "..." past the limit.
+std::string oneLine(const std::string& raw, size_t limit = 300);
 std::string csvField(const std::string& raw);          // a CSV cell: quoted, formulas neutralised
 std::string readBytes(const std::filesystem::path& p);
 void writeText(const std::filesystem::path& p, const std::string& text);  // atomic (temp + rename)

@@ -286,7 +286,16 @@ int gradeAssignment(const BatchOptions& opt) {
     std::atomic<size_t> next{0};
     std::vector<std::thread> pool;
     for (unsigned i = 0; i < jobs; ++i)
-      pool.emplace_back([&] { for (size_t j = next++; j < todo.size(); j = next++) renderChapter(todo[j], opt.binDir, cache); });
+      pool.emplace_back([&] {
+        for (size_t j = next++; j < todo.size(); j = next++) {
+          try {
+            renderChapter(todo[j], opt.binDir, cache);
+          } catch (const std::exception& e) {
+            for (Variant* v : todo[j])
+              if (v->error.empty() && v->image.width == 0) v->error = oneLine(std::string("the reference could not be rendered: ") + e.what());
+          }
+        }
+      });
     for (auto& t : pool) t.join();
   }
   if (!opt.quiet) std::cerr << "labgrade: " << variants.size() << " references (one per variant) in " << cache.string() << "\n";
@@ -321,7 +330,7 @@ int gradeAssignment(const BatchOptions& opt) {
         ro.binDir = opt.binDir;
         ro.wallSeconds = opt.timeLimit;
         Image picture;
-        if (!grade::runForRow(ro, picture, r.reason)) {
+        if (!grade::runForRow(ro, picture, r.reason, &r.flags)) {
           r.verdict = "error";
         } else {
           const CompareResult cr = grade::compareProgramPicture(v.image, picture);
@@ -414,7 +423,17 @@ int gradeAssignment(const BatchOptions& opt) {
     const unsigned jobs = opt.jobs > 0 ? unsigned(opt.jobs) : std::max(1u, std::thread::hardware_concurrency());
     std::vector<std::thread> pool;
     for (unsigned i = 0; i < jobs; ++i)
-      pool.emplace_back([&] { for (size_t j = next++; j < subs.size(); j = next++) gradeOne(subs[j]); });
+      pool.emplace_back([&] {
+        for (size_t j = next++; j < subs.size(); j = next++) {
+          // One submission can cost only its own row, whatever goes wrong in grading it.
+          try {
+            gradeOne(subs[j]);
+          } catch (const std::exception& e) {
+            std::lock_guard<std::mutex> l(m);
+            extras.push_back({subs[j].student, subs[j].file + ": cannot be graded: " + oneLine(e.what())});
+          }
+        }
+      });
     for (auto& t : pool) t.join();
   }
 

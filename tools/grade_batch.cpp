@@ -67,6 +67,7 @@ namespace {
 struct Row {
   std::string student, chapter, scene, file;  // file: path inside the student's folder
   std::string verdict = "error", reason, matchedBy;
+  std::vector<std::string> flags;  // evidence about a program's source (exported, embedded-data)
   fs::path fullPath;
   Json metrics;
   std::string diffPath;  // relative to --out
@@ -96,10 +97,40 @@ std::string decodePixels(Reference& ref) {
 
 namespace grade {
 
+std::string oneLine(const std::string& raw, size_t limit) {
+  const std::string s = validUtf8(raw.size() > 4 * limit + 16 ? raw.substr(0, 4 * limit + 16) : raw);
+  std::string o;
+  size_t chars = 0;
+  for (size_t i = 0; i < s.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    if ((c & 0xC0) == 0x80) { o += char(c); continue; }  // the rest of a character
+    if (chars++ == limit) { o += "..."; break; }
+    if (c < 0x20 || c == 0x7f) {
+      char b[8];
+      std::snprintf(b, sizeof b, "\\x%02x", c);
+      o += b;
+    } else {
+      o += char(c);
+    }
+  }
+  // a cut character (validUtf8 cut inside one) is mended by the next call's validUtf8: once more
+  return validUtf8(o);
+}
+
 std::string csvField(const std::string& raw) {
   // A cell a spreadsheet would read as a formula (=, +, -, @, tab, CR first) is neutralised
-  // with a leading apostrophe, as OWASP's CSV injection advice says.
-  std::string s = validUtf8(raw);
+  // with a leading apostrophe, as OWASP's CSV injection advice says. Control characters (a
+  // folder name's ESC or BEL, which a terminal would obey) are written as \xNN.
+  std::string s;
+  for (unsigned char c : validUtf8(raw)) {
+    if ((c < 0x20 && c != '\n') || c == 0x7f) {
+      char b[8];
+      std::snprintf(b, sizeof b, "\\x%02x", c);
+      s += b;
+    } else {
+      s += char(c);
+    }
+  }
   if (!s.empty() && std::string("=+-@\t\r").find(s[0]) != std::string::npos) s = "'" + s;
   if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
   std::string o = "\"";
@@ -144,10 +175,13 @@ uint64_t fnv1a(const std::string& s, uint64_t h) {
 // FNV-1a hash of the real name appended, so that "a b" and "a_b" (or two names in another
 // script) never share an output file; the real name stays inside the file.
 std::string safeName(const std::string& real) {
-  std::string s = real;
+  // At most 100 bytes before the tag, so that "<name>-<tag>.json.tmp" (or a diff image's name)
+  // stays far below a file system's 255.
+  constexpr size_t kMax = 100;
+  std::string s = real.substr(0, kMax);
   for (auto& c : s)
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.') c = '_';
-  if (s == real && !s.empty() && s != "." && s != "..") return s;
+  if (s == real && !s.empty() && s != "." && s != ".." && s[0] != '.') return s;
   char tag[16];
   std::snprintf(tag, sizeof tag, "-%08x", unsigned(fnv1a(real) & 0xffffffffu));
   return s + tag;
@@ -313,7 +347,7 @@ int gradeBatch(const BatchOptions& opt) {
       ro.height = ref.height;
       ro.binDir = opt.binDir;
       ro.wallSeconds = opt.timeLimit;
-      if (!grade::runForRow(ro, img, r.reason)) return;
+      if (!grade::runForRow(ro, img, r.reason, &r.flags)) return;
       if (std::string e = decodePixels(ref); !e.empty()) { r.reason = e; return; }
       CompareResult cr = grade::compareProgramPicture(ref.image, img, ref.options);
       r.metrics = toJson(cr);
@@ -382,7 +416,13 @@ int gradeBatch(const BatchOptions& opt) {
   };
   auto work = [&]() {
     for (size_t i = next++; i < rows.size() && !gStop; i = next++) {
-      gradeOne(rows[i]);
+      // One submission can cost only its own row, whatever goes wrong in grading it.
+      try {
+        gradeOne(rows[i]);
+      } catch (const std::exception& e) {
+        rows[i].verdict = "error";
+        rows[i].reason = oneLine(std::string("cannot grade this file: ") + e.what());
+      }
       size_t d = ++done;
       if (!opt.quiet) {
         std::lock_guard<std::mutex> lock(ioMutex);
@@ -409,10 +449,15 @@ int gradeBatch(const BatchOptions& opt) {
   int pass = 0, failN = 0, errorN = 0;
   for (const auto& r : rows) (r.verdict == "pass" ? pass : r.verdict == "fail" ? failN : errorN)++;
 
-  std::string csv = "student,chapter,scene,file,verdict,reason,matched_by\n";
+  auto flagsOf = [](const Row& r) {
+    std::string f;
+    for (const auto& x : r.flags) f += (f.empty() ? "" : "; ") + x;
+    return f;
+  };
+  std::string csv = "student,chapter,scene,file,verdict,reason,matched_by,flags\n";
   for (const auto& r : rows)
     csv += csvField(r.student) + "," + csvField(r.chapter) + "," + csvField(r.scene) + "," + csvField(r.file) + "," +
-           r.verdict + "," + csvField(r.reason) + "," + r.matchedBy + "\n";
+           r.verdict + "," + csvField(r.reason) + "," + r.matchedBy + "," + csvField(flagsOf(r)) + "\n";
   writeText(out / "grades.csv", csv);
 
   Json all = Json::object();
@@ -423,6 +468,7 @@ int gradeBatch(const BatchOptions& opt) {
     Json j = Json::object();
     j.set("student", r.student).set("chapter", r.chapter).set("scene", r.scene).set("file", r.file);
     j.set("verdict", r.verdict).set("reason", r.reason).set("matched_by", r.matchedBy);
+    if (!r.flags.empty()) j.set("flags", flagsOf(r));
     if (!r.diffPath.empty()) j.set("diff", r.diffPath);
     if (r.metrics.kind() != Json::Kind::Null) j.set("metrics", r.metrics);
     arr.push(j);
@@ -467,7 +513,9 @@ int gradeBatch(const BatchOptions& opt) {
       Json t = Json::object();
       t.set("name", r->chapter.empty() ? r->file : r->chapter + "/" + r->scene);
       t.set("score", r->verdict == "pass" ? 1 : 0).set("max_score", 1);
-      t.set("status", r->verdict == "pass" ? "passed" : "failed").set("output", r->verdict + ": " + r->reason);
+      std::string output = r->verdict + ": " + r->reason;
+      for (const auto& f : r->flags) output += " [flag: " + f + "]";
+      t.set("status", r->verdict == "pass" ? "passed" : "failed").set("output", output);
       tests.push(t);
     }
     s.set("score", score).set("max_score", (long long)list.size()).set("tests", tests);
@@ -508,11 +556,11 @@ int gradeBatch(const BatchOptions& opt) {
     if (!r.chapter.empty()) (r.verdict == "pass" ? byScene[r.chapter + "/" + r.scene].first : byScene[r.chapter + "/" + r.scene].second)++;
   for (const auto& [k, v] : byScene)
     h += "<tr><td>" + htmlEscape(k) + "</td><td>" + std::to_string(v.first) + "</td><td>" + std::to_string(v.second) + "</td></tr>\n";
-  h += "</table>\n<h2>Every file</h2>\n<table><tr><th>student</th><th>file</th><th>scene</th><th>verdict</th><th>reason</th></tr>\n";
+  h += "</table>\n<h2>Every file</h2>\n<table><tr><th>student</th><th>file</th><th>scene</th><th>verdict</th><th>reason</th><th>flags</th></tr>\n";
   for (const auto& r : rows)
     h += "<tr><td>" + htmlEscape(r.student) + "</td><td>" + htmlEscape(r.file) + "</td><td>" +
          htmlEscape(r.chapter.empty() ? "" : r.chapter + "/" + r.scene) + "</td><td class=\"" + r.verdict + "\">" +
-         r.verdict + "</td><td>" + htmlEscape(r.reason) + "</td></tr>\n";
+         r.verdict + "</td><td>" + htmlEscape(r.reason) + "</td><td>" + htmlEscape(flagsOf(r)) + "</td></tr>\n";
   h += "</table>\n<h2>Failures</h2>\n<p class=\"legend\">Each image: reference | submission | difference "
        "(<span style=\"color:#e60000\">red</span>: brighter than the reference, "
        "<span style=\"color:#003cff\">blue</span>: darker, <span style=\"color:#c9a400\">yellow</span>: forgiven "

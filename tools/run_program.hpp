@@ -3,6 +3,7 @@
 // and run, both inside a bubblewrap sandbox with limits; its window's picture comes back.
 #pragma once
 #include <string>
+#include <vector>
 
 #include "common/image/compare.hpp"
 #include "common/image/image.hpp"
@@ -24,7 +25,8 @@ struct RunResult {
   int status = 3;
   std::string message;   // one line: "lab1.c:23: error: too few arguments to function 'glClearColor'"
   Image picture;         // with its metadata (lab:source_sha256, lab:compiler, lab:renderer, ...)
-  std::string output;    // what the program printed (at most the first 64 KB)
+  std::string output;    // what the program printed (at most the first 1 MB)
+  std::vector<std::string> flags;  // evidence about the source ("exported: ...", "embedded-data: ...")
 };
 
 // The limits a program runs under, said in --help and in the messages.
@@ -36,7 +38,12 @@ constexpr int kRunProcesses = 64, kRunMaxFrames = 3600, kRunMaxSide = 4096;
 RunResult runStudentProgram(const RunOptions& o);
 // For a grader's row (labgrade batch): the program's picture, or false with the row's reason
 // ("does not compile: ...", "no picture: ...", "cannot run the program: ..."). Never throws.
-bool runForRow(const RunOptions& o, Image& picture, std::string& reason);
+bool runForRow(const RunOptions& o, Image& picture, std::string& reason, std::vector<std::string>* flags = nullptr);
+// The key names --keys and a task's keys take, in any case (labglut.c reads the same list).
+extern const char* const kKeyNames[];
+// "" when every <name> in `keys` is one of kKeyNames (a '<' that starts no <word> is the key '<')
+// and it is at most 1,000 characters; else one line naming what is wrong.
+std::string checkKeys(const std::string& keys);
 // The command: the picture to OUT.png (atomically, nothing on failure), the message on stderr.
 int cmdRun(const RunOptions& o, const std::string& screenshot, bool quiet);
 

@@ -16,16 +16,29 @@
  *      callback runs, and the display callback runs when a redisplay was posted;
  *   3. the window's pixels are written as an RGB PNG to LABGLUT_OUT, and the program exits 0.
  *
- * Faults are one line on stderr starting "labglut: " and exit 3: an exit () or a return from main
- * before the picture, a GL error flood (more than 1000 errors), a window that was never created.
- * The renderer is reported on stderr as "labglut: renderer ..." for the picture's metadata.
+ * Faults are one line and exit 3: an exit () or a return from main before the picture, a GL error
+ * flood (more than 1000 errors), a window that was never created.
  *
- * Environment: LABGLUT_OUT (required: a file, or fd:N for an open descriptor), LABGLUT_SIZE=WxH (overrides glutInitWindowSize),
- * LABGLUT_FRAMES=N (0..3600, default 0), LABGLUT_KEYS (characters; <up> <down> <left> <right>
- * <f1>..<f12> <pgup> <pgdn> <home> <end> <esc> <space> for the others).
+ * The report (issue 26). What labglut tells the grader goes to LABGLUT_REPORT (fd:N), one line a
+ * fact, each starting with the grader's LABGLUT_NONCE, so that a line the program prints itself
+ * ("labglut: ..." on stdout) is never taken for labglut's: "NONCE renderer llvmpipe ...",
+ * "NONCE fault WHY", "NONCE drawn N" (the primitives GL generated from the window's creation to
+ * the picture, counted by a GL_PRIMITIVES_GENERATED query: a picture no drawing is behind says 0)
+ * and "NONCE picture W H BYTES CRC32" (the PNG written to LABGLUT_OUT, so that bytes the program
+ * wrote there itself do not pass for it). Without LABGLUT_REPORT, the lines go to stderr as
+ * "labglut: ...". Nothing inside the program's own process is a lock: a program that searches its
+ * memory for the nonce can forge the report. The report is evidence, and the grader says so.
+ *
+ * Environment, read once before main () runs and then wiped from the process (a program's
+ * setenv cannot change the frames, keys or size it is graded with, and /proc/self/environ no
+ * longer shows the nonce): LABGLUT_OUT (required: a file, or fd:N for an open descriptor),
+ * LABGLUT_SIZE=WxH (overrides glutInitWindowSize), LABGLUT_FRAMES=N (0..3600, default 0),
+ * LABGLUT_KEYS (characters; <up> <down> <left> <right> <f1>..<f12> <pgup> <pgdn> <home> <end>
+ * <esc> <space> <enter> <tab> <lt> for the others, names in any case), LABGLUT_REPORT,
+ * LABGLUT_NONCE.
 
  */
-#define _POSIX_C_SOURCE 200809L /* fdopen */
+#define _GNU_SOURCE /* fdopen, strdup, unsetenv */
 #define GL_GLEXT_PROTOTYPES 1
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
@@ -36,6 +49,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
+#include <unistd.h>
+#include <zlib.h>
+#include <fcntl.h>
+
+static int fcntl_cloexec(int fd) { return fcntl(fd, F_SETFD, FD_CLOEXEC); }
 
 /* ---- the window and its callbacks ------------------------------------------------------------ */
 static int width = 300, height = 300, size_forced;
@@ -45,6 +64,10 @@ static void (*keyboard)(unsigned char, int, int);
 static void (*special)(int, int, int);
 static void (*idle)(void);
 static const char* out_path;
+/* The environment as it was before main (): see capture_environment. */
+static char *env_out, *env_size, *env_frames, *env_keys, *env_report, *env_nonce;
+static int report_fd = -1;
+static GLuint drawn_query;
 static EGLDisplay egl_display = EGL_NO_DISPLAY;
 static EGLContext egl_context = EGL_NO_CONTEXT;
 static GLuint window_fbo;
@@ -57,9 +80,52 @@ static double now_ms;               /* the virtual clock */
 static struct { double due; void (*f)(int); int value; int frame; } timers[MAX_TIMERS];
 static int timer_count, frame_now;  /* a timer fires from the frame after the one it was set in */
 
+/* A copy of the variable's value, and the variable wiped: its bytes in the process's initial
+ * environment block overwritten (what /proc/self/environ shows), then unset. */
+static char* take_env(const char* name) {
+  char* v = getenv(name);
+  char* copy;
+  if (!v) return NULL;
+  copy = strdup(v);
+  memset(v, 0, strlen(v));
+  unsetenv(name);
+  return copy;
+}
+/* Runs before main () (the highest priority a program can ask for: a student's own constructor
+ * at the same priority is an attack the report does not stop, and README says so). */
+__attribute__((constructor(101))) static void capture_environment(void) {
+  env_out = take_env("LABGLUT_OUT");
+  env_size = take_env("LABGLUT_SIZE");
+  env_frames = take_env("LABGLUT_FRAMES");
+  env_keys = take_env("LABGLUT_KEYS");
+  env_report = take_env("LABGLUT_REPORT");
+  env_nonce = take_env("LABGLUT_NONCE");
+  if (env_report && strncmp(env_report, "fd:", 3) == 0) {
+    report_fd = atoi(env_report + 3);
+    /* not inherited by what the program starts */
+    if (report_fd >= 0) (void)fcntl_cloexec(report_fd);
+  }
+}
+
+/* One fact for the grader: "NONCE KIND TEXT" on the report channel, or "labglut: TEXT". */
+static void report(const char* kind, const char* text) {
+  char line[1024];
+  int n;
+  if (report_fd >= 0)
+    n = snprintf(line, sizeof line, "%s %s %s\n", env_nonce ? env_nonce : "-", kind, text);
+  else
+    n = snprintf(line, sizeof line, "labglut: %s%s%s\n", strcmp(kind, "fault") == 0 ? "" : kind,
+                 strcmp(kind, "fault") == 0 ? "" : " ", text);
+  if (n <= 0) return;
+  if (n >= (int)sizeof line) {
+    n = (int)sizeof line - 1;
+    line[n - 1] = '\n';
+  }
+  if (write(report_fd >= 0 ? report_fd : 2, line, (size_t)n) < 0) return;
+}
+
 static void fault(const char* why) {
-  fprintf(stderr, "labglut: %s\n", why);
-  fflush(stderr);
+  report("fault", why);
   picture_taken = 1;  /* nothing more from the exit handler */
   _Exit(3);
 }
@@ -92,8 +158,9 @@ static void count_gl_errors(void) {
 /* An exit () before the picture (in display, say): the grader must hear why there is none. */
 static void at_exit(void) {
   if (!picture_taken && out_path) {
-    fprintf(stderr, "labglut: the program exited in %s before its picture was taken (exit () called?)\n", phase);
-    fflush(stderr);
+    char b[200];
+    snprintf(b, sizeof b, "the program exited in %s before its picture was taken (exit () called?)", phase);
+    report("fault", b);
     _Exit(3);
   }
 }
@@ -107,8 +174,8 @@ void glutInit(int* argc, char** argv) {
   (void)argc;
   (void)argv;
   {
-    const char* size = getenv("LABGLUT_SIZE");
-    out_path = getenv("LABGLUT_OUT");
+    const char* size = env_size;
+    out_path = env_out;
     if (size) {
       if (!parse_size(size, &width, &height)) fault("LABGLUT_SIZE must be WxH, 1..8192 each");
       size_forced = 1;
@@ -166,7 +233,10 @@ int glutCreateWindow(const char* title) {
   glDebugMessageCallback(on_gl_message, NULL);
   glEnable(GL_DEBUG_OUTPUT);
   glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
-  fprintf(stderr, "labglut: renderer %s\n", (const char*)glGetString(GL_RENDERER));
+  report("renderer", (const char*)glGetString(GL_RENDERER));
+  /* Every primitive from here to the picture is counted (init's drawing too). */
+  glGenQueries(1, &drawn_query);
+  glBeginQuery(GL_PRIMITIVES_GENERATED, drawn_query);
   return 1;
 }
 void glutDestroyWindow(int window) { (void)window; }
@@ -289,7 +359,7 @@ static int next_key(const char* k, int* is_special, int* code) {
   if (!*k) return 0;
   if (*k == '<')
     for (i = 0; i < sizeof names / sizeof names[0]; ++i)
-      if (strncmp(k, names[i].name, strlen(names[i].name)) == 0) {
+      if (strncasecmp(k, names[i].name, strlen(names[i].name)) == 0) {
         *is_special = names[i].special;
         *code = names[i].code;
         return (int)strlen(names[i].name);
@@ -299,13 +369,33 @@ static int next_key(const char* k, int* is_special, int* code) {
   return 1;
 }
 
-/* The window's pixels as an RGB PNG (what a window shows: no alpha). */
+/* All of buf to fd, however many writes it takes. */
+static int write_all(int fd, const unsigned char* buf, size_t n) {
+  while (n > 0) {
+    const ssize_t w = write(fd, buf, n);
+    if (w <= 0) return 0;
+    buf += w;
+    n -= (size_t)w;
+  }
+  return 1;
+}
+
+/* The window's pixels as an RGB PNG (what a window shows: no alpha), and the report's "drawn"
+ * and "picture" lines. */
 static void write_window(const char* out) {
   png_image image;
   unsigned char* pixels = malloc((size_t)width * (size_t)height * 4);
   unsigned char* rgb = malloc((size_t)width * (size_t)height * 3);
+  unsigned char* png = NULL;
+  png_alloc_size_t png_size = 0;
+  GLuint drawn = 0;
+  char line[160];
   size_t i;
   if (!pixels || !rgb) fault("out of memory for the picture");
+  if (drawn_query) {
+    glEndQuery(GL_PRIMITIVES_GENERATED);
+    glGetQueryObjectuiv(drawn_query, GL_QUERY_RESULT, &drawn);
+  }
   glFinish();
   glBindFramebuffer(GL_READ_FRAMEBUFFER, window_fbo);  /* the window's, whatever the program bound */
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
@@ -318,33 +408,46 @@ static void write_window(const char* out) {
     rgb[i * 3 + 1] = pixels[i * 4 + 1];
     rgb[i * 3 + 2] = pixels[i * 4 + 2];
   }
+  free(pixels);
   memset(&image, 0, sizeof image);
   image.version = PNG_IMAGE_VERSION;
   image.width = (png_uint_32)width;
   image.height = (png_uint_32)height;
   image.format = PNG_FORMAT_RGB;
-  /* The framebuffer's row 0 is the bottom row: a negative stride writes it last. "fd:N" is a
-   * descriptor the grader gave (a pipe out of its sandbox), else a file name. */
+  /* The framebuffer's row 0 is the bottom row: a negative stride writes it last. The PNG is made
+   * in memory first, so that its length and CRC go into the report. */
+  if (!png_image_write_get_memory_size(image, png_size, 0, rgb, -(png_int_32)(width * 3), NULL) ||
+      !(png = malloc(png_size)) ||
+      !png_image_write_to_memory(&image, png, &png_size, 0, rgb, -(png_int_32)(width * 3), NULL)) {
+    free(rgb);
+    fault("cannot encode the picture");
+  }
+  free(rgb);
+  /* "fd:N" is a descriptor the grader gave (a pipe out of its sandbox), else a file name. */
   if (strncmp(out, "fd:", 3) == 0) {
-    FILE* f = fdopen(atoi(out + 3), "wb");
-    const int ok = f && png_image_write_to_stdio(&image, f, 0, rgb, -(png_int_32)(width * 3), NULL);
-    if (f) fclose(f);
-    if (!ok) {
+    const int fd = atoi(out + 3);
+    if (!write_all(fd, png, png_size)) {
+      free(png);
+      fault("cannot write the picture to its descriptor");
+    }
+    close(fd);
+  } else {
+    FILE* f = fopen(out, "wb");
+    const int ok = f && fwrite(png, 1, png_size, f) == png_size;
+    if (f && fclose(f) != 0) f = NULL;
+    if (!ok || !f) {
       char b[512];
-      snprintf(b, sizeof b, "cannot write the picture to %s: %s", out, f ? image.message : "not an open descriptor");
-      free(pixels);
-      free(rgb);
+      snprintf(b, sizeof b, "cannot write the picture %s", out);
+      free(png);
       fault(b);
     }
-  } else if (!png_image_write_to_file(&image, out, 0, rgb, -(png_int_32)(width * 3), NULL)) {
-    char b[512];
-    snprintf(b, sizeof b, "cannot write the picture %s: %s", out, image.message);
-    free(pixels);
-    free(rgb);
-    fault(b);
   }
-  free(pixels);
-  free(rgb);
+  snprintf(line, sizeof line, "%u", (unsigned)drawn);
+  report("drawn", line);
+  snprintf(line, sizeof line, "%d %d %lu %08lx", width, height, (unsigned long)png_size,
+           (unsigned long)crc32(crc32(0L, Z_NULL, 0), png, (uInt)png_size));
+  report("picture", line);
+  free(png);
   picture_taken = 1;
 }
 
@@ -356,11 +459,11 @@ void glutMainLoop(void) {
   if (in_loop) fault("glutMainLoop called again from inside the loop");
   in_loop = 1;
   {
-    const char* f = getenv("LABGLUT_FRAMES");
+    const char* f = env_frames;
     char extra;
     if (f && (sscanf(f, "%d%c", &frames, &extra) != 1 || frames < 0 || frames > 3600))
       fault("LABGLUT_FRAMES must be 0..3600");
-    keys = getenv("LABGLUT_KEYS");
+    keys = env_keys;
   }
   count_gl_errors();  /* what main and init did */
   phase = "the reshape callback";
