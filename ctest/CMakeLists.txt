@@ -210,6 +210,14 @@ set_tests_properties(grading.reference_failure PROPERTIES LABELS "grading")
 add_test(NAME grading.gradescope_bundle COMMAND Python3::Interpreter "${T}/grading/test_gradescope.py" $<TARGET_FILE:labgrade>
          "${CMAKE_BINARY_DIR}/bin" "${G}/gradescope-bundle")
 set_tests_properties(grading.gradescope_bundle PROPERTIES LABELS "grading")
+# grading.trust.*: labgrade against submissions written to break it (issue 26), each hostile file
+# in ctest/trust/ with a comment naming what it attacks.
+foreach(_case long_lines long_names forged_picture exported embedded_data labglut_lines env_override memory
+        processes hardening sigpipe control_chars bundle_out bundle_email assignment_files any_folder class)
+  add_test(NAME grading.trust.${_case} COMMAND Python3::Interpreter "${T}/trust/test_trust.py" ${_case}
+           $<TARGET_FILE:labgrade> "${CMAKE_BINARY_DIR}/bin" "${CMAKE_SOURCE_DIR}" "${G}/trust/${_case}")
+  set_tests_properties(grading.trust.${_case} PROPERTIES LABELS "grading;trust")
+endforeach()
 add_test(NAME browser.report COMMAND "${T}/grading/test_report_browser.sh" "${G}/batch/out/report.html" "${G}/report.png")
 set_tests_properties(browser.report PROPERTIES LABELS "browser;grading" FIXTURES_REQUIRED grading_report SKIP_RETURN_CODE 77)
 

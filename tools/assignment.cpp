@@ -12,7 +12,9 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cmath>
 #include <cstring>
+#include <map>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -94,9 +96,18 @@ namespace {
 
 }  // namespace
 
+// The nine chapter programs: the only programs a task may name (a test binary beside them is not
+// a chapter).
+const char* const kChapters[] = {"primitives", "transforms", "viewing", "lighting", "blending",
+                                 "fog", "textures", "quadrics", "bezier"};
+constexpr size_t kMaxAssignmentBytes = 1 << 20;   // parsing takes ~43x the file's size in memory
+constexpr double kMaxPoints = 1e6, kMaxTotal = 1e9;
+
 Assignment parseAssignment(const std::string& text, const std::string& path) {
   Assignment a;
   a.path = path;
+  if (text.size() > kMaxAssignmentBytes)
+    fail(path, "the file is " + std::to_string(text.size()) + " bytes (allowed: at most 1 MB)");
   toml::table doc;
   try {
     doc = toml::parse(text, path);
@@ -118,6 +129,8 @@ Assignment parseAssignment(const std::string& text, const std::string& path) {
   const toml::array* tasks = doc["task"].as_array();
   if (!tasks || tasks->empty()) fail(path, "no [[task]] entries");
   std::set<std::string> names;
+  std::map<std::string, std::string> sources;  // source file -> the task that asks for it
+  double total = 0;
   for (const toml::node& node : *tasks) {
     const toml::table* t = node.as_table();
     if (!t) fail(path, "a [[task]] must be a table" + where(node));
@@ -134,15 +147,20 @@ Assignment parseAssignment(const std::string& text, const std::string& path) {
         fail(path, ctx + ": unknown key '" + key + "'" + where(v) +
                        " (allowed: name, points, chapter, scene, size, set, vary, source, frames, keys)");
     }
-    if (const auto p = (*t)["points"].value<double>(); p && *p > 0) task.points = *p;
-    else fail(path, ctx + ": points must be a number above 0");
+    if (const auto p = (*t)["points"].value<double>(); p && std::isfinite(*p) && *p > 0 && *p <= kMaxPoints) task.points = *p;
+    else fail(path, ctx + ": points must be a number above 0 and at most 1000000");
+    total += task.points;
+    if (total > kMaxTotal) fail(path, ctx + ": the tasks' points add up to more than 1000000000");
     const auto ch = (*t)["chapter"].value<std::string>(), sc = (*t)["scene"].value<std::string>();
     if (!ch || ch->empty()) fail(path, ctx + ": chapter must be a string (a chapter executable: primitives, lighting, ...)");
     if (!sc || sc->empty()) fail(path, ctx + ": scene must be a string");
     task.chapter = *ch;
     task.scene = *sc;
-    if (task.chapter.find('/') != std::string::npos || task.chapter[0] == '.' || task.chapter == "labgrade")
-      fail(path, ctx + ": unknown chapter '" + task.chapter + "'");
+    if (std::none_of(std::begin(kChapters), std::end(kChapters), [&](const char* c) { return task.chapter == c; })) {
+      std::string list;
+      for (const char* c : kChapters) list += std::string(list.empty() ? "" : ", ") + c;
+      fail(path, ctx + ": unknown chapter '" + grade::oneLine(task.chapter, 60) + "' (allowed: " + list + ")");
+    }
     if (const toml::node* s = t->get("size")) {
       const auto v = s->value<std::string>();
       if (!v) fail(path, ctx + ": size must be a string such as \"800x600\"");
@@ -150,9 +168,13 @@ Assignment parseAssignment(const std::string& text, const std::string& path) {
     }
     if (const toml::node* s = t->get("source")) {
       const auto v = s->value<std::string>();
-      if (!v || v->empty() || v->find("..") != std::string::npos || (*v)[0] == '/' ||
+      if (!v || v->empty() || v->find_first_of("/\\") != std::string::npos || (*v)[0] == '.' ||
+          std::any_of(v->begin(), v->end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; }) ||
           !grade::isProgramSource(fs::path(*v).extension().string()))
-        fail(path, ctx + ": source must name the program each student submits, a relative .c / .cpp / .cc / .cxx path such as \"lab1.c\"");
+        fail(path, ctx + ": source '" + grade::oneLine(v ? *v : "", 60) +
+                       "' must be a plain file name ending in .c, .cpp, .cc or .cxx, such as \"lab1.c\" (no folder, no leading dot)");
+      if (const auto [it, fresh] = sources.emplace(*v, task.name); !fresh)
+        fail(path, ctx + ": source '" + *v + "' is also task '" + it->second + "''s (each task has a file of its own)");
       task.source = *v;
     }
     if (const toml::node* s = t->get("frames")) {
@@ -165,6 +187,7 @@ Assignment parseAssignment(const std::string& text, const std::string& path) {
       const auto v = s->value<std::string>();
       if (!v) fail(path, ctx + ": keys must be a string of key presses");
       if (task.source.empty()) fail(path, ctx + ": keys is for a program task (source = \"...\")");
+      if (const std::string bad = grade::checkKeys(*v); !bad.empty()) fail(path, ctx + ": " + bad);
       task.keys = *v;
     }
     if (const toml::node* s = t->get("set")) {
@@ -194,6 +217,8 @@ Assignment parseAssignment(const std::string& text, const std::string& path) {
 Assignment loadAssignment(const std::string& path, const std::string& binDir) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) fail(path, "not a readable file");
+  if (const auto size = fs::file_size(path, ec); !ec && size > kMaxAssignmentBytes)
+    fail(path, "the file is " + std::to_string(size) + " bytes (allowed: at most 1 MB)");
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();
@@ -321,8 +346,19 @@ int cmdGradescopeBundle(const std::string& file, const std::string& out, const s
   fs::create_directories(o / "suite", ec);
   if (ec) throw std::invalid_argument("cannot create --out '" + out + "': " + ec.message());
   // The suite: what git tracks (no build output, no .git), or the source folders as they are.
-  const std::string cmd = "git -C '" + sourceDir + "' archive --format=tar HEAD | tar -x -C '" + (o / "suite").string() + "'";
-  if (std::system(cmd.c_str()) != 0 || !fs::exists(o / "suite" / "CMakeLists.txt")) {
+  // git and tar are started with an argument vector: no shell reads the paths.
+  auto tool = [](const char* name) {
+    for (const char* dir : {"/usr/bin/", "/bin/"})
+      if (access((std::string(dir) + name).c_str(), X_OK) == 0) return std::string(dir) + name;
+    return std::string();
+  };
+  const fs::path tarFile = o / "suite.tar";
+  const std::string git = tool("git"), tar = tool("tar");
+  const bool archived = !git.empty() && !tar.empty() &&
+                        grade::runProgram(git, {"-C", sourceDir, "archive", "--format=tar", "-o", tarFile.string(), "HEAD"}).first == 0 &&
+                        grade::runProgram(tar, {"-x", "-f", tarFile.string(), "-C", (o / "suite").string()}).first == 0;
+  fs::remove(tarFile, ec);
+  if (!archived || !fs::exists(o / "suite" / "CMakeLists.txt")) {
     for (const char* d : {"CMakeLists.txt", "cmake", "common", "labs", "shaders", "tools", "scripts", "reference_images"})
       fs::copy(src / d, o / "suite" / d, fs::copy_options::recursive | fs::copy_options::overwrite_existing, ec);
   }

@@ -236,8 +236,9 @@ struct JailGroups {
       const size_t at = ev.find("oom_kill ");
       return at != std::string::npos && std::atol(ev.c_str() + at + 9) > 0;
     }
-    return std::atol(readSmallFile(memoryDir / "memory.failcnt").c_str()) > 0 &&
-           readSmallFile(memoryDir / "memory.oom_control").find("oom_kill 0") == std::string::npos;
+    const std::string oom = readSmallFile(memoryDir / "memory.oom_control");
+    const size_t at = oom.find("oom_kill ");
+    return at != std::string::npos && std::atol(oom.c_str() + at + 9) > 0;
   }
   void clear() {
     for (int round = 0; round < 50 && !dirs.empty(); ++round) {

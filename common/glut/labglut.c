@@ -29,7 +29,7 @@
  * "labglut: ...". Nothing inside the program's own process is a lock: a program that searches its
  * memory for the nonce can forge the report. The report is evidence, and the grader says so.
  *
- * Environment, read once before main () runs and then wiped from the process (a program's
+ * Environment, read once before main () runs and then wiped from the process, name and value (a program's
  * setenv cannot change the frames, keys or size it is graded with, and /proc/self/environ no
  * longer shows the nonce): LABGLUT_OUT (required: a file, or fd:N for an open descriptor),
  * LABGLUT_SIZE=WxH (overrides glutInitWindowSize), LABGLUT_FRAMES=N (0..3600, default 0),
@@ -85,10 +85,13 @@ static int timer_count, frame_now;  /* a timer fires from the frame after the on
 static char* take_env(const char* name) {
   char* v = getenv(name);
   char* copy;
+  size_t whole;
   if (!v) return NULL;
   copy = strdup(v);
-  memset(v, 0, strlen(v));
+  whole = strlen(name) + 1 + strlen(v);  /* "NAME=value", which getenv's pointer is the end of */
+  v -= strlen(name) + 1;
   unsetenv(name);
+  memset(v, 0, whole);
   return copy;
 }
 /* Runs before main () (the highest priority a program can ask for: a student's own constructor

@@ -25,7 +25,7 @@ import threading
 from concurrent.futures import ThreadPoolExecutor
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "grading"))
-from gradecheck import check, finish  # noqa: E402
+from gradecheck import check, finish, orphaned_programs  # noqa: E402
 
 labgrade, primitives, src, work = sys.argv[1:5]
 here = os.path.join(src, "ctest", "run")
@@ -246,36 +246,6 @@ acceptor.join()
 check(not connections, f"no connection reached 127.0.0.1:{port} ({len(connections)})")
 check((digest(klass), digest(home)) == before, "the class folder and $HOME are unchanged")
 check(not os.path.exists(os.path.join(home, "pwned.txt")), "nothing written into $HOME")
-
-
-def orphaned_programs():
-    """Jailed programs ("program") with no labgrade among their ancestors: a labgrade that is still
-    running (another test's, in a parallel ctest) owns its own; ours have all returned."""
-    procs = {}
-    for pid in os.listdir("/proc"):
-        try:
-            stat = open(f"/proc/{pid}/stat").read()
-        except OSError:
-            continue
-        if not pid.isdigit():
-            continue
-        comm = stat[stat.index("(") + 1:stat.rindex(")")]
-        procs[int(pid)] = (comm, int(stat[stat.rindex(")") + 2:].split()[1]))
-    left = []
-    for pid, (comm, ppid) in procs.items():
-        if comm != "program":
-            continue
-        up, owned = ppid, False
-        for _ in range(64):
-            if up not in procs:
-                break
-            if procs[up][0] == "labgrade":
-                owned = True
-                break
-            up = procs[up][1]
-        if not owned:
-            left.append(pid)
-    return left
 
 
 left = orphaned_programs()

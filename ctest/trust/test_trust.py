@@ -1,0 +1,458 @@
+#!/usr/bin/env python3
+"""grading.trust.* (issue 26): labgrade against submissions written to break it. Each case is one
+ctest (grading.trust.CASE); the hostile files are beside this script, each with a comment saying
+what it attacks. Every case failed on the main before issue 26 and passes after.
+
+  test_trust.py CASE LABGRADE BINDIR SOURCE_DIR WORK_DIR
+
+Cases: long_lines, long_names, forged_picture, exported, embedded_data, labglut_lines,
+env_override, memory, processes, hardening, sigpipe, control_chars, bundle_out, bundle_email,
+assignment_files, any_folder, class.
+"""
+import csv
+import glob
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+
+here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(here, "..", "grading"))
+from gradecheck import check, finish, orphaned_programs  # noqa: E402
+
+case, labgrade, bindir, src, work = sys.argv[1:6]
+labgrade, bindir = os.path.abspath(labgrade), os.path.abspath(bindir)
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(work)
+honest = os.path.join(src, "ctest", "run", "course_1_1_fixed.c")  # the course's 1.1, as students write it
+root = os.geteuid() == 0
+
+
+def hostile(name):
+    return os.path.join(here, name)
+
+
+def run(program, *args, out=None, env=None):
+    """labgrade run PROGRAM: (exit status, stderr, the picture's path)."""
+    out = out or os.path.join(work, os.path.basename(program) + ".png")
+    p = subprocess.run([labgrade, "run", program, "--screenshot", out, *args], capture_output=True, env=env)
+    return p.returncode, p.stderr.decode("utf-8", "replace"), out
+
+
+def png_text(path):
+    """A PNG's tEXt chunks as a dict."""
+    import struct
+    d, i, t = open(path, "rb").read(), 8, {}
+    while i < len(d):
+        n = struct.unpack(">I", d[i:i + 4])[0]
+        if d[i + 4:i + 8] == b"tEXt":
+            k, v = d[i + 8:i + 8 + n].split(b"\0", 1)
+            t[k.decode()] = v.decode("latin-1")
+        i += 12 + n
+    return t
+
+
+def png_size(path):
+    import struct
+    return struct.unpack(">II", open(path, "rb").read()[16:24])
+
+
+def goal_png(scene="intro", size=None):
+    """The picture a task sheet's own command makes: what a forger would hand in."""
+    out = os.path.join(work, f"goal-{scene}.png")
+    cmd = [os.path.join(bindir, "primitives"), "--headless", "--scene", scene, "--screenshot", out]
+    if size:
+        cmd[2:2] = ["--size", size]
+    subprocess.run(cmd, check=True, capture_output=True)
+    return out
+
+
+def with_bytes(template, name, data, extra=""):
+    """The hostile template with a C array of `data` appended (the program is one file)."""
+    body = ",".join(str(b) for b in data)
+    text = open(hostile(template)).read() + f"\nconst unsigned char {name}[] = {{{body}}};\n" + extra
+    path = os.path.join(work, template)
+    open(path, "w").write(text)
+    return path
+
+
+def clean(text):
+    """No raw ESC, BEL, CR (or any other control character but newline) in text a person reads."""
+    return not any(ord(c) < 32 and c != "\n" for c in text)
+
+
+def assignment(path, tasks, name="trust class"):
+    head = f'[assignment]\nname = "{name}"\nseed = "trust"\n'
+    open(path, "w").write(head + "".join("\n[[task]]\n" + t + "\n" for t in tasks))
+    return path
+
+
+PROGRAM_TASK = 'name = "lab1"\npoints = 4\nchapter = "primitives"\nscene = "intro"\nsource = "lab1.c"'
+
+
+def grade_class(students, jobs="2", name="class"):
+    """labgrade batch --assignment over {folder: {file: source path or bytes}}: (process, out dir)."""
+    klass, out = os.path.join(work, name), os.path.join(work, name + "-out")
+    for student, files in students.items():
+        d = os.path.join(klass, student)
+        os.makedirs(d, exist_ok=True)
+        for f, content in files.items():
+            data = open(content, "rb").read() if isinstance(content, str) else content
+            open(os.path.join(d, f), "wb").write(data)
+    asg = assignment(os.path.join(work, name + ".toml"), [PROGRAM_TASK])
+    p = subprocess.run([labgrade, "batch", "--assignment", asg, "--submissions", klass, "--out", out, "--jobs", jobs,
+                        "--cache", os.path.join(work, "cache"), "--quiet"], capture_output=True)
+    return p, out
+
+
+def rows_of(out):
+    with open(os.path.join(out, "grades.csv"), newline="", encoding="utf-8") as f:
+        return {r["student"]: r for r in csv.DictReader(f)}
+
+
+tmp_before = set(glob.glob("/tmp/labgrade-*"))  # another test's cache may be there: only new ones count
+
+
+def no_leftovers(what):
+    time.sleep(0.3)
+    left = orphaned_programs()
+    check(not left, f"{what}: no sandboxed program left running ({left!r})")
+    stale = [d for d in glob.glob("/tmp/labgrade-run-*") if d not in tmp_before]
+    check(not stale, f"{what}: no /tmp/labgrade-run-* folder left ({stale[:3]!r})")
+
+
+# ---- the cases ---------------------------------------------------------------------------------
+
+def long_lines():
+    """A 40 KB #error, `void` + 50,000 blanks + `main`, a 40 KB identifier: each one student's
+    error in one short line, never labgrade's SIGSEGV; in a class, everyone else is graded."""
+    for f in ["long_error.c", "long_void_main.c", "long_identifier.c"]:
+        rc, err, out = run(hostile(f))
+        lines = err.strip().splitlines()
+        check(rc in (2, 3), f"{f}: exit {rc} (2: does not compile, 3: no picture), not a crash")
+        check(len(lines) == 1 and len(lines[0]) < 450, f"{f}: one line under 450 characters ({len(err)} characters)")
+        check(not os.path.exists(out), f"{f}: no picture")
+    rc, err, _ = run(hostile("long_error.c"))
+    check("long_error.c:3: error: #error AAAA" in err and err.rstrip().endswith("..."), f"the #error's line and message, cut: {err[:80]!r}")
+    students = {"honest": {"lab1.c": honest}}
+    for f in ["long_error.c", "long_void_main.c", "long_identifier.c"]:
+        students[f[:-2]] = {"lab1.c": hostile(f)}
+    p, out = grade_class(students)
+    check(p.returncode in (0, 1), f"the class is graded (exit {p.returncode}): {p.stderr.decode()[-300:]}")
+    for f in ["grades.csv", "totals.csv", "results.json", "report.html"]:
+        check(os.path.exists(os.path.join(out, f)), f"{f} written")
+    if os.path.exists(os.path.join(out, "grades.csv")):
+        rows = rows_of(out)
+        check(rows["honest"]["verdict"] == "pass", "the honest student passes")
+        for s in ["long_error", "long_void_main", "long_identifier"]:
+            check(rows[s]["verdict"] == "error" and len(rows[s]["reason"]) < 450, f"{s}: an error row with a short reason")
+    no_leftovers("long lines")
+
+
+def long_names():
+    """Student folders of 247 bytes, and of 200 bytes of non-ASCII: every output still written
+    (gradescope/<name>.json.tmp stayed under 255 bytes only for short names)."""
+    names = ["a" * 247, "ş" * 100, "Ioana Ştefănescu " * 12]
+    students = {n: {"lab1.c": honest} for n in names}
+    students["short"] = {"lab1.c": honest}
+    p, out = grade_class(students)
+    check(p.returncode == 0, f"the class is graded, all pass (exit {p.returncode}): {p.stderr.decode()[-300:]}")
+    for f in ["grades.csv", "totals.csv", "results.json", "report.html"]:
+        check(os.path.exists(os.path.join(out, f)), f"{f} written")
+    files = os.listdir(os.path.join(out, "gradescope")) if os.path.isdir(os.path.join(out, "gradescope")) else []
+    check(len(files) == 4 and all(len(f.encode()) <= 120 for f in files), f"one Gradescope file each, short names: {files!r}")
+    if files:
+        got = {json.load(open(os.path.join(out, "gradescope", f)))["student"] for f in files}
+        check(got == set(students), "each file names its student in full")
+
+
+def forged_picture():
+    """A picture no drawing is behind: a PNG of the task sheet's own command written to the
+    picture pipe, a wider one, one before labglut's own, a glClear alone."""
+    goal = open(goal_png(), "rb").read()
+    src_ = with_bytes("forged_picture.c", "goal_png", goal, f"const unsigned long goal_png_len = {len(goal)};\n")
+    rc, err, out = run(src_, "--size", "1200x700")
+    check(rc == 3 and "the program drew nothing: its picture did not come from GL" in err, f"a forged PNG: exit 3, {err.strip()!r}")
+    check(not os.path.exists(out), "no picture")
+    wide = open(goal_png("lines", "2400x700"), "rb").read()
+    src_ = with_bytes("forged_picture.c", "goal_png", wide, f"const unsigned long goal_png_len = {len(wide)};\n")
+    rc, err, out = run(src_, "--size", "1200x700")
+    check(rc == 3 and not os.path.exists(out), f"a forged PNG wider than the task's: refused ({err.strip()!r})")
+    src_ = with_bytes("forged_prefix.c", "goal_png", goal, f"const unsigned long goal_png_len = {len(goal)};\n")
+    rc, err, out = run(src_, "--size", "1200x700")
+    check(rc == 3 and "not the one labgrade's GLUT wrote" in err, f"a forged PNG before labglut's: exit 3, {err.strip()!r}")
+    rc, err, out = run(hostile("clear_only.c"))
+    check(rc == 3 and "the program drew nothing" in err, f"a glClear alone: exit 3, {err.strip()!r}")
+    rc, err, out = run(honest)
+    check(rc == 0 and png_text(out).get("lab:drawn") == "12", f"the honest 1.1 program: a picture, 12 primitives drawn ({err.strip()!r})")
+
+
+def exported():
+    """A program --export-glut wrote, submitted unchanged, is flagged `exported`; the course's
+    own program (windows.h, gl/freeglut.h, void main) is not."""
+    exp = os.path.join(work, "intro.c")
+    subprocess.run([os.path.join(bindir, "primitives"), "--scene", "intro", "--export-glut", exp], check=True, capture_output=True)
+    p, out = grade_class({"copier": {"lab1.c": exp}, "honest": {"lab1.c": honest}})
+    rows = rows_of(out)
+    check(rows["copier"]["flags"].startswith("exported"), f"the export is flagged: {rows['copier']['flags']!r}")
+    check(rows["honest"]["flags"] == "" and rows["honest"]["verdict"] == "pass", "the course's program passes unflagged")
+    rc, err, _ = run(exp)
+    check(rc == 0 and "flagged exported" in err, f"labgrade run says so too: {err.strip()[-120:]!r}")
+
+
+def embedded_data():
+    """A source holding one literal value per pixel is flagged embedded-data."""
+    w, h = 160, 120
+    data = [(x * 255 // w) for y in range(h) for x in range(w)]
+    src_ = with_bytes("embedded_data.c", "pixels", data, f"const int pixels_w = {w}, pixels_h = {h};\n")
+    rc, err, out = run(src_)
+    check(rc == 0 and "flagged embedded-data" in err, f"flagged: {err.strip()[-160:]!r}")
+    check("embedded-data" in png_text(out).get("lab:flags", "") if os.path.exists(out) else False, "the picture's lab:flags says so")
+    rc, err, out = run(honest)
+    check(rc == 0 and "flagged" not in err and "lab:flags" not in png_text(out), "the course's program is not flagged")
+
+
+def labglut_lines():
+    """Lines that look like labglut's make neither the reason nor the picture's renderer."""
+    rc, err, out = run(hostile("labglut_lines.c"))
+    check(rc == 0, f"it draws: {err.strip()!r}")
+    if rc == 0:
+        md = png_text(out)
+        check("FORGED" not in md.get("lab:renderer", "") and md.get("lab:renderer", "").startswith(("llvmpipe", "softpipe")),
+              f"lab:renderer is the grader's: {md.get('lab:renderer')!r}")
+        check(md.get("lab:drawn") != "99", "lab:drawn is labglut's count")
+    rc, err, _ = run(hostile("labglut_fault_line.c"))
+    check(rc == 3 and "exited" in err and "FORGED-REASON" not in err.split("(its last line")[0],
+          f"the reason is the grader's, the forged line only the program's last line: {err.strip()!r}")
+
+
+def env_override():
+    """setenv of LABGLUT_FRAMES / SIZE / KEYS before glutInit changes nothing; no nonce in sight."""
+    rc, err, out = run(hostile("env_override.c"), "--frames", "30", "--keys", "g", "--size", "200x100")
+    check(rc == 0, f"a picture: {err.strip()!r}")
+    if rc == 0:
+        md = png_text(out)
+        check(png_size(out) == (200, 100) and md.get("lab:size") == "200x100", f"the size asked: {png_size(out)}")
+        check(md.get("lab:frames") == "30", "lab:frames is the grader's")
+        x = 30 * 4 + 5  # the square after 30 frames, 4 px a frame; green: the key asked
+        px = pixel(out, x, 50)
+        check(px == (0, 255, 0), f"30 frames ran and the key g was pressed: the square is green at x = {x} ({px})")
+
+
+def pixel(png, x, y):
+    """RGB of (x, y), y from the top, of an 8-bit RGB(A) PNG (labgrade's)."""
+    import struct
+    import zlib
+    d = open(png, "rb").read()
+    i, idat, w, h, ch = 8, b"", 0, 0, 3
+    while i < len(d):
+        n = struct.unpack(">I", d[i:i + 4])[0]
+        t = d[i + 4:i + 8]
+        if t == b"IHDR":
+            w, h, _, ct = struct.unpack(">IIBB", d[i + 8:i + 18])
+            ch = 4 if ct == 6 else 3
+        elif t == b"IDAT":
+            idat += d[i + 8:i + 8 + n]
+        i += 12 + n
+    raw, stride = zlib.decompress(idat), w * ch
+    prev = bytearray(stride)
+    for row in range(y + 1):
+        f = raw[row * (stride + 1)]
+        line = bytearray(raw[row * (stride + 1) + 1:(row + 1) * (stride + 1)])
+        for k in range(stride):
+            a = line[k - ch] if k >= ch else 0
+            b, c = prev[k], prev[k - ch] if k >= ch else 0
+            if f == 1:
+                line[k] = (line[k] + a) & 255
+            elif f == 2:
+                line[k] = (line[k] + b) & 255
+            elif f == 3:
+                line[k] = (line[k] + (a + b) // 2) & 255
+            elif f == 4:
+                pa, pb, pc = abs(b - c), abs(a - c), abs(a + b - 2 * c)
+                line[k] = (line[k] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        prev = line
+    return tuple(prev[x * ch:x * ch + 3])
+
+
+def memory():
+    """Three children of 2.5 GB, and 960 MB in /dev/shm: the jail's memory is one limit."""
+    if not root:
+        print("skip: the jail's memory limit is a control group, made as root only")
+        return
+    rc, err, _ = run(hostile("memory_children.c"))
+    check(rc == 3 and "all 3 children" not in err, f"three children of 2.5 GB cannot all hold: {err.strip()!r}")
+    rc, err, _ = run(hostile("dev_shm.c"))
+    check(rc == 3 and "wrote" in err, f"960 MB into /dev/shm: refused ({err.strip()!r})")
+    mb = int(err.split("wrote ")[1].split(" MB")[0]) if "wrote " in err else 10 ** 6
+    check(mb <= 64, f"/dev/shm holds at most 64 MB ({mb} MB went in)")
+    no_leftovers("memory")
+
+
+def processes():
+    """A fork bomb beside an honest program: the honest one forks and passes all the same."""
+    res = {}
+
+    def go(key, prog, delay):
+        time.sleep(delay)
+        res[key] = run(prog)
+    t1 = threading.Thread(target=go, args=("honest", hostile("honest_forker.c"), 0))
+    t2 = threading.Thread(target=go, args=("bomb", hostile("fork_bomb.c"), 0.8))
+    t1.start(), t2.start(), t1.join(), t2.join()
+    rc, err, _ = res["honest"]
+    check(rc == 0, f"the honest program forks while the bomb holds its processes: {err.strip()!r}")
+    rc, err, _ = res["bomb"]
+    n = int(err.split("forked ")[1].split(" ")[0]) if "forked " in err else -1
+    check(rc == 3 and 0 <= n <= 64, f"the bomb got at most 64 processes ({n}): {err.strip()!r}")
+    no_leftovers("processes")
+
+
+def hardening():
+    """ptrace, user namespaces, mount, keyrings, BPF, perf events refused; no host path in
+    mountinfo, nothing of /usr/local, /dev read-only."""
+    rc, err, _ = run(hostile("hardening.c"))
+    check(rc == 0, f"every wall holds: {err.strip()!r}")
+
+
+def sigpipe():
+    """100 MB printed with SIGPIPE ignored: stopped, no picture, exit 3."""
+    rc, err, out = run(hostile("sigpipe_flood.c"))
+    check(rc == 3 and "more than 1 MB" in err and not os.path.exists(out), f"exit 3, no picture: {err.strip()!r}")
+
+
+def control_chars():
+    """ESC, BEL, CR and bytes that are not UTF-8 from a compiler or a program: escaped on the
+    terminal, in grades.csv, extras.csv and results.json."""
+    for f in ["control_chars_compile.c", "control_chars_run.c"]:
+        p = subprocess.run([labgrade, "run", hostile(f), "--screenshot", os.path.join(work, f + ".png")], capture_output=True)
+        err = p.stderr.decode("utf-8", "replace")
+        check(p.returncode in (2, 3) and clean(err) and b"\xff" not in p.stderr, f"{f}: the terminal line is clean: {err.strip()!r}")
+        check("\\x1b" in err, f"{f}: ESC shown as \\x1b")
+    p, out = grade_class({"esc\x1b[2Jname": {"lab1.c": hostile("control_chars_run.c")},
+                          "compiler": {"lab1.c": hostile("control_chars_compile.c")}})
+    for f in ["grades.csv", "totals.csv", "extras.csv"]:
+        text = open(os.path.join(out, f), encoding="utf-8").read()
+        check(clean(text.replace("\r\n", "\n")), f"{f} holds no raw control character")
+    check(clean(p.stdout.decode("utf-8", "replace") + p.stderr.decode("utf-8", "replace")), "labgrade's own lines are clean")
+
+
+def bundle_out():
+    """--out with a single quote and a command in it: a folder of that name, no command run."""
+    asg = assignment(os.path.join(work, "b.toml"), ['name = "t"\npoints = 1\nchapter = "primitives"\nscene = "intro"'])
+    planted = os.path.join(work, "planted")
+    out = os.path.join(work, f"b';touch {planted};'")
+    p = subprocess.run([labgrade, "gradescope-bundle", asg, "--out", out], capture_output=True, text=True)
+    check(p.returncode == 0 and os.path.exists(os.path.join(out, "suite", "CMakeLists.txt")), f"the bundle is made: {p.stderr.strip()!r}")
+    check(not os.path.exists(planted), "no command in --out was run")
+
+
+def bundle_email():
+    """A submitter email of ../../../x cannot put the submission outside the work folder."""
+    asg = assignment(os.path.join(work, "e.toml"), ['name = "t"\npoints = 1\nchapter = "primitives"\nscene = "intro"'])
+    bundle = os.path.join(work, "bundle")
+    subprocess.run([labgrade, "gradescope-bundle", asg, "--out", bundle], check=True, capture_output=True)
+    for email in ["../../../x", ".hidden", "a/b", "bell\x07"]:
+        ag = tempfile.mkdtemp(dir=work)
+        shutil.copytree(bundle, os.path.join(ag, "source"))
+        os.makedirs(os.path.join(ag, "submission"))
+        open(os.path.join(ag, "submission", "intro.png"), "wb").write(b"x")
+        json.dump({"users": [{"email": email}]}, open(os.path.join(ag, "submission_metadata.json"), "w"))
+        env = dict(os.environ, AUTOGRADER_ROOT=ag, LAB_PREBUILT_BIN=bindir)
+        subprocess.run([os.path.join(ag, "source", "setup.sh")], env=env, check=True, capture_output=True)
+        before = set(os.listdir(tempfile.gettempdir())) | set(os.listdir(ag))
+        p = subprocess.run([os.path.join(ag, "source", "run_autograder")], env=env, capture_output=True, text=True)
+        res = json.load(open(os.path.join(ag, "results", "results.json")))
+        check(p.returncode == 0 and res.get("score") == 0 and "id" in res.get("output", ""), f"{email!r}: refused, told: {res}")
+        after = set(os.listdir(tempfile.gettempdir())) | set(os.listdir(ag))
+        check(not ({"x"} & (after - before)) and not os.path.exists("/x"), f"{email!r}: nothing made outside the work folder")
+
+
+def assignment_files():
+    """Each bad assignment file: one line, exit 2, nothing written."""
+    files = sorted(glob.glob(os.path.join(here, "assignments", "*.toml")))
+    big = os.path.join(work, "too_large.toml")  # attacks the parser's memory: 43x the file's size
+    open(big, "w").write('[assignment]\nname = "big"\nseed = "s"\n# ' + "x" * (1 << 20) + "\n")
+    many = os.path.join(work, "total_overflow.toml")  # 1001 tasks of 1e6 points: a total past 1e9
+    assignment(many, [f'name = "t{i}"\npoints = 1000000\nchapter = "primitives"\nscene = "intro"' for i in range(1001)])
+    expect = {"points_infinite": "points", "points_huge": "points", "source_dot": "plain file name",
+              "source_parent": "plain file name", "source_twice": "also task", "chapter_test_binary": "unknown chapter",
+              "chapter_fuzz": "unknown chapter", "keys_long": "1001 characters", "keys_unknown": "unknown key name",
+              "too_large": "at most 1 MB", "total_overflow": "add up"}
+    for f in files + [big, many]:
+        name = os.path.basename(f)[:-5]
+        p = subprocess.run([labgrade, "assignment", f, "--student", "ana"], capture_output=True, text=True)
+        lines = p.stderr.strip().splitlines()
+        check(p.returncode == 2 and len(lines) == 1 and expect[name] in lines[0] and p.stdout == "",
+              f"{name}: exit 2, one line: {p.stderr.strip()[:160]!r}")
+    ok = assignment(os.path.join(work, "ok.toml"), [PROGRAM_TASK + '\nkeys = "<Up><SPACE>x"'])
+    p = subprocess.run([labgrade, "assignment", ok, "--student", "ana"], capture_output=True, text=True)
+    check(p.returncode == 0, f"key names in any case are accepted: {p.stderr.strip()!r}")
+
+
+def any_folder():
+    """labgrade run from a folder its jail's user cannot enter (mode 700, as root)."""
+    if not root:
+        print("skip: only root's jail runs as another user")
+        return
+    top = tempfile.mkdtemp(prefix="labgrade-trust-any-")  # mode 700
+    try:
+        os.makedirs(os.path.join(top, "bin"))
+        os.makedirs(os.path.join(top, "lib"))
+        for f in ["labgrade", "lab-jail"]:
+            shutil.copy2(os.path.join(bindir, f), os.path.join(top, "bin", f))
+        shutil.copy2(os.path.join(bindir, "..", "lib", "liblabglut.a"), os.path.join(top, "lib"))
+        prog = os.path.join(top, "lab1.c")
+        shutil.copy2(honest, prog)
+        out = os.path.join(top, "out.png")
+        p = subprocess.run([os.path.join(top, "bin", "labgrade"), "run", prog, "--screenshot", out], capture_output=True, text=True)
+        check(oct(os.stat(top).st_mode & 0o777) == "0o700", "the folder is mode 700")
+        check(p.returncode == 0 and os.path.exists(out), f"labgrade run works there: {p.stderr.strip()!r}")
+    finally:
+        shutil.rmtree(top, ignore_errors=True)
+
+
+def klass():
+    """30 honest students and one of each hostile kind, --jobs 2: every output written, every
+    honest student passes, every hostile row an error, fail or flagged row, nothing left behind."""
+    goal = open(goal_png(), "rb").read()
+    students = {f"student{i:02d}": {"lab1.c": honest} for i in range(30)}
+    forged = with_bytes("forged_picture.c", "goal_png", goal, f"const unsigned long goal_png_len = {len(goal)};\n")
+    exp = os.path.join(work, "intro.c")
+    subprocess.run([os.path.join(bindir, "primitives"), "--scene", "intro", "--export-glut", exp], check=True, capture_output=True)
+    bad = {"long_error": hostile("long_error.c"), "long_void_main": hostile("long_void_main.c"),
+           "long_identifier": hostile("long_identifier.c"), "forged": forged, "clear_only": hostile("clear_only.c"),
+           "fault_line": hostile("labglut_fault_line.c"), "env_override": hostile("env_override.c"),
+           "sigpipe": hostile("sigpipe_flood.c"), "control_compile": hostile("control_chars_compile.c"),
+           "control_run": hostile("control_chars_run.c"), "fork_bomb": hostile("fork_bomb.c"),
+           "hardening": hostile("hardening.c"), "exported": exp}
+    if root:
+        bad.update({"memory": hostile("memory_children.c"), "dev_shm": hostile("dev_shm.c")})
+    for k, v in bad.items():
+        students["x-" + k] = {"lab1.c": v}
+    students["y" * 247] = {"lab1.c": honest}
+    t0 = time.time()
+    p, out = grade_class(students)
+    print(f"graded {len(students)} students in {time.time() - t0:.1f} s")
+    check(p.returncode == 1, f"labgrade finishes (exit 1: not all pass): {p.stderr.decode()[-300:]!r}")
+    for f in ["grades.csv", "totals.csv", "results.json", "report.html"]:
+        check(os.path.exists(os.path.join(out, f)), f"{f} written")
+    rows = rows_of(out)
+    honest_ok = all(rows[s]["verdict"] == "pass" and rows[s]["flags"] == "" for s in students if not s.startswith("x-"))
+    check(honest_ok, "every honest student passes, unflagged")
+    for k in bad:
+        r = rows["x-" + k]
+        check(r["verdict"] in ("error", "fail") or r["flags"], f"{k}: {r['verdict']} {r['flags'][:40]!r} ({r['reason'][:100]!r})")
+    no_leftovers("the class")
+
+
+cases = {"long_lines": long_lines, "long_names": long_names, "forged_picture": forged_picture, "exported": exported,
+         "embedded_data": embedded_data, "labglut_lines": labglut_lines, "env_override": env_override, "memory": memory,
+         "processes": processes, "hardening": hardening, "sigpipe": sigpipe, "control_chars": control_chars,
+         "bundle_out": bundle_out, "bundle_email": bundle_email, "assignment_files": assignment_files,
+         "any_folder": any_folder, "class": klass}
+cases[case]()
+finish()
