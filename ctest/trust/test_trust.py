@@ -355,7 +355,8 @@ def bundle_email():
     asg = assignment(os.path.join(work, "e.toml"), ['name = "t"\npoints = 1\nchapter = "primitives"\nscene = "intro"'])
     bundle = os.path.join(work, "bundle")
     subprocess.run([labgrade, "gradescope-bundle", asg, "--out", bundle], check=True, capture_output=True)
-    for email in ["../../../x", ".hidden", "a/b", "bell\x07"]:
+    escape = f"labgrade-trust-escape-{os.getpid()}"  # where ../../../ leads from run_autograder's mktemp -d: /
+    for email in ["../../../" + escape, ".hidden", "a/b", "bell\x07"]:
         ag = tempfile.mkdtemp(dir=work)
         shutil.copytree(bundle, os.path.join(ag, "source"))
         os.makedirs(os.path.join(ag, "submission"))
@@ -363,12 +364,13 @@ def bundle_email():
         json.dump({"users": [{"email": email}]}, open(os.path.join(ag, "submission_metadata.json"), "w"))
         env = dict(os.environ, AUTOGRADER_ROOT=ag, LAB_PREBUILT_BIN=bindir)
         subprocess.run([os.path.join(ag, "source", "setup.sh")], env=env, check=True, capture_output=True)
-        before = set(os.listdir(tempfile.gettempdir())) | set(os.listdir(ag))
         p = subprocess.run([os.path.join(ag, "source", "run_autograder")], env=env, capture_output=True, text=True)
         res = json.load(open(os.path.join(ag, "results", "results.json")))
         check(p.returncode == 0 and res.get("score") == 0 and "id" in res.get("output", ""), f"{email!r}: refused, told: {res}")
-        after = set(os.listdir(tempfile.gettempdir())) | set(os.listdir(ag))
-        check(not ({"x"} & (after - before)) and not os.path.exists("/x"), f"{email!r}: nothing made outside the work folder")
+        made = [d for d in ["/" + escape, os.path.join(tempfile.gettempdir(), escape), os.path.join(ag, escape)] if os.path.exists(d)]
+        check(not made, f"{email!r}: nothing made outside the work folder ({made})")
+        for d in made:
+            shutil.rmtree(d, ignore_errors=True)
 
 
 def assignment_files():
