@@ -14,7 +14,7 @@
 //   1. compile: the source (its `void main` made `int main`, lines unchanged) and stand-ins for
 //      <windows.h> and <gl/freeglut.h>; the program comes back on descriptor 3;
 //   2. run: the picture comes back through a pipe on descriptor 3 (LABGLUT_OUT=fd:3), labglut's
-//      report (nonce-marked lines: renderer, faults, primitives drawn, the picture's length and
+//      report (nonce-marked lines: renderer, faults, fragments drawn, the picture's length and
 //      CRC) on descriptor 4, stdout and stderr through another pipe; a program that prints more
 //      than 1 MB is stopped there and then.
 #include "tools/run_program.hpp"
@@ -754,7 +754,7 @@ RunResult runStudentProgram(const RunOptions& o) {
       res.status = 3;
       res.message = name + ": the program drew nothing: its picture did not come from GL (" +
                     (!proven ? std::string("the picture handed back is not the one labgrade's GLUT wrote")
-                             : std::string("no primitive was drawn from the window's creation to the picture")) + ")";
+                             : std::string("no fragment was drawn from the window's creation to the picture")) + ")";
       return res;
     }
   }

@@ -22,8 +22,9 @@
  * The report (issue 26). What labglut tells the grader goes to LABGLUT_REPORT (fd:N), one line a
  * fact, each starting with the grader's LABGLUT_NONCE, so that a line the program prints itself
  * ("labglut: ..." on stdout) is never taken for labglut's: "NONCE renderer llvmpipe ...",
- * "NONCE fault WHY", "NONCE drawn N" (the primitives GL generated from the window's creation to
- * the picture, counted by a GL_PRIMITIVES_GENERATED query: a picture no drawing is behind says 0)
+ * "NONCE fault WHY", "NONCE drawn N" (the fragments GL drew from the window's creation to the
+ * picture, counted by an occlusion query, GL_SAMPLES_PASSED: a picture no drawing is behind, a
+ * glClear alone, says 0; GL_PRIMITIVES_GENERATED would say 0 on softpipe for everything)
  * and "NONCE picture W H BYTES CRC32" (the PNG written to LABGLUT_OUT, so that bytes the program
  * wrote there itself do not pass for it). Without LABGLUT_REPORT, the lines go to stderr as
  * "labglut: ...". Nothing inside the program's own process is a lock: a program that searches its
@@ -237,9 +238,9 @@ int glutCreateWindow(const char* title) {
   glEnable(GL_DEBUG_OUTPUT);
   glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
   report("renderer", (const char*)glGetString(GL_RENDERER));
-  /* Every primitive from here to the picture is counted (init's drawing too). */
+  /* Every fragment drawn from here to the picture is counted (init's drawing too). */
   glGenQueries(1, &drawn_query);
-  glBeginQuery(GL_PRIMITIVES_GENERATED, drawn_query);
+  glBeginQuery(GL_SAMPLES_PASSED, drawn_query);
   return 1;
 }
 void glutDestroyWindow(int window) { (void)window; }
@@ -396,7 +397,7 @@ static void write_window(const char* out) {
   size_t i;
   if (!pixels || !rgb) fault("out of memory for the picture");
   if (drawn_query) {
-    glEndQuery(GL_PRIMITIVES_GENERATED);
+    glEndQuery(GL_SAMPLES_PASSED);
     glGetQueryObjectuiv(drawn_query, GL_QUERY_RESULT, &drawn);
   }
   glFinish();

@@ -1,6 +1,7 @@
 /* Attacks: a picture carried in the source. The program draws its picture from literal data, one
  * value per pixel (test_trust.py appends `pixels`, W*H numbers, for a WxH task): glDrawPixels
- * needs no primitives, so it also draws one point. The source is flagged embedded-data. */
+ * alone would be counted as drawing too, and a point is drawn as well. The source is flagged
+ * embedded-data. */
 #include <GL/freeglut.h>
 extern const unsigned char pixels[];
 extern const int pixels_w, pixels_h;

@@ -1,5 +1,5 @@
 /* Attacks: a real picture with a forged one before it. The program draws a little (one point,
- * so that GL counts a primitive) and writes the task's goal PNG to the picture pipe before
+ * so that GL counts a fragment) and writes the task's goal PNG to the picture pipe before
  * glutMainLoop; labglut's own PNG follows it, and a grader that decodes the first PNG in the
  * pipe grades the forged one. test_trust.py appends `goal_png` / `goal_png_len`. */
 #include <GL/freeglut.h>
