@@ -166,13 +166,15 @@ int main(int argc, char** argv) {
   run->add_option("PROGRAM", ro.program, "the program's source: .c, or .cpp / .cc / .cxx")->required();
   run->add_option("--size", runSize, "the window's size WxH, 1..4096 (default: the program's glutInitWindowSize)");
   run->add_option("--frames", ro.frames, "frames after the first display, 0..3600, on a 60 Hz virtual clock (idle, timers, glutPostRedisplay)");
-  run->add_option("--keys", ro.keys, "key presses sent before the first display: characters, or <up> <down> <left> <right> <f1>..<f12> <esc> <space> <enter> <lt>");
+  run->add_option("--keys", ro.keys, "key presses sent before the first display: characters, or (in any case) <up> <down> <left> <right> <pgup> <pgdn> <home> <end> <f1>..<f12> <esc> <space> <enter> <tab> <lt>");
   run->add_option("--screenshot", runShot, "where the picture goes (PNG, with the source's sha256, compiler, renderer, size, frames)")->required();
   run->add_option("--time-limit", ro.wallSeconds, "seconds of wall time the program may run, 1..20 (default 20)");
   run->add_flag("--quiet", runQuiet, "no line on success");
   run->footer("Exit: 0 a picture, 2 bad options or the program does not compile (one line: file, line, the compiler's message), "
-              "3 it gave no picture (a crash, a limit, exit () before the picture). Sandbox: bubblewrap, no network, /usr read-only, "
-              "a private 256 MB /tmp; limits: 20 s wall (--time-limit), 30 s CPU, 4 GB memory, 64 processes, 64 MB files, 1 MB of output.");
+              "3 it gave no picture (a crash, a limit, exit () before the picture, a picture that did not come from GL). "
+              "Sandbox: bubblewrap, no network, nothing of the host but /usr read-only, a private 256 MB /tmp and 64 MB /dev/shm, "
+              "a seccomp filter; limits: 20 s wall (--time-limit), 30 s CPU, 4 GB memory and 64 processes for the whole sandbox "
+              "(as root), 64 MB files, 1 MB of output. Flags (evidence, not verdicts): exported, embedded-data.");
   std::string bundleFile, bundleOut;
   auto* bundle = app.add_subcommand("gradescope-bundle", "Make a Gradescope autograder (setup.sh, run_autograder, the suite) for an assignment");
   bundle->add_option("FILE", bundleFile, "the assignment file")->required();
