@@ -545,7 +545,7 @@ int gradeAssignment(const BatchOptions& opt) {
   // report.html: per-task and per-student tables, then every row.
   std::string h = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" + htmlEscape(a.name) +
                   "</title>\n<style>body{font-family:sans-serif;margin:24px}table{border-collapse:collapse;margin:8px 0 24px}"
-                  "td,th{border:1px solid #ccc;padding:4px 8px;text-align:left;font-size:14px}th{background:#f0f0f0}"
+                  "td,th{border:1px solid #ccc;padding:4px 8px;text-align:left;font-size:14px;overflow-wrap:anywhere;max-width:40em;min-width:4.5em}th{background:#f0f0f0}"
                   ".pass{color:#176c2c}.fail{color:#b3261e}.error,.missing{color:#8a5a00}</style></head><body>\n<h1>" +
                   htmlEscape(a.name) + "</h1>\n<h2>Students</h2>\n<table><tr><th>student</th><th>score</th><th>of</th></tr>\n";
   for (const auto& [s, sc] : totals) h += "<tr><td>" + htmlEscape(s) + "</td><td>" + num(sc.first) + "</td><td>" + num(sc.second) + "</td></tr>\n";

@@ -531,7 +531,7 @@ int gradeBatch(const BatchOptions& opt) {
   std::string h;
   h += "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>labgrade report</title>\n<style>\n"
        "body{font-family:sans-serif;margin:24px;color:#222}table{border-collapse:collapse;margin:8px 0 24px}"
-       "td,th{border:1px solid #ccc;padding:4px 8px;text-align:left;font-size:14px}th{background:#f0f0f0}"
+       "td,th{border:1px solid #ccc;padding:4px 8px;text-align:left;font-size:14px;overflow-wrap:anywhere;max-width:40em;min-width:4.5em}th{background:#f0f0f0}"
        ".pass{color:#176c2c;font-weight:bold}.fail{color:#b3261e;font-weight:bold}.error{color:#8a5a00;font-weight:bold}"
        "img{max-width:100%;border:1px solid #999}.failure{margin:16px 0 32px}.legend span{padding:0 6px}"
        "</style></head><body>\n<h1>labgrade report</h1>\n";
