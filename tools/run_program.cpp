@@ -32,6 +32,7 @@
 #include <unistd.h>
 
 #include <array>
+#include <cerrno>
 #include <chrono>
 #include <cstring>
 #include <filesystem>
@@ -189,6 +190,8 @@ struct JailGroups {
   JailGroups() {
     procs = "-";
     if (geteuid() != 0) return;
+    static std::once_flag swept;
+    std::call_once(swept, removeStale);
     static std::atomic<unsigned> serial{0};
     const std::string name = "labgrade-jail-" + std::to_string(getpid()) + "-" + std::to_string(serial++);
     std::error_code ec;
@@ -228,6 +231,18 @@ struct JailGroups {
     procs = (mem / name / "cgroup.procs").string() + ":" + (pids / name / "cgroup.procs").string();
   }
   ~JailGroups() { clear(); }
+  // Groups a labgrade that was killed could not remove: "labgrade-jail-PID-N" of a PID that is
+  // gone, removed when empty (rmdir refuses a group with a process in it).
+  static void removeStale() {
+    std::error_code ec;
+    for (const char* dir : {"/sys/fs/cgroup/labgrade", "/sys/fs/cgroup/memory", "/sys/fs/cgroup/pids"})
+      for (const auto& e : fs::directory_iterator(dir, ec)) {
+        const std::string n = e.path().filename().string();
+        if (n.rfind("labgrade-jail-", 0) != 0) continue;
+        const long pid = std::atol(n.c_str() + 14);
+        if (pid > 0 && kill(pid_t(pid), 0) != 0 && errno == ESRCH) rmdir(e.path().c_str());
+      }
+  }
   // Whether the memory limit stopped something in the jail.
   bool hitMemoryLimit() const {
     if (memoryDir.empty()) return false;

@@ -25,7 +25,7 @@ import threading
 from concurrent.futures import ThreadPoolExecutor
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "grading"))
-from gradecheck import check, finish, orphaned_programs  # noqa: E402
+from gradecheck import check, finish, orphaned_programs, pixel, text_chunks  # noqa: E402
 
 labgrade, primitives, src, work = sys.argv[1:5]
 here = os.path.join(src, "ctest", "run")
@@ -54,56 +54,6 @@ def run(program, *args, out=None):
 
 def one_line(p):
     return len(p.stderr.strip().splitlines()) == 1
-
-
-def pixel(png, x, y):
-    """RGB of (x, y), y from the top, of an 8-bit RGB(A) PNG without interlacing (what labgrade writes)."""
-    import struct
-    import zlib
-    d = open(png, "rb").read()
-    i, idat, w, h, ch = 8, b"", 0, 0, 0
-    while i < len(d):
-        n = struct.unpack(">I", d[i:i + 4])[0]
-        t = d[i + 4:i + 8]
-        if t == b"IHDR":
-            w, h, _, ct = struct.unpack(">IIBB", d[i + 8:i + 18])
-            ch = 4 if ct == 6 else 3
-        elif t == b"IDAT":
-            idat += d[i + 8:i + 8 + n]
-        i += 12 + n
-    raw = zlib.decompress(idat)
-    stride = w * ch
-    prev = bytearray(stride)
-    for row in range(h):
-        f = raw[row * (stride + 1)]
-        line = bytearray(raw[row * (stride + 1) + 1:(row + 1) * (stride + 1)])
-        for k in range(stride):
-            a = line[k - ch] if k >= ch else 0
-            b = prev[k]
-            c = prev[k - ch] if k >= ch else 0
-            if f == 1: line[k] = (line[k] + a) & 255
-            elif f == 2: line[k] = (line[k] + b) & 255
-            elif f == 3: line[k] = (line[k] + (a + b) // 2) & 255
-            elif f == 4:
-                pa, pb, pc = abs(b - c), abs(a - c), abs(a + b - 2 * c)
-                line[k] = (line[k] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-        if row == y:
-            return tuple(line[x * ch:x * ch + 3])
-        prev = line
-    return None
-
-
-def text_chunks(png):
-    import struct
-    d = open(png, "rb").read()
-    i, out = 8, {}
-    while i < len(d):
-        n = struct.unpack(">I", d[i:i + 4])[0]
-        if d[i + 4:i + 8] == b"tEXt":
-            k, v = d[i + 8:i + 8 + n].split(b"\0", 1)
-            out[k.decode()] = v.decode()
-        i += 12 + n
-    return out
 
 
 # ---- the course's own program ------------------------------------------------------------------

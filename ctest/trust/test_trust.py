@@ -22,7 +22,7 @@ import time
 
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, "..", "grading"))
-from gradecheck import check, finish, orphaned_programs  # noqa: E402
+from gradecheck import check, finish, orphaned_programs, pixel, text_chunks  # noqa: E402
 
 case, labgrade, bindir, src, work = sys.argv[1:6]
 labgrade, bindir = os.path.abspath(labgrade), os.path.abspath(bindir)
@@ -41,19 +41,6 @@ def run(program, *args, out=None, env=None):
     out = out or os.path.join(work, os.path.basename(program) + ".png")
     p = subprocess.run([labgrade, "run", program, "--screenshot", out, *args], capture_output=True, env=env)
     return p.returncode, p.stderr.decode("utf-8", "replace"), out
-
-
-def png_text(path):
-    """A PNG's tEXt chunks as a dict."""
-    import struct
-    d, i, t = open(path, "rb").read(), 8, {}
-    while i < len(d):
-        n = struct.unpack(">I", d[i:i + 4])[0]
-        if d[i + 4:i + 8] == b"tEXt":
-            k, v = d[i + 8:i + 8 + n].split(b"\0", 1)
-            t[k.decode()] = v.decode("latin-1")
-        i += 12 + n
-    return t
 
 
 def png_size(path):
@@ -188,7 +175,7 @@ def forged_picture():
     rc, err, out = run(hostile("clear_only.c"))
     check(rc == 3 and "the program drew nothing" in err, f"a glClear alone: exit 3, {err.strip()!r}")
     rc, err, out = run(honest)
-    drawn = int(png_text(out).get("lab:drawn", "0")) if rc == 0 else 0
+    drawn = int(text_chunks(out).get("lab:drawn", "0")) if rc == 0 else 0
     check(rc == 0 and drawn >= 7, f"the honest 1.1 program: a picture, {drawn} fragments drawn ({err.strip()!r})")
 
 
@@ -212,9 +199,9 @@ def embedded_data():
     src_ = with_bytes("embedded_data.c", "pixels", data, f"const int pixels_w = {w}, pixels_h = {h};\n")
     rc, err, out = run(src_)
     check(rc == 0 and "flagged embedded-data" in err, f"flagged: {err.strip()[-160:]!r}")
-    check("embedded-data" in png_text(out).get("lab:flags", "") if os.path.exists(out) else False, "the picture's lab:flags says so")
+    check("embedded-data" in text_chunks(out).get("lab:flags", "") if os.path.exists(out) else False, "the picture's lab:flags says so")
     rc, err, out = run(honest)
-    check(rc == 0 and "flagged" not in err and "lab:flags" not in png_text(out), "the course's program is not flagged")
+    check(rc == 0 and "flagged" not in err and "lab:flags" not in text_chunks(out), "the course's program is not flagged")
 
 
 def labglut_lines():
@@ -222,7 +209,7 @@ def labglut_lines():
     rc, err, out = run(hostile("labglut_lines.c"))
     check(rc == 0, f"it draws: {err.strip()!r}")
     if rc == 0:
-        md = png_text(out)
+        md = text_chunks(out)
         check("FORGED" not in md.get("lab:renderer", "") and md.get("lab:renderer", "").startswith(("llvmpipe", "softpipe")),
               f"lab:renderer is the grader's: {md.get('lab:renderer')!r}")
         check(md.get("lab:drawn") != "99", "lab:drawn is labglut's count")
@@ -236,48 +223,12 @@ def env_override():
     rc, err, out = run(hostile("env_override.c"), "--frames", "30", "--keys", "g", "--size", "200x100")
     check(rc == 0, f"a picture: {err.strip()!r}")
     if rc == 0:
-        md = png_text(out)
+        md = text_chunks(out)
         check(png_size(out) == (200, 100) and md.get("lab:size") == "200x100", f"the size asked: {png_size(out)}")
         check(md.get("lab:frames") == "30", "lab:frames is the grader's")
         x = 30 * 4 + 5  # the square after 30 frames, 4 px a frame; green: the key asked
         px = pixel(out, x, 50)
         check(px == (0, 255, 0), f"30 frames ran and the key g was pressed: the square is green at x = {x} ({px})")
-
-
-def pixel(png, x, y):
-    """RGB of (x, y), y from the top, of an 8-bit RGB(A) PNG (labgrade's)."""
-    import struct
-    import zlib
-    d = open(png, "rb").read()
-    i, idat, w, h, ch = 8, b"", 0, 0, 3
-    while i < len(d):
-        n = struct.unpack(">I", d[i:i + 4])[0]
-        t = d[i + 4:i + 8]
-        if t == b"IHDR":
-            w, h, _, ct = struct.unpack(">IIBB", d[i + 8:i + 18])
-            ch = 4 if ct == 6 else 3
-        elif t == b"IDAT":
-            idat += d[i + 8:i + 8 + n]
-        i += 12 + n
-    raw, stride = zlib.decompress(idat), w * ch
-    prev = bytearray(stride)
-    for row in range(y + 1):
-        f = raw[row * (stride + 1)]
-        line = bytearray(raw[row * (stride + 1) + 1:(row + 1) * (stride + 1)])
-        for k in range(stride):
-            a = line[k - ch] if k >= ch else 0
-            b, c = prev[k], prev[k - ch] if k >= ch else 0
-            if f == 1:
-                line[k] = (line[k] + a) & 255
-            elif f == 2:
-                line[k] = (line[k] + b) & 255
-            elif f == 3:
-                line[k] = (line[k] + (a + b) // 2) & 255
-            elif f == 4:
-                pa, pb, pc = abs(b - c), abs(a - c), abs(a + b - 2 * c)
-                line[k] = (line[k] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-        prev = line
-    return tuple(prev[x * ch:x * ch + 3])
 
 
 def memory():
