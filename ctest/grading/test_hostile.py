@@ -81,8 +81,14 @@ os.makedirs(blocked)
 shutil.copy(os.path.join(refs, "primitives", "points.png"), os.path.join(blocked, b"points.png"))
 os.chmod(blocked, 0)
 as_user = []
-if os.geteuid() == 0 and shutil.which("setpriv"):
-    as_user = ["setpriv", "--reuid=65534", "--regid=65534", "--clear-groups"]
+nobody = ["setpriv", "--reuid=65534", "--regid=65534", "--clear-groups"]
+# ... and only where that user can reach the test's folder (a clone in a mode-700 folder: not)
+reachable = os.geteuid() == 0 and shutil.which("setpriv") and \
+    subprocess.run(nobody + ["/usr/bin/test", "-x", os.path.dirname(os.path.abspath(work))]).returncode == 0
+if os.geteuid() == 0 and shutil.which("setpriv") and not reachable:
+    print("skip the unreadable folder: user nobody cannot reach " + os.path.dirname(os.path.abspath(work)))
+if reachable:
+    as_user = nobody
     for root, dirs, files in os.walk(work):
         for x in dirs + files:
             p = os.path.join(root, x)
@@ -138,7 +144,7 @@ expect("linked", "", "error", "symbolic link")
 if check_blocked:
     expect("mallory", "blocked", "error", "ermission denied")
 else:
-    print("skip the unreadable folder: running as root without setpriv")
+    print("skip the unreadable folder: running as root without setpriv, or nobody cannot reach the folder")
 formula = [r for r in rows if "HYPERLINK" in r["student"]]
 check(len(formula) == 1 and formula[0]["student"].startswith("'="), f"the formula is neutralised: {formula[0]['student'] if formula else None!r}")
 check(row("a b", "points.png")["verdict"] == "pass" and row("a_b", "points.png")["verdict"] == "pass", "a b and a_b both graded")
