@@ -119,7 +119,14 @@ Assignment parseAssignment(const std::string& text, const std::string& path) {
   const toml::table* head = doc["assignment"].as_table();
   if (!head) fail(path, "no [assignment] table (it needs name and seed)");
   for (const auto& [k, v] : *head)
-    if (k != "name" && k != "seed") fail(path, "[assignment]: unknown key '" + std::string(k.str()) + "'" + where(v) + " (allowed: name, seed)");
+    if (k != "name" && k != "seed" && k != "roster")
+      fail(path, "[assignment]: unknown key '" + std::string(k.str()) + "'" + where(v) + " (allowed: name, seed, roster)");
+  if (const toml::node* r = head->get("roster")) {
+    const auto v = r->value<std::string>();
+    if (!v || v->empty()) fail(path, "[assignment]: roster must be a file name such as \"students.csv\" (relative to this file)");
+    const fs::path rp(*v);
+    a.roster = rp.is_absolute() ? rp.string() : (fs::path(path).parent_path() / rp).string();
+  }
   const auto name = (*head)["name"].value<std::string>();
   const auto seed = (*head)["seed"].value<std::string>();
   if (!name || name->empty()) fail(path, "[assignment]: name must be a non-empty string");
@@ -156,6 +163,9 @@ Assignment parseAssignment(const std::string& text, const std::string& path) {
     if (!sc || sc->empty()) fail(path, ctx + ": scene must be a string");
     task.chapter = *ch;
     task.scene = *sc;
+    // One scene: a task's screenshot is one file ("all" or a list would ask for many).
+    if (task.scene == "all" || task.scene.find_first_of(", \t") != std::string::npos)
+      fail(path, ctx + ": scene '" + grade::oneLine(task.scene, 60) + "' must name one scene (not \"all\" or a list: one task per scene)");
     if (std::none_of(std::begin(kChapters), std::end(kChapters), [&](const char* c) { return task.chapter == c; })) {
       std::string list;
       for (const char* c : kChapters) list += std::string(list.empty() ? "" : ", ") + c;
@@ -266,6 +276,13 @@ KeyValues parametersFor(const Assignment& a, const Task& t, const std::string& s
   return p;
 }
 
+std::vector<std::string> goalCommandFor(const Task& t, const KeyValues& params) {
+  std::vector<std::string> c = commandFor(t, params);
+  c.back() = "goal-" + t.name + ".png";
+  c.insert(c.end() - 2, "--no-labels");
+  return c;
+}
+
 std::vector<std::string> commandFor(const Task& t, const KeyValues& params) {
   std::vector<std::string> c{t.chapter, "--headless", "--scene", t.scene};
   if (!t.size.empty()) c.insert(c.end(), {"--size", t.size});
@@ -305,31 +322,44 @@ int cmdAssignment(const std::string& file, const std::string& student, bool json
       if (!t.size.empty()) task["size"] = t.size;
       task["parameters"] = nlohmann::ordered_json::object();
       for (const auto& [k, v] : p) task["parameters"][k] = v;
-      if (!t.source.empty()) {  // a program to submit; the command renders what it must draw
+      if (!t.source.empty()) {  // a program to submit; the command renders the goal (no labels: a program draws none)
         task["source"] = t.source;
         if (t.frames) task["frames"] = t.frames;
         if (!t.keys.empty()) task["keys"] = t.keys;
+        task["goal_screenshot"] = "goal-" + t.name + ".png";
+        task["command"] = goalCommandFor(t, p);
       } else {
         task["screenshot"] = t.name + ".png";
+        task["command"] = commandFor(t, p);
       }
-      task["command"] = commandFor(t, p);
       j["tasks"].push_back(task);
     }
     std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return 0;
   }
+  // The sheet: every uncommented line, run in an empty folder, makes exactly the files to submit.
   char pts[32];
   std::snprintf(pts, sizeof pts, "%g", total);
   std::cout << "# " << a.name << " - " << student << " (" << a.tasks.size() << " tasks, " << pts << " points)\n";
+  std::cout << "# The programs are in " << shellWord(binDir) << ": run each line in an empty folder with them on your PATH\n"
+            << "# (export PATH=" << shellWord(binDir) << ":\"$PATH\"), then hand in the files it writes.\n";
   for (const Task& t : a.tasks) {
     std::snprintf(pts, sizeof pts, "%g", t.points);
-    std::cout << "# " << t.name << " (" << pts << (t.points == 1 ? " point" : " points") << ")\n";
-    if (!t.source.empty())
-      std::cout << "# submit " << t.source << ": a freeglut program that draws what this command renders"
-                << (t.frames ? " after " + std::to_string(t.frames) + " frames" : std::string())
-                << (t.keys.empty() ? "" : " (keys pressed first: " + t.keys + ")") << "\n";
+    const KeyValues params = parametersFor(a, t, student);
     std::string line;
-    for (const std::string& w : commandFor(t, parametersFor(a, t, student))) line += (line.empty() ? "" : " ") + shellWord(w);
+    if (!t.source.empty()) {
+      std::cout << "# " << t.name << " (" << pts << (t.points == 1 ? " point" : " points") << "): submit " << t.source
+                << ", a freeglut program that draws what the goal below shows"
+                << (t.frames ? " after " + std::to_string(t.frames) + " frames" : std::string())
+                << (t.keys.empty() ? "" : " (keys pressed first: " + t.keys + ")") << "\n"
+                << "# the goal, without labels (a program draws none); not to hand in:\n";
+      for (const std::string& w : goalCommandFor(t, params)) line += (line.empty() ? "" : " ") + shellWord(w);
+      std::cout << "# " << line << "\n";
+      continue;
+    }
+    std::cout << "# " << t.name << " (" << pts << (t.points == 1 ? " point" : " points") << "): submit " << t.name
+              << ".png as this line writes it, labels and all (no --no-labels)\n";
+    for (const std::string& w : commandFor(t, params)) line += (line.empty() ? "" : " ") + shellWord(w);
     std::cout << line << "\n";
   }
   return 0;

@@ -25,6 +25,7 @@ struct Task {
 
 struct Assignment {
   std::string path, name, seed;
+  std::string roster;  // [assignment] roster = "students.csv": the path, made relative to the file's folder
   std::vector<Task> tasks;
 };
 
@@ -39,6 +40,8 @@ KeyValues parametersFor(const Assignment& a, const Task& t, const std::string& s
 // The command line a student runs: "primitives --headless --scene stipple --size 800x600
 // --set factor=2 --set width=3 --screenshot stipple.png".
 std::vector<std::string> commandFor(const Task& t, const KeyValues& params);
+// A program task's goal: the same render without labels, into goal-<task>.png (not to hand in).
+std::vector<std::string> goalCommandFor(const Task& t, const KeyValues& params);
 // `labgrade gradescope-bundle FILE --out DIR`: Gradescope's setup.sh and run_autograder, the
 // assignment file and the suite's source (from `sourceDir`), ready to zip and upload.
 int cmdGradescopeBundle(const std::string& file, const std::string& out, const std::string& binDir, const std::string& sourceDir);

@@ -12,6 +12,7 @@ namespace lab {
 struct BatchOptions {
   std::string submissions, references, out;
   std::string assignment;  // an assignment file: grade against its tasks (references rendered on the fly)
+  std::string roster;      // with assignment: the class's roster (overrides the assignment's roster = "...")
   std::string cache;       // where rendered references are kept ("" : $XDG_CACHE_HOME/labgrade or ~/.cache/labgrade)
   std::string binDir;      // the chapter programs (labgrade's own folder)
   int jobs = 0;  // 0: one per core

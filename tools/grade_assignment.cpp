@@ -31,6 +31,7 @@
 #include "tools/run_program.hpp"
 #include "tools/assignment.hpp"
 #include "tools/grade.hpp"
+#include "tools/roster.hpp"
 
 namespace lab {
 
@@ -189,11 +190,66 @@ struct Result {
   double score = 0, max = 0;
   std::vector<std::string> flags;
   std::string diffPath;
+  std::string picturePath;  // the submission's picture in --out (fail rows), for the report
+  fs::path submitted;        // a screenshot's own file, shown in the report when it failed before its pixels were read
   uint64_t pixels = 0;  // the submission's pixel hash (copy detection)
   const Variant* variant = nullptr;
 };
 
+std::string lowerCase(std::string s) {
+  for (auto& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
 int rank(const std::string& verdict) { return verdict == "pass" ? 3 : verdict == "fail" ? 2 : verdict == "error" ? 1 : 0; }
+
+// A colour's name, the nearest of a few a student knows.
+std::string colourName(double r, double g, double b) {
+  static const struct { const char* name; double r, g, b; } names[] = {
+      {"black", 0, 0, 0}, {"white", 255, 255, 255}, {"grey", 128, 128, 128}, {"red", 255, 0, 0}, {"green", 0, 200, 0},
+      {"blue", 0, 0, 255}, {"yellow", 255, 255, 0}, {"cyan", 0, 255, 255}, {"magenta", 255, 0, 255},
+      {"orange", 255, 140, 0}, {"purple", 128, 0, 128}, {"brown", 140, 80, 20}, {"pink", 255, 170, 190},
+      {"dark blue", 0, 0, 128}, {"dark green", 0, 100, 0}, {"dark red", 128, 0, 0}, {"light grey", 200, 200, 200}};
+  const char* best = "grey";
+  double bestD = 1e18;
+  for (const auto& n : names) {
+    const double d = (r - n.r) * (r - n.r) + (g - n.g) * (g - n.g) + (b - n.b) * (b - n.b);
+    if (d < bestD) { bestD = d; best = n.name; }
+  }
+  return best;
+}
+
+// The comparator's figures in a student's words: the colours where the pictures differ.
+// "where they differ (1204 pixels, mostly near (310, 220)), the submission is magenta where the
+// reference is red: bluer".
+std::string plainWords(const Image& ref, const Image& test, const CompareResult& cr) {
+  if (cr.mask.size() != size_t(ref.width) * size_t(ref.height) || test.width != ref.width || test.height != ref.height) return "";
+  double sr[3] = {0, 0, 0}, st[3] = {0, 0, 0};
+  long long n = 0, sx = 0, sy = 0;
+  for (int y = 0; y < ref.height; ++y)
+    for (int x = 0; x < ref.width; ++x) {
+      if (cr.mask[size_t(y) * size_t(ref.width) + size_t(x)] < 2) continue;
+      const uint8_t *a = ref.at(x, y), *b = test.at(x, y);
+      for (int c = 0; c < 3; ++c) { sr[c] += a[c]; st[c] += b[c]; }
+      ++n; sx += x; sy += y;
+    }
+  if (n == 0) return "";
+  for (int c = 0; c < 3; ++c) { sr[c] /= double(n); st[c] /= double(n); }
+  const std::string want = colourName(sr[0], sr[1], sr[2]), got = colourName(st[0], st[1], st[2]);
+  std::string how;
+  static const char* more[3] = {"redder", "greener", "bluer"};
+  static const char* less[3] = {"less red", "less green", "less blue"};
+  for (int c = 0; c < 3; ++c) {
+    const double d = st[c] - sr[c];
+    if (d > 40) how += std::string(how.empty() ? "" : " and ") + more[c];
+    if (d < -40) how += std::string(how.empty() ? "" : " and ") + less[c];
+  }
+  std::string w = "where they differ (" + std::to_string(n) + " pixels, around (" + std::to_string(sx / n) + ", " +
+                  std::to_string(sy / n) + ") from the top left), the submission is " + got +
+                  (want == got ? " as the reference is, but not the same " + want : " where the reference is " + want);
+  if (!how.empty()) w += ": " + how;
+  return w;
+}
 
 std::string defaultCache() {
   if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return (fs::path(x) / "labgrade").string();
@@ -224,23 +280,67 @@ int gradeAssignment(const BatchOptions& opt) {
   fs::create_directories(cache, ec);
   if (ec) throw std::invalid_argument("cannot create the reference cache '" + cache.string() + "': " + ec.message());
 
-  // The students and their files.
+  // The roster (--roster, else the assignment's own), read before anything is graded.
+  const std::string rosterPath = !opt.roster.empty() ? opt.roster : a.roster;
+  const std::vector<RosterEntry> roster = rosterPath.empty() ? std::vector<RosterEntry>{} : loadRoster(rosterPath);
+
+  // The students and their files. With a roster, every roster student is a student (graded
+  // 0 without a folder), and each folder is matched to one of them: its id, or its id or name as
+  // students write it (flagged folder-name); a folder of nobody on the roster is not graded.
   std::vector<std::string> students;
   std::vector<Submission> subs;
   std::vector<std::pair<std::string, std::string>> extras;  // (student, file: why it scores nothing)
+  std::vector<std::string> rosterNotes;                     // what stdout says about the folders
+  std::map<std::string, std::vector<std::string>> studentFlags;  // id -> flags on each of its rows
+  std::set<std::string> withFolder;
   std::vector<fs::directory_entry> top(fs::directory_iterator(opt.submissions), fs::directory_iterator());
   std::sort(top.begin(), top.end());
   std::map<std::string, std::vector<std::string>> refusedFolders;
+  struct Candidate { fs::directory_entry entry; std::string folder; bool exact; };
+  std::map<std::string, std::vector<Candidate>> candidates;  // id -> its folders
+  for (const RosterEntry& e : roster) students.push_back(e.id);
   for (const auto& s : top) {
     const std::string name = s.path().filename().string();
-    if (s.is_symlink()) { refusedFolders[name].push_back("the student folder is a symbolic link (not graded: submit a real folder)"); students.push_back(name); continue; }
-    if (!s.is_directory()) { extras.push_back({"", name + ": not inside a student's folder"}); continue; }
-    students.push_back(name);
+    if (!s.is_symlink() && !s.is_directory()) { extras.push_back({"", name + ": not inside a student's folder"}); continue; }
+    if (roster.empty()) {
+      students.push_back(name);
+      candidates[name].push_back({s, name, true});
+      continue;
+    }
+    const FolderMatch m = matchFolder(roster, name);
+    if (m.entry < 0) {
+      std::string why;
+      if (!m.several.empty()) {
+        for (int i : m.several) why += (why.empty() ? "" : ", ") + roster[size_t(i)].id;
+        why = "matches several students of the roster (" + why + "): not graded; rename it to one of their ids";
+      } else {
+        why = "not on the roster: not graded" +
+              (m.closest >= 0 ? " (the closest roster id: " + roster[size_t(m.closest)].id + ")" : std::string());
+      }
+      extras.push_back({name, "(the folder): " + why});
+      rosterNotes.push_back("folder '" + oneLine(name, 80) + "' " + why);
+      continue;
+    }
+    candidates[roster[size_t(m.entry)].id].push_back({s, name, m.exact});
+  }
+  for (auto& [id, list] : candidates) {
+    // The exact folder when there is one, else the first; any other is an extra.
+    const auto chosen = std::find_if(list.begin(), list.end(), [](const Candidate& c) { return c.exact; });
+    const Candidate c = chosen != list.end() ? *chosen : list.front();
+    for (const Candidate& o : list)
+      if (o.folder != c.folder) {
+        extras.push_back({o.folder, "(the folder): another folder of " + id + ", not graded ('" + c.folder + "' is)"});
+        rosterNotes.push_back("folder '" + oneLine(o.folder, 80) + "' is another folder of " + oneLine(id, 80) + ": not graded ('" +
+                              oneLine(c.folder, 80) + "' is)");
+      }
+    if (!c.exact) studentFlags[id].push_back("folder-name: the folder '" + c.folder + "' is graded as " + id);
+    withFolder.insert(id);
+    if (c.entry.is_symlink()) { refusedFolders[id].push_back("the student folder is a symbolic link (not graded: submit a real folder)"); continue; }
     std::vector<fs::path> files;
     std::vector<std::pair<fs::path, std::string>> problems;
-    listFiles(s.path(), files, problems);
-    for (const auto& [p, why] : problems) extras.push_back({name, fs::relative(p, s.path()).generic_string() + ": " + why});
-    for (const auto& f : files) subs.push_back({name, fs::relative(f, s.path()).generic_string(), f, {}, {}});
+    listFiles(c.entry.path(), files, problems);
+    for (const auto& [p, why] : problems) extras.push_back({id, fs::relative(p, c.entry.path()).generic_string() + ": " + why});
+    for (const auto& f : files) subs.push_back({id, fs::relative(f, c.entry.path()).generic_string(), f, {}, {}});
   }
 
   // Every distinct variant, rendered once (in parallel), and each student's variant of each task.
@@ -307,7 +407,9 @@ int gradeAssignment(const BatchOptions& opt) {
   auto gradeOne = [&](Submission& sub) {
     // A program: the task whose source it is, built and run (labgrade run) at the variant's size.
     for (const Task& t : a.tasks) {
-      if (t.source.empty() || t.source != sub.file) continue;
+      if (t.source.empty()) continue;
+      const bool caseOnly = t.source != sub.file && lowerCase(t.source) == lowerCase(sub.file);
+      if (t.source != sub.file && !caseOnly) continue;
       const Variant& v = variants.at(variantOf.at({sub.student, t.name}));
       Result r;
       r.student = sub.student;
@@ -317,6 +419,7 @@ int gradeAssignment(const BatchOptions& opt) {
       r.file = sub.file;
       r.max = t.points;
       r.variant = &v;
+      if (caseOnly) r.flags.push_back("file-name: expected " + t.source + "; found " + sub.file);
       if (!v.error.empty()) {
         r.verdict = "error";
         r.reason = v.error;
@@ -338,10 +441,13 @@ int gradeAssignment(const BatchOptions& opt) {
           r.reason = grade::programReason(cr);
           r.pixels = pixelHash(picture);
           if (r.verdict == "fail") {
+            if (const std::string w = plainWords(v.image, picture, cr); !w.empty()) r.reason += "; in words: " + w;
             r.diffPath = "diffs/" + safeName(r.student) + "/" + safeName(r.task + "-" + r.file) + ".png";
+            r.picturePath = "diffs/" + safeName(r.student) + "/" + safeName(r.task + "-" + r.file) + "-picture.png";
             fs::create_directories(out / "diffs" / safeName(r.student));
             if (!writePng((out / r.diffPath).string(), diffImage(v.image, picture, cr), PngSpeed::Fast).empty())
               r.diffPath.clear();
+            if (!writePng((out / r.picturePath).string(), picture, PngSpeed::Fast).empty()) r.picturePath.clear();
           }
         }
       }
@@ -380,6 +486,9 @@ int gradeAssignment(const BatchOptions& opt) {
     r.file = sub.file;
     r.max = task->points;
     r.variant = &v;
+    r.submitted = sub.path;
+    if (const std::string want = task->name + ".png"; sub.file != want && lowerCase(sub.file) == lowerCase(want))
+      r.flags.push_back("file-name: expected " + want + "; found " + sub.file);
     if (!v.error.empty()) { r.verdict = "error"; r.reason = v.error; }
     else if (const std::string d = parameterDifference(sub.image.metadata["lab:parameters"], v.parameters); !d.empty()) {
       r.verdict = "fail";
@@ -409,9 +518,12 @@ int gradeAssignment(const BatchOptions& opt) {
                               (other.params.empty() ? std::string("the scene's defaults") : other.parameters));
             break;
           }
+        if (const std::string w = plainWords(v.image, sub.image, cr); !w.empty()) r.reason += "; in words: " + w;
         r.diffPath = "diffs/" + safeName(r.student) + "/" + safeName(r.task + "-" + r.file) + ".png";
+        r.picturePath = "diffs/" + safeName(r.student) + "/" + safeName(r.task + "-" + r.file) + "-picture.png";
         fs::create_directories(out / "diffs" / safeName(r.student));
         if (!writePng((out / r.diffPath).string(), diffImage(v.image, sub.image, cr), PngSpeed::Fast).empty()) r.diffPath.clear();
+        if (!writePng((out / r.picturePath).string(), sub.image, PngSpeed::Fast).empty()) r.picturePath.clear();
       }
     }
     r.score = r.verdict == "pass" ? task->points : 0;
@@ -448,8 +560,15 @@ int gradeAssignment(const BatchOptions& opt) {
       best.chapter = t.chapter;
       best.scene = t.scene;
       best.max = t.points;
-      if (refusedFolders.count(s)) { best.verdict = "error"; best.reason = refusedFolders[s].front(); rows.push_back(best); continue; }
-      if (it == byTask.end()) { rows.push_back(best); continue; }
+      const auto& flags = studentFlags[s];
+      if (refusedFolders.count(s)) { best.verdict = "error"; best.reason = refusedFolders[s].front(); best.flags = flags; rows.push_back(best); continue; }
+      if (it == byTask.end()) {
+        best.reason = "missing: expected " + (t.source.empty() ? t.name + ".png (the task sheet's line writes it)" : t.source);
+        if (!roster.empty() && !withFolder.count(s)) best.reason = "no submission folder";
+        best.flags = flags;
+        rows.push_back(best);
+        continue;
+      }
       auto& list = it->second;
       std::sort(list.begin(), list.end(), [](const Result& x, const Result& y) {
         return rank(x.verdict) != rank(y.verdict) ? rank(x.verdict) > rank(y.verdict) : x.file < y.file;
@@ -460,6 +579,7 @@ int gradeAssignment(const BatchOptions& opt) {
         for (size_t i = 1; i < list.size(); ++i) others += (i > 1 ? ", " : "") + list[i].file + " (" + list[i].verdict + ")";
         best.reason += "; submitted " + std::to_string(list.size()) + " times, counted once (the best); also: " + others;
       }
+      best.flags.insert(best.flags.begin(), flags.begin(), flags.end());
       rows.push_back(best);
     }
   // Copy detection: identical pixels across students, and the public reference of a varied task.
@@ -542,13 +662,61 @@ int gradeAssignment(const BatchOptions& opt) {
   results["assignment"] = validUtf8(a.name);
   results["students"] = all;
   writeText(out / "results.json", results.dump(2) + "\n");
-  // report.html: per-task and per-student tables, then every row.
+  // report.html: the class (students, tasks, flags, files that score nothing), then a section per
+  // student (report.html#student-<id> shows that section alone): each task's row, and for every
+  // fail and error its reference, the submission and the difference as thumbnails.
+  std::map<const Variant*, std::string> refCopy;  // variant -> its reference in --out (references/)
+  fs::create_directories(out / "references", ec);
+  auto referenceOf = [&](const Result& r) -> std::string {
+    if (!r.variant || !r.variant->error.empty()) return "";
+    auto it = refCopy.find(r.variant);
+    if (it != refCopy.end()) return it->second;
+    const std::string rel = "references/" + r.variant->key + ".png";
+    std::error_code e;
+    fs::copy_file(r.variant->path, out / rel, fs::copy_options::overwrite_existing, e);
+    return refCopy[r.variant] = e ? "" : rel;
+  };
+  auto flagsText = [](const Result& r) {
+    std::string f;
+    for (const auto& x : r.flags) f += (f.empty() ? "" : "; ") + x;
+    return f;
+  };
+  auto anchor = [](const std::string& student) { return "student-" + safeName(student); };
+  auto thumb = [](const std::string& href, const std::string& alt) {
+    const bool wide = alt.find('|') != std::string::npos;  // the diff: three pictures side by side
+    return "<a href=\"" + htmlEscape(href) + "\"><img class=\"" + std::string(wide ? "thumb wide" : "thumb") + "\" loading=\"lazy\" alt=\"" + htmlEscape(alt) + "\" src=\"" +
+           htmlEscape(href) + "\"></a>";
+  };
   std::string h = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" + htmlEscape(a.name) +
-                  "</title>\n<style>body{font-family:sans-serif;margin:24px}table{border-collapse:collapse;margin:8px 0 24px}"
+                  "</title>\n<style>body{font-family:sans-serif;margin:24px;color:#222}table{border-collapse:collapse;margin:8px 0 24px}"
                   "td,th{border:1px solid #ccc;padding:4px 8px;text-align:left;font-size:14px;overflow-wrap:anywhere;max-width:40em;min-width:4.5em}th{background:#f0f0f0}"
-                  ".pass{color:#176c2c}.fail{color:#b3261e}.error,.missing{color:#8a5a00}</style></head><body>\n<h1>" +
-                  htmlEscape(a.name) + "</h1>\n<h2>Students</h2>\n<table><tr><th>student</th><th>score</th><th>of</th></tr>\n";
-  for (const auto& [s, sc] : totals) h += "<tr><td>" + htmlEscape(s) + "</td><td>" + num(sc.first) + "</td><td>" + num(sc.second) + "</td></tr>\n";
+                  ".pass{color:#176c2c}.fail{color:#b3261e}.error,.missing{color:#8a5a00}"
+                  ".student{border-top:2px solid #ddd;margin-top:24px}.shots{display:flex;gap:12px;align-items:flex-start;margin:4px 0 18px}"
+                  ".shots figure{margin:0}.shots figcaption{font-size:12px;color:#555}.thumb{max-width:220px;max-height:160px;border:1px solid #999}.thumb.wide{max-width:480px}"
+                  ".nopic{width:220px;height:120px;border:1px dashed #999;display:flex;align-items:center;justify-content:center;color:#777;font-size:13px}"
+                  ".row-reason{font-size:14px;margin:2px 0 4px}"
+                  "body:has(.student:target) .class,body:has(.student:target) .student:not(:target){display:none}"
+                  "</style></head><body>\n<h1>" + htmlEscape(a.name) + "</h1>\n";
+  int passN = 0, failN = 0, errorN = 0, missingN = 0;
+  for (const Result& r : rows) {
+    passN += r.verdict == "pass"; failN += r.verdict == "fail"; errorN += r.verdict == "error"; missingN += r.verdict == "missing";
+  }
+  h += "<div class=\"class\">\n<p>" + std::to_string(students.size()) + " students x " + std::to_string(a.tasks.size()) + " tasks: " +
+       "<span class=\"pass\">" + std::to_string(passN) + " pass</span>, <span class=\"fail\">" + std::to_string(failN) +
+       " fail</span>, <span class=\"error\">" + std::to_string(errorN) + " error</span>, <span class=\"missing\">" +
+       std::to_string(missingN) + " missing</span>; " + std::to_string(extras.size()) + " files score nothing. " +
+       (roster.empty() ? std::string("No roster: the students are the folders handed in.")
+                       : "Roster: " + htmlEscape(fs::path(rosterPath).filename().string()) + ", " + std::to_string(roster.size()) +
+                             " students.") +
+       " Each student's name links to their own section, which can be shown alone.</p>\n";
+  h += "<h2>Students</h2>\n<table><tr><th>student</th><th>score</th><th>of</th><th>fail</th><th>error</th><th>missing</th></tr>\n";
+  for (const std::string& st : students) {
+    int f = 0, e = 0, mi = 0;
+    for (const Result& r : rowsOf[st]) { f += r.verdict == "fail"; e += r.verdict == "error"; mi += r.verdict == "missing"; }
+    h += "<tr><td><a href=\"#" + htmlEscape(anchor(st)) + "\">" + htmlEscape(st) + "</a></td><td>" + num(totals[st].first) + "</td><td>" +
+         num(totals[st].second) + "</td><td>" + std::to_string(f) + "</td><td>" + std::to_string(e) + "</td><td>" + std::to_string(mi) +
+         "</td></tr>\n";
+  }
   h += "</table>\n<h2>Tasks</h2>\n<table><tr><th>task</th><th>points</th><th>pass</th><th>fail</th><th>missing</th><th>error</th></tr>\n";
   for (const Task& t : a.tasks) {
     int c[4] = {0, 0, 0, 0};
@@ -557,18 +725,52 @@ int gradeAssignment(const BatchOptions& opt) {
     h += "<tr><td>" + htmlEscape(t.name) + "</td><td>" + num(t.points) + "</td><td>" + std::to_string(c[0]) + "</td><td>" +
          std::to_string(c[1]) + "</td><td>" + std::to_string(c[2]) + "</td><td>" + std::to_string(c[3]) + "</td></tr>\n";
   }
-  h += "</table>\n<h2>Every task of every student</h2>\n<table><tr><th>student</th><th>task</th><th>file</th><th>verdict</th><th>score</th><th>reason</th><th>flags</th></tr>\n";
-  for (const Result& r : rows) {
-    std::string flags;
-    for (const auto& f : r.flags) flags += (flags.empty() ? "" : "; ") + f;
-    h += "<tr><td>" + htmlEscape(r.student) + "</td><td>" + htmlEscape(r.task) + "</td><td>" +
-         (r.diffPath.empty() ? htmlEscape(r.file) : "<a href=\"" + htmlEscape(r.diffPath) + "\">" + htmlEscape(r.file) + "</a>") +
-         "</td><td class=\"" + r.verdict + "\">" + r.verdict + "</td><td>" + num(r.score) + "/" + num(r.max) + "</td><td>" +
-         htmlEscape(r.reason) + "</td><td>" + htmlEscape(flags) + "</td></tr>\n";
+  h += "</table>\n<h2>Flags</h2>\n<p>Evidence for the instructor, not verdicts: a folder or file named otherwise than asked "
+       "(folder-name, file-name), copies, edited metadata, a program that is an export or carries its picture as data.</p>\n"
+       "<table><tr><th>student</th><th>task</th><th>file</th><th>flag</th></tr>\n";
+  int flagged = 0;
+  for (const Result& r : rows)
+    for (const std::string& f : r.flags) {
+      ++flagged;
+      h += "<tr><td><a href=\"#" + htmlEscape(anchor(r.student)) + "\">" + htmlEscape(r.student) + "</a></td><td>" + htmlEscape(r.task) +
+           "</td><td>" + htmlEscape(r.file) + "</td><td>" + htmlEscape(f) + "</td></tr>\n";
+    }
+  if (!flagged) h += "<tr><td colspan=\"4\">none</td></tr>\n";
+  h += "</table>\n<h2>Files that score nothing</h2>\n<table><tr><th>student or folder</th><th>file and why</th></tr>\n";
+  for (const auto& [st, what] : extras) h += "<tr><td>" + htmlEscape(st) + "</td><td>" + htmlEscape(what) + "</td></tr>\n";
+  if (extras.empty()) h += "<tr><td colspan=\"2\">none</td></tr>\n";
+  h += "</table>\n</div>\n<h2 class=\"class\">Each student</h2>\n";
+  for (const std::string& st : students) {
+    h += "<section class=\"student\" id=\"" + htmlEscape(anchor(st)) + "\"><h3>" + htmlEscape(st) + ": " + num(totals[st].first) +
+         " of " + num(totals[st].second) + "</h3>\n<table><tr><th>task</th><th>file</th><th>verdict</th><th>score</th><th>reason</th>"
+         "<th>flags</th></tr>\n";
+    std::string shots;
+    for (const Result& r : rowsOf[st]) {
+      h += "<tr><td>" + htmlEscape(r.task) + "</td><td>" + htmlEscape(r.file) + "</td><td class=\"" + r.verdict + "\">" + r.verdict +
+           "</td><td>" + num(r.score) + "/" + num(r.max) + "</td><td>" + htmlEscape(r.reason) + "</td><td>" + htmlEscape(flagsText(r)) +
+           "</td></tr>\n";
+      if (r.verdict != "fail" && r.verdict != "error") continue;
+      const std::string ref = referenceOf(r);
+      std::string picture = r.picturePath;
+      if (picture.empty() && !r.submitted.empty()) {  // e.g. another variant: the file as handed in
+        picture = "diffs/" + safeName(r.student) + "/" + safeName(r.task + "-" + r.file) + "-submitted.png";
+        fs::create_directories(out / "diffs" / safeName(r.student), ec);
+        std::error_code e;
+        fs::copy_file(r.submitted, out / picture, fs::copy_options::overwrite_existing, e);
+        if (e) picture.clear();
+      }
+      auto figure = [&](const std::string& href, const std::string& caption, const std::string& missing) {
+        return "<figure>" + (href.empty() ? "<div class=\"nopic\">" + missing + "</div>" : thumb(href, caption)) + "<figcaption>" +
+               caption + "</figcaption></figure>";
+      };
+      shots += "<p class=\"row-reason\"><b>" + htmlEscape(r.task) + "</b> (" + r.verdict + "): " + htmlEscape(r.reason) + "</p>\n"
+               "<div class=\"shots\">" + figure(ref, "reference (the task's goal)", "no reference") +
+               figure(picture, "submission", "no picture") +
+               figure(r.diffPath, "reference | submission | difference", "no difference to show") + "</div>\n";
+    }
+    h += "</table>\n" + shots + "</section>\n";
   }
-  h += "</table>\n<h2>Files that score nothing</h2>\n<table><tr><th>student</th><th>file and why</th></tr>\n";
-  for (const auto& [s, what] : extras) h += "<tr><td>" + htmlEscape(s) + "</td><td>" + htmlEscape(what) + "</td></tr>\n";
-  h += "</table>\n</body></html>\n";
+  h += "</body></html>\n";
   writeText(out / "report.html", h);
   int pass = 0, fail = 0, error = 0, missing = 0;
   for (const Result& r : rows) { pass += r.verdict == "pass"; fail += r.verdict == "fail"; error += r.verdict == "error"; missing += r.verdict == "missing"; }
@@ -576,6 +778,13 @@ int gradeAssignment(const BatchOptions& opt) {
             << " pass, " << fail << " fail, " << error << " error, " << missing << " missing, " << extras.size()
             << " extra files; wrote " << (out / "grades.csv").string()
             << ", totals.csv, extras.csv, results.json, report.html\n";
+  for (const std::string& n : rosterNotes) std::cout << "labgrade: " << n << "\n";
+  if (roster.empty())
+    std::cout << "labgrade: no roster: the students are the folders in " << oneLine(opt.submissions, 200)
+              << " (a student with no folder is not listed; --roster FILE lists everyone)\n";
+  else
+    std::cout << "labgrade: roster " << oneLine(rosterPath, 200) << ": " << roster.size() << " students, " << withFolder.size()
+              << " with a folder\n";
   return pass == int(rows.size()) ? 0 : 1;
 }
 

@@ -148,6 +148,7 @@ int main(int argc, char** argv) {
   batch->add_option("--submissions", bo.submissions, "folder of student folders")->required();
   batch->add_option("--references", bo.references, "reference_images/ (holding <chapter>/<scene>.png); with --assignment, public references that copies are looked for in, beside the source tree's");
   batch->add_option("--assignment", bo.assignment, "grade against an assignment file's tasks (references rendered on the fly)");
+  batch->add_option("--roster", bo.roster, "with --assignment: the class (a CSV with a 'student' column, optional 'name' and 'email', or one id per line): every student listed, folders matched to them");
   batch->add_option("--cache", bo.cache, "where --assignment keeps its rendered references (default ~/.cache/labgrade)");
   batch->add_option("--out", bo.out, "where grades.csv, grades.json, junit.xml, results.json, report.html go")->required();
   batch->add_option("--jobs", bo.jobs, "worker threads (default: one per core)");
@@ -210,6 +211,8 @@ int main(int argc, char** argv) {
     if (*batch) {
       if (bo.timeLimit < 1 || bo.timeLimit > kRunWallSeconds)
         throw std::invalid_argument("invalid --time-limit '" + std::to_string(bo.timeLimit) + "' (allowed: 1..20)");
+      if (!bo.roster.empty() && bo.assignment.empty())
+        throw std::invalid_argument("--roster goes with --assignment FILE (a roster lists who must hand in an assignment's tasks)");
       if (bo.assignment.empty() && bo.references.empty())
         throw std::invalid_argument("batch needs --references DIR (or --assignment FILE)");
       std::error_code ec;

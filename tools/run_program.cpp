@@ -819,7 +819,7 @@ bool runForRow(const RunOptions& o, Image& picture, std::string& reason, std::ve
       return false;
     }
     picture = std::move(run.picture);
-    if (flags) *flags = run.flags;
+    if (flags) flags->insert(flags->end(), run.flags.begin(), run.flags.end());
     return true;
   } catch (const std::exception& e) {
     reason = oneLine(std::string("cannot run the program: ") + e.what());

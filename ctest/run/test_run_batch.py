@@ -118,5 +118,5 @@ extras = open(os.path.join(aout, "extras.csv"), encoding="utf-8").read()
 check("gelu,intro.png,matches no task (primitives/intro is asked as a program: submit lab1.c)" in extras,
       f"a screenshot for a program task is an extra that says what to submit: {extras!r}")
 sheet = subprocess.run([labgrade, "assignment", toml, "--student", "ana"], capture_output=True, text=True)
-check(sheet.returncode == 0 and "submit lab1.c: a freeglut program" in sheet.stdout, f"the task sheet says what to submit: {sheet.stdout!r}")
+check(sheet.returncode == 0 and "submit lab1.c, a freeglut program" in sheet.stdout, f"the task sheet says what to submit: {sheet.stdout!r}")
 finish()
