@@ -9,7 +9,9 @@ values; each student's variants are drawn as labgrade draws them (FNV-1a of seed
 and parameter), and each student's file for a task is the render of their variant (rendered once
 per distinct variant while the class is made, then copied: a deterministic renderer gives every
 student of a variant the same picture), with one student in ten failing one task (another
-variant's picture) and one in twenty missing one.
+variant's picture) and one in twenty missing one. With a roster (issue 28): students.csv lists
+every student with a name, one in fifteen hands in a folder named by their name ("Student 007")
+rather than their id, and five more on the roster hand in nothing.
 """
 import os
 import shutil
@@ -65,9 +67,12 @@ try:
             subprocess.run(cmd, check=True, capture_output=True)
             variants[(k, v)] = path
     subs = os.path.join(work, "class")
+    roster = os.path.join(work, "students.csv")
+    with open(roster, "w") as f:
+        f.write("student,name\n" + "".join(f"student{s:03d},Student {s:03d}\n" for s in range(students + 5)))
     for s in range(students):
         name = f"student{s:03d}"
-        d = os.path.join(subs, name)
+        d = os.path.join(subs, name if s % 15 != 4 else f"Student {s:03d}")
         os.makedirs(d)
         for k, (ch, sc, vary) in enumerate(tasks):
             if s % 20 == 7 and k == s % ntasks:
@@ -81,15 +86,17 @@ try:
     print(f"bench_class: made {students} students x {len(tasks)} tasks ({sum(len(f) for _, _, f in os.walk(subs))} files) in {time.time() - t0:.1f} s")
     cache = os.path.join(work, "cache")
     t0 = time.time()
-    p = subprocess.run([os.path.join(bindir, "labgrade"), "batch", "--assignment", asg, "--submissions", subs, "--out",
-                        os.path.join(work, "out"), "--cache", cache, "--quiet"], capture_output=True, text=True)
+    p = subprocess.run([os.path.join(bindir, "labgrade"), "batch", "--assignment", asg, "--roster", roster, "--submissions", subs,
+                        "--out", os.path.join(work, "out"), "--cache", cache, "--quiet"], capture_output=True, text=True)
     cold = time.time() - t0
     print(p.stdout.strip())
     t0 = time.time()
-    subprocess.run([os.path.join(bindir, "labgrade"), "batch", "--assignment", asg, "--submissions", subs, "--out",
-                    os.path.join(work, "out2"), "--cache", cache, "--quiet"], capture_output=True, text=True)
+    subprocess.run([os.path.join(bindir, "labgrade"), "batch", "--assignment", asg, "--roster", roster, "--submissions", subs,
+                    "--out", os.path.join(work, "out2"), "--cache", cache, "--quiet"], capture_output=True, text=True)
     warm = time.time() - t0
     n = students * len(tasks)
+    size = os.path.getsize(os.path.join(work, "out", "report.html"))
+    print(f"bench_class: report.html {size / 1e6:.1f} MB")
     print(f"bench_class: {n} screenshots graded in {cold:.1f} s with a cold reference cache ({1000 * cold / n:.1f} ms each), "
           f"{warm:.1f} s warm ({1000 * warm / n:.1f} ms each), {os.cpu_count()} cores")
 finally:

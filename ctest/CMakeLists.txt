@@ -210,6 +210,11 @@ set_tests_properties(grading.reference_failure PROPERTIES LABELS "grading")
 add_test(NAME grading.gradescope_bundle COMMAND Python3::Interpreter "${T}/grading/test_gradescope.py" $<TARGET_FILE:labgrade>
          "${CMAKE_BINARY_DIR}/bin" "${G}/gradescope-bundle")
 set_tests_properties(grading.gradescope_bundle PROPERTIES LABELS "grading")
+# A class with a roster (issue 28): absent students, names as students write them, Windows-cased
+# files, strangers, two folders for one student, task sheets run line by line, the report's pictures.
+add_test(NAME grading.roster COMMAND Python3::Interpreter "${T}/grading/test_roster.py" $<TARGET_FILE:labgrade>
+         "${CMAKE_BINARY_DIR}/bin" "${CMAKE_SOURCE_DIR}" "${G}/roster")
+set_tests_properties(grading.roster PROPERTIES LABELS "grading")
 # grading.trust.*: labgrade against submissions written to break it (issue 26), each hostile file
 # in ctest/trust/ with a comment naming what it attacks.
 foreach(_case long_lines long_names forged_picture exported embedded_data labglut_lines env_override memory

@@ -495,8 +495,16 @@ int gradeAssignment(const BatchOptions& opt) {
       r.reason = "another variant: rendered with " + d;
       // Its pixels still tell where they came from (copy detection), when they can be read.
       Image pixels;
-      if (sub.image.width == v.image.width && sub.image.height == v.image.height && readImage(sub.path.string(), pixels).ok)
+      if (sub.image.width == v.image.width && sub.image.height == v.image.height && readImage(sub.path.string(), pixels).ok) {
         r.pixels = pixelHash(pixels);
+        // what the other variant changes, for the report
+        const CompareResult cr = compareImages(v.image, pixels);
+        if (cr.verdict != CompareResult::Verdict::Pass) {
+          r.diffPath = "diffs/" + safeName(r.student) + "/" + safeName(r.task + "-" + r.file) + ".png";
+          fs::create_directories(out / "diffs" / safeName(r.student));
+          if (!writePng((out / r.diffPath).string(), diffImage(v.image, pixels, cr), PngSpeed::Fast).empty()) r.diffPath.clear();
+        }
+      }
     } else if (sub.image.width != v.image.width || sub.image.height != v.image.height) {
       r.verdict = "fail";
       r.reason = compareImages(v.image, sub.image).reason;

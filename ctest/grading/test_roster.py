@@ -1,0 +1,208 @@
+#!/usr/bin/env python3
+"""grading.roster (issue 28): a real class as instructors hand it in, graded with a roster.
+
+- an absent student is listed with 0 ("no submission folder"), in grades.csv and totals.csv;
+- a folder named as the student writes their name ("Ana Popescu", "IOANA_ŞTEFĂNESCU ") is graded
+  as that roster id, with that id's variants, flagged folder-name;
+- a Windows-cased file (Lab1.c for lab1.c) is graded, flagged file-name "expected lab1.c; found
+  Lab1.c"; a stranger's folder is not graded, listed in extras.csv and on stdout as "not on the
+  roster" with the closest roster id; two folders for one student: the exact one graded, the
+  other an extra;
+- without a roster the summary line says so;
+- scene = "all" in a task is refused (one line, exit 2); keys = "<Up>" is the key <up> (the same
+  picture as "<up>"), an unknown name refused;
+- the task sheet, each uncommented line run in an empty folder, makes exactly the screenshots to
+  hand in; a program task's goal is a comment (with --no-labels, into goal-<task>.png);
+- report.html has a section per student, the flags in their own table, and the reference, the
+  submission and the difference of every failure as pictures that exist.
+
+  test_roster.py LABGRADE BINDIR SOURCE_DIR WORK_DIR
+"""
+import csv
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+from gradecheck import check, finish
+
+labgrade, bindir, src, work = sys.argv[1:5]
+bindir = os.path.abspath(bindir)
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(work)
+program = os.path.join(src, "ctest", "run", "course_1_1_fixed.c")
+env = dict(os.environ, PATH=bindir + os.pathsep + os.environ.get("PATH", ""))
+
+asg = os.path.join(work, "lab2.toml")
+open(asg, "w").write('''[assignment]
+name = "Lab 2 (roster)"
+seed = "roster"
+roster = "students.csv"
+
+[[task]]
+name = "stipple"
+points = 3
+chapter = "primitives"
+scene = "stipple"
+vary = { pattern = ["0x0F0F", "0xAAAA", "0x00FF", "0x3333"] }
+
+[[task]]
+name = "lab1"
+points = 4
+chapter = "primitives"
+scene = "intro"
+source = "lab1.c"
+''')
+open(os.path.join(work, "students.csv"), "w", encoding="utf-8").write(
+    "student,name,email\nana.popescu,Ana Popescu,ana@example.ro\nioana.stefanescu,Ioana Ştefănescu,\n"
+    "mihai.ionescu,Mihai Ionescu,\nradu,Radu Vasile,\n")
+
+
+def sheet(student, *extra):
+    return subprocess.run([labgrade, "assignment", asg, "--student", student, *extra], capture_output=True, text=True, env=env)
+
+
+def hand_in(folder, student, screenshot=True, source=None, name="lab1.c"):
+    """The student's folder as they make it: the sheet's lines run there, their program copied."""
+    d = os.path.join(work, "class", folder)
+    os.makedirs(d, exist_ok=True)
+    if screenshot:
+        for line in sheet(student).stdout.splitlines():
+            if line and not line.startswith("#"):
+                subprocess.run(line, shell=True, cwd=d, env=env, check=True, capture_output=True)
+    if source:
+        shutil.copy(source, os.path.join(d, name))
+    return d
+
+
+# ---- the task sheet ------------------------------------------------------------------------------
+s = sheet("ana.popescu")
+lines = s.stdout.splitlines()
+check(s.returncode == 0 and lines[1].startswith("# The programs are in " + bindir), f"the sheet says where the programs are: {lines[1:2]}")
+goal = [l for l in lines if "goal-lab1.png" in l]
+check(len(goal) == 1 and goal[0].startswith("# primitives ") and "--no-labels" in goal[0], f"the program task's goal is a comment, without labels: {goal}")
+empty = os.path.join(work, "sheet-run")
+os.makedirs(empty)
+for line in lines:
+    if line and not line.startswith("#"):
+        subprocess.run(line, shell=True, cwd=empty, env=env, capture_output=True)
+check(sorted(os.listdir(empty)) == ["stipple.png"], f"the sheet's lines make exactly the screenshots to hand in: {sorted(os.listdir(empty))}")
+subprocess.run(goal[0][2:], shell=True, cwd=empty, env=env, capture_output=True)
+labels = subprocess.run([sys.executable, "-c", "import sys; d=open(sys.argv[1],'rb').read(); print(b'lab:labels' in d)",
+                         os.path.join(empty, "goal-lab1.png")], capture_output=True, text=True).stdout.strip()
+check(os.path.exists(os.path.join(empty, "goal-lab1.png")) and labels == "False", "the goal line, uncommented, draws the goal without labels")
+
+# ---- a class ---------------------------------------------------------------------------------------
+hand_in("Ana Popescu", "ana.popescu", source=program, name="Lab1.c")                 # her name as she writes it, Windows casing
+hand_in("IOANA_ŞTEFĂNESCU ", "ioana.stefanescu", source=program)                      # upper case, diacritics, trailing blank
+hand_in("radu", "radu", source=program)                                              # the exact id...
+hand_in("Radu Vasile", "radu", screenshot=False, source=program)                     # ...and a second folder of his
+hand_in("mihai.ionscu2", "mihai.ionescu", source=program)                            # a typo: not on the roster
+os.makedirs(os.path.join(work, "class", "a.stranger"))
+out = os.path.join(work, "out")
+p = subprocess.run([labgrade, "batch", "--assignment", asg, "--submissions", os.path.join(work, "class"), "--out", out,
+                    "--cache", os.path.join(work, "cache"), "--quiet"], capture_output=True, text=True)
+check(p.returncode == 1, f"graded (exit 1: not all pass): {p.stderr.strip()[-300:]}")
+rows = list(csv.DictReader(open(os.path.join(out, "grades.csv"), encoding="utf-8")))
+
+
+def row(student, task):
+    r = [x for x in rows if x["student"] == student and x["task"] == task]
+    return r[0] if r else None
+
+
+students = sorted({r["student"] for r in rows})
+check(students == ["ana.popescu", "ioana.stefanescu", "mihai.ionescu", "radu"], f"one row per roster student and task: {students}")
+m = row("mihai.ionescu", "lab1")
+check(m and m["verdict"] == "missing" and m["score"] == "0" and m["reason"] == "no submission folder", f"the absent student: {m}")
+totals = {r["student"]: r for r in csv.DictReader(open(os.path.join(out, "totals.csv"), encoding="utf-8"))}
+check(totals.get("mihai.ionescu", {}).get("score") == "0" and totals["mihai.ionescu"]["max_score"] == "7", "the absent student is in totals.csv at 0")
+for student, folder in [("ana.popescu", "Ana Popescu"), ("ioana.stefanescu", "IOANA_ŞTEFĂNESCU ")]:
+    r = row(student, "stipple")
+    check(r and r["verdict"] == "pass" and f"folder-name: the folder '{folder}' is graded as {student}" in r["flags"],
+          f"{folder!r} is graded as {student}, with {student}'s variant: {r and (r['verdict'], r['reason'][:80], r['flags'])}")
+r = row("ana.popescu", "lab1")
+check(r and r["verdict"] == "pass" and r["file"] == "Lab1.c" and "file-name: expected lab1.c; found Lab1.c" in r["flags"],
+      f"Lab1.c is graded as lab1.c, flagged: {r and (r['verdict'], r['flags'])}")
+r = row("radu", "stipple")
+check(r and r["verdict"] == "pass" and "folder-name" not in r["flags"], "radu's exact folder is the one graded")
+extras = list(csv.DictReader(open(os.path.join(out, "extras.csv"), encoding="utf-8")))
+ex = {e["student"]: e["reason"] for e in extras}
+check("another folder of radu" in ex.get("Radu Vasile", ""), f"his second folder is an extra: {ex.get('Radu Vasile')!r}")
+check("not on the roster" in ex.get("mihai.ionscu2", "") and "closest roster id: mihai.ionescu" in ex["mihai.ionscu2"],
+      f"the typo: not on the roster, the closest id named: {ex.get('mihai.ionscu2')!r}")
+check("not on the roster" in ex.get("a.stranger", "") and "closest" not in ex["a.stranger"], f"a stranger: {ex.get('a.stranger')!r}")
+check("folder 'mihai.ionscu2' not on the roster" in p.stdout and "the closest roster id: mihai.ionescu" in p.stdout,
+      "stdout says it too")
+check("roster " in p.stdout and "4 students, 3 with a folder" in p.stdout, f"the summary names the roster: {p.stdout.strip()[-160:]!r}")
+
+# The report: a section per student, the flags table, pictures of every failure.
+html = open(os.path.join(out, "report.html"), encoding="utf-8").read()
+check('id="student-ana.popescu"' in html and 'href="#student-mihai.ionescu"' in html, "a section per student, linked")
+check("<h2>Flags</h2>" in html and "file-name: expected lab1.c; found Lab1.c" in html.split("<h2>Flags</h2>")[1].split("</table>")[0],
+      "the flags in their own table")
+
+# A failing class: wrong colour in lab1.c, another variant's stipple; the report shows pictures.
+wrong = os.path.join(work, "wrong.c")
+open(wrong, "w").write(open(program).read().replace("glColor3f (1.0, 0.0, 0.0);", "glColor3f (1.0, 0.0, 1.0);"))
+d = hand_in("radu", "radu", screenshot=False, source=wrong)
+subprocess.run([os.path.join(bindir, "primitives"), "--headless", "--scene", "stipple", "--set", "pattern=0x5555",
+                "--screenshot", os.path.join(d, "stipple.png")], check=True, capture_output=True)
+out2 = os.path.join(work, "out2")
+subprocess.run([labgrade, "batch", "--assignment", asg, "--submissions", os.path.join(work, "class"), "--out", out2,
+                "--cache", os.path.join(work, "cache"), "--quiet"], capture_output=True, text=True)
+rows = list(csv.DictReader(open(os.path.join(out2, "grades.csv"), encoding="utf-8")))
+r = row("radu", "lab1")
+check(r and r["verdict"] == "fail" and "the submission is magenta where the reference is red" in r["reason"],
+      f"the reason in words: {r and r['reason'][-160:]!r}")
+html = open(os.path.join(out2, "report.html"), encoding="utf-8").read()
+section = html.split('id="student-radu"')[1].split("</section>")[0]
+imgs = [x.split('"')[0] for x in section.split('<img class="')[1:]]
+srcs = [x.split('src="')[1].split('"')[0] for x in section.split("<img ")[1:]]
+check(len(srcs) == 6 and all(os.path.isfile(os.path.join(out2, s)) for s in srcs),
+      f"radu's two failures: reference, submission and difference each, files that exist: {srcs}")
+
+# ---- no roster: the summary says so --------------------------------------------------------------
+plain = os.path.join(work, "plain.toml")
+open(plain, "w").write(open(asg).read().replace('roster = "students.csv"\n', ""))
+p = subprocess.run([labgrade, "batch", "--assignment", plain, "--submissions", os.path.join(work, "class"), "--out",
+                    os.path.join(work, "out3"), "--cache", os.path.join(work, "cache"), "--quiet"], capture_output=True, text=True)
+check("no roster: the students are the folders" in p.stdout, f"without a roster, the summary says so: {p.stdout.strip()[-200:]!r}")
+p = subprocess.run([labgrade, "batch", "--assignment", plain, "--roster", os.path.join(work, "students.csv"), "--submissions",
+                    os.path.join(work, "class"), "--out", os.path.join(work, "out4"), "--cache", os.path.join(work, "cache"), "--quiet"],
+                   capture_output=True, text=True)
+check("4 students, 3 with a folder" in p.stdout, "--roster gives the same roster")
+ids = os.path.join(work, "ids.txt")
+open(ids, "w").write("# one id per line\nana.popescu\nradu\n\n")
+p = subprocess.run([labgrade, "batch", "--assignment", plain, "--roster", ids, "--submissions", os.path.join(work, "class"), "--out",
+                    os.path.join(work, "out5"), "--cache", os.path.join(work, "cache"), "--quiet"], capture_output=True, text=True)
+check("2 students, 2 with a folder" in p.stdout, f"a plain list of ids is a roster too: {p.stdout.strip()[-120:]!r}")
+
+# ---- checks before anything is printed ---------------------------------------------------------
+for name, body, needle in [
+        ("all", 'name = "t"\npoints = 1\nchapter = "primitives"\nscene = "all"', "must name one scene"),
+        ("list", 'name = "t"\npoints = 1\nchapter = "primitives"\nscene = "intro,lines"', "must name one scene"),
+        ("upp", 'name = "t"\npoints = 1\nchapter = "primitives"\nscene = "intro"\nsource = "lab1.c"\nkeys = "<Upp>"', "unknown key name '<Upp>'")]:
+    f = os.path.join(work, name + ".toml")
+    open(f, "w").write('[assignment]\nname = "x"\nseed = "s"\n\n[[task]]\n' + body + "\n")
+    p = subprocess.run([labgrade, "assignment", f, "--student", "ana"], capture_output=True, text=True)
+    check(p.returncode == 2 and len(p.stderr.strip().splitlines()) == 1 and needle in p.stderr and p.stdout == "",
+          f"{name}: one line, exit 2: {p.stderr.strip()!r}")
+f = os.path.join(work, "up.toml")
+open(f, "w").write('[assignment]\nname = "x"\nseed = "s"\n\n[[task]]\nname = "t"\npoints = 1\nchapter = "primitives"\n'
+                   'scene = "intro"\nsource = "lab1.c"\nkeys = "<Up>"\n')
+p = subprocess.run([labgrade, "assignment", f, "--student", "ana", "--json"], capture_output=True, text=True)
+check(p.returncode == 0 and json.loads(p.stdout)["tasks"][0]["keys"] == "<Up>", "keys = \"<Up>\" is accepted")
+animated = os.path.join(src, "ctest", "run", "programs", "animated.c")
+shots = []
+for keys in ["b<up>", "b<UP>", "b<Up>"]:
+    o = os.path.join(work, f"keys-{len(shots)}.png")
+    p = subprocess.run([labgrade, "run", animated, "--keys", keys, "--screenshot", o], capture_output=True, text=True)
+    shots.append(o if p.returncode == 0 else None)
+same = all(shots) and all(subprocess.run([labgrade, "identical", shots[0], x], capture_output=True).returncode == 0 for x in shots[1:])
+check(same, "<up>, <UP> and <Up> press the same key: identical pictures")
+p = subprocess.run([labgrade, "run", "--help"], capture_output=True, text=True)
+check(all(k in p.stdout for k in ["<up>", "<pgup>", "<f12>", "<esc>", "<space>", "<enter>", "<tab>", "<lt>", "any case"]),
+      "labgrade run --help lists every key name")
+finish()
