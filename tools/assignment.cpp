@@ -394,7 +394,22 @@ int cmdGradescopeBundle(const std::string& file, const std::string& out, const s
   }
   fs::copy_file(src / "tools" / "gradescope" / "setup.sh", o / "setup.sh", ec);
   fs::copy_file(src / "tools" / "gradescope" / "run_autograder", o / "run_autograder", ec);
-  fs::copy_file(file, o / "assignment.toml", ec);
+  {
+    // A Gradescope run grades one student: a roster would make everyone else "missing" and put
+    // their files beside the student's, so the bundle's copy has its roster line commented out.
+    std::ifstream in(file, std::ios::binary);
+    std::string text, line;
+    while (std::getline(in, line)) {
+      const size_t k = line.find_first_not_of(" \t");
+      if (k != std::string::npos && line.compare(k, 6, "roster") == 0 && line.find('=', k) != std::string::npos &&
+          line.find_first_not_of(" \t", k + 6) == line.find('=', k))
+        line = "# " + line + "  (Gradescope grades one student at a time: no roster)";
+      text += line + "\n";
+    }
+    if (!parseAssignment(text, file).roster.empty())
+      throw std::invalid_argument(file + ": the roster must be one line, roster = \"FILE\", for a Gradescope bundle");
+    std::ofstream(o / "assignment.toml", std::ios::binary) << text;
+  }
   if (ec) throw std::runtime_error("cannot write the bundle into '" + out + "': " + ec.message());
   std::set<std::string> chapters;
   for (const Task& t : a.tasks) chapters.insert(t.chapter);

@@ -179,6 +179,12 @@ p = subprocess.run([labgrade, "batch", "--assignment", plain, "--roster", ids, "
                     os.path.join(work, "out5"), "--cache", os.path.join(work, "cache"), "--quiet"], capture_output=True, text=True)
 check("2 students, 2 with a folder" in p.stdout, f"a plain list of ids is a roster too: {p.stdout.strip()[-120:]!r}")
 
+# ---- a Gradescope bundle grades one student: its copy of the assignment has no roster -----------
+bundle = os.path.join(work, "bundle")
+p = subprocess.run([labgrade, "gradescope-bundle", asg, "--out", bundle], capture_output=True, text=True)
+text = open(os.path.join(bundle, "assignment.toml")).read() if p.returncode == 0 else ""
+check("\n# roster = " in text and "\nroster" not in text, f"the bundle's assignment has its roster commented out: {p.stderr.strip()!r}")
+
 # ---- checks before anything is printed ---------------------------------------------------------
 for name, body, needle in [
         ("all", 'name = "t"\npoints = 1\nchapter = "primitives"\nscene = "all"', "must name one scene"),
