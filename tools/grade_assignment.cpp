@@ -220,7 +220,7 @@ std::string colourName(double r, double g, double b) {
 }
 
 // The comparator's figures in a student's words: the colours where the pictures differ.
-// "where they differ (1204 pixels, mostly near (310, 220)), the submission is magenta where the
+// "where they differ (1204 pixels, around (310, 220) from the top left), the submission is magenta where the
 // reference is red: bluer".
 std::string plainWords(const Image& ref, const Image& test, const CompareResult& cr) {
   if (cr.mask.size() != size_t(ref.width) * size_t(ref.height) || test.width != ref.width || test.height != ref.height) return "";
