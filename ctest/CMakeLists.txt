@@ -11,6 +11,11 @@ target_sources(unit_tests PRIVATE "${CMAKE_SOURCE_DIR}/common/app/params.cpp")
 target_link_libraries(unit_tests PRIVATE lab::math lab::compare PNG::PNG GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE LAB_REFERENCE_DIR="${LAB_REFERENCE_ROOT}")
 gtest_discover_tests(unit_tests PROPERTIES LABELS "unit")
+# labgrade's text handling (roster, names, one clean line, safe names, key names): over lab_grade.
+add_executable(grade_unit_tests unit/test_grade_text.cpp)
+target_link_libraries(grade_unit_tests PRIVATE lab_grade GTest::gtest_main)
+target_include_directories(grade_unit_tests PRIVATE "${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(grade_unit_tests PROPERTIES LABELS "unit")
 
 # The model drawn modern and by its legacy twin beyond what the chapters use yet.
 add_executable(model_twin_tests model/test_model_twin.cpp)

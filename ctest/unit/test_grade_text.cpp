@@ -1,0 +1,121 @@
+// labgrade's handling of text from a submission and from a roster (issues 26 and 28): names as
+// students write them, the roster's two formats, one clean line of at most 300 characters, file
+// names of a safe length, key names in any case.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <unistd.h>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "tools/grade.hpp"
+#include "tools/roster.hpp"
+#include "tools/run_program.hpp"
+
+using namespace lab::grade;
+namespace fs = std::filesystem;
+
+TEST(Roster, FoldsNamesAsStudentsWriteThem) {
+  EXPECT_EQ(foldName("Ana Popescu "), "anapopescu");
+  EXPECT_EQ(foldName("ANA_POPESCU"), "anapopescu");
+  EXPECT_EQ(foldName("ana-popescu"), "anapopescu");
+  EXPECT_EQ(foldName("ana.popescu"), "anapopescu");
+  // Romanian both ways (cedilla and comma below), upper and lower case
+  EXPECT_EQ(foldName("IOANA ŞTEFĂNESCU"), "ioanastefanescu");
+  EXPECT_EQ(foldName("Ștefan Țurcanu"), "stefanturcanu");
+  EXPECT_EQ(foldName("Îndrăgită Â"), "indragitaa");
+  EXPECT_EQ(foldName("ŁUKASZ Dvořák Müller"), "lukaszdvorakmuller");
+  EXPECT_EQ(foldName("Иван"), "Иван");  // another script is kept as it is, not dropped
+  EXPECT_NE(foldName("ana popescu"), foldName("ana popescu2"));
+}
+
+TEST(Roster, MatchesAFolderToOneStudent) {
+  const std::vector<RosterEntry> r = {{"ana.popescu", "Ana Popescu", ""}, {"ioana.s", "Ioana Ştefănescu", ""},
+                                      {"mihai.ionescu", "", ""}, {"dan1", "Dan Pop", ""}, {"dan2", "Dan Pop", ""}};
+  FolderMatch m = matchFolder(r, "ana.popescu");
+  EXPECT_EQ(m.entry, 0);
+  EXPECT_TRUE(m.exact);
+  m = matchFolder(r, "Ana Popescu");
+  EXPECT_EQ(m.entry, 0);
+  EXPECT_FALSE(m.exact);
+  EXPECT_EQ(matchFolder(r, "IOANA_STEFANESCU ").entry, 1);  // by the name
+  EXPECT_EQ(matchFolder(r, "Mihai-Ionescu").entry, 2);      // by the id
+  m = matchFolder(r, "dan pop");                            // two students of one name: neither
+  EXPECT_EQ(m.entry, -1);
+  EXPECT_EQ(m.several, (std::vector<int>{3, 4}));
+  m = matchFolder(r, "mihai.ionscu");                       // a typo: not graded, the id named
+  EXPECT_EQ(m.entry, -1);
+  EXPECT_EQ(m.closest, 2);
+  m = matchFolder(r, "stranger");
+  EXPECT_EQ(m.entry, -1);
+  EXPECT_EQ(m.closest, -1);
+}
+
+namespace {
+// The roster of a file holding `text`, the file removed whatever loadRoster does.
+std::vector<RosterEntry> rosterOf(const std::string& name, const std::string& text) {
+  const fs::path p = fs::temp_directory_path() / ("grade-text-" + std::to_string(::getpid()) + "-" + name);
+  std::ofstream(p, std::ios::binary) << text;
+  struct Remove {
+    fs::path p;
+    ~Remove() { std::error_code ec; fs::remove(p, ec); }
+  } remove{p};
+  return loadRoster(p.string());
+}
+}  // namespace
+
+TEST(Roster, ReadsACsvOrAListOfIds) {
+  // A spreadsheet's CSV: a byte-order mark, a header in another case, quotes, CRLF.
+  auto csv = rosterOf("a.csv", "\xEF\xBB\xBFName,Student,email\r\n\"Popescu, Ana\",ana.popescu,a@x\r\nIoana,ioana,\r\n");
+  ASSERT_EQ(csv.size(), 2u);
+  EXPECT_EQ(csv[0].id, "ana.popescu");
+  EXPECT_EQ(csv[0].name, "Popescu, Ana");
+  EXPECT_EQ(csv[0].email, "a@x");
+  EXPECT_EQ(csv[1].id, "ioana");
+  auto list = rosterOf("b.txt", "# the class\nana\n\n  radu  \n");
+  ASSERT_EQ(list.size(), 2u);
+  EXPECT_EQ(list[1].id, "radu");
+  EXPECT_THROW(rosterOf("c.txt", "ana\nana\n"), std::invalid_argument);           // listed twice
+  EXPECT_THROW(rosterOf("d.csv", "student,name\n,Nobody\n"), std::invalid_argument);  // no id
+  EXPECT_THROW(rosterOf("e.txt", "# nobody\n\n"), std::invalid_argument);          // empty
+  EXPECT_THROW(rosterOf("f.csv", "id,name\nana,Ana\n"), std::invalid_argument);    // no student column
+  EXPECT_THROW(loadRoster("/nonexistent/roster.csv"), std::invalid_argument);
+}
+
+TEST(SubmissionText, OneCleanLine) {
+  EXPECT_EQ(oneLine("a\x1b[31mred\x07\rb\nc"), "a\\x1b[31mred\\x07\\x0db\\x0ac");
+  const std::string long40k(40000, 'A');
+  const std::string cut = oneLine(long40k);
+  EXPECT_EQ(cut, std::string(300, 'A') + "...");
+  // cut after whole characters: 300 letters of two bytes each stay valid UTF-8
+  std::string s;
+  for (int i = 0; i < 400; ++i) s += "ş";
+  const std::string t = oneLine(s);
+  EXPECT_EQ(t.size(), 600u + 3u);
+  EXPECT_EQ(t.substr(0, 2), "ş");
+  EXPECT_EQ(oneLine("caf\xe9"), "caf\xEF\xBF\xBD");  // not UTF-8: U+FFFD
+  EXPECT_EQ(csvField("\x1b[2Jname"), "\\x1b[2Jname");
+  EXPECT_EQ(csvField("=HYPERLINK(1)"), "'=HYPERLINK(1)");
+}
+
+TEST(SubmissionText, SafeNamesOfASafeLength) {
+  const std::string a(247, 'a'), b = std::string(246, 'a') + "b";
+  EXPECT_LE(safeName(a).size(), 110u);
+  EXPECT_NE(safeName(a), safeName(b));  // they differ past the cut: the hash tells them apart
+  EXPECT_EQ(safeName("ana.popescu"), "ana.popescu");
+  EXPECT_NE(safeName(".hidden"), ".hidden");
+  EXPECT_NE(safeName("a b"), safeName("a_b"));
+  std::string ro;
+  for (int i = 0; i < 120; ++i) ro += "ş";
+  EXPECT_LE(safeName(ro).size(), 110u);
+}
+
+TEST(SubmissionText, KeyNamesInAnyCase) {
+  EXPECT_EQ(checkKeys("<Up><DOWN>x<space>"), "");
+  EXPECT_EQ(checkKeys("a<b"), "");       // a lone '<' is the key '<'
+  EXPECT_EQ(checkKeys("<lt>"), "");
+  EXPECT_NE(checkKeys("<Upp>").find("unknown key name '<Upp>'"), std::string::npos);
+  EXPECT_NE(checkKeys(std::string(1001, 'a')).find("at most 1000"), std::string::npos);
+  EXPECT_EQ(checkKeys(std::string(1000, 'a')), "");
+}
