@@ -436,8 +436,9 @@ int gradeAssignment(const BatchOptions& opt) {
         if (!grade::runForRow(ro, picture, r.reason, &r.flags)) {
           r.verdict = "error";
         } else {
-          const CompareResult cr = grade::compareProgramPicture(v.image, picture);
-          r.verdict = cr.verdict == CompareResult::Verdict::Fail ? "fail" : "pass";
+          bool referenceBad = false;
+          const CompareResult cr = grade::compareProgramPicture(v.image, picture, {}, &referenceBad);
+          r.verdict = referenceBad ? "error" : cr.verdict == CompareResult::Verdict::Fail ? "fail" : "pass";
           r.reason = grade::programReason(cr);
           r.pixels = pixelHash(picture);
           if (r.verdict == "fail") {

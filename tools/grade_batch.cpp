@@ -349,7 +349,12 @@ int gradeBatch(const BatchOptions& opt) {
       ro.wallSeconds = opt.timeLimit;
       if (!grade::runForRow(ro, img, r.reason, &r.flags)) return;
       if (std::string e = decodePixels(ref); !e.empty()) { r.reason = e; return; }
-      CompareResult cr = grade::compareProgramPicture(ref.image, img, ref.options);
+      bool referenceBad = false;
+      CompareResult cr = grade::compareProgramPicture(ref.image, img, ref.options, &referenceBad);
+      if (referenceBad) {  // the reference's fault: an error row that names it
+        r.reason = "the reference '" + ref.path + "' cannot be used: " + cr.reason;
+        return;
+      }
       r.metrics = toJson(cr);
       r.verdict = cr.verdict == CompareResult::Verdict::Fail ? "fail" : "pass";
       r.reason = grade::programReason(cr);

@@ -615,11 +615,13 @@ std::vector<std::string> sourceFlags(const std::string& src, int width, int heig
 
 }  // namespace
 
-CompareResult compareProgramPicture(const Image& ref, const Image& picture, CompareOptions opt) {
+CompareResult compareProgramPicture(const Image& ref, const Image& picture, CompareOptions opt, bool* referenceBad) {
+  if (referenceBad) *referenceBad = false;
   const auto labels = ref.metadata.find("lab:labels");
   if (labels != ref.metadata.end()) {
     const std::string err = parseBoxes(labels->second, opt.ignore);
     if (!err.empty()) {
+      if (referenceBad) *referenceBad = true;
       CompareResult bad;
       bad.verdict = CompareResult::Verdict::Fail;
       bad.reason = "the reference's lab:labels cannot be read: " + err;

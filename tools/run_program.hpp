@@ -48,8 +48,11 @@ std::string checkKeys(const std::string& keys);
 int cmdRun(const RunOptions& o, const std::string& screenshot, bool quiet);
 
 // A program's picture against a reference: the reference's label boxes (its "lab:labels" text)
-// are not compared, since a program draws no labels. Unreadable boxes are a Fail that says so.
-CompareResult compareProgramPicture(const Image& ref, const Image& picture, CompareOptions opt = {});
+// are not compared, since a program draws no labels. Unreadable boxes are a Fail that says so,
+// and *referenceBad (when given) is set: the fault is the reference's, an error row, not the
+// student's fail.
+CompareResult compareProgramPicture(const Image& ref, const Image& picture, CompareOptions opt = {},
+                                    bool* referenceBad = nullptr);
 // A program row's reason: "warn: " for a warning, the comparator's reason, "[the program's picture]".
 std::string programReason(const CompareResult& r);
 

@@ -8,9 +8,13 @@ lists, passes.
 
 Without an assignment, references are read from --references: their headers at the start, their
 pixels when a row first needs them. A reference whose header reads but whose pixels are cut off is
-an error row for the rows that need it, naming it; a submission of another scene still passes."""
+an error row for the rows that need it, naming it; a submission of another scene still passes.
+A reference whose label boxes (lab:labels) cannot be read makes a program's row an error naming
+the reference, not the student's fail."""
 import csv
 import os
+import struct
+import zlib
 import shutil
 import subprocess
 import sys
@@ -93,4 +97,33 @@ check(rows.get("points", {}).get("verdict") == "pass", f"points, whose reference
 lines = rows.get("lines", {})
 check(lines.get("verdict") == "error" and "the reference '" in lines.get("reason", "") and "lines.png' is unreadable"
       in lines.get("reason", ""), f"lines is an error naming its reference: {lines.get('reason')!r}")
+
+
+# A reference whose lab:labels cannot be read, against a program: an error row, the reference named.
+def with_labels(src, dst, text):
+    d = open(src, "rb").read()
+    i, out = 8, d[:8]
+    while i < len(d):
+        n = struct.unpack(">I", d[i:i + 4])[0]
+        kind, body = d[i + 4:i + 8], d[i + 8:i + 8 + n]
+        if kind == b"tEXt" and body.startswith(b"lab:labels\0"):
+            body = b"lab:labels\0" + text
+        out += struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body) & 0xFFFFFFFF)
+        i += 12 + n
+    open(dst, "wb").write(out)
+
+
+refs3 = os.path.join(work, "refs3", "primitives")
+os.makedirs(refs3)
+with_labels(os.path.join(committed, "lines.png"), os.path.join(refs3, "lines.png"), b"not,a,box")
+prog = os.path.join(work, "class3", "ana", "primitives")
+os.makedirs(prog)
+subprocess.run([real, "--scene", "lines", "--export-glut", os.path.join(prog, "lines.c")], check=True, capture_output=True)
+out3 = os.path.join(work, "out3")
+p = subprocess.run([labgrade, "batch", "--submissions", os.path.join(work, "class3"), "--references", os.path.dirname(refs3),
+                    "--out", out3, "--quiet"], capture_output=True, text=True)
+rows = {r["scene"]: r for r in csv.DictReader(open(os.path.join(out3, "grades.csv"), encoding="utf-8"))}
+r = rows.get("lines", {})
+check(p.returncode == 1 and r.get("verdict") == "error" and "lines.png' cannot be used: the reference's lab:labels cannot be read"
+      in r.get("reason", ""), f"unreadable label boxes: an error row naming the reference: {r.get('verdict')} {r.get('reason')!r}")
 finish()
