@@ -196,11 +196,6 @@ struct Result {
   const Variant* variant = nullptr;
 };
 
-std::string lowerCase(std::string s) {
-  for (auto& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
 int rank(const std::string& verdict) { return verdict == "pass" ? 3 : verdict == "fail" ? 2 : verdict == "error" ? 1 : 0; }
 
 // A colour's name, the nearest of a few a student knows.
@@ -408,7 +403,7 @@ int gradeAssignment(const BatchOptions& opt) {
     // A program: the task whose source it is, built and run (labgrade run) at the variant's size.
     for (const Task& t : a.tasks) {
       if (t.source.empty()) continue;
-      const bool caseOnly = t.source != sub.file && lowerCase(t.source) == lowerCase(sub.file);
+      const bool caseOnly = t.source != sub.file && lowerAscii(t.source) == lowerAscii(sub.file);
       if (t.source != sub.file && !caseOnly) continue;
       const Variant& v = variants.at(variantOf.at({sub.student, t.name}));
       Result r;
@@ -488,7 +483,7 @@ int gradeAssignment(const BatchOptions& opt) {
     r.max = task->points;
     r.variant = &v;
     r.submitted = sub.path;
-    if (const std::string want = task->name + ".png"; sub.file != want && lowerCase(sub.file) == lowerCase(want))
+    if (const std::string want = task->name + ".png"; sub.file != want && lowerAscii(sub.file) == lowerAscii(want))
       r.flags.push_back("file-name: expected " + want + "; found " + sub.file);
     if (!v.error.empty()) { r.verdict = "error"; r.reason = v.error; }
     else if (const std::string d = parameterDifference(sub.image.metadata["lab:parameters"], v.parameters); !d.empty()) {

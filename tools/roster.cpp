@@ -41,11 +41,6 @@ std::string trim(const std::string& s) {
   return a == std::string::npos ? "" : s.substr(a, b - a + 1);
 }
 
-std::string lower(std::string s) {
-  for (auto& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
 // Levenshtein distance, for "did you mean".
 size_t distance(const std::string& a, const std::string& b) {
   std::vector<size_t> row(b.size() + 1);
@@ -74,7 +69,7 @@ std::vector<RosterEntry> loadRoster(const std::string& path) {
   if (!lines.empty() && lines[0].compare(0, 3, "\xEF\xBB\xBF") == 0) lines[0] = lines[0].substr(3);  // a spreadsheet's BOM
   std::vector<RosterEntry> roster;
   std::vector<std::string> head = lines.empty() ? std::vector<std::string>{} : csvRecord(lines[0]);
-  for (auto& h : head) h = lower(trim(h));
+  for (auto& h : head) h = lowerAscii(trim(h));
   const auto col = [&](const char* name) {
     const auto it = std::find(head.begin(), head.end(), name);
     return it == head.end() ? -1 : int(it - head.begin());
@@ -147,6 +142,11 @@ std::string foldName(const std::string& s) {
     else out += s.substr(i - n, n);  // another script: kept as it is
   }
   return out;
+}
+
+std::string lowerAscii(std::string s) {
+  for (auto& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return s;
 }
 
 FolderMatch matchFolder(const std::vector<RosterEntry>& roster, const std::string& folder) {

@@ -20,6 +20,9 @@ std::vector<RosterEntry> loadRoster(const std::string& path);
 // A name as students write it, for matching: case folded, diacritics removed (ş ș -> s, ă â -> a,
 // é -> e, ...), spaces, dots, underscores and hyphens dropped. "Ana Popescu " -> "anapopescu".
 std::string foldName(const std::string& s);
+// ASCII letters in lower case, everything else as it is ("Lab1.C" -> "lab1.c"): file names and
+// CSV headers compared as Windows compares them.
+std::string lowerAscii(std::string s);
 
 // Which roster entry a submission folder belongs to.
 struct FolderMatch {

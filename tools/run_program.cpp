@@ -20,6 +20,7 @@
 #include "tools/run_program.hpp"
 
 #include "tools/grade.hpp"
+#include "tools/roster.hpp"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -171,13 +172,6 @@ bool writeFile(const fs::path& p, const std::string& text) {
   return close(fd) == 0 && ok;
 }
 
-std::string readSmallFile(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
 // The jail's control groups: one memory limit and one process limit for everything it starts
 // (cgroup v2, or the v1 memory and pids hierarchies), made by root only; removed, with anything
 // still in them killed, when the run is over. Where none can be made, the rlimits alone hold.
@@ -247,11 +241,11 @@ struct JailGroups {
   bool hitMemoryLimit() const {
     if (memoryDir.empty()) return false;
     if (v2) {
-      const std::string ev = readSmallFile(memoryDir / "memory.events");
+      const std::string ev = readBytes(memoryDir / "memory.events");
       const size_t at = ev.find("oom_kill ");
       return at != std::string::npos && std::atol(ev.c_str() + at + 9) > 0;
     }
-    const std::string oom = readSmallFile(memoryDir / "memory.oom_control");
+    const std::string oom = readBytes(memoryDir / "memory.oom_control");
     const size_t at = oom.find("oom_kill ");
     return at != std::string::npos && std::atol(oom.c_str() + at + 9) > 0;
   }
@@ -259,7 +253,7 @@ struct JailGroups {
     for (int round = 0; round < 50 && !dirs.empty(); ++round) {
       bool busy = false;
       for (const fs::path& d : dirs) {
-        std::istringstream in(readSmallFile(d / "cgroup.procs"));
+        std::istringstream in(readBytes(d / "cgroup.procs"));
         for (long pid; in >> pid;) {
           busy = true;
           kill(pid_t(pid), SIGKILL);
@@ -646,8 +640,7 @@ std::string checkKeys(const std::string& keys) {
     size_t j = i + 1;
     while (j < keys.size() && std::isalnum(static_cast<unsigned char>(keys[j]))) ++j;
     if (j == i + 1 || j >= keys.size() || keys[j] != '>') continue;  // a lone '<' is the key '<'
-    std::string word = keys.substr(i, j - i + 1);
-    for (auto& c : word) c = char(std::tolower(static_cast<unsigned char>(c)));
+    const std::string word = lowerAscii(keys.substr(i, j - i + 1));
     bool known = false;
     for (const char* const* k = kKeyNames; *k; ++k) known = known || word == *k;
     if (!known) {
