@@ -269,15 +269,15 @@ int gradeAssignment(const BatchOptions& opt) {
         std::none_of(publicDirs.begin(), publicDirs.end(), [&](const fs::path& o) { return fs::equivalent(o, d, ec); }))
       publicDirs.push_back(d);
   const Assignment a = loadAssignment(opt.assignment, opt.binDir);
+  // The roster (--roster, else the assignment's own), read before --out is made: a bad one leaves nothing behind.
+  const std::string rosterPath = !opt.roster.empty() ? opt.roster : a.roster;
+  const std::vector<RosterEntry> roster = rosterPath.empty() ? std::vector<RosterEntry>{} : loadRoster(rosterPath);
   const fs::path out(opt.out), cache(opt.cache.empty() ? defaultCache() : opt.cache);
   fs::create_directories(out / "diffs", ec);
   if (ec) throw std::invalid_argument("cannot create --out '" + opt.out + "': " + ec.message());
   fs::create_directories(cache, ec);
   if (ec) throw std::invalid_argument("cannot create the reference cache '" + cache.string() + "': " + ec.message());
 
-  // The roster (--roster, else the assignment's own), read before anything is graded.
-  const std::string rosterPath = !opt.roster.empty() ? opt.roster : a.roster;
-  const std::vector<RosterEntry> roster = rosterPath.empty() ? std::vector<RosterEntry>{} : loadRoster(rosterPath);
 
   // The students and their files. With a roster, every roster student is a student (graded
   // 0 without a folder), and each folder is matched to one of them: its id, or its id or name as

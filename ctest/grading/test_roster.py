@@ -185,6 +185,15 @@ p = subprocess.run([labgrade, "gradescope-bundle", asg, "--out", bundle], captur
 text = open(os.path.join(bundle, "assignment.toml")).read() if p.returncode == 0 else ""
 check("\n# roster = " in text and "\nroster" not in text, f"the bundle's assignment has its roster commented out: {p.stderr.strip()!r}")
 
+# ---- a bad roster: one line, exit 2, no --out folder made ----------------------------------------
+dup = os.path.join(work, "dup.txt")
+open(dup, "w").write("ana\nana\n")
+bad_out = os.path.join(work, "out-bad")
+p = subprocess.run([labgrade, "batch", "--assignment", plain, "--roster", dup, "--submissions", os.path.join(work, "class"),
+                    "--out", bad_out, "--cache", os.path.join(work, "cache"), "--quiet"], capture_output=True, text=True)
+check(p.returncode == 2 and len(p.stderr.strip().splitlines()) == 1 and "listed twice" in p.stderr and not os.path.exists(bad_out),
+      f"a roster listing a student twice: one line, exit 2, nothing written: {p.stderr.strip()!r}")
+
 # ---- checks before anything is printed ---------------------------------------------------------
 for name, body, needle in [
         ("all", 'name = "t"\npoints = 1\nchapter = "primitives"\nscene = "all"', "must name one scene"),
