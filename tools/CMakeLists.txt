@@ -15,10 +15,3 @@ target_compile_options(lab-jail PRIVATE -Wall -Wextra -Werror -fno-sanitize=all)
 target_link_options(lab-jail PRIVATE -fno-sanitize=all)
 target_compile_options(labgrade PRIVATE -Wall -Wextra)
 
-# The small images the textures chapter reads (PNG), made at build time.
-add_executable(make-textures make_textures.cpp)
-target_link_libraries(make-textures PRIVATE lab::math lab::compare)
-add_custom_command(OUTPUT "${CMAKE_BINARY_DIR}/textures/bricks.png" "${CMAKE_BINARY_DIR}/textures/earth-grid.png"
-  COMMAND make-textures "${CMAKE_BINARY_DIR}/textures"
-  DEPENDS make-textures COMMENT "Making the texture images")
-add_custom_target(texture_images DEPENDS "${CMAKE_BINARY_DIR}/textures/bricks.png")

@@ -10,4 +10,9 @@ namespace lab::tex {
 // missing, unreadable, or a size GL cannot take (not 1..maxSize; not a power of two if required).
 std::string load(const std::string& path, Texels& out, int maxSize);
 
+// The project's own bricks (64 x 64 texels: 16 x 8 bricks, rows offset by half a brick, 2-texel
+// mortar), made in code: the default image of `textures --scene texture2d`, on every platform
+// with no file to find.
+Texels bricks();
+
 }  // namespace lab::tex

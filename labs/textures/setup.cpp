@@ -71,9 +71,4 @@ void label(const Setup& s, lab::Frame& f, float x, float y, const std::string& t
   f.label(x * float(f.width) / s.width, y * float(f.height) / s.height, text, c);
 }
 
-std::string textureDir() {
-  if (const char* env = std::getenv("LAB_TEXTURE_DIR"); env && *env) return env;
-  return LAB_TEXTURE_DIR_DEFAULT;
-}
-
 }  // namespace textures

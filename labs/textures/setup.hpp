@@ -55,8 +55,5 @@ using TexScene = lab::DescribedScene<Pipelines>;
 // An axis-aligned quad (x0, y0)-(x1, y1) with texture coordinates (s0, t0)-(s1, t1).
 Quad rect(float x0, float y0, float x1, float y1, float s0, float t0, float s1, float t1, int texture);
 void label(const Setup& s, lab::Frame& f, float x, float y, const std::string& text, lab::Color c = {1, 1, 1, 1});
-// Where the framework finds the images the build makes (textures/*.png): $LAB_TEXTURE_DIR or
-// the folder configured at build time.
-std::string textureDir();
 
 }  // namespace textures

@@ -2,8 +2,8 @@
 //
 // Concept: a 2D texture is a rectangle of texels addressed by (s, t) in [0, 1] x [0, 1]; the
 // four glTexCoord2f / glVertex pairs of a quad pin its corners. Left: a checkerboard made in
-// code. Right: an image file read with OpenImageIO (`image`, default the project's own
-// bricks.png, made at build time); t = 0 is the image's bottom row, as in glTexImage2D.
+// code. Right: an image file (`image`: PNG or JPEG; by default the project's own bricks, made in
+// code, so the program needs no file beside it); t = 0 is the image's bottom row, as in glTexImage2D.
 // Controls: the panel's image path.
 #include "common/image/texture_file.hpp"
 #include "labs/textures/setup.hpp"
@@ -13,12 +13,15 @@ namespace textures {
 class Texture2D : public TexScene {
 public:
   void declare(lab::ParamList& l) override {
-    l.text("image", image_, "an image file for the right quad (PNG, JPEG, ...); default: textures/bricks.png");
+    l.text("image", image_, "an image file for the right quad (PNG, JPEG); default: the built-in bricks (64 x 64)");
   }
   void prepare() override {
     // Read once, before any GL context: a missing or unusable file is one line, exit 2.
-    const std::string path = image_.empty() ? textureDir() + "/bricks.png" : image_;
-    std::string err = lab::tex::load(path, file_, 4096);
+    if (image_.empty()) {
+      file_ = lab::tex::bricks();
+      return;
+    }
+    std::string err = lab::tex::load(image_, file_, 4096);
     if (!err.empty()) throw lab::InputError(err);
   }
   Setup build(const lab::Frame&) const override {
