@@ -423,7 +423,9 @@ add_test(NAME model.export_glut.lighting COMMAND "${T}/export_compiles.sh" $<TAR
 add_test(NAME model.export_glut.textures COMMAND "${T}/export_compiles.sh" $<TARGET_FILE:textures> "${W}/export" sphere)
 add_test(NAME model.export_glut.primitives COMMAND "${T}/export_compiles.sh" ${P} "${W}/export" intro)
 add_test(NAME model.export_glut.transforms COMMAND "${T}/export_compiles.sh" $<TARGET_FILE:transforms> "${W}/export" hierarchy)
-set_tests_properties(model.export_glut.primitives model.export_glut.lighting model.export_glut.textures model.export_glut.transforms PROPERTIES
+# glBlendFuncSeparate, glBlendEquation, glBlendColor: newer than 1.1, looked up with glutGetProcAddress.
+add_test(NAME model.export_glut.blending COMMAND "${T}/export_compiles.sh" $<TARGET_FILE:blending> "${W}/export" equations)
+set_tests_properties(model.export_glut.primitives model.export_glut.lighting model.export_glut.textures model.export_glut.transforms model.export_glut.blending PROPERTIES
   LABELS "model;cli" SKIP_RETURN_CODE 77)
 # The export of 1.1's scene reads like the course's program: its points, strip and lines as printed.
 add_test(NAME model.export_reads_like_1_1 COMMAND ${P} --scene intro --print-gl)

@@ -487,12 +487,34 @@ std::string exportGlut(const FrameDesc& f, int width, int height, const ExportOp
   out << "/* " << o.title << "\n";
   std::istringstream h(o.header);
   for (std::string l; std::getline(h, l);) out << " * " << l << "\n";
-  out << " * Build: cc prog.c -o prog -lglut -lGLU -lGL -lm  (C99 or C++)\n */\n";
-  out << "#include <GL/freeglut.h>\n\n";
+  out << " * Build (C99 or C++):\n"
+      << " *   Linux:   cc prog.c -o prog -lglut -lGLU -lGL -lm\n"
+      << " *   Windows: gcc prog.c -o prog.exe -Ifreeglut/include -Lfreeglut/lib -lfreeglut -lopengl32 -lglu32\n"
+      << " *            (the freeglut folder of gl-course-labs-win64.zip; freeglut/bin/libfreeglut.dll beside prog.exe)\n"
+      << " */\n";
+  out << "#include <GL/freeglut.h>\n"
+      << "#include <GL/glext.h>  /* OpenGL's names after 1.1: Windows' own gl.h stops at 1.1 */\n\n";
+  // Calls newer than OpenGL 1.1, which is all that Windows' opengl32 exports: each is a pointer
+  // looked up once the window exists (glutGetProcAddress, on Linux too), under the call's name.
+  struct Later { const char *name, *type; };
+  static const Later kLater[] = {{"glBlendFuncSeparate", "PFNGLBLENDFUNCSEPARATEPROC"},
+                                 {"glBlendEquation", "PFNGLBLENDEQUATIONPROC"},
+                                 {"glBlendColor", "PFNGLBLENDCOLORPROC"}};
+  std::string lookups;
+  for (const Later& l : kLater) {
+    const std::string call = std::string(l.name) + " (";
+    if (p.init.find(call) == std::string::npos && p.display.find(call) == std::string::npos) continue;
+    if (lookups.empty())
+      out << "/* Newer than OpenGL 1.1 (all that Windows' opengl32 exports): looked up in init (). */\n";
+    out << "static " << l.type << " lab_" << l.name << ";\n"
+        << "#define " << l.name << " lab_" << l.name << "\n";
+    lookups += std::string("    lab_") + l.name + " = (" + l.type + ") glutGetProcAddress (\"" + l.name + "\");\n";
+  }
+  if (!lookups.empty()) out << "\n";
   for (const auto& a : p.arrays) out << texelsArray(a.first, a.second) << "\n";
   for (const auto& m : p.meshes) out << m << "\n";
   if (p.textureCount) out << "GLuint texture[" << p.textureCount << "];\n\n";
-  out << "void init (void)\n{\n" << p.init << "}\n\n";
+  out << "void init (void)\n{\n" << lookups << p.init << "}\n\n";
   out << "void desen (void)\n{\n";
   out << "    glPushAttrib (GL_ALL_ATTRIB_BITS);  /* every redraw starts from the same state */\n";
   out << p.display;

@@ -196,6 +196,8 @@ void glutInitWindowSize(int w, int h) {
   height = h;
 }
 void glutInitContextVersion(int major, int minor) { (void)major; (void)minor; }
+/* An exported program finds the calls newer than OpenGL 1.1 here (Windows' opengl32 has none). */
+GLUTproc glutGetProcAddress(const char* name) { return (GLUTproc)eglGetProcAddress(name); }
 void glutInitContextProfile(int profile) { (void)profile; }
 void glutSetOption(GLenum what, int value) { (void)what; (void)value; }
 
