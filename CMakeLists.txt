@@ -7,6 +7,15 @@ option(LAB_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 # Mesa 25.1 removed OSMesa. OFF (or OSMesa not found) builds the same suite on EGL alone: EGL is
 # the headless backend and the legacy twins draw in an EGL compatibility-profile context.
 option(LAB_WITH_OSMESA "Use OSMesa for headless renders and the legacy twins (where Mesa still has it)" ON)
+# The Windows build (cmake --preset windows, MinGW-w64): the nine chapters alone, with their
+# shaders compiled in; labgrade, the tests and the benchmarks are Linux programs (README).
+if(WIN32)
+  set(LAB_BUILD_TESTS OFF CACHE BOOL "" FORCE)
+  set(LAB_BUILD_BENCHMARKS OFF CACHE BOOL "" FORCE)
+  set(LAB_WITH_OSMESA OFF CACHE BOOL "" FORCE)
+  add_compile_definitions(_USE_MATH_DEFINES)  # M_PI in MinGW's <cmath> (strict C++17)
+endif()
+option(LAB_EMBED_SHADERS "Compile shaders/ into the programs (else they read the source tree's)" ${WIN32})
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -16,7 +25,11 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 
-include(cmake/Deps.cmake)
+if(WIN32)
+  include(cmake/DepsWindows.cmake)
+else()
+  include(cmake/Deps.cmake)
+endif()
 include(cmake/Glad.cmake)
 include(cmake/AddLab.cmake)
 
@@ -26,7 +39,9 @@ set(LAB_SHADER_ROOT "${CMAKE_SOURCE_DIR}/shaders")
 set(LAB_REFERENCE_ROOT "${CMAKE_SOURCE_DIR}/reference_images")
 
 add_subdirectory(common)
-add_subdirectory(tools)
+if(NOT WIN32)
+  add_subdirectory(tools)
+endif()
 
 if(LAB_BUILD_TESTS)
   enable_testing()
@@ -43,6 +58,9 @@ add_subdirectory(labs/textures)
 add_subdirectory(labs/quadrics)
 add_subdirectory(labs/bezier)
 
+if(WIN32)
+  include(cmake/WindowsRelease.cmake OPTIONAL)
+endif()
 if(LAB_BUILD_TESTS)
   add_subdirectory(ctest)
   add_subdirectory(fuzz)

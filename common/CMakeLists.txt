@@ -21,7 +21,7 @@ target_include_directories(lab_math PUBLIC "${CMAKE_SOURCE_DIR}")
 target_compile_options(lab_math PRIVATE -Wall -Wextra)
 target_link_libraries(lab_math PUBLIC glm::glm)
 
-add_library(lab_compare STATIC image/compare.cpp image/image.cpp image/json.cpp image/texture_file.cpp)
+add_library(lab_compare STATIC image/compare.cpp image/image.cpp image/files.cpp image/json.cpp image/texture_file.cpp)
 add_library(lab::compare ALIAS lab_compare)
 target_include_directories(lab_compare PUBLIC "${CMAKE_SOURCE_DIR}")
 target_compile_options(lab_compare PRIVATE -Wall -Wextra)
@@ -32,7 +32,22 @@ add_library(lab::model ALIAS lab_model)
 target_compile_options(lab_model PRIVATE -Wall -Wextra)
 target_link_libraries(lab_model PUBLIC lab::math)
 
-add_library(lab_gl STATIC gl/gpu.cpp gl/context_headless.cpp gl/context_window.cpp)
+# Headless contexts: EGL and OSMesa on Linux; a hidden GLFW window on Windows (context_hidden.cpp).
+if(WIN32)
+  add_library(lab_gl STATIC gl/gpu.cpp gl/context_hidden.cpp gl/context_window.cpp)
+else()
+  add_library(lab_gl STATIC gl/gpu.cpp gl/context_headless.cpp gl/context_window.cpp)
+endif()
+if(LAB_EMBED_SHADERS)
+  file(GLOB_RECURSE _shaders CONFIGURE_DEPENDS "${LAB_SHADER_ROOT}/*")
+  set(_embedded "${CMAKE_BINARY_DIR}/generated/shaders_embedded.cpp")
+  add_custom_command(OUTPUT "${_embedded}"
+    COMMAND "${CMAKE_COMMAND}" -DROOT=${LAB_SHADER_ROOT} -DOUT=${_embedded} -P "${CMAKE_SOURCE_DIR}/cmake/EmbedShaders.cmake"
+    DEPENDS ${_shaders} "${CMAKE_SOURCE_DIR}/cmake/EmbedShaders.cmake"
+    COMMENT "Compiling shaders/ into the programs" VERBATIM)
+  target_sources(lab_gl PRIVATE "${_embedded}")
+  target_compile_definitions(lab_gl PRIVATE LAB_EMBED_SHADERS=1)
+endif()
 add_library(lab::gl ALIAS lab_gl)
 target_include_directories(lab_gl PUBLIC "${CMAKE_SOURCE_DIR}")
 target_compile_definitions(lab_gl PRIVATE LAB_SHADER_ROOT_DEFAULT="${LAB_SHADER_ROOT}")
@@ -56,7 +71,7 @@ target_compile_options(lab_ff PRIVATE -Wall -Wextra)
 # (the twin's EGL compatibility context, or a window's).
 target_link_libraries(lab_ff PUBLIC lab::model lab::gl PkgConfig::OPENGL PkgConfig::GLU)
 
-add_library(lab_common STATIC app/app.cpp app/window_loop.cpp app/params.cpp app/text.cpp app/kit.cpp)
+add_library(lab_common STATIC app/app.cpp app/window_loop.cpp app/params.cpp app/text.cpp app/kit.cpp app/platform.cpp)
 add_library(lab::common ALIAS lab_common)
 target_compile_definitions(lab_common PRIVATE LAB_PROJECT_VERSION="${PROJECT_VERSION}")
 target_compile_options(lab_common PRIVATE -Wall -Wextra)
@@ -64,12 +79,17 @@ target_link_libraries(lab_common
   PUBLIC lab::ff lab::compare Threads::Threads
   PRIVATE glfw PkgConfig::IMGUI CLI11::CLI11)
 target_include_directories(lab_common SYSTEM PRIVATE "${IMGUI_INCLUDEDIR}/backends")
+if(WIN32)
+  target_link_libraries(lab_common PRIVATE shell32)  # CommandLineToArgvW (app/platform.cpp)
+endif()
 
-# labgrade's GLUT (glut/labglut.c): what a student's freeglut program is linked with when
-# `labgrade run` grades it, over an EGL context with no display. A static library in build/lib/,
-# where labgrade finds it (bin/../lib); compiled against freeglut's header for the real signatures.
-add_library(labglut STATIC glut/labglut.c)
-set_target_properties(labglut PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON
-  ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
-# Never instrumented (a sanitizer build's flags): students' programs link it without a sanitizer.
-target_compile_options(labglut PRIVATE -Wall -Wextra -Werror -fno-sanitize=all)
+if(NOT WIN32)  # labgrade is a Linux program
+  # labgrade's GLUT (glut/labglut.c): what a student's freeglut program is linked with when
+  # `labgrade run` grades it, over an EGL context with no display. A static library in build/lib/,
+  # where labgrade finds it (bin/../lib); compiled against freeglut's header for the real signatures.
+  add_library(labglut STATIC glut/labglut.c)
+  set_target_properties(labglut PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON
+    ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+  # Never instrumented (a sanitizer build's flags): students' programs link it without a sanitizer.
+  target_compile_options(labglut PRIVATE -Wall -Wextra -Werror -fno-sanitize=all)
+endif()

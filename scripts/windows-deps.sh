@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds what the Windows release links, for x86_64 Windows with MinGW-w64, from Debian's own
 # source packages (apt-get source: Debian's patches applied), into one prefix:
-#   GLFW 3.3.8 (static), libpng 1.6 (static, on libz-mingw-w64-dev's zlib), freeglut 3.4
+#   GLFW 3.3.8 (static), libpng 1.6 (static, on libz-mingw-w64-dev's zlib), libjpeg-turbo 2.1
+#   (static, without its assembly: no nasm needed), freeglut 3.4
 #   (a DLL and its import library: what a student's exported program links), and Dear ImGui's
 #   sources (compiled by the lab build itself). The header-only GLM and CLI11 are copied from
 #   their -dev packages. Nothing is downloaded from anywhere but Debian's archive.
@@ -38,7 +39,7 @@ fi
 
 # ---- Debian's source packages ---------------------------------------------------------------
 # (package, folder): the folder is the unpacked source, patches applied.
-SOURCES=(glfw3:glfw libpng1.6:libpng freeglut:freeglut imgui:imgui)
+SOURCES=(glfw3:glfw libpng1.6:libpng libjpeg-turbo:libjpeg freeglut:freeglut imgui:imgui)
 need_source=0
 for s in "${SOURCES[@]}"; do [ -d "$src/${s#*:}" ] || need_source=1; done
 if [ $need_source = 1 ]; then
@@ -82,6 +83,8 @@ cmake_build glfw "$src/glfw" lib/libglfw3.a -DBUILD_SHARED_LIBS=OFF -DGLFW_BUILD
   -DGLFW_BUILD_TESTS=OFF -DGLFW_BUILD_DOCS=OFF
 cmake_build libpng "$src/libpng" lib/libpng16.a -DPNG_SHARED=OFF -DPNG_STATIC=ON -DPNG_TESTS=OFF \
   -DPNG_EXECUTABLES=OFF -Dld-version-script=OFF
+cmake_build libjpeg "$src/libjpeg" lib/libjpeg.a -DENABLE_SHARED=OFF -DENABLE_STATIC=ON -DWITH_SIMD=OFF \
+  -DWITH_TURBOJPEG=OFF
 # freeglut as a DLL: its header declares the functions dllimport unless FREEGLUT_STATIC is
 # defined, and the course's build line (`-lfreeglut -lopengl32 -lglu32`) defines nothing.
 cmake_build freeglut "$src/freeglut" lib/libfreeglut.dll.a -DFREEGLUT_BUILD_SHARED_LIBS=ON \

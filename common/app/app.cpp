@@ -2,7 +2,6 @@
 #include "common/app/app.hpp"
 
 #include <CLI/CLI.hpp>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
@@ -17,7 +16,9 @@
 #include <sstream>
 
 #include "common/gl/gpu.hpp"
+#include "common/image/files.hpp"
 #include "common/app/keys.hpp"
+#include "common/app/platform.hpp"
 #include "common/app/text.hpp"
 
 namespace fs = std::filesystem;
@@ -202,7 +203,7 @@ void instantiate(SceneSlot& slot, const RunConfig& cfg) {
 
 std::string screenshotPathFor(const RunConfig& cfg, const SceneSlot& slot) {
   if (cfg.screenshot.empty()) return "";
-  if (cfg.screenshotDir) return (fs::path(cfg.screenshot) / (slot.info->name + ".png")).string();
+  if (cfg.screenshotDir) return u8string(u8path(cfg.screenshot) / (slot.info->name + ".png"));
   return cfg.screenshot;
 }
 
@@ -228,8 +229,21 @@ void saveScreenshot(const std::string& path, Image img, const SceneSlot& slot, c
   if (!err.empty()) throw UsageError(err);
 }
 
+// A path that names a folder: it ends in / (or, on Windows, in \ as well).
+static bool endsInSeparator(const std::string& path) {
+#ifdef _WIN32
+  return !path.empty() && (path.back() == '/' || path.back() == '\\');
+#else
+  return !path.empty() && path.back() == '/';
+#endif
+}
+
 // The backends this build has, as --backend takes them.
+#ifdef _WIN32
+static std::string backendChoices() { return "auto, window, hidden"; }
+#else
 static std::string backendChoices() { return haveOSMesa() ? "auto, window, osmesa, egl" : "auto, window, egl"; }
+#endif
 // What a twin's screenshot says it was drawn by: egl-legacy.
 std::string legacyBackendLabel() { return std::string(backendName(legacyBackend())) + "-legacy"; }
 
@@ -332,8 +346,12 @@ static int runOnce(int argc, char** argv, const char* chapter, const char* title
   auto* sceneOpt = app.add_option("--scene", scene, "Scene to show: a name from --list-scenes, or 'all' (default: the first)");
   app.add_flag("--headless", cfg.headless, "No window: render offscreen");
   auto* backendOpt = app.add_option("--backend", backend,
+#ifdef _WIN32
+      "auto|window|hidden (auto: a window, or with --headless a hidden window drawing offscreen)");
+#else
       haveOSMesa() ? "auto|window|osmesa|egl (auto: a window when there is a display, else osmesa, else egl)"
                    : "auto|window|egl (auto: a window when there is a display, else egl; this build has no OSMesa)");
+#endif
   auto* sizeOpt = app.add_option("--size", size, "Offscreen size WxH (default: the scene's own)");
   auto* shotOpt = app.add_option("--screenshot", cfg.screenshot, "PNG path for one scene, or a folder ending in / receiving <scene>.png");
   std::string framesText, timeText;  // as typed, so that messages quote them
@@ -394,6 +412,13 @@ static int runOnce(int argc, char** argv, const char* chapter, const char* title
     // Every flag is checked, whatever else is asked (an informational flag included).
     if (backend == "auto") cfg.backend = Backend::Auto;
     else if (backend == "window") cfg.backend = Backend::Window;
+#ifdef _WIN32
+    else if (backend == "hidden") cfg.backend = Backend::Hidden;
+    else if (backend == "osmesa" || backend == "egl")
+      throw UsageError("backend '" + backend + "' is not in the Windows build (Windows has no " +
+                       (backend == "egl" ? "EGL" : "OSMesa") + "; headless renders use a hidden window; allowed: " +
+                       backendChoices() + ")");
+#endif
     else if (backend == "osmesa" && haveOSMesa()) cfg.backend = Backend::OSMesa;
     else if (backend == "egl") cfg.backend = Backend::EGL;
     else if (backend == "osmesa")
@@ -547,20 +572,20 @@ static int runOnce(int argc, char** argv, const char* chapter, const char* title
       };
       if (!exportGlut.empty()) {
         // One file, or a folder receiving <scene>.c for each scene (as --screenshot does).
-        const bool toFolder = exportGlut.back() == '/';
+        const bool toFolder = endsInSeparator(exportGlut);
         if (!toFolder && cfg.scenes.size() != 1)
           throw UsageError("--export-glut FILE.c writes one scene (choose it with --scene, or give a folder ending in /)");
         std::error_code ec;
         auto pathFor = [&](const SceneSlot& s) { return toFolder ? exportGlut + s.info->name + ".c" : exportGlut; };
         if (toFolder) {
-          if (!fs::is_directory(exportGlut, ec)) throw UsageError("--export-glut folder '" + exportGlut + "' does not exist");
+          if (!fs::is_directory(u8path(exportGlut), ec)) throw UsageError("--export-glut folder '" + exportGlut + "' does not exist");
         } else {
-          const fs::path out(exportGlut);
-          const std::string ext = out.extension().string();
+          const fs::path out = u8path(exportGlut);
+          const std::string ext = u8string(out.extension());
           if (ext != ".c" && ext != ".cpp" && ext != ".cc")
             throw UsageError("--export-glut '" + exportGlut + "' must end in .c, .cc or .cpp (or / for a folder)");
           const fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
-          if (!fs::is_directory(dir, ec)) throw UsageError("--export-glut folder '" + dir.string() + "' does not exist");
+          if (!fs::is_directory(dir, ec)) throw UsageError("--export-glut folder '" + u8string(dir) + "' does not exist");
         }
         for (const auto& s : cfg.scenes)
           if (const std::string why = checkWritable(pathFor(s)); !why.empty())
@@ -574,16 +599,16 @@ static int runOnce(int argc, char** argv, const char* chapter, const char* title
           // Atomic: a temporary file renamed over the target, so a failure leaves no half-written file.
           const std::string tmp = path + ".tmp";
           {
-            std::ofstream o(tmp, std::ios::binary);
+            std::ofstream o(u8path(tmp), std::ios::binary);
             o << text;
             if (!o) {
-              fs::remove(tmp, ec);
+              fs::remove(u8path(tmp), ec);
               throw UsageError("cannot write '" + path + "'");
             }
           }
-          fs::rename(tmp, path, ec);
+          fs::rename(u8path(tmp), u8path(path), ec);
           if (ec) {
-            fs::remove(tmp, ec);
+            fs::remove(u8path(tmp), ec);
             throw UsageError("cannot write '" + path + "'");
           }
           std::cerr << cfg.chapter << ": " << s.info->name << " -> " << path << "\n";
@@ -601,24 +626,24 @@ static int runOnce(int argc, char** argv, const char* chapter, const char* title
 
     // Where screenshots go: checked before any rendering, so a bad path leaves no file.
     if (!cfg.screenshot.empty()) {
-      cfg.screenshotDir = cfg.screenshot.back() == '/';
-      fs::path dir = cfg.screenshotDir ? fs::path(cfg.screenshot) : fs::path(cfg.screenshot).parent_path();
+      cfg.screenshotDir = endsInSeparator(cfg.screenshot);
+      fs::path dir = cfg.screenshotDir ? u8path(cfg.screenshot) : u8path(cfg.screenshot).parent_path();
       if (dir.empty()) dir = ".";
       if (!cfg.screenshotDir) {
         if (cfg.scenes.size() > 1)
           throw UsageError("--screenshot '" + cfg.screenshot + "' names one file but " +
                            std::to_string(cfg.scenes.size()) + " scenes are chosen (end the path with / for a folder)");
-        if (fs::path(cfg.screenshot).extension() != ".png")
+        if (u8path(cfg.screenshot).extension() != ".png")
           throw UsageError("--screenshot '" + cfg.screenshot + "' must end in .png (or / for a folder)");
         std::error_code ec;
-        if (fs::is_directory(cfg.screenshot, ec)) throw UsageError("--screenshot '" + cfg.screenshot + "' is a folder (end it with /)");
+        if (fs::is_directory(u8path(cfg.screenshot), ec)) throw UsageError("--screenshot '" + cfg.screenshot + "' is a folder (end it with /)");
       }
       std::error_code ec;
       if (cfg.screenshotDir && !fs::exists(dir, ec)) {
         fs::create_directories(dir, ec);
-        if (ec) throw UsageError("cannot create screenshot folder '" + dir.string() + "': " + ec.message());
+        if (ec) throw UsageError("cannot create screenshot folder '" + u8string(dir) + "': " + ec.message());
       }
-      if (!fs::is_directory(dir, ec)) throw UsageError("screenshot folder '" + dir.string() + "' does not exist");
+      if (!fs::is_directory(dir, ec)) throw UsageError("screenshot folder '" + u8string(dir) + "' does not exist");
       // Tried for real (a file created and removed), as root too, where access() says yes to
       // /sys and /proc: the error is the only line, before any context opens.
       const std::string first = screenshotPathFor(cfg, cfg.scenes.front());
@@ -670,7 +695,7 @@ static int runOnce(int argc, char** argv, const char* chapter, const char* title
       cfg.screenshot = "screenshots/" + cfg.chapter + "/";
       cfg.screenshotDir = true;
       std::error_code ec;
-      fs::create_directories(cfg.screenshot, ec);
+      fs::create_directories(u8path(cfg.screenshot), ec);
       if (ec) throw UsageError("cannot create '" + cfg.screenshot + "': " + ec.message());
       const std::string first = screenshotPathFor(cfg, cfg.scenes.front());
       if (const std::string why = checkWritable(first); !why.empty()) throw UsageError("cannot write '" + first + "': " + why);
@@ -694,11 +719,13 @@ static int runOnce(int argc, char** argv, const char* chapter, const char* title
       std::unique_ptr<Context>& ctx;
       ~Keep() { if (g_keepContext) g_keptContext = std::move(ctx); }
     } keep{ctx};
-    if (!ctx && cfg.backend == Backend::Auto) {
+#ifndef _WIN32
+    if (!ctx && cfg.backend == Backend::Auto) {  // osmesa failed: egl
       std::string err2;
       ctx = createHeadless(Backend::EGL, err2);
       if (!ctx) err += "; " + err2;
     }
+#endif
     if (!ctx) return fail(kExitRuntime, err);
     if (!reused) std::cerr << prog << ": backend " << backendName(ctx->backend()) << ", renderer " << ctx->renderer << "\n";
     if (cfg.benchmark) std::cout << "benchmark context: " << backendName(ctx->backend()) << " created in " << (nowMs() - tCtx) << " ms\n";
@@ -729,6 +756,7 @@ static int runOnce(int argc, char** argv, const char* chapter, const char* title
 // `#` comments; all in one process and one GL context. Every line runs, and the first failing
 // line's exit status is the program's.
 int runChapter(int argc, char** argv, const char* chapter, const char* title) {
+  platformStart(argc, argv);
   int listAt = 0;
   for (int i = 1; i < argc; ++i)
     if (std::string(argv[i]) == "--render-list") listAt = i;
@@ -740,7 +768,7 @@ int runChapter(int argc, char** argv, const char* chapter, const char* title) {
   };
   if (argc != 3 || listAt != 1) return fail("--render-list FILE takes no other option (each line has its own)");
   const std::string file = argv[2];
-  std::ifstream in(file);
+  std::ifstream in(u8path(file));
   if (file.empty() || !in) return fail("cannot read --render-list '" + file + "'");
   std::vector<std::vector<std::string>> lines;
   std::vector<int> numbers;

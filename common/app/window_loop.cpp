@@ -13,6 +13,7 @@
 
 #include "common/app/app.hpp"
 #include "common/gl/gpu.hpp"
+#include "common/image/files.hpp"
 #include "common/app/keys.hpp"
 #include "common/app/text.hpp"
 
@@ -245,7 +246,7 @@ int runWindow(RunConfig& cfg, Window& window) {
             if (showLegacy) window.makeCurrent();
             try {
               saveScreenshot(name, img, slot, cfg, frame, showLegacy ? legacyBackendLabel() : std::string("window"), window.renderer, showLegacy);
-              message = std::string("saved ") + std::filesystem::absolute(name).string();
+              message = std::string("saved ") + u8string(std::filesystem::absolute(name));
             } catch (const std::exception& e) {
               message = e.what();
             }

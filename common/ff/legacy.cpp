@@ -1,9 +1,33 @@
 // The legacy twin's emitter: each call of the walk is the fixed-function call of the same name
 // (print.cpp writes the same calls as text). Compiled against <GL/gl.h> and <GL/glu.h>, never glad.
+#ifdef _WIN32
+// Windows' opengl32 exports OpenGL 1.1 alone: the three later calls the twin makes (1.2's
+// glBlendColor and glBlendEquation, 1.4's glBlendFuncSeparate) are looked up in the current
+// context with wglGetProcAddress, and the calls below reach them under their own names.
+#include <windows.h>
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <GL/glu.h>
+namespace {
+template <class F>
+F later(const char* name) {
+  return reinterpret_cast<F>(reinterpret_cast<void*>(wglGetProcAddress(name)));
+}
+void blendFuncSeparateW(GLenum s, GLenum d, GLenum sa, GLenum da) {
+  later<PFNGLBLENDFUNCSEPARATEPROC>("glBlendFuncSeparate")(s, d, sa, da);
+}
+void blendEquationW(GLenum e) { later<PFNGLBLENDEQUATIONPROC>("glBlendEquation")(e); }
+void blendColorW(GLfloat r, GLfloat g, GLfloat b, GLfloat a) { later<PFNGLBLENDCOLORPROC>("glBlendColor")(r, g, b, a); }
+}  // namespace
+#define glBlendFuncSeparate blendFuncSeparateW
+#define glBlendEquation blendEquationW
+#define glBlendColor blendColorW
+#else
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <GL/glu.h>
+#endif
 
 #include <vector>
 

@@ -1,6 +1,7 @@
-// GL contexts: one interface, three backends (window, osmesa, egl), one loader (glad) fed with
-// each backend's GetProcAddress; plus the compatibility-profile context that runs the legacy
-// twins (EGL, in every build). Only common/ includes GLFW, OSMesa or EGL.
+// GL contexts: one interface, the backends (window, osmesa, egl on Linux; window and hidden on
+// Windows), one loader (glad) fed with each backend's GetProcAddress; plus the
+// compatibility-profile context that runs the legacy twins (EGL on Linux, a hidden window on
+// Windows). Only common/ includes GLFW, OSMesa or EGL.
 #pragma once
 #include <functional>
 #include <memory>
@@ -9,15 +10,16 @@
 
 namespace lab {
 
-enum class Backend { Auto, Window, OSMesa, EGL };
+// Hidden: Windows' headless backend, a GLFW window never shown, drawing into a framebuffer object.
+enum class Backend { Auto, Window, OSMesa, EGL, Hidden };
 const char* backendName(Backend b);
 
 // Whether this build has OSMesa (CMake LAB_WITH_OSMESA and the library found; it is loaded when
 // a context is first asked of it). Without it, EGL is the headless backend.
 bool haveOSMesa();
-// The headless backend --backend auto means: osmesa where built, else egl.
+// The headless backend --backend auto means: osmesa where built, else egl (hidden on Windows).
 Backend defaultHeadless();
-// The backend that carries the legacy twin (egl, in every build), as written into screenshots.
+// The backend that carries the legacy twin (egl on Linux, hidden on Windows), as screenshots say.
 Backend legacyBackend();
 
 class Context {
@@ -77,15 +79,21 @@ public:
   std::vector<unsigned char> read();      // RGBA8, top row first
   std::string renderer;
 
-  struct Egl;  // its display, context and framebuffer (context_headless.cpp)
+  struct Impl;  // its context and framebuffer (context_headless.cpp, context_hidden.cpp)
 
 private:
-  std::unique_ptr<Egl> egl_;
+  std::unique_ptr<Impl> impl_;
   int w_, h_;
 };
 
 // GLVND lets a thread have one current context across GLX and EGL: the window makes its own
-// current through this, which first releases the twin's EGL context.
+// current through this, which first releases the twin's EGL context (nothing to do on Windows).
 void releaseLegacyCurrent();
+
+// GLFW started once for every window of the process (on Windows the headless contexts are
+// windows too): the first acquire calls glfwInit, the last release glfwTerminate.
+bool acquireGlfw(std::string& error);
+void releaseGlfw();
+std::string lastGlfwError();  // GLFW's last error message
 
 }  // namespace lab

@@ -64,6 +64,7 @@ const char* backendName(Backend b) {
     case Backend::Window: return "window";
     case Backend::OSMesa: return "osmesa";
     case Backend::EGL: return "egl";
+    case Backend::Hidden: return "hidden";
   }
   return "?";
 }
@@ -277,7 +278,7 @@ std::unique_ptr<Context> createHeadless(Backend which, std::string& error) {
 // Mesa's surfaceless platform (the same llvmpipe as OSMesa), a compatibility-profile context and
 // a framebuffer object of the twin's size with 24 depth and 8 stencil bits, as OSMesa gave. The
 // few framebuffer calls come through eglGetProcAddress: glad may hold no context here.
-struct LegacyContext::Egl {
+struct LegacyContext::Impl {
   EGLDisplay display = EGL_NO_DISPLAY;
   EGLContext context = EGL_NO_CONTEXT;
   GLuint fbo = 0, color = 0, depth = 0;
@@ -299,7 +300,7 @@ struct LegacyContext::Egl {
   PFNGLGETSTRINGPROC getString = nullptr;
 };
 
-static LegacyContext::Egl* g_currentTwin = nullptr;  // the EGL twin context this thread has current
+static LegacyContext::Impl* g_currentTwin = nullptr;  // the EGL twin context this thread has current
 
 void releaseLegacyCurrent() {
   if (!g_currentTwin) return;
@@ -314,8 +315,8 @@ static void loadProc(F& f, const char* name) {
   if (!f) throw std::runtime_error(std::string("EGL has no ") + name + " for the legacy twin's framebuffer");
 }
 
-LegacyContext::LegacyContext(int w, int h) : egl_(std::make_unique<Egl>()), w_(w), h_(h) {
-  Egl& e = *egl_;
+LegacyContext::LegacyContext(int w, int h) : impl_(std::make_unique<Impl>()), w_(w), h_(h) {
+  Impl& e = *impl_;
   auto getPlatformDisplay =
       reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
   if (getPlatformDisplay) e.display = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
@@ -336,7 +337,7 @@ LegacyContext::LegacyContext(int w, int h) : egl_(std::make_unique<Egl>()), w_(w
 }
 
 LegacyContext::~LegacyContext() {
-  Egl& e = *egl_;
+  Impl& e = *impl_;
   if (e.context == EGL_NO_CONTEXT) return;
   if (e.framed) {
     makeCurrent();
@@ -350,7 +351,7 @@ LegacyContext::~LegacyContext() {
 }
 
 void LegacyContext::makeCurrent() {
-  Egl& e = *egl_;
+  Impl& e = *impl_;
   // A window's GLX context and an EGL context cannot both be current on one thread (GLVND).
   if (glfwGetCurrentContext()) glfwMakeContextCurrent(nullptr);
   releaseOSMesaCurrent();
@@ -395,10 +396,10 @@ void LegacyContext::makeCurrent() {
   e.framed = true;
 }
 
-void LegacyContext::finish() { egl_->finish(); }
+void LegacyContext::finish() { impl_->finish(); }
 
 std::vector<unsigned char> LegacyContext::read() {
-  Egl& e = *egl_;
+  Impl& e = *impl_;
   // The pixels live in the twin's framebuffer, not in client memory as OSMesa's do: read them in
   // the twin's context, and give a window back the context it had (a screenshot is taken there).
   GLFWwindow* window = glfwGetCurrentContext();

@@ -25,24 +25,41 @@ struct Window::Impl {
 
 static std::string g_glfwError;
 static void onGlfwError(int, const char* msg) { g_glfwError = msg; }
+static int g_glfwUsers = 0;
 
 static void onKey(GLFWwindow* w, int key, int, int action, int mods) {
   auto* impl = static_cast<Window::Impl*>(glfwGetWindowUserPointer(w));
   if (impl && (action == GLFW_PRESS || action == GLFW_REPEAT)) impl->keys.push_back({key, mods});
 }
 
+bool acquireGlfw(std::string& error) {
+  glfwSetErrorCallback(onGlfwError);
+  if (g_glfwUsers == 0 && !glfwInit()) {
+    error = "GLFW could not start: " + g_glfwError;
+    return false;
+  }
+  ++g_glfwUsers;
+  return true;
+}
+
+void releaseGlfw() {
+  if (g_glfwUsers > 0 && --g_glfwUsers == 0) glfwTerminate();
+}
+
+std::string lastGlfwError() { return g_glfwError; }
+
 bool Window::displayAvailable() {
+#ifdef _WIN32
+  return true;  // Windows always has its desktop
+#endif
   const char* x = std::getenv("DISPLAY");
   const char* wl = std::getenv("WAYLAND_DISPLAY");
   return (x && *x) || (wl && *wl);
 }
 
 std::unique_ptr<Window> Window::create(int width, int height, const std::string& title, std::string& error) {
-  glfwSetErrorCallback(onGlfwError);
-  if (!glfwInit()) {
-    error = "GLFW could not start: " + g_glfwError;
-    return nullptr;
-  }
+  if (!acquireGlfw(error)) return nullptr;
+  glfwDefaultWindowHints();
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
@@ -50,7 +67,7 @@ std::unique_ptr<Window> Window::create(int width, int height, const std::string&
   GLFWwindow* win = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
   if (!win) {
     error = "GLFW could not open an OpenGL 3.3 core window: " + g_glfwError;
-    glfwTerminate();
+    releaseGlfw();
     return nullptr;
   }
   std::unique_ptr<Window> w(new Window());
@@ -84,7 +101,7 @@ Window::~Window() {
     ImGui::DestroyContext();
   }
   if (impl_->win) glfwDestroyWindow(impl_->win);
-  glfwTerminate();
+  releaseGlfw();
 }
 
 void Window::makeCurrent() {

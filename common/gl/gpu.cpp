@@ -1,5 +1,7 @@
 #include "common/gl/gpu.hpp"
 
+#include "common/image/files.hpp"
+
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -11,9 +13,19 @@
 
 namespace lab {
 
+#if LAB_EMBED_SHADERS
+// shaders/ compiled into the program (the Windows build: it runs from a zip, far from any
+// source tree); generated at build time by cmake/EmbedShaders.cmake.
+const char* embeddedShader(const std::string& name);
+#endif
+
 std::string shaderRoot() {
   if (const char* env = std::getenv("LAB_SHADER_DIR"); env && *env) return env;
+#if LAB_EMBED_SHADERS
+  return "";  // the copy compiled in
+#else
   return LAB_SHADER_ROOT_DEFAULT;
+#endif
 }
 
 static const char* glErrorName(GLenum e) {
@@ -67,8 +79,18 @@ void checkGl(const char* where) {
   }
 }
 
-static std::string readFile(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
+// A shader by its name under shaders/ ("common/ff.frag"): the file, or the copy compiled in.
+static std::string readShader(const std::string& name, std::string& path) {
+  const std::string root = shaderRoot();
+#if LAB_EMBED_SHADERS
+  if (root.empty()) {
+    path = "shaders/" + name;
+    if (const char* text = embeddedShader(name)) return text;
+    throw GlFailure("no shader '" + name + "' is compiled into this program");
+  }
+#endif
+  path = root + "/" + name;
+  std::ifstream f(lab::u8path(path), std::ios::binary);
   if (!f) throw GlFailure("cannot read shader '" + path + "' (set LAB_SHADER_DIR to the shaders/ folder?)");
   std::stringstream ss;
   ss << f.rdbuf();
@@ -88,9 +110,10 @@ static std::string expandIncludes(const std::string& src, const std::string& pat
     static const std::regex inc(R"(^\s*#include\s+"([^"]+)\"\s*$)");
     std::smatch m;
     if (std::regex_match(line, m, inc)) {
-      const std::string file = shaderRoot() + "/" + std::string(m[1]);
+      std::string file;
+      const std::string text = readShader(m[1], file);
       out += "#line 1 " + std::to_string(++included) + "\n";
-      out += expandIncludes(readFile(file), file, depth + 1);
+      out += expandIncludes(text, file, depth + 1);
       out += "\n#line " + std::to_string(lineNo + 1) + " 0\n";
     } else {
       out += line + "\n";
@@ -108,8 +131,9 @@ static std::string firstLine(const std::string& log) {
 }
 
 static GLuint compile(GLenum type, const std::string& file, const std::string& defines) {
-  const std::string path = shaderRoot() + "/" + file;
-  std::string src = expandIncludes(readFile(path), path);
+  std::string path;
+  const std::string text = readShader(file, path);
+  std::string src = expandIncludes(text, path);
   if (!defines.empty()) {
     // Specialisation: the defines go right after #version; #line keeps error lines right.
     const size_t eol = src.find('\n');

@@ -1,4 +1,5 @@
 #include "common/image/compare.hpp"
+#include "common/image/files.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -22,7 +23,7 @@ const char* CompareResult::verdictName() const {
 }
 
 std::string CompareOptions::load(const std::string& path) {
-  std::ifstream f(path);
+  std::ifstream f(u8path(path));
   if (!f) return "cannot read tolerance file '" + path + "'";
   std::string line;
   int n = 0;
@@ -60,10 +61,10 @@ std::string CompareOptions::load(const std::string& path) {
 }
 
 std::string CompareOptions::fileFor(const std::string& referencePng) {
-  std::filesystem::path p(referencePng);
+  std::filesystem::path p = u8path(referencePng);
   p.replace_extension(".tolerance");
   std::error_code ec;
-  return std::filesystem::exists(p, ec) ? p.string() : "";
+  return std::filesystem::exists(p, ec) ? u8string(p) : "";
 }
 
 Json CompareOptions::toJson() const {

@@ -2,8 +2,6 @@
 
 #include <jpeglib.h>
 #include <png.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <csetjmp>
@@ -11,6 +9,8 @@
 #include <cstring>
 #include <filesystem>
 #include <memory>
+
+#include "common/image/files.hpp"
 
 namespace lab {
 
@@ -92,12 +92,12 @@ std::string formatOf(const unsigned char* b, size_t n) {
 // may read it.
 std::string pathProblem(const std::string& path) {
   std::error_code ec;
-  const auto st = std::filesystem::symlink_status(path, ec);
+  const auto st = std::filesystem::symlink_status(u8path(path), ec);
   if (ec || !std::filesystem::exists(st)) return "not a readable file";
   if (std::filesystem::is_symlink(st)) return "a symbolic link (submit the file itself)";
   if (std::filesystem::is_directory(st)) return "a folder, not an image file";
   if (!std::filesystem::is_regular_file(st)) return "not a regular file (a FIFO, socket or device)";
-  if (access(path.c_str(), R_OK) != 0) return std::string("cannot read: ") + std::strerror(errno);
+  if (const std::string why = readProblem(path); !why.empty()) return "cannot read: " + why;
   return "";
 }
 
@@ -113,7 +113,7 @@ std::string sizeProblem(long long w, long long h, int channels) {
 
 struct File {
   FILE* f = nullptr;
-  explicit File(const std::string& path, const char* mode) : f(std::fopen(path.c_str(), mode)) {}
+  explicit File(const std::string& path, const char* mode) : f(openFile(path, mode)) {}
   ~File() { if (f) std::fclose(f); }
 };
 
@@ -324,7 +324,15 @@ ReadResult readImageBytes(const std::string& bytes, Image& out) {
   out = Image();
   ReadResult r;
   if (bytes.empty()) { r.error = "an empty file, not a PNG (PNG or JPEG allowed)"; return r; }
+#ifdef _WIN32
+  FILE* f = std::tmpfile();  // Windows has no fmemopen
+  if (f && (std::fwrite(bytes.data(), 1, bytes.size(), f) != bytes.size() || std::fseek(f, 0, SEEK_SET) != 0)) {
+    std::fclose(f);
+    f = nullptr;
+  }
+#else
   FILE* f = fmemopen(const_cast<char*>(bytes.data()), bytes.size(), "rb");
+#endif
   if (!f) { r.error = "out of memory"; return r; }
   r = readStream(f, true, out);
   std::fclose(f);
@@ -385,39 +393,24 @@ static std::filesystem::path folderOf(const std::filesystem::path& target) {
   return dir.empty() ? std::filesystem::path(".") : dir;
 }
 
-// A new, empty temporary file in `dir` (mkstemp): its descriptor, or -1 with errno set. The name
-// is short, so that a file name near the system's limit does not fail for its suffix.
-static int makeTemp(const std::filesystem::path& dir, std::string& name) {
-  const std::string tmpl = (dir / ".lab-png-XXXXXX").string();
-  std::vector<char> buf(tmpl.begin(), tmpl.end());
-  buf.push_back('\0');
-  const int fd = mkstemp(buf.data());
-  if (fd >= 0) name = buf.data();
-  return fd;
-}
-
 static std::string writeAtomic(const std::string& path, int w, int h, int channels, const uint8_t* data,
                                const std::map<std::string, std::string>& metadata, PngSpeed speed = PngSpeed::Small) {
   namespace fs = std::filesystem;
-  const fs::path target(path);
+  const fs::path target = u8path(path);
   std::string tmp;
-  const int fd = makeTemp(folderOf(target), tmp);
-  if (fd < 0) return "cannot write to folder '" + folderOf(target).string() + "': " + std::strerror(errno);
-  fchmod(fd, 0644);  // mkstemp makes 0600; a screenshot is an ordinary file
-
-  std::string e;
-  FILE* f = fdopen(fd, "wb");
-  if (!f) { e = std::strerror(errno); close(fd); }
+  FILE* f = createTemp(folderOf(target), tmp);
+  if (!f) return "cannot write to folder '" + u8string(folderOf(target)) + "': " + std::strerror(errno);
   // zlib level 6, or 1 for pictures made to be looked at once (a diff: 3 times faster to write).
-  else { e = encodePng(f, w, h, channels, data, metadata, speed == PngSpeed::Fast ? 1 : 6); if (std::fclose(f) != 0 && e.empty()) e = std::strerror(errno); }
+  std::string e = encodePng(f, w, h, channels, data, metadata, speed == PngSpeed::Fast ? 1 : 6);
+  if (std::fclose(f) != 0 && e.empty()) e = std::strerror(errno);
+  std::error_code ec;
   if (!e.empty()) {
-    std::remove(tmp.c_str());
+    fs::remove(u8path(tmp), ec);
     return "PNG write failed for '" + path + "': " + e;
   }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
+  fs::rename(u8path(tmp), target, ec);
   if (ec) {
-    std::remove(tmp.c_str());
+    fs::remove(u8path(tmp), ec);
     return "cannot write '" + path + "': " + ec.message();
   }
   return "";
@@ -425,19 +418,19 @@ static std::string writeAtomic(const std::string& path, int w, int h, int channe
 
 std::string checkWritable(const std::string& path) {
   namespace fs = std::filesystem;
-  const fs::path target(path);
+  const fs::path target = u8path(path);
   const fs::path dir = folderOf(target);
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) return "folder '" + dir.string() + "' does not exist";
-  const long most = pathconf(dir.c_str(), _PC_NAME_MAX);
-  const size_t len = target.filename().string().size();
-  if (most > 0 && len > size_t(most))
+  if (!fs::is_directory(dir, ec)) return "folder '" + u8string(dir) + "' does not exist";
+  const long most = nameMax(dir);
+  const size_t len = u8string(target.filename()).size();
+  if (len > size_t(most))
     return "its name has " + std::to_string(len) + " characters (at most " + std::to_string(most) + ")";
   std::string tmp;
-  const int fd = makeTemp(dir, tmp);
-  if (fd < 0) return "cannot create a file in '" + dir.string() + "': " + std::strerror(errno);
-  close(fd);
-  std::remove(tmp.c_str());
+  FILE* f = createTemp(dir, tmp);
+  if (!f) return "cannot create a file in '" + u8string(dir) + "': " + std::strerror(errno);
+  std::fclose(f);
+  fs::remove(u8path(tmp), ec);
   return "";
 }
 

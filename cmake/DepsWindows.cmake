@@ -1,0 +1,46 @@
+# The Windows build's dependencies (cmake --preset windows): what scripts/windows-deps.sh built
+# from Debian's source packages into LAB_WINDOWS_PREFIX, under the target names cmake/Deps.cmake
+# gives the Linux build, so common/ and labs/ link the same names on both.
+if(NOT LAB_WINDOWS_PREFIX OR NOT EXISTS "${LAB_WINDOWS_PREFIX}/lib/libglfw3.a")
+  message(FATAL_ERROR "the Windows dependencies are not built: run scripts/windows-deps.sh "
+                      "(LAB_WINDOWS_PREFIX='${LAB_WINDOWS_PREFIX}')")
+endif()
+set(_p "${LAB_WINDOWS_PREFIX}")
+set(LAB_HAVE_OSMESA OFF)
+
+find_package(glfw3 3.3 REQUIRED CONFIG)  # target glfw (static)
+
+# Windows' own OpenGL 1.1 and GLU 1.2 (MinGW import libraries); no EGL on Windows.
+add_library(PkgConfig::OPENGL INTERFACE IMPORTED)
+set_target_properties(PkgConfig::OPENGL PROPERTIES INTERFACE_LINK_LIBRARIES opengl32)
+add_library(PkgConfig::GLU INTERFACE IMPORTED)
+set_target_properties(PkgConfig::GLU PROPERTIES INTERFACE_LINK_LIBRARIES "glu32;opengl32")
+add_library(PkgConfig::EGL INTERFACE IMPORTED)
+
+# Header-only libraries, copied from their Debian -dev packages.
+add_library(glm::glm INTERFACE IMPORTED)
+set_target_properties(glm::glm PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_p}/include")
+add_library(CLI11::CLI11 INTERFACE IMPORTED)
+set_target_properties(CLI11::CLI11 PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_p}/include")
+
+# zlib from libz-mingw-w64-dev, static (the .dll.a would need zlib1.dll beside every .exe).
+set(ZLIB_LIBRARY "/usr/${LAB_MINGW}/lib/libz.a" CACHE FILEPATH "static MinGW zlib")
+set(ZLIB_INCLUDE_DIR "/usr/${LAB_MINGW}/include" CACHE PATH "MinGW zlib headers")
+find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
+
+# Dear ImGui 1.86 (Debian's source) with its GLFW and OpenGL 3 backends, compiled here.
+set(IMGUI_INCLUDEDIR "${_p}/src/imgui")
+add_library(lab_imgui STATIC
+  ${IMGUI_INCLUDEDIR}/imgui.cpp ${IMGUI_INCLUDEDIR}/imgui_draw.cpp ${IMGUI_INCLUDEDIR}/imgui_tables.cpp
+  ${IMGUI_INCLUDEDIR}/imgui_widgets.cpp ${IMGUI_INCLUDEDIR}/imgui_demo.cpp
+  ${IMGUI_INCLUDEDIR}/backends/imgui_impl_glfw.cpp ${IMGUI_INCLUDEDIR}/backends/imgui_impl_opengl3.cpp)
+target_include_directories(lab_imgui SYSTEM PUBLIC "${IMGUI_INCLUDEDIR}" "${IMGUI_INCLUDEDIR}/backends")
+target_link_libraries(lab_imgui PUBLIC glfw opengl32)
+add_library(PkgConfig::IMGUI ALIAS lab_imgui)
+
+find_package(Threads REQUIRED)
+find_program(GLAD_EXECUTABLE glad)
+if(NOT GLAD_EXECUTABLE)
+  message(FATAL_ERROR "glad 2 (the GL loader generator) not found: install the Debian package 'python3-glad'")
+endif()
