@@ -12,6 +12,13 @@ function(add_lab chapter)
   # probes build a scene's description without running the program).
   set(_scene_sources ${LAB_SOURCES})
   list(REMOVE_ITEM _scene_sources main.cpp)
+  # Scenes and exercises register themselves from static constructors, and same-section scenes
+  # keep the order they registered in. GCC on Linux runs constructors in link order; MinGW runs
+  # them in reverse: the Windows build links the files in reverse, so both list the same order
+  # (the windows tests compare --list-scenes and --exercise all with the Linux build's).
+  if(WIN32)
+    list(REVERSE _scene_sources)
+  endif()
   add_library(${chapter}_scenes OBJECT ${_scene_sources})
   target_link_libraries(${chapter}_scenes PUBLIC lab::common)
   target_compile_options(${chapter}_scenes PRIVATE -Wall -Wextra)

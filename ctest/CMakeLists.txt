@@ -465,3 +465,28 @@ endforeach()
 # which the screenshot's parameters (what the panel shows) then report.
 add_test(NAME model.panel_follows_scene COMMAND sh -c "rm -f '${W}/spot20.png' && mkdir -p '${W}' && '$<TARGET_FILE:lighting>' --headless --scene spot --set cutoff=20 --screenshot '${W}/spot20.png' 2>/dev/null && oiiotool --info -v '${W}/spot20.png'")
 set_tests_properties(model.panel_follows_scene PROPERTIES LABELS "model;lighting" PASS_REGULAR_EXPRESSION "light0.spot_cutoff=20 ")
+
+# ---- windows: the Windows build (scripts/package-windows.sh) under Wine -----------------------
+# Each case skips with one line where wine, MinGW-w64 or the Windows build is missing; .ci/run
+# builds the release first, so there they all run. One Xvfb screen and one Wine prefix serve them
+# all (the windows.setup / windows.cleanup fixture).
+set(LAB_WINDOWS_BUILD "${CMAKE_SOURCE_DIR}/build-windows" CACHE PATH "the Windows cross build the windows tests run (cmake --preset windows)")
+set(LAB_WINDOWS_ZIP "${CMAKE_SOURCE_DIR}/dist/gl-course-labs-win64.zip" CACHE FILEPATH "the release zip the windows tests unpack")
+set(_winenv "LAB_WIN_BIN=${LAB_WINDOWS_BUILD}/bin" "LAB_WIN_ZIP=${LAB_WINDOWS_ZIP}" "LAB_LINUX_BIN=${CMAKE_BINARY_DIR}/bin"
+            "LAB_REFS=${LAB_REFERENCE_ROOT}" "LAB_SOURCE_DIR=${CMAKE_SOURCE_DIR}" "LAB_WIN_OUT=${CMAKE_BINARY_DIR}/test-output/windows")
+set(_wt "${T}/windows/test_windows.py")
+add_test(NAME windows.setup COMMAND Python3::Interpreter "${_wt}" setup)
+add_test(NAME windows.cleanup COMMAND Python3::Interpreter "${_wt}" cleanup)
+set_tests_properties(windows.setup PROPERTIES FIXTURES_SETUP wine LABELS windows ENVIRONMENT "${_winenv}" TIMEOUT 400)
+set_tests_properties(windows.cleanup PROPERTIES FIXTURES_CLEANUP wine LABELS windows ENVIRONMENT "${_winenv}")
+set(_wtests windows.bad_input windows.zip)
+add_test(NAME windows.bad_input COMMAND Python3::Interpreter "${_wt}" bad_input)
+add_test(NAME windows.zip COMMAND Python3::Interpreter "${_wt}" zip)
+foreach(ch ${LAB_CHAPTERS})
+  foreach(case scenes legacy exercises export)
+    add_test(NAME windows.${case}.${ch} COMMAND Python3::Interpreter "${_wt}" ${case} ${ch})
+    list(APPEND _wtests windows.${case}.${ch})
+  endforeach()
+endforeach()
+set_tests_properties(${_wtests} PROPERTIES FIXTURES_REQUIRED wine LABELS windows SKIP_RETURN_CODE 77
+                     ENVIRONMENT "${_winenv}" TIMEOUT 400)
