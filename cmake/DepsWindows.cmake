@@ -1,6 +1,26 @@
 # The Windows build's dependencies (cmake --preset windows): what scripts/windows-deps.sh built
 # from Debian's source packages into LAB_WINDOWS_PREFIX, under the target names cmake/Deps.cmake
 # gives the Linux build, so common/ and labs/ link the same names on both.
+if(NOT LAB_WINDOWS_PREFIX AND DEFINED VCPKG_TOOLCHAIN)
+  # Visual Studio with vcpkg (vcpkg.json): untested here (README, Windows).
+  find_package(glfw3 CONFIG REQUIRED)
+  find_package(glm CONFIG REQUIRED)
+  find_package(CLI11 CONFIG REQUIRED)
+  find_package(imgui CONFIG REQUIRED)
+  find_package(PNG REQUIRED)
+  find_package(JPEG REQUIRED)
+  find_package(Threads REQUIRED)
+  find_package(OpenGL REQUIRED)
+  set(LAB_HAVE_OSMESA OFF)
+  add_library(PkgConfig::OPENGL INTERFACE IMPORTED)
+  set_target_properties(PkgConfig::OPENGL PROPERTIES INTERFACE_LINK_LIBRARIES OpenGL::GL)
+  add_library(PkgConfig::GLU INTERFACE IMPORTED)
+  set_target_properties(PkgConfig::GLU PROPERTIES INTERFACE_LINK_LIBRARIES "OpenGL::GLU;OpenGL::GL")
+  add_library(PkgConfig::EGL INTERFACE IMPORTED)
+  add_library(PkgConfig::IMGUI ALIAS imgui::imgui)
+  find_program(GLAD_EXECUTABLE glad REQUIRED)
+  return()
+endif()
 if(NOT LAB_WINDOWS_PREFIX OR NOT EXISTS "${LAB_WINDOWS_PREFIX}/lib/libglfw3.a")
   message(FATAL_ERROR "the Windows dependencies are not built: run scripts/windows-deps.sh "
                       "(LAB_WINDOWS_PREFIX='${LAB_WINDOWS_PREFIX}')")

@@ -34,9 +34,9 @@ target_link_libraries(lab_model PUBLIC lab::math)
 
 # Headless contexts: EGL and OSMesa on Linux; a hidden GLFW window on Windows (context_hidden.cpp).
 if(WIN32)
-  add_library(lab_gl STATIC gl/gpu.cpp gl/context_hidden.cpp gl/context_window.cpp)
+  add_library(lab_gl STATIC gl/gpu.cpp gl/context_hidden.cpp gl/context_window.cpp gl/twin_framebuffer.cpp)
 else()
-  add_library(lab_gl STATIC gl/gpu.cpp gl/context_headless.cpp gl/context_window.cpp)
+  add_library(lab_gl STATIC gl/gpu.cpp gl/context_headless.cpp gl/context_window.cpp gl/twin_framebuffer.cpp)
 endif()
 if(LAB_EMBED_SHADERS)
   file(GLOB_RECURSE _shaders CONFIGURE_DEPENDS "${LAB_SHADER_ROOT}/*")

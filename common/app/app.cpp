@@ -755,8 +755,14 @@ static int runOnce(int argc, char** argv, const char* chapter, const char* title
 // (`--scene faces --set front_face=GL_CW --screenshot out/faces-cw.png`), split at blanks, with
 // `#` comments; all in one process and one GL context. Every line runs, and the first failing
 // line's exit status is the program's.
+static int runChapterArgs(int argc, char** argv, const char* chapter, const char* title);
+
 int runChapter(int argc, char** argv, const char* chapter, const char* title) {
   platformStart(argc, argv);
+  return platformFinish(runChapterArgs(argc, argv, chapter, title));
+}
+
+static int runChapterArgs(int argc, char** argv, const char* chapter, const char* title) {
   int listAt = 0;
   for (int i = 1; i < argc; ++i)
     if (std::string(argv[i]) == "--render-list") listAt = i;

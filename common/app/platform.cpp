@@ -4,6 +4,7 @@
 #include <windows.h>
 #include <shellapi.h>
 
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -31,9 +32,20 @@ void platformStart(int& argc, char**& argv) {
   argv = pointers.data();
 }
 
+int platformFinish(int status) {
+  DWORD ids[2];
+  // Ours alone: the console was made for this program (Explorer), not a prompt's.
+  if (status != 0 && GetConsoleProcessList(ids, 2) == 1) {
+    std::fputs("\nPress Enter to close this window.\n", stderr);
+    std::getchar();
+  }
+  return status;
+}
+
 }  // namespace lab
 #else
 namespace lab {
 void platformStart(int&, char**&) {}
+int platformFinish(int status) { return status; }
 }  // namespace lab
 #endif

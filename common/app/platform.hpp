@@ -6,5 +6,8 @@
 namespace lab {
 
 void platformStart(int& argc, char**& argv);
+// The exit status, after (on Windows) keeping a console of its own open on failure: a program
+// started by a double-click would otherwise close its window before the error can be read.
+int platformFinish(int status);
 
 }  // namespace lab

@@ -19,6 +19,7 @@
 #include <stdexcept>
 
 #include "common/gl/context.hpp"
+#include "common/gl/twin_framebuffer.hpp"
 
 namespace lab {
 
@@ -276,28 +277,11 @@ std::unique_ptr<Context> createHeadless(Backend which, std::string& error) {
 
 // ---- The legacy twin's compatibility context: EGL -------------------------------------------
 // Mesa's surfaceless platform (the same llvmpipe as OSMesa), a compatibility-profile context and
-// a framebuffer object of the twin's size with 24 depth and 8 stencil bits, as OSMesa gave. The
-// few framebuffer calls come through eglGetProcAddress: glad may hold no context here.
+// the twin's framebuffer object (twin_framebuffer.hpp), its calls through eglGetProcAddress.
 struct LegacyContext::Impl {
   EGLDisplay display = EGL_NO_DISPLAY;
   EGLContext context = EGL_NO_CONTEXT;
-  GLuint fbo = 0, color = 0, depth = 0;
-  bool framed = false;
-  PFNGLGENFRAMEBUFFERSPROC genFramebuffers = nullptr;
-  PFNGLBINDFRAMEBUFFERPROC bindFramebuffer = nullptr;
-  PFNGLGENRENDERBUFFERSPROC genRenderbuffers = nullptr;
-  PFNGLBINDRENDERBUFFERPROC bindRenderbuffer = nullptr;
-  PFNGLRENDERBUFFERSTORAGEPROC renderbufferStorage = nullptr;
-  PFNGLFRAMEBUFFERRENDERBUFFERPROC framebufferRenderbuffer = nullptr;
-  PFNGLCHECKFRAMEBUFFERSTATUSPROC checkFramebufferStatus = nullptr;
-  PFNGLDELETEFRAMEBUFFERSPROC deleteFramebuffers = nullptr;
-  PFNGLDELETERENDERBUFFERSPROC deleteRenderbuffers = nullptr;
-  PFNGLVIEWPORTPROC viewport = nullptr;
-  PFNGLSCISSORPROC scissor = nullptr;
-  PFNGLPIXELSTOREIPROC pixelStorei = nullptr;
-  PFNGLREADPIXELSPROC readPixels = nullptr;
-  PFNGLFINISHPROC finish = nullptr;
-  PFNGLGETSTRINGPROC getString = nullptr;
+  TwinFramebuffer fb;
 };
 
 static LegacyContext::Impl* g_currentTwin = nullptr;  // the EGL twin context this thread has current
@@ -309,11 +293,7 @@ void releaseLegacyCurrent() {
   g_currentTwin = nullptr;
 }
 
-template <class F>
-static void loadProc(F& f, const char* name) {
-  f = reinterpret_cast<F>(eglGetProcAddress(name));
-  if (!f) throw std::runtime_error(std::string("EGL has no ") + name + " for the legacy twin's framebuffer");
-}
+static void* eglProc(const char* name) { return reinterpret_cast<void*>(eglGetProcAddress(name)); }
 
 LegacyContext::LegacyContext(int w, int h) : impl_(std::make_unique<Impl>()), w_(w), h_(h) {
   Impl& e = *impl_;
@@ -333,17 +313,15 @@ LegacyContext::LegacyContext(int w, int h) : impl_(std::make_unique<Impl>()), w_
     throw std::runtime_error("EGL could not create a compatibility-profile context for the legacy twin");
   }
   makeCurrent();
-  renderer = reinterpret_cast<const char*>(e.getString(0x1F01 /* GL_RENDERER */));
+  renderer = e.fb.rendererName();
 }
 
 LegacyContext::~LegacyContext() {
   Impl& e = *impl_;
   if (e.context == EGL_NO_CONTEXT) return;
-  if (e.framed) {
+  if (e.fb.made()) {
     makeCurrent();
-    e.deleteFramebuffers(1, &e.fbo);
-    e.deleteRenderbuffers(1, &e.color);
-    e.deleteRenderbuffers(1, &e.depth);
+    e.fb.destroy();
   }
   if (g_currentTwin == &e) releaseLegacyCurrent();
   eglDestroyContext(e.display, e.context);
@@ -358,45 +336,10 @@ void LegacyContext::makeCurrent() {
   if (!eglMakeCurrent(e.display, EGL_NO_SURFACE, EGL_NO_SURFACE, e.context))
     throw std::runtime_error("eglMakeCurrent failed for the legacy context");
   g_currentTwin = &e;
-  if (e.framed) return;
-  // First time current: the framebuffer, and the state OSMesa gives a fresh context of this size.
-  loadProc(e.genFramebuffers, "glGenFramebuffers");
-  loadProc(e.bindFramebuffer, "glBindFramebuffer");
-  loadProc(e.genRenderbuffers, "glGenRenderbuffers");
-  loadProc(e.bindRenderbuffer, "glBindRenderbuffer");
-  loadProc(e.renderbufferStorage, "glRenderbufferStorage");
-  loadProc(e.framebufferRenderbuffer, "glFramebufferRenderbuffer");
-  loadProc(e.checkFramebufferStatus, "glCheckFramebufferStatus");
-  loadProc(e.deleteFramebuffers, "glDeleteFramebuffers");
-  loadProc(e.deleteRenderbuffers, "glDeleteRenderbuffers");
-  loadProc(e.viewport, "glViewport");
-  loadProc(e.scissor, "glScissor");
-  loadProc(e.pixelStorei, "glPixelStorei");
-  loadProc(e.readPixels, "glReadPixels");
-  loadProc(e.finish, "glFinish");
-  loadProc(e.getString, "glGetString");
-  e.genFramebuffers(1, &e.fbo);
-  e.bindFramebuffer(GL_FRAMEBUFFER, e.fbo);
-  e.genRenderbuffers(1, &e.color);
-  e.bindRenderbuffer(GL_RENDERBUFFER, e.color);
-  e.renderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w_, h_);
-  e.framebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, e.color);
-  e.genRenderbuffers(1, &e.depth);
-  e.bindRenderbuffer(GL_RENDERBUFFER, e.depth);
-  e.renderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, w_, h_);
-  e.framebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, e.depth);
-  e.bindRenderbuffer(GL_RENDERBUFFER, 0);
-  if (e.checkFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw std::runtime_error("the legacy twin's framebuffer is incomplete at " + std::to_string(w_) + "x" +
-                             std::to_string(h_));
-  // A surfaceless context starts with a 0x0 viewport; OSMesa's first MakeCurrent sets both boxes
-  // to the buffer.
-  e.viewport(0, 0, w_, h_);
-  e.scissor(0, 0, w_, h_);
-  e.framed = true;
+  if (!e.fb.made()) e.fb.create(eglProc, w_, h_);  // first time current
 }
 
-void LegacyContext::finish() { impl_->finish(); }
+void LegacyContext::finish() { impl_->fb.finish(); }
 
 std::vector<unsigned char> LegacyContext::read() {
   Impl& e = *impl_;
@@ -404,13 +347,7 @@ std::vector<unsigned char> LegacyContext::read() {
   // the twin's context, and give a window back the context it had (a screenshot is taken there).
   GLFWwindow* window = glfwGetCurrentContext();
   if (g_currentTwin != &e || eglGetCurrentContext() != e.context) makeCurrent();
-  finish();
-  // glReadPixels gives the bottom row first; flip to top-first.
-  std::vector<unsigned char> rows(size_t(w_) * size_t(h_) * 4), out(rows.size());
-  e.pixelStorei(GL_PACK_ALIGNMENT, 4);
-  e.readPixels(0, 0, w_, h_, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
-  const size_t row = size_t(w_) * 4;
-  for (int y = 0; y < h_; ++y) std::memcpy(&out[size_t(y) * row], &rows[size_t(h_ - 1 - y) * row], row);
+  std::vector<unsigned char> out = e.fb.read();
   if (window) {
     releaseLegacyCurrent();
     glfwMakeContextCurrent(window);

@@ -8,10 +8,10 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
-#include <cstring>
 #include <stdexcept>
 
 #include "common/gl/context.hpp"
+#include "common/gl/twin_framebuffer.hpp"
 
 namespace lab {
 
@@ -89,52 +89,30 @@ std::unique_ptr<Context> createHeadless(Backend which, std::string& error) {
   return nullptr;
 }
 
-// ---- The legacy twin: a hidden window's compatibility context and a framebuffer object -------
-// The framebuffer calls are newer than opengl32's OpenGL 1.1: they come through
-// glfwGetProcAddress (wglGetProcAddress), which needs the twin's context current.
+// ---- The legacy twin: a hidden window's compatibility context and its framebuffer object -----
+// The framebuffer's calls are newer than opengl32's OpenGL 1.1: they come through
+// glfwGetProcAddress (wglGetProcAddress), with the twin's context current.
 struct LegacyContext::Impl {
   GLFWwindow* win = nullptr;
-  GLuint fbo = 0, color = 0, depth = 0;
-  bool framed = false;
-  PFNGLGENFRAMEBUFFERSPROC genFramebuffers = nullptr;
-  PFNGLBINDFRAMEBUFFERPROC bindFramebuffer = nullptr;
-  PFNGLGENRENDERBUFFERSPROC genRenderbuffers = nullptr;
-  PFNGLBINDRENDERBUFFERPROC bindRenderbuffer = nullptr;
-  PFNGLRENDERBUFFERSTORAGEPROC renderbufferStorage = nullptr;
-  PFNGLFRAMEBUFFERRENDERBUFFERPROC framebufferRenderbuffer = nullptr;
-  PFNGLCHECKFRAMEBUFFERSTATUSPROC checkFramebufferStatus = nullptr;
-  PFNGLDELETEFRAMEBUFFERSPROC deleteFramebuffers = nullptr;
-  PFNGLDELETERENDERBUFFERSPROC deleteRenderbuffers = nullptr;
-  PFNGLVIEWPORTPROC viewport = nullptr;
-  PFNGLSCISSORPROC scissor = nullptr;
-  PFNGLPIXELSTOREIPROC pixelStorei = nullptr;
-  PFNGLREADPIXELSPROC readPixels = nullptr;
-  PFNGLFINISHPROC finish = nullptr;
-  PFNGLGETSTRINGPROC getString = nullptr;
+  TwinFramebuffer fb;
 };
 
-template <class F>
-static void loadProc(F& f, const char* name) {
-  f = reinterpret_cast<F>(glfwGetProcAddress(name));
-  if (!f) throw std::runtime_error(std::string("the driver has no ") + name + " for the legacy twin's framebuffer");
-}
+static void* glfwProc(const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }
 
 LegacyContext::LegacyContext(int w, int h) : impl_(std::make_unique<Impl>()), w_(w), h_(h) {
   std::string error;
   impl_->win = hiddenWindow(false, error);
   if (!impl_->win) throw std::runtime_error(error + " (the legacy twin)");
   makeCurrent();
-  renderer = reinterpret_cast<const char*>(impl_->getString(0x1F01 /* GL_RENDERER */));
+  renderer = impl_->fb.rendererName();
 }
 
 LegacyContext::~LegacyContext() {
   Impl& e = *impl_;
   if (!e.win) return;
-  if (e.framed) {
+  if (e.fb.made()) {
     glfwMakeContextCurrent(e.win);
-    e.deleteFramebuffers(1, &e.fbo);
-    e.deleteRenderbuffers(1, &e.color);
-    e.deleteRenderbuffers(1, &e.depth);
+    e.fb.destroy();
   }
   if (glfwGetCurrentContext() == e.win) glfwMakeContextCurrent(nullptr);
   glfwDestroyWindow(e.win);
@@ -142,57 +120,17 @@ LegacyContext::~LegacyContext() {
 }
 
 void LegacyContext::makeCurrent() {
-  Impl& e = *impl_;
-  glfwMakeContextCurrent(e.win);
-  if (e.framed) return;
-  loadProc(e.genFramebuffers, "glGenFramebuffers");
-  loadProc(e.bindFramebuffer, "glBindFramebuffer");
-  loadProc(e.genRenderbuffers, "glGenRenderbuffers");
-  loadProc(e.bindRenderbuffer, "glBindRenderbuffer");
-  loadProc(e.renderbufferStorage, "glRenderbufferStorage");
-  loadProc(e.framebufferRenderbuffer, "glFramebufferRenderbuffer");
-  loadProc(e.checkFramebufferStatus, "glCheckFramebufferStatus");
-  loadProc(e.deleteFramebuffers, "glDeleteFramebuffers");
-  loadProc(e.deleteRenderbuffers, "glDeleteRenderbuffers");
-  loadProc(e.viewport, "glViewport");
-  loadProc(e.scissor, "glScissor");
-  loadProc(e.pixelStorei, "glPixelStorei");
-  loadProc(e.readPixels, "glReadPixels");
-  loadProc(e.finish, "glFinish");
-  loadProc(e.getString, "glGetString");
-  e.genFramebuffers(1, &e.fbo);
-  e.bindFramebuffer(GL_FRAMEBUFFER, e.fbo);
-  e.genRenderbuffers(1, &e.color);
-  e.bindRenderbuffer(GL_RENDERBUFFER, e.color);
-  e.renderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w_, h_);
-  e.framebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, e.color);
-  e.genRenderbuffers(1, &e.depth);
-  e.bindRenderbuffer(GL_RENDERBUFFER, e.depth);
-  e.renderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, w_, h_);
-  e.framebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, e.depth);
-  e.bindRenderbuffer(GL_RENDERBUFFER, 0);
-  if (e.checkFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw std::runtime_error("the legacy twin's framebuffer is incomplete at " + std::to_string(w_) + "x" +
-                             std::to_string(h_));
-  // As on Linux: both boxes cover the twin's buffer, as a fresh context of its size would have.
-  e.viewport(0, 0, w_, h_);
-  e.scissor(0, 0, w_, h_);
-  e.framed = true;
+  glfwMakeContextCurrent(impl_->win);
+  if (!impl_->fb.made()) impl_->fb.create(glfwProc, w_, h_);
 }
 
-void LegacyContext::finish() { impl_->finish(); }
+void LegacyContext::finish() { impl_->fb.finish(); }
 
 std::vector<unsigned char> LegacyContext::read() {
-  Impl& e = *impl_;
   GLFWwindow* previous = glfwGetCurrentContext();
-  if (previous != e.win) makeCurrent();
-  finish();
-  std::vector<unsigned char> rows(size_t(w_) * size_t(h_) * 4), out(rows.size());
-  e.pixelStorei(GL_PACK_ALIGNMENT, 4);
-  e.readPixels(0, 0, w_, h_, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
-  const size_t row = size_t(w_) * 4;
-  for (int y = 0; y < h_; ++y) std::memcpy(&out[size_t(y) * row], &rows[size_t(h_ - 1 - y) * row], row);
-  if (previous && previous != e.win) glfwMakeContextCurrent(previous);
+  if (previous != impl_->win) makeCurrent();
+  std::vector<unsigned char> out = impl_->fb.read();
+  if (previous && previous != impl_->win) glfwMakeContextCurrent(previous);
   return out;
 }
 

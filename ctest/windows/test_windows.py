@@ -69,8 +69,16 @@ def wine_env():
     return env
 
 
-def wine(args, cwd=None, timeout=240, **kw):
-    return subprocess.run(["wine"] + args, cwd=cwd, env=wine_env(), capture_output=True, timeout=timeout, **kw)
+def wine(args, cwd=None, timeout=240):
+    """Runs a Windows program; its output is read from files, never pipes: a Wine helper the
+    program starts (explorer.exe, the desktop, on the first window) outlives it and would hold a
+    pipe open, and reading the pipe to its end would wait for that helper, not the program."""
+    with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
+        r = subprocess.run(["wine"] + args, cwd=cwd, env=wine_env(), stdin=subprocess.DEVNULL, stdout=out, stderr=err,
+                           timeout=timeout)
+        out.seek(0)
+        err.seek(0)
+        return subprocess.CompletedProcess(r.args, r.returncode, out.read(), err.read())
 
 
 def exe(ch):
@@ -133,6 +141,11 @@ def setup():
     # (a pipe they held open would keep this test, or a later one, waiting for its end).
     with open(os.path.join(OUT, "wineboot.log"), "wb") as log:
         b = subprocess.run(["wineboot", "-i"], env=env, stdin=subprocess.DEVNULL, stdout=log, stderr=log, timeout=300)
+        # The desktop (explorer.exe) starts with the first window: here, with no pipe of a test's.
+        first = os.path.join(WIN_BIN, "primitives.exe")
+        if os.path.exists(first):
+            subprocess.run(["wine", first, "--headless", "--scene", "intro", "--screenshot", os.path.join(OUT, "first.png")],
+                           env=env, stdin=subprocess.DEVNULL, stdout=log, stderr=log, timeout=300)
     print("Xvfb %s, Wine prefix %s ready in %.1f s (wineboot exit %d)" % (env["DISPLAY"], PREFIX, time.time() - t0, b.returncode))
     return 0
 
