@@ -32,6 +32,9 @@ exported = os.path.join(work, "intro.c")
 subprocess.run([primitives, "--scene", "intro", "--export-glut", exported], check=True, capture_output=True)
 right = open(exported).read()
 assert "glColor3f (1.0, 0.0, 0.0);\n    glBegin (GL_LINE_STRIP);" in right, right
+# dana drops gluOrtho2D's ';': the compiler names the line after it (the export's header may grow).
+ortho = next(i for i, l in enumerate(right.splitlines(), 1) if "gluOrtho2D (0.0, 1200.0, 0.0, 700.0);" in l)
+semicolon_line = ortho + 1
 
 
 def submit(student, text, name="primitives/intro.c"):
@@ -55,7 +58,7 @@ expected = {
     ("ana", "primitives/intro.c"): ("pass", "[the program's picture]"),
     ("bogdan", "primitives/intro.c"): ("fail", "bad pixels"),
     ("cristi", "primitives/intro.c"): ("fail", "bad pixels"),
-    ("dana", "primitives/intro.c"): ("error", "does not compile: intro.c:19: error: expected ';' before 'glMatrixMode'"),
+    ("dana", "primitives/intro.c"): ("error", f"does not compile: intro.c:{semicolon_line}: error: expected ';' before 'glMatrixMode'"),
     ("emil", "primitives/intro.c"): ("error", "no picture: intro.c: crashed: SIGSEGV"),
     ("flavia", "primitives/intro.c"): ("error", "no picture: intro.c: no picture after 2 s"),
     ("gelu", "primitives/intro.png"): ("pass", None),
@@ -84,7 +87,7 @@ for key, (verdict, reason) in expected.items():
           f"{key[0]}/{key[1]}: {verdict}{', ' + repr(reason) if reason else ''} ({r['verdict'] + ': ' + r['reason'] if r else 'no row'})")
 check(digest() == before, "no submission modified")
 report = open(os.path.join(out, "report.html"), encoding="utf-8").read()
-check("does not compile: intro.c:19: error: expected" in report and "crashed: SIGSEGV" in report,
+check(f"does not compile: intro.c:{semicolon_line}: error: expected" in report and "crashed: SIGSEGV" in report,
       "the report shows the compile and run messages")
 diffs = sorted(os.listdir(os.path.join(out, "diffs"))) if os.path.isdir(os.path.join(out, "diffs")) else []
 check("bogdan" in diffs and "cristi" in diffs and report.count("data:image/png;base64") >= 2,
@@ -109,7 +112,7 @@ p = subprocess.run([labgrade, "batch", "--submissions", asub, "--assignment", to
 check(p.returncode == 1, f"the assignment batch finishes, exit 1: {p.returncode} {p.stderr[-300:]!r}")
 arows = {r["student"]: r for r in csv.DictReader(open(os.path.join(aout, "grades.csv"), encoding="utf-8"))}
 for student, verdict, score, reason in [("ana", "pass", 2, "[the program's picture]"), ("bogdan", "fail", 0, "bad pixels"),
-                                        ("dana", "error", 0, "does not compile: lab1.c:19: error: expected ';'"),
+                                        ("dana", "error", 0, f"does not compile: lab1.c:{semicolon_line}: error: expected ';'"),
                                         ("ion", "missing", 0, "missing"), ("gelu", "missing", 0, "missing")]:
     r = arows.get(student)
     check(r is not None and r["verdict"] == verdict and float(r["score"]) == score and reason in r["reason"],
