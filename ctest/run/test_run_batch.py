@@ -32,9 +32,9 @@ exported = os.path.join(work, "intro.c")
 subprocess.run([primitives, "--scene", "intro", "--export-glut", exported], check=True, capture_output=True)
 right = open(exported).read()
 assert "glColor3f (1.0, 0.0, 0.0);\n    glBegin (GL_LINE_STRIP);" in right, right
-# dana drops gluOrtho2D's ';': the compiler names the line after it (the export's header may grow).
+# dana drops gluOrtho2D's ';': GCC names that line (found in the export: its header may grow).
 ortho = next(i for i, l in enumerate(right.splitlines(), 1) if "gluOrtho2D (0.0, 1200.0, 0.0, 700.0);" in l)
-semicolon_line = ortho + 1
+semicolon_line = ortho
 
 
 def submit(student, text, name="primitives/intro.c"):
