@@ -309,6 +309,24 @@ def export(ch):
         fail("--export-glut exited %d: %s" % (r.returncode, r.stderr.decode(errors="replace")))
     build_export(os.path.join(out, "prog.c"), os.path.join(out, "prog.exe"), fg)
     build_export(os.path.join(out, "prog.c"), os.path.join(out, "prog-cpp.exe"), fg, lang="c++")
+    # Every scene's export compiles unchanged: MinGW-w64 against the release's freeglut, and the
+    # host's gcc / g++ against freeglut3-dev, each as C99 and as C++.
+    every = os.path.join(out, "every")
+    os.makedirs(every)
+    r = wine([exe(ch), "--scene", "all", "--export-glut", "every/"], cwd=out)
+    if r.returncode != 0:
+        fail("--scene all --export-glut every/ exited %d: %s" % (r.returncode, r.stderr.decode(errors="replace")))
+    inc = "-I" + os.path.join(fg, "include")
+    compilers = [[MINGW, "-std=c99", "-pedantic", inc], ["x86_64-w64-mingw32-g++-posix", "-x", "c++", inc]]
+    if os.path.exists("/usr/include/GL/freeglut.h"):
+        compilers += [["cc", "-std=c99", "-pedantic"], ["c++", "-x", "c++"]]
+    files = sorted(os.listdir(every))
+    for f in files:
+        for c in compilers:
+            cr = subprocess.run(c + ["-Wall", "-Werror", "-fsyntax-only", os.path.join(every, f)], capture_output=True, text=True)
+            if cr.returncode != 0:
+                fail("%s does not compile with %s: %s" % (f, " ".join(c), cr.stderr))
+    print("ok: all %d exports of %s compile with %s" % (len(files), ch, ", ".join(c[0] + (" (C++)" if "c++" in c else "") for c in compilers)))
     shutil.copy(os.path.join(fg, "bin", "libfreeglut.dll"), out)
     r = wine([exe(ch), "--headless", "--scene", s, "--no-labels", "--screenshot", "expected.png"], cwd=out)
     if r.returncode != 0:
