@@ -35,8 +35,8 @@ x86_64-w64-mingw32-strip --strip-unneeded -o "$dir/freeglut/bin/libfreeglut.dll"
 cp "$prefix/../src/freeglut/COPYING" "$dir/freeglut/COPYING.txt"
 
 mkdir -p "$(dirname "$out")"
-# Python's zipfile (no zip package needed), entries sorted and dated 2000-01-01: the same inputs
-# give the same bytes.
+# Python's zipfile (no zip package needed), entries sorted and dated 2000-01-01: the zip adds no
+# date of its own (the linker still stamps each .exe and the DLL with its build time).
 python3 - "$stage" "$out.tmp" <<'EOF'
 import os, sys, zipfile
 stage, target = sys.argv[1], sys.argv[2]
