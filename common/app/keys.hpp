@@ -8,7 +8,7 @@ namespace lab {
 
 namespace key {
 constexpr int Space = 32, Escape = 256, Enter = 257, Tab = 258, Right = 262, Left = 263,
-              Down = 264, Up = 265, PageUp = 266, PageDown = 267, F1 = 290, F5 = 294, F12 = 301;
+              Down = 264, Up = 265, PageUp = 266, PageDown = 267, F1 = 290, F5 = 294, F12 = 301, F25 = 314;
 }
 
 enum class Action { NextScene, PrevScene, Screenshot, ReloadShaders, TogglePanel, ToggleLegacy, Quit };
@@ -37,6 +37,13 @@ inline const std::vector<KeyBinding>& keyTable() {
   return table;
 }
 
-std::string keyName(int key);
+// A key's name as the panel, --help and --list-params write it: the table's, else the
+// printable character, else F1..F25.
+inline std::string keyName(int k) {
+  for (const auto& b : keyTable()) if (b.key == k) return b.name;
+  if (k >= 32 && k < 127) return std::string(1, char(k));
+  if (k >= key::F1 && k <= key::F25) return "F" + std::to_string(k - key::F1 + 1);
+  return "key " + std::to_string(k);
+}
 
 }  // namespace lab

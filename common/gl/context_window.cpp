@@ -11,7 +11,6 @@
 #include <cstdlib>
 
 #include "common/gl/context.hpp"
-#include "common/app/keys.hpp"
 
 namespace lab {
 
@@ -144,13 +143,6 @@ void Window::imguiNewFrame() {
 void Window::imguiRender() {
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-}
-
-std::string keyName(int key) {
-  for (const auto& k : keyTable()) if (k.key == key) return k.name;
-  if (key >= 32 && key < 127) return std::string(1, char(key));
-  if (key >= GLFW_KEY_F1 && key <= GLFW_KEY_F25) return "F" + std::to_string(key - GLFW_KEY_F1 + 1);
-  return "key " + std::to_string(key);
 }
 
 }  // namespace lab

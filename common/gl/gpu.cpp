@@ -239,65 +239,6 @@ GLint Program::uniform(const char* name) const {
   return loc;
 }
 
-void Program::set(const char* n, float v) const { glUniform1f(uniform(n), v); }
-void Program::set(const char* n, int v) const { glUniform1i(uniform(n), v); }
-void Program::set(const char* n, const glm::vec2& v) const { glUniform2fv(uniform(n), 1, glm::value_ptr(v)); }
-void Program::set(const char* n, const glm::vec3& v) const { glUniform3fv(uniform(n), 1, glm::value_ptr(v)); }
-void Program::set(const char* n, const glm::vec4& v) const { glUniform4fv(uniform(n), 1, glm::value_ptr(v)); }
-void Program::set(const char* n, const glm::mat3& m) const {
-  glUniformMatrix3fv(uniform(n), 1, GL_FALSE, glm::value_ptr(m));
-}
-void Program::set(const char* n, const glm::mat4& m) const {
-  glUniformMatrix4fv(uniform(n), 1, GL_FALSE, glm::value_ptr(m));
-}
-void Program::setArray(const char* n, const int* v, int count) const { glUniform1iv(uniform(n), count, v); }
-
-Mesh::Mesh(std::vector<Attr> layout) {
-  glGenVertexArrays(1, &vao_);
-  glGenBuffers(1, &vbo_);
-  glBindVertexArray(vao_);
-  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-  for (const auto& a : layout) stride_ += a.components;
-  size_t offset = 0;
-  for (const auto& a : layout) {
-    glEnableVertexAttribArray(GLuint(a.location));
-    glVertexAttribPointer(GLuint(a.location), a.components, GL_FLOAT, GL_FALSE, GLsizei(stride_ * sizeof(float)),
-                          reinterpret_cast<void*>(offset * sizeof(float)));
-    offset += size_t(a.components);
-  }
-  glBindVertexArray(0);
-}
-
-Mesh& Mesh::operator=(Mesh&& o) noexcept {
-  if (this == &o) return *this;
-  if (vao_) glDeleteVertexArrays(1, &vao_);
-  if (vbo_) glDeleteBuffers(1, &vbo_);
-  vao_ = std::exchange(o.vao_, 0);
-  vbo_ = std::exchange(o.vbo_, 0);
-  stride_ = o.stride_;
-  count_ = o.count_;
-  return *this;
-}
-
-Mesh::~Mesh() {
-  if (vao_) glDeleteVertexArrays(1, &vao_);
-  if (vbo_) glDeleteBuffers(1, &vbo_);
-}
-
-void Mesh::upload(const std::vector<float>& data) {
-  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(), GL_DYNAMIC_DRAW);
-  count_ = stride_ ? int(data.size()) / stride_ : 0;
-}
-
-void Mesh::draw(GLenum mode, int first, int count) const {
-  if (count < 0) count = count_ - first;
-  if (count <= 0) return;
-  glBindVertexArray(vao_);
-  glDrawArrays(mode, first, count);
-  glBindVertexArray(0);
-}
-
 Framebuffer::Framebuffer(int w, int h) : w_(w), h_(h) {
   glGenFramebuffers(1, &fbo_);
   glGenRenderbuffers(1, &color_);

@@ -29,7 +29,7 @@ void installDebugOutput();
 std::string takeDebugErrors();
 
 // A linked GLSL program from files under shaders/ (paths relative to the shader root).
-// Uniform locations are looked up once, at link time; setters are named and typed.
+// Uniform locations are looked up once and kept.
 class Program {
 public:
   Program() = default;
@@ -47,19 +47,6 @@ public:
   GLuint id() const { return id_; }
   GLint uniform(const char* name) const;  // -1 when the shader has no such (active) uniform
 
-  void set(const char* name, float v) const;
-  void set(const char* name, int v) const;
-  void set(const char* name, const glm::vec2& v) const;
-  void set(const char* name, const glm::vec3& v) const;
-  void set(const char* name, const glm::vec4& v) const;
-  void set(const char* name, const glm::mat3& m) const;
-  void set(const char* name, const glm::mat4& m) const;
-  void set(const std::string& name, float v) const { set(name.c_str(), v); }
-  void set(const std::string& name, int v) const { set(name.c_str(), v); }
-  void set(const std::string& name, const glm::vec3& v) const { set(name.c_str(), v); }
-  void set(const std::string& name, const glm::vec4& v) const { set(name.c_str(), v); }
-  void setArray(const char* name, const int* v, int count) const;
-
   // All the programs alive, so the window's reload key can reach every one of them.
   static std::vector<Program*>& live();
 
@@ -71,29 +58,6 @@ private:
 
 // Compiles and links; throws GlFailure with file, line and driver log on error.
 GLuint buildProgram(const std::string& vertexFile, const std::string& fragmentFile, const std::string& defines = "");
-
-// A vertex array with one interleaved float buffer: position (location 0) and whatever other
-// attributes the layout names. Re-uploading is cheap, so scenes rebuild geometry when a
-// parameter changes.
-class Mesh {
-public:
-  struct Attr { int location; int components; };
-  Mesh() = default;
-  explicit Mesh(std::vector<Attr> layout);
-  ~Mesh();
-  Mesh(Mesh&& o) noexcept { *this = std::move(o); }
-  Mesh& operator=(Mesh&& o) noexcept;
-  Mesh(const Mesh&) = delete;
-  Mesh& operator=(const Mesh&) = delete;
-
-  void upload(const std::vector<float>& interleaved);
-  void draw(GLenum mode, int first = 0, int count = -1) const;
-  int vertexCount() const { return count_; }
-
-private:
-  GLuint vao_ = 0, vbo_ = 0;
-  int stride_ = 0, count_ = 0;
-};
 
 // The offscreen target every scene renders into: RGBA8 colour + 24-bit depth (no stencil: nothing
 // uses one, and a packed depth-stencil buffer costs llvmpipe about 15% of a lit full-screen frame).

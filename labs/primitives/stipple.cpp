@@ -3,7 +3,7 @@
 // Concept: a 16-bit pattern decides which fragments of a line are drawn: fragment s (counted
 // along the line from 0) is drawn when bit floor(s / factor) mod 16 is 1 — bit 0, the lowest,
 // first. The counter runs on along a GL_LINE_STRIP but restarts with each GL_LINES segment.
-// The core profile dropped stipple; shaders/common/prim.frag does it from a per-vertex counter.
+// The core profile dropped stipple; shaders/common/ff.frag does it from a per-vertex counter.
 // Controls: F factor (Shift+F back), W width; the last row uses 'pattern' and 'factor'.
 #include "labs/primitives/prim_scene.hpp"
 
