@@ -13,11 +13,19 @@ template <class F>
 F later(const char* name) {
   return reinterpret_cast<F>(reinterpret_cast<void*>(wglGetProcAddress(name)));
 }
+// Looked up once (the twin's contexts are all the same driver's), not at every call of a frame.
 void blendFuncSeparateW(GLenum s, GLenum d, GLenum sa, GLenum da) {
-  later<PFNGLBLENDFUNCSEPARATEPROC>("glBlendFuncSeparate")(s, d, sa, da);
+  static const auto f = later<PFNGLBLENDFUNCSEPARATEPROC>("glBlendFuncSeparate");
+  f(s, d, sa, da);
 }
-void blendEquationW(GLenum e) { later<PFNGLBLENDEQUATIONPROC>("glBlendEquation")(e); }
-void blendColorW(GLfloat r, GLfloat g, GLfloat b, GLfloat a) { later<PFNGLBLENDCOLORPROC>("glBlendColor")(r, g, b, a); }
+void blendEquationW(GLenum e) {
+  static const auto f = later<PFNGLBLENDEQUATIONPROC>("glBlendEquation");
+  f(e);
+}
+void blendColorW(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
+  static const auto f = later<PFNGLBLENDCOLORPROC>("glBlendColor");
+  f(r, g, b, a);
+}
 }  // namespace
 #define glBlendFuncSeparate blendFuncSeparateW
 #define glBlendEquation blendEquationW

@@ -59,17 +59,6 @@ static void leaveDisplay(EGLDisplay d) {
   }
 }
 
-const char* backendName(Backend b) {
-  switch (b) {
-    case Backend::Auto: return "auto";
-    case Backend::Window: return "window";
-    case Backend::OSMesa: return "osmesa";
-    case Backend::EGL: return "egl";
-    case Backend::Hidden: return "hidden";
-  }
-  return "?";
-}
-
 static bool loadGl(GLADloadfunc getProc, Context& c, std::string& error) {
   if (!gladLoadGL(getProc)) {
     error = "glad could not load OpenGL 3.3 core entry points";

@@ -20,17 +20,6 @@ Backend defaultHeadless() { return Backend::Hidden; }
 Backend legacyBackend() { return Backend::Hidden; }
 void releaseLegacyCurrent() {}  // GLFW switches between its windows' contexts itself
 
-const char* backendName(Backend b) {
-  switch (b) {
-    case Backend::Auto: return "auto";
-    case Backend::Window: return "window";
-    case Backend::OSMesa: return "osmesa";
-    case Backend::EGL: return "egl";
-    case Backend::Hidden: return "hidden";
-  }
-  return "?";
-}
-
 // A window that is never shown, 16 x 16 (a scene draws into its own framebuffer object).
 static GLFWwindow* hiddenWindow(bool core, std::string& error) {
   if (!acquireGlfw(error)) return nullptr;

@@ -31,6 +31,18 @@ static void onKey(GLFWwindow* w, int key, int, int action, int mods) {
   if (impl && (action == GLFW_PRESS || action == GLFW_REPEAT)) impl->keys.push_back({key, mods});
 }
 
+// Every build's backends by name (this file is compiled on Linux and Windows alike).
+const char* backendName(Backend b) {
+  switch (b) {
+    case Backend::Auto: return "auto";
+    case Backend::Window: return "window";
+    case Backend::OSMesa: return "osmesa";
+    case Backend::EGL: return "egl";
+    case Backend::Hidden: return "hidden";
+  }
+  return "?";
+}
+
 bool acquireGlfw(std::string& error) {
   glfwSetErrorCallback(onGlfwError);
   if (g_glfwUsers == 0 && !glfwInit()) {
