@@ -57,7 +57,10 @@ lab_require(CLI11_FOUND "CLI11" "libcli11-dev")
 find_package(tomlplusplus QUIET CONFIG)
 lab_require(tomlplusplus_FOUND "toml++ (labgrade's assignment files)" "libtomlplusplus-dev")
 find_package(nlohmann_json QUIET CONFIG)
-lab_require(nlohmann_json_FOUND "nlohmann-json (labgrade's JSON)" "nlohmann-json3-dev")
+lab_require(nlohmann_json_FOUND "nlohmann-json (the JSON of answers and reports)" "nlohmann-json3-dev")
+
+pkg_check_modules(NETTLE QUIET IMPORTED_TARGET nettle)
+lab_require(NETTLE_FOUND "nettle (labgrade's SHA-256 of a source)" "nettle-dev")
 
 find_package(Threads REQUIRED)
 

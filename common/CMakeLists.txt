@@ -5,7 +5,7 @@
 #                         Bézier evaluation, chapter 3's projective space, matrices and
 #                         quaternions, chapter 4's viewing and projections, chapter 6's
 #                         blending and fog): GLM only
-#   image/  lab::compare  image files, the comparator, JSON, texture files: the grader's core, no GL
+#   image/  lab::compare  image files, the comparator, JSON (nlohmann), texture files: the grader's core, no GL
 #   ff/     lab::model    the fixed-function model, its walk, the builder and the printer: GL-free
 #           lab::ff       its two GL emitters: the modern renderer (core profile) and the legacy twin
 #   gl/     lab::gl       contexts (window, OSMesa, EGL, the twin's compatibility context), glad,
@@ -21,11 +21,11 @@ target_include_directories(lab_math PUBLIC "${CMAKE_SOURCE_DIR}")
 target_compile_options(lab_math PRIVATE -Wall -Wextra)
 target_link_libraries(lab_math PUBLIC glm::glm)
 
-add_library(lab_compare STATIC image/compare.cpp image/image.cpp image/files.cpp image/json.cpp image/texture_file.cpp)
+add_library(lab_compare STATIC image/compare.cpp image/image.cpp image/files.cpp image/texture_file.cpp)
 add_library(lab::compare ALIAS lab_compare)
 target_include_directories(lab_compare PUBLIC "${CMAKE_SOURCE_DIR}")
 target_compile_options(lab_compare PRIVATE -Wall -Wextra)
-target_link_libraries(lab_compare PUBLIC lab::math Threads::Threads PRIVATE PNG::PNG JPEG::JPEG)
+target_link_libraries(lab_compare PUBLIC lab::math Threads::Threads nlohmann_json::nlohmann_json PRIVATE PNG::PNG JPEG::JPEG)
 
 add_library(lab_model STATIC ff/model.cpp ff/builder.cpp ff/walk.cpp ff/print.cpp)
 add_library(lab::model ALIAS lab_model)
@@ -62,7 +62,7 @@ endif()
 # Debian's libimgui puts the GLFW / OpenGL 3 backend headers in imgui/backends/.
 target_include_directories(lab_gl SYSTEM PRIVATE "${IMGUI_INCLUDEDIR}/backends")
 
-add_library(lab_ff STATIC ff/modern.cpp ff/legacy.cpp ff/scene.cpp)
+add_library(lab_ff STATIC ff/modern.cpp ff/modern_programs.cpp ff/modern_assembly.cpp ff/legacy.cpp)
 add_library(lab::ff ALIAS lab_ff)
 # The legacy twin's emitter is fixed-function code: <GL/gl.h> and <GL/glu.h>, never glad.
 set_source_files_properties(ff/legacy.cpp PROPERTIES COMPILE_DEFINITIONS LAB_LEGACY_TU=1)
@@ -71,7 +71,7 @@ target_compile_options(lab_ff PRIVATE -Wall -Wextra)
 # (the twin's EGL compatibility context, or a window's).
 target_link_libraries(lab_ff PUBLIC lab::model lab::gl PkgConfig::OPENGL PkgConfig::GLU)
 
-add_library(lab_common STATIC app/app.cpp app/window_loop.cpp app/params.cpp app/text.cpp app/kit.cpp app/platform.cpp)
+add_library(lab_common STATIC app/app.cpp app/cli.cpp app/window_loop.cpp app/params.cpp app/text.cpp app/kit.cpp app/platform.cpp)
 add_library(lab::common ALIAS lab_common)
 target_compile_definitions(lab_common PRIVATE LAB_PROJECT_VERSION="${PROJECT_VERSION}")
 target_compile_options(lab_common PRIVATE -Wall -Wextra)

@@ -78,11 +78,11 @@ lab_bad_input(labgrade_unreadable 3 $<TARGET_FILE:labgrade> compare "${LAB_REFER
 lab_bad_input(labgrade_batch_no_folder 2 $<TARGET_FILE:labgrade> batch --submissions nosuch --references nosuch --out out)
 # An option given an empty value is refused (exit 2, one line, no file), not taken as "not given".
 foreach(opt scene size time frames screenshot exercise example backend export-glut)
-  set(_shot "--screenshot out.png")
+  set(_shot --screenshot out.png)
   if(opt STREQUAL "screenshot")
     set(_shot "")
   endif()
-  add_test(NAME cli.empty_${opt} COMMAND "${T}/expect.sh" 2 "${W}/empty_${opt}" -- sh -c "'${P}' --headless --${opt} '' ${_shot}")
+  add_test(NAME cli.empty_${opt} COMMAND "${T}/expect.sh" 2 "${W}/empty_${opt}" -- ${P} --headless --${opt} "" ${_shot})
   set_tests_properties(cli.empty_${opt} PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "empty value for --${opt}")
 endforeach()
 # Bad command lines found by generated arguments (issue 16): each one line, exit 2, no file.
@@ -154,7 +154,8 @@ lab_bad_input(shader_compile_error 3 ${CMAKE_COMMAND} -E env LAB_SHADER_DIR=${W}
 set_tests_properties(cli.shader_compile_error PROPERTIES PASS_REGULAR_EXPRESSION "ff.vert:2:")
 
 # The issue's own form: one scene, a real window under Xvfb, 30 frames, one PNG, equal to headless.
-add_test(NAME window.single_scene COMMAND sh -c "command -v xvfb-run >/dev/null || exit 77; rm -f '${W}/w.png' '${W}/h.png' && mkdir -p '${W}' && xvfb-run -a -s '-screen 0 1600x1200x24' '$<TARGET_FILE:lighting>' --scene spot --frames 30 --screenshot '${W}/w.png' && '$<TARGET_FILE:lighting>' --headless --scene spot --frames 30 --screenshot '${W}/h.png' && '$<TARGET_FILE:labgrade>' identical '${W}/h.png' '${W}/w.png'")
+add_test(NAME window.single_scene COMMAND "${T}/cli/window_matches_headless.sh" $<TARGET_FILE:lighting> $<TARGET_FILE:labgrade>
+         "${W}/single" -- --scene spot --frames 30)
 set_tests_properties(window.single_scene PROPERTIES LABELS "image;lighting" SKIP_RETURN_CODE 77)
 # The legacy twin shown in a window: its EGL compatibility context and the window's GLX
 # context take turns on one thread, each released before the other is made current (it crashed in
@@ -162,12 +163,13 @@ set_tests_properties(window.single_scene PROPERTIES LABELS "image;lighting" SKIP
 foreach(pair "lighting;spot" "textures;sphere")
   list(GET pair 0 ch)
   list(GET pair 1 sc)
-  add_test(NAME window.legacy_twin.${ch} COMMAND sh -c "command -v xvfb-run >/dev/null || exit 77; rm -f '${W}/wl-${ch}.png' '${W}/hl-${ch}.png' && mkdir -p '${W}' && xvfb-run -a -s '-screen 0 1600x1200x24' '$<TARGET_FILE:${ch}>' --legacy --backend window --scene ${sc} --frames 3 --screenshot '${W}/wl-${ch}.png' && '$<TARGET_FILE:${ch}>' --legacy --scene ${sc} --frames 3 --screenshot '${W}/hl-${ch}.png' && '$<TARGET_FILE:labgrade>' identical '${W}/hl-${ch}.png' '${W}/wl-${ch}.png'")
+  add_test(NAME window.legacy_twin.${ch} COMMAND "${T}/cli/window_matches_headless.sh" $<TARGET_FILE:${ch}> $<TARGET_FILE:labgrade>
+           "${W}/legacy-${ch}" -- --legacy --scene ${sc} --frames 3)
   set_tests_properties(window.legacy_twin.${ch} PROPERTIES LABELS "image;${ch}" SKIP_RETURN_CODE 77)
 endforeach()
 
 # --exercise all --json: one array with every exercise --list-exercises names, in its order.
-add_test(NAME cli.exercise_all COMMAND sh -c "'${P}' --exercise all --json | python3 -c 'import json,sys; print(\" \".join(j[\"id\"] for j in json.load(sys.stdin)), end=\"\")' > '${W}/exercise_all.txt' && '${P}' --list-exercises | sed -n 's/^--exercise \\([^ ]*\\) .*/\\1/p' | tr '\\n' ' ' | sed 's/ $//' > '${W}/exercise_list.txt' && cmp '${W}/exercise_all.txt' '${W}/exercise_list.txt' && echo same-ids")
+add_test(NAME cli.exercise_all COMMAND python3 "${T}/cli/exercise_all.py" ${P})
 set_tests_properties(cli.exercise_all PROPERTIES LABELS "cli;exercises" PASS_REGULAR_EXPRESSION "same-ids")
 # The help text lists the shared keys; --list-scenes prints one line per scene.
 add_test(NAME cli.help COMMAND ${P} --help)
@@ -405,7 +407,7 @@ target_compile_definitions(texture_tests PRIVATE LAB_REFERENCE_DIR="${LAB_REFERE
 gtest_discover_tests(texture_tests PROPERTIES LABELS "unit;textures")
 
 # ---- The fixed-function model: --print-gl, --export-glut, and the values in effect.
-foreach(ch primitives transforms viewing blending fog lighting textures quadrics bezier)
+foreach(ch IN LISTS LAB_CHAPTERS)
   add_test(NAME model.print_gl.${ch} COMMAND $<TARGET_FILE:${ch}> --scene all --print-gl)
   set_tests_properties(model.print_gl.${ch} PROPERTIES LABELS "model;cli;${ch}" PASS_REGULAR_EXPRESSION "glClear \\(GL_COLOR_BUFFER_BIT")
 endforeach()
@@ -433,7 +435,7 @@ set_tests_properties(model.export_reads_like_1_1 PROPERTIES LABELS "model;cli;pr
   "glClearColor \\(1\\.0, 1\\.0, 1\\.0, 0\\.0\\);.*gluOrtho2D \\(0\\.0, 1200\\.0, 0\\.0, 700\\.0\\);.*glColor3f \\(0\\.0, 0\\.0, 1\\.0\\);\nglBegin \\(GL_POINTS\\);\n    glVertex2i \\(20, 20\\);")
 # Every scene with a twin, exported, graded as a student's program is (labgrade batch: labgrade
 # run in the sandbox, then the comparator against the committed reference, its labels left out).
-foreach(ch primitives transforms viewing blending fog lighting textures quadrics bezier)
+foreach(ch IN LISTS LAB_CHAPTERS)
   add_test(NAME model.export_matches.${ch} COMMAND Python3::Interpreter "${T}/export_matches.py" $<TARGET_FILE:${ch}>
            $<TARGET_FILE:labgrade> "${LAB_REFERENCE_ROOT}" "${W}/export-run/${ch}")
   set_tests_properties(model.export_matches.${ch} PROPERTIES LABELS "model;grading;${ch}" SKIP_RETURN_CODE 77)
@@ -444,13 +446,14 @@ lab_bad_input(export_folder_missing 2 $<TARGET_FILE:lighting> --scene all --expo
 # --render-list: an unreadable file, other options beside it, an empty list: one line, exit 2.
 lab_bad_input(render_list_missing 2 ${P} --render-list nosuch.list)
 lab_bad_input(render_list_with_options 2 ${P} --render-list nosuch.list --headless)
-lab_bad_input(render_list_empty 2 sh -c "echo '# nothing' > ../render_list_empty.list && '${P}' --render-list ../render_list_empty.list")
+file(WRITE "${W}/render_list_empty.list" "# nothing\n")
+lab_bad_input(render_list_empty 2 ${P} --render-list "${W}/render_list_empty.list")
 # A list with a bad line: the other lines are rendered (and equal their own commands' pictures),
 # the bad line says why and which line it was, and the exit status is the bad line's.
-add_test(NAME cli.render_list COMMAND sh -c "cd '${W}' && rm -rf rl && mkdir rl && printf '%s\\n' '--scene lines --set width=3 --screenshot rl/a.png' '--scene nosuch --screenshot rl/b.png  # a bad line' '' '--scene points --screenshot rl/c.png' > rl/list && '${P}' --render-list rl/list 2> rl/err; rc=\$?; '${P}' --headless --scene lines --set width=3 --screenshot rl/a1.png 2>/dev/null && test \$rc -eq 2 && test ! -e rl/b.png && cmp rl/a.png rl/a1.png && test -s rl/c.png && grep -q \"unknown scene 'nosuch'\" rl/err && grep -q 'render-list line 2 failed' rl/err && grep -q '1 of 3 render-list lines failed' rl/err && echo list-ok")
+add_test(NAME cli.render_list COMMAND "${T}/cli/render_list.sh" ${P} "${W}")
 set_tests_properties(cli.render_list PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "list-ok")
 # A folder receives one program per scene, each the same as the scene's own export.
-add_test(NAME model.export_glut_folder COMMAND sh -c "rm -rf '${W}/export-folder' && mkdir -p '${W}/export-folder' && '$<TARGET_FILE:lighting>' --scene all --export-glut '${W}/export-folder/' 2>/dev/null && test $('$<TARGET_FILE:lighting>' --list-scenes | wc -l) -eq $(ls '${W}/export-folder' | wc -l) && '$<TARGET_FILE:lighting>' --scene materials --export-glut '${W}/materials-alone.c' 2>/dev/null && cmp '${W}/export-folder/materials.c' '${W}/materials-alone.c' && echo ok")
+add_test(NAME model.export_glut_folder COMMAND "${T}/cli/export_folder.sh" $<TARGET_FILE:lighting> "${W}/export-folder")
 set_tests_properties(model.export_glut_folder PROPERTIES LABELS "model;cli;lighting" PASS_REGULAR_EXPRESSION "^ok")
 # One scene per chapter in a real freeglut window under Xvfb, built as the README says.
 # (lighting's materials rather than spot: spot's 850 KB floor takes gcc 2 s; export_matches runs it.)
@@ -463,7 +466,8 @@ foreach(pair "primitives;intro" "transforms;composition" "viewing;perspective" "
 endforeach()
 # A property the student did not set follows the scene: spot's `cutoff` moves light0.spot_cutoff,
 # which the screenshot's parameters (what the panel shows) then report.
-add_test(NAME model.panel_follows_scene COMMAND sh -c "rm -f '${W}/spot20.png' && mkdir -p '${W}' && '$<TARGET_FILE:lighting>' --headless --scene spot --set cutoff=20 --screenshot '${W}/spot20.png' 2>/dev/null && oiiotool --info -v '${W}/spot20.png'")
+add_test(NAME model.panel_follows_scene COMMAND "${T}/cli/screenshot_metadata.sh" $<TARGET_FILE:lighting> "${W}/spot20.png"
+         --scene spot --set cutoff=20)
 set_tests_properties(model.panel_follows_scene PROPERTIES LABELS "model;lighting" PASS_REGULAR_EXPRESSION "light0.spot_cutoff=20 ")
 
 # ---- windows: the Windows build (scripts/package-windows.sh) under Wine -----------------------

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "tools/grade.hpp"
+#include "tools/report.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string all(reinterpret_cast<const char*>(data), size);
@@ -16,8 +17,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string d = lab::grade::parameterDifference(got, want);
   if (!lab::grade::parameterDifference(want, want).empty()) std::abort();  // a thing agrees with itself
   (void)d;
-  (void)lab::grade::csvField(got);
-  const std::string name = lab::grade::safeName(got);
+  (void)lab::report::csvField(got);
+  const std::string name = lab::report::safeName(got);
   for (char c : name)
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.')) std::abort();
   return 0;

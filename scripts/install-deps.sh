@@ -17,7 +17,8 @@ PACKAGES=(
   libimgui-dev            # Dear ImGui with the GLFW + OpenGL 3 backends
   libcli11-dev            # command line
   libtomlplusplus-dev     # labgrade: the instructor's assignment files (TOML)
-  nlohmann-json3-dev      # labgrade: JSON output of assignments
+  nlohmann-json3-dev      # JSON: --json answers, labgrade's reports
+  nettle-dev              # labgrade: SHA-256 of the source a picture came from
   python3-glad            # glad 2: generates the GL 3.3 core loader at build time
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth              # real windows for window-mode tests

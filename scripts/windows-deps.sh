@@ -4,7 +4,7 @@
 #   GLFW 3.3.8 (static), libpng 1.6 (static, on libz-mingw-w64-dev's zlib), libjpeg-turbo 2.1
 #   (static, without its assembly: no nasm needed), freeglut 3.4
 #   (a DLL and its import library: what a student's exported program links), and Dear ImGui's
-#   sources (compiled by the lab build itself). The header-only GLM and CLI11 are copied from
+#   sources (compiled by the lab build itself). The header-only GLM, CLI11 and nlohmann-json are copied from
 #   their -dev packages. Nothing is downloaded from anywhere but Debian's archive.
 #
 #   scripts/windows-deps.sh [PREFIX-DIR]      (default build-windows-deps/ in the checkout)
@@ -26,7 +26,7 @@ export DEBIAN_FRONTEND=noninteractive
 say() { echo "windows-deps: $*"; }
 
 # ---- the cross compiler, Wine (the tests), and the dpkg tools that unpack source packages ----
-PACKAGES=(mingw-w64 libz-mingw-w64-dev wine64 dpkg-dev xvfb xauth libglm-dev libcli11-dev python3-glad)
+PACKAGES=(mingw-w64 libz-mingw-w64-dev wine64 dpkg-dev xvfb xauth libglm-dev libcli11-dev nlohmann-json3-dev python3-glad)
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -98,7 +98,7 @@ if [ ! -e "$prefix/src/imgui/imgui.cpp" ]; then
      "$src/imgui/backends"/imgui_impl_opengl3.cpp "$prefix/src/imgui/backends/"
 fi
 mkdir -p "$prefix/include"
-for h in glm CLI; do
+for h in glm CLI nlohmann; do
   [ -d "$prefix/include/$h" ] || cp -r "/usr/include/$h" "$prefix/include/$h"
 done
 say "done: $prefix"

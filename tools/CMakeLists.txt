@@ -1,8 +1,9 @@
 # The grader's logic as a library: labgrade's command line over it, and the fuzz targets.
-add_library(lab_grade STATIC grade_batch.cpp grade_assignment.cpp assignment.cpp run_program.cpp roster.cpp)
+add_library(lab_grade STATIC grade_common.cpp report.cpp grade_batch.cpp batch_report.cpp grade_assignment.cpp class_references.cpp class_report.cpp assignment.cpp
+            run_program.cpp jail.cpp roster.cpp)
 target_compile_definitions(lab_grade PRIVATE LAB_VERSION="${PROJECT_VERSION}" LAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 find_package(ZLIB REQUIRED)  # the CRC of the picture labglut reports
-target_link_libraries(lab_grade PUBLIC lab::compare PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ZLIB::ZLIB)
+target_link_libraries(lab_grade PUBLIC lab::compare PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ZLIB::ZLIB PkgConfig::NETTLE)
 target_compile_options(lab_grade PRIVATE -Wall -Wextra)
 add_executable(labgrade labgrade.cpp)
 target_compile_definitions(labgrade PRIVATE LAB_VERSION="${PROJECT_VERSION}" LAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

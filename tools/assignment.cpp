@@ -1,5 +1,9 @@
 #include "tools/assignment.hpp"
+
+#include "common/image/json.hpp"
+#include "common/math/hash.hpp"
 #include "tools/grade.hpp"
+#include "tools/report.hpp"
 #include "tools/run_program.hpp"
 
 #include <fcntl.h>
@@ -19,7 +23,6 @@
 #include <fstream>
 #include <sstream>
 #include <iostream>
-#include <nlohmann/json.hpp>
 #include <set>
 #include <stdexcept>
 #include <thread>
@@ -165,11 +168,11 @@ Assignment parseAssignment(const std::string& text, const std::string& path) {
     task.scene = *sc;
     // One scene: a task's screenshot is one file ("all" or a list would ask for many).
     if (task.scene == "all" || task.scene.find_first_of(", \t") != std::string::npos)
-      fail(path, ctx + ": scene '" + grade::oneLine(task.scene, 60) + "' must name one scene (not \"all\" or a list: one task per scene)");
+      fail(path, ctx + ": scene '" + report::oneLine(task.scene, 60) + "' must name one scene (not \"all\" or a list: one task per scene)");
     if (std::none_of(std::begin(kChapters), std::end(kChapters), [&](const char* c) { return task.chapter == c; })) {
       std::string list;
       for (const char* c : kChapters) list += std::string(list.empty() ? "" : ", ") + c;
-      fail(path, ctx + ": unknown chapter '" + grade::oneLine(task.chapter, 60) + "' (allowed: " + list + ")");
+      fail(path, ctx + ": unknown chapter '" + report::oneLine(task.chapter, 60) + "' (allowed: " + list + ")");
     }
     if (const toml::node* s = t->get("size")) {
       const auto v = s->value<std::string>();
@@ -181,7 +184,7 @@ Assignment parseAssignment(const std::string& text, const std::string& path) {
       if (!v || v->empty() || v->find_first_of("/\\") != std::string::npos || (*v)[0] == '.' ||
           std::any_of(v->begin(), v->end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; }) ||
           !grade::isProgramSource(fs::path(*v).extension().string()))
-        fail(path, ctx + ": source '" + grade::oneLine(v ? *v : "", 60) +
+        fail(path, ctx + ": source '" + report::oneLine(v ? *v : "", 60) +
                        "' must be a plain file name ending in .c, .cpp, .cc or .cxx, such as \"lab1.c\" (no folder, no leading dot)");
       if (const auto [it, fresh] = sources.emplace(*v, task.name); !fresh)
         fail(path, ctx + ": source '" + *v + "' is also task '" + it->second + "''s (each task has a file of its own)");
@@ -270,7 +273,7 @@ KeyValues parametersFor(const Assignment& a, const Task& t, const std::string& s
   KeyValues p = t.set;
   for (const auto& [key, values] : t.vary) {
     // Reproducible: the same (seed, student, task, parameter) always draws the same value.
-    const uint64_t h = grade::fnv1a(a.seed + '\0' + student + '\0' + t.name + '\0' + key);
+    const uint64_t h = fnv1a(a.seed + '\0' + student + '\0' + t.name + '\0' + key);
     p.push_back({key, values[size_t(h % values.size())]});
   }
   return p;
@@ -307,20 +310,20 @@ int cmdAssignment(const std::string& file, const std::string& student, bool json
   double total = 0;
   for (const Task& t : a.tasks) total += t.points;
   if (json) {
-    nlohmann::ordered_json j;
+    Json j;
     j["assignment"] = a.name;
     j["student"] = student;
     j["max_score"] = total;
-    j["tasks"] = nlohmann::ordered_json::array();
+    j["tasks"] = Json::array();
     for (const Task& t : a.tasks) {
       const KeyValues p = parametersFor(a, t, student);
-      nlohmann::ordered_json task;
+      Json task;
       task["name"] = t.name;
       task["points"] = t.points;
       task["chapter"] = t.chapter;
       task["scene"] = t.scene;
       if (!t.size.empty()) task["size"] = t.size;
-      task["parameters"] = nlohmann::ordered_json::object();
+      task["parameters"] = Json::object();
       for (const auto& [k, v] : p) task["parameters"][k] = v;
       if (!t.source.empty()) {  // a program to submit; the command renders the goal (no labels: a program draws none)
         task["source"] = t.source;
@@ -334,7 +337,7 @@ int cmdAssignment(const std::string& file, const std::string& student, bool json
       }
       j["tasks"].push_back(task);
     }
-    std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    std::cout << dumpJson(j, 2) << "\n";
     return 0;
   }
   // The sheet: every uncommented line, run in an empty folder, makes exactly the files to submit.

@@ -16,11 +16,13 @@
 #include "common/image/compare.hpp"
 #include "tools/assignment.hpp"
 #include "tools/grade.hpp"
+#include "tools/report.hpp"
 #include "tools/run_program.hpp"
 
 namespace fs = std::filesystem;
 using namespace lab;
 using namespace lab::grade;
+using namespace lab::report;
 
 namespace {
 
@@ -85,13 +87,14 @@ int cmdCompare(const std::string& ref, const std::string& test, const std::strin
   }
   if (json) {
     Json j = toJson(r);
-    j.set("reference", ref).set("test", test);
-    if (!na.empty()) j.set("reference_note", na);
-    if (!nb.empty()) j.set("test_note", nb);
-    j.set("options", opt.toJson());
-    if (!tolerance.empty()) j.set("tolerance_file", tolerance);
-    if (!diff.empty() && r.verdict != CompareResult::Verdict::Pass && !r.sizeMismatch) j.set("diff", diff);
-    std::cout << j.dump(2) << "\n";
+    j["reference"] = ref;
+    j["test"] = test;
+    if (!na.empty()) j["reference_note"] = na;
+    if (!nb.empty()) j["test_note"] = nb;
+    j["options"] = opt.toJson();
+    if (!tolerance.empty()) j["tolerance_file"] = tolerance;
+    if (!diff.empty() && r.verdict != CompareResult::Verdict::Pass && !r.sizeMismatch) j["diff"] = diff;
+    std::cout << dumpJson(j, 2) << "\n";
   } else {
     std::cout << summaryLine(r) << (nb.empty() ? "" : " [test " + nb + "]") << "\n";
     if (!diff.empty() && r.verdict != CompareResult::Verdict::Pass && !r.sizeMismatch) std::cout << "diff image: " << diff << "\n";

@@ -8,8 +8,10 @@
 #include <stdexcept>
 
 #include "tools/grade.hpp"
+#include "tools/report.hpp"
 
 namespace lab::grade {
+using namespace report;
 
 namespace {
 

@@ -17,9 +17,13 @@
 //      report (nonce-marked lines: renderer, faults, fragments drawn, the picture's length and
 //      CRC) on descriptor 4, stdout and stderr through another pipe; a program that prints more
 //      than 1 MB is stopped there and then.
+#include <nettle/sha2.h>
+
 #include "tools/run_program.hpp"
 
 #include "tools/grade.hpp"
+#include "tools/jail.hpp"
+#include "tools/report.hpp"
 #include "tools/roster.hpp"
 
 #include <fcntl.h>
@@ -51,394 +55,21 @@ extern char** environ;
 namespace fs = std::filesystem;
 
 namespace lab::grade {
+using namespace report;
 
-// ---- SHA-256 (FIPS 180-4), for the picture's record of which source drew it -------------------
+// SHA-256 (nettle's), for the picture's record of which source drew it.
 std::string sha256Hex(const std::string& bytes) {
-  static const uint32_t k[64] = {
-      0x428a2f98, 0x71374491, 0xb5c0fbcf, 0xe9b5dba5, 0x3956c25b, 0x59f111f1, 0x923f82a4, 0xab1c5ed5,
-      0xd807aa98, 0x12835b01, 0x243185be, 0x550c7dc3, 0x72be5d74, 0x80deb1fe, 0x9bdc06a7, 0xc19bf174,
-      0xe49b69c1, 0xefbe4786, 0x0fc19dc6, 0x240ca1cc, 0x2de92c6f, 0x4a7484aa, 0x5cb0a9dc, 0x76f988da,
-      0x983e5152, 0xa831c66d, 0xb00327c8, 0xbf597fc7, 0xc6e00bf3, 0xd5a79147, 0x06ca6351, 0x14292967,
-      0x27b70a85, 0x2e1b2138, 0x4d2c6dfc, 0x53380d13, 0x650a7354, 0x766a0abb, 0x81c2c92e, 0x92722c85,
-      0xa2bfe8a1, 0xa81a664b, 0xc24b8b70, 0xc76c51a3, 0xd192e819, 0xd6990624, 0xf40e3585, 0x106aa070,
-      0x19a4c116, 0x1e376c08, 0x2748774c, 0x34b0bcb5, 0x391c0cb3, 0x4ed8aa4a, 0x5b9cca4f, 0x682e6ff3,
-      0x748f82ee, 0x78a5636f, 0x84c87814, 0x8cc70208, 0x90befffa, 0xa4506ceb, 0xbef9a3f7, 0xc67178f2};
-  uint32_t h[8] = {0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a, 0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
-  std::string m = bytes;
-  const uint64_t bits = uint64_t(bytes.size()) * 8;
-  m.push_back(char(0x80));
-  while (m.size() % 64 != 56) m.push_back(0);
-  for (int i = 7; i >= 0; --i) m.push_back(char((bits >> (8 * i)) & 0xff));
-  auto rotr = [](uint32_t x, int n) { return (x >> n) | (x << (32 - n)); };
-  for (size_t off = 0; off < m.size(); off += 64) {
-    uint32_t w[64];
-    for (int i = 0; i < 16; ++i)
-      w[i] = uint32_t(uint8_t(m[off + 4 * i])) << 24 | uint32_t(uint8_t(m[off + 4 * i + 1])) << 16 |
-             uint32_t(uint8_t(m[off + 4 * i + 2])) << 8 | uint32_t(uint8_t(m[off + 4 * i + 3]));
-    for (int i = 16; i < 64; ++i) {
-      const uint32_t s0 = rotr(w[i - 15], 7) ^ rotr(w[i - 15], 18) ^ (w[i - 15] >> 3);
-      const uint32_t s1 = rotr(w[i - 2], 17) ^ rotr(w[i - 2], 19) ^ (w[i - 2] >> 10);
-      w[i] = w[i - 16] + s0 + w[i - 7] + s1;
-    }
-    uint32_t a = h[0], b = h[1], c = h[2], d = h[3], e = h[4], f = h[5], g = h[6], hh = h[7];
-    for (int i = 0; i < 64; ++i) {
-      const uint32_t t1 = hh + (rotr(e, 6) ^ rotr(e, 11) ^ rotr(e, 25)) + ((e & f) ^ (~e & g)) + k[i] + w[i];
-      const uint32_t t2 = (rotr(a, 2) ^ rotr(a, 13) ^ rotr(a, 22)) + ((a & b) ^ (a & c) ^ (b & c));
-      hh = g; g = f; f = e; e = d + t1; d = c; c = b; b = a; a = t1 + t2;
-    }
-    h[0] += a; h[1] += b; h[2] += c; h[3] += d; h[4] += e; h[5] += f; h[6] += g; h[7] += hh;
-  }
-  char out[65];
-  for (int i = 0; i < 8; ++i) std::snprintf(out + 8 * i, 9, "%08x", h[i]);
-  return std::string(out, 64);
+  sha256_ctx ctx;
+  sha256_init(&ctx);
+  sha256_update(&ctx, bytes.size(), reinterpret_cast<const uint8_t*>(bytes.data()));
+  uint8_t digest[SHA256_DIGEST_SIZE];
+  sha256_digest(&ctx, sizeof digest, digest);
+  char out[2 * SHA256_DIGEST_SIZE + 1];
+  for (int i = 0; i < SHA256_DIGEST_SIZE; ++i) std::snprintf(out + 2 * i, 3, "%02x", digest[i]);
+  return std::string(out, 2 * SHA256_DIGEST_SIZE);
 }
 
 namespace {
-
-std::string signalName(int s) {
-  switch (s) {
-    case SIGSEGV: return "SIGSEGV (segmentation fault)";
-    case SIGBUS: return "SIGBUS (bus error)";
-    case SIGFPE: return "SIGFPE (arithmetic error)";
-    case SIGABRT: return "SIGABRT (aborted)";
-    case SIGILL: return "SIGILL (illegal instruction)";
-    case SIGKILL: return "SIGKILL";
-    case SIGXCPU: return "SIGXCPU";
-    case SIGXFSZ: return "SIGXFSZ";
-    case SIGPIPE: return "SIGPIPE";
-    default: return "signal " + std::to_string(s);
-  }
-}
-
-// Where a program lives: the real file, so that no /etc/alternatives link is needed in the jail.
-std::string findTool(const std::string& name) {
-  for (const char* dir : {"/usr/bin", "/bin", "/usr/local/bin"}) {
-    std::error_code ec;
-    const fs::path p = fs::path(dir) / name;
-    if (fs::exists(p, ec)) return fs::canonical(p, ec).string();
-  }
-  return "";
-}
-
-// A file handed into the jail: its bytes in a memory file that bubblewrap copies to `dest`.
-struct JailFile {
-  std::string bytes, dest, perms = "0644";
-};
-
-struct Jail {
-  std::vector<JailFile> files;
-  std::vector<std::string> dirs;  // made in the jail's root before the files
-  std::vector<std::pair<std::string, std::string>> env;
-  std::string chdir = "/tmp";
-  int wallSeconds = kRunWallSeconds;
-  int cpuSeconds = kRunCpuSeconds;
-  bool report = false;  // descriptor 4: labglut's report
-};
-
-struct JailResult {
-  bool started = false;
-  std::string startError;
-  int exitCode = -1, signal = 0;
-  bool timedOut = false, outputOverflow = false, memoryLimit = false;
-  std::string output, picture, report;  // picture: descriptor 3 (the picture, or the compiled program)
-};
-
-// A user of its own for each jail (as root): RLIMIT_NPROC counts a user's processes, so that one
-// student's fork bomb cannot use up another's. Drawn from a range no account uses, different for
-// each jail of this process and, by the pid, likely so across processes; the limit still leaves
-// room for whatever that user already runs.
-uid_t jailUid() {
-  static std::atomic<unsigned> next{0};
-  const unsigned n = next++;
-  return uid_t(100000000u + (unsigned(getpid()) * 4099u + n) % 1000000000u);  // below 2^31: bwrap maps no larger uid
-}
-
-// Processes the limit must leave room for: the jail user's, else the user's own.
-int processesOf(uid_t uid) {
-  int n = 0;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator("/proc", ec)) {
-    struct stat st;
-    const std::string name = e.path().filename().string();
-    if (name.find_first_not_of("0123456789") == std::string::npos && stat(e.path().c_str(), &st) == 0 && st.st_uid == uid) ++n;
-  }
-  return n;
-}
-
-bool writeFile(const fs::path& p, const std::string& text) {
-  const int fd = open(p.c_str(), O_WRONLY | O_CLOEXEC);
-  if (fd < 0) return false;
-  const bool ok = write(fd, text.data(), text.size()) == ssize_t(text.size());
-  return close(fd) == 0 && ok;
-}
-
-// The jail's control groups: one memory limit and one process limit for everything it starts
-// (cgroup v2, or the v1 memory and pids hierarchies), made by root only; removed, with anything
-// still in them killed, when the run is over. Where none can be made, the rlimits alone hold.
-struct JailGroups {
-  std::vector<fs::path> dirs;
-  std::string procs;  // lab-jail's argument: "-" or the cgroup.procs files joined by ':'
-  fs::path memoryDir;  // where the memory limit's events are counted
-  bool v2 = false;
-
-  JailGroups() {
-    procs = "-";
-    if (geteuid() != 0) return;
-    static std::once_flag swept;
-    std::call_once(swept, removeStale);
-    static std::atomic<unsigned> serial{0};
-    const std::string name = "labgrade-jail-" + std::to_string(getpid()) + "-" + std::to_string(serial++);
-    std::error_code ec;
-    const fs::path root("/sys/fs/cgroup");
-    if (fs::exists(root / "cgroup.controllers", ec)) {  // cgroup v2: /sys/fs/cgroup/labgrade/<jail>
-      const fs::path parent = root / "labgrade";
-      fs::create_directory(parent, ec);
-      writeFile(root / "cgroup.subtree_control", "+memory +pids");
-      writeFile(parent / "cgroup.subtree_control", "+memory +pids");
-      const fs::path d = parent / name;
-      if (!fs::create_directory(d, ec)) return;
-      dirs.push_back(d);
-      if (!writeFile(d / "memory.max", std::to_string(kRunMemoryBytes)) || !writeFile(d / "memory.swap.max", "0") ||
-          !writeFile(d / "pids.max", std::to_string(kRunProcesses))) {
-        // memory.swap.max is absent without swap accounting: the other two are enough
-        if (!fs::exists(d / "memory.max", ec) || !writeFile(d / "pids.max", std::to_string(kRunProcesses))) { clear(); return; }
-      }
-      v2 = true;
-      memoryDir = d;
-      procs = (d / "cgroup.procs").string();
-      return;
-    }
-    const fs::path mem = root / "memory", pids = root / "pids";  // cgroup v1
-    if (!fs::exists(mem / "cgroup.procs", ec) || !fs::exists(pids / "cgroup.procs", ec)) return;
-    if (!fs::create_directory(mem / name, ec)) return;
-    dirs.push_back(mem / name);
-    if (!fs::create_directory(pids / name, ec)) { clear(); return; }
-    dirs.push_back(pids / name);
-    if (!writeFile(mem / name / "memory.limit_in_bytes", std::to_string(kRunMemoryBytes)) ||
-        !writeFile(pids / name / "pids.max", std::to_string(kRunProcesses))) {
-      clear();
-      return;
-    }
-    if (fs::exists(mem / name / "memory.memsw.limit_in_bytes", ec))  // no swapping past the limit either
-      writeFile(mem / name / "memory.memsw.limit_in_bytes", std::to_string(kRunMemoryBytes));
-    memoryDir = mem / name;
-    procs = (mem / name / "cgroup.procs").string() + ":" + (pids / name / "cgroup.procs").string();
-  }
-  ~JailGroups() { clear(); }
-  // Groups a labgrade that was killed could not remove: "labgrade-jail-PID-N" of a PID that is
-  // gone, removed when empty (rmdir refuses a group with a process in it).
-  static void removeStale() {
-    std::error_code ec;
-    for (const char* dir : {"/sys/fs/cgroup/labgrade", "/sys/fs/cgroup/memory", "/sys/fs/cgroup/pids"})
-      for (const auto& e : fs::directory_iterator(dir, ec)) {
-        const std::string n = e.path().filename().string();
-        if (n.rfind("labgrade-jail-", 0) != 0) continue;
-        const long pid = std::atol(n.c_str() + 14);
-        if (pid > 0 && kill(pid_t(pid), 0) != 0 && errno == ESRCH) rmdir(e.path().c_str());
-      }
-  }
-  // Whether the memory limit stopped something in the jail.
-  bool hitMemoryLimit() const {
-    if (memoryDir.empty()) return false;
-    if (v2) {
-      const std::string ev = readBytes(memoryDir / "memory.events");
-      const size_t at = ev.find("oom_kill ");
-      return at != std::string::npos && std::atol(ev.c_str() + at + 9) > 0;
-    }
-    const std::string oom = readBytes(memoryDir / "memory.oom_control");
-    const size_t at = oom.find("oom_kill ");
-    return at != std::string::npos && std::atol(oom.c_str() + at + 9) > 0;
-  }
-  void clear() {
-    for (int round = 0; round < 50 && !dirs.empty(); ++round) {
-      bool busy = false;
-      for (const fs::path& d : dirs) {
-        std::istringstream in(readBytes(d / "cgroup.procs"));
-        for (long pid; in >> pid;) {
-          busy = true;
-          kill(pid_t(pid), SIGKILL);
-        }
-      }
-      if (!busy) break;
-      usleep(10000);
-    }
-    for (const fs::path& d : dirs) rmdir(d.c_str());
-    dirs.clear();
-    procs = "-";
-  }
-};
-
-// The descriptor moved to 100 or above (close-on-exec): the child's descriptors 0..20 are
-// dup2's targets, and a source among them could be overwritten before it is copied.
-int highFd(int fd) {
-  if (fd < 0 || fd >= 100) return fd;
-  const int high = fcntl(fd, F_DUPFD_CLOEXEC, 100);
-  close(fd);
-  return high;
-}
-
-// A memory file holding `bytes`, read from its start.
-int memoryFile(const std::string& bytes) {
-  const int fd = highFd(memfd_create("labgrade-jail-file", MFD_CLOEXEC));
-  if (fd < 0) return -1;
-  size_t off = 0;
-  while (off < bytes.size()) {
-    const ssize_t w = write(fd, bytes.data() + off, bytes.size() - off);
-    if (w <= 0) { close(fd); return -1; }
-    off += size_t(w);
-  }
-  lseek(fd, 0, SEEK_SET);
-  return fd;
-}
-
-JailResult runJailed(const Jail& j, const std::vector<std::string>& command, const std::string& binDir) {
-  JailResult r;
-  // lab-jail (tools/lab_jail.c) joins the groups, sets the limits and becomes the jail's user,
-  // then execs bwrap with its seccomp filter.
-  const std::string jail = (fs::path(binDir) / "lab-jail").string(), bwrap = findTool("bwrap");
-  const bool root = geteuid() == 0;
-  const uid_t uid = root ? jailUid() : geteuid();
-  const int procs = processesOf(uid) + kRunProcesses;
-  JailGroups groups;
-  std::vector<std::string> argv = {
-      jail, std::to_string(j.cpuSeconds), std::to_string(kRunMemoryBytes), std::to_string(kRunFileBytes),
-      std::to_string(procs), root ? std::to_string(uid) : "-", groups.procs, "--",
-      bwrap, "--unshare-all", "--unshare-user", "--disable-userns", "--die-with-parent", "--new-session", "--clearenv",
-      "--ro-bind", "/usr", "/usr", "--tmpfs", "/usr/local", "--symlink", "usr/lib", "/lib", "--symlink", "usr/lib64", "/lib64",
-      "--symlink", "usr/bin", "/bin", "--ro-bind", "/etc/ld.so.cache", "/etc/ld.so.cache",
-      "--proc", "/proc", "--dev", "/dev", "--size", std::to_string(64 << 20), "--tmpfs", "/dev/shm", "--remount-ro", "/dev",
-      "--size", std::to_string(256 << 20), "--tmpfs", "/tmp"};
-  // The files: descriptors 10, 11, ... in the child, each copied by bwrap and closed.
-  std::vector<int> fileFds;
-  for (const std::string& d : j.dirs) argv.insert(argv.end(), {"--dir", d});
-  for (size_t i = 0; i < j.files.size(); ++i) {
-    const int fd = memoryFile(j.files[i].bytes);
-    if (fd < 0) {
-      for (int f : fileFds) close(f);
-      r.startError = "cannot hand a file to the sandbox";
-      return r;
-    }
-    fileFds.push_back(fd);
-    argv.insert(argv.end(), {"--perms", j.files[i].perms, "--file", std::to_string(10 + i), j.files[i].dest});
-  }
-  argv.insert(argv.end(), {"--remount-ro", "/"});
-  for (const auto& [k, v] : j.env) argv.insert(argv.end(), {"--setenv", k, v});
-  argv.insert(argv.end(), {"--setenv", "PATH", "/usr/bin", "--setenv", "LC_ALL", "C", "--setenv", "HOME", "/tmp",
-                           "--setenv", "TMPDIR", "/tmp", "--chdir", j.chdir, "--"});
-  argv.insert(argv.end(), command.begin(), command.end());
-
-  int out[2], pic[2] = {-1, -1}, rep[2] = {-1, -1};
-  auto closeAll = [&] {
-    for (int f : fileFds) close(f);
-    for (int f : {out[0], out[1], pic[0], pic[1], rep[0], rep[1]})
-      if (f >= 0) close(f);
-  };
-  out[0] = out[1] = -1;
-  if (pipe2(out, O_CLOEXEC) != 0 || pipe2(pic, O_CLOEXEC) != 0 || (j.report && pipe2(rep, O_CLOEXEC) != 0)) {
-    closeAll();
-    r.startError = "cannot create a pipe";
-    return r;
-  }
-  for (int* f : {&out[0], &out[1], &pic[0], &pic[1], &rep[0], &rep[1]}) *f = highFd(*f);
-  std::vector<char*> cargv;
-  for (auto& a : argv) cargv.push_back(const_cast<char*>(a.c_str()));
-  cargv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_adddup2(&fa, out[1], 1);
-  posix_spawn_file_actions_adddup2(&fa, out[1], 2);
-  posix_spawn_file_actions_adddup2(&fa, pic[1], 3);
-  if (j.report) posix_spawn_file_actions_adddup2(&fa, rep[1], 4);
-  for (size_t i = 0; i < fileFds.size(); ++i) posix_spawn_file_actions_adddup2(&fa, fileFds[i], int(10 + i));
-  posix_spawnattr_t attr;
-  posix_spawnattr_init(&attr);
-  sigset_t none, all;
-  sigemptyset(&none);
-  sigfillset(&all);
-  posix_spawnattr_setsigmask(&attr, &none);  // a grader thread may block signals: the jail must not inherit that
-  posix_spawnattr_setsigdefault(&attr, &all);
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
-  pid_t pid = -1;
-  const int spawned = posix_spawn(&pid, argv[0].c_str(), &fa, &attr, cargv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  posix_spawnattr_destroy(&attr);
-  for (int* w : {&out[1], &pic[1], &rep[1]})
-    if (*w >= 0) { close(*w); *w = -1; }
-  for (int f : fileFds) close(f);
-  fileFds.clear();
-  if (spawned != 0) {
-    closeAll();
-    r.startError = "cannot start " + argv[0] + ": " + std::strerror(spawned);
-    return r;
-  }
-  r.started = true;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(j.wallSeconds);
-  int fds[3] = {out[0], pic[0], rep[0]};
-  std::string* into[3] = {&r.output, &r.picture, &r.report};
-  const size_t caps[3] = {size_t(kRunOutputBytes), size_t(kRunFileBytes), 64 * 1024};
-  out[0] = pic[0] = rep[0] = -1;
-  bool exited = false;
-  int status = 0;
-  std::vector<char> buf(65536);
-  auto stop = [&] {
-    if (!exited) {
-      kill(pid, SIGKILL);  // bwrap's jail dies with it (--die-with-parent, its pid namespace)
-      waitpid(pid, &status, 0);
-      exited = true;
-    }
-  };
-  while (true) {
-    if (!exited && waitpid(pid, &status, WNOHANG) == pid) exited = true;
-    if (exited && fds[0] < 0 && fds[1] < 0 && fds[2] < 0) break;
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()).count();
-    if (left <= 0) {
-      if (!exited) r.timedOut = true;
-      stop();
-      break;
-    }
-    pollfd p[3];
-    int which[3], n = 0;
-    for (int k = 0; k < 3; ++k)
-      if (fds[k] >= 0) { which[n] = k; p[n++] = {fds[k], POLLIN, 0}; }
-    if (n == 0) {  // every pipe closed: wait for the exit
-      usleep(5000);
-      continue;
-    }
-    if (poll(p, nfds_t(n), int(std::min<long long>(left, 50))) <= 0) continue;
-    for (int i = 0; i < n; ++i) {
-      if (!(p[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
-      const int k = which[i];
-      const ssize_t got = read(fds[k], buf.data(), buf.size());
-      if (got <= 0) {
-        close(fds[k]);
-        fds[k] = -1;
-        continue;
-      }
-      into[k]->append(buf.data(), size_t(got));
-      if (into[k]->size() > caps[k]) {
-        into[k]->resize(caps[k]);
-        close(fds[k]);
-        fds[k] = -1;
-        if (k == 0) {  // a flood of output: stopped now, whatever the program does with SIGPIPE
-          r.outputOverflow = true;
-          stop();
-        }
-      }
-    }
-  }
-  for (int f : fds)
-    if (f >= 0) close(f);
-  if (WIFEXITED(status)) r.exitCode = WEXITSTATUS(status);
-  if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
-  // bwrap's pid 1 exits 128 + N when the program was killed by signal N.
-  if (r.exitCode > 128 && r.exitCode < 128 + 65) {
-    r.signal = r.exitCode - 128;
-    r.exitCode = -1;
-  }
-  r.memoryLimit = groups.hitMemoryLimit();
-  return r;
-}
 
 // labglut's report: the lines marked with this run's nonce, each "NONCE KIND TEXT". Lines
 // without the nonce (a program that writes to descriptor 4 itself) are not labglut's.
@@ -447,6 +78,7 @@ struct Report {
   long long drawn = -1;
   bool forged = false;  // a line that is not labglut's
 };
+
 Report parseReport(const std::string& text, const std::string& nonce) {
   Report r;
   std::istringstream in(text);

@@ -52,6 +52,33 @@ struct RunConfig {
   size_t firstScene = 0;  // the window starts here
 };
 
+// What the command line asked for beyond what the renderer carries (common/app/cli.cpp).
+struct Request {
+  std::string scene, size, backend = "auto", exercise, example, exportGlut;
+  std::vector<std::string> sets;
+  bool listScenes = false, listParams = false, listExercises = false, json = false, printGl = false;
+  std::vector<std::string> given;  // the long name of every option given ("--scene", ...)
+};
+
+// The shared command line: parsed into cfg and req, every value checked (--frames, --time,
+// --backend, --size, the form of each --set), whatever else is asked. Returns false when it
+// printed --help. Throws UsageError, or std::runtime_error when a scene key shadows a shared key.
+bool parseCommandLine(int argc, char** argv, RunConfig& cfg, Request& req);
+// --list-scenes, --list-exercises, --exercise, --example: answered alone (true), or nothing to do.
+bool answerInformational(const RunConfig& cfg, const Request& req);
+// The scenes --scene names, each instantiated with --set applied; every --set key must belong
+// to one of them.
+void chooseScenes(RunConfig& cfg, const Request& req);
+// --list-params: the chosen scenes' parameters, keys and drags.
+void printParams(const RunConfig& cfg);
+
+// The chapter's scenes in the course's order (sections compare as version numbers).
+std::vector<const SceneInfo*> orderedScenes();
+// A message kept on one line: control characters escaped as a C string writes them.
+std::string printable(const std::string& s);
+// --set KEY=VALUE applied to a slot; strict: a key the scene lacks is an error.
+void applySets(SceneSlot& slot, const std::vector<std::string>& sets, bool strict);
+
 // Makes and binds a fresh scene of the slot's kind (used when the window switches scenes).
 void instantiate(SceneSlot& slot, const RunConfig& cfg);
 

@@ -1,18 +1,18 @@
 // A scene described by a chapter's own convenience description (a `Setup`: a camera, lights,
 // textures, objects), which the chapter turns into the fixed-function model. Scenes then differ
 // only in their parameters and the Setup they build; the framework draws the model with the
-// modern renderer, the legacy twin, the printer and the exporter (common/ff/scene.hpp). GL-free.
+// modern renderer, the legacy twin, the printer and the exporter (common/app/scene.hpp). GL-free.
 //
 // `Chapter` provides:
 //   using Setup = ...;
 //   static lab::ff::FrameDesc describe(const Setup&, const Frame&);
 #pragma once
-#include "common/ff/scene.hpp"
+#include "common/app/scene.hpp"
 
 namespace lab {
 
 template <class Chapter>
-class DescribedScene : public ModelScene {
+class DescribedScene : public Scene {
 public:
   using Setup = typename Chapter::Setup;
   virtual Setup build(const Frame& f) const = 0;

@@ -12,7 +12,7 @@
 #include <glm/glm.hpp>
 
 #include "common/ff/builder.hpp"
-#include "common/ff/scene.hpp"
+#include "common/app/scene.hpp"
 #include "common/math/projective.hpp"
 
 namespace lab::kit {
@@ -60,7 +60,7 @@ void marker(Builder& b, const glm::vec4& p, const lab::Color& c, float size = 9)
 void grid(Builder& b, int n, float cell, const lab::Color& c);
 
 // The base of a kit scene: it builds its frame with the Builder, in design units.
-class KitScene : public lab::ModelScene {
+class KitScene : public lab::Scene {
 public:
   // `orbit`: the scene has `yaw` and `pitch` parameters for its camera, dragged with the mouse.
   KitScene(float designW, float designH, bool orbit = true) : w_(designW), h_(designH), orbit_(orbit) {}

@@ -1,9 +1,8 @@
 // The scene interface every lab implements, and the registries the framework reads.
 //
-// A scene is a small struct of parameters plus init / update / draw. The framework owns main,
-// the window or headless context, the offscreen framebuffer, the command line, input,
-// screenshots and teardown; a scene only draws. This header is GL-free on purpose: the legacy
-// twin (the course's fixed-function code, compiled against <GL/gl.h>) includes it too.
+// A scene is a small struct of parameters plus describe(): its frame as the fixed-function model
+// (common/ff/model.hpp). The framework owns main, the window or headless context, the offscreen
+// framebuffer, the command line, input, screenshots, drawing and teardown. GL-free.
 #pragma once
 #include <functional>
 #include <memory>
@@ -11,8 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "common/image/json.hpp"
 #include "common/app/params.hpp"
+#include "common/ff/model.hpp"
+#include "common/image/json.hpp"
 
 namespace lab {
 
@@ -63,10 +63,14 @@ struct SceneDrag {
   std::string help;
 };
 
+// A scene: a small struct of parameters that describes its frame as the fixed-function model.
+// The framework does the rest with that description: draws it with the modern renderer, runs it
+// as the legacy twin, prints it (--print-gl) and exports it as a freeglut program
+// (--export-glut), so no two pipelines can draw different scenes.
 class Scene {
 public:
   virtual ~Scene() = default;
-  // Bind the scene's parameters (called once, before init; no GL context needed).
+  // Bind the scene's parameters (called once; no GL context needed).
   virtual void declare(ParamList&) {}
   // Scene-specific keys (window mode).
   virtual std::vector<SceneKey> keys() const { return {}; }
@@ -75,20 +79,11 @@ public:
   // Read files and check inputs, before any GL context exists (so a bad file is reported in
   // one line, before anything else): throw InputError. Called once, after --set.
   virtual void prepare() {}
-  // Create GL objects. An OpenGL 3.3 core context is current; shaders are loaded here.
-  virtual void init() {}
-  // Advance animation to frame.time (fixed step: the same time always gives the same frame).
-  virtual void update(const Frame&) {}
-  // Draw into the bound offscreen framebuffer (viewport already set to frame.width x height).
-  virtual void draw(Frame& frame) = 0;
-  // The legacy twin: the course's fixed-function code, drawn in a compatibility context.
-  virtual bool hasLegacy() const { return false; }
-  virtual void drawLegacy(Frame&) {}
-  // Scenes described by the fixed-function model (common/ff/scene.hpp): the frame's calls as
-  // the course's C code (--print-gl), and as a complete freeglut program (--export-glut).
-  virtual bool printable() const { return false; }
-  virtual std::string printGl(Frame&) const { return {}; }
-  virtual std::string exportGlut(Frame&, const std::string& /*title*/, const std::string& /*header*/) const { return {}; }
+  // The frame for the current parameters at frame.time (fixed step: the same time always gives
+  // the same frame); the scene's text labels are added to `frame`.
+  virtual ff::FrameDesc describe(Frame& frame) const = 0;
+  // Whether fixed-function GL can draw it as the legacy twin (not: per-fragment lighting).
+  virtual bool hasLegacy() const { return true; }
 };
 
 struct SceneInfo {

@@ -12,6 +12,9 @@
 #include <iostream>
 
 #include "common/app/app.hpp"
+#include "common/ff/legacy.hpp"
+#include "common/ff/modern.hpp"
+#include "common/ff/print.hpp"
 #include "common/gl/gpu.hpp"
 #include "common/image/files.hpp"
 #include "common/app/keys.hpp"
@@ -146,7 +149,7 @@ struct CodeView {
         fresh->declare(unused);
         fresh->prepare();
         Frame f = frame;
-        defaults = split(fresh->printGl(f));
+        defaults = split(ff::printGl(fresh->describe(f), f.width, f.height));
       } catch (const std::exception&) {
       }
     }
@@ -155,7 +158,7 @@ struct CodeView {
     key = k;
     lines.clear();
     Frame f = frame;
-    const std::vector<std::string> now = split(s.scene->printGl(f));
+    const std::vector<std::string> now = split(ff::printGl(s.scene->describe(f), f.width, f.height));
     const size_t n = defaults.size(), m = now.size();
     std::vector<std::vector<unsigned>> lcs(n + 1, std::vector<unsigned>(m + 1, 0));
     for (size_t i = n; i-- > 0;)
@@ -171,221 +174,271 @@ struct CodeView {
   }
 };
 
-int runWindow(RunConfig& cfg, Window& window) {
-  CodeView code;
-  size_t current = 0;
-  bool panel = true, showLegacy = cfg.legacy;
-  std::string message;
-  std::unique_ptr<Framebuffer> fb;
-  std::unique_ptr<LegacyContext> legacyCtx;
-  Upload upload;
-  Frame frame;
-  FrameStats stats;
-  int frameIndex = 0;
+// The window's loop: each frame takes the keys and drags, draws the scene (or its twin) into
+// its framebuffer, shows it fitted beside the panel, and after --frames N saves the last one.
+class WindowLoop {
+public:
+  WindowLoop(RunConfig& cfg, Window& window) : cfg_(cfg), window_(window), showLegacy_(cfg.legacy) {}
 
-  auto startScene = [&](size_t i) {
-    current = i;
-    SceneSlot& s = cfg.scenes[current];
+  int run() {
+    // When the window is given several scenes (--scene all) it shows them all; otherwise it
+    // shows the whole chapter, starting at the chosen one, so Left / Right walk through every scene.
+    startScene(cfg_.firstScene);
+    while (!window_.shouldClose()) {
+      window_.poll();
+      handleKeys();
+      applyDrags();
+      SceneSlot& s = cfg_.scenes[current_];
+      const double t0 = nowMs();
+      const GLuint source = drawScene(s);
+      const Placement at = present(source, s);
+      window_.imguiNewFrame();
+      drawLabels(at);
+      if (panel_) drawPanel(s);
+      window_.imguiRender();
+      window_.swap();
+      frameMs_.push_back(nowMs() - t0);
+      if (cfg_.benchmark) stats_.ms.push_back(frameMs_.back());
+      ++frameIndex_;
+      if (cfg_.framesGiven && frameIndex_ >= cfg_.frames && !nextAfterFrames(s)) break;
+    }
+    cfg_.scenes[current_].scene.reset();
+    modern_.reset();
+    fb_.reset();
+    return kExitOk;
+  }
+
+private:
+  // Where the picture landed in the window: its corner (framebuffer pixels), its scale.
+  struct Placement {
+    int dx = 0, dy = 0, wh = 0;
+    float scale = 1;
+  };
+
+  void startScene(size_t i) {
+    current_ = i;
+    SceneSlot& s = cfg_.scenes[current_];
     if (!s.scene) {
-      instantiate(s, cfg);
+      instantiate(s, cfg_);
       s.scene->prepare();
     }
-    fb = std::make_unique<Framebuffer>(s.width, s.height);
-    legacyCtx.reset();
-    s.scene->init();
+    fb_ = std::make_unique<Framebuffer>(s.width, s.height);
+    legacyCtx_.reset();
+    modern_ = std::make_unique<ff::ModernRenderer>();
     checkGl("initialising the scene");
-    frameIndex = 0;
-    if (showLegacy && !s.info->legacy) showLegacy = false;
-    window.setTitle(cfg.chapter + " - " + s.info->name + " (" + s.info->section + ")" + (showLegacy ? " [legacy]" : ""));
-  };
-  auto switchScene = [&](size_t i) {
-    cfg.scenes[current].scene.reset();
-    startScene(i);
-  };
-  // When the window is given several scenes (--scene all) it shows them all; otherwise it shows
-  // the whole chapter, starting at the chosen one, so Left / Right walk through every scene.
-  startScene(cfg.firstScene);
+    frameIndex_ = 0;
+    if (showLegacy_ && !s.info->legacy) showLegacy_ = false;
+    window_.setTitle(cfg_.chapter + " - " + s.info->name + " (" + s.info->section + ")" + (showLegacy_ ? " [legacy]" : ""));
+  }
 
-  std::vector<double> frameMs;
-  while (!window.shouldClose()) {
-    window.poll();
-    SceneSlot& slot = cfg.scenes[current];
-    // Keys: the shared table first, then the scene's own.
-    for (const auto& ev : window.takeKeys()) {
+  void switchScene(size_t i) {
+    cfg_.scenes[current_].scene.reset();
+    modern_.reset();
+    startScene(i);
+  }
+
+  // Keys: the shared table first, then the scene's own.
+  void handleKeys() {
+    for (const auto& ev : window_.takeKeys()) {
       if (ImGui::GetIO().WantCaptureKeyboard) continue;
-      bool handled = false;
-      for (const auto& k : keyTable()) {
-        if (k.key != ev.key) continue;
-        handled = true;
-        switch (k.action) {
-          case Action::NextScene: switchScene((current + 1) % cfg.scenes.size()); break;
-          case Action::PrevScene: switchScene((current + cfg.scenes.size() - 1) % cfg.scenes.size()); break;
-          case Action::Quit: window.requestClose(); break;
-          case Action::TogglePanel: panel = !panel; break;
-          case Action::ToggleLegacy:
-            if (slot.info->legacy) showLegacy = !showLegacy;
-            else message = "scene " + slot.info->name + " has no legacy twin";
-            break;
-          case Action::ReloadShaders: {
-            message = "shaders reloaded";
-            for (Program* p : Program::live()) {
-              std::string e = p->reload();
-              if (!e.empty()) { message = e + " (kept the last good program)"; std::cerr << message << "\n"; }
-            }
-            break;
-          }
-          case Action::Screenshot: {
-            std::filesystem::create_directories("screenshots");
-            char name[96];
-            std::snprintf(name, sizeof name, "screenshots/%s-%s-%ld.png", cfg.chapter.c_str(),
-                          slot.info->name.c_str(), long(std::time(nullptr)));
-            Image img;
-            img.width = fb->width();
-            img.height = fb->height();
-            img.pixels = showLegacy && legacyCtx ? legacyCtx->read() : fb->read();
-            if (showLegacy) window.makeCurrent();
-            try {
-              saveScreenshot(name, img, slot, cfg, frame, showLegacy ? legacyBackendLabel() : std::string("window"), window.renderer, showLegacy);
-              message = std::string("saved ") + u8string(std::filesystem::absolute(name));
-            } catch (const std::exception& e) {
-              message = e.what();
-            }
-            std::cerr << cfg.chapter << ": " << message << "\n";
-            break;
+      SceneSlot& slot = cfg_.scenes[current_];  // the scene now (an earlier key may have switched it)
+      const auto shared = std::find_if(keyTable().begin(), keyTable().end(), [&](const auto& k) { return k.key == ev.key; });
+      if (shared != keyTable().end()) {
+        sharedKey(shared->action, slot);
+        continue;
+      }
+      for (const auto& sk : slot.scene->keys())
+        if (sk.key == ev.key) applySceneKey(slot, sk, (ev.mods & 1) != 0);  // Shift steps back
+    }
+  }
+
+  void sharedKey(Action action, SceneSlot& slot) {
+    switch (action) {
+      case Action::NextScene: switchScene((current_ + 1) % cfg_.scenes.size()); break;
+      case Action::PrevScene: switchScene((current_ + cfg_.scenes.size() - 1) % cfg_.scenes.size()); break;
+      case Action::Quit: window_.requestClose(); break;
+      case Action::TogglePanel: panel_ = !panel_; break;
+      case Action::ToggleLegacy:
+        if (slot.info->legacy) showLegacy_ = !showLegacy_;
+        else message_ = "scene " + slot.info->name + " has no legacy twin";
+        break;
+      case Action::ReloadShaders:
+        message_ = "shaders reloaded";
+        for (Program* p : Program::live()) {
+          std::string e = p->reload();
+          if (!e.empty()) {
+            message_ = e + " (kept the last good program)";
+            std::cerr << message_ << "\n";
           }
         }
         break;
-      }
-      if (!handled)
-        for (const auto& sk : slot.scene->keys())
-          if (sk.key == ev.key) applySceneKey(slot, sk, (ev.mods & 1) != 0);  // Shift steps back
+      case Action::Screenshot: screenshot(slot); break;
     }
-    // Mouse drags: each moves its parameters by its rate per pixel.
-    for (const auto& d : cfg.scenes[current].scene->drags()) {
-      const Window::Motion m = window.takeDrag(d.button);
-      if (m.dx != 0 && !d.paramX.empty()) cfg.scenes[current].params.nudge(d.paramX, m.dx * d.perPixel);
-      if (m.dy != 0 && !d.paramY.empty()) cfg.scenes[current].params.nudge(d.paramY, m.dy * d.perPixel);
-    }
-    SceneSlot& s = cfg.scenes[current];
+  }
 
-    // Draw the frame (fixed-step clock: frame i shows time T + i/60, as headless does).
-    frame = Frame();
-    frame.width = s.width;
-    frame.height = s.height;
-    frame.index = frameIndex;
-    frame.time = cfg.time + frameIndex / 60.0;
-    double t0 = nowMs();
+  // F12: the picture as it is now, into screenshots/.
+  void screenshot(SceneSlot& slot) {
+    std::filesystem::create_directories("screenshots");
+    char name[96];
+    std::snprintf(name, sizeof name, "screenshots/%s-%s-%ld.png", cfg_.chapter.c_str(), slot.info->name.c_str(), long(std::time(nullptr)));
+    Image img;
+    img.width = fb_->width();
+    img.height = fb_->height();
+    img.pixels = showLegacy_ && legacyCtx_ ? legacyCtx_->read() : fb_->read();
+    if (showLegacy_) window_.makeCurrent();
+    try {
+      saveScreenshot(name, img, slot, cfg_, frame_, showLegacy_ ? legacyBackendLabel() : std::string("window"), window_.renderer, showLegacy_);
+      message_ = std::string("saved ") + u8string(std::filesystem::absolute(name));
+    } catch (const std::exception& e) {
+      message_ = e.what();
+    }
+    std::cerr << cfg_.chapter << ": " << message_ << "\n";
+  }
+
+  // Mouse drags: each moves its parameters by its rate per pixel.
+  void applyDrags() {
+    SceneSlot& s = cfg_.scenes[current_];
+    for (const auto& d : s.scene->drags()) {
+      const Window::Motion m = window_.takeDrag(d.button);
+      if (m.dx != 0 && !d.paramX.empty()) s.params.nudge(d.paramX, m.dx * d.perPixel);
+      if (m.dy != 0 && !d.paramY.empty()) s.params.nudge(d.paramY, m.dy * d.perPixel);
+    }
+  }
+
+  // The frame (fixed-step clock: frame i shows time T + i/60, as headless does), into the
+  // scene's framebuffer or the twin's; the framebuffer to show.
+  GLuint drawScene(SceneSlot& s) {
+    frame_ = Frame();
+    frame_.width = s.width;
+    frame_.height = s.height;
+    frame_.index = frameIndex_;
+    frame_.time = cfg_.time + frameIndex_ / 60.0;
     GLuint source = 0;
-    if (showLegacy) {
-      if (!legacyCtx) legacyCtx = std::make_unique<LegacyContext>(s.width, s.height);
-      legacyCtx->makeCurrent();
-      s.scene->drawLegacy(frame);
-      auto px = legacyCtx->read();
-      window.makeCurrent();
-      upload.set(px, s.width, s.height);
-      source = upload.fbo();
+    if (showLegacy_) {
+      if (!legacyCtx_) legacyCtx_ = std::make_unique<LegacyContext>(s.width, s.height);
+      legacyCtx_->makeCurrent();
+      ff::drawLegacy(s.scene->describe(frame_), s.width, s.height);
+      auto px = legacyCtx_->read();
+      window_.makeCurrent();
+      upload_.set(px, s.width, s.height);
+      source = upload_.fbo();
     } else {
-      fb->bind();
-      s.scene->update(frame);
-      s.scene->draw(frame);
-      source = fb->id();
+      fb_->bind();
+      modern_->draw(s.scene->describe(frame_), s.width, s.height);
+      source = fb_->id();
     }
     checkGl("drawing the scene");
+    return source;
+  }
 
-    // Show it, scaled to fit, centred.
+  // Shows the picture scaled to fit (never enlarged), centred in the area right of the panel.
+  Placement present(GLuint source, const SceneSlot& s) {
     int ww = 0, wh = 0;
-    window.framebufferSize(ww, wh);
+    window_.framebufferSize(ww, wh);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, ww, wh);
     glDisable(GL_SCISSOR_TEST);
     glClearColor(0.12f, 0.12f, 0.12f, 1);
     glClear(GL_COLOR_BUFFER_BIT);
-    // The panel takes a column on the left; the picture is fitted into the rest.
     const float fbScale = ImGui::GetIO().DisplayFramebufferScale.x > 0 ? ImGui::GetIO().DisplayFramebufferScale.x : 1;
-    const int panelW = panel ? int(kPanelWidth * fbScale) : 0;
+    const int panelW = panel_ ? int(kPanelWidth * fbScale) : 0;
     const int areaW = std::max(1, ww - panelW);
-    const float scale = std::min({float(areaW) / float(s.width), float(wh) / float(s.height), 1.0f});
-    const int dw = int(float(s.width) * scale), dh = int(float(s.height) * scale);
-    const int dx = panelW + (areaW - dw) / 2, dy = (wh - dh) / 2;
+    Placement at;
+    at.wh = wh;
+    at.scale = std::min({float(areaW) / float(s.width), float(wh) / float(s.height), 1.0f});
+    const int dw = int(float(s.width) * at.scale), dh = int(float(s.height) * at.scale);
+    at.dx = panelW + (areaW - dw) / 2;
+    at.dy = (wh - dh) / 2;
     glBindFramebuffer(GL_READ_FRAMEBUFFER, source);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    glBlitFramebuffer(0, 0, s.width, s.height, dx, dy, dx + dw, dy + dh, GL_COLOR_BUFFER_BIT,
-                      scale == 1.0f ? GL_NEAREST : GL_LINEAR);
+    glBlitFramebuffer(0, 0, s.width, s.height, at.dx, at.dy, at.dx + dw, at.dy + dh, GL_COLOR_BUFFER_BIT,
+                      at.scale == 1.0f ? GL_NEAREST : GL_LINEAR);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    return at;
+  }
 
-    window.imguiNewFrame();
-    {
-      // Labels, placed where they land in the scaled picture (ImGui works in window units).
-      ImGuiIO& io = ImGui::GetIO();
-      const float sx = io.DisplayFramebufferScale.x > 0 ? io.DisplayFramebufferScale.x : 1;
-      const float sy = io.DisplayFramebufferScale.y > 0 ? io.DisplayFramebufferScale.y : 1;
-      ImDrawList* dl = ImGui::GetBackgroundDrawList();
-      for (const auto& l : cfg.noLabels ? std::vector<Label>{} : frame.labels) {
-        float px = (float(dx) + l.x * scale) / sx;
-        float py = (float(wh - dy) - l.y * scale) / sy - kLabelHeight * 0.8f;
-        dl->AddText(ImVec2(px, py), ImGui::ColorConvertFloat4ToU32(ImVec4(l.color[0], l.color[1], l.color[2], l.color[3])),
-                    l.text.c_str());
-      }
-    }
-    if (panel) {
-      ImGui::SetNextWindowPos(ImVec2(0, 0));
-      ImGui::SetNextWindowSize(ImVec2(kPanelWidth, ImGui::GetIO().DisplaySize.y));
-      ImGui::Begin(cfg.chapter.c_str(), nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
-      ImGui::Text("%s  (course %s)%s", s.info->name.c_str(), s.info->section.c_str(), showLegacy ? "  [legacy twin]" : "");
-      ImGui::TextWrapped("%s", s.info->description.c_str());
-      ImGui::Text("scene %zu/%zu  %dx%d  t=%.3f s  %.2f ms", current + 1, cfg.scenes.size(), s.width, s.height,
-                  frame.time, frameMs.empty() ? 0.0 : frameMs.back());
-      ImGui::Separator();
-      for (auto& p : s.params.all()) {
-        paramWidget(p);
-        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (%s)", p.help.c_str(), p.rangeText().c_str());
-      }
-      if (s.scene->printable() && ImGui::CollapsingHeader("Fixed-function code (--print-gl)", ImGuiTreeNodeFlags_DefaultOpen)) {
-        code.update(s, frame);
-        ImGui::TextWrapped("* marks the lines your parameters changed");
-        ImGui::BeginChild("code", ImVec2(0, ImGui::GetTextLineHeightWithSpacing() * 18), true,
-                          ImGuiWindowFlags_HorizontalScrollbar);
-        for (const auto& [text, changed] : code.lines) {
-          if (changed) ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.3f, 1.0f), "* %s", text.c_str());
-          else ImGui::Text("  %s", text.c_str());
-        }
-        ImGui::EndChild();
-      }
-      if (ImGui::CollapsingHeader("Keys", ImGuiTreeNodeFlags_DefaultOpen)) {
-        for (const auto& k : keyTable()) ImGui::TextWrapped("%-9s %s", k.name, k.help);
-        for (const auto& k : s.scene->keys()) ImGui::TextWrapped("%-9s %s (Shift: back)", keyName(k.key).c_str(), k.help.c_str());
-        for (const auto& d : s.scene->drags())
-          ImGui::TextWrapped("%-9s %s", d.button ? "R-drag" : "L-drag", d.help.c_str());
-      }
-      if (!message.empty()) ImGui::TextWrapped("%s", message.c_str());
-      ImGui::End();
-    }
-    window.imguiRender();
-    window.swap();
-    frameMs.push_back(nowMs() - t0);
-    if (cfg.benchmark) stats.ms.push_back(frameMs.back());
-    ++frameIndex;
-
-    if (cfg.framesGiven && frameIndex >= cfg.frames) {
-      // --frames N: the screenshot is the last frame drawn, exactly as headless renders it.
-      std::string path = screenshotPathFor(cfg, s);
-      if (!path.empty()) {
-        Image img;
-        img.width = s.width;
-        img.height = s.height;
-        img.pixels = showLegacy ? legacyCtx->read() : fb->read();
-        saveScreenshot(path, img, s, cfg, frame, showLegacy ? legacyBackendLabel() : std::string("window"), window.renderer, showLegacy);
-        std::cerr << cfg.chapter << ": " << s.info->name << " -> " << path << "\n";
-      }
-      if (cfg.benchmark) std::cout << stats.line(s.info->name) << "\n";
-      stats.ms.clear();
-      if (current + 1 < cfg.scenes.size()) switchScene(current + 1);
-      else break;
+  // Labels, placed where they land in the scaled picture (ImGui works in window units).
+  void drawLabels(const Placement& at) {
+    if (cfg_.noLabels) return;
+    ImGuiIO& io = ImGui::GetIO();
+    const float sx = io.DisplayFramebufferScale.x > 0 ? io.DisplayFramebufferScale.x : 1;
+    const float sy = io.DisplayFramebufferScale.y > 0 ? io.DisplayFramebufferScale.y : 1;
+    ImDrawList* dl = ImGui::GetBackgroundDrawList();
+    for (const auto& l : frame_.labels) {
+      float px = (float(at.dx) + l.x * at.scale) / sx;
+      float py = (float(at.wh - at.dy) - l.y * at.scale) / sy - kLabelHeight * 0.8f;
+      dl->AddText(ImVec2(px, py), ImGui::ColorConvertFloat4ToU32(ImVec4(l.color[0], l.color[1], l.color[2], l.color[3])), l.text.c_str());
     }
   }
-  cfg.scenes[current].scene.reset();
-  fb.reset();
-  return kExitOk;
-}
+
+  // The panel: the scene, its parameters, its code with the changed lines marked, the keys.
+  void drawPanel(SceneSlot& s) {
+    ImGui::SetNextWindowPos(ImVec2(0, 0));
+    ImGui::SetNextWindowSize(ImVec2(kPanelWidth, ImGui::GetIO().DisplaySize.y));
+    ImGui::Begin(cfg_.chapter.c_str(), nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+    ImGui::Text("%s  (course %s)%s", s.info->name.c_str(), s.info->section.c_str(), showLegacy_ ? "  [legacy twin]" : "");
+    ImGui::TextWrapped("%s", s.info->description.c_str());
+    ImGui::Text("scene %zu/%zu  %dx%d  t=%.3f s  %.2f ms", current_ + 1, cfg_.scenes.size(), s.width, s.height, frame_.time,
+                frameMs_.empty() ? 0.0 : frameMs_.back());
+    ImGui::Separator();
+    for (auto& p : s.params.all()) {
+      paramWidget(p);
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (%s)", p.help.c_str(), p.rangeText().c_str());
+    }
+    if (ImGui::CollapsingHeader("Fixed-function code (--print-gl)", ImGuiTreeNodeFlags_DefaultOpen)) {
+      code_.update(s, frame_);
+      ImGui::TextWrapped("* marks the lines your parameters changed");
+      ImGui::BeginChild("code", ImVec2(0, ImGui::GetTextLineHeightWithSpacing() * 18), true, ImGuiWindowFlags_HorizontalScrollbar);
+      for (const auto& [text, changed] : code_.lines) {
+        if (changed) ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.3f, 1.0f), "* %s", text.c_str());
+        else ImGui::Text("  %s", text.c_str());
+      }
+      ImGui::EndChild();
+    }
+    if (ImGui::CollapsingHeader("Keys", ImGuiTreeNodeFlags_DefaultOpen)) {
+      for (const auto& k : keyTable()) ImGui::TextWrapped("%-9s %s", k.name, k.help);
+      for (const auto& k : s.scene->keys()) ImGui::TextWrapped("%-9s %s (Shift: back)", keyName(k.key).c_str(), k.help.c_str());
+      for (const auto& d : s.scene->drags()) ImGui::TextWrapped("%-9s %s", d.button ? "R-drag" : "L-drag", d.help.c_str());
+    }
+    if (!message_.empty()) ImGui::TextWrapped("%s", message_.c_str());
+    ImGui::End();
+  }
+
+  // --frames N reached: the screenshot is the last frame drawn, exactly as headless renders it;
+  // then the next chosen scene, or the end (false).
+  bool nextAfterFrames(SceneSlot& s) {
+    const std::string path = screenshotPathFor(cfg_, s);
+    if (!path.empty()) {
+      Image img;
+      img.width = s.width;
+      img.height = s.height;
+      img.pixels = showLegacy_ ? legacyCtx_->read() : fb_->read();
+      saveScreenshot(path, img, s, cfg_, frame_, showLegacy_ ? legacyBackendLabel() : std::string("window"), window_.renderer, showLegacy_);
+      std::cerr << cfg_.chapter << ": " << s.info->name << " -> " << path << "\n";
+    }
+    if (cfg_.benchmark) std::cout << stats_.line(s.info->name) << "\n";
+    stats_.ms.clear();
+    if (current_ + 1 >= cfg_.scenes.size()) return false;
+    switchScene(current_ + 1);
+    return true;
+  }
+
+  RunConfig& cfg_;
+  Window& window_;
+  CodeView code_;
+  size_t current_ = 0;
+  bool panel_ = true, showLegacy_;
+  std::string message_;
+  std::unique_ptr<Framebuffer> fb_;
+  std::unique_ptr<ff::ModernRenderer> modern_;  // the scene's renderer (its caches), made when it starts
+  std::unique_ptr<LegacyContext> legacyCtx_;
+  Upload upload_;
+  Frame frame_;
+  FrameStats stats_;
+  int frameIndex_ = 0;
+  std::vector<double> frameMs_;
+};
+
+int runWindow(RunConfig& cfg, Window& window) { return WindowLoop(cfg, window).run(); }
 
 }  // namespace lab

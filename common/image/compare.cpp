@@ -69,9 +69,15 @@ std::string CompareOptions::fileFor(const std::string& referencePng) {
 
 Json CompareOptions::toJson() const {
   Json j = Json::object();
-  j.set("threshold", threshold).set("radius", radius).set("max_bad_fraction", maxBadFraction);
-  j.set("min_content", minContent).set("window", window).set("max_window_bad", maxWindowBad);
-  j.set("max_cluster", maxCluster).set("max_mean_shift", maxMeanShift).set("warn_mean_shift", warnMeanShift);
+  j["threshold"] = threshold;
+  j["radius"] = radius;
+  j["max_bad_fraction"] = maxBadFraction;
+  j["min_content"] = minContent;
+  j["window"] = window;
+  j["max_window_bad"] = maxWindowBad;
+  j["max_cluster"] = maxCluster;
+  j["max_mean_shift"] = maxMeanShift;
+  j["warn_mean_shift"] = warnMeanShift;
   return j;
 }
 
@@ -115,23 +121,12 @@ uint32_t backgroundOf(const Image& img) {
 
 }  // namespace
 
-CompareResult compareImages(const Image& ref, const Image& test, const CompareOptions& opt) {
-  CompareResult r;
-  r.width = ref.width;
-  r.height = ref.height;
-  if (ref.width != test.width || ref.height != test.height) {
-    r.sizeMismatch = true;
-    r.verdict = CompareResult::Verdict::Fail;
-    r.reason = "size mismatch: reference " + std::to_string(ref.width) + "x" + std::to_string(ref.height) +
-               ", test " + std::to_string(test.width) + "x" + std::to_string(test.height);
-    return r;
-  }
-  const int W = ref.width, H = ref.height, t = opt.threshold, rad = opt.radius;
+// The boxes left out (labels), clipped to the picture: a byte per pixel in `skip` (empty when
+// none), and per row whether any box crosses it.
+static void maskIgnored(CompareResult& r, const CompareOptions& opt, int W, int H, std::vector<unsigned char>& skip,
+                        std::vector<char>& rowSkips) {
   const size_t N = size_t(W) * size_t(H);
-  r.mask.assign(N, 0);
-  // The boxes left out (labels): a byte per pixel, and per row whether any box crosses it.
-  std::vector<unsigned char> skip;
-  std::vector<char> rowSkips(size_t(H), 0);
+  rowSkips.assign(size_t(H), 0);
   for (const Box& b0 : opt.ignore) {
     Box b = b0;
     b.x0 = std::max(b.x0, 0); b.y0 = std::max(b.y0, 0);
@@ -148,14 +143,21 @@ CompareResult compareImages(const Image& ref, const Image& test, const CompareOp
     b.pixels = (b.x1 - b.x0 + 1) * (b.y1 - b.y0 + 1);
     r.ignored.push_back(b);
   }
+}
+
+// Every pixel against its reference: content, sums of differences, the maxima, and the mask
+// (1 forgiven, 2 brighter, 3 darker); `rowBad` counts the bad pixels of each row.
+static void comparePixels(CompareResult& r, const Image& ref, const Image& test, const CompareOptions& opt,
+                          const std::vector<unsigned char>& skip, const std::vector<char>& rowSkips, std::vector<int>& rowBad) {
+  const int W = ref.width, H = ref.height, t = opt.threshold, rad = opt.radius;
+  const size_t N = size_t(W) * size_t(H);
   const double compared = double(std::max<long long>(1, (long long)N - r.ignoredPixels));
   const uint32_t bg = backgroundOf(ref);
   const uint8_t bgc[3] = {uint8_t(bg >> 16), uint8_t(bg >> 8), uint8_t(bg)};
-
   // Sums in integers, one row at a time (exact, and faster than adding doubles per pixel);
   // a row's sums fit easily: 8192 pixels x 255^2.
   double sumAbs[3] = {0, 0, 0}, sumSigned[3] = {0, 0, 0}, sumSignedAll[3] = {0, 0, 0}, sumSq = 0;
-  std::vector<int> rowBad(size_t(H), 0);  // bad pixels per row: the passes below skip clean rows
+  rowBad.assign(size_t(H), 0);  // bad pixels per row: the passes below skip clean rows
   for (int y = 0; y < H; ++y) {
     // A row identical in every byte adds only to the content count: every difference is 0, so
     // no sum, maximum or mask changes (the usual case: most rows of most submissions).
@@ -220,71 +222,76 @@ CompareResult compareImages(const Image& ref, const Image& test, const CompareOp
   r.rmse = std::sqrt(sumSq / (3.0 * compared));
   r.psnr = r.rmse > 0 ? 20.0 * std::log10(255.0 / r.rmse) : 99.0;
   r.badFraction = double(r.bad) / double(std::max<long long>(r.content, opt.minContent));
+}
 
-  // The densest window: per-column counts of bad pixels over the last `win` rows, slid across
-  // each row (no integral image: a grader compares thousands of pictures, and allocating and
-  // zeroing 4 bytes a pixel cost more than the counting).
-  if (r.bad) {
-    const int win = std::max(1, std::min({opt.window, W, H}));
-    auto bad = [&](int x, int y) { return r.mask[size_t(y) * size_t(W) + size_t(x)] >= 2; };
-    std::vector<int> column(size_t(W), 0);
-    int inWindow = 0;  // bad pixels in rows y-win+1 .. y
-    for (int y = 0; y < H; ++y) {
-      const int leaving = y >= win ? rowBad[size_t(y - win)] : 0;
-      inWindow += rowBad[size_t(y)] - leaving;
-      if (rowBad[size_t(y)] || leaving)  // a row entering or leaving with bad pixels changes the columns
-        for (int x = 0; x < W; ++x) column[size_t(x)] += bad(x, y) - (y >= win ? bad(x, y - win) : 0);
-      if (y + 1 < win || inWindow <= r.worstWindowBad) continue;  // no window here can beat the best
-      int n = 0;
-      for (int x = 0; x < W; ++x) {
-        n += column[size_t(x)] - (x >= win ? column[size_t(x - win)] : 0);
-        if (x + 1 >= win && n > r.worstWindowBad) {
-          r.worstWindowBad = n;
-          r.worstWindowX = x + 1 - win;
-          r.worstWindowY = y + 1 - win;
-        }
+// The densest window: per-column counts of bad pixels over the last `win` rows, slid across
+// each row (no integral image: a grader compares thousands of pictures, and allocating and
+// zeroing 4 bytes a pixel cost more than the counting).
+static void worstWindow(CompareResult& r, const CompareOptions& opt, int W, int H, const std::vector<int>& rowBad) {
+  const int win = std::max(1, std::min({opt.window, W, H}));
+  auto bad = [&](int x, int y) { return r.mask[size_t(y) * size_t(W) + size_t(x)] >= 2; };
+  std::vector<int> column(size_t(W), 0);
+  int inWindow = 0;  // bad pixels in rows y-win+1 .. y
+  for (int y = 0; y < H; ++y) {
+    const int leaving = y >= win ? rowBad[size_t(y - win)] : 0;
+    inWindow += rowBad[size_t(y)] - leaving;
+    if (rowBad[size_t(y)] || leaving)  // a row entering or leaving with bad pixels changes the columns
+      for (int x = 0; x < W; ++x) column[size_t(x)] += bad(x, y) - (y >= win ? bad(x, y - win) : 0);
+    if (y + 1 < win || inWindow <= r.worstWindowBad) continue;  // no window here can beat the best
+    int n = 0;
+    for (int x = 0; x < W; ++x) {
+      n += column[size_t(x)] - (x >= win ? column[size_t(x - win)] : 0);
+      if (x + 1 >= win && n > r.worstWindowBad) {
+        r.worstWindowBad = n;
+        r.worstWindowX = x + 1 - win;
+        r.worstWindowY = y + 1 - win;
       }
     }
-
-    // 8-connected clusters of bad pixels; a visited pixel carries bit 0x80 in the mask until the
-    // end (no label image).
-    constexpr unsigned char kSeen = 0x80;
-    std::vector<int> stack;
-    for (size_t i = 0; i < N; ++i) {
-      if (!rowBad[i / size_t(W)]) { i += size_t(W) - 1 - i % size_t(W); continue; }  // a clean row
-      if (r.mask[i] < 2 || (r.mask[i] & kSeen)) continue;
-      Box b;
-      b.x0 = W; b.y0 = H;
-      ++r.clusters;
-      r.mask[i] |= kSeen;
-      stack.push_back(int(i));
-      while (!stack.empty()) {
-        int p = stack.back();
-        stack.pop_back();
-        int px = p % W, py = p / W;
-        b.pixels++;
-        b.x0 = std::min(b.x0, px); b.x1 = std::max(b.x1, px);
-        b.y0 = std::min(b.y0, py); b.y1 = std::max(b.y1, py);
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) {
-            int qx = px + dx, qy = py + dy;
-            if (qx < 0 || qy < 0 || qx >= W || qy >= H) continue;
-            size_t q = size_t(qy) * size_t(W) + size_t(qx);
-            if (r.mask[q] >= 2 && !(r.mask[q] & kSeen)) { r.mask[q] |= kSeen; stack.push_back(int(q)); }
-          }
-      }
-      r.clusterBoxes.push_back(b);
-    }
-    for (int y = 0; y < H; ++y)
-      if (rowBad[size_t(y)])
-        for (int x = 0; x < W; ++x) r.mask[size_t(y) * size_t(W) + size_t(x)] &= static_cast<unsigned char>(~kSeen);
-    std::sort(r.clusterBoxes.begin(), r.clusterBoxes.end(),
-              [](const Box& a, const Box& b) { return a.pixels > b.pixels; });
-    if (r.clusterBoxes.size() > 32) r.clusterBoxes.resize(32);
-    r.largestCluster = r.clusterBoxes.front();
   }
+}
 
-  // The verdict, with the figures that decided it.
+// 8-connected clusters of bad pixels; a visited pixel carries bit 0x80 in the mask until the
+// end (no label image). The 32 largest are kept.
+static void findClusters(CompareResult& r, int W, int H, const std::vector<int>& rowBad) {
+  const size_t N = size_t(W) * size_t(H);
+  constexpr unsigned char kSeen = 0x80;
+  std::vector<int> stack;
+  for (size_t i = 0; i < N; ++i) {
+    if (!rowBad[i / size_t(W)]) { i += size_t(W) - 1 - i % size_t(W); continue; }  // a clean row
+    if (r.mask[i] < 2 || (r.mask[i] & kSeen)) continue;
+    Box b;
+    b.x0 = W; b.y0 = H;
+    ++r.clusters;
+    r.mask[i] |= kSeen;
+    stack.push_back(int(i));
+    while (!stack.empty()) {
+      int p = stack.back();
+      stack.pop_back();
+      int px = p % W, py = p / W;
+      b.pixels++;
+      b.x0 = std::min(b.x0, px); b.x1 = std::max(b.x1, px);
+      b.y0 = std::min(b.y0, py); b.y1 = std::max(b.y1, py);
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          int qx = px + dx, qy = py + dy;
+          if (qx < 0 || qy < 0 || qx >= W || qy >= H) continue;
+          size_t q = size_t(qy) * size_t(W) + size_t(qx);
+          if (r.mask[q] >= 2 && !(r.mask[q] & kSeen)) { r.mask[q] |= kSeen; stack.push_back(int(q)); }
+        }
+    }
+    r.clusterBoxes.push_back(b);
+  }
+  for (int y = 0; y < H; ++y)
+    if (rowBad[size_t(y)])
+      for (int x = 0; x < W; ++x) r.mask[size_t(y) * size_t(W) + size_t(x)] &= static_cast<unsigned char>(~kSeen);
+  std::sort(r.clusterBoxes.begin(), r.clusterBoxes.end(),
+            [](const Box& a, const Box& b) { return a.pixels > b.pixels; });
+  if (r.clusterBoxes.size() > 32) r.clusterBoxes.resize(32);
+  r.largestCluster = r.clusterBoxes.front();
+}
+
+// The verdict, with the figures that decided it.
+static void decide(CompareResult& r, const CompareOptions& opt) {
   char buf[256];
   std::vector<std::string> fails, warns;
   if (r.badFraction > opt.maxBadFraction) {
@@ -342,6 +349,31 @@ CompareResult compareImages(const Image& ref, const Image& test, const CompareOp
       r.reason += "; " + std::to_string(r.ignored.size()) + (r.ignored.size() == 1 ? " label box (" : " label boxes (") +
                   std::to_string(r.ignoredPixels) + " pixels) not compared";
   }
+}
+
+CompareResult compareImages(const Image& ref, const Image& test, const CompareOptions& opt) {
+  CompareResult r;
+  r.width = ref.width;
+  r.height = ref.height;
+  if (ref.width != test.width || ref.height != test.height) {
+    r.sizeMismatch = true;
+    r.verdict = CompareResult::Verdict::Fail;
+    r.reason = "size mismatch: reference " + std::to_string(ref.width) + "x" + std::to_string(ref.height) +
+               ", test " + std::to_string(test.width) + "x" + std::to_string(test.height);
+    return r;
+  }
+  const int W = ref.width, H = ref.height;
+  r.mask.assign(size_t(W) * size_t(H), 0);
+  std::vector<unsigned char> skip;
+  std::vector<char> rowSkips;
+  maskIgnored(r, opt, W, H, skip, rowSkips);
+  std::vector<int> rowBad;
+  comparePixels(r, ref, test, opt, skip, rowSkips, rowBad);
+  if (r.bad) {
+    worstWindow(r, opt, W, H, rowBad);
+    findClusters(r, W, H, rowBad);
+  }
+  decide(r, opt);
   return r;
 }
 
@@ -402,34 +434,44 @@ Image diffImage(const Image& ref, const Image& test, const CompareResult& r) {
 
 Json toJson(const CompareResult& r) {
   Json j = Json::object();
-  j.set("verdict", r.verdictName()).set("reason", r.reason);
-  j.set("size_mismatch", r.sizeMismatch).set("width", r.width).set("height", r.height);
-  j.set("differing_pixels", (long long)r.differing).set("forgiven_pixels", (long long)r.forgiven);
-  j.set("bad_pixels", (long long)r.bad).set("content_pixels", (long long)r.content);
-  j.set("bad_fraction_of_content", r.badFraction);
+  j["verdict"] = r.verdictName();
+  j["reason"] = r.reason;
+  j["size_mismatch"] = r.sizeMismatch;
+  j["width"] = r.width;
+  j["height"] = r.height;
+  j["differing_pixels"] = (long long)r.differing;
+  j["forgiven_pixels"] = (long long)r.forgiven;
+  j["bad_pixels"] = (long long)r.bad;
+  j["content_pixels"] = (long long)r.content;
+  j["bad_fraction_of_content"] = r.badFraction;
   Json w = Json::object();
-  w.set("bad", r.worstWindowBad).set("x", r.worstWindowX).set("y", r.worstWindowY);
-  j.set("worst_window", w);
-  j.set("clusters", r.clusters);
+  w["bad"] = r.worstWindowBad;
+  w["x"] = r.worstWindowX;
+  w["y"] = r.worstWindowY;
+  j["worst_window"] = w;
+  j["clusters"] = r.clusters;
   Json c = Json::object();
-  c.set("pixels", r.largestCluster.pixels);
-  c.set("box", Json::array().push(r.largestCluster.x0).push(r.largestCluster.y0).push(r.largestCluster.x1).push(r.largestCluster.y1));
-  j.set("largest_cluster", c);
+  c["pixels"] = r.largestCluster.pixels;
+  c["box"] = Json::array({r.largestCluster.x0, r.largestCluster.y0, r.largestCluster.x1, r.largestCluster.y1});
+  j["largest_cluster"] = c;
   Json ch = Json::object();
   static const char* names[3] = {"r", "g", "b"};
   for (int i = 0; i < 3; ++i) {
     Json s = Json::object();
-    s.set("max_abs", r.channel[i].maxAbs).set("max_at", Json::array().push(r.channel[i].maxX).push(r.channel[i].maxY));
-    s.set("mean_abs", r.channel[i].meanAbs).set("mean_signed_over_content", r.channel[i].meanSigned);
-    s.set("mean_signed_over_image", r.channel[i].meanSignedAll);
-    ch.set(names[i], s);
+    s["max_abs"] = r.channel[i].maxAbs;
+    s["max_at"] = Json::array({r.channel[i].maxX, r.channel[i].maxY});
+    s["mean_abs"] = r.channel[i].meanAbs;
+    s["mean_signed_over_content"] = r.channel[i].meanSigned;
+    s["mean_signed_over_image"] = r.channel[i].meanSignedAll;
+    ch[names[i]] = s;
   }
-  j.set("channels", ch);
-  j.set("rmse", r.rmse).set("psnr", r.psnr);
+  j["channels"] = ch;
+  j["rmse"] = r.rmse;
+  j["psnr"] = r.psnr;
   if (!r.ignored.empty()) {
     Json boxes = Json::array();
-    for (const Box& b : r.ignored) boxes.push(Json::array().push(b.x0).push(b.y0).push(b.x1).push(b.y1));
-    j.set("not_compared", Json::object().set("boxes", boxes).set("pixels", (long long)r.ignoredPixels));
+    for (const Box& b : r.ignored) boxes.push_back(Json::array({b.x0, b.y0, b.x1, b.y1}));
+    j["not_compared"] = Json{{"boxes", boxes}, {"pixels", (long long)r.ignoredPixels}};
   }
   return j;
 }

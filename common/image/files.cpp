@@ -49,7 +49,7 @@ FILE* createTemp(const std::filesystem::path& dir, std::string& name) {
   for (int attempt = 0; attempt < 100; ++attempt) {
     char suffix[16];
     std::snprintf(suffix, sizeof suffix, "%08llx", static_cast<unsigned long long>(rng() & 0xffffffffu));
-    const std::string candidate = u8string(dir / (std::string(".lab-png-") + suffix));
+    const std::string candidate = u8string(dir / (std::string(".lab-tmp-") + suffix));
     if (FILE* f = _wfopen(wide(candidate).c_str(), L"wbx")) {
       name = candidate;
       return f;
@@ -59,11 +59,11 @@ FILE* createTemp(const std::filesystem::path& dir, std::string& name) {
   errno = EEXIST;
   return nullptr;
 #else
-  const std::string tmpl = (dir / ".lab-png-XXXXXX").string();
+  const std::string tmpl = (dir / ".lab-tmp-XXXXXX").string();
   std::string buf = tmpl;
   const int fd = mkstemp(buf.data());
   if (fd < 0) return nullptr;
-  fchmod(fd, 0644);  // mkstemp makes 0600; a screenshot is an ordinary file
+  fchmod(fd, 0644);  // mkstemp makes 0600; a screenshot or a report is an ordinary file
   FILE* f = fdopen(fd, "wb");
   if (!f) {
     const int e = errno;
@@ -75,6 +75,57 @@ FILE* createTemp(const std::filesystem::path& dir, std::string& name) {
   name = buf;
   return f;
 #endif
+}
+
+std::string writeFileAtomic(const std::string& utf8, const std::function<std::string(FILE*)>& write) {
+  namespace fs = std::filesystem;
+  const fs::path target = u8path(utf8);
+  const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  std::string tmp;
+  FILE* f = createTemp(dir, tmp);
+  if (!f) return "cannot write to folder '" + u8string(dir) + "': " + std::strerror(errno);
+  std::string e = write(f);
+  if (std::fclose(f) != 0 && e.empty()) e = std::strerror(errno);
+  std::error_code ec;
+  if (e.empty()) {
+    fs::rename(u8path(tmp), target, ec);
+    if (!ec) return "";
+    e = ec.message();
+  }
+  fs::remove(u8path(tmp), ec);
+  return "cannot write '" + utf8 + "': " + e;
+}
+
+std::string writeFileAtomic(const std::string& utf8, const std::string& bytes) {
+  return writeFileAtomic(utf8, [&](FILE* f) -> std::string {
+    if (std::fwrite(bytes.data(), 1, bytes.size(), f) != bytes.size()) return std::strerror(errno);
+    return "";
+  });
+}
+
+std::string validUtf8(const std::string& s) {
+  // Well-formed UTF-8 (RFC 3629: no overlongs, no surrogates, at most U+10FFFF) is kept; every
+  // other byte becomes U+FFFD, so a folder name in another encoding cannot make the file invalid.
+  std::string out;
+  out.reserve(s.size());
+  const auto* p = reinterpret_cast<const unsigned char*>(s.data());
+  const size_t n = s.size();
+  for (size_t i = 0; i < n;) {
+    const unsigned c = p[i];
+    size_t len = c < 0x80 ? 1 : (c >= 0xC2 && c <= 0xDF) ? 2 : (c >= 0xE0 && c <= 0xEF) ? 3 : (c >= 0xF0 && c <= 0xF4) ? 4 : 0;
+    bool ok = len > 0 && i + len <= n;
+    for (size_t k = 1; ok && k < len; ++k) ok = (p[i + k] & 0xC0) == 0x80;
+    if (ok && len == 3) ok = !(c == 0xE0 && p[i + 1] < 0xA0) && !(c == 0xED && p[i + 1] >= 0xA0);
+    if (ok && len == 4) ok = !(c == 0xF0 && p[i + 1] < 0x90) && !(c == 0xF4 && p[i + 1] >= 0x90);
+    if (ok) {
+      out.append(s, i, len);
+      i += len;
+    } else {
+      out += "\xEF\xBF\xBD";
+      ++i;
+    }
+  }
+  return out;
 }
 
 }  // namespace lab

@@ -4,6 +4,7 @@
 #pragma once
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <string>
 
 namespace lab {
@@ -18,7 +19,18 @@ std::string readProblem(const std::string& utf8);
 // A new, empty file in `dir` with a short random name, opened for binary writing; null (errno
 // set) when none can be made. `name` is its path.
 FILE* createTemp(const std::filesystem::path& dir, std::string& name);
+// The one way the suite writes a file: whole or not at all. `write` fills a new temporary file
+// in the target's folder (returning "" or why it could not), which is then renamed over `utf8`;
+// on any failure the temporary is removed and the target left as it was. Returns "" or a
+// message that names the file.
+std::string writeFileAtomic(const std::string& utf8, const std::function<std::string(FILE*)>& write);
+std::string writeFileAtomic(const std::string& utf8, const std::string& bytes);
+
 // The longest file name the folder takes (255 where the system does not say).
 long nameMax(const std::filesystem::path& dir);
+
+// `s` with every byte that is not part of well-formed UTF-8 replaced by U+FFFD (a name in
+// another encoding cannot make a report's text invalid).
+std::string validUtf8(const std::string& s);
 
 }  // namespace lab

@@ -395,25 +395,11 @@ static std::filesystem::path folderOf(const std::filesystem::path& target) {
 
 static std::string writeAtomic(const std::string& path, int w, int h, int channels, const uint8_t* data,
                                const std::map<std::string, std::string>& metadata, PngSpeed speed = PngSpeed::Small) {
-  namespace fs = std::filesystem;
-  const fs::path target = u8path(path);
-  std::string tmp;
-  FILE* f = createTemp(folderOf(target), tmp);
-  if (!f) return "cannot write to folder '" + u8string(folderOf(target)) + "': " + std::strerror(errno);
-  // zlib level 6, or 1 for pictures made to be looked at once (a diff: 3 times faster to write).
-  std::string e = encodePng(f, w, h, channels, data, metadata, speed == PngSpeed::Fast ? 1 : 6);
-  if (std::fclose(f) != 0 && e.empty()) e = std::strerror(errno);
-  std::error_code ec;
-  if (!e.empty()) {
-    fs::remove(u8path(tmp), ec);
-    return "PNG write failed for '" + path + "': " + e;
-  }
-  fs::rename(u8path(tmp), target, ec);
-  if (ec) {
-    fs::remove(u8path(tmp), ec);
-    return "cannot write '" + path + "': " + ec.message();
-  }
-  return "";
+  return writeFileAtomic(path, [&](FILE* f) {
+    // zlib level 6, or 1 for pictures made to be looked at once (a diff: 3 times faster to write).
+    const std::string e = encodePng(f, w, h, channels, data, metadata, speed == PngSpeed::Fast ? 1 : 6);
+    return e.empty() ? e : "PNG write failed: " + e;
+  });
 }
 
 std::string checkWritable(const std::string& path) {

@@ -1,61 +1,57 @@
-// A tiny JSON value and writer: enough for --json answers, labgrade's reports and metadata.
-// (No JSON library is among the packaged dependencies; writing JSON is all we need.)
+// JSON for --json answers, labgrade's reports and metadata: nlohmann-json, the one JSON library
+// of the project, with two rules of our own in how numbers are stored.
+//
+//  - Keys keep the order they were set in (ordered_json), so a report reads in the order it was
+//    built.
+//  - A whole number is stored as an integer, whatever its C++ type ("n": 3, never 3.0, and
+//    never -0); a float is stored as the shortest decimal that reads back as that float, so the
+//    notes' 0.7f prints 0.7, not 0.699999988079071 (float32 noise in an answer is not the answer).
+//
+// Write text with lab::dumpJson: bytes that are not UTF-8 (a folder name in another encoding)
+// become U+FFFD instead of an exception.
 #pragma once
-#include <cstdint>
-#include <map>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
 #include <string>
-#include <utility>
-#include <vector>
+
+#include <nlohmann/json.hpp>
 
 namespace lab {
 
-class Json {
-public:
-  enum class Kind { Null, Bool, Number, String, Array, Object };
+template <typename T, typename SFINAE = void>
+struct JsonSerializer : nlohmann::adl_serializer<T, SFINAE> {};
 
-  Json() = default;
-  Json(std::nullptr_t) {}
-  Json(bool b) : kind_(Kind::Bool), b_(b) {}
-  Json(int v) : kind_(Kind::Number), n_(v) {}
-  Json(long v) : kind_(Kind::Number), n_(double(v)) {}
-  Json(long long v) : kind_(Kind::Number), n_(double(v)) {}
-  Json(unsigned v) : kind_(Kind::Number), n_(v) {}
-  Json(unsigned long v) : kind_(Kind::Number), n_(double(v)) {}
-  Json(double v) : kind_(Kind::Number), n_(v) {}
-  Json(float v) : kind_(Kind::Number), n_(v) {}
-  Json(const char* s) : kind_(Kind::String), s_(s) {}
-  Json(std::string s) : kind_(Kind::String), s_(std::move(s)) {}
+using Json = nlohmann::basic_json<nlohmann::ordered_map, std::vector, std::string, bool, std::int64_t, std::uint64_t,
+                                  double, std::allocator, JsonSerializer>;
 
-  static Json array() { Json j; j.kind_ = Kind::Array; return j; }
-  static Json object() { Json j; j.kind_ = Kind::Object; return j; }
-  template <class T> static Json array(const std::vector<T>& v) {
-    Json j = array();
-    for (const auto& x : v) j.push(Json(x));
-    return j;
+template <>
+struct JsonSerializer<double, void> : nlohmann::adl_serializer<double, void> {
+  template <typename BasicJson>
+  static void to_json(BasicJson& j, double v) {
+    using nlohmann::detail::external_constructor;
+    using nlohmann::detail::value_t;
+    if (std::isfinite(v) && v == std::floor(v) && std::fabs(v) < 1e15)
+      external_constructor<value_t::number_integer>::construct(j, typename BasicJson::number_integer_t(v));
+    else
+      external_constructor<value_t::number_float>::construct(j, v);
   }
-
-  Json& push(Json v) { kind_ = Kind::Array; a_.push_back(std::move(v)); return *this; }
-  // Objects keep insertion order, so output reads in the order it was built.
-  Json& set(const std::string& key, Json v);
-  Json& operator[](const std::string& key);
-
-  Kind kind() const { return kind_; }
-
-  // indent < 0: one line.
-  std::string dump(int indent = -1) const;
-
-private:
-  void write(std::string& out, int indent, int depth) const;
-  Kind kind_ = Kind::Null;
-  bool b_ = false;
-  double n_ = 0;
-  std::string s_;
-  std::vector<Json> a_;
-  std::vector<std::pair<std::string, Json>> o_;
 };
 
-std::string jsonEscape(const std::string& s);
-// `s` with every byte that is not part of well-formed UTF-8 replaced by U+FFFD.
-std::string validUtf8(const std::string& s);
+template <>
+struct JsonSerializer<float, void> : nlohmann::adl_serializer<float, void> {
+  template <typename BasicJson>
+  static void to_json(BasicJson& j, float v) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf - 1, v);  // shortest round-trip form
+    *r.ptr = '\0';
+    JsonSerializer<double>::to_json(j, std::isfinite(v) ? std::strtod(buf, nullptr) : double(v));
+  }
+};
+
+// indent < 0: one line.
+inline std::string dumpJson(const Json& j, int indent = -1) {
+  return j.dump(indent, ' ', false, Json::error_handler_t::replace);
+}
 
 }  // namespace lab

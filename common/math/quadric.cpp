@@ -241,6 +241,63 @@ QuadricMesh partialDisk(const QuadricStyle& st, double innerRadius, double outer
   return r.take();
 }
 
+namespace {
+
+// GLU's sine and cosine caches for a sphere: a around the z axis (slices), b from the +z pole
+// down (stacks); 1 positions, 2 vertex normals, 3 face normals (half a step back).
+struct SphereCaches {
+  std::vector<float> s1a, c1a, s2a, c2a, s3a, c3a, s1b, c1b, s2b, c2b, s3b, c3b;
+  SphereCaches(double radius, int slices, int stacks, bool outside, bool wantVertexNormals, bool wantFaceNormals) {
+    const size_t NA = size_t(std::max(slices, stacks)) + 1, NB = size_t(stacks) + 1;
+    s1a.assign(NA, 0); c1a.assign(NA, 0); s2a.assign(NA, 0); c2a.assign(NA, 0); s3a.assign(NA, 0); c3a.assign(NA, 0);
+    s1b.assign(NB, 0); c1b.assign(NB, 0); s2b.assign(NB, 0); c2b.assign(NB, 0); s3b.assign(NB, 0); c3b.assign(NB, 0);
+    for (int i = 0; i < slices; ++i) {
+      const float a = float(2 * kPi * i / slices);
+      s1a[size_t(i)] = fsin(a);
+      c1a[size_t(i)] = fcos(a);
+      if (wantVertexNormals) { s2a[size_t(i)] = s1a[size_t(i)]; c2a[size_t(i)] = c1a[size_t(i)]; }
+    }
+    for (int j = 0; j <= stacks; ++j) {
+      const float a = float(kPi * j / stacks);
+      if (wantVertexNormals) {
+        s2b[size_t(j)] = outside ? fsin(a) : -fsin(a);
+        c2b[size_t(j)] = outside ? fcos(a) : -fcos(a);
+      }
+      s1b[size_t(j)] = float(radius * dsin(a));
+      c1b[size_t(j)] = float(radius * dcos(a));
+    }
+    s1b[0] = 0;  // the poles are exact points
+    s1b[size_t(stacks)] = 0;
+    if (wantFaceNormals) {
+      for (int i = 0; i < slices; ++i) {
+        const float a = float(2 * kPi * (i - 0.5) / slices);
+        s3a[size_t(i)] = fsin(a);
+        c3a[size_t(i)] = fcos(a);
+      }
+      for (int j = 0; j <= stacks; ++j) {
+        const float a = float(kPi * (j - 0.5) / stacks);
+        s3b[size_t(j)] = outside ? fsin(a) : -fsin(a);
+        c3b[size_t(j)] = outside ? fcos(a) : -fcos(a);
+      }
+    }
+    const size_t n = size_t(slices);
+    s1a[n] = s1a[0]; c1a[n] = c1a[0];
+    if (wantVertexNormals) { s2a[n] = s2a[0]; c2a[n] = c2a[0]; }
+    if (wantFaceNormals) { s3a[n] = s3a[0]; c3a[n] = c3a[0]; }
+    // GLU reads the slice caches at index `stacks` for the pole normals even when stacks > slices;
+    // those entries are past what it filled. We extend the caches with the same formula (GLU's
+    // value there is whatever the stack held: only the tiny x, y of a pole normal depend on it).
+    if (wantVertexNormals)
+      for (size_t i = n + 1; i < NA; ++i) {
+        const float a = float(2 * kPi * double(i) / slices);
+        s2a[i] = fsin(a);
+        c2a[i] = fcos(a);
+      }
+  }
+};
+
+}  // namespace
+
 QuadricMesh sphere(const QuadricStyle& st, double radius, int slices, int stacks) {
   if (slices >= kCache) slices = kCache - 1;
   if (stacks >= kCache) stacks = kCache - 1;
@@ -251,53 +308,9 @@ QuadricMesh sphere(const QuadricStyle& st, double radius, int slices, int stacks
   // GLU_POINT and GLU_SILHOUETTE too (uninitialised there); we fill them whenever normals are on.
   const bool wantVertexNormals = smooth || flat;
   const bool wantFaceNormals = flat && st.drawStyle != glu::Point;
-  // a: around the z axis (slices); b: from the +z pole down (stacks).
-  // 1: positions, 2: vertex normals, 3: face normals (half a step back).
-  const size_t NA = size_t(std::max(slices, stacks)) + 1, NB = size_t(stacks) + 1;
-  std::vector<float> s1a(NA, 0), c1a(NA, 0), s2a(NA, 0), c2a(NA, 0), s3a(NA, 0), c3a(NA, 0);
-  std::vector<float> s1b(NB), c1b(NB), s2b(NB, 0), c2b(NB, 0), s3b(NB, 0), c3b(NB, 0);
-  for (int i = 0; i < slices; ++i) {
-    const float a = float(2 * kPi * i / slices);
-    s1a[size_t(i)] = fsin(a);
-    c1a[size_t(i)] = fcos(a);
-    if (wantVertexNormals) { s2a[size_t(i)] = s1a[size_t(i)]; c2a[size_t(i)] = c1a[size_t(i)]; }
-  }
-  for (int j = 0; j <= stacks; ++j) {
-    const float a = float(kPi * j / stacks);
-    if (wantVertexNormals) {
-      s2b[size_t(j)] = outside ? fsin(a) : -fsin(a);
-      c2b[size_t(j)] = outside ? fcos(a) : -fcos(a);
-    }
-    s1b[size_t(j)] = float(radius * dsin(a));
-    c1b[size_t(j)] = float(radius * dcos(a));
-  }
-  s1b[0] = 0;  // the poles are exact points
-  s1b[size_t(stacks)] = 0;
-  if (wantFaceNormals) {
-    for (int i = 0; i < slices; ++i) {
-      const float a = float(2 * kPi * (i - 0.5) / slices);
-      s3a[size_t(i)] = fsin(a);
-      c3a[size_t(i)] = fcos(a);
-    }
-    for (int j = 0; j <= stacks; ++j) {
-      const float a = float(kPi * (j - 0.5) / stacks);
-      s3b[size_t(j)] = outside ? fsin(a) : -fsin(a);
-      c3b[size_t(j)] = outside ? fcos(a) : -fcos(a);
-    }
-  }
-  const size_t n = size_t(slices);
-  s1a[n] = s1a[0]; c1a[n] = c1a[0];
-  if (wantVertexNormals) { s2a[n] = s2a[0]; c2a[n] = c2a[0]; }
-  if (wantFaceNormals) { s3a[n] = s3a[0]; c3a[n] = c3a[0]; }
-  // GLU reads the slice caches at index `stacks` for the pole normals even when stacks > slices;
-  // those entries are past what it filled. We extend the caches with the same formula (GLU's
-  // value there is whatever the stack held: only the tiny x, y of a pole normal depend on it).
-  if (wantVertexNormals)
-    for (size_t i = n + 1; i < NA; ++i) {
-      const float a = float(2 * kPi * double(i) / slices);
-      s2a[i] = fsin(a);
-      c2a[i] = fcos(a);
-    }
+  const SphereCaches k(radius, slices, stacks, outside, wantVertexNormals, wantFaceNormals);
+  const auto &s1a = k.s1a, &c1a = k.c1a, &s2a = k.s2a, &c2a = k.c2a, &s3a = k.s3a, &c3a = k.c3a;
+  const auto &s1b = k.s1b, &c1b = k.c1b, &s2b = k.s2b, &c2b = k.c2b, &s3b = k.s3b, &c3b = k.c3b;
 
   auto ring = [&](int i, int j) { r.vertex(s1b[size_t(j)] * s1a[size_t(i)], s1b[size_t(j)] * c1a[size_t(i)], c1b[size_t(j)]); };
   auto uv = [&](int i, int j) { return glm::vec2(1 - float(i) / float(slices), 1 - float(j) / float(stacks)); };

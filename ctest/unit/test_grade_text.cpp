@@ -10,10 +10,12 @@
 #include <stdexcept>
 
 #include "tools/grade.hpp"
+#include "tools/report.hpp"
 #include "tools/roster.hpp"
 #include "tools/run_program.hpp"
 
 using namespace lab::grade;
+using namespace lab::report;
 namespace fs = std::filesystem;
 
 TEST(Roster, FoldsNamesAsStudentsWriteThem) {

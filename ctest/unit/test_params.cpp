@@ -1,6 +1,9 @@
-// Scene parameters: parsing, ranges, GL enum names; and the JSON writer.
+// Scene parameters: parsing, ranges, GL enum names; and lab::Json's rules for numbers.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "common/image/files.hpp"
 #include "common/image/json.hpp"
 #include "common/app/params.hpp"
 
@@ -89,9 +92,22 @@ TEST(Params, NudgeClampsAndWrapsAngles) {
 }
 
 TEST(Json, Dump) {
-  Json j = Json::object();
-  j.set("id", "2.4.1").set("n", 13).set("x", 0.5).set("neg0", -0.0).set("ok", true);
-  j.set("v", Json::array().push(1).push(2));
-  EXPECT_EQ(j.dump(), R"({"id": "2.4.1", "n": 13, "x": 0.5, "neg0": 0, "ok": true, "v": [1, 2]})");
-  EXPECT_EQ(Json("a\"b\n").dump(), R"("a\"b\n")");
+  // lab::Json is nlohmann's ordered_json with two rules for numbers (common/image/json.hpp):
+  // whole numbers print as integers whatever their type, floats in their shortest form.
+  Json j{{"id", "2.4.1"}, {"n", 13}, {"x", 0.5},
+         {"whole", 3.0}, {"neg0", -0.0}, {"ok", true}, {"v", Json::array({1, 2})}};
+  EXPECT_EQ(dumpJson(j), R"({"id":"2.4.1","n":13,"x":0.5,"whole":3,"neg0":0,"ok":true,"v":[1,2]})");
+  EXPECT_EQ(dumpJson(Json("a\"b\n")), R"("a\"b\n")");
+  // 0.7f is 0.699999988079071 as a double: the answer the notes print is 0.7.
+  EXPECT_EQ(dumpJson(Json::array({0.7f, 0.6f, 0.2f, 1.0f / 3.0f})), "[0.7,0.6,0.2,0.33333334]");
+  EXPECT_EQ(dumpJson(Json(1.0 / 3.0)), "0.3333333333333333");
+  EXPECT_EQ(dumpJson(Json(std::nan(""))), "null");
+  // Keys stay in the order they were set.
+  Json o;
+  o["z"] = 1;
+  o["a"] = 2;
+  EXPECT_EQ(dumpJson(o), R"({"z":1,"a":2})");
+  // A name in another encoding: U+FFFD, not an exception.
+  EXPECT_EQ(dumpJson(Json("Ioana \xC5")), "\"Ioana \xEF\xBF\xBD\"");
+  EXPECT_EQ(validUtf8("\xC0\xAF ok"), "\xEF\xBF\xBD\xEF\xBF\xBD ok");  // an overlong '/'
 }

@@ -22,7 +22,7 @@ std::string pt(const bz::Point<Q>& p) {
 }
 Json json(const bz::Point<Q>& p) {
   Json j = Json::array();
-  for (const Q& x : p) j.push(x.value());
+  for (const Q& x : p) j.push_back(x.value());
   return j;
 }
 
@@ -65,10 +65,10 @@ LAB_EXAMPLE("8.2.1-curve", "The control polygon b0 = (1, 0), b1 = (1, 1), b2 = (
   a.steps.push_back(bernsteinSteps(b, Q(1, 4)));
   a.steps.push_back("The notes print b(1/3) = (8/9, 2/3) and b(1/4) = (15/16, 1/2): the same.");
   Json j = Json::object();
-  j.set("form", "(1 - t^2, 2t)");
-  j.set("b(1/3)", json(bz::curve(b, Q(1, 3))));
-  j.set("b(1/4)", json(bz::curve(b, Q(1, 4))));
-  j.set("closed_form_checked", same);
+  j["form"] = "(1 - t^2, 2t)";
+  j["b(1/3)"] = json(bz::curve(b, Q(1, 3)));
+  j["b(1/4)"] = json(bz::curve(b, Q(1, 4)));
+  j["closed_form_checked"] = same;
   a.answer = j;
   return a;
 }
@@ -89,9 +89,9 @@ LAB_EXAMPLE("8.2.1-surface", "The bilinear net b00 = (0, 0, 0), b01 = (1, 0, 0),
   a.steps.push_back(std::string("Checked against the double sum and against de Casteljau on a 7 x 7 grid of (u, v): ") + (same ? "equal." : "NOT equal."));
   a.steps.push_back("For example s(1/2, 1/3) = " + pt(bz::surface(net, Q(1, 2), Q(1, 3))) + " = (1/3, 1/2, 1/6).");
   Json j = Json::object();
-  j.set("form", "(v, u, uv)");
-  j.set("s(1/2,1/3)", json(bz::surface(net, Q(1, 2), Q(1, 3))));
-  j.set("checked", same);
+  j["form"] = "(v, u, uv)";
+  j["s(1/2,1/3)"] = json(bz::surface(net, Q(1, 2), Q(1, 3)));
+  j["checked"] = same;
   a.answer = j;
   return a;
 }
@@ -110,10 +110,10 @@ LAB_EXERCISE("8.3.1", "The control polygon b0 = (1, 1), b2 = (2, 0), b3 = (0, 0)
   a.steps.push_back("There x = 1 + 2t - 3t^2 = 4/sqrt(3) - 1 ~ " + lab::proj::num(x, 5) + " != 1, so (1, 1/3) is not on the curve.");
   a.steps.push_back("(Equally: x = 1 means 2t - 3t^2 = 0, t = 0 or t = 2/3, where y = 1 or 1/9, never 1/3.)");
   Json j = Json::object();
-  j.set("b(1/3)", json(bz::curve(b, Q(1, 3))));
-  j.set("on_curve", false);
-  j.set("t_for_y", t);
-  j.set("x_there", x);
+  j["b(1/3)"] = json(bz::curve(b, Q(1, 3)));
+  j["on_curve"] = false;
+  j["t_for_y"] = t;
+  j["x_there"] = x;
   a.answer = j;
   return a;
 }
@@ -127,10 +127,10 @@ LAB_EXERCISE("8.3.2", "b0 = (2, 4), b1 = (4, 2), b2 = (4, 0): the de Casteljau p
     casteljauSteps(b, t, a.steps);
     const auto levels = bz::casteljau(b, t);
     Json row = Json::object();
-    row.set("b_0^1", json(levels[1][0]));
-    row.set("b_1^1", json(levels[1][1]));
-    row.set("b_0^2", json(levels[2][0]));
-    j.set("t=" + t.str(), row);
+    row["b_0^1"] = json(levels[1][0]);
+    row["b_1^1"] = json(levels[1][1]);
+    row["b_0^2"] = json(levels[2][0]);
+    j["t=" + t.str()] = row;
     a.steps.push_back("Check by (8.2): " + bernsteinSteps(b, t) + " = b_0^2(" + t.str() + ").");
   }
   a.steps.push_back("Table:\n  t      b_0^1       b_1^1      b_0^2\n  1/2    (3, 3)      (4, 1)     (7/2, 2)\n  1/4    (5/2, 7/2)  (4, 3/2)   (23/8, 3)");

@@ -20,10 +20,8 @@ LAB_EXERCISE("6.4.1", "With glBlendFunc (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA), 
   const blend::Pixel p = blend::blendPixel(f, red, blend::blendPixel(f, green, blend::toPixel(D0)));
   a.steps.push_back("RGB in the overlap: (0.5, 0.25, 0) (in an 8-bit framebuffer: 0.5 is stored as 128, so (" + std::to_string(p.r) + ", " +
                     std::to_string(p.g) + ", " + std::to_string(p.b) + ") / 255; `blending --scene exercise` shows it).");
-  a.answer = Json::object()
-                 .set("rgb", Json::array().push(double(D2.r)).push(double(D2.g)).push(double(D2.b)))
-                 .set("alpha", double(D2.a))
-                 .set("stored", Json::array().push(int(p.r)).push(int(p.g)).push(int(p.b)));
+  a.answer = Json{{"rgb", Json::array({double(D2.r), double(D2.g), double(D2.b)})}, {"alpha", double(D2.a)},
+                  {"stored", Json::array({int(p.r), int(p.g), int(p.b)})}};
   return a;
 }
 

@@ -13,8 +13,8 @@ namespace primitives {
 using namespace lab;
 using namespace lab::geo;
 
-static Json vec(const V2& v) { return Json::array().push(v.x).push(v.y); }
-static Json vec(const V3& v) { return Json::array().push(v.x).push(v.y).push(v.z); }
+static Json vec(const V2& v) { return Json::array({v.x, v.y}); }
+static Json vec(const V3& v) { return Json::array({v.x, v.y, v.z}); }
 
 static std::vector<std::string> intersectionSteps2d(const V2& A, const V2& B, const V2& C, const V2& D, const Intersection& r) {
   Line2 cd = lineThrough(C, D), ab = lineThrough(A, B);
@@ -34,8 +34,8 @@ LAB_EXERCISE("2.4.1", "Let A = (3, 1), B = (5, 3), C = (10, 8), D = (1, -1). Do 
   a.steps.push_back("All four products are 0: A, B, C, D lie on one line (y = x - 2), so the sign test of 2.1.1 cannot decide;");
   a.steps.push_back("compare positions along the line instead: with A + t (B - A), C is at t = 3.5 and D at t = -1, so [AB] (t in [0, 1]) lies inside [CD].");
   a.steps.push_back("The segments intersect in a whole segment: [AB] itself, from " + fmt(V2(r.overlapFrom)) + " to " + fmt(V2(r.overlapTo)) + ".");
-  a.answer = Json::object().set("intersect", r.intersects).set("relation", relationName(r.relation))
-                 .set("intersection", Json::array().push(vec(V2(r.overlapFrom))).push(vec(V2(r.overlapTo))));
+  a.answer = Json{{"intersect", r.intersects}, {"relation", relationName(r.relation)},
+                  {"intersection", Json::array({vec(V2(r.overlapFrom)), vec(V2(r.overlapTo))})}};
   return a;
 }
 
@@ -52,7 +52,7 @@ LAB_EXERCISE("2.4.2", "Let A = (1, 2, 3), B = (3, 2, 5), C = (8, 6, 2), D = (-1,
   a.steps.push_back("y: 2 = 6 - 6s gives s = " + fmt(s) + ";  x: 1 + 2t = 8 - 9s gives t = " + fmt(t) + ".");
   a.steps.push_back("z: 3 + 2t = " + fmt(onAB.z) + " but 2 + s = " + fmt(onCD.z) + ": the third equation fails.");
   a.steps.push_back(std::string("So the supporting lines do not meet (they are ") + relationName(r.relation) + "): no intersection.");
-  a.answer = Json::object().set("intersect", r.intersects).set("relation", relationName(r.relation));
+  a.answer = Json{{"intersect", r.intersects}, {"relation", relationName(r.relation)}};
   return a;
 }
 
@@ -65,7 +65,7 @@ LAB_EXERCISE("2.4.4", "Compute the cross product v x w for v = (1, 2, 0), w = (-
            " - " + fmt(v.x) + "*" + fmt(w.z) + ", " + fmt(v.x) + "*" + fmt(w.y) + " - " + fmt(v.y) + "*" + fmt(w.x) + ") = " + fmt(c);
   };
   a.steps = {step(v1, w1, c1), step(v2, w2, c2)};
-  a.answer = Json::array().push(vec(c1)).push(vec(c2));
+  a.answer = Json::array({vec(c1), vec(c2)});
   return a;
 }
 
@@ -80,10 +80,10 @@ LAB_EXERCISE("2.4.5", "Determine the turns of the polygon P1P2P3P4P5P6 with P1 =
     const char* name = t[i] == Turn::Left ? "left" : t[i] == Turn::Right ? "right" : "straight";
     a.steps.push_back("at P" + std::to_string(i + 1) + ": (P" + std::to_string(i + 1) + " - P" + std::to_string((i + n - 1) % n + 1) +
                       ") x (P" + std::to_string((i + 1) % n + 1) + " - P" + std::to_string(i + 1) + ") has z = " + fmt(z) + ": " + name);
-    turnsJson.push(name);
+    turnsJson.push_back(name);
   }
   a.steps.push_back(std::string("The polygon is ") + (convex(P) ? "convex." : "not convex: it turns right at P4 and left everywhere else."));
-  a.answer = Json::object().set("turns", turnsJson).set("convex", convex(P));
+  a.answer = Json{{"turns", turnsJson}, {"convex", convex(P)}};
   return a;
 }
 
@@ -102,8 +102,8 @@ LAB_EXERCISE("2.4.6", "Let P1 = (2, 3, 5), P2 = (3, 4, 6), P3 = (0, 3, 4), P4 = 
   const bool inside = al >= 0 && be >= 0 && al + be <= 1;
   a.steps.push_back("P4 = P1 + a (P2 - P1) + b (P3 - P1) with a = " + fmt(al) + ", b = " + fmt(be) + ": " +
                     (inside ? "inside the triangle." : "a, b < 0, so P4 is outside the triangle (beyond the vertex P1)."));
-  a.answer = Json::object().set("pi_P4", pl(P4)).set("side", sideName(side(pl, P4))).set("coplanar", true).set("inside_triangle", inside)
-                 .set("barycentric", Json::array().push(1 - al - be).push(al).push(be));
+  a.answer = Json{{"pi_P4", pl(P4)}, {"side", sideName(side(pl, P4))}, {"coplanar", true}, {"inside_triangle", inside},
+                  {"barycentric", Json::array({1 - al - be, al, be})}};
   return a;
 }
 
@@ -115,8 +115,8 @@ LAB_EXERCISE("2.4.8", "Let A = (2, 3, 0), B = (5, 4, 0), C = (0, 8, 0). In which
   a.steps.push_back("Order A, B, C: " + equation(abc) + ", pi(-1, 2, 6) = " + fmt(abc(P)) + " (" + sideName(side(abc, P)) + ").");
   a.steps.push_back("Order A, C, B: " + equation(acb) + ", pi(-1, 2, 6) = " + fmt(acb(P)) + " (" + sideName(side(acb, P)) + ").");
   a.steps.push_back(std::string("So give them as ") + (abcFront ? "A, B, C" : "A, C, B") + " (or a cyclic shift of it): counter-clockwise seen from the point.");
-  a.answer = Json::object().set("order", abcFront ? Json::array().push("A").push("B").push("C") : Json::array().push("A").push("C").push("B"))
-                 .set("pi", abcFront ? abc(P) : acb(P));
+  a.answer = Json{{"order", abcFront ? Json::array({"A", "B", "C"}) : Json::array({"A", "C", "B"})},
+                  {"pi", abcFront ? abc(P) : acb(P)}};
   return a;
 }
 
@@ -131,8 +131,8 @@ LAB_EXERCISE("2.4.9", "Let A = (-1, 0, 1), B = (1, 0, 1), C = (1, 0, -1), D = (-
   a.steps.push_back("Order A, D, C, B: N = " + fmt(adcb.normal()) + ", N . (0, 1, 0) = " + fmt(glm::dot(adcb.normal(), up)) + ".");
   a.steps.push_back(std::string("The front faces +Oy for the order ") + (forward ? "A, B, C, D" : "A, D, C, B") + ".");
   Json order = Json::array();
-  for (const char* c : forward ? std::vector<const char*>{"A", "B", "C", "D"} : std::vector<const char*>{"A", "D", "C", "B"}) order.push(c);
-  a.answer = Json::object().set("order", order).set("normal", vec(forward ? abcd.normal() : adcb.normal()));
+  for (const char* c : forward ? std::vector<const char*>{"A", "B", "C", "D"} : std::vector<const char*>{"A", "D", "C", "B"}) order.push_back(c);
+  a.answer = Json{{"order", order}, {"normal", vec(forward ? abcd.normal() : adcb.normal())}};
   return a;
 }
 
@@ -157,10 +157,10 @@ LAB_EXERCISE("2.4.10", "DDA selects 11 pixels (endpoints included) and only two 
     char b[96];
     std::snprintf(b, sizeof b, "  k = %2d   y_k = %6.3f   pixel (%d, %d)", s.k, s.exact, s.pixel.x, s.pixel.y);
     a.steps.push_back(b);
-    table.push(Json::array().push(s.pixel.x).push(s.pixel.y));
+    table.push_back(Json::array({s.pixel.x, s.pixel.y}));
   }
-  a.answer = Json::object().set("slope", found / 10.0).set("M0", Json::array().push(0).push(0))
-                 .set("MEnd", Json::array().push(10).push(found)).set("pixels", table);
+  a.answer = Json{{"slope", found / 10.0}, {"M0", Json::array({0, 0})}, {"MEnd", Json::array({10, found})},
+                  {"pixels", table}};
   return a;
 }
 
@@ -186,11 +186,11 @@ LAB_EXERCISE("2.4.11", "Bresenham's initial decision parameter is p0 = 2 and the
     else
       std::snprintf(b, sizeof b, "  k = %2d   pixel (%d, %d)   (the end point)", s.k, s.pixel.x, s.pixel.y);
     a.steps.push_back(b);
-    if (i + 1 < steps.size()) ps.push((long long)s.decision);
-    px.push(Json::array().push(s.pixel.x).push(s.pixel.y));
+    if (i + 1 < steps.size()) ps.push_back((long long)s.decision);
+    px.push_back(Json::array({s.pixel.x, s.pixel.y}));
   }
-  a.answer = Json::object().set("p1", (long long)steps[1].decision).set("M0", Json::array().push(0).push(0))
-                 .set("MEnd", Json::array().push(dx).push(dy)).set("decisions", ps).set("pixels", px);
+  a.answer = Json{{"p1", (long long)steps[1].decision}, {"M0", Json::array({0, 0})}, {"MEnd", Json::array({dx, dy})},
+                  {"decisions", ps}, {"pixels", px}};
   return a;
 }
 
@@ -200,7 +200,7 @@ LAB_EXERCISE("2.4.15", "Which source code makes a graphics primitive yellow?") {
   const double yellow[3] = {1.0, 1.0, 0.0};
   a.steps.push_back("In RGB, yellow = red + green: (1, 0, 0) + (0, 1, 0) = (1, 1, 0), with no blue.");
   a.steps.push_back("Set it before the vertices: glColor3f(1.0, 1.0, 0.0); (or glColor3ub(255, 255, 0);)");
-  a.answer = Json::object().set("code", "glColor3f(1.0, 1.0, 0.0);").set("rgb", Json::array().push(yellow[0]).push(yellow[1]).push(yellow[2]));
+  a.answer = Json{{"code", "glColor3f(1.0, 1.0, 0.0);"}, {"rgb", Json::array({yellow[0], yellow[1], yellow[2]})}};
   return a;
 }
 
@@ -210,7 +210,7 @@ LAB_EXERCISE("2.4.16", "How many triangles are drawn when 40 distinct vertices a
   a.steps.push_back("GL_TRIANGLES takes the vertices three at a time: [P(3k+1) P(3k+2) P(3k+3)].");
   a.steps.push_back("40 = 3 x " + std::to_string(c.triangles) + " + " + std::to_string(c.unused) + ": " + std::to_string(c.triangles) +
                     " triangles, and the last " + std::to_string(c.unused) + " vertex belongs to none.");
-  a.answer = Json::object().set("triangles", c.triangles).set("unused_vertices", c.unused);
+  a.answer = Json{{"triangles", c.triangles}, {"unused_vertices", c.unused}};
   return a;
 }
 
@@ -222,8 +222,8 @@ LAB_EXAMPLE("2.1", "The polygon (A1, A2, A3, A4) with A1 = (1, 1, 1), A2 = (-1, 
   a.steps.push_back("C = |x1 y1 1; x2 y2 1; x3 y3 1| = " + fmt(pl.C) + ",  D = -|x1 y1 z1; x2 y2 z2; x3 y3 z3| = " + fmt(pl.D) + ".");
   a.steps.push_back("The plane: " + equation(pl) + ", normal N = " + fmt(pl.normal()) + " (along +Oz). The notes print the same values.");
   a.steps.push_back("pi(0, 0, 2) = " + fmt(pl({0, 0, 2})) + " > 0: in front;  pi(0, 0, 0) = " + fmt(pl({0, 0, 0})) + " < 0: behind.");
-  a.answer = Json::object().set("A", pl.A).set("B", pl.B).set("C", pl.C).set("D", pl.D).set("normal", vec(pl.normal()))
-                 .set("point_0_0_2", sideName(side(pl, {0, 0, 2}))).set("origin", sideName(side(pl, {0, 0, 0})));
+  a.answer = Json{{"A", pl.A}, {"B", pl.B}, {"C", pl.C}, {"D", pl.D}, {"normal", vec(pl.normal())},
+                  {"point_0_0_2", sideName(side(pl, {0, 0, 2}))}, {"origin", sideName(side(pl, {0, 0, 0}))}};
   return a;
 }
 

@@ -43,7 +43,7 @@ std::string pixels(const std::vector<raster::Pixel>& px) {
 }
 Json json(const std::vector<raster::Pixel>& px) {
   Json j = Json::array();
-  for (const auto& p : px) j.push(Json::array().push(p.x).push(p.y));
+  for (const auto& p : px) j.push_back(Json::array({p.x, p.y}));
   return j;
 }
 
@@ -71,12 +71,13 @@ LAB_EXERCISE("2.4.3", "Show that conditions (2.1) and (2.2) are equivalent. What
                       "; the 4 x 4 determinant = " + det.str() + ", the plane of the first three at the fourth: pi = " + fmt(pi4) +
                       (det.isZero() && pi4 == 0 ? " (both 0: the fourth point is on the plane)"
                        : det.value() == pi4 || det.value() == -pi4 ? " (the same up to sign: the determinant is the plane equation)" : ""));
-    cases.push(Json::object().set("points", name).set("rank_2_1", rank).set("dim_2_2", dim).set("det", det.value()).set("plane_value", pi4));
+    cases.push_back(Json{{"points", name}, {"rank_2_1", rank}, {"dim_2_2", dim}, {"det", det.value()},
+                         {"plane_value", pi4}});
   }
   a.steps.push_back("An inequality: rank 4 (dim 3): the points are not coplanar; for four points the determinant is not 0, and its "
                     "sign tells on which side of the plane of the first three the fourth lies: the front (pi > 0) or the back "
                     "(pi < 0) of 2.1.3. Rank < 3 (dim < 2) instead: the points are collinear (or all equal): no plane at all.");
-  a.answer = Json::object().set("equivalent", true).set("cases", cases);
+  a.answer = Json{{"equivalent", true}, {"cases", cases}};
   return a;
 }
 
@@ -104,8 +105,8 @@ LAB_EXERCISE("2.4.7", "For three non-collinear points P1, P2, P3, expand the det
     agree += planeThrough(a1, a2, a3).normal() == glm::cross(a2 - a1, a3 - a2);
   }
   a.steps.push_back("And on " + std::to_string(checked) + " random non-collinear integer triples: equal " + std::to_string(agree) + " times.");
-  a.answer = Json::object().set("ABC", Json::array().push(pl.A).push(pl.B).push(pl.C)).set("cross", Json::array().push(c.x).push(c.y).push(c.z))
-                 .set("random_checked", checked).set("random_equal", agree);
+  a.answer = Json{{"ABC", Json::array({pl.A, pl.B, pl.C})}, {"cross", Json::array({c.x, c.y, c.z})},
+                  {"random_checked", checked}, {"random_equal", agree}};
   return a;
 }
 
@@ -126,7 +127,8 @@ LAB_EXERCISE("2.4.12", "a) How do DDA and Bresenham run from right to left? b) W
                     "runs left to right).");
   a.steps.push_back("Figure 2.2's segment from (20, 28) to (10, 20): DDA " + pixels(rtlD) + (sameSet(ltrD, rtlD) ? " (the same pixels as left to right)" : " (differs from left to right at a tie)") + ".");
   a.steps.push_back("Bresenham " + pixels(rtlB) + (sameSet(ltrB, rtlB) ? " (the same pixels as left to right)" : " (differs from left to right where the decision is 0: the tie goes the other way)") + ".");
-  j.set("right_to_left_dda_same", sameSet(ltrD, rtlD)).set("right_to_left_bresenham_same", sameSet(ltrB, rtlB));
+  j["right_to_left_dda_same"] = sameSet(ltrD, rtlD);
+  j["right_to_left_bresenham_same"] = sameSet(ltrB, rtlB);
   // b) Steep: (10, 10) - (14, 20): dx = 4 < dy = 10.
   std::vector<raster::Step> sd, sb;
   const auto dda = raster::lineDDA(10, 10, 14, 20, &sd), bres = raster::lineBresenham(10, 10, 14, 20, &sb);
@@ -142,7 +144,9 @@ LAB_EXERCISE("2.4.12", "a) How do DDA and Bresenham run from right to left? b) W
   a.steps.push_back("The other cases: the eight octants by the sign of dx, the sign of dy and |m| < 1 or > 1 (and the special "
                     "cases dx = 0, dy = 0, |m| = 1). Each reduces to the first octant (0 < dy < dx) by swapping x and y when "
                     "|m| > 1 and by stepping -1 instead of +1 along an axis whose difference is negative.");
-  j.set("steep_dda", json(dda)).set("steep_bresenham", json(bres)).set("octants", 8);
+  j["steep_dda"] = json(dda);
+  j["steep_bresenham"] = json(bres);
+  j["octants"] = 8;
   a.answer = j;
   return a;
 }
@@ -164,13 +168,13 @@ LAB_EXERCISE("2.4.13", "Explain how Bresenham's method adapts to other curves (c
     char b[96];
     std::snprintf(b, sizeof b, "  k = %d   pixel (%d, %d)   p = %ld", s.k, s.pixel.x, s.pixel.y, s.decision);
     a.steps.push_back(b);
-    table.push(Json::array().push(s.pixel.x).push(s.pixel.y).push((long long)s.decision));
+    table.push_back(Json::array({s.pixel.x, s.pixel.y, (long long)s.decision}));
   }
   a.steps.push_back("Ellipse: F(x, y) = b^2 x^2 + a^2 y^2 - a^2 b^2. Only the four quadrants are symmetric, so each quadrant has two "
                     "regions: while the slope is above -1 (2 b^2 x < 2 a^2 y) x steps by 1 with p_0 = b^2 - a^2 b + a^2 / 4; then y "
                     "steps by -1 with a second decision parameter started at the last point of region 1. The same increments idea "
                     "gives parabolas and other conics.");
-  a.answer = Json::object().set("radius", r).set("octant", table);
+  a.answer = Json{{"radius", r}, {"octant", table}};
   return a;
 }
 
@@ -212,12 +216,10 @@ LAB_EXERCISE("2.4.14", "Show the difference in robustness and efficiency of the 
   a.steps.push_back(s);
   a.steps.push_back("  DDA adds m to y at each step, so the rounding error of m (and of every sum) accumulates over a long segment "
                     "and can flip a pixel near a tie; Bresenham's integer decision parameter is exact on every length.");
-  a.answer = Json::object()
-                 .set("segments", 10000)
-                 .set("pixels", Json::array().push((long long)total[0]).push((long long)total[1]).push((long long)total[2]))
-                 .set("ms", Json::array().push(ms[0]).push(ms[1]).push(ms[2]))
-                 .set("long_pixels", (long long)pixelsLong)
-                 .set("dda_differs", (long long)differ);
+  a.answer = Json{{"segments", 10000},
+                  {"pixels", Json::array({(long long)total[0], (long long)total[1], (long long)total[2]})},
+                  {"ms", Json::array({ms[0], ms[1], ms[2]})}, {"long_pixels", (long long)pixelsLong},
+                  {"dda_differs", (long long)differ}};
   return a;
 }
 

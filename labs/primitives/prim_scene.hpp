@@ -4,7 +4,7 @@
 // framework draws it modern, runs it as the legacy twin, prints it and exports it. GL-free.
 #pragma once
 #include "common/ff/builder.hpp"
-#include "common/ff/scene.hpp"
+#include "common/app/scene.hpp"
 #include "labs/primitives/scenes.hpp"
 
 namespace primitives {
@@ -13,7 +13,7 @@ namespace gl = lab::ff::gl;
 using lab::ff::Builder;
 
 template <class Params>
-class PrimScene : public lab::ModelScene {
+class PrimScene : public lab::Scene {
 public:
   lab::ff::FrameDesc describe(lab::Frame& f) const override {
     lab::ff::FrameDesc d;

@@ -20,13 +20,13 @@ LAB_EXERCISE("7.4.1", "What happens to a 1D texture when texture coordinates out
     std::snprintf(b, sizeof b, "  s = %4.1f:  GL_REPEAT -> texel %d (s - floor(s) = %.1f);  GL_CLAMP -> texel %d", double(s), rep,
                   double(s - std::floor(s)), clamp);
     a.steps.push_back(b);
-    table.push(Json::object().set("s", std::round(double(s) * 1000) / 1000).set("repeat", rep).set("clamp", clamp));
+    table.push_back(Json{{"s", std::round(double(s) * 1000) / 1000}, {"repeat", rep}, {"clamp", clamp}});
   }
   a.steps.push_back("GL_REPEAT (the default) ignores the integer part: the texture repeats along the primitive.");
   a.steps.push_back("GL_CLAMP clamps s to [0, 1]: the end texels stretch to the ends (with GL_LINEAR, blended half with the border).");
   a.steps.push_back("(The scene texture1d shows both, and GL_CLAMP_TO_EDGE.)");
-  a.answer = Json::object().set("repeat", "fractional part of s: the texture repeats").set("clamp", "s clamped to [0, 1]: edge texels stretched")
-                 .set("texel_for_s", table);
+  a.answer = Json{{"repeat", "fractional part of s: the texture repeats"},
+                  {"clamp", "s clamped to [0, 1]: edge texels stretched"}, {"texel_for_s", table}};
   return a;
 }
 
@@ -45,7 +45,7 @@ LAB_EXERCISE("7.4.2", "The model points (8, 7), (6, 11), (13, 13) get texture co
   a.steps.push_back(b);
   std::snprintf(b, sizeof b, "At (10, 11): s = %g, t = %g.", r(st.x), r(st.y));
   a.steps.push_back(b);
-  a.answer = Json::array().push(r(st.x)).push(r(st.y));
+  a.answer = Json::array({r(st.x), r(st.y)});
   return a;
 }
 
@@ -65,9 +65,8 @@ LAB_EXAMPLE("7.3.3", "How can a texture cover a rectangle ABCD with sides in rat
   std::snprintf(b, sizeof b, "The top of the content is at t = xi / h_T = %.4g = 2/3.", tTop);
   a.steps.push_back(b);
   a.steps.push_back("So (0,0) -> A, (1,0) -> B, (1,2/3) -> C, (0,2/3) -> D. (The notes round xi to 21, then fill 22 rows: 22 = ceil(21.33).)");
-  a.answer = Json::object().set("texture", Json::array().push(lT).push(hT)).set("xi", xi).set("rows", rows)
-                 .set("texcoords", Json::array().push(Json::array().push(0).push(0)).push(Json::array().push(1).push(0))
-                                       .push(Json::array().push(1).push(tTop)).push(Json::array().push(0).push(tTop)));
+  a.answer = Json{{"texture", Json::array({lT, hT})}, {"xi", xi}, {"rows", rows},
+                  {"texcoords", Json::array({Json::array({0, 0}), Json::array({1, 0}), Json::array({1, tTop}), Json::array({0, tTop})})}};
   return a;
 }
 

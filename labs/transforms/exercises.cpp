@@ -16,12 +16,12 @@ namespace {
 
 Json json(const Vec& v) {
   Json j = Json::array();
-  for (const Rational& x : v) j.push(x.value());
+  for (const Rational& x : v) j.push_back(x.value());
   return j;
 }
 Json json(const Mat& m) {
   Json j = Json::array();
-  for (const Vec& r : m) j.push(json(r));
+  for (const Vec& r : m) j.push_back(json(r));
   return j;
 }
 // The point at infinity of the line given by two implicit equations a . (x, 1) = 0: the
@@ -77,14 +77,14 @@ LAB_EXAMPLE("3.2", "Apply T_A (Example 3.2's matrix A) to P = [1, 1, 1, 1], Q = 
     for (const Vec& r : kA) rows += "\n  " + rowTimes(r, x);
     a.steps.push_back(std::string("A ") + name + " = A " + str(x) + ":" + rows);
     a.steps.push_back(std::string(name) + " is " + (atInfinity(x) ? "at infinity" : "real") + "; its image is " + describe(y) + ".");
-    j.set(name, json(y));
+    j[name] = json(y);
   }
   a.steps.push_back("Real points go to infinity exactly when the last row gives 0: X1 + X2 - X3 + 2 X0 = 0, i.e. the plane "
                     "x1 + x2 - x3 + 2 = 0 (Q is on it).");
   a.steps.push_back("The notes print [4, 3, 0, 3] = [4/3, 1, 0, 1], [8, 20, 0, 0] and [-1, 5, 1, -2] = [1/2, -5/2, -1/2, 1]: all "
                     "three agree. (Where the notes say such maps send real points to 'puncte imaginare', they mean points at "
                     "infinity.)");
-  j.set("plane_to_infinity", json(kA[3]));
+  j["plane_to_infinity"] = json(kA[3]);
   a.answer = j;
   return a;
 }
@@ -107,7 +107,7 @@ LAB_EXERCISE("3.4.1", "Find lambda such that [1, 2, 3] = [2, 4, lambda^2 - lambd
   for (const Rational& l : {l1, l2})
     a.steps.push_back("Check lambda = " + l.str() + ": lambda^2 - lambda = " + (l * l - l).str() + ", and [2, 4, " + (l * l - l).str() +
                       "] = 2 [1, 2, 3]" + (samePoint(ints({1, 2, 3}), Vec{2, 4, l * l - l}) ? " holds." : " FAILS."));
-  a.answer = Json::array().push(l1.value()).push(l2.value());
+  a.answer = Json::array({l1.value(), l2.value()});
   return a;
 }
 
@@ -134,13 +134,13 @@ LAB_EXERCISE("3.4.3", "For Example 3.2's T_A, give more real points sent to infi
     const Vec x = {xy.first, xy.second, Rational(xy.first + xy.second + 2), 1};
     const Vec y = image(kA, x);
     a.steps.push_back("  A " + str(x) + " = " + describe(y));
-    toInf.push(json(x));
+    toInf.push_back(json(x));
   }
   a.steps.push_back("Points at infinity [v1, v2, v3, 0] sent to real points: v1 + v2 - v3 != 0. Examples:");
   Json toReal = Json::array();
   for (const Vec& x : {ints({1, 0, 0, 0}), ints({0, 1, 0, 0}), ints({0, 0, 1, 0}), ints({1, -1, 2, 0})}) {
     a.steps.push_back("  A " + str(x) + " = " + describe(image(kA, x)));
-    toReal.push(json(x));
+    toReal.push_back(json(x));
   }
   const Mat kept = {last, ints({0, 0, 0, 1})};
   a.steps.push_back("Points at infinity sent to infinity: X0 = 0 and X1 + X2 - X3 + 2 X0 = 0:");
@@ -155,11 +155,8 @@ LAB_EXERCISE("3.4.3", "For Example 3.2's T_A, give more real points sent to infi
   const int dim = int(basis.size()) - 1;
   a.steps.push_back("A 2-dimensional space of vectors is a projective line: the locus has dimension " + std::to_string(dim) +
                     ". It is the line at infinity of the planes parallel to x1 + x2 - x3 = 0 (among them the plane sent to infinity).");
-  a.answer = Json::object()
-                 .set("real_to_infinity", toInf)
-                 .set("infinity_to_real", toReal)
-                 .set("kept_at_infinity_basis", json(Mat(basis.begin(), basis.end())))
-                 .set("dimension", dim);
+  a.answer = Json{{"real_to_infinity", toInf}, {"infinity_to_real", toReal},
+                  {"kept_at_infinity_basis", json(Mat(basis.begin(), basis.end()))}, {"dimension", dim}};
   return a;
 }
 
@@ -176,7 +173,7 @@ LAB_EXERCISE("3.4.4", "Find the matrix of the composition of the translation by 
   const Vec p = ints({1, 1, 1, 1});
   a.steps.push_back("They differ: (1, 1, 1) goes to " + str(affine(image(st, p)), "(", ")") + " under S T but to " +
                     str(affine(image(ts, p)), "(", ")") + " under T S. Matrix products do not commute.");
-  a.answer = Json::object().set("translate_then_scale", json(st)).set("scale_then_translate", json(ts));
+  a.answer = Json{{"translate_then_scale", json(st)}, {"scale_then_translate", json(ts)}};
   return a;
 }
 
@@ -199,7 +196,7 @@ LAB_EXERCISE("3.4.5", "Find the product of the quaternions q1 = 1 - 2i - 2j - 4k
   a.steps.push_back("Not commutative: q2 q1 = " + r.str() + " (the cross product changes sign).");
   std::snprintf(s, sizeof s, "Check: |q1|^2 |q2|^2 = 25 * 15 = 375 = |q1 q2|^2 = %s.", num(lab::quat::dot(p, p)).c_str());
   a.steps.push_back(s);
-  a.answer = Json::array().push(p.w).push(p.x).push(p.y).push(p.z);
+  a.answer = Json::array({p.w, p.x, p.y, p.z});
   return a;
 }
 

@@ -14,7 +14,7 @@ using lab::proj::num;
 namespace {
 
 std::string str(const glm::dvec3& v) { return "(" + num(v.x, 4) + ", " + num(v.y, 4) + ", " + num(v.z, 4) + ")"; }
-Json json(const glm::dvec3& v) { return Json::array().push(v.x).push(v.y).push(v.z); }
+Json json(const glm::dvec3& v) { return Json::array({v.x, v.y, v.z}); }
 std::string rows(const glm::dmat4& m) {
   std::string s;
   for (const std::string& r : lab::proj::rows(m, 4)) s += (s.empty() ? "" : "\n") + r;
@@ -34,7 +34,7 @@ LAB_EXERCISE("4.3.1", "After gluLookAt (1, 1, 1, 2, 1, 1, 0, 1, 0), find the uni
                     "to N, so the notes' V x n / |V| gives the same).");
   a.steps.push_back("v = n x u = (-1, 0, 0) x (0, 0, 1) = " + str(f.v) + ".");
   a.steps.push_back("V = (0, 1, 0) already lies in the viewing plane (V . N = 0), so v = V / |V| = (0, 1, 0), as 4.1 says.");
-  a.answer = Json::object().set("v", json(f.v)).set("n", json(f.n)).set("u", json(f.u));
+  a.answer = Json{{"v", json(f.v)}, {"n", json(f.n)}, {"u", json(f.u)}};
   return a;
 }
 
@@ -85,11 +85,8 @@ LAB_EXERCISE("4.3.4", "Why does glFrustum need six parameters and gluPerspective
   a.steps.push_back(s);
   std::snprintf(s, sizeof s, "The two matrices agree (largest difference %.1e).", diff);
   a.steps.push_back(s);
-  a.answer = Json::object()
-                 .set("frustum_parameters", 6)
-                 .set("perspective_parameters", 4)
-                 .set("fixed_by_symmetry", 2)
-                 .set("example_frustum", Json::array().push(fr.left).push(fr.right).push(fr.bottom).push(fr.top).push(fr.zNear).push(fr.zFar));
+  a.answer = Json{{"frustum_parameters", 6}, {"perspective_parameters", 4}, {"fixed_by_symmetry", 2},
+                  {"example_frustum", Json::array({fr.left, fr.right, fr.bottom, fr.top, fr.zNear, fr.zFar})}};
   return a;
 }
 

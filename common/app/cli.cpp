@@ -1,0 +1,348 @@
+// The shared command line of every chapter: its options, their checks, and the answers that
+// need no GL context (--list-scenes, --list-exercises, --exercise, --example, --list-params).
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <regex>
+#include <sstream>
+
+#include "common/app/app.hpp"
+#include "common/app/keys.hpp"
+
+namespace lab {
+
+// Course sections compare as version numbers: 2.3.10 comes after 2.3.4.
+static bool sectionLess(const std::string& a, const std::string& b) {
+  std::stringstream sa(a), sb(b);
+  std::string x, y;
+  while (true) {
+    bool ha = bool(std::getline(sa, x, '.')), hb = bool(std::getline(sb, y, '.'));
+    if (!ha || !hb) return !ha && hb;
+    int ix = std::atoi(x.c_str()), iy = std::atoi(y.c_str());
+    if (ix != iy) return ix < iy;
+  }
+}
+
+std::vector<const SceneInfo*> orderedScenes() {
+  std::vector<const SceneInfo*> v;
+  for (const auto& s : sceneRegistry()) v.push_back(&s);
+  std::stable_sort(v.begin(), v.end(), [](const SceneInfo* a, const SceneInfo* b) {
+    return sectionLess(a->section, b->section);
+  });
+  return v;
+}
+
+namespace {
+
+std::string sceneNames(bool legacyOnly) {
+  std::string s;
+  for (const auto* i : orderedScenes())
+    if (!legacyOnly || i->legacy) s += (s.empty() ? "" : ", ") + i->name;
+  return s;
+}
+
+void parseSize(const std::string& text, int& w, int& h) {
+  static const std::regex re(R"((\d{1,6})x(\d{1,6}))");
+  std::smatch m;
+  if (!std::regex_match(text, m, re))
+    throw UsageError("invalid size '" + text + "' (expected WxH, e.g. 1200x700, each 1.." +
+                     std::to_string(kMaxRenderSide) + ")");
+  w = std::stoi(m[1]);
+  h = std::stoi(m[2]);
+  if (w < 1 || h < 1 || w > kMaxRenderSide || h > kMaxRenderSide)
+    throw UsageError("invalid size '" + text + "' (each side must be 1.." + std::to_string(kMaxRenderSide) +
+                     ": a larger picture takes gigabytes and minutes on a laptop)");
+}
+
+Json exerciseJson(const ExerciseInfo& e, const Answer& a) {
+  Json j = Json::object();
+  j["id"] = e.id;
+  j["question"] = e.question;
+  j["answer"] = a.answer;
+  j["steps"] = a.steps;
+  return j;
+}
+
+void printExercise(const ExerciseInfo& e, bool json) {
+  Answer a = e.solve();
+  if (json) {
+    std::cout << dumpJson(exerciseJson(e, a), 2) << "\n";
+    return;
+  }
+  std::cout << (e.example ? "Example " : "Exercise ") << e.id << "\n" << e.question << "\n\n";
+  for (const auto& s : a.steps) std::cout << s << "\n";
+  std::cout << "\nAnswer: " << dumpJson(a.answer) << "\n";
+}
+
+std::string keysHelp() {
+  std::string s = "Window keys (every chapter):\n";
+  for (const auto& k : keyTable()) {
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "  %-10s %s\n", k.name, k.help);
+    s += buf;
+  }
+  s += "  (each scene's own keys are listed by --list-params and in the panel)\n";
+  return s;
+}
+
+// The backends this build has, as --backend takes them.
+#ifdef _WIN32
+std::string backendChoices() { return "auto, window, hidden"; }
+#else
+std::string backendChoices() { return haveOSMesa() ? "auto, window, osmesa, egl" : "auto, window, egl"; }
+#endif
+
+// Every option, bound to where its value goes.
+struct Parser {
+  CLI::App app;
+  std::string framesText, timeText, renderList;  // as typed, so that messages quote them
+  std::vector<CLI::Option*> needValue;            // an empty value is a mistake, not "not given"
+  CLI::Option *framesOpt = nullptr, *timeOpt = nullptr;
+
+  Parser(RunConfig& cfg, Request& req) : app{cfg.title + "\n", cfg.chapter} {
+    app.set_help_flag("-h,--help", "Print this help (with the window keys) and exit");
+    app.add_flag("--list-scenes", req.listScenes, "One line per scene: name, course section, description");
+    needValue.push_back(app.add_option("--scene", req.scene, "Scene to show: a name from --list-scenes, or 'all' (default: the first)"));
+    app.add_flag("--headless", cfg.headless, "No window: render offscreen");
+    needValue.push_back(app.add_option("--backend", req.backend,
+#ifdef _WIN32
+        "auto|window|hidden (auto: a window, or with --headless a hidden window drawing offscreen)"));
+#else
+        haveOSMesa() ? "auto|window|osmesa|egl (auto: a window when there is a display, else osmesa, else egl)"
+                     : "auto|window|egl (auto: a window when there is a display, else egl; this build has no OSMesa)"));
+#endif
+    needValue.push_back(app.add_option("--size", req.size, "Offscreen size WxH (default: the scene's own)"));
+    needValue.push_back(app.add_option("--screenshot", cfg.screenshot, "PNG path for one scene, or a folder ending in / receiving <scene>.png"));
+    framesOpt = app.add_option("--frames", framesText, "Render N frames, then exit (window mode too)");
+    timeOpt = app.add_option("--time", timeText, "Clock value in seconds for animated scenes (each further frame adds 1/60 s)");
+    needValue.insert(needValue.end(), {framesOpt, timeOpt});
+    app.add_option("--set", req.sets, "KEY=VALUE: a scene parameter (repeatable; see --list-params)");
+    app.add_flag("--list-params", req.listParams, "The scene's parameters with defaults and ranges, and its keys");
+    app.add_flag("--benchmark", cfg.benchmark, "Print frame-time statistics (frames, mean, p50, p99 ms)");
+    app.add_flag("--legacy", cfg.legacy, "Draw the course's own fixed-function code (the legacy twin): offscreen, or in a window with --backend window (key L switches there)");
+    needValue.push_back(app.add_option("--exercise", req.exercise, "Worked answer to a numbered exercise of the course, e.g. 2.4.1 (all: every one of the chapter)"));
+    needValue.push_back(app.add_option("--example", req.example, "Worked answer to a numbered example of the course, e.g. 2.1"));
+    app.add_flag("--json", req.json, "With --exercise/--example: print {id, question, answer, steps} as JSON");
+    app.add_flag("--list-exercises", req.listExercises, "The exercises and examples this chapter answers");
+    app.add_flag("--print-gl", req.printGl, "Print the scene's fixed-function code (the course's calls) for the current parameters");
+    // --render-list is taken by runChapter before this parser; listed here for --help.
+    app.add_option("--render-list", renderList,
+                   "FILE: one headless render per line, each line a command's options (--scene S --set K=V --screenshot OUT.png), in one process; given alone");
+    needValue.push_back(app.add_option("--export-glut", req.exportGlut,
+        "FILE.c: write the scene as a complete freeglut program in the course's style; a folder (ending in /) receives <scene>.c for every scene chosen"));
+    app.add_flag("--no-labels", cfg.noLabels, "Render without the text labels (what an exported program draws)");
+    app.footer("\n" + keysHelp());
+  }
+};
+
+void checkFramesAndTime(const Parser& p, RunConfig& cfg) {
+  if (p.framesOpt->count()) {
+    char* end = nullptr;
+    errno = 0;
+    const long long n = std::strtoll(p.framesText.c_str(), &end, 10);
+    if (*end || errno || n < 1 || n > kMaxFrames || !std::isdigit(static_cast<unsigned char>(p.framesText[0])))
+      throw UsageError("invalid frame count '" + p.framesText + "' (allowed: whole numbers 1.." + std::to_string(kMaxFrames) + ")");
+    cfg.frames = int(n);
+    cfg.framesGiven = true;
+  }
+  if (p.timeOpt->count()) {
+    char* end = nullptr;
+    const double t = std::strtod(p.timeText.c_str(), &end);
+    if (*end || !(t >= 0 && t <= 1e6)) throw UsageError("invalid time '" + p.timeText + "' (allowed: 0..1000000 seconds)");
+    cfg.time = t;
+  }
+}
+
+void checkBackend(const std::string& backend, RunConfig& cfg) {
+  if (backend == "auto") cfg.backend = Backend::Auto;
+  else if (backend == "window") cfg.backend = Backend::Window;
+#ifdef _WIN32
+  else if (backend == "hidden") cfg.backend = Backend::Hidden;
+  else if (backend == "osmesa" || backend == "egl")
+    throw UsageError("backend '" + backend + "' is not in the Windows build (Windows has no " +
+                     (backend == "egl" ? "EGL" : "OSMesa") + "; headless renders use a hidden window; allowed: " +
+                     backendChoices() + ")");
+#endif
+  else if (backend == "osmesa" && haveOSMesa()) cfg.backend = Backend::OSMesa;
+  else if (backend == "egl") cfg.backend = Backend::EGL;
+  else if (backend == "osmesa")
+    throw UsageError("backend 'osmesa' is not in this build (configured without OSMesa; allowed: auto, window, egl)");
+  else throw UsageError("unknown backend '" + backend + "' (allowed: " + backendChoices() + ")");
+  if (cfg.backend == Backend::Window && cfg.headless) throw UsageError("--backend window contradicts --headless");
+  const std::string twin = backendName(legacyBackend());
+  // The twin draws in the build's compatibility context; a window (asked for by name) shows it.
+  if (cfg.legacy && cfg.backend != Backend::Auto && cfg.backend != Backend::Window && cfg.backend != legacyBackend())
+    throw UsageError("--legacy draws in " + twin + "'s compatibility context; --backend " + backend +
+                     " cannot carry it (allowed with --legacy: auto, window, " + twin + ")");
+}
+
+// The informational flags answer alone: anything else given with them would mean nothing (and
+// would look as if it had been done). Every option given is walked, so a new flag is covered too.
+void refuseWith(const Request& req, const char* what, std::initializer_list<const char*> allowed) {
+  for (const std::string& o : req.given) {
+    if (o == what || o == "--help") continue;
+    if (std::find_if(allowed.begin(), allowed.end(), [&](const char* x) { return o == x; }) != allowed.end()) continue;
+    throw UsageError(o + " means nothing with " + what + " (it only prints; give it alone)");
+  }
+}
+
+bool given(const Request& req, const char* name) { return std::find(req.given.begin(), req.given.end(), name) != req.given.end(); }
+
+// --exercise ID / --example ID (or all).
+void answerExercise(const Request& req) {
+  const bool isExample = req.exercise.empty();
+  const std::string id = isExample ? req.example : req.exercise;
+  if (id == "all") {  // every exercise (or example) of the chapter; with --json, one array
+    Json all = Json::array();
+    bool first = true;
+    for (const auto& e : exerciseRegistry()) {
+      if (e.example != isExample) continue;
+      if (req.json) {
+        all.push_back(exerciseJson(e, e.solve()));
+      } else {
+        if (!first) std::cout << "\n";
+        printExercise(e, false);
+      }
+      first = false;
+    }
+    if (req.json) std::cout << dumpJson(all, 2) << "\n";
+    return;
+  }
+  std::string known;
+  for (const auto& e : exerciseRegistry()) {
+    if (e.example != isExample) continue;
+    if (e.id == id) { printExercise(e, req.json); return; }
+    known += (known.empty() ? "" : ", ") + e.id;
+  }
+  throw UsageError(std::string("unknown ") + (isExample ? "example" : "exercise") + " '" + id +
+                   "' (allowed: " + (known.empty() ? "none in this chapter" : known + ", all") + ")");
+}
+
+}  // namespace
+
+bool parseCommandLine(int argc, char** argv, RunConfig& cfg, Request& req) {
+  Parser p(cfg, req);
+  try {
+    p.app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << p.app.help();
+    return false;
+  } catch (const CLI::ParseError& e) {
+    std::string msg = e.what();
+    std::replace(msg.begin(), msg.end(), '\n', ' ');
+    throw UsageError(msg + " (see --help)");
+  }
+  for (const CLI::Option* o : p.app.get_options())
+    if (o->count() > 0) req.given.push_back(o->get_name());  // "--long" (the first long name)
+  for (const CLI::Option* o : p.needValue)
+    for (const std::string& r : o->results())
+      if (r.empty()) throw UsageError("empty value for " + o->get_name() + " (it needs one; see --help)");
+  checkFramesAndTime(p, cfg);
+  // A scene key that the shared table already uses would never reach the scene.
+  for (const auto& info : sceneRegistry())
+    if (!info.keyConflict.empty()) throw std::runtime_error(info.keyConflict);
+  // Every flag is checked, whatever else is asked (an informational flag included).
+  checkBackend(req.backend, cfg);
+  if (!req.size.empty()) {
+    parseSize(req.size, cfg.width, cfg.height);
+    cfg.sizeGiven = true;
+  }
+  for (const auto& kv : req.sets) {
+    const size_t eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0) throw UsageError("invalid --set '" + kv + "' (expected KEY=VALUE; see --list-params)");
+    if (eq + 1 == kv.size()) throw UsageError("empty value in --set '" + kv + "' (expected KEY=VALUE; see --list-params)");
+  }
+  cfg.sets = req.sets;
+  return true;
+}
+
+bool answerInformational(const RunConfig& cfg, const Request& req) {
+  if (given(req, "--exercise") && given(req, "--example")) throw UsageError("--exercise and --example: one at a time");
+  if (req.listScenes) refuseWith(req, "--list-scenes", {"--legacy"});
+  if (req.listExercises) refuseWith(req, "--list-exercises", {});
+  if (!req.exercise.empty()) refuseWith(req, "--exercise", {"--json"});
+  if (!req.example.empty()) refuseWith(req, "--example", {"--json"});
+  if (req.listParams) refuseWith(req, "--list-params", {"--scene", "--set", "--size", "--legacy", "--headless", "--backend"});
+  if (req.listScenes) {
+    for (const auto* s : orderedScenes())
+      if (!cfg.legacy || s->legacy) std::cout << s->name << "  " << s->section << "  " << s->description << "\n";
+    return true;
+  }
+  if (req.listExercises) {
+    for (const auto& e : exerciseRegistry()) std::cout << (e.example ? "--example " : "--exercise ") << e.id << "  " << e.question << "\n";
+    return true;
+  }
+  if (!req.exercise.empty() || !req.example.empty()) {
+    answerExercise(req);
+    return true;
+  }
+  if (req.json) throw UsageError("--json goes with --exercise or --example");
+  return false;
+}
+
+void chooseScenes(RunConfig& cfg, const Request& req) {
+  auto ordered = orderedScenes();
+  if (ordered.empty()) throw UsageError("this chapter has no scenes yet");
+  std::vector<const SceneInfo*> chosen;
+  const std::string& scene = req.scene;
+  if (scene.empty()) {
+    chosen.push_back(ordered.front());
+    if (cfg.legacy && !ordered.front()->legacy) {
+      chosen.clear();
+      for (auto* s : ordered)
+        if (s->legacy) { chosen.push_back(s); break; }
+    }
+  } else if (scene == "all") {
+    for (auto* s : ordered)
+      if (!cfg.legacy || s->legacy) chosen.push_back(s);
+  } else {
+    for (auto* s : ordered)
+      if (s->name == scene) chosen.push_back(s);
+    if (chosen.empty()) throw UsageError("unknown scene '" + scene + "' (allowed: " + sceneNames(false) + ", all)");
+    if (cfg.legacy && !chosen.front()->legacy)
+      throw UsageError("scene '" + scene + "' has no legacy twin (scenes with one: " + sceneNames(true) + ")");
+  }
+  if (chosen.empty()) throw UsageError("no scene of this chapter has a legacy twin");
+  for (auto* info : chosen) {
+    SceneSlot slot;
+    slot.info = info;
+    instantiate(slot, cfg);
+    cfg.scenes.push_back(std::move(slot));
+  }
+  // Every --set key must belong to a chosen scene (all of them, for a single scene).
+  for (const auto& kv : req.sets) {
+    std::string key = kv.substr(0, kv.find('='));
+    bool any = false;
+    for (auto& s : cfg.scenes) any = any || s.params.find(key);
+    if (!any) {
+      if (cfg.scenes.size() == 1) applySets(cfg.scenes.front(), {kv}, true);
+      throw UsageError("unknown parameter '" + key + "' (no chosen scene has it; see --list-params)");
+    }
+  }
+}
+
+void printParams(const RunConfig& cfg) {
+  std::cout << "values: integers as 12 or -3, hex parameters also as 0x00FF; numbers as 2, 0.5 or 1e-3; "
+               "booleans true or false; choices exactly as listed; no spaces\n";
+  for (auto& s : cfg.scenes) {
+    std::cout << s.info->name << " (" << s.info->section << "): " << s.info->description << "\n";
+    if (s.params.all().empty()) std::cout << "  (no parameters)\n";
+    for (const auto& p : s.params.all()) {
+      char buf[512];
+      std::snprintf(buf, sizeof buf, "  %-16s %-14s %-28s %s\n", p.key.c_str(), p.defaultText.c_str(), p.rangeText().c_str(),
+                    p.help.c_str());
+      std::cout << buf;
+    }
+    for (const auto& k : s.scene->keys()) std::cout << "  key " << keyName(k.key) << ": " << k.help << " (" << k.param << ")\n";
+    for (const auto& d : s.scene->drags())
+      std::cout << "  " << (d.button ? "right" : "left") << "-drag: " << d.help << " (" << d.paramX
+                << (d.paramX.empty() || d.paramY.empty() ? "" : ", ") << d.paramY << ")\n";
+  }
+}
+
+}  // namespace lab

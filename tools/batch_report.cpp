@@ -1,0 +1,180 @@
+// labgrade batch's files: one function per file it writes in --out.
+#include <cstdio>
+#include <iostream>
+#include <map>
+
+#include "tools/batch.hpp"
+#include "tools/report.hpp"
+
+namespace fs = std::filesystem;
+
+namespace lab::batch {
+using namespace report;
+using grade::readBytes;
+
+namespace {
+
+struct Counts {
+  int pass = 0, fail = 0, error = 0;
+  explicit Counts(const std::vector<const Row*>& rows) {
+    for (const Row* r : rows) (r->verdict == "pass" ? pass : r->verdict == "fail" ? fail : error)++;
+  }
+};
+
+std::vector<const Row*> pointers(const std::vector<Row>& rows) {
+  std::vector<const Row*> p;
+  for (const Row& r : rows) p.push_back(&r);
+  return p;
+}
+
+std::map<std::string, std::vector<const Row*>> byStudent(const std::vector<Row>& rows) {
+  std::map<std::string, std::vector<const Row*>> m;
+  for (const auto& r : rows) m[r.student].push_back(&r);
+  return m;
+}
+
+void writeCsv(const fs::path& out, const std::vector<Row>& rows) {
+  Csv csv({"student", "chapter", "scene", "file", "verdict", "reason", "matched_by", "flags"});
+  for (const auto& r : rows) csv.row({r.student, r.chapter, r.scene, r.file, r.verdict, r.reason, r.matchedBy, joined(r.flags)});
+  writeText(out / "grades.csv", csv.text());
+}
+
+void writeJson(const fs::path& out, const BatchOptions& opt, const std::vector<Row>& rows, double seconds) {
+  const Counts n(pointers(rows));
+  const int pass = n.pass, failN = n.fail, errorN = n.error;
+  Json all = Json::object();
+  all["submissions"] = opt.submissions;
+  all["references"] = opt.references;
+  all["summary"] = Json{{"files", (long long)rows.size()}, {"pass", pass}, {"fail", failN}, {"error", errorN}, {"seconds", seconds}};
+  Json arr = Json::array();
+  for (const auto& r : rows) {
+    Json j = Json::object();
+    j["student"] = r.student;
+    j["chapter"] = r.chapter;
+    j["scene"] = r.scene;
+    j["file"] = r.file;
+    j["verdict"] = r.verdict;
+    j["reason"] = r.reason;
+    j["matched_by"] = r.matchedBy;
+    if (!r.flags.empty()) j["flags"] = joined(r.flags);
+    if (!r.diffPath.empty()) j["diff"] = r.diffPath;
+    if (!r.metrics.is_null()) j["metrics"] = r.metrics;
+    arr.push_back(j);
+  }
+  all["rows"] = arr;
+  writeText(out / "grades.json", dumpJson(all, 2) + "\n");
+}
+
+// JUnit XML: one suite per student, one case per file.
+void writeJunit(const fs::path& out, const std::vector<Row>& rows) {
+  const Counts n(pointers(rows));
+  std::string xml = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"labgrade\" tests=\"" +
+                    std::to_string(rows.size()) + "\" failures=\"" + std::to_string(n.fail) + "\" errors=\"" +
+                    std::to_string(n.error) + "\">\n";
+  for (const auto& [student, list] : byStudent(rows)) {
+    const Counts c(list);
+    xml += "  <testsuite name=\"" + htmlEscape(student.empty() ? "(no student)" : student) + "\" tests=\"" +
+           std::to_string(list.size()) + "\" failures=\"" + std::to_string(c.fail) + "\" errors=\"" + std::to_string(c.error) + "\">\n";
+    for (auto* r : list) {
+      std::string name = r->chapter.empty() ? r->file : r->chapter + "/" + r->scene + " (" + r->file + ")";
+      xml += "    <testcase classname=\"" + htmlEscape(student) + "\" name=\"" + htmlEscape(name) + "\"";
+      if (r->verdict == "pass") xml += "/>\n";
+      else xml += ">\n      <" + std::string(r->verdict == "fail" ? "failure" : "error") + " message=\"" +
+                  htmlEscape(r->reason) + "\"/>\n    </testcase>\n";
+    }
+    xml += "  </testsuite>\n";
+  }
+  xml += "</testsuites>\n";
+  writeText(out / "junit.xml", xml);
+}
+
+// Gradescope: one point per passed screenshot.
+void writeGradescopeOf(const fs::path& out, const std::vector<Row>& rows) {
+  std::vector<Student> students;
+  for (const auto& [student, list] : byStudent(rows)) {
+    if (student.empty()) continue;
+    Student s{student, {}};
+    for (const Row* r : list)
+      s.tests.push_back({r->chapter.empty() ? r->file : r->chapter + "/" + r->scene, r->verdict == "pass" ? 1.0 : 0.0, 1.0, r->verdict,
+                         r->reason, r->flags});
+    students.push_back(s);
+  }
+  writeGradescope(out, "", students);
+}
+
+// report.html: self-contained (styles inline, diff images embedded as data: URIs).
+void writeHtml(const fs::path& out, const std::vector<Row>& rows, size_t students, double seconds) {
+  const Counts n(pointers(rows));
+  std::string h = htmlHead("labgrade report", ".pass,.fail,.error{font-weight:bold}img{max-width:100%;border:1px solid #999}"
+                                              ".failure{margin:16px 0 32px}.legend span{padding:0 6px}");
+  char sum[256];
+  std::snprintf(sum, sizeof sum, "<p>%zu files from %zu students: <span class=\"pass\">%d pass</span>, "
+                "<span class=\"fail\">%d fail</span>, <span class=\"error\">%d error</span> (graded in %.2f s).</p>\n",
+                rows.size(), students, n.pass, n.fail, n.error, seconds);
+  h += sum;
+  h += "<p>Scores are out of the files each student submitted, not out of what was asked: grade with "
+       "<code>labgrade batch --assignment FILE</code> for that.</p>\n";
+  h += "<h2>Students</h2>\n<table><tr><th>student</th><th>pass</th><th>fail</th><th>error</th><th>score</th></tr>\n";
+  for (const auto& [student, list] : byStudent(rows)) {
+    const Counts c(list);
+    h += "<tr><td>" + htmlEscape(student.empty() ? "(no student)" : student) + "</td><td>" + std::to_string(c.pass) +
+         "</td><td>" + std::to_string(c.fail) + "</td><td>" + std::to_string(c.error) + "</td><td>" + std::to_string(c.pass) + "/" +
+         std::to_string(list.size()) + "</td></tr>\n";
+  }
+  h += "</table>\n<h2>Scenes</h2>\n<table><tr><th>chapter/scene</th><th>pass</th><th>fail</th></tr>\n";
+  std::map<std::string, std::pair<int, int>> byScene;
+  for (const auto& r : rows)
+    if (!r.chapter.empty()) (r.verdict == "pass" ? byScene[r.chapter + "/" + r.scene].first : byScene[r.chapter + "/" + r.scene].second)++;
+  for (const auto& [k, v] : byScene)
+    h += "<tr><td>" + htmlEscape(k) + "</td><td>" + std::to_string(v.first) + "</td><td>" + std::to_string(v.second) + "</td></tr>\n";
+  h += "</table>\n<h2>Every file</h2>\n<table><tr><th>student</th><th>file</th><th>scene</th><th>verdict</th><th>reason</th><th>flags</th></tr>\n";
+  for (const auto& r : rows)
+    h += "<tr><td>" + htmlEscape(r.student) + "</td><td>" + htmlEscape(r.file) + "</td><td>" +
+         htmlEscape(r.chapter.empty() ? "" : r.chapter + "/" + r.scene) + "</td><td class=\"" + r.verdict + "\">" +
+         r.verdict + "</td><td>" + htmlEscape(r.reason) + "</td><td>" + htmlEscape(joined(r.flags)) + "</td></tr>\n";
+  h += "</table>\n<h2>Failures</h2>\n<p class=\"legend\">Each image: reference | submission | difference "
+       "(<span style=\"color:#e60000\">red</span>: brighter than the reference, "
+       "<span style=\"color:#003cff\">blue</span>: darker, <span style=\"color:#c9a400\">yellow</span>: forgiven "
+       "edge differences, <span style=\"color:#c800c8\">magenta</span> boxes: clusters).</p>\n";
+  // The first kInlined diff images are embedded (the page stands alone); the rest are linked
+  // from diffs/, so that a class of thousands of failures stays a page a browser opens.
+  constexpr int kInlined = 60;
+  int inlined = 0, linked = 0;
+  for (const auto& r : rows) {
+    if (r.diffPath.empty()) continue;
+    const std::string title = "<h3>" + htmlEscape(r.student) + ": " + htmlEscape(r.chapter + "/" + r.scene) + " (" +
+                              htmlEscape(r.file) + ")</h3><p>" + htmlEscape(r.reason) + "</p>";
+    if (inlined < kInlined) {
+      ++inlined;
+      h += "<div class=\"failure\">" + title + "<img alt=\"reference, submission and difference\" src=\"data:image/png;base64," +
+           base64(readBytes(out / r.diffPath)) + "\"></div>\n";
+    } else {
+      if (linked++ == 0)
+        h += "<h3>More failures</h3><p>Beyond the first " + std::to_string(kInlined) +
+             ", each diff image is linked (the files are in diffs/ beside this page).</p>\n<ul>\n";
+      h += "<li><a href=\"" + htmlEscape(r.diffPath) + "\">" + htmlEscape(r.student) + ": " + htmlEscape(r.chapter + "/" + r.scene) +
+           " (" + htmlEscape(r.file) + ")</a>: " + htmlEscape(r.reason) + "</li>\n";
+    }
+  }
+  if (linked) h += "</ul>\n";
+  h += "</body></html>\n";
+  writeText(out / "report.html", h);
+
+}
+
+}  // namespace
+
+void writeReports(const BatchOptions& opt, const std::vector<Row>& rows, size_t students, double seconds) {
+  const fs::path out(opt.out);
+  writeCsv(out, rows);
+  writeJson(out, opt, rows, seconds);
+  writeJunit(out, rows);
+  writeGradescopeOf(out, rows);
+  writeHtml(out, rows, students, seconds);
+  const Counts n(pointers(rows));
+  std::cout << "labgrade: " << rows.size() << " files, " << n.pass << " pass, " << n.fail << " fail, " << n.error
+            << " error; wrote " << (out / "grades.csv").string() << ", grades.json, junit.xml, results.json, report.html\n"
+            << "labgrade: scores are out of the files submitted; to score out of what was asked, grade with --assignment FILE\n";
+}
+
+}  // namespace lab::batch

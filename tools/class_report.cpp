@@ -1,0 +1,223 @@
+// labgrade batch --assignment's files: grades.csv, totals.csv, extras.csv, Gradescope's JSON,
+// report.html, and the summary on stdout.
+#include <cstdio>
+#include <iostream>
+#include <map>
+
+#include "tools/class_grading.hpp"
+#include "tools/report.hpp"
+
+namespace fs = std::filesystem;
+
+namespace lab::cls {
+using namespace report;
+
+namespace {
+
+// The rows, the class and where they go, with each student's rows and totals.
+struct Page {
+  const Assignment& a;
+  const Class& c;
+  const std::vector<Result>& rows;
+  fs::path out;
+  std::map<std::string, std::vector<Result>> byStudent;
+  std::map<std::string, std::pair<double, double>> totals;  // student -> (score, out of)
+  std::map<const Variant*, std::string> refCopy;           // variant -> its reference in --out (references/)
+
+  Page(const Assignment& a_, const Class& c_, const std::vector<Result>& rows_, const fs::path& out_) : a(a_), c(c_), rows(rows_), out(out_) {
+    for (const std::string& s : c.students) totals[s] = {0, 0};
+    for (const Result& r : rows) {
+      byStudent[r.student].push_back(r);
+      totals[r.student].first += r.score;
+      totals[r.student].second += r.max;
+    }
+  }
+  const std::vector<Result>& rowsOf(const std::string& s) const {
+    static const std::vector<Result> none;
+    auto it = byStudent.find(s);
+    return it == byStudent.end() ? none : it->second;
+  }
+  std::pair<double, double> total(const std::string& s) const { return totals.at(s); }
+  // The variant's reference, copied into --out/references/ once (the page links it).
+  std::string referenceOf(const Result& r) {
+    if (!r.variant || !r.variant->error.empty()) return "";
+    auto it = refCopy.find(r.variant);
+    if (it != refCopy.end()) return it->second;
+    const std::string rel = "references/" + r.variant->key + ".png";
+    std::error_code e;
+    fs::create_directories(out / "references", e);
+    fs::copy_file(r.variant->path, out / rel, fs::copy_options::overwrite_existing, e);
+    return refCopy[r.variant] = e ? "" : rel;
+  }
+};
+
+void writeCsvs(const Page& p) {
+  Csv grades({"student", "task", "chapter", "scene", "file", "verdict", "score", "max_score", "reason", "flags"});
+  for (const Result& r : p.rows)
+    grades.row({r.student, r.task, r.chapter, r.scene, r.file, r.verdict, number(r.score), number(r.max), r.reason, joined(r.flags)});
+  writeText(p.out / "grades.csv", grades.text());
+  Csv totals({"student", "score", "max_score"});
+  for (const auto& [s, sc] : p.totals) totals.row({s, number(sc.first), number(sc.second)});
+  writeText(p.out / "totals.csv", totals.text());
+  Csv extras({"student", "file", "reason"});
+  for (const auto& [s, what] : p.c.extras) {
+    const size_t cut = what.find(": ");
+    extras.row({s, what.substr(0, cut), cut == std::string::npos ? "" : what.substr(cut + 2)});
+  }
+  writeText(p.out / "extras.csv", extras.text());
+}
+
+// Gradescope: one test per task.
+void writeGradescopeOf(const Page& p) {
+  std::vector<Student> students;
+  for (const std::string& s : p.c.students) {
+    Student st{s, {}};
+    for (const Result& r : p.rowsOf(s)) st.tests.push_back({r.task, r.score, r.max, r.verdict, r.reason, r.flags});
+    students.push_back(st);
+  }
+  writeGradescope(p.out, p.a.name, students);
+}
+
+std::string anchor(const std::string& student) { return "student-" + safeName(student); }
+
+std::string thumb(const std::string& href, const std::string& alt) {
+  const bool wide = alt.find('|') != std::string::npos;  // the diff: three pictures side by side
+  return "<a href=\"" + htmlEscape(href) + "\"><img class=\"" + std::string(wide ? "thumb wide" : "thumb") + "\" loading=\"lazy\" alt=\"" +
+         htmlEscape(alt) + "\" src=\"" + htmlEscape(href) + "\"></a>";
+}
+
+std::string figure(const std::string& href, const std::string& caption, const std::string& missing) {
+  return "<figure>" + (href.empty() ? "<div class=\"nopic\">" + missing + "</div>" : thumb(href, caption)) + "<figcaption>" + caption +
+         "</figcaption></figure>";
+}
+
+// The class: counts, students, tasks, flags, files that score nothing.
+std::string classPart(const Page& p) {
+  const Assignment& a = p.a;
+  const Class& c = p.c;
+  const std::vector<Result>& rows = p.rows;
+  auto rowsOf = [&](const std::string& s) -> const std::vector<Result>& { return p.rowsOf(s); };
+  auto total = [&](const std::string& s) { return p.total(s); };
+  int passN = 0, failN = 0, errorN = 0, missingN = 0;
+  for (const Result& r : rows) {
+    passN += r.verdict == "pass"; failN += r.verdict == "fail"; errorN += r.verdict == "error"; missingN += r.verdict == "missing";
+  }
+  std::string h;
+  h += "<div class=\"class\">\n<p>" + std::to_string(c.students.size()) + " students x " + std::to_string(a.tasks.size()) + " tasks: " +
+       "<span class=\"pass\">" + std::to_string(passN) + " pass</span>, <span class=\"fail\">" + std::to_string(failN) +
+       " fail</span>, <span class=\"error\">" + std::to_string(errorN) + " error</span>, <span class=\"missing\">" +
+       std::to_string(missingN) + " missing</span>; " + std::to_string(c.extras.size()) + " files score nothing. " +
+       (c.roster.empty() ? std::string("No roster: the students are the folders handed in.")
+                       : "Roster: " + htmlEscape(fs::path(c.rosterPath).filename().string()) + ", " + std::to_string(c.roster.size()) +
+                             " students.") +
+       " Each student's name links to their own section, which can be shown alone.</p>\n";
+  h += "<h2>Students</h2>\n<table><tr><th>student</th><th>score</th><th>of</th><th>fail</th><th>error</th><th>missing</th></tr>\n";
+  for (const std::string& st : c.students) {
+    int f = 0, e = 0, mi = 0;
+    for (const Result& r : rowsOf(st)) { f += r.verdict == "fail"; e += r.verdict == "error"; mi += r.verdict == "missing"; }
+    h += "<tr><td><a href=\"#" + htmlEscape(anchor(st)) + "\">" + htmlEscape(st) + "</a></td><td>" + number(total(st).first) + "</td><td>" +
+         number(total(st).second) + "</td><td>" + std::to_string(f) + "</td><td>" + std::to_string(e) + "</td><td>" + std::to_string(mi) +
+         "</td></tr>\n";
+  }
+  h += "</table>\n<h2>Tasks</h2>\n<table><tr><th>task</th><th>points</th><th>pass</th><th>fail</th><th>missing</th><th>error</th></tr>\n";
+  for (const Task& t : a.tasks) {
+    int n[4] = {0, 0, 0, 0};
+    for (const Result& r : rows)
+      if (r.task == t.name) ++n[r.verdict == "pass" ? 0 : r.verdict == "fail" ? 1 : r.verdict == "missing" ? 2 : 3];
+    h += "<tr><td>" + htmlEscape(t.name) + "</td><td>" + number(t.points) + "</td><td>" + std::to_string(n[0]) + "</td><td>" +
+         std::to_string(n[1]) + "</td><td>" + std::to_string(n[2]) + "</td><td>" + std::to_string(n[3]) + "</td></tr>\n";
+  }
+  h += "</table>\n<h2>Flags</h2>\n<p>Evidence for the instructor, not verdicts: a folder or file named otherwise than asked "
+       "(folder-name, file-name), copies, edited metadata, a program that is an export or carries its picture as data.</p>\n"
+       "<table><tr><th>student</th><th>task</th><th>file</th><th>flag</th></tr>\n";
+  int flagged = 0;
+  for (const Result& r : rows)
+    for (const std::string& f : r.flags) {
+      ++flagged;
+      h += "<tr><td><a href=\"#" + htmlEscape(anchor(r.student)) + "\">" + htmlEscape(r.student) + "</a></td><td>" + htmlEscape(r.task) +
+           "</td><td>" + htmlEscape(r.file) + "</td><td>" + htmlEscape(f) + "</td></tr>\n";
+    }
+  if (!flagged) h += "<tr><td colspan=\"4\">none</td></tr>\n";
+  h += "</table>\n<h2>Files that score nothing</h2>\n<table><tr><th>student or folder</th><th>file and why</th></tr>\n";
+  for (const auto& [st, what] : c.extras) h += "<tr><td>" + htmlEscape(st) + "</td><td>" + htmlEscape(what) + "</td></tr>\n";
+  if (c.extras.empty()) h += "<tr><td colspan=\"2\">none</td></tr>\n";
+  return h;
+}
+
+// One student's section (report.html#student-<id> shows it alone): each task's row, and for
+// every fail and error its reference, the submission and the difference as thumbnails.
+std::string studentPart(Page& p, const std::string& st) {
+  const fs::path& out = p.out;
+  std::error_code ec;
+  auto referenceOf = [&](const Result& r) { return p.referenceOf(r); };
+  auto rowsOf = [&](const std::string& s) -> const std::vector<Result>& { return p.rowsOf(s); };
+  auto total = [&](const std::string& s) { return p.total(s); };
+  std::string h;
+  h += "<section class=\"student\" id=\"" + htmlEscape(anchor(st)) + "\"><h3>" + htmlEscape(st) + ": " + number(total(st).first) +
+       " of " + number(total(st).second) + "</h3>\n<table><tr><th>task</th><th>file</th><th>verdict</th><th>score</th><th>reason</th>"
+       "<th>flags</th></tr>\n";
+  std::string shots;
+  for (const Result& r : rowsOf(st)) {
+    h += "<tr><td>" + htmlEscape(r.task) + "</td><td>" + htmlEscape(r.file) + "</td><td class=\"" + r.verdict + "\">" + r.verdict +
+         "</td><td>" + number(r.score) + "/" + number(r.max) + "</td><td>" + htmlEscape(r.reason) + "</td><td>" + htmlEscape(joined(r.flags)) +
+         "</td></tr>\n";
+    if (r.verdict != "fail" && r.verdict != "error") continue;
+    const std::string ref = referenceOf(r);
+    std::string picture = r.picturePath;
+    if (picture.empty() && !r.submitted.empty()) {  // e.g. another variant: the file as handed in
+      picture = "diffs/" + safeName(r.student) + "/" + safeName(r.task + "-" + r.file) + "-submitted.png";
+      fs::create_directories(out / "diffs" / safeName(r.student), ec);
+      std::error_code e;
+      fs::copy_file(r.submitted, out / picture, fs::copy_options::overwrite_existing, e);
+      if (e) picture.clear();
+    }
+    shots += "<p class=\"row-reason\"><b>" + htmlEscape(r.task) + "</b> (" + r.verdict + "): " + htmlEscape(r.reason) + "</p>\n"
+             "<div class=\"shots\">" + figure(ref, "reference (the task's goal)", "no reference") +
+             figure(picture, "submission", "no picture") +
+             figure(r.diffPath, "reference | submission | difference", "no difference to show") + "</div>\n";
+  }
+  h += "</table>\n" + shots + "</section>\n";
+  return h;
+}
+
+void writeHtml(Page& p) {
+  std::string h = htmlHead(p.a.name,
+      ".student{border-top:2px solid #ddd;margin-top:24px}.shots{display:flex;gap:12px;align-items:flex-start;margin:4px 0 18px}"
+      ".shots figure{margin:0}.shots figcaption{font-size:12px;color:#555}.thumb{max-width:220px;max-height:160px;border:1px solid #999}"
+      ".thumb.wide{max-width:480px}.nopic{width:220px;height:120px;border:1px dashed #999;display:flex;align-items:center;"
+      "justify-content:center;color:#777;font-size:13px}.row-reason{font-size:14px;margin:2px 0 4px}"
+      "body:has(.student:target) .class,body:has(.student:target) .student:not(:target){display:none}");
+  h += classPart(p);
+  h += "</table>\n</div>\n<h2 class=\"class\">Each student</h2>\n";
+  for (const std::string& st : p.c.students) h += studentPart(p, st);
+  h += "</body></html>\n";
+  writeText(p.out / "report.html", h);
+}
+
+void printSummary(const Assignment& a, const Class& c, const std::vector<Result>& rows, const BatchOptions& opt) {
+  int pass = 0, fail = 0, error = 0, missing = 0;
+  for (const Result& r : rows) { pass += r.verdict == "pass"; fail += r.verdict == "fail"; error += r.verdict == "error"; missing += r.verdict == "missing"; }
+  std::cout << "labgrade: " << a.name << ": " << c.students.size() << " students x " << a.tasks.size() << " tasks, " << pass
+            << " pass, " << fail << " fail, " << error << " error, " << missing << " missing, " << c.extras.size()
+            << " extra files; wrote " << (fs::path(opt.out) / "grades.csv").string()
+            << ", totals.csv, extras.csv, results.json, report.html\n";
+  for (const std::string& n : c.rosterNotes) std::cout << "labgrade: " << n << "\n";
+  if (c.roster.empty())
+    std::cout << "labgrade: no roster: the students are the folders in " << oneLine(opt.submissions, 200)
+              << " (a student with no folder is not listed; --roster FILE lists everyone)\n";
+  else
+    std::cout << "labgrade: roster " << oneLine(c.rosterPath, 200) << ": " << c.roster.size() << " students, " << c.withFolder.size()
+              << " with a folder\n";
+}
+
+}  // namespace
+
+void writeReports(const Assignment& a, const Class& c, const std::vector<Result>& rows, const BatchOptions& opt) {
+  Page p(a, c, rows, opt.out);
+  writeCsvs(p);
+  writeGradescopeOf(p);
+  writeHtml(p);
+  printSummary(a, c, rows, opt);
+}
+
+}  // namespace lab::cls

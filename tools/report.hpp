@@ -1,0 +1,62 @@
+// What labgrade writes, whichever grader made the rows (batch: a folder of screenshots; batch
+// --assignment: a class against its tasks): text made safe for each format, and one writer per
+// file format that both graders share (CSV, Gradescope's JSON, the HTML page's frame).
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace lab::report {
+
+// ---- Text from a submission, made safe for where it goes ----
+// One line of at most `limit` characters: valid UTF-8, control characters (ESC, BEL, CR, a
+// newline, ...) written as \xNN, cut with "..." past the limit.
+std::string oneLine(const std::string& raw, size_t limit = 300);
+// A CSV cell: quoted where needed, a formula (=, +, -, @ first) neutralised, controls as \xNN.
+std::string csvField(const std::string& raw);
+// HTML (and XML) text: valid UTF-8, markup characters escaped, controls XML forbids replaced.
+std::string htmlEscape(const std::string& raw);
+std::string base64(const std::string& bytes);
+// A file name made of [A-Za-z0-9._-] for a student or a file, unique: a name that had to
+// change gets a tag of the real name's hash.
+std::string safeName(const std::string& real);
+// A score as people write it: 2, 2.5 (never 2.000000).
+std::string number(double v);
+// Flags joined with "; ".
+std::string joined(const std::vector<std::string>& items, const std::string& sep = "; ");
+
+// ---- Files ----
+// Written whole or not at all (common/image/files.hpp); throws std::runtime_error naming the file.
+void writeText(const std::filesystem::path& p, const std::string& text);
+
+// A CSV table: a header line, then rows whose cells go through csvField.
+class Csv {
+public:
+  explicit Csv(const std::vector<std::string>& header);
+  void row(const std::vector<std::string>& cells);
+  const std::string& text() const { return text_; }
+
+private:
+  std::string text_;
+};
+
+// Gradescope's format: one test per graded item, out of its points.
+struct Test {
+  std::string name;
+  double score = 0, max = 0;
+  std::string verdict, reason;  // "pass", "fail", "error", "missing"; why
+  std::vector<std::string> flags;
+};
+struct Student {
+  std::string id;
+  std::vector<Test> tests;
+};
+// gradescope/<safeName(id)>.json for each student and results.json for the class, both of one
+// schema: {"student", "score", "max_score", "tests": [{"name", "score", "max_score", "status",
+// "output"}]}; results.json is {"assignment": title (when there is one), "students": [...]}.
+void writeGradescope(const std::filesystem::path& out, const std::string& title, const std::vector<Student>& students);
+
+// The start of a report page: its title, the style both reports share, and `css` of its own.
+std::string htmlHead(const std::string& title, const std::string& css);
+
+}  // namespace lab::report
