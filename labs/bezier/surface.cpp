@@ -9,6 +9,8 @@
 // Controls: drag to orbit; the panel's net, m, n, lift and twist, u and v.
 #include <cmath>
 
+#include <vector>
+
 #include "labs/bezier/bezier.hpp"
 
 namespace bezier {
@@ -79,21 +81,27 @@ protected:
     b.state.front.diffuse = {0.95f, 0.6f, 0.25f, 1};
     b.state.back.ambient = {0.15f, 0.25f, 0.45f, 1};
     b.state.back.diffuse = {0.35f, 0.55f, 0.95f, 1};
-    auto vertex = [&](double u, double v) {
-      bz::Point<double> du, dv;
-      bz::surfacePartials(nt, u, v, du, dv);
-      P3 n = glm::cross(p3(du), p3(dv));
-      n = glm::length(n) > 1e-12 ? glm::normalize(n) : P3(0, 0, 1);
-      const P3 p = p3(bz::surface(nt, u, v));
+    // Each grid point's s(u, v) and normal once (a point is a corner of up to six triangles).
+    std::vector<P3> position(size_t((N + 1) * (N + 1))), normal(position.size());
+    for (int i = 0; i <= N; ++i)
+      for (int j = 0; j <= N; ++j) {
+        const double u = double(i) / N, v = double(j) / N;
+        bz::Point<double> du, dv;
+        bz::surfacePartials(nt, u, v, du, dv);
+        P3 n = glm::cross(p3(du), p3(dv));
+        normal[size_t(i * (N + 1) + j)] = glm::length(n) > 1e-12 ? glm::normalize(n) : P3(0, 0, 1);
+        position[size_t(i * (N + 1) + j)] = p3(bz::surface(nt, u, v));
+      }
+    auto vertex = [&](int i, int j) {
+      const P3 &n = normal[size_t(i * (N + 1) + j)], &p = position[size_t(i * (N + 1) + j)];
       b.normal(float(n.x), float(n.y), float(n.z));
       b.vertex3f(float(p.x), float(p.y), float(p.z));
     };
     b.begin(gl::Triangles);
     for (int i = 0; i < N; ++i)
       for (int j = 0; j < N; ++j) {
-        const double u0 = double(i) / N, u1 = double(i + 1) / N, v0 = double(j) / N, v1 = double(j + 1) / N;
-        vertex(u0, v0); vertex(u1, v0); vertex(u1, v1);
-        vertex(u0, v0); vertex(u1, v1); vertex(u0, v1);
+        vertex(i, j); vertex(i + 1, j); vertex(i + 1, j + 1);
+        vertex(i, j); vertex(i + 1, j + 1); vertex(i, j + 1);
       }
     b.end();
     b.state.lighting = false;

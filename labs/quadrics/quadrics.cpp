@@ -1,6 +1,7 @@
 #include "labs/quadrics/quadrics.hpp"
 
 #include <cmath>
+#include <map>
 
 namespace quadrics {
 
@@ -145,9 +146,29 @@ void quadricCamera(ff::View& v, double yaw, double pitch, double distance, doubl
   v.lights[0].position = {0.4f, 1, 0.8f, 0};  // a directional light from above right, behind the eye
 }
 
+// A quadric's canonical form and its surface cut by the cube, computed once per equation: the
+// frames of a scene redraw the same quadrics (the camera moves, the surfaces do not), and
+// computing them again was a third of a frame of `table` (16 quadrics) on llvmpipe.
+struct DrawnQuadric {
+  cn::Canonical k;
+  cn::Surface s;
+};
+static const DrawnQuadric& drawnQuadric(const cn::Equation& e, double half, int resolution) {
+  static std::map<std::vector<double>, DrawnQuadric> cache;
+  std::vector<double> key{double(e.n), half, double(resolution)};
+  for (int i = 0; i <= e.n; ++i)
+    for (int j = 0; j <= e.n; ++j) key.push_back(e.at(i, j));
+  if (auto it = cache.find(key); it != cache.end()) return it->second;
+  if (cache.size() >= 256) cache.clear();  // a panel's sliders make a new equation each step
+  DrawnQuadric d{cn::canonical(e), {}};
+  d.s = cn::surface(e, d.k, {0, 0, 0}, half, resolution);
+  return cache.emplace(std::move(key), std::move(d)).first->second;
+}
+
 void drawQuadric(Builder& b, const cn::Equation& e, double half, int resolution) {
-  const cn::Canonical k = cn::canonical(e);
-  const cn::Surface s = cn::surface(e, k, {0, 0, 0}, half, resolution);
+  const DrawnQuadric& drawn = drawnQuadric(e, half, resolution);
+  const cn::Canonical& k = drawn.k;
+  const cn::Surface& s = drawn.s;
   b.transform = {ff::rotate(-90, 1, 0, 0)};  // x3 up on the screen
   // The box that cuts the surface, as 12 grey edges.
   b.state = ff::State();
