@@ -1,7 +1,11 @@
 #!/bin/sh
-# expect.sh CODE WORKDIR -- CMD...: bad input must give exit status CODE, exactly one line on
-# stderr that says "error", and leave WORKDIR without any new file (no half-written PNG).
-code="$1"; dir="$2"; shift 3
+# expect.sh CODE WORKDIR [MESSAGE] -- CMD...: bad input must give exit status CODE, exactly one
+# line on stderr that says "error" (and contains MESSAGE, a fixed string, when given), and leave
+# WORKDIR without any new file (no half-written PNG).
+code="$1"; dir="$2"; shift 2
+want=""
+if [ "$1" != "--" ]; then want="$1"; shift; fi
+shift
 rm -rf "$dir" && mkdir -p "$dir" || exit 1
 cd "$dir" || exit 1
 "$@" >stdout.txt 2>stderr.txt
@@ -11,6 +15,7 @@ fail=0
 lines=$(wc -l < stderr.txt)
 [ "$lines" -eq 1 ] || { echo "stderr has $lines lines, expected 1:"; cat stderr.txt; fail=1; }
 grep -q "error" stderr.txt || { echo "stderr does not say error:"; cat stderr.txt; fail=1; }
+[ -z "$want" ] || grep -qF -- "$want" stderr.txt || { echo "stderr does not say: $want"; cat stderr.txt; fail=1; }
 extra=$(find . -type f ! -name stdout.txt ! -name stderr.txt | head -5)
 [ -z "$extra" ] || { echo "files left behind: $extra"; fail=1; }
 [ $fail -eq 0 ] && printf "ok: exit %s: %s\n" "$rc" "$(cat stderr.txt)"  # printf: dash's echo would expand \n
