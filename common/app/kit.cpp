@@ -119,7 +119,7 @@ ff::FrameDesc KitScene::describe(lab::Frame& f) const {
 }
 
 void KitScene::label(lab::Frame& f, float x, float y, const std::string& text, lab::Color c) const {
-  f.label(x * float(f.width) / w_, y * float(f.height) / h_, text, c);
+  f.label(x * float(f.width) / designWidth(), y * float(f.height) / designHeight(), text, c);
 }
 
 void KitScene::matrixLabel(lab::Frame& f, float x, float y, const std::string& title, const glm::dmat4& m) const {
@@ -129,7 +129,7 @@ void KitScene::matrixLabel(lab::Frame& f, float x, float y, const std::string& t
 }
 
 void KitScene::newView(Builder& b, const lab::Frame& f, float x, float y, float w, float h) const {
-  const float sx = float(f.width) / w_, sy = float(f.height) / h_;
+  const float sx = float(f.width) / designWidth(), sy = float(f.height) / designHeight();
   const int x0 = int(std::lround(x * sx)), y0 = int(std::lround(y * sy));
   const int x1 = int(std::lround((x + w) * sx)), y1 = int(std::lround((y + h) * sy));
   if (b.frame().views.size() == 1 && b.view().draws.empty() && b.view().width == 0) {
@@ -153,6 +153,11 @@ std::string str(const glm::dvec3& v, int d) {
 std::string str(const glm::dvec4& v, int d) {
   return "[" + lab::proj::num(v.x, d) + ", " + lab::proj::num(v.y, d) + ", " + lab::proj::num(v.z, d) + ", " +
          lab::proj::num(v.w, d) + "]";
+}
+
+void KitScene::declareOrbit(lab::ParamList& l, float& yaw, float& pitch, const std::string& whose, float maxPitch) {
+  l.add("yaw", yaw, -180, 180, whose + " yaw, about the vertical axis (degrees; drag)");
+  l.add("pitch", pitch, -maxPitch, maxPitch, whose + " pitch, the height above the ground (degrees; drag)");
 }
 
 }  // namespace lab::kit

@@ -63,7 +63,8 @@ void grid(Builder& b, int n, float cell, const lab::Color& c);
 class KitScene : public lab::Scene {
 public:
   // `orbit`: the scene has `yaw` and `pitch` parameters for its camera, dragged with the mouse.
-  KitScene(float designW, float designH, bool orbit = true) : w_(designW), h_(designH), orbit_(orbit) {}
+  // Its design units are LAB_SCENE's size (Scene::designWidth / designHeight).
+  explicit KitScene(bool orbit = true) : orbit_(orbit) {}
   lab::ff::FrameDesc describe(lab::Frame& f) const override;
   // Dragging with the left button orbits the camera of scenes that declare yaw / pitch.
   std::vector<lab::SceneDrag> drags() const override {
@@ -75,13 +76,17 @@ public:
 
 protected:
   virtual void build(Builder& b, lab::Frame& f) const = 0;
+  // The orbit camera's two parameters, the ones the left drag moves: `yaw` about the vertical
+  // axis (-180..180) and `pitch` above the ground (-maxPitch..maxPitch), in degrees; `whose`
+  // names the camera in their help ("the camera's", "the left camera's").
+  static void declareOrbit(lab::ParamList& l, float& yaw, float& pitch, const std::string& whose = "the camera's",
+                           float maxPitch = 80);
   // A label at (x, y) in design units (origin bottom-left), scaled with the frame.
   void label(lab::Frame& f, float x, float y, const std::string& text, lab::Color c = {0, 0, 0, 1}) const;
   // A 4x4 matrix as four label rows under a title, the first row at y.
   void matrixLabel(lab::Frame& f, float x, float y, const std::string& title, const glm::dmat4& m) const;
   // The view rectangle (x, y, w, h) in pixels of a design-unit rectangle.
   void newView(Builder& b, const lab::Frame& f, float x, float y, float w, float h) const;
-  float w_, h_;
   bool orbit_;
 };
 

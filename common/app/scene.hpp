@@ -84,6 +84,18 @@ public:
   virtual ff::FrameDesc describe(Frame& frame) const = 0;
   // Whether fixed-function GL can draw it as the legacy twin (not: per-fragment lighting).
   virtual bool hasLegacy() const { return true; }
+
+  // The size the scene is designed at: LAB_SCENE's width and height, given once there. Scenes
+  // that place views and labels in design units scale them from it to the frame's size.
+  void setDesignSize(float w, float h) {
+    designW_ = w;
+    designH_ = h;
+  }
+  float designWidth() const { return designW_; }
+  float designHeight() const { return designH_; }
+
+private:
+  float designW_ = 800, designH_ = 600;
 };
 
 struct SceneInfo {
@@ -123,10 +135,17 @@ int runChapter(int argc, char** argv, const char* chapter, const char* title);
 #define LAB_CONCAT_(a, b) a##b
 #define LAB_CONCAT(a, b) LAB_CONCAT_(a, b)
 
-// LAB_SCENE(Type, "name", "section", "one-line description", width, height)
+// LAB_SCENE(Type, "name", "section", "one-line description", width, height): the scene's
+// default offscreen size, which is also its design size (Scene::designWidth / designHeight).
 #define LAB_SCENE(Type, name, section, description, w, h)                                \
   static ::lab::SceneRegistrar LAB_CONCAT(lab_scene_, __LINE__)(::lab::SceneInfo{        \
-      name, section, description, w, h, [] { return std::unique_ptr<::lab::Scene>(new Type); }, false, {}})
+      name, section, description, w, h,                                                  \
+      [] {                                                                               \
+        std::unique_ptr<::lab::Scene> s(new Type);                                       \
+        s->setDesignSize(float(w), float(h));                                            \
+        return s;                                                                        \
+      },                                                                                 \
+      false, {}})
 
 // LAB_EXERCISE("2.4.1", "question") { ... return answer; }
 #define LAB_ANSWER_(kind, id, question, fn)                                              \

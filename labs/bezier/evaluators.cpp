@@ -16,13 +16,11 @@ namespace gl = lab::ff::gl;
 
 class Evaluators : public KitScene {
 public:
-  Evaluators() : KitScene(1000, 600) {}
   void declare(lab::ParamList& l) override {
     l.choice("mode", mode_, {{"glEvalMesh1", 0}, {"glEvalCoord1f", 1}}, "how the curve's points are evaluated");
     l.add("segments", segments_, 1, 100, "glMapGrid1f's n (or the glEvalCoord1f steps)");
     l.add("grid", grid_, 1, 64, "glMapGrid2f's nu = nv");
-    l.add("yaw", yaw_, -180, 180, "camera angle about the vertical axis (degrees)");
-    l.add("pitch", pitch_, -89, 89, "camera height angle (degrees)");
+    declareOrbit(l, yaw_, pitch_, "the camera's", 89);
   }
   static std::vector<P2> polygon2() { return {{1, 1}, {2, 6}, {7, 7}, {9, 2}}; }
   static lab::Color colourAt(double t) { return {float(1 - t), 0, float(t), 1}; }  // GL_MAP1_COLOR_4, order 2

@@ -16,7 +16,7 @@ namespace gl = lab::ff::gl;
 
 class Properties : public KitScene {
 public:
-  Properties() : KitScene(1000, 700, false) {}
+  Properties() : KitScene(false) {}
   void declare(lab::ParamList& l) override {
     l.add("angle", angle_, -180, 180, "tau's rotation (degrees)");
     l.add("scale_x", sx_, 0.2f, 2, "tau's scaling along x (before the rotation)");

@@ -22,7 +22,6 @@ constexpr lab::Color kBoundary{0.85f, 0.1f, 0.1f, 1};
 
 class Surface : public KitScene {
 public:
-  Surface() : KitScene(1000, 650) {}
   void declare(lab::ParamList& l) override {
     l.choice("net", net_, {{"bilinear", 0}, {"dome", 1}}, "the notes' bilinear example, or an m x n dome with a twist");
     l.add("m", m_, 1, 5, "the degree in u (the dome: m + 1 rows)");
@@ -31,8 +30,7 @@ public:
     l.add("twist", twist_, -2, 2, "the dome's twist");
     l.add("u", u_, 0, 1, "the marked point's u");
     l.add("v", v_, 0, 1, "the marked point's v");
-    l.add("yaw", yaw_, -180, 180, "camera angle about the vertical x3 axis (degrees)");
-    l.add("pitch", pitch_, -89, 89, "camera height angle (degrees)");
+    declareOrbit(l, yaw_, pitch_, "the camera's", 89);
   }
   bz::Net<double> net() const {
     if (net_ == 0) return {{{0, 0, 0}, {1, 0, 0}}, {{0, 1, 0}, {1, 1, 1}}};

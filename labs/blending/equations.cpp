@@ -20,7 +20,7 @@ namespace gl = lab::ff::gl;
 
 class Equations : public KitScene {
 public:
-  Equations() : KitScene(1000, 640, false) {}
+  Equations() : KitScene(false) {}
   void declare(lab::ParamList& l) override {
     l.color("source", src_, "S");
     l.color("destination", dst_, "D");
@@ -87,7 +87,7 @@ public:
 
 protected:
   void build(Builder& b, lab::Frame& f) const override {
-    flat(b, w_, h_);
+    flat(b, designWidth(), designHeight());
     for (const Cell& c : cells()) {
       b.state = ff::State();
       rect(b, c.x, c.y, 100, 70, color(dst_));

@@ -14,7 +14,7 @@ namespace gl = lab::ff::gl;
 
 class Exercise : public KitScene {
 public:
-  Exercise() : KitScene(640, 480, false) {}
+  Exercise() : KitScene(false) {}
   void declare(lab::ParamList& l) override {
     l.add("swap", swap_, "glBlendFunc (GL_ONE_MINUS_SRC_ALPHA, GL_SRC_ALPHA): the factors swapped");
     l.add("alpha", alpha_, 0, 1, "both squares' alpha (the exercise: 0.5)");
@@ -36,7 +36,7 @@ public:
 protected:
   void build(Builder& b, lab::Frame& f) const override {
     b.frame().clearColor = {0, 0, 0, 1};  // the notes' background
-    flat(b, w_, h_);
+    flat(b, designWidth(), designHeight());
     b.state.blend = true;
     const lab::blend::Func fn = func();
     b.state.blendSrcRGB = b.state.blendSrcAlpha = fn.srcRGB;

@@ -18,7 +18,7 @@ namespace gl = lab::ff::gl;
 
 class Factors : public KitScene {
 public:
-  Factors() : KitScene(1000, 700, false) {}
+  Factors() : KitScene(false) {}
   void declare(lab::ParamList& l) override {
     l.color("source", src_, "S: the colour drawn (glColor4f)");
     l.color("destination", dst_, "D: the colour already in the framebuffer");
@@ -49,7 +49,7 @@ public:
 
 protected:
   void build(Builder& b, lab::Frame& f) const override {
-    flat(b, w_, h_);
+    flat(b, designWidth(), designHeight());
     const auto& fs = factors();
     for (size_t i = 0; i < fs.size(); ++i) {
       const float y = kTop - kH * float(i + 1);

@@ -76,7 +76,6 @@ void place(Builder& b, const ff::Quadric& q, double yaw, double pitch, double as
 
 class ObjectsScene : public KitScene {
 public:
-  ObjectsScene() : KitScene(1000, 700) {}
   void declare(lab::ParamList& l) override {
     l.choice("draw_style", o_.style.drawStyle, styleChoices(), "gluQuadricDrawStyle");
     l.choice("normals", o_.style.normals, {{"GLU_NONE", glu::None}, {"GLU_FLAT", glu::Flat}, {"GLU_SMOOTH", glu::Smooth}},
@@ -94,8 +93,7 @@ public:
     l.add("outer", o_.outer, 0.1f, 2, "the disks' outer radius");
     l.add("start", o_.start, -360, 360, "gluPartialDisk's start angle (degrees, clockwise from +y)");
     l.add("sweep", o_.sweep, -360, 360, "gluPartialDisk's sweep angle (degrees)");
-    l.add("yaw", yaw_, -180, 180, "camera angle about the vertical axis (degrees)");
-    l.add("pitch", pitch_, -89, 89, "camera height angle (degrees)");
+    declareOrbit(l, yaw_, pitch_, "the camera's", 89);
   }
   std::vector<Probe> probes(const lab::Frame&) const override { return {}; }
 
@@ -129,14 +127,12 @@ LAB_SCENE(ObjectsScene, "objects", "8.1.2", "gluSphere, gluCylinder, gluDisk, gl
 
 class DrawStyles : public KitScene {
 public:
-  DrawStyles() : KitScene(1000, 700) {}
   void declare(lab::ParamList& l) override {
     l.choice("style", style_, styleChoices(), "the first row's gluQuadricDrawStyle (the others: GLU_LINE, GLU_POINT)");
     l.add("slices", o_.slices, 3, 64, "slices");
     l.add("stacks", o_.stacks, 1, 64, "stacks");
     l.add("loops", o_.loops, 1, 32, "loops");
-    l.add("yaw", yaw_, -180, 180, "camera angle about the vertical axis (degrees)");
-    l.add("pitch", pitch_, -89, 89, "camera height angle (degrees)");
+    declareOrbit(l, yaw_, pitch_, "the camera's", 89);
   }
   std::vector<Probe> probes(const lab::Frame&) const override { return {}; }
 

@@ -16,10 +16,8 @@ namespace quadrics {
 
 class Table : public KitScene {
 public:
-  Table() : KitScene(1200, 800) {}
   void declare(lab::ParamList& l) override {
-    l.add("yaw", yaw_, -180, 180, "camera angle about the vertical x3 axis (degrees)");
-    l.add("pitch", pitch_, -89, 89, "camera height angle (degrees)");
+    declareOrbit(l, yaw_, pitch_, "the camera's", 89);
   }
   std::vector<Probe> probes(const lab::Frame&) const override { return {}; }
 
@@ -51,15 +49,13 @@ LAB_SCENE(Table, "table", "8.1.1", "The notes' table of quadrics in canonical fo
 
 class General : public KitScene {
 public:
-  General() : KitScene(1000, 650) {}
   void declare(lab::ParamList& l) override {
     const char* names[10] = {"a11", "a22", "a33", "a12", "a13", "a23", "a14", "a24", "a34", "a44"};
     const char* helps[10] = {"x1^2", "x2^2", "x3^2", "half of x1 x2", "half of x1 x3", "half of x2 x3",
                              "half of x1", "half of x2", "half of x3", "the constant"};
     for (int i = 0; i < 10; ++i) l.add(names[i], a_[i], -20, 20, std::string("the coefficient: ") + helps[i]);
     l.add("half", half_, 0.5f, 20, "half the side of the cube that cuts the surface");
-    l.add("yaw", yaw_, -180, 180, "camera angle about the vertical x3 axis (degrees)");
-    l.add("pitch", pitch_, -89, 89, "camera height angle (degrees)");
+    declareOrbit(l, yaw_, pitch_, "the camera's", 89);
   }
   cn::Equation equation() const {
     using cn::approx;

@@ -16,13 +16,11 @@ namespace ff = lab::ff;
 
 class Composition : public TransformScene {
 public:
-  Composition() : TransformScene(1000, 600) {}
   void declare(lab::ParamList& l) override {
     l.vec3("t", t_, -5, 5, "the translation vector t");
     l.vec3("s", s_, -5, 5, "the scaling factors");
     l.add("swap", swap_, "write the right view's calls in the left view's order (a mistake)");
-    l.add("yaw", yaw_, -180, 180, "the cameras' yaw (degrees)");
-    l.add("pitch", pitch_, -80, 80, "the cameras' pitch (degrees)");
+    declareOrbit(l, yaw_, pitch_, "the cameras'");
   }
 
   glm::dmat4 T() const { return lab::proj::translation({t_[0], t_[1], t_[2]}); }

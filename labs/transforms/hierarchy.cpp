@@ -25,7 +25,6 @@ using lab::proj::translation;
 
 class Hierarchy : public TransformScene {
 public:
-  Hierarchy() : TransformScene(1000, 600) {}
   void declare(lab::ParamList& l) override {
     l.add("base", base_, -180, 180, "the base's turn about Ox2 (degrees)");
     l.add("shoulder", shoulder_, -90, 90, "the upper arm's angle about the local Ox3");
@@ -33,8 +32,7 @@ public:
     l.add("finger", finger_, 0, 80, "the fingers open +-finger, in the wrist's frame");
     l.add("animate", animate_, "swing the joints with the clock (sin of the time)");
     l.add("forget_pop", forgetPop_, "leave out the glPopMatrix after the first finger (a mistake)");
-    l.add("yaw", yaw_, -180, 180, "the camera's yaw (degrees)");
-    l.add("pitch", pitch_, -80, 80, "the camera's pitch (degrees)");
+    declareOrbit(l, yaw_, pitch_);
   }
 
   struct Angles { double base, shoulder, elbow, finger; };

@@ -22,7 +22,6 @@ namespace transforms {
 
 class Homogeneous : public TransformScene {
 public:
-  Homogeneous() : TransformScene(1000, 600) {}
   void declare(lab::ParamList& l) override {
     l.add("angle", angle_, 20, 160, "the rails' direction in the ground plane, degrees from Ox1 (towards -Ox3)");
     l.add("gauge", gauge_, 0.5f, 4, "the distance between the rails");

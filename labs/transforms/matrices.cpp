@@ -18,7 +18,6 @@ namespace ff = lab::ff;
 class Matrices : public TransformScene {
 public:
   enum Kind { Translate, RotateX, RotateY, RotateZ, Rotate, Scale, Affine };
-  Matrices() : TransformScene(1000, 600) {}
   void declare(lab::ParamList& l) override {
     l.choice("transform", kind_, {{"translate", Translate}, {"rotate_x", RotateX}, {"rotate_y", RotateY},
                                   {"rotate_z", RotateZ}, {"rotate", Rotate}, {"scale", Scale}, {"affine", Affine}},
@@ -31,8 +30,7 @@ public:
     l.vec3("row2", row2_, -3, 3, "affine: the second row of a");
     l.vec3("row3", row3_, -3, 3, "affine: the third row of a");
     l.vec3("b", b_, -3, 3, "affine: the translation part b");
-    l.add("yaw", yaw_, -180, 180, "the camera's yaw (degrees)");
-    l.add("pitch", pitch_, -80, 80, "the camera's pitch (degrees)");
+    declareOrbit(l, yaw_, pitch_);
   }
   std::vector<lab::SceneKey> keys() const override { return {{'T', "transform", "next transform"}}; }
 

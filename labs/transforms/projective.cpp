@@ -38,11 +38,9 @@ glm::dmat4 toGlm(const Mat& m) {
 
 class Projective : public TransformScene {
 public:
-  Projective() : TransformScene(1000, 600) {}
   void declare(lab::ParamList& l) override {
     l.add("transpose", transpose_, "pass A's rows where glMultMatrixf expects columns (a mistake)");
-    l.add("yaw", yaw_, -180, 180, "the left camera's yaw (degrees)");
-    l.add("pitch", pitch_, -80, 80, "the left camera's pitch (degrees)");
+    declareOrbit(l, yaw_, pitch_, "the left camera's");
   }
   std::vector<Probe> probes(const lab::Frame&) const override {
     using lab::proj::image;

@@ -27,7 +27,6 @@ namespace quat = lab::quat;
 
 class Quaternions : public TransformScene {
 public:
-  Quaternions() : TransformScene(1000, 600) {}
   void declare(lab::ParamList& l) override {
     l.add("angle", angle_, -180, 180, "view 1: the rotation's angle a (degrees)");
     l.vec3("axis", axis_, -1, 1, "view 1: the rotation's axis u");
@@ -36,8 +35,7 @@ public:
     l.add("t", t_, 0, 1, "view 2: how far from orientation 0 to orientation 1");
     l.add("animate", animate_, "run t back and forth with the clock");
     l.vec3("gimbal", gimbal_, -180, 180, "view 3: the gimbals' (yaw, pitch, roll) degrees");
-    l.add("yaw", yaw_, -180, 180, "the cameras' yaw (degrees)");
-    l.add("pitch", pitch_, -80, 80, "the cameras' pitch (degrees)");
+    declareOrbit(l, yaw_, pitch_, "the cameras'");
   }
 
   double t(double time) const { return animate_ ? 0.5 - 0.5 * std::cos(time * 0.9) : double(t_); }

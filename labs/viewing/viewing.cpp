@@ -69,8 +69,7 @@ void world(Builder& b, const ff::Transform& base) {
 }
 
 void ViewingScene::declareOutside(lab::ParamList& l) {
-  l.add("yaw", yaw_, -180, 180, "the outside observer's yaw (degrees; drag)");
-  l.add("pitch", pitch_, -80, 80, "the outside observer's pitch (degrees; drag)");
+  declareOrbit(l, yaw_, pitch_, "the outside observer's");
 }
 
 std::vector<Probe> ViewingScene::probes(const lab::Frame& f) const {

@@ -41,7 +41,6 @@ const glm::dvec3 kCubes[3] = {{-2.5, 0, 1}, {0, 0, -2}, {2.5, 0, -5}};
 
 class ViewingScene : public KitScene {
 public:
-  ViewingScene() : KitScene(1000, 600) {}
   std::vector<Probe> probes(const lab::Frame& f) const override;
 
 protected:
