@@ -1,5 +1,5 @@
 // What the scenes of the primitives chapter share: each scene's parameters (plain fields,
-// GL enums as their numeric values), its fixed data, and its labels. GL-free.
+// GL enums as the model's values), its fixed data, and its labels. GL-free.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -11,13 +11,16 @@
 
 namespace primitives {
 
-// GL enum values used as parameter values (identical in <GL/gl.h> and glad).
+// GL enums as parameter values (ints, as parameters hold them): the model's own names
+// (common/ff/model.hpp), not numbers written again.
+namespace gl = lab::ff::gl;
 enum : int {
-  kPoints = 0x0000, kLines = 0x0001, kLineLoop = 0x0002, kLineStrip = 0x0003, kTriangles = 0x0004,
-  kTriangleStrip = 0x0005, kTriangleFan = 0x0006, kQuads = 0x0007, kQuadStrip = 0x0008, kPolygon = 0x0009,
-  kModePoint = 0x1B00, kModeLine = 0x1B01, kModeFill = 0x1B02,
-  kFront = 0x0404, kBack = 0x0405, kFrontAndBack = 0x0408, kCW = 0x0900, kCCW = 0x0901,
-  kFlat = 0x1D00, kSmooth = 0x1D01,
+  kPoints = int(gl::Points), kLines = int(gl::Lines), kLineLoop = int(gl::LineLoop), kLineStrip = int(gl::LineStrip),
+  kTriangles = int(gl::Triangles), kTriangleStrip = int(gl::TriangleStrip), kTriangleFan = int(gl::TriangleFan),
+  kQuads = int(gl::Quads), kQuadStrip = int(gl::QuadStrip), kPolygon = int(gl::Polygon),
+  kModePoint = int(gl::Point), kModeLine = int(gl::Line), kModeFill = int(gl::Fill),
+  kFront = int(gl::Front), kBack = int(gl::Back), kFrontAndBack = int(gl::FrontAndBack), kCW = int(gl::CW), kCCW = int(gl::CCW),
+  kFlat = int(gl::Flat), kSmooth = int(gl::Smooth),
 };
 std::vector<std::pair<std::string, int>> lineModeChoices();
 std::vector<std::pair<std::string, int>> polygonModeChoices();
