@@ -9,7 +9,7 @@
 #include "ctest/unit/scene_registry.hpp"
 #include "common/math/lighting.hpp"
 #include "common/math/quadric.hpp"
-#include "labs/lighting/setup.hpp"
+#include "labs/lighting/lighting.hpp"
 
 using namespace lab;
 using namespace lab::light;

@@ -4,7 +4,7 @@
 // yellow). With GL's defaults (a0 = 1, a1 = a2 = 0) all would be as bright; here a1 and a2 dim
 // the far ones. Directional lights are never attenuated.
 // Controls: the panel's constant / linear / quadratic.
-#include "labs/lighting/setup.hpp"
+#include "labs/lighting/lighting.hpp"
 
 namespace lighting {
 

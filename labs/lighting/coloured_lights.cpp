@@ -4,7 +4,7 @@
 // and its floor. Every light adds its own ambient, diffuse and specular term; where two overlap
 // the colours add (red + green = yellow). Lights 1-7 start black in GL: each is given a colour.
 // Controls: N number of lights.
-#include "labs/lighting/setup.hpp"
+#include "labs/lighting/lighting.hpp"
 
 namespace lighting {
 

@@ -5,7 +5,7 @@
 // and specular; the material is grey (diffuse 0.8, ambient 0.2), without specular; the global
 // ambient is 0.2. The result, formula 5.1: 0.2 * 0.2 + max(n . L, 0) * 0.8 per channel.
 // Controls: the shared keys; Tab shows the parameters.
-#include "labs/lighting/setup.hpp"
+#include "labs/lighting/lighting.hpp"
 
 namespace lighting {
 

@@ -4,7 +4,7 @@
 // nothing else. Four spheres with emission 0, 0.2, 0.45, 0.8 (times the colour) under a dim
 // light: the brightest looks like a lamp, yet the floor around it stays dark.
 // Controls: the panel's emission colour.
-#include "labs/lighting/setup.hpp"
+#include "labs/lighting/lighting.hpp"
 
 namespace lighting {
 

@@ -7,7 +7,7 @@
 // default (it has a legacy twin); `phong` is the same scene per fragment (no fixed-function
 // twin: CPU probes prove it).
 // Controls: the panel's per_fragment.
-#include "labs/lighting/setup.hpp"
+#include "labs/lighting/lighting.hpp"
 
 namespace lighting {
 

@@ -5,7 +5,7 @@
 // local viewer takes V towards the eye from each vertex: the highlights turn towards the camera.
 // (Formula 5.1 in the notes assumes a local viewer.)
 // Controls: V local viewer on / off.
-#include "labs/lighting/setup.hpp"
+#include "labs/lighting/lighting.hpp"
 
 namespace lighting {
 

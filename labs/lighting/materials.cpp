@@ -4,7 +4,7 @@
 // GL_SHININESS 5, 20, 60, 128: the highlight narrows. Down, GL_SPECULAR 0.15, 0.5, 1.0: it
 // brightens. Diffuse and ambient stay the same.
 // Controls: the panel's diffuse colour.
-#include "labs/lighting/setup.hpp"
+#include "labs/lighting/lighting.hpp"
 
 namespace lighting {
 

@@ -4,7 +4,7 @@
 // from the same direction, and both spheres are lit alike. With w = 1 it is a point between
 // the spheres: each is lit from its inner side. The small yellow sphere marks the point.
 // Controls: W positional on / off.
-#include "labs/lighting/setup.hpp"
+#include "labs/lighting/lighting.hpp"
 
 namespace lighting {
 

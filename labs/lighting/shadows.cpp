@@ -5,7 +5,7 @@
 // object once more through that matrix, unlit and dark, lays its shadow on the floor. It is
 // exact for a plane; shadow maps generalise it (not drawn here).
 // Controls: the panel's light position.
-#include "labs/lighting/setup.hpp"
+#include "labs/lighting/lighting.hpp"
 
 namespace lighting {
 

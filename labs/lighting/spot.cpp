@@ -4,7 +4,7 @@
 // gives nothing; inside, (v_obj . v_light)^exponent: the exponent concentrates the light
 // towards the axis. The ground is a fine grid, because fixed-function GL lights vertices.
 // Controls: the panel's cutoff, exponent and direction.
-#include "labs/lighting/setup.hpp"
+#include "labs/lighting/lighting.hpp"
 
 namespace lighting {
 

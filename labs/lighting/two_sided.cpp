@@ -5,7 +5,7 @@
 // if it faced away: dark. Two-sided lighting lights back faces with the GL_BACK material and
 // the reversed normal: the inside shows in blue.
 // Controls: T two-sided on / off.
-#include "labs/lighting/setup.hpp"
+#include "labs/lighting/lighting.hpp"
 
 namespace lighting {
 

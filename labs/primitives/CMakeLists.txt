@@ -1,3 +1,3 @@
 add_lab(primitives
-  SOURCES main.cpp shared.cpp intro.cpp points.cpp lines.cpp stipple.cpp shading.cpp polygons.cpp
+  SOURCES main.cpp primitives.cpp intro.cpp points.cpp lines.cpp stipple.cpp shading.cpp polygons.cpp
           faces.cpp polygon_stipple.cpp geometry.cpp orientation.cpp raster.cpp exercises.cpp exercises_more.cpp)

@@ -6,7 +6,7 @@
 // GL_FRONT_AND_BACK for glPolygonMode, so the renderer classifies each polygon itself and draws
 // each face in its own mode.
 // Controls: F front face CW/CCW, C culling on/off, M front mode, B back mode.
-#include "labs/primitives/prim_scene.hpp"
+#include "labs/primitives/primitives.hpp"
 
 namespace primitives {
 

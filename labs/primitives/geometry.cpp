@@ -8,7 +8,7 @@
 // so it is not convex. Everything drawn is computed by common/geometry.
 // Controls: G supporting lines on/off.
 #include "common/math/geometry.hpp"
-#include "labs/primitives/prim_scene.hpp"
+#include "labs/primitives/primitives.hpp"
 
 namespace primitives {
 

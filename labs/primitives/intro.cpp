@@ -6,7 +6,7 @@
 // The course's main() calls glClearColor(GL_COLOR_BUFFER_BIT) where it means glClear: we
 // clear, as the program intends, to the white set in init().
 // Controls: none of its own (see --help for the shared keys).
-#include "labs/primitives/prim_scene.hpp"
+#include "labs/primitives/primitives.hpp"
 
 namespace primitives {
 

@@ -5,7 +5,7 @@
 // ones; GL_LINE_LOOP closes the strip. Each vertex has its own colour: GL_SMOOTH interpolates
 // along the segment, GL_FLAT paints it with its provoking vertex (the second one).
 // Controls: N more/fewer vertices (Shift+N), S smooth/flat, W width.
-#include "labs/primitives/prim_scene.hpp"
+#include "labs/primitives/primitives.hpp"
 
 namespace primitives {
 

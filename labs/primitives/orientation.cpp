@@ -8,7 +8,7 @@
 // the fill into an outline, exactly as the plane's sign says.
 // Controls: O reverse the vertex order.
 #include "common/math/geometry.hpp"
-#include "labs/primitives/prim_scene.hpp"
+#include "labs/primitives/primitives.hpp"
 
 namespace primitives {
 

@@ -4,7 +4,7 @@
 // three points (glVertex2i and glVertex2iv give the same vertices), and a row of sizes 1..10:
 // a non-antialiased point of size w covers a w x w square of pixels.
 // Controls: +/- (keys = and -) change point_size.
-#include "labs/primitives/prim_scene.hpp"
+#include "labs/primitives/primitives.hpp"
 
 namespace primitives {
 

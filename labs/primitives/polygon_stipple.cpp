@@ -5,7 +5,7 @@
 // set. The 128 bytes list the rows bottom first, each row's first byte leftmost, most
 // significant bit first. The mask is fixed to the window, not to the polygon.
 // Controls: T next pattern, S stipple on/off.
-#include "labs/primitives/prim_scene.hpp"
+#include "labs/primitives/primitives.hpp"
 
 namespace primitives {
 

@@ -8,7 +8,7 @@
 // count shows; 'extra' adds vertices that complete nothing; 'mode' is glPolygonMode.
 // Controls: E extra vertices, M polygon mode.
 #include "common/math/assembly.hpp"
-#include "labs/primitives/prim_scene.hpp"
+#include "labs/primitives/primitives.hpp"
 
 namespace primitives {
 

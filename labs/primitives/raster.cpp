@@ -8,7 +8,7 @@
 // Controls: A next algorithm, C line / circle.
 #include <cmath>
 
-#include "labs/primitives/prim_scene.hpp"
+#include "labs/primitives/primitives.hpp"
 
 namespace primitives {
 

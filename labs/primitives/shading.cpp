@@ -5,7 +5,7 @@
 // vertex, which OpenGL fixes per primitive type: the second of a line segment, the third of a
 // triangle, the fourth of a quad, and — for GL_POLYGON — the first.
 // Controls: S smooth / flat.
-#include "labs/primitives/prim_scene.hpp"
+#include "labs/primitives/primitives.hpp"
 
 namespace primitives {
 

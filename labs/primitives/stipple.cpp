@@ -5,7 +5,7 @@
 // first. The counter runs on along a GL_LINE_STRIP but restarts with each GL_LINES segment.
 // The core profile dropped stipple; shaders/common/ff.frag does it from a per-vertex counter.
 // Controls: F factor (Shift+F back), W width; the last row uses 'pattern' and 'factor'.
-#include "labs/primitives/prim_scene.hpp"
+#include "labs/primitives/primitives.hpp"
 
 namespace primitives {
 

@@ -8,7 +8,7 @@
 // grid texture whose lines are at s, t = 0.1, 0.2, ...; the marked point sits on s = 0.3, t = 0.4.
 // Controls: the panel's point.
 #include "common/math/texture.hpp"
-#include "labs/textures/setup.hpp"
+#include "labs/textures/textures.hpp"
 
 namespace textures {
 

@@ -6,7 +6,7 @@
 // and GL_LINEAR alias into patterns; with mipmaps (levels halved by 2 x 2 averages, uploaded
 // as glTexImage2D levels 1..7) GL_LINEAR_MIPMAP_LINEAR shows the average grey, as it should.
 // Controls: none of its own.
-#include "labs/textures/setup.hpp"
+#include "labs/textures/textures.hpp"
 
 namespace textures {
 

@@ -6,7 +6,7 @@
 // glDeleteTextures, and glGenTextures hands out a name again for a new, blue texture. Both
 // renderers really do this (Setup::deleteIndex / replacementIndex); the green one is gone.
 // Controls: none of its own.
-#include "labs/textures/setup.hpp"
+#include "labs/textures/textures.hpp"
 
 namespace textures {
 

@@ -5,7 +5,7 @@
 // multiplies the texel by the lit colour (formula 5.1, GL_LIGHT0 at its defaults): the
 // texture is shaded like the surface.
 // Controls: the panel's angle.
-#include "labs/textures/setup.hpp"
+#include "labs/textures/textures.hpp"
 
 namespace textures {
 

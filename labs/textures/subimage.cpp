@@ -5,7 +5,7 @@
 // convention; image files list their top row first, texture rows start at the bottom). The
 // yellow block of 8 x 4 texels lands at the offset; the texture is 32 x 32 texels.
 // Controls: the panel's x / y offset.
-#include "labs/textures/setup.hpp"
+#include "labs/textures/textures.hpp"
 
 namespace textures {
 

@@ -6,7 +6,7 @@
 // row three times (the fractional part of s), GL_CLAMP_TO_EDGE stretches the end texels, GL_CLAMP
 // clamps s to [0, 1] and, with linear filtering, blends the edge with the border colour (black).
 // Controls: F nearest / linear.
-#include "labs/textures/setup.hpp"
+#include "labs/textures/textures.hpp"
 
 namespace textures {
 

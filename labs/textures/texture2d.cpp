@@ -6,7 +6,7 @@
 // code, so the program needs no file beside it); t = 0 is the image's bottom row, as in glTexImage2D.
 // Controls: the panel's image path.
 #include "common/image/texture_file.hpp"
-#include "labs/textures/setup.hpp"
+#include "labs/textures/textures.hpp"
 
 namespace textures {
 

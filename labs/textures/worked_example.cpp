@@ -9,7 +9,7 @@
 // Controls: none of its own.
 #include <cmath>
 
-#include "labs/textures/setup.hpp"
+#include "labs/textures/textures.hpp"
 
 namespace textures {
 

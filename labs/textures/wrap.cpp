@@ -7,7 +7,7 @@
 // half with the border. The core profile has no GL_CLAMP: shaders/common/ff.frag clamps the
 // coordinate itself and samples with GL_CLAMP_TO_BORDER (linear) or _TO_EDGE (nearest).
 // Controls: F nearest / linear.
-#include "labs/textures/setup.hpp"
+#include "labs/textures/textures.hpp"
 
 namespace textures {
 

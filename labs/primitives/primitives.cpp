@@ -3,7 +3,7 @@
 
 #include "common/math/assembly.hpp"
 #include "common/math/geometry.hpp"
-#include "labs/primitives/scenes.hpp"
+#include "labs/primitives/primitives.hpp"
 
 namespace primitives {
 

@@ -1,4 +1,4 @@
-#include "labs/textures/setup.hpp"
+#include "labs/textures/textures.hpp"
 
 #include <cstdlib>
 

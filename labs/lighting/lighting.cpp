@@ -1,4 +1,4 @@
-#include "labs/lighting/setup.hpp"
+#include "labs/lighting/lighting.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 
