@@ -27,6 +27,11 @@ def check(name, got, want, tol=1e-6):
 check("5.6.1 default position", answer("5.6.1"), [0, 0, 1, 0])
 # emission + model ambient * material ambient = (0.3,0.4,0.1) + (0.4,0.2,0.1)
 check("5.6.2 colour", answer("5.6.2"), [0.7, 0.6, 0.2])
+# ... and printed as the notes print it: 0.7, not float32's 0.6999999881 (issue 31).
+printed = subprocess.run([exe, "--exercise", "5.6.2"], capture_output=True, text=True, check=True).stdout
+ok = "Answer: (0.7, 0.6, 0.2)" in printed and "[0.7, 0.6, 0.2]" in json.dumps(json.loads(run_json(exe, "--exercise", "5.6.2"))["answer"])
+print(("ok   " if ok else "FAIL ") + "5.6.2 printed in the notes' decimals: " + printed.strip().splitlines()[-1])
+failures += not ok
 a = answer("5.6.3")  # L = (1,1,-1)/sqrt(3): L . n = -0.57735 < 0, so no diffuse light
 check("5.6.3 L.n", a["L_dot_n"], -0.5773503, 1e-6)
 check("5.6.3 diffuse term", a["diffuse_term"], [0, 0, 0])

@@ -68,6 +68,24 @@ Json exerciseJson(const ExerciseInfo& e, const Answer& a) {
   return j;
 }
 
+// An answer as a student reads it (--json keeps the JSON): "intersect: true; relation: skew",
+// a list of numbers as a tuple "(3, 1)", numbers in their shortest form, strings bare.
+std::string answerText(const Json& j) {
+  std::string s;
+  if (j.is_object()) {
+    for (const auto& [key, value] : j.items()) s += (s.empty() ? "" : "; ") + key + ": " + answerText(value);
+    return s;
+  }
+  if (j.is_array()) {
+    if (j.empty()) return "none";
+    const bool numbers = std::all_of(j.begin(), j.end(), [](const Json& x) { return x.is_number(); });
+    for (const Json& x : j) s += (s.empty() ? "" : ", ") + answerText(x);
+    return numbers ? "(" + s + ")" : "[" + s + "]";
+  }
+  if (j.is_string()) return j.get<std::string>();
+  return dumpJson(j);
+}
+
 void printExercise(const ExerciseInfo& e, bool json) {
   Answer a = e.solve();
   if (json) {
@@ -76,7 +94,7 @@ void printExercise(const ExerciseInfo& e, bool json) {
   }
   std::cout << (e.example ? "Example " : "Exercise ") << e.id << "\n" << e.question << "\n\n";
   for (const auto& s : a.steps) std::cout << s << "\n";
-  std::cout << "\nAnswer: " << dumpJson(a.answer) << "\n";
+  std::cout << "\nAnswer: " << answerText(a.answer) << "\n";
 }
 
 std::string keysHelp() {

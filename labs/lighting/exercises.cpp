@@ -11,7 +11,8 @@ namespace lighting {
 using namespace lab;
 using lab::geo::fmt;
 
-static Json vec(const glm::vec3& v) { return Json::array({double(v.x), double(v.y), double(v.z)}); }
+// Floats as they are (lab::Json writes a float in its shortest form: 0.7f is 0.7, not 0.699999988).
+static Json vec(const glm::vec3& v) { return Json::array({v.x, v.y, v.z}); }
 static std::string str(const glm::vec3& v) { return fmt(glm::dvec3(v)); }
 // Three decimals are what the inputs carry; this keeps float round-off out of the answers.
 static glm::vec3 round3(glm::vec3 v) { return glm::round(v * 1000.0f) / 1000.0f; }
@@ -21,7 +22,7 @@ LAB_EXERCISE("5.6.1", "What is the default position vector of a light source?") 
   Answer a;
   a.steps.push_back("GL_POSITION defaults to (0, 0, 1, 0) for every light (5.1's table).");
   a.steps.push_back("w = 0: a directional light, infinitely far along +z: it shines towards -z, onto whatever faces the viewer.");
-  a.answer = Json::array({double(l.position.x), double(l.position.y), double(l.position.z), double(l.position.w)});
+  a.answer = Json::array({l.position.x, l.position.y, l.position.z, l.position.w});
   return a;
 }
 
@@ -55,7 +56,7 @@ LAB_EXERCISE("5.6.3", "Find the diffuse term at the vertex (2, 3, 4) with GL_DIF
   a.steps.push_back("L = (light - vertex) / |light - vertex| = (1, 1, -1) / sqrt(3) = " + str(Lvec) + ".");
   a.steps.push_back("L . n = -1 / sqrt(3) = " + fmt(t.nDotL) + " <= 0: the light is below the surface's tangent plane.");
   a.steps.push_back("So the diffuse term is 0 (whatever the light's diffuse colour; GL_LIGHT0's default is (1, 1, 1)).");
-  a.answer = Json{{"diffuse_term", vec(t.diffuse)}, {"L_dot_n", double(t.nDotL)}};
+  a.answer = Json{{"diffuse_term", vec(t.diffuse)}, {"L_dot_n", t.nDotL}};
   return a;
 }
 
@@ -68,7 +69,7 @@ LAB_EXERCISE("5.6.4", "What is the default attenuation factor for a light at dis
   a.steps.push_back("Defaults: a0 = GL_CONSTANT_ATTENUATION = 1, a1 = GL_LINEAR_ATTENUATION = 0, a2 = GL_QUADRATIC_ATTENUATION = 0.");
   a.steps.push_back("1 / (a0 + a1 d + a2 d^2) = 1 / (1 + 0 * 5 + 0 * 25) = " + fmt(t.attenuation) + ": no attenuation.");
   a.steps.push_back("(And the default light is directional, w = 0, which is never attenuated.)");
-  a.answer = double(t.attenuation);
+  a.answer = t.attenuation;
   return a;
 }
 
