@@ -3,27 +3,8 @@
 import json
 import subprocess
 
-from exercise_cache import run_json
-import sys
-
-exe = sys.argv[1]
-failures = 0
-
-
-def answer(kind, ident):
-    out = run_json(exe, "--" + kind, ident)
-    j = json.loads(out)
-    assert j["id"] == ident and j["question"] and isinstance(j["steps"], list) and j["steps"], j
-    return j["answer"]
-
-
-def check(name, got, want):
-    global failures
-    if got != want:
-        failures += 1
-        print(f"FAIL {name}: got {got!r}, want {want!r}")
-    else:
-        print(f"ok   {name}: {got!r}")
+import exercise_check as ec
+from exercise_check import answer, check_equal as check
 
 
 a = answer("exercise", "2.4.1")   # all on y = x - 2: [AB] is inside [CD]
@@ -82,4 +63,4 @@ check("2.4.14 times measured", all(t > 0 for t in a["ms"]), True)
 check("2.4.14 long segments", a["long_pixels"] > 5000000 and a["dda_differs"] >= 0, True)
 
 
-sys.exit(1 if failures else 0)
+ec.finish()

@@ -14,21 +14,17 @@ import json
 import math
 import subprocess
 
-from exercise_cache import run_json
+import exercise_check as ec
 import sys
-
-exe = sys.argv[1]
 
 
 def run(kind, i):
-    out = run_json(exe, kind, i)
-    j = json.loads(out)
-    assert j["id"] == i and j["steps"], i
+    j = ec.worked(kind, i)
     return j["answer"], j["steps"]
 
 
 def close(a, b):
-    return len(a) == len(b) and all(abs(x - y) < 1e-9 for x, y in zip(a, b))
+    return ec.close(a, b, 1e-9)
 
 
 ok = True

@@ -3,24 +3,8 @@
 import json
 import subprocess
 
-from exercise_cache import run_json
-import sys
-
-exe = sys.argv[1]
-failures = 0
-
-
-def answer(kind, ident):
-    out = run_json(exe, "--" + kind, ident)
-    j = json.loads(out)
-    assert j["id"] == ident and j["question"] and j["steps"], j
-    return j["answer"]
-
-
-def check(name, ok, detail):
-    global failures
-    print(("ok   " if ok else "FAIL ") + f"{name}: {detail}")
-    failures += not ok
+import exercise_check as ec
+from exercise_check import answer, report as check
 
 
 a = answer("exercise", "7.4.1")
@@ -33,4 +17,4 @@ check("7.4.2", abs(st[0] - 0.3) < 1e-9 and abs(st[1] - 0.4) < 1e-9, st)
 e = answer("example", "7.3.3")  # 64 x 32, xi = 64/3, 22 rows, t = 2/3
 check("7.3.3", e["texture"] == [64, 32] and e["rows"] == 22 and abs(e["xi"] - 64 / 3) < 1e-6
       and abs(e["texcoords"][2][1] - 2 / 3) < 1e-6 and e["texcoords"][1] == [1, 0], e)
-sys.exit(1 if failures else 0)
+ec.finish()

@@ -13,24 +13,8 @@ Hand work (see also ctest/unit/test_projective.cpp):
 import json
 import subprocess
 
-from exercise_cache import run_json
-import sys
-
-exe = sys.argv[1]
-failures = 0
-
-
-def answer(kind, ident):
-    out = run_json(exe, kind, ident)
-    j = json.loads(out)
-    assert j["id"] == ident and j["question"] and j["steps"], j
-    return j["answer"]
-
-
-def check(name, ok, got):
-    global failures
-    print(("ok   " if ok else "FAIL ") + f"{name}: {got!r}")
-    failures += not ok
+import exercise_check as ec
+from exercise_check import answer, report as check
 
 
 def proportional(a, b):
@@ -61,4 +45,4 @@ check("3.4.4 S T", a["translate_then_scale"] == [[-1, 0, 0, -2], [0, 3, 0, 9], [
 check("3.4.4 T S", a["scale_then_translate"] == [[-1, 0, 0, 2], [0, 3, 0, 3], [0, 0, 5, 1], [0, 0, 0, 1]], a["scale_then_translate"])
 a = answer("--exercise", "3.4.5")
 check("3.4.5 q1 q2", a == [6, 11, -7, -13], a)
-sys.exit(1 if failures else 0)
+ec.finish()

@@ -12,28 +12,12 @@ import json
 import math
 import subprocess
 
-from exercise_cache import run_json
-import sys
-
-exe = sys.argv[1]
-failures = 0
+import exercise_check as ec
+from exercise_check import close, report as check
 
 
 def answer(ident):
-    out = run_json(exe, "--exercise", ident)
-    j = json.loads(out)
-    assert j["id"] == ident and j["question"] and j["steps"], j
-    return j["answer"]
-
-
-def close(a, b, tol=1e-6):
-    return len(a) == len(b) and all(abs(x - y) <= tol for x, y in zip(a, b))
-
-
-def check(name, ok, got):
-    global failures
-    print(("ok   " if ok else "FAIL ") + f"{name}: {got!r}")
-    failures += not ok
+    return ec.answer("exercise", ident)
 
 
 a = answer("4.3.1")
@@ -44,4 +28,4 @@ a = answer("4.3.4")
 t = math.tan(math.radians(25))
 check("4.3.4 counts", a["frustum_parameters"] == 6 and a["perspective_parameters"] == 4 and a["fixed_by_symmetry"] == 2, a)
 check("4.3.4 frustum", close(a["example_frustum"], [-4 / 3 * t, 4 / 3 * t, -t, t, 1, 30], 1e-9), a["example_frustum"])
-sys.exit(1 if failures else 0)
+ec.finish()
