@@ -7,7 +7,6 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <sys/mman.h>
-#include <zlib.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/stat.h>
@@ -23,7 +22,6 @@
 #include <iostream>
 #include <atomic>
 #include <mutex>
-#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <vector>

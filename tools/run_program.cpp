@@ -27,30 +27,22 @@
 #include "tools/roster.hpp"
 
 #include <fcntl.h>
-#include <poll.h>
-#include <sys/mman.h>
 #include <zlib.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <array>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <atomic>
-#include <mutex>
 #include <random>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
-
-extern char** environ;
 
 namespace fs = std::filesystem;
 

@@ -159,7 +159,7 @@ static const DrawnQuadric& drawnQuadric(const cn::Equation& e, double half, int 
   for (int i = 0; i <= e.n; ++i)
     for (int j = 0; j <= e.n; ++j) key.push_back(e.at(i, j));
   if (auto it = cache.find(key); it != cache.end()) return it->second;
-  if (cache.size() >= 256) cache.clear();  // a panel's sliders make a new equation each step
+  if (cache.size() >= 64) cache.clear();  // a panel's sliders make a new equation each step
   DrawnQuadric d{cn::canonical(e), {}};
   d.s = cn::surface(e, d.k, {0, 0, 0}, half, resolution);
   return cache.emplace(std::move(key), std::move(d)).first->second;
