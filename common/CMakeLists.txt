@@ -10,8 +10,10 @@
 #           lab::ff       its two GL emitters: the modern renderer (core profile) and the legacy twin
 #   gl/     lab::gl       contexts (window, OSMesa, EGL, the twin's compatibility context), glad,
 #                         programs, buffers, framebuffers
-#   app/    lab::common   scenes, parameters, keys, the command line, the window loop, screenshots,
-#                         the 3D chapters' kit (camera, axes, cube, markers, probes)
+#   app/    lab::common   scenes, parameters, keys, the command line, the window loop, screenshots
+#   kit/    lab::kit      the base every scene is written on (KitScene: the frame in the course's
+#                         calls, labels and views in design units, the orbit camera, probes) and
+#                         the 3D chapters' pieces (camera, axes, cube, markers, grid): GL-free
 
 add_library(lab_math STATIC
   math/geometry.cpp math/raster.cpp math/assembly.cpp math/quadric.cpp math/lighting.cpp math/evaluator.cpp
@@ -71,7 +73,7 @@ target_compile_options(lab_ff PRIVATE -Wall -Wextra)
 # (the twin's EGL compatibility context, or a window's).
 target_link_libraries(lab_ff PUBLIC lab::model lab::gl PkgConfig::OPENGL PkgConfig::GLU)
 
-add_library(lab_common STATIC app/app.cpp app/cli.cpp app/window_loop.cpp app/params.cpp app/text.cpp app/kit.cpp app/platform.cpp)
+add_library(lab_common STATIC app/app.cpp app/cli.cpp app/window_loop.cpp app/params.cpp app/text.cpp app/platform.cpp)
 add_library(lab::common ALIAS lab_common)
 target_compile_definitions(lab_common PRIVATE LAB_PROJECT_VERSION="${PROJECT_VERSION}")
 target_compile_options(lab_common PRIVATE -Wall -Wextra)
@@ -82,6 +84,11 @@ target_include_directories(lab_common SYSTEM PRIVATE "${IMGUI_INCLUDEDIR}/backen
 if(WIN32)
   target_link_libraries(lab_common PRIVATE shell32)  # CommandLineToArgvW (app/platform.cpp)
 endif()
+
+add_library(lab_kit STATIC kit/kit.cpp)
+add_library(lab::kit ALIAS lab_kit)
+target_compile_options(lab_kit PRIVATE -Wall -Wextra)
+target_link_libraries(lab_kit PUBLIC lab::common)
 
 if(NOT WIN32)  # labgrade is a Linux program
   # labgrade's GLUT (glut/labglut.c): what a student's freeglut program is linked with when

@@ -8,7 +8,7 @@
 #include <memory>
 #include <utility>
 
-#include "common/app/kit.hpp"
+#include "common/kit/kit.hpp"
 #include "common/image/image.hpp"
 #include "ctest/unit/scene_registry.hpp"
 

@@ -23,7 +23,7 @@ lab::Color basisColour(int i) {
 
 class Bernstein : public KitScene {
 public:
-  Bernstein() : KitScene(false) {}
+  Bernstein() : KitScene(Still) {}
   void declare(lab::ParamList& l) override {
     l.add("n", n_, 1, 10, "the degree n");
     l.add("t", t_, 0, 1, "the parameter marked with the vertical line");

@@ -18,7 +18,7 @@ namespace bezier {
 
 class Curve : public KitScene {
 public:
-  Curve() : KitScene(false) {}
+  Curve() : KitScene(Still) {}
   void declare(lab::ParamList& l) override {
     l.add("count", count_, 2, 6, "control points b_0 .. b_n (n + 1 of them: the degree is n)");
     for (int i = 0; i < 6; ++i) {

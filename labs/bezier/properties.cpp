@@ -16,7 +16,7 @@ namespace gl = lab::ff::gl;
 
 class Properties : public KitScene {
 public:
-  Properties() : KitScene(false) {}
+  Properties() : KitScene(Still) {}
   void declare(lab::ParamList& l) override {
     l.add("angle", angle_, -180, 180, "tau's rotation (degrees)");
     l.add("scale_x", sx_, 0.2f, 2, "tau's scaling along x (before the rotation)");

@@ -22,7 +22,7 @@ namespace gl = lab::ff::gl;
 
 class DepthTest : public KitScene {
 public:
-  DepthTest() : KitScene(false) {}
+  DepthTest() : KitScene(Still) {}
   void declare(lab::ParamList& l) override {
     l.choice("func", func_, {{"GL_LESS", int(gl::Less)}, {"GL_LEQUAL", int(gl::Lequal)}, {"GL_EQUAL", int(gl::Equal)}},
              "the second pass's glDepthFunc (bottom row, third panel)");

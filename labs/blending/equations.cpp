@@ -20,7 +20,7 @@ namespace gl = lab::ff::gl;
 
 class Equations : public KitScene {
 public:
-  Equations() : KitScene(false) {}
+  Equations() : KitScene(Still) {}
   void declare(lab::ParamList& l) override {
     l.color("source", src_, "S");
     l.color("destination", dst_, "D");

@@ -14,7 +14,7 @@ namespace gl = lab::ff::gl;
 
 class Exercise : public KitScene {
 public:
-  Exercise() : KitScene(false) {}
+  Exercise() : KitScene(Still) {}
   void declare(lab::ParamList& l) override {
     l.add("swap", swap_, "glBlendFunc (GL_ONE_MINUS_SRC_ALPHA, GL_SRC_ALPHA): the factors swapped");
     l.add("alpha", alpha_, 0, 1, "both squares' alpha (the exercise: 0.5)");

@@ -18,7 +18,7 @@ namespace gl = lab::ff::gl;
 
 class Factors : public KitScene {
 public:
-  Factors() : KitScene(false) {}
+  Factors() : KitScene(Still) {}
   void declare(lab::ParamList& l) override {
     l.color("source", src_, "S: the colour drawn (glColor4f)");
     l.color("destination", dst_, "D: the colour already in the framebuffer");

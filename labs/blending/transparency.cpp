@@ -17,7 +17,7 @@ namespace gl = lab::ff::gl;
 
 class Transparency : public KitScene {
 public:
-  Transparency() : KitScene(false) {}
+  Transparency() : KitScene(Still) {}
   void declare(lab::ParamList& l) override {
     l.add("mask", mask_, "the left side's glDepthMask while drawing the translucent squares (true: the mistake)");
     l.add("front_to_back", frontToBack_, "the left side draws the near square first (the mistake)");

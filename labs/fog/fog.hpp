@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "common/app/kit.hpp"
+#include "common/kit/kit.hpp"
 #include "common/ff/print.hpp"
 #include "common/math/blend.hpp"
 

@@ -19,7 +19,7 @@ namespace gl = lab::ff::gl;
 
 class LitTextured : public KitScene {
 public:
-  LitTextured() : KitScene(false) {}
+  LitTextured() : KitScene(Still) {}
   void declare(lab::ParamList& l) override {
     l.choice("mode", mode_, modeChoices(), "GL_FOG_MODE on the left");
     l.add("density", density_, 0, 2, "GL_FOG_DENSITY on the left");

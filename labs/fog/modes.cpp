@@ -17,7 +17,7 @@ namespace gl = lab::ff::gl;
 
 class Modes : public KitScene {
 public:
-  Modes() : KitScene(false) {}
+  Modes() : KitScene(Still) {}
   void declare(lab::ParamList& l) override {
     l.add("density", density_, 0, 2, "GL_FOG_DENSITY (GL_EXP, GL_EXP2)");
     l.add("start", start_, -10, 40, "GL_FOG_START (GL_LINEAR)");

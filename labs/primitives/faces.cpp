@@ -10,8 +10,9 @@
 
 namespace primitives {
 
-class Faces : public PrimScene<FacesParams> {
+class Faces : public lab::kit::KitScene {
 public:
+  Faces() : KitScene(Flat) {}
   void declare(lab::ParamList& l) override {
     l.choice("front_mode", p_.frontMode, polygonModeChoices(), "glPolygonMode(GL_FRONT, mode)");
     l.choice("back_mode", p_.backMode, polygonModeChoices(), "glPolygonMode(GL_BACK, mode)");
@@ -50,8 +51,24 @@ protected:
     b.begin(gl::Triangles);
     b.vertex2i(520, 150); b.vertex2i(585, 280); b.vertex2i(650, 150);
     b.end();
-    facesLabels(p_, f);
+    labels(f);
   }
+
+private:
+  // The scene's text, in design units.
+  void labels(lab::Frame& f) const {
+    auto modeName = [](int m) { return m == kModeFill ? "GL_FILL" : m == kModeLine ? "GL_LINE" : "GL_POINT"; };
+    label(f, 40, 375, "vertices listed counter-clockwise");
+    label(f, 440, 375, "vertices listed clockwise");
+    std::string s = std::string("glFrontFace(") + (p_.frontFace == kCCW ? "GL_CCW" : "GL_CW") + ")  glPolygonMode(GL_FRONT, " +
+                    modeName(p_.frontMode) + ")  glPolygonMode(GL_BACK, " + modeName(p_.backMode) + ")";
+    label(f, 20, 40, s);
+    label(f, 20, 20, p_.cull ? std::string("glEnable(GL_CULL_FACE); glCullFace(") +
+                                         (p_.cullFace == kFront ? "GL_FRONT" : p_.cullFace == kBack ? "GL_BACK" : "GL_FRONT_AND_BACK") + ")"
+                                    : std::string("GL_CULL_FACE disabled"));
+  }
+
+  FacesParams p_;
 };
 
 LAB_SCENE(Faces, "faces", "2.3.4", "glPolygonMode per face, glFrontFace CW/CCW and face culling", 800, 400);

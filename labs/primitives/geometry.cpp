@@ -14,8 +14,9 @@ namespace primitives {
 
 using namespace lab::geo;
 
-class Geometry : public PrimScene<GeometryParams> {
+class Geometry : public lab::kit::KitScene {
 public:
+  Geometry() : KitScene(Flat) {}
   void declare(lab::ParamList& l) override { l.add("lines", p_.showLines, "draw the supporting lines (light grey)"); }
   std::vector<lab::SceneKey> keys() const override { return {{'G', "lines", "supporting lines on / off"}}; }
 
@@ -82,8 +83,50 @@ protected:
       b.vertex2f(float(840 + poly[i].x * 18), float(270 + poly[i].y * 20));
     }
     b.end();
-    geometryLabels(p_, f);
+    labels(f);
   }
+
+private:
+  // The scene's text, in design units.
+  void labels(lab::Frame& f) const {
+    using namespace lab::geo;
+    for (int i = 0; i < 4; ++i) {
+      const auto& c = kSegmentCases[i];
+      const float ox = 10.0f + 200.0f * float(i);
+      Intersection r = intersect2d({c.a[0], c.a[1]}, {c.b[0], c.b[1]}, {c.c[0], c.c[1]}, {c.d[0], c.d[1]});
+      label(f, ox + 6, 470, c.title);
+      label(f, ox + 6, 454, relationName(r.relation), {0.2f, 0.2f, 0.6f, 1});
+      char b[80];
+      std::snprintf(b, sizeof b, "f_CD(A) f_CD(B) = %s", fmt(r.fA * r.fB).c_str());
+      label(f, ox + 6, 250, b, {0.3f, 0.3f, 0.3f, 1});
+      std::snprintf(b, sizeof b, "f_AB(C) f_AB(D) = %s", fmt(r.fC * r.fD).c_str());
+      label(f, ox + 6, 234, b, {0.3f, 0.3f, 0.3f, 1});
+      if (r.relation == Relation::CollinearOverlap)
+        label(f, ox + 6, 218, "common: " + fmt(V2(r.overlapFrom)) + "-" + fmt(V2(r.overlapTo)), {0.3f, 0.3f, 0.3f, 1});
+      else if (r.intersects)
+        label(f, ox + 6, 218, "point " + fmt(V2(r.point)), {0.3f, 0.3f, 0.3f, 1});
+      const char* names[4] = {"A", "B", "C", "D"};
+      const double* pts[4] = {c.a, c.b, c.c, c.d};
+      for (int k = 0; k < 4; ++k)
+        label(f, ox + 20 + float(pts[k][0]) * 18 + 4, 290 + float(pts[k][1]) * 18 + 4, names[k]);
+    }
+    // Exercise 2.4.5: the turns of P1..P6.
+    std::vector<V2> poly;
+    for (const auto& p : kTurnPolygon) poly.push_back({p[0], p[1]});
+    auto t = turns(poly);
+    label(f, 820, 470, "exercise 2.4.5");
+    label(f, 820, 454, convex(poly) ? "convex" : "not convex", {0.2f, 0.2f, 0.6f, 1});
+    for (size_t i = 0; i < poly.size(); ++i)
+      label(f, 840 + float(poly[i].x) * 18 + 6, 270 + float(poly[i].y) * 20 + 5, "P" + std::to_string(i + 1));
+    label(f, 820, 250, "green: a left turn", {0, 0.5f, 0, 1});
+    label(f, 820, 234, "red: a right turn", {0.8f, 0, 0, 1});
+    label(f, 20, 170, "2.1.1: [AB] and [CD] meet <=> A, B lie on both sides of CD and C, D on both sides of AB:");
+    label(f, 20, 152, "f(M) f(N) < 0 for f(x, y) = alpha x + beta y + gamma, the line's equation.  Products 0: a point on the line.");
+    label(f, 20, 120, "Exercise 2.4.1: A, B, C, D all satisfy y = x - 2: the sign test gives 0 four times, and [AB] lies inside [CD].");
+    label(f, 20, 88, "2.1.2: a turn at P_i is the sign of (P_i - P_i-1) x (P_i+1 - P_i); a convex polygon turns one way only.");
+  }
+
+  GeometryParams p_;
 };
 
 LAB_SCENE(Geometry, "geometry", "2.1.1", "Segment intersection by the sign test (2D) and the turns of exercise 2.4.5's polygon", 1010, 500);

@@ -10,8 +10,9 @@
 
 namespace primitives {
 
-class Intro : public PrimScene<IntroParams> {
+class Intro : public lab::kit::KitScene {
 public:
+  Intro() : KitScene(Flat) {}
   void declare(lab::ParamList& p) override { p.add("point_size", p_.pointSize, 1, 10, "glPointSize of the blue points"); }
 
 protected:
@@ -35,6 +36,9 @@ protected:
     for (auto [x, y] : {std::pair{400, 400}, {600, 500}, {700, 520}, {655, 690}}) b.vertex2i(x, y);
     b.end();
   }
+
+private:
+  IntroParams p_;
 };
 
 LAB_SCENE(Intro, "intro", "1.1", "The course's first program: 7 blue points, a red line strip, green lines", 1200, 700);

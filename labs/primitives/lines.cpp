@@ -9,8 +9,9 @@
 
 namespace primitives {
 
-class LinesScene : public PrimScene<LinesParams> {
+class LinesScene : public lab::kit::KitScene {
 public:
+  LinesScene() : KitScene(Flat) {}
   void declare(lab::ParamList& l) override {
     l.add("vertices", p_.vertices, 2, 8, "how many of P1..P8 are given (odd: GL_LINES leaves the last alone)");
     l.choice("shade", p_.shade, shadeChoices(), "glShadeModel");
@@ -41,8 +42,29 @@ protected:
       for (int i = 0; i < p_.vertices; ++i) b.vertex2i(ox + kLineVertices[i].x, oy + kLineVertices[i].y);
       b.end();
     }
-    linesLabels(p_, f);
+    labels(f);
   }
+
+private:
+  // The scene's text, in design units.
+  void labels(lab::Frame& f) const {
+    const char* names[3] = {"GL_LINES", "GL_LINE_STRIP", "GL_LINE_LOOP"};
+    for (int panel = 0; panel < 3; ++panel) {
+      const float ox = 10.0f + 300.0f * float(panel), oy = 60;
+      label(f, ox + 10, 370, names[panel]);
+      for (int i = 0; i < p_.vertices; ++i)
+        label(f, ox + float(kLineVertices[i].x) + 6, oy + float(kLineVertices[i].y) - 4, "P" + std::to_string(i + 1),
+            {0.3f, 0.3f, 0.3f, 1});
+    }
+    const int n = p_.vertices;
+    char b[200];
+    std::snprintf(b, sizeof b, "%d vertices: GL_LINES draws %d segment%s%s, GL_LINE_STRIP %d, GL_LINE_LOOP %d.  %s, width %g",
+                  n, n / 2, n / 2 == 1 ? "" : "s", n % 2 ? " (the last vertex stays alone)" : "", n - 1, n,
+                  p_.shade == kFlat ? "GL_FLAT" : "GL_SMOOTH", double(p_.width));
+    label(f, 20, 25, b);
+  }
+
+  LinesParams p_;
 };
 
 LAB_SCENE(LinesScene, "lines", "2.3.3", "GL_LINES, GL_LINE_STRIP, GL_LINE_LOOP over the same vertices; colour, shade model, width", 900, 400);

@@ -8,8 +8,9 @@
 
 namespace primitives {
 
-class PointsScene : public PrimScene<PointsParams> {
+class PointsScene : public lab::kit::KitScene {
 public:
+  PointsScene() : KitScene(Flat) {}
   void declare(lab::ParamList& l) override {
     l.add("point_size", p_.pointSize, 1, 20, "glPointSize of Example 2.2's three points");
     l.add("vector_form", p_.vectorForm, "legacy twin: glVertex2iv(p) instead of glVertex2i(x, y) (same picture)");
@@ -36,8 +37,19 @@ protected:
       b.vertex2i(200 + 40 * i, 220);
       b.end();
     }
-    pointsLabels(p_, f);
+    labels(f);
   }
+
+private:
+  // The scene's text, in design units.
+  void labels(lab::Frame& f) const {
+    label(f, 20, 335, "Example 2.2: glVertex2i(50,100), (70,80), (90,150)" +
+                                std::string(p_.vectorForm ? " as glVertex2iv" : ""));
+    label(f, 20, 40, "glPointSize(1) ... glPointSize(10); the three points use point_size");
+    for (int i = 1; i <= 10; ++i) label(f, 200 + 40 * i - 4, 250, std::to_string(i));
+  }
+
+  PointsParams p_;
 };
 
 LAB_SCENE(PointsScene, "points", "2.3.2", "GL_POINTS: Example 2.2's points and glPointSize 1..10", 640, 360);

@@ -9,8 +9,9 @@
 
 namespace primitives {
 
-class PolygonStipple : public PrimScene<PolygonStippleParams> {
+class PolygonStipple : public lab::kit::KitScene {
 public:
+  PolygonStipple() : KitScene(Flat) {}
   void declare(lab::ParamList& l) override {
     l.choice("pattern", p_.pattern, {{"checker", 0}, {"diagonal", 1}, {"halftone", 2}, {"letter", 3}}, "the 32x32 mask");
     l.add("enabled", p_.enabled, "glEnable(GL_POLYGON_STIPPLE)");
@@ -28,8 +29,19 @@ protected:
     b.end();
     b.color(0.8f, 0.3f, 0.1f);
     b.recti(360, 60, 600, 340);
-    polygonStippleLabels(p_, f);
+    labels(f);
   }
+
+private:
+  // The scene's text, in design units.
+  void labels(lab::Frame& f) const {
+    const char* names[4] = {"checker", "diagonal", "halftone", "letter F"};
+    label(f, 20, 375, std::string("glPolygonStipple(") + names[p_.pattern % 4] + "): a 32x32 mask fixed to the window, " +
+                                 (p_.enabled ? "enabled" : "disabled"));
+    label(f, 20, 20, "first byte = bottom row, most significant bit = leftmost pixel");
+  }
+
+  PolygonStippleParams p_;
 };
 
 LAB_SCENE(PolygonStipple, "polygon_stipple", "2.3.4", "glPolygonStipple: a 32x32 window-aligned mask and its bit order", 640, 400);

@@ -16,8 +16,9 @@ namespace primitives {
 static const glm::vec4 kPalette[6] = {{0.85f, 0.2f, 0.2f, 1}, {0.2f, 0.6f, 0.9f, 1}, {0.3f, 0.75f, 0.3f, 1},
                                       {0.95f, 0.7f, 0.1f, 1}, {0.6f, 0.35f, 0.8f, 1}, {0.1f, 0.7f, 0.7f, 1}};
 
-class Polygons : public PrimScene<PolygonsParams> {
+class Polygons : public lab::kit::KitScene {
 public:
+  Polygons() : KitScene(Flat) {}
   void declare(lab::ParamList& l) override {
     l.add("extra", p_.extra, 0, 3, "vertices beyond the last full primitive (drawn as grey dots)");
     l.choice("mode", p_.mode, polygonModeChoices(), "glPolygonMode(GL_FRONT_AND_BACK, mode)");
@@ -59,8 +60,42 @@ protected:
       for (const auto& q : v) b.vertex2i(q.x, q.y);
       b.end();
     }
-    polygonsLabels(p_, f);
+    labels(f);
   }
+
+private:
+  // The scene's text, in design units.
+  void labels(lab::Frame& f) const {
+    for (const auto& panel : kPolyPanels) {
+      label(f, float(panel.x) + 8, float(panel.y) + 228, panel.name);
+      if (panel.mode < 0) continue;
+      auto v = polygonVertices(panel.mode, p_.extra, panel.x, panel.y);
+      for (size_t i = 0; i < v.size(); ++i)
+        label(f, float(v[i].x) + 4, float(v[i].y) + 4, std::to_string(i + 1), {0.2f, 0.2f, 0.2f, 1});
+      const int n = int(v.size());
+      // The same assembly rules the renderer draws with (common/assembly).
+      const lab::AssemblyCount c = lab::countPrimitives(unsigned(panel.mode), n);
+      const bool quads = panel.mode == kQuads || panel.mode == kQuadStrip;
+      std::string b = std::to_string(n) + " vertices: " + std::to_string(c.polygons) +
+                      (quads ? " quads" : panel.mode == kPolygon ? " polygon" : " triangles");
+      if (c.unused) b += ", " + std::to_string(c.unused) + " unused";
+      label(f, float(panel.x) + 8, float(panel.y) + 212, b, {0.3f, 0.3f, 0.3f, 1});
+    }
+    // Exercise 2.4.16: 40 vertices between glBegin(GL_TRIANGLES) and glEnd().
+    const auto& ex = kPolyPanels[7];
+    const lab::AssemblyCount forty = lab::countPrimitives(kTriangles, 40);
+    label(f, float(ex.x) + 8, float(ex.y) + 180, "40 vertices in GL_TRIANGLES:");
+    label(f, float(ex.x) + 8, float(ex.y) + 160,
+        "40 = 3 x " + std::to_string(forty.triangles) + " + " + std::to_string(forty.unused));
+    label(f, float(ex.x) + 8, float(ex.y) + 140,
+        "-> " + std::to_string(forty.triangles) + " triangles, " + std::to_string(forty.unused) + " vertex unused");
+    label(f, float(ex.x) + 8, float(ex.y) + 110, "polygon mode: " +
+        std::string(p_.mode == kModeFill ? "GL_FILL" : p_.mode == kModeLine ? "GL_LINE" : "GL_POINT"));
+    label(f, float(ex.x) + 8, float(ex.y) + 90, "glShadeModel(GL_FLAT): one colour");
+    label(f, float(ex.x) + 8, float(ex.y) + 74, "per primitive");
+  }
+
+  PolygonsParams p_;
 };
 
 LAB_SCENE(Polygons, "polygons", "2.3.4", "Triangles, strips, fans, quads, quad strips, polygons, glRect: order, count, leftovers", 1010, 520);

@@ -1,13 +1,13 @@
 // What the scenes of the primitives chapter share: each scene's parameters (plain fields,
-// GL enums as the model's values), its fixed data, and its labels. GL-free.
+// GL enums as the model's values) and its fixed data; each scene's own file has its
+// frame and its labels. GL-free.
 #pragma once
 #include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "common/app/scene.hpp"
-#include "common/ff/builder.hpp"
+#include "common/kit/kit.hpp"
 #include "common/math/raster.hpp"
 
 namespace primitives {
@@ -40,7 +40,6 @@ struct PointsParams {
   float pointSize = 6;
   bool vectorForm = false;  // Example 2.2: glVertex2i(50, 100) vs glVertex2iv(p1): the same points
 };
-void pointsLabels(const PointsParams&, lab::Frame&);
 
 // ---- lines (2.3.3) --------------------------------------------------------------------------
 struct LinesParams {
@@ -50,7 +49,6 @@ struct LinesParams {
 };
 extern const Point2 kLineVertices[8];
 extern const std::array<float, 3> kLineColors[8];
-void linesLabels(const LinesParams&, lab::Frame&);
 
 // ---- stipple (2.3.3) ------------------------------------------------------------------------
 struct StippleParams {
@@ -60,13 +58,11 @@ struct StippleParams {
 };
 struct StippleRow { int factor; uint16_t pattern; const char* note; };
 extern const StippleRow kStippleRows[6];
-void stippleLabels(const StippleParams&, lab::Frame&);
 
 // ---- shading (2.3.3, 2.3.4) -----------------------------------------------------------------
 struct ShadingParams {
   int shade = kFlat;
 };
-void shadingLabels(const ShadingParams&, lab::Frame&);
 
 // ---- polygons (2.3.4) -----------------------------------------------------------------------
 struct PolygonsParams {
@@ -76,7 +72,6 @@ struct PolygonsParams {
 struct PolyPanel { int mode; const char* name; int x, y; };
 extern const PolyPanel kPolyPanels[8];
 std::vector<Point2> polygonVertices(int mode, int extra, int ox, int oy);
-void polygonsLabels(const PolygonsParams&, lab::Frame&);
 
 // ---- faces (2.3.4) --------------------------------------------------------------------------
 struct FacesParams {
@@ -85,7 +80,6 @@ struct FacesParams {
   bool cull = false;
   int cullFace = kBack;
 };
-void facesLabels(const FacesParams&, lab::Frame&);
 
 // ---- polygon_stipple (2.3.4) ----------------------------------------------------------------
 struct PolygonStippleParams {
@@ -93,7 +87,6 @@ struct PolygonStippleParams {
   bool enabled = true;
 };
 std::array<uint8_t, 128> stipplePattern(int which);
-void polygonStippleLabels(const PolygonStippleParams&, lab::Frame&);
 
 // ---- geometry (2.1.1, 2.1.2) ----------------------------------------------------------------
 struct GeometryParams {
@@ -102,13 +95,11 @@ struct GeometryParams {
 struct SegmentCase { const char* title; double a[2], b[2], c[2], d[2]; };
 extern const SegmentCase kSegmentCases[4];
 extern const double kTurnPolygon[6][2];  // exercise 2.4.5
-void geometryLabels(const GeometryParams&, lab::Frame&);
 
 // ---- orientation (2.1.3) --------------------------------------------------------------------
 struct OrientationParams {
   bool reversed = false;  // list the vertices the other way round
 };
-void orientationLabels(const OrientationParams&, lab::Frame&);
 
 // ---- raster (2.2) ---------------------------------------------------------------------------
 struct RasterParams {
@@ -122,33 +113,7 @@ struct RasterParams {
 struct GridView { int originX, originY, cell, cols, rows, firstX, firstY; };
 GridView rasterGrid(const RasterParams&, int width, int height);
 std::vector<lab::raster::Pixel> rasterPixels(const RasterParams&);
-void rasterLabels(const RasterParams&, lab::Frame&);
-
-// ---- the base every primitives scene shares ------------------------------------------------
-// Its parameters, and a frame that starts like the course's init(): a white background (the
-// colour buffer cleared) and gluOrtho2D over the scene's design size. A scene writes its frame
-// with lab::ff::Builder in the course's own calls.
 
 using lab::ff::Builder;
-
-template <class Params>
-class PrimScene : public lab::Scene {
-public:
-  lab::ff::FrameDesc describe(lab::Frame& f) const override {
-    lab::ff::FrameDesc d;
-    d.clearColor = {1, 1, 1, 1};
-    d.clearDepthBuffer = false;  // 2D: no depth buffer in use
-    Builder b(d);
-    build(b, f);
-    return d;
-  }
-
-protected:
-  // The frame's draws, in the course's calls; the labels are added to `f`.
-  virtual void build(Builder& b, lab::Frame& f) const = 0;
-  // gluOrtho2D (0, w, 0, h): one unit is one pixel of the design size, origin bottom-left.
-  static void ortho2D(Builder& b, double w, double h) { b.view().projection = {lab::ff::ortho2D(0, w, 0, h)}; }
-  Params p_;
-};
 
 }  // namespace primitives

@@ -12,8 +12,9 @@
 
 namespace primitives {
 
-class Raster : public PrimScene<RasterParams> {
+class Raster : public lab::kit::KitScene {
 public:
+  Raster() : KitScene(Flat) {}
   void declare(lab::ParamList& l) override {
     l.choice("algorithm", p_.algorithm, {{"direct", 0}, {"dda", 1}, {"bresenham", 2}}, "which of 2.2's three variants");
     l.add("x0", p_.x0, -100, 100, "M0 x");
@@ -63,8 +64,43 @@ protected:
       b.vertex2f(cx(p_.x1) + h, cy(p_.y1) + h);
       b.end();
     }
-    rasterLabels(p_, f);
+    labels(f);
   }
+
+private:
+  // The scene's text, in pixels: the grid is laid out for the frame's own size.
+  void labels(lab::Frame& f) const {
+    const char* names[3] = {"variant 1: the direct equation y = m x + n", "variant 2: DDA (y += m, then round)",
+                            "variant 3: Bresenham (integer decision parameter)"};
+    char b[160];
+    if (p_.circle) std::snprintf(b, sizeof b, "exercise 2.4.13: midpoint circle, r = %d, p0 = 1 - r, eight-way symmetry", p_.radius);
+    else std::snprintf(b, sizeof b, "%s from (%d,%d) to (%d,%d)", names[p_.algorithm % 3], p_.x0, p_.y0, p_.x1, p_.y1);
+    f.label(16, float(f.height) - 24, b);
+    auto px = rasterPixels(p_);
+    std::snprintf(b, sizeof b, "%zu pixels selected (red); the ideal %s in black", px.size(), p_.circle ? "circle" : "segment");
+    f.label(16, float(f.height) - 42, b, {0.3f, 0.3f, 0.3f, 1});
+    // Pixel coordinates along the grid's bottom and left edges (every other one when cells are small).
+    const GridView g = rasterGrid(p_, f.width, f.height);
+    const int every = g.cell >= 28 ? 1 : g.cell >= 14 ? 2 : 5;
+    for (int i = 1; i + 1 < g.cols; ++i) {
+      int x = g.firstX + i;
+      if (x % every) continue;
+      std::string t = std::to_string(x);
+      f.label(float(g.originX + x * g.cell) + float(g.cell) * 0.5f - 3.5f * float(t.size()), float(g.originY + g.firstY * g.cell) - 14, t,
+              {0.4f, 0.4f, 0.4f, 1});
+    }
+    for (int j = 1; j + 1 < g.rows; ++j) {
+      int y = g.firstY + j;
+      if (y % every) continue;
+      std::string t = std::to_string(y);
+      f.label(float(g.originX + g.firstX * g.cell) - 8 - 7 * float(t.size()), float(g.originY + y * g.cell) + float(g.cell) * 0.5f - 4, t,
+              {0.4f, 0.4f, 0.4f, 1});
+    }
+    if (!p_.circle && p_.x0 == 10 && p_.y0 == 20 && p_.x1 == 20 && p_.y1 == 28)
+      f.label(16, 10, "the course's figure 2.2: (10, 20) to (20, 28)", {0.3f, 0.3f, 0.3f, 1});
+  }
+
+  RasterParams p_;
 };
 
 LAB_SCENE(Raster, "raster", "2.2", "Direct equation, DDA and Bresenham on a magnified grid (figure 2.2); midpoint circle", 800, 600);

@@ -9,8 +9,9 @@
 
 namespace primitives {
 
-class Shading : public PrimScene<ShadingParams> {
+class Shading : public lab::kit::KitScene {
 public:
+  Shading() : KitScene(Flat) {}
   void declare(lab::ParamList& l) override { l.choice("shade", p_.shade, shadeChoices(), "glShadeModel"); }
   std::vector<lab::SceneKey> keys() const override { return {{'S', "shade", "smooth / flat"}}; }
 
@@ -41,8 +42,20 @@ protected:
     R(); b.vertex2i(720, 70); G(); b.vertex2i(840, 130); B(); b.vertex2i(850, 240); Y(); b.vertex2i(740, 300);
     M(); b.vertex2i(660, 190);
     b.end();
-    shadingLabels(p_, f);
+    labels(f);
   }
+
+private:
+  // The scene's text, in design units.
+  void labels(lab::Frame& f) const {
+    label(f, 20, 335, p_.shade == kFlat
+        ? "glShadeModel(GL_FLAT): each primitive takes the colour of its provoking vertex"
+        : "glShadeModel(GL_SMOOTH): colours are interpolated across each primitive (affine interpolation)");
+    const char* names[4] = {"GL_LINE_STRIP: P(i+1)", "GL_TRIANGLE_STRIP: P(i+2)", "GL_QUADS: P(4i)", "GL_POLYGON: P1"};
+    for (int i = 0; i < 4; ++i) label(f, 20.0f + 220.0f * float(i), 30, names[i]);
+  }
+
+  ShadingParams p_;
 };
 
 LAB_SCENE(Shading, "shading", "2.3.4", "glShadeModel: smooth interpolation vs flat, with each primitive's provoking vertex", 900, 360);

@@ -9,8 +9,15 @@
 
 namespace primitives {
 
-class Stipple : public PrimScene<StippleParams> {
+static std::string hex4(int v) {
+  char b[16];
+  std::snprintf(b, sizeof b, "0x%04X", unsigned(v) & 0xFFFF);
+  return b;
+}
+
+class Stipple : public lab::kit::KitScene {
 public:
+  Stipple() : KitScene(Flat) {}
   void declare(lab::ParamList& l) override {
     l.hex("pattern", p_.pattern, 0, 0xFFFF, "glLineStipple pattern of the last row");
     l.add("factor", p_.factor, 1, 256, "glLineStipple repeat factor of the last row");
@@ -44,8 +51,25 @@ protected:
       b.vertex2f(780, y - 25);
       b.end();
     }
-    stippleLabels(p_, f);
+    labels(f);
   }
+
+private:
+  // The scene's text, in design units.
+  void labels(lab::Frame& f) const {
+    label(f, 20, 400, "glLineStipple(factor, pattern): bit 0 first");
+    label(f, 330, 400, "GL_LINE_STRIP (counter runs on)");
+    label(f, 570, 400, "GL_LINES (restarts each segment)");
+    for (int r = 0; r < 6; ++r) {
+      const int factor = r == 5 ? p_.factor : kStippleRows[r].factor;
+      const int pattern = r == 5 ? p_.pattern : kStippleRows[r].pattern;
+      const float y = 350.0f - 62.0f * float(r);
+      label(f, 20, y + 4, "(" + std::to_string(factor) + ", " + hex4(pattern) + ")");
+      label(f, 20, y - 12, kStippleRows[r].note, {0.35f, 0.35f, 0.35f, 1});
+    }
+  }
+
+  StippleParams p_;
 };
 
 LAB_SCENE(Stipple, "stipple", "2.3.3", "glLineStipple: patterns, repeat factors, bit order, restart per GL_LINES segment", 800, 420);

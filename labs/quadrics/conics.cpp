@@ -17,7 +17,7 @@ namespace quadrics {
 
 class Conics : public KitScene {
 public:
-  Conics() : KitScene(false) {}
+  Conics() : KitScene(Still) {}
   void declare(lab::ParamList& l) override {
     std::vector<std::pair<std::string, int>> presets{{"custom", 0}};
     for (size_t i = 0; i < conicExamples().size(); ++i) presets.push_back({conicExamples()[i].id, int(i) + 1});

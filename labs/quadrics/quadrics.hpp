@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "common/app/kit.hpp"
+#include "common/kit/kit.hpp"
 #include "common/math/conic.hpp"
 
 namespace quadrics {

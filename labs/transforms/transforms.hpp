@@ -1,7 +1,7 @@
-// What every transforms scene shares: the 3D kit (common/app/kit.hpp: the orbiting camera, axes,
+// What every transforms scene shares: the 3D kit (common/kit/kit.hpp: the orbiting camera, axes,
 // the unit cube, markers, labels in design units, probes), under the chapter's names.
 #pragma once
-#include "common/app/kit.hpp"
+#include "common/kit/kit.hpp"
 
 namespace transforms {
 

@@ -17,7 +17,7 @@ namespace viewing {
 
 class Depth : public KitScene {
 public:
-  Depth() : KitScene(false) {}
+  Depth() : KitScene(Still) {}
   void declare(lab::ParamList& l) override {
     l.add("near_left", nearA_, 0.01f, 10, "dnear of the left camera");
     l.add("near_right", nearB_, 0.01f, 10, "dnear of the right camera");

@@ -9,7 +9,7 @@
 #pragma once
 #include <string>
 
-#include "common/app/kit.hpp"
+#include "common/kit/kit.hpp"
 #include "common/math/viewing.hpp"
 
 namespace viewing {

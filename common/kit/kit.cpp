@@ -1,4 +1,4 @@
-#include "common/app/kit.hpp"
+#include "common/kit/kit.hpp"
 
 #include <cmath>
 
@@ -110,6 +110,7 @@ void grid(Builder& b, int n, float cell, const lab::Color& c) {
 ff::FrameDesc KitScene::describe(lab::Frame& f) const {
   ff::FrameDesc d;
   d.clearColor = {1, 1, 1, 1};
+  d.clearDepthBuffer = kind_ != Flat;  // 2D: no depth buffer in use
   Builder b(d);
   build(b, f);
   b.flush();

@@ -1,8 +1,8 @@
-// The kit of the 3D chapters (transforms, viewing): a white frame with a depth buffer, an
-// orbiting camera (gluPerspective + gluLookAt, dragged with the mouse), the objects matrices move
-// (axes, the unit cube, big points that mark a vertex, a ground grid), labels laid out in design
-// units, and the CPU probes: points whose window position the tests predict from the course's
-// own matrices (common/math) and find in the reference picture. GL-free: the scenes write the
+// The kit every scene is written on (KitScene), and the pieces of the 3D chapters: an orbiting
+// camera (gluPerspective + gluLookAt, dragged with the mouse), the objects matrices move (axes,
+// the unit cube, big points that mark a vertex, a ground grid), labels laid out in design units,
+// and the CPU probes: points whose window position the tests predict from the course's own
+// matrices (common/math) and find in the reference picture. GL-free: the scenes write the
 // course's calls with lab::ff::Builder; the framework draws them modern and as the twin.
 #pragma once
 #include <optional>
@@ -59,35 +59,46 @@ void marker(Builder& b, const glm::vec4& p, const lab::Color& c, float size = 9)
 // with glDepthMask (GL_FALSE) so that it hides nothing drawn after it.
 void grid(Builder& b, int n, float cell, const lab::Color& c);
 
-// The base of a kit scene: it builds its frame with the Builder, in design units.
+// The one base every scene is written on. A scene binds its parameters (declare), and build()
+// writes its frame in the course's own calls with the Builder and adds its labels, placed in
+// design units (LAB_SCENE's size) and scaled with the frame. The framework draws that frame
+// modern and as the legacy twin, prints it and exports it (common/app/scene.hpp).
 class KitScene : public lab::Scene {
 public:
-  // `orbit`: the scene has `yaw` and `pitch` parameters for its camera, dragged with the mouse.
-  // Its design units are LAB_SCENE's size (Scene::designWidth / designHeight).
-  explicit KitScene(bool orbit = true) : orbit_(orbit) {}
+  // Orbit: a 3D frame whose camera has `yaw` and `pitch` parameters, dragged with the left button.
+  // Still: a 3D frame with a fixed camera. Flat: a 2D frame (the course's gluOrtho2D scenes): no
+  // depth buffer in use.
+  enum Kind { Orbit, Still, Flat };
+  explicit KitScene(Kind kind = Orbit) : kind_(kind) {}
   lab::ff::FrameDesc describe(lab::Frame& f) const override;
-  // Dragging with the left button orbits the camera of scenes that declare yaw / pitch.
   std::vector<lab::SceneDrag> drags() const override {
-    if (!orbit_) return {};
+    if (kind_ != Orbit) return {};
     return {{0, "yaw", "pitch", -0.4, "orbit the camera"}};
   }
-  // The points a test predicts (for the current parameters and a frame of this size).
-  virtual std::vector<Probe> probes(const lab::Frame& f) const = 0;
+  // The points a test predicts (for the current parameters and a frame of this size): the CPU
+  // probes of ctest/unit/probes.hpp. A scene whose pixels are probed otherwise has none.
+  virtual std::vector<Probe> probes(const lab::Frame&) const { return {}; }
 
 protected:
+  // The frame's draws, in the course's calls; the labels are added to `f`.
   virtual void build(Builder& b, lab::Frame& f) const = 0;
   // The orbit camera's two parameters, the ones the left drag moves: `yaw` about the vertical
   // axis (-180..180) and `pitch` above the ground (-maxPitch..maxPitch), in degrees; `whose`
   // names the camera in their help ("the camera's", "the left camera's").
   static void declareOrbit(lab::ParamList& l, float& yaw, float& pitch, const std::string& whose = "the camera's",
                            float maxPitch = 80);
-  // A label at (x, y) in design units (origin bottom-left), scaled with the frame.
+  // gluOrtho2D (0, w, 0, h) for the current view: one unit is one pixel of the design size.
+  static void ortho2D(Builder& b, double w, double h) { b.view().projection = {lab::ff::ortho2D(0, w, 0, h)}; }
+  // A label at (x, y) in design units (origin bottom-left), scaled with the frame: the one way a
+  // scene places its text.
   void label(lab::Frame& f, float x, float y, const std::string& text, lab::Color c = {0, 0, 0, 1}) const;
   // A 4x4 matrix as four label rows under a title, the first row at y.
   void matrixLabel(lab::Frame& f, float x, float y, const std::string& title, const glm::dmat4& m) const;
   // The view rectangle (x, y, w, h) in pixels of a design-unit rectangle.
   void newView(Builder& b, const lab::Frame& f, float x, float y, float w, float h) const;
-  bool orbit_;
+
+private:
+  Kind kind_;
 };
 
 // Where a homogeneous world point lands in view `v` (pixels, origin bottom-left): the view's
