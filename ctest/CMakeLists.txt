@@ -4,7 +4,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 include(GoogleTest)
 
 add_executable(unit_tests unit/test_geometry.cpp unit/test_raster.cpp unit/test_assembly.cpp
-               unit/test_compare.cpp unit/test_params.cpp unit/test_probes.cpp
+               unit/test_compare.cpp unit/test_params.cpp unit/test_lighting.cpp unit/test_texture.cpp
                unit/test_projective.cpp unit/test_viewing.cpp unit/test_blend.cpp
                unit/test_conic.cpp unit/test_bezier.cpp unit/test_image_files.cpp)
 target_sources(unit_tests PRIVATE "${CMAKE_SOURCE_DIR}/common/app/params.cpp")
@@ -327,12 +327,6 @@ target_link_libraries(glu_quadric_tests PRIVATE lab::math PkgConfig::GLU GTest::
 set_target_properties(glu_quadric_tests PROPERTIES ENABLE_EXPORTS ON)
 gtest_discover_tests(glu_quadric_tests PROPERTIES LABELS "unit;glu")
 
-# Formula 5.1 and the lighting references' CPU probes (they build scenes from the registry).
-add_executable(lighting_tests unit/test_lighting.cpp)
-target_link_libraries(lighting_tests PRIVATE lighting_scenes lab::common GTest::gtest_main)
-target_compile_definitions(lighting_tests PRIVATE LAB_REFERENCE_DIR="${LAB_REFERENCE_ROOT}")
-gtest_discover_tests(lighting_tests PROPERTIES LABELS "unit;lighting")
-
 # Every light, light-model and material property, set through the common parameters: the
 # modern render must still agree with the fixed-function twin.
 function(lab_twin chapter scene)
@@ -347,32 +341,18 @@ lab_twin(lighting defaults light0.position=2,3,4 light0.w=1 light0.linear=0.1 li
 lab_twin(lighting defaults light0.position=0,0,6 light0.w=1 light0.spot_direction=0.1,0,-1 light0.spot_cutoff=12 light0.spot_exponent=4)
 lab_twin(lighting materials material.specular=1,1,1 material.shininess=12 model.separate_specular=true)
 lab_twin(lighting defaults material.ambient=0.5,0.2,0.1 material.diffuse=0.1,0.3,0.9 material.emission=0.1,0.1,0 model.ambient=0.5,0.5,0.5)
-lab_twin(lighting two_sided model.two_side=false model.local_viewer=true)
+lab_twin(lighting two_sided two_side=false model.local_viewer=true)
 lab_twin(lighting coloured_lights count=8)
 
-# The kit chapters' CPU probes (ctest/unit/kit_probes.hpp): <chapter>_tests against the references.
-function(lab_probe_tests chapter source)
-  add_executable(${chapter}_tests ${source})
-  target_link_libraries(${chapter}_tests PRIVATE ${chapter}_scenes lab::common GTest::gtest_main)
-  target_compile_definitions(${chapter}_tests PRIVATE LAB_REFERENCE_DIR="${LAB_REFERENCE_ROOT}")
-  gtest_discover_tests(${chapter}_tests PROPERTIES LABELS "unit;${chapter}")
-endfunction()
-lab_probe_tests(transforms unit/test_transforms.cpp)
-
-lab_probe_tests(viewing unit/test_viewing_probes.cpp)
-
-lab_probe_tests(blending unit/test_blending_probes.cpp)
-
-lab_probe_tests(fog unit/test_fog_probes.cpp)
-
-lab_probe_tests(quadrics unit/test_quadrics_probes.cpp)
-
-lab_probe_tests(bezier unit/test_bezier_probes.cpp)
-
-add_executable(texture_tests unit/test_textures.cpp)
-target_link_libraries(texture_tests PRIVATE lab::math lab::compare GTest::gtest_main)
-target_compile_definitions(texture_tests PRIVATE LAB_REFERENCE_DIR="${LAB_REFERENCE_ROOT}")
-gtest_discover_tests(texture_tests PROPERTIES LABELS "unit;textures")
+# The CPU probes, one shape for every chapter (ctest/probes/probes.hpp): ctest/probes/<chapter>.cpp
+# is <chapter>_probes, whose suite <Chapter>Probes finds pixels predicted from the course's
+# formulas in the chapter's committed references.
+foreach(ch IN LISTS LAB_CHAPTERS)
+  add_executable(${ch}_probes probes/${ch}.cpp)
+  target_link_libraries(${ch}_probes PRIVATE ${ch}_scenes GTest::gtest_main)
+  target_compile_definitions(${ch}_probes PRIVATE LAB_REFERENCE_DIR="${LAB_REFERENCE_ROOT}")
+  gtest_discover_tests(${ch}_probes PROPERTIES LABELS "unit;probes;${ch}")
+endforeach()
 
 # ---- The fixed-function model: --print-gl, --export-glut, and the values in effect.
 foreach(ch IN LISTS LAB_CHAPTERS)
@@ -380,7 +360,8 @@ foreach(ch IN LISTS LAB_CHAPTERS)
   set_tests_properties(model.print_gl.${ch} PROPERTIES LABELS "model;cli;${ch}" PASS_REGULAR_EXPRESSION "glClear \\(GL_COLOR_BUFFER_BIT")
 endforeach()
 # The spot scene's light as it is drawn: positional at (0, 3, 0) with a 35-degree cone, not GL's
-# default light (0, 0, 1, 0) with cutoff 180 — in the printed code and in --list-params.
+# default light (0, 0, 1, 0) with cutoff 180 — in the printed code and in --list-params, where the
+# cone is the scene's own `cutoff` and there is no second parameter (light0.spot_cutoff) for it.
 add_test(NAME model.print_gl_in_effect COMMAND $<TARGET_FILE:lighting> --scene spot --print-gl)
 set_tests_properties(model.print_gl_in_effect PROPERTIES LABELS "model;cli;lighting"
   PASS_REGULAR_EXPRESSION "light0_position\\[\\] = \\{0\\.0, 3\\.0, 0\\.0, 1\\.0\\}.*GL_SPOT_CUTOFF, 35\\.0")
@@ -388,7 +369,7 @@ add_test(NAME model.print_gl_set COMMAND $<TARGET_FILE:lighting> --scene spot --
 set_tests_properties(model.print_gl_set PROPERTIES LABELS "model;cli;lighting" PASS_REGULAR_EXPRESSION "GL_SPOT_CUTOFF, 20\\.0")
 add_test(NAME model.list_params_in_effect COMMAND $<TARGET_FILE:lighting> --scene spot --list-params)
 set_tests_properties(model.list_params_in_effect PROPERTIES LABELS "model;cli;lighting"
-  PASS_REGULAR_EXPRESSION "light0.position +0,3,0 .*light0.w +1 .*light0.spot_cutoff +35 ")
+  PASS_REGULAR_EXPRESSION "cutoff +35 .*light0.position +0,3,0 .*light0.w +1 " FAIL_REGULAR_EXPRESSION "light0\\.spot_cutoff")
 add_test(NAME model.export_glut.lighting COMMAND "${T}/export_compiles.sh" $<TARGET_FILE:lighting> "${W}/export" spot)
 add_test(NAME model.export_glut.textures COMMAND "${T}/export_compiles.sh" $<TARGET_FILE:textures> "${W}/export" sphere)
 add_test(NAME model.export_glut.primitives COMMAND "${T}/export_compiles.sh" ${P} "${W}/export" intro)
@@ -427,11 +408,10 @@ foreach(pair "primitives;intro" "transforms;composition" "viewing;perspective" "
            "${W}/glut-window/${ch}" "${CMAKE_SOURCE_DIR}" ${sc})
   set_tests_properties(model.glut_window.${ch} PROPERTIES LABELS "model;${ch}" SKIP_RETURN_CODE 77)
 endforeach()
-# A property the student did not set follows the scene: spot's `cutoff` moves light0.spot_cutoff,
-# which the screenshot's parameters (what the panel shows) then report.
+# The screenshot's parameters (what the panel shows) report the value drawn under its one name.
 add_test(NAME model.panel_follows_scene COMMAND "${T}/cli/screenshot_metadata.sh" $<TARGET_FILE:lighting> "${W}/spot20.png"
          --scene spot --set cutoff=20)
-set_tests_properties(model.panel_follows_scene PROPERTIES LABELS "model;lighting" PASS_REGULAR_EXPRESSION "light0.spot_cutoff=20 ")
+set_tests_properties(model.panel_follows_scene PROPERTIES LABELS "model;lighting" PASS_REGULAR_EXPRESSION "[^_]cutoff=20 " FAIL_REGULAR_EXPRESSION "spot_cutoff")
 
 # ---- windows: the Windows build (scripts/package-windows.sh) under Wine -----------------------
 # Each case skips with one line where wine, MinGW-w64 or the Windows build is missing; .ci/run

@@ -14,9 +14,9 @@ public:
     l.add("constant", a0_, 0.01f, 10, "GL_CONSTANT_ATTENUATION a0");
     l.add("linear", a1_, 0, 5, "GL_LINEAR_ATTENUATION a1");
     l.add("quadratic", a2_, 0, 5, "GL_QUADRATIC_ATTENUATION a2");
-    declareCommon(l);
+    declareCommon(l, {"light0.constant", "light0.linear", "light0.quadratic"});
   }
-  Setup build(const lab::Frame&) const override {
+  Setup setup(const lab::Frame&) const override {
     Setup s;
     s.camera.eye = {0, 0, 11};
     s.model.ambient = {0.05f, 0.05f, 0.05f, 1};
@@ -39,7 +39,7 @@ public:
   void labels(const Setup& s, lab::Frame& f) const override {
     char b[160];
     std::snprintf(b, sizeof b, "attenuation = 1 / (%g + %g d + %g d^2)", double(a0_), double(a1_), double(a2_));
-    label(f, 20, 575, b);
+    label(f, 20, 575, b, kWhite);
     for (int i = 0; i < 5; ++i) {
       const glm::vec3 c(centre(i), 0, 0);
       const float d = glm::length(glm::vec3(s.lights[0].position) - c) - 0.55f;  // to the nearest point

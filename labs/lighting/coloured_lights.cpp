@@ -12,10 +12,10 @@ class ColouredLights : public LitScene {
 public:
   void declare(lab::ParamList& l) override {
     l.add("count", count_, 1, 8, "how many lights (GL_LIGHT0 ... GL_LIGHT7)");
-    declareCommon(l);
+    declareCommon(l, {"light0.position"});
   }
   std::vector<lab::SceneKey> keys() const override { return {{'N', "count", "one more light"}}; }
-  Setup build(const lab::Frame&) const override {
+  Setup setup(const lab::Frame&) const override {
     static const glm::vec3 colours[8] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 0}, {0, 1, 1}, {1, 0, 1}, {1, 0.5f, 0}, {0.5f, 0.5f, 1}};
     Setup s;
     s.camera.eye = {0, 3.5f, 8};
@@ -46,7 +46,7 @@ public:
     return s;
   }
   void labels(const Setup&, lab::Frame& f) const override {
-    label(f, 20, 575, std::to_string(count_) + " coloured point lights: their terms add up (formula 5.1's sum)");
+    label(f, 20, 575, std::to_string(count_) + " coloured point lights: their terms add up (formula 5.1's sum)", kWhite);
   }
 
 private:

@@ -16,7 +16,7 @@ public:
     l.add("stacks", stacks_, 2, 128, "gluSphere stacks");
     declareCommon(l);
   }
-  Setup build(const lab::Frame&) const override {
+  Setup setup(const lab::Frame&) const override {
     Setup s;
     s.lights[0].enabled = true;  // everything else as GL starts
     Object o;
@@ -27,10 +27,10 @@ public:
     return s;
   }
   void labels(const Setup&, lab::Frame& f) const override {
-    label(f, 20, 575, "GL_LIGHT0 and the material with their defaults (5.1, 5.3)");
-    label(f, 20, 557, "light: position (0,0,1,0), diffuse = specular = (1,1,1,1)");
-    label(f, 20, 539, "material: ambient 0.2, diffuse 0.8, no specular; model ambient 0.2");
-    label(f, 20, 20, perFragment_ ? "per fragment (Phong)" : "per vertex (Gouraud), as fixed-function GL");
+    label(f, 20, 575, "GL_LIGHT0 and the material with their defaults (5.1, 5.3)", kWhite);
+    label(f, 20, 557, "light: position (0,0,1,0), diffuse = specular = (1,1,1,1)", kWhite);
+    label(f, 20, 539, "material: ambient 0.2, diffuse 0.8, no specular; model ambient 0.2", kWhite);
+    label(f, 20, 20, perFragment_ ? "per fragment (Phong)" : "per vertex (Gouraud), as fixed-function GL", kWhite);
   }
 
 private:

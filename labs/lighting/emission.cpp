@@ -14,7 +14,7 @@ public:
     l.color("emission", emission_, "GL_EMISSION colour (scaled 0, 0.2, 0.45, 0.8 across)");
     declareCommon(l);
   }
-  Setup build(const lab::Frame&) const override {
+  Setup setup(const lab::Frame&) const override {
     Setup s;
     s.camera.eye = {0, 2.5f, 8};
     s.camera.center = {0, 0.3f, 0};
@@ -41,7 +41,7 @@ public:
     return s;
   }
   void labels(const Setup&, lab::Frame& f) const override {
-    label(f, 20, 575, "GL_EMISSION = 0, 0.2, 0.45, 0.8 x colour: added to the colour, lights nothing else");
+    label(f, 20, 575, "GL_EMISSION = 0, 0.2, 0.45, 0.8 x colour: added to the colour, lights nothing else", kWhite);
   }
 
 private:

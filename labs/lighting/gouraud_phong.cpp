@@ -15,9 +15,9 @@ class GouraudPhong : public LitScene {
 public:
   void declare(lab::ParamList& l) override {
     l.add("shininess", shininess_, 1, 128, "GL_SHININESS of both spheres");
-    declareCommon(l);
+    declareCommon(l, {"material.shininess"});
   }
-  Setup build(const lab::Frame&) const override {
+  Setup setup(const lab::Frame&) const override {
     Setup s;
     s.lights[0].enabled = true;
     s.lights[0].position = {-0.4f, 0.5f, 1, 0};
@@ -35,9 +35,9 @@ public:
   }
   void labels(const Setup&, lab::Frame& f) const override {
     label(f, 20, 575, perFragment_ ? "per fragment (Phong): the normal is interpolated, formula 5.1 at every pixel"
-                                   : "per vertex (Gouraud): formula 5.1 at the vertices, colours interpolated");
-    label(f, 120, 120, "10 x 8");
-    label(f, 520, 120, "48 x 32");
+                                   : "per vertex (Gouraud): formula 5.1 at the vertices, colours interpolated", kWhite);
+    label(f, 120, 120, "10 x 8", kWhite);
+    label(f, 520, 120, "48 x 32", kWhite);
   }
 
 protected:

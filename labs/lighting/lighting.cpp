@@ -1,5 +1,7 @@
 #include "labs/lighting/lighting.hpp"
 
+#include <algorithm>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace lighting {
@@ -148,11 +150,7 @@ Material material(glm::vec3 diffuse, glm::vec3 specular, float shininess) {
   return m;
 }
 
-void label(lab::Frame& f, float x, float y, const std::string& text) {
-  f.label(x * float(f.width) / 800.0f, y * float(f.height) / 600.0f, text, {1, 1, 1, 1});
-}
-
-void LitScene::show(const Setup& s0) const {
+void LitScene::show(const Setup& s0) {
   auto c = [](const glm::vec4& v) { return lab::Color{v.r, v.g, v.b, v.a}; };
   light_ = s0.lights[0];
   lightAmbient_ = c(light_.ambient);
@@ -172,42 +170,46 @@ void LitScene::show(const Setup& s0) const {
   }
 }
 
-void LitScene::declareCommon(lab::ParamList& l) {
+void LitScene::declareCommon(lab::ParamList& l, const std::vector<std::string>& own) {
   // The values in effect: light 0, the light model and the first object's material as this scene
   // draws them by default, so that the panel and --list-params show what is drawn (a spot's
-  // position and cutoff), not GL's initial values.
+  // position), not GL's initial values.
   lab::Frame f;
   f.width = 800;
   f.height = 600;
-  show(build(f));
+  show(setup(f));
   l.add("per_fragment", perFragment_, "evaluate formula 5.1 per fragment (Phong) instead of per vertex (Gouraud)");
+  lab::ParamList c;  // the common parameters, before those the scene has its own for are left out
   // 5.1: light 0.
-  l.color("light0.ambient", lightAmbient_, "GL_AMBIENT of light 0");
-  l.color("light0.diffuse", lightDiffuse_, "GL_DIFFUSE of light 0");
-  l.color("light0.specular", lightSpecular_, "GL_SPECULAR of light 0");
-  l.vec3("light0.position", lightPosition_, -20, 20, "GL_POSITION x, y, z of light 0 (world)");
-  l.add("light0.w", lightW_, 0, 1, "GL_POSITION w of light 0: 0 directional, 1 positional");
-  l.vec3("light0.spot_direction", spotDirection_, -1, 1, "GL_SPOT_DIRECTION of light 0");
-  l.add("light0.spot_exponent", light_.spotExponent, 0, 128, "GL_SPOT_EXPONENT of light 0");
-  l.add("light0.spot_cutoff", light_.spotCutoff, 0, 90, "GL_SPOT_CUTOFF of light 0 (degrees)").alsoAllowed = {180};
-  l.add("light0.constant", light_.constantAttenuation, 0, 10, "GL_CONSTANT_ATTENUATION of light 0");
-  l.add("light0.linear", light_.linearAttenuation, 0, 10, "GL_LINEAR_ATTENUATION of light 0");
-  l.add("light0.quadratic", light_.quadraticAttenuation, 0, 10, "GL_QUADRATIC_ATTENUATION of light 0");
+  c.color("light0.ambient", lightAmbient_, "GL_AMBIENT of light 0");
+  c.color("light0.diffuse", lightDiffuse_, "GL_DIFFUSE of light 0");
+  c.color("light0.specular", lightSpecular_, "GL_SPECULAR of light 0");
+  c.vec3("light0.position", lightPosition_, -20, 20, "GL_POSITION x, y, z of light 0 (world)");
+  c.add("light0.w", lightW_, 0, 1, "GL_POSITION w of light 0: 0 directional, 1 positional");
+  c.vec3("light0.spot_direction", spotDirection_, -1, 1, "GL_SPOT_DIRECTION of light 0");
+  c.add("light0.spot_exponent", light_.spotExponent, 0, 128, "GL_SPOT_EXPONENT of light 0");
+  c.add("light0.spot_cutoff", light_.spotCutoff, 0, 90, "GL_SPOT_CUTOFF of light 0 (degrees)").alsoAllowed = {180};
+  c.add("light0.constant", light_.constantAttenuation, 0, 10, "GL_CONSTANT_ATTENUATION of light 0");
+  c.add("light0.linear", light_.linearAttenuation, 0, 10, "GL_LINEAR_ATTENUATION of light 0");
+  c.add("light0.quadratic", light_.quadraticAttenuation, 0, 10, "GL_QUADRATIC_ATTENUATION of light 0");
   // 5.2: the lighting model.
-  l.color("model.ambient", modelAmbient_, "GL_LIGHT_MODEL_AMBIENT");
-  l.add("model.local_viewer", model_.localViewer, "GL_LIGHT_MODEL_LOCAL_VIEWER");
-  l.add("model.two_side", model_.twoSide, "GL_LIGHT_MODEL_TWO_SIDE");
-  l.add("model.separate_specular", model_.separateSpecular, "GL_LIGHT_MODEL_COLOR_CONTROL = GL_SEPARATE_SPECULAR_COLOR");
+  c.color("model.ambient", modelAmbient_, "GL_LIGHT_MODEL_AMBIENT");
+  c.add("model.local_viewer", model_.localViewer, "GL_LIGHT_MODEL_LOCAL_VIEWER");
+  c.add("model.two_side", model_.twoSide, "GL_LIGHT_MODEL_TWO_SIDE");
+  c.add("model.separate_specular", model_.separateSpecular, "GL_LIGHT_MODEL_COLOR_CONTROL = GL_SEPARATE_SPECULAR_COLOR");
   // 5.3: the material (front and back of every object).
-  l.color("material.ambient", matAmbient_, "GL_AMBIENT of every object");
-  l.color("material.diffuse", matDiffuse_, "GL_DIFFUSE of every object");
-  l.color("material.specular", matSpecular_, "GL_SPECULAR of every object");
-  l.color("material.emission", matEmission_, "GL_EMISSION of every object");
-  l.add("material.shininess", material_.shininess, 0, 128, "GL_SHININESS of every object");
-  // Keep copies of these parameters: they point at this scene's fields, so they tell what was
-  // set wherever the list itself moves.
-  for (const auto& p : l.all())
-    if (p.key.find('.') != std::string::npos) common_.push_back(p);
+  c.color("material.ambient", matAmbient_, "GL_AMBIENT of every object");
+  c.color("material.diffuse", matDiffuse_, "GL_DIFFUSE of every object");
+  c.color("material.specular", matSpecular_, "GL_SPECULAR of every object");
+  c.color("material.emission", matEmission_, "GL_EMISSION of every object");
+  c.add("material.shininess", material_.shininess, 0, 128, "GL_SHININESS of every object");
+  // Copies of these parameters point at this scene's fields, so they tell what was set wherever
+  // the list itself moves.
+  for (const auto& p : c.all()) {
+    if (std::find(own.begin(), own.end(), p.key) != own.end()) continue;
+    l.all().push_back(p);
+    common_.push_back(p);
+  }
 }
 
 static glm::vec4 v4(const lab::Color& c) { return {c[0], c[1], c[2], c[3]}; }
@@ -249,14 +251,13 @@ Setup LitScene::adjust(Setup s) const {
       if (changed("material.emission")) m->emission = v4(matEmission_);
       if (changed("material.shininess")) m->shininess = material_.shininess;
     }
-  // What is drawn is what the parameters show: a property the student did not set follows the
-  // scene (spot's `cutoff` moves light0.spot_cutoff too), and stays unset.
-  std::vector<bool> set;
-  for (const auto& p : common_) set.push_back(p.changed());
-  show(s);
-  for (size_t i = 0; i < common_.size(); ++i)
-    if (!set[i]) common_[i].defaultText = common_[i].valueText();
   return s;
+}
+
+void LitScene::build(lab::ff::Builder& b, lab::Frame& f) const {
+  const Setup s = adjust(setup(f));
+  labels(s, f);
+  b.frame() = lighting::describe(s, f);
 }
 
 }  // namespace lighting

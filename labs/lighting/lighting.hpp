@@ -13,11 +13,13 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "common/app/described_scene.hpp"
+#include "common/kit/kit.hpp"
 #include "common/math/lighting.hpp"
 #include "common/app/scene.hpp"
 
 namespace lighting {
+
+using lab::kit::kWhite;
 
 using lab::light::Light;
 using lab::light::LightModel;
@@ -59,41 +61,49 @@ glm::mat4 shadowMatrix(const glm::vec4& plane, const glm::vec4& light);
 // The lights moved to eye coordinates, as glLight stores them.
 lab::light::Lighting eyeLighting(const Setup& s);
 
-// The lighting chapter's description, for lab::DescribedScene: the Setup as the fixed-function
-// model (gluPerspective, gluLookAt, glLight after the view, glMaterial, GLU quadrics, the ground
-// as GL_QUADS with one normal, planar shadows unlit without the depth test).
+// The lighting chapter's description: the Setup as the fixed-function model (gluPerspective,
+// gluLookAt, glLight after the view, glMaterial, GLU quadrics, the ground as GL_QUADS with one
+// normal, planar shadows unlit without the depth test).
 lab::ff::FrameDesc describe(const Setup& s, const lab::Frame& f);
-struct Pipelines {
-  using Setup = lighting::Setup;
-  static lab::ff::FrameDesc describe(const Setup& s, const lab::Frame& f) { return lighting::describe(s, f); }
-};
 
-// The base of every lighting scene: a scene builds its Setup from its parameters; the
-// framework draws it modern or legacy (the fixed-function pipeline lights per vertex only).
-class LitScene : public lab::DescribedScene<Pipelines> {
+// The base of every lighting scene: a scene builds its Setup from its parameters and adds its
+// labels; the kit's frame is the Setup described, drawn modern or legacy (the fixed-function
+// pipeline lights per vertex only).
+class LitScene : public lab::kit::KitScene {
+public:
+  LitScene() : KitScene(Still) {}
+  // The scene's Setup for its own parameters (the CPU probes shade it too).
+  virtual Setup setup(const lab::Frame& f) const = 0;
+
+protected:
+  virtual void labels(const Setup&, lab::Frame&) const {}
+  void build(lab::ff::Builder& b, lab::Frame& f) const final;
 protected:
   // The parameters every lighting scene has: per-fragment lighting, and every property of
-  // light 0, the light model and the material (GL's defaults unless set). A property that is
-  // set (--set or the panel) overrides what the scene chose, for light 0 and every object.
-  void declareCommon(lab::ParamList& l);
+  // light 0, the light model and the material, with the values this scene draws by default —
+  // less those the scene has a parameter of its own for (`own`: their keys, e.g. spot's `cutoff`
+  // is GL_SPOT_CUTOFF, so the spot scene has no light0.spot_cutoff): one value, one parameter.
+  // A property that is set (--set or the panel) overrides what the scene chose, for light 0 and
+  // every object.
+  void declareCommon(lab::ParamList& l, const std::vector<std::string>& own = {});
   bool perFragment_ = false;
-  Setup adjust(Setup s) const override;
+  // The last word on a Setup before it is drawn: the common parameters that are set.
+  Setup adjust(Setup s) const;
 
 private:
-  // The values of light 0, the light model and the first object's material as `s` draws them,
-  // into the fields the common parameters show (the panel and --list-params).
-  void show(const Setup& s) const;
-  // Light 0, the light model and the material in effect, bound to the common parameters.
-  mutable Light light_ = Light::defaults(0);
-  mutable lab::Color lightAmbient_{0, 0, 0, 1}, lightDiffuse_{1, 1, 1, 1}, lightSpecular_{1, 1, 1, 1};
-  mutable lab::Vec3 lightPosition_{0, 0, 1}, spotDirection_{0, 0, -1};
-  mutable float lightW_ = 0;
-  mutable LightModel model_;
-  mutable lab::Color modelAmbient_{0.2f, 0.2f, 0.2f, 1};
-  mutable Material material_;
-  mutable lab::Color matAmbient_{0.2f, 0.2f, 0.2f, 1}, matDiffuse_{0.8f, 0.8f, 0.8f, 1}, matSpecular_{0, 0, 0, 1},
+  // Light 0, the light model and the first object's material as the scene draws them by default:
+  // the values the common parameters start from (the panel and --list-params show them).
+  void show(const Setup& s);
+  Light light_ = Light::defaults(0);
+  lab::Color lightAmbient_{0, 0, 0, 1}, lightDiffuse_{1, 1, 1, 1}, lightSpecular_{1, 1, 1, 1};
+  lab::Vec3 lightPosition_{0, 0, 1}, spotDirection_{0, 0, -1};
+  float lightW_ = 0;
+  LightModel model_;
+  lab::Color modelAmbient_{0.2f, 0.2f, 0.2f, 1};
+  Material material_;
+  lab::Color matAmbient_{0.2f, 0.2f, 0.2f, 1}, matDiffuse_{0.8f, 0.8f, 0.8f, 1}, matSpecular_{0, 0, 0, 1},
       matEmission_{0, 0, 0, 1};
-  mutable std::vector<lab::Param> common_;  // the light0.*, model.* and material.* parameters
+  std::vector<lab::Param> common_;  // the light0.*, model.* and material.* parameters declared
 };
 
 // Where a world point lands in the frame, in label coordinates (pixels, origin bottom-left).
@@ -104,6 +114,5 @@ Object lampMarker(const glm::vec3& at, float radius, int slices, int stacks);
 
 // Named materials for the scenes.
 Material material(glm::vec3 diffuse, glm::vec3 specular = glm::vec3(0), float shininess = 0);
-void label(lab::Frame& f, float x, float y, const std::string& text);  // white, design units 800x600
 
 }  // namespace lighting

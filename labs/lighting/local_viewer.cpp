@@ -13,10 +13,10 @@ class LocalViewer : public LitScene {
 public:
   void declare(lab::ParamList& l) override {
     l.add("local_viewer", local_, "GL_LIGHT_MODEL_LOCAL_VIEWER");
-    declareCommon(l);
+    declareCommon(l, {"model.local_viewer"});
   }
   std::vector<lab::SceneKey> keys() const override { return {{'V', "local_viewer", "local viewer on / off"}}; }
-  Setup build(const lab::Frame&) const override {
+  Setup setup(const lab::Frame&) const override {
     Setup s;
     s.camera.eye = {0, 0, 4.2f};
     s.camera.fovy = 75;
@@ -34,7 +34,7 @@ public:
   }
   void labels(const Setup&, lab::Frame& f) const override {
     label(f, 20, 575, local_ ? "GL_LIGHT_MODEL_LOCAL_VIEWER = GL_TRUE: V points from each vertex to the eye"
-                             : "GL_LIGHT_MODEL_LOCAL_VIEWER = GL_FALSE: V = (0, 0, 1) everywhere");
+                             : "GL_LIGHT_MODEL_LOCAL_VIEWER = GL_FALSE: V = (0, 0, 1) everywhere", kWhite);
   }
 
 private:

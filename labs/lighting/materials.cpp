@@ -12,9 +12,9 @@ class Materials : public LitScene {
 public:
   void declare(lab::ParamList& l) override {
     l.color("diffuse", diffuse_, "GL_DIFFUSE of every sphere");
-    declareCommon(l);
+    declareCommon(l, {"material.diffuse"});
   }
-  Setup build(const lab::Frame&) const override {
+  Setup setup(const lab::Frame&) const override {
     Setup s;
     s.camera.eye = {0, 0, 10};
     s.lights[0].enabled = true;
@@ -31,7 +31,7 @@ public:
     return s;
   }
   void labels(const Setup&, lab::Frame& f) const override {
-    label(f, 20, 575, "GL_SHININESS 5, 20, 60, 128 (across); GL_SPECULAR 1.0, 0.5, 0.15 (down)");
+    label(f, 20, 575, "GL_SHININESS 5, 20, 60, 128 (across); GL_SPECULAR 1.0, 0.5, 0.15 (down)", kWhite);
   }
 
 private:

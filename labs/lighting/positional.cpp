@@ -13,10 +13,10 @@ public:
   void declare(lab::ParamList& l) override {
     l.add("positional", positional_, "w = 1 (a point light) instead of w = 0 (a direction)");
     l.vec3("light", light_, -5, 5, "the light's (x, y, z)");
-    declareCommon(l);
+    declareCommon(l, {"light0.position", "light0.w"});
   }
   std::vector<lab::SceneKey> keys() const override { return {{'W', "positional", "positional / directional"}}; }
-  Setup build(const lab::Frame&) const override {
+  Setup setup(const lab::Frame&) const override {
     Setup s;
     s.lights[0].enabled = true;
     s.lights[0].position = glm::vec4(light_[0], light_[1], light_[2], positional_ ? 1.0f : 0.0f);
@@ -35,7 +35,7 @@ public:
     char b[120];
     std::snprintf(b, sizeof b, "GL_POSITION (%g, %g, %g, %g): %s", double(p.x), double(p.y), double(p.z), double(p.w),
                   p.w == 0 ? "directional, the same direction everywhere" : "positional, a point between the spheres");
-    label(f, 20, 575, b);
+    label(f, 20, 575, b, kWhite);
   }
 
 private:

@@ -13,9 +13,9 @@ class Shadows : public LitScene {
 public:
   void declare(lab::ParamList& l) override {
     l.vec3("light", light_, -6, 6, "the point light's (x, y, z)");
-    declareCommon(l);
+    declareCommon(l, {"light0.position"});
   }
-  Setup build(const lab::Frame&) const override {
+  Setup setup(const lab::Frame&) const override {
     Setup s;
     s.camera.eye = {0, 4.5f, 8.5f};
     s.camera.center = {0, 0.5f, 0};
@@ -46,7 +46,7 @@ public:
     return s;
   }
   void labels(const Setup&, lab::Frame& f) const override {
-    label(f, 20, 575, "planar shadows: each object again through M = (p . l) I - l p^T, unlit (5.5)");
+    label(f, 20, 575, "planar shadows: each object again through M = (p . l) I - l p^T, unlit (5.5)", kWhite);
   }
 
 private:

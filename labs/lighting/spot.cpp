@@ -14,9 +14,9 @@ public:
     l.add("cutoff", cutoff_, 0, 90, "GL_SPOT_CUTOFF in degrees (the notes' theta_l)");
     l.add("exponent", exponent_, 0, 128, "GL_SPOT_EXPONENT (the notes' a_l)");
     l.vec3("direction", direction_, -1, 1, "GL_SPOT_DIRECTION");
-    declareCommon(l);
+    declareCommon(l, {"light0.spot_cutoff", "light0.spot_exponent", "light0.spot_direction"});
   }
-  Setup build(const lab::Frame&) const override {
+  Setup setup(const lab::Frame&) const override {
     Setup s;
     s.camera.eye = {0, 5.5f, 7.5f};
     s.camera.center = {0, 0, 0};
@@ -44,8 +44,8 @@ public:
     char b[160];
     std::snprintf(b, sizeof b, "spot: cutoff %g degrees, exponent %g, direction (%g, %g, %g)", double(cutoff_),
                   double(exponent_), double(direction_[0]), double(direction_[1]), double(direction_[2]));
-    label(f, 20, 575, b);
-    label(f, 20, 557, "0 outside the cone; (v_obj . v_light)^exponent inside");
+    label(f, 20, 575, b, kWhite);
+    label(f, 20, 557, "0 outside the cone; (v_obj . v_light)^exponent inside", kWhite);
   }
 
 private:

@@ -13,10 +13,10 @@ class TwoSided : public LitScene {
 public:
   void declare(lab::ParamList& l) override {
     l.add("two_side", twoSide_, "GL_LIGHT_MODEL_TWO_SIDE");
-    declareCommon(l);
+    declareCommon(l, {"model.two_side"});
   }
   std::vector<lab::SceneKey> keys() const override { return {{'T', "two_side", "two-sided on / off"}}; }
-  Setup build(const lab::Frame&) const override {
+  Setup setup(const lab::Frame&) const override {
     Setup s;
     s.camera.eye = {0, 3.2f, 6.5f};
     s.camera.center = {0, 0.3f, 0};
@@ -39,8 +39,8 @@ public:
   }
   void labels(const Setup&, lab::Frame& f) const override {
     label(f, 20, 575, twoSide_ ? "GL_LIGHT_MODEL_TWO_SIDE = GL_TRUE: back faces use GL_BACK and -n"
-                               : "GL_LIGHT_MODEL_TWO_SIDE = GL_FALSE: back faces lit like front faces");
-    label(f, 20, 557, "front material orange, back material blue");
+                               : "GL_LIGHT_MODEL_TWO_SIDE = GL_FALSE: back faces lit like front faces", kWhite);
+    label(f, 20, 557, "front material orange, back material blue", kWhite);
   }
 
 private:

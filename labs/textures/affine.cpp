@@ -15,7 +15,7 @@ namespace textures {
 class Affine : public TexScene {
 public:
   void declare(lab::ParamList& l) override { l.vec3("point", point_, 0, 20, "the model point (x, y; z unused)"); }
-  Setup build(const lab::Frame&) const override {
+  Setup setup(const lab::Frame&) const override {
     Setup s;
     Texture grid;
     // 100 x 100 texels, a line every 10 texels (s, t multiples of 0.1), 0.3 and 0.4 in red.
@@ -37,19 +37,19 @@ public:
     s.quads.push_back(q);
     return s;
   }
-  void labels(const Setup& s, lab::Frame& f) const override {
+  void labels(const Setup&, lab::Frame& f) const override {
     const glm::dvec2 model[3] = {{8, 7}, {6, 11}, {13, 13}}, tex[3] = {{0.2, 0.4}, {0.6, 0.8}, {0.2, 0.2}};
     lab::tex::Affine2 m;
     lab::tex::affineFromPoints(model, tex, m);
     const glm::dvec2 st = m({point_[0], point_[1]});
     char b[160];
     std::snprintf(b, sizeof b, "(%g, %g) -> (s, t) = (%.4g, %.4g)", double(point_[0]), double(point_[1]), st.x, st.y);
-    label(s, f, 20, 575, "exercise 7.4.2: (8,7) -> (0.2,0.4), (6,11) -> (0.6,0.8), (13,13) -> (0.2,0.2)");
-    label(s, f, 20, 557, b);
+    label(f, 20, 575, "exercise 7.4.2: (8,7) -> (0.2,0.4), (6,11) -> (0.6,0.8), (13,13) -> (0.2,0.2)", kWhite);
+    label(f, 20, 557, b, kWhite);
     const glm::vec2 p = toScreen({point_[0], point_[1]});
-    label(s, f, p.x - 3, p.y - 4, "+", {0, 0, 0, 1});
-    label(s, f, p.x + 8, p.y - 4, "(10, 11)", {0, 0, 0, 1});
-    label(s, f, 20, 40, "red lines: s = 0.3 and t = 0.4 in the texture; the point sits where they cross");
+    label(f, p.x - 3, p.y - 4, "+", {0, 0, 0, 1});
+    label(f, p.x + 8, p.y - 4, "(10, 11)", {0, 0, 0, 1});
+    label(f, 20, 40, "red lines: s = 0.3 and t = 0.4 in the texture; the point sits where they cross", kWhite);
   }
 
 private:

@@ -12,7 +12,7 @@ namespace textures {
 
 class Filters : public TexScene {
 public:
-  Setup build(const lab::Frame&) const override {
+  Setup setup(const lab::Frame&) const override {
     Setup s;
     Texture magN, magL;
     magN.image = magL.image = lab::tex::numberedGrid(8, 8);
@@ -34,16 +34,16 @@ public:
     }
     return s;
   }
-  void labels(const Setup& s, lab::Frame& f) const override {
-    label(s, f, 60, 575, "magnification: 8 x 8 texels on 240 x 240 pixels");
-    label(s, f, 60, 280, "GL_NEAREST");
-    label(s, f, 340, 280, "GL_LINEAR");
-    label(s, f, 60, 225, "minification: 3 x 128 texels (2-texel squares) on 100 pixels");
+  void labels(const Setup&, lab::Frame& f) const override {
+    label(f, 60, 575, "magnification: 8 x 8 texels on 240 x 240 pixels", kWhite);
+    label(f, 60, 280, "GL_NEAREST", kWhite);
+    label(f, 340, 280, "GL_LINEAR", kWhite);
+    label(f, 60, 225, "minification: 3 x 128 texels (2-texel squares) on 100 pixels", kWhite);
     const char* names[4] = {"GL_NEAREST", "GL_LINEAR", "GL_NEAREST_MIPMAP_", "GL_LINEAR_MIPMAP_"};
     const char* names2[4] = {"", "", "NEAREST", "LINEAR"};
     for (int i = 0; i < 4; ++i) {
-      label(s, f, 60.0f + 180.0f * float(i), 190, names[i]);
-      label(s, f, 60.0f + 180.0f * float(i), 174, names2[i]);
+      label(f, 60.0f + 180.0f * float(i), 190, names[i], kWhite);
+      label(f, 60.0f + 180.0f * float(i), 174, names2[i], kWhite);
     }
   }
 };

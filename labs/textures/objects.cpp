@@ -12,7 +12,7 @@ namespace textures {
 
 class Objects : public TexScene {
 public:
-  Setup build(const lab::Frame&) const override {
+  Setup setup(const lab::Frame&) const override {
     Setup s;
     Texture a, b, c, d;
     a.image = lab::tex::checker(32, 32, 4, {230, 80, 60, 255}, {250, 220, 200, 255});
@@ -31,16 +31,16 @@ public:
     s.quads.push_back(rect(610, 250, 780, 420, 0, 0, 2, 2, 0));  // names[0] bound again: nothing re-uploaded
     return s;
   }
-  void labels(const Setup& s, lab::Frame& f) const override {
-    label(s, f, 40, 560, "GLuint names[3]; glGenTextures(3, names);  glBindTexture(GL_TEXTURE_2D, names[i]); glTexImage2D(...)");
-    label(s, f, 40, 540, "glDeleteTextures(1, &names[1]);  glGenTextures(1, &names[1]): the freed name may come back");
-    label(s, f, 40, 225, "names[0]: red");
-    label(s, f, 230, 225, "deleted green; new: blue");
-    label(s, f, 420, 225, "names[2]: 8x8 texels");
-    label(s, f, 610, 225, "names[0] again,");
-    label(s, f, 610, 209, "s, t to 2: repeated");
-    label(s, f, 40, 150, "Each object keeps its own texels, wrap and filter rules; binding switches between them");
-    label(s, f, 40, 132, "without uploading anything again (7.3.1).");
+  void labels(const Setup&, lab::Frame& f) const override {
+    label(f, 40, 560, "GLuint names[3]; glGenTextures(3, names);  glBindTexture(GL_TEXTURE_2D, names[i]); glTexImage2D(...)", kWhite);
+    label(f, 40, 540, "glDeleteTextures(1, &names[1]);  glGenTextures(1, &names[1]): the freed name may come back", kWhite);
+    label(f, 40, 225, "names[0]: red", kWhite);
+    label(f, 230, 225, "deleted green; new: blue", kWhite);
+    label(f, 420, 225, "names[2]: 8x8 texels", kWhite);
+    label(f, 610, 225, "names[0] again,", kWhite);
+    label(f, 610, 209, "s, t to 2: repeated", kWhite);
+    label(f, 40, 150, "Each object keeps its own texels, wrap and filter rules; binding switches between them", kWhite);
+    label(f, 40, 132, "without uploading anything again (7.3.1).", kWhite);
   }
 };
 

@@ -12,7 +12,7 @@ namespace textures {
 class Sphere : public TexScene {
 public:
   void declare(lab::ParamList& l) override { l.add("angle", angle_, -180, 180, "rotation about the vertical axis (degrees)"); }
-  Setup build(const lab::Frame&) const override {
+  Setup setup(const lab::Frame&) const override {
     Setup s;
     Texture t;
     t.image = lab::tex::checker(128, 64, 8, {240, 200, 60, 255}, {30, 110, 60, 255});
@@ -26,9 +26,9 @@ public:
     s.sphereAngle = angle_;
     return s;
   }
-  void labels(const Setup& s, lab::Frame& f) const override {
-    label(s, f, 20, 575, "gluSphere with gluQuadricTexture(GL_TRUE), lit, GL_MODULATE");
-    label(s, f, 20, 557, "red band: t = 0.5 (the equator); blue line: s = 0 (the seam)");
+  void labels(const Setup&, lab::Frame& f) const override {
+    label(f, 20, 575, "gluSphere with gluQuadricTexture(GL_TRUE), lit, GL_MODULATE", kWhite);
+    label(f, 20, 557, "red band: t = 0.5 (the equator); blue line: s = 0 (the seam)", kWhite);
   }
 
 private:

@@ -15,7 +15,7 @@ public:
     l.add("xoffset", x_, 0, 24, "xoffset of the 8 x 4 block (texels)");
     l.add("yoffset", y_, 0, 28, "yoffset of the 8 x 4 block (texels, from the bottom)");
   }
-  Setup build(const lab::Frame&) const override {
+  Setup setup(const lab::Frame&) const override {
     Setup s;
     Texture t;
     t.image = lab::tex::checker(32, 32, 8, {90, 90, 110, 255}, {160, 160, 180, 255});
@@ -30,12 +30,12 @@ public:
     s.quads.push_back(rect(200, 60, 600, 460, 0, 0, 1, 1, 0));
     return s;
   }
-  void labels(const Setup& s, lab::Frame& f) const override {
+  void labels(const Setup&, lab::Frame& f) const override {
     char b[160];
     std::snprintf(b, sizeof b, "glTexSubImage2D(GL_TEXTURE_2D, 0, %d, %d, 8, 4, ...) on a 32 x 32 texture", x_, y_);
-    label(s, f, 40, 560, b);
-    label(s, f, 40, 540, "(0, 0) is the bottom-left texel; the block's first row (red) is its bottom row");
-    label(s, f, 170, 50, "(0,0)", {0.8f, 0.8f, 0.8f, 1});
+    label(f, 40, 560, b, kWhite);
+    label(f, 40, 540, "(0, 0) is the bottom-left texel; the block's first row (red) is its bottom row", kWhite);
+    label(f, 170, 50, "(0,0)", {0.8f, 0.8f, 0.8f, 1});
   }
 
 private:

@@ -17,7 +17,7 @@ public:
     l.add("texels", texels_, 2, 64, "the 1D texture's width (GL 2.1 wants a power of two: 2..64)");
   }
   std::vector<lab::SceneKey> keys() const override { return {{'F', "filter", "nearest / linear"}}; }
-  Setup build(const lab::Frame&) const override {
+  Setup setup(const lab::Frame&) const override {
     Setup s;
     const int wraps[4] = {lab::tex::Repeat, lab::tex::Repeat, lab::tex::ClampToEdge, lab::tex::Clamp};
     for (int i = 0; i < 4; ++i) {
@@ -32,16 +32,16 @@ public:
     }
     return s;
   }
-  void labels(const Setup& s, lab::Frame& f) const override {
-    label(s, f, 60, 575, "glTexImage1D: " + std::to_string(texels_) + " texels; glTexCoord1f(s) at each end of the bar");
+  void labels(const Setup&, lab::Frame& f) const override {
+    label(f, 60, 575, "glTexImage1D: " + std::to_string(texels_) + " texels; glTexCoord1f(s) at each end of the bar", kWhite);
     const char* names[4] = {"s from 0 to 1", "s from -1 to 2, GL_REPEAT", "s from -1 to 2, GL_CLAMP_TO_EDGE",
                             "s from -1 to 2, GL_CLAMP (border: black)"};
-    for (int i = 0; i < 4; ++i) label(s, f, 60, 540.0f - 120.0f * float(i), names[i]);
+    for (int i = 0; i < 4; ++i) label(f, 60, 540.0f - 120.0f * float(i), names[i], kWhite);
     for (int i = 1; i < 4; ++i)
       for (float sv : {-1.0f, 0.0f, 1.0f, 2.0f}) {
         char b[16];
         std::snprintf(b, sizeof b, "s=%g", double(sv));
-        label(s, f, 60 + 680 * (sv + 1) / 3 - 10, 455.0f - 120.0f * float(i), b, {0.8f, 0.8f, 0.8f, 1});
+        label(f, 60 + 680 * (sv + 1) / 3 - 10, 455.0f - 120.0f * float(i), b, {0.8f, 0.8f, 0.8f, 1});
       }
   }
 

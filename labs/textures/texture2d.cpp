@@ -24,7 +24,7 @@ public:
     std::string err = lab::tex::load(image_, file_, 4096);
     if (!err.empty()) throw lab::InputError(err);
   }
-  Setup build(const lab::Frame&) const override {
+  Setup setup(const lab::Frame&) const override {
     Setup s;
     Texture checker;
     checker.image = lab::tex::checker(64, 64, 8, {235, 235, 235, 255}, {40, 90, 170, 255});
@@ -36,14 +36,14 @@ public:
     s.quads.push_back(rect(420, 120, 760, 460, 0, 0, 1, 1, 1));
     return s;
   }
-  void labels(const Setup& s, lab::Frame& f) const override {
-    label(s, f, 40, 560, "glTexImage2D: (s, t) in [0, 1] x [0, 1]; glTexCoord2f before each glVertex");
-    label(s, f, 40, 95, "a checkerboard made in code (64 x 64)");
+  void labels(const Setup&, lab::Frame& f) const override {
+    label(f, 40, 560, "glTexImage2D: (s, t) in [0, 1] x [0, 1]; glTexCoord2f before each glVertex", kWhite);
+    label(f, 40, 95, "a checkerboard made in code (64 x 64)", kWhite);
     char b[200];
     std::snprintf(b, sizeof b, "an image file (%d x %d): %s", file_.width, file_.height, image_.empty() ? "bricks.png" : image_.c_str());
-    label(s, f, 420, 95, b);
-    label(s, f, 28, 112, "(0,0)", {0.8f, 0.8f, 0.8f, 1});
-    label(s, f, 366, 466, "(1,1)", {0.8f, 0.8f, 0.8f, 1});
+    label(f, 420, 95, b, kWhite);
+    label(f, 28, 112, "(0,0)", {0.8f, 0.8f, 0.8f, 1});
+    label(f, 366, 466, "(1,1)", {0.8f, 0.8f, 0.8f, 1});
   }
 
 private:

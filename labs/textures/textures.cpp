@@ -67,8 +67,12 @@ Quad rect(float x0, float y0, float x1, float y1, float s0, float t0, float s1, 
   return q;
 }
 
-void label(const Setup& s, lab::Frame& f, float x, float y, const std::string& text, lab::Color c) {
-  f.label(x * float(f.width) / s.width, y * float(f.height) / s.height, text, c);
+void TexScene::build(lab::ff::Builder& b, lab::Frame& f) const {
+  Setup s = setup(f);
+  s.width = designWidth();
+  s.height = designHeight();
+  labels(s, f);
+  b.frame() = textures::describe(s, f);
 }
 
 }  // namespace textures

@@ -11,10 +11,12 @@
 
 #include <glm/glm.hpp>
 
-#include "common/app/described_scene.hpp"
+#include "common/kit/kit.hpp"
 #include "common/math/texture.hpp"
 
 namespace textures {
+
+using lab::kit::kWhite;
 
 using lab::tex::Texels;
 
@@ -30,7 +32,7 @@ struct Quad {
 };
 
 struct Setup {
-  float width = 800, height = 600;
+  float width = 800, height = 600;  // the design size: TexScene sets it to LAB_SCENE's
   glm::vec3 background{0.12f, 0.12f, 0.14f};
   std::vector<Texture> textures;
   std::vector<Quad> quads;
@@ -43,17 +45,23 @@ struct Setup {
   float sphereAngle = 0;  // degrees about the vertical axis
 };
 
-// The textures chapter's description, for lab::DescribedScene: the quads in gluOrtho2D with
-// glTexCoord before each glVertex in glBegin(GL_QUADS), after the lit, textured gluSphere.
+// The textures chapter's description: the quads in gluOrtho2D with glTexCoord before each
+// glVertex in glBegin(GL_QUADS), after the lit, textured gluSphere.
 lab::ff::FrameDesc describe(const Setup& s, const lab::Frame& f);
-struct Pipelines {
-  using Setup = textures::Setup;
-  static lab::ff::FrameDesc describe(const Setup& s, const lab::Frame& f) { return textures::describe(s, f); }
+
+// The base of every textures scene: a scene builds its Setup from its parameters and adds its
+// labels; the kit's frame is the Setup described.
+class TexScene : public lab::kit::KitScene {
+public:
+  TexScene() : KitScene(Still) {}
+  virtual Setup setup(const lab::Frame& f) const = 0;
+
+protected:
+  virtual void labels(const Setup&, lab::Frame&) const {}
+  void build(lab::ff::Builder& b, lab::Frame& f) const final;
 };
-using TexScene = lab::DescribedScene<Pipelines>;
 
 // An axis-aligned quad (x0, y0)-(x1, y1) with texture coordinates (s0, t0)-(s1, t1).
 Quad rect(float x0, float y0, float x1, float y1, float s0, float t0, float s1, float t1, int texture);
-void label(const Setup& s, lab::Frame& f, float x, float y, const std::string& text, lab::Color c = {1, 1, 1, 1});
 
 }  // namespace textures

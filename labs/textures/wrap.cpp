@@ -17,7 +17,7 @@ public:
     l.choice("filter", filter_, {{"GL_NEAREST", lab::tex::Nearest}, {"GL_LINEAR", lab::tex::Linear}}, "mag and min filter");
   }
   std::vector<lab::SceneKey> keys() const override { return {{'F', "filter", "nearest / linear"}}; }
-  Setup build(const lab::Frame&) const override {
+  Setup setup(const lab::Frame&) const override {
     Setup s;
     const int modes[5] = {lab::tex::Repeat, lab::tex::MirroredRepeat, lab::tex::ClampToEdge, lab::tex::ClampToBorder, lab::tex::Clamp};
     for (int i = 0; i < 5; ++i) {
@@ -32,16 +32,16 @@ public:
     }
     return s;
   }
-  void labels(const Setup& s, lab::Frame& f) const override {
-    label(s, f, 20, 560, "s, t from -0.5 to 1.5 over 4 x 4 texels; border colour magenta");
+  void labels(const Setup&, lab::Frame& f) const override {
+    label(f, 20, 560, "s, t from -0.5 to 1.5 over 4 x 4 texels; border colour magenta", kWhite);
     const char* names[5] = {"GL_REPEAT", "GL_MIRRORED_", "GL_CLAMP_TO_", "GL_CLAMP_TO_", "GL_CLAMP"};
     const char* names2[5] = {"", "REPEAT", "EDGE", "BORDER", "(core: see below)"};
     for (int i = 0; i < 5; ++i) {
-      label(s, f, 20.0f + 156.0f * float(i), 370, names[i]);
-      label(s, f, 20.0f + 156.0f * float(i), 354, names2[i]);
+      label(f, 20.0f + 156.0f * float(i), 370, names[i], kWhite);
+      label(f, 20.0f + 156.0f * float(i), 354, names2[i], kWhite);
     }
-    label(s, f, 20, 150, "GL_CLAMP left the core profile: the shader clamps (s, t) to [0, 1] and samples");
-    label(s, f, 20, 132, "with GL_CLAMP_TO_BORDER (linear: half border at the edge) or _TO_EDGE (nearest).");
+    label(f, 20, 150, "GL_CLAMP left the core profile: the shader clamps (s, t) to [0, 1] and samples", kWhite);
+    label(f, 20, 132, "with GL_CLAMP_TO_BORDER (linear: half border at the edge) or _TO_EDGE (nearest).", kWhite);
   }
 
 private:

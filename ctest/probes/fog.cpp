@@ -4,7 +4,7 @@
 // (exercise 6.4.2). A prediction with the density 20% off is not found.
 #include <gtest/gtest.h>
 
-#include "ctest/unit/kit_probes.hpp"
+#include "ctest/probes/probes.hpp"
 #include "labs/fog/fog.hpp"
 
 using namespace lab;

@@ -5,7 +5,7 @@
 // curve of the wrong degree are not found.
 #include <gtest/gtest.h>
 
-#include "ctest/unit/kit_probes.hpp"
+#include "ctest/probes/probes.hpp"
 #include "labs/bezier/bezier.hpp"
 
 using namespace lab;

@@ -4,7 +4,7 @@
 // reference within 2 levels of 255; the exercise's pixel with the factors swapped is not.
 #include <gtest/gtest.h>
 
-#include "ctest/unit/kit_probes.hpp"
+#include "ctest/probes/probes.hpp"
 #include "labs/blending/blending.hpp"
 
 using namespace lab;

@@ -5,7 +5,7 @@
 // not be found.
 #include <gtest/gtest.h>
 
-#include "ctest/unit/kit_probes.hpp"
+#include "ctest/probes/probes.hpp"
 #include "labs/viewing/viewing.hpp"
 
 using namespace lab;

@@ -1,6 +1,9 @@
-// The probes of the kit chapters (transforms, viewing): a scene at its defaults, its frame at the
-// design size and its committed reference; every probe's predicted pixel must show the probe's
-// colour. Header-only, for the chapters' probe tests (LAB_REFERENCE_DIR set by CMake).
+// The CPU probes' one shape: each chapter's ctest/probes/<chapter>.cpp is the <chapter>_probes
+// program (test suite <Chapter>Probes), which reads the chapter's committed references and finds
+// in them pixels predicted on the CPU from the course's formulas, never from GL. Shared here: a
+// reference, a pixel in window coordinates, a scene at its defaults with its frame at the design
+// size (load), and every KitScene::probes() point found in its reference (probeEveryScene).
+// Header-only (LAB_REFERENCE_DIR set by CMake).
 #pragma once
 #include <gtest/gtest.h>
 
@@ -12,7 +15,23 @@
 #include "common/image/image.hpp"
 #include "ctest/unit/scene_registry.hpp"
 
+#include <glm/glm.hpp>
+
 namespace lab::test {
+
+// The committed reference of a chapter's scene (a failed expectation where it cannot be read).
+inline Image reference(const std::string& chapter, const std::string& scene) {
+  Image img;
+  const auto r = readImage(std::string(LAB_REFERENCE_DIR) + "/" + chapter + "/" + scene + ".png", img);
+  EXPECT_TRUE(r.ok) << chapter << "/" << scene << ": " << r.error;
+  return img;
+}
+
+// The RGB of pixel (x, y) in GL window coordinates (origin bottom-left).
+inline glm::ivec3 pixel(const Image& img, int x, int y) {
+  const uint8_t* p = img.at(x, img.height - 1 - y);
+  return {p[0], p[1], p[2]};
+}
 
 struct Case {
   std::unique_ptr<Scene> scene;
@@ -29,7 +48,7 @@ inline std::unique_ptr<Case> load(const std::string& chapter, const std::string&
   for (const auto& s : sceneRegistry())
     if (s.name == name) { c->frame.width = s.width; c->frame.height = s.height; }
   c->desc = dynamic_cast<kit::KitScene*>(c->scene.get())->describe(c->frame);
-  EXPECT_TRUE(readImage(std::string(LAB_REFERENCE_DIR) + "/" + chapter + "/" + name + ".png", c->reference).ok) << name;
+  c->reference = reference(chapter, name);
   return c;
 }
 

@@ -4,7 +4,7 @@
 // coefficient changed (a22 = 9 for 10) predicts points that are not drawn.
 #include <gtest/gtest.h>
 
-#include "ctest/unit/kit_probes.hpp"
+#include "ctest/probes/probes.hpp"
 #include "labs/quadrics/quadrics.hpp"
 
 using namespace lab;

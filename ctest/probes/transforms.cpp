@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "common/image/image.hpp"
-#include "ctest/unit/kit_probes.hpp"
+#include "ctest/probes/probes.hpp"
 #include "labs/transforms/transforms.hpp"
 
 using namespace lab;
