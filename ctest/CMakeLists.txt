@@ -6,9 +6,9 @@ include(GoogleTest)
 add_executable(unit_tests unit/test_geometry.cpp unit/test_raster.cpp unit/test_assembly.cpp
                unit/test_compare.cpp unit/test_params.cpp unit/test_lighting.cpp unit/test_texture.cpp
                unit/test_projective.cpp unit/test_viewing.cpp unit/test_blend.cpp
-               unit/test_conic.cpp unit/test_bezier.cpp unit/test_image_files.cpp)
+               unit/test_conic.cpp unit/test_bezier.cpp unit/test_image_files.cpp unit/test_evaluate.cpp)
 target_sources(unit_tests PRIVATE "${CMAKE_SOURCE_DIR}/common/app/params.cpp")
-target_link_libraries(unit_tests PRIVATE lab::math lab::compare PNG::PNG GTest::gtest_main)
+target_link_libraries(unit_tests PRIVATE lab::math lab::model lab::compare PNG::PNG GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE LAB_REFERENCE_DIR="${LAB_REFERENCE_ROOT}")
 gtest_discover_tests(unit_tests PROPERTIES LABELS "unit")
 # labgrade's text handling (roster, names, one clean line, safe names, key names): over lab_grade.

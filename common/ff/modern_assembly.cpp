@@ -56,23 +56,16 @@ void ModernRenderer::Impl::emitPoint(const XVertex& v, const glm::vec4& color) {
   // A non-antialiased point (GL 2.1, 3.3) is a square of side w = round(size) centred at
   // (floor(x) + 1/2, floor(y) + 1/2) when w is odd and at (floor(x + 1/2), floor(y + 1/2)) when w
   // is even. Core-profile points are centred at the vertex itself, so the vertex moves there.
-  const float w = std::max(1.0f, std::round(s.pointSize));
   glm::vec4 clip = v.clip;
-  // Rasterizers snap window coordinates to a sub-pixel grid (1/256 px in llvmpipe) first;
-  // doing so here keeps 99.99999 (float round-off of 100) from becoming 99.
-  const glm::vec2 win = glm::round(v.win * 256.0f) / 256.0f;
-  const bool odd = int(w) % 2 == 1;
-  const glm::vec2 centre = odd ? glm::floor(win) + 0.5f : glm::floor(win + 0.5f);
+  const glm::vec2 centre = pointCentre(v.win, s.pointSize);
   clip.x = ((centre.x - float(vx_)) / float(vw_) * 2.0f - 1.0f) * clip.w;
   clip.y = ((centre.y - float(vy_)) / float(vh_) * 2.0f - 1.0f) * clip.w;
   push(kPoints, false, {gpu(v, clip, color, 0)});
 }
 
 void ModernRenderer::Impl::emitLine(const XVertex& a, const XVertex& b, float dist0, const glm::vec4* flat) {
-  const glm::vec2 d = b.win - a.win;
-  const bool xMajor = std::fabs(d.x) >= std::fabs(d.y);
   // The stipple counter advances one per fragment along the major axis (GL 2.1, 3.4.2).
-  const float len = xMajor ? std::fabs(d.x) : std::fabs(d.y);
+  const float len = stippleLength(a.win, b.win);
   const glm::vec4 ca = flat ? *flat : a.color, cb = flat ? *flat : b.color;
   if (s.lineWidth <= 1.0f) {
     push(kLines, s.lineStipple, {gpu(a, a.clip, ca, dist0), gpu(b, b.clip, cb, dist0 + len)});
@@ -81,8 +74,7 @@ void ModernRenderer::Impl::emitLine(const XVertex& a, const XVertex& b, float di
   // A non-antialiased wide line (GL 2.1, 3.4.2): an x-major line covers a column of `width`
   // pixels at each x, i.e. the parallelogram offset by +-width/2 vertically (horizontally for a
   // y-major line). Offsets are made in window pixels and mapped back to clip space.
-  const float hw = std::round(s.lineWidth) * 0.5f;
-  const glm::vec2 off = xMajor ? glm::vec2(0, hw) : glm::vec2(hw, 0);
+  const glm::vec2 off = wideLineOffset(a.win, b.win, s.lineWidth);
   auto shift = [&](const glm::vec4& clip, glm::vec2 px) {
     glm::vec4 c = clip;
     c.x += px.x * 2.0f / float(vw_) * clip.w;
@@ -96,17 +88,16 @@ void ModernRenderer::Impl::emitLine(const XVertex& a, const XVertex& b, float di
 
 void ModernRenderer::Impl::emitPolygon(Poly poly, const glm::vec4* flat, bool quad, size_t provoking) {
   // Orientation from the signed area in window coordinates (GL 2.1, 2.14.1 / 3.5.1).
-  float area = 0;
-  for (size_t i = 0; i < poly.size(); ++i) {
-    const glm::vec2& p = poly[i]->win;
-    const glm::vec2& q = poly[(i + 1) % poly.size()]->win;
-    area += p.x * q.y - q.x * p.y;
+  glm::vec2 few[8];
+  std::vector<glm::vec2> many;
+  glm::vec2* win = few;
+  if (poly.size() > 8) {
+    many.resize(poly.size());
+    win = many.data();
   }
-  const bool front = (area > 0) == (s.frontFace == gl::CCW);
-  if (s.cull) {
-    if (s.cullFace == gl::FrontAndBack) return;
-    if ((s.cullFace == gl::Front) == front) return;
-  }
+  for (size_t i = 0; i < poly.size(); ++i) win[i] = poly[i]->win;
+  const bool front = (signedArea(win, poly.size()) > 0) == (s.frontFace == gl::CCW);
+  if (culled(front, s.cull, s.cullFace)) return;
   const unsigned mode = front ? s.polygonFront : s.polygonBack;
   if (mode == gl::Point) {
     for (const XVertex* v : poly) emitPoint(*v, flat ? *flat : v->color);
@@ -182,8 +173,7 @@ void ModernRenderer::Impl::assemble(unsigned mode, const std::vector<Vertex>& in
         const XVertex& a = v[size_t(i)];
         const XVertex& b = v[size_t((i + 1) % n)];
         emitLine(a, b, dist, flatOf(i));
-        const glm::vec2 d = b.win - a.win;
-        dist += std::max(std::fabs(d.x), std::fabs(d.y));
+        dist += stippleLength(a.win, b.win);
       }
       break;
     }
@@ -191,20 +181,16 @@ void ModernRenderer::Impl::assemble(unsigned mode, const std::vector<Vertex>& in
     case gl::TriangleStrip:
     case gl::TriangleFan:
       for (int i = 0; i < count.polygons; ++i) {
-        int a, b, c;
-        if (mode == gl::Triangles) { a = 3 * i; b = a + 1; c = a + 2; }
-        else if (mode == gl::TriangleFan) { a = 0; b = i + 1; c = i + 2; }
-        else if (i % 2 == 0) { a = i; b = i + 1; c = i + 2; }
-        else { a = i + 1; b = i; c = i + 2; }  // odd strip triangles keep the strip's orientation
-        const XVertex* t[3] = {&v[size_t(a)], &v[size_t(b)], &v[size_t(c)]};
+        const std::array<int, 3> k = triangleVertices(mode, i);
+        const XVertex* t[3] = {&v[size_t(k[0])], &v[size_t(k[1])], &v[size_t(k[2])]};
         emitPolygon({t, 3}, flatOf(i), false, 2);
       }
       break;
     case gl::Quads:
     case gl::QuadStrip:
       for (int i = 0; i < count.polygons; ++i) {
-        const size_t k = size_t(mode == gl::Quads ? 4 * i : 2 * i);
-        const XVertex* q[4] = {&v[k], &v[k + 1], &v[mode == gl::Quads ? k + 2 : k + 3], &v[mode == gl::Quads ? k + 3 : k + 2]};
+        const std::array<int, 4> k = quadVertices(mode, i);
+        const XVertex* q[4] = {&v[size_t(k[0])], &v[size_t(k[1])], &v[size_t(k[2])], &v[size_t(k[3])]};
         emitPolygon({q, 4}, flatOf(i), mode == gl::Quads, mode == gl::Quads ? 3 : 2);
       }
       break;

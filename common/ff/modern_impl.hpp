@@ -19,11 +19,11 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "common/ff/emitter.hpp"
+#include "common/ff/evaluate.hpp"
 #include "common/ff/modern.hpp"
 #include "common/ff/walk.hpp"
 #include "common/gl/gpu.hpp"
 #include "common/math/assembly.hpp"
-#include "common/math/evaluator.hpp"
 #include "common/math/hash.hpp"
 
 namespace lab::ff {
