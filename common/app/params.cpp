@@ -201,41 +201,48 @@ Param& ParamList::push(Param p) {
   return params_.back();
 }
 
+// A parameter of `type` bound to the field at `ptr` (range lo..hi for numbers).
+static Param bound(const std::string& key, const std::string& help, Param::Type type, void* ptr, double lo = 0,
+                   double hi = 0) {
+  Param p;
+  p.key = key;
+  p.help = help;
+  p.type = type;
+  p.ptr = ptr;
+  p.lo = lo;
+  p.hi = hi;
+  return p;
+}
+
 Param& ParamList::add(const std::string& key, bool& v, const std::string& help) {
-  Param p; p.key = key; p.help = help; p.type = Param::Type::Bool; p.ptr = &v;
-  return push(std::move(p));
+  return push(bound(key, help, Param::Type::Bool, &v));
 }
 Param& ParamList::add(const std::string& key, int& v, int lo, int hi, const std::string& help) {
-  Param p; p.key = key; p.help = help; p.type = Param::Type::Int; p.ptr = &v; p.lo = lo; p.hi = hi;
-  return push(std::move(p));
+  return push(bound(key, help, Param::Type::Int, &v, lo, hi));
 }
 Param& ParamList::hex(const std::string& key, int& v, int lo, int hi, const std::string& help) {
-  Param p; p.key = key; p.help = help; p.type = Param::Type::Int; p.ptr = &v; p.lo = lo; p.hi = hi;
+  Param p = bound(key, help, Param::Type::Int, &v, lo, hi);
   p.hex = true;
   return push(std::move(p));
 }
 Param& ParamList::add(const std::string& key, float& v, float lo, float hi, const std::string& help) {
-  Param p; p.key = key; p.help = help; p.type = Param::Type::Float; p.ptr = &v; p.lo = lo; p.hi = hi;
-  return push(std::move(p));
+  return push(bound(key, help, Param::Type::Float, &v, lo, hi));
 }
 Param& ParamList::choice(const std::string& key, int& v, std::vector<std::pair<std::string, int>> choices,
                          const std::string& help) {
-  Param p; p.key = key; p.help = help; p.type = Param::Type::Choice; p.ptr = &v;
+  Param p = bound(key, help, Param::Type::Choice, &v);
   p.choices = std::move(choices);
   return push(std::move(p));
 }
 Param& ParamList::color(const std::string& key, Color& v, const std::string& help) {
-  Param p; p.key = key; p.help = help; p.type = Param::Type::Color; p.ptr = &v;
-  return push(std::move(p));
+  return push(bound(key, help, Param::Type::Color, &v));
 }
 Param& ParamList::vec3(const std::string& key, Vec3& v, float lo, float hi, const std::string& help) {
-  Param p; p.key = key; p.help = help; p.type = Param::Type::Vec3; p.ptr = &v; p.lo = lo; p.hi = hi;
-  return push(std::move(p));
+  return push(bound(key, help, Param::Type::Vec3, &v, lo, hi));
 }
 
 Param& ParamList::text(const std::string& key, std::string& v, const std::string& help) {
-  Param p; p.key = key; p.help = help; p.type = Param::Type::Text; p.ptr = &v;
-  return push(std::move(p));
+  return push(bound(key, help, Param::Type::Text, &v));
 }
 
 Param* ParamList::find(const std::string& key) {

@@ -27,11 +27,7 @@ public:
     L.linearAttenuation = a1_;
     L.quadraticAttenuation = a2_;
     for (int i = 0; i < 5; ++i) {
-      Object o;
-      o.radius = 0.55f;
-      o.model = glm::translate(glm::mat4(1), glm::vec3(centre(i), 0, 0));
-      o.front = o.back = material({0.95f, 0.85f, 0.7f});
-      s.objects.push_back(o);
+      s.objects.push_back(sphereAt(glm::vec3(centre(i), 0, 0), 0.55f, material({0.95f, 0.85f, 0.7f})));
     }
     s.objects.push_back(lampMarker(glm::vec3(L.position), 0.1f, 12, 8));
     return s;

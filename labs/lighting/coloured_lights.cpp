@@ -32,17 +32,8 @@ public:
       L.specular = glm::vec4(colours[i], 1);
       L.linearAttenuation = 0.1f;
     }
-    Object ground;
-    ground.kind = Object::Grid;
-    ground.radius = 3.5f;
-    ground.stacks = 40;
-    ground.front = ground.back = material({0.8f, 0.8f, 0.8f});
-    s.objects.push_back(ground);
-    Object ball;
-    ball.radius = 1.1f;
-    ball.model = glm::translate(glm::mat4(1), glm::vec3(0, 1.1f, 0));
-    ball.front = ball.back = material({0.9f, 0.9f, 0.9f}, {0.8f, 0.8f, 0.8f}, 50);
-    s.objects.push_back(ball);
+    s.objects.push_back(groundGrid(3.5f, 40, material({0.8f, 0.8f, 0.8f})));
+    s.objects.push_back(sphereAt(glm::vec3(0, 1.1f, 0), 1.1f, material({0.9f, 0.9f, 0.9f}, {0.8f, 0.8f, 0.8f}, 50)));
     return s;
   }
   void labels(const Setup&, lab::Frame& f) const override {

@@ -22,19 +22,10 @@ public:
     s.lights[0].enabled = true;
     s.lights[0].diffuse = {0.35f, 0.35f, 0.35f, 1};
     s.lights[0].position = {-1, 2, 2, 0};
-    Object ground;
-    ground.kind = Object::Grid;
-    ground.radius = 4;
-    ground.stacks = 8;
-    ground.model = glm::translate(glm::mat4(1), glm::vec3(0, -0.7f, 0));
-    ground.front = ground.back = material({0.5f, 0.5f, 0.55f});
-    s.objects.push_back(ground);
+    s.objects.push_back(groundGrid(4, 8, material({0.5f, 0.5f, 0.55f}), -0.7f));
     const float k[4] = {0, 0.2f, 0.45f, 0.8f};
     for (int i = 0; i < 4; ++i) {
-      Object o;
-      o.radius = 0.65f;
-      o.model = glm::translate(glm::mat4(1), glm::vec3(-2.4f + 1.6f * float(i), 0, 0));
-      o.front = o.back = material({0.6f, 0.6f, 0.6f});
+      Object o = sphereAt(glm::vec3(-2.4f + 1.6f * float(i), 0, 0), 0.65f, material({0.6f, 0.6f, 0.6f}));
       o.front.emission = o.back.emission = glm::vec4(k[i] * emission_[0], k[i] * emission_[1], k[i] * emission_[2], 1);
       s.objects.push_back(o);
     }

@@ -129,6 +129,24 @@ lab::ff::FrameDesc describe(const Setup& s, const lab::Frame& f) {
   return d;
 }
 
+Object sphereAt(const glm::vec3& centre, float radius, const Material& m) {
+  Object o;
+  o.radius = radius;
+  o.model = glm::translate(glm::mat4(1), centre);
+  o.front = o.back = m;
+  return o;
+}
+
+Object groundGrid(float half, int divisions, const Material& m, float lift) {
+  Object o;
+  o.kind = Object::Grid;
+  o.radius = half;
+  o.stacks = divisions;
+  if (lift != 0) o.model = glm::translate(glm::mat4(1), glm::vec3(0, lift, 0));
+  o.front = o.back = m;
+  return o;
+}
+
 Object lampMarker(const glm::vec3& at, float radius, int slices, int stacks) {
   Object m;
   m.radius = radius;

@@ -109,6 +109,10 @@ private:
 // Where a world point lands in the frame, in label coordinates (pixels, origin bottom-left).
 glm::vec2 toWindow(const Setup& s, const lab::Frame& f, const glm::vec3& world);
 
+// A gluSphere of `radius` at `centre`, the same material front and back (48 slices, 32 stacks).
+Object sphereAt(const glm::vec3& centre, float radius, const Material& m);
+// The ground: a square of side 2 half in the plane y = lift, in divisions x divisions quads.
+Object groundGrid(float half, int divisions, const Material& m, float lift = 0);
 // A small sphere that marks where a point light is: emission only, lit by nothing.
 Object lampMarker(const glm::vec3& at, float radius, int slices, int stacks);
 

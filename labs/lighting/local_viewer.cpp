@@ -24,11 +24,7 @@ public:
     s.lights[0].enabled = true;
     s.lights[0].position = {0, 0.3f, 1, 0};
     for (int i = 0; i < 3; ++i) {
-      Object o;
-      o.radius = 0.8f;
-      o.model = glm::translate(glm::mat4(1), glm::vec3(-2.3f + 2.3f * float(i), 0, 0));
-      o.front = o.back = material({0.2f, 0.5f, 0.3f}, {1, 1, 1}, 80);
-      s.objects.push_back(o);
+      s.objects.push_back(sphereAt(glm::vec3(-2.3f + 2.3f * float(i), 0, 0), 0.8f, material({0.2f, 0.5f, 0.3f}, {1, 1, 1}, 80)));
     }
     return s;
   }

@@ -21,11 +21,7 @@ public:
     s.lights[0].enabled = true;
     s.lights[0].position = glm::vec4(light_[0], light_[1], light_[2], positional_ ? 1.0f : 0.0f);
     for (float x : {-1.7f, 1.7f}) {
-      Object o;
-      o.radius = 1.1f;
-      o.model = glm::translate(glm::mat4(1), glm::vec3(x, 0, 0));
-      o.front = o.back = material({0.3f, 0.55f, 0.9f}, {0.5f, 0.5f, 0.5f}, 30);
-      s.objects.push_back(o);
+      s.objects.push_back(sphereAt(glm::vec3(x, 0, 0), 1.1f, material({0.3f, 0.55f, 0.9f}, {0.5f, 0.5f, 0.5f}, 30)));
     }
     if (positional_) s.objects.push_back(lampMarker({light_[0], light_[1], light_[2]}, 0.12f, 16, 12));
     return s;

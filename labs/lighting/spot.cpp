@@ -27,17 +27,8 @@ public:
     L.spotDirection = {direction_[0], direction_[1], direction_[2]};
     L.spotCutoff = cutoff_;
     L.spotExponent = exponent_;
-    Object ground;
-    ground.kind = Object::Grid;
-    ground.radius = 3.5f;
-    ground.stacks = 70;
-    ground.front = ground.back = material({0.8f, 0.8f, 0.8f});
-    s.objects.push_back(ground);
-    Object ball;
-    ball.radius = 0.6f;
-    ball.model = glm::translate(glm::mat4(1), glm::vec3(0.9f, 0.6f, 0.4f));
-    ball.front = ball.back = material({0.9f, 0.4f, 0.2f}, {0.6f, 0.6f, 0.6f}, 40);
-    s.objects.push_back(ball);
+    s.objects.push_back(groundGrid(3.5f, 70, material({0.8f, 0.8f, 0.8f})));
+    s.objects.push_back(sphereAt(glm::vec3(0.9f, 0.6f, 0.4f), 0.6f, material({0.9f, 0.4f, 0.2f}, {0.6f, 0.6f, 0.6f}, 40)));
     return s;
   }
   void labels(const Setup&, lab::Frame& f) const override {
