@@ -44,8 +44,25 @@ int platformFinish(int status) {
 
 }  // namespace lab
 #else
+#include <cstdlib>  // <features.h>: __GLIBC__ where the C library is glibc
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 namespace lab {
-void platformStart(int&, char**&) {}
+void platformStart(int&, char**&) {
+#if defined(__GLIBC__)
+  // glibc hands the top of the heap back to the system once 128 KiB lie free there, and maps
+  // blocks over 128 KiB on their own (thresholds it raises only after such blocks were freed).
+  // A frame allocates and frees its vertex and read-back buffers, so each frame of a process's
+  // first scene grew the heap or mapped its big buffers again and paid a page fault per new
+  // page: `primitives --scene polygons` alone took 1.9 ms a frame against 0.8 ms after another
+  // scene. Blocks up to 32 MiB from the heap, and up to 256 MiB kept at its top, make the first
+  // scene as fast as the rest; the memory is touched once and reused, the peak unchanged.
+  // (Setting one threshold freezes the other at its start value: both are set.)
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+#endif
+}
 int platformFinish(int status) { return status; }
 }  // namespace lab
 #endif

@@ -1,6 +1,7 @@
 // What a chapter's main does first on its platform. On Windows: the arguments as UTF-8 (a
 // student's folder may be C:\Users\Ioana Ştefănescu\Desktop; the narrow argv main receives is in
-// the ANSI code page) and the console set to UTF-8 for what we print. Elsewhere: nothing.
+// the ANSI code page) and the console set to UTF-8 for what we print. With glibc: the heap's top
+// kept rather than handed back after every frame (see platform.cpp).
 #pragma once
 
 namespace lab {
