@@ -101,12 +101,26 @@ std::string makeNonce() {
 bool isIdentChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
 bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
 
+// The shapes labgrade's GLUT draws (common/glut/labglut.c; ctest/run/test_run.py checks the list).
+const char* const kGlutShapes = "glutSolidCube, glutWireCube, glutSolidSphere, glutWireSphere, glutSolidCone, glutWireCone";
+
+// What a program that links against a function nobody defines is told: the program compiled, and
+// `function` is missing, either from labgrade's GLUT or from the program itself.
+std::string undefinedMessage(const std::string& function) {
+  if (function.compare(0, 4, "glut") == 0)
+    return "uses " + function + ", which labgrade's GLUT does not provide (its shapes: " + kGlutShapes +
+           "; README, under labgrade run, says what else it has)";
+  if (function.compare(0, 2, "gl") == 0)
+    return "uses " + function + ", which is not a GL or GLU function of OpenGL 2.1 that this machine provides";
+  return "calls " + function + ", which the program never defines (a misspelt name, or a function not written yet)";
+}
+
 // A compiler's first error as one line: "NAME:LINE: error: MESSAGE", the jail's paths taken out.
 // Read by hand, in one pass (a 40 KB line is no regular expression's recursion).
 std::string compileMessage(const std::string& output, const std::string& name) {
   std::istringstream in(output);
   std::string first;
-  static const std::string prefix = "/work/src/", undefinedRef = "undefined reference to `";
+  static const std::string prefix = "/work/src/", undefinedRef = "undefined reference to ";
   for (std::string line; std::getline(in, line);) {
     if (line.compare(0, prefix.size(), prefix) == 0) {
       size_t i = line.find(':', prefix.size());
@@ -122,9 +136,12 @@ std::string compileMessage(const std::string& output, const std::string& name) {
       }
     }
     if (const size_t u = line.find(undefinedRef); u != std::string::npos) {
-      const size_t from = u + undefinedRef.size(), to = line.find('\'', from);
-      return name + ": undefined reference to " + line.substr(from, to == std::string::npos ? std::string::npos : to - from) +
-             " (not a GL, GLU or freeglut function that labgrade's GLUT provides)";
+      // The name in quotes: `name' or 'name' (or the locale's quotation marks): its identifier.
+      size_t from = u + undefinedRef.size();
+      while (from < line.size() && !isIdentChar(line[from])) ++from;
+      size_t to = from;
+      while (to < line.size() && isIdentChar(line[to])) ++to;
+      return name + " " + undefinedMessage(line.substr(from, to - from));
     }
     if (first.empty() && !line.empty()) first = line;
   }

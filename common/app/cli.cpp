@@ -37,6 +37,15 @@ std::vector<const SceneInfo*> orderedScenes() {
   return v;
 }
 
+// The chapter's exercises and examples in the notes' order (2.1, 2.4.1, 2.4.2, 2.4.3, ..., 2.4.16),
+// whatever order their files registered them in.
+static std::vector<const ExerciseInfo*> orderedExercises() {
+  std::vector<const ExerciseInfo*> v;
+  for (const auto& e : exerciseRegistry()) v.push_back(&e);
+  std::stable_sort(v.begin(), v.end(), [](const ExerciseInfo* a, const ExerciseInfo* b) { return sectionLess(a->id, b->id); });
+  return v;
+}
+
 namespace {
 
 std::string sceneNames(bool legacyOnly) {
@@ -218,7 +227,8 @@ void answerExercise(const Request& req) {
   if (id == "all") {  // every exercise (or example) of the chapter; with --json, one array
     Json all = Json::array();
     bool first = true;
-    for (const auto& e : exerciseRegistry()) {
+    for (const ExerciseInfo* p : orderedExercises()) {
+      const ExerciseInfo& e = *p;
       if (e.example != isExample) continue;
       if (req.json) {
         all.push_back(exerciseJson(e, e.solve()));
@@ -232,7 +242,8 @@ void answerExercise(const Request& req) {
     return;
   }
   std::string known;
-  for (const auto& e : exerciseRegistry()) {
+  for (const ExerciseInfo* p : orderedExercises()) {
+    const ExerciseInfo& e = *p;
     if (e.example != isExample) continue;
     if (e.id == id) { printExercise(e, req.json); return; }
     known += (known.empty() ? "" : ", ") + e.id;
@@ -292,7 +303,8 @@ bool answerInformational(const RunConfig& cfg, const Request& req) {
     return true;
   }
   if (req.listExercises) {
-    for (const auto& e : exerciseRegistry()) std::cout << (e.example ? "--example " : "--exercise ") << e.id << "  " << e.question << "\n";
+    for (const ExerciseInfo* e : orderedExercises())
+      std::cout << (e->example ? "--example " : "--exercise ") << e->id << "  " << e->question << "\n";
     return true;
   }
   if (!req.exercise.empty() || !req.example.empty()) {

@@ -463,6 +463,9 @@ void glutMainLoop(void) {
   if (!out_path) fault("LABGLUT_OUT (the picture to write) is not set");
   if (egl_context == EGL_NO_CONTEXT) fault("glutMainLoop before glutCreateWindow");
   if (in_loop) fault("glutMainLoop called again from inside the loop");
+  /* freeglut stops here too ("No display callback registered for window 1"): a picture of
+   * nothing would pass for a program that draws nothing. */
+  if (!display) fault("no display callback registered (glutDisplayFunc): freeglut stops with this error too");
   in_loop = 1;
   {
     const char* f = env_frames;

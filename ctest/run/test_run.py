@@ -46,6 +46,9 @@ os.chmod(os.path.join(klass, "bob"), 0o777)
 env = dict(os.environ, HOME=home)
 
 
+template = open(os.path.join(here, "programs", "template.c")).read()
+
+
 def run(program, *args, out=None):
     out = out or os.path.join(work, os.path.basename(program) + ".png")
     p = subprocess.run([labgrade, "run", program, "--screenshot", out, *args], capture_output=True, text=True, env=env)
@@ -104,6 +107,33 @@ with open(shapes, "w") as f:
 p, out = run(shapes, out=os.path.join(work, "shapes.png"))
 check(p.returncode == 0 and pixel(out, 13, 32) == (0, 0, 0) and pixel(out, 52, 32) == (0, 0, 0) and pixel(out, 24, 24) == (0, 0, 0),
       f"glutSolidSphere, glutWireCube and glutSolidCone draw: {p.stderr.strip()!r}")
+
+# No glutDisplayFunc: freeglut stops in glutMainLoop ("No display callback registered"); so does
+# labgrade's GLUT, in one line and with no picture, instead of a black one.
+nodisplay = os.path.join(work, "nodisplay.c")
+with open(nodisplay, "w") as f:
+    f.write(template.replace("@HARM@", "").replace("    glutDisplayFunc (desen);\n", ""))
+p, out = run(nodisplay, out=os.path.join(work, "nodisplay.png"))
+check(p.returncode == 3 and one_line(p) and "no display callback registered (glutDisplayFunc)" in p.stderr
+      and not os.path.exists(out), f"no display callback: exit {p.returncode}, {p.stderr.strip()!r}")
+
+# A freeglut call labgrade's GLUT lacks, and a function the program never defines: it compiled,
+# so the line names the missing function and whose it is, not a temporary object file.
+for name, code, says in [("teapot", "glutSolidTeapot (0.5);", "teapot.c uses glutSolidTeapot, which labgrade's GLUT does not provide"),
+                         ("misspelt", "desn ( );", "misspelt.c calls desn, which the program never defines")]:
+    prog = os.path.join(work, name + ".c")
+    with open(prog, "w") as f:
+        f.write(template.replace("@HARM@", "").replace("void desen (void)\n", "void desn (void);\nvoid desen (void)\n").replace(
+            "    glClear (GL_COLOR_BUFFER_BIT);\n", "    glClear (GL_COLOR_BUFFER_BIT);\n    " + code + "\n"))
+    p, out = run(prog, out=os.path.join(work, name + ".png"))
+    check(p.returncode == 2 and one_line(p) and says in p.stderr and "/tmp" not in p.stderr and not os.path.exists(out),
+          f"{name}: exit {p.returncode}, {p.stderr.strip()!r}")
+# The shapes that line lists are the ones labglut.c defines.
+import re  # noqa: E402
+defined = set(re.findall(r"^void (glut(?:Solid|Wire)\w+)\(", open(os.path.join(src, "common", "glut", "labglut.c")).read(), re.M))
+p, _ = run(os.path.join(work, "teapot.c"), out=os.path.join(work, "teapot2.png"))
+listed = set(re.findall(r"glut(?:Solid|Wire)\w+", p.stderr.split("its shapes:")[-1]))
+check(listed == defined and defined, f"the shapes listed {sorted(listed)} are labglut's {sorted(defined)}")
 
 # ---- bad options: one line, exit 2, no file ---------------------------------------------------------
 bad_txt = os.path.join(work, "notes.txt")
@@ -170,7 +200,6 @@ hostile = {
     "crash": ("volatile int* p = 0; *p = 1;", "crashed: SIGSEGV"),
     "glflood": ("for (int i = 0; i < 5000; ++i) glEnd ( );", "GL error flood: more than 1000 GL errors (the last 0x0502, in the display callback)"),
 }
-template = open(os.path.join(here, "programs", "template.c")).read()
 programs = os.path.join(work, "hostile")
 os.makedirs(programs)
 before = (digest(klass), digest(home))

@@ -51,6 +51,6 @@ private:
   Texels file_;
 };
 
-LAB_SCENE(Texture2D, "texture2d", "7.3", "2D textures on quads: a checkerboard from code, an image file read with OpenImageIO", 800, 600);
+LAB_SCENE(Texture2D, "texture2d", "7.3", "2D textures on quads: a checkerboard from code, an image file (PNG or JPEG)", 800, 600);
 
 }  // namespace textures
