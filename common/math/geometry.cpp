@@ -193,4 +193,24 @@ const char* sideName(Side s) {
   return "?";
 }
 
+std::vector<V2> convexHull(std::vector<V2> pts) {
+  std::sort(pts.begin(), pts.end(), [](V2 a, V2 c) { return a.x < c.x || (a.x == c.x && a.y < c.y); });
+  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+  if (pts.size() < 3) return pts;
+  // (a - o) x (c - o) > 0: o, a, c turn left (2.1.2); the lower chain, then the upper one.
+  auto cross = [](V2 o, V2 a, V2 c) { return (a.x - o.x) * (c.y - o.y) - (a.y - o.y) * (c.x - o.x); };
+  std::vector<V2> h(2 * pts.size());
+  size_t k = 0;
+  for (size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && cross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
+    h[k++] = pts[i];
+  }
+  for (size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && cross(h[k - 2], h[k - 1], pts[i - 1]) <= 0) --k;
+    h[k++] = pts[i - 1];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
 }  // namespace lab::geo

@@ -50,6 +50,10 @@ double turn(const V2& P, const V2& Q, const V2& R);
 enum class Turn { Left, Right, Straight };
 std::vector<Turn> turns(const std::vector<V2>& polygon);  // the turn at each vertex P_i
 bool convex(const std::vector<V2>& polygon);              // all turns the same way (no straight)
+// The convex hull of a set of points (course 8.2.1 (iii): a Bézier curve stays inside that of its
+// control points), counter-clockwise from the lowest-leftmost point, no point on an edge kept
+// (Andrew's monotone chain on the turns of 2.1.2); fewer than 3 distinct points are returned as they are.
+std::vector<V2> convexHull(std::vector<V2> points);
 
 // Rank of the 4 x N matrix of (2.1): rows 1, x, y, z. Coplanar points: rank <= 3.
 int coplanarityRank(const std::vector<V3>& points);

@@ -126,3 +126,17 @@ TEST(Plane, Exercise248And249) {
   Plane abcd = planeThrough({-1, 0, 1}, {1, 0, 1}, {1, 0, -1});
   EXPECT_DOUBLE_EQ(abcd.B, 4);  // N = (0, 4, 0): towards +Oy
 }
+
+TEST(Hull, CounterClockwiseWithoutInnerOrEdgePoints) {
+  // The square (0,0) (4,0) (4,4) (0,4) with a point inside (1,2), one on an edge (2,0) and a
+  // repeated corner: the hull is the four corners, counter-clockwise from (0,0).
+  const std::vector<V2> h = convexHull({{4, 4}, {1, 2}, {0, 0}, {2, 0}, {4, 0}, {0, 4}, {4, 4}});
+  ASSERT_EQ(h.size(), 4u);
+  EXPECT_EQ(h[0], V2(0, 0));
+  EXPECT_EQ(h[1], V2(4, 0));
+  EXPECT_EQ(h[2], V2(4, 4));
+  EXPECT_EQ(h[3], V2(0, 4));
+  EXPECT_TRUE(convex(h));
+  // Collinear points have no area: the two ends.
+  EXPECT_EQ(convexHull({{0, 0}, {1, 1}, {2, 2}}).size(), 2u);
+}

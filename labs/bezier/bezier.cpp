@@ -1,5 +1,7 @@
 #include "labs/bezier/bezier.hpp"
 
+#include "common/math/geometry.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -41,27 +43,8 @@ void plane(Builder& b, double x0, double x1, double y0, double y1) {
   b.end();
 }
 
-std::vector<P2> hull(std::vector<P2> pts) {
-  std::sort(pts.begin(), pts.end(), [](P2 a, P2 c) { return a.x < c.x || (a.x == c.x && a.y < c.y); });
-  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
-  if (pts.size() < 3) return pts;
-  auto cross = [](P2 o, P2 a, P2 c) { return (a.x - o.x) * (c.y - o.y) - (a.y - o.y) * (c.x - o.x); };
-  std::vector<P2> h(2 * pts.size());
-  size_t k = 0;
-  for (size_t i = 0; i < pts.size(); ++i) {
-    while (k >= 2 && cross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
-    h[k++] = pts[i];
-  }
-  for (size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
-    while (k >= t && cross(h[k - 2], h[k - 1], pts[i - 1]) <= 0) --k;
-    h[k++] = pts[i - 1];
-  }
-  h.resize(k - 1);
-  return h;
-}
-
 void drawHull(Builder& b, const std::vector<P2>& pts) {
-  const std::vector<P2> h = hull(pts);
+  const std::vector<P2> h = lab::geo::convexHull(pts);
   if (h.size() < 3) return;
   b.comment("the convex hull of the control points (8.2.1 (iii))");
   b.color(0.88f, 0.92f, 1.0f);

@@ -25,8 +25,6 @@ P2 at(const std::vector<P2>& pts, double t);  // b(t) by the Bernstein form (8.2
 
 // The view: gluOrtho2D over [x0, x1] x [y0, y1] with a unit grid (light grey) and the axes.
 void plane(Builder& b, double x0, double x1, double y0, double y1);
-// The convex hull of the points (Andrew's monotone chain), counter-clockwise.
-std::vector<P2> hull(std::vector<P2> pts);
 void drawHull(Builder& b, const std::vector<P2>& pts);  // filled, pale
 void drawPolygon(Builder& b, const std::vector<P2>& pts);  // the polygon and its points
 // The curve as a line strip of `segments` chords, de Casteljau at each point (8.3).
