@@ -28,7 +28,7 @@ ProgramEntry& ModernRenderer::Impl::program(Kind kind, bool cpu, bool stipple) {
   } else {
     bit += 5 + 32;
   }
-  put(s.shadeModel == gl::Flat && lit, 1);
+  put(s.shadeModel == gl::Flat, 1);
   const int target = textureTarget();
   put(unsigned(target), 2);
   if (target) {
@@ -82,6 +82,9 @@ ProgramEntry ModernRenderer::Impl::compile(Kind kind, bool cpu, bool stipple, in
   } else {
     def("NUM_LIGHTS", "0");
     def("LIGHTS", "");
+    // Unlit and flat, the CPU assembly gives every vertex of a primitive its provoking vertex's
+    // colour: flat outputs carry it unchanged, with nothing to interpolate per fragment.
+    if (s.shadeModel == gl::Flat) def("FLAT");
   }
   if (target) {
     def("TEXTURE", std::to_string(target));
