@@ -17,6 +17,11 @@ target_link_libraries(grade_unit_tests PRIVATE lab_grade GTest::gtest_main)
 target_include_directories(grade_unit_tests PRIVATE "${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(grade_unit_tests PROPERTIES LABELS "unit")
 
+# The framework's GL-free helpers (common/app).
+add_executable(app_unit_tests unit/test_app.cpp)
+target_link_libraries(app_unit_tests PRIVATE lab::common GTest::gtest_main)
+gtest_discover_tests(app_unit_tests PROPERTIES LABELS "unit")
+
 # The model drawn modern and by its legacy twin beyond what the chapters use yet.
 add_executable(model_twin_tests model/test_model_twin.cpp)
 target_link_libraries(model_twin_tests PRIVATE lab::common GTest::gtest_main)

@@ -22,6 +22,8 @@ def answer(ident):
 
 a = answer("4.3.1")
 check("4.3.1 frame", close(a["v"], [0, 1, 0]) and close(a["n"], [-1, 0, 0]) and close(a["u"], [0, 0, 1]), a)
+steps = " ".join(ec.worked("exercise", "4.3.1")["steps"])
+check("4.3.1 calls v the second axis of (u, v, n)", "v, the second axis of the frame (u, v, n)" in steps, steps[:160])
 check("4.3.2 default vertical", close(answer("4.3.2"), [0, 1, 0]), answer("4.3.2"))
 check("4.3.3 trace", abs(answer("4.3.3") - 0.8) < 1e-12, answer("4.3.3"))
 a = answer("4.3.4")

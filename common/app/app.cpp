@@ -133,6 +133,24 @@ std::string screenshotPathFor(const RunConfig& cfg, const SceneSlot& slot) {
   return cfg.screenshot;
 }
 
+std::string nextScreenshotName(const std::string& dir, const std::string& chapter, const std::string& scene) {
+  const std::string prefix = chapter + "-" + scene + "-";
+  long highest = 0;
+  std::error_code ec;
+  for (std::filesystem::directory_iterator it(u8path(dir), ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = u8string(it->path().filename());
+    if (name.size() <= prefix.size() + 4 || name.compare(0, prefix.size(), prefix) != 0 ||
+        name.compare(name.size() - 4, 4, ".png") != 0)
+      continue;
+    const std::string digits = name.substr(prefix.size(), name.size() - prefix.size() - 4);
+    if (digits.empty() || digits.size() > 9 || !std::all_of(digits.begin(), digits.end(), ::isdigit)) continue;
+    highest = std::max(highest, std::stol(digits));
+  }
+  char n[24];
+  std::snprintf(n, sizeof n, "%03ld", highest + 1);
+  return u8string(u8path(dir) / (prefix + n + ".png"));
+}
+
 void saveScreenshot(const std::string& path, Image img, const SceneSlot& slot, const RunConfig& cfg,
                     const Frame& frame, const std::string& backend, const std::string& renderer, bool legacy) {
   const std::vector<Box> labelBoxes = cfg.noLabels ? std::vector<Box>{} : drawLabels(img, frame.labels);

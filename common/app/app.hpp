@@ -87,6 +87,9 @@ void saveScreenshot(const std::string& path, Image img, const SceneSlot& slot, c
                     const Frame& frame, const std::string& backend, const std::string& renderer, bool legacy);
 
 std::string screenshotPathFor(const RunConfig& cfg, const SceneSlot& slot);
+// F12's file in `dir`: <chapter>-<scene>-NNN.png, NNN (001, 002, ...) one past the highest already
+// there, so that pictures sort in the order they were taken and none is overwritten.
+std::string nextScreenshotName(const std::string& dir, const std::string& chapter, const std::string& scene);
 std::string legacyBackendLabel();  // "egl-legacy": the twin's compatibility context
 
 int runWindow(RunConfig& cfg, Window& window);

@@ -80,7 +80,8 @@ bool paramWidget(Param& p) {
       }
       return changed;
     }
-    case Param::Type::Color: return ImGui::ColorEdit4(k, static_cast<Color*>(p.ptr)->data());
+    // 0..1, as glColor4f and the printed code write a colour (not ImGui's 0..255).
+    case Param::Type::Color: return ImGui::ColorEdit4(k, static_cast<Color*>(p.ptr)->data(), ImGuiColorEditFlags_Float);
     case Param::Type::Vec3:
       return ImGui::SliderFloat3(k, static_cast<Vec3*>(p.ptr)->data(), float(p.lo), float(p.hi));
     case Param::Type::Text:
@@ -278,9 +279,9 @@ private:
 
   // F12: the picture as it is now, into screenshots/.
   void screenshot(SceneSlot& slot) {
-    std::filesystem::create_directories("screenshots");
-    char name[96];
-    std::snprintf(name, sizeof name, "screenshots/%s-%s-%ld.png", cfg_.chapter.c_str(), slot.info->name.c_str(), long(std::time(nullptr)));
+    std::error_code ec;
+    std::filesystem::create_directories("screenshots", ec);
+    const std::string name = nextScreenshotName("screenshots", cfg_.chapter, slot.info->name);
     Image img;
     img.width = fb_->width();
     img.height = fb_->height();
@@ -288,7 +289,7 @@ private:
     if (showLegacy_) window_.makeCurrent();
     try {
       saveScreenshot(name, img, slot, cfg_, frame_, showLegacy_ ? legacyBackendLabel() : std::string("window"), window_.renderer, showLegacy_);
-      message_ = std::string("saved ") + u8string(std::filesystem::absolute(name));
+      message_ = std::string("saved ") + u8string(std::filesystem::absolute(u8path(name)));
     } catch (const std::exception& e) {
       message_ = e.what();
     }

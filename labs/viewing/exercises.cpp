@@ -28,7 +28,7 @@ LAB_EXERCISE("4.3.1", "After gluLookAt (1, 1, 1, 2, 1, 1, 0, 1, 0), find the uni
   const view::ViewFrame f = view::lookAtFrame(P0, Pref, V);
   Answer a;
   a.steps.push_back("The notes' question reads 'the unit vector that directs the unit vector of the viewing plane': the vertical "
-                    "of the viewing plane is v, the third axis of the frame (u, v, n) of 4.1.");
+                    "of the viewing plane is v, the second axis of the frame (u, v, n) of 4.1.");
   a.steps.push_back("N = P0 - Pref = (1, 1, 1) - (2, 1, 1) = " + str(f.N) + "; n = N / |N| = " + str(f.n) + ".");
   a.steps.push_back("u = V x n / |V x n| = (0, 1, 0) x (-1, 0, 0) / 1 = " + str(f.u) + " (here |V| = 1 and V is perpendicular "
                     "to N, so the notes' V x n / |V| gives the same).");
