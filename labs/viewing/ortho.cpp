@@ -6,7 +6,9 @@
 // [-1, 1]^3 by the matrix (4.1); projectors are parallel, so equal cubes look equal at every depth.
 // What sticks out of the box is cut: by default the near plane (dnear 8.3) cuts the nearest cube
 // and the far plane (dfar 12.5) the farthest. With `normalised`, the outside view shows the world after the matrix: the
-// box has become the cube [-1, 1]^3 (the default volume, glOrtho (-1, 1, -1, 1, -1, 1)).
+// box has become the cube [-1, 1]^3. (The notes call glOrtho (-1, 1, -1, 1, -1, 1) the default;
+// it is diag (1, 1, -1, 1), a mirror in z. GL's default projection, the identity, is
+// glOrtho (-1, 1, -1, 1, 1, -1): dnear = 1, dfar = -1.)
 // Controls: the panel's six numbers, `normalised`; drag to orbit the outside observer.
 #include "labs/viewing/viewing.hpp"
 
