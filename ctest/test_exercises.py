@@ -11,6 +11,9 @@ a = answer("exercise", "2.4.1")   # all on y = x - 2: [AB] is inside [CD]
 check("2.4.1 intersect", a["intersect"], True)
 check("2.4.1 relation", a["relation"], "collinear-overlap")
 check("2.4.1 common part", a["intersection"], [[3, 1], [5, 3]])
+# The lines' equations as the notes write them: "2 x - 2 y - 4", not "2 x + -2 y + -4".
+steps = ec.worked("exercise", "2.4.1")["steps"]
+check("2.4.1 line AB written", [s for s in steps if s.startswith("Line AB")], ["Line AB: g(x, y) = 2 x - 2 y - 4"])
 a = answer("exercise", "2.4.2")   # s = 2/3 and t = 1/2 from y and x; z: 4 != 8/3
 check("2.4.2", (a["intersect"], a["relation"]), (False, "skew"))
 check("2.4.4", answer("exercise", "2.4.4"), [[0, 0, 7], [5, -3, 2]])

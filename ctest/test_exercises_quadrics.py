@@ -38,6 +38,9 @@ for ex, (d, D, dt, Dt, r, R, typ, centre, agree) in want.items():
             and a["notes_agree"] == agree and (centre is None or a["centre"] == centre))
     if ex == "8.1.1-v":
         good = good and a["centre"].startswith("the line")
+    # The type with its article, as English has it: "an ellipse", "a pair of parallel lines".
+    article = {"ellipse": "an ellipse", "parallel lines": "a pair of parallel lines"}.get(typ, "a " + typ)
+    good = good and any(", " + article + " (the eigenvalues" in s for s in j["steps"])
     if ex == "8.1.1-ii":  # the steps say what the notes print
         good = good and any("delta = 12, Delta = -140" in s and "misprint" in s for s in j["steps"])
     print(("ok   " if good else "FAIL ") + f"{ex}: delta {a['delta_text']}, Delta {a['Delta_text']}, r {a['r']}, R {a['R']}, "

@@ -170,19 +170,28 @@ Side side(const Plane& plane, const V3& p) {
   return v > kEps ? Side::Front : v < -kEps ? Side::Back : Side::On;
 }
 
-std::string equation(const Plane& pl) {
+std::string linearForm(const std::vector<double>& c, const std::vector<std::string>& vars, const std::string& gap) {
   std::string out;
-  const double c[4] = {pl.A, pl.B, pl.C, pl.D};
-  const char* var[4] = {"x", "y", "z", ""};
-  for (int i = 0; i < 4; ++i) {
-    if (std::fabs(c[i]) < kEps) continue;
-    double v = c[i];
-    std::string mag = (std::fabs(std::fabs(v) - 1) < kEps && i < 3) ? "" : fmt(std::fabs(v));
-    if (out.empty()) out += (v < 0 ? "-" : "") + mag + var[i];
-    else out += std::string(v < 0 ? " - " : " + ") + mag + var[i];
+  for (size_t i = 0; i < c.size(); ++i) {
+    const double v = c[i];
+    if (std::fabs(v) < kEps) continue;
+    const bool term = i < vars.size();
+    const std::string mag = (std::fabs(std::fabs(v) - 1) < kEps && term) ? "" : fmt(std::fabs(v));
+    const std::string var = term ? (mag.empty() ? vars[i] : gap + vars[i]) : "";
+    if (out.empty()) out += (v < 0 ? "-" : "") + mag + var;
+    else out += std::string(v < 0 ? " - " : " + ") + mag + var;
   }
-  return (out.empty() ? "0" : out) + " = 0";
+  return out.empty() ? "0" : out;
 }
+
+std::string withArticle(const std::string& noun) {
+  if (noun.empty()) return noun;
+  const bool plural = noun.size() > 1 && noun.back() == 's' && noun.compare(noun.size() - 2, 2, "ss") != 0;
+  if (plural) return "a pair of " + noun;
+  return (std::string("aeiou").find(noun[0]) != std::string::npos ? "an " : "a ") + noun;
+}
+
+std::string equation(const Plane& pl) { return linearForm({pl.A, pl.B, pl.C, pl.D}, {"x", "y", "z"}, "") + " = 0"; }
 
 const char* sideName(Side s) {
   switch (s) {

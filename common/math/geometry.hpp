@@ -74,6 +74,12 @@ const char* sideName(Side s);
 double det3Rows(double a, double b, double c, double d, double e, double f, double g, double h, double i);
 
 std::string fmt(double v);                  // shortest readable form: 2, 0.5, -1.25
+// c0 v0 + c1 v1 + ... (+ a constant when c has one more entry than vars) as the notes write it:
+// "2 x - 2 y - 4" (gap " ") or "2x - 2y - 4" (gap ""): zero terms left out, a coefficient of 1 or
+// -1 written as the sign only, "0" when every term vanishes.
+std::string linearForm(const std::vector<double>& c, const std::vector<std::string>& vars, const std::string& gap = " ");
+// The noun with its article: "an ellipse", "a hyperbola", "a pair of parallel lines" (plurals).
+std::string withArticle(const std::string& noun);
 std::string fmt(const V2& v);
 std::string fmt(const V3& v);
 

@@ -140,3 +140,16 @@ TEST(Hull, CounterClockwiseWithoutInnerOrEdgePoints) {
   // Collinear points have no area: the two ends.
   EXPECT_EQ(convexHull({{0, 0}, {1, 1}, {2, 2}}).size(), 2u);
 }
+
+TEST(Printing, LinearFormsAndArticlesAsTheNotesWriteThem) {
+  EXPECT_EQ(linearForm({2, -2, -4}, {"x", "y"}), "2 x - 2 y - 4");  // not "2 x + -2 y + -4"
+  EXPECT_EQ(linearForm({-1, 1, 0}, {"x", "y"}), "-x + y");
+  EXPECT_EQ(linearForm({0, 0, 0}, {"x", "y"}), "0");
+  EXPECT_EQ(linearForm({0, 0.5, 0, -1}, {"x", "y", "z"}, ""), "0.5y - 1");
+  EXPECT_EQ(equation(planeThrough({1, 1, 1}, {-1, 1, 1}, {-1, -1, 1})), "4z - 4 = 0");  // Example 2.1
+  EXPECT_EQ(withArticle("ellipse"), "an ellipse");
+  EXPECT_EQ(withArticle("imaginary ellipse"), "an imaginary ellipse");
+  EXPECT_EQ(withArticle("hyperbola"), "a hyperbola");
+  EXPECT_EQ(withArticle("parallel lines"), "a pair of parallel lines");
+  EXPECT_EQ(withArticle("double point"), "a double point");
+}

@@ -19,9 +19,9 @@ static Json vec(const V3& v) { return Json::array({v.x, v.y, v.z}); }
 static std::vector<std::string> intersectionSteps2d(const V2& A, const V2& B, const V2& C, const V2& D, const Intersection& r) {
   Line2 cd = lineThrough(C, D), ab = lineThrough(A, B);
   std::vector<std::string> s;
-  s.push_back("Line CD: f(x, y) = " + fmt(cd.alpha) + " x + " + fmt(cd.beta) + " y + " + fmt(cd.gamma));
+  s.push_back("Line CD: f(x, y) = " + linearForm({cd.alpha, cd.beta, cd.gamma}, {"x", "y"}));
   s.push_back("  f(A) = " + fmt(r.fA) + ", f(B) = " + fmt(r.fB) + ", f(A) f(B) = " + fmt(r.fA * r.fB));
-  s.push_back("Line AB: g(x, y) = " + fmt(ab.alpha) + " x + " + fmt(ab.beta) + " y + " + fmt(ab.gamma));
+  s.push_back("Line AB: g(x, y) = " + linearForm({ab.alpha, ab.beta, ab.gamma}, {"x", "y"}));
   s.push_back("  g(C) = " + fmt(r.fC) + ", g(D) = " + fmt(r.fD) + ", g(C) g(D) = " + fmt(r.fC * r.fD));
   return s;
 }

@@ -3,6 +3,7 @@
 // table, and what the notes print (example (ii) as printed gives delta = 4, Delta = -40, not 12
 // and -140). Computed by common/math/conic with exact fractions.
 #include "common/app/scene.hpp"
+#include "common/math/geometry.hpp"
 #include "labs/quadrics/quadrics.hpp"
 
 namespace quadrics {
@@ -39,7 +40,7 @@ Answer solve(const ConicExample& ex) {
   std::string canon;
   const std::string type = cn::type(k, &canon);
   a.steps.push_back("Proposition 8.1, row R = " + std::to_string(inv.R) + ", r = " + std::to_string(inv.r) +
-                    ": the canonical form " + canon + ", a " + type + " (the eigenvalues of a and the completed squares give " +
+                    ": the canonical form " + canon + ", " + lab::geo::withArticle(type) + " (the eigenvalues of a and the completed squares give " +
                     k.form() + ").");
   const bool agree = ex.notesDelta == inv.delta && ex.notesBigDelta == inv.Delta && ex.notesR == inv.r && ex.notesBigR == inv.R;
   a.steps.push_back(std::string("The notes print ") + ex.notes + (agree ? ": the same." : ": a misprint; the equation as printed gives the numbers above."));
