@@ -52,6 +52,9 @@ check("2.4.3 off-plane case", (a["cases"][1]["rank_2_1"], a["cases"][1]["dim_2_2
 a = answer("exercise", "2.4.7")
 check("2.4.7 ABC = P1P2 x P2P3", (a["ABC"], a["cross"]), ([-1, -1, 2], [-1, -1, 2]))
 check("2.4.7 random triples", a["random_equal"], a["random_checked"])
+# Example 2.1's plane is 4z - 4 = 0 and pi(0, 0, 2) = 4: with the point in the first column the
+# determinant is -pi = -4 (its x coefficient is -A), with it in the last column +pi = 4.
+check("2.4.7 Example 2.1, the point first and last", (a["example_2_1_point_first"], a["example_2_1_point_last"]), (-4, 4))
 # 2.4.12 b): (10, 10) - (14, 20): x = 10 + 0.4 k rounded half up: 10 10 11 11 12 12 12 13 13 14 14
 a = answer("exercise", "2.4.12")
 check("2.4.12 steep DDA", [p[0] for p in a["steep_dda"]], [10, 10, 11, 11, 12, 12, 12, 13, 13, 14, 14])

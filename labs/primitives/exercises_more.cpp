@@ -83,10 +83,22 @@ LAB_EXERCISE("2.4.3", "Show that conditions (2.1) and (2.2) are equivalent. What
 
 LAB_EXERCISE("2.4.7", "For three non-collinear points P1, P2, P3, expand the determinant of (2.1) into A x + B y + C z + D = 0 and check that P1P2 x P2P3 = (A, B, C).") {
   Answer a;
+  a.steps.push_back("Let A = y1 (z2 - z3) + y2 (z3 - z1) + y3 (z1 - z2), and cyclically B = z1 (x2 - x3) + z2 (x3 - x1) + "
+                    "z3 (x1 - x2), C = x1 (y2 - y3) + x2 (y3 - y1) + x3 (y1 - y2), D = -det [x1 x2 x3; y1 y2 y3; z1 z2 z3] "
+                    "(2.1.3's determinants, with the sign that makes the front counter-clockwise), and pi(x, y, z) = A x + B y + "
+                    "C z + D.");
   a.steps.push_back("Expanding det [1 1 1 1; x x1 x2 x3; y y1 y2 y3; z z1 z2 z3] along its first column, the coefficient of x is "
-                    "A = y1 (z2 - z3) + y2 (z3 - z1) + y3 (z1 - z2), and cyclically B = z1 (x2 - x3) + z2 (x3 - x1) + z3 (x1 - x2), "
-                    "C = x1 (y2 - y3) + x2 (y3 - y1) + x3 (y1 - y2) (2.1.3's determinants, with the sign that makes the front "
-                    "counter-clockwise).");
+                    "(-1)^(2+1) det [1 1 1; y1 y2 y3; z1 z2 z3] = -A: with the point (x, y, z) in the first column the "
+                    "determinant is -pi(x, y, z). With the point in the last column, det [1 1 1 1; x1 x2 x3 x; y1 y2 y3 y; "
+                    "z1 z2 z3 z] (three column swaps away), it is +pi(x, y, z), and its coefficients are A, B, C, D.");
+  // Example 2.1's square and the point (0, 0, 2): the two determinants, computed.
+  const V3 E1{1, 1, 1}, E2{-1, 1, 1}, E3{-1, -1, 1}, Q{0, 0, 2};
+  auto column = [](const V3& p) { return glm::dvec4(1, p.x, p.y, p.z); };
+  const double first = glm::determinant(glm::dmat4(column(Q), column(E1), column(E2), column(E3)));
+  const double last = glm::determinant(glm::dmat4(column(E1), column(E2), column(E3), column(Q)));
+  const Plane ex21 = planeThrough(E1, E2, E3);
+  a.steps.push_back("Example 2.1's A1, A2, A3 with the point (0, 0, 2): the point first gives " + fmt(first) + ", the point last " +
+                    fmt(last) + "; the plane is " + equation(ex21) + ", and pi(0, 0, 2) = " + fmt(ex21(Q)) + ".");
   a.steps.push_back("P1P2 x P2P3 has first coordinate (y2 - y1)(z3 - z2) - (z2 - z1)(y3 - y2) = y2 z3 - y2 z2 - y1 z3 + y1 z2 - z2 y3 + "
                     "z2 y2 + z1 y3 - z1 y2 = y1 (z2 - z3) + y2 (z3 - z1) + y3 (z1 - z2) = A (the y2 z2 terms cancel); B and C "
                     "follow by the cyclic change x -> y -> z -> x.");
@@ -106,7 +118,8 @@ LAB_EXERCISE("2.4.7", "For three non-collinear points P1, P2, P3, expand the det
   }
   a.steps.push_back("And on " + std::to_string(checked) + " random non-collinear integer triples: equal " + std::to_string(agree) + " times.");
   a.answer = Json{{"ABC", Json::array({pl.A, pl.B, pl.C})}, {"cross", Json::array({c.x, c.y, c.z})},
-                  {"random_checked", checked}, {"random_equal", agree}};
+                  {"random_checked", checked}, {"random_equal", agree},
+                  {"example_2_1_point_first", first}, {"example_2_1_point_last", last}};
   return a;
 }
 
