@@ -22,7 +22,8 @@ public:
     const float shininess[4] = {5, 20, 60, 128}, specular[3] = {1.0f, 0.5f, 0.15f};
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 4; ++c) {
-        s.objects.push_back(sphereAt(glm::vec3(-2.7f + 1.8f * float(c), 1.75f - 1.75f * float(r), 0), 0.7f, material({diffuse_[0], diffuse_[1], diffuse_[2]}, glm::vec3(specular[r]), shininess[c])));
+        const Material m = material({diffuse_[0], diffuse_[1], diffuse_[2]}, glm::vec3(specular[r]), shininess[c]);
+        s.objects.push_back(sphereAt(glm::vec3(-2.7f + 1.8f * float(c), 1.75f - 1.75f * float(r), 0), 0.7f, m));
       }
     return s;
   }
