@@ -2,6 +2,7 @@
 #include "common/ff/evaluate.hpp"
 
 #include <cmath>
+#include <utility>
 
 #include "common/math/evaluator.hpp"
 
@@ -64,7 +65,8 @@ Evaluated evaluate(const Evaluator& ev) {
   out.color = color != nullptr;
   out.normal = normal || autoNormal;
   out.tex = tex != nullptr;
-  auto block = [&](unsigned mode, const std::vector<Vertex>& v) { out.blocks.push_back({mode, v}); };
+  // A finished block moves into the result (`v` is cleared before it is filled again).
+  auto block = [&](unsigned mode, std::vector<Vertex>& v) { out.blocks.push_back({mode, std::move(v)}); };
   std::vector<Vertex> v;
   if (!ev.grid) {
     for (const glm::vec2& c : ev.coords) v.push_back(at(c.x, c.y));

@@ -44,8 +44,8 @@ struct Camera {
 // glViewport's view `v`: gluPerspective (or the infinite-far matrix) and gluLookAt of `c`.
 void setCamera(lab::ff::View& v, const Camera& c, double aspect);
 
-// Label colours.
-constexpr lab::Color kBlack{0, 0, 0, 1}, kWhite{1, 1, 1, 1};
+// White text, for the lighting and textures scenes' dark backgrounds (label's default is black).
+constexpr lab::Color kWhite{1, 1, 1, 1};
 // Marker colours: nothing else in the chapter is drawn in them.
 constexpr lab::Color kMagenta{1, 0, 1, 1}, kOrange{1, 0.5f, 0, 1}, kCyan{0, 0.75f, 1, 1};
 

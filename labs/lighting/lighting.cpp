@@ -261,13 +261,17 @@ Setup LitScene::adjust(Setup s) const {
   if (changed("model.local_viewer")) s.model.localViewer = model_.localViewer;
   if (changed("model.two_side")) s.model.twoSide = model_.twoSide;
   if (changed("model.separate_specular")) s.model.separateSpecular = model_.separateSpecular;
+  // Which material properties are set is asked once a frame, not once per object and face.
+  const bool ambient = changed("material.ambient"), diffuse = changed("material.diffuse"),
+             specular = changed("material.specular"), emission = changed("material.emission"),
+             shininess = changed("material.shininess");
   for (Object& o : s.objects)
     for (Material* m : {&o.front, &o.back}) {
-      if (changed("material.ambient")) m->ambient = v4(matAmbient_);
-      if (changed("material.diffuse")) m->diffuse = v4(matDiffuse_);
-      if (changed("material.specular")) m->specular = v4(matSpecular_);
-      if (changed("material.emission")) m->emission = v4(matEmission_);
-      if (changed("material.shininess")) m->shininess = material_.shininess;
+      if (ambient) m->ambient = v4(matAmbient_);
+      if (diffuse) m->diffuse = v4(matDiffuse_);
+      if (specular) m->specular = v4(matSpecular_);
+      if (emission) m->emission = v4(matEmission_);
+      if (shininess) m->shininess = material_.shininess;
     }
   return s;
 }
