@@ -136,11 +136,14 @@ std::string compileMessage(const std::string& output, const std::string& name) {
       }
     }
     if (const size_t u = line.find(undefinedRef); u != std::string::npos) {
-      // The name in quotes: `name' or 'name' (or the locale's quotation marks): its identifier.
+      // The name between quotes: `name' or 'name', or the locale's quotation marks (U+2018 and
+      // U+2019); an identifier may hold other characters (d\u00e9sen links as "désen").
+      static const std::string open = "\xE2\x80\x98", close = "\xE2\x80\x99";
       size_t from = u + undefinedRef.size();
-      while (from < line.size() && !isIdentChar(line[from])) ++from;
+      if (line.compare(from, open.size(), open) == 0) from += open.size();
+      else if (from < line.size() && (line[from] == '`' || line[from] == '\'')) ++from;
       size_t to = from;
-      while (to < line.size() && isIdentChar(line[to])) ++to;
+      while (to < line.size() && line[to] != '\'' && line[to] != '`' && line.compare(to, close.size(), close) != 0) ++to;
       return name + " " + undefinedMessage(line.substr(from, to - from));
     }
     if (first.empty() && !line.empty()) first = line;

@@ -119,11 +119,15 @@ check(p.returncode == 3 and one_line(p) and "no display callback registered (glu
 
 # A freeglut call labgrade's GLUT lacks, and a function the program never defines: it compiled,
 # so the line names the missing function and whose it is, not a temporary object file.
+# A name with a universal character (d\u00e9sen) is named whole, as the linker spells it.
 for name, code, says in [("teapot", "glutSolidTeapot (0.5);", "teapot.c uses glutSolidTeapot, which labgrade's GLUT does not provide"),
-                         ("misspelt", "desn ( );", "misspelt.c calls desn, which the program never defines")]:
+                         ("misspelt", "desn ( );", "misspelt.c calls desn, which the program never defines"),
+                         ("ucn", "d\\u00e9sen ( );", "ucn.c calls d\u00e9sen, which the program never defines")]:
     prog = os.path.join(work, name + ".c")
+    # The program's own functions are declared (freeglut's header declares glutSolidTeapot).
+    declaration = "" if name == "teapot" else "void " + code.split(" (")[0] + " (void);\n"
     with open(prog, "w") as f:
-        f.write(template.replace("@HARM@", "").replace("void desen (void)\n", "void desn (void);\nvoid desen (void)\n").replace(
+        f.write(template.replace("@HARM@", "").replace("void desen (void)\n", declaration + "void desen (void)\n").replace(
             "    glClear (GL_COLOR_BUFFER_BIT);\n", "    glClear (GL_COLOR_BUFFER_BIT);\n    " + code + "\n"))
     p, out = run(prog, out=os.path.join(work, name + ".png"))
     check(p.returncode == 2 and one_line(p) and says in p.stderr and "/tmp" not in p.stderr and not os.path.exists(out),
