@@ -63,22 +63,46 @@ def wine_env():
         s = json.load(f)
     env = dict(os.environ)
     env.update({"WINEPREFIX": PREFIX, "WINEDEBUG": "-all", "DISPLAY": s["display"],
-                "WINEDLLOVERRIDES": "mscoree,mshtml=d"})
+                # winedbg off: a fault ends the program at once with Wine's one-line report,
+                # instead of a crash dialog on the Xvfb screen that waits out the timeout
+                "WINEDLLOVERRIDES": "mscoree,mshtml=d;winedbg.exe=d"})
     for k in ("GALLIUM_DRIVER", "WAYLAND_DISPLAY", "LAB_SHADER_DIR"):
         env.pop(k, None)
     return env
 
 
-def wine(args, cwd=None, timeout=240):
-    """Runs a Windows program; its output is read from files, never pipes: a Wine helper the
-    program starts (explorer.exe, the desktop, on the first window) outlives it and would hold a
-    pipe open, and reading the pipe to its end would wait for that helper, not the program."""
+def wine_once(args, cwd, timeout):
     with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
         r = subprocess.run(["wine"] + args, cwd=cwd, env=wine_env(), stdin=subprocess.DEVNULL, stdout=out, stderr=err,
                            timeout=timeout)
         out.seek(0)
         err.seek(0)
         return subprocess.CompletedProcess(r.args, r.returncode, out.read(), err.read())
+
+
+# Wine's own report of a fault it could not hand to the program ("wine: Unhandled page fault on
+# execute access to ... (thread 0164), starting debugger..."), printed by Wine, never by ours.
+WINE_CRASH = re.compile(rb"^wine: Unhandled [^\n]*", re.M)
+
+
+def wine(args, cwd=None, timeout=240):
+    """Runs a Windows program; its output is read from files, never pipes: a Wine helper the
+    program starts (explorer.exe, the desktop, on the first window) outlives it and would hold a
+    pipe open, and reading the pipe to its end would wait for that helper, not the program.
+
+    Wine 8.0 on llvmpipe faulted once in a CI run, under load, in viewing.exe --legacy (a jump
+    into non-executable memory, then the screenshot's write failing with EIO); 135 runs of the
+    same case here, loaded or not, never repeated it. Such a run is tried once more, saying so:
+    a program that faults every time still fails, with Wine's report of each try."""
+    r = wine_once(args, cwd, timeout)
+    crash = WINE_CRASH.search(r.stderr)
+    if r.returncode != 0 and crash:
+        print("note: Wine faulted on the first try (%s); trying once more" % crash.group(0).decode(errors="replace"))
+        again = wine_once(args, cwd, timeout)
+        if again.returncode != 0:
+            again.stderr = b"first try: " + crash.group(0) + b"\nsecond try: " + again.stderr
+        r = again
+    return r
 
 
 def exe(ch):
