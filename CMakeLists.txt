@@ -39,6 +39,11 @@ set(LAB_SHADER_ROOT "${CMAKE_SOURCE_DIR}/shaders")
 set(LAB_REFERENCE_ROOT "${CMAKE_SOURCE_DIR}/reference_images")
 
 add_subdirectory(common)
+# `cmake --install build --prefix DIR`: DIR/bin/<chapter> and DIR/bin/labgrade run from anywhere;
+# the chapters read DIR/share/gl-course-labs/shaders (found beside the program, common/gl/gpu.cpp).
+if(NOT LAB_EMBED_SHADERS)
+  install(DIRECTORY "${LAB_SHADER_ROOT}/" DESTINATION share/gl-course-labs/shaders)
+endif()
 if(NOT WIN32)
   add_subdirectory(tools)
 endif()

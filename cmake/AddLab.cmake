@@ -26,6 +26,7 @@ function(add_lab chapter)
   target_link_libraries(${chapter} PRIVATE ${chapter}_scenes lab::common)
   target_compile_definitions(${chapter} PRIVATE LAB_CHAPTER_NAME="${chapter}")
   set(LAB_CHAPTERS ${LAB_CHAPTERS} ${chapter} CACHE INTERNAL "chapters built")
+  install(TARGETS ${chapter} RUNTIME DESTINATION bin)  # cmake --install build --prefix DIR
 
   if(LAB_BUILD_TESTS)
     set(script "${CMAKE_CURRENT_BINARY_DIR}/${chapter}_image_tests.cmake")

@@ -433,3 +433,8 @@ foreach(ch ${LAB_CHAPTERS})
 endforeach()
 set_tests_properties(${_wtests} PROPERTIES FIXTURES_REQUIRED wine LABELS windows SKIP_RETURN_CODE 77
                      ENVIRONMENT "${_winenv}" TIMEOUT 400)
+
+# cmake --install into a temporary prefix: the installed chapters and labgrade run from another
+# folder, with the shaders installed beside them (and a broken installed shader breaks them).
+add_test(NAME install.prefix COMMAND "${T}/install/test_install.sh" "${CMAKE_BINARY_DIR}" "${LAB_REFERENCE_ROOT}" "${W}/install")
+set_tests_properties(install.prefix PROPERTIES LABELS "cli;install" PASS_REGULAR_EXPRESSION "^.*ok: installed into")

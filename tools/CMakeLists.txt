@@ -16,3 +16,6 @@ target_compile_options(lab-jail PRIVATE -Wall -Wextra -Werror -fno-sanitize=all)
 target_link_options(lab-jail PRIVATE -fno-sanitize=all)
 target_compile_options(labgrade PRIVATE -Wall -Wextra)
 
+# Installed as in the build tree: labgrade finds lab-jail beside it and labglut in ../lib.
+install(TARGETS labgrade lab-jail RUNTIME DESTINATION bin)
+install(TARGETS labglut ARCHIVE DESTINATION lib)

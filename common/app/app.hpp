@@ -56,7 +56,7 @@ struct RunConfig {
 struct Request {
   std::string scene, size, backend = "auto", exercise, example, exportGlut;
   std::vector<std::string> sets;
-  bool listScenes = false, listParams = false, listExercises = false, json = false, printGl = false;
+  bool listScenes = false, listParams = false, listExercises = false, json = false, printGl = false, version = false;
   std::vector<std::string> given;  // the long name of every option given ("--scene", ...)
 };
 

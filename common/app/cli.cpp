@@ -13,6 +13,7 @@
 
 #include "common/app/app.hpp"
 #include "common/app/keys.hpp"
+#include "common/gl/gpu.hpp"
 
 namespace lab {
 
@@ -133,6 +134,7 @@ struct Parser {
 
   Parser(RunConfig& cfg, Request& req) : app{cfg.title + "\n", cfg.chapter} {
     app.set_help_flag("-h,--help", "Print this help (with the window keys) and exit");
+    app.add_flag("--version", req.version, "The suite's version and the folder the shaders are read from");
     app.add_flag("--list-scenes", req.listScenes, "One line per scene: name, course section, description");
     needValue.push_back(app.add_option("--scene", req.scene, "Scene to show: a name from --list-scenes, or 'all' (default: the first)"));
     app.add_flag("--headless", cfg.headless, "No window: render offscreen");
@@ -292,6 +294,13 @@ bool parseCommandLine(int argc, char** argv, RunConfig& cfg, Request& req) {
 
 bool answerInformational(const RunConfig& cfg, const Request& req) {
   if (given(req, "--exercise") && given(req, "--example")) throw UsageError("--exercise and --example: one at a time");
+  if (req.version) {
+    refuseWith(req, "--version", {});
+    const std::string root = shaderRoot();
+    std::cout << cfg.chapter << " (gl-course-labs " << LAB_PROJECT_VERSION << ")\nshaders: "
+              << (root.empty() ? "compiled into the program" : root) << "\n";
+    return true;
+  }
   if (req.listScenes) refuseWith(req, "--list-scenes", {"--legacy"});
   if (req.listExercises) refuseWith(req, "--list-exercises", {});
   if (!req.exercise.empty()) refuseWith(req, "--exercise", {"--json"});

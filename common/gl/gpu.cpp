@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -24,7 +25,20 @@ std::string shaderRoot() {
 #if LAB_EMBED_SHADERS
   return "";  // the copy compiled in
 #else
-  return LAB_SHADER_ROOT_DEFAULT;
+  // An installed program (cmake --install) reads the copy installed beside it, in
+  // PREFIX/share/gl-course-labs/shaders for PREFIX/bin/<chapter>, wherever it is run from; a
+  // program in the build tree reads the source tree's.
+  static const std::string root = [] {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+      const fs::path installed = self.parent_path().parent_path() / "share" / "gl-course-labs" / "shaders";
+      if (fs::is_regular_file(installed / "common" / "ff.vert", ec)) return installed.string();
+    }
+    return std::string(LAB_SHADER_ROOT_DEFAULT);
+  }();
+  return root;
 #endif
 }
 
