@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Configures and builds the suite into build/ (or $LAB_BUILD_DIR). Used by demo.sh and test.sh.
+# Configures and builds the whole suite (tests included) into build/ (or $LAB_BUILD_DIR). Used by test.sh.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${LAB_BUILD_DIR:-$root/build}"

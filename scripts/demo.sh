@@ -4,14 +4,22 @@
 # With a display: a window (Left/Right walk through the scenes, Tab the panel, F12 a screenshot).
 # Without one: every scene is rendered headless, and the PNGs' folder is printed.
 set -euo pipefail
+# It builds the one chapter asked for (no tests, no benchmarks) in build-demo/: a few minutes the
+# first time, seconds after that (README, "Quick start").
 root="$(cd "$(dirname "$0")/.." && pwd)"
-build="${LAB_BUILD_DIR:-$root/build}"
+build="${LAB_DEMO_BUILD_DIR:-$root/build-demo}"
 chapter="${1:-primitives}"
 shift || true
+if [ ! -f "$root/labs/$chapter/CMakeLists.txt" ]; then
+  echo "demo: no chapter '$chapter' (allowed: $(cd "$root/labs" && ls -d */ | tr -d / | tr '\n' ' '))" >&2
+  exit 2
+fi
 "$root/scripts/install-deps.sh"
-"$root/scripts/build.sh"
+t0=$(date +%s)
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLAB_BUILD_TESTS=OFF -DLAB_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build "$build" -j"$(nproc)" --target "$chapter"
+echo "demo: $chapter built in $(( $(date +%s) - t0 )) s ($build/bin/$chapter)"
 exe="$build/bin/$chapter"
-[ -x "$exe" ] || { echo "demo: no chapter '$chapter' (built: $(ls "$build/bin" | tr '\n' ' '))" >&2; exit 2; }
 if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
   exec "$exe" "$@"
 fi
