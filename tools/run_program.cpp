@@ -101,15 +101,17 @@ std::string makeNonce() {
 bool isIdentChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
 bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
 
-// The shapes labgrade's GLUT draws (common/glut/labglut.c; ctest/run/test_run.py checks the list).
-const char* const kGlutShapes = "glutSolidCube, glutWireCube, glutSolidSphere, glutWireSphere, glutSolidCone, glutWireCone";
+// The shapes labgrade's GLUT draws (common/glut/labglut.c and labglut_shapes.c; ctest/run/test_run.py
+// checks the list).
+const char* const kGlutShapes =
+    "Cube, Sphere, Cone, Cylinder, Torus, Tetrahedron, Octahedron, Dodecahedron, Icosahedron, RhombicDodecahedron";
 
 // What a program that links against a function nobody defines is told: the program compiled, and
 // `function` is missing, either from labgrade's GLUT or from the program itself.
 std::string undefinedMessage(const std::string& function) {
   if (function.compare(0, 4, "glut") == 0)
-    return "uses " + function + ", which labgrade's GLUT does not provide (its shapes: " + kGlutShapes +
-           "; README, under labgrade run, says what else it has)";
+    return "uses " + function + ", which labgrade's GLUT does not provide (its shapes, as glutSolid... and glutWire...: " +
+           kGlutShapes + "; docs/instructors.md, under labgrade run, says what else it has)";
   if (function.compare(0, 2, "gl") == 0)
     return "uses " + function + ", which is not a GL or GLU function of OpenGL 2.1 that this machine provides";
   return "calls " + function + ", which the program never defines (a misspelt name, or a function not written yet)";

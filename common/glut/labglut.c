@@ -298,49 +298,8 @@ int glutGet(GLenum what) {
   }
 }
 
-/* ---- freeglut's solid and wire cube, as freeglut draws it (a quad per face, its normal first) -- */
-static void cube(double size, GLenum mode) {
-  static const float n[6][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {-1, 0, 0}, {0, -1, 0}, {0, 0, -1}};
-  static const float v[6][4][3] = {
-      {{1, 1, 1}, {1, -1, 1}, {1, -1, -1}, {1, 1, -1}},     {{1, 1, 1}, {1, 1, -1}, {-1, 1, -1}, {-1, 1, 1}},
-      {{1, 1, 1}, {-1, 1, 1}, {-1, -1, 1}, {1, -1, 1}},     {{-1, -1, 1}, {-1, 1, 1}, {-1, 1, -1}, {-1, -1, -1}},
-      {{-1, -1, 1}, {-1, -1, -1}, {1, -1, -1}, {1, -1, 1}}, {{-1, -1, -1}, {-1, 1, -1}, {1, 1, -1}, {1, -1, -1}}};
-  const float h = (float)(size / 2);
-  int f, i;
-  for (f = 0; f < 6; ++f) {
-    glBegin(mode);
-    glNormal3fv(n[f]);
-    for (i = 0; i < 4; ++i) glVertex3f(v[f][i][0] * h, v[f][i][1] * h, v[f][i][2] * h);
-    glEnd();
-  }
-}
-void glutSolidCube(double size) { cube(size, GL_QUADS); }
-void glutWireCube(double size) { cube(size, GL_LINE_LOOP); }
 
-/* Spheres and cones through GLU's quadrics (freeglut's own tessellation differs by a pixel here
- * and there: the comparator's tolerance, not a student's mistake). The cone stands on z = 0 with
- * its tip at z = height, as freeglut's. */
-static void quadric(int fill, double radius, double top, double height, int slices, int stacks, int sphere) {
-  GLUquadric* q = gluNewQuadric();
-  if (!q) return;
-  gluQuadricDrawStyle(q, fill ? GLU_FILL : GLU_LINE);
-  gluQuadricNormals(q, GLU_SMOOTH);
-  if (sphere) gluSphere(q, radius, slices, stacks);
-  else {
-    gluCylinder(q, radius, top, height, slices, stacks);
-    if (fill) {  /* the base, facing down */
-      glPushMatrix();
-      glRotated(180, 1, 0, 0);
-      gluDisk(q, 0, radius, slices, 1);
-      glPopMatrix();
-    }
-  }
-  gluDeleteQuadric(q);
-}
-void glutSolidSphere(double radius, GLint slices, GLint stacks) { quadric(1, radius, 0, 0, slices, stacks, 1); }
-void glutWireSphere(double radius, GLint slices, GLint stacks) { quadric(0, radius, 0, 0, slices, stacks, 1); }
-void glutSolidCone(double base, double height, GLint slices, GLint stacks) { quadric(1, base, 0, height, slices, stacks, 0); }
-void glutWireCone(double base, double height, GLint slices, GLint stacks) { quadric(0, base, 0, height, slices, stacks, 0); }
+/* ---- freeglut's shapes (cube, sphere, cone, torus, cylinder, the polyhedra): labglut_shapes.c -- */
 
 /* ---- the loop ------------------------------------------------------------------------------- */
 static void call_display(void) {

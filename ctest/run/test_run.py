@@ -134,9 +134,11 @@ for name, code, says in [("teapot", "glutSolidTeapot (0.5);", "teapot.c uses glu
           f"{name}: exit {p.returncode}, {p.stderr.strip()!r}")
 # The shapes that line lists are the ones labglut.c defines.
 import re  # noqa: E402
-defined = set(re.findall(r"^void (glut(?:Solid|Wire)\w+)\(", open(os.path.join(src, "common", "glut", "labglut.c")).read(), re.M))
+defined = set(re.findall(r"^void (glut(?:Solid|Wire)\w+)\(", "".join(open(os.path.join(src, "common", "glut", f)).read()
+                                                                     for f in ("labglut.c", "labglut_shapes.c")), re.M))
 p, _ = run(os.path.join(work, "teapot.c"), out=os.path.join(work, "teapot2.png"))
-listed = set(re.findall(r"glut(?:Solid|Wire)\w+", p.stderr.split("its shapes:")[-1]))
+names = re.findall(r"[A-Z]\w+", p.stderr.split("glutWire...:")[-1].split(";")[0])
+listed = {"glut" + kind + n for n in names for kind in ("Solid", "Wire")}
 check(listed == defined and defined, f"the shapes listed {sorted(listed)} are labglut's {sorted(defined)}")
 
 # ---- bad options: one line, exit 2, no file ---------------------------------------------------------

@@ -1,0 +1,48 @@
+#!/bin/sh
+# freeglut_shapes.sh LABGRADE OUTDIR SOURCE_DIR: ctest/run/programs/shapes.c (freeglut's solids,
+# lit) and its wire twin (Wire for Solid), each built against real freeglut and shown in a window
+# under Xvfb, read back from the screen, and run by `labgrade run`: the two pictures must agree
+# within the comparator's tolerance. Skips (77) without xvfb-run, freeglut3-dev or bubblewrap.
+grade="$1"; out="$2"; src="$3"
+command -v xvfb-run >/dev/null || { echo "xvfb-run is not installed"; exit 77; }
+command -v bwrap >/dev/null || { echo "bubblewrap is not installed (labgrade run needs it)"; exit 77; }
+[ -f /usr/include/GL/freeglut.h ] || { echo "freeglut3-dev is not installed"; exit 77; }
+rm -rf "$out" && mkdir -p "$out" || exit 1
+cc "$src/ctest/export/xcapture.c" -o "$out/xcapture" -lX11 -lpng || { echo "xcapture does not build"; exit 1; }
+cp "$src/ctest/run/programs/shapes.c" "$out/solid.c"
+sed 's/glutSolid/glutWire/g' "$src/ctest/run/programs/shapes.c" >"$out/wire.c"
+status=0
+for kind in solid wire; do
+  cc "$out/$kind.c" -o "$out/$kind" -lglut -lGLU -lGL -lm || { echo "$kind.c does not build against freeglut"; exit 1; }
+  "$grade" run "$out/$kind.c" --screenshot "$out/$kind-labgrade.png" 2>"$out/$kind-run.txt" ||
+    { echo "labgrade run $kind.c failed: $(cat "$out/$kind-run.txt")"; exit 1; }
+  xvfb-run -a -s "-screen 0 1024x768x24" sh -c "
+    '$out/$kind' & pid=\$!
+    ok=1
+    i=0
+    while [ \$i -lt 50 ]; do
+      i=\$((i + 1))
+      sleep 0.2
+      '$out/xcapture' 100 100 640 480 '$out/$kind-freeglut.png' &&
+        '$grade' compare '$out/$kind-freeglut.png' '$out/$kind-labgrade.png' --diff '$out/$kind-diff.png' >'$out/$kind.txt' && { ok=0; break; }
+    done
+    kill \$pid 2>/dev/null
+    exit \$ok"
+  if [ $? -eq 0 ]; then
+    echo "ok: $kind: labgrade run draws what freeglut draws: $(head -1 "$out/$kind.txt")"
+  else
+    echo "FAIL: $kind: labgrade run differs from freeglut's window: $(cat "$out/$kind.txt" 2>/dev/null) (diff $out/$kind-diff.png)"
+    status=1
+  fi
+done
+# The deliberate mistake: the first torus with its sides and rings swapped must not pass for
+# freeglut's picture (the comparison sees a tessellation, not just a silhouette).
+sed 's/glutSolidTorus (0.25, 0.6, 12, 24)/glutSolidTorus (0.25, 0.6, 24, 12)/' "$out/solid.c" >"$out/swapped.c"
+"$grade" run "$out/swapped.c" --screenshot "$out/swapped-labgrade.png" 2>/dev/null || { echo "labgrade run swapped.c failed"; exit 1; }
+if "$grade" compare "$out/solid-freeglut.png" "$out/swapped-labgrade.png" >"$out/swapped.txt"; then
+  echo "FAIL: a torus of 24 sides and 12 rings passed for freeglut's 12 and 24: $(head -1 "$out/swapped.txt")"
+  status=1
+else
+  echo "ok: the swapped torus is told apart: $(head -1 "$out/swapped.txt")"
+fi
+exit $status
