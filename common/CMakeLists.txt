@@ -94,7 +94,7 @@ if(NOT WIN32)  # labgrade is a Linux program
   # labgrade's GLUT (glut/labglut.c): what a student's freeglut program is linked with when
   # `labgrade run` grades it, over an EGL context with no display. A static library in build/lib/,
   # where labgrade finds it (bin/../lib); compiled against freeglut's header for the real signatures.
-  add_library(labglut STATIC glut/labglut.c glut/labglut_shapes.c)
+  add_library(labglut STATIC glut/labglut.c glut/labglut_shapes.c glut/labglut_teapot.c)
   set_target_properties(labglut PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON
     ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
   # Never instrumented (a sanitizer build's flags): students' programs link it without a sanitizer.

@@ -164,11 +164,11 @@ set_tests_properties(grading.hostile PROPERTIES LABELS "grading")
 add_test(NAME grading.run COMMAND Python3::Interpreter "${T}/run/test_run.py" $<TARGET_FILE:labgrade>
          $<TARGET_FILE:primitives> "${CMAKE_SOURCE_DIR}" "${G}/run")
 set_tests_properties(grading.run PROPERTIES LABELS "grading;run")
-# freeglut's solids (torus, polyhedra, cube, sphere, cone, cylinder; solid and wire) drawn by
+# freeglut's solids (torus, polyhedra, cube, sphere, cone, cylinder, teapot; solid and wire) drawn by
 # labgrade run as real freeglut draws them in a window under Xvfb.
 add_test(NAME grading.run_freeglut_shapes COMMAND "${T}/run/freeglut_shapes.sh" $<TARGET_FILE:labgrade> "${G}/run-shapes" "${CMAKE_SOURCE_DIR}")
 set_tests_properties(grading.run_freeglut_shapes PROPERTIES LABELS "grading;run" SKIP_RETURN_CODE 77
-                     PASS_REGULAR_EXPRESSION "ok: solid.*ok: wire.*ok: the swapped torus")
+                     PASS_REGULAR_EXPRESSION "ok: shapes-solid.*ok: shapes-wire.*ok: teapot-solid.*ok: teapot-wire.*ok: the swapped torus")
 # A class of program submissions through labgrade batch: right, wrong colour, wrong primitive,
 # not compiling, crashing, looping, beside a screenshot.
 add_test(NAME grading.run_batch COMMAND Python3::Interpreter "${T}/run/test_run_batch.py" $<TARGET_FILE:labgrade>

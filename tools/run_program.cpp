@@ -101,10 +101,10 @@ std::string makeNonce() {
 bool isIdentChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
 bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
 
-// The shapes labgrade's GLUT draws (common/glut/labglut.c and labglut_shapes.c; ctest/run/test_run.py
+// The shapes labgrade's GLUT draws (common/glut/labglut_shapes.c and labglut_teapot.c; ctest/run/test_run.py
 // checks the list).
 const char* const kGlutShapes =
-    "Cube, Sphere, Cone, Cylinder, Torus, Tetrahedron, Octahedron, Dodecahedron, Icosahedron, RhombicDodecahedron";
+    "Cube, Sphere, Cone, Cylinder, Torus, Tetrahedron, Octahedron, Dodecahedron, Icosahedron, RhombicDodecahedron, Teapot";
 
 // What a program that links against a function nobody defines is told: the program compiled, and
 // `function` is missing, either from labgrade's GLUT or from the program itself.

@@ -299,7 +299,7 @@ int glutGet(GLenum what) {
 }
 
 
-/* ---- freeglut's shapes (cube, sphere, cone, torus, cylinder, the polyhedra): labglut_shapes.c -- */
+/* ---- freeglut's shapes: labglut_shapes.c (cube, sphere, cone, torus, ...) and labglut_teapot.c ---- */
 
 /* ---- the loop ------------------------------------------------------------------------------- */
 static void call_display(void) {

@@ -1,6 +1,7 @@
 #!/bin/sh
 # freeglut_shapes.sh LABGRADE OUTDIR SOURCE_DIR: ctest/run/programs/shapes.c (freeglut's solids,
-# lit) and its wire twin (Wire for Solid), each built against real freeglut and shown in a window
+# lit), teapot.c (its teapot) and their wire twins (Wire for Solid), each built against real
+# freeglut and shown in a window
 # under Xvfb, read back from the screen, and run by `labgrade run`: the two pictures must agree
 # within the comparator's tolerance. Skips (77) without xvfb-run, freeglut3-dev or bubblewrap.
 grade="$1"; out="$2"; src="$3"
@@ -9,10 +10,12 @@ command -v bwrap >/dev/null || { echo "bubblewrap is not installed (labgrade run
 [ -f /usr/include/GL/freeglut.h ] || { echo "freeglut3-dev is not installed"; exit 77; }
 rm -rf "$out" && mkdir -p "$out" || exit 1
 cc "$src/ctest/export/xcapture.c" -o "$out/xcapture" -lX11 -lpng || { echo "xcapture does not build"; exit 1; }
-cp "$src/ctest/run/programs/shapes.c" "$out/solid.c"
-sed 's/glutSolid/glutWire/g' "$src/ctest/run/programs/shapes.c" >"$out/wire.c"
+for p in shapes teapot; do
+  cp "$src/ctest/run/programs/$p.c" "$out/$p-solid.c"
+  sed 's/glutSolid/glutWire/g' "$src/ctest/run/programs/$p.c" >"$out/$p-wire.c"
+done
 status=0
-for kind in solid wire; do
+for kind in shapes-solid shapes-wire teapot-solid teapot-wire; do
   cc "$out/$kind.c" -o "$out/$kind" -lglut -lGLU -lGL -lm || { echo "$kind.c does not build against freeglut"; exit 1; }
   "$grade" run "$out/$kind.c" --screenshot "$out/$kind-labgrade.png" 2>"$out/$kind-run.txt" ||
     { echo "labgrade run $kind.c failed: $(cat "$out/$kind-run.txt")"; exit 1; }
@@ -37,9 +40,9 @@ for kind in solid wire; do
 done
 # The deliberate mistake: the first torus with its sides and rings swapped must not pass for
 # freeglut's picture (the comparison sees a tessellation, not just a silhouette).
-sed 's/glutSolidTorus (0.25, 0.6, 12, 24)/glutSolidTorus (0.25, 0.6, 24, 12)/' "$out/solid.c" >"$out/swapped.c"
+sed 's/glutSolidTorus (0.25, 0.6, 12, 24)/glutSolidTorus (0.25, 0.6, 24, 12)/' "$out/shapes-solid.c" >"$out/swapped.c"
 "$grade" run "$out/swapped.c" --screenshot "$out/swapped-labgrade.png" 2>/dev/null || { echo "labgrade run swapped.c failed"; exit 1; }
-if "$grade" compare "$out/solid-freeglut.png" "$out/swapped-labgrade.png" >"$out/swapped.txt"; then
+if "$grade" compare "$out/shapes-solid-freeglut.png" "$out/swapped-labgrade.png" >"$out/swapped.txt"; then
   echo "FAIL: a torus of 24 sides and 12 rings passed for freeglut's 12 and 24: $(head -1 "$out/swapped.txt")"
   status=1
 else

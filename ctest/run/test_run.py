@@ -120,12 +120,12 @@ check(p.returncode == 3 and one_line(p) and "no display callback registered (glu
 # A freeglut call labgrade's GLUT lacks, and a function the program never defines: it compiled,
 # so the line names the missing function and whose it is, not a temporary object file.
 # A name with a universal character (d\u00e9sen) is named whole, as the linker spells it.
-for name, code, says in [("teapot", "glutSolidTeapot (0.5);", "teapot.c uses glutSolidTeapot, which labgrade's GLUT does not provide"),
+for name, code, says in [("teacup", "glutSolidTeacup (0.5);", "teacup.c uses glutSolidTeacup, which labgrade's GLUT does not provide"),
                          ("misspelt", "desn ( );", "misspelt.c calls desn, which the program never defines"),
                          ("ucn", "d\\u00e9sen ( );", "ucn.c calls d\u00e9sen, which the program never defines")]:
     prog = os.path.join(work, name + ".c")
-    # The program's own functions are declared (freeglut's header declares glutSolidTeapot).
-    declaration = "" if name == "teapot" else "void " + code.split(" (")[0] + " (void);\n"
+    # The program's own functions are declared (freeglut's header declares glutSolidTeacup).
+    declaration = "" if name == "teacup" else "void " + code.split(" (")[0] + " (void);\n"
     with open(prog, "w") as f:
         f.write(template.replace("@HARM@", "").replace("void desen (void)\n", declaration + "void desen (void)\n").replace(
             "    glClear (GL_COLOR_BUFFER_BIT);\n", "    glClear (GL_COLOR_BUFFER_BIT);\n    " + code + "\n"))
@@ -135,8 +135,8 @@ for name, code, says in [("teapot", "glutSolidTeapot (0.5);", "teapot.c uses glu
 # The shapes that line lists are the ones labglut.c defines.
 import re  # noqa: E402
 defined = set(re.findall(r"^void (glut(?:Solid|Wire)\w+)\(", "".join(open(os.path.join(src, "common", "glut", f)).read()
-                                                                     for f in ("labglut.c", "labglut_shapes.c")), re.M))
-p, _ = run(os.path.join(work, "teapot.c"), out=os.path.join(work, "teapot2.png"))
+                                                                     for f in ("labglut.c", "labglut_shapes.c", "labglut_teapot.c")), re.M))
+p, _ = run(os.path.join(work, "teacup.c"), out=os.path.join(work, "teacup2.png"))
 names = re.findall(r"[A-Z]\w+", p.stderr.split("glutWire...:")[-1].split(";")[0])
 listed = {"glut" + kind + n for n in names for kind in ("Solid", "Wire")}
 check(listed == defined and defined, f"the shapes listed {sorted(listed)} are labglut's {sorted(defined)}")
