@@ -29,7 +29,7 @@ target_include_directories(lab_compare PUBLIC "${CMAKE_SOURCE_DIR}")
 target_compile_options(lab_compare PRIVATE -Wall -Wextra)
 target_link_libraries(lab_compare PUBLIC lab::math Threads::Threads nlohmann_json::nlohmann_json PRIVATE PNG::PNG JPEG::JPEG)
 
-add_library(lab_model STATIC ff/model.cpp ff/builder.cpp ff/walk.cpp ff/print.cpp ff/evaluate.cpp)
+add_library(lab_model STATIC ff/model.cpp ff/builder.cpp ff/walk.cpp ff/print.cpp ff/evaluate.cpp ff/procedures.cpp)
 add_library(lab::model ALIAS lab_model)
 target_compile_options(lab_model PRIVATE -Wall -Wextra)
 target_link_libraries(lab_model PUBLIC lab::math)

@@ -92,6 +92,12 @@ public:
   virtual void newTexture(int index, unsigned target) = 0;  // glGenTextures (1, &texture[index]) + glBindTexture
   virtual void pixelStore(unsigned pname, int value) = 0;
   virtual void texImage(unsigned target, int level, const tex::Texels& t, const std::string& name) = 0;
+  // Before texImage, for a texture with a Procedure: level 0 is made by `p`, level l > 0 by
+  // halving level l - 1 (`previous`). Only printed code cares.
+  virtual void texelsMadeBy(const std::string& name, int level, const Procedure& p, const std::string& previous,
+                            const tex::Texels& previousTexels) {
+    (void)name, (void)level, (void)p, (void)previous, (void)previousTexels;
+  }
   virtual void texSubImage(unsigned target, int x, int y, const tex::Texels& t, const std::string& name) = 0;
   virtual void texParameter(unsigned target, unsigned pname, const float* v, int n) = 0;
   virtual void deleteTexture(int index) = 0;

@@ -12,6 +12,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <variant>
 #include <vector>
@@ -145,6 +146,21 @@ struct Vertex {
   glm::vec4 texcoord{0, 0, 0, 1};
 };
 
+// What an exported program writes in place of a block of computed vertices (a ground grid, a
+// surface): a C function that draws the very same glBegin ... glEnd block, the same calls with the
+// same values in the same order, and the call that draws this block. A student reads the loop
+// that computes the geometry, not its thousands of vertices (the export tests prove both draw one
+// picture). The renderers never look at it.
+struct Procedure {
+  std::string name;        // the C function's name ("ground")
+  std::string definition;  // its whole C99 / C++ definition, the comment above it included
+  std::string call;        // the statement that draws this block, without its ';' ("ground (3.5, 70)")
+  // A texture's procedure: the texels its call makes (RGBA). The export uses the call only while
+  // the texture's level 0 is exactly these (a scene that paints on a checkerboard afterwards
+  // gets its texels written out, not a checkerboard that is no longer its own).
+  std::vector<uint8_t> texels;
+};
+
 // One glBegin(mode) ... glEnd() block. Per vertex, the attributes named in `attribs` are given
 // before glVertex (glColor, glNormal, glTexCoord); the others stay at the draw's current values.
 struct Immediate {
@@ -156,6 +172,7 @@ struct Immediate {
   glm::vec3 normal{0, 0, 1};  // with BlockNormal
   int positionSize = 3;  // glVertex2 / glVertex3 / glVertex4
   bool integer = false;  // glVertex2i / glVertex3i: the coordinates are whole numbers
+  std::shared_ptr<const Procedure> procedure;  // exports draw the block by calling it
 };
 
 // glRect(x1, y1, x2, y2): GL_POLYGON (x1, y1), (x2, y1), (x2, y2), (x1, y2).
@@ -240,6 +257,10 @@ struct Texture {
   glm::vec4 border{0, 0, 0, 0};
   std::vector<SubImage> subImages;
   std::string name;  // what printed code calls its texel array
+  // How an exported program makes level 0 (a checkerboard, a grid): the call fills the array
+  // named TEXELS in its text; the mipmap levels are then halved from it in C, as levels() does.
+  // Without one, the texels are written out (an image file's, or a scene's hand-made ones).
+  std::shared_ptr<const Procedure> procedure;
 };
 // The texel levels every pipeline uploads: level 0, and with mipmaps every halving to 1 x 1.
 std::vector<tex::Texels> levels(const Texture& t);

@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "common/ff/emitter.hpp"
 #include "common/ff/walk.hpp"
@@ -110,10 +111,41 @@ std::string texelsArray(const std::string& name, const tex::Texels& t) {
   std::ostringstream o;
   o << "static const GLubyte " << name << "[" << t.rgba.size() << "] = {  /* " << t.width << " x " << t.height
     << " RGBA texels, bottom row first */";
-  for (size_t i = 0; i < t.rgba.size(); ++i) o << (i % 16 == 0 ? "\n    " : " ") << int(t.rgba[i]) << ",";
+  // Data, not computation (an image file's texels): as many to a line as fit in 116 columns.
+  size_t col = 200;
+  for (size_t i = 0; i < t.rgba.size(); ++i) {
+    const std::string item = std::to_string(int(t.rgba[i])) + ",";
+    if (col + 1 + item.size() > 116) {
+      o << "\n   ";
+      col = 3;
+    }
+    o << " " << item;
+    col += 1 + item.size();
+  }
   o << "\n};\n";
   return o.str();
 }
+
+// A mipmap level from the one above it (7.3, mipmaps): each texel the rounded mean of the 2 x 2
+// block above it (the last row or column repeated where the level above has odd size); as
+// common/math/texture.cpp halve() computes it, so the levels are the scene's own.
+const char* const kHalve =
+    "/* The next mipmap level: each texel the mean (rounded) of the 2 x 2 texels above it. */\n"
+    "void halve (GLubyte* out, const GLubyte* in, int w, int h)\n"
+    "{\n"
+    "    int hw = w > 1 ? w / 2 : 1, hh = h > 1 ? h / 2 : 1;\n"
+    "    for (int y = 0; y < hh; y++)\n"
+    "        for (int x = 0; x < hw; x++)\n"
+    "            for (int c = 0; c < 4; c++) {\n"
+    "                int sum = 0;\n"
+    "                for (int dy = 0; dy < 2; dy++)\n"
+    "                    for (int dx = 0; dx < 2; dx++) {\n"
+    "                        int sx = 2 * x + dx < w ? 2 * x + dx : w - 1, sy = 2 * y + dy < h ? 2 * y + dy : h - 1;\n"
+    "                        sum += in[(sy * w + sx) * 4 + c];\n"
+    "                    }\n"
+    "                out[(y * hw + x) * 4 + c] = (GLubyte) ((sum + 2) / 4);\n"
+    "            }\n"
+    "}\n";
 
 class Printer : public Emitter {
 public:
@@ -157,7 +189,15 @@ public:
         const std::string n = fresh("matrix");
         std::string list;
         for (size_t i = 0; i < 16; ++i) list += (i ? ", " : "") + f(i);
-        line("GLfloat " + n + "[16] = {" + list + "};  /* column by column */");
+        const std::string one = "GLfloat " + n + "[16] = {" + list + "};  /* column by column */";
+        if (pad(indent_).size() + one.size() <= kColumns) {
+          line(one);
+        } else {  // one column of the matrix per line
+          line("GLfloat " + n + "[16] = {  /* column by column */");
+          for (size_t c = 0; c < 4; ++c)
+            line("    " + f(4 * c) + ", " + f(4 * c + 1) + ", " + f(4 * c + 2) + ", " + f(4 * c + 3) + (c < 3 ? "," : ""));
+          line("};");
+        }
         call(o.kind == MatrixOp::Mult ? "glMultMatrixf" : "glLoadMatrixf", {n});
         break;
       }
@@ -250,6 +290,20 @@ public:
     call("glBindTexture", {enumName("target", target), obj});
   }
   void pixelStore(unsigned, int value) override { call("glPixelStorei", {"GL_UNPACK_ALIGNMENT", ints(value)}); }
+  void texelsMadeBy(const std::string& name, int level, const Procedure& p, const std::string& previous,
+                    const tex::Texels& prev) override {
+    if (maxVertices_ != ~size_t(0)) return;  // --print-gl names the array only
+    computed.insert(name);
+    if (level == 0) {
+      define(p);
+      std::string c = p.call;
+      const size_t at = c.find("TEXELS");
+      if (at == std::string::npos) throw std::logic_error("texture procedure " + p.name + " does not say TEXELS");
+      return line(c.replace(at, 6, name) + ";  /* level 0, computed */");
+    }
+    define({"halve", kHalve, "", {}});
+    call("halve", {name, previous, ints(prev.width), ints(prev.height)});
+  }
   void texImage(unsigned target, int level, const tex::Texels& t, const std::string& name) override {
     arrays.emplace_back(name, t);
     if (target == gl::Texture1D)
@@ -282,6 +336,10 @@ public:
     call("glBindTexture", {enumName("target", target), "texture[" + std::to_string(index) + "]"});
   }
   void immediate(const Immediate& b) override {
+    if (maxVertices_ == ~size_t(0) && b.procedure) {  // an export: the function that computes it
+      define(*b.procedure);
+      return line(b.procedure->call + ";");
+    }
     call("glBegin", {enumName("mode", b.mode)});
     ++indent_;
     if (b.attribs & Immediate::BlockNormal) call("glNormal3f", {num(b.normal.x), num(b.normal.y), num(b.normal.z)});
@@ -374,9 +432,21 @@ public:
   // Tessellated surfaces, in an exported program: one row of a file-scope array per vertex and a
   // loop that sends each row (a program of 30,000 glVertex lines is slow to compile and to read).
   std::vector<std::string> meshes;
+  // The functions blocks and textures with a Procedure are made by, each once, in the order first
+  // called; the texel arrays such functions fill (declared, not written out).
+  std::map<std::string, std::string> functions;
+  std::vector<std::string> functionOrder;
+  std::set<std::string> computed;
+  void define(const Procedure& f) {
+    auto [it, fresh] = functions.emplace(f.name, f.definition);
+    if (!fresh && it->second != f.definition)
+      throw std::logic_error("two different C functions are both called " + f.name + " in one export");
+    if (fresh) functionOrder.push_back(f.name);
+  }
 
 private:
   static constexpr size_t kLoopFrom = 64;  // blocks of more vertices than this become a loop
+  static constexpr size_t kColumns = 116;  // printed lines fit in 120 columns
   void vertexLoop(const Immediate& b) {
     struct Column { const char* call; int size; const char* what; };
     std::vector<Column> cols;
@@ -446,7 +516,23 @@ private:
     const std::string name = fresh(base);
     std::string list;
     for (int i = 0; i < n; ++i) list += (i ? ", " : "") + num(v[i]);
-    line("GLfloat " + name + "[] = {" + list + "};");
+    const std::string head = "GLfloat " + name + "[] = {";
+    if (pad(indent_).size() + head.size() + list.size() + 2 <= kColumns) {
+      line(head + list + "};");
+      return name;
+    }
+    line(head);  // a long list: as many numbers a line as fit
+    std::string row;
+    for (int i = 0; i < n; ++i) {
+      const std::string item = num(v[i]) + (i + 1 < n ? "," : "");
+      if (!row.empty() && pad(indent_ + 1).size() + row.size() + 1 + item.size() > kColumns) {
+        line("    " + row);
+        row.clear();
+      }
+      row += (row.empty() ? "" : " ") + item;
+    }
+    line("    " + row);
+    line("};");
     return name;
   }
   size_t maxVertices_;
@@ -458,6 +544,8 @@ private:
 };
 
 }  // namespace
+
+std::string cNumber(float x) { return num(x); }
 
 std::string enumName(const char* context, unsigned value) {
   const auto& t = names();
@@ -486,7 +574,15 @@ std::string exportGlut(const FrameDesc& f, int width, int height, const ExportOp
   std::ostringstream out;
   out << "/* " << o.title << "\n";
   std::istringstream h(o.header);
-  for (std::string l; std::getline(h, l);) out << " * " << l << "\n";
+  for (std::string l; std::getline(h, l);) {
+    while (l.size() > 110) {  // wrapped at a space, to fit 120 columns
+      size_t cut = l.rfind(' ', 110);
+      if (cut == std::string::npos || cut == 0) break;
+      out << " * " << l.substr(0, cut) << "\n";
+      l = "  " + l.substr(cut + 1);
+    }
+    out << " * " << l << "\n";
+  }
   out << " * Build (C99 or C++):\n"
       << " *   Linux:   cc prog.c -o prog -lglut -lGLU -lGL -lm\n"
       << " *   Windows: gcc prog.c -o prog.exe -Ifreeglut/include -Lfreeglut/lib -lfreeglut -lopengl32 -lglu32\n"
@@ -511,8 +607,15 @@ std::string exportGlut(const FrameDesc& f, int width, int height, const ExportOp
     lookups += std::string("    lab_") + l.name + " = (" + l.type + ") glutGetProcAddress (\"" + l.name + "\");\n";
   }
   if (!lookups.empty()) out << "\n";
-  for (const auto& a : p.arrays) out << texelsArray(a.first, a.second) << "\n";
+  for (const auto& a : p.arrays)
+    if (p.computed.count(a.first))
+      out << "static GLubyte " << a.first << "[" << a.second.rgba.size() << "];  /* " << a.second.width << " x "
+          << a.second.height << " RGBA texels, bottom row first: computed in init () */\n";
+    else
+      out << texelsArray(a.first, a.second) << "\n";
+  if (!p.computed.empty()) out << "\n";
   for (const auto& m : p.meshes) out << m << "\n";
+  for (const std::string& f : p.functionOrder) out << p.functions.at(f) << "\n";
   if (p.textureCount) out << "GLuint texture[" << p.textureCount << "];\n\n";
   out << "void init (void)\n{\n" << lookups << p.init << "}\n\n";
   out << "void desen (void)\n{\n";

@@ -19,6 +19,10 @@ struct ExportOptions {
 // init (), desen (), main () with glutInit ... glutMainLoop; textures as arrays.
 std::string exportGlut(const FrameDesc& frame, int width, int height, const ExportOptions& o);
 
+// A number as printed code writes it: the shortest text that reads back as the same float, with a
+// decimal point (3.5, 70.0, 0.1); for the arguments of a Procedure's call.
+std::string cNumber(float x);
+
 // GL names, for printing and for the panel.
 std::string enumName(const char* context, unsigned value);
 

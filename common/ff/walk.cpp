@@ -244,8 +244,12 @@ void Emitter::genTexture(int index, const Texture& t) {
   pixelStore(gl::UnpackAlignment, 1);  // texel rows are packed: RGBA8 rows of any width
   const std::vector<tex::Texels> ls = levels(t);
   const std::string base = t.name.empty() ? "texels" + std::to_string(index) : t.name;
-  for (size_t l = 0; l < ls.size(); ++l)
-    texImage(target, int(l), ls[l], ls.size() > 1 ? base + "_level" + std::to_string(l) : base);
+  auto levelName = [&](size_t l) { return ls.size() > 1 ? base + "_level" + std::to_string(l) : base; };
+  const bool computed = t.procedure && t.procedure->texels == t.image.rgba;
+  for (size_t l = 0; l < ls.size(); ++l) {
+    if (computed) texelsMadeBy(levelName(l), int(l), *t.procedure, l ? levelName(l - 1) : "", ls[l ? l - 1 : 0]);
+    texImage(target, int(l), ls[l], levelName(l));
+  }
   auto param = [&](unsigned pname, float v) { texParameter(target, pname, &v, 1); };
   if (ls.size() > 1) param(gl::TextureMaxLevel, float(ls.size() - 1));
   for (size_t k = 0; k < t.subImages.size(); ++k)

@@ -17,6 +17,7 @@
 #include "common/ff/legacy.hpp"
 #include "common/ff/modern.hpp"
 #include "common/ff/print.hpp"
+#include "common/ff/procedures.hpp"
 #include "common/gl/gpu.hpp"
 #include "common/math/projective.hpp"
 #include "common/app/text.hpp"
@@ -484,6 +485,46 @@ TEST(ModelTwin, UnbalancedStackIsRefused) {
 // An exported program writes a long block (a tessellated surface) as a file-scope array, one row
 // per vertex, and a loop that sends each row: the same calls in the same order, a program that
 // compiles in a second instead of four and reads as data. Short blocks stay vertex by vertex.
+// A block with a Procedure is exported as its call, the C function written once however many
+// blocks call it; a texture's procedure fills a declared array, halved in C for its mipmaps, and
+// is dropped when the texels were painted over after it was made (they are written out).
+TEST(ModelTwin, ExportWritesProceduresForComputedGeometry) {
+  ff::FrameDesc d;
+  ff::Builder b(d);
+  auto ground = std::make_shared<const ff::Procedure>(ff::Procedure{"ground", "void ground (float half, int n)\n{\n}\n", "ground (3.5, 70)", {}});
+  for (int k = 0; k < 2; ++k) {
+    b.begin(gl::Quads);
+    for (int i = 0; i < 4; ++i) b.vertex2f(float(i), 0);
+    b.end();
+    b.flush();
+    std::get<ff::Immediate>(d.views.back().draws.back().geometry).procedure = ground;
+  }
+  ff::Texture computed, painted;
+  ff::setChecker(computed, 8, 8, 2, {255, 255, 255, 255}, {0, 0, 0, 255});
+  computed.mipmaps = true;
+  computed.name = "board";
+  ff::setChecker(painted, 4, 4, 2, {255, 255, 255, 255}, {0, 0, 0, 255});
+  painted.image.at(0, 0)[0] = 7;
+  painted.name = "painted";
+  d.textures = {computed, painted};
+  const std::string code = ff::exportGlut(d, W, H, {});
+  auto count = [&](const std::string& s) {
+    size_t n = 0;
+    for (size_t at = code.find(s); at != std::string::npos; at = code.find(s, at + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count("ground (3.5, 70);"), 2u) << code;
+  EXPECT_EQ(count("void ground (float half, int n)"), 1u) << code;
+  EXPECT_EQ(count("glVertex"), 0u) << code;  // no vertex of the blocks is written out
+  EXPECT_EQ(count("static GLubyte board_level0[256];"), 1u) << code;
+  EXPECT_EQ(count("checkerboard (board_level0, 8, 8, 2, 255, 255, 255, 0, 0, 0);"), 1u) << code;
+  EXPECT_EQ(count("halve (board_level1, board_level0, 8, 8);"), 1u) << code;
+  EXPECT_EQ(count("halve (board_level3, board_level2, 2, 2);"), 1u) << code;
+  EXPECT_EQ(count("void halve (GLubyte* out, const GLubyte* in, int w, int h)"), 1u) << code;
+  EXPECT_EQ(count("static const GLubyte painted[64] = {"), 1u) << code;  // written out: 7 is no checkerboard
+  EXPECT_EQ(count("    7, 255, 255, 255,"), 1u) << code;
+}
+
 TEST(ModelTwin, ExportWritesLongBlocksAsLoops) {
   ff::FrameDesc d;
   ff::Builder b(d);

@@ -12,6 +12,7 @@
 
 #include "common/math/texture.hpp"
 #include "labs/fog/fog.hpp"
+#include "common/ff/procedures.hpp"
 
 namespace fogscenes {
 
@@ -35,7 +36,7 @@ protected:
     const glm::vec4 grey(0.7f, 0.72f, 0.78f, 1);
     b.frame().clearColor = grey;
     ff::Texture t;
-    t.image = lab::tex::checker(64, 64, 8, {230, 230, 230, 255}, {60, 110, 60, 255});
+    lab::ff::setChecker(t, 64, 64, 8, {230, 230, 230, 255}, {60, 110, 60, 255});
     t.name = "checker";
     b.frame().textures.push_back(t);
     ff::Fog fog;

@@ -1,5 +1,7 @@
 #include "labs/lighting/lighting.hpp"
 
+#include "common/ff/print.hpp"
+
 #include <algorithm>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -39,6 +41,27 @@ glm::vec2 toWindow(const Setup& s, const lab::Frame& f, const glm::vec3& world) 
   return {(c.x / c.w * 0.5f + 0.5f) * float(f.width), (c.y / c.w * 0.5f + 0.5f) * float(f.height)};
 }
 
+// The ground's loop as an exported program writes it.
+static const char* const kGround =
+    "/* The ground (5.4): the square -half..half of the plane y = 0, cut into n x n quads, each\n"
+    " * counter-clockwise seen from above. GL lights the vertices only (Gouraud), so a light's cone\n"
+    " * or its falloff shows on a floor cut this finely, and not on one big quad. */\n"
+    "void ground (float half, int n)\n"
+    "{\n"
+    "    float s = 2 * half / n;  /* the side of one quad */\n"
+    "    glBegin (GL_QUADS);\n"
+    "    glNormal3f (0.0, 1.0, 0.0);  /* the floor faces up */\n"
+    "    for (int i = 0; i < n; i++)\n"
+    "        for (int j = 0; j < n; j++) {\n"
+    "            float x0 = -half + i * s, z0 = -half + j * s;  /* the quad's corner nearest (-half, -half) */\n"
+    "            glVertex3f (x0, 0.0, z0);\n"
+    "            glVertex3f (x0, 0.0, z0 + s);\n"
+    "            glVertex3f (x0 + s, 0.0, z0 + s);\n"
+    "            glVertex3f (x0 + s, 0.0, z0);\n"
+    "        }\n"
+    "    glEnd ( );\n"
+    "}\n";
+
 static lab::ff::Geometry geometry(const Object& o) {
   using lab::ff::Quadric;
   Quadric q;
@@ -55,8 +78,11 @@ static lab::ff::Geometry geometry(const Object& o) {
     case Object::Disk: q.kind = Quadric::Disk; return q;
     case Object::Grid: {
       // The ground: a square of side 2 radius in the plane y = 0, in n x n quads, normal +y, each
-      // quad listed counter-clockwise seen from above.
+      // quad listed counter-clockwise seen from above. An exported program draws it with the
+      // same loop, written in C (kGround: the same float operations, so the same vertices).
       lab::ff::Immediate b;
+      b.procedure = std::make_shared<const lab::ff::Procedure>(lab::ff::Procedure{
+          "ground", kGround, "ground (" + lab::ff::cNumber(o.radius) + ", " + std::to_string(o.stacks) + ")", {}});
       b.mode = lab::ff::gl::Quads;
       b.attribs = lab::ff::Immediate::BlockNormal;
       b.normal = {0, 1, 0};

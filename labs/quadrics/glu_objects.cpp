@@ -14,6 +14,7 @@
 // Controls: the panel's draw style, normals, orientation, texture, slices, stacks, loops,
 // radii and angles; drag to orbit.
 #include "labs/quadrics/quadrics.hpp"
+#include "common/ff/procedures.hpp"
 
 namespace quadrics {
 
@@ -101,7 +102,7 @@ protected:
   void build(Builder& b, lab::Frame& f) const override {
     if (o_.style.texture) {
       ff::Texture t;
-      t.image = lab::tex::checker(64, 32, 8, {250, 250, 250, 255}, {200, 60, 40, 255});
+      lab::ff::setChecker(t, 64, 32, 8, {250, 250, 250, 255}, {200, 60, 40, 255});
       t.magFilter = t.minFilter = lab::tex::Nearest;
       t.name = "checker";
       b.frame().textures.push_back(t);

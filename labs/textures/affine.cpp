@@ -12,6 +12,21 @@
 
 namespace textures {
 
+// The same texels in C, for the exported program.
+const char* const kGridLines =
+    "/* The texture of exercise 7.4.2: 100 x 100 texels, a line every 10 texels (s or t a multiple of\n"
+    " * 0.1), and s = 0.3, t = 0.4 in red. */\n"
+    "void grid_lines (GLubyte* t)\n"
+    "{\n"
+    "    for (int y = 0; y < 100; y++)\n"
+    "        for (int x = 0; x < 100; x++) {\n"
+    "            GLubyte* p = t + (y * 100 + x) * 4;\n"
+    "            p[0] = 235, p[1] = 235, p[2] = 235, p[3] = 255;\n"
+    "            if (x == 30 || y == 40) p[0] = 220, p[1] = 40, p[2] = 40;\n"
+    "            else if (x % 10 == 0 || y % 10 == 0) p[0] = 90, p[1] = 110, p[2] = 160;\n"
+    "        }\n"
+    "}\n";
+
 class Affine : public TexScene {
 public:
   void declare(lab::ParamList& l) override { l.vec3("point", point_, 0, 20, "the model point (x, y; z unused)"); }
@@ -26,6 +41,7 @@ public:
         if (x == 30 || y == 40) { p[0] = 220; p[1] = 40; p[2] = 40; }
         else if (x % 10 == 0 || y % 10 == 0) { p[0] = 90; p[1] = 110; p[2] = 160; }
       }
+    grid.procedure = std::make_shared<const lab::ff::Procedure>(lab::ff::Procedure{"grid_lines", kGridLines, "grid_lines (TEXELS)", grid.image.rgba});
     grid.magFilter = grid.minFilter = lab::tex::Nearest;
     s.textures.push_back(grid);
     // The triangle as a degenerate quad (c repeated): GL_QUADS (a, b, c, c) draws it.

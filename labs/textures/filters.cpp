@@ -7,6 +7,7 @@
 // as glTexImage2D levels 1..7) GL_LINEAR_MIPMAP_LINEAR shows the average grey, as it should.
 // Controls: none of its own.
 #include "labs/textures/textures.hpp"
+#include "common/ff/procedures.hpp"
 
 namespace textures {
 
@@ -15,7 +16,8 @@ public:
   Setup setup(const lab::Frame&) const override {
     Setup s;
     Texture magN, magL;
-    magN.image = magL.image = lab::tex::numberedGrid(8, 8);
+    lab::ff::setNumberedGrid(magN, 8, 8);
+    lab::ff::setNumberedGrid(magL, 8, 8);
     magN.magFilter = magN.minFilter = lab::tex::Nearest;
     magL.magFilter = magL.minFilter = lab::tex::Linear;
     s.textures = {magN, magL};
@@ -24,7 +26,7 @@ public:
     const int mins[4] = {lab::tex::Nearest, lab::tex::Linear, lab::tex::NearestMipmapNearest, lab::tex::LinearMipmapLinear};
     for (int i = 0; i < 4; ++i) {
       Texture t;
-      t.image = lab::tex::checker(128, 128, 64, {250, 250, 250, 255}, {20, 20, 20, 255});
+      lab::ff::setChecker(t, 128, 128, 64, {250, 250, 250, 255}, {20, 20, 20, 255});
       t.magFilter = lab::tex::Linear;
       t.minFilter = mins[i];
       t.mipmaps = i >= 2;

@@ -7,6 +7,7 @@
 // renderers really do this (Setup::deleteIndex / replacementIndex); the green one is gone.
 // Controls: none of its own.
 #include "labs/textures/textures.hpp"
+#include "common/ff/procedures.hpp"
 
 namespace textures {
 
@@ -15,11 +16,11 @@ public:
   Setup setup(const lab::Frame&) const override {
     Setup s;
     Texture a, b, c, d;
-    a.image = lab::tex::checker(32, 32, 4, {230, 80, 60, 255}, {250, 220, 200, 255});
-    b.image = lab::tex::checker(32, 32, 2, {60, 160, 80, 255}, {210, 240, 210, 255});
-    c.image = lab::tex::numberedGrid(8, 8);
+    lab::ff::setChecker(a, 32, 32, 4, {230, 80, 60, 255}, {250, 220, 200, 255});
+    lab::ff::setChecker(b, 32, 32, 2, {60, 160, 80, 255}, {210, 240, 210, 255});
+    lab::ff::setNumberedGrid(c, 8, 8);
     c.magFilter = c.minFilter = lab::tex::Nearest;
-    d.image = lab::tex::checker(32, 32, 8, {60, 90, 200, 255}, {210, 220, 250, 255});
+    lab::ff::setChecker(d, 32, 32, 8, {60, 90, 200, 255}, {210, 220, 250, 255});
     s.textures = {a, b, c, d};
     // names[0..2] hold a, b, c; names[1] (b, green) is deleted, and a new object (d, blue) gets a
     // name from glGenTextures: no quad can show b any more.

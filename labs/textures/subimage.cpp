@@ -6,6 +6,7 @@
 // yellow block of 8 x 4 texels lands at the offset; the texture is 32 x 32 texels.
 // Controls: the panel's x / y offset.
 #include "labs/textures/textures.hpp"
+#include "common/ff/procedures.hpp"
 
 namespace textures {
 
@@ -18,7 +19,7 @@ public:
   Setup setup(const lab::Frame&) const override {
     Setup s;
     Texture t;
-    t.image = lab::tex::checker(32, 32, 8, {90, 90, 110, 255}, {160, 160, 180, 255});
+    lab::ff::setChecker(t, 32, 32, 8, {90, 90, 110, 255}, {160, 160, 180, 255});
     t.magFilter = t.minFilter = lab::tex::Nearest;
     SubImage sub;
     sub.x = x_;

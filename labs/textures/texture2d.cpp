@@ -7,6 +7,7 @@
 // Controls: the panel's image path.
 #include "common/image/texture_file.hpp"
 #include "labs/textures/textures.hpp"
+#include "common/ff/procedures.hpp"
 
 namespace textures {
 
@@ -27,7 +28,7 @@ public:
   Setup setup(const lab::Frame&) const override {
     Setup s;
     Texture checker;
-    checker.image = lab::tex::checker(64, 64, 8, {235, 235, 235, 255}, {40, 90, 170, 255});
+    lab::ff::setChecker(checker, 64, 64, 8, {235, 235, 235, 255}, {40, 90, 170, 255});
     s.textures.push_back(checker);
     Texture file;
     file.image = file_;

@@ -8,6 +8,7 @@
 // coordinate itself and samples with GL_CLAMP_TO_BORDER (linear) or _TO_EDGE (nearest).
 // Controls: F nearest / linear.
 #include "labs/textures/textures.hpp"
+#include "common/ff/procedures.hpp"
 
 namespace textures {
 
@@ -22,7 +23,7 @@ public:
     const int modes[5] = {lab::tex::Repeat, lab::tex::MirroredRepeat, lab::tex::ClampToEdge, lab::tex::ClampToBorder, lab::tex::Clamp};
     for (int i = 0; i < 5; ++i) {
       Texture t;
-      t.image = lab::tex::numberedGrid(4, 4);
+      lab::ff::setNumberedGrid(t, 4, 4);
       t.wrapS = t.wrapT = modes[i];
       t.magFilter = t.minFilter = filter_;
       t.border = {1, 0, 1, 1};
