@@ -82,6 +82,11 @@ void Builder::end() {
   add(block_);
 }
 
+void Builder::end(std::shared_ptr<const Procedure> p) {
+  block_.procedure = std::move(p);
+  end();
+}
+
 void Builder::rect(float x1, float y1, float x2, float y2) { add(Rect{x1, y1, x2, y2, false}); }
 void Builder::recti(int x1, int y1, int x2, int y2) { add(Rect{float(x1), float(y1), float(x2), float(y2), true}); }
 void Builder::quadric(const Quadric& q) { add(q); }

@@ -28,6 +28,8 @@ public:
   void vertex2f(float x, float y);
   void vertex3f(float x, float y, float z);
   void end();
+  // glEnd of a block that an exported program draws by calling `p` (the same vertices, computed).
+  void end(std::shared_ptr<const Procedure> p);
   void rect(float x1, float y1, float x2, float y2);  // glRectf
   void recti(int x1, int y1, int x2, int y2);
   void quadric(const Quadric& q);

@@ -588,8 +588,13 @@ std::string exportGlut(const FrameDesc& f, int width, int height, const ExportOp
       << " *   Windows: gcc prog.c -o prog.exe -Ifreeglut/include -Lfreeglut/lib -lfreeglut -lopengl32 -lglu32\n"
       << " *            (the freeglut folder of gl-course-labs-win64.zip; freeglut/bin/libfreeglut.dll beside prog.exe)\n"
       << " */\n";
+  bool maths = false;  // a function that calls exp, sqrt, sin, ... needs <math.h>
+  for (const auto& f : p.functions)
+    for (const char* m : {"exp (", "sqrt (", "sin (", "cos (", "pow ("}) maths = maths || f.second.find(m) != std::string::npos;
   out << "#include <GL/freeglut.h>\n"
-      << "#include <GL/glext.h>  /* OpenGL's names after 1.1: Windows' own gl.h stops at 1.1 */\n\n";
+      << "#include <GL/glext.h>  /* OpenGL's names after 1.1: Windows' own gl.h stops at 1.1 */\n";
+  if (maths) out << "#include <math.h>\n";
+  out << "\n";
   // Calls newer than OpenGL 1.1, which is all that Windows' opengl32 exports: each is a pointer
   // looked up once the window exists (glutGetProcAddress, on Linux too), under the call's name.
   struct Later { const char *name, *type; };

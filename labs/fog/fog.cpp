@@ -1,5 +1,7 @@
 #include "labs/fog/fog.hpp"
 
+#include "common/ff/print.hpp"
+
 #include "common/math/viewing.hpp"
 
 #include <cmath>
@@ -43,6 +45,24 @@ void row(Builder& b, const ff::Fog& fog) {
   b.state.fog = false;
 }
 
+// The curve as an exported program draws it: lab::fog::factor's arithmetic, in double as there.
+static const char* const kFogCurve =
+    "/* f(z) of formula 6.2 for z = 0 .. zmax in 100 steps (6.3): GL_LINEAR (end - z) / (end - start),\n"
+    " * GL_EXP e^(-density z), GL_EXP2 e^(-(density z)^2), each clamped to 0 .. 1. */\n"
+    "void fog_curve (GLenum mode, float density, float start, float end, float zmax)\n"
+    "{\n"
+    "    glBegin (GL_LINE_STRIP);\n"
+    "    for (int k = 0; k <= 100; k++) {\n"
+    "        double z = (double) zmax * k / 100.0, f;\n"
+    "        if (mode == GL_LINEAR) f = end == start ? 1 : (end - z) / ((double) end - start);\n"
+    "        else if (mode == GL_EXP2) f = exp (-(density * z) * (density * z));\n"
+    "        else f = exp (-density * z);\n"
+    "        f = f < 0 ? 0 : f > 1 ? 1 : f;\n"
+    "        glVertex2f ((GLfloat) z, (GLfloat) f);\n"
+    "    }\n"
+    "    glEnd ( );\n"
+    "}\n";
+
 void plot(Builder& b, const ff::Fog& fog, double zMax) {
   b.state = ff::State();
   b.view().projection = {ff::ortho2D(-0.05 * zMax, 1.05 * zMax, -0.1, 1.1)};
@@ -57,7 +77,11 @@ void plot(Builder& b, const ff::Fog& fog, double zMax) {
     const double z = zMax * k / 100.0;
     b.vertex2f(float(z), float(lab::fog::factor(fog.mode, z, fog.density, fog.start, fog.end)));
   }
-  b.end();
+  b.end(std::make_shared<const ff::Procedure>(ff::Procedure{
+      "fog_curve", kFogCurve,
+      "fog_curve (" + ff::enumName("fogmode", fog.mode) + ", " + ff::cNumber(fog.density) + ", " + ff::cNumber(fog.start) + ", " +
+          ff::cNumber(fog.end) + ", " + ff::cNumber(float(zMax)) + ")",
+      {}}));
   b.state.lineWidth = 1;
   b.state.pointSize = 6;
   b.color(0.35f, 0.45f, 0.9f);
