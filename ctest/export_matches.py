@@ -33,6 +33,15 @@ check(p.returncode == 0, f"--export-glut of every twin scene: exit {p.returncode
 exported = sorted(f[:-2] for f in os.listdir(folder) if f.endswith(".c"))
 check(exported == sorted(scenes), f"one program per twin scene: {exported}")
 
+# A student reads them: no line wider than 120 columns (issue 30); the longest programs are named.
+sizes = []
+for name in exported:
+    lines = open(os.path.join(folder, name + ".c"), encoding="utf-8").read().splitlines()
+    wide = [i + 1 for i, l in enumerate(lines) if len(l) > 120]
+    check(not wide, f"{name}.c: lines wider than 120 columns: {wide[:5]}")
+    sizes.append((len(lines), name))
+print("longest: " + ", ".join(f"{n}.c {c} lines" for c, n in sorted(sizes, reverse=True)[:3]))
+
 out = os.path.join(work, "graded")
 p = subprocess.run([labgrade, "batch", "--submissions", os.path.join(work, "class"), "--references", refs,
                     "--out", out, "--quiet"], capture_output=True, text=True)
