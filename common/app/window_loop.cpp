@@ -62,8 +62,7 @@ private:
   int w_ = 0, h_ = 0;
 };
 
-bool paramWidget(Param& p) {
-  const char* k = p.key.c_str();
+bool paramWidget(Param& p, const char* k) {
   switch (p.type) {
     case Param::Type::Bool: return ImGui::Checkbox(k, static_cast<bool*>(p.ptr));
     case Param::Type::Int:
@@ -85,7 +84,7 @@ bool paramWidget(Param& p) {
     case Param::Type::Vec3:
       return ImGui::SliderFloat3(k, static_cast<Vec3*>(p.ptr)->data(), float(p.lo), float(p.hi));
     case Param::Type::Text:
-      ImGui::Text("%s: %s", k, static_cast<std::string*>(p.ptr)->c_str());
+      ImGui::Text("%s", static_cast<std::string*>(p.ptr)->c_str());
       return false;
   }
   return false;
@@ -381,27 +380,37 @@ private:
     ImGui::TextWrapped("%s", s.info->description.c_str());
     ImGui::Text("scene %zu/%zu  %dx%d  t=%.3f s  %.2f ms", current_ + 1, cfg_.scenes.size(), s.width, s.height, frame_.time,
                 frameMs_.empty() ? 0.0 : frameMs_.back());
+    // What this scene adds to the shared keys, and the last thing done (F12's file, a shader
+    // reload): at the top, where no scrolling or collapsed header can hide them.
+    for (const auto& k : s.scene->keys())
+      ImGui::TextWrapped("%-9s %s (Shift: back)", keyName(k.key).c_str(), k.help.c_str());
+    for (const auto& d : s.scene->drags()) ImGui::TextWrapped("%-9s %s", d.button ? "R-drag" : "L-drag", d.help.c_str());
+    if (!message_.empty()) ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.3f, 1.0f), "%s", message_.c_str());
     ImGui::Separator();
+    // Each parameter under its full name (the --set key), its widget the panel's whole width: a
+    // label beside a widget is cut to a few letters in this column.
     for (auto& p : s.params.all()) {
-      paramWidget(p);
+      ImGui::TextUnformatted(p.key.c_str());
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (%s)", p.help.c_str(), p.rangeText().c_str());
+      ImGui::SetNextItemWidth(-1);
+      paramWidget(p, ("##" + p.key).c_str());
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (%s)", p.help.c_str(), p.rangeText().c_str());
     }
     if (ImGui::CollapsingHeader("Fixed-function code (--print-gl)", ImGuiTreeNodeFlags_DefaultOpen)) {
       code_.update(s, frame_);
       ImGui::TextWrapped("* marks the lines your parameters changed");
-      ImGui::BeginChild("code", ImVec2(0, ImGui::GetTextLineHeightWithSpacing() * 18), true, ImGuiWindowFlags_HorizontalScrollbar);
+      // Wrapped at the column's edge (a long call continues on the next line), not cut off.
+      ImGui::BeginChild("code", ImVec2(0, ImGui::GetTextLineHeightWithSpacing() * 18), true);
+      ImGui::PushTextWrapPos(0.0f);
       for (const auto& [text, changed] : code_.lines) {
         if (changed) ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.3f, 1.0f), "* %s", text.c_str());
         else ImGui::Text("  %s", text.c_str());
       }
+      ImGui::PopTextWrapPos();
       ImGui::EndChild();
     }
-    if (ImGui::CollapsingHeader("Keys", ImGuiTreeNodeFlags_DefaultOpen)) {
+    if (ImGui::CollapsingHeader("Keys (every chapter)", ImGuiTreeNodeFlags_DefaultOpen))
       for (const auto& k : keyTable()) ImGui::TextWrapped("%-9s %s", k.name, k.help);
-      for (const auto& k : s.scene->keys()) ImGui::TextWrapped("%-9s %s (Shift: back)", keyName(k.key).c_str(), k.help.c_str());
-      for (const auto& d : s.scene->drags()) ImGui::TextWrapped("%-9s %s", d.button ? "R-drag" : "L-drag", d.help.c_str());
-    }
-    if (!message_.empty()) ImGui::TextWrapped("%s", message_.c_str());
     ImGui::End();
   }
 
