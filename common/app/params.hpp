@@ -3,6 +3,7 @@
 // read and write the same fields through this list. GL-free, so the legacy twin shares it.
 #pragma once
 #include <array>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -22,6 +23,11 @@ struct Param {
   std::vector<std::pair<std::string, int>> choices;  // Choice: name -> value (e.g. GL enums)
   bool hex = false;                                  // Int shown as 0x.... (bit patterns)
   std::vector<double> alsoAllowed;                   // Float: values allowed outside [lo, hi] (e.g. 180)
+  // The window's panel: the widget only while `shown` says the parameter does something (curve's
+  // x4 with 4 control points does not); --set and --list-params take every parameter always.
+  std::function<bool()> shown;
+  // The value the picture uses when it is not the field's (an animated t): "" when it is.
+  std::function<std::string(double time)> inEffect;
   bool changed() const { return valueText() != defaultText; }
   std::string defaultText;                           // captured when added
 

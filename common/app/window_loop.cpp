@@ -390,11 +390,15 @@ private:
     // Each parameter under its full name (the --set key), its widget the panel's whole width: a
     // label beside a widget is cut to a few letters in this column.
     for (auto& p : s.params.all()) {
+      if (p.shown && !p.shown()) continue;  // it would change nothing in this picture
       ImGui::TextUnformatted(p.key.c_str());
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (%s)", p.help.c_str(), p.rangeText().c_str());
       ImGui::SetNextItemWidth(-1);
       paramWidget(p, ("##" + p.key).c_str());
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (%s)", p.help.c_str(), p.rangeText().c_str());
+      if (p.inEffect)
+        if (const std::string now = p.inEffect(frame_.time); !now.empty())
+          ImGui::TextColored(ImVec4(0.6f, 0.8f, 1.0f, 1.0f), "  in the picture now: %s", now.c_str());
     }
     if (ImGui::CollapsingHeader("Fixed-function code (--print-gl)", ImGuiTreeNodeFlags_DefaultOpen)) {
       code_.update(s, frame_);

@@ -21,12 +21,14 @@ public:
   Curve() : KitScene(Still) {}
   void declare(lab::ParamList& l) override {
     l.add("count", count_, 2, 6, "control points b_0 .. b_n (n + 1 of them: the degree is n)");
-    for (int i = 0; i < 6; ++i) {
-      l.add("x" + std::to_string(i), p_[i][0], -1, 11, "b_" + std::to_string(i) + "'s x");
-      l.add("y" + std::to_string(i), p_[i][1], -1, 8, "b_" + std::to_string(i) + "'s y");
+    for (int i = 0; i < 6; ++i) {  // the panel shows b_i only while it is one of the count
+      l.add("x" + std::to_string(i), p_[i][0], -1, 11, "b_" + std::to_string(i) + "'s x").shown = [this, i] { return i < count_; };
+      l.add("y" + std::to_string(i), p_[i][1], -1, 8, "b_" + std::to_string(i) + "'s y").shown = [this, i] { return i < count_; };
     }
     l.add("selected", selected_, 0, 5, "the control point the mouse drags");
-    l.add("t", t_, 0, 1, "de Casteljau's parameter (where `animate` starts)");
+    l.add("t", t_, 0, 1, "de Casteljau's parameter (where `animate` starts)").inEffect = [this](double time) {
+      return animate_ ? lab::proj::num(tAt(time), 3) + " (animated)" : std::string();
+    };
     l.add("animate", animate_, "t runs from its value with the clock (0.1 per second)");
     l.add("reversed", reversed_, "the polygon taken backwards: (b_n, ..., b_0)");
     l.add("closed", closed_, "b_n moved onto b_0: a closed polygon");
