@@ -6,13 +6,12 @@
  *   glutSolidTorus / glutWireTorus         the torus around the z axis, tube radius r, centre circle R
  *   glutSolid|Wire Tetrahedron, Octahedron, Icosahedron (radius 1), Dodecahedron (radius sqrt 3),
  *                 RhombicDodecahedron      (its 14 vertices at distance 1 or sqrt(3) / 2)
- *   glutSolidCylinder / glutWireCylinder   z = 0 to z = height, closed at both ends
+ *   glutSolidCylinder / glutWireCylinder   z = 0 to z = height, closed at both ends (freeglut 3.x)
  *
  * Round shapes are sampled where freeglut samples them and drawn in the same strips, so that
  * smooth shading interpolates across the same triangles; the polyhedra keep freeglut's face order
  * (below). */
 #include <GL/freeglut.h>
-#include <GL/glu.h>
 #include <math.h>
 #include <stdlib.h>
 
@@ -105,7 +104,18 @@ static void cone(double base, double height, int slices, int stacks, int wire) {
   int i, j;
   if (slices == 0 || stacks < 1) return;
   if (wire) {
-    for (i = 0; i < stacks; ++i) { /* each ring but the tip's */
+    cone_ring(base, height, stacks, stacks, &z1, &r1);
+    glBegin(GL_LINES); /* each slice: a line from the base to the tip (first, as freeglut) */
+    for (j = 0; j < slices; ++j) {
+      circle(-slices, 0, j, &s, &c);
+      n[0] = c * cosn, n[1] = s * cosn, n[2] = sinn;
+      p[0] = c * (GLfloat)base, p[1] = s * (GLfloat)base, p[2] = 0;
+      vertex(n, p);
+      p[0] = c * r1, p[1] = s * r1, p[2] = z1;
+      vertex(n, p);
+    }
+    glEnd();
+    for (i = 0; i < stacks; ++i) { /* then each ring but the tip's */
       cone_ring(base, height, stacks, i, &z, &r);
       glBegin(GL_LINE_LOOP);
       for (j = 0; j < slices; ++j) {
@@ -116,17 +126,6 @@ static void cone(double base, double height, int slices, int stacks, int wire) {
       }
       glEnd();
     }
-    cone_ring(base, height, stacks, stacks, &z1, &r1);
-    glBegin(GL_LINES); /* each slice: a line from the base to the tip */
-    for (j = 0; j < slices; ++j) {
-      circle(-slices, 0, j, &s, &c);
-      n[0] = c * cosn, n[1] = s * cosn, n[2] = sinn;
-      p[0] = c * (GLfloat)base, p[1] = s * (GLfloat)base, p[2] = 0;
-      vertex(n, p);
-      p[0] = c * r1, p[1] = s * r1, p[2] = z1;
-      vertex(n, p);
-    }
-    glEnd();
     return;
   }
   glBegin(GL_TRIANGLE_STRIP); /* the base: its centre and its rim, facing down */
@@ -303,24 +302,76 @@ void glutWireDodecahedron(void) { dodecahedron(1); }
 void glutSolidRhombicDodecahedron(void) { rhombic_dodecahedron(0); }
 void glutWireRhombicDodecahedron(void) { rhombic_dodecahedron(1); }
 
-/* ---- the cylinder: GLU's, closed by two disks (freeglut's stands on z = 0 as its cone does) --- */
+/* ---- the cylinder: z = 0 to z = height, closed by a disk at each end ---------------------------
+ * Rings at z_i = i height / stacks (stepped in single precision, as freeglut), side normals
+ * horizontal, the disks facing down (z = 0) and up (z = height). */
+/* z of ring i: zStep added i times in single precision, as freeglut steps it. */
+static GLfloat ring_z(GLfloat zStep, int i) {
+  GLfloat z = 0;
+  while (i-- > 0) z += zStep;
+  return z;
+}
+
 static void cylinder(double radius, double height, int slices, int stacks, int wire) {
-  GLUquadric* q = gluNewQuadric();
-  if (!q) return;
-  gluQuadricDrawStyle(q, wire ? GLU_LINE : GLU_FILL);
-  gluQuadricNormals(q, GLU_SMOOTH);
-  gluCylinder(q, radius, radius, height, slices, stacks);
-  if (!wire) {
-    glPushMatrix();
-    glRotated(180, 1, 0, 0); /* the bottom, facing down */
-    gluDisk(q, 0, radius, slices, 1);
-    glPopMatrix();
-    glPushMatrix();
-    glTranslated(0, 0, height); /* the top, facing up */
-    gluDisk(q, 0, radius, slices, 1);
-    glPopMatrix();
+  const GLfloat r = (GLfloat)radius, zStep = (GLfloat)height / (GLfloat)(stacks > 0 ? stacks : 1);
+  const GLfloat down[3] = {0, 0, -1}, up[3] = {0, 0, 1};
+  GLfloat p[3], n[3], s, c, top;
+  int i, j;
+  if (slices == 0 || stacks < 1) return;
+  top = ring_z(zStep, stacks);
+  if (wire) {
+    glBegin(GL_LINES); /* each slice: a line from the bottom to the top (first, as freeglut) */
+    for (j = 0; j < slices; ++j) {
+      circle(-slices, 0, j, &s, &c);
+      n[0] = c, n[1] = s, n[2] = 0;
+      p[0] = c * r, p[1] = s * r, p[2] = 0;
+      vertex(n, p);
+      p[2] = top;
+      vertex(n, p);
+    }
+    glEnd();
+    for (i = 0; i <= stacks; ++i) { /* then each ring */
+      glBegin(GL_LINE_LOOP);
+      for (j = 0; j < slices; ++j) {
+        circle(-slices, 0, j, &s, &c);
+        n[0] = c, n[1] = s, n[2] = 0;
+        p[0] = c * r, p[1] = s * r, p[2] = ring_z(zStep, i);
+        vertex(n, p);
+      }
+      glEnd();
+    }
+    return;
   }
-  gluDeleteQuadric(q);
+  glBegin(GL_TRIANGLE_STRIP); /* the bottom: its centre and its rim, facing down */
+  for (j = 0; j <= slices; ++j) {
+    const GLfloat centre[3] = {0, 0, 0};
+    circle(-slices, 0, j % slices, &s, &c);
+    p[0] = c * r, p[1] = s * r, p[2] = 0;
+    vertex(down, centre);
+    vertex(down, p);
+  }
+  glEnd();
+  for (i = 0; i < stacks; ++i) { /* the side, one band between rings i and i + 1 */
+    glBegin(GL_TRIANGLE_STRIP);
+    for (j = 0; j <= slices; ++j) {
+      circle(-slices, 0, j % slices, &s, &c);
+      n[0] = c, n[1] = s, n[2] = 0;
+      p[0] = c * r, p[1] = s * r, p[2] = ring_z(zStep, i);
+      vertex(n, p);
+      p[2] = ring_z(zStep, i + 1);
+      vertex(n, p);
+    }
+    glEnd();
+  }
+  glBegin(GL_TRIANGLE_STRIP); /* the top: its rim and its centre, facing up */
+  for (j = 0; j <= slices; ++j) {
+    const GLfloat centre[3] = {0, 0, (GLfloat)height};
+    circle(-slices, 0, j % slices, &s, &c);
+    p[0] = c * r, p[1] = s * r, p[2] = top;
+    vertex(up, p);
+    vertex(up, centre);
+  }
+  glEnd();
 }
 void glutSolidCylinder(double radius, double height, GLint slices, GLint stacks) { cylinder(radius, height, slices, stacks, 0); }
 void glutWireCylinder(double radius, double height, GLint slices, GLint stacks) { cylinder(radius, height, slices, stacks, 1); }

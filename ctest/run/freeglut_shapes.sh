@@ -12,7 +12,9 @@ rm -rf "$out" && mkdir -p "$out" || exit 1
 cc "$src/ctest/export/xcapture.c" -o "$out/xcapture" -lX11 -lpng || { echo "xcapture does not build"; exit 1; }
 for p in shapes teapot; do
   cp "$src/ctest/run/programs/$p.c" "$out/$p-solid.c"
-  sed 's/glutSolid/glutWire/g' "$src/ctest/run/programs/$p.c" >"$out/$p-wire.c"
+  # The wire twin without the depth test: where two faces draw one edge the last one drawn shows
+  # (with it, equal depths decide, and softpipe's line depths tie differently from llvmpipe's).
+  sed -e 's/glutSolid/glutWire/g' -e 's/glEnable (GL_DEPTH_TEST)/glDisable (GL_DEPTH_TEST)/' "$src/ctest/run/programs/$p.c" >"$out/$p-wire.c"
 done
 status=0
 for kind in shapes-solid shapes-wire teapot-solid teapot-wire; do
