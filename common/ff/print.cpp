@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "common/ff/emitter.hpp"
+#include "common/ff/procedures.hpp"
 #include "common/ff/walk.hpp"
 
 namespace lab::ff {
@@ -125,27 +126,6 @@ std::string texelsArray(const std::string& name, const tex::Texels& t) {
   o << "\n};\n";
   return o.str();
 }
-
-// A mipmap level from the one above it (7.3, mipmaps): each texel the rounded mean of the 2 x 2
-// block above it (the last row or column repeated where the level above has odd size); as
-// common/math/texture.cpp halve() computes it, so the levels are the scene's own.
-const char* const kHalve =
-    "/* The next mipmap level: each texel the mean (rounded) of the 2 x 2 texels above it. */\n"
-    "void halve (GLubyte* out, const GLubyte* in, int w, int h)\n"
-    "{\n"
-    "    int hw = w > 1 ? w / 2 : 1, hh = h > 1 ? h / 2 : 1;\n"
-    "    for (int y = 0; y < hh; y++)\n"
-    "        for (int x = 0; x < hw; x++)\n"
-    "            for (int c = 0; c < 4; c++) {\n"
-    "                int sum = 0;\n"
-    "                for (int dy = 0; dy < 2; dy++)\n"
-    "                    for (int dx = 0; dx < 2; dx++) {\n"
-    "                        int sx = 2 * x + dx < w ? 2 * x + dx : w - 1, sy = 2 * y + dy < h ? 2 * y + dy : h - 1;\n"
-    "                        sum += in[(sy * w + sx) * 4 + c];\n"
-    "                    }\n"
-    "                out[(y * hw + x) * 4 + c] = (GLubyte) ((sum + 2) / 4);\n"
-    "            }\n"
-    "}\n";
 
 class Printer : public Emitter {
 public:
@@ -301,7 +281,7 @@ public:
       if (at == std::string::npos) throw std::logic_error("texture procedure " + p.name + " does not say TEXELS");
       return line(c.replace(at, 6, name) + ";  /* level 0, computed */");
     }
-    define({"halve", kHalve, "", {}});
+    define(halveProcedure());
     call("halve", {name, previous, ints(prev.width), ints(prev.height)});
   }
   void texImage(unsigned target, int level, const tex::Texels& t, const std::string& name) override {

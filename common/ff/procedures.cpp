@@ -36,6 +36,27 @@ const char* const kNumberedGrid =
     "        }\n"
     "}\n";
 
+// A mipmap level from the one above it (7.3, mipmaps): each texel the rounded mean of the 2 x 2
+// block above it (the last row or column repeated where the level above has odd size); as
+// common/math/texture.cpp halve() computes it, so the levels are the scene's own.
+const char* const kHalve =
+    "/* The next mipmap level: each texel the mean (rounded) of the 2 x 2 texels above it. */\n"
+    "void halve (GLubyte* out, const GLubyte* in, int w, int h)\n"
+    "{\n"
+    "    int hw = w > 1 ? w / 2 : 1, hh = h > 1 ? h / 2 : 1;\n"
+    "    for (int y = 0; y < hh; y++)\n"
+    "        for (int x = 0; x < hw; x++)\n"
+    "            for (int c = 0; c < 4; c++) {\n"
+    "                int sum = 0;\n"
+    "                for (int dy = 0; dy < 2; dy++)\n"
+    "                    for (int dx = 0; dx < 2; dx++) {\n"
+    "                        int sx = 2 * x + dx < w ? 2 * x + dx : w - 1, sy = 2 * y + dy < h ? 2 * y + dy : h - 1;\n"
+    "                        sum += in[(sy * w + sx) * 4 + c];\n"
+    "                    }\n"
+    "                out[(y * hw + x) * 4 + c] = (GLubyte) ((sum + 2) / 4);\n"
+    "            }\n"
+    "}\n";
+
 std::string ints(std::initializer_list<int> v) {
   std::string s;
   for (int x : v) s += ", " + std::to_string(x);
@@ -53,6 +74,11 @@ std::shared_ptr<const Procedure> checkerProcedure(int w, int h, int cells, glm::
 std::shared_ptr<const Procedure> numberedGridProcedure(int w, int h) {
   return std::make_shared<const Procedure>(
       Procedure{"numbered_grid", kNumberedGrid, "numbered_grid (TEXELS" + ints({w, h}) + ")", tex::numberedGrid(w, h).rgba});
+}
+
+const Procedure& halveProcedure() {
+  static const Procedure p{"halve", kHalve, "", {}};
+  return p;
 }
 
 void setChecker(Texture& t, int w, int h, int cells, glm::u8vec4 a, glm::u8vec4 b) {

@@ -15,6 +15,9 @@ std::shared_ptr<const Procedure> checkerProcedure(int w, int h, int cells, glm::
 // tex::numberedGrid(w, h) in C.
 std::shared_ptr<const Procedure> numberedGridProcedure(int w, int h);
 
+// tex::halve in C: the exporter halves a computed texture's mipmap levels with it.
+const Procedure& halveProcedure();
+
 // t.image = tex::checker(...) / tex::numberedGrid(...), with the procedure an export makes it by.
 void setChecker(Texture& t, int w, int h, int cells, glm::u8vec4 a, glm::u8vec4 b);
 void setNumberedGrid(Texture& t, int w, int h);

@@ -88,18 +88,40 @@ void glutWireSphere(double radius, GLint slices, GLint stacks) { sphere(radius, 
  * The side's normals all lean by the same angle (height and base of the cone's profile), the tip's
  * too (one per slice); the base is a disk facing down. Heights and radii are stepped in single
  * precision, as freeglut steps them. */
+/* z of ring i: zStep added i times in single precision, as freeglut steps it. */
+static GLfloat ring_z(GLfloat zStep, int i) {
+  GLfloat z = 0;
+  while (i-- > 0) z += zStep;
+  return z;
+}
+
+/* A disk at height z facing down (the centre first) or up (the rim first), as freeglut closes its
+ * cones and cylinders: one triangle strip between the centre (at centreZ) and the rim. */
+static void cap(GLfloat radius, GLfloat rimZ, GLfloat centreZ, int slices, int up) {
+  const GLfloat n[3] = {0, 0, up ? 1.f : -1.f}, centre[3] = {0, 0, centreZ};
+  GLfloat p[3], s, c;
+  int j;
+  glBegin(GL_TRIANGLE_STRIP);
+  for (j = 0; j <= slices; ++j) {
+    circle(-slices, 0, j % slices, &s, &c);
+    p[0] = c * radius, p[1] = s * radius, p[2] = rimZ;
+    if (up) vertex(n, p), vertex(n, centre);
+    else vertex(n, centre), vertex(n, p);
+  }
+  glEnd();
+}
+
 static void cone_ring(double base, double height, int stacks, int i, GLfloat* z, GLfloat* r) {
-  const GLfloat zStep = (GLfloat)height / (GLfloat)(stacks > 0 ? stacks : 1);
   const GLfloat rStep = (GLfloat)base / (GLfloat)(stacks > 0 ? stacks : 1);
   int k;
-  *z = 0, *r = (GLfloat)base;
-  for (k = 0; k < i; ++k) *z += zStep, *r -= rStep;
+  *z = ring_z((GLfloat)height / (GLfloat)(stacks > 0 ? stacks : 1), i);
+  *r = (GLfloat)base;
+  for (k = 0; k < i; ++k) *r -= rStep;
 }
 
 static void cone(double base, double height, int slices, int stacks, int wire) {
   const GLfloat cosn = (GLfloat)(height / sqrt(height * height + base * base));
   const GLfloat sinn = (GLfloat)(base / sqrt(height * height + base * base));
-  const GLfloat down[3] = {0, 0, -1};
   GLfloat p[3], n[3], s, c, z, r, z1, r1;
   int i, j;
   if (slices == 0 || stacks < 1) return;
@@ -128,15 +150,7 @@ static void cone(double base, double height, int slices, int stacks, int wire) {
     }
     return;
   }
-  glBegin(GL_TRIANGLE_STRIP); /* the base: its centre and its rim, facing down */
-  for (j = 0; j <= slices; ++j) {
-    const GLfloat centre[3] = {0, 0, 0};
-    circle(-slices, 0, j % slices, &s, &c);
-    p[0] = c * (GLfloat)base, p[1] = s * (GLfloat)base, p[2] = 0;
-    vertex(down, centre);
-    vertex(down, p);
-  }
-  glEnd();
+  cap((GLfloat)base, 0, 0, slices, 0); /* the base, facing down */
   for (i = 0; i < stacks; ++i) { /* the side, one band between rings i and i + 1 */
     cone_ring(base, height, stacks, i, &z, &r);
     cone_ring(base, height, stacks, i + 1, &z1, &r1);
@@ -305,16 +319,8 @@ void glutWireRhombicDodecahedron(void) { rhombic_dodecahedron(1); }
 /* ---- the cylinder: z = 0 to z = height, closed by a disk at each end ---------------------------
  * Rings at z_i = i height / stacks (stepped in single precision, as freeglut), side normals
  * horizontal, the disks facing down (z = 0) and up (z = height). */
-/* z of ring i: zStep added i times in single precision, as freeglut steps it. */
-static GLfloat ring_z(GLfloat zStep, int i) {
-  GLfloat z = 0;
-  while (i-- > 0) z += zStep;
-  return z;
-}
-
 static void cylinder(double radius, double height, int slices, int stacks, int wire) {
   const GLfloat r = (GLfloat)radius, zStep = (GLfloat)height / (GLfloat)(stacks > 0 ? stacks : 1);
-  const GLfloat down[3] = {0, 0, -1}, up[3] = {0, 0, 1};
   GLfloat p[3], n[3], s, c, top;
   int i, j;
   if (slices == 0 || stacks < 1) return;
@@ -342,15 +348,7 @@ static void cylinder(double radius, double height, int slices, int stacks, int w
     }
     return;
   }
-  glBegin(GL_TRIANGLE_STRIP); /* the bottom: its centre and its rim, facing down */
-  for (j = 0; j <= slices; ++j) {
-    const GLfloat centre[3] = {0, 0, 0};
-    circle(-slices, 0, j % slices, &s, &c);
-    p[0] = c * r, p[1] = s * r, p[2] = 0;
-    vertex(down, centre);
-    vertex(down, p);
-  }
-  glEnd();
+  cap(r, 0, 0, slices, 0); /* the bottom, facing down */
   for (i = 0; i < stacks; ++i) { /* the side, one band between rings i and i + 1 */
     glBegin(GL_TRIANGLE_STRIP);
     for (j = 0; j <= slices; ++j) {
@@ -363,15 +361,7 @@ static void cylinder(double radius, double height, int slices, int stacks, int w
     }
     glEnd();
   }
-  glBegin(GL_TRIANGLE_STRIP); /* the top: its rim and its centre, facing up */
-  for (j = 0; j <= slices; ++j) {
-    const GLfloat centre[3] = {0, 0, (GLfloat)height};
-    circle(-slices, 0, j % slices, &s, &c);
-    p[0] = c * r, p[1] = s * r, p[2] = top;
-    vertex(up, p);
-    vertex(up, centre);
-  }
-  glEnd();
+  cap(r, top, (GLfloat)height, slices, 1); /* the top, facing up */
 }
 void glutSolidCylinder(double radius, double height, GLint slices, GLint stacks) { cylinder(radius, height, slices, stacks, 0); }
 void glutWireCylinder(double radius, double height, GLint slices, GLint stacks) { cylinder(radius, height, slices, stacks, 1); }
