@@ -10,10 +10,54 @@
 // Controls: the panel's two near distances and the common far distance.
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
+#include "common/ff/print.hpp"
 #include "labs/viewing/viewing.hpp"
 
 namespace viewing {
+
+// The scene's block as an exported program draws it: scene()'s loops and windowDepth in C.
+static const char* const kDepthScene = R"(/* 4.2.3: the window depth of (x, y, z) under gluLookAt (0, 3, 6, 0, 0, -10, 0, 1, 0) and
+ * gluPerspective (50, 1, n, f): d is the point's distance along the view direction (0, -3, -16) / sqrt (265),
+ * and the depth (f + n) / (2 (f - n)) - f n / ((f - n) d) + 1/2 is its grey (black 0, white 1). */
+void depthVertex (double x, double y, double z, double n, double f)
+{
+    double d = (-3.0 * (y - 3.0) - 16.0 * (z - 6.0)) / sqrt (265.0);
+    float g = (float) ((f + n) / (2.0 * (f - n)) - f * n / ((f - n) * d) + 0.5);
+    glColor3f (g, g, g);
+    glVertex3f ((float) x, (float) y, (float) z);
+}
+
+/* The ground (x from -10 to 10, z from -40 to 4, in 2 x 1 quads) and two 2 x 2 x 2 boxes, their front
+ * and top faces in 0.5 x 0.5 cells: every vertex grey by its window depth. */
+void depthScene (float n, float f)
+{
+    static const double box[2][3] = {{-3.0, 0.0, -3.0}, {2.0, 0.0, -12.0}};  /* the boxes' corners */
+    glBegin (GL_QUADS);
+    for (int z = -40; z < 4; z++)
+        for (int x = -10; x < 10; x += 2) {
+            depthVertex (x, 0, z + 1, n, f);
+            depthVertex (x + 2, 0, z + 1, n, f);
+            depthVertex (x + 2, 0, z, n, f);
+            depthVertex (x, 0, z, n, f);
+        }
+    for (int k = 0; k < 2; k++)
+        for (int i = 0; i < 4; i++)
+            for (int j = 0; j < 4; j++) {
+                double x = box[k][0] + 0.5 * i, y = box[k][1], z = box[k][2], c = 0.5 * j;
+                depthVertex (x, y + c, z + 2, n, f);  /* the front face, z = corner + 2 */
+                depthVertex (x + 0.5, y + c, z + 2, n, f);
+                depthVertex (x + 0.5, y + c + 0.5, z + 2, n, f);
+                depthVertex (x, y + c + 0.5, z + 2, n, f);
+                depthVertex (x, y + 2, z + c + 0.5, n, f);  /* the top face, y = corner + 2 */
+                depthVertex (x + 0.5, y + 2, z + c + 0.5, n, f);
+                depthVertex (x + 0.5, y + 2, z + c, n, f);
+                depthVertex (x, y + 2, z + c, n, f);
+            }
+    glEnd ( );
+}
+)";
 
 class Depth : public KitScene {
 public:
@@ -45,12 +89,21 @@ public:
   }
 
 protected:
-  // The ground (x in [-10, 10], z in [-40, 4], 1-unit quads) and two boxes, every vertex
-  // coloured by its window depth under `m`.
-  static void scene(Builder& b, const glm::dmat4& m) {
+  // The window depth the scene colours a vertex by (4.2.3), in closed form: gluLookAt (0, 3, 6,
+  // 0, 0, -10, 0, 1, 0) looks along (0, -3, -16) / sqrt(265), so a point's distance along the view
+  // direction is d (its clip w); gluPerspective's third row gives (f + n) / (2 (f - n)) -
+  // f n / ((f - n) d) + 1/2. The probes compute it with the matrices (depthOf) instead.
+  static double windowDepth(const glm::dvec3& p, double n, double f) {
+    const double d = (-3.0 * (p.y - 3.0) - 16.0 * (p.z - 6.0)) / std::sqrt(265.0);
+    return (f + n) / (2.0 * (f - n)) - f * n / ((f - n) * d) + 0.5;
+  }
+  // The ground (x in [-10, 10], z in [-40, 4], 2 x 1 quads) and two boxes, every vertex
+  // coloured by its window depth; exports draw it with kDepthScene, the same loops in C.
+  void scene(Builder& b, double n) const {
     b.state.depthTest = true;
+    const double f = far_;
     auto v = [&](const glm::dvec3& p) {
-      const float g = float(depthOf(m, p));
+      const float g = float(windowDepth(p, n, f));
       b.color(g, g, g);
       b.vertex3f(float(p.x), float(p.y), float(p.z));
     };
@@ -67,7 +120,8 @@ protected:
           v(o + glm::dvec3(a, c, 2)); v(o + glm::dvec3(a + 0.5, c, 2)); v(o + glm::dvec3(a + 0.5, c + 0.5, 2)); v(o + glm::dvec3(a, c + 0.5, 2));
           v(o + glm::dvec3(a, 2, c + 0.5)); v(o + glm::dvec3(a + 0.5, 2, c + 0.5)); v(o + glm::dvec3(a + 0.5, 2, c)); v(o + glm::dvec3(a, 2, c));
         }
-    b.end();
+    b.end(std::make_shared<const ff::Procedure>(ff::Procedure{"depthScene", kDepthScene,
+                                                              "depthScene (" + ff::cNumber(float(n)) + ", " + ff::cNumber(f) + ")", {}}));
   }
   void build(Builder& b, lab::Frame& f) const override {
     for (int side = 0; side < 2; ++side) {
@@ -78,7 +132,7 @@ protected:
       b.view().projection = {ff::perspective(50, 1, n, far_)};
       b.view().view = {ff::lookAt({0, 3, 6}, {0, 0, -10}, {0, 1, 0})};
       b.comment("every vertex coloured by the window depth gluPerspective and gluLookAt give it");
-      scene(b, pv(n));
+      scene(b, n);
       b.flush();
       using lab::proj::num;
       const float x = 12 + 500.0f * float(side);
