@@ -9,8 +9,10 @@
 // Controls: drag to orbit; the panel's net, m, n, lift and twist, u and v.
 #include <cmath>
 
+#include <memory>
 #include <vector>
 
+#include "common/ff/print.hpp"
 #include "labs/bezier/bezier.hpp"
 
 namespace bezier {
@@ -19,6 +21,106 @@ namespace gl = lab::ff::gl;
 using P3 = glm::dvec3;
 
 constexpr lab::Color kBoundary{0.85f, 0.1f, 0.1f, 1};
+
+// The surface's block as an exported program draws it: common/math/bezier.hpp's Bernstein form,
+// the partial derivatives and the grid below, the same double operations in C.
+static const char* const kSurfaceGrid = R"(/* 8.2.1: the Bernstein polynomial B_i^n (t) = C(n, i) t^i (1 - t)^(n - i) */
+double bernstein (int n, int i, double t)
+{
+    long long c = 1;  /* C(n, i), exact at every step */
+    double ti = 1.0, si = 1.0;
+    for (int k = 1; k <= i; k++) c = c * (n - i + k) / k;
+    for (int k = 0; k < i; k++) ti = ti * t;
+    for (int k = 0; k < n - i; k++) si = si * (1.0 - t);
+    return (double) c * ti * si;
+}
+
+/* Formula (8.2): the point b (t) of the Bezier curve with the control points b[0] .. b[n] */
+void curvePoint (double b[][3], int n, double t, double p[3])
+{
+    p[0] = p[1] = p[2] = 0.0;
+    for (int i = 0; i <= n; i++)
+        for (int k = 0; k < 3; k++) p[k] = p[k] + bernstein (n, i, t) * b[i][k];
+}
+
+/* Its tangent b' (t) = n sum (b_(i+1) - b_i) B_i^(n-1) (t): the curve of the differences, times n */
+void curveTangent (double b[][3], int n, double t, double p[3])
+{
+    double d[6][3];
+    if (n < 1) {
+        p[0] = p[1] = p[2] = 0.0;
+        return;
+    }
+    for (int i = 0; i < n; i++)
+        for (int k = 0; k < 3; k++) d[i][k] = n * b[i + 1][k] + -n * b[i][k];
+    curvePoint (d, n - 1, t, p);
+}
+
+/* The surface s (u, v) = sum_i sum_j B_i^m (u) B_j^n (v) b_ij of the net b (m + 1 rows of n + 1 points)
+ * on a 24 x 24 grid of (u, v), as triangles lit with the normal ds/du x ds/dv */
+void surfaceGrid (double net[6][6][3], int m, int n)
+{
+    static double p[25][25][3], nrm[25][25][3];  /* each grid point once: a corner of up to six triangles */
+    for (int i = 0; i <= 24; i++)
+        for (int j = 0; j <= 24; j++) {
+            double u = i / 24.0, v = j / 24.0, rows[6][3], rowsDv[6][3], du[3], dv[3], c[3], len;
+            for (int r = 0; r <= m; r++) {  /* each row of the net at v: a curve point and its tangent */
+                curvePoint (net[r], n, v, rows[r]);
+                curveTangent (net[r], n, v, rowsDv[r]);
+            }
+            curveTangent (rows, m, u, du);  /* ds/du */
+            curvePoint (rowsDv, m, u, dv);  /* ds/dv */
+            c[0] = du[1] * dv[2] - dv[1] * du[2];
+            c[1] = du[2] * dv[0] - dv[2] * du[0];
+            c[2] = du[0] * dv[1] - dv[0] * du[1];
+            len = sqrt (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+            for (int k = 0; k < 3; k++) {
+                nrm[i][j][k] = len > 1e-12 ? c[k] * (1.0 / len) : (k == 2);
+                p[i][j][k] = 0.0;
+            }
+            for (int a = 0; a <= m; a++)  /* the point itself, in Bernstein form */
+                for (int b = 0; b <= n; b++) {
+                    double w = bernstein (m, a, u) * bernstein (n, b, v);
+                    for (int k = 0; k < 3; k++) p[i][j][k] = p[i][j][k] + w * net[a][b][k];
+                }
+        }
+    glBegin (GL_TRIANGLES);
+    for (int i = 0; i < 24; i++)
+        for (int j = 0; j < 24; j++) {  /* the cell (i, j) .. (i + 1, j + 1) in two triangles */
+            static const int corner[6][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 0}, {1, 1}, {0, 1}};
+            for (int k = 0; k < 6; k++) {
+                int a = i + corner[k][0], b = j + corner[k][1];
+                glNormal3f ((float) nrm[a][b][0], (float) nrm[a][b][1], (float) nrm[a][b][2]);
+                glVertex3f ((float) p[a][b][0], (float) p[a][b][1], (float) p[a][b][2]);
+            }
+        }
+    glEnd ( );
+}
+)";
+static const char* const kDome = R"(
+/* The dome net: (m + 1) x (n + 1) points over the square [-1.5, 1.5]^2, at the height
+ * lift (1 - x^2 - y^2) + twist x y (x, y in [-1, 1]) */
+void domeSurface (int m, int n, float lift, float twist)
+{
+    double net[6][6][3];
+    for (int i = 0; i <= m; i++)
+        for (int j = 0; j <= n; j++) {
+            double x = 2.0 * i / m - 1, y = 2.0 * j / n - 1;
+            net[i][j][0] = 1.5 * x;
+            net[i][j][1] = 1.5 * y;
+            net[i][j][2] = lift * (1 - x * x - y * y) + twist * x * y;
+        }
+    surfaceGrid (net, m, n);
+}
+)";
+static const char* const kBilinear = R"(
+/* The notes' bilinear example: b00 = (0, 0, 0), b01 = (1, 0, 0), b10 = (0, 1, 0), b11 = (1, 1, 1) */
+void bilinearSurface (void)
+{
+    static double net[6][6][3] = {{{0, 0, 0}, {1, 0, 0}}, {{0, 1, 0}, {1, 1, 1}}};
+    surfaceGrid (net, 1, 1);
+}
+)";
 
 class Surface : public KitScene {
 public:
@@ -101,7 +203,11 @@ protected:
         vertex(i, j); vertex(i + 1, j); vertex(i + 1, j + 1);
         vertex(i, j); vertex(i + 1, j + 1); vertex(i, j + 1);
       }
-    b.end();
+    if (net_ == 0)
+      b.end(std::make_shared<const ff::Procedure>(ff::Procedure{"bilinearSurface", std::string(kSurfaceGrid) + kBilinear, "bilinearSurface ( )", {}}));
+    else
+      b.end(std::make_shared<const ff::Procedure>(ff::Procedure{"domeSurface", std::string(kSurfaceGrid) + kDome,
+          "domeSurface (" + std::to_string(m_) + ", " + std::to_string(n_) + ", " + ff::cNumber(lift_) + ", " + ff::cNumber(twist_) + ")", {}}));
     b.state.lighting = false;
     // The net: its rows and columns, and its points.
     b.comment("the Bezier net (control polyhedron): rows and columns");
