@@ -87,6 +87,16 @@ void Builder::end(std::shared_ptr<const Procedure> p) {
   end();
 }
 
+void Builder::drawnBy(size_t mark, std::shared_ptr<const Procedure> p) {
+  std::vector<Draw>& ds = view().draws;
+  if (mark >= ds.size()) throw std::logic_error("drawnBy: no draw since the mark");
+  for (size_t i = mark; i < ds.size(); ++i)
+    if (ds[i].chained || !ds[i].transform.empty() || ds[i].procedure)
+      throw std::logic_error("drawnBy: a procedure's draws have no transform of their own");
+  ds[mark].procedure = std::move(p);
+  ds[mark].procedureDraws = ds.size() - mark;
+}
+
 void Builder::rect(float x1, float y1, float x2, float y2) { add(Rect{x1, y1, x2, y2, false}); }
 void Builder::recti(int x1, int y1, int x2, int y2) { add(Rect{float(x1), float(y1), float(x2), float(y2), true}); }
 void Builder::quadric(const Quadric& q) { add(q); }

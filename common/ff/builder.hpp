@@ -30,6 +30,9 @@ public:
   void end();
   // glEnd of a block that an exported program draws by calling `p` (the same vertices, computed).
   void end(std::shared_ptr<const Procedure> p);
+  // The draws made since `mark` (view().draws.size() then) are, in an export, one call of `p`.
+  size_t mark() { return view().draws.size(); }
+  void drawnBy(size_t mark, std::shared_ptr<const Procedure> p);
   void rect(float x1, float y1, float x2, float y2);  // glRectf
   void recti(int x1, int y1, int x2, int y2);
   void quadric(const Quadric& q);

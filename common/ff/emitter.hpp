@@ -47,6 +47,11 @@ public:
   virtual void comment(const std::string&) {}
   // Sections of the printed program: "init" (once) and "display" (every frame).
   virtual void section(const std::string&) {}
+  // A run of draws that an exported program makes by one call (Draw::procedure): true when this
+  // emitter writes the call; the walk then passes the run's state changes on, which it keeps to
+  // itself until endProcedure (what GL holds after the call), and none of the run's geometry.
+  virtual bool callProcedure(const Procedure&) { return false; }
+  virtual void endProcedure() {}
 
   virtual void viewport(int x, int y, int w, int h) = 0;
   virtual void scissor(int x, int y, int w, int h) = 0;

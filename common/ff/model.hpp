@@ -238,6 +238,11 @@ struct Draw {
   // chained draws must leave the stack as they found it (the walk throws std::logic_error).
   bool chained = false;
   Transform after;
+  // An exported program draws this draw and the next procedureDraws - 1 of its view (a table of
+  // cells in two loops) by one call of `procedure`, which makes the same calls and leaves GL as
+  // the last of them does. The renderers and --print-gl draw them one by one.
+  std::shared_ptr<const Procedure> procedure;
+  size_t procedureDraws = 0;
 };
 
 // ---- textures ---------------------------------------------------------------------------------

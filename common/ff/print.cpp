@@ -315,6 +315,18 @@ public:
   void bindTexture(unsigned target, int index) override {
     call("glBindTexture", {enumName("target", target), "texture[" + std::to_string(index) + "]"});
   }
+  bool callProcedure(const Procedure& p) override {
+    if (maxVertices_ != ~size_t(0)) return false;  // --print-gl shows the calls themselves
+    define(p);
+    line(p.call + ";");
+    hidden_ = out_;  // the run's own state changes are the function's: not printed again
+    out_ = &discard_;
+    return true;
+  }
+  void endProcedure() override {
+    out_ = hidden_;
+    discard_.clear();
+  }
   void immediate(const Immediate& b) override {
     if (maxVertices_ == ~size_t(0) && b.procedure) {  // an export: the function that computes it
       define(*b.procedure);
@@ -517,6 +529,8 @@ private:
   }
   size_t maxVertices_;
   std::string* out_ = &display;
+  std::string* hidden_ = nullptr;
+  std::string discard_;
   int indent_, base_;
   std::map<std::string, int> used_;
   bool quadric_ = false;
@@ -584,7 +598,9 @@ std::string exportGlut(const FrameDesc& f, int width, int height, const ExportOp
   std::string lookups;
   for (const Later& l : kLater) {
     const std::string call = std::string(l.name) + " (";
-    if (p.init.find(call) == std::string::npos && p.display.find(call) == std::string::npos) continue;
+    bool used = p.init.find(call) != std::string::npos || p.display.find(call) != std::string::npos;
+    for (const auto& f : p.functions) used = used || f.second.find(call) != std::string::npos;
+    if (!used) continue;
     if (lookups.empty())
       out << "/* Newer than OpenGL 1.1 (all that Windows' opengl32 exports): looked up in init (). */\n";
     out << "static " << l.type << " lab_" << l.name << ";\n"

@@ -1,5 +1,6 @@
 #include "common/ff/walk.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -305,14 +306,8 @@ void walk(const FrameDesc& d, Emitter& e, int width, int height) {
     for (const MatrixOp& o : v.view) e.matrix(o);
     lights(e, v, have, model);
     int depth = 0;  // the chained draws' own glPushMatrix depth
-    for (const Draw& dr : v.draws) {
-      if (!dr.comment.empty()) e.comment(dr.comment);
-      // A hierarchy's matrix calls come first, so that its state changes read as the next part's.
-      if (dr.chained) {
-        for (const MatrixOp& o : dr.transform) e.matrix(o);
-        depth += stackChange(dr.transform);
-      }
-      // A block that colours its own vertices needs no glColor before it.
+    // The state a draw is drawn with; a block that colours its own vertices needs no glColor.
+    auto stateOf = [&](const Draw& dr) {
       const auto* im = std::get_if<Immediate>(&dr.geometry);
       if (im && (im->attribs & Immediate::Color)) {
         State want = dr.state;
@@ -321,6 +316,27 @@ void walk(const FrameDesc& d, Emitter& e, int width, int height) {
       } else {
         applyState(d, e, cur, dr.state);
       }
+    };
+    for (size_t k = 0; k < v.draws.size(); ++k) {
+      const Draw& dr = v.draws[k];
+      if (!dr.comment.empty()) e.comment(dr.comment);
+      if (dr.procedure && !dr.chained && e.callProcedure(*dr.procedure)) {
+        const size_t last = std::min(v.draws.size(), k + dr.procedureDraws);
+        for (; k < last; ++k) {
+          stateOf(v.draws[k]);
+          afterGeometry(v.draws[k].geometry, cur);
+        }
+        --k;
+        e.endProcedure();
+        continue;
+      }
+      // A hierarchy's matrix calls come first, so that its state changes read as the next part's.
+      if (dr.chained) {
+        for (const MatrixOp& o : dr.transform) e.matrix(o);
+        depth += stackChange(dr.transform);
+      }
+      const auto* im = std::get_if<Immediate>(&dr.geometry);
+      stateOf(dr);
       if (!dr.chained && !dr.transform.empty()) {
         e.matrix(push());
         for (const MatrixOp& o : dr.transform) e.matrix(o);

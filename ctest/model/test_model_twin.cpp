@@ -525,6 +525,45 @@ TEST(ModelTwin, ExportWritesProceduresForComputedGeometry) {
   EXPECT_EQ(count("    7, 255, 255, 255,"), 1u) << code;
 }
 
+// A run of draws (a table's cells) drawn by one call: the export writes the call where the run
+// was, none of its calls, and carries on from the state the run's last draw leaves (blending on,
+// its colour), so the draw after it says only what differs; --print-gl still shows every call.
+TEST(ModelTwin, ExportWritesARunOfDrawsAsOneCall) {
+  ff::FrameDesc d;
+  ff::Builder b(d);
+  const size_t from = b.mark();
+  for (int i = 0; i < 3; ++i) {
+    b.state.blend = i > 0;
+    b.color(0.25f * float(i), 0, 1);
+    b.rect(float(i), 0, float(i) + 1, 1);
+  }
+  b.drawnBy(from, std::make_shared<const ff::Procedure>(ff::Procedure{"cells", "void cells (void)\n{\n}\n", "cells ( )", {}}));
+  b.rect(5, 5, 6, 6);  // the run's state: blending on, colour (0.5, 0, 1)
+  b.state.blend = false;
+  b.color(0, 1, 0);
+  b.rect(7, 7, 8, 8);
+  const std::string code = ff::exportGlut(d, W, H, {});
+  auto count = [&](const std::string& s) {
+    size_t n = 0;
+    for (size_t at = code.find(s); at != std::string::npos; at = code.find(s, at + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count("    cells ( );\n    glRectf (5.0, 5.0, 6.0, 6.0);\n    glColor3f (0.0, 1.0, 0.0);\n    glDisable (GL_BLEND);\n"
+                  "    glRectf (7.0, 7.0, 8.0, 8.0);\n"), 1u) << code;
+  EXPECT_EQ(count("glRectf"), 2u) << code;
+  EXPECT_EQ(count("glEnable (GL_BLEND)"), 0u) << code;  // the run's own
+  EXPECT_EQ(count("void cells (void)"), 1u) << code;
+  const std::string printed = ff::printGl(d, W, H);
+  EXPECT_EQ(printed.find("cells"), std::string::npos) << printed;
+  EXPECT_NE(printed.find("glRectf (2.0, 0.0, 3.0, 1.0);"), std::string::npos) << printed;
+  // A run must be plain draws: a transform of its own is refused.
+  ff::Builder b2(d);
+  const size_t at = b2.mark();
+  b2.transform = {ff::translate(1, 0, 0)};
+  b2.rect(0, 0, 1, 1);
+  EXPECT_THROW(b2.drawnBy(at, nullptr), std::logic_error);
+}
+
 TEST(ModelTwin, ExportWritesLongBlocksAsLoops) {
   ff::FrameDesc d;
   ff::Builder b(d);

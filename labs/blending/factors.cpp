@@ -9,12 +9,57 @@
 // parameters; the CPU model predicts every cell.
 // Controls: the panel's colours and equation (E cycles it).
 #include <cstdio>
+#include <memory>
 
+#include "common/ff/print.hpp"
 #include "labs/blending/blending.hpp"
 
 namespace blending {
 
 namespace gl = lab::ff::gl;
+
+// The table as an exported program draws it: build()'s two loops over the factors, in C.
+static const char* const kFactorTable = R"(/* 6.1: a w x h rectangle with its lower left corner at (x, y) */
+void cell (float x, float y, float w, float h)
+{
+    glBegin (GL_QUADS);
+    glVertex2f (x, y);
+    glVertex2f (x + w, y);
+    glVertex2f (x + w, y + h);
+    glVertex2f (x, y + h);
+    glEnd ( );
+}
+
+/* Formula 6.1 for every pair of factors: row i blends with the source factor factor[i], column j with
+ * the destination factor factor[j]. Each cell is D (already in the framebuffer) around, and S drawn
+ * over its inside with glBlendFunc (factor[i], factor[j]). GL_SRC_ALPHA_SATURATE is a source factor
+ * only (OpenGL 2.1, table 4.2): its column is grey. */
+void factorTable (GLenum equation)
+{
+    static const GLenum factor[15] = {
+        GL_ZERO, GL_ONE, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_DST_ALPHA, GL_ONE_MINUS_DST_ALPHA,
+        GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR, GL_DST_COLOR, GL_ONE_MINUS_DST_COLOR, GL_CONSTANT_COLOR,
+        GL_ONE_MINUS_CONSTANT_COLOR, GL_CONSTANT_ALPHA, GL_ONE_MINUS_CONSTANT_ALPHA, GL_SRC_ALPHA_SATURATE};
+    for (int i = 0; i < 15; i++)
+        for (int j = 0; j < 15; j++) {
+            float x = 190 + 53 * j, y = 590 - 36 * (i + 1);  /* the cell's lower left corner */
+            glDisable (GL_BLEND);
+            if (j == 14) {  /* not a destination factor */
+                glColor4f (0.85, 0.85, 0.85, 1.0);
+                cell (x, y, 52, 35);
+                continue;
+            }
+            glColor4fv (D);
+            cell (x, y, 52, 35);
+            glColor4fv (S);
+            glBlendFunc (factor[i], factor[j]);
+            glBlendEquation (equation);
+            glBlendColor (constant[0], constant[1], constant[2], constant[3]);
+            glEnable (GL_BLEND);
+            cell (x + 6, y + 6, 40, 23);
+        }
+}
+)";
 
 class Factors : public KitScene {
 public:
@@ -51,6 +96,7 @@ protected:
   void build(Builder& b, lab::Frame& f) const override {
     flat(b, designWidth(), designHeight());
     const auto& fs = factors();
+    const size_t table = b.mark();
     for (size_t i = 0; i < fs.size(); ++i) {
       const float y = kTop - kH * float(i + 1);
       label(f, 12, y + 13, name("blend", fs[i]));
@@ -71,6 +117,14 @@ protected:
         rect(b, x + 6, y + 6, kW - 13, kH - 13, color(src_));
       }
     }
+    auto c4 = [](const lab::Color& c) {
+      return "{" + ff::cNumber(c[0]) + ", " + ff::cNumber(c[1]) + ", " + ff::cNumber(c[2]) + ", " + ff::cNumber(c[3]) + "}";
+    };
+    b.drawnBy(table, std::make_shared<const ff::Procedure>(ff::Procedure{
+        "factorTable",
+        "/* The colours of formula 6.1: S is drawn over D; constant is glBlendColor's (the CONSTANT factors) */\n"
+        "GLfloat S[] = " + c4(src_) + ", D[] = " + c4(dst_) + ", constant[] = " + c4(constant_) + ";\n\n" + kFactorTable,
+        "factorTable (" + ff::enumName("equation", unsigned(equation_)) + ")", {}}));
     b.state.blend = false;
     // Column numbers, the colours, the formula.
     for (size_t j = 0; j < fs.size(); ++j) label(f, kX + kW * float(j) + 18, kTop + 6, std::to_string(j + 1));
@@ -79,13 +133,13 @@ protected:
     label(f, 12, kTop + 6, "Fs (rows) \\ Fd (columns):");
     char s[200];
     using lab::proj::num;
-    auto c4 = [](const lab::Color& c) {
+    auto c4t = [](const lab::Color& c) {
       return "(" + num(c[0], 2) + ", " + num(c[1], 2) + ", " + num(c[2], 2) + ", " + num(c[3], 2) + ")";
     };
     std::snprintf(s, sizeof s, "6.1: %s, Fs S %s Fd D, clamped to [0, 1]", name("equation", unsigned(equation_)).c_str(),
                   equation_ == int(gl::FuncSubtract) ? "-" : equation_ == int(gl::FuncReverseSubtract) ? "(reversed) -" : "+");
     label(f, 12, 680, s);
-    label(f, 12, 662, "S = " + c4(src_) + "   D = " + c4(dst_) + "   constant = " + c4(constant_));
+    label(f, 12, 662, "S = " + c4t(src_) + "   D = " + c4t(dst_) + "   constant = " + c4t(constant_));
     if (equation_ == int(gl::Min) || equation_ == int(gl::Max))
       label(f, 12, 644, "MIN and MAX ignore the factors: every cell is the same", {0.8f, 0, 0, 1});
     rect(b, 700, 635, 40, 22, color(src_));
