@@ -39,6 +39,8 @@ for name in exported:
     lines = open(os.path.join(folder, name + ".c"), encoding="utf-8").read().splitlines()
     wide = [i + 1 for i, l in enumerate(lines) if len(l) > 120]
     check(not wide, f"{name}.c: lines wider than 120 columns: {wide[:5]}")
+    # ... and at most 1,000 lines: computed geometry is the loop that computes it, not its vertices.
+    check(len(lines) <= 1000, f"{name}.c: {len(lines)} lines (at most 1,000)")
     sizes.append((len(lines), name))
 print("longest: " + ", ".join(f"{n}.c {c} lines" for c, n in sorted(sizes, reverse=True)[:3]))
 

@@ -159,6 +159,8 @@ struct Procedure {
   // the texture's level 0 is exactly these (a scene that paints on a checkerboard afterwards
   // gets its texels written out, not a checkerboard that is no longer its own).
   std::vector<uint8_t> texels;
+  // Functions this one calls, written before it (each once in an export).
+  std::vector<std::shared_ptr<const Procedure>> uses = {};
 };
 
 // One glBegin(mode) ... glEnd() block. Per vertex, the attributes named in `attribs` are given

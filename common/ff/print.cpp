@@ -430,6 +430,7 @@ public:
   std::vector<std::string> functionOrder;
   std::set<std::string> computed;
   void define(const Procedure& f) {
+    for (const auto& u : f.uses) define(*u);
     auto [it, fresh] = functions.emplace(f.name, f.definition);
     if (!fresh && it->second != f.definition)
       throw std::logic_error("two different C functions are both called " + f.name + " in one export");
@@ -584,7 +585,7 @@ std::string exportGlut(const FrameDesc& f, int width, int height, const ExportOp
       << " */\n";
   bool maths = false;  // a function that calls exp, sqrt, sin, ... needs <math.h>
   for (const auto& f : p.functions)
-    for (const char* m : {"exp (", "sqrt (", "sin (", "cos (", "pow ("}) maths = maths || f.second.find(m) != std::string::npos;
+    for (const char* m : {"exp (", "sqrt (", "sin (", "cos (", "pow (", "fabs ("}) maths = maths || f.second.find(m) != std::string::npos;
   out << "#include <GL/freeglut.h>\n"
       << "#include <GL/glext.h>  /* OpenGL's names after 1.1: Windows' own gl.h stops at 1.1 */\n";
   if (maths) out << "#include <math.h>\n";

@@ -1,6 +1,9 @@
 #include "common/kit/kit.hpp"
 
 #include <cmath>
+#include <memory>
+
+#include "common/ff/print.hpp"
 
 namespace lab::kit {
 
@@ -40,6 +43,24 @@ void setCamera(ff::View& v, const Camera& c, double aspect) {
   v.view = {ff::lookAt(eye, target, vertical ? glm::dvec3(0, 0, -1) : glm::dvec3(0, 1, 0))};
 }
 
+// The block below as an exported program writes it (called with the length).
+static const char* const kAxes = R"(/* The axes x (red), y (green) and z (blue), from the origin, each `length` long */
+void axes (float length)
+{
+    glBegin (GL_LINES);
+    glColor3f (0.85, 0.1, 0.1);
+    glVertex3f (0.0, 0.0, 0.0);
+    glVertex3f (length, 0.0, 0.0);
+    glColor3f (0.1, 0.6, 0.1);
+    glVertex3f (0.0, 0.0, 0.0);
+    glVertex3f (0.0, length, 0.0);
+    glColor3f (0.1, 0.2, 0.85);
+    glVertex3f (0.0, 0.0, 0.0);
+    glVertex3f (0.0, 0.0, length);
+    glEnd ( );
+}
+)";
+
 void axes(Builder& b, float length, float width) {
   const float saved = b.state.lineWidth;
   b.state.lineWidth = width;
@@ -47,7 +68,7 @@ void axes(Builder& b, float length, float width) {
   b.color(0.85f, 0.1f, 0.1f); b.vertex3f(0, 0, 0); b.vertex3f(length, 0, 0);
   b.color(0.1f, 0.6f, 0.1f); b.vertex3f(0, 0, 0); b.vertex3f(0, length, 0);
   b.color(0.1f, 0.2f, 0.85f); b.vertex3f(0, 0, 0); b.vertex3f(0, 0, length);
-  b.end();
+  b.end(std::make_shared<const ff::Procedure>(ff::Procedure{"axes", kAxes, "axes (" + ff::cNumber(length) + ")", {}}));
   b.state.lineWidth = saved;
 }
 

@@ -370,11 +370,11 @@ Curve curve(const Canonical& c, glm::dvec2 centre, double half, double tol) {
 
 namespace {
 
-// A grid of (nu + 1) x (nv + 1) parameter points mapped by p, as triangles; triangles with a
-// vertex outside the cube are left out (the box cuts the surface).
-using Param3 = std::function<glm::dvec3(double, double)>;
-void grid(Surface& out, const Equation& e, const Param3& p, double u0, double u1, double v0, double v1, int nu, int nv,
-          glm::dvec3 centre, double half) {
+// A patch's grid of (nu + 1) x (nv + 1) parameter points, as triangles, each clipped by the cube.
+void grid(Surface& out, const Equation& e, const Patch& patch, glm::dvec3 centre, double half) {
+  const double u0 = patch.u0, u1 = patch.u1, v0 = patch.v0, v1 = patch.v1;
+  const int nu = patch.nu, nv = patch.nv;
+  out.patches.push_back(patch);
   auto inside = [&](glm::dvec3 q) {
     return std::abs(q.x - centre.x) <= half * 1.0001 && std::abs(q.y - centre.y) <= half * 1.0001 && std::abs(q.z - centre.z) <= half * 1.0001;
   };
@@ -386,7 +386,7 @@ void grid(Surface& out, const Equation& e, const Param3& p, double u0, double u1
   };
   std::vector<glm::dvec3> pts(size_t((nu + 1) * (nv + 1)));
   for (int i = 0; i <= nu; ++i)
-    for (int j = 0; j <= nv; ++j) pts[size_t(i * (nv + 1) + j)] = p(u0 + (u1 - u0) * i / nu, v0 + (v1 - v0) * j / nv);
+    for (int j = 0; j <= nv; ++j) pts[size_t(i * (nv + 1) + j)] = point(patch, u0 + (u1 - u0) * i / nu, v0 + (v1 - v0) * j / nv);
   auto emit = [&](glm::dvec3 a, glm::dvec3 b, glm::dvec3 c) {
     const glm::dvec3 n = glm::cross(b - a, c - a);
     if (glm::length(n) < 1e-14) return;  // collapsed (at a pole, or cut to a sliver)
@@ -427,6 +427,23 @@ void grid(Surface& out, const Equation& e, const Param3& p, double u0, double u1
 
 }  // namespace
 
+glm::dvec3 point(const Patch& p, double u, double v) {
+  const glm::dvec3 &o = p.o, &e0 = p.e[0], &e1 = p.e[1], &e2 = p.e[2];
+  const double s0 = p.s[0], s1 = p.s[1], s2 = p.s[2];
+  switch (p.form) {
+    case Patch::Ellipsoid: return o + s0 * std::sin(v) * std::cos(u) * e0 + s1 * std::sin(v) * std::sin(u) * e1 + s2 * std::cos(v) * e2;
+    case Patch::OneSheet: return o + s0 * std::cosh(v) * std::cos(u) * e0 + s1 * std::cosh(v) * std::sin(u) * e1 + s2 * std::sinh(v) * e2;
+    case Patch::TwoSheets: return o + s0 * std::cosh(v) * e0 + s1 * std::sinh(v) * std::cos(u) * e1 + s2 * std::sinh(v) * std::sin(u) * e2;
+    case Patch::Cone: return o + v * (s0 * e0 + s1 * std::cos(u) * e1 + s2 * std::sin(u) * e2);
+    case Patch::Paraboloid: return o + u * e0 + v * e1 - (s0 * u * u + s1 * v * v) / (2 * s2) * e2;
+    case Patch::EllipticCylinder: return o + s0 * std::cos(u) * e0 + s1 * std::sin(u) * e1 + v * e2;
+    case Patch::HyperbolicCylinder: return o + s0 * std::cosh(u) * e0 + s1 * std::sinh(u) * e1 + v * e2;
+    case Patch::ParabolicCylinder: return o + u * e0 - s0 * u * u / (2 * s2) * e1 + v * e2;
+    case Patch::Plane: return o + u * e0 + v * e1;
+  }
+  return o;
+}
+
 Surface surface(const Equation& e, const Canonical& c, glm::dvec3 centre, double half, int res) {
   if (c.n != 3) throw std::invalid_argument("surface() draws quadrics");
   Surface out;
@@ -439,66 +456,60 @@ Surface surface(const Equation& e, const Canonical& c, glm::dvec3 centre, double
   auto s = [&](size_t i) { return c.k != 0 ? std::sqrt(std::abs(c.k / c.lambda[i])) : 1 / std::sqrt(std::abs(c.lambda[i])); };
   const double pi = M_PI;
   auto ax = [&](size_t i) { return c.axes[i]; };
+  using F = Patch::Form;
+  auto patch = [&](F form, glm::dvec3 origin, glm::dvec3 e0, glm::dvec3 e1, glm::dvec3 e2, double s0, double s1, double s2,
+                   double u0, double u1, double v0, double v1, int nu, int nv) {
+    Patch p;
+    p.form = form;
+    p.o = origin;
+    p.e[0] = e0; p.e[1] = e1; p.e[2] = e2;
+    p.s[0] = s0; p.s[1] = s1; p.s[2] = s2;
+    p.u0 = u0; p.u1 = u1; p.v0 = v0; p.v1 = v1;
+    p.nu = nu; p.nv = nv;
+    grid(out, e, p, centre, half);
+  };
+  const glm::dvec3 none(0);
   if (t == "ellipsoid") {
-    grid(out, e, [=](double th, double ph) {
-      return o + s(0) * std::sin(ph) * std::cos(th) * ax(0) + s(1) * std::sin(ph) * std::sin(th) * ax(1) + s(2) * std::cos(ph) * ax(2);
-    }, 0, 2 * pi, 0, pi, 2 * res, res, centre, half);
+    patch(F::Ellipsoid, o, ax(0), ax(1), ax(2), s(0), s(1), s(2), 0, 2 * pi, 0, pi, 2 * res, res);
   } else if (t == "hyperboloid of one sheet") {
     const size_t a = pos[0], b = pos[1], w = neg[0];
     const double V = std::asinh(D / s(w));
-    grid(out, e, [=](double th, double v) {
-      return o + s(a) * std::cosh(v) * std::cos(th) * ax(a) + s(b) * std::cosh(v) * std::sin(th) * ax(b) + s(w) * std::sinh(v) * ax(w);
-    }, 0, 2 * pi, -V, V, 2 * res, 4 * res, centre, half);
+    patch(F::OneSheet, o, ax(a), ax(b), ax(w), s(a), s(b), s(w), 0, 2 * pi, -V, V, 2 * res, 4 * res);
   } else if (t == "hyperboloid of two sheets") {
     const size_t w = pos[0], a = neg[0], b = neg[1];
     const double V = std::acosh(std::max(1.0, D / s(w))) + std::asinh(D / std::min(s(a), s(b)));
     for (double sheet : {1.0, -1.0})
-      grid(out, e, [=](double th, double v) {
-        return o + sheet * s(w) * std::cosh(v) * ax(w) + s(a) * std::sinh(v) * std::cos(th) * ax(a) + s(b) * std::sinh(v) * std::sin(th) * ax(b);
-      }, 0, 2 * pi, 0, V, 2 * res, 4 * res, centre, half);
+      patch(F::TwoSheets, o, ax(w), ax(a), ax(b), sheet * s(w), s(a), s(b), 0, 2 * pi, 0, V, 2 * res, 4 * res);
   } else if (t == "cone") {
     const bool fewPos = pos.size() == 1;
     const size_t w = fewPos ? pos[0] : neg[0];
     const size_t a = fewPos ? neg[0] : pos[0], b = fewPos ? neg[1] : pos[1];
     const double V = D / s(w);
-    grid(out, e, [=](double th, double v) {
-      return o + v * (s(w) * ax(w) + s(a) * std::cos(th) * ax(a) + s(b) * std::sin(th) * ax(b));
-    }, 0, 2 * pi, -V, V, 2 * res, 4 * res, centre, half);
+    patch(F::Cone, o, ax(w), ax(a), ax(b), s(w), s(a), s(b), 0, 2 * pi, -V, V, 2 * res, 4 * res);
   } else if (t == "elliptic paraboloid" || t == "hyperbolic paraboloid") {
-    const glm::dvec3 w = c.linearAxis;
     const double l0 = c.lambda[0], l1 = c.lambda[1], beta = c.beta;
     const double Z = std::max(D, std::sqrt(2 * beta * D / std::min(std::abs(l0), std::abs(l1))));
-    grid(out, e, [=](double z0, double z1) {
-      return o + z0 * c.axes[0] + z1 * c.axes[1] - (l0 * z0 * z0 + l1 * z1 * z1) / (2 * beta) * w;
-    }, -Z, Z, -Z, Z, 4 * res, 4 * res, centre, half);
+    patch(F::Paraboloid, o, c.axes[0], c.axes[1], c.linearAxis, l0, l1, beta, -Z, Z, -Z, Z, 4 * res, 4 * res);
   } else if (t == "elliptic cylinder") {
-    const glm::dvec3 f = c.free.at(0);
-    grid(out, e, [=](double th, double h) { return o + s(0) * std::cos(th) * ax(0) + s(1) * std::sin(th) * ax(1) + h * f; },
-         0, 2 * pi, -D, D, 2 * res, 2 * res, centre, half);
+    patch(F::EllipticCylinder, o, ax(0), ax(1), c.free.at(0), s(0), s(1), 0, 0, 2 * pi, -D, D, 2 * res, 2 * res);
   } else if (t == "hyperbolic cylinder") {
     const size_t a = pos[0], b = neg[0];
-    const glm::dvec3 f = c.free.at(0);
     const double U = std::max(std::acosh(std::max(1.0, D / s(a))), std::asinh(D / s(b)));
     for (double branch : {1.0, -1.0})
-      grid(out, e, [=](double u, double h) { return o + branch * s(a) * std::cosh(u) * ax(a) + s(b) * std::sinh(u) * ax(b) + h * f; },
-           -U, U, -D, D, 4 * res, 2 * res, centre, half);
+      patch(F::HyperbolicCylinder, o, ax(a), ax(b), c.free.at(0), branch * s(a), s(b), 0, -U, U, -D, D, 4 * res, 2 * res);
   } else if (t == "parabolic cylinder") {
-    const glm::dvec3 w = c.linearAxis, f = c.free.at(0);
     const double l = c.lambda[0], beta = c.beta;
     const double Z = std::max(D, std::sqrt(2 * beta * D / std::abs(l)));
-    grid(out, e, [=](double z, double h) { return o + z * c.axes[0] - l * z * z / (2 * beta) * w + h * f; }, -Z, Z, -D, D,
-         4 * res, 2 * res, centre, half);
+    patch(F::ParabolicCylinder, o, c.axes[0], c.linearAxis, c.free.at(0), l, 0, beta, -Z, Z, -D, D, 4 * res, 2 * res);
   } else if (t == "secant planes") {
-    const glm::dvec3 f = c.free.at(0);
     for (double sg : {1.0, -1.0}) {
       const glm::dvec3 d = glm::normalize(s(0) * ax(0) + sg * s(1) * ax(1));
-      grid(out, e, [=](double a, double h) { return o + a * d + h * f; }, -D, D, -D, D, 2 * res, 2 * res, centre, half);
+      patch(F::Plane, o, d, c.free.at(0), none, 0, 0, 0, -D, D, -D, D, 2 * res, 2 * res);
     }
   } else if (t == "parallel planes" || t == "double plane") {
     const double z = t == "double plane" ? 0 : std::sqrt(-c.k / c.lambda[0]);
-    const glm::dvec3 f = c.free.at(0), g = c.free.at(1);
     for (double sg : (z == 0 ? std::vector<double>{1.0} : std::vector<double>{1.0, -1.0}))
-      grid(out, e, [=](double a, double h) { return o + sg * z * ax(0) + a * f + h * g; }, -D, D, -D, D, 2 * res, 2 * res, centre, half);
+      patch(F::Plane, o + sg * z * ax(0), c.free.at(0), c.free.at(1), none, 0, 0, 0, -D, D, -D, D, 2 * res, 2 * res);
   } else if (t == "double line") {
     const glm::dvec3 f = c.free.at(0);
     double t0 = -D, t1 = D;  // the part of the line o + t f inside the cube (slab by slab)

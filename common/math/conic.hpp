@@ -94,12 +94,37 @@ struct Curve {
 };
 Curve curve(const Canonical& c, glm::dvec2 centre, double half, double tolerance);
 
+// One parametrised piece of a quadric's surface: x(u, v) = o + terms along e[0], e[1], e[2] (the
+// canonical axes, or a plane's directions) with the numbers s (semi-axes; for the paraboloids
+// lambda_1, lambda_2 and beta), sampled on an nu x nv grid of [u0, u1] x [v0, v1]:
+//   Ellipsoid           o + s0 sin v cos u e0 + s1 sin v sin u e1 + s2 cos v e2
+//   OneSheet            o + s0 cosh v cos u e0 + s1 cosh v sin u e1 + s2 sinh v e2
+//   TwoSheets           o + s0 cosh v e0 + s1 sinh v cos u e1 + s2 sinh v sin u e2  (s0 < 0: the other sheet)
+//   Cone                o + v (s0 e0 + s1 cos u e1 + s2 sin u e2)
+//   Paraboloid          o + u e0 + v e1 - (s0 u^2 + s1 v^2) / (2 s2) e2
+//   EllipticCylinder    o + s0 cos u e0 + s1 sin u e1 + v e2
+//   HyperbolicCylinder  o + s0 cosh u e0 + s1 sinh u e1 + v e2  (s0 < 0: the other branch)
+//   ParabolicCylinder   o + u e0 - s0 u^2 / (2 s2) e1 + v e2
+//   Plane               o + u e0 + v e1
+// An exported program evaluates the same expressions in C (labs/quadrics).
+struct Patch {
+  enum Form { Ellipsoid, OneSheet, TwoSheets, Cone, Paraboloid, EllipticCylinder, HyperbolicCylinder, ParabolicCylinder, Plane };
+  Form form = Plane;
+  glm::dvec3 o{0}, e[3] = {glm::dvec3(0), glm::dvec3(0), glm::dvec3(0)};
+  double s[3] = {0, 0, 0};
+  double u0 = 0, u1 = 1, v0 = 0, v1 = 1;
+  int nu = 1, nv = 1;
+};
+glm::dvec3 point(const Patch& p, double u, double v);
+
 // The real surface of a quadric inside the cube [centre - half, centre + half]^3 as triangles,
 // with the gradient's direction as normal; lines (a double line) and points (imaginary cone).
+// The triangles are the patches' grids, each grid triangle clipped by the cube's six planes.
 struct Surface {
   std::vector<glm::dvec3> positions, normals;  // three per triangle
   std::vector<std::vector<glm::dvec3>> lines;
   std::vector<glm::dvec3> points;
+  std::vector<Patch> patches;
 };
 Surface surface(const Equation& e, const Canonical& c, glm::dvec3 centre, double half, int resolution);
 

@@ -165,6 +165,26 @@ static const DrawnQuadric& drawnQuadric(const cn::Equation& e, double half, int 
   return cache.emplace(std::move(key), std::move(d)).first->second;
 }
 
+// The cube's edges as an exported program draws them: the loops above, in C.
+static const char* const kBox = R"(/* The cube |x_i| <= half that cuts the surface: its 12 edges, 4 along each axis */
+void box (float half)
+{
+    glBegin (GL_LINES);
+    for (int a = 0; a < 3; a++)
+        for (int s1 = -1; s1 <= 1; s1 += 2)
+            for (int s2 = -1; s2 <= 1; s2 += 2) {
+                float p[3], q[3];  /* the edge from p to q along the axis a */
+                p[a] = -half;
+                q[a] = half;
+                p[(a + 1) % 3] = q[(a + 1) % 3] = s1 * half;
+                p[(a + 2) % 3] = q[(a + 2) % 3] = s2 * half;
+                glVertex3fv (p);
+                glVertex3fv (q);
+            }
+    glEnd ( );
+}
+)";
+
 void drawQuadric(Builder& b, const cn::Equation& e, double half, int resolution) {
   const DrawnQuadric& drawn = drawnQuadric(e, half, resolution);
   const cn::Canonical& k = drawn.k;
@@ -185,8 +205,8 @@ void drawQuadric(Builder& b, const cn::Equation& e, double half, int resolution)
         p[(a + 2) % 3] = q[(a + 2) % 3] = float(sgn2) * h;
         b.vertex3f(p.x, p.y, p.z); b.vertex3f(q.x, q.y, q.z);
       }
-  b.end();
-  axes(b, float(half) * 0.6f, 2);
+  b.end(std::make_shared<const ff::Procedure>(ff::Procedure{"box", kBox, "box (" + ff::cNumber(h) + ")", {}}));
+  axes(b, float(std::round(600.0 * half) / 1000), 2);  // 0.6 of the cube's half side, to 3 places (0.96)
   if (!s.positions.empty()) {
     b.comment(e.text() + ": " + cn::type(k));
     b.state.lighting = true;
@@ -206,7 +226,7 @@ void drawQuadric(Builder& b, const cn::Equation& e, double half, int resolution)
       b.normal(float(s.normals[i].x), float(s.normals[i].y), float(s.normals[i].z));
       b.vertex3f(float(s.positions[i].x), float(s.positions[i].y), float(s.positions[i].z));
     }
-    b.end();
+    b.end(surfaceProcedure(e, s, half, cn::type(k)));
     b.state.lighting = false;
     b.state.polygonOffsetFill = false;
   }

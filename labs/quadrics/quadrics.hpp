@@ -3,9 +3,11 @@
 // surface drawn lit in a 3D view, and the invariants as text. The mathematics is
 // common/math/conic (GL-free); the scenes only write the course's calls with lab::ff::Builder.
 #pragma once
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "common/ff/print.hpp"
 #include "common/kit/kit.hpp"
 #include "common/math/conic.hpp"
 
@@ -49,7 +51,11 @@ glm::dvec2 viewCentre(const cn::Equation& e);
 
 // A quadric, lit two-sided (outside warm, inside cool), cut by the cube [-half, half]^3, in a
 // view whose camera orbits the origin; x3 points up on the screen (glRotatef (-90, 1, 0, 0)).
+// An exported program draws the surface by calling the C function this returns (surface_export.cpp);
+// nullptr where the patches are too fine for its grid.
 void drawQuadric(Builder& b, const cn::Equation& e, double half, int resolution);
+std::shared_ptr<const ff::Procedure> surfaceProcedure(const cn::Equation& e, const cn::Surface& s, double half,
+                                                      const std::string& type);
 void quadricCamera(ff::View& v, double yaw, double pitch, double distance, double aspect);
 
 // Text for the panel: a matrix of fractions as rows "[ 1  1/2  0 ]".

@@ -9,6 +9,7 @@
 // view draws x1^2 - x2^2 - 2 x3 = 0 and says so. `quadric` classifies and draws a general one.
 // Controls: drag (or the panel's yaw, pitch) to orbit; `quadric`: the ten coefficients.
 #include <cstdio>
+#include <cstdlib>
 
 #include "labs/quadrics/quadrics.hpp"
 
@@ -80,7 +81,8 @@ protected:
     }
     const cn::Equation e = equation();
     quadricCamera(b.view(), yaw_, pitch_, 6.2 * half_, 560.0 / 630.0);
-    drawQuadric(b, e, half_, 24);
+    // The half side as the panel writes it (0.7, not the float 0.69999999): what an export prints.
+    drawQuadric(b, e, std::strtod(ff::cNumber(half_).c_str(), nullptr), 24);
     const cn::Invariants inv = cn::invariants(e);
     const cn::Canonical k = cn::canonical(e);
     std::string canon;
