@@ -57,4 +57,25 @@ for r in rows:
     # A reference with labels: its boxes were left out, and said so.
     if ok and "lab:labels" in open(os.path.join(refs, chapter, r["scene"] + ".png"), "rb").read().decode("latin-1"):
         check("not compared" in r["reason"], f"{r['file']}: the reference's label boxes were left out")
+# A window is redrawn (uncovered, resized): every program draws the same picture the second and the
+# third time, from the state its display function leaves (issue 30: no glPushAttrib; the display
+# function ends by putting back what its first calls assume). Each program with an idle callback
+# that asks for a redraw, three redraws later, against its first picture.
+redraw = os.path.join(work, "redraw")
+os.makedirs(redraw)
+for name in exported:
+    src = open(os.path.join(folder, name + ".c"), encoding="utf-8").read()
+    hook = "    glutDisplayFunc (desen);\n"
+    check(hook in src, f"{name}.c: main registers desen")
+    prog = os.path.join(redraw, name + ".c")
+    open(prog, "w", encoding="utf-8").write(src.replace(hook, hook + "    glutIdleFunc (glutPostRedisplay);\n"))
+    pics = []
+    for frames in ("0", "3"):
+        pic = os.path.join(redraw, f"{name}-{frames}.png")
+        r = subprocess.run([labgrade, "run", prog, "--frames", frames, "--screenshot", pic, "--quiet"], capture_output=True,
+                           text=True)
+        check(r.returncode == 0, f"{name}.c redrawn, --frames {frames}: exit {r.returncode} {r.stderr[-200:]!r}")
+        pics.append(pic)
+    r = subprocess.run([labgrade, "compare", pics[0], pics[1]], capture_output=True, text=True)
+    check("max diff 0/0/0" in r.stdout, f"{name}.c: the fourth picture is the first: {r.stdout.strip()[:120]}")
 finish()

@@ -223,8 +223,9 @@ bool isCxx(const std::string& ext) { return ext == ".cpp" || ext == ".cc" || ext
 std::vector<std::string> sourceFlags(const std::string& src, int width, int height) {
   std::vector<std::string> flags;
   auto has = [&](const char* s) { return src.find(s) != std::string::npos; };
+  // Its header (this suite's and two earlier forms) or the comment its display function ended in.
   if (has("Exported by gl-course-labs") || has("/* every redraw starts from the same state */") ||
-      (has(" --scene ") && has("-lglut -lGLU -lGL -lm  (C99 or C++)")))
+      (has(" --scene ") && (has("-lglut -lGLU -lGL -lm  (C99 or C++)") || has(" * Build (C99 or C++):"))))
     flags.push_back("exported: the source is a program the suite's --export-glut wrote");
   // Literal data: numbers and the bytes of string literals, outside comments.
   long long values = 0;

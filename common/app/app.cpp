@@ -299,10 +299,20 @@ static void printOrExport(RunConfig& cfg, const Request& req) {
       Frame f = frameOf(s);
       std::string header = s.info->section + ": " + s.info->description + "\n" + cfg.chapter + " --scene " + s.info->name;
       for (const auto& kv : cfg.sets) header += " --set " + kv;
+      // An animated scene (its frame changes with the clock) is exported as one frame, and says so.
+      Frame later = f;
+      later.time += 1;
+      const ff::FrameDesc now = s.scene->describe(f);
+      if (ff::printGl(now, s.width, s.height) != ff::printGl(s.scene->describe(later), s.width, s.height)) {
+        char t[64];
+        std::snprintf(t, sizeof t, "%g", f.time);
+        header += std::string("\nOne frame of an animation: the scene at t = ") + t + " s (--time T exports another; the chapter's "
+                  "window animates it)";
+      }
       ff::ExportOptions o;
       o.title = cfg.chapter + " " + s.info->name;
       o.header = header;
-      const std::string text = ff::exportGlut(s.scene->describe(f), s.width, s.height, o);
+      const std::string text = ff::exportGlut(now, s.width, s.height, o);
       // Whole or not at all: a failure leaves no half-written file.
       if (const std::string e = writeFileAtomic(path, text); !e.empty()) throw UsageError(e);
       std::cerr << cfg.chapter << ": " << s.info->name << " -> " << path << "\n";

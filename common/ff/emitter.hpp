@@ -52,6 +52,10 @@ public:
   // itself until endProcedure (what GL holds after the call), and none of the run's geometry.
   virtual bool callProcedure(const Procedure&) { return false; }
   virtual void endProcedure() {}
+  // A printed program's display function, called again for every redraw, must end in GL's
+  // initial state, which its first calls assume: true, and the walk puts back what it changed.
+  // (The twin and the modern renderer start each frame from that state on their own.)
+  virtual bool restoresState() const { return false; }
 
   virtual void viewport(int x, int y, int w, int h) = 0;
   virtual void scissor(int x, int y, int w, int h) = 0;

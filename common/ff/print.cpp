@@ -1,5 +1,6 @@
 #include "common/ff/print.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -131,17 +132,30 @@ class Printer : public Emitter {
 public:
   // indent: the nesting of the code (1 inside a C function, 0 for --print-gl).
   Printer(size_t maxVertices, int indent) : maxVertices_(maxVertices), indent_(indent), base_(indent) {}
-  std::string init, display;
+  // init (once), reshape (the window's projection: an export's reshape function), display, and
+  // restore (what a redraw needs put back, written at the end of display).
+  std::string init, reshape, display, restore;
   std::vector<std::pair<std::string, tex::Texels>> arrays;  // texel arrays the code names
   int textureCount = 0;
 
-  void beginFrame(int, int) override {}
+  void beginFrame(int width, int height) override {
+    width_ = width;
+    height_ = height;
+  }
   void endFrame() override {
     if (quadric_) line("gluDeleteQuadric (quadric);");
+    if (!restore.empty()) {
+      line("/* GL's initial state again: the next redraw starts from it, as this one did */");
+      display += restore;
+    }
     line("glFlush ( );");
   }
   void comment(const std::string& c) override { line("/* " + c + " */"); }
-  void section(const std::string& s) override { out_ = s == "init" ? &init : &display; }
+  void section(const std::string& s) override {
+    const bool exporting = maxVertices_ == ~size_t(0);
+    out_ = s == "init" ? &init : exporting && s == "reshape" ? &reshape : exporting && s == "restore" ? &restore : &display;
+  }
+  bool restoresState() const override { return maxVertices_ == ~size_t(0); }
 
   void viewport(int x, int y, int w, int h) override { call("glViewport", {ints(x), ints(y), ints(w), ints(h)}); }
   void scissor(int x, int y, int w, int h) override { call("glScissor", {ints(x), ints(y), ints(w), ints(h)}); }
@@ -186,7 +200,12 @@ public:
       case MatrixOp::Ortho2D: call("gluOrtho2D", {d(0), d(1), d(2), d(3)}); break;
       case MatrixOp::Ortho: call("glOrtho", {d(0), d(1), d(2), d(3), d(4), d(5)}); break;
       case MatrixOp::Frustum: call("glFrustum", {d(0), d(1), d(2), d(3), d(4), d(5)}); break;
-      case MatrixOp::Perspective: call("gluPerspective", {d(0), d(1), d(2), d(3)}); break;
+      case MatrixOp::Perspective: {
+        // In a reshape function, the window's own aspect follows the window.
+        const bool windows = out_ == &reshape && height_ > 0 && std::abs(o.v[1] - double(width_) / height_) < 1e-6;
+        call("gluPerspective", {d(0), windows ? "(GLdouble) w / h" : d(1), d(2), d(3)});
+        break;
+      }
       case MatrixOp::LookAt: call("gluLookAt", {d(0), d(1), d(2), d(3), d(4), d(5), d(6), d(7), d(8)}); break;
     }
   }
@@ -530,6 +549,7 @@ private:
   }
   size_t maxVertices_;
   std::string* out_ = &display;
+  int width_ = 0, height_ = 0;
   std::string* hidden_ = nullptr;
   std::string discard_;
   int indent_, base_;
@@ -563,7 +583,13 @@ std::string printGl(const FrameDesc& f, int width, int height) {
   return s;
 }
 
-std::string exportGlut(const FrameDesc& f, int width, int height, const ExportOptions& o) {
+std::string exportGlut(const FrameDesc& frame, int width, int height, const ExportOptions& o) {
+  // The depth buffer only where the program tests depth (a 2D scene needs none, nor its clearing).
+  bool depth = false;
+  for (const View& v : frame.views)
+    for (const Draw& dr : v.draws) depth = depth || dr.state.depthTest;
+  FrameDesc f = frame;
+  if (!depth) f.clearDepthBuffer = false;
   Printer p(~size_t(0), 1);
   walk(f, p, width, height);
   std::ostringstream out;
@@ -620,17 +646,20 @@ std::string exportGlut(const FrameDesc& f, int width, int height, const ExportOp
   for (const std::string& f : p.functionOrder) out << p.functions.at(f) << "\n";
   if (p.textureCount) out << "GLuint texture[" << p.textureCount << "];\n\n";
   out << "void init (void)\n{\n" << lookups << p.init << "}\n\n";
-  out << "void desen (void)\n{\n";
-  out << "    glPushAttrib (GL_ALL_ATTRIB_BITS);  /* every redraw starts from the same state */\n";
-  out << p.display;
-  out << "    glPopAttrib ( );\n}\n\n";
+  if (!p.reshape.empty())
+    out << "/* The window's size, at its first showing and each time it changes: the viewport and the projection */\n"
+        << "void reshape (int w, int h)\n{\n"
+        << "    glViewport (0, 0, w, h);\n"
+        << p.reshape << "}\n\n";
+  out << "void desen (void)\n{\n" << p.display << "}\n\n";
   out << "int main (int argc, char** argv)\n{\n"
       << "    glutInit (&argc, argv);\n"
-      << "    glutInitDisplayMode (GLUT_SINGLE | GLUT_RGB | GLUT_DEPTH);\n"
+      << "    glutInitDisplayMode (GLUT_SINGLE | GLUT_RGB" << (depth ? " | GLUT_DEPTH" : "") << ");\n"
       << "    glutInitWindowPosition (100, 100);\n"
       << "    glutInitWindowSize (" << width << ", " << height << ");\n"
       << "    glutCreateWindow (\"" << o.title << "\");\n"
       << "    init ( );\n"
+      << (p.reshape.empty() ? "" : "    glutReshapeFunc (reshape);\n")
       << "    glutDisplayFunc (desen);\n"
       << "    glutMainLoop ( );\n"
       << "    return 0;\n}\n";

@@ -1,6 +1,7 @@
 #include "common/ff/walk.hpp"
 
 #include <algorithm>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -237,6 +238,73 @@ void afterGeometry(const Geometry& g, State& cur) {
       if (m.target == gl::Map1Color4 || m.target == gl::Map2Color4) cur.color = glm::vec4(-1);
 }
 
+// The end of a printed display function: GL's initial value of everything the frame changed, the
+// parameters that GL keeps while their capability is off included.
+// `first`: what the frame's first draw is drawn with. A capability, the colour, a size or a mode
+// that draw sets to a value of its own is set again by the next redraw before anything uses it,
+// so it needs no putting back; one it leaves at GL's initial value does (a later draw changed it).
+void restoreInitial(const FrameDesc& d, Emitter& e, State& cur, const State* first,
+                    std::array<Light, lab::light::kMaxLights>& have, LightModel& model) {
+  const State init;
+  State back = init;
+  if (first) {
+    auto keep = [&](auto State::*field) {
+      if (first->*field != init.*field) back.*field = cur.*field;
+    };
+    keep(&State::color), keep(&State::shadeModel), keep(&State::pointSize), keep(&State::lineWidth);
+    keep(&State::polygonFront), keep(&State::polygonBack), keep(&State::frontFace), keep(&State::lighting);
+    keep(&State::normalize), keep(&State::cull), keep(&State::lineStipple), keep(&State::polygonStipple);
+    keep(&State::texture), keep(&State::fog), keep(&State::blend), keep(&State::logicOp), keep(&State::depthTest);
+    keep(&State::polygonOffsetFill), keep(&State::alphaTest);
+  }
+  applyState(d, e, cur, back);  // the capabilities, the colour, the sizes, the modes
+  materials(e, cur.front, cur.back, init.front, init.back);
+  if (cur.cullFace != init.cullFace) e.cullFace(init.cullFace);
+  if (cur.stippleFactor != init.stippleFactor || cur.stipplePattern != init.stipplePattern)
+    e.lineStipple(init.stippleFactor, init.stipplePattern);
+  if (cur.polygonPattern != init.polygonPattern) e.polygonStipple(init.polygonPattern);
+  if (cur.texEnv != init.texEnv) { const float m = float(init.texEnv); e.texEnv(gl::TextureEnvMode, &m, 1); }
+  if (cur.texEnvColor != init.texEnvColor) e.texEnv(gl::TextureEnvColor, glm::value_ptr(init.texEnvColor), 4);
+  const Fog &f = init.fogParams, &c = cur.fogParams;
+  if (c.mode != f.mode) { const float m = float(f.mode); e.fog(gl::FogMode, &m, 1); }
+  if (c.density != f.density) e.fog(gl::FogDensity, &f.density, 1);
+  if (c.start != f.start) e.fog(gl::FogStart, &f.start, 1);
+  if (c.end != f.end) e.fog(gl::FogEnd, &f.end, 1);
+  if (c.color != f.color) e.fog(gl::FogColor, glm::value_ptr(f.color), 4);
+  if (cur.blendSrcRGB != init.blendSrcRGB || cur.blendDstRGB != init.blendDstRGB || cur.blendSrcAlpha != init.blendSrcAlpha ||
+      cur.blendDstAlpha != init.blendDstAlpha)
+    e.blendFunc(init.blendSrcRGB, init.blendDstRGB, init.blendSrcAlpha, init.blendDstAlpha);
+  if (cur.blendEquation != init.blendEquation) e.blendEquation(init.blendEquation);
+  if (cur.blendColor != init.blendColor) e.blendColor(init.blendColor);
+  if (cur.logicOpMode != init.logicOpMode) e.logicOp(init.logicOpMode);
+  if (cur.depthFunc != init.depthFunc) e.depthFunc(init.depthFunc);
+  if (cur.offsetFactor != init.offsetFactor || cur.offsetUnits != init.offsetUnits) e.polygonOffset(init.offsetFactor, init.offsetUnits);
+  if (cur.alphaFunc != init.alphaFunc || cur.alphaRef != init.alphaRef) e.alphaFunc(init.alphaFunc, init.alphaRef);
+  cur = init;
+  // The lights: off, and each parameter the frame set back to its initial value; the model too.
+  lights(e, View(), have, model);
+  const auto initial = lab::light::Lighting::defaultLights();
+  for (int i = 0; i < lab::light::kMaxLights; ++i) {
+    const Light &h = have[size_t(i)], &w = initial[size_t(i)];
+    auto v = [&](unsigned pname, const glm::vec4& hv, const glm::vec4& wv) {
+      if (hv != wv) e.light(i, pname, glm::value_ptr(wv), 4);
+    };
+    auto f1 = [&](unsigned pname, float hv, float wv) {
+      if (hv != wv) e.light(i, pname, &wv, 1);
+    };
+    v(gl::Ambient, h.ambient, w.ambient);
+    v(gl::Diffuse, h.diffuse, w.diffuse);
+    v(gl::Specular, h.specular, w.specular);
+    if (h.spotDirection != w.spotDirection) e.light(i, gl::SpotDirection, glm::value_ptr(w.spotDirection), 3);
+    f1(gl::SpotExponent, h.spotExponent, w.spotExponent);
+    f1(gl::SpotCutoff, h.spotCutoff, w.spotCutoff);
+    f1(gl::ConstantAttenuation, h.constantAttenuation, w.constantAttenuation);
+    f1(gl::LinearAttenuation, h.linearAttenuation, w.linearAttenuation);
+    f1(gl::QuadraticAttenuation, h.quadraticAttenuation, w.quadraticAttenuation);
+  }
+  have = initial;
+}
+
 }  // namespace
 
 void Emitter::genTexture(int index, const Texture& t) {
@@ -280,6 +348,7 @@ void walk(const FrameDesc& d, Emitter& e, int width, int height) {
   std::array<Light, lab::light::kMaxLights> have = lab::light::Lighting::defaultLights();
   LightModel model;
   bool projectionSet = false, viewportSet = false;
+  std::unique_ptr<State> first;  // the first draw's state
   for (const View& v : d.views) {
     const int vw = v.width > 0 ? v.width : width, vh = v.height > 0 ? v.height : height;
     const bool whole = v.x == 0 && v.y == 0 && vw == width && vh == height;
@@ -295,12 +364,17 @@ void walk(const FrameDesc& d, Emitter& e, int width, int height) {
       e.clearColor(d.clearColor);
       if (v.clearDepth >= 0) e.clearDepth(d.clearDepth);
     }
+    // One view over the whole window: its projection is the window's (a printed program sets it
+    // in its reshape function, once per window size); several views set theirs every frame.
+    const bool windowsOwn = d.views.size() == 1 && whole && !v.projection.empty();
     if (!v.projection.empty() || projectionSet) {
+      if (windowsOwn) e.section("reshape");
       e.matrixMode(gl::Projection);
       e.matrix(identity());
       for (const MatrixOp& o : v.projection) e.matrix(o);
       e.matrixMode(gl::Modelview);
-      projectionSet = true;
+      if (windowsOwn) e.section("display");
+      projectionSet = !windowsOwn;
     }
     e.matrix(identity());
     for (const MatrixOp& o : v.view) e.matrix(o);
@@ -309,13 +383,10 @@ void walk(const FrameDesc& d, Emitter& e, int width, int height) {
     // The state a draw is drawn with; a block that colours its own vertices needs no glColor.
     auto stateOf = [&](const Draw& dr) {
       const auto* im = std::get_if<Immediate>(&dr.geometry);
-      if (im && (im->attribs & Immediate::Color)) {
-        State want = dr.state;
-        want.color = cur.color;
-        applyState(d, e, cur, want);
-      } else {
-        applyState(d, e, cur, dr.state);
-      }
+      State want = dr.state;
+      if (im && (im->attribs & Immediate::Color)) want.color = cur.color;
+      if (!first) first = std::make_unique<State>(want);
+      applyState(d, e, cur, want);
     };
     for (size_t k = 0; k < v.draws.size(); ++k) {
       const Draw& dr = v.draws[k];
@@ -355,6 +426,17 @@ void walk(const FrameDesc& d, Emitter& e, int width, int height) {
       if (depth < 0) throw std::logic_error("glPopMatrix with nothing pushed in a view's draws");
     }
     if (depth != 0) throw std::logic_error("a view's draws leave " + std::to_string(depth) + " glPushMatrix without glPopMatrix");
+  }
+  if (e.restoresState()) {
+    e.section("restore");
+    restoreInitial(d, e, cur, first.get(), have, model);
+    if (viewportSet) e.viewport(0, 0, width, height);
+    if (projectionSet) {
+      e.matrixMode(gl::Projection);
+      e.matrix(identity());
+      e.matrixMode(gl::Modelview);
+    }
+    e.section("display");
   }
   e.endFrame();
 }

@@ -189,7 +189,8 @@ void drawQuadric(Builder& b, const cn::Equation& e, double half, int resolution)
   const DrawnQuadric& drawn = drawnQuadric(e, half, resolution);
   const cn::Canonical& k = drawn.k;
   const cn::Surface& s = drawn.s;
-  b.transform = {ff::rotate(-90, 1, 0, 0)};  // x3 up on the screen
+  b.pushMatrix();
+  b.rotate(-90, 1, 0, 0);  // x3 up on the screen, for the box, the axes and the surface alike
   // The box that cuts the surface, as 12 grey edges.
   b.state = ff::State();
   b.state.depthTest = true;
@@ -246,7 +247,8 @@ void drawQuadric(Builder& b, const cn::Equation& e, double half, int resolution)
     }
   }
   b.state = ff::State();
-  b.transform.clear();
+  b.popMatrix();
+  b.flush();
 }
 
 std::vector<std::string> matrixRows(const lab::proj::Mat& m) {

@@ -18,8 +18,9 @@ typedef struct {
     double half;
 } Quadric;
 
-/* One parametrised piece of its surface, x (u, v) = o + terms along e[0], e[1], e[2] with the numbers
- * s[] (patchPoint), sampled on an nu x nv grid of [u0, u1] x [v0, v1] */
+/* One parametrised piece of its surface, x (u, v) = o + terms along e[0], e[1], e[2] (the canonical axes)
+ * with the numbers s[] (patchPoint), sampled on an nu x nv grid of [u0, u1] x [v0, v1]: the ranges are
+ * computed to fill the cube */
 typedef struct {
     int form;
     double o[3], e[3][3], s[3];
@@ -215,8 +216,7 @@ std::shared_ptr<const ff::Procedure> surfaceProcedure(const cn::Equation& e, con
     if (p.nu > 96 || p.nv > 96) return nullptr;  // beyond the C grid's size: the vertices are written out
   std::string name;
   for (char c : type) name += c == ' ' ? '_' : c;
-  std::string d = "/* " + e.text() + ": " + type + ", cut by the cube |x_i| <= " + exact(half) + ".\n" +
-                  " * The patches: its canonical parametrisation (axes e, numbers s), the ranges computed to fill the cube */\n";
+  std::string d = "/* " + e.text() + ": " + type + ", cut by the cube |x_i| <= " + exact(half) + " */\n";
   d += "void " + name + " (void)\n{\n";
   std::string q = "static const Quadric q = {{";
   for (int i = 0; i < 4; ++i) {
