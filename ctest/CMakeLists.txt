@@ -128,6 +128,21 @@ foreach(pair "lighting;spot" "textures;sphere")
   set_tests_properties(window.legacy_twin.${ch} PROPERTIES LABELS "image;${ch}" SKIP_RETURN_CODE 77)
 endforeach()
 
+# A parameter that does nothing with the other values says so (the panel hides it): the bilinear
+# net's m, fog's density in GL_LINEAR, a directional light's attenuation; and not otherwise.
+add_test(NAME cli.list_params_no_effect.bezier COMMAND $<TARGET_FILE:bezier> --scene surface --set net=bilinear --list-params)
+set_tests_properties(cli.list_params_no_effect.bezier PROPERTIES LABELS "cli;bezier" PASS_REGULAR_EXPRESSION
+  "\n  m +3 +1..5 +the degree in u [^\n]*\\[no effect with these values: hidden in the panel\\]\n")
+add_test(NAME cli.list_params_in_effect.bezier COMMAND $<TARGET_FILE:bezier> --scene surface --set net=dome --list-params)
+set_tests_properties(cli.list_params_in_effect.bezier PROPERTIES LABELS "cli;bezier" FAIL_REGULAR_EXPRESSION "no effect")
+add_test(NAME cli.list_params_no_effect.fog COMMAND $<TARGET_FILE:fog> --scene lit_textured --set mode=GL_LINEAR --list-params)
+set_tests_properties(cli.list_params_no_effect.fog PROPERTIES LABELS "cli;fog" PASS_REGULAR_EXPRESSION "density [^\n]*no effect")
+add_test(NAME cli.list_params_no_effect.lighting COMMAND $<TARGET_FILE:lighting> --scene defaults --list-params)
+set_tests_properties(cli.list_params_no_effect.lighting PROPERTIES LABELS "cli;lighting" PASS_REGULAR_EXPRESSION
+  "light0.spot_exponent [^\n]*no effect[^\n]*\n[^\n]*light0.spot_cutoff [^\n]*[(]degrees[)]\n  light0.constant [^\n]*no effect")
+add_test(NAME cli.list_params_in_effect.lighting COMMAND $<TARGET_FILE:lighting> --scene defaults --set light0.w=1 --list-params)
+set_tests_properties(cli.list_params_in_effect.lighting PROPERTIES LABELS "cli;lighting" FAIL_REGULAR_EXPRESSION "constant [^\n]*no effect")
+
 # --list-exercises in the notes' order: Example 2.1, then 2.4.1, 2.4.2, 2.4.3, ... 2.4.16.
 add_test(NAME cli.list_exercises_in_notes_order COMMAND ${P} --list-exercises)
 set_tests_properties(cli.list_exercises_in_notes_order PROPERTIES LABELS "cli;primitives" PASS_REGULAR_EXPRESSION

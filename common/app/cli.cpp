@@ -371,10 +371,17 @@ void printParams(const RunConfig& cfg) {
   for (auto& s : cfg.scenes) {
     std::cout << s.info->name << " (" << s.info->section << "): " << s.info->description << "\n";
     if (s.params.all().empty()) std::cout << "  (no parameters)\n";
+    // The frame these values draw, described once, so that a parameter can tell whether it does
+    // anything now (the panel hides one that does not).
+    Frame f;
+    f.width = s.width;
+    f.height = s.height;
+    f.time = cfg.time;
+    (void)s.scene->describe(f);
     for (const auto& p : s.params.all()) {
       char buf[512];
-      std::snprintf(buf, sizeof buf, "  %-16s %-14s %-28s %s\n", p.key.c_str(), p.defaultText.c_str(), p.rangeText().c_str(),
-                    p.help.c_str());
+      std::snprintf(buf, sizeof buf, "  %-16s %-14s %-28s %s%s\n", p.key.c_str(), p.defaultText.c_str(), p.rangeText().c_str(),
+                    p.help.c_str(), p.shown && !p.shown() ? " [no effect with these values: hidden in the panel]" : "");
       std::cout << buf;
     }
     for (const auto& k : s.scene->keys()) std::cout << "  key " << keyName(k.key) << ": " << k.help << " (" << k.param << ")\n";

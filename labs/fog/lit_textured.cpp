@@ -23,7 +23,7 @@ public:
   LitTextured() : KitScene(Still) {}
   void declare(lab::ParamList& l) override {
     l.choice("mode", mode_, modeChoices(), "GL_FOG_MODE on the left");
-    l.add("density", density_, 0, 2, "GL_FOG_DENSITY on the left");
+    l.add("density", density_, 0, 2, "GL_FOG_DENSITY on the left").shown = [this] { return mode_ != int(gl::Linear); };
   }
   std::vector<Probe> probes(const lab::Frame&) const override {
     // The defaults' nearest front face, at eye distance 3: the face colour times e^-3.

@@ -230,12 +230,16 @@ void LitScene::declareCommon(lab::ParamList& l, const std::vector<std::string>& 
   c.color("light0.specular", lightSpecular_, "GL_SPECULAR of light 0");
   c.vec3("light0.position", lightPosition_, -20, 20, "GL_POSITION x, y, z of light 0 (world)");
   c.add("light0.w", lightW_, 0, 1, "GL_POSITION w of light 0: 0 directional, 1 positional");
-  c.vec3("light0.spot_direction", spotDirection_, -1, 1, "GL_SPOT_DIRECTION of light 0");
-  c.add("light0.spot_exponent", light_.spotExponent, 0, 128, "GL_SPOT_EXPONENT of light 0");
+  // The panel hides what does nothing (5.1): a spot's direction and exponent while the cutoff is
+  // 180 (no spot), the attenuation of a directional light (w = 0: the factor is 1).
+  auto spot = [this] { return drawn_.spotCutoff != 180; };
+  auto positional = [this] { return drawn_.position.w != 0; };
+  c.vec3("light0.spot_direction", spotDirection_, -1, 1, "GL_SPOT_DIRECTION of light 0").shown = spot;
+  c.add("light0.spot_exponent", light_.spotExponent, 0, 128, "GL_SPOT_EXPONENT of light 0").shown = spot;
   c.add("light0.spot_cutoff", light_.spotCutoff, 0, 90, "GL_SPOT_CUTOFF of light 0 (degrees)").alsoAllowed = {180};
-  c.add("light0.constant", light_.constantAttenuation, 0, 10, "GL_CONSTANT_ATTENUATION of light 0");
-  c.add("light0.linear", light_.linearAttenuation, 0, 10, "GL_LINEAR_ATTENUATION of light 0");
-  c.add("light0.quadratic", light_.quadraticAttenuation, 0, 10, "GL_QUADRATIC_ATTENUATION of light 0");
+  c.add("light0.constant", light_.constantAttenuation, 0, 10, "GL_CONSTANT_ATTENUATION of light 0").shown = positional;
+  c.add("light0.linear", light_.linearAttenuation, 0, 10, "GL_LINEAR_ATTENUATION of light 0").shown = positional;
+  c.add("light0.quadratic", light_.quadraticAttenuation, 0, 10, "GL_QUADRATIC_ATTENUATION of light 0").shown = positional;
   // 5.2: the lighting model.
   c.color("model.ambient", modelAmbient_, "GL_LIGHT_MODEL_AMBIENT");
   c.add("model.local_viewer", model_.localViewer, "GL_LIGHT_MODEL_LOCAL_VIEWER");
@@ -299,6 +303,7 @@ Setup LitScene::adjust(Setup s) const {
       if (emission) m->emission = v4(matEmission_);
       if (shininess) m->shininess = material_.shininess;
     }
+  drawn_ = s.lights[0];
   return s;
 }
 

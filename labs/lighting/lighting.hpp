@@ -98,6 +98,9 @@ private:
   lab::Color lightAmbient_{0, 0, 0, 1}, lightDiffuse_{1, 1, 1, 1}, lightSpecular_{1, 1, 1, 1};
   lab::Vec3 lightPosition_{0, 0, 1}, spotDirection_{0, 0, -1};
   float lightW_ = 0;
+  // Light 0 as the last frame drew it (adjust): what the panel asks whether a spot or attenuation
+  // parameter does anything.
+  mutable Light drawn_ = Light::defaults(0);
   LightModel model_;
   lab::Color modelAmbient_{0.2f, 0.2f, 0.2f, 1};
   Material material_;
