@@ -117,6 +117,13 @@ set_tests_properties(cli.shader_compile_error PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME window.single_scene COMMAND "${T}/cli/window_matches_headless.sh" $<TARGET_FILE:lighting> $<TARGET_FILE:labgrade>
          "${W}/single" -- --scene spot --frames 30)
 set_tests_properties(window.single_scene PROPERTIES LABELS "image;lighting" SKIP_RETURN_CODE 77)
+# Every chapter's window as a student meets it: F12's file name, its message and the scene's keys
+# at the top of the panel without scrolling, colours as 0..1; the captures are kept in
+# test-output/cli/panel/ (issue 30).
+add_test(NAME window.panel_shots COMMAND Python3::Interpreter "${T}/window/panel_shots.py" "${CMAKE_SOURCE_DIR}" "${W}/panel"
+         $<TARGET_FILE:primitives> $<TARGET_FILE:transforms> $<TARGET_FILE:viewing> $<TARGET_FILE:lighting>
+         $<TARGET_FILE:blending> $<TARGET_FILE:fog> $<TARGET_FILE:textures> $<TARGET_FILE:quadrics> $<TARGET_FILE:bezier>)
+set_tests_properties(window.panel_shots PROPERTIES LABELS "image;cli" SKIP_RETURN_CODE 77 TIMEOUT 600)
 # The legacy twin shown in a window: its EGL compatibility context and the window's GLX
 # context take turns on one thread, each released before the other is made current (it crashed in
 # the window's swap when they did not). The window shows the same pixels as the offscreen twin.

@@ -25,6 +25,9 @@ namespace lab {
 namespace {
 
 constexpr float kPanelWidth = 330;  // window units
+// The panel's colours for the scene's own keys and drags, and for the last message (F12's file,
+// a shader reload): ctest/window/panel_shots.py looks for them in a screenshot of the window.
+const ImVec4 kSceneKeyColour(0.55f, 0.95f, 0.55f, 1.0f), kMessageColour(1.0f, 0.85f, 0.3f, 1.0f);
 
 // Shows a CPU image (the legacy twin's render) through a texture-backed framebuffer.
 class Upload {
@@ -382,10 +385,17 @@ private:
                 frameMs_.empty() ? 0.0 : frameMs_.back());
     // What this scene adds to the shared keys, and the last thing done (F12's file, a shader
     // reload): at the top, where no scrolling or collapsed header can hide them.
+    // The scene's own keys in green, the message in amber, both wrapped (a long path stays whole).
+    ImGui::PushStyleColor(ImGuiCol_Text, kSceneKeyColour);
     for (const auto& k : s.scene->keys())
       ImGui::TextWrapped("%-9s %s (Shift: back)", keyName(k.key).c_str(), k.help.c_str());
     for (const auto& d : s.scene->drags()) ImGui::TextWrapped("%-9s %s", d.button ? "R-drag" : "L-drag", d.help.c_str());
-    if (!message_.empty()) ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.3f, 1.0f), "%s", message_.c_str());
+    ImGui::PopStyleColor();
+    if (!message_.empty()) {
+      ImGui::PushStyleColor(ImGuiCol_Text, kMessageColour);
+      ImGui::TextWrapped("%s", message_.c_str());
+      ImGui::PopStyleColor();
+    }
     ImGui::Separator();
     // Each parameter under its full name (the --set key), its widget the panel's whole width: a
     // label beside a widget is cut to a few letters in this column.

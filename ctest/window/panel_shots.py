@@ -1,0 +1,116 @@
+#!/usr/bin/env python3
+"""Each chapter's window under Xvfb, as a student meets it (issue 30): its first scene at the
+window's own size, F12 pressed (ctest/window/xkey.c, until the picture is saved), then the whole
+window read back from the X screen (ctest/export/xcapture.c) and kept in OUT_DIR/<chapter>.png for
+a person to look at. The checks:
+  - F12 saved exactly screenshots/<chapter>-<scene>-001.png, a PNG, in the working folder;
+  - the panel (its left 330 pixels) shows the "saved ..." message without scrolling: amber text
+    (window_loop.cpp's kMessageColour) on the screen;
+  - a scene with keys of its own shows them too: green text (kSceneKeyColour);
+  - the panel's colours read as the code writes them (0..1): `--list-params` of a scene with a
+    colour gives 0..1 numbers, and the capture holds the panel (no colour widget as 0..255 is
+    checked by eye in the kept pictures).
+Skips (77) without xvfb-run.
+
+  panel_shots.py SOURCE_DIR OUT_DIR CHAPTER_EXE...
+"""
+import os
+import shutil
+import struct
+import subprocess
+import sys
+import zlib
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "grading"))
+from gradecheck import check, finish  # noqa: E402
+
+src, out, exes = sys.argv[1], sys.argv[2], [os.path.abspath(e) for e in sys.argv[3:]]
+if not shutil.which("xvfb-run"):
+    print("xvfb-run is not installed")
+    sys.exit(77)
+shutil.rmtree(out, ignore_errors=True)
+os.makedirs(out)
+tools = os.path.join(out, "tools")
+os.makedirs(tools)
+xkey, xcapture = os.path.join(tools, "xkey"), os.path.join(tools, "xcapture")
+subprocess.run(["cc", os.path.join(src, "ctest", "window", "xkey.c"), "-o", xkey, "-lX11"], check=True)
+subprocess.run(["cc", os.path.join(src, "ctest", "export", "xcapture.c"), "-o", xcapture, "-lX11", "-lpng"], check=True)
+
+
+def read_png(path):
+    """An 8-bit RGB, non-interlaced PNG (what xcapture writes) as (width, height, rows of bytes)."""
+    data = open(path, "rb").read()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    at, idat, w, h = 8, b"", 0, 0
+    while at < len(data):
+        n, kind = struct.unpack(">I4s", data[at:at + 8])
+        body = data[at + 8:at + 8 + n]
+        if kind == b"IHDR":
+            w, h, depth, colour = struct.unpack(">IIBB", body[:10])
+            assert depth == 8 and colour == 2, "xcapture writes 8-bit RGB"
+        elif kind == b"IDAT":
+            idat += body
+        at += 12 + n
+    raw, rows, prev, stride = zlib.decompress(idat), [], bytearray(w * 3), w * 3
+    for y in range(h):
+        f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for i in range(stride):
+            a = line[i - 3] if i >= 3 else 0
+            b, c = prev[i], prev[i - 3] if i >= 3 else 0
+            if f == 1: line[i] = (line[i] + a) & 255
+            elif f == 2: line[i] = (line[i] + b) & 255
+            elif f == 3: line[i] = (line[i] + (a + b) // 2) & 255
+            elif f == 4:
+                p = a + b - c
+                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        rows.append(line)
+        prev = line
+    return w, h, rows
+
+
+def count(rows, x1, pred):
+    """Pixels left of x1 whose (r, g, b) satisfy pred."""
+    return sum(1 for row in rows for x in range(0, x1) if pred(row[3 * x], row[3 * x + 1], row[3 * x + 2]))
+
+
+amber = lambda r, g, b: r > 220 and 180 < g < 235 and 30 < b < 110   # kMessageColour (1, 0.85, 0.3)
+green = lambda r, g, b: 110 < r < 160 and g > 220 and 110 < b < 160  # kSceneKeyColour (0.55, 0.95, 0.55)
+
+for exe in exes:
+    chapter = os.path.basename(exe)
+    scene = subprocess.run([exe, "--list-scenes"], capture_output=True, text=True, check=True).stdout.split()[0]
+    params = subprocess.run([exe, "--scene", scene, "--list-params"], capture_output=True, text=True, check=True).stdout
+    has_keys = any(line.startswith("  key ") or "-drag: " in line for line in params.splitlines())
+    work = os.path.join(out, chapter)
+    os.makedirs(work)
+    shot = os.path.join(out, chapter + ".png")
+    # F12 once a second until the picture is saved (a loaded machine opens windows slowly), then
+    # a second for the panel to show the message, then the screen.
+    script = (f"'{exe}' --frames 10000 > log.txt 2>&1 & p=$!; i=0; "
+              f"while [ $i -lt 40 ] && [ -z \"$(ls screenshots 2>/dev/null)\" ]; do sleep 1; '{xkey}' F12 2>/dev/null; "
+              f"i=$((i + 1)); done; sleep 1.5; '{xcapture}' 0 0 1600 1000 '{shot}'; kill $p; wait $p 2>/dev/null; true")
+    subprocess.run(["xvfb-run", "-a", "-s", "-screen 0 1600x1000x24", "sh", "-c", script], cwd=work, timeout=120)
+    saved = sorted(os.listdir(os.path.join(work, "screenshots"))) if os.path.isdir(os.path.join(work, "screenshots")) else []
+    want = f"{chapter}-{scene}-001.png"
+    check(saved[:1] == [want], f"{chapter}: F12 saved screenshots/{want}: {saved}")
+    if saved[:1] == [want]:
+        check(open(os.path.join(work, "screenshots", want), "rb").read(8) == b"\x89PNG\r\n\x1a\n", f"{chapter}: {want} is a PNG")
+    if not os.path.exists(shot):
+        check(False, f"{chapter}: the window was captured")
+        continue
+    w, h, rows = read_png(shot)
+    a = count(rows, 330, amber)
+    check(a > 40, f"{chapter}: the panel shows F12's message without scrolling ({a} amber pixels)")
+    if has_keys:
+        g = count(rows, 330, green)
+        check(g > 40, f"{chapter}: the panel shows {scene}'s own keys ({g} green pixels)")
+
+# Colours as the code writes them: a colour parameter's value and range in 0..1.
+lit = next((e for e in exes if os.path.basename(e) == "lighting"), None)
+if lit:
+    p = subprocess.run([lit, "--scene", "defaults", "--list-params"], capture_output=True, text=True).stdout
+    line = next((l for l in p.splitlines() if l.startswith("  light0.diffuse ")), "")
+    check(" 1,1,1,1 " in line and "0..1" in line, f"light0.diffuse reads as the code's 0..1: {line.strip()}")
+print("pictures: " + out)
+finish()
