@@ -10,7 +10,7 @@
 #   scripts/windows-deps.sh [PREFIX-DIR]      (default build-windows-deps/ in the checkout)
 #
 # Idempotent: a library already built into the prefix is skipped (delete the folder to rebuild).
-# Needs root (or sudo) the first time: it installs mingw-w64, wine64 and libz-mingw-w64-dev, and
+# Needs root (or sudo) the first time: it installs mingw-w64, wine (/usr/bin/wine) with wine64 and libz-mingw-w64-dev, and
 # adds a deb-src entry for bookworm main (/etc/apt/sources.list.d/lab-deb-src.sources) if none.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -26,7 +26,7 @@ export DEBIAN_FRONTEND=noninteractive
 say() { echo "windows-deps: $*"; }
 
 # ---- the cross compiler, Wine (the tests), and the dpkg tools that unpack source packages ----
-PACKAGES=(mingw-w64 libz-mingw-w64-dev wine64 dpkg-dev xvfb xauth libglm-dev libcli11-dev nlohmann-json3-dev python3-glad)
+PACKAGES=(mingw-w64 libz-mingw-w64-dev wine wine64 dpkg-dev xvfb xauth libglm-dev libcli11-dev nlohmann-json3-dev python3-glad)
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -381,15 +381,19 @@ public:
     else call("glRectf", {num(r.x1), num(r.y1), num(r.x2), num(r.y2)});
   }
   void quadric(const Quadric& q) override {
+    // A new quadric has every setting written out, GLU's defaults too: changing one is the
+    // exercise (GLU_LINE, GLU_FLAT, GLU_INSIDE, GL_TRUE), so its line must be there to change.
+    const bool all = !quadric_;
     if (!quadric_) {
       line("GLUquadric *quadric = gluNewQuadric ( );");
       quadric_ = true;
     }
-    if (style_.drawStyle != q.style.drawStyle) call("gluQuadricDrawStyle", {"quadric", enumName("glu", unsigned(q.style.drawStyle))});
-    if (style_.normals != q.style.normals) call("gluQuadricNormals", {"quadric", enumName("glu", unsigned(q.style.normals))});
-    if (style_.orientation != q.style.orientation)
+    if (all || style_.drawStyle != q.style.drawStyle)
+      call("gluQuadricDrawStyle", {"quadric", enumName("glu", unsigned(q.style.drawStyle))});
+    if (all || style_.normals != q.style.normals) call("gluQuadricNormals", {"quadric", enumName("glu", unsigned(q.style.normals))});
+    if (all || style_.orientation != q.style.orientation)
       call("gluQuadricOrientation", {"quadric", enumName("glu", unsigned(q.style.orientation))});
-    if (style_.texture != q.style.texture) call("gluQuadricTexture", {"quadric", q.style.texture ? "GL_TRUE" : "GL_FALSE"});
+    if (all || style_.texture != q.style.texture) call("gluQuadricTexture", {"quadric", q.style.texture ? "GL_TRUE" : "GL_FALSE"});
     style_ = q.style;
     switch (q.kind) {
       case Quadric::Sphere: call("gluSphere", {"quadric", num(q.radius), ints(q.slices), ints(q.stacks)}); break;
