@@ -372,7 +372,9 @@ static int showWindow(RunConfig& cfg) {
   const std::string& prog = cfg.chapter;
   std::string err;
   int w = cfg.scenes.front().width, h = cfg.scenes.front().height;
-  auto window = Window::create(std::min(w + 330, 1600), std::min(std::max(h, 560), 1000), prog + " - " + cfg.scenes.front().info->name, err);
+  auto window = Window::create(cfg.windowWidth > 0 ? cfg.windowWidth : std::min(w + 330, 1600),
+                               cfg.windowWidth > 0 ? cfg.windowHeight : std::min(std::max(h, 560), 1000),
+                               prog + " - " + cfg.scenes.front().info->name, err);
   if (!window) throw std::runtime_error(err + " (is the display reachable? try --headless)");
   std::cerr << prog << ": backend window, renderer " << window->renderer << "\n";
   checkGlLimits(cfg);

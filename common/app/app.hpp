@@ -39,6 +39,7 @@ struct RunConfig {
   std::vector<std::string> sets;  // --set KEY=VALUE, re-applied when the window recreates a scene
   bool sizeGiven = false;
   int width = 0, height = 0;
+  int windowWidth = 0, windowHeight = 0;  // --window-size (0: the scene's own beside the panel)
   std::string screenshot;   // "" none; ends with '/': a folder
   bool screenshotDir = false;
   int frames = 1;
@@ -54,7 +55,7 @@ struct RunConfig {
 
 // What the command line asked for beyond what the renderer carries (common/app/cli.cpp).
 struct Request {
-  std::string scene, size, backend = "auto", exercise, example, exportGlut;
+  std::string scene, size, windowSize, backend = "auto", exercise, example, exportGlut;
   std::vector<std::string> sets;
   bool listScenes = false, listParams = false, listExercises = false, json = false, printGl = false, version = false;
   std::vector<std::string> given;  // the long name of every option given ("--scene", ...)

@@ -146,6 +146,8 @@ struct Parser {
                      : "auto|window|egl (auto: a window when there is a display, else egl; this build has no OSMesa)"));
 #endif
     needValue.push_back(app.add_option("--size", req.size, "Offscreen size WxH (default: the scene's own)"));
+    needValue.push_back(app.add_option("--window-size", req.windowSize,
+                                       "The window's size WxH, from 800x560 (default: the scene's beside the panel, at most 1600x1000)"));
     needValue.push_back(app.add_option("--screenshot", cfg.screenshot, "PNG path for one scene, or a folder ending in / receiving <scene>.png"));
     framesOpt = app.add_option("--frames", framesText, "Render N frames, then exit (window mode too)");
     timeOpt = app.add_option("--time", timeText, "Clock value in seconds for animated scenes (each further frame adds 1/60 s)");
@@ -279,6 +281,12 @@ bool parseCommandLine(int argc, char** argv, RunConfig& cfg, Request& req) {
     if (!info.keyConflict.empty()) throw std::runtime_error(info.keyConflict);
   // Every flag is checked, whatever else is asked (an informational flag included).
   checkBackend(req.backend, cfg);
+  if (!req.windowSize.empty()) {
+    parseSize(req.windowSize, cfg.windowWidth, cfg.windowHeight);
+    if (cfg.windowWidth < 800 || cfg.windowHeight < 560)
+      throw UsageError("invalid --window-size '" + req.windowSize + "' (at least 800x560: the panel and a scene beside it)");
+    if (cfg.headless) throw UsageError("--window-size sizes the window; with --headless, --size sets the picture's size");
+  }
   if (!req.size.empty()) {
     parseSize(req.size, cfg.width, cfg.height);
     cfg.sizeGiven = true;

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
-"""Each chapter's window under Xvfb, as a student meets it (issue 30): its first scene at the
-window's own size, F12 pressed (ctest/window/xkey.c, until the picture is saved), then the whole
-window read back from the X screen (ctest/export/xcapture.c) and kept in OUT_DIR/<chapter>.png for
+"""Each chapter's window under Xvfb, as a student meets it (issue 30): its first scene in a
+1280x720 window and in the smallest (--window-size 800x560), F12 pressed (ctest/window/xkey.c, until the picture is saved), then the whole
+window read back from the X screen (ctest/export/xcapture.c) and kept in OUT_DIR/<chapter>-WxH.png for
 a person to look at. The checks:
   - F12 saved exactly screenshots/<chapter>-<scene>-001.png, a PNG, in the working folder;
   - the panel (its left 330 pixels) shows the "saved ..." message without scrolling: amber text
@@ -77,22 +77,23 @@ def count(rows, x1, pred):
 amber = lambda r, g, b: r > 220 and 180 < g < 235 and 30 < b < 110   # kMessageColour (1, 0.85, 0.3)
 green = lambda r, g, b: 110 < r < 160 and g > 220 and 110 < b < 160  # kSceneKeyColour (0.55, 0.95, 0.55)
 
-for exe in exes:
+for exe, size in [(e, s) for e in exes for s in ("1280x720", "800x560")]:
     chapter = os.path.basename(exe)
     scene = subprocess.run([exe, "--list-scenes"], capture_output=True, text=True, check=True).stdout.split()[0]
     params = subprocess.run([exe, "--scene", scene, "--list-params"], capture_output=True, text=True, check=True).stdout
     has_keys = any(line.startswith("  key ") or "-drag: " in line for line in params.splitlines())
-    work = os.path.join(out, chapter)
+    work = os.path.join(out, chapter + "-" + size)
     os.makedirs(work)
-    shot = os.path.join(out, chapter + ".png")
+    shot = os.path.join(out, f"{chapter}-{size}.png")
     # F12 once a second until the picture is saved (a loaded machine opens windows slowly), then
     # a second for the panel to show the message, then the screen.
-    script = (f"'{exe}' --frames 10000 > log.txt 2>&1 & p=$!; i=0; "
+    script = (f"'{exe}' --window-size {size} --frames 10000 > log.txt 2>&1 & p=$!; i=0; "
               f"while [ $i -lt 40 ] && [ -z \"$(ls screenshots 2>/dev/null)\" ]; do sleep 1; '{xkey}' F12 2>/dev/null; "
               f"i=$((i + 1)); done; sleep 1.5; '{xcapture}' 0 0 1600 1000 '{shot}'; kill $p; wait $p 2>/dev/null; true")
     subprocess.run(["xvfb-run", "-a", "-s", "-screen 0 1600x1000x24", "sh", "-c", script], cwd=work, timeout=120)
     saved = sorted(os.listdir(os.path.join(work, "screenshots"))) if os.path.isdir(os.path.join(work, "screenshots")) else []
     want = f"{chapter}-{scene}-001.png"
+    chapter = f"{chapter} at {size}"
     check(saved[:1] == [want], f"{chapter}: F12 saved screenshots/{want}: {saved}")
     if saved[:1] == [want]:
         check(open(os.path.join(work, "screenshots", want), "rb").read(8) == b"\x89PNG\r\n\x1a\n", f"{chapter}: {want} is a PNG")
