@@ -47,8 +47,9 @@ def orphaned_programs():
     return left
 
 
-def pixel(png, x, y):
-    """RGB of (x, y), y from the top, of an 8-bit RGB(A) PNG without interlacing (what labgrade writes)."""
+def rows(png):
+    """(width, height, channels, rows of bytes, top row first) of an 8-bit RGB(A) PNG without
+    interlacing (what labgrade and xcapture write)."""
     import struct
     import zlib
     d = open(png, "rb").read()
@@ -65,6 +66,7 @@ def pixel(png, x, y):
     raw = zlib.decompress(idat)
     stride = w * ch
     prev = bytearray(stride)
+    out = []
     for row in range(h):
         f = raw[row * (stride + 1)]
         line = bytearray(raw[row * (stride + 1) + 1:(row + 1) * (stride + 1)])
@@ -78,10 +80,15 @@ def pixel(png, x, y):
             elif f == 4:
                 pa, pb, pc = abs(b - c), abs(a - c), abs(a + b - 2 * c)
                 line[k] = (line[k] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-        if row == y:
-            return tuple(line[x * ch:x * ch + 3])
+        out.append(line)
         prev = line
-    return None
+    return w, h, ch, out
+
+
+def pixel(png, x, y):
+    """RGB of (x, y), y from the top, of an 8-bit RGB(A) PNG without interlacing (what labgrade writes)."""
+    w, h, ch, r = rows(png)
+    return tuple(r[y][x * ch:x * ch + 3]) if 0 <= y < h else None
 
 
 def text_chunks(png):

@@ -16,13 +16,11 @@ Skips (77) without xvfb-run.
 """
 import os
 import shutil
-import struct
 import subprocess
 import sys
-import zlib
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "grading"))
-from gradecheck import check, finish  # noqa: E402
+from gradecheck import check, finish, rows as png_rows  # noqa: E402
 
 src, out, exes = sys.argv[1], sys.argv[2], [os.path.abspath(e) for e in sys.argv[3:]]
 if not shutil.which("xvfb-run"):
@@ -37,41 +35,9 @@ subprocess.run(["cc", os.path.join(src, "ctest", "window", "xkey.c"), "-o", xkey
 subprocess.run(["cc", os.path.join(src, "ctest", "export", "xcapture.c"), "-o", xcapture, "-lX11", "-lpng"], check=True)
 
 
-def read_png(path):
-    """An 8-bit RGB, non-interlaced PNG (what xcapture writes) as (width, height, rows of bytes)."""
-    data = open(path, "rb").read()
-    assert data[:8] == b"\x89PNG\r\n\x1a\n"
-    at, idat, w, h = 8, b"", 0, 0
-    while at < len(data):
-        n, kind = struct.unpack(">I4s", data[at:at + 8])
-        body = data[at + 8:at + 8 + n]
-        if kind == b"IHDR":
-            w, h, depth, colour = struct.unpack(">IIBB", body[:10])
-            assert depth == 8 and colour == 2, "xcapture writes 8-bit RGB"
-        elif kind == b"IDAT":
-            idat += body
-        at += 12 + n
-    raw, rows, prev, stride = zlib.decompress(idat), [], bytearray(w * 3), w * 3
-    for y in range(h):
-        f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
-        for i in range(stride):
-            a = line[i - 3] if i >= 3 else 0
-            b, c = prev[i], prev[i - 3] if i >= 3 else 0
-            if f == 1: line[i] = (line[i] + a) & 255
-            elif f == 2: line[i] = (line[i] + b) & 255
-            elif f == 3: line[i] = (line[i] + (a + b) // 2) & 255
-            elif f == 4:
-                p = a + b - c
-                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-        rows.append(line)
-        prev = line
-    return w, h, rows
-
-
-def count(rows, x1, pred):
+def count(rows, ch, x1, pred):
     """Pixels left of x1 whose (r, g, b) satisfy pred."""
-    return sum(1 for row in rows for x in range(0, x1) if pred(row[3 * x], row[3 * x + 1], row[3 * x + 2]))
+    return sum(1 for row in rows for x in range(0, x1) if pred(row[ch * x], row[ch * x + 1], row[ch * x + 2]))
 
 
 amber = lambda r, g, b: r > 220 and 180 < g < 235 and 30 < b < 110   # kMessageColour (1, 0.85, 0.3)
@@ -100,11 +66,11 @@ for exe, size in [(e, s) for e in exes for s in ("1280x720", "800x560")]:
     if not os.path.exists(shot):
         check(False, f"{chapter}: the window was captured")
         continue
-    w, h, rows = read_png(shot)
-    a = count(rows, 330, amber)
+    w, h, ch, rows = png_rows(shot)
+    a = count(rows, ch, 330, amber)
     check(a > 40, f"{chapter}: the panel shows F12's message without scrolling ({a} amber pixels)")
     if has_keys:
-        g = count(rows, 330, green)
+        g = count(rows, ch, 330, green)
         check(g > 40, f"{chapter}: the panel shows {scene}'s own keys ({g} green pixels)")
 
 # Colours as the code writes them: a colour parameter's value and range in 0..1.
