@@ -1,7 +1,7 @@
 #include "common/ff/walk.hpp"
 
 #include <algorithm>
-#include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -348,7 +348,7 @@ void walk(const FrameDesc& d, Emitter& e, int width, int height) {
   std::array<Light, lab::light::kMaxLights> have = lab::light::Lighting::defaultLights();
   LightModel model;
   bool projectionSet = false, viewportSet = false;
-  std::unique_ptr<State> first;  // the first draw's state
+  std::optional<State> first;  // the first draw's state (a printed program's)
   for (const View& v : d.views) {
     const int vw = v.width > 0 ? v.width : width, vh = v.height > 0 ? v.height : height;
     const bool whole = v.x == 0 && v.y == 0 && vw == width && vh == height;
@@ -385,7 +385,7 @@ void walk(const FrameDesc& d, Emitter& e, int width, int height) {
       const auto* im = std::get_if<Immediate>(&dr.geometry);
       State want = dr.state;
       if (im && (im->attribs & Immediate::Color)) want.color = cur.color;
-      if (!first) first = std::make_unique<State>(want);
+      if (!first && e.restoresState()) first = want;  // only a printed program puts state back
       applyState(d, e, cur, want);
     };
     for (size_t k = 0; k < v.draws.size(); ++k) {
@@ -429,7 +429,7 @@ void walk(const FrameDesc& d, Emitter& e, int width, int height) {
   }
   if (e.restoresState()) {
     e.section("restore");
-    restoreInitial(d, e, cur, first.get(), have, model);
+    restoreInitial(d, e, cur, first ? &*first : nullptr, have, model);
     if (viewportSet) e.viewport(0, 0, width, height);
     if (projectionSet) {
       e.matrixMode(gl::Projection);
