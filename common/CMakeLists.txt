@@ -94,7 +94,22 @@ if(NOT WIN32)  # labgrade is a Linux program
   # labgrade's GLUT (glut/labglut.c): what a student's freeglut program is linked with when
   # `labgrade run` grades it, over an EGL context with no display. A static library in build/lib/,
   # where labgrade finds it (bin/../lib); compiled against freeglut's header for the real signatures.
-  add_library(labglut STATIC glut/labglut.c glut/labglut_shapes.c glut/labglut_teapot.c)
+  # GLUT's bitmap fonts, read from the X11 fonts at build time (cmake/Deps.cmake finds them).
+  set(_fonts_files "")
+  foreach(_spec IN LISTS LAB_GLUT_FONTS)
+    string(REGEX REPLACE "^[^=]+=" "" _paths "${_spec}")
+    string(REPLACE "," ";" _paths "${_paths}")
+    list(APPEND _fonts_files ${_paths})
+  endforeach()
+  add_custom_command(OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/glut/labglut_fonts.h"
+    COMMAND "${CMAKE_COMMAND}" -E make_directory "${CMAKE_CURRENT_BINARY_DIR}/glut"
+    COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/glut/labglut_fonts.py"
+            "${CMAKE_CURRENT_BINARY_DIR}/glut/labglut_fonts.h" ${LAB_GLUT_FONTS}
+    DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/glut/labglut_fonts.py" ${_fonts_files}
+    COMMENT "labglut: GLUT's bitmap fonts from the X11 fonts" VERBATIM)
+  add_library(labglut STATIC glut/labglut.c glut/labglut_shapes.c glut/labglut_teapot.c glut/labglut_fonts.c
+                             "${CMAKE_CURRENT_BINARY_DIR}/glut/labglut_fonts.h")
+  target_include_directories(labglut PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/glut")
   set_target_properties(labglut PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON
     ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
   # Never instrumented (a sanitizer build's flags): students' programs link it without a sanitizer.

@@ -26,6 +26,7 @@ PACKAGES=(
   freeglut3-dev           # the headers exported and students' freeglut programs compile against
   bubblewrap              # labgrade run: the sandbox students' programs are built and run in
   libx11-dev              # ctest/export/xcapture.c reads a freeglut window back from Xvfb
+  xfonts-base xfonts-75dpi   # the X11 fonts labgrade's GLUT draws GLUT's bitmap fonts from
   clang libclang-rt-14-dev   # bench/fuzz.sh: libFuzzer targets (fuzz/)
 )
 

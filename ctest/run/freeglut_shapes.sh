@@ -1,7 +1,7 @@
 #!/bin/sh
 # freeglut_shapes.sh LABGRADE OUTDIR SOURCE_DIR: ctest/run/programs/shapes.c (freeglut's solids,
-# lit), teapot.c (its teapot) and their wire twins (Wire for Solid), each built against real
-# freeglut and shown in a window
+# lit), teapot.c (its teapot) and their wire twins (Wire for Solid), fonts.c (its seven bitmap
+# fonts), each built against real freeglut and shown in a window
 # under Xvfb, read back from the screen, and run by `labgrade run`: the two pictures must agree
 # within the comparator's tolerance. Skips (77) without xvfb-run, freeglut3-dev or bubblewrap.
 grade="$1"; out="$2"; src="$3"
@@ -17,7 +17,8 @@ for p in shapes teapot; do
   sed -e 's/glutSolid/glutWire/g' -e 's/glEnable (GL_DEPTH_TEST)/glDisable (GL_DEPTH_TEST)/' "$src/ctest/run/programs/$p.c" >"$out/$p-wire.c"
 done
 status=0
-for kind in shapes-solid shapes-wire teapot-solid teapot-wire; do
+cp "$src/ctest/run/programs/fonts.c" "$out/fonts.c"
+for kind in shapes-solid shapes-wire teapot-solid teapot-wire fonts; do
   cc "$out/$kind.c" -o "$out/$kind" -lglut -lGLU -lGL -lm || { echo "$kind.c does not build against freeglut"; exit 1; }
   "$grade" run "$out/$kind.c" --screenshot "$out/$kind-labgrade.png" 2>"$out/$kind-run.txt" ||
     { echo "labgrade run $kind.c failed: $(cat "$out/$kind-run.txt")"; exit 1; }
@@ -49,5 +50,14 @@ if "$grade" compare "$out/shapes-solid-freeglut.png" "$out/swapped-labgrade.png"
   status=1
 else
   echo "ok: the swapped torus is told apart: $(head -1 "$out/swapped.txt")"
+fi
+# And text in the wrong font: the 8 by 13 lines in 9 by 15 must not pass for freeglut's.
+sed '0,/GLUT_BITMAP_8_BY_13/s//GLUT_BITMAP_9_BY_15/' "$out/fonts.c" >"$out/wrong-font.c"
+"$grade" run "$out/wrong-font.c" --screenshot "$out/wrong-font-labgrade.png" 2>/dev/null || { echo "labgrade run wrong-font.c failed"; exit 1; }
+if "$grade" compare "$out/fonts-freeglut.png" "$out/wrong-font-labgrade.png" >"$out/wrong-font.txt"; then
+  echo "FAIL: text in 9 by 15 passed for freeglut's 8 by 13: $(head -1 "$out/wrong-font.txt")"
+  status=1
+else
+  echo "ok: the wrong font is told apart: $(head -1 "$out/wrong-font.txt")"
 fi
 exit $status
