@@ -3,7 +3,8 @@
 # lit), teapot.c (its teapot) and their wire twins (Wire for Solid), fonts.c (its seven bitmap
 # fonts), each built against real freeglut and shown in a window
 # under Xvfb, read back from the screen, and run by `labgrade run`: the two pictures must agree
-# within the comparator's tolerance. Skips (77) without xvfb-run, freeglut3-dev or bubblewrap.
+# within the comparator's tolerance; and a program with no display callback, which both must
+# stop. Skips (77) without xvfb-run, freeglut3-dev or bubblewrap.
 grade="$1"; out="$2"; src="$3"
 command -v xvfb-run >/dev/null || { echo "xvfb-run is not installed"; exit 77; }
 command -v bwrap >/dev/null || { echo "bubblewrap is not installed (labgrade run needs it)"; exit 77; }
@@ -50,6 +51,22 @@ if "$grade" compare "$out/shapes-solid-freeglut.png" "$out/swapped-labgrade.png"
   status=1
 else
   echo "ok: the swapped torus is told apart: $(head -1 "$out/swapped.txt")"
+fi
+# No display callback: freeglut stops in glutMainLoop with an error and exit 1, no window drawn;
+# labgrade run stops too, with its one line, exit 3 and no picture.
+sed '/glutDisplayFunc (desen);/d' "$src/ctest/run/programs/teapot.c" >"$out/nodisplay.c"
+cc "$out/nodisplay.c" -o "$out/nodisplay" -lglut -lGLU -lGL -lm || { echo "nodisplay.c does not build against freeglut"; exit 1; }
+xvfb-run -a -s "-screen 0 1024x768x24" "$out/nodisplay" >"$out/nodisplay-freeglut.txt" 2>&1
+freeglut_status=$?
+"$grade" run "$out/nodisplay.c" --screenshot "$out/nodisplay-labgrade.png" >"$out/nodisplay-labgrade.txt" 2>&1
+labgrade_status=$?
+if [ $freeglut_status -ne 0 ] && grep -q "No display callback registered" "$out/nodisplay-freeglut.txt" &&
+   [ $labgrade_status -eq 3 ] && [ ! -e "$out/nodisplay-labgrade.png" ] &&
+   [ "$(wc -l <"$out/nodisplay-labgrade.txt")" -eq 1 ] && grep -q "no display callback registered" "$out/nodisplay-labgrade.txt"; then
+  echo "ok: no display callback: freeglut exits $freeglut_status ($(tr -s ' ' <"$out/nodisplay-freeglut.txt" | head -1)), labgrade run exits 3: $(cat "$out/nodisplay-labgrade.txt")"
+else
+  echo "FAIL: no display callback: freeglut exit $freeglut_status: $(cat "$out/nodisplay-freeglut.txt"); labgrade run exit $labgrade_status: $(cat "$out/nodisplay-labgrade.txt")"
+  status=1
 fi
 # And text in the wrong font: the 8 by 13 lines in 9 by 15 must not pass for freeglut's.
 sed '0,/GLUT_BITMAP_8_BY_13/s//GLUT_BITMAP_9_BY_15/' "$out/fonts.c" >"$out/wrong-font.c"
