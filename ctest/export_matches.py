@@ -10,6 +10,7 @@ labels). Every exported scene must be a row, and every row must pass.
 """
 import csv
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -33,6 +34,43 @@ check(p.returncode == 0, f"--export-glut of every twin scene: exit {p.returncode
 exported = sorted(f[:-2] for f in os.listdir(folder) if f.endswith(".c"))
 check(exported == sorted(scenes), f"one program per twin scene: {exported}")
 
+# What draws in desen: a glBegin block, a glRect, a GLU quadric, an evaluator mesh, a GLUT shape,
+# pixels, or a call of one of the program's own functions (`axes (1.5);`).
+DRAWS = re.compile(r"(glBegin|glRect\w*|glu(Sphere|Cylinder|Disk|PartialDisk)|glEvalMesh\w*|glut(Solid|Wire)\w*|glDrawPixels|"
+                   r"glBitmap|glCallList|(?!(for|if|while|return|sizeof)\b)(?!gl)[a-z_]\w*) \(")
+
+
+def uncommented(text):
+    """The line numbers of desen's draws that no comment since the previous draw describes, and whether
+    one of desen's comments names the scene's section of the course (the header's "5.3: ...").
+
+    A draw goes on the block above it, and needs no comment of its own, when it is the same call (the same
+    glBegin mode, the same function) with nothing between the two but colours and placement: the rows of
+    a net, one GL_LINE_STRIP each."""
+    lines = text.splitlines()
+    section = lines[1].split(":")[0].lstrip(" *")
+    start = lines.index("void desen (void)") + 2
+    missing, described, cites, inside, previous, between = [], False, False, False, None, False
+    placing = re.compile(r"(glColor|glPushMatrix|glPopMatrix|glTranslate|glRotate|glScale|glMultMatrix|glLoadIdentity)")
+    for i in range(start, len(lines)):
+        s = lines[i].strip()
+        if lines[i] == "}":
+            break
+        if s.startswith(("/*", "* ", "*/")):  # a comment, or the next line of one
+            described = True
+            cites = cites or section in s
+        elif inside:
+            inside = not s.startswith("glEnd")
+        elif DRAWS.match(s):
+            call = s.split(",")[0] if s.startswith("glBegin") else s.split(" (")[0]
+            if not described and (call != previous or between):
+                missing.append(i + 1)
+            described, inside, previous, between = False, s.startswith("glBegin"), call, False
+        elif s and not placing.match(s) and s not in ("{", "}"):
+            between = True
+    return missing, cites
+
+
 # A student reads them: no line wider than 120 columns (issue 30); the longest programs are named.
 sizes = []
 for name in exported:
@@ -42,6 +80,10 @@ for name in exported:
     # ... and at most 1,000 lines: computed geometry is the loop that computes it, not its vertices.
     check(len(lines) <= 1000, f"{name}.c: {len(lines)} lines (at most 1,000)")
     sizes.append((len(lines), name))
+    # ... and commented as the notes comment: every draw says what it draws, and the course's section is named.
+    missing, cites = uncommented("\n".join(lines))
+    check(not missing, f"{name}.c: draws with no comment saying what they draw, at lines {missing[:8]}")
+    check(cites, f"{name}.c: no comment in desen names the course's section")
 print("longest: " + ", ".join(f"{n}.c {c} lines" for c, n in sorted(sizes, reverse=True)[:3]))
 
 out = os.path.join(work, "graded")

@@ -309,10 +309,21 @@ static void printOrExport(RunConfig& cfg, const Request& req) {
         header += std::string("\nOne frame of an animation: the scene at t = ") + t + " s (--time T exports another; the chapter's "
                   "window animates it)";
       }
+      // The notes name their section where a program starts drawing: an export whose comments do
+      // not name the scene's section gets it on its first comment.
+      ff::FrameDesc cited = now;
+      ff::Draw* first = nullptr;
+      bool named = false;
+      for (ff::View& v : cited.views)
+        for (ff::Draw& d : v.draws) {
+          named = named || d.comment.find(s.info->section) != std::string::npos;
+          if (!first && !d.comment.empty()) first = &d;
+        }
+      if (first && !named) first->comment += " (" + s.info->section + ")";
       ff::ExportOptions o;
       o.title = cfg.chapter + " " + s.info->name;
       o.header = header;
-      const std::string text = ff::exportGlut(now, s.width, s.height, o);
+      const std::string text = ff::exportGlut(cited, s.width, s.height, o);
       // Whole or not at all: a failure leaves no half-written file.
       if (const std::string e = writeFileAtomic(path, text); !e.empty()) throw UsageError(e);
       std::cerr << cfg.chapter << ": " << s.info->name << " -> " << path << "\n";

@@ -17,7 +17,12 @@ public:
 
   State state;          // what the next draw is drawn with
   Transform transform;  // the next draw's modelling transform (after the view)
+  // The comment an export prints above the next draw: what it draws, in graphics terms (issue 30).
   void comment(std::string c) { comment_ = std::move(c); }
+  // A shared helper's own description of its draw, kept only when the caller said nothing.
+  void commentIfNone(std::string c) {
+    if (comment_.empty()) comment_ = std::move(c);
+  }
 
   void color(float r, float g, float b, float a = 1);  // glColor: the state's, or the vertex's in a block
   void normal(float x, float y, float z);

@@ -150,7 +150,24 @@ public:
     }
     line("glFlush ( );");
   }
-  void comment(const std::string& c) override { line("/* " + c + " */"); }
+  // A comment within the columns: words wrapped onto " * " lines, as the notes' block comments are.
+  void comment(const std::string& c) override {
+    const size_t width = kColumns - pad(indent_).size();
+    std::string row = "/*";
+    size_t from = 0;
+    while (from < c.size()) {
+      size_t to = c.find(' ', from);
+      if (to == std::string::npos) to = c.size();
+      const std::string word = c.substr(from, to - from);
+      if (row.size() + 1 + word.size() > width && row != "/*" && row != " *") {
+        line(row);
+        row = " *";
+      }
+      row += " " + word;
+      from = to + 1;
+    }
+    line(row + " */");
+  }
   void section(const std::string& s) override {
     const bool exporting = maxVertices_ == ~size_t(0);
     out_ = s == "init" ? &init : exporting && s == "reshape" ? &reshape : exporting && s == "restore" ? &restore : &display;

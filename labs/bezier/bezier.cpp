@@ -1,3 +1,4 @@
+#include "common/ff/print.hpp"
 #include "labs/bezier/bezier.hpp"
 
 #include "common/math/geometry.hpp"
@@ -30,6 +31,7 @@ void plane(Builder& b, double x0, double x1, double y0, double y1) {
   b.state = ff::State();
   b.view().projection = {ff::ortho2D(x0, x1, y0, y1)};
   b.color(0.9f, 0.9f, 0.9f);
+  b.commentIfNone("the unit grid (light grey)");
   b.begin(gl::Lines);
   // Grid lines strictly inside the view: one on its very edge is half clipped, and two
   // rasterizers may disagree about which half.
@@ -37,6 +39,7 @@ void plane(Builder& b, double x0, double x1, double y0, double y1) {
   for (double g = std::floor(y0) + 1; g < y1; ++g) { b.vertex2f(float(x0), float(g)); b.vertex2f(float(x1), float(g)); }
   b.end();
   b.color(0.6f, 0.6f, 0.6f);
+  b.comment("the axes x and y (grey)");
   b.begin(gl::Lines);
   b.vertex2f(float(x0), 0); b.vertex2f(float(x1), 0);
   b.vertex2f(0, float(y0)); b.vertex2f(0, float(y1));
@@ -57,6 +60,7 @@ void dot(Builder& b, P2 p, const lab::Color& c, float size) {
   const float saved = b.state.pointSize;
   b.state.pointSize = size;
   b.color(c[0], c[1], c[2]);
+  b.commentIfNone("the point (" + ff::cNumber(float(p.x)) + ", " + ff::cNumber(float(p.y)) + ")");
   b.begin(gl::Points);
   b.vertex2f(float(p.x), float(p.y));
   b.end();
@@ -70,6 +74,7 @@ void drawPolygon(Builder& b, const std::vector<P2>& pts) {
   for (const P2& p : pts) b.vertex2f(float(p.x), float(p.y));
   b.end();
   b.state.pointSize = 7;
+  b.comment("the control points b0, ..., bn");
   b.begin(gl::Points);
   for (const P2& p : pts) b.vertex2f(float(p.x), float(p.y));
   b.end();
@@ -103,6 +108,7 @@ void drawCasteljau(Builder& b, const std::vector<P2>& pts, double t) {
     }
     b.state.pointSize = r + 1 == levels.size() ? 11 : 6;
     if (r + 1 == levels.size()) b.color(kPoint[0], kPoint[1], kPoint[2]);
+    b.comment(r + 1 == levels.size() ? "the last level: the curve's point b(t)" : "its points");
     b.begin(gl::Points);
     for (const auto& p : levels[r]) b.vertex2f(float(p[0]), float(p[1]));
     b.end();

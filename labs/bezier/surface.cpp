@@ -224,6 +224,7 @@ protected:
       b.end();
     }
     b.state.pointSize = 7;
+    b.comment("the control points b_ij");
     b.begin(gl::Points);
     for (const auto& row : nt)
       for (const auto& p : row) b.vertex3f(float(p[0]), float(p[1]), float(p[2]));
@@ -246,6 +247,7 @@ protected:
     const P3 s = p3(bz::surface(nt, double(u_), double(v_)));
     b.state.pointSize = 11;
     b.color(kPoint[0], kPoint[1], kPoint[2]);
+    b.comment("the point s(u, v) at the chosen (u, v)");
     b.begin(gl::Points);
     b.vertex3f(float(s.x), float(s.y), float(s.z));
     b.end();

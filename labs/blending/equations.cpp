@@ -90,8 +90,10 @@ protected:
     flat(b, designWidth(), designHeight());
     for (const Cell& c : cells()) {
       b.state = ff::State();
+      b.comment(c.title + ": the destination D, drawn first");
       rect(b, c.x, c.y, 100, 70, color(dst_));
       b.state = c.state;
+      b.comment(c.title + ": the source S over D, combined by it");
       rect(b, c.x + 15, c.y + 12, 70, 46, color(src_));
       b.state = ff::State();
       label(f, c.x, c.y - 14, c.title);

@@ -46,7 +46,7 @@ public:
   }
 
 private:
-  static float centre(int i) { return -2.3f + 1.3f * float(i); }
+  static float centre(int i) { return float(-2.3 + 1.3 * i); }  // in double: 0.3, not 0.29999995
   float a0_ = 1, a1_ = 0.25f, a2_ = 0.05f;
 };
 

@@ -25,8 +25,8 @@ public:
     s.objects.push_back(groundGrid(4, 8, material({0.5f, 0.5f, 0.55f}), -0.7f));
     const float k[4] = {0, 0.2f, 0.45f, 0.8f};
     for (int i = 0; i < 4; ++i) {
-      Object o = sphereAt(glm::vec3(-2.4f + 1.6f * float(i), 0, 0), 0.65f, material({0.6f, 0.6f, 0.6f}));
-      o.front.emission = o.back.emission = glm::vec4(k[i] * emission_[0], k[i] * emission_[1], k[i] * emission_[2], 1);
+      Object o = sphereAt(glm::vec3(float(-2.4 + 1.6 * i), 0, 0), 0.65f, material({0.6f, 0.6f, 0.6f}));
+      o.front.emission = o.back.emission = glm::vec4(float(double(k[i]) * emission_[0]), float(double(k[i]) * emission_[1]), float(double(k[i]) * emission_[2]), 1);
       s.objects.push_back(o);
     }
     return s;

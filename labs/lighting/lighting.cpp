@@ -100,6 +100,28 @@ static lab::ff::Geometry geometry(const Object& o) {
   return q;
 }
 
+// What an exported program's comment says of an object: its shape, where it stands, its material.
+static std::string describeObject(const Object& o) {
+  using lab::ff::cNumber;
+  if (!o.comment.empty()) return o.comment;
+  auto rgb = [](const glm::vec4& c) { return "(" + cNumber(c.r) + ", " + cNumber(c.g) + ", " + cNumber(c.b) + ")"; };
+  std::string what;
+  switch (o.kind) {
+    case Object::Sphere: what = "a sphere of radius " + cNumber(o.radius); break;
+    case Object::Cylinder: what = "a cylinder " + cNumber(o.height) + " high"; break;
+    case Object::Disk: what = "a disk of radius " + cNumber(o.radius); break;
+    case Object::Grid: return "the ground: a square of side " + cNumber(2 * o.radius) + " in " + std::to_string(o.stacks) + " x " +
+                              std::to_string(o.stacks) + " quads, normal +y, so that light varies across it";
+  }
+  const glm::vec3 at(o.model[3]);
+  if (at != glm::vec3(0)) what += " at (" + cNumber(at.x) + ", " + cNumber(at.y) + ", " + cNumber(at.z) + ")";
+  what += ": diffuse " + rgb(o.front.diffuse);
+  if (o.front.specular != glm::vec4(0, 0, 0, 1))
+    what += ", specular " + rgb(o.front.specular) + ", shininess " + cNumber(o.front.shininess);
+  if (o.front.emission != glm::vec4(0, 0, 0, 1)) what += ", emission " + rgb(o.front.emission);
+  return what;
+}
+
 lab::ff::FrameDesc describe(const Setup& s, const lab::Frame& f) {
   namespace ff = lab::ff;
   ff::FrameDesc d;
@@ -114,8 +136,9 @@ lab::ff::FrameDesc describe(const Setup& s, const lab::Frame& f) {
   ff::State lit;
   lit.depthTest = true;
   lit.lighting = true;
-  auto object = [&](const Object& o, ff::Transform t, const ff::State& st) {
+  auto object = [&](const Object& o, ff::Transform t, const ff::State& st, const std::string& comment) {
     ff::Draw dr;
+    dr.comment = comment;
     // A translation is written as glTranslatef, anything else as glMultMatrixf.
     glm::mat4 m = o.model;
     const glm::vec3 move(m[3]);
@@ -137,7 +160,7 @@ lab::ff::FrameDesc describe(const Setup& s, const lab::Frame& f) {
       ff::State st = lit;
       st.front = o.front;  // 5.3: the material of each face
       st.back = o.back;
-      object(o, {}, st);
+      object(o, {}, st, describeObject(o));
     }
   };
   litPass(true);
@@ -148,7 +171,9 @@ lab::ff::FrameDesc describe(const Setup& s, const lab::Frame& f) {
     st.color = s.shadowColor;
     const glm::mat4 shadow = shadowMatrix(s.shadowPlane, s.lights[size_t(s.shadowLight)].position);
     for (const Object& o : s.objects)
-      if (o.kind != Object::Grid) object(o, {ff::multMatrix(shadow)}, st);
+      if (o.kind != Object::Grid)
+        object(o, {ff::multMatrix(shadow)}, st, "the shadow of " + describeObject(o).substr(0, describeObject(o).find(':')) +
+                                                     ": flattened onto the ground by the shadow matrix, unlit");
   }
   litPass(false);
   d.views.push_back(std::move(v));

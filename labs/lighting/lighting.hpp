@@ -31,6 +31,7 @@ struct Object {
   int slices = 48, stacks = 32;                 // grid: stacks = divisions per side
   glm::mat4 model{1.0f};                        // applied after the camera (glMultMatrix)
   Material front, back;
+  std::string comment;  // what an export says it is; empty: its shape and material (describe)
 };
 
 struct Camera {

@@ -20,10 +20,11 @@ public:
     s.lights[0].enabled = true;
     s.lights[0].position = {1, 1, 1, 0};
     const float shininess[4] = {5, 20, 60, 128}, specular[3] = {1.0f, 0.5f, 0.15f};
+    // The places in double, then in float: -0.9, where -2.7f + 1.8f is -0.9000001.
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 4; ++c) {
         const Material m = material({diffuse_[0], diffuse_[1], diffuse_[2]}, glm::vec3(specular[r]), shininess[c]);
-        s.objects.push_back(sphereAt(glm::vec3(-2.7f + 1.8f * float(c), 1.75f - 1.75f * float(r), 0), 0.7f, m));
+        s.objects.push_back(sphereAt(glm::vec3(float(-2.7 + 1.8 * c), float(1.75 - 1.75 * r), 0), 0.7f, m));
       }
     return s;
   }

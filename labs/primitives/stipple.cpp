@@ -5,6 +5,7 @@
 // first. The counter runs on along a GL_LINE_STRIP but restarts with each GL_LINES segment.
 // The core profile dropped stipple; shaders/common/ff.frag does it from a per-vertex counter.
 // Controls: F factor (Shift+F back), W width; the last row uses 'pattern' and 'factor'.
+#include <cstdio>
 #include "labs/primitives/primitives.hpp"
 
 namespace primitives {
@@ -36,12 +37,16 @@ protected:
       b.state.stippleFactor = r == 5 ? p_.factor : kStippleRows[r].factor;
       b.state.stipplePattern = uint16_t(r == 5 ? p_.pattern : kStippleRows[r].pattern);
       const float y = 350.0f - 62.0f * float(r);
+      char pattern[96];
+      std::snprintf(pattern, sizeof pattern, "glLineStipple (%d, 0x%04X)", b.state.stippleFactor, unsigned(b.state.stipplePattern));
+      b.comment(std::string(pattern) + ", one GL_LINE_STRIP: the pattern runs on from segment to segment");
       b.begin(gl::LineStrip);
       b.vertex2f(330, y);
       b.vertex2f(410, y);
       b.vertex2f(460, y - 25);
       b.vertex2f(540, y - 25);
       b.end();
+      b.comment(std::string(pattern) + ", three GL_LINES: the pattern starts again with each segment");
       b.begin(gl::Lines);
       b.vertex2f(570, y);
       b.vertex2f(650, y);

@@ -70,6 +70,23 @@ void place(Builder& b, const ff::Quadric& q, double yaw, double pitch, double as
     b.color(0.1f, 0.15f, 0.5f);
   }
   if (q.style.texture) b.state.texture = 0;  // the frame's checker (GL_MODULATE)
+  using ff::cNumber;
+  const std::string parts = std::to_string(q.slices) + " slices around z, " + std::to_string(q.stacks);
+  switch (q.kind) {
+    case ff::Quadric::Sphere: b.commentIfNone("the sphere of radius " + cNumber(float(q.radius)) + ": " + parts + " stacks"); break;
+    case ff::Quadric::Cylinder:
+      b.commentIfNone("the cylinder from radius " + cNumber(float(q.radius)) + " at z = 0 to " + cNumber(float(q.topRadius)) +
+                      " at z = " + cNumber(float(q.height)) + ": " + parts + " stacks");
+      break;
+    case ff::Quadric::Disk:
+      b.commentIfNone("the disk between radii " + cNumber(float(q.innerRadius)) + " and " + cNumber(float(q.radius)) + ": " +
+                      std::to_string(q.slices) + " slices, " + std::to_string(q.stacks) + " loops");
+      break;
+    default:
+      b.commentIfNone("the partial disk from " + cNumber(float(q.startAngle)) + " degrees (from +y, clockwise), sweeping " +
+                      cNumber(float(q.sweepAngle)) + ": " + std::to_string(q.slices) + " slices, " + std::to_string(q.stacks) +
+                      " loops");
+  }
   b.quadric(q);
   b.transform.clear();
   b.state = ff::State();

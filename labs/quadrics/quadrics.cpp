@@ -48,6 +48,7 @@ void drawConic(Builder& b, const cn::Equation& e, glm::dvec2 c, double half, dou
   b.view().projection = {ff::ortho2D(c.x - half, c.x + half, c.y - half, c.y + half)};
   // The unit grid (light grey) and the axes x1, x2 (dark grey) where they cross the square.
   b.color(0.88f, 0.88f, 0.88f);
+  b.comment("the unit grid (light grey)");
   b.begin(gl::Lines);
   for (double g = std::ceil(c.x - half); g <= c.x + half; ++g) {
     b.vertex2f(float(g), float(c.y - half)); b.vertex2f(float(g), float(c.y + half));
@@ -57,6 +58,7 @@ void drawConic(Builder& b, const cn::Equation& e, glm::dvec2 c, double half, dou
   }
   b.end();
   b.color(0.45f, 0.45f, 0.45f);
+  b.comment("the axes x1 and x2 (dark grey)");
   b.begin(gl::Lines);
   b.vertex2f(float(c.x - half), 0); b.vertex2f(float(c.x + half), 0);
   b.vertex2f(0, float(c.y - half)); b.vertex2f(0, float(c.y + half));
@@ -195,6 +197,7 @@ void drawQuadric(Builder& b, const cn::Equation& e, double half, int resolution)
   b.state = ff::State();
   b.state.depthTest = true;
   b.color(0.7f, 0.7f, 0.7f);
+  b.comment("the box |x1|, |x2|, |x3| <= " + ff::cNumber(float(half)) + " that cuts the surface: its 12 edges, grey");
   b.begin(gl::Lines);
   const float h = float(half);
   for (int a = 0; a < 3; ++a)
@@ -235,12 +238,14 @@ void drawQuadric(Builder& b, const cn::Equation& e, double half, int resolution)
     b.state.lineWidth = 4;
     b.state.pointSize = 10;
     b.color(kCurve[0], kCurve[1], kCurve[2]);
+    b.comment("the surface's real lines (where it is only lines)");
     for (const auto& l : s.lines) {
       b.begin(gl::LineStrip);
       for (const glm::dvec3& p : l) b.vertex3f(float(p.x), float(p.y), float(p.z));
       b.end();
     }
     if (!s.points.empty()) {
+      b.comment("the surface's real points (where it is only points)");
       b.begin(gl::Points);
       for (const glm::dvec3& p : s.points) b.vertex3f(float(p.x), float(p.y), float(p.z));
       b.end();

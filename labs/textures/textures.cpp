@@ -1,3 +1,4 @@
+#include "common/ff/print.hpp"
 #include "labs/textures/textures.hpp"
 
 #include <cstdlib>
@@ -33,6 +34,8 @@ lab::ff::FrameDesc describe(const Setup& s, const lab::Frame& f) {
     q.slices = 48;
     q.stacks = 32;
     dr.geometry = q;
+    dr.comment = "the globe: a lit sphere of radius 2, its texture coordinates from GLU (gluQuadricTexture), turned " +
+                 ff::cNumber(s.sphereAngle) + " degrees about y";
     v.draws.push_back(dr);
     d.views.push_back(v);
   }
@@ -53,6 +56,14 @@ lab::ff::FrameDesc describe(const Setup& s, const lab::Frame& f) {
       b.vertices.push_back(v);
     }
     dr.geometry = b;
+    const Quad& c = q;
+    auto pt = [](glm::vec2 p) { return "(" + ff::cNumber(p.x) + ", " + ff::cNumber(p.y) + ")"; };
+    const std::string& name = s.textures[size_t(q.texture)].name;
+    dr.comment = !c.comment.empty() ? c.comment
+                                    : "the texture " + (name.empty() ? std::to_string(q.texture + 1) : name) + " on the rectangle " +
+                                          pt(c.corners[0]) + " - " + pt(c.corners[2]) + ", (s, t) from " +
+                                          (oneD ? ff::cNumber(c.texcoords[0].x) : pt(c.texcoords[0])) + " to " +
+                                          (oneD ? ff::cNumber(c.texcoords[2].x) : pt(c.texcoords[2]));
     flat.draws.push_back(dr);
   }
   d.views.push_back(flat);

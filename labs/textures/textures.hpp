@@ -29,6 +29,7 @@ struct Quad {
   glm::vec2 corners[4];    // counter-clockwise, in design units (gluOrtho2D(0, width, 0, height))
   glm::vec2 texcoords[4];  // (s, t); 1D textures use s only
   int texture = 0;         // index into Setup::textures
+  std::string comment;     // what an export says it shows; empty: the texture, the rectangle, its (s, t)
 };
 
 struct Setup {

@@ -13,6 +13,7 @@
 //      ring lies in the yaw ring's plane: yaw and roll turn about the same axis.
 // Controls: the panel's angle, axis, t and the Euler angles; `animate` runs t with the clock;
 // drag to orbit the cameras.
+#include "common/ff/print.hpp"
 #include "labs/transforms/transforms.hpp"
 
 #include <cmath>
@@ -70,6 +71,7 @@ protected:
     b.popMatrix();
     b.state.lineWidth = 2;
     b.color(0.1f, 0.2f, 0.85f);
+    b.comment("the object's tip: a blue stick along its z axis");
     b.begin(gl::Lines);
     b.vertex3f(0, 0, 0);
     b.vertex3f(0, 0, float(kTip));
@@ -85,6 +87,7 @@ protected:
   }
   static void circle(Builder& b, float r, int plane, const lab::Color& c) {  // plane: the axis it is normal to
     b.color(c[0], c[1], c[2]);
+    b.commentIfNone(std::string("a gimbal ring of radius ") + lab::ff::cNumber(r) + ", normal to the " + "xyz"[plane] + " axis");
     b.begin(gl::LineLoop);
     for (int k = 0; k < 72; ++k) {
       const float a = float(k) * 6.2831853f / 72, u = r * std::cos(a), v = r * std::sin(a);
