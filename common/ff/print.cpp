@@ -151,7 +151,9 @@ public:
     line("glFlush ( );");
   }
   // A comment within the columns: words wrapped onto " * " lines, as the notes' block comments are.
-  void comment(const std::string& c) override {
+  void comment(const std::string& text) override {
+    std::string c = text;  // a "*/" in the text would end the C comment early
+    for (size_t at = c.find("*/"); at != std::string::npos; at = c.find("*/", at)) c.replace(at, 2, "* /");
     const size_t width = kColumns - pad(indent_).size();
     std::string row = "/*";
     size_t from = 0;
