@@ -56,6 +56,9 @@ public:
   // initial state, which its first calls assume: true, and the walk puts back what it changed.
   // (The twin and the modern renderer start each frame from that state on their own.)
   virtual bool restoresState() const { return false; }
+  // Code for a reader (an export, --print-gl): it writes the calls FrameDesc::governs names even
+  // at GL's initial values.
+  virtual bool writesCode() const { return false; }
 
   virtual void viewport(int x, int y, int w, int h) = 0;
   virtual void scissor(int x, int y, int w, int h) = 0;

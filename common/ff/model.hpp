@@ -289,7 +289,24 @@ struct View {
   std::vector<Draw> draws;
 };
 
+// The calls a scene's parameters govern (issue 30): printed code (an export, --print-gl) writes
+// them even where they hold GL's initial value, so that editing the call is the exercise
+// (`glLineWidth (1.0);` for a width parameter left at 1). Bits of FrameDesc::governs.
+namespace governs {
+enum : unsigned {
+  PointSize = 1u << 0, LineWidth = 1u << 1, ShadeModel = 1u << 2, PolygonMode = 1u << 3, FrontFace = 1u << 4,
+  CullFace = 1u << 5,       // glEnable / glDisable (GL_CULL_FACE) and glCullFace
+  BlendEquation = 1u << 6,  // where blending is on
+  DepthFunc = 1u << 7,      // where the depth test is on
+  Fog = 1u << 8,            // GL_FOG_MODE, DENSITY, START, END, COLOR where fog is on
+  Light0 = 1u << 9,         // every parameter of GL_LIGHT0 where it is on
+  LightModel = 1u << 10,    // the four glLightModel settings
+  Material = 1u << 11,      // the five glMaterial properties of the first lit draw
+};
+}
+
 struct FrameDesc {
+  unsigned governs = 0;  // governs:: bits
   glm::vec4 clearColor{0, 0, 0, 0};
   double clearDepth = 1;
   bool clearDepthBuffer = true;

@@ -175,6 +175,7 @@ public:
     out_ = s == "init" ? &init : exporting && s == "reshape" ? &reshape : exporting && s == "restore" ? &restore : &display;
   }
   bool restoresState() const override { return maxVertices_ == ~size_t(0); }
+  bool writesCode() const override { return true; }
 
   void viewport(int x, int y, int w, int h) override { call("glViewport", {ints(x), ints(y), ints(w), ints(h)}); }
   void scissor(int x, int y, int w, int h) override { call("glScissor", {ints(x), ints(y), ints(w), ints(h)}); }

@@ -69,7 +69,8 @@ void applyState(const FrameDesc& d, Emitter& e, State& cur, const State& want) {
     }
   }
   if (cur.frontFace != want.frontFace) e.frontFace(want.frontFace);
-  if (want.cull && cur.cullFace != want.cullFace) { e.cullFace(want.cullFace); cur.cullFace = want.cullFace; }
+  // (cullFace 0: unsettle's mark that the call is written even while culling is off.)
+  if ((want.cull || cur.cullFace == 0) && cur.cullFace != want.cullFace) { e.cullFace(want.cullFace); cur.cullFace = want.cullFace; }
   cap(gl::CullFace, cur.cull, want.cull);
   if (cur.pointSize != want.pointSize) e.pointSize(want.pointSize);
   if (cur.lineWidth != want.lineWidth) e.lineWidth(want.lineWidth);
@@ -226,6 +227,37 @@ void lights(Emitter& e, const View& v, std::array<Light, lab::light::kMaxLights>
   }
 }
 
+// Printed code writes the calls the scene's parameters govern (FrameDesc::governs) even where they
+// hold GL's initial value: before the first draw each one applies to, the tracked state is made to
+// differ from it, so that applyState writes the call. Returns the bits still waiting for a draw
+// (blending, the depth test, fog or lighting not on yet).
+unsigned unsettle(State& cur, const State& want, unsigned pending) {
+  auto take = [&](unsigned bit, bool applies) {
+    if (!(pending & bit) || !applies) return false;
+    pending &= ~bit;
+    return true;
+  };
+  if (take(governs::PointSize, true)) cur.pointSize = -1;
+  if (take(governs::LineWidth, true)) cur.lineWidth = -1;
+  if (take(governs::ShadeModel, true)) cur.shadeModel = 0;
+  if (take(governs::PolygonMode, true)) cur.polygonFront = cur.polygonBack = 0;
+  if (take(governs::FrontFace, true)) cur.frontFace = 0;
+  if (take(governs::CullFace, true)) {
+    cur.cull = !want.cull;  // glEnable or glDisable (GL_CULL_FACE), and glCullFace
+    cur.cullFace = 0;
+  }
+  if (take(governs::BlendEquation, want.blend)) cur.blendEquation = 0;
+  if (take(governs::DepthFunc, want.depthTest)) cur.depthFunc = 0;
+  if (take(governs::Fog, want.fog)) cur.fogParams = Fog{0, -1, -1e30f, -1e30f, glm::vec4(-1)};
+  if (take(governs::Material, want.lighting)) {
+    Material none;
+    none.ambient = none.diffuse = none.specular = none.emission = glm::vec4(-1);
+    none.shininess = -1;
+    cur.front = cur.back = none;
+  }
+  return pending;
+}
+
 // glColor inside a block leaves the current colour at the block's last colour: the next draw
 // that wants another colour must say so.
 void afterGeometry(const Geometry& g, State& cur) {
@@ -349,6 +381,7 @@ void walk(const FrameDesc& d, Emitter& e, int width, int height) {
   LightModel model;
   bool projectionSet = false, viewportSet = false;
   std::optional<State> first;  // the first draw's state (a printed program's)
+  unsigned pending = e.writesCode() ? d.governs : 0;  // governed calls not written yet
   for (const View& v : d.views) {
     const int vw = v.width > 0 ? v.width : width, vh = v.height > 0 ? v.height : height;
     const bool whole = v.x == 0 && v.y == 0 && vw == width && vh == height;
@@ -378,6 +411,20 @@ void walk(const FrameDesc& d, Emitter& e, int width, int height) {
     }
     e.matrix(identity());
     for (const MatrixOp& o : v.view) e.matrix(o);
+    if ((pending & governs::Light0) && v.lights[0].enabled) {  // every parameter of light 0 written
+      Light& h = have[0];
+      h.ambient = h.diffuse = h.specular = glm::vec4(-1);
+      h.spotDirection = glm::vec3(2);
+      h.spotExponent = h.spotCutoff = h.constantAttenuation = h.linearAttenuation = h.quadraticAttenuation = -1;
+      pending &= ~governs::Light0;
+    }
+    if (pending & governs::LightModel) {  // the four settings of the light model written
+      model.ambient = glm::vec4(-1);
+      model.localViewer = !v.lightModel.localViewer;
+      model.twoSide = !v.lightModel.twoSide;
+      model.separateSpecular = !v.lightModel.separateSpecular;
+      pending &= ~governs::LightModel;
+    }
     lights(e, v, have, model);
     int depth = 0;  // the chained draws' own glPushMatrix depth
     // The state a draw is drawn with; a block that colours its own vertices needs no glColor.
@@ -386,6 +433,7 @@ void walk(const FrameDesc& d, Emitter& e, int width, int height) {
       State want = dr.state;
       if (im && (im->attribs & Immediate::Color)) want.color = cur.color;
       if (!first && e.restoresState()) first = want;  // only a printed program puts state back
+      if (pending) pending = unsettle(cur, want, pending);
       applyState(d, e, cur, want);
     };
     for (size_t k = 0; k < v.draws.size(); ++k) {

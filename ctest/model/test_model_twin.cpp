@@ -564,6 +564,39 @@ TEST(ModelTwin, ExportWritesARunOfDrawsAsOneCall) {
   EXPECT_THROW(b2.drawnBy(at, nullptr), std::logic_error);
 }
 
+// A call a parameter governs is written even at GL's initial value (FrameDesc::governs), once,
+// where it first applies; not governed, a default is left out; the renderers are not affected.
+TEST(ModelTwin, GovernedCallsAreWrittenAtTheirDefaults) {
+  ff::FrameDesc d;
+  ff::Builder b(d);
+  b.rect(0, 0, 1, 1);
+  b.state.blend = true;  // the equation applies from here
+  b.rect(2, 2, 3, 3);
+  b.state.lineWidth = 3;
+  b.rect(4, 4, 5, 5);
+  b.flush();
+  auto count = [](const std::string& code, const std::string& s) {
+    size_t n = 0;
+    for (size_t at = code.find(s); at != std::string::npos; at = code.find(s, at + 1)) ++n;
+    return n;
+  };
+  const std::string plain = ff::exportGlut(d, W, H, {});
+  const std::string before = plain.substr(plain.find("void desen"), plain.find("glRectf (0.0") - plain.find("void desen"));
+  for (const char* call : {"glLineWidth", "glCullFace", "GL_CULL_FACE", "glShadeModel"})
+    EXPECT_EQ(count(before, call), 0u) << call << " written though nothing governs it:\n" << plain;
+  EXPECT_EQ(count(plain, "glBlendEquation (GL_FUNC_ADD)"), 0u) << plain;
+  d.governs = ff::governs::LineWidth | ff::governs::CullFace | ff::governs::BlendEquation | ff::governs::ShadeModel;
+  for (const std::string& code : {ff::exportGlut(d, W, H, {}), ff::printGl(d, W, H)}) {
+    EXPECT_EQ(count(code, "    glShadeModel (GL_SMOOTH);\n    glCullFace (GL_BACK);\n    glDisable (GL_CULL_FACE);\n"
+                          "    glLineWidth (1.0);\n    glRectf (0.0, 0.0, 1.0, 1.0);\n"), code.find("void desen") == std::string::npos ? 0u : 1u)
+        << code;
+    EXPECT_EQ(count(code, "glLineWidth (1.0);"), code.find("void desen") == std::string::npos ? 1u : 2u) << code;  // + the restore
+    EXPECT_EQ(count(code, "glBlendEquation (GL_FUNC_ADD);"), 1u) << code;  // where blending is first on
+    EXPECT_LT(code.find("glBlendEquation (GL_FUNC_ADD)"), code.find("glRectf (2.0")) << code;
+    EXPECT_GT(code.find("glBlendEquation (GL_FUNC_ADD)"), code.find("glRectf (0.0")) << code;
+  }
+}
+
 TEST(ModelTwin, ExportWritesLongBlocksAsLoops) {
   ff::FrameDesc d;
   ff::Builder b(d);

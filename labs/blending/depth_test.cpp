@@ -81,6 +81,7 @@ protected:
     b.end();
   }
   void build(Builder& b, lab::Frame& f) const override {
+    b.frame().governs = lab::ff::governs::DepthFunc;  // its parameters' calls, written even at GL's defaults
     const glm::vec3 red(0.9f, 0.2f, 0.2f), blue(0.2f, 0.4f, 0.9f), yellow(0.95f, 0.85f, 0.2f);
     for (int k = 0; k < 13; ++k) {
       const glm::vec2 o = origin(k);

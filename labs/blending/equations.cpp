@@ -87,6 +87,7 @@ public:
 
 protected:
   void build(Builder& b, lab::Frame& f) const override {
+    b.frame().governs = lab::ff::governs::BlendEquation;  // its parameters' calls, written even at GL's defaults
     flat(b, designWidth(), designHeight());
     for (const Cell& c : cells()) {
       b.state = ff::State();

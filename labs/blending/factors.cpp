@@ -94,6 +94,7 @@ public:
 
 protected:
   void build(Builder& b, lab::Frame& f) const override {
+    b.frame().governs = lab::ff::governs::BlendEquation;  // its parameters' calls, written even at GL's defaults
     flat(b, designWidth(), designHeight());
     const auto& fs = factors();
     const size_t table = b.mark();

@@ -33,6 +33,7 @@ public:
 
 protected:
   void build(Builder& b, lab::Frame& f) const override {
+    b.frame().governs = lab::ff::governs::Fog;  // its parameters' calls, written even at GL's defaults
     const glm::vec4 grey(0.7f, 0.72f, 0.78f, 1);
     b.frame().clearColor = grey;
     ff::Texture t;

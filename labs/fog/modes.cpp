@@ -46,6 +46,7 @@ public:
 
 protected:
   void build(Builder& b, lab::Frame& f) const override {
+    b.frame().governs = lab::ff::governs::Fog;  // its parameters' calls, written even at GL's defaults
     b.frame().clearColor = {color_[0], color_[1], color_[2], 1};  // the background is the fog colour
     for (size_t k = 0; k < 3; ++k) {
       const float x = 1000.0f / 3 * float(k);

@@ -125,6 +125,9 @@ static std::string describeObject(const Object& o) {
 lab::ff::FrameDesc describe(const Setup& s, const lab::Frame& f) {
   namespace ff = lab::ff;
   ff::FrameDesc d;
+  // Every lighting scene has light 0's, the light model's and the material's parameters: their
+  // calls are written even at GL's defaults (5.1's defaults scene writes them all).
+  d.governs = ff::governs::Light0 | ff::governs::LightModel | ff::governs::Material;
   d.clearColor = glm::vec4(s.background, 1);
   d.phong = s.perFragment;  // the legacy twin ignores it: fixed-function GL lights vertices
   ff::View v;

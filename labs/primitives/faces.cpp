@@ -27,6 +27,7 @@ public:
 
 protected:
   void build(Builder& b, lab::Frame& f) const override {
+    b.frame().governs = lab::ff::governs::PolygonMode | lab::ff::governs::FrontFace | lab::ff::governs::CullFace;  // its parameters' calls, written even at GL's defaults
     ortho2D(b, 800, 400);
     b.state.polygonFront = unsigned(p_.frontMode);
     b.state.polygonBack = unsigned(p_.backMode);

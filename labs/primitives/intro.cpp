@@ -17,6 +17,7 @@ public:
 
 protected:
   void build(Builder& b, lab::Frame&) const override {
+    b.frame().governs = lab::ff::governs::PointSize;  // its parameters' calls, written even at GL's defaults
     b.frame().clearColor = {1.0f, 1.0f, 1.0f, 0.0f};  // init(): glClearColor (1.0, 1.0, 1.0, 0.0)
     ortho2D(b, 1200, 700);                             // gluOrtho2D (0.0, 1200.0, 0.0, 700.0)
     b.state.pointSize = p_.pointSize;

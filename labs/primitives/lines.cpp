@@ -24,6 +24,7 @@ public:
 
 protected:
   void build(Builder& b, lab::Frame& f) const override {
+    b.frame().governs = lab::ff::governs::ShadeModel | lab::ff::governs::LineWidth;  // its parameters' calls, written even at GL's defaults
     ortho2D(b, 900, 400);
     b.state.lineWidth = p_.width;
     b.state.shadeModel = unsigned(p_.shade);

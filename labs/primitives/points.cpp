@@ -19,6 +19,7 @@ public:
 
 protected:
   void build(Builder& b, lab::Frame& f) const override {
+    b.frame().governs = lab::ff::governs::PointSize;  // its parameters' calls, written even at GL's defaults
     ortho2D(b, 640, 360);
     // Example 2.2: (50,100), (70,80), (90,150), shifted right by 100 so the labels fit.
     b.state.pointSize = p_.pointSize;

@@ -28,6 +28,7 @@ public:
 
 protected:
   void build(Builder& b, lab::Frame& f) const override {
+    b.frame().governs = lab::ff::governs::PolygonMode;  // its parameters' calls, written even at GL's defaults
     static const float palette[6][3] = {{0.85f, 0.2f, 0.2f}, {0.2f, 0.6f, 0.9f}, {0.3f, 0.75f, 0.3f},
                                         {0.95f, 0.7f, 0.1f}, {0.6f, 0.35f, 0.8f}, {0.1f, 0.7f, 0.7f}};
     auto colour = [&](int k) { b.color(palette[k][0], palette[k][1], palette[k][2]); };

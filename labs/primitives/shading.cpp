@@ -17,6 +17,7 @@ public:
 
 protected:
   void build(Builder& b, lab::Frame& f) const override {
+    b.frame().governs = lab::ff::governs::ShadeModel;  // its parameters' calls, written even at GL's defaults
     ortho2D(b, 900, 360);
     b.state.shadeModel = unsigned(p_.shade);
     b.state.lineWidth = 3;

@@ -28,6 +28,7 @@ public:
 
 protected:
   void build(Builder& b, lab::Frame& f) const override {
+    b.frame().governs = lab::ff::governs::LineWidth;  // its parameters' calls, written even at GL's defaults
     ortho2D(b, 800, 420);
     b.state.lineWidth = p_.width;
     b.state.lineStipple = true;
