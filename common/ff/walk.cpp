@@ -355,11 +355,13 @@ void Emitter::genTexture(int index, const Texture& t) {
   if (ls.size() > 1) param(gl::TextureMaxLevel, float(ls.size() - 1));
   for (size_t k = 0; k < t.subImages.size(); ++k)
     texSubImage(target, t.subImages[k].x, t.subImages[k].y, t.subImages[k].texels, base + "_sub" + std::to_string(k));
-  // 7.1 step 2: how texels meet pixels (GL's initial values are not repeated).
-  if (t.wrapS != tex::Repeat) param(gl::TextureWrapS, float(t.wrapS));
-  if (t.dim == 2 && t.wrapT != tex::Repeat) param(gl::TextureWrapT, float(t.wrapT));
-  if (t.magFilter != tex::Linear) param(gl::TextureMagFilter, float(t.magFilter));
-  if (t.minFilter != tex::NearestMipmapLinear) param(gl::TextureMinFilter, float(t.minFilter));
+  // 7.1 step 2: how texels meet pixels. Printed code writes all four rules, as the notes do,
+  // GL's initial values too (the rule to edit is there); the renderers set only what differs.
+  const bool all = writesCode();
+  if (all || t.wrapS != tex::Repeat) param(gl::TextureWrapS, float(t.wrapS));
+  if (t.dim == 2 && (all || t.wrapT != tex::Repeat)) param(gl::TextureWrapT, float(t.wrapT));
+  if (all || t.magFilter != tex::Linear) param(gl::TextureMagFilter, float(t.magFilter));
+  if (all || t.minFilter != tex::NearestMipmapLinear) param(gl::TextureMinFilter, float(t.minFilter));
   if (t.border != glm::vec4(0)) texParameter(target, gl::TextureBorderColor, &t.border[0], 4);
 }
 
