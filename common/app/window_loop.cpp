@@ -1,6 +1,7 @@
 // The window run loop: the scene renders into its offscreen framebuffer, which is shown scaled
 // to fit the window; the ImGui panel and the labels are drawn over it. Screenshots come from
 // the offscreen framebuffer, so they equal the headless render of the same frame.
+#include <cmath>
 #include <imgui.h>
 
 #include <algorithm>
@@ -197,6 +198,7 @@ public:
       const Placement at = present(source, s);
       window_.imguiNewFrame();
       drawLabels(at);
+      shownScale_ = at.scale;
       if (panel_) drawPanel(s);
       window_.imguiRender();
       window_.swap();
@@ -217,6 +219,7 @@ private:
     int dx = 0, dy = 0, wh = 0;
     float scale = 1;
   };
+  float shownScale_ = 1;  // the picture's scale in the window, last frame
 
   void startScene(size_t i) {
     current_ = i;
@@ -360,17 +363,21 @@ private:
     return at;
   }
 
-  // Labels, placed where they land in the scaled picture (ImGui works in window units).
+  // Labels, placed where they land in the scaled picture (ImGui works in window units), their text
+  // scaled with it: a picture shown smaller keeps its layout, labels included, instead of labels
+  // at full size running over each other (F12 saves the picture at its own size, labels crisp).
   void drawLabels(const Placement& at) {
     if (cfg_.noLabels) return;
     ImGuiIO& io = ImGui::GetIO();
     const float sx = io.DisplayFramebufferScale.x > 0 ? io.DisplayFramebufferScale.x : 1;
     const float sy = io.DisplayFramebufferScale.y > 0 ? io.DisplayFramebufferScale.y : 1;
+    const float size = kLabelHeight * at.scale / sy;
     ImDrawList* dl = ImGui::GetBackgroundDrawList();
     for (const auto& l : frame_.labels) {
       float px = (float(at.dx) + l.x * at.scale) / sx;
-      float py = (float(at.wh - at.dy) - l.y * at.scale) / sy - kLabelHeight * 0.8f;
-      dl->AddText(ImVec2(px, py), ImGui::ColorConvertFloat4ToU32(ImVec4(l.color[0], l.color[1], l.color[2], l.color[3])), l.text.c_str());
+      float py = (float(at.wh - at.dy) - l.y * at.scale) / sy - size * 0.8f;
+      dl->AddText(ImGui::GetFont(), size, ImVec2(px, py),
+                  ImGui::ColorConvertFloat4ToU32(ImVec4(l.color[0], l.color[1], l.color[2], l.color[3])), l.text.c_str());
     }
   }
 
@@ -391,6 +398,10 @@ private:
       ImGui::TextWrapped("%-9s %s (Shift: back)", keyName(k.key).c_str(), k.help.c_str());
     for (const auto& d : s.scene->drags()) ImGui::TextWrapped("%-9s %s", d.button ? "R-drag" : "L-drag", d.help.c_str());
     ImGui::PopStyleColor();
+    // A picture shown much smaller than its size says so, and how to see it whole.
+    if (shownScale_ < 0.8f)
+      ImGui::TextWrapped("shown at %d%% of %dx%d: Tab hides this panel, a larger window (--window-size) shows more; F12 saves "
+                         "it at full size", int(std::lround(shownScale_ * 100)), s.width, s.height);
     if (!message_.empty()) {
       ImGui::PushStyleColor(ImGuiCol_Text, kMessageColour);
       ImGui::TextWrapped("%s", message_.c_str());
