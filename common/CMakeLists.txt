@@ -107,8 +107,15 @@ if(NOT WIN32)  # labgrade is a Linux program
             "${CMAKE_CURRENT_BINARY_DIR}/glut/labglut_fonts.h" ${LAB_GLUT_FONTS}
     DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/glut/labglut_fonts.py" ${_fonts_files}
     COMMENT "labglut: GLUT's bitmap fonts from the X11 fonts" VERBATIM)
+  # GLUT's stroke fonts, read at build time from this machine's freeglut library (glut/labglut_strokes.c).
+  add_executable(labglut_strokes glut/labglut_strokes.c)
+  set_target_properties(labglut_strokes PROPERTIES C_STANDARD 99 RUNTIME_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/glut")
+  target_link_libraries(labglut_strokes PRIVATE ${CMAKE_DL_LIBS})
+  add_custom_command(OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/glut/labglut_strokes.h"
+    COMMAND labglut_strokes "${CMAKE_CURRENT_BINARY_DIR}/glut/labglut_strokes.h"
+    DEPENDS labglut_strokes COMMENT "labglut: GLUT's stroke fonts from freeglut's library" VERBATIM)
   add_library(labglut STATIC glut/labglut.c glut/labglut_shapes.c glut/labglut_teapot.c glut/labglut_fonts.c
-                             "${CMAKE_CURRENT_BINARY_DIR}/glut/labglut_fonts.h")
+                             "${CMAKE_CURRENT_BINARY_DIR}/glut/labglut_fonts.h" "${CMAKE_CURRENT_BINARY_DIR}/glut/labglut_strokes.h")
   target_include_directories(labglut PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/glut")
   set_target_properties(labglut PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON
     ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")

@@ -111,7 +111,7 @@ const char* const kGlutShapes =
 std::string undefinedMessage(const std::string& function) {
   if (function.compare(0, 4, "glut") == 0)
     return "uses " + function + ", which labgrade's GLUT does not provide (its shapes, as glutSolid... and glutWire...: " +
-           kGlutShapes + "; its text, as glutBitmapString and glutBitmapCharacter in the seven GLUT_BITMAP_* fonts; "
+           kGlutShapes + "; its text, as glutBitmapString and glutStrokeString in the GLUT_BITMAP_* and GLUT_STROKE_* fonts; "
            "docs/instructors.md, under labgrade run, says what else it has)";
   if (function.compare(0, 2, "gl") == 0)
     return "uses " + function + ", which is not a GL or GLU function of OpenGL 2.1 that this machine provides";

@@ -199,7 +199,10 @@ void glutInitContextVersion(int major, int minor) { (void)major; (void)minor; }
 /* An exported program finds the calls newer than OpenGL 1.1 here (Windows' opengl32 has none). */
 GLUTproc glutGetProcAddress(const char* name) { return (GLUTproc)eglGetProcAddress(name); }
 void glutInitContextProfile(int profile) { (void)profile; }
-void glutSetOption(GLenum what, int value) { (void)what; (void)value; }
+extern int labglut_stroke_join_dots;  /* labglut_fonts.c */
+void glutSetOption(GLenum what, int value) {
+  if (what == GLUT_STROKE_FONT_DRAW_JOIN_DOTS) labglut_stroke_join_dots = value != 0;
+}
 
 int glutCreateWindow(const char* title) {
   static const EGLint attribs[] = {EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT,

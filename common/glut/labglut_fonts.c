@@ -1,6 +1,7 @@
 /* labglut's text: GLUT's bitmap fonts, drawn as freeglut draws them (glBitmap at the raster
- * position, which each glyph moves on by its width), so that a program labelling its picture
- * with glutBitmapString is graded on the picture it shows in a freeglut window.
+ * position, which each glyph moves on by its width), and its stroke fonts (below), so that a
+ * program labelling its picture with glutBitmapString or glutStrokeString is graded on the
+ * picture it shows in a freeglut window.
  *
  *   glutBitmapCharacter (font, c)  one glyph at the raster position (glRasterPos*), then the
  *                                  position moves right by its width; codes 1..255
@@ -110,4 +111,99 @@ int glutBitmapLength(void* id, const unsigned char* string) {
 int glutBitmapHeight(void* id) {
   const struct labglut_bitmap_font* font = bitmap_font(id, "glutBitmapHeight");
   return font ? font->height : 0;
+}
+
+/* ---- the stroke fonts ------------------------------------------------------------------------------
+ * GLUT_STROKE_ROMAN and GLUT_STROKE_MONO_ROMAN: each glyph a few GL_LINE_STRIPs in the font's own
+ * units (about 119 high: glScalef makes them any size), drawn where the modelview puts them, which
+ * then moves right by the glyph's advance (glTranslatef), as freeglut does; the strips are
+ * freeglut's own (labglut_strokes.h). glutSetOption (GLUT_STROKE_FONT_DRAW_JOIN_DOTS, 1) draws a
+ * point at every vertex too. */
+#include "labglut_strokes.h"
+
+void* glutStrokeRoman;
+void* glutStrokeMonoRoman;
+int labglut_stroke_join_dots; /* GLUT_STROKE_FONT_DRAW_JOIN_DOTS, set by glutSetOption */
+
+static const struct labglut_stroke_font* stroke_font(void* id, const char* function) {
+  static int warned;
+  if (id == GLUT_STROKE_ROMAN) return &stroke_roman;
+  if (id == GLUT_STROKE_MONO_ROMAN) return &stroke_mono_roman;
+  if (!warned++)
+    fprintf(stderr, "labglut: %s: %p is not one of the GLUT_STROKE_* fonts (a bitmap font?): nothing drawn, as in freeglut\n",
+            function, id);
+  return NULL;
+}
+
+/* One glyph's strips at the origin, then the origin moved to where the next glyph starts; the
+ * advance (0 for a code with no glyph, which draws nothing and moves nothing). */
+static float stroke(const struct labglut_stroke_font* font, int c, int dots) {
+  const struct labglut_stroke_char* ch = &font->chars[c];
+  int s, v;
+  if (!ch->drawn) return 0.0f;
+  for (s = 0; s < ch->count; ++s) {
+    const int first = font->strips[ch->first + s][0], n = font->strips[ch->first + s][1];
+    glBegin(GL_LINE_STRIP);
+    for (v = 0; v < n; ++v) glVertex2f(font->xy[2 * (first + v)], font->xy[2 * (first + v) + 1]);
+    glEnd();
+    if (dots) {
+      glBegin(GL_POINTS);
+      for (v = 0; v < n; ++v) glVertex2f(font->xy[2 * (first + v)], font->xy[2 * (first + v) + 1]);
+      glEnd();
+    }
+  }
+  glTranslatef(ch->right, 0.0f, 0.0f);
+  return ch->right;
+}
+
+void glutStrokeCharacter(void* id, int character) {
+  const struct labglut_stroke_font* font = stroke_font(id, "glutStrokeCharacter");
+  if (!font || character < 0 || character >= font->count) return;
+  stroke(font, character, labglut_stroke_join_dots);
+}
+
+void glutStrokeString(void* id, const unsigned char* string) {
+  const struct labglut_stroke_font* font = stroke_font(id, "glutStrokeString");
+  float line = 0.0f;  /* how far the origin moved along this line */
+  if (!font || !string) return;
+  for (; *string; ++string) {
+    if (*string >= font->count) continue;
+    if (*string == '\n') {  /* back to the line's start, one font height down */
+      glTranslatef(-line, -font->height, 0.0f);
+      line = 0.0f;
+    } else {
+      line += stroke(font, *string, 0);  /* freeglut's glutStrokeString draws no join dots */
+    }
+  }
+}
+
+GLfloat glutStrokeWidthf(void* id, int character) {
+  const struct labglut_stroke_font* font = stroke_font(id, "glutStrokeWidth");
+  if (!font || character < 0 || character >= font->count || !font->chars[character].drawn) return 0.0f;
+  return font->chars[character].right;
+}
+
+int glutStrokeWidth(void* id, int character) { return (int)(glutStrokeWidthf(id, character) + 0.5f); }
+
+GLfloat glutStrokeLengthf(void* id, const unsigned char* string) {
+  const struct labglut_stroke_font* font = stroke_font(id, "glutStrokeLength");
+  float widest = 0.0f, line = 0.0f;
+  if (!font || !string) return 0.0f;
+  for (; *string; ++string) {
+    if (*string >= font->count) continue;
+    if (*string == '\n') {
+      if (line > widest) widest = line;
+      line = 0.0f;
+    } else if (font->chars[*string].drawn) {
+      line += font->chars[*string].right;
+    }
+  }
+  return line > widest ? line : widest;
+}
+
+int glutStrokeLength(void* id, const unsigned char* string) { return (int)(glutStrokeLengthf(id, string) + 0.5f); }
+
+GLfloat glutStrokeHeight(void* id) {
+  const struct labglut_stroke_font* font = stroke_font(id, "glutStrokeHeight");
+  return font ? font->height : 0.0f;
 }

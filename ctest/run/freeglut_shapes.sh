@@ -1,7 +1,7 @@
 #!/bin/sh
 # freeglut_shapes.sh LABGRADE OUTDIR SOURCE_DIR: ctest/run/programs/shapes.c (freeglut's solids,
 # lit), teapot.c (its teapot) and their wire twins (Wire for Solid), fonts.c (its seven bitmap
-# fonts), each built against real freeglut and shown in a window
+# fonts), strokes.c (its two stroke fonts), each built against real freeglut and shown in a window
 # under Xvfb, read back from the screen, and run by `labgrade run`: the two pictures must agree
 # within the comparator's tolerance; and a program with no display callback, which both must
 # stop. Skips (77) without xvfb-run, freeglut3-dev or bubblewrap.
@@ -19,7 +19,8 @@ for p in shapes teapot; do
 done
 status=0
 cp "$src/ctest/run/programs/fonts.c" "$out/fonts.c"
-for kind in shapes-solid shapes-wire teapot-solid teapot-wire fonts; do
+cp "$src/ctest/run/programs/strokes.c" "$out/strokes.c"
+for kind in shapes-solid shapes-wire teapot-solid teapot-wire fonts strokes; do
   cc "$out/$kind.c" -o "$out/$kind" -lglut -lGLU -lGL -lm || { echo "$kind.c does not build against freeglut"; exit 1; }
   "$grade" run "$out/$kind.c" --screenshot "$out/$kind-labgrade.png" 2>"$out/$kind-run.txt" ||
     { echo "labgrade run $kind.c failed: $(cat "$out/$kind-run.txt")"; exit 1; }
@@ -76,5 +77,14 @@ if "$grade" compare "$out/fonts-freeglut.png" "$out/wrong-font-labgrade.png" >"$
   status=1
 else
   echo "ok: the wrong font is told apart: $(head -1 "$out/wrong-font.txt")"
+fi
+# And a title in the monospaced stroke font where freeglut drew the proportional one.
+sed 's/glutStrokeCharacter (GLUT_STROKE_ROMAN, titlu/glutStrokeCharacter (GLUT_STROKE_MONO_ROMAN, titlu/' "$out/strokes.c" >"$out/wrong-stroke.c"
+"$grade" run "$out/wrong-stroke.c" --screenshot "$out/wrong-stroke-labgrade.png" 2>/dev/null || { echo "labgrade run wrong-stroke.c failed"; exit 1; }
+if "$grade" compare "$out/strokes-freeglut.png" "$out/wrong-stroke-labgrade.png" >"$out/wrong-stroke.txt"; then
+  echo "FAIL: a title in GLUT_STROKE_MONO_ROMAN passed for freeglut's GLUT_STROKE_ROMAN: $(head -1 "$out/wrong-stroke.txt")"
+  status=1
+else
+  echo "ok: the wrong stroke font is told apart: $(head -1 "$out/wrong-stroke.txt")"
 fi
 exit $status
