@@ -174,7 +174,8 @@ void gradeProgram(Row& r, References& refs, const BatchOptions& opt) {
   ro.binDir = opt.binDir;
   ro.wallSeconds = opt.timeLimit;
   Image img;
-  if (!runForRow(ro, img, r.reason, &r.flags)) return;
+  std::vector<std::string> notes;
+  if (!runForRow(ro, img, r.reason, &r.flags, &notes)) return;
   if (std::string e = decodePixels(ref); !e.empty()) { r.reason = e; return; }
   bool referenceBad = false;
   CompareResult cr = compareProgramPicture(ref.image, img, ref.options, &referenceBad);
@@ -183,6 +184,7 @@ void gradeProgram(Row& r, References& refs, const BatchOptions& opt) {
     return;
   }
   record(r, cr, programReason(cr), ref.image, img, opt.out);
+  if (r.verdict == "fail" && !notesForReason(notes).empty()) r.reason += "; " + notesForReason(notes);
 }
 
 // A screenshot: its header first (format, channels, size, metadata), the pixels only when its

@@ -255,7 +255,64 @@ std::vector<std::string> sourceFlags(const std::string& src, int width, int heig
   return flags;
 }
 
+// The notes' habits a student copies (issue 31): every listing of 2.3 ends its block with `glEnd;`,
+// which names the function without calling it (gcc: "statement is a reference, not call"), so
+// the block is never closed and what follows it is an error; and 1.1's `void main`. Comments and
+// string literals are skipped; one note for each `glEnd;`, with its line.
+std::vector<std::string> notesIn(const std::string& source, const std::string& name) {
+  std::vector<std::string> notes;
+  int line = 1;
+  bool voidMain = false;
+  for (size_t i = 0; i < source.size(); ++i) {
+    const char c = source[i];
+    if (c == '\n') { ++line; continue; }
+    if (c == '/' && i + 1 < source.size() && source[i + 1] == '/') {  // a line comment
+      while (i + 1 < source.size() && source[i + 1] != '\n') ++i;
+      continue;
+    }
+    if (c == '/' && i + 1 < source.size() && source[i + 1] == '*') {  // a block comment
+      for (i += 2; i + 1 < source.size() && !(source[i] == '*' && source[i + 1] == '/'); ++i)
+        if (source[i] == '\n') ++line;
+      ++i;
+      continue;
+    }
+    if (c == '"' || c == '\'') {  // a literal
+      for (++i; i < source.size() && source[i] != c && source[i] != '\n'; ++i)
+        if (source[i] == '\\') ++i;
+      continue;
+    }
+    if (isIdentChar(c) && (i == 0 || !isIdentChar(source[i - 1]))) {
+      size_t end = i;
+      while (end < source.size() && isIdentChar(source[end])) ++end;
+      const std::string word = source.substr(i, end - i);
+      size_t k = end;
+      while (k < source.size() && (source[k] == ' ' || source[k] == '\t')) ++k;
+      if (word == "glEnd" && k < source.size() && source[k] == ';')
+        notes.push_back(name + ":" + std::to_string(line) +
+                        ": `glEnd;` names glEnd without calling it (the notes' 2.3 listings print it so): the block is "
+                        "never closed; write `glEnd ( );`");
+      if (word == "void" && !voidMain && intMain(source.substr(i, std::min<size_t>(40, source.size() - i))).compare(0, 3, "int") == 0) {
+        voidMain = true;
+        notes.push_back(name + ":" + std::to_string(line) +
+                        ": `void main` (as in the notes' 1.1) is run as `int main`: C and C++ want main to return int");
+      }
+      i = end - 1;
+    }
+  }
+  return notes;
+}
+
+std::string reasonNotes(const std::vector<std::string>& notes) {
+  std::string out;
+  for (const auto& n : notes)
+    if (n.find("`glEnd;`") != std::string::npos) out += (out.empty() ? "" : "; ") + n;
+  return out;
+}
+
 }  // namespace
+
+std::vector<std::string> sourceNotes(const std::string& source, const std::string& name) { return notesIn(source, name); }
+std::string notesForReason(const std::vector<std::string>& notes) { return reasonNotes(notes); }
 
 CompareResult compareProgramPicture(const Image& ref, const Image& picture, CompareOptions opt, bool* referenceBad) {
   if (referenceBad) *referenceBad = false;
@@ -331,6 +388,7 @@ RunResult runStudentProgram(const RunOptions& o) {
   RunResult res;
   const std::string source = readBytes(program);
   const std::string name = oneLine(program.filename().string(), 120);
+  res.notes = notesIn(source, name);  // said whatever happens next: they may be why
   const std::string safe = std::string("program") + ext;  // the jail's name for it: no odd characters
   // Handed in as descriptors (nothing of the host is bound, so the jail's user needs no access
   // to the build tree). The course's Windows habits, accepted as they are: <windows.h> (nothing a
@@ -454,15 +512,18 @@ RunResult runStudentProgram(const RunOptions& o) {
   return res;
 }
 
-bool runForRow(const RunOptions& o, Image& picture, std::string& reason, std::vector<std::string>* flags) {
+bool runForRow(const RunOptions& o, Image& picture, std::string& reason, std::vector<std::string>* flags,
+               std::vector<std::string>* notes) {
   try {
     RunResult run = runStudentProgram(o);
     if (run.status != 0) {
       reason = (run.status == 2 ? "does not compile: " : "no picture: ") + run.message;
+      if (!reasonNotes(run.notes).empty()) reason += "; " + reasonNotes(run.notes);
       return false;
     }
     picture = std::move(run.picture);
     if (flags) flags->insert(flags->end(), run.flags.begin(), run.flags.end());
+    if (notes) notes->insert(notes->end(), run.notes.begin(), run.notes.end());
     return true;
   } catch (const std::exception& e) {
     reason = oneLine(std::string("cannot run the program: ") + e.what());
@@ -477,13 +538,16 @@ int cmdRun(const RunOptions& o, const std::string& screenshot, bool quiet) {
     throw std::invalid_argument("cannot write --screenshot '" + screenshot + "': " + why);
   RunResult r = runStudentProgram(o);
   if (r.status != 0) {
-    std::cerr << "labgrade: " << r.message << "\n";
+    // Still one line: what went wrong, then the habit that may be why (a `glEnd;`).
+    const std::string why = reasonNotes(r.notes);
+    std::cerr << "labgrade: " << r.message << (why.empty() ? "" : "; " + why) << "\n";
     return r.status;
   }
   if (const std::string e = writePng(screenshot, r.picture); !e.empty()) throw std::runtime_error(e);
   if (!quiet) {
     std::cerr << "labgrade: " << r.message << " -> " << screenshot << "\n";
     for (const auto& f : r.flags) std::cerr << "labgrade: flagged " << f << "\n";
+    for (const auto& n : r.notes) std::cerr << "labgrade: note: " << n << "\n";
   }
   return 0;
 }

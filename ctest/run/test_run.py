@@ -117,6 +117,24 @@ p, out = run(nodisplay, out=os.path.join(work, "nodisplay.png"))
 check(p.returncode == 3 and one_line(p) and "no display callback registered (glutDisplayFunc)" in p.stderr
       and not os.path.exists(out), f"no display callback: exit {p.returncode}, {p.stderr.strip()!r}")
 
+# The notes' habits (issue 31): every 2.3 listing ends its block with `glEnd;`, which calls nothing,
+# so the block is never closed; 1.1 writes `void main`. The failure's one line names the glEnd
+# and its line; a working `void main` program runs and is told so in a note.
+glend = os.path.join(work, "glend.c")
+with open(glend, "w") as f:
+    f.write(template.replace("@HARM@", "").replace("    glEnd ( );\n", "    glEnd;  /* as the notes print it */\n")
+            .replace("int main (int argc", "void main (int argc").replace("    return 0;\n}", "    return;\n}"))
+glend_line = 1 + open(glend).read().split("glEnd;")[0].count("\n")
+p, out = run(glend, out=os.path.join(work, "glend.png"))
+check(p.returncode == 3 and one_line(p) and f"glend.c:{glend_line}: `glEnd;` names glEnd without calling it" in p.stderr
+      and "write `glEnd ( );`" in p.stderr and not os.path.exists(out), f"glEnd; : exit {p.returncode}, {p.stderr.strip()!r}")
+vmain = os.path.join(work, "vmain.c")
+with open(vmain, "w") as f:
+    f.write(open(glend).read().replace("    glEnd;  /* as the notes print it */\n", "    glEnd ( );\n"))
+p, out = run(vmain, out=os.path.join(work, "vmain.png"))
+check(p.returncode == 0 and "note: vmain.c:" in p.stderr and "`void main` (as in the notes' 1.1) is run as `int main`" in p.stderr
+      and "glEnd" not in p.stderr, f"void main: exit {p.returncode}, {p.stderr.strip()!r}")
+
 # A freeglut call labgrade's GLUT lacks, and a function the program never defines: it compiled,
 # so the line names the missing function and whose it is, not a temporary object file.
 # A name with a universal character (d\u00e9sen) is named whole, as the linker spells it.
