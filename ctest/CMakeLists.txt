@@ -195,6 +195,9 @@ set_tests_properties(grading.run PROPERTIES LABELS "grading;run")
 add_test(NAME grading.run_freeglut_shapes COMMAND "${T}/run/freeglut_shapes.sh" $<TARGET_FILE:labgrade> "${G}/run-shapes" "${CMAKE_SOURCE_DIR}")
 set_tests_properties(grading.run_freeglut_shapes PROPERTIES LABELS "grading;run" SKIP_RETURN_CODE 77
                      PASS_REGULAR_EXPRESSION "ok: shapes-solid.*ok: shapes-wire.*ok: teapot-solid.*ok: teapot-wire.*ok: fonts.*ok: strokes.*ok: the swapped torus.*ok: no display callback.*ok: the wrong font.*ok: the wrong stroke font")
+# Every reference's labels readable: no two overlap, none cut by the picture's edge (issue 31).
+add_test(NAME references.labels COMMAND Python3::Interpreter "${T}/grading/reference_labels.py" "${LAB_REFERENCE_ROOT}")
+set_tests_properties(references.labels PROPERTIES LABELS "grading;image")
 # labglut's bitmap fonts against freeglut's own tables, glyph by glyph (ctest/run/freeglut_fonts.c).
 add_executable(freeglut_fonts run/freeglut_fonts.c)
 target_include_directories(freeglut_fonts PRIVATE "${CMAKE_BINARY_DIR}/common/glut")

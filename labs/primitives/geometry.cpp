@@ -115,8 +115,16 @@ private:
         label(f, ox + 6, 218, "point " + fmt(V2(r.point)), {0.3f, 0.3f, 0.3f, 1});
       const char* names[4] = {"A", "B", "C", "D"};
       const double* pts[4] = {c.a, c.b, c.c, c.d};
-      for (int k = 0; k < 4; ++k)
-        label(f, ox + 20 + float(pts[k][0]) * 18 + 4, 290 + float(pts[k][1]) * 18 + 4, names[k]);
+      // One label a point: a common endpoint is named once, "B = C".
+      for (int k = 0; k < 4; ++k) {
+        bool earlier = false;
+        for (int j = 0; j < k; ++j) earlier = earlier || (pts[j][0] == pts[k][0] && pts[j][1] == pts[k][1]);
+        if (earlier) continue;
+        std::string name = names[k];
+        for (int j = k + 1; j < 4; ++j)
+          if (pts[j][0] == pts[k][0] && pts[j][1] == pts[k][1]) name += std::string(" = ") + names[j];
+        label(f, ox + 20 + float(pts[k][0]) * 18 + 4, 290 + float(pts[k][1]) * 18 + 4, name);
+      }
     }
     // Exercise 2.4.5: the turns of P1..P6.
     std::vector<V2> poly;
