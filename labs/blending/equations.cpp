@@ -12,6 +12,7 @@
 // Controls: the panel's equation for the big cell (E), colours.
 #include <cstdio>
 
+#include "common/app/text.hpp"
 #include "labs/blending/blending.hpp"
 
 namespace blending {
@@ -97,7 +98,15 @@ protected:
       b.comment(c.title + ": the source S over D, combined by it");
       rect(b, c.x + 15, c.y + 12, 70, 46, color(src_));
       b.state = ff::State();
-      label(f, c.x, c.y - 14, c.title);
+      // A title wider than its cell is cut after an underscore onto a second line (REVERSE_ /
+      // SUBTRACT): it would run into the next cell's.
+      const size_t cut = c.title.rfind('_', 9);
+      if (lab::labelWidth(c.title) > 104 && cut != std::string::npos) {
+        label(f, c.x, c.y - 14, c.title.substr(0, cut + 1));
+        label(f, c.x, c.y - 28, c.title.substr(cut + 1));
+      } else {
+        label(f, c.x, c.y - 14, c.title);
+      }
       if (c.state.logicOp) label(f, c.x, c.y - 28, lab::blend::logicFormula(c.state.logicOpMode));
     }
     using lab::proj::num;

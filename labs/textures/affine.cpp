@@ -63,9 +63,12 @@ public:
     label(f, 20, 575, "exercise 7.4.2: (8,7) -> (0.2,0.4), (6,11) -> (0.6,0.8), (13,13) -> (0.2,0.2)", kWhite);
     label(f, 20, 557, b, kWhite);
     const glm::vec2 p = toScreen({point_[0], point_[1]});
-    label(f, p.x - 3, p.y - 4, "+", {0, 0, 0, 1});
-    label(f, p.x + 8, p.y - 4, "(10, 11)", {0, 0, 0, 1});
-    label(f, 20, 40, "red lines: s = 0.3 and t = 0.4 in the texture; the point sits where they cross", kWhite);
+    // The marker and the point it marks, one label (the "+" centred on the point).
+    std::snprintf(b, sizeof b, "+ (%g, %g)", double(point_[0]), double(point_[1]));
+    label(f, p.x - 3, p.y - 4, b, {0, 0, 0, 1});
+    const bool theExercises = point_[0] == 10 && point_[1] == 11;
+    label(f, 20, 40, theExercises ? "red lines: s = 0.3 and t = 0.4 in the texture; the point sits where they cross"
+                                  : "red lines: s = 0.3 and t = 0.4 in the texture, where the exercise's (10, 11) lands", kWhite);
   }
 
 private:
