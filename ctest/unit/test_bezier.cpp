@@ -1,4 +1,4 @@
-// Course 8.2.1 and 8.3: the Bernstein polynomials, the notes' example curve (1 - t^2, 2t) with
+// Course 8.2.1 and exercises 8.3: the Bernstein polynomials, the notes' example curve (1 - t^2, 2t) with
 // b(1/3) = (8/9, 2/3) and b(1/4) = (15/16, 1/2) exactly, de Casteljau's points of exercise 8.3.2
 // worked by hand, the bilinear surface s(u, v) = (v, u, uv), exercise 8.3.3's s(1/2, 1/2) = (1, 1,
 // 0), the properties (endpoints, reversal, affine invariance), and the Bernstein form, de

@@ -83,7 +83,7 @@ void drawPolygon(Builder& b, const std::vector<P2>& pts) {
 
 void drawCurve(Builder& b, const std::vector<P2>& pts, int segments, const lab::Color& c, float width) {
   const bz::Polygon<double> poly = polygon(pts);
-  b.comment("the Bezier curve (8.2), " + std::to_string(segments) + " chords, each point by de Casteljau (8.3)");
+  b.comment("the Bezier curve (8.2.1), " + std::to_string(segments) + " chords, each point by de Casteljau's algorithm");
   b.state.lineWidth = width;
   b.color(c[0], c[1], c[2]);
   b.begin(gl::LineStrip);

@@ -27,7 +27,7 @@ P2 at(const std::vector<P2>& pts, double t);  // b(t) by the Bernstein form (8.2
 void plane(Builder& b, double x0, double x1, double y0, double y1);
 void drawHull(Builder& b, const std::vector<P2>& pts);  // filled, pale
 void drawPolygon(Builder& b, const std::vector<P2>& pts);  // the polygon and its points
-// The curve as a line strip of `segments` chords, de Casteljau at each point (8.3).
+// The curve as a line strip of `segments` chords, de Casteljau at each point (8.2.1).
 void drawCurve(Builder& b, const std::vector<P2>& pts, int segments, const lab::Color& c, float width = 2);
 // Every de Casteljau point b_i^r(t) and the segments between them, level by level, and b(t).
 void drawCasteljau(Builder& b, const std::vector<P2>& pts, double t);

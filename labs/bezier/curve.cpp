@@ -1,9 +1,9 @@
-// curve — course 8.2.1 and 8.3: a Bézier curve from its control polygon, and de Casteljau's
+// curve — course 8.2.1: a Bézier curve from its control polygon, and de Casteljau's
 // algorithm at a parameter t with every intermediate point.
 //
 // Concept: b(t) = sum B_i^n(t) b_i (8.2) is drawn (blue) over its control polygon (grey) and the
 // polygon's convex hull (pale blue): the curve never leaves the hull, starts at b_0 and ends at
-// b_n. At t, de Casteljau (8.3) interpolates each leg of the polygon at ratio t : (1 - t)
+// b_n. At t, de Casteljau (8.2.1) interpolates each leg of the polygon at ratio t : (1 - t)
 // (level r = 1, green), then the legs of that polygon (r = 2, orange), ... down to one point,
 // b_0^n(t) = b(t) (magenta), which the Bernstein form gives too (both printed). t runs with the
 // clock (`animate`). `reversed` takes the polygon backwards: the same curve, b~(t) = b(1 - t);
@@ -107,7 +107,7 @@ protected:
     }
     if (closed_) line("closed polygon: b(0) = b(1), a closed curve");
     label(f, 20, 70, "N: select the next point (now b" + std::to_string(sel) + "), drag: move it", {0.4f, 0.4f, 0.4f, 1});
-    label(f, 20, 52, "green, orange, ...: de Casteljau's levels b_i^r(t) (8.3); magenta: b_0^n(t) = b(t)", {0.4f, 0.4f, 0.4f, 1});
+    label(f, 20, 52, "green, orange, ...: de Casteljau's levels b_i^r(t) (8.2.1); magenta: b_0^n(t) = b(t)", {0.4f, 0.4f, 0.4f, 1});
   }
 
 private:
@@ -117,6 +117,6 @@ private:
   bool animate_ = true, reversed_ = false, closed_ = false;
 };
 
-LAB_SCENE(Curve, "curve", "8.3", "A Bezier curve from a dragged control polygon, its convex hull, and de Casteljau's points at t, animated", 1000, 600);
+LAB_SCENE(Curve, "curve", "8.2.1", "A Bezier curve from a dragged control polygon, its convex hull, and de Casteljau's points at t, animated", 1000, 600);
 
 }  // namespace bezier

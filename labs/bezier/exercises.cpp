@@ -123,7 +123,7 @@ LAB_EXERCISE("8.3.2", "b0 = (2, 4), b1 = (4, 2), b2 = (4, 0): the de Casteljau p
   const bz::Polygon<Q> b{{2, 4}, {4, 2}, {4, 0}};
   Json j = Json::object();
   for (const Q& t : {Q(1, 2), Q(1, 4)}) {
-    a.steps.push_back("t = " + t.str() + ": b_i^r(t) = (1 - t) b_i^(r-1)(t) + t b_(i+1)^(r-1)(t) (8.3).");
+    a.steps.push_back("t = " + t.str() + ": b_i^r(t) = (1 - t) b_i^(r-1)(t) + t b_(i+1)^(r-1)(t) (8.2.1).");
     casteljauSteps(b, t, a.steps);
     const auto levels = bz::casteljau(b, t);
     Json row = Json::object();
