@@ -40,6 +40,13 @@ check("2.4.11 decisions", a["decisions"], [2, -6, 6, -2, 10, 2, -6, 6, -2, 10])
 check("2.4.15", answer("exercise", "2.4.15")["rgb"], [1, 1, 0])
 a = answer("exercise", "2.4.16")  # 40 = 3 * 13 + 1
 check("2.4.16", (a["triangles"], a["unused_vertices"]), (13, 1))
+a = answer("example", "1.1")   # 7 points, (20,20)..(24,24) four touching pairs; 4 vertices: 3 strip segments, 2 lines
+check("Example 1.1", (a["points"], a["touching_pairs"], a["line_strip_segments"], a["lines_segments"], a["window"]),
+      (7, 4, 3, 2, [1200, 700]))
+check("Example 1.1 names the slip", "glClear (GL_COLOR_BUFFER_BIT) was meant" in a["slip"], True)
+a = answer("example", "2.2")   # listing I and II: the same three points
+check("Example 2.2", (a["points"], a["equivalent"]), ([[50, 100], [70, 80], [90, 150]], True))
+check("Example 2.2 says glEnd; calls nothing", any("glEnd;" in s for s in ec.worked("example", "2.2")["steps"]), True)
 a = answer("example", "2.1")
 check("Example 2.1", (a["A"], a["B"], a["C"], a["D"], a["point_0_0_2"], a["origin"]), (0, 0, 4, -4, "front", "back"))
 

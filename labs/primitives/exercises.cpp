@@ -1,5 +1,6 @@
 // The computable exercises of chapter 2 (2.4) and Example 2.1, answered by common/'s own
 // functions: nothing below is typed in, every number is computed.
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 
@@ -211,6 +212,48 @@ LAB_EXERCISE("2.4.16", "How many triangles are drawn when 40 distinct vertices a
   a.steps.push_back("40 = 3 x " + std::to_string(c.triangles) + " + " + std::to_string(c.unused) + ": " + std::to_string(c.triangles) +
                     " triangles, and the last " + std::to_string(c.unused) + " vertex belongs to none.");
   a.answer = Json{{"triangles", c.triangles}, {"unused_vertices", c.unused}};
+  return a;
+}
+
+LAB_EXAMPLE("1.1", "The course's first program (1.1): what it draws, and the slip that keeps it from compiling as printed.") {
+  // The program's three blocks, as the notes list them (primitives --scene intro draws them).
+  const int points[7][2] = {{20, 20}, {21, 21}, {22, 22}, {23, 23}, {24, 24}, {27, 27}, {100, 100}};
+  int touching = 0;  // points whose pixel shares a corner with the next point's
+  for (int i = 0; i + 1 < 7; ++i)
+    touching += std::abs(points[i + 1][0] - points[i][0]) <= 1 && std::abs(points[i + 1][1] - points[i][1]) <= 1;
+  const auto strip = countPrimitives(legacy_mode::LineStrip, 4), lines = countPrimitives(legacy_mode::Lines, 4);
+  Answer a;
+  a.steps.push_back("init: glClearColor (1.0, 1.0, 1.0, 0.0) makes the background white; gluOrtho2D (0, 1200, 0, 700) in a "
+                    "1200 x 700 window makes one unit one pixel, (0, 0) the bottom-left corner.");
+  a.steps.push_back("desen, blue: GL_POINTS over 7 vertices draws " + std::to_string(countPrimitives(legacy_mode::Points, 7).points) +
+                    " points, one pixel each (glPointSize 1): (20, 20) ... (24, 24) touch corner to corner (" +
+                    std::to_string(touching) + " neighbouring pairs), a short diagonal; (27, 27) and (100, 100) stand apart.");
+  a.steps.push_back("red: GL_LINE_STRIP over 4 vertices joins each to the next: " + std::to_string(strip.lines) +
+                    " segments, a broken line from (0, 0) to (255, 290).");
+  a.steps.push_back("green: GL_LINES over 4 vertices takes them in pairs: " + std::to_string(lines.lines) +
+                    " separate segments, (400, 400)-(600, 500) and (700, 520)-(655, 690).");
+  a.steps.push_back("The slip: main calls glClearColor (GL_COLOR_BUFFER_BIT), one argument where glClearColor takes four "
+                    "(gcc: too few arguments): glClear (GL_COLOR_BUFFER_BIT) was meant, and it belongs at the start of desen, "
+                    "which never clears the window. main is declared void; C and C++ want int main.");
+  a.steps.push_back("Corrected (labgrade run accepts `void main`, and says so): the picture is primitives --scene intro's.");
+  a.answer = Json{{"points", 7}, {"touching_pairs", touching}, {"line_strip_segments", strip.lines},
+                  {"lines_segments", lines.lines}, {"window", {1200, 700}},
+                  {"slip", "glClearColor (GL_COLOR_BUFFER_BIT) in main: glClear (GL_COLOR_BUFFER_BIT) was meant"}};
+  return a;
+}
+
+LAB_EXAMPLE("2.2", "Two listings draw the same points (50, 100), (70, 80), (90, 150): glVertex2i with the coordinates, and glVertex2iv with int arrays.") {
+  const int p[3][2] = {{50, 100}, {70, 80}, {90, 150}};
+  Answer a;
+  a.steps.push_back("I: glVertex2i (x, y) passes the two coordinates; II: int p1[] = {x, y}; glVertex2iv (p1) passes their "
+                    "address: the suffix 2 is the number of components, i the type (GLint), v a vector (an array).");
+  std::string same;
+  for (const auto& q : p) same += (same.empty() ? "" : ", ") + std::string("(") + std::to_string(q[0]) + ", " + std::to_string(q[1]) + ")";
+  a.steps.push_back("Both send the vertices " + same + " with z = 0 and w = 1 (a 2-component glVertex fills in z = 0, w = 1): "
+                    "the same " + std::to_string(countPrimitives(legacy_mode::Points, 3).points) + " points.");
+  a.steps.push_back("The notes end both blocks with `glEnd;`, which names glEnd without calling it: write glEnd ( ) "
+                    "(primitives --scene points draws listing II, `--set vector_form=true`).");
+  a.answer = Json{{"points", {{50, 100}, {70, 80}, {90, 150}}}, {"equivalent", true}};
   return a;
 }
 
