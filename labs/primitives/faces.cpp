@@ -62,6 +62,7 @@ protected:
 private:
   // The scene's text, in design units.
   void labels(lab::Frame& f) const {
+    label(f, 20, 6, kGlEndNote, {0.6f, 0.1f, 0.1f, 1});
     auto modeName = [](int m) { return m == kModeFill ? "GL_FILL" : m == kModeLine ? "GL_LINE" : "GL_POINT"; };
     label(f, 40, 375, "vertices listed counter-clockwise");
     label(f, 440, 375, "vertices listed clockwise");

@@ -54,6 +54,7 @@ protected:
 private:
   // The scene's text, in design units.
   void labels(lab::Frame& f) const {
+    label(f, 20, 6, kGlEndNote, {0.6f, 0.1f, 0.1f, 1});
     const char* names[3] = {"GL_LINES", "GL_LINE_STRIP", "GL_LINE_LOOP"};
     for (int panel = 0; panel < 3; ++panel) {
       const float ox = 10.0f + 300.0f * float(panel), oy = 60;

@@ -37,6 +37,7 @@ protected:
 private:
   // The scene's text, in design units.
   void labels(lab::Frame& f) const {
+    label(f, 20, 6, kGlEndNote, {0.6f, 0.1f, 0.1f, 1});
     const char* names[4] = {"checker", "diagonal", "halftone", "letter F"};
     label(f, 20, 375, std::string("glPolygonStipple(") + names[p_.pattern % 4] + "): a 32x32 mask fixed to the window, " +
                                  (p_.enabled ? "enabled" : "disabled"));

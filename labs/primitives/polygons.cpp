@@ -72,6 +72,7 @@ protected:
 private:
   // The scene's text, in design units.
   void labels(lab::Frame& f) const {
+    label(f, 20, 6, kGlEndNote, {0.6f, 0.1f, 0.1f, 1});
     for (const auto& panel : kPolyPanels) {
       label(f, float(panel.x) + 8, float(panel.y) + 228, panel.name);
       if (panel.mode < 0) continue;
