@@ -10,7 +10,7 @@
  *   glutBitmapWidth / Length / Height   a glyph's width, a string's widest line, the font height
  *
  * The glyphs (labglut_fonts.h, written at build time by labglut_fonts.py) are the X11 fonts GLUT's
- * were made from, laid out as GLUT lays them out; ctest/run/freeglut_fonts.py compares them with
+ * were made from, laid out as GLUT lays them out; ctest/run/freeglut_fonts.c compares them with
  * freeglut's own, glyph by glyph, and ctest/run/freeglut_shapes.sh a picture of all seven with a
  * freeglut window's. */
 #include <GL/freeglut.h>

@@ -20,7 +20,7 @@ draws under `labgrade run` the pixels it draws in a freeglut window:
   - the Adobe faces draw ' ` and - as X fonts of GLUT's time did, as the quotes and the minus
     (U+2019, U+2018, U+2212, read from the font's ISO 10646 edition).
 
-ctest/run/freeglut_fonts.py holds the result against freeglut's own tables, glyph by glyph, and
+ctest/run/freeglut_fonts.c holds the result against freeglut's own tables, glyph by glyph, and
 ctest/run/freeglut_shapes.sh against a freeglut window's pixels.
 """
 import gzip
