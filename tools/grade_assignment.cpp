@@ -198,8 +198,8 @@ Result gradeProgram(const Submission& sub, const Task& t, const Variant& v, cons
   ro.binDir = opt.binDir;
   ro.wallSeconds = opt.timeLimit;
   Image picture;
-  std::vector<std::string> notes;
-  if (!runForRow(ro, picture, r.reason, &r.flags, &notes)) {
+  std::string why;  // a `glEnd;` that can explain a failing picture
+  if (!runForRow(ro, picture, r.reason, &r.flags, &why)) {
     r.verdict = "error";
     return r;
   }
@@ -211,7 +211,7 @@ Result gradeProgram(const Submission& sub, const Task& t, const Variant& v, cons
   r.score = r.verdict == "pass" ? t.points : 0;
   if (r.verdict != "fail") return r;
   if (const std::string w = plainWords(v.image, picture, cr); !w.empty()) r.reason += "; in words: " + w;
-  if (!notesForReason(notes).empty()) r.reason += "; " + notesForReason(notes);
+  if (!why.empty()) r.reason += "; " + why;
   keepPictures(r, opt.out, v.image, picture, cr, true);
   return r;
 }

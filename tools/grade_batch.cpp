@@ -174,8 +174,8 @@ void gradeProgram(Row& r, References& refs, const BatchOptions& opt) {
   ro.binDir = opt.binDir;
   ro.wallSeconds = opt.timeLimit;
   Image img;
-  std::vector<std::string> notes;
-  if (!runForRow(ro, img, r.reason, &r.flags, &notes)) return;
+  std::string why;  // a `glEnd;` that can explain a failing picture
+  if (!runForRow(ro, img, r.reason, &r.flags, &why)) return;
   if (std::string e = decodePixels(ref); !e.empty()) { r.reason = e; return; }
   bool referenceBad = false;
   CompareResult cr = compareProgramPicture(ref.image, img, ref.options, &referenceBad);
@@ -184,7 +184,7 @@ void gradeProgram(Row& r, References& refs, const BatchOptions& opt) {
     return;
   }
   record(r, cr, programReason(cr), ref.image, img, opt.out);
-  if (r.verdict == "fail" && !notesForReason(notes).empty()) r.reason += "; " + notesForReason(notes);
+  if (r.verdict == "fail" && !why.empty()) r.reason += "; " + why;
 }
 
 // A screenshot: its header first (format, channels, size, metadata), the pixels only when its

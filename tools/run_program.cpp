@@ -259,7 +259,8 @@ std::vector<std::string> sourceFlags(const std::string& src, int width, int heig
 // which names the function without calling it (gcc: "statement is a reference, not call"), so
 // the block is never closed and what follows it is an error; and 1.1's `void main`. Comments and
 // string literals are skipped; one note for each `glEnd;`, with its line.
-std::vector<std::string> notesIn(const std::string& source, const std::string& name) {
+// `why` gets the glEnd notes, joined (RunResult::why).
+std::vector<std::string> notesIn(const std::string& source, const std::string& name, std::string& why) {
   std::vector<std::string> notes;
   int line = 1;
   bool voidMain = false;
@@ -287,10 +288,12 @@ std::vector<std::string> notesIn(const std::string& source, const std::string& n
       const std::string word = source.substr(i, end - i);
       size_t k = end;
       while (k < source.size() && (source[k] == ' ' || source[k] == '\t')) ++k;
-      if (word == "glEnd" && k < source.size() && source[k] == ';')
+      if (word == "glEnd" && k < source.size() && source[k] == ';') {
         notes.push_back(name + ":" + std::to_string(line) +
                         ": `glEnd;` names glEnd without calling it (the notes' 2.3 listings print it so): the block is "
                         "never closed; write `glEnd ( );`");
+        why += (why.empty() ? "" : "; ") + notes.back();
+      }
       if (word == "void" && !voidMain && intMain(source.substr(i, std::min<size_t>(40, source.size() - i))).compare(0, 3, "int") == 0) {
         voidMain = true;
         notes.push_back(name + ":" + std::to_string(line) +
@@ -302,17 +305,8 @@ std::vector<std::string> notesIn(const std::string& source, const std::string& n
   return notes;
 }
 
-std::string reasonNotes(const std::vector<std::string>& notes) {
-  std::string out;
-  for (const auto& n : notes)
-    if (n.find("`glEnd;`") != std::string::npos) out += (out.empty() ? "" : "; ") + n;
-  return out;
-}
-
 }  // namespace
 
-std::vector<std::string> sourceNotes(const std::string& source, const std::string& name) { return notesIn(source, name); }
-std::string notesForReason(const std::vector<std::string>& notes) { return reasonNotes(notes); }
 
 CompareResult compareProgramPicture(const Image& ref, const Image& picture, CompareOptions opt, bool* referenceBad) {
   if (referenceBad) *referenceBad = false;
@@ -388,7 +382,7 @@ RunResult runStudentProgram(const RunOptions& o) {
   RunResult res;
   const std::string source = readBytes(program);
   const std::string name = oneLine(program.filename().string(), 120);
-  res.notes = notesIn(source, name);  // said whatever happens next: they may be why
+  res.notes = notesIn(source, name, res.why);  // said whatever happens next: they may be why
   const std::string safe = std::string("program") + ext;  // the jail's name for it: no odd characters
   // Handed in as descriptors (nothing of the host is bound, so the jail's user needs no access
   // to the build tree). The course's Windows habits, accepted as they are: <windows.h> (nothing a
@@ -513,17 +507,17 @@ RunResult runStudentProgram(const RunOptions& o) {
 }
 
 bool runForRow(const RunOptions& o, Image& picture, std::string& reason, std::vector<std::string>* flags,
-               std::vector<std::string>* notes) {
+               std::string* why) {
   try {
     RunResult run = runStudentProgram(o);
     if (run.status != 0) {
       reason = (run.status == 2 ? "does not compile: " : "no picture: ") + run.message;
-      if (!reasonNotes(run.notes).empty()) reason += "; " + reasonNotes(run.notes);
+      if (!run.why.empty()) reason += "; " + run.why;
       return false;
     }
     picture = std::move(run.picture);
     if (flags) flags->insert(flags->end(), run.flags.begin(), run.flags.end());
-    if (notes) notes->insert(notes->end(), run.notes.begin(), run.notes.end());
+    if (why) *why = run.why;
     return true;
   } catch (const std::exception& e) {
     reason = oneLine(std::string("cannot run the program: ") + e.what());
@@ -539,8 +533,7 @@ int cmdRun(const RunOptions& o, const std::string& screenshot, bool quiet) {
   RunResult r = runStudentProgram(o);
   if (r.status != 0) {
     // Still one line: what went wrong, then the habit that may be why (a `glEnd;`).
-    const std::string why = reasonNotes(r.notes);
-    std::cerr << "labgrade: " << r.message << (why.empty() ? "" : "; " + why) << "\n";
+    std::cerr << "labgrade: " << r.message << (r.why.empty() ? "" : "; " + r.why) << "\n";
     return r.status;
   }
   if (const std::string e = writePng(screenshot, r.picture); !e.empty()) throw std::runtime_error(e);

@@ -27,15 +27,13 @@ struct RunResult {
   Image picture;         // with its metadata (lab:source_sha256, lab:compiler, lab:renderer, ...)
   std::string output;    // what the program printed (at most the first 1 MB)
   std::vector<std::string> flags;  // evidence about the source ("exported: ...", "embedded-data: ...")
-  // The notes' habits seen in the source, each one line: `glEnd;` that calls nothing (the 2.3
-  // listings print it so), `void main` accepted as int main. Said by labgrade run; a failing row's
-  // reason ends with the ones that can explain a wrong picture (notesForReason).
+  // The notes' habits seen in the source, each one line, said by labgrade run: a `glEnd;` that
+  // calls nothing (the 2.3 listings print it so), `void main` run as int main.
   std::vector<std::string> notes;
+  // Those that can make the picture wrong (the `glEnd;`s), joined: a failure's line and a failing
+  // row's reason end with them. "" when there are none.
+  std::string why;
 };
-// The notes of `notes` that can make a picture wrong, joined for a row's reason ("" if none).
-std::string notesForReason(const std::vector<std::string>& notes);
-// The notes' habits in a source (RunResult::notes), `name` its file name.
-std::vector<std::string> sourceNotes(const std::string& source, const std::string& name);
 
 // The limits a program runs under, said in --help and in the messages.
 constexpr int kRunWallSeconds = 20, kRunCpuSeconds = 30, kCompileWallSeconds = 60;
@@ -46,8 +44,9 @@ constexpr int kRunProcesses = 64, kRunMaxFrames = 3600, kRunMaxSide = 4096;
 RunResult runStudentProgram(const RunOptions& o);
 // For a grader's row (labgrade batch): the program's picture, or false with the row's reason
 // ("does not compile: ...", "no picture: ...", "cannot run the program: ..."). Never throws.
+// `why`: RunResult::why, for a row whose picture then fails.
 bool runForRow(const RunOptions& o, Image& picture, std::string& reason, std::vector<std::string>* flags = nullptr,
-               std::vector<std::string>* notes = nullptr);
+               std::string* why = nullptr);
 // The key names --keys and a task's keys take, in any case (labglut.c reads the same list).
 extern const char* const kKeyNames[];
 // "" when every <name> in `keys` is one of kKeyNames (a '<' that starts no <word> is the key '<')
