@@ -302,7 +302,7 @@ static void printOrExport(RunConfig& cfg, const Request& req) {
       // An animated scene (its frame changes with the clock) is exported as one frame, and says so.
       Frame later = f;
       later.time += 1;
-      const ff::FrameDesc now = s.scene->describe(f);
+      ff::FrameDesc now = s.scene->describe(f);
       if (ff::printGl(now, s.width, s.height) != ff::printGl(s.scene->describe(later), s.width, s.height)) {
         char t[64];
         std::snprintf(t, sizeof t, "%g", f.time);
@@ -311,10 +311,9 @@ static void printOrExport(RunConfig& cfg, const Request& req) {
       }
       // The notes name their section where a program starts drawing: an export whose comments do
       // not name the scene's section gets it on its first comment.
-      ff::FrameDesc cited = now;
       ff::Draw* first = nullptr;
       bool named = false;
-      for (ff::View& v : cited.views)
+      for (ff::View& v : now.views)
         for (ff::Draw& d : v.draws) {
           named = named || d.comment.find(s.info->section) != std::string::npos;
           if (!first && !d.comment.empty()) first = &d;
@@ -323,7 +322,7 @@ static void printOrExport(RunConfig& cfg, const Request& req) {
       ff::ExportOptions o;
       o.title = cfg.chapter + " " + s.info->name;
       o.header = header;
-      const std::string text = ff::exportGlut(cited, s.width, s.height, o);
+      const std::string text = ff::exportGlut(now, s.width, s.height, o);
       // Whole or not at all: a failure leaves no half-written file.
       if (const std::string e = writeFileAtomic(path, text); !e.empty()) throw UsageError(e);
       std::cerr << cfg.chapter << ": " << s.info->name << " -> " << path << "\n";

@@ -174,9 +174,11 @@ lab::ff::FrameDesc describe(const Setup& s, const lab::Frame& f) {
     st.color = s.shadowColor;
     const glm::mat4 shadow = shadowMatrix(s.shadowPlane, s.lights[size_t(s.shadowLight)].position);
     for (const Object& o : s.objects)
-      if (o.kind != Object::Grid)
-        object(o, {ff::multMatrix(shadow)}, st, "the shadow of " + describeObject(o).substr(0, describeObject(o).find(':')) +
-                                                     ": flattened onto the ground by the shadow matrix, unlit");
+      if (o.kind != Object::Grid) {
+        const std::string what = describeObject(o);  // its shape and place, before the material
+        object(o, {ff::multMatrix(shadow)}, st,
+               "the shadow of " + what.substr(0, what.find(':')) + ": flattened onto the ground by the shadow matrix, unlit");
+      }
   }
   litPass(false);
   d.views.push_back(std::move(v));

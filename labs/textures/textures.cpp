@@ -56,14 +56,13 @@ lab::ff::FrameDesc describe(const Setup& s, const lab::Frame& f) {
       b.vertices.push_back(v);
     }
     dr.geometry = b;
-    const Quad& c = q;
     auto pt = [](glm::vec2 p) { return "(" + ff::cNumber(p.x) + ", " + ff::cNumber(p.y) + ")"; };
     const std::string& name = s.textures[size_t(q.texture)].name;
-    dr.comment = !c.comment.empty() ? c.comment
+    dr.comment = !q.comment.empty() ? q.comment
                                     : "the texture " + (name.empty() ? std::to_string(q.texture + 1) : name) + " on the rectangle " +
-                                          pt(c.corners[0]) + " - " + pt(c.corners[2]) + ", (s, t) from " +
-                                          (oneD ? ff::cNumber(c.texcoords[0].x) : pt(c.texcoords[0])) + " to " +
-                                          (oneD ? ff::cNumber(c.texcoords[2].x) : pt(c.texcoords[2]));
+                                          pt(q.corners[0]) + " - " + pt(q.corners[2]) + ", (s, t) from " +
+                                          (oneD ? ff::cNumber(q.texcoords[0].x) : pt(q.texcoords[0])) + " to " +
+                                          (oneD ? ff::cNumber(q.texcoords[2].x) : pt(q.texcoords[2]));
     flat.draws.push_back(dr);
   }
   d.views.push_back(flat);
