@@ -259,10 +259,11 @@ std::vector<std::string> sourceFlags(const std::string& src, int width, int heig
 // which names the function without calling it (gcc: "statement is a reference, not call"), so
 // the block is never closed and what follows it is an error; and 1.1's `void main`. Comments and
 // string literals are skipped; one note for each `glEnd;`, with its line.
-// `why` gets the glEnd notes, joined (RunResult::why).
+// `why` gets the glEnd notes, joined (RunResult::why). A hostile source full of them costs a line:
+// the first three are named, the rest counted.
 std::vector<std::string> notesIn(const std::string& source, const std::string& name, std::string& why) {
   std::vector<std::string> notes;
-  int line = 1;
+  int line = 1, glEnds = 0;
   bool voidMain = false;
   for (size_t i = 0; i < source.size(); ++i) {
     const char c = source[i];
@@ -288,7 +289,7 @@ std::vector<std::string> notesIn(const std::string& source, const std::string& n
       const std::string word = source.substr(i, end - i);
       size_t k = end;
       while (k < source.size() && (source[k] == ' ' || source[k] == '\t')) ++k;
-      if (word == "glEnd" && k < source.size() && source[k] == ';') {
+      if (word == "glEnd" && k < source.size() && source[k] == ';' && ++glEnds <= 3) {
         notes.push_back(name + ":" + std::to_string(line) +
                         ": `glEnd;` names glEnd without calling it (the notes' 2.3 listings print it so): the block is "
                         "never closed; write `glEnd ( );`");
@@ -301,6 +302,10 @@ std::vector<std::string> notesIn(const std::string& source, const std::string& n
       }
       i = end - 1;
     }
+  }
+  if (glEnds > 3) {
+    notes.push_back(name + ": " + std::to_string(glEnds - 3) + " more `glEnd;` after those");
+    why += "; " + notes.back();
   }
   return notes;
 }

@@ -28,8 +28,15 @@ void* glutBitmapHelvetica18;
 void* glutBitmapTimesRoman10;
 void* glutBitmapTimesRoman24;
 
-static const struct labglut_bitmap_font* bitmap_font(void* id, const char* function) {
+/* A handle that names no font of the kind asked for: freeglut warns and draws nothing; so does
+ * labglut, once a run. */
+static void not_a_font(const char* function, void* id, const char* kind) {
   static int warned;
+  if (!warned++)
+    fprintf(stderr, "labglut: %s: %p is not one of the %s fonts: nothing drawn, as in freeglut\n", function, id, kind);
+}
+
+static const struct labglut_bitmap_font* bitmap_font(void* id, const char* function) {
   if (id == GLUT_BITMAP_8_BY_13) return &fixed_8x13;
   if (id == GLUT_BITMAP_9_BY_15) return &fixed_9x15;
   if (id == GLUT_BITMAP_HELVETICA_10) return &helvetica_10;
@@ -37,10 +44,7 @@ static const struct labglut_bitmap_font* bitmap_font(void* id, const char* funct
   if (id == GLUT_BITMAP_HELVETICA_18) return &helvetica_18;
   if (id == GLUT_BITMAP_TIMES_ROMAN_10) return &times_roman_10;
   if (id == GLUT_BITMAP_TIMES_ROMAN_24) return &times_roman_24;
-  /* freeglut warns and draws nothing; so does labglut, once. */
-  if (!warned++)
-    fprintf(stderr, "labglut: %s: %p is not one of the GLUT_BITMAP_* fonts (a stroke font?): nothing drawn, as in freeglut\n",
-            function, id);
+  not_a_font(function, id, "GLUT_BITMAP_* (a stroke font?)");
   return NULL;
 }
 
@@ -126,12 +130,9 @@ void* glutStrokeMonoRoman;
 int labglut_stroke_join_dots; /* GLUT_STROKE_FONT_DRAW_JOIN_DOTS, set by glutSetOption */
 
 static const struct labglut_stroke_font* stroke_font(void* id, const char* function) {
-  static int warned;
   if (id == GLUT_STROKE_ROMAN) return &stroke_roman;
   if (id == GLUT_STROKE_MONO_ROMAN) return &stroke_mono_roman;
-  if (!warned++)
-    fprintf(stderr, "labglut: %s: %p is not one of the GLUT_STROKE_* fonts (a bitmap font?): nothing drawn, as in freeglut\n",
-            function, id);
+  not_a_font(function, id, "GLUT_STROKE_* (a bitmap font?)");
   return NULL;
 }
 

@@ -43,16 +43,22 @@ for kind in shapes-solid shapes-wire teapot-solid teapot-wire fonts strokes; do
     status=1
   fi
 done
+# mistake NAME PROGRAM SED WHAT TOLD: PROGRAM (built above) changed by SED into NAME.c must not
+# pass for PROGRAM's freeglut picture; WHAT says what passed if it does, TOLD what was told apart.
+mistake() {
+  sed "$3" "$out/$2.c" >"$out/$1.c"
+  "$grade" run "$out/$1.c" --screenshot "$out/$1-labgrade.png" 2>/dev/null || { echo "labgrade run $1.c failed"; exit 1; }
+  if "$grade" compare "$out/$2-freeglut.png" "$out/$1-labgrade.png" >"$out/$1.txt"; then
+    echo "FAIL: $4: $(head -1 "$out/$1.txt")"
+    status=1
+  else
+    echo "ok: $5 is told apart: $(head -1 "$out/$1.txt")"
+  fi
+}
 # The deliberate mistake: the first torus with its sides and rings swapped must not pass for
 # freeglut's picture (the comparison sees a tessellation, not just a silhouette).
-sed 's/glutSolidTorus (0.25, 0.6, 12, 24)/glutSolidTorus (0.25, 0.6, 24, 12)/' "$out/shapes-solid.c" >"$out/swapped.c"
-"$grade" run "$out/swapped.c" --screenshot "$out/swapped-labgrade.png" 2>/dev/null || { echo "labgrade run swapped.c failed"; exit 1; }
-if "$grade" compare "$out/shapes-solid-freeglut.png" "$out/swapped-labgrade.png" >"$out/swapped.txt"; then
-  echo "FAIL: a torus of 24 sides and 12 rings passed for freeglut's 12 and 24: $(head -1 "$out/swapped.txt")"
-  status=1
-else
-  echo "ok: the swapped torus is told apart: $(head -1 "$out/swapped.txt")"
-fi
+mistake swapped shapes-solid 's/glutSolidTorus (0.25, 0.6, 12, 24)/glutSolidTorus (0.25, 0.6, 24, 12)/' \
+  "a torus of 24 sides and 12 rings passed for freeglut's 12 and 24" "the swapped torus"
 # No display callback: freeglut stops in glutMainLoop with an error and exit 1, no window drawn;
 # labgrade run stops too, with its one line, exit 3 and no picture.
 sed '/glutDisplayFunc (desen);/d' "$src/ctest/run/programs/teapot.c" >"$out/nodisplay.c"
@@ -70,21 +76,9 @@ else
   status=1
 fi
 # And text in the wrong font: the 8 by 13 lines in 9 by 15 must not pass for freeglut's.
-sed '0,/GLUT_BITMAP_8_BY_13/s//GLUT_BITMAP_9_BY_15/' "$out/fonts.c" >"$out/wrong-font.c"
-"$grade" run "$out/wrong-font.c" --screenshot "$out/wrong-font-labgrade.png" 2>/dev/null || { echo "labgrade run wrong-font.c failed"; exit 1; }
-if "$grade" compare "$out/fonts-freeglut.png" "$out/wrong-font-labgrade.png" >"$out/wrong-font.txt"; then
-  echo "FAIL: text in 9 by 15 passed for freeglut's 8 by 13: $(head -1 "$out/wrong-font.txt")"
-  status=1
-else
-  echo "ok: the wrong font is told apart: $(head -1 "$out/wrong-font.txt")"
-fi
+mistake wrong-font fonts '0,/GLUT_BITMAP_8_BY_13/s//GLUT_BITMAP_9_BY_15/' "text in 9 by 15 passed for freeglut's 8 by 13" \
+  "the wrong font"
 # And a title in the monospaced stroke font where freeglut drew the proportional one.
-sed 's/glutStrokeCharacter (GLUT_STROKE_ROMAN, titlu/glutStrokeCharacter (GLUT_STROKE_MONO_ROMAN, titlu/' "$out/strokes.c" >"$out/wrong-stroke.c"
-"$grade" run "$out/wrong-stroke.c" --screenshot "$out/wrong-stroke-labgrade.png" 2>/dev/null || { echo "labgrade run wrong-stroke.c failed"; exit 1; }
-if "$grade" compare "$out/strokes-freeglut.png" "$out/wrong-stroke-labgrade.png" >"$out/wrong-stroke.txt"; then
-  echo "FAIL: a title in GLUT_STROKE_MONO_ROMAN passed for freeglut's GLUT_STROKE_ROMAN: $(head -1 "$out/wrong-stroke.txt")"
-  status=1
-else
-  echo "ok: the wrong stroke font is told apart: $(head -1 "$out/wrong-stroke.txt")"
-fi
+mistake wrong-stroke strokes 's/glutStrokeCharacter (GLUT_STROKE_ROMAN, titlu/glutStrokeCharacter (GLUT_STROKE_MONO_ROMAN, titlu/' \
+  "a title in GLUT_STROKE_MONO_ROMAN passed for freeglut's GLUT_STROKE_ROMAN" "the wrong stroke font"
 exit $status

@@ -128,6 +128,13 @@ glend_line = 1 + open(glend).read().split("glEnd;")[0].count("\n")
 p, out = run(glend, out=os.path.join(work, "glend.png"))
 check(p.returncode == 3 and one_line(p) and f"glend.c:{glend_line}: `glEnd;` names glEnd without calling it" in p.stderr
       and "write `glEnd ( );`" in p.stderr and not os.path.exists(out), f"glEnd; : exit {p.returncode}, {p.stderr.strip()!r}")
+# A hostile source full of them costs one bounded line: three named, the rest counted.
+many = os.path.join(work, "many.c")
+with open(many, "w") as f:
+    f.write(open(glend).read().replace("    glEnd;  /* as the notes print it */\n", "    glEnd;\n" * 100000))
+p, out = run(many, out=os.path.join(work, "many.png"))
+check(p.returncode == 3 and one_line(p) and len(p.stderr) < 1000 and "99997 more `glEnd;`" in p.stderr,
+      f"100,000 glEnd; : exit {p.returncode}, {len(p.stderr)} bytes, {p.stderr.strip()[-80:]!r}")
 vmain = os.path.join(work, "vmain.c")
 with open(vmain, "w") as f:
     f.write(open(glend).read().replace("    glEnd;  /* as the notes print it */\n", "    glEnd ( );\n"))
