@@ -125,6 +125,18 @@ bool convex(const std::vector<V2>& poly) {
   return allLeft || allRight;
 }
 
+std::vector<EdgeCrossing> selfCrossings(const std::vector<V2>& poly) {
+  std::vector<EdgeCrossing> out;
+  const int n = int(poly.size());
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      if (j == i + 1 || (i == 0 && j == n - 1)) continue;  // neighbours share a vertex
+      const Intersection r = intersect2d(poly[size_t(i)], poly[size_t((i + 1) % n)], poly[size_t(j)], poly[size_t((j + 1) % n)]);
+      if (r.intersects) out.push_back({i, j, {r.point.x, r.point.y}});
+    }
+  return out;
+}
+
 int coplanarityRank(const std::vector<V3>& pts) {
   // Gaussian elimination with partial pivoting on the 4 x N matrix (rows 1, x, y, z).
   const size_t n = pts.size();

@@ -50,6 +50,12 @@ double turn(const V2& P, const V2& Q, const V2& R);
 enum class Turn { Left, Right, Straight };
 std::vector<Turn> turns(const std::vector<V2>& polygon);  // the turn at each vertex P_i
 bool convex(const std::vector<V2>& polygon);              // all turns the same way (no straight)
+// Rule 2 of 2.1.2: the polygonal line P1 P2 ... PN P1 must not cross itself. Every pair of edges
+// [Pi Pi+1], [Pj Pj+1] that are not neighbours and meet (the sign test of 2.1.1), i < j, with
+// their common point. A pentagram turns the same way at every vertex and still has 5 crossings:
+// the turns of rule 3 alone do not see them.
+struct EdgeCrossing { int i, j; V2 point; };
+std::vector<EdgeCrossing> selfCrossings(const std::vector<V2>& polygon);
 // The convex hull of a set of points (course 8.2.1 (iii): a Bézier curve stays inside that of its
 // control points), counter-clockwise from the lowest-leftmost point, no point on an edge kept
 // (Andrew's monotone chain on the turns of 2.1.2); fewer than 3 distinct points are returned as they are.

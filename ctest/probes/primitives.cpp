@@ -134,3 +134,33 @@ TEST(PrimitivesProbes, PointSizesCoverSquares) {
   EXPECT_EQ(pixel(img, 402, 220), blue);
   EXPECT_EQ(pixel(img, 397, 220), kWhite);
 }
+
+TEST(PrimitivesProbes, NonconvexPiecesAreGlsPromiseAndTheFanIsMesas) {
+  Image img = load("nonconvex");
+  ASSERT_EQ(img.width, 1000);
+  ASSERT_EQ(img.height, 520);
+  const auto blue = c255(0.55f, 0.7f, 0.95f), orange = c255(0.95f, 0.7f, 0.3f), green = c255(0.5f, 0.8f, 0.5f);
+  // The dart (0,0) (3,1) (6,0) (3,4), 32 px a unit, from (30, 260) and, in pieces, from (280, 260):
+  // P2 = (376, 292) is its reflex vertex. (376, 272) lies in the notch under P2, outside the dart:
+  // the convex pieces leave it white.
+  EXPECT_EQ(pixel(img, 376, 272), kWhite);
+  // The pieces (P1 P2 P4) orange and (P2 P3 P4) green, probed at their centroids (344, 313), (408, 313).
+  EXPECT_TRUE(near(pixel(img, 344, 313), orange));
+  EXPECT_TRUE(near(pixel(img, 408, 313), green));
+  // The same notch on the left, in the GL_POLYGON: Mesa's fan from P1 covers (P1 P3 P4), so it is
+  // filled. GL does not promise this pixel; the reference is Mesa's (llvmpipe and softpipe agree).
+  EXPECT_TRUE(near(pixel(img, 126, 272), blue));
+  // The pentagram of radius 100 about (865, 330), P1 at the top: its inner pentagon's centre green,
+  // the top tip's triangle (865, 430), (865 +- 22.45, 360.9) orange at its centroid (865, 384).
+  EXPECT_TRUE(near(pixel(img, 865, 330), green));
+  EXPECT_TRUE(near(pixel(img, 865, 384), orange));
+  // Outside the star between two tips (60 px from the centre, straight down and at 126 degrees;
+  // the inner vertices are 38.2 px out): white in the pieces.
+  EXPECT_EQ(pixel(img, 865, 270), kWhite);
+  EXPECT_EQ(pixel(img, 830, 378), kWhite);
+  // Mesa's fan of the left star: triangles (P1 P2 P3), (P1 P3 P4), (P1 P4 P5) cover the notch at
+  // 126 degrees but not the one straight down.
+  EXPECT_TRUE(near(pixel(img, 590, 378), blue));
+  EXPECT_EQ(pixel(img, 625, 270), kWhite);
+  EXPECT_TRUE(near(pixel(img, 625, 330), blue));
+}

@@ -2,6 +2,8 @@
 // coplanarity rank, the plane equation and front/back. Expected values worked out by hand.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "common/math/geometry.hpp"
 
 using namespace lab::geo;
@@ -87,6 +89,30 @@ TEST(Turns, ConvexAndDegenerate) {
   EXPECT_TRUE(convex({{0, 0}, {0, 1}, {1, 1}, {1, 0}}));  // clockwise is convex too
   EXPECT_FALSE(convex({{0, 0}, {1, 0}, {2, 0}}));         // collinear: a degenerate polygon
   EXPECT_FALSE(convex({{0, 0}, {1, 0}}));
+}
+
+TEST(SelfCrossings, DartPentagramSquare) {
+  // The dart of primitives' nonconvex scene: not convex (a right turn at P2), but simple.
+  const std::vector<V2> dart = {{0, 0}, {3, 1}, {6, 0}, {3, 4}};
+  EXPECT_FALSE(convex(dart));
+  EXPECT_TRUE(selfCrossings(dart).empty());
+  // A bow tie: [P1P2] and [P3P4] cross at (3, 2), by hand: y = 2x/3 meets y = 4 - 2x/3.
+  const auto bow = selfCrossings({{0, 0}, {6, 4}, {6, 0}, {0, 4}});
+  ASSERT_EQ(bow.size(), 1u);
+  EXPECT_EQ(bow[0].i, 0);
+  EXPECT_EQ(bow[0].j, 2);
+  EXPECT_NEAR(bow[0].point.x, 3, 1e-12);
+  EXPECT_NEAR(bow[0].point.y, 2, 1e-12);
+  // A pentagram turns left at every vertex, so rule 3's test passes it, yet its five edges cross
+  // five times (each edge meets the two it is not next to).
+  std::vector<V2> star;
+  for (int k = 0; k < 5; ++k) {
+    const double a = glm::radians(90.0 + 144.0 * k);
+    star.push_back({std::cos(a), std::sin(a)});
+  }
+  EXPECT_TRUE(convex(star));
+  EXPECT_EQ(selfCrossings(star).size(), 5u);
+  EXPECT_TRUE(selfCrossings({{0, 0}, {1, 0}, {1, 1}, {0, 1}}).empty());  // a square: none
 }
 
 TEST(Coplanarity, Rank) {
