@@ -339,6 +339,7 @@ lab_mistake(fog lit_textured mode=GL_EXP)                # another fog mode
 lab_mistake(fog modes density=0.144)                     # density off by 20%
 lab_mistake(fog modes start=20 end=2)                    # start and end swapped
 lab_mistake(quadrics conics a22=9)                       # a conic coefficient changed (10 -> 9)
+lab_mistake(quadrics canonical half=3)                   # each form drawn over the wrong window
 lab_mistake(quadrics conics a13=1)                       # the sign of a linear term
 lab_mistake(quadrics draw_styles style=GLU_LINE)         # GLU_LINE where GLU_SILHOUETTE was asked
 lab_mistake(quadrics objects orientation=GLU_INSIDE)     # the normals inside instead of outside

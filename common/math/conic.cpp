@@ -132,6 +132,23 @@ Rational approx(double v) {
   return Rational((long long)sign * p1, q1);
 }
 
+Equation affineChange(const Equation& e, const Mat& M, const std::vector<Rational>& t) {
+  const size_t n = size_t(e.n);
+  if (M.size() != n || t.size() != n) throw std::invalid_argument("affineChange: M must be n x n and t have n entries");
+  Mat T(n + 1, std::vector<Rational>(n + 1, Rational(0)));
+  for (size_t i = 0; i < n; ++i) {
+    for (size_t j = 0; j < n; ++j) T[i][j] = M[i][j];
+    T[i][n] = t[i];
+  }
+  T[n][n] = 1;
+  Mat Tt(n + 1, std::vector<Rational>(n + 1));
+  for (size_t i = 0; i <= n; ++i)
+    for (size_t j = 0; j <= n; ++j) Tt[i][j] = T[j][i];
+  Equation out = e;
+  out.A = lab::proj::multiply(Tt, lab::proj::multiply(e.A, T));
+  return out;
+}
+
 Invariants invariants(const Equation& e) {
   Invariants inv;
   inv.delta = det(e.a());
@@ -287,7 +304,8 @@ using Param2 = std::function<glm::dvec2(double)>;
 
 // Samples p over [t0, t1], halving every interval whose midpoint strays more than `tol` from its
 // chord, until no chord does (at least 16 intervals, at most 2^14).
-void sample(const Param2& p, double t0, double t1, double tol, std::vector<glm::dvec2>& out) {
+// The curve's parameters t0 < ... < t1, subdivided until no chord strays more than tol from it.
+void sample(const Param2& p, double t0, double t1, double tol, std::vector<double>& out) {
   std::function<void(double, glm::dvec2, double, glm::dvec2, int)> rec = [&](double a, glm::dvec2 pa, double b, glm::dvec2 pb, int depth) {
     const double m = 0.5 * (a + b);
     const glm::dvec2 pm = p(m);
@@ -296,23 +314,36 @@ void sample(const Param2& p, double t0, double t1, double tol, std::vector<glm::
       rec(a, pa, m, pm, depth + 1);
       rec(m, pm, b, pb, depth + 1);
     } else {
-      out.push_back(pb);
+      out.push_back(b);
     }
   };
-  const glm::dvec2 p0 = p(t0);
-  out.push_back(p0);
-  rec(t0, p0, t1, p(t1), 0);
+  out.push_back(t0);
+  rec(t0, p(t0), t1, p(t1), 0);
 }
 
-// Keeps the runs of points inside the square (one point beyond each end, so the line reaches the edge).
-void clipInto(const std::vector<glm::dvec2>& pts, glm::dvec2 centre, double half, Curve& out) {
-  auto inside = [&](glm::dvec2 q) { return std::abs(q.x - centre.x) <= half && std::abs(q.y - centre.y) <= half; };
+// Keeps the runs of the curve inside the square, each run ending where the curve itself crosses
+// the square's edge (found by bisection on the parameter), so the line reaches the edge and stops.
+void clipInto(const Param2& p, const std::vector<double>& ts, glm::dvec2 centre, double half, Curve& out) {
+  auto inside = [&](double t) {
+    const glm::dvec2 q = p(t);
+    return std::abs(q.x - centre.x) <= half && std::abs(q.y - centre.y) <= half;
+  };
+  auto edge = [&](double in, double outside) {  // the crossing between an inside and an outside parameter
+    for (int k = 0; k < 60; ++k) {
+      const double m = 0.5 * (in + outside);
+      (inside(m) ? in : outside) = m;
+    }
+    return p(in);
+  };
   std::vector<glm::dvec2> run;
-  for (size_t i = 0; i < pts.size(); ++i) {
-    const bool in = inside(pts[i]);
-    const bool nearIn = in || (i > 0 && inside(pts[i - 1])) || (i + 1 < pts.size() && inside(pts[i + 1]));
-    if (nearIn) run.push_back(pts[i]);
-    if (!nearIn || i + 1 == pts.size()) {
+  for (size_t i = 0; i < ts.size(); ++i) {
+    const bool in = inside(ts[i]);
+    if (in) {
+      if (run.empty() && i > 0) run.push_back(edge(ts[i], ts[i - 1]));
+      run.push_back(p(ts[i]));
+    }
+    if (!in && !run.empty()) run.push_back(edge(ts[i - 1], ts[i]));
+    if (!in || i + 1 == ts.size()) {
       if (run.size() >= 2) out.pieces.push_back(run);
       run.clear();
     }
@@ -329,9 +360,9 @@ Curve curve(const Canonical& c, glm::dvec2 centre, double half, double tol) {
   const glm::dvec2 o = xy(c.origin);
   const double D = glm::length(o - centre) + half * std::sqrt(2.0) + 1;  // reaches every corner
   auto add = [&](const Param2& p, double t0, double t1) {
-    std::vector<glm::dvec2> pts;
-    sample(p, t0, t1, tol, pts);
-    clipInto(pts, centre, half, out);
+    std::vector<double> ts;
+    sample(p, t0, t1, tol, ts);
+    clipInto(p, ts, centre, half, out);
   };
   const std::string t = type(c);
   const double flip = c.k > 0 ? -1 : 1;  // normalise to k < 0

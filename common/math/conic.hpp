@@ -43,6 +43,12 @@ Equation quadric(Rational a11, Rational a22, Rational a33, Rational a12, Rationa
 // The nearest fraction with a denominator up to 10000 (a panel's 0.1111111 is 1/9).
 Rational approx(double v);
 
+// The same curve in new coordinates x' where x = M x' + t (M invertible, n x n; t n entries):
+// A' = T^T A T with T = [M t; 0 1]. delta' = det(M)^2 delta and Delta' = det(M)^2 Delta, so
+// delta and Delta change under an affine change unless det M = +-1 (the notes' Proposition 8.1
+// (i) says they do not); r, R and the sign of delta stay.
+Equation affineChange(const Equation& e, const Mat& M, const std::vector<Rational>& t);
+
 struct Invariants {
   Rational delta, Delta;
   int r = 0, R = 0;

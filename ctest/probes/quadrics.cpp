@@ -12,8 +12,8 @@ namespace cn = lab::conic;
 
 TEST(QuadricsProbes, EveryConicPointIsInTheReference) {
   const auto [scenes, probes] = lab::test::probeEveryScene("quadrics", 12);
-  EXPECT_EQ(scenes, 5);
-  EXPECT_GE(probes, 40);  // the conics scene's solutions and centre
+  EXPECT_EQ(scenes, 6);
+  EXPECT_GE(probes, 40 + 60);  // the conics scene's solutions and centre, canonical's six real forms
 }
 
 TEST(QuadricsProbes, AChangedCoefficientIsNotFound) {

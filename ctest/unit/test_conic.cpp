@@ -84,6 +84,33 @@ TEST(Conic, EveryTypeOfProposition81) {
   }
 }
 
+// Proposition 8.1 (i) as printed says delta, Delta, r, R do not change under an affine change of
+// coordinates. By hand for (ii), 2 x1^2 + 8 x1 x2 + 10 x2^2 - 2 x1 + 2 x2 - 5 = 0 (delta = 4,
+// Delta = -40), with x1 = 2 x1' + x2', x2 = x2' + 1 (det M = 2): delta' = 16, Delta' = -160; r and R
+// stay. The equation times lambda = -3: delta times 9, Delta times -27.
+TEST(Conic, DeltaAndBigDeltaScaleByDetMSquared) {
+  const Equation e = example(2);
+  const Equation moved = affineChange(e, lab::proj::ints({{2, 1}, {0, 1}}), {0, 1});
+  const Invariants before = invariants(e), after = invariants(moved);
+  EXPECT_EQ(before.delta, Rational(4));
+  EXPECT_EQ(before.Delta, Rational(-40));
+  EXPECT_EQ(after.delta, Rational(16));
+  EXPECT_EQ(after.Delta, Rational(-160));
+  EXPECT_EQ(after.r, before.r);
+  EXPECT_EQ(after.R, before.R);
+  EXPECT_EQ(type(canonical(moved)), type(canonical(e)));
+  // The moved equation is the old one read in x': F'(x') = F(M x' + t) at any point.
+  for (const auto& p : {glm::dvec2(0, 0), glm::dvec2(1, -2), glm::dvec2(0.5, 3)}) {
+    const double x1 = 2 * p.x + p.y, x2 = p.y + 1;
+    EXPECT_NEAR(moved.value({p.x, p.y}), e.value({x1, x2}), 1e-12);
+  }
+  // det M = -1 (a reflection) keeps them.
+  EXPECT_EQ(invariants(affineChange(e, lab::proj::ints({{0, 1}, {1, 0}}), {3, -2})).Delta, Rational(-40));
+  const Invariants scaled = invariants(conic(-6, -12, -30, 3, -3, 15));  // (ii) times -3
+  EXPECT_EQ(scaled.delta, Rational(36));
+  EXPECT_EQ(scaled.Delta, Rational(1080));
+}
+
 TEST(Conic, TheQuadricsTable) {
   const std::pair<Equation, const char*> table[] = {
       {quadric(1, 1, 1, 0, 0, 0, 0, 0, 0, -1), "ellipsoid"},

@@ -1,2 +1,2 @@
 add_lab(quadrics
-  SOURCES main.cpp quadrics.cpp exercises.cpp conics.cpp surfaces.cpp glu_objects.cpp surface_export.cpp)
+  SOURCES main.cpp quadrics.cpp exercises.cpp conics.cpp canonical.cpp surfaces.cpp glu_objects.cpp surface_export.cpp)

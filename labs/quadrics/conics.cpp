@@ -8,7 +8,11 @@
 // the centre or vertex): both branches of a hyperbola, a parabola to the edges, degenerate
 // conics as lines or a point. The centre is magenta (a dashed line when there is a line of
 // centres). The five examples of 8.1.1 are presets; `custom` uses the six coefficients.
-// Controls: the panel's preset, coefficients and half-width of the view.
+// Proposition 8.1 (i) as printed says delta, Delta, r and R do not change under an affine change
+// of coordinates; `affine` shows the numbers after x1 = 2 x1' + x2', x2 = x2' + 1 (det M = 2):
+// delta and Delta are multiplied by det(M)^2 = 4, only r, R, the sign of delta and whether Delta
+// is 0 stay (common/math/conic affineChange: A' = T^T A T).
+// Controls: the panel's preset, coefficients, affine and half-width of the view.
 #include <cstdio>
 
 #include "labs/quadrics/quadrics.hpp"
@@ -29,6 +33,7 @@ public:
     l.add("a23", a_[4], -20, 20, "half the coefficient of x2");
     l.add("a33", a_[5], -50, 50, "the constant term");
     l.add("half", half_, 0.5f, 50, "half the width of the view (units)");
+    l.add("affine", affine_, "show delta, Delta, r, R after the change x1 = 2 x1' + x2', x2 = x2' + 1 (det M = 2)");
   }
   cn::Equation equation() const {
     if (preset_ > 0) return conicExamples()[size_t(preset_ - 1)].equation;
@@ -101,6 +106,18 @@ protected:
       line(agree ? "(the same)" : "(a misprint: the printed equation gives", col);
       if (!agree) line(" the numbers above, det a and det A)", col);
     }
+    if (affine_) {  // Proposition 8.1 (i) corrected: the numbers after an affine change
+      const cn::Equation moved = cn::affineChange(e, lab::proj::ints({{2, 1}, {0, 1}}), {0, 1});
+      const cn::Invariants after = cn::invariants(moved);
+      const lab::Color col{0.55f, 0.2f, 0.1f, 1};
+      y -= 6;
+      line("after x1 = 2 x1' + x2', x2 = x2' + 1 (det M = 2):", col);
+      line("  delta' = " + after.delta.str() + " = det(M)^2 delta", col);
+      line("  Delta' = " + after.Delta.str() + " = det(M)^2 Delta", col);
+      line("  r' = " + std::to_string(after.r) + ", R' = " + std::to_string(after.R) + ", " + cn::type(cn::canonical(moved)) + ": the same", col);
+      line("8.1 (i) says all four stay: only r, R, the", col);
+      line("sign of delta and Delta = 0 or not do", col);
+    }
     char s[120];
     std::snprintf(s, sizeof s, "view: [%s, %s] x [%s, %s], grid 1", lab::proj::num(c.x - half_, 2).c_str(),
                   lab::proj::num(c.x + half_, 2).c_str(), lab::proj::num(c.y - half_, 2).c_str(), lab::proj::num(c.y + half_, 2).c_str());
@@ -111,6 +128,7 @@ private:
   int preset_ = 0;
   float a_[6] = {2, 4, 10, -1, 1, -5};  // example (ii) as printed
   float half_ = 6;
+  bool affine_ = true;
 };
 
 LAB_SCENE(Conics, "conics", "8.1.1", "A conic from its six coefficients: a, A, delta, Delta, r, R, centres, Proposition 8.1's type, drawn", 1000, 650);

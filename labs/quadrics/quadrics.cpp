@@ -80,14 +80,22 @@ void drawConic(Builder& b, const cn::Equation& e, glm::dvec2 c, double half, dou
   if (centres.dimension == 1) {
     const glm::dvec2 p(centres.point[0].value(), centres.point[1].value());
     const glm::dvec2 d = glm::normalize(glm::dvec2(centres.directions[0][0].value(), centres.directions[0][1].value()));
-    const double D = glm::length(p - c) + 2 * half;
+    // From edge to edge of the square: its dashes then start where the line does, inside the view
+    // (where a clipped stippled line's pattern starts is the implementation's choice).
+    double t0 = -1e300, t1 = 1e300;
+    for (int k = 0; k < 2; ++k) {
+      if (std::abs(d[k]) < 1e-12) continue;
+      const double a = (c[k] - half - p[k]) / d[k], z = (c[k] + half - p[k]) / d[k];
+      t0 = std::max(t0, std::min(a, z));
+      t1 = std::min(t1, std::max(a, z));
+    }
     b.comment("the line of centres (magenta, dashed)");
     b.state.lineStipple = true;
     b.state.stipplePattern = 0x0F0F;
     b.color(kCentre[0], kCentre[1], kCentre[2]);
     b.begin(gl::Lines);
-    b.vertex2f(float(p.x - D * d.x), float(p.y - D * d.y));
-    b.vertex2f(float(p.x + D * d.x), float(p.y + D * d.y));
+    b.vertex2f(float(p.x + t0 * d.x), float(p.y + t0 * d.y));
+    b.vertex2f(float(p.x + t1 * d.x), float(p.y + t1 * d.y));
     b.end();
     b.state.lineStipple = false;
   }
