@@ -296,6 +296,7 @@ lab_mistake(primitives polygon_stipple enabled=false)
 lab_mistake(lighting defaults per_fragment=true)        # Phong where Gouraud is expected (smooth diffuse: subtle)
 lab_mistake(lighting defaults slices=12)                # a coarser sphere
 lab_mistake(lighting positional positional=false)       # w = 0 instead of 1
+lab_mistake(lighting separate_specular right=GL_SINGLE_COLOR) # the specular term multiplied by the texel
 lab_mistake(lighting positional light=0,0.6,2.0)         # the light moved
 lab_mistake(lighting attenuation linear=0.3)            # attenuation a1 off by 20%
 lab_mistake(lighting attenuation quadratic=0)

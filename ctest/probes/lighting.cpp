@@ -139,3 +139,62 @@ TEST(LightingProbes, DiffuseOnlyPixelsMatchEverywhere) {
   EXPECT_GT(probes, 1000);
   EXPECT_LE(worst, 3) << "over " << probes << " probes";
 }
+
+// 5.2 on a textured sphere (GL_MODULATE): at each of GLU's vertices that lands on a pixel centre,
+// well inside one square of the checkerboard, the pixel is primary x texel + secondary, with
+// primary and secondary from formula 5.1 (common/math/lighting): GL_SINGLE_COLOR puts the
+// specular term into primary (so the texel darkens the highlight), GL_SEPARATE_SPECULAR_COLOR
+// into secondary (added after the texel). Left half single, right half separate.
+TEST(LightingProbes, SeparateSpecularIsAddedAfterTheTexel) {
+  ParamList params;
+  auto sc = makeScene("separate_specular", params);
+  ASSERT_TRUE(sc);
+  Frame f;
+  f.width = 1000;
+  f.height = 600;
+  const lighting::Setup s = dynamic_cast<lighting::LitScene*>(sc.get())->setup(f);
+  const Image img = lab::test::reference("lighting", "separate_specular");
+  ASSERT_EQ(img.width, 1000);
+  ASSERT_EQ(s.sideBySide.size(), 2u);
+  const lighting::Object& o = s.objects.at(0);
+  const tex::Texels& tx = s.textures.at(size_t(o.texture)).image;
+  const glm::mat4 view = lighting::viewMatrix(s.camera), proj = lighting::projectionMatrix(s.camera, 500.0f / 600.0f);
+  QuadricStyle style;
+  style.texture = true;
+  int highlightDiffers = 0;
+  for (int half = 0; half < 2; ++half) {
+    lighting::Setup one = s;
+    one.model = s.sideBySide[size_t(half)];
+    const Lighting eye = lighting::eyeLighting(one);
+    int probes = 0, worst = 0;
+    for (const auto& prim : sphere(style, o.radius, o.slices, o.stacks))
+      for (const auto& v : prim.vertices) {
+        const glm::mat4 mv = view * o.model;
+        const glm::vec3 P = glm::vec3(mv * glm::vec4(v.position, 1)), n = glm::normalize(glm::mat3(mv) * v.normal);
+        if (glm::dot(n, glm::normalize(-P)) < 0.45f) continue;
+        const glm::vec4 c = proj * glm::vec4(P, 1);
+        const float wx = 500.0f * half + (c.x / c.w * 0.5f + 0.5f) * 500, wy = (c.y / c.w * 0.5f + 0.5f) * 600;
+        const int px = int(wx), py = int(wy);
+        if (std::fabs(wx - float(px) - 0.5f) > 0.25f || std::fabs(wy - float(py) - 0.5f) > 0.25f) continue;
+        // GL_NEAREST: the texel under (s, t), if it is at least one texel inside its 16 x 8 square.
+        const float tsx = v.texcoord.x * float(tx.width), tsy = v.texcoord.y * float(tx.height);
+        const float inX = std::fmod(tsx, 16.0f), inY = std::fmod(tsy, 8.0f);
+        if (inX < 1 || inX > 15 || inY < 1 || inY > 7) continue;
+        const uint8_t* t = tx.at(int(tsx) % tx.width, int(tsy) % tx.height);
+        const glm::vec4 texel(t[0] / 255.0f, t[1] / 255.0f, t[2] / 255.0f, 1);
+        const Shade sh = shade(eye, o.front, P, n);
+        const glm::vec4 want = glm::clamp(sh.primary * texel + glm::vec4(glm::vec3(sh.secondary), 0), 0.0f, 1.0f);
+        worst = std::max(worst, levelsOff(img, px, py, want));
+        // Where the specular term is strong the two control modes part: GL_SINGLE_COLOR's value
+        // (the specular term inside primary, times the texel) is at least 40 levels darker.
+        if (half == 1) {
+          const glm::vec4 single = glm::clamp(sh.primary + glm::vec4(glm::vec3(sh.secondary), 0), 0.0f, 1.0f) * texel;
+          if (want.b - single.b > 40.0f / 255) ++highlightDiffers;
+        }
+        ++probes;
+      }
+    EXPECT_GT(probes, 30) << "half " << half;
+    EXPECT_LE(worst, 6) << "half " << half << " over " << probes << " vertex probes";
+  }
+  EXPECT_GT(highlightDiffers, 3) << "too few probes where the separate specular colour shows";
+}

@@ -69,7 +69,7 @@ static lab::ff::Geometry geometry(const Object& o) {
   q.slices = o.slices;
   q.stacks = o.stacks;
   switch (o.kind) {
-    case Object::Sphere: q.kind = Quadric::Sphere; return q;
+    case Object::Sphere: q.kind = Quadric::Sphere; q.style.texture = o.texture >= 0; return q;
     case Object::Cylinder:
       q.kind = Quadric::Cylinder;
       q.topRadius = o.topRadius;
@@ -163,6 +163,7 @@ lab::ff::FrameDesc describe(const Setup& s, const lab::Frame& f) {
       ff::State st = lit;
       st.front = o.front;  // 5.3: the material of each face
       st.back = o.back;
+      st.texture = o.texture;  // 7.3: bound, GLU's coordinates, the texel times the lit colour
       object(o, {}, st, describeObject(o));
     }
   };
@@ -181,7 +182,22 @@ lab::ff::FrameDesc describe(const Setup& s, const lab::Frame& f) {
       }
   }
   litPass(false);
-  d.views.push_back(std::move(v));
+  d.textures = s.textures;
+  if (s.sideBySide.empty()) {
+    d.views.push_back(std::move(v));
+    return d;
+  }
+  // 5.2: one view per light model, side by side, each with the camera's aspect for its width.
+  const int n = int(s.sideBySide.size());
+  for (int i = 0; i < n; ++i) {
+    ff::View side = v;
+    side.x = f.width * i / n;
+    side.width = f.width * (i + 1) / n - side.x;
+    side.height = f.height;
+    side.projection = {ff::perspective(c.fovy, double(side.width) / double(f.height), c.znear, c.zfar)};
+    side.lightModel = s.sideBySide[size_t(i)];
+    d.views.push_back(std::move(side));
+  }
   return d;
 }
 
@@ -321,6 +337,12 @@ Setup LitScene::adjust(Setup s) const {
   if (changed("model.local_viewer")) s.model.localViewer = model_.localViewer;
   if (changed("model.two_side")) s.model.twoSide = model_.twoSide;
   if (changed("model.separate_specular")) s.model.separateSpecular = model_.separateSpecular;
+  // Side-by-side views differ from the light model only in what the scene sets them apart by.
+  for (LightModel& m : s.sideBySide) {
+    const bool separate = m.separateSpecular;
+    m = s.model;
+    m.separateSpecular = separate;
+  }
   // Which material properties are set is asked once a frame, not once per object and face.
   const bool ambient = changed("material.ambient"), diffuse = changed("material.diffuse"),
              specular = changed("material.specular"), emission = changed("material.emission"),

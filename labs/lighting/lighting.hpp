@@ -32,6 +32,7 @@ struct Object {
   glm::mat4 model{1.0f};                        // applied after the camera (glMultMatrix)
   Material front, back;
   std::string comment;  // what an export says it is; empty: its shape and material (describe)
+  int texture = -1;     // a quadric's texture (Setup::textures, GLU's coordinates, GL_MODULATE); -1: none
 };
 
 struct Camera {
@@ -53,6 +54,12 @@ struct Setup {
   glm::vec4 shadowPlane{0, 1, 0, 0};  // a x + b y + c z + d = 0, world coordinates
   int shadowLight = 0;
   glm::vec4 shadowColor{0.1f, 0.1f, 0.12f, 1};
+  // 7.1's texture objects, for objects with a texture (5.2's separate specular colour shows on them).
+  std::vector<lab::ff::Texture> textures;
+  // The same scene side by side, one view per entry, left to right, each as wide as the frame over
+  // their number (empty: one view with `model`). The views differ in GL_LIGHT_MODEL_COLOR_CONTROL
+  // only (each entry's separateSpecular); the rest of each is `model`'s (adjust).
+  std::vector<LightModel> sideBySide;
 };
 
 glm::mat4 viewMatrix(const Camera& c);                        // gluLookAt
