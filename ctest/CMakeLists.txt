@@ -284,6 +284,7 @@ lab_mistake(primitives shading shade=GL_SMOOTH)       # wrong shade model
 lab_mistake(primitives polygons mode=GL_LINE)
 lab_mistake(primitives orientation reversed=true)     # vertex order reversed
 lab_mistake(primitives nonconvex pieces=false)       # a non-convex polygon drawn as one GL_POLYGON
+lab_mistake(primitives vertex_forms w=1)              # (2x, 2y, 0, 1): w left at 1 when x and y were doubled
 lab_mistake(primitives stipple factor=3)              # wrong repeat factor (one row)
 lab_mistake(primitives stipple pattern=0xFF00)        # pattern bit order reversed
 lab_mistake(primitives lines width=2)                 # line width

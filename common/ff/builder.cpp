@@ -55,6 +55,13 @@ void Builder::vertex(glm::vec4 p, int size, bool integer) {
   block_.integer = block_.integer && integer;
   block_.vertices.push_back(v);
 }
+void Builder::vertexForm(char type, bool vectorForm) {
+  if (!inBlock_) throw std::logic_error("a glVertex form outside glBegin / glEnd");
+  if (type != 's' && type != 'i' && type != 'f' && type != 'd') throw std::logic_error("glVertex type must be s, i, f or d");
+  block_.type = type;
+  block_.vectorForm = vectorForm;
+}
+
 void Builder::vertex2i(int x, int y) { vertex({float(x), float(y), 0, 1}, 2, true); }
 void Builder::vertex2f(float x, float y) { vertex({x, y, 0, 1}, 2, false); }
 void Builder::vertex3f(float x, float y, float z) { vertex({x, y, z, 1}, 3, false); }
@@ -78,6 +85,10 @@ void Builder::flush() {
 void Builder::end() {
   if (!inBlock_) throw std::logic_error("glEnd without glBegin");
   inBlock_ = false;
+  if (block_.type == 's' || block_.type == 'i')
+    for (const Vertex& v : block_.vertices)
+      for (int k = 0; k < block_.positionSize; ++k)
+        if (v.position[k] != float(long(v.position[k]))) throw std::logic_error("glVertex*s / *i with a fractional coordinate");
   if (block_.vertices.empty()) block_.integer = false;
   add(block_);
 }

@@ -43,6 +43,9 @@ public:
   void quadric(const Quadric& q);
   void evaluator(const Evaluator& e);  // glMap1f / glMap2f + glEvalCoord or glMapGrid + glEvalMesh (8.2.2)
   void vertex4f(float x, float y, float z, float w);  // w = 0: a point at infinity (3.1)
+  // The glVertex form of the open block's vertices (2.3.1): type 's', 'i', 'f' or 'd', and the v
+  // form (from an array); 's' and 'i' take whole coordinates only (std::logic_error otherwise).
+  void vertexForm(char type, bool vectorForm);
 
   // The matrix stack written as the course writes a hierarchy (3.3): glPushMatrix,
   // glTranslatef, ... glPopMatrix between the draws. Once one of these is called, the view's

@@ -152,6 +152,32 @@ public:
     textures_[size_t(index)] = 0;
   }
   void bindTexture(unsigned target, int index) override { glBindTexture(target, textures_[size_t(index)]); }
+  // glVertex in the block's own form (2.3.1): 2, 3 or 4 coordinates, s / i / f / d, or the v
+  // form from an array. Every form gives GL the same vertex.
+  static void vertex(const Immediate& b, const glm::vec4& p) {
+    const int n = b.positionSize;
+    const bool v = b.vectorForm;
+#define LAB_GL_VERTEX(T, X)                                                                \
+  {                                                                                        \
+    const T a[4] = {T(p.x), T(p.y), T(p.z), T(p.w)};                                       \
+    if (v) {                                                                               \
+      if (n == 2) glVertex2##X##v(a);                                                      \
+      else if (n == 3) glVertex3##X##v(a);                                                 \
+      else glVertex4##X##v(a);                                                             \
+    } else {                                                                               \
+      if (n == 2) glVertex2##X(a[0], a[1]);                                                \
+      else if (n == 3) glVertex3##X(a[0], a[1], a[2]);                                     \
+      else glVertex4##X(a[0], a[1], a[2], a[3]);                                           \
+    }                                                                                      \
+  }
+    switch (b.typeChar()) {
+      case 's': LAB_GL_VERTEX(GLshort, s) break;
+      case 'i': LAB_GL_VERTEX(GLint, i) break;
+      case 'd': LAB_GL_VERTEX(GLdouble, d) break;
+      default: LAB_GL_VERTEX(GLfloat, f) break;
+    }
+#undef LAB_GL_VERTEX
+  }
   void immediate(const Immediate& b) override {
     glBegin(b.mode);
     if (b.attribs & Immediate::BlockNormal) glNormal3f(b.normal.x, b.normal.y, b.normal.z);
@@ -160,16 +186,7 @@ public:
       if (b.attribs & Immediate::Normal) glNormal3f(v.normal.x, v.normal.y, v.normal.z);
       if (b.attribs & Immediate::TexCoord1) glTexCoord1f(v.texcoord.s);
       if (b.attribs & Immediate::TexCoord2) glTexCoord2f(v.texcoord.s, v.texcoord.t);
-      const glm::vec4& p = v.position;
-      if (b.integer) {
-        if (b.positionSize == 2) glVertex2i(GLint(p.x), GLint(p.y));
-        else if (b.positionSize == 3) glVertex3i(GLint(p.x), GLint(p.y), GLint(p.z));
-        else glVertex4i(GLint(p.x), GLint(p.y), GLint(p.z), GLint(p.w));
-      } else {
-        if (b.positionSize == 2) glVertex2f(p.x, p.y);
-        else if (b.positionSize == 3) glVertex3f(p.x, p.y, p.z);
-        else glVertex4f(p.x, p.y, p.z, p.w);
-      }
+      vertex(b, v.position);
     }
     glEnd();
   }

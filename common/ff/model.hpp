@@ -174,6 +174,12 @@ struct Immediate {
   glm::vec3 normal{0, 0, 1};  // with BlockNormal
   int positionSize = 3;  // glVertex2 / glVertex3 / glVertex4
   bool integer = false;  // glVertex2i / glVertex3i: the coordinates are whole numbers
+  // The glVertex form the block is written in (2.3.1): 's' GLshort, 'i' GLint, 'f' GLfloat, 'd'
+  // GLdouble (0: 'i' when `integer`, else 'f'), and `vectorForm` glVertex*v from an array per
+  // vertex. The same vertices whatever the form: it changes the calls, not the picture.
+  char type = 0;
+  bool vectorForm = false;
+  char typeChar() const { return type ? type : integer ? 'i' : 'f'; }
   std::shared_ptr<const Procedure> procedure;  // exports draw the block by calling it
 };
 

@@ -371,6 +371,29 @@ public:
       define(*b.procedure);
       return line(b.procedure->call + ";");
     }
+    // The block's glVertex form (2.3.1): glVertex2s .. glVertex4dv; a v form reads each vertex
+    // from its own array, declared at the top of a { } block around glBegin / glEnd.
+    const char type = b.typeChar();
+    const bool arrays = b.vectorForm && b.vertices.size() <= kLoopFrom;
+    auto coordinate = [&](float x) { return type == 's' || type == 'i' ? integer(x) : type == 'd' ? num(double(x)) : num(x); };
+    const std::string vertexCall = "glVertex" + std::to_string(b.positionSize) + type + (arrays ? "v" : "");
+    if (arrays) {
+      static const std::map<char, const char*> ctype = {{'s', "GLshort"}, {'i', "GLint"}, {'f', "GLfloat"}, {'d', "GLdouble"}};
+      line("{");
+      ++indent_;
+      const std::string head = std::string("const ") + ctype.at(type) + " ";
+      std::vector<std::string> arraysText;
+      for (size_t i = 0; i < std::min(b.vertices.size(), maxVertices_); ++i) {
+        std::string one = "p" + std::to_string(i + 1) + "[] = {";
+        for (int k = 0; k < b.positionSize; ++k) one += (k ? ", " : "") + coordinate(b.vertices[i].position[k]);
+        arraysText.push_back(one + "}");
+      }
+      std::string decl = head;  // one declaration, or one per array where that runs past the columns
+      for (size_t i = 0; i < arraysText.size(); ++i) decl += (i ? ", " : "") + arraysText[i];
+      if (pad(indent_).size() + decl.size() + 1 <= kColumns) line(decl + ";");
+      else
+        for (const std::string& one : arraysText) line(head + one + ";");
+    }
     call("glBegin", {enumName("mode", b.mode)});
     ++indent_;
     if (b.attribs & Immediate::BlockNormal) call("glNormal3f", {num(b.normal.x), num(b.normal.y), num(b.normal.z)});
@@ -390,11 +413,17 @@ public:
         call("glTexCoord2f", {num(v.texcoord.s), num(v.texcoord.t)});
       prev = &v;
       std::vector<std::string> a;
-      for (int k = 0; k < b.positionSize; ++k) a.push_back(b.integer ? integer(v.position[k]) : num(v.position[k]));
-      call("glVertex" + std::to_string(b.positionSize) + (b.integer ? "i" : "f"), a);
+      if (arrays) a.push_back("p" + std::to_string(shown));
+      else
+        for (int k = 0; k < b.positionSize; ++k) a.push_back(coordinate(v.position[k]));
+      call(vertexCall, a);
     }
     --indent_;
     call("glEnd", {" "});
+    if (arrays) {
+      --indent_;
+      line("}");
+    }
   }
   void rect(const Rect& r) override {
     if (r.integer) call("glRecti", {integer(r.x1), integer(r.y1), integer(r.x2), integer(r.y2)});

@@ -672,3 +672,45 @@ TEST(Labels, BoxesHoldExactlyTheChangedPixels) {
   EXPECT_LT(boxes[0].y1, 30);
   EXPECT_GT(boxes[1].y0, 90);
 }
+
+// 2.3.1: a block's glVertex form is what printed code and the twin call; the v forms read each
+// vertex from its own array, declared in a { } block around glBegin / glEnd.
+TEST(ModelTwin, VertexFormsAreWrittenAsGiven) {
+  ff::FrameDesc d;
+  ff::Builder b(d);
+  b.begin(ff::gl::Points);
+  b.vertexForm('s', true);
+  b.vertex2i(50, 100);
+  b.vertex2i(70, 80);
+  b.end();
+  b.begin(ff::gl::Points);
+  b.vertexForm('d', false);
+  b.vertex3f(50, 100, 0);
+  b.end();
+  b.begin(ff::gl::Points);
+  b.vertex4f(100, 200, 0, 2);  // no form given: glVertex4f
+  b.end();
+  for (const std::string& indented : {ff::exportGlut(d, W, H, {}), ff::printGl(d, W, H)}) {
+    std::string code;  // without each line's indentation (an export indents, --print-gl does not)
+    for (size_t at = 0; at < indented.size();) {
+      const size_t end = indented.find('\n', at), from = indented.find_first_not_of(' ', at);
+      code += indented.substr(from, end == std::string::npos ? std::string::npos : end - from + 1);
+      if (end == std::string::npos) break;
+      at = end + 1;
+    }
+    EXPECT_NE(code.find("{\nconst GLshort p1[] = {50, 100}, p2[] = {70, 80};\nglBegin (GL_POINTS);\n"
+                        "glVertex2sv (p1);\nglVertex2sv (p2);\nglEnd ( );\n}\n"),
+              std::string::npos)
+        << code;
+    EXPECT_NE(code.find("glVertex3d (50.0, 100.0, 0.0);"), std::string::npos) << code;
+    EXPECT_NE(code.find("glVertex4f (100.0, 200.0, 0.0, 2.0);"), std::string::npos) << code;
+  }
+  // GLshort and GLint hold whole numbers only; an unknown type is refused.
+  ff::Builder c(d);
+  c.begin(ff::gl::Points);
+  c.vertexForm('i', false);
+  c.vertex3f(0.5f, 1, 0);
+  EXPECT_THROW(c.end(), std::logic_error);
+  c.begin(ff::gl::Points);
+  EXPECT_THROW(c.vertexForm('x', false), std::logic_error);
+}

@@ -164,3 +164,11 @@ TEST(PrimitivesProbes, NonconvexPiecesAreGlsPromiseAndTheFanIsMesas) {
   EXPECT_EQ(pixel(img, 625, 270), kWhite);
   EXPECT_TRUE(near(pixel(img, 625, 330), blue));
 }
+
+// Every KitScene::probes() point found in its reference: vertex_forms' 24 cells each show Example
+// 2.2's three points where their own gluOrtho2D (30, 110, 70, 160) puts them, whatever the form.
+TEST(PrimitivesProbes, EveryScenesProbesAreInTheirReferences) {
+  const auto [scenes, probes] = lab::test::probeEveryScene("primitives");
+  EXPECT_EQ(scenes, 13);
+  EXPECT_EQ(probes, 24 * 3);
+}
