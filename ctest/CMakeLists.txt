@@ -352,6 +352,7 @@ lab_mistake(bezier curve count=3)                        # the wrong degree (a q
 lab_mistake(bezier surface m=2)                          # the surface's degree in u wrong
 lab_mistake(bezier bernstein n=4)                        # the wrong degree
 lab_mistake(bezier evaluators segments=6)                # a coarse glMapGrid1f
+lab_mistake(bezier properties y1=5)                      # b_1 moved: every view's curve with it
 foreach(ch IN LISTS _mistake_chapters)
   get_property(_lines GLOBAL PROPERTY lab_mistakes_${ch})
   string(REPLACE ";" "\n" _lines "${_lines}")

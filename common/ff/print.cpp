@@ -614,6 +614,7 @@ private:
 }  // namespace
 
 std::string cNumber(float x) { return num(x); }
+std::string cDouble(double x) { return num(x); }
 
 std::string enumName(const char* context, unsigned value) {
   const auto& t = names();

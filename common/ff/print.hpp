@@ -22,6 +22,7 @@ std::string exportGlut(const FrameDesc& frame, int width, int height, const Expo
 // A number as printed code writes it: the shortest text that reads back as the same float, with a
 // decimal point (3.5, 70.0, 0.1); for the arguments of a Procedure's call.
 std::string cNumber(float x);
+std::string cDouble(double x);  // the same for a double: the shortest text strtod reads back exactly
 
 // GL names, for printing and for the panel.
 std::string enumName(const char* context, unsigned value);

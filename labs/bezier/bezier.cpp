@@ -5,10 +5,51 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+
+#include "common/math/hash.hpp"
 
 namespace bezier {
 
 namespace gl = lab::ff::gl;
+
+namespace {
+// drawCurve's loop in C, for exported programs: the same double arithmetic as bz::casteljau.
+const char* const kBezierCurve =
+    "/* A Bezier curve (8.2.1) as a strip of `segments` chords, each point b(k / segments) by de\n"
+    " * Casteljau's algorithm: b_i^r = (1 - t) b_i^(r-1) + t b_(i+1)^(r-1), in place. */\n"
+    "void bezier_curve (int count, const double b[][2], int segments)\n"
+    "{\n"
+    "    glBegin (GL_LINE_STRIP);\n"
+    "    for (int k = 0; k <= segments; k++) {\n"
+    "        double t = (double) k / segments, s = 1 - t, p[16][2];\n"
+    "        for (int i = 0; i < count; i++) p[i][0] = b[i][0], p[i][1] = b[i][1];\n"
+    "        for (int r = 1; r < count; r++)\n"
+    "            for (int i = 0; i + r < count; i++) {\n"
+    "                p[i][0] = s * p[i][0] + t * p[i + 1][0];\n"
+    "                p[i][1] = s * p[i][1] + t * p[i + 1][1];\n"
+    "            }\n"
+    "        glVertex2f ((GLfloat) p[0][0], (GLfloat) p[0][1]);\n"
+    "    }\n"
+    "    glEnd ( );\n"
+    "}\n";
+
+// One curve's control points as a C array (named by their hash: the same points, the same name)
+// and the call that draws them with bezier_curve.
+std::shared_ptr<const ff::Procedure> curveProcedure(const std::vector<P2>& pts, int segments) {
+  static const auto curve = std::make_shared<const ff::Procedure>(ff::Procedure{"bezier_curve", kBezierCurve, "", {}});
+  uint64_t h = lab::kFnvOffset;
+  for (const P2& p : pts) h = lab::fnv1a(&p, sizeof p, h);
+  char name[32];
+  std::snprintf(name, sizeof name, "points_%08x", unsigned(h ^ (h >> 32)));
+  std::string def = "/* a curve's control points b_0 .. b_" + std::to_string(pts.size() - 1) + " (8.2.1) */\nstatic const double " +
+                    name + "[" + std::to_string(pts.size()) + "][2] = {\n";
+  for (const P2& p : pts) def += "    {" + ff::cDouble(p.x) + ", " + ff::cDouble(p.y) + "},\n";
+  def += "};\n";
+  return std::make_shared<const ff::Procedure>(ff::Procedure{
+      name, def, "bezier_curve (" + std::to_string(pts.size()) + ", " + name + ", " + std::to_string(segments) + ")", {}, {curve}});
+}
+}  // namespace
 
 lab::Color levelColour(int r) {
   static const lab::Color c[] = {{0.35f, 0.35f, 0.35f, 1}, {0.1f, 0.6f, 0.2f, 1}, {0.9f, 0.5f, 0.05f, 1}, {0.6f, 0.2f, 0.75f, 1},
@@ -91,7 +132,8 @@ void drawCurve(Builder& b, const std::vector<P2>& pts, int segments, const lab::
     const auto p = bz::casteljau(poly, double(k) / segments).back()[0];
     b.vertex2f(float(p[0]), float(p[1]));
   }
-  b.end();
+  if (pts.size() <= 16) b.end(curveProcedure(pts, segments));  // the C function's own array holds 16
+  else b.end();
   b.state.lineWidth = 1;
 }
 
