@@ -40,21 +40,22 @@ protected:
   void explain(const CameraSpec& c, lab::Frame& f) const override {
     using lab::proj::num;
     const lab::view::ViewFrame fr = lab::view::lookAtFrame(c.eye, c.ref, c.up);
-    label(f, 12, 250, "N = P0 - Pref = " + str(fr.N, 3));
+    label(f, 12, 508, "N = P0 - Pref = " + str(fr.N, 3));
     if (!fr.ok) {
-      label(f, 12, 232, "V = " + str(c.up, 3) + " = " + lab::proj::num(glm::length(c.up) / glm::length(fr.N), 3) + " N", {0.8f, 0, 0, 1});
+      label(f, 12, 490, "V = " + str(c.up, 3) + " = " + lab::proj::num(glm::length(c.up) / glm::length(fr.N), 3) + " N", {0.8f, 0, 0, 1});
       return;
     }
-    label(f, 12, 232, "n = N / |N| = " + str(fr.n, 3), {0.1f, 0.2f, 0.85f, 1});
-    label(f, 12, 214, "u = V x n / |V x n| = " + str(fr.u, 3), {0.85f, 0.1f, 0.1f, 1});
-    label(f, 12, 196, "v = n x u = " + str(fr.v, 3), {0.1f, 0.5f, 0.1f, 1});
+    label(f, 12, 490, "n = N / |N| = " + str(fr.n, 3), {0.1f, 0.2f, 0.85f, 1});
+    label(f, 12, 472, "u = V x n / |V x n| = " + str(fr.u, 3), {0.85f, 0.1f, 0.1f, 1});
+    label(f, 12, 454, "v = n x u = " + str(fr.v, 3), {0.1f, 0.5f, 0.1f, 1});
     char s[200];
     std::snprintf(s, sizeof s, "the notes' u = V x n / |V| = %s, length %s", str(fr.uNotes, 3).c_str(), num(fr.uNotesLength, 4).c_str());
-    label(f, 12, 172, s);
-    label(f, 12, 154, fr.uNotesLength > 0.9999 ? "  (a unit vector: V is perpendicular to N)"
+    label(f, 12, 430, s);
+    label(f, 12, 412, fr.uNotesLength > 0.9999 ? "  (a unit vector: V is perpendicular to N)"
                                               : "  (not a unit vector: V is not perpendicular to N)");
     const glm::dmat4 rt = lab::view::viewingMatrix(fr, c.eye);
-    matrixLabel(f, 12, 110, "R T (4.1) = what gluLookAt builds:", rt);
+    // In the observer's view, below the view volume: clear of the camera view's axes and ground.
+    matrixLabel(f, 512, 176, "R T (4.1) = what gluLookAt builds:", rt);
     const glm::dvec4 ref = rt * glm::dvec4(c.ref, 1);
     label(f, 512, 40, "Pref in viewing coordinates: " + str(glm::dvec3(ref), 3) + " = (0, 0, -|N|)");
   }
