@@ -66,6 +66,22 @@ public:
     // The marker and the point it marks, one label (the "+" centred on the point).
     std::snprintf(b, sizeof b, "+ (%g, %g)", double(point_[0]), double(point_[1]));
     label(f, p.x - 3, p.y - 4, b, {0, 0, 0, 1});
+    // The three given points, each with its texture coordinates, just outside its corner.
+    const char* names[3] = {"a", "b", "c"};
+    const glm::vec2 offset[3] = {{-20, -26}, {-178, -4}, {-40, 16}};
+    for (int i = 0; i < 3; ++i) {
+      const glm::vec2 q = toScreen(glm::vec2(model[i]));
+      std::snprintf(b, sizeof b, "%s (%g, %g) -> (%g, %g)", names[i], model[i].x, model[i].y, tex[i].x, tex[i].y);
+      label(f, q.x + offset[i].x, q.y + offset[i].y, b, kWhite);
+    }
+    // The red lines' names where they leave the triangle through its edge bc: s and t are affine
+    // along it, s = s_b + lambda (s_c - s_b).
+    for (int k = 0; k < 2; ++k) {
+      const double want = k == 0 ? 0.3 : 0.4, from = k == 0 ? tex[1].x : tex[1].y, to = k == 0 ? tex[2].x : tex[2].y;
+      const double lambda = (want - from) / (to - from);
+      const glm::vec2 q = toScreen(glm::vec2(model[1] + lambda * (model[2] - model[1])));
+      label(f, q.x + (k == 0 ? -6 : -44), q.y + (k == 0 ? 20 : 12), k == 0 ? "s = 0.3" : "t = 0.4", {1, 0.45f, 0.45f, 1});
+    }
     const bool theExercises = point_[0] == 10 && point_[1] == 11;
     label(f, 20, 40, theExercises ? "red lines: s = 0.3 and t = 0.4 in the texture; the point sits where they cross"
                                   : "red lines: s = 0.3 and t = 0.4 in the texture, where the exercise's (10, 11) lands", kWhite);
