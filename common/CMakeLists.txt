@@ -73,12 +73,32 @@ target_compile_options(lab_ff PRIVATE -Wall -Wextra)
 # (the twin's EGL compatibility context, or a window's).
 target_link_libraries(lab_ff PUBLIC lab::model lab::gl PkgConfig::OPENGL PkgConfig::GLU)
 
+# The students' language (issue 32): po/ro.po compiled by msgfmt (checked: a malformed entry
+# fails the build) into a .mo that is built into every program as bytes.
+find_program(LAB_MSGFMT msgfmt)
+if(NOT LAB_MSGFMT)
+  message(FATAL_ERROR "msgfmt not found: install Debian's gettext package (scripts/install-deps.sh does)")
+endif()
+set(_mo "${CMAKE_BINARY_DIR}/po/ro.mo")
+set(_catalogue "${CMAKE_BINARY_DIR}/generated/ro_catalogue.cpp")
+add_custom_command(OUTPUT "${_mo}"
+  COMMAND "${CMAKE_COMMAND}" -E make_directory "${CMAKE_BINARY_DIR}/po"
+  COMMAND "${LAB_MSGFMT}" --check -o "${_mo}" "${CMAKE_SOURCE_DIR}/po/ro.po"
+  DEPENDS "${CMAKE_SOURCE_DIR}/po/ro.po" COMMENT "msgfmt po/ro.po")
+add_custom_command(OUTPUT "${_catalogue}"
+  COMMAND "${CMAKE_COMMAND}" -DMO=${_mo} -DOUT=${_catalogue} -P "${CMAKE_SOURCE_DIR}/cmake/EmbedCatalogue.cmake"
+  DEPENDS "${_mo}" "${CMAKE_SOURCE_DIR}/cmake/EmbedCatalogue.cmake" COMMENT "the Romanian catalogue, built in")
+add_library(lab_i18n STATIC i18n/i18n.cpp "${_catalogue}")
+add_library(lab::i18n ALIAS lab_i18n)
+target_compile_options(lab_i18n PRIVATE -Wall -Wextra)
+target_include_directories(lab_i18n PUBLIC "${CMAKE_SOURCE_DIR}")
+
 add_library(lab_common STATIC app/app.cpp app/cli.cpp app/window_loop.cpp app/params.cpp app/text.cpp app/platform.cpp)
 add_library(lab::common ALIAS lab_common)
 target_compile_definitions(lab_common PRIVATE LAB_PROJECT_VERSION="${PROJECT_VERSION}")
 target_compile_options(lab_common PRIVATE -Wall -Wextra)
 target_link_libraries(lab_common
-  PUBLIC lab::ff lab::compare Threads::Threads
+  PUBLIC lab::ff lab::compare lab::i18n Threads::Threads
   PRIVATE glfw PkgConfig::IMGUI CLI11::CLI11)
 target_include_directories(lab_common SYSTEM PRIVATE "${IMGUI_INCLUDEDIR}/backends")
 if(WIN32)

@@ -3,12 +3,12 @@
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 include(GoogleTest)
 
-add_executable(unit_tests unit/test_geometry.cpp unit/test_raster.cpp unit/test_assembly.cpp
+add_executable(unit_tests unit/test_i18n.cpp unit/test_geometry.cpp unit/test_raster.cpp unit/test_assembly.cpp
                unit/test_compare.cpp unit/test_params.cpp unit/test_lighting.cpp unit/test_texture.cpp
                unit/test_projective.cpp unit/test_viewing.cpp unit/test_blend.cpp
                unit/test_conic.cpp unit/test_bezier.cpp unit/test_image_files.cpp unit/test_evaluate.cpp)
 target_sources(unit_tests PRIVATE "${CMAKE_SOURCE_DIR}/common/app/params.cpp")
-target_link_libraries(unit_tests PRIVATE lab::math lab::model lab::compare PNG::PNG GTest::gtest_main)
+target_link_libraries(unit_tests PRIVATE lab::math lab::model lab::compare lab::i18n PNG::PNG GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE LAB_REFERENCE_DIR="${LAB_REFERENCE_ROOT}")
 gtest_discover_tests(unit_tests PROPERTIES LABELS "unit")
 # labgrade's text handling (roster, names, one clean line, safe names, key names): over lab_grade.
@@ -35,6 +35,16 @@ foreach(ch IN LISTS LAB_CHAPTERS)
   add_test(NAME exercises.${ch} COMMAND Python3::Interpreter "${T}/test_exercises_${ch}.py" $<TARGET_FILE:${ch}>)
   set_tests_properties(exercises.${ch} PROPERTIES LABELS "exercises;${ch}")
 endforeach()
+
+# The students' language (issue 32): the catalogue complete and current, and every chapter's
+# --list-scenes and --help in Romanian with --lang ro or a Romanian locale.
+add_test(NAME i18n.catalogue COMMAND Python3::Interpreter "${T}/i18n_catalogue.py" "${CMAKE_SOURCE_DIR}")
+set(_chapter_exes "")
+foreach(ch IN LISTS LAB_CHAPTERS)
+  list(APPEND _chapter_exes $<TARGET_FILE:${ch}>)
+endforeach()
+add_test(NAME i18n.chapters COMMAND sh "${T}/cli/lang.sh" ${_chapter_exes})
+set_tests_properties(i18n.catalogue i18n.chapters PROPERTIES LABELS "cli;i18n")
 
 # Bad input: one line naming the value and what is allowed, exit 2 (3 for runtime failures),
 # and no file written.
@@ -468,8 +478,9 @@ add_test(NAME windows.setup COMMAND Python3::Interpreter "${_wt}" setup)
 add_test(NAME windows.cleanup COMMAND Python3::Interpreter "${_wt}" cleanup)
 set_tests_properties(windows.setup PROPERTIES FIXTURES_SETUP wine LABELS windows ENVIRONMENT "${_winenv}" TIMEOUT 400)
 set_tests_properties(windows.cleanup PROPERTIES FIXTURES_CLEANUP wine LABELS windows ENVIRONMENT "${_winenv}")
-set(_wtests windows.bad_input windows.zip)
+set(_wtests windows.bad_input windows.zip windows.lang)
 add_test(NAME windows.bad_input COMMAND Python3::Interpreter "${_wt}" bad_input)
+add_test(NAME windows.lang COMMAND Python3::Interpreter "${_wt}" lang)
 add_test(NAME windows.zip COMMAND Python3::Interpreter "${_wt}" zip)
 foreach(ch ${LAB_CHAPTERS})
   foreach(case scenes legacy exercises export)
@@ -484,3 +495,10 @@ set_tests_properties(${_wtests} PROPERTIES FIXTURES_REQUIRED wine LABELS windows
 # folder, with the shaders installed beside them (and a broken installed shader breaks them).
 add_test(NAME install.prefix COMMAND "${T}/install/test_install.sh" "${CMAKE_BINARY_DIR}" "${LAB_REFERENCE_ROOT}" "${W}/install")
 set_tests_properties(install.prefix PROPERTIES LABELS "cli;install" PASS_REGULAR_EXPRESSION "^.*ok: installed into")
+
+# Every test speaks English whatever the machine's locale (LANGUAGE wins over a Romanian LANG);
+# the language tests set their own environment.
+get_property(_all_tests DIRECTORY PROPERTY TESTS)
+foreach(t IN LISTS _all_tests)
+  set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT "LANGUAGE=en")
+endforeach()

@@ -27,6 +27,7 @@ PACKAGES=(
   bubblewrap              # labgrade run: the sandbox students' programs are built and run in
   libx11-dev              # ctest/export/xcapture.c reads a freeglut window back from Xvfb
   xfonts-base xfonts-75dpi   # the X11 fonts labgrade's GLUT draws GLUT's bitmap fonts from
+  gettext                 # msgfmt compiles po/ro.po into the programs; xgettext checks the template
   clang libclang-rt-14-dev   # bench/fuzz.sh: libFuzzer targets (fuzz/)
 )
 

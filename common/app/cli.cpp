@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "common/app/app.hpp"
+#include "common/i18n/i18n.hpp"
 #include "common/app/keys.hpp"
 #include "common/gl/gpu.hpp"
 
@@ -108,13 +109,13 @@ void printExercise(const ExerciseInfo& e, bool json) {
 }
 
 std::string keysHelp() {
-  std::string s = "Window keys (every chapter):\n";
+  std::string s = std::string(tr("Window keys (every chapter):")) + "\n";
   for (const auto& k : keyTable()) {
-    char buf[128];
-    std::snprintf(buf, sizeof buf, "  %-10s %s\n", k.name, k.help);
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "  %-10s %s\n", k.name, tr(k.help));
     s += buf;
   }
-  s += "  (each scene's own keys are listed by --list-params and in the panel)\n";
+  s += std::string("  ") + tr("(each scene's own keys are listed by --list-params and in the panel)") + "\n";
   return s;
 }
 
@@ -128,45 +129,50 @@ std::string backendChoices() { return haveOSMesa() ? "auto, window, osmesa, egl"
 // Every option, bound to where its value goes.
 struct Parser {
   CLI::App app;
-  std::string framesText, timeText, renderList;  // as typed, so that messages quote them
+  std::string framesText, timeText, renderList, language;  // as typed, so that messages quote them
   std::vector<CLI::Option*> needValue;            // an empty value is a mistake, not "not given"
   CLI::Option *framesOpt = nullptr, *timeOpt = nullptr;
 
-  Parser(RunConfig& cfg, Request& req) : app{cfg.title + "\n", cfg.chapter} {
-    app.set_help_flag("-h,--help", "Print this help (with the window keys) and exit");
-    app.add_flag("--version", req.version, "The suite's version and the folder the shaders are read from");
-    app.add_flag("--list-scenes", req.listScenes, "One line per scene: name, course section, description");
-    needValue.push_back(app.add_option("--scene", req.scene, "Scene to show: a name from --list-scenes, or 'all' (default: the first)"));
-    app.add_flag("--headless", cfg.headless, "No window: render offscreen");
+  Parser(RunConfig& cfg, Request& req) : app{tr(cfg.title) + "\n", cfg.chapter} {
+    // CLI11's own words, in the language chosen (setLanguage ran before: chooseLanguage).
+    app.get_formatter()->label("Usage", tr("Usage"));
+    app.get_formatter()->label("OPTIONS", tr("OPTIONS"));
+    app.option_defaults()->group(tr("Options"));
+    app.set_help_flag("-h,--help", tr("Print this help (with the window keys) and exit"));
+    app.add_flag("--version", req.version, tr("The suite's version and the folder the shaders are read from"));
+    app.add_flag("--list-scenes", req.listScenes, tr("One line per scene: name, course section, description"));
+    needValue.push_back(app.add_option("--scene", req.scene, tr("Scene to show: a name from --list-scenes, or 'all' (default: the first)")));
+    app.add_flag("--headless", cfg.headless, tr("No window: render offscreen"));
     needValue.push_back(app.add_option("--backend", req.backend,
 #ifdef _WIN32
-        "auto|window|hidden (auto: a window, or with --headless a hidden window drawing offscreen)"));
+        tr("auto|window|hidden (auto: a window, or with --headless a hidden window drawing offscreen)")));
 #else
-        haveOSMesa() ? "auto|window|osmesa|egl (auto: a window when there is a display, else osmesa, else egl)"
-                     : "auto|window|egl (auto: a window when there is a display, else egl; this build has no OSMesa)"));
+        haveOSMesa() ? tr("auto|window|osmesa|egl (auto: a window when there is a display, else osmesa, else egl)")
+                     : tr("auto|window|egl (auto: a window when there is a display, else egl; this build has no OSMesa)")));
 #endif
-    needValue.push_back(app.add_option("--size", req.size, "Offscreen size WxH (default: the scene's own)"));
+    needValue.push_back(app.add_option("--size", req.size, tr("Offscreen size WxH (default: the scene's own)")));
     needValue.push_back(app.add_option("--window-size", req.windowSize,
-                                       "The window's size WxH, from 800x560 (default: the scene's beside the panel, at most 1600x1000)"));
-    needValue.push_back(app.add_option("--screenshot", cfg.screenshot, "PNG path for one scene, or a folder ending in / receiving <scene>.png"));
-    framesOpt = app.add_option("--frames", framesText, "Render N frames, then exit (window mode too)");
-    timeOpt = app.add_option("--time", timeText, "Clock value in seconds for animated scenes (each further frame adds 1/60 s)");
+                                       tr("The window's size WxH, from 800x560 (default: the scene's beside the panel, at most 1600x1000)")));
+    needValue.push_back(app.add_option("--screenshot", cfg.screenshot, tr("PNG path for one scene, or a folder ending in / receiving <scene>.png")));
+    framesOpt = app.add_option("--frames", framesText, tr("Render N frames, then exit (window mode too)"));
+    timeOpt = app.add_option("--time", timeText, tr("Clock value in seconds for animated scenes (each further frame adds 1/60 s)"));
     needValue.insert(needValue.end(), {framesOpt, timeOpt});
-    app.add_option("--set", req.sets, "KEY=VALUE: a scene parameter (repeatable; see --list-params)");
-    app.add_flag("--list-params", req.listParams, "The scene's parameters with defaults and ranges, and its keys");
-    app.add_flag("--benchmark", cfg.benchmark, "Print frame-time statistics (frames, mean, p50, p99 ms)");
-    app.add_flag("--legacy", cfg.legacy, "Draw the course's own fixed-function code (the legacy twin): offscreen, or in a window with --backend window (key L switches there)");
-    needValue.push_back(app.add_option("--exercise", req.exercise, "Worked answer to a numbered exercise of the course, e.g. 2.4.1 (all: every one of the chapter)"));
-    needValue.push_back(app.add_option("--example", req.example, "Worked answer to a numbered example of the course, e.g. 2.1"));
-    app.add_flag("--json", req.json, "With --exercise/--example: print {id, question, answer, steps} as JSON");
-    app.add_flag("--list-exercises", req.listExercises, "The exercises and examples this chapter answers");
-    app.add_flag("--print-gl", req.printGl, "Print the scene's fixed-function code (the course's calls) for the current parameters");
+    app.add_option("--set", req.sets, tr("KEY=VALUE: a scene parameter (repeatable; see --list-params)"));
+    app.add_flag("--list-params", req.listParams, tr("The scene's parameters with defaults and ranges, and its keys"));
+    app.add_flag("--benchmark", cfg.benchmark, tr("Print frame-time statistics (frames, mean, p50, p99 ms)"));
+    app.add_flag("--legacy", cfg.legacy, tr("Draw the course's own fixed-function code (the legacy twin): offscreen, or in a window with --backend window (key L switches there)"));
+    needValue.push_back(app.add_option("--exercise", req.exercise, tr("Worked answer to a numbered exercise of the course, e.g. 2.4.1 (all: every one of the chapter)")));
+    needValue.push_back(app.add_option("--example", req.example, tr("Worked answer to a numbered example of the course, e.g. 2.1")));
+    app.add_flag("--json", req.json, tr("With --exercise/--example: print {id, question, answer, steps} as JSON"));
+    app.add_flag("--list-exercises", req.listExercises, tr("The exercises and examples this chapter answers"));
+    app.add_flag("--print-gl", req.printGl, tr("Print the scene's fixed-function code (the course's calls) for the current parameters"));
     // --render-list is taken by runChapter before this parser; listed here for --help.
     app.add_option("--render-list", renderList,
-                   "FILE: one headless render per line, each line a command's options (--scene S --set K=V --screenshot OUT.png), in one process; given alone");
+                   tr("FILE: one headless render per line, each line a command's options (--scene S --set K=V --screenshot OUT.png), in one process; given alone"));
     needValue.push_back(app.add_option("--export-glut", req.exportGlut,
-        "FILE.c: write the scene as a complete freeglut program in the course's style; a folder (ending in /) receives <scene>.c for every scene chosen"));
-    app.add_flag("--no-labels", cfg.noLabels, "Render without the text labels (what an exported program draws)");
+        tr("FILE.c: write the scene as a complete freeglut program in the course's style; a folder (ending in /) receives <scene>.c for every scene chosen")));
+    app.add_flag("--no-labels", cfg.noLabels, tr("Render without the text labels (what an exported program draws)"));
+    app.add_option("--lang", language, tr("en or ro: the language of everything printed (default: LANGUAGE, LC_ALL, LC_MESSAGES, LANG)"));
     app.footer("\n" + keysHelp());
   }
 };
@@ -216,7 +222,7 @@ void checkBackend(const std::string& backend, RunConfig& cfg) {
 // would look as if it had been done). Every option given is walked, so a new flag is covered too.
 void refuseWith(const Request& req, const char* what, std::initializer_list<const char*> allowed) {
   for (const std::string& o : req.given) {
-    if (o == what || o == "--help") continue;
+    if (o == what || o == "--help" || o == "--lang") continue;  // --lang: the language it prints in
     if (std::find_if(allowed.begin(), allowed.end(), [&](const char* x) { return o == x; }) != allowed.end()) continue;
     throw UsageError(o + " means nothing with " + what + " (it only prints; give it alone)");
   }
@@ -258,7 +264,22 @@ void answerExercise(const Request& req) {
 
 }  // namespace
 
+static void chooseLanguage(int argc, char** argv) {
+  // --lang is read before the parser is built: its help and messages are already in the language.
+  std::string lang;
+  bool found = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--lang" && i + 1 < argc) lang = argv[++i], found = true;
+    else if (a.rfind("--lang=", 0) == 0) lang = a.substr(7), found = true;
+  }
+  if (!found) lang = languageFromEnvironment();
+  if (!knownLanguage(lang)) throw UsageError("invalid --lang '" + lang + "' (allowed: en, ro)");
+  setLanguage(lang);
+}
+
 bool parseCommandLine(int argc, char** argv, RunConfig& cfg, Request& req) {
+  chooseLanguage(argc, argv);
   Parser p(cfg, req);
   try {
     p.app.parse(argc, argv);
@@ -316,7 +337,7 @@ bool answerInformational(const RunConfig& cfg, const Request& req) {
   if (req.listParams) refuseWith(req, "--list-params", {"--scene", "--set", "--size", "--legacy", "--headless", "--backend"});
   if (req.listScenes) {
     for (const auto* s : orderedScenes())
-      if (!cfg.legacy || s->legacy) std::cout << s->name << "  " << s->section << "  " << s->description << "\n";
+      if (!cfg.legacy || s->legacy) std::cout << s->name << "  " << s->section << "  " << tr(s->description) << "\n";
     return true;
   }
   if (req.listExercises) {

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "common/i18n/i18n.hpp"
+
 namespace lab {
 
 namespace key {
@@ -17,22 +19,22 @@ struct KeyBinding {
   int key;
   const char* name;
   Action action;
-  const char* help;
+  const char* help;  // English (the catalogue's msgid): shown through tr()
 };
 
 inline const std::vector<KeyBinding>& keyTable() {
   static const std::vector<KeyBinding> table = {
-      {key::Right, "Right", Action::NextScene, "next scene"},
-      {key::PageDown, "PageDown", Action::NextScene, "next scene"},
-      {key::Left, "Left", Action::PrevScene, "previous scene"},
-      {key::PageUp, "PageUp", Action::PrevScene, "previous scene"},
-      {key::F12, "F12", Action::Screenshot, "save a screenshot (into ./screenshots/)"},
-      {'P', "P", Action::Screenshot, "save a screenshot (into ./screenshots/)"},
-      {'R', "R", Action::ReloadShaders, "reload shaders (keeps the last good program on error)"},
-      {key::Tab, "Tab", Action::TogglePanel, "show / hide the panel"},
-      {'L', "L", Action::ToggleLegacy, "switch between the modern scene and its legacy twin"},
-      {key::Escape, "Esc", Action::Quit, "quit"},
-      {'Q', "Q", Action::Quit, "quit"},
+      {key::Right, "Right", Action::NextScene, LAB_TEXT("next scene")},
+      {key::PageDown, "PageDown", Action::NextScene, LAB_TEXT("next scene")},
+      {key::Left, "Left", Action::PrevScene, LAB_TEXT("previous scene")},
+      {key::PageUp, "PageUp", Action::PrevScene, LAB_TEXT("previous scene")},
+      {key::F12, "F12", Action::Screenshot, LAB_TEXT("save a screenshot (into ./screenshots/)")},
+      {'P', "P", Action::Screenshot, LAB_TEXT("save a screenshot (into ./screenshots/)")},
+      {'R', "R", Action::ReloadShaders, LAB_TEXT("reload shaders (keeps the last good program on error)")},
+      {key::Tab, "Tab", Action::TogglePanel, LAB_TEXT("show / hide the panel")},
+      {'L', "L", Action::ToggleLegacy, LAB_TEXT("switch between the modern scene and its legacy twin")},
+      {key::Escape, "Esc", Action::Quit, LAB_TEXT("quit")},
+      {'Q', "Q", Action::Quit, LAB_TEXT("quit")},
   };
   return table;
 }

@@ -269,6 +269,25 @@ def exercises(ch):
     print("ok: %s --exercise all --json under Wine equals Linux's (%d answers, %d bytes)" % (ch, n, len(got)))
 
 
+def lang():
+    """Issue 32: every chapter's --lang ro --list-scenes under Wine equals Linux's, byte for byte
+    in UTF-8, and its --help is the Romanian one (the built-in catalogue; no locale on Windows)."""
+    for ch in ONE:
+        need(ch)
+        args = ["--lang", "ro", "--list-scenes"]
+        linux = subprocess.run([os.path.join(LINUX_BIN, ch)] + args, capture_output=True)
+        r = wine([exe(ch)] + args)
+        got = r.stdout.replace(b"\r\n", b"\n")
+        if r.returncode != 0 or got != linux.stdout:
+            fail("%s %s under Wine differs from Linux's: %r" % (ch, " ".join(args), got[:200]))
+        # --help differs by the build's backends (window, hidden): Romanian, in UTF-8, is the test.
+        r = wine([exe(ch), "--lang", "ro", "--help"])
+        text = r.stdout.decode("utf-8")
+        if r.returncode != 0 or "Utilizare: " not in text or "Taste în fereastră" not in text or "ascunsă" not in text:
+            fail("%s --lang ro --help under Wine is not the Romanian help: %r" % (ch, text[:200]))
+        print("ok: %s --lang ro --list-scenes under Wine equals Linux's; --help is Romanian" % ch)
+
+
 def bad_input():
     need("primitives")
     out = fresh("bad-input")
@@ -434,7 +453,7 @@ def main():
     if case == "cleanup":
         return cleanup()
     {"scenes": scenes, "legacy": legacy, "exercises": exercises, "export": export}.get(case, lambda c: None)(ch) \
-        if ch else {"bad_input": bad_input, "zip": zip_case}[case]()
+        if ch else {"bad_input": bad_input, "zip": zip_case, "lang": lang}[case]()
     return 0
 
 

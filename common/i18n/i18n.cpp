@@ -1,0 +1,112 @@
+#include "common/i18n/i18n.hpp"
+
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
+#include <unordered_map>
+
+namespace lab {
+
+// The compiled catalogue, built in (generated from po/ro.po by cmake/EmbedCatalogue.cmake).
+extern const unsigned char kRomanianMo[];
+extern const unsigned long kRomanianMoSize;
+
+namespace {
+std::string& current() {
+  static std::string lang = "en";
+  return lang;
+}
+// The Romanian entries, read once from the built-in .mo on first use.
+const std::unordered_map<std::string, std::string>& romanian() {
+  static const std::unordered_map<std::string, std::string> table = [] {
+    std::unordered_map<std::string, std::string> t;
+    readMo(std::string(reinterpret_cast<const char*>(kRomanianMo), kRomanianMoSize),
+           [](const std::string& id, const std::string& str, void* user) {
+             if (!id.empty() && !str.empty()) (*static_cast<std::unordered_map<std::string, std::string>*>(user))[id] = str;
+           },
+           &t);
+    return t;
+  }();
+  return table;
+}
+// "ro_RO.UTF-8" -> "ro"; "C", "POSIX", "" -> "".
+std::string languageOf(const std::string& locale) {
+  if (locale.empty() || locale == "C" || locale == "POSIX" || locale.rfind("C.", 0) == 0) return "";
+  return locale.substr(0, locale.find_first_of("_.@"));
+}
+const char* systemGetenv(const char* name) { return std::getenv(name); }
+}  // namespace
+
+bool knownLanguage(const std::string& lang) { return lang == "en" || lang == "ro"; }
+
+std::string languageFromEnvironment(const char* (*getenv)(const char*)) {
+  if (!getenv) getenv = systemGetenv;
+  auto var = [&](const char* name) {
+    const char* v = getenv(name);
+    return std::string(v ? v : "");
+  };
+  std::string locale;
+  for (const char* name : {"LC_ALL", "LC_MESSAGES", "LANG"})
+    if (!var(name).empty()) {
+      locale = var(name);
+      break;
+    }
+  const std::string fromLocale = languageOf(locale);
+  if (fromLocale.empty()) return "en";  // the C locale: gettext ignores LANGUAGE too
+  const std::string list = var("LANGUAGE");
+  for (size_t at = 0; at <= list.size();) {
+    const size_t end = std::min(list.find(':', at), list.size());
+    const std::string one = languageOf(list.substr(at, end - at));
+    if (knownLanguage(one)) return one;
+    at = end + 1;
+  }
+  return fromLocale == "ro" ? "ro" : "en";
+}
+
+void setLanguage(const std::string& lang) {
+  if (!knownLanguage(lang)) throw std::invalid_argument("unknown language '" + lang + "' (allowed: en, ro)");
+  current() = lang;
+}
+const std::string& language() { return current(); }
+
+const char* tr(const char* msgid) {
+  if (current() != "ro" || !msgid || !*msgid) return msgid;
+  const auto& t = romanian();
+  const auto it = t.find(msgid);
+  return it == t.end() ? msgid : it->second.c_str();
+}
+std::string tr(const std::string& msgid) { return tr(msgid.c_str()); }
+
+bool readMo(const std::string& b, void (*entry)(const std::string&, const std::string&, void*), void* user) {
+  // GNU .mo: magic, revision, N, offset of the original strings' table, of the translations'
+  // table; each table N pairs (length, offset). Either byte order.
+  if (b.size() < 28) return false;
+  auto word = [&](size_t at, bool swap) -> uint32_t {
+    uint32_t v;
+    std::memcpy(&v, b.data() + at, 4);
+    return swap ? (v >> 24) | ((v >> 8) & 0xFF00u) | ((v << 8) & 0xFF0000u) | (v << 24) : v;
+  };
+  bool swap = false;
+  if (word(0, false) != 0x950412deu) {
+    if (word(0, true) != 0x950412deu) return false;
+    swap = true;
+  }
+  const uint32_t n = word(8, swap), ids = word(12, swap), strs = word(16, swap);
+  auto text = [&](uint32_t table, uint32_t i, std::string& out) {
+    const size_t at = size_t(table) + size_t(i) * 8;
+    if (at + 8 > b.size()) return false;
+    const uint32_t len = word(at, swap), off = word(at + 4, swap);
+    if (size_t(off) + len > b.size()) return false;
+    out.assign(b.data() + off, len);
+    return true;
+  };
+  for (uint32_t i = 0; i < n; ++i) {
+    std::string id, str;
+    if (!text(ids, i, id) || !text(strs, i, str)) return false;
+    entry(id, str, user);
+  }
+  return true;
+}
+
+}  // namespace lab

@@ -1,0 +1,37 @@
+// The students' language (issue 32): every user-visible string goes through tr(); the English
+// text is the msgid, po/ro.po holds the Romanian (the source of truth), compiled by msgfmt at
+// build time into the .mo catalogue that is built into every program (cmake/EmbedCatalogue.cmake),
+// so that a program needs no file and no installed locale to speak Romanian (the Windows zip
+// neither). po/gl-course-labs.pot is what xgettext extracts (keywords tr, LAB_TEXT, LAB_SCENE:4,
+// LAB_MAIN:1: po/extract.sh); the tests fail when it is out of date or ro.po is incomplete.
+// Numbers keep the C locale's decimal point: only the words are translated.
+#pragma once
+#include <string>
+
+namespace lab {
+
+// The languages the suite speaks: "en" (the msgids) and "ro".
+bool knownLanguage(const std::string& lang);
+// The language gettext would pick from the environment: LANGUAGE (a colon list; its first known
+// entry) unless the locale is C / POSIX, else LC_ALL, LC_MESSAGES, LANG, the first one set;
+// "ro_RO.UTF-8" and "ro" are Romanian, anything else English. getenv is the lookup (a test passes
+// its own).
+std::string languageFromEnvironment(const char* (*getenv)(const char*) = nullptr);
+// Sets the language every tr() answers in ("en" or "ro"; std::invalid_argument otherwise).
+void setLanguage(const std::string& lang);
+const std::string& language();
+
+// The text in the current language: the catalogue's translation, or msgid itself (English, or a
+// string with no entry). The pointer stays valid for the program's life.
+const char* tr(const char* msgid);
+std::string tr(const std::string& msgid);
+
+// The catalogue's entries (msgid -> msgstr) as read from a .mo file's bytes; false on a file that
+// is not one (a test's own bytes, the built-in catalogue).
+bool readMo(const std::string& bytes, void (*entry)(const std::string& id, const std::string& str, void*), void* user);
+
+}  // namespace lab
+
+// LAB_TEXT("text"): a string marked for the catalogue where it is written (a table's entry) and
+// translated with tr() where it is shown.
+#define LAB_TEXT(s) s

@@ -1,0 +1,44 @@
+#!/bin/sh
+# lang.sh CHAPTER_EXE...: the language of --list-scenes and --help (issue 32). For every chapter:
+# --lang ro translates every scene's description and every option's help, and LANG=ro_RO.UTF-8
+# gives the same text without --lang; English stays the default (the C locale, where gettext
+# ignores LANGUAGE too), and --lang en wins over a Romanian locale. Names, sections and the
+# options themselves are the same in both languages.
+set -u
+fail=0
+no() { echo "FAIL $*"; fail=1; }
+for exe in "$@"; do
+  ch="$(basename "$exe")"
+  en="$(env -u LANGUAGE -u LC_ALL -u LC_MESSAGES LANG=C "$exe" --list-scenes)" || no "$ch: --list-scenes"
+  ro="$(env -u LANGUAGE -u LC_ALL -u LC_MESSAGES LANG=C "$exe" --lang ro --list-scenes)" || no "$ch: --lang ro --list-scenes"
+  roenv="$(env -u LANGUAGE -u LC_ALL -u LC_MESSAGES LANG=ro_RO.UTF-8 "$exe" --list-scenes)"
+  [ "$ro" = "$roenv" ] || no "$ch: LANG=ro_RO.UTF-8 does not give what --lang ro gives"
+  [ "$(env -u LC_ALL -u LC_MESSAGES LANGUAGE=ro LANG=C "$exe" --list-scenes)" = "$en" ] ||
+    no "$ch: LANGUAGE=ro under the C locale is not English (gettext ignores LANGUAGE there)"
+  [ "$(env -u LANGUAGE -u LC_ALL LANG=ro_RO.UTF-8 "$exe" --lang en --list-scenes)" = "$en" ] || no "$ch: --lang en is not English"
+  [ "$(env -u LC_ALL -u LC_MESSAGES LANG=ro_RO.UTF-8 LANGUAGE=en "$exe" --list-scenes)" = "$en" ] || no "$ch: LANGUAGE=en is not English"
+  [ "$(echo "$en" | wc -l)" = "$(echo "$ro" | wc -l)" ] || no "$ch: a different number of scenes"
+  # Line by line: the same name and section, another description.
+  echo "$en" > /tmp/lang_en.$$
+  echo "$ro" > /tmp/lang_ro.$$
+  paste -d '\n' /tmp/lang_en.$$ /tmp/lang_ro.$$ | while read -r e && read -r r; do
+    [ "$(echo "$e" | awk '{print $1, $2}')" = "$(echo "$r" | awk '{print $1, $2}')" ] || echo "FAIL $ch: '$e' and '$r' name different scenes"
+    [ "$e" != "$r" ] || echo "FAIL $ch: not translated: $e"
+  done > /tmp/lang_out.$$
+  if [ -s /tmp/lang_out.$$ ]; then cat /tmp/lang_out.$$; fail=1; fi
+  # --help: every option's description translated, the usage line and the key help too.
+  henv="$(env -u LANGUAGE -u LC_ALL -u LC_MESSAGES LANG=C "$exe" --help)"
+  hro="$(env -u LANGUAGE -u LC_ALL -u LC_MESSAGES LANG=C "$exe" --lang ro --help)"
+  echo "$hro" | grep -q "^Utilizare: $ch \[OPȚIUNI\]" || no "$ch: --lang ro --help has no Romanian usage line"
+  echo "$hro" | grep -q "^Taste în fereastră" || no "$ch: --lang ro --help has no Romanian key help"
+  echo "$henv" | grep '^  -' | sed 's/  .*//; s/^ *//' > /tmp/lang_en.$$
+  for line in $(echo "$henv" | grep -n '^  -' | cut -d: -f1); do
+    e="$(echo "$henv" | sed -n "${line}p")"
+    r="$(echo "$hro" | sed -n "${line}p")"
+    [ "$e" != "$r" ] || no "$ch --help: not translated: $e"
+    [ "$(echo "$e" | awk '{print $1}')" = "$(echo "$r" | awk '{print $1}')" ] || no "$ch --help: another option on line $line: $r"
+  done
+  rm -f /tmp/lang_en.$$ /tmp/lang_ro.$$ /tmp/lang_out.$$
+done
+[ $fail = 0 ] && echo "every chapter's --list-scenes and --help in Romanian with --lang ro and LANG=ro_RO.UTF-8"
+exit $fail
