@@ -73,7 +73,7 @@ void parseSize(const std::string& text, int& w, int& h) {
 Json exerciseJson(const ExerciseInfo& e, const Answer& a) {
   Json j = Json::object();
   j["id"] = e.id;
-  j["question"] = e.question;
+  j["question"] = tr(e.question);
   j["answer"] = a.answer;
   j["steps"] = a.steps;
   return j;
@@ -103,9 +103,9 @@ void printExercise(const ExerciseInfo& e, bool json) {
     std::cout << dumpJson(exerciseJson(e, a), 2) << "\n";
     return;
   }
-  std::cout << (e.example ? "Example " : "Exercise ") << e.id << "\n" << e.question << "\n\n";
+  std::cout << (e.example ? tr("Example") : tr("Exercise")) << " " << e.id << "\n" << tr(e.question) << "\n\n";
   for (const auto& s : a.steps) std::cout << s << "\n";
-  std::cout << "\nAnswer: " << answerText(a.answer) << "\n";
+  std::cout << "\n" << tr("Answer:") << " " << answerText(a.answer) << "\n";
 }
 
 std::string keysHelp() {
@@ -342,7 +342,7 @@ bool answerInformational(const RunConfig& cfg, const Request& req) {
   }
   if (req.listExercises) {
     for (const ExerciseInfo* e : orderedExercises())
-      std::cout << (e->example ? "--example " : "--exercise ") << e->id << "  " << e->question << "\n";
+      std::cout << (e->example ? "--example " : "--exercise ") << e->id << "  " << tr(e->question) << "\n";
     return true;
   }
   if (!req.exercise.empty() || !req.example.empty()) {

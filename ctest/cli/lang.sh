@@ -1,6 +1,6 @@
 #!/bin/sh
-# lang.sh CHAPTER_EXE...: the language of --list-scenes and --help (issue 32). For every chapter:
-# --lang ro translates every scene's description and every option's help, and LANG=ro_RO.UTF-8
+# lang.sh CHAPTER_EXE...: the language of --list-scenes, --list-exercises and --help (issue 32). For
+# every chapter: --lang ro translates every scene's description, every question and every option's help, and LANG=ro_RO.UTF-8
 # gives the same text without --lang; English stays the default (the C locale, where gettext
 # ignores LANGUAGE too), and --lang en wins over a Romanian locale. Names, sections and the
 # options themselves are the same in both languages.
@@ -26,6 +26,17 @@ for exe in "$@"; do
     [ "$e" != "$r" ] || echo "FAIL $ch: not translated: $e"
   done > /tmp/lang_out.$$
   if [ -s /tmp/lang_out.$$ ]; then cat /tmp/lang_out.$$; fail=1; fi
+  # --list-exercises: every question translated, each naming its section.
+  een="$(env -u LANGUAGE -u LC_ALL -u LC_MESSAGES LANG=C "$exe" --list-exercises)"
+  ero="$(env -u LANGUAGE -u LC_ALL -u LC_MESSAGES LANG=C "$exe" --lang ro --list-exercises)"
+  [ "$(echo "$een" | wc -l)" = "$(echo "$ero" | wc -l)" ] || no "$ch: a different number of exercises"
+  echo "$een" | while read -r flag id rest; do
+    r="$(echo "$ero" | grep -F -- "$flag $id  " | head -1)"
+    [ -n "$r" ] || { echo "FAIL $ch: no Romanian line for $flag $id"; continue; }
+    [ "$r" != "$flag $id  $rest" ] || echo "FAIL $ch: not translated: $flag $id"
+    echo "$r" | grep -Eq "(1\.1|secțiunea [0-9.]+|din [0-9.]+\.)" || echo "FAIL $ch: $flag $id names no section: $r"
+  done > /tmp/lang_out.$$
+  if [ -s /tmp/lang_out.$$ ]; then cat /tmp/lang_out.$$; fail=1; fi
   # --help: every option's description translated, the usage line and the key help too.
   henv="$(env -u LANGUAGE -u LC_ALL -u LC_MESSAGES LANG=C "$exe" --help)"
   hro="$(env -u LANGUAGE -u LC_ALL -u LC_MESSAGES LANG=C "$exe" --lang ro --help)"
@@ -40,5 +51,5 @@ for exe in "$@"; do
   done
   rm -f /tmp/lang_en.$$ /tmp/lang_ro.$$ /tmp/lang_out.$$
 done
-[ $fail = 0 ] && echo "every chapter's --list-scenes and --help in Romanian with --lang ro and LANG=ro_RO.UTF-8"
+[ $fail = 0 ] && echo "every chapter's --list-scenes, --list-exercises and --help in Romanian with --lang ro and LANG=ro_RO.UTF-8"
 exit $fail
