@@ -395,11 +395,11 @@ void chooseScenes(RunConfig& cfg, const Request& req) {
 }
 
 void printParams(const RunConfig& cfg) {
-  std::cout << "values: integers as 12 or -3, hex parameters also as 0x00FF; numbers as 2, 0.5 or 1e-3; "
-               "booleans true or false; choices exactly as listed; no spaces\n";
+  std::cout << tr("values: integers as 12 or -3, hex parameters also as 0x00FF; numbers as 2, 0.5 or 1e-3; "
+                  "booleans true or false; choices exactly as listed; no spaces") << "\n";
   for (auto& s : cfg.scenes) {
-    std::cout << s.info->name << " (" << s.info->section << "): " << s.info->description << "\n";
-    if (s.params.all().empty()) std::cout << "  (no parameters)\n";
+    std::cout << s.info->name << " (" << s.info->section << "): " << tr(s.info->description) << "\n";
+    if (s.params.all().empty()) std::cout << "  " << tr("(no parameters)") << "\n";
     // The frame these values draw, described once, so that a parameter can tell whether it does
     // anything now (the panel hides one that does not).
     Frame f;
@@ -410,7 +410,7 @@ void printParams(const RunConfig& cfg) {
     for (const auto& p : s.params.all()) {
       char buf[512];
       std::snprintf(buf, sizeof buf, "  %-16s %-14s %-28s %s%s\n", p.key.c_str(), p.defaultText.c_str(), p.rangeText().c_str(),
-                    p.help.c_str(), p.shown && !p.shown() ? " [no effect with these values: hidden in the panel]" : "");
+                    tr(p.help).c_str(), p.shown && !p.shown() ? tr(" [no effect with these values: hidden in the panel]") : "");
       std::cout << buf;
     }
     for (const auto& k : s.scene->keys()) std::cout << "  key " << keyName(k.key) << ": " << k.help << " (" << k.param << ")\n";

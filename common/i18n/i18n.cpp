@@ -78,6 +78,21 @@ const char* tr(const char* msgid) {
 }
 std::string tr(const std::string& msgid) { return tr(msgid.c_str()); }
 
+std::string fill(const std::string& pattern, std::initializer_list<std::string> values) {
+  std::string out;
+  auto v = values.begin();
+  for (size_t at = 0; at < pattern.size();) {
+    const size_t hole = pattern.find("{}", at);
+    if (hole == std::string::npos || v == values.end()) {
+      out += pattern.substr(at);
+      break;
+    }
+    out += pattern.substr(at, hole - at) + *v++;
+    at = hole + 2;
+  }
+  return out;
+}
+
 bool readMo(const std::string& b, void (*entry)(const std::string&, const std::string&, void*), void* user) {
   // GNU .mo: magic, revision, N, offset of the original strings' table, of the translations'
   // table; each table N pairs (length, offset). Either byte order.

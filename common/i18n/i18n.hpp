@@ -6,6 +6,7 @@
 // LAB_MAIN:1: po/extract.sh); the tests fail when it is out of date or ro.po is incomplete.
 // Numbers keep the C locale's decimal point: only the words are translated.
 #pragma once
+#include <initializer_list>
 #include <string>
 
 namespace lab {
@@ -25,6 +26,9 @@ const std::string& language();
 // string with no entry). The pointer stays valid for the program's life.
 const char* tr(const char* msgid);
 std::string tr(const std::string& msgid);
+// A translated pattern with its values: each "{}" replaced by the next value, in order (the words
+// around a number move with the language; the number keeps its C-locale form).
+std::string fill(const std::string& pattern, std::initializer_list<std::string> values);
 
 // The catalogue's entries (msgid -> msgstr) as read from a .mo file's bytes; false on a file that
 // is not one (a test's own bytes, the built-in catalogue).

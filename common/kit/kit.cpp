@@ -186,8 +186,9 @@ std::string str(const glm::dvec4& v, int d) {
 }
 
 void KitScene::declareOrbit(lab::ParamList& l, float& yaw, float& pitch, const std::string& whose, float maxPitch) {
-  l.add("yaw", yaw, -180, 180, whose + " yaw, about the vertical axis (degrees; drag)");
-  l.add("pitch", pitch, -maxPitch, maxPitch, whose + " pitch, the height above the ground (degrees; drag)");
+  // `whose` is marked LAB_TEXT where it is written ("the camera's"): translated here.
+  l.add("yaw", yaw, -180, 180, lab::fill(lab::tr("{} yaw, about the vertical axis (degrees; drag)"), {lab::tr(whose)}));
+  l.add("pitch", pitch, -maxPitch, maxPitch, lab::fill(lab::tr("{} pitch, the height above the ground (degrees; drag)"), {lab::tr(whose)}));
 }
 
 }  // namespace lab::kit

@@ -13,6 +13,7 @@
 
 #include "common/ff/builder.hpp"
 #include "common/app/scene.hpp"
+#include "common/i18n/i18n.hpp"
 #include "common/math/projective.hpp"
 
 namespace lab::kit {
@@ -87,7 +88,7 @@ protected:
   // The orbit camera's two parameters, the ones the left drag moves: `yaw` about the vertical
   // axis (-180..180) and `pitch` above the ground (-maxPitch..maxPitch), in degrees; `whose`
   // names the camera in their help ("the camera's", "the left camera's").
-  static void declareOrbit(lab::ParamList& l, float& yaw, float& pitch, const std::string& whose = "the camera's",
+  static void declareOrbit(lab::ParamList& l, float& yaw, float& pitch, const std::string& whose = LAB_TEXT("the camera's"),
                            float maxPitch = 80);
   // gluOrtho2D (0, w, 0, h) for the current view: one unit is one pixel of the design size.
   static void ortho2D(Builder& b, double w, double h) { b.view().projection = {lab::ff::ortho2D(0, w, 0, h)}; }

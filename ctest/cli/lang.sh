@@ -1,6 +1,7 @@
 #!/bin/sh
-# lang.sh CHAPTER_EXE...: the language of --list-scenes, --list-exercises and --help (issue 32). For
-# every chapter: --lang ro translates every scene's description, every question and every option's help, and LANG=ro_RO.UTF-8
+# lang.sh CHAPTER_EXE...: the language of --list-scenes, --list-exercises, --list-params and --help
+# (issue 32). For every chapter: --lang ro translates every scene's description, every question, every
+# parameter's help and every option's help, and LANG=ro_RO.UTF-8
 # gives the same text without --lang; English stays the default (the C locale, where gettext
 # ignores LANGUAGE too), and --lang en wins over a Romanian locale. Names, sections and the
 # options themselves are the same in both languages.
@@ -37,6 +38,18 @@ for exe in "$@"; do
     echo "$r" | grep -Eq "(1\.1|secțiunea [0-9.]+|din [0-9.]+\.)" || echo "FAIL $ch: $flag $id names no section: $r"
   done > /tmp/lang_out.$$
   if [ -s /tmp/lang_out.$$ ]; then cat /tmp/lang_out.$$; fail=1; fi
+  # --list-params of every scene: each parameter's help translated (its key, default and range not).
+  pen="$(env -u LANGUAGE -u LC_ALL -u LC_MESSAGES LANG=C "$exe" --scene all --list-params)"
+  pro="$(env -u LANGUAGE -u LC_ALL -u LC_MESSAGES LANG=C "$exe" --lang ro --scene all --list-params)"
+  echo "$pen" > /tmp/lang_en.$$
+  echo "$pro" > /tmp/lang_ro.$$
+  paste -d '\n' /tmp/lang_en.$$ /tmp/lang_ro.$$ | while IFS= read -r e && IFS= read -r r; do
+    case "$e" in "  key "*|*"-drag: "*) continue ;; esac  # the scenes' keys and drags: not yet (issue 32)
+    [ "$e" != "$r" ] || echo "FAIL $ch --list-params: not translated: $e"
+    case "$e" in "  (no parameters)") ;; "  "*) [ "$(echo "$e" | awk '{print $1, $2}')" = "$(echo "$r" | awk '{print $1, $2}')" ] ||
+      echo "FAIL $ch --list-params: another parameter or default: $r" ;; esac
+  done > /tmp/lang_out.$$
+  if [ -s /tmp/lang_out.$$ ]; then cat /tmp/lang_out.$$; fail=1; fi
   # --help: every option's description translated, the usage line and the key help too.
   henv="$(env -u LANGUAGE -u LC_ALL -u LC_MESSAGES LANG=C "$exe" --help)"
   hro="$(env -u LANGUAGE -u LC_ALL -u LC_MESSAGES LANG=C "$exe" --lang ro --help)"
@@ -51,5 +64,5 @@ for exe in "$@"; do
   done
   rm -f /tmp/lang_en.$$ /tmp/lang_ro.$$ /tmp/lang_out.$$
 done
-[ $fail = 0 ] && echo "every chapter's --list-scenes, --list-exercises and --help in Romanian with --lang ro and LANG=ro_RO.UTF-8"
+[ $fail = 0 ] && echo "every chapter's --list-scenes, --list-exercises, --list-params and --help in Romanian with --lang ro and LANG=ro_RO.UTF-8"
 exit $fail

@@ -22,8 +22,8 @@ public:
   void declare(lab::ParamList& l) override {
     l.add("count", count_, 2, 6, "control points b_0 .. b_n (n + 1 of them: the degree is n)");
     for (int i = 0; i < 6; ++i) {  // the panel shows b_i only while it is one of the count
-      l.add("x" + std::to_string(i), p_[i][0], -1, 11, "b_" + std::to_string(i) + "'s x").shown = [this, i] { return i < count_; };
-      l.add("y" + std::to_string(i), p_[i][1], -1, 8, "b_" + std::to_string(i) + "'s y").shown = [this, i] { return i < count_; };
+      l.add("x" + std::to_string(i), p_[i][0], -1, 11, lab::fill(lab::tr("b_{}'s x"), {std::to_string(i)})).shown = [this, i] { return i < count_; };
+      l.add("y" + std::to_string(i), p_[i][1], -1, 8, lab::fill(lab::tr("b_{}'s y"), {std::to_string(i)})).shown = [this, i] { return i < count_; };
     }
     l.add("selected", selected_, 0, 5, "the control point the mouse drags");
     l.add("t", t_, 0, 1, "de Casteljau's parameter (where `animate` starts)").inEffect = [this](double time) {

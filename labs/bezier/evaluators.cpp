@@ -17,10 +17,10 @@ namespace gl = lab::ff::gl;
 class Evaluators : public KitScene {
 public:
   void declare(lab::ParamList& l) override {
-    l.choice("mode", mode_, {{"glEvalMesh1", 0}, {"glEvalCoord1f", 1}}, "how the curve's points are evaluated");
+    l.choice("mode", mode_, {{"glEvalMesh1", 0}, {"glEvalCoord1f", 1}}, LAB_TEXT("how the curve's points are evaluated"));
     l.add("segments", segments_, 1, 100, "glMapGrid1f's n (or the glEvalCoord1f steps)");
     l.add("grid", grid_, 1, 64, "glMapGrid2f's nu = nv");
-    declareOrbit(l, yaw_, pitch_, "the camera's", 89);
+    declareOrbit(l, yaw_, pitch_, LAB_TEXT("the camera's"), 89);
   }
   static std::vector<P2> polygon2() { return {{1, 1}, {2, 6}, {7, 7}, {9, 2}}; }
   static lab::Color colourAt(double t) { return {float(1 - t), 0, float(t), 1}; }  // GL_MAP1_COLOR_4, order 2

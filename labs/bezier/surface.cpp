@@ -125,7 +125,7 @@ void bilinearSurface (void)
 class Surface : public KitScene {
 public:
   void declare(lab::ParamList& l) override {
-    l.choice("net", net_, {{"bilinear", 0}, {"dome", 1}}, "the notes' bilinear example, or an m x n dome with a twist");
+    l.choice("net", net_, {{"bilinear", 0}, {"dome", 1}}, LAB_TEXT("the notes' bilinear example, or an m x n dome with a twist"));
     auto dome = [this] { return net_ == 1; };  // the bilinear net has its own m = n = 1
     l.add("m", m_, 1, 5, "the degree in u (the dome: m + 1 rows)").shown = dome;
     l.add("n", n_, 1, 5, "the degree in v (the dome: n + 1 columns)").shown = dome;
@@ -133,7 +133,7 @@ public:
     l.add("twist", twist_, -2, 2, "the dome's twist").shown = dome;
     l.add("u", u_, 0, 1, "the marked point's u");
     l.add("v", v_, 0, 1, "the marked point's v");
-    declareOrbit(l, yaw_, pitch_, "the camera's", 89);
+    declareOrbit(l, yaw_, pitch_, LAB_TEXT("the camera's"), 89);
   }
   bz::Net<double> net() const {
     if (net_ == 0) return {{{0, 0, 0}, {1, 0, 0}}, {{0, 1, 0}, {1, 1, 1}}};

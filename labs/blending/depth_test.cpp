@@ -25,7 +25,7 @@ public:
   DepthTest() : KitScene(Still) {}
   void declare(lab::ParamList& l) override {
     l.choice("func", func_, {{"GL_LESS", int(gl::Less)}, {"GL_LEQUAL", int(gl::Lequal)}, {"GL_EQUAL", int(gl::Equal)}},
-             "the second pass's glDepthFunc (bottom row, third panel)");
+             LAB_TEXT("the second pass's glDepthFunc (bottom row, third panel)"));
     l.add("max_depth", maxDepth_, 0, 1, "glClearDepth for the bottom row's second panel");
   }
 

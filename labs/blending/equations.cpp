@@ -25,7 +25,7 @@ public:
   void declare(lab::ParamList& l) override {
     l.color("source", src_, "S");
     l.color("destination", dst_, "D");
-    l.choice("equation", equation_, equationChoices(), "the big cell's glBlendEquation (factors GL_ONE, GL_ONE)");
+    l.choice("equation", equation_, equationChoices(), LAB_TEXT("the big cell's glBlendEquation (factors GL_ONE, GL_ONE)"));
     l.color("constant", constant_, "glBlendColor (the separate example uses GL_CONSTANT_COLOR)");
   }
   std::vector<lab::SceneKey> keys() const override { return {{'E', "equation", "next equation"}}; }

@@ -68,7 +68,7 @@ public:
     l.color("source", src_, "S: the colour drawn (glColor4f)");
     l.color("destination", dst_, "D: the colour already in the framebuffer");
     l.color("constant", constant_, "glBlendColor: the CONSTANT factors' colour");
-    l.choice("equation", equation_, equationChoices(), "glBlendEquation");
+    l.choice("equation", equation_, equationChoices(), LAB_TEXT("glBlendEquation"));
   }
   std::vector<lab::SceneKey> keys() const override { return {{'E', "equation", "next equation"}}; }
 

@@ -22,7 +22,7 @@ class LitTextured : public KitScene {
 public:
   LitTextured() : KitScene(Still) {}
   void declare(lab::ParamList& l) override {
-    l.choice("mode", mode_, modeChoices(), "GL_FOG_MODE on the left");
+    l.choice("mode", mode_, modeChoices(), LAB_TEXT("GL_FOG_MODE on the left"));
     l.add("density", density_, 0, 2, "GL_FOG_DENSITY on the left").shown = [this] { return mode_ != int(gl::Linear); };
   }
   std::vector<Probe> probes(const lab::Frame&) const override {

@@ -20,7 +20,7 @@ class SeparateSpecular : public LitScene {
 public:
   void declare(lab::ParamList& l) override {
     l.choice("right", right_, {{"GL_SEPARATE_SPECULAR_COLOR", int(gl::SeparateSpecularColor)}, {"GL_SINGLE_COLOR", int(gl::SingleColor)}},
-             "GL_LIGHT_MODEL_COLOR_CONTROL of the right half (the left half keeps GL's default, GL_SINGLE_COLOR)");
+             LAB_TEXT("GL_LIGHT_MODEL_COLOR_CONTROL of the right half (the left half keeps GL's default, GL_SINGLE_COLOR)"));
     l.add("angle", angle_, -180, 180, "the sphere turned about the vertical axis (degrees)");
     declareCommon(l, {"model.separate_specular"});
   }

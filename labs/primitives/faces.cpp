@@ -14,11 +14,11 @@ class Faces : public lab::kit::KitScene {
 public:
   Faces() : KitScene(Flat) {}
   void declare(lab::ParamList& l) override {
-    l.choice("front_mode", p_.frontMode, polygonModeChoices(), "glPolygonMode(GL_FRONT, mode)");
-    l.choice("back_mode", p_.backMode, polygonModeChoices(), "glPolygonMode(GL_BACK, mode)");
-    l.choice("front_face", p_.frontFace, {{"GL_CCW", kCCW}, {"GL_CW", kCW}}, "glFrontFace");
+    l.choice("front_mode", p_.frontMode, polygonModeChoices(), LAB_TEXT("glPolygonMode(GL_FRONT, mode)"));
+    l.choice("back_mode", p_.backMode, polygonModeChoices(), LAB_TEXT("glPolygonMode(GL_BACK, mode)"));
+    l.choice("front_face", p_.frontFace, {{"GL_CCW", kCCW}, {"GL_CW", kCW}}, LAB_TEXT("glFrontFace"));
     l.add("cull", p_.cull, "glEnable(GL_CULL_FACE)");
-    l.choice("cull_face", p_.cullFace, faceChoices(), "glCullFace");
+    l.choice("cull_face", p_.cullFace, faceChoices(), LAB_TEXT("glCullFace"));
   }
   std::vector<lab::SceneKey> keys() const override {
     return {{'F', "front_face", "GL_CCW / GL_CW"}, {'C', "cull", "culling on / off"},

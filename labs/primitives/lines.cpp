@@ -15,7 +15,7 @@ public:
   LinesScene() : KitScene(Flat) {}
   void declare(lab::ParamList& l) override {
     l.add("vertices", p_.vertices, 2, 8, "how many of P1..P8 are given (odd: GL_LINES leaves the last alone)");
-    l.choice("shade", p_.shade, shadeChoices(), "glShadeModel");
+    l.choice("shade", p_.shade, shadeChoices(), LAB_TEXT("glShadeModel"));
     l.add("width", p_.width, 1, 10, "glLineWidth (wide lines are drawn as the GL spec defines them)");
   }
   std::vector<lab::SceneKey> keys() const override {

@@ -13,7 +13,7 @@ class PolygonStipple : public lab::kit::KitScene {
 public:
   PolygonStipple() : KitScene(Flat) {}
   void declare(lab::ParamList& l) override {
-    l.choice("pattern", p_.pattern, {{"checker", 0}, {"diagonal", 1}, {"halftone", 2}, {"letter", 3}}, "the 32x32 mask");
+    l.choice("pattern", p_.pattern, {{"checker", 0}, {"diagonal", 1}, {"halftone", 2}, {"letter", 3}}, LAB_TEXT("the 32x32 mask"));
     l.add("enabled", p_.enabled, "glEnable(GL_POLYGON_STIPPLE)");
   }
   std::vector<lab::SceneKey> keys() const override { return {{'T', "pattern", "next pattern"}, {'S', "enabled", "stipple on / off"}}; }

@@ -22,7 +22,7 @@ public:
   Polygons() : KitScene(Flat) {}
   void declare(lab::ParamList& l) override {
     l.add("extra", p_.extra, 0, 3, "vertices beyond the last full primitive (drawn as grey dots)");
-    l.choice("mode", p_.mode, polygonModeChoices(), "glPolygonMode(GL_FRONT_AND_BACK, mode)");
+    l.choice("mode", p_.mode, polygonModeChoices(), LAB_TEXT("glPolygonMode(GL_FRONT_AND_BACK, mode)"));
   }
   std::vector<lab::SceneKey> keys() const override { return {{'E', "extra", "one more leftover vertex"}, {'M', "mode", "polygon mode"}}; }
 

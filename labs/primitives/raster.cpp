@@ -16,7 +16,7 @@ class Raster : public lab::kit::KitScene {
 public:
   Raster() : KitScene(Flat) {}
   void declare(lab::ParamList& l) override {
-    l.choice("algorithm", p_.algorithm, {{"direct", 0}, {"dda", 1}, {"bresenham", 2}}, "which of 2.2's three variants");
+    l.choice("algorithm", p_.algorithm, {{"direct", 0}, {"dda", 1}, {"bresenham", 2}}, LAB_TEXT("which of 2.2's three variants"));
     l.add("x0", p_.x0, -100, 100, "M0 x");
     l.add("y0", p_.y0, -100, 100, "M0 y");
     l.add("x1", p_.x1, -100, 100, "M_End x");

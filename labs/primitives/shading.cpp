@@ -12,7 +12,7 @@ namespace primitives {
 class Shading : public lab::kit::KitScene {
 public:
   Shading() : KitScene(Flat) {}
-  void declare(lab::ParamList& l) override { l.choice("shade", p_.shade, shadeChoices(), "glShadeModel"); }
+  void declare(lab::ParamList& l) override { l.choice("shade", p_.shade, shadeChoices(), LAB_TEXT("glShadeModel")); }
   std::vector<lab::SceneKey> keys() const override { return {{'S', "shade", "smooth / flat"}}; }
 
 protected:

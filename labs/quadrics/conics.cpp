@@ -25,7 +25,7 @@ public:
   void declare(lab::ParamList& l) override {
     std::vector<std::pair<std::string, int>> presets{{"custom", 0}};
     for (size_t i = 0; i < conicExamples().size(); ++i) presets.push_back({conicExamples()[i].id, int(i) + 1});
-    l.choice("preset", preset_, presets, "an example of 8.1.1, or custom: the six coefficients below");
+    l.choice("preset", preset_, presets, LAB_TEXT("an example of 8.1.1, or custom: the six coefficients below"));
     l.add("a11", a_[0], -20, 20, "the coefficient of x1^2");
     l.add("a12", a_[1], -20, 20, "half the coefficient of x1 x2");
     l.add("a22", a_[2], -20, 20, "the coefficient of x2^2");

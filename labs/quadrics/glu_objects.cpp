@@ -95,10 +95,10 @@ void place(Builder& b, const ff::Quadric& q, double yaw, double pitch, double as
 class ObjectsScene : public KitScene {
 public:
   void declare(lab::ParamList& l) override {
-    l.choice("draw_style", o_.style.drawStyle, styleChoices(), "gluQuadricDrawStyle");
+    l.choice("draw_style", o_.style.drawStyle, styleChoices(), LAB_TEXT("gluQuadricDrawStyle"));
     l.choice("normals", o_.style.normals, {{"GLU_NONE", glu::None}, {"GLU_FLAT", glu::Flat}, {"GLU_SMOOTH", glu::Smooth}},
-             "gluQuadricNormals");
-    l.choice("orientation", o_.style.orientation, {{"GLU_OUTSIDE", glu::Outside}, {"GLU_INSIDE", glu::Inside}}, "gluQuadricOrientation");
+             LAB_TEXT("gluQuadricNormals"));
+    l.choice("orientation", o_.style.orientation, {{"GLU_OUTSIDE", glu::Outside}, {"GLU_INSIDE", glu::Inside}}, LAB_TEXT("gluQuadricOrientation"));
     l.add("texture", o_.style.texture, "gluQuadricTexture (a checker texture, GL_MODULATE)");
     l.add("slices", o_.slices, 3, 64, "slices (around the axis)");
     l.add("stacks", o_.stacks, 1, 64, "stacks (sphere, cylinder: along the axis)");
@@ -111,7 +111,7 @@ public:
     l.add("outer", o_.outer, 0.1f, 2, "the disks' outer radius");
     l.add("start", o_.start, -360, 360, "gluPartialDisk's start angle (degrees, clockwise from +y)");
     l.add("sweep", o_.sweep, -360, 360, "gluPartialDisk's sweep angle (degrees)");
-    declareOrbit(l, yaw_, pitch_, "the camera's", 89);
+    declareOrbit(l, yaw_, pitch_, LAB_TEXT("the camera's"), 89);
   }
   std::vector<Probe> probes(const lab::Frame&) const override { return {}; }
 
@@ -146,11 +146,11 @@ LAB_SCENE(ObjectsScene, "objects", "8.1.2", "gluSphere, gluCylinder, gluDisk, gl
 class DrawStyles : public KitScene {
 public:
   void declare(lab::ParamList& l) override {
-    l.choice("style", style_, styleChoices(), "the first row's gluQuadricDrawStyle (the others: GLU_LINE, GLU_POINT)");
+    l.choice("style", style_, styleChoices(), LAB_TEXT("the first row's gluQuadricDrawStyle (the others: GLU_LINE, GLU_POINT)"));
     l.add("slices", o_.slices, 3, 64, "slices");
     l.add("stacks", o_.stacks, 1, 64, "stacks");
     l.add("loops", o_.loops, 1, 32, "loops");
-    declareOrbit(l, yaw_, pitch_, "the camera's", 89);
+    declareOrbit(l, yaw_, pitch_, LAB_TEXT("the camera's"), 89);
   }
   std::vector<Probe> probes(const lab::Frame&) const override { return {}; }
 

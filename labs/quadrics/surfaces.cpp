@@ -18,7 +18,7 @@ namespace quadrics {
 class Table : public KitScene {
 public:
   void declare(lab::ParamList& l) override {
-    declareOrbit(l, yaw_, pitch_, "the camera's", 89);
+    declareOrbit(l, yaw_, pitch_, LAB_TEXT("the camera's"), 89);
   }
   std::vector<Probe> probes(const lab::Frame&) const override { return {}; }
 
@@ -52,11 +52,14 @@ class General : public KitScene {
 public:
   void declare(lab::ParamList& l) override {
     const char* names[10] = {"a11", "a22", "a33", "a12", "a13", "a23", "a14", "a24", "a34", "a44"};
-    const char* helps[10] = {"x1^2", "x2^2", "x3^2", "half of x1 x2", "half of x1 x3", "half of x2 x3",
-                             "half of x1", "half of x2", "half of x3", "the constant"};
-    for (int i = 0; i < 10; ++i) l.add(names[i], a_[i], -20, 20, std::string("the coefficient: ") + helps[i]);
+    const char* helps[10] = {LAB_TEXT("the coefficient of x1^2"),       LAB_TEXT("the coefficient of x2^2"),
+                             LAB_TEXT("the coefficient of x3^2"),       LAB_TEXT("half the coefficient of x1 x2"),
+                             LAB_TEXT("half the coefficient of x1 x3"), LAB_TEXT("half the coefficient of x2 x3"),
+                             LAB_TEXT("half the coefficient of x1"),    LAB_TEXT("half the coefficient of x2"),
+                             LAB_TEXT("half the coefficient of x3"),    LAB_TEXT("the constant term")};
+    for (int i = 0; i < 10; ++i) l.add(names[i], a_[i], -20, 20, helps[i]);
     l.add("half", half_, 0.5f, 20, "half the side of the cube that cuts the surface");
-    declareOrbit(l, yaw_, pitch_, "the camera's", 89);
+    declareOrbit(l, yaw_, pitch_, LAB_TEXT("the camera's"), 89);
   }
   cn::Equation equation() const {
     using cn::approx;

@@ -13,7 +13,7 @@ namespace textures {
 class Texture1D : public TexScene {
 public:
   void declare(lab::ParamList& l) override {
-    l.choice("filter", filter_, {{"GL_NEAREST", lab::tex::Nearest}, {"GL_LINEAR", lab::tex::Linear}}, "mag and min filter");
+    l.choice("filter", filter_, {{"GL_NEAREST", lab::tex::Nearest}, {"GL_LINEAR", lab::tex::Linear}}, LAB_TEXT("mag and min filter"));
     l.add("texels", texels_, 2, 64, "the 1D texture's width (GL 2.1 wants a power of two: 2..64)");
   }
   std::vector<lab::SceneKey> keys() const override { return {{'F', "filter", "nearest / linear"}}; }

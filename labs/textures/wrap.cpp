@@ -15,7 +15,7 @@ namespace textures {
 class Wrap : public TexScene {
 public:
   void declare(lab::ParamList& l) override {
-    l.choice("filter", filter_, {{"GL_NEAREST", lab::tex::Nearest}, {"GL_LINEAR", lab::tex::Linear}}, "mag and min filter");
+    l.choice("filter", filter_, {{"GL_NEAREST", lab::tex::Nearest}, {"GL_LINEAR", lab::tex::Linear}}, LAB_TEXT("mag and min filter"));
   }
   std::vector<lab::SceneKey> keys() const override { return {{'F', "filter", "nearest / linear"}}; }
   Setup setup(const lab::Frame&) const override {

@@ -20,7 +20,7 @@ public:
     l.vec3("t", t_, -5, 5, "the translation vector t");
     l.vec3("s", s_, -5, 5, "the scaling factors");
     l.add("swap", swap_, "write the right view's calls in the left view's order (a mistake)");
-    declareOrbit(l, yaw_, pitch_, "the cameras'");
+    declareOrbit(l, yaw_, pitch_, LAB_TEXT("the cameras'"));
   }
 
   glm::dmat4 T() const { return lab::proj::translation({t_[0], t_[1], t_[2]}); }

@@ -21,7 +21,7 @@ public:
   void declare(lab::ParamList& l) override {
     l.choice("transform", kind_, {{"translate", Translate}, {"rotate_x", RotateX}, {"rotate_y", RotateY},
                                   {"rotate_z", RotateZ}, {"rotate", Rotate}, {"scale", Scale}, {"affine", Affine}},
-             "which map moves the cube");
+             LAB_TEXT("which map moves the cube"));
     l.vec3("t", t_, -3, 3, "glTranslatef's vector t");
     l.add("angle", angle_, -180, 180, "glRotatef's angle (degrees, counter-clockwise seen from the axis' tip)");
     l.vec3("axis", axis_, -1, 1, "glRotatef's axis (transform=rotate)");

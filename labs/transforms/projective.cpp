@@ -40,7 +40,7 @@ class Projective : public TransformScene {
 public:
   void declare(lab::ParamList& l) override {
     l.add("transpose", transpose_, "pass A's rows where glMultMatrixf expects columns (a mistake)");
-    declareOrbit(l, yaw_, pitch_, "the left camera's");
+    declareOrbit(l, yaw_, pitch_, LAB_TEXT("the left camera's"));
   }
   std::vector<Probe> probes(const lab::Frame&) const override {
     using lab::proj::image;

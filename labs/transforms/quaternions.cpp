@@ -36,7 +36,7 @@ public:
     l.add("t", t_, 0, 1, "view 2: how far from orientation 0 to orientation 1");
     l.add("animate", animate_, "run t back and forth with the clock");
     l.vec3("gimbal", gimbal_, -180, 180, "view 3: the gimbals' (yaw, pitch, roll) degrees");
-    declareOrbit(l, yaw_, pitch_, "the cameras'");
+    declareOrbit(l, yaw_, pitch_, LAB_TEXT("the cameras'"));
   }
 
   double t(double time) const { return animate_ ? 0.5 - 0.5 * std::cos(time * 0.9) : double(t_); }

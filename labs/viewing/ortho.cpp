@@ -25,7 +25,7 @@ public:
     l.add("top", top_, -10, 10, "ywmax");
     l.add("near", near_, -20, 30, "dnear (z_near = -dnear)");
     l.add("far", far_, -20, 30, "dfar (z_far = -dfar)");
-    l.choice("call", call_, {{"glOrtho", 0}, {"glFrustum", 1}}, "the projection call with these six numbers (glFrustum: a mistake here)");
+    l.choice("call", call_, {{"glOrtho", 0}, {"glFrustum", 1}}, LAB_TEXT("the projection call with these six numbers (glFrustum: a mistake here)"));
     l.add("normalised", normalised_, "the outside view after the matrix (4.1): the box becomes [-1, 1]^3");
     declareOutside(l);
   }

@@ -19,7 +19,7 @@ class Perspective : public ViewingScene {
 public:
   enum Mode { Frustum, Persp, OrthoMode };
   void declare(lab::ParamList& l) override {
-    l.choice("mode", mode_, {{"glFrustum", Frustum}, {"gluPerspective", Persp}, {"glOrtho", OrthoMode}}, "the projection call");
+    l.choice("mode", mode_, {{"glFrustum", Frustum}, {"gluPerspective", Persp}, {"glOrtho", OrthoMode}}, LAB_TEXT("the projection call"));
     l.add("left", left_, -5, 5, "glFrustum's xwmin (on the near plane)");
     l.add("right", right_, -5, 5, "glFrustum's xwmax");
     l.add("bottom", bottom_, -5, 5, "glFrustum's ywmin");

@@ -69,7 +69,7 @@ void world(Builder& b, const ff::Transform& base) {
 }
 
 void ViewingScene::declareOutside(lab::ParamList& l) {
-  declareOrbit(l, yaw_, pitch_, "the outside observer's");
+  declareOrbit(l, yaw_, pitch_, LAB_TEXT("the outside observer's"));
 }
 
 std::vector<Probe> ViewingScene::probes(const lab::Frame& f) const {
