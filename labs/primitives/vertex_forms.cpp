@@ -91,9 +91,7 @@ private:
         const int size = 2 + col / 2;
         const bool vector = col % 2 == 1;
         const char t = kTypes[row];
-        auto n = [](int v) { return std::to_string(v); };
-        std::string args = size == 2 ? n(50) + ", " + n(100) : size == 3 ? n(50) + ", " + n(100) + ", " + n(0)
-                                                                          : n(100) + ", " + n(200) + ", " + n(0) + ", " + n(w_);
+        const std::string args = size == 2 ? "50, 100" : size == 3 ? "50, 100, 0" : "100, 200, 0, " + std::to_string(w_);
         std::string call = std::string("glVertex") + std::to_string(size) + t + (vector ? "v (p1)" : "");
         label(f, float(r.x), float(kTop - kCellH * row - 14), call, {0.2f, 0.2f, 0.2f, 1});
         // The first point's numbers, as arguments or as its array.
