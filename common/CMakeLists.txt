@@ -86,14 +86,26 @@ add_custom_command(OUTPUT "${_mo}"
   COMMAND "${LAB_MSGFMT}" --check -o "${_mo}" "${CMAKE_SOURCE_DIR}/po/ro.po"
   DEPENDS "${CMAKE_SOURCE_DIR}/po/ro.po" COMMENT "msgfmt po/ro.po")
 add_custom_command(OUTPUT "${_catalogue}"
-  COMMAND "${CMAKE_COMMAND}" -DMO=${_mo} -DOUT=${_catalogue} -P "${CMAKE_SOURCE_DIR}/cmake/EmbedCatalogue.cmake"
-  DEPENDS "${_mo}" "${CMAKE_SOURCE_DIR}/cmake/EmbedCatalogue.cmake" COMMENT "the Romanian catalogue, built in")
+  COMMAND "${CMAKE_COMMAND}" -DIN=${_mo} -DNAME=kRomanianMo -DWHAT=po/ro.po -DOUT=${_catalogue} -P "${CMAKE_SOURCE_DIR}/cmake/EmbedBytes.cmake"
+  DEPENDS "${_mo}" "${CMAKE_SOURCE_DIR}/cmake/EmbedBytes.cmake" COMMENT "the Romanian catalogue, built in")
 add_library(lab_i18n STATIC i18n/i18n.cpp "${_catalogue}")
 add_library(lab::i18n ALIAS lab_i18n)
 target_compile_options(lab_i18n PRIVATE -Wall -Wextra)
 target_include_directories(lab_i18n PUBLIC "${CMAKE_SOURCE_DIR}")
 
-add_library(lab_common STATIC app/app.cpp app/cli.cpp app/window_loop.cpp app/params.cpp app/text.cpp app/platform.cpp)
+# The labels' and the panel's font in Romanian (issue 32): ImGui's built-in ProggyClean has no
+# ă â î ș ț; DejaVu Sans (Debian fonts-dejavu-core, its licence allows embedding; the Windows zip carries it)
+# has them all, and is built into every program, the Windows build's too.
+find_file(LAB_UNICODE_FONT DejaVuSans.ttf PATHS /usr/share/fonts/truetype/dejavu NO_DEFAULT_PATH NO_CMAKE_FIND_ROOT_PATH)
+if(NOT LAB_UNICODE_FONT)
+  message(FATAL_ERROR "DejaVuSans.ttf not found in /usr/share/fonts/truetype/dejavu: install Debian's fonts-dejavu-core package (scripts/install-deps.sh does)")
+endif()
+set(_font "${CMAKE_BINARY_DIR}/generated/unicode_font.cpp")
+add_custom_command(OUTPUT "${_font}"
+  COMMAND "${CMAKE_COMMAND}" -DIN=${LAB_UNICODE_FONT} -DNAME=kUnicodeFont -DWHAT=DejaVuSans.ttf -DOUT=${_font} -P "${CMAKE_SOURCE_DIR}/cmake/EmbedBytes.cmake"
+  DEPENDS "${LAB_UNICODE_FONT}" "${CMAKE_SOURCE_DIR}/cmake/EmbedBytes.cmake" COMMENT "DejaVu Sans, built in")
+
+add_library(lab_common STATIC app/app.cpp app/cli.cpp app/window_loop.cpp app/params.cpp app/text.cpp app/platform.cpp "${_font}")
 add_library(lab::common ALIAS lab_common)
 target_compile_definitions(lab_common PRIVATE LAB_PROJECT_VERSION="${PROJECT_VERSION}")
 target_compile_options(lab_common PRIVATE -Wall -Wextra)

@@ -18,7 +18,7 @@ target_include_directories(grade_unit_tests PRIVATE "${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(grade_unit_tests PROPERTIES LABELS "unit")
 
 # The framework's GL-free helpers (common/app).
-add_executable(app_unit_tests unit/test_app.cpp)
+add_executable(app_unit_tests unit/test_app.cpp unit/test_labels.cpp)
 target_link_libraries(app_unit_tests PRIVATE lab::common GTest::gtest_main)
 gtest_discover_tests(app_unit_tests PROPERTIES LABELS "unit")
 

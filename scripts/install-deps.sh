@@ -28,6 +28,7 @@ PACKAGES=(
   libx11-dev              # ctest/export/xcapture.c reads a freeglut window back from Xvfb
   xfonts-base xfonts-75dpi   # the X11 fonts labgrade's GLUT draws GLUT's bitmap fonts from
   gettext                 # msgfmt compiles po/ro.po into the programs; xgettext checks the template
+  fonts-dejavu-core       # DejaVu Sans, built into the programs: labels and panel in Romanian (ă â î ș ț)
   clang libclang-rt-14-dev   # bench/fuzz.sh: libFuzzer targets (fuzz/)
 )
 

@@ -20,6 +20,7 @@
 #include "common/app/keys.hpp"
 #include "common/app/platform.hpp"
 #include "common/app/text.hpp"
+#include "common/i18n/i18n.hpp"
 
 namespace fs = std::filesystem;
 
@@ -166,6 +167,7 @@ void saveScreenshot(const std::string& path, Image img, const SceneSlot& slot, c
                   {"lab:legacy", legacy ? "true" : "false"},
                   {"lab:time", t},
                   {"lab:frames", std::to_string(frame.index + 1)},
+                  {"lab:lang", language()},  // the labels' language (issue 32): the references are "en"
                   {"Software", std::string("gl-course-labs ") + LAB_PROJECT_VERSION}};
   // Where the labels are: a student's program draws none, and is graded around them.
   if (!labelBoxes.empty()) img.metadata["lab:labels"] = formatBoxes(labelBoxes);

@@ -413,10 +413,11 @@ void printParams(const RunConfig& cfg) {
                     tr(p.help).c_str(), p.shown && !p.shown() ? tr(" [no effect with these values: hidden in the panel]") : "");
       std::cout << buf;
     }
-    for (const auto& k : s.scene->keys()) std::cout << "  key " << keyName(k.key) << ": " << k.help << " (" << k.param << ")\n";
-    for (const auto& d : s.scene->drags())
-      std::cout << "  " << (d.button ? "right" : "left") << "-drag: " << d.help << " (" << d.paramX
-                << (d.paramX.empty() || d.paramY.empty() ? "" : ", ") << d.paramY << ")\n";
+    for (const auto& k : s.scene->keys()) std::cout << "  " << fill(tr("key {}: {} ({})"), {keyName(k.key), tr(k.help), k.param}) << "\n";
+    for (const auto& d : s.scene->drags()) {
+      const std::string params = d.paramX + (d.paramX.empty() || d.paramY.empty() ? "" : ", ") + d.paramY;
+      std::cout << "  " << fill(d.button ? tr("right-drag: {} ({})") : tr("left-drag: {} ({})"), {tr(d.help), params}) << "\n";
+    }
   }
 }
 

@@ -5,35 +5,94 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/i18n/i18n.hpp"
+
 namespace lab {
 
+// DejaVu Sans, built in (generated from fonts-dejavu-core by cmake/EmbedBytes.cmake).
+extern const unsigned char kUnicodeFont[];
+extern const unsigned long kUnicodeFontSize;
+
+const unsigned short* unicodeGlyphRanges() {
+  static const unsigned short ranges[] = {
+      0x0020, 0x00FF,  // Basic Latin and Latin-1 (â î, é of Bézier)
+      0x0100, 0x017F,  // Latin Extended-A (ă Ă)
+      0x0218, 0x021B,  // Ș ș Ț ț with comma below (the cedilla forms are not Romanian)
+      0x0391, 0x03C9,  // Greek (alpha, delta, lambda, pi)
+      0x2013, 0x2014,  // dashes
+      0x2018, 0x201E,  // quotes, Romanian's „ ”
+      0x2026, 0x2026,  // ellipsis
+      0,
+  };
+  return ranges;
+}
+
+ImFont* addUnicodeFont(ImFontAtlas& atlas, float pixels) {
+  ImFontConfig cfg;
+  cfg.FontDataOwnedByAtlas = false;  // the bytes are the program's own, never freed
+  cfg.OversampleH = cfg.OversampleV = 1;
+  cfg.PixelSnapH = true;
+  return atlas.AddFontFromMemoryTTF(const_cast<unsigned char*>(kUnicodeFont), int(kUnicodeFontSize), pixels, &cfg,
+                                    unicodeGlyphRanges());
+}
+
+unsigned nextCodePoint(const std::string& s, size_t& i) {
+  const auto byte = [&](size_t k) { return static_cast<unsigned char>(s[k]); };
+  const unsigned c = byte(i++);
+  if (c < 0x80) return c;
+  const int more = c >= 0xC2 && c <= 0xDF ? 1 : c >= 0xE0 && c <= 0xEF ? 2 : c >= 0xF0 && c <= 0xF4 ? 3 : 0;
+  if (!more) return 0xFFFD;
+  unsigned cp = c & (0x3Fu >> more);
+  for (int k = 0; k < more; ++k) {
+    if (i >= s.size() || (byte(i) & 0xC0) != 0x80) return 0xFFFD;
+    cp = (cp << 6) | (byte(i++) & 0x3Fu);
+  }
+  return cp;
+}
+
 namespace {
+// One label font: its atlas rasterised once, its alpha bitmap read on the CPU.
 struct Font {
   ImFontAtlas atlas;
   ImFont* font = nullptr;
   unsigned char* alpha = nullptr;
   int w = 0, h = 0;
-  Font() {
+  explicit Font(bool unicode) {
     ImFontConfig cfg;
     cfg.OversampleH = cfg.OversampleV = 1;
     cfg.PixelSnapH = true;
-    font = atlas.AddFontDefault(&cfg);
+    font = unicode ? addUnicodeFont(atlas, kLabelHeight) : atlas.AddFontDefault(&cfg);
     atlas.GetTexDataAsAlpha8(&alpha, &w, &h);
   }
+  // The glyph of code point cp, or none (FindGlyphNoFallback: a missing letter is not drawn as '?').
+  const ImFontGlyph* glyph(unsigned cp) const { return cp > 0xFFFF ? nullptr : font->FindGlyphNoFallback(ImWchar(cp)); }
 };
+// English: ProggyClean, as every reference was drawn; Romanian: DejaVu Sans.
 Font& font() {
-  static Font f;
-  return f;
+  if (language() == "ro") {
+    static Font unicode(true);
+    return unicode;
+  }
+  static Font pixel(false);
+  return pixel;
 }
 }  // namespace
+
+std::vector<unsigned> missingGlyphs(const std::string& text) {
+  Font& f = font();
+  std::vector<unsigned> out;
+  for (size_t i = 0; i < text.size();) {
+    const unsigned cp = nextCodePoint(text, i);
+    if (cp >= 0x20 && !f.glyph(cp)) out.push_back(cp);
+  }
+  return out;
+}
 
 float labelWidth(const std::string& text) {
   Font& f = font();
   float w = 0;
-  for (unsigned char c : text) {
-    const ImFontGlyph* g = f.font->FindGlyph(c);
-    if (g) w += g->AdvanceX;
-  }
+  for (size_t i = 0; i < text.size();)
+    if (const ImFontGlyph* g = f.glyph(nextCodePoint(text, i))) w += g->AdvanceX;
   return w;
 }
 
@@ -47,8 +106,8 @@ std::vector<Box> drawLabels(Image& img, const std::vector<Label>& labels) {
     // Label y is measured upwards from the bottom edge; image rows go down from the top.
     const float baselineRow = float(img.height) - std::round(l.y);
     const float top = baselineRow - f.font->Ascent;
-    for (unsigned char c : l.text) {
-      const ImFontGlyph* g = f.font->FindGlyph(c);
+    for (size_t ci = 0; ci < l.text.size();) {
+      const ImFontGlyph* g = f.glyph(nextCodePoint(l.text, ci));
       if (!g) continue;
       const int gx0 = int(std::lround(penX + g->X0)), gy0 = int(std::lround(top + g->Y0));
       const int gw = int(std::lround(g->X1 - g->X0)), gh = int(std::lround(g->Y1 - g->Y0));

@@ -20,6 +20,7 @@
 #include "common/image/files.hpp"
 #include "common/app/keys.hpp"
 #include "common/app/text.hpp"
+#include "common/i18n/i18n.hpp"
 
 namespace lab {
 
@@ -188,6 +189,11 @@ public:
     // When the window is given several scenes (--scene all) it shows them all; otherwise it
     // shows the whole chapter, starting at the chosen one, so Left / Right walk through every scene.
     startScene(cfg_.firstScene);
+    // Two fonts in the window's atlas, made before its first frame: ProggyClean (English, as
+    // before) and DejaVu Sans for Romanian (ă â î ș ț), the panel's language switch picks one.
+    ImGuiIO& io = ImGui::GetIO();
+    if (io.Fonts->Fonts.empty()) io.Fonts->AddFontDefault();
+    romanianFont_ = addUnicodeFont(*io.Fonts, 13.0f);
     while (!window_.shouldClose()) {
       window_.poll();
       handleKeys();
@@ -197,9 +203,12 @@ public:
       const GLuint source = drawScene(s);
       const Placement at = present(source, s);
       window_.imguiNewFrame();
+      const bool romanian = language() == "ro" && romanianFont_;
+      if (romanian) ImGui::PushFont(romanianFont_);
       drawLabels(at);
       shownScale_ = at.scale;
       if (panel_) drawPanel(s);
+      if (romanian) ImGui::PopFont();
       window_.imguiRender();
       window_.swap();
       frameMs_.push_back(nowMs() - t0);
@@ -266,14 +275,14 @@ private:
       case Action::TogglePanel: panel_ = !panel_; break;
       case Action::ToggleLegacy:
         if (slot.info->legacy) showLegacy_ = !showLegacy_;
-        else message_ = "scene " + slot.info->name + " has no legacy twin";
+        else message_ = fill(tr("scene {} has no legacy twin"), {slot.info->name});
         break;
       case Action::ReloadShaders:
-        message_ = "shaders reloaded";
+        message_ = tr("shaders reloaded");
         for (Program* p : Program::live()) {
           std::string e = p->reload();
           if (!e.empty()) {
-            message_ = e + " (kept the last good program)";
+            message_ = e + " " + tr("(kept the last good program)");
             std::cerr << message_ << "\n";
           }
         }
@@ -294,7 +303,7 @@ private:
     if (showLegacy_) window_.makeCurrent();
     try {
       saveScreenshot(name, img, slot, cfg_, frame_, showLegacy_ ? legacyBackendLabel() : std::string("window"), window_.renderer, showLegacy_);
-      message_ = std::string("saved ") + u8string(std::filesystem::absolute(u8path(name)));
+      message_ = fill(tr("saved {}"), {u8string(std::filesystem::absolute(u8path(name)))});
     } catch (const std::exception& e) {
       message_ = e.what();
     }
@@ -386,22 +395,36 @@ private:
     ImGui::SetNextWindowPos(ImVec2(0, 0));
     ImGui::SetNextWindowSize(ImVec2(kPanelWidth, ImGui::GetIO().DisplaySize.y));
     ImGui::Begin(cfg_.chapter.c_str(), nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
-    ImGui::Text("%s  (course %s)%s", s.info->name.c_str(), s.info->section.c_str(), showLegacy_ ? "  [legacy twin]" : "");
-    ImGui::TextWrapped("%s", s.info->description.c_str());
-    ImGui::Text("scene %zu/%zu  %dx%d  t=%.3f s  %.2f ms", current_ + 1, cfg_.scenes.size(), s.width, s.height, frame_.time,
-                frameMs_.empty() ? 0.0 : frameMs_.back());
+    // The language switch (--lang and the environment choose the first): every text of the panel,
+    // the labels and the scene's description follow it at once.
+    ImGui::TextUnformatted(tr("Language:"));
+    ImGui::SameLine();
+    if (ImGui::RadioButton("English", language() == "en")) setLanguage("en");
+    ImGui::SameLine();
+    if (ImGui::RadioButton("Rom\xc3\xa2n\xc4\x83", language() == "ro")) setLanguage("ro");
+    ImGui::Text("%s  (%s)%s", s.info->name.c_str(), fill(tr("course {}"), {s.info->section}).c_str(),
+                showLegacy_ ? (std::string("  ") + tr("[legacy twin]")).c_str() : "");
+    ImGui::TextWrapped("%s", tr(s.info->description).c_str());
+    char clock[32];
+    std::snprintf(clock, sizeof clock, "%.3f", frame_.time);
+    char frameMs[32];
+    std::snprintf(frameMs, sizeof frameMs, "%.2f", frameMs_.empty() ? 0.0 : frameMs_.back());
+    ImGui::TextUnformatted(fill(tr("scene {}/{}  {}x{}  t={} s  {} ms"), {std::to_string(current_ + 1), std::to_string(cfg_.scenes.size()),
+                                std::to_string(s.width), std::to_string(s.height), clock, frameMs}).c_str());
     // What this scene adds to the shared keys, and the last thing done (F12's file, a shader
     // reload): at the top, where no scrolling or collapsed header can hide them.
     // The scene's own keys in green, the message in amber, both wrapped (a long path stays whole).
     ImGui::PushStyleColor(ImGuiCol_Text, kSceneKeyColour);
     for (const auto& k : s.scene->keys())
-      ImGui::TextWrapped("%-9s %s (Shift: back)", keyName(k.key).c_str(), k.help.c_str());
-    for (const auto& d : s.scene->drags()) ImGui::TextWrapped("%-9s %s", d.button ? "R-drag" : "L-drag", d.help.c_str());
+      ImGui::TextWrapped("%-9s %s %s", keyName(k.key).c_str(), tr(k.help).c_str(), tr("(Shift: back)"));
+    for (const auto& d : s.scene->drags()) ImGui::TextWrapped("%-9s %s", d.button ? tr("R-drag") : tr("L-drag"), tr(d.help).c_str());
     ImGui::PopStyleColor();
     // A picture shown much smaller than its size says so, and how to see it whole.
     if (shownScale_ < 0.8f)
-      ImGui::TextWrapped("shown at %d%% of %dx%d: Tab hides this panel, a larger window (--window-size) shows more; F12 saves "
-                         "it at full size", int(std::lround(shownScale_ * 100)), s.width, s.height);
+      ImGui::TextWrapped("%s", fill(tr("shown at {}% of {}x{}: Tab hides this panel, a larger window (--window-size) shows more; "
+                                       "F12 saves it at full size"),
+                                    {std::to_string(int(std::lround(shownScale_ * 100))), std::to_string(s.width), std::to_string(s.height)})
+                                   .c_str());
     if (!message_.empty()) {
       ImGui::PushStyleColor(ImGuiCol_Text, kMessageColour);
       ImGui::TextWrapped("%s", message_.c_str());
@@ -413,17 +436,18 @@ private:
     for (auto& p : s.params.all()) {
       if (p.shown && !p.shown()) continue;  // it would change nothing in this picture
       ImGui::TextUnformatted(p.key.c_str());
-      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (%s)", p.help.c_str(), p.rangeText().c_str());
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (%s)", tr(p.help).c_str(), p.rangeText().c_str());
       ImGui::SetNextItemWidth(-1);
       paramWidget(p, ("##" + p.key).c_str());
-      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (%s)", p.help.c_str(), p.rangeText().c_str());
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (%s)", tr(p.help).c_str(), p.rangeText().c_str());
       if (p.inEffect)
         if (const std::string now = p.inEffect(frame_.time); !now.empty())
-          ImGui::TextColored(ImVec4(0.6f, 0.8f, 1.0f, 1.0f), "  in the picture now: %s", now.c_str());
+          ImGui::TextColored(ImVec4(0.6f, 0.8f, 1.0f, 1.0f), "  %s", fill(tr("in the picture now: {}"), {now}).c_str());
     }
-    if (ImGui::CollapsingHeader("Fixed-function code (--print-gl)", ImGuiTreeNodeFlags_DefaultOpen)) {
+    // ImGui keeps a header's state by its label: "###code" keeps it open across the language switch.
+    if (ImGui::CollapsingHeader((std::string(tr("Fixed-function code (--print-gl)")) + "###code").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
       code_.update(s, frame_);
-      ImGui::TextWrapped("* marks the lines your parameters changed");
+      ImGui::TextWrapped("%s", tr("* marks the lines your parameters changed"));
       // Wrapped at the column's edge (a long call continues on the next line), not cut off.
       ImGui::BeginChild("code", ImVec2(0, ImGui::GetTextLineHeightWithSpacing() * 18), true);
       ImGui::PushTextWrapPos(0.0f);
@@ -434,8 +458,8 @@ private:
       ImGui::PopTextWrapPos();
       ImGui::EndChild();
     }
-    if (ImGui::CollapsingHeader("Keys (every chapter)", ImGuiTreeNodeFlags_DefaultOpen))
-      for (const auto& k : keyTable()) ImGui::TextWrapped("%-9s %s", k.name, k.help);
+    if (ImGui::CollapsingHeader((std::string(tr("Keys (every chapter)")) + "###keys").c_str(), ImGuiTreeNodeFlags_DefaultOpen))
+      for (const auto& k : keyTable()) ImGui::TextWrapped("%-9s %s", k.name, tr(k.help));
     ImGui::End();
   }
 
@@ -463,6 +487,7 @@ private:
   CodeView code_;
   size_t current_ = 0;
   bool panel_ = true, showLegacy_;
+  ImFont* romanianFont_ = nullptr;  // DejaVu Sans in the window's atlas
   std::string message_;
   std::unique_ptr<Framebuffer> fb_;
   std::unique_ptr<ff::ModernRenderer> modern_;  // the scene's renderer (its caches), made when it starts

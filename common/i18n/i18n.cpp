@@ -8,7 +8,7 @@
 
 namespace lab {
 
-// The compiled catalogue, built in (generated from po/ro.po by cmake/EmbedCatalogue.cmake).
+// The compiled catalogue, built in (generated from po/ro.po by cmake/EmbedBytes.cmake).
 extern const unsigned char kRomanianMo[];
 extern const unsigned long kRomanianMoSize;
 

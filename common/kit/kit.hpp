@@ -76,7 +76,7 @@ public:
   lab::ff::FrameDesc describe(lab::Frame& f) const override;
   std::vector<lab::SceneDrag> drags() const override {
     if (kind_ != Orbit) return {};
-    return {{0, "yaw", "pitch", -0.4, "orbit the camera"}};
+    return {{0, "yaw", "pitch", -0.4, LAB_TEXT("orbit the camera")}};
   }
   // The points a test predicts (for the current parameters and a frame of this size): the CPU
   // probes of ctest/unit/probes.hpp. A scene whose pixels are probed otherwise has none.

@@ -44,8 +44,9 @@ for exe in "$@"; do
   echo "$pen" > /tmp/lang_en.$$
   echo "$pro" > /tmp/lang_ro.$$
   paste -d '\n' /tmp/lang_en.$$ /tmp/lang_ro.$$ | while IFS= read -r e && IFS= read -r r; do
-    case "$e" in "  key "*|*"-drag: "*) continue ;; esac  # the scenes' keys and drags: not yet (issue 32)
     [ "$e" != "$r" ] || echo "FAIL $ch --list-params: not translated: $e"
+    # A scene's key or drag: translated, the parameter it changes (in parentheses) the same.
+    case "$e" in "  key "*|*"-drag: "*) [ "${e##*(}" = "${r##*(}" ] || echo "FAIL $ch --list-params: another parameter: $r"; continue ;; esac
     case "$e" in "  (no parameters)") ;; "  "*) [ "$(echo "$e" | awk '{print $1, $2}')" = "$(echo "$r" | awk '{print $1, $2}')" ] ||
       echo "FAIL $ch --list-params: another parameter or default: $r" ;; esac
   done > /tmp/lang_out.$$

@@ -2,11 +2,13 @@
 """Each chapter's window under Xvfb, as a student meets it (issue 30): its first scene in a
 1280x720 window and in the smallest (--window-size 800x560), F12 pressed (ctest/window/xkey.c, until the picture is saved), then the whole
 window read back from the X screen (ctest/export/xcapture.c) and kept in OUT_DIR/<chapter>-WxH.png for
-a person to look at. The checks:
+a person to look at; the 1280x720 window once more in Romanian (--lang ro: OUT_DIR/<chapter>-ro.png, issue 32). The checks:
   - F12 saved exactly screenshots/<chapter>-<scene>-001.png, a PNG, in the working folder;
   - the panel (its left 330 pixels) shows the "saved ..." message without scrolling: amber text
     (window_loop.cpp's kMessageColour) on the screen;
   - a scene with keys of its own shows them too: green text (kSceneKeyColour);
+  - in Romanian, F12's picture records lab:lang = ro and the panel is not the English one (its pixels
+    differ; its words are checked by eye in the kept pictures, its letters by Labels.* unit tests);
   - the panel's colours read as the code writes them (0..1): `--list-params` of a scene with a
     colour gives 0..1 numbers, and the capture holds the panel (no colour widget as 0..255 is
     checked by eye in the kept pictures).
@@ -20,7 +22,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "grading"))
-from gradecheck import check, finish, rows as png_rows  # noqa: E402
+from gradecheck import check, finish, rows as png_rows, text_chunks  # noqa: E402
 
 src, out, exes = sys.argv[1], sys.argv[2], [os.path.abspath(e) for e in sys.argv[3:]]
 if not shutil.which("xvfb-run"):
@@ -43,32 +45,40 @@ def count(rows, ch, x1, pred):
 amber = lambda r, g, b: r > 220 and 180 < g < 235 and 30 < b < 110   # kMessageColour (1, 0.85, 0.3)
 green = lambda r, g, b: 110 < r < 160 and g > 220 and 110 < b < 160  # kSceneKeyColour (0.55, 0.95, 0.55)
 
-for exe, size in [(e, s) for e in exes for s in ("1280x720", "800x560")]:
+for exe, (size, lang) in [(e, s) for e in exes for s in (("1280x720", "en"), ("800x560", "en"), ("1280x720", "ro"))]:
     chapter = os.path.basename(exe)
+    name = f"{chapter}-{size}" if lang == "en" else f"{chapter}-{lang}"
     scene = subprocess.run([exe, "--list-scenes"], capture_output=True, text=True, check=True).stdout.split()[0]
     params = subprocess.run([exe, "--scene", scene, "--list-params"], capture_output=True, text=True, check=True).stdout
     has_keys = any(line.startswith("  key ") or "-drag: " in line for line in params.splitlines())
-    work = os.path.join(out, chapter + "-" + size)
+    work = os.path.join(out, name)
     os.makedirs(work)
-    shot = os.path.join(out, f"{chapter}-{size}.png")
+    shot = os.path.join(out, f"{name}.png")
     # F12 once a second until the picture is saved (a loaded machine opens windows slowly), then
     # a second for the panel to show the message, then the screen.
-    script = (f"'{exe}' --window-size {size} --frames 10000 > log.txt 2>&1 & p=$!; i=0; "
+    script = (f"'{exe}' --lang {lang} --window-size {size} --frames 10000 > log.txt 2>&1 & p=$!; i=0; "
               f"while [ $i -lt 40 ] && [ -z \"$(ls screenshots 2>/dev/null)\" ]; do sleep 1; '{xkey}' F12 2>/dev/null; "
               f"i=$((i + 1)); done; sleep 1.5; '{xcapture}' 0 0 1600 1000 '{shot}'; kill $p; wait $p 2>/dev/null; true")
     subprocess.run(["xvfb-run", "-a", "-s", "-screen 0 1600x1000x24", "sh", "-c", script], cwd=work, timeout=120)
     saved = sorted(os.listdir(os.path.join(work, "screenshots"))) if os.path.isdir(os.path.join(work, "screenshots")) else []
     want = f"{chapter}-{scene}-001.png"
-    chapter = f"{chapter} at {size}"
+    english = os.path.join(out, f"{chapter}-{size}.png")
+    chapter = f"{chapter} at {size}" + ("" if lang == "en" else f" in {lang}")
     check(saved[:1] == [want], f"{chapter}: F12 saved screenshots/{want}: {saved}")
     if saved[:1] == [want]:
         check(open(os.path.join(work, "screenshots", want), "rb").read(8) == b"\x89PNG\r\n\x1a\n", f"{chapter}: {want} is a PNG")
+        lab_lang = text_chunks(os.path.join(work, "screenshots", want)).get("lab:lang")
+        check(lab_lang == lang, f"{chapter}: the picture records lab:lang = {lang}: {lab_lang}")
     if not os.path.exists(shot):
         check(False, f"{chapter}: the window was captured")
         continue
     w, h, ch, rows = png_rows(shot)
     a = count(rows, ch, 330, amber)
     check(a > 40, f"{chapter}: the panel shows F12's message without scrolling ({a} amber pixels)")
+    if lang != "en" and os.path.exists(english):
+        _, _, ech, erows = png_rows(english)
+        same = sum(1 for y in range(min(len(rows), len(erows))) if rows[y][:ch * 330] == erows[y][:ech * 330])
+        check(same < len(rows) * 0.8, f"{chapter}: the panel is not the English one ({same} of {len(rows)} rows the same)")
     if has_keys:
         g = count(rows, ch, 330, green)
         check(g > 40, f"{chapter}: the panel shows {scene}'s own keys ({g} green pixels)")

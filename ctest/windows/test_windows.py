@@ -404,13 +404,13 @@ def zip_case():
         skip("no release zip at %s: run scripts/package-windows.sh" % WIN_ZIP)
     top = tempfile.mkdtemp(prefix="lab-zip-")
     try:
-        home = os.path.join(top, "Ioana Ştefănescu", "Desktop")
+        home = os.path.join(top, "Ioana \u0218tef\u0103nescu", "Desktop")
         os.makedirs(home)
         with zipfile.ZipFile(WIN_ZIP) as z:
             z.extractall(home)
         d = os.path.join(home, "gl-course-labs-win64")
         names = sorted(os.listdir(d))
-        want = sorted([c + ".exe" for c in ONE] + ["README-windows.txt", "freeglut"])
+        want = sorted([c + ".exe" for c in ONE] + ["README-windows.txt", "DejaVu-font-licence.txt", "freeglut"])
         if names != want:
             fail("the zip holds %s, expected %s" % (names, want))
         os.makedirs(os.path.join(d, "poze"))

@@ -33,10 +33,10 @@ public:
     l.add("reversed", reversed_, "the polygon taken backwards: (b_n, ..., b_0)");
     l.add("closed", closed_, "b_n moved onto b_0: a closed polygon");
   }
-  std::vector<lab::SceneKey> keys() const override { return {{'N', "selected", "select the next control point"}}; }
+  std::vector<lab::SceneKey> keys() const override { return {{'N', "selected", LAB_TEXT("select the next control point")}}; }
   std::vector<lab::SceneDrag> drags() const override {
     const std::string i = std::to_string(selected_);
-    return {{0, "x" + i, "y" + i, 12.0 / 640, "move the selected control point"}};
+    return {{0, "x" + i, "y" + i, 12.0 / 640, LAB_TEXT("move the selected control point")}};
   }
   std::vector<P2> points() const {
     std::vector<P2> pts;

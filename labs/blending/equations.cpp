@@ -28,7 +28,7 @@ public:
     l.choice("equation", equation_, equationChoices(), LAB_TEXT("the big cell's glBlendEquation (factors GL_ONE, GL_ONE)"));
     l.color("constant", constant_, "glBlendColor (the separate example uses GL_CONSTANT_COLOR)");
   }
-  std::vector<lab::SceneKey> keys() const override { return {{'E', "equation", "next equation"}}; }
+  std::vector<lab::SceneKey> keys() const override { return {{'E', "equation", LAB_TEXT("next equation")}}; }
 
   // The cells: where each is, and the state it blends with.
   struct Cell {

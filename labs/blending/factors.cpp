@@ -70,7 +70,7 @@ public:
     l.color("constant", constant_, "glBlendColor: the CONSTANT factors' colour");
     l.choice("equation", equation_, equationChoices(), LAB_TEXT("glBlendEquation"));
   }
-  std::vector<lab::SceneKey> keys() const override { return {{'E', "equation", "next equation"}}; }
+  std::vector<lab::SceneKey> keys() const override { return {{'E', "equation", LAB_TEXT("next equation")}}; }
 
   static constexpr float kX = 190, kTop = 590, kW = 53, kH = 36;
   lab::blend::Func func(unsigned s, unsigned d) const {

@@ -14,7 +14,7 @@ public:
     l.add("count", count_, 1, 8, "how many lights (GL_LIGHT0 ... GL_LIGHT7)");
     declareCommon(l, {"light0.position"});
   }
-  std::vector<lab::SceneKey> keys() const override { return {{'N', "count", "one more light"}}; }
+  std::vector<lab::SceneKey> keys() const override { return {{'N', "count", LAB_TEXT("one more light")}}; }
   Setup setup(const lab::Frame&) const override {
     static const glm::vec3 colours[8] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 0}, {0, 1, 1}, {1, 0, 1}, {1, 0.5f, 0}, {0.5f, 0.5f, 1}};
     Setup s;

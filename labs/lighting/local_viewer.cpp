@@ -15,7 +15,7 @@ public:
     l.add("local_viewer", local_, "GL_LIGHT_MODEL_LOCAL_VIEWER");
     declareCommon(l, {"model.local_viewer"});
   }
-  std::vector<lab::SceneKey> keys() const override { return {{'V', "local_viewer", "local viewer on / off"}}; }
+  std::vector<lab::SceneKey> keys() const override { return {{'V', "local_viewer", LAB_TEXT("local viewer on / off")}}; }
   Setup setup(const lab::Frame&) const override {
     Setup s;
     s.camera.eye = {0, 0, 4.2f};

@@ -15,7 +15,7 @@ public:
     l.vec3("light", light_, -5, 5, "the light's (x, y, z)");
     declareCommon(l, {"light0.position", "light0.w"});
   }
-  std::vector<lab::SceneKey> keys() const override { return {{'W', "positional", "positional / directional"}}; }
+  std::vector<lab::SceneKey> keys() const override { return {{'W', "positional", LAB_TEXT("positional / directional")}}; }
   Setup setup(const lab::Frame&) const override {
     Setup s;
     s.lights[0].enabled = true;

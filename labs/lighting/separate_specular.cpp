@@ -24,7 +24,7 @@ public:
     l.add("angle", angle_, -180, 180, "the sphere turned about the vertical axis (degrees)");
     declareCommon(l, {"model.separate_specular"});
   }
-  std::vector<lab::SceneKey> keys() const override { return {{'S', "right", "the right half's colour control"}}; }
+  std::vector<lab::SceneKey> keys() const override { return {{'S', "right", LAB_TEXT("the right half's colour control")}}; }
   Setup setup(const lab::Frame&) const override {
     Setup s;
     s.camera.eye = {0, 0, 6.5f};

@@ -15,7 +15,7 @@ public:
     l.add("two_side", twoSide_, "GL_LIGHT_MODEL_TWO_SIDE");
     declareCommon(l, {"model.two_side"});
   }
-  std::vector<lab::SceneKey> keys() const override { return {{'T', "two_side", "two-sided on / off"}}; }
+  std::vector<lab::SceneKey> keys() const override { return {{'T', "two_side", LAB_TEXT("two-sided on / off")}}; }
   Setup setup(const lab::Frame&) const override {
     Setup s;
     s.camera.eye = {0, 3.2f, 6.5f};

@@ -21,8 +21,8 @@ public:
     l.choice("cull_face", p_.cullFace, faceChoices(), LAB_TEXT("glCullFace"));
   }
   std::vector<lab::SceneKey> keys() const override {
-    return {{'F', "front_face", "GL_CCW / GL_CW"}, {'C', "cull", "culling on / off"},
-            {'M', "front_mode", "front face mode"}, {'B', "back_mode", "back face mode"}};
+    return {{'F', "front_face", LAB_TEXT("GL_CCW / GL_CW")}, {'C', "cull", LAB_TEXT("culling on / off")},
+            {'M', "front_mode", LAB_TEXT("front face mode")}, {'B', "back_mode", LAB_TEXT("back face mode")}};
   }
 
 protected:

@@ -18,7 +18,7 @@ class Geometry : public lab::kit::KitScene {
 public:
   Geometry() : KitScene(Flat) {}
   void declare(lab::ParamList& l) override { l.add("lines", p_.showLines, "draw the supporting lines (light grey)"); }
-  std::vector<lab::SceneKey> keys() const override { return {{'G', "lines", "supporting lines on / off"}}; }
+  std::vector<lab::SceneKey> keys() const override { return {{'G', "lines", LAB_TEXT("supporting lines on / off")}}; }
 
 protected:
   void build(Builder& b, lab::Frame& f) const override {

@@ -19,7 +19,7 @@ public:
     l.add("width", p_.width, 1, 10, "glLineWidth (wide lines are drawn as the GL spec defines them)");
   }
   std::vector<lab::SceneKey> keys() const override {
-    return {{'N', "vertices", "one more vertex"}, {'S', "shade", "smooth / flat"}, {'W', "width", "line width +1"}};
+    return {{'N', "vertices", LAB_TEXT("one more vertex")}, {'S', "shade", LAB_TEXT("smooth / flat")}, {'W', "width", LAB_TEXT("line width +1")}};
   }
 
 protected:

@@ -61,7 +61,7 @@ public:
     l.add("pieces", pieces_, "draw the right-hand copies in convex pieces (off: as one GL_POLYGON, as on the left)");
     l.add("outline", outline_, "draw each polygon's outline P1 P2 ... P1 (GL_LINE_LOOP) over it");
   }
-  std::vector<lab::SceneKey> keys() const override { return {{'C', "pieces", "convex pieces on / off"}, {'O', "outline", "outline on / off"}}; }
+  std::vector<lab::SceneKey> keys() const override { return {{'C', "pieces", LAB_TEXT("convex pieces on / off")}, {'O', "outline", LAB_TEXT("outline on / off")}}; }
 
 protected:
   void build(Builder& b, lab::Frame& f) const override {

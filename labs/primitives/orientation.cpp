@@ -16,7 +16,7 @@ class Orientation : public lab::kit::KitScene {
 public:
   Orientation() : KitScene(Flat) {}
   void declare(lab::ParamList& l) override { l.add("reversed", p_.reversed, "list the vertices in the opposite order"); }
-  std::vector<lab::SceneKey> keys() const override { return {{'O', "reversed", "reverse the vertex order"}}; }
+  std::vector<lab::SceneKey> keys() const override { return {{'O', "reversed", LAB_TEXT("reverse the vertex order")}}; }
 
 protected:
   void build(Builder& b, lab::Frame& f) const override {

@@ -15,7 +15,7 @@ public:
     l.add("point_size", p_.pointSize, 1, 20, "glPointSize of Example 2.2's three points");
     l.add("vector_form", p_.vectorForm, "legacy twin: glVertex2iv(p) instead of glVertex2i(x, y) (same picture)");
   }
-  std::vector<lab::SceneKey> keys() const override { return {{'=', "point_size", "point size +1"}, {'-', "point_size", "point size -1", -1}}; }
+  std::vector<lab::SceneKey> keys() const override { return {{'=', "point_size", LAB_TEXT("point size +1")}, {'-', "point_size", LAB_TEXT("point size -1"), -1}}; }
 
 protected:
   void build(Builder& b, lab::Frame& f) const override {

@@ -16,7 +16,7 @@ public:
     l.choice("pattern", p_.pattern, {{"checker", 0}, {"diagonal", 1}, {"halftone", 2}, {"letter", 3}}, LAB_TEXT("the 32x32 mask"));
     l.add("enabled", p_.enabled, "glEnable(GL_POLYGON_STIPPLE)");
   }
-  std::vector<lab::SceneKey> keys() const override { return {{'T', "pattern", "next pattern"}, {'S', "enabled", "stipple on / off"}}; }
+  std::vector<lab::SceneKey> keys() const override { return {{'T', "pattern", LAB_TEXT("next pattern")}, {'S', "enabled", LAB_TEXT("stipple on / off")}}; }
 
 protected:
   void build(Builder& b, lab::Frame& f) const override {

@@ -24,7 +24,7 @@ public:
     l.add("extra", p_.extra, 0, 3, "vertices beyond the last full primitive (drawn as grey dots)");
     l.choice("mode", p_.mode, polygonModeChoices(), LAB_TEXT("glPolygonMode(GL_FRONT_AND_BACK, mode)"));
   }
-  std::vector<lab::SceneKey> keys() const override { return {{'E', "extra", "one more leftover vertex"}, {'M', "mode", "polygon mode"}}; }
+  std::vector<lab::SceneKey> keys() const override { return {{'E', "extra", LAB_TEXT("one more leftover vertex")}, {'M', "mode", LAB_TEXT("polygon mode")}}; }
 
 protected:
   void build(Builder& b, lab::Frame& f) const override {

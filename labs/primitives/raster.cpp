@@ -24,7 +24,7 @@ public:
     l.add("circle", p_.circle, "the midpoint circle of exercise 2.4.13 instead of the segment");
     l.add("radius", p_.radius, 1, 40, "circle radius");
   }
-  std::vector<lab::SceneKey> keys() const override { return {{'A', "algorithm", "next algorithm"}, {'C', "circle", "segment / circle"}}; }
+  std::vector<lab::SceneKey> keys() const override { return {{'A', "algorithm", LAB_TEXT("next algorithm")}, {'C', "circle", LAB_TEXT("segment / circle")}}; }
 
 protected:
   void build(Builder& b, lab::Frame& f) const override {

@@ -13,7 +13,7 @@ class Shading : public lab::kit::KitScene {
 public:
   Shading() : KitScene(Flat) {}
   void declare(lab::ParamList& l) override { l.choice("shade", p_.shade, shadeChoices(), LAB_TEXT("glShadeModel")); }
-  std::vector<lab::SceneKey> keys() const override { return {{'S', "shade", "smooth / flat"}}; }
+  std::vector<lab::SceneKey> keys() const override { return {{'S', "shade", LAB_TEXT("smooth / flat")}}; }
 
 protected:
   void build(Builder& b, lab::Frame& f) const override {

@@ -24,7 +24,7 @@ public:
     l.add("factor", p_.factor, 1, 256, "glLineStipple repeat factor of the last row");
     l.add("width", p_.width, 1, 8, "glLineWidth");
   }
-  std::vector<lab::SceneKey> keys() const override { return {{'F', "factor", "repeat factor +1"}, {'W', "width", "width +1"}}; }
+  std::vector<lab::SceneKey> keys() const override { return {{'F', "factor", LAB_TEXT("repeat factor +1")}, {'W', "width", LAB_TEXT("width +1")}}; }
 
 protected:
   void build(Builder& b, lab::Frame& f) const override {

@@ -30,7 +30,7 @@ public:
     l.add("point_size", pointSize_, 1, 10, "glPointSize of every cell's points");
     l.add("w", w_, 1, 4, "w of the four-coordinate forms, whose x and y are Example 2.2's doubled: w = 2 draws the same points");
   }
-  std::vector<lab::SceneKey> keys() const override { return {{'=', "point_size", "point size +1"}, {'-', "point_size", "point size -1", -1}}; }
+  std::vector<lab::SceneKey> keys() const override { return {{'=', "point_size", LAB_TEXT("point size +1")}, {'-', "point_size", LAB_TEXT("point size -1"), -1}}; }
   // Every cell's three points, where gluOrtho2D (30, 110, 70, 160) puts them in its viewport.
   std::vector<lab::kit::Probe> probes(const lab::Frame&) const override {
     std::vector<lab::kit::Probe> out;

@@ -16,7 +16,7 @@ public:
     l.choice("filter", filter_, {{"GL_NEAREST", lab::tex::Nearest}, {"GL_LINEAR", lab::tex::Linear}}, LAB_TEXT("mag and min filter"));
     l.add("texels", texels_, 2, 64, "the 1D texture's width (GL 2.1 wants a power of two: 2..64)");
   }
-  std::vector<lab::SceneKey> keys() const override { return {{'F', "filter", "nearest / linear"}}; }
+  std::vector<lab::SceneKey> keys() const override { return {{'F', "filter", LAB_TEXT("nearest / linear")}}; }
   Setup setup(const lab::Frame&) const override {
     Setup s;
     const int wraps[4] = {lab::tex::Repeat, lab::tex::Repeat, lab::tex::ClampToEdge, lab::tex::Clamp};

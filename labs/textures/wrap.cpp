@@ -17,7 +17,7 @@ public:
   void declare(lab::ParamList& l) override {
     l.choice("filter", filter_, {{"GL_NEAREST", lab::tex::Nearest}, {"GL_LINEAR", lab::tex::Linear}}, LAB_TEXT("mag and min filter"));
   }
-  std::vector<lab::SceneKey> keys() const override { return {{'F', "filter", "nearest / linear"}}; }
+  std::vector<lab::SceneKey> keys() const override { return {{'F', "filter", LAB_TEXT("nearest / linear")}}; }
   Setup setup(const lab::Frame&) const override {
     Setup s;
     const int modes[5] = {lab::tex::Repeat, lab::tex::MirroredRepeat, lab::tex::ClampToEdge, lab::tex::ClampToBorder, lab::tex::Clamp};

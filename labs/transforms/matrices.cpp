@@ -32,7 +32,7 @@ public:
     l.vec3("b", b_, -3, 3, "affine: the translation part b");
     declareOrbit(l, yaw_, pitch_);
   }
-  std::vector<lab::SceneKey> keys() const override { return {{'T', "transform", "next transform"}}; }
+  std::vector<lab::SceneKey> keys() const override { return {{'T', "transform", LAB_TEXT("next transform")}}; }
 
   std::vector<Probe> probes(const lab::Frame&) const override {
     return {{0, {1, 1, 1, 1}, kCyan, "(1, 1, 1) before"}, {0, matrix() * glm::dvec4(1, 1, 1, 1), kMagenta, "(1, 1, 1) after"}};

@@ -30,7 +30,7 @@ public:
     l.add("aspect", aspect_, 0.1f, 4, "gluPerspective's width / height");
     declareOutside(l);
   }
-  std::vector<lab::SceneKey> keys() const override { return {{'M', "mode", "glFrustum / gluPerspective / glOrtho"}}; }
+  std::vector<lab::SceneKey> keys() const override { return {{'M', "mode", LAB_TEXT("glFrustum / gluPerspective / glOrtho")}}; }
 
 protected:
   CameraSpec camera(const lab::Frame&) const override {
