@@ -27,7 +27,7 @@ add_library(lab_compare STATIC image/compare.cpp image/image.cpp image/files.cpp
 add_library(lab::compare ALIAS lab_compare)
 target_include_directories(lab_compare PUBLIC "${CMAKE_SOURCE_DIR}")
 target_compile_options(lab_compare PRIVATE -Wall -Wextra)
-target_link_libraries(lab_compare PUBLIC lab::math Threads::Threads nlohmann_json::nlohmann_json PRIVATE PNG::PNG JPEG::JPEG)
+target_link_libraries(lab_compare PUBLIC lab::math lab::i18n Threads::Threads nlohmann_json::nlohmann_json PRIVATE PNG::PNG JPEG::JPEG)
 
 add_library(lab_model STATIC ff/model.cpp ff/builder.cpp ff/walk.cpp ff/print.cpp ff/evaluate.cpp ff/procedures.cpp)
 add_library(lab::model ALIAS lab_model)

@@ -223,6 +223,9 @@ set_tests_properties(grading.run_batch PROPERTIES LABELS "grading;run")
 add_test(NAME grading.assignment COMMAND Python3::Interpreter "${T}/grading/test_assignment.py" $<TARGET_FILE:labgrade>
          "${CMAKE_BINARY_DIR}/bin" "${G}/assignment")
 set_tests_properties(grading.assignment PROPERTIES LABELS "grading")
+add_test(NAME grading.lang COMMAND Python3::Interpreter "${T}/grading/test_lang.py" $<TARGET_FILE:labgrade>
+         "${CMAKE_BINARY_DIR}/bin" "${G}/lang")
+set_tests_properties(grading.lang PROPERTIES LABELS "grading;i18n")
 add_test(NAME grading.assignment_batch COMMAND Python3::Interpreter "${T}/grading/test_assignment_batch.py" $<TARGET_FILE:labgrade>
          "${CMAKE_BINARY_DIR}/bin" "${LAB_REFERENCE_ROOT}" "${G}/assignment-batch")
 set_tests_properties(grading.assignment_batch PROPERTIES LABELS "grading")

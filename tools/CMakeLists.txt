@@ -3,7 +3,7 @@ add_library(lab_grade STATIC grade_common.cpp report.cpp grade_batch.cpp batch_r
             run_program.cpp jail.cpp roster.cpp)
 target_compile_definitions(lab_grade PRIVATE LAB_VERSION="${PROJECT_VERSION}" LAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 find_package(ZLIB REQUIRED)  # the CRC of the picture labglut reports
-target_link_libraries(lab_grade PUBLIC lab::compare PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ZLIB::ZLIB PkgConfig::NETTLE)
+target_link_libraries(lab_grade PUBLIC lab::compare lab::i18n PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ZLIB::ZLIB PkgConfig::NETTLE)
 target_compile_options(lab_grade PRIVATE -Wall -Wextra)
 add_executable(labgrade labgrade.cpp)
 target_compile_definitions(labgrade PRIVATE LAB_VERSION="${PROJECT_VERSION}" LAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -1,5 +1,7 @@
 #include "tools/assignment.hpp"
 
+#include "common/i18n/i18n.hpp"
+
 #include "common/image/json.hpp"
 #include "common/math/hash.hpp"
 #include "tools/grade.hpp"
@@ -287,7 +289,9 @@ std::vector<std::string> goalCommandFor(const Task& t, const KeyValues& params) 
 }
 
 std::vector<std::string> commandFor(const Task& t, const KeyValues& params) {
-  std::vector<std::string> c{t.chapter, "--headless", "--scene", t.scene};
+  // --lang en: the picture's labels as the references have them (English), whatever the
+  // student's system language; the graded pixels are the same in every language.
+  std::vector<std::string> c{t.chapter, "--headless", "--lang", "en", "--scene", t.scene};
   if (!t.size.empty()) c.insert(c.end(), {"--size", t.size});
   for (const auto& [k, v] : params) c.insert(c.end(), {"--set", k + "=" + v});
   c.insert(c.end(), {"--screenshot", t.name + ".png"});
@@ -343,25 +347,28 @@ int cmdAssignment(const std::string& file, const std::string& student, bool json
   // The sheet: every uncommented line, run in an empty folder, makes exactly the files to submit.
   char pts[32];
   std::snprintf(pts, sizeof pts, "%g", total);
-  std::cout << "# " << a.name << " - " << student << " (" << a.tasks.size() << " tasks, " << pts << " points)\n";
-  std::cout << "# The programs are in " << shellWord(binDir) << ": run each line in an empty folder with them on your PATH\n"
-            << "# (export PATH=" << shellWord(binDir) << ":\"$PATH\"), then hand in the files it writes.\n";
+  // In the language chosen (labgrade --lang ro): an instructor hands it out as it is.
+  std::cout << "# " << fill(tr("{} - {} ({} tasks, {} points)"), {a.name, student, std::to_string(a.tasks.size()), pts}) << "\n";
+  std::cout << "# " << fill(tr("The programs are in {}: run each line in an empty folder with them on your PATH"), {shellWord(binDir)}) << "\n"
+            << "# " << fill(tr("(export PATH={}:\"$PATH\"), then hand in the files it writes."), {shellWord(binDir)}) << "\n";
   for (const Task& t : a.tasks) {
     std::snprintf(pts, sizeof pts, "%g", t.points);
     const KeyValues params = parametersFor(a, t, student);
     std::string line;
     if (!t.source.empty()) {
-      std::cout << "# " << t.name << " (" << pts << (t.points == 1 ? " point" : " points") << "): submit " << t.source
-                << ", a freeglut program that draws what the goal below shows"
-                << (t.frames ? " after " + std::to_string(t.frames) + " frames" : std::string())
-                << (t.keys.empty() ? "" : " (keys pressed first: " + t.keys + ")") << "\n"
-                << "# the goal, without labels (a program draws none); not to hand in:\n";
+      std::cout << "# " << fill(t.points == 1 ? tr("{} ({} point): submit {}, a freeglut program that draws what the goal below shows")
+                                             : tr("{} ({} points): submit {}, a freeglut program that draws what the goal below shows"),
+                                {t.name, pts, t.source})
+                << (t.frames ? " " + fill(tr("after {} frames"), {std::to_string(t.frames)}) : std::string())
+                << (t.keys.empty() ? "" : " " + fill(tr("(keys pressed first: {})"), {t.keys})) << "\n"
+                << "# " << tr("the goal, without labels (a program draws none); not to hand in:") << "\n";
       for (const std::string& w : goalCommandFor(t, params)) line += (line.empty() ? "" : " ") + shellWord(w);
       std::cout << "# " << line << "\n";
       continue;
     }
-    std::cout << "# " << t.name << " (" << pts << (t.points == 1 ? " point" : " points") << "): submit " << t.name
-              << ".png as this line writes it, labels and all (no --no-labels)\n";
+    std::cout << "# " << fill(t.points == 1 ? tr("{} ({} point): submit {}.png as this line writes it, labels and all (no --no-labels)")
+                                           : tr("{} ({} points): submit {}.png as this line writes it, labels and all (no --no-labels)"),
+                              {t.name, pts, t.name}) << "\n";
     for (const std::string& w : commandFor(t, params)) line += (line.empty() ? "" : " ") + shellWord(w);
     std::cout << line << "\n";
   }

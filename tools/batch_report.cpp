@@ -5,6 +5,7 @@
 
 #include "tools/batch.hpp"
 #include "tools/report.hpp"
+#include "common/i18n/i18n.hpp"
 
 namespace fs = std::filesystem;
 
@@ -105,37 +106,47 @@ void writeGradescopeOf(const fs::path& out, const std::vector<Row>& rows) {
 // report.html: self-contained (styles inline, diff images embedded as data: URIs).
 void writeHtml(const fs::path& out, const std::vector<Row>& rows, size_t students, double seconds) {
   const Counts n(pointers(rows));
-  std::string h = htmlHead("labgrade report", ".pass,.fail,.error{font-weight:bold}img{max-width:100%;border:1px solid #999}"
+  std::string h = htmlHead(tr("labgrade report"), ".pass,.fail,.error{font-weight:bold}img{max-width:100%;border:1px solid #999}"
                                               ".failure{margin:16px 0 32px}.legend span{padding:0 6px}");
-  char sum[256];
-  std::snprintf(sum, sizeof sum, "<p>%zu files from %zu students: <span class=\"pass\">%d pass</span>, "
-                "<span class=\"fail\">%d fail</span>, <span class=\"error\">%d error</span> (graded in %.2f s).</p>\n",
-                rows.size(), students, n.pass, n.fail, n.error, seconds);
-  h += sum;
-  h += "<p>Scores are out of the files each student submitted, not out of what was asked: grade with "
-       "<code>labgrade batch --assignment FILE</code> for that.</p>\n";
-  h += "<h2>Students</h2>\n<table><tr><th>student</th><th>pass</th><th>fail</th><th>error</th><th>score</th></tr>\n";
+  char secs[32];
+  std::snprintf(secs, sizeof secs, "%.2f", seconds);
+  const auto span = [](const char* verdict, int k) {
+    return "<span class=\"" + std::string(verdict) + "\">" + std::to_string(k) + " " + verdictWord(verdict) + "</span>";
+  };
+  h += "<p>" + fill(tr("{} files from {} students: {}, {}, {} (graded in {} s)."),
+                    {std::to_string(rows.size()), std::to_string(students), span("pass", n.pass), span("fail", n.fail),
+                     span("error", n.error), secs}) + "</p>\n";
+  h += "<p>" + fill(tr("Scores are out of the files each student submitted, not out of what was asked: grade with {} for that."),
+                    {"<code>labgrade batch --assignment FILE</code>"}) + "</p>\n";
+  h += "<h2>" + std::string(tr("Students")) + "</h2>\n<table><tr>" +
+       headings({tr("student"), verdictWord("pass"), verdictWord("fail"), verdictWord("error"), tr("score")}) + "</tr>\n";
   for (const auto& [student, list] : byStudent(rows)) {
     const Counts c(list);
-    h += "<tr><td>" + htmlEscape(student.empty() ? "(no student)" : student) + "</td><td>" + std::to_string(c.pass) +
+    h += "<tr><td>" + htmlEscape(student.empty() ? tr("(no student)") : student) + "</td><td>" + std::to_string(c.pass) +
          "</td><td>" + std::to_string(c.fail) + "</td><td>" + std::to_string(c.error) + "</td><td>" + std::to_string(c.pass) + "/" +
          std::to_string(list.size()) + "</td></tr>\n";
   }
-  h += "</table>\n<h2>Scenes</h2>\n<table><tr><th>chapter/scene</th><th>pass</th><th>fail</th></tr>\n";
+  h += "</table>\n<h2>" + std::string(tr("Scenes")) + "</h2>\n<table><tr>" +
+       headings({tr("chapter/scene"), verdictWord("pass"), verdictWord("fail")}) + "</tr>\n";
   std::map<std::string, std::pair<int, int>> byScene;
   for (const auto& r : rows)
     if (!r.chapter.empty()) (r.verdict == "pass" ? byScene[r.chapter + "/" + r.scene].first : byScene[r.chapter + "/" + r.scene].second)++;
   for (const auto& [k, v] : byScene)
     h += "<tr><td>" + htmlEscape(k) + "</td><td>" + std::to_string(v.first) + "</td><td>" + std::to_string(v.second) + "</td></tr>\n";
-  h += "</table>\n<h2>Every file</h2>\n<table><tr><th>student</th><th>file</th><th>scene</th><th>verdict</th><th>reason</th><th>flags</th></tr>\n";
+  h += "</table>\n<h2>" + std::string(tr("Every file")) + "</h2>\n<table><tr>" +
+       headings({tr("student"), tr("file"), tr("scene"), tr("verdict"), tr("reason"), tr("flags")}) + "</tr>\n";
   for (const auto& r : rows)
     h += "<tr><td>" + htmlEscape(r.student) + "</td><td>" + htmlEscape(r.file) + "</td><td>" +
          htmlEscape(r.chapter.empty() ? "" : r.chapter + "/" + r.scene) + "</td><td class=\"" + r.verdict + "\">" +
-         r.verdict + "</td><td>" + htmlEscape(r.reason) + "</td><td>" + htmlEscape(joined(r.flags)) + "</td></tr>\n";
-  h += "</table>\n<h2>Failures</h2>\n<p class=\"legend\">Each image: reference | submission | difference "
-       "(<span style=\"color:#e60000\">red</span>: brighter than the reference, "
-       "<span style=\"color:#003cff\">blue</span>: darker, <span style=\"color:#c9a400\">yellow</span>: forgiven "
-       "edge differences, <span style=\"color:#c800c8\">magenta</span> boxes: clusters).</p>\n";
+         verdictWord(r.verdict) + "</td><td>" + htmlEscape(r.reason) + "</td><td>" + htmlEscape(joined(r.flags)) + "</td></tr>\n";
+  h += "</table>\n<h2>" + std::string(tr("Failures")) + "</h2>\n<p class=\"legend\">" +
+       fill(tr("Each image: reference | submission | difference ({}: brighter than the reference, {}: darker, {}: forgiven edge "
+               "differences, {} boxes: clusters)."),
+            {"<span style=\"color:#e60000\">" + std::string(tr("red")) + "</span>",
+             "<span style=\"color:#003cff\">" + std::string(tr("blue")) + "</span>",
+             "<span style=\"color:#c9a400\">" + std::string(tr("yellow")) + "</span>",
+             "<span style=\"color:#c800c8\">" + std::string(tr("magenta")) + "</span>"}) +
+       "</p>\n";
   // The first kInlined diff images are embedded (the page stands alone); the rest are linked
   // from diffs/, so that a class of thousands of failures stays a page a browser opens.
   constexpr int kInlined = 60;
@@ -146,12 +157,13 @@ void writeHtml(const fs::path& out, const std::vector<Row>& rows, size_t student
                               htmlEscape(r.file) + ")</h3><p>" + htmlEscape(r.reason) + "</p>";
     if (inlined < kInlined) {
       ++inlined;
-      h += "<div class=\"failure\">" + title + "<img alt=\"reference, submission and difference\" src=\"data:image/png;base64," +
+      h += "<div class=\"failure\">" + title + "<img alt=\"" + htmlEscape(tr("reference, submission and difference")) + "\" src=\"data:image/png;base64," +
            base64(readBytes(out / r.diffPath)) + "\"></div>\n";
     } else {
       if (linked++ == 0)
-        h += "<h3>More failures</h3><p>Beyond the first " + std::to_string(kInlined) +
-             ", each diff image is linked (the files are in diffs/ beside this page).</p>\n<ul>\n";
+        h += "<h3>" + std::string(tr("More failures")) + "</h3><p>" +
+             fill(tr("Beyond the first {}, each diff image is linked (the files are in diffs/ beside this page)."), {std::to_string(kInlined)}) +
+             "</p>\n<ul>\n";
       h += "<li><a href=\"" + htmlEscape(r.diffPath) + "\">" + htmlEscape(r.student) + ": " + htmlEscape(r.chapter + "/" + r.scene) +
            " (" + htmlEscape(r.file) + ")</a>: " + htmlEscape(r.reason) + "</li>\n";
     }
@@ -172,9 +184,12 @@ void writeReports(const BatchOptions& opt, const std::vector<Row>& rows, size_t 
   writeGradescopeOf(out, rows);
   writeHtml(out, rows, students, seconds);
   const Counts n(pointers(rows));
-  std::cout << "labgrade: " << rows.size() << " files, " << n.pass << " pass, " << n.fail << " fail, " << n.error
-            << " error; wrote " << (out / "grades.csv").string() << ", grades.json, junit.xml, results.json, report.html\n"
-            << "labgrade: scores are out of the files submitted; to score out of what was asked, grade with --assignment FILE\n";
+  std::cout << "labgrade: "
+            << fill(tr("{} files, {} pass, {} fail, {} error; wrote {}, grades.json, junit.xml, results.json, report.html"),
+                    {std::to_string(rows.size()), std::to_string(n.pass), std::to_string(n.fail), std::to_string(n.error),
+                     (out / "grades.csv").string()})
+            << "\nlabgrade: " << tr("scores are out of the files submitted; to score out of what was asked, grade with --assignment FILE")
+            << "\n";
 }
 
 }  // namespace lab::batch

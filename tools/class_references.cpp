@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "common/math/hash.hpp"
+#include "common/i18n/i18n.hpp"
 #include "tools/class_grading.hpp"
 #include "tools/report.hpp"
 
@@ -29,7 +30,9 @@ std::string hex(uint64_t h) {
 }
 // The chapter program's arguments that render `v` into `out`.
 std::vector<std::string> renderArgs(const Variant& v, const std::string& out) {
-  std::vector<std::string> args{"--headless", "--scene", v.scene};
+  // --lang en: the references' labels in English, as the task sheet's lines render them, whatever
+  // the grading machine's language.
+  std::vector<std::string> args{"--headless", "--lang", "en", "--scene", v.scene};
   if (!v.size.empty()) args.insert(args.end(), {"--size", v.size});
   for (const auto& [k, val] : v.params) args.insert(args.end(), {"--set", k + "=" + val});
   args.insert(args.end(), {"--screenshot", out});
@@ -167,7 +170,8 @@ References renderReferences(const Assignment& a, const std::vector<std::string>&
           v->error = report::oneLine(std::string("the reference could not be rendered: ") + e.what());
     }
   });
-  if (!opt.quiet) std::cerr << "labgrade: " << refs.variants.size() << " references (one per variant) in " << cache.string() << "\n";
+  if (!opt.quiet)
+    std::cerr << "labgrade: " << fill(tr("{} references (one per variant) in {}"), {std::to_string(refs.variants.size()), cache.string()}) << "\n";
   return refs;
 }
 

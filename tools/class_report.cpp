@@ -6,6 +6,7 @@
 
 #include "tools/class_grading.hpp"
 #include "tools/report.hpp"
+#include "common/i18n/i18n.hpp"
 
 namespace fs = std::filesystem;
 
@@ -103,15 +104,20 @@ std::string classPart(const Page& p) {
     passN += r.verdict == "pass"; failN += r.verdict == "fail"; errorN += r.verdict == "error"; missingN += r.verdict == "missing";
   }
   std::string h;
-  h += "<div class=\"class\">\n<p>" + std::to_string(c.students.size()) + " students x " + std::to_string(a.tasks.size()) + " tasks: " +
-       "<span class=\"pass\">" + std::to_string(passN) + " pass</span>, <span class=\"fail\">" + std::to_string(failN) +
-       " fail</span>, <span class=\"error\">" + std::to_string(errorN) + " error</span>, <span class=\"missing\">" +
-       std::to_string(missingN) + " missing</span>; " + std::to_string(c.extras.size()) + " files score nothing. " +
-       (c.roster.empty() ? std::string("No roster: the students are the folders handed in.")
-                       : "Roster: " + htmlEscape(fs::path(c.rosterPath).filename().string()) + ", " + std::to_string(c.roster.size()) +
-                             " students.") +
-       " Each student's name links to their own section, which can be shown alone.</p>\n";
-  h += "<h2>Students</h2>\n<table><tr><th>student</th><th>score</th><th>of</th><th>fail</th><th>error</th><th>missing</th></tr>\n";
+  // The words in the language chosen (labgrade --lang ro); the verdicts' CSS classes stay English.
+  const auto span = [](const char* verdict, int n) {
+    return "<span class=\"" + std::string(verdict) + "\">" + std::to_string(n) + " " + verdictWord(verdict) + "</span>";
+  };
+  h += "<div class=\"class\">\n<p>" +
+       fill(tr("{} students x {} tasks: {}, {}, {}, {}; {} files score nothing."),
+            {std::to_string(c.students.size()), std::to_string(a.tasks.size()), span("pass", passN), span("fail", failN),
+             span("error", errorN), span("missing", missingN), std::to_string(c.extras.size())}) + " " +
+       (c.roster.empty() ? std::string(tr("No roster: the students are the folders handed in."))
+                         : fill(tr("Roster: {}, {} students."), {htmlEscape(fs::path(c.rosterPath).filename().string()),
+                                                                 std::to_string(c.roster.size())})) +
+       " " + tr("Each student's name links to their own section, which can be shown alone.") + "</p>\n";
+  h += "<h2>" + std::string(tr("Students")) + "</h2>\n<table><tr>" +
+       headings({tr("student"), tr("score"), tr("of"), verdictWord("fail"), verdictWord("error"), verdictWord("missing")}) + "</tr>\n";
   for (const std::string& st : c.students) {
     int f = 0, e = 0, mi = 0;
     for (const Result& r : rowsOf(st)) { f += r.verdict == "fail"; e += r.verdict == "error"; mi += r.verdict == "missing"; }
@@ -119,7 +125,8 @@ std::string classPart(const Page& p) {
          number(total(st).second) + "</td><td>" + std::to_string(f) + "</td><td>" + std::to_string(e) + "</td><td>" + std::to_string(mi) +
          "</td></tr>\n";
   }
-  h += "</table>\n<h2>Tasks</h2>\n<table><tr><th>task</th><th>points</th><th>pass</th><th>fail</th><th>missing</th><th>error</th></tr>\n";
+  h += "</table>\n<h2>" + std::string(tr("Tasks")) + "</h2>\n<table><tr>" +
+       headings({tr("task"), tr("points"), verdictWord("pass"), verdictWord("fail"), verdictWord("missing"), verdictWord("error")}) + "</tr>\n";
   for (const Task& t : a.tasks) {
     int n[4] = {0, 0, 0, 0};
     for (const Result& r : rows)
@@ -127,9 +134,10 @@ std::string classPart(const Page& p) {
     h += "<tr><td>" + htmlEscape(t.name) + "</td><td>" + number(t.points) + "</td><td>" + std::to_string(n[0]) + "</td><td>" +
          std::to_string(n[1]) + "</td><td>" + std::to_string(n[2]) + "</td><td>" + std::to_string(n[3]) + "</td></tr>\n";
   }
-  h += "</table>\n<h2>Flags</h2>\n<p>Evidence for the instructor, not verdicts: a folder or file named otherwise than asked "
-       "(folder-name, file-name), copies, edited metadata, a program that is an export or carries its picture as data.</p>\n"
-       "<table><tr><th>student</th><th>task</th><th>file</th><th>flag</th></tr>\n";
+  h += "</table>\n<h2>" + std::string(tr("Flags")) + "</h2>\n<p>" +
+       tr("Evidence for the instructor, not verdicts: a folder or file named otherwise than asked (folder-name, file-name), copies, "
+          "edited metadata, a program that is an export or carries its picture as data.") +
+       "</p>\n<table><tr>" + headings({tr("student"), tr("task"), tr("file"), tr("flag")}) + "</tr>\n";
   int flagged = 0;
   for (const Result& r : rows)
     for (const std::string& f : r.flags) {
@@ -137,10 +145,11 @@ std::string classPart(const Page& p) {
       h += "<tr><td><a href=\"#" + htmlEscape(anchor(r.student)) + "\">" + htmlEscape(r.student) + "</a></td><td>" + htmlEscape(r.task) +
            "</td><td>" + htmlEscape(r.file) + "</td><td>" + htmlEscape(f) + "</td></tr>\n";
     }
-  if (!flagged) h += "<tr><td colspan=\"4\">none</td></tr>\n";
-  h += "</table>\n<h2>Files that score nothing</h2>\n<table><tr><th>student or folder</th><th>file and why</th></tr>\n";
+  if (!flagged) h += "<tr><td colspan=\"4\">" + std::string(tr("none")) + "</td></tr>\n";
+  h += "</table>\n<h2>" + std::string(tr("Files that score nothing")) + "</h2>\n<table><tr>" +
+       headings({tr("student or folder"), tr("file and why")}) + "</tr>\n";
   for (const auto& [st, what] : c.extras) h += "<tr><td>" + htmlEscape(st) + "</td><td>" + htmlEscape(what) + "</td></tr>\n";
-  if (c.extras.empty()) h += "<tr><td colspan=\"2\">none</td></tr>\n";
+  if (c.extras.empty()) h += "<tr><td colspan=\"2\">" + std::string(tr("none")) + "</td></tr>\n";
   return h;
 }
 
@@ -153,12 +162,12 @@ std::string studentPart(Page& p, const std::string& st) {
   auto rowsOf = [&](const std::string& s) -> const std::vector<Result>& { return p.rowsOf(s); };
   auto total = [&](const std::string& s) { return p.total(s); };
   std::string h;
-  h += "<section class=\"student\" id=\"" + htmlEscape(anchor(st)) + "\"><h3>" + htmlEscape(st) + ": " + number(total(st).first) +
-       " of " + number(total(st).second) + "</h3>\n<table><tr><th>task</th><th>file</th><th>verdict</th><th>score</th><th>reason</th>"
-       "<th>flags</th></tr>\n";
+  h += "<section class=\"student\" id=\"" + htmlEscape(anchor(st)) + "\"><h3>" +
+       fill(tr("{}: {} of {}"), {htmlEscape(st), number(total(st).first), number(total(st).second)}) + "</h3>\n<table><tr>" +
+       headings({tr("task"), tr("file"), tr("verdict"), tr("score"), tr("reason"), tr("flags")}) + "</tr>\n";
   std::string shots;
   for (const Result& r : rowsOf(st)) {
-    h += "<tr><td>" + htmlEscape(r.task) + "</td><td>" + htmlEscape(r.file) + "</td><td class=\"" + r.verdict + "\">" + r.verdict +
+    h += "<tr><td>" + htmlEscape(r.task) + "</td><td>" + htmlEscape(r.file) + "</td><td class=\"" + r.verdict + "\">" + verdictWord(r.verdict) +
          "</td><td>" + number(r.score) + "/" + number(r.max) + "</td><td>" + htmlEscape(r.reason) + "</td><td>" + htmlEscape(joined(r.flags)) +
          "</td></tr>\n";
     if (r.verdict != "fail" && r.verdict != "error") continue;
@@ -171,10 +180,10 @@ std::string studentPart(Page& p, const std::string& st) {
       fs::copy_file(r.submitted, out / picture, fs::copy_options::overwrite_existing, e);
       if (e) picture.clear();
     }
-    shots += "<p class=\"row-reason\"><b>" + htmlEscape(r.task) + "</b> (" + r.verdict + "): " + htmlEscape(r.reason) + "</p>\n"
-             "<div class=\"shots\">" + figure(ref, "reference (the task's goal)", "no reference") +
-             figure(picture, "submission", "no picture") +
-             figure(r.diffPath, "reference | submission | difference", "no difference to show") + "</div>\n";
+    shots += "<p class=\"row-reason\"><b>" + htmlEscape(r.task) + "</b> (" + verdictWord(r.verdict) + "): " + htmlEscape(r.reason) + "</p>\n"
+             "<div class=\"shots\">" + figure(ref, tr("reference (the task's goal)"), tr("no reference")) +
+             figure(picture, tr("submission"), tr("no picture")) +
+             figure(r.diffPath, tr("reference | submission | difference"), tr("no difference to show")) + "</div>\n";
   }
   h += "</table>\n" + shots + "</section>\n";
   return h;
@@ -188,7 +197,7 @@ void writeHtml(Page& p) {
       "justify-content:center;color:#777;font-size:13px}.row-reason{font-size:14px;margin:2px 0 4px}"
       "body:has(.student:target) .class,body:has(.student:target) .student:not(:target){display:none}");
   h += classPart(p);
-  h += "</table>\n</div>\n<h2 class=\"class\">Each student</h2>\n";
+  h += "</table>\n</div>\n<h2 class=\"class\">" + std::string(tr("Each student")) + "</h2>\n";
   for (const std::string& st : p.c.students) h += studentPart(p, st);
   h += "</body></html>\n";
   writeText(p.out / "report.html", h);
@@ -197,17 +206,23 @@ void writeHtml(Page& p) {
 void printSummary(const Assignment& a, const Class& c, const std::vector<Result>& rows, const BatchOptions& opt) {
   int pass = 0, fail = 0, error = 0, missing = 0;
   for (const Result& r : rows) { pass += r.verdict == "pass"; fail += r.verdict == "fail"; error += r.verdict == "error"; missing += r.verdict == "missing"; }
-  std::cout << "labgrade: " << a.name << ": " << c.students.size() << " students x " << a.tasks.size() << " tasks, " << pass
-            << " pass, " << fail << " fail, " << error << " error, " << missing << " missing, " << c.extras.size()
-            << " extra files; wrote " << (fs::path(opt.out) / "grades.csv").string()
-            << ", totals.csv, extras.csv, results.json, report.html\n";
+  std::cout << "labgrade: "
+            << fill(tr("{}: {} students x {} tasks, {} pass, {} fail, {} error, {} missing, {} extra files; wrote {}, totals.csv, extras.csv, "
+                       "results.json, report.html"),
+                    {a.name, std::to_string(c.students.size()), std::to_string(a.tasks.size()), std::to_string(pass), std::to_string(fail),
+                     std::to_string(error), std::to_string(missing), std::to_string(c.extras.size()), (fs::path(opt.out) / "grades.csv").string()})
+            << "\n";
   for (const std::string& n : c.rosterNotes) std::cout << "labgrade: " << n << "\n";
   if (c.roster.empty())
-    std::cout << "labgrade: no roster: the students are the folders in " << oneLine(opt.submissions, 200)
-              << " (a student with no folder is not listed; --roster FILE lists everyone)\n";
+    std::cout << "labgrade: "
+              << fill(tr("no roster: the students are the folders in {} (a student with no folder is not listed; --roster FILE lists everyone)"),
+                      {oneLine(opt.submissions, 200)})
+              << "\n";
   else
-    std::cout << "labgrade: roster " << oneLine(c.rosterPath, 200) << ": " << c.roster.size() << " students, " << c.withFolder.size()
-              << " with a folder\n";
+    std::cout << "labgrade: "
+              << fill(tr("roster {}: {} students, {} with a folder"),
+                      {oneLine(c.rosterPath, 200), std::to_string(c.roster.size()), std::to_string(c.withFolder.size())})
+              << "\n";
 }
 
 }  // namespace

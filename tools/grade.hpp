@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "common/image/image.hpp"
+
 namespace lab {
 
 struct BatchOptions {
@@ -33,6 +35,9 @@ namespace grade {
 // `want` ("width=2 where the task asks width=3"; "" when they agree).
 std::map<std::string, std::string> parseParameters(const std::string& s);
 std::string parameterDifference(const std::string& got, const std::string& want);
+// Why a failing screenshot may be failing for its labels alone: it was rendered in another
+// language (its lab:lang is not "en") than the references (English); "" when it was not.
+std::string languageNote(const Image& submitted);
 // Runs exe with args: its exit status and the message of its first stderr line (the part after
 // "error: "); allErr, when given, receives the whole of stderr.
 std::pair<int, std::string> runProgram(const std::string& exe, const std::vector<std::string>& args,

@@ -16,6 +16,7 @@
 
 #include "common/image/compare.hpp"
 #include "common/math/hash.hpp"
+#include "common/i18n/i18n.hpp"
 #include "tools/class_grading.hpp"
 #include "tools/report.hpp"
 #include "tools/run_program.hpp"
@@ -38,17 +39,19 @@ int rank(const std::string& verdict) { return verdict == "pass" ? 3 : verdict ==
 // A colour's name, the nearest of a few a student knows.
 std::string colourName(double r, double g, double b) {
   static const struct { const char* name; double r, g, b; } names[] = {
-      {"black", 0, 0, 0}, {"white", 255, 255, 255}, {"grey", 128, 128, 128}, {"red", 255, 0, 0}, {"green", 0, 200, 0},
-      {"blue", 0, 0, 255}, {"yellow", 255, 255, 0}, {"cyan", 0, 255, 255}, {"magenta", 255, 0, 255},
-      {"orange", 255, 140, 0}, {"purple", 128, 0, 128}, {"brown", 140, 80, 20}, {"pink", 255, 170, 190},
-      {"dark blue", 0, 0, 128}, {"dark green", 0, 100, 0}, {"dark red", 128, 0, 0}, {"light grey", 200, 200, 200}};
+      {LAB_TEXT("black"), 0, 0, 0}, {LAB_TEXT("white"), 255, 255, 255}, {LAB_TEXT("grey"), 128, 128, 128},
+      {LAB_TEXT("red"), 255, 0, 0}, {LAB_TEXT("green"), 0, 200, 0}, {LAB_TEXT("blue"), 0, 0, 255}, {LAB_TEXT("yellow"), 255, 255, 0},
+      {LAB_TEXT("cyan"), 0, 255, 255}, {LAB_TEXT("magenta"), 255, 0, 255}, {LAB_TEXT("orange"), 255, 140, 0},
+      {LAB_TEXT("purple"), 128, 0, 128}, {LAB_TEXT("brown"), 140, 80, 20}, {LAB_TEXT("pink"), 255, 170, 190},
+      {LAB_TEXT("dark blue"), 0, 0, 128}, {LAB_TEXT("dark green"), 0, 100, 0}, {LAB_TEXT("dark red"), 128, 0, 0},
+      {LAB_TEXT("light grey"), 200, 200, 200}};
   const char* best = "grey";
   double bestD = 1e18;
   for (const auto& n : names) {
     const double d = (r - n.r) * (r - n.r) + (g - n.g) * (g - n.g) + (b - n.b) * (b - n.b);
     if (d < bestD) { bestD = d; best = n.name; }
   }
-  return best;
+  return tr(best);  // in the language chosen
 }
 
 // The comparator's figures in a student's words: the colours where the pictures differ.
@@ -69,16 +72,19 @@ std::string plainWords(const Image& ref, const Image& test, const CompareResult&
   for (int c = 0; c < 3; ++c) { sr[c] /= double(n); st[c] /= double(n); }
   const std::string want = colourName(sr[0], sr[1], sr[2]), got = colourName(st[0], st[1], st[2]);
   std::string how;
-  static const char* more[3] = {"redder", "greener", "bluer"};
-  static const char* less[3] = {"less red", "less green", "less blue"};
+  static const char* more[3] = {LAB_TEXT("redder"), LAB_TEXT("greener"), LAB_TEXT("bluer")};
+  static const char* less[3] = {LAB_TEXT("less red"), LAB_TEXT("less green"), LAB_TEXT("less blue")};
   for (int c = 0; c < 3; ++c) {
     const double d = st[c] - sr[c];
-    if (d > 40) how += std::string(how.empty() ? "" : " and ") + more[c];
-    if (d < -40) how += std::string(how.empty() ? "" : " and ") + less[c];
+    if (d > 40) how += (how.empty() ? std::string() : " " + std::string(tr("and")) + " ") + tr(more[c]);
+    if (d < -40) how += (how.empty() ? std::string() : " " + std::string(tr("and")) + " ") + tr(less[c]);
   }
-  std::string w = "where they differ (" + std::to_string(n) + " pixels, around (" + std::to_string(sx / n) + ", " +
-                  std::to_string(sy / n) + ") from the top left), the submission is " + got +
-                  (want == got ? " as the reference is, but not the same " + want : " where the reference is " + want);
+  const std::string where = std::to_string(n), x = std::to_string(sx / n), y = std::to_string(sy / n);
+  std::string w = want == got
+      ? fill(tr("where they differ ({} pixels, around ({}, {}) from the top left), the submission is {} as the reference is, but not "
+                "the same {}"), {where, x, y, got, want})
+      : fill(tr("where they differ ({} pixels, around ({}, {}) from the top left), the submission is {} where the reference is {}"),
+             {where, x, y, got, want});
   if (!how.empty()) w += ": " + how;
   return w;
 }
@@ -183,7 +189,7 @@ Result resultFor(const Submission& sub, const Task& t, const Variant& v) {
 // A program task's source: built and run (labgrade run) at the variant's size, its picture graded.
 Result gradeProgram(const Submission& sub, const Task& t, const Variant& v, const BatchOptions& opt) {
   Result r = resultFor(sub, t, v);
-  if (t.source != sub.file) r.flags.push_back("file-name: expected " + t.source + "; found " + sub.file);
+  if (t.source != sub.file) r.flags.push_back(fill(tr("file-name: expected {}; found {}"), {t.source, sub.file}));
   if (!v.error.empty()) {
     r.verdict = "error";
     r.reason = v.error;
@@ -210,7 +216,7 @@ Result gradeProgram(const Submission& sub, const Task& t, const Variant& v, cons
   r.pixels = pixelHash(picture);
   r.score = r.verdict == "pass" ? t.points : 0;
   if (r.verdict != "fail") return r;
-  if (const std::string w = plainWords(v.image, picture, cr); !w.empty()) r.reason += "; in words: " + w;
+  if (const std::string w = plainWords(v.image, picture, cr); !w.empty()) r.reason += "; " + fill(tr("in words: {}"), {w});
   if (!why.empty()) r.reason += "; " + why;
   keepPictures(r, opt.out, v.image, picture, cr, true);
   return r;
@@ -220,7 +226,7 @@ Result gradeProgram(const Submission& sub, const Task& t, const Variant& v, cons
 // they came from (copy detection) and what the other variant changes.
 void otherVariant(Result& r, const Submission& sub, const Variant& v, const std::string& difference, const fs::path& out) {
   r.verdict = "fail";
-  r.reason = "another variant: rendered with " + difference;
+  r.reason = fill(tr("another variant: rendered with {}"), {difference});
   Image pixels;
   if (sub.image.width != v.image.width || sub.image.height != v.image.height || !readImage(sub.path.string(), pixels).ok) return;
   r.pixels = pixelHash(pixels);
@@ -234,8 +240,8 @@ void editedMetadata(Result& r, const Image& got, const Variant& v, const Referen
     if (&other != &v && other.chapter == v.chapter && other.scene == v.scene && other.error.empty() &&
         other.image.width == got.width && other.image.height == got.height &&
         compareImages(other.image, got).verdict != CompareResult::Verdict::Fail) {
-      r.flags.push_back("metadata edited: its parameters say " + v.parameters + " but its pixels are those of " +
-                        (other.params.empty() ? std::string("the scene's defaults") : other.parameters));
+      r.flags.push_back(fill(tr("metadata edited: its parameters say {} but its pixels are those of {}"),
+                             {v.parameters, other.params.empty() ? std::string(tr("the scene's defaults")) : other.parameters}));
       return;
     }
 }
@@ -246,7 +252,7 @@ Result gradeScreenshot(Submission& sub, const Task& t, const References& refs, c
   Result r = resultFor(sub, t, v);
   r.submitted = sub.path;
   if (const std::string want = t.name + ".png"; sub.file != want && lowerAscii(sub.file) == lowerAscii(want))
-    r.flags.push_back("file-name: expected " + want + "; found " + sub.file);
+    r.flags.push_back(fill(tr("file-name: expected {}; found {}"), {want, sub.file}));
   ReadResult rr;
   if (!v.error.empty()) {
     r.verdict = "error";
@@ -262,11 +268,12 @@ Result gradeScreenshot(Submission& sub, const Task& t, const References& refs, c
   } else {
     const CompareResult cr = compareImages(v.image, sub.image);
     r.verdict = cr.verdict == CompareResult::Verdict::Fail ? "fail" : "pass";
-    r.reason = (cr.verdict == CompareResult::Verdict::Warn ? "warn: " : "") + cr.reason;
+    r.reason = (cr.verdict == CompareResult::Verdict::Warn ? std::string(tr("warn")) + ": " : std::string()) + cr.reason;
     r.pixels = pixelHash(sub.image);
     if (r.verdict == "fail") {
       editedMetadata(r, sub.image, v, refs);
-      if (const std::string w = plainWords(v.image, sub.image, cr); !w.empty()) r.reason += "; in words: " + w;
+      if (const std::string w = plainWords(v.image, sub.image, cr); !w.empty()) r.reason += "; " + fill(tr("in words: {}"), {w});
+      if (const std::string l = languageNote(sub.image); !l.empty()) r.reason += "; " + l;
       keepPictures(r, out, v.image, sub.image, cr, true);
     }
   }
@@ -289,10 +296,9 @@ const Task* taskOf(const Submission& sub, const Assignment& a, const References&
     if (!task || parameterDifference(params, refs.of(sub.student, t.name).parameters).empty()) task = &t;
   }
   if (!task)
-    why = sub.file + ": matches no task" +
-          (ch.empty() ? " (no lab:chapter / lab:scene metadata)"
-           : asProgram ? " (" + ch + "/" + sc + " is asked as a program: submit " + asProgram->source + ")"
-                       : " (" + ch + "/" + sc + ")");
+    why = ch.empty()   ? fill(tr("{}: matches no task (no lab:chapter / lab:scene metadata)"), {sub.file})
+          : asProgram ? fill(tr("{}: matches no task ({}/{} is asked as a program: submit {})"), {sub.file, ch, sc, asProgram->source})
+                      : fill(tr("{}: matches no task ({}/{})"), {sub.file, ch, sc});
   return task;
 }
 
@@ -351,8 +357,9 @@ std::vector<Result> bestRows(const Class& c, const Assignment& a, std::map<std::
         best.verdict = "error";
         best.reason = c.refusedFolder.at(s);
       } else if (it == byTask.end()) {
-        best.reason = "missing: expected " + (t.source.empty() ? t.name + ".png (the task sheet's line writes it)" : t.source);
-        if (!c.roster.empty() && !c.withFolder.count(s)) best.reason = "no submission folder";
+        best.reason = t.source.empty() ? fill(tr("missing: expected {}.png (the task sheet's line writes it)"), {t.name})
+                                       : fill(tr("missing: expected {}"), {t.source});
+        if (!c.roster.empty() && !c.withFolder.count(s)) best.reason = tr("no submission folder");
       } else {
         auto& list = it->second;
         std::sort(list.begin(), list.end(), [](const Result& x, const Result& y) {
@@ -361,8 +368,8 @@ std::vector<Result> bestRows(const Class& c, const Assignment& a, std::map<std::
         best = list.front();
         if (list.size() > 1) {
           std::string others;
-          for (size_t i = 1; i < list.size(); ++i) others += (i > 1 ? ", " : "") + list[i].file + " (" + list[i].verdict + ")";
-          best.reason += "; submitted " + std::to_string(list.size()) + " times, counted once (the best); also: " + others;
+          for (size_t i = 1; i < list.size(); ++i) others += (i > 1 ? ", " : "") + list[i].file + " (" + report::verdictWord(list[i].verdict) + ")";
+          best.reason += "; " + fill(tr("submitted {} times, counted once (the best); also: {}"), {std::to_string(list.size()), others});
         }
       }
       best.flags.insert(best.flags.begin(), flags.begin(), flags.end());

@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "common/image/compare.hpp"
+#include "common/i18n/i18n.hpp"
 #include "tools/batch.hpp"
 #include "tools/report.hpp"
 #include "tools/run_program.hpp"
@@ -42,7 +43,7 @@ using References = std::map<std::string, Reference>;  // "chapter/scene"
 std::string decodePixels(Reference& ref) {
   std::call_once(ref.decoded, [&ref] {
     const ReadResult rr = readImage(ref.path, ref.image);
-    if (!rr.ok) ref.error = "the reference '" + ref.path + "' is unreadable: " + rr.error;
+    if (!rr.ok) ref.error = fill(tr("the reference '{}' is unreadable: {}"), {ref.path, rr.error});
   });
   return ref.error;
 }
@@ -120,11 +121,11 @@ std::vector<Row> listRows(const fs::path& submissions, std::vector<std::string>&
     const std::string name = s.path().filename().string();
     if (s.is_symlink()) {  // a link to someone else's folder (or to the references) is not graded
       students.push_back(name);
-      problem(name, "", "the student folder is a symbolic link (not graded: submit a real folder)");
+      problem(name, "", tr("the student folder is a symbolic link (not graded: submit a real folder)"));
       continue;
     }
     if (!s.is_directory()) {
-      problem("", name, "not inside a student's folder");
+      problem("", name, tr("not inside a student's folder"));
       continue;
     }
     students.push_back(name);
@@ -160,7 +161,7 @@ void gradeProgram(Row& r, References& refs, const BatchOptions& opt) {
   fs::path rel(r.file);
   const std::string key = rel.parent_path().filename().string() + "/" + rel.stem().string();
   if (!refs.count(key)) {
-    r.reason = "no reference matches (a program is graded as <chapter>/<scene>.c, and " + key + " is no scene)";
+    r.reason = fill(tr("no reference matches (a program is graded as <chapter>/<scene>.c, and {} is no scene)"), {key});
     return;
   }
   r.chapter = key.substr(0, key.find('/'));
@@ -180,7 +181,7 @@ void gradeProgram(Row& r, References& refs, const BatchOptions& opt) {
   bool referenceBad = false;
   CompareResult cr = compareProgramPicture(ref.image, img, ref.options, &referenceBad);
   if (referenceBad) {  // the reference's fault: an error row that names it
-    r.reason = "the reference '" + ref.path + "' cannot be used: " + cr.reason;
+    r.reason = fill(tr("the reference '{}' cannot be used: {}"), {ref.path, cr.reason});
     return;
   }
   record(r, cr, programReason(cr), ref.image, img, opt.out);
@@ -208,7 +209,7 @@ void gradeScreenshot(Row& r, References& refs, const BatchOptions& opt) {
     if (refs.count(k2)) { key = k2; r.matchedBy = "path"; }
   }
   if (key.empty()) {
-    r.reason = "no reference matches (no lab:chapter/lab:scene metadata and the path is not <chapter>/<scene>.png)";
+    r.reason = tr("no reference matches (no lab:chapter/lab:scene metadata and the path is not <chapter>/<scene>.png)");
     return;
   }
   r.chapter = key.substr(0, key.find('/'));
@@ -233,8 +234,10 @@ void gradeScreenshot(Row& r, References& refs, const BatchOptions& opt) {
   }
   if (std::string e = decodePixels(ref); !e.empty()) { r.reason = e; return; }
   const CompareResult cr = compareImages(ref.image, img, ref.options);
-  std::string reason = (cr.verdict == CompareResult::Verdict::Warn ? "warn: " : "") + cr.reason;
+  std::string reason = (cr.verdict == CompareResult::Verdict::Warn ? std::string(tr("warn")) + ": " : std::string()) + cr.reason;
   if (!rr.note.empty()) reason += " [" + rr.note + "]";
+  if (cr.verdict == CompareResult::Verdict::Fail)
+    if (const std::string l = languageNote(img); !l.empty()) reason += "; " + l;
   record(r, cr, reason, ref.image, img, opt.out);
 }
 
@@ -250,7 +253,7 @@ public:
     const auto now = std::chrono::steady_clock::now();
     if (now - last_ > std::chrono::seconds(1) || d == total_) {
       last_ = now;
-      std::cerr << "labgrade: " << d << "/" << total_ << " files graded\n";
+      std::cerr << "labgrade: " << fill(tr("{}/{} files graded"), {std::to_string(d), std::to_string(total_)}) << "\n";
     }
   }
 
@@ -286,7 +289,7 @@ int gradeBatch(const BatchOptions& opt) {
           }
         } catch (const std::exception& e) {
           r.verdict = "error";
-          r.reason = oneLine(std::string("cannot grade this file: ") + e.what());
+          r.reason = oneLine(fill(tr("cannot grade this file: {}"), {e.what()}));
         }
         progress.tick();
       },

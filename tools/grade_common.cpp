@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "tools/grade.hpp"
+#include "common/i18n/i18n.hpp"
 
 namespace fs = std::filesystem;
 
@@ -31,10 +32,19 @@ std::string grade::parameterDifference(const std::string& got, const std::string
   std::string d;
   for (const auto& [k, v] : w) {
     auto it = g.find(k);
-    const std::string have = it == g.end() ? "(none)" : it->second;
-    if (have != v) d += std::string(d.empty() ? "" : ", ") + k + "=" + have + " where the task asks " + k + "=" + v;
+    const std::string have = it == g.end() ? tr("(none)") : it->second;
+    if (have != v) d += std::string(d.empty() ? "" : ", ") + fill(tr("{}={} where the task asks {}={}"), {k, have, k, v});
   }
   return d;
+}
+
+std::string grade::languageNote(const Image& submitted) {
+  const auto it = submitted.metadata.find("lab:lang");
+  if (it == submitted.metadata.end() || it->second == "en") return "";
+  std::string lang;  // a hostile value is shown short and printable
+  for (char c : it->second.substr(0, 16)) lang += c >= 0x20 && c < 0x7f ? c : '?';
+  return fill(tr("its labels are in another language (lab:lang = {}) than the references' (en): render it again with --lang en, "
+                 "as the task sheet's line does"), {lang});
 }
 
 namespace grade {

@@ -18,6 +18,7 @@
 #include "tools/grade.hpp"
 #include "tools/report.hpp"
 #include "tools/run_program.hpp"
+#include "common/i18n/i18n.hpp"
 
 namespace fs = std::filesystem;
 using namespace lab;
@@ -132,57 +133,80 @@ int cmdIdentical(const std::string& pa, const std::string& pb) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"labgrade: compare screenshots with reference images, and grade a class folder", "labgrade"};
+  // The language first (--lang, else the environment as gettext reads it): the help is in it.
+  if (const std::string e = chooseLanguage(argc, argv); !e.empty()) {
+    std::cerr << "labgrade: error: " << e << "\n";
+    return 2;
+  }
+  CLI::App app{tr("labgrade: compare screenshots with reference images, and grade a class folder"), "labgrade"};
+  app.get_formatter()->label("Usage", tr("Usage"));
+  app.get_formatter()->label("OPTIONS", tr("OPTIONS"));
+  app.get_formatter()->label("SUBCOMMAND", tr("SUBCOMMAND"));
+  app.get_formatter()->label("SUBCOMMANDS", tr("SUBCOMMANDS"));
+  app.get_formatter()->label("Positionals", tr("Positionals"));
+  app.get_formatter()->label("POSITIONALS", tr("POSITIONALS"));
+  app.get_formatter()->label("REQUIRED", tr("REQUIRED"));
+  app.option_defaults()->group(tr("Options"));
+  app.set_help_flag("-h,--help", tr("Print this help and exit"));
+  app.fallthrough();  // --lang after the subcommand's name is labgrade's
+  std::string langOption;
+  app.add_option("--lang", langOption, tr("en|ro: the language of the task sheet, the reasons and the report (default: the environment's, as gettext reads it)"));
   app.require_subcommand(1);
   std::string ref, test, diff, tolerance, a, b;
   bool json = false, ignoreLabels = false;
-  auto* compare = app.add_subcommand("compare", "Compare TEST with REF; exit 0 pass, 1 fail, 2 usage, 3 unreadable");
-  compare->add_option("REF", ref, "reference image")->required();
-  compare->add_option("TEST", test, "image to check")->required();
-  compare->add_option("--diff", diff, "write reference | test | difference here (PNG) unless it passes");
-  compare->add_flag("--json", json, "print every metric as JSON");
-  compare->add_option("--tolerance", tolerance, "threshold overrides (default: <REF without .png>.tolerance if present)");
-  compare->add_flag("--ignore-labels", ignoreLabels, "TEST is a program's picture, which has no labels: leave REF's label boxes (its lab:labels) out");
-  auto* identical = app.add_subcommand("identical", "Exit 0 when A and B have identical pixels");
+  auto* compare = app.add_subcommand("compare", tr("Compare TEST with REF; exit 0 pass, 1 fail, 2 usage, 3 unreadable"));
+  compare->add_option("REF", ref, tr("reference image"))->required();
+  compare->add_option("TEST", test, tr("image to check"))->required();
+  compare->add_option("--diff", diff, tr("write reference | test | difference here (PNG) unless it passes"));
+  compare->add_flag("--json", json, tr("print every metric as JSON"));
+  compare->add_option("--tolerance", tolerance, tr("threshold overrides (default: <REF without .png>.tolerance if present)"));
+  compare->add_flag("--ignore-labels", ignoreLabels, tr("TEST is a program's picture, which has no labels: leave REF's label boxes (its lab:labels) out"));
+  auto* identical = app.add_subcommand("identical", tr("Exit 0 when A and B have identical pixels"));
   identical->add_option("A", a)->required();
   identical->add_option("B", b)->required();
   BatchOptions bo;
-  auto* batch = app.add_subcommand("batch", "Grade a folder with one folder of screenshots per student");
-  batch->add_option("--submissions", bo.submissions, "folder of student folders")->required();
-  batch->add_option("--references", bo.references, "reference_images/ (holding <chapter>/<scene>.png); with --assignment, public references that copies are looked for in, beside the source tree's");
-  batch->add_option("--assignment", bo.assignment, "grade against an assignment file's tasks (references rendered on the fly)");
-  batch->add_option("--roster", bo.roster, "with --assignment: the class (a CSV with a 'student' column, optional 'name' and 'email', or one id per line): every student listed, folders matched to them");
-  batch->add_option("--cache", bo.cache, "where --assignment keeps its rendered references (default ~/.cache/labgrade)");
-  batch->add_option("--out", bo.out, "where grades.csv, grades.json, junit.xml, results.json, report.html go")->required();
-  batch->add_option("--jobs", bo.jobs, "worker threads (default: one per core)");
-  batch->add_option("--time-limit", bo.timeLimit, "seconds of wall time each submitted program (<chapter>/<scene>.c) may run, 1..20 (default 20)");
-  batch->add_flag("--quiet", bo.quiet, "no progress lines");
+  auto* batch = app.add_subcommand("batch", tr("Grade a folder with one folder of screenshots per student"));
+  batch->add_option("--submissions", bo.submissions, tr("folder of student folders"))->required();
+  batch->add_option("--references", bo.references, tr("reference_images/ (holding <chapter>/<scene>.png); with --assignment, public references that copies are looked for in, beside the source tree's"));
+  batch->add_option("--assignment", bo.assignment, tr("grade against an assignment file's tasks (references rendered on the fly)"));
+  batch->add_option("--roster", bo.roster, tr("with --assignment: the class (a CSV with a 'student' column, optional 'name' and 'email', or one id per line): every student listed, folders matched to them"));
+  batch->add_option("--cache", bo.cache, tr("where --assignment keeps its rendered references (default ~/.cache/labgrade)"));
+  batch->add_option("--out", bo.out, tr("where grades.csv, grades.json, junit.xml, results.json, report.html go"))->required();
+  batch->add_option("--jobs", bo.jobs, tr("worker threads (default: one per core)"));
+  batch->add_option("--time-limit", bo.timeLimit, tr("seconds of wall time each submitted program (<chapter>/<scene>.c) may run, 1..20 (default 20)"));
+  batch->add_flag("--quiet", bo.quiet, tr("no progress lines"));
   std::string assignmentFile, student;
   bool assignmentJson = false;
-  auto* assignment = app.add_subcommand("assignment", "Print what one student must render for an assignment file (TOML)");
-  assignment->add_option("FILE", assignmentFile, "the assignment file ([assignment] and [[task]] tables; README)")->required();
-  assignment->add_option("--student", student, "the student's id (their folder's name)")->required();
-  assignment->add_flag("--json", assignmentJson, "print the tasks as JSON");
+  auto* assignment = app.add_subcommand("assignment", tr("Print what one student must render for an assignment file (TOML)"));
+  assignment->add_option("FILE", assignmentFile, tr("the assignment file ([assignment] and [[task]] tables; README)"))->required();
+  assignment->add_option("--student", student, tr("the student's id (their folder's name)"))->required();
+  assignment->add_flag("--json", assignmentJson, tr("print the tasks as JSON"));
   RunOptions ro;
   std::string runSize, runShot;
   bool runQuiet = false;
-  auto* run = app.add_subcommand("run", "Compile a student's freeglut program (C or C++) and run it headless in a sandbox; its picture to --screenshot");
-  run->add_option("PROGRAM", ro.program, "the program's source: .c, or .cpp / .cc / .cxx")->required();
-  run->add_option("--size", runSize, "the window's size WxH, 1..4096 (default: the program's glutInitWindowSize)");
-  run->add_option("--frames", ro.frames, "frames after the first display, 0..3600, on a 60 Hz virtual clock (idle, timers, glutPostRedisplay)");
-  run->add_option("--keys", ro.keys, "key presses sent before the first display: characters, or (in any case) <up> <down> <left> <right> <pgup> <pgdn> <home> <end> <f1>..<f12> <esc> <space> <enter> <tab> <lt>");
-  run->add_option("--screenshot", runShot, "where the picture goes (PNG, with the source's sha256, compiler, renderer, size, frames)")->required();
-  run->add_option("--time-limit", ro.wallSeconds, "seconds of wall time the program may run, 1..20 (default 20)");
-  run->add_flag("--quiet", runQuiet, "no line on success");
+  auto* run = app.add_subcommand("run", tr("Compile a student's freeglut program (C or C++) and run it headless in a sandbox; its picture to --screenshot"));
+  run->add_option("PROGRAM", ro.program, tr("the program's source: .c, or .cpp / .cc / .cxx"))->required();
+  run->add_option("--size", runSize, tr("the window's size WxH, 1..4096 (default: the program's glutInitWindowSize)"));
+  run->add_option("--frames", ro.frames, tr("frames after the first display, 0..3600, on a 60 Hz virtual clock (idle, timers, glutPostRedisplay)"));
+  run->add_option("--keys", ro.keys, tr("key presses sent before the first display: characters, or (in any case) <up> <down> <left> <right> <pgup> <pgdn> <home> <end> <f1>..<f12> <esc> <space> <enter> <tab> <lt>"));
+  run->add_option("--screenshot", runShot, tr("where the picture goes (PNG, with the source's sha256, compiler, renderer, size, frames)"))->required();
+  run->add_option("--time-limit", ro.wallSeconds, tr("seconds of wall time the program may run, 1..20 (default 20)"));
+  run->add_flag("--quiet", runQuiet, tr("no line on success"));
   run->footer("Exit: 0 a picture, 2 bad options or the program does not compile (one line: file, line, the compiler's message), "
               "3 it gave no picture (a crash, a limit, exit () before the picture, a picture that did not come from GL). "
               "Sandbox: bubblewrap, no network, nothing of the host but /usr read-only, a private 256 MB /tmp and 64 MB /dev/shm, "
               "a seccomp filter; limits: 20 s wall (--time-limit), 30 s CPU, 4 GB memory and 64 processes for the whole sandbox "
               "(as root), 64 MB files, 1 MB of output. Flags (evidence, not verdicts): exported, embedded-data.");
   std::string bundleFile, bundleOut;
-  auto* bundle = app.add_subcommand("gradescope-bundle", "Make a Gradescope autograder (setup.sh, run_autograder, the suite) for an assignment");
-  bundle->add_option("FILE", bundleFile, "the assignment file")->required();
-  bundle->add_option("--out", bundleOut, "a new folder for the bundle")->required();
+  auto* bundle = app.add_subcommand("gradescope-bundle", tr("Make a Gradescope autograder (setup.sh, run_autograder, the suite) for an assignment"));
+  bundle->add_option("FILE", bundleFile, tr("the assignment file"))->required();
+  bundle->add_option("--out", bundleOut, tr("a new folder for the bundle"))->required();
+  // CLI11's group names, in the language: every subcommand's, every option's of the default group.
+  for (CLI::App* sub : app.get_subcommands({})) {
+    sub->group(tr("Subcommands"));
+    for (CLI::Option* o : sub->get_options())
+      if (o->get_group() == "Options") o->group(tr("Options"));
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "common/i18n/i18n.hpp"
 #include "common/image/files.hpp"
 #include "common/image/json.hpp"
 #include "common/math/hash.hpp"
@@ -162,8 +163,22 @@ void writeGradescope(const fs::path& out, const std::string& title, const std::v
   writeText(out / "results.json", dumpJson(results, 2) + "\n");
 }
 
+std::string verdictWord(const std::string& verdict) {
+  static const char* words[][2] = {{"pass", LAB_TEXT("pass")}, {"fail", LAB_TEXT("fail")}, {"error", LAB_TEXT("error")},
+                                   {"missing", LAB_TEXT("missing")}, {"warn", LAB_TEXT("warn")}};
+  for (const auto& w : words)
+    if (verdict == w[0]) return tr(w[1]);
+  return verdict;
+}
+
+std::string headings(std::initializer_list<std::string> cells) {
+  std::string h;
+  for (const std::string& c : cells) h += "<th>" + htmlEscape(c) + "</th>";
+  return h;
+}
+
 std::string htmlHead(const std::string& title, const std::string& css) {
-  return "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" + htmlEscape(title) +
+  return "<!DOCTYPE html>\n<html lang=\"" + language() + "\"><head><meta charset=\"utf-8\"><title>" + htmlEscape(title) +
          "</title>\n<style>body{font-family:sans-serif;margin:24px;color:#222}table{border-collapse:collapse;margin:8px 0 24px}"
          "td,th{border:1px solid #ccc;padding:4px 8px;text-align:left;font-size:14px;overflow-wrap:anywhere;max-width:40em;"
          "min-width:4.5em}th{background:#f0f0f0}.pass{color:#176c2c}.fail{color:#b3261e}.error,.missing{color:#8a5a00}" +

@@ -3,6 +3,7 @@
 // file format that both graders share (CSV, Gradescope's JSON, the HTML page's frame).
 #pragma once
 #include <filesystem>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -56,7 +57,13 @@ struct Student {
 // "output"}]}; results.json is {"assignment": title (when there is one), "students": [...]}.
 void writeGradescope(const std::filesystem::path& out, const std::string& title, const std::vector<Student>& students);
 
-// The start of a report page: its title, the style both reports share, and `css` of its own.
+// The start of a report page: its title, the style both reports share, and `css` of its own; the
+// page's lang is the language the report is written in (labgrade --lang).
 std::string htmlHead(const std::string& title, const std::string& css);
+// A verdict ("pass", "fail", "error", "missing", "warn") as a report page shows it, in the
+// language chosen; the CSV and JSON files keep the English word (other tools read them).
+std::string verdictWord(const std::string& verdict);
+// A table's header cells: <th>text</th> each, escaped.
+std::string headings(std::initializer_list<std::string> cells);
 
 }  // namespace lab::report

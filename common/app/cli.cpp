@@ -264,22 +264,8 @@ void answerExercise(const Request& req) {
 
 }  // namespace
 
-static void chooseLanguage(int argc, char** argv) {
-  // --lang is read before the parser is built: its help and messages are already in the language.
-  std::string lang;
-  bool found = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--lang" && i + 1 < argc) lang = argv[++i], found = true;
-    else if (a.rfind("--lang=", 0) == 0) lang = a.substr(7), found = true;
-  }
-  if (!found) lang = languageFromEnvironment();
-  if (!knownLanguage(lang)) throw UsageError("invalid --lang '" + lang + "' (allowed: en, ro)");
-  setLanguage(lang);
-}
-
 bool parseCommandLine(int argc, char** argv, RunConfig& cfg, Request& req) {
-  chooseLanguage(argc, argv);
+  if (const std::string e = chooseLanguage(argc, argv); !e.empty()) throw UsageError(e);
   Parser p(cfg, req);
   try {
     p.app.parse(argc, argv);

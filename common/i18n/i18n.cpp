@@ -70,6 +70,20 @@ void setLanguage(const std::string& lang) {
 }
 const std::string& language() { return current(); }
 
+std::string chooseLanguage(int argc, char** argv) {
+  std::string lang;
+  bool found = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--lang" && i + 1 < argc) lang = argv[++i], found = true;
+    else if (a.rfind("--lang=", 0) == 0) lang = a.substr(7), found = true;
+  }
+  if (!found) lang = languageFromEnvironment();
+  if (!knownLanguage(lang)) return "invalid --lang '" + lang + "' (allowed: en, ro)";
+  setLanguage(lang);
+  return "";
+}
+
 const char* tr(const char* msgid) {
   if (current() != "ro" || !msgid || !*msgid) return msgid;
   const auto& t = romanian();

@@ -21,6 +21,10 @@ std::string languageFromEnvironment(const char* (*getenv)(const char*) = nullptr
 // Sets the language every tr() answers in ("en" or "ro"; std::invalid_argument otherwise).
 void setLanguage(const std::string& lang);
 const std::string& language();
+// The language of a command line: its --lang (or --lang=), else the environment's; sets it. An
+// empty string, or the one-line error for a --lang value that is not en or ro. Read before the
+// parser is built, so that its help and messages are already in the language.
+std::string chooseLanguage(int argc, char** argv);
 
 // The text in the current language: the catalogue's translation, or msgid itself (English, or a
 // string with no entry). The pointer stays valid for the program's life.

@@ -1,4 +1,5 @@
 #include "common/image/compare.hpp"
+#include "common/i18n/i18n.hpp"
 #include "common/image/files.hpp"
 
 #include <algorithm>
@@ -290,50 +291,53 @@ static void findClusters(CompareResult& r, int W, int H, const std::vector<int>&
   r.largestCluster = r.clusterBoxes.front();
 }
 
-// The verdict, with the figures that decided it.
+// The verdict, with the figures that decided it: words in the language chosen (labgrade --lang),
+// numbers as printf writes them in the C locale.
+static std::string num(const char* format, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+static std::string num(long long v) { return std::to_string(v); }
+
 static void decide(CompareResult& r, const CompareOptions& opt) {
-  char buf[256];
   std::vector<std::string> fails, warns;
-  if (r.badFraction > opt.maxBadFraction) {
-    std::snprintf(buf, sizeof buf, "%lld bad pixels = %.3f%% of %lld drawn (limit %.3f%%)", r.bad,
-                  100 * r.badFraction, r.content, 100 * opt.maxBadFraction);
-    fails.push_back(buf);
-  }
-  if (r.worstWindowBad > opt.maxWindowBad) {
-    std::snprintf(buf, sizeof buf, "dense window: %d bad pixels in %dx%d at (%d,%d) (limit %d)", r.worstWindowBad,
-                  opt.window, opt.window, r.worstWindowX, r.worstWindowY, opt.maxWindowBad);
-    fails.push_back(buf);
-  }
+  if (r.badFraction > opt.maxBadFraction)
+    fails.push_back(fill(tr("{} bad pixels = {}% of {} drawn (limit {}%)"),
+                         {num(r.bad), num("%.3f", 100 * r.badFraction), num(r.content), num("%.3f", 100 * opt.maxBadFraction)}));
+  if (r.worstWindowBad > opt.maxWindowBad)
+    fails.push_back(fill(tr("dense window: {} bad pixels in {}x{} at ({},{}) (limit {})"),
+                         {num(r.worstWindowBad), num(opt.window), num(opt.window), num(r.worstWindowX), num(r.worstWindowY),
+                          num(opt.maxWindowBad)}));
   if (r.largestCluster.pixels > opt.maxCluster) {
     const Box& b = r.largestCluster;
-    std::snprintf(buf, sizeof buf, "cluster of %d bad pixels in (%d,%d)-(%d,%d) (limit %d)", b.pixels, b.x0, b.y0,
-                  b.x1, b.y1, opt.maxCluster);
-    fails.push_back(buf);
+    fails.push_back(fill(tr("cluster of {} bad pixels in ({},{})-({},{}) (limit {})"),
+                         {num(b.pixels), num(b.x0), num(b.y0), num(b.x1), num(b.y1), num(opt.maxCluster)}));
   }
   static const char* names[3] = {"R", "G", "B"};
   for (int c = 0; c < 3; ++c) {
     const bool overAll = std::fabs(r.channel[c].meanSignedAll) > std::fabs(r.channel[c].meanSigned);
     double m = overAll ? r.channel[c].meanSignedAll : r.channel[c].meanSigned;
-    std::snprintf(buf, sizeof buf, "mean %s shift %+.2f levels over the %s (limit %.2f)", names[c], m,
-                  overAll ? "whole image" : "drawn content", opt.maxMeanShift);
-    if (std::fabs(m) > opt.maxMeanShift) fails.push_back(buf);
-    else if (std::fabs(m) > opt.warnMeanShift) warns.push_back(buf);
+    const std::string line = fill(overAll ? tr("mean {} shift {} levels over the whole image (limit {})")
+                                          : tr("mean {} shift {} levels over the drawn content (limit {})"),
+                                  {names[c], num("%+.2f", m), num("%.2f", opt.maxMeanShift)});
+    if (std::fabs(m) > opt.maxMeanShift) fails.push_back(line);
+    else if (std::fabs(m) > opt.warnMeanShift) warns.push_back(line);
   }
-  if (fails.empty() && r.bad > 0) {
-    std::snprintf(buf, sizeof buf, "%lld bad pixels (%.3f%% of drawn), largest cluster %d", r.bad,
-                  100 * r.badFraction, r.largestCluster.pixels);
-    warns.push_back(buf);
-  }
+  if (fails.empty() && r.bad > 0)
+    warns.push_back(fill(tr("{} bad pixels ({}% of drawn), largest cluster {}"),
+                         {num(r.bad), num("%.3f", 100 * r.badFraction), num(r.largestCluster.pixels)}));
   auto join = [](const std::vector<std::string>& v) {
     std::string s;
     for (const auto& x : v) s += (s.empty() ? "" : "; ") + x;
     return s;
   };
   if (r.ignoredPixels) {
-    std::snprintf(buf, sizeof buf, " (%zu label box%s, %lld pixels, not compared)", r.ignored.size(),
-                  r.ignored.size() == 1 ? "" : "es", r.ignoredPixels);
+    const std::string note = " " + fill(r.ignored.size() == 1 ? tr("({} label box, {} pixels, not compared)")
+                                                              : tr("({} label boxes, {} pixels, not compared)"),
+                                        {num((long long)r.ignored.size()), num(r.ignoredPixels)});
     for (auto* v : {&fails, &warns})
-      if (!v->empty()) v->back() += buf;
+      if (!v->empty()) v->back() += note;
   }
   if (!fails.empty()) {
     r.verdict = CompareResult::Verdict::Fail;
@@ -342,12 +346,12 @@ static void decide(CompareResult& r, const CompareOptions& opt) {
     r.verdict = CompareResult::Verdict::Warn;
     r.reason = join(warns);
   } else {
-    std::snprintf(buf, sizeof buf, "%lld bad, %lld forgiven, %lld drawn pixels; max diff %d/%d/%d", r.bad,
-                  r.forgiven, r.content, r.channel[0].maxAbs, r.channel[1].maxAbs, r.channel[2].maxAbs);
-    r.reason = buf;
+    r.reason = fill(tr("{} bad, {} forgiven, {} drawn pixels; max diff {}/{}/{}"),
+                    {num(r.bad), num(r.forgiven), num(r.content), num(r.channel[0].maxAbs), num(r.channel[1].maxAbs),
+                     num(r.channel[2].maxAbs)});
     if (r.ignoredPixels)
-      r.reason += "; " + std::to_string(r.ignored.size()) + (r.ignored.size() == 1 ? " label box (" : " label boxes (") +
-                  std::to_string(r.ignoredPixels) + " pixels) not compared";
+      r.reason += "; " + fill(r.ignored.size() == 1 ? tr("{} label box ({} pixels) not compared") : tr("{} label boxes ({} pixels) not compared"),
+                              {num((long long)r.ignored.size()), num(r.ignoredPixels)});
   }
 }
 
@@ -358,8 +362,8 @@ CompareResult compareImages(const Image& ref, const Image& test, const CompareOp
   if (ref.width != test.width || ref.height != test.height) {
     r.sizeMismatch = true;
     r.verdict = CompareResult::Verdict::Fail;
-    r.reason = "size mismatch: reference " + std::to_string(ref.width) + "x" + std::to_string(ref.height) +
-               ", test " + std::to_string(test.width) + "x" + std::to_string(test.height);
+    r.reason = fill(tr("size mismatch: reference {}x{}, test {}x{}"),
+                    {num(ref.width), num(ref.height), num(test.width), num(test.height)});
     return r;
   }
   const int W = ref.width, H = ref.height;

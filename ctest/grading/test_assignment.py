@@ -49,9 +49,9 @@ lines = p.stdout.splitlines()
 check(p.returncode == 0 and lines[0] == "# Lab 2: primitives - alice (2 tasks, 5 points)", f"the sheet's title: {lines[:1]}")
 check(lines[1].startswith("# The programs are in ") and lines[2].startswith("# (export PATH="), f"where the programs are: {lines[1:3]}")
 check(lines[3:5] == ["# first-program (2 points): submit first-program.png as this line writes it, labels and all (no --no-labels)",
-                     "primitives --headless --scene intro --screenshot first-program.png"], f"task 1: {lines[3:5]}")
+                     "primitives --headless --lang en --scene intro --screenshot first-program.png"], f"task 1: {lines[3:5]}")
 stip = [l for l in lines if "--scene stipple" in l]
-check(len(stip) == 1 and stip[0].startswith("primitives --headless --scene stipple --size 800x600 --set factor=2 --set width=")
+check(len(stip) == 1 and stip[0].startswith("primitives --headless --lang en --scene stipple --size 800x600 --set factor=2 --set width=")
       and stip[0].endswith(" --screenshot stipple.png"), f"task 2 as the issue writes it: {stip}")
 check(sheet("alice").stdout == p.stdout, "the same student gets the same sheet")
 drawn = {}
