@@ -154,7 +154,8 @@ std::string nextScreenshotName(const std::string& dir, const std::string& chapte
 
 void saveScreenshot(const std::string& path, Image img, const SceneSlot& slot, const RunConfig& cfg,
                     const Frame& frame, const std::string& backend, const std::string& renderer, bool legacy) {
-  const std::vector<Box> labelBoxes = cfg.noLabels ? std::vector<Box>{} : drawLabels(img, frame.labels);
+  std::vector<std::string> cut;
+  const std::vector<Box> labelBoxes = cfg.noLabels ? std::vector<Box>{} : drawLabels(img, frame.labels, &cut);
   for (size_t i = 3; i < img.pixels.size(); i += 4) img.pixels[i] = 255;  // screenshots are opaque
   char t[32];
   std::snprintf(t, sizeof t, "%.6g", frame.time);
@@ -171,6 +172,13 @@ void saveScreenshot(const std::string& path, Image img, const SceneSlot& slot, c
                   {"Software", std::string("gl-course-labs ") + LAB_PROJECT_VERSION}};
   // Where the labels are: a student's program draws none, and is graded around them.
   if (!labelBoxes.empty()) img.metadata["lab:labels"] = formatBoxes(labelBoxes);
+  // Labels cut off at the picture's edge (a translation too long for its place): the Romanian
+  // layout test (i18n.labels_fit) fails on them.
+  if (!cut.empty()) {
+    std::string texts;
+    for (const std::string& t : cut) texts += (texts.empty() ? "" : " | ") + t;
+    img.metadata["lab:labels_cut"] = texts;
+  }
   std::string err = writePng(path, img);
   if (!err.empty()) throw UsageError(err);
 }

@@ -31,6 +31,9 @@ struct Frame {
   double time = 0;       // seconds; --time T sets it, each further frame adds 1/60
   int index = 0;         // frame number since the scene started
   std::vector<Label> labels;
+  // The text as the scene wrote it: in the language chosen where it wrote lab::tr("...") or
+  // lab::fill(lab::tr("... {} ..."), {...}) (issue 32), never translated here (a point named
+  // "D" is not a word).
   void label(float x, float y, std::string text, Color color = {0, 0, 0, 1}) {
     labels.push_back({x, y, std::move(text), color});
   }

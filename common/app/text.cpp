@@ -96,7 +96,7 @@ float labelWidth(const std::string& text) {
   return w;
 }
 
-std::vector<Box> drawLabels(Image& img, const std::vector<Label>& labels) {
+std::vector<Box> drawLabels(Image& img, const std::vector<Label>& labels, std::vector<std::string>* outside) {
   Font& f = font();
   std::vector<Box> boxes;
   for (const auto& l : labels) {
@@ -106,6 +106,7 @@ std::vector<Box> drawLabels(Image& img, const std::vector<Label>& labels) {
     // Label y is measured upwards from the bottom edge; image rows go down from the top.
     const float baselineRow = float(img.height) - std::round(l.y);
     const float top = baselineRow - f.font->Ascent;
+    bool cut = false;
     for (size_t ci = 0; ci < l.text.size();) {
       const ImFontGlyph* g = f.glyph(nextCodePoint(l.text, ci));
       if (!g) continue;
@@ -115,9 +116,12 @@ std::vector<Box> drawLabels(Image& img, const std::vector<Label>& labels) {
       for (int j = 0; j < gh; ++j) {
         for (int i = 0; i < gw; ++i) {
           int x = gx0 + i, y = gy0 + j;
-          if (x < 0 || y < 0 || x >= img.width || y >= img.height) continue;
           int cov = f.alpha[(v0 + j) * f.w + (u0 + i)];
           if (!cov) continue;
+          if (x < 0 || y < 0 || x >= img.width || y >= img.height) {
+            cut = true;
+            continue;
+          }
           box.x0 = std::min(box.x0, x); box.x1 = std::max(box.x1, x);
           box.y0 = std::min(box.y0, y); box.y1 = std::max(box.y1, y);
           const int a = int(std::lround(float(cov) * l.color[3]));
@@ -131,6 +135,7 @@ std::vector<Box> drawLabels(Image& img, const std::vector<Label>& labels) {
       penX += g->AdvanceX;
     }
     if (box.x1 >= box.x0) boxes.push_back(box);
+    if (cut && outside) outside->push_back(l.text);
   }
   return boxes;
 }

@@ -18,7 +18,9 @@ namespace lab {
 
 // Returns each label's box: the pixels it changed lie inside (a student program draws no labels:
 // the grader leaves these boxes out, from the screenshot's "lab:labels").
-std::vector<Box> drawLabels(Image& img, const std::vector<Label>& labels);
+// `outside` (when given) gets the text of every label whose letters run past the picture's edge
+// (drawn cut off: a label too long for its place, e.g. a longer translation).
+std::vector<Box> drawLabels(Image& img, const std::vector<Label>& labels, std::vector<std::string>* outside = nullptr);
 float labelWidth(const std::string& text);  // pixels, in the current language's font
 constexpr float kLabelHeight = 13.0f;
 

@@ -99,15 +99,15 @@ protected:
     const P2 bern = at(pts, t);
     line("Bernstein (8.2): b(t) = (" + num(bern.x, 4) + ", " + num(bern.y, 4) + ")", kCurve);
     y -= 6;
-    line("b(0) = b0, b(1) = bn: the ends interpolated");
-    line("the curve stays in the hull (pale blue)");
+    line(lab::tr("b(0) = b0, b(1) = bn: the ends interpolated"));
+    line(lab::tr("the curve stays in the hull (pale blue)"));
     if (reversed_) {
       const P2 fwd = at(std::vector<P2>(pts.rbegin(), pts.rend()), 1 - t);
       line("reversed: b~(t) = b(1 - t) = (" + num(fwd.x, 4) + ", " + num(fwd.y, 4) + ")");
     }
-    if (closed_) line("closed polygon: b(0) = b(1), a closed curve");
+    if (closed_) line(lab::tr("closed polygon: b(0) = b(1), a closed curve"));
     label(f, 20, 70, "N: select the next point (now b" + std::to_string(sel) + "), drag: move it", {0.4f, 0.4f, 0.4f, 1});
-    label(f, 20, 52, "green, orange, ...: de Casteljau's levels b_i^r(t) (8.2.1); magenta: b_0^n(t) = b(t)", {0.4f, 0.4f, 0.4f, 1});
+    label(f, 20, 52, lab::tr("green, orange, ...: de Casteljau's levels b_i^r(t) (8.2.1); magenta: b_0^n(t) = b(t)"), {0.4f, 0.4f, 0.4f, 1});
   }
 
 private:

@@ -59,7 +59,7 @@ protected:
     b.comment(mode_ == 1 ? "glEvalCoord1f (i / n) for i = 0 .. n inside glBegin (GL_LINE_STRIP)" : "glMapGrid1f (n, 0, 1) + glEvalMesh1 (GL_LINE, 0, n)");
     b.evaluator(ev);
     b.state = ff::State();
-    label(f, 20, 430, "glMap1f: GL_MAP1_VERTEX_3 (order 4) + GL_MAP1_COLOR_4 (order 2)");
+    label(f, 20, 430, lab::tr("glMap1f: GL_MAP1_VERTEX_3 (order 4) + GL_MAP1_COLOR_4 (order 2)"));
     label(f, 20, 40, mode_ == 1 ? "glBegin (GL_LINE_STRIP); glEvalCoord1f (i / n) ...; glEnd ()"
                                 : "glMapGrid1f (" + std::to_string(segments_) + ", 0.0, 1.0); glEvalMesh1 (GL_LINE, 0, " + std::to_string(segments_) + ")");
     // The surface.
@@ -95,7 +95,7 @@ protected:
     b.evaluator(sv);
     b.transform.clear();
     b.state = ff::State();
-    label(f, 520, 570, "glMap2f: GL_MAP2_VERTEX_3 (4 x 4), glEnable (GL_AUTO_NORMAL)");
+    label(f, 520, 570, lab::tr("glMap2f: GL_MAP2_VERTEX_3 (4 x 4), glEnable (GL_AUTO_NORMAL)"));
     label(f, 520, 40, "glMapGrid2f (" + std::to_string(grid_) + ", 0.0, 1.0, " + std::to_string(grid_) + ", 0.0, 1.0); glEvalMesh2 (GL_FILL, ...)");
   }
 

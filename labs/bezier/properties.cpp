@@ -176,13 +176,13 @@ protected:
         drawPolygon(b, closed);
         drawCurve(b, closed, 100, kCurve);
         dot(b, closed.front(), kPoint, 11);
-        label(f, o.x + 2, o.y + 228, "b_3 = b_0: b(0) = b(1) = b_0 (magenta)", {0.3f, 0.3f, 0.3f, 1});
+        label(f, o.x + 2, o.y + 228, lab::tr("b_3 = b_0: b(0) = b(1) = b_0 (magenta)"), {0.3f, 0.3f, 0.3f, 1});
       } else if (v == 2) {
         basePlane(b);
         drawHull(b, pts);
         drawPolygon(b, pts);
         drawCurve(b, pts, 100, kCurve);
-        label(f, o.x + 2, o.y + 228, "pale blue: the hull of b_0 .. b_3", {0.3f, 0.3f, 0.3f, 1});
+        label(f, o.x + 2, o.y + 228, lab::tr("pale blue: the hull of b_0 .. b_3"), {0.3f, 0.3f, 0.3f, 1});
       } else if (v == 3) {
         basePlane(b);
         drawPolygon(b, pts);
@@ -233,15 +233,15 @@ protected:
         for (int k = 0; k <= 10; ++k) image.push_back(at(pts, 1 - k / 10.0));
         b.comment("b(1 - t) for t = 0, 0.1, ..., 1 (the original polygon's curve)");
         dots(b, image);
-        label(f, o.x + 2, o.y + 228, "wide: the curve of (b_3, b_2, b_1, b_0)", {0.3f, 0.3f, 0.3f, 1});
+        label(f, o.x + 2, o.y + 228, lab::tr("wide: the curve of (b_3, b_2, b_1, b_0)"), {0.3f, 0.3f, 0.3f, 1});
       }
       label(f, o.x + 2, o.y + 244, titles[v]);
     }
-    label(f, 416, 200, "In every view the wide pale curve is drawn by de Casteljau (8.2.1)");
-    label(f, 416, 182, "from its control polygon (grey); the dark dots are the same curve");
-    label(f, 416, 164, "computed from the property's other side, on the CPU.");
+    label(f, 416, 200, lab::tr("In every view the wide pale curve is drawn by de Casteljau (8.2.1)"));
+    label(f, 416, 182, lab::tr("from its control polygon (grey); the dark dots are the same curve"));
+    label(f, 416, 164, lab::tr("computed from the property's other side, on the CPU."));
     label(f, 416, 128, "b_0 = (1, 1), b_1 = (" + num(b1_[0], 2) + ", " + num(b1_[1], 2) + "), b_2 = (7, 6), b_3 = (8, 1)", {0.3f, 0.3f, 0.3f, 1});
-    label(f, 416, 110, "(vi): b~ = (0, 3), (3, 0), (6, 1), (9, 4)", {0.3f, 0.3f, 0.3f, 1});
+    label(f, 416, 110, lab::tr("(vi): b~ = (0, 3), (3, 0), (6, 1), (9, 4)"), {0.3f, 0.3f, 0.3f, 1});
   }
 
 private:

@@ -101,13 +101,13 @@ protected:
         b.comment("the panel without the depth test: blue, then red over it wherever it is drawn");
         square(b, 0.8f, 0.5f, false, blue);
         square(b, 0.6f, 0.5f, true, red);
-        label(f, o.x, o.y + 186, "test off");
+        label(f, o.x, o.y + 186, lab::tr("test off"));
       } else if (k == 9) {
         b.view().clearDepth = maxDepth_;
         b.comment("the panel cleared to depth " + ff::cNumber(maxDepth_) + ": what is farther is never drawn");
         square(b, 0.8f, 0.5f, false, blue);
         square(b, 0.6f, 0.5f, true, red);
-        label(f, o.x, o.y + 200, "glClearDepth");  // two lines: one is wider than the panel
+        label(f, o.x, o.y + 200, lab::tr("glClearDepth"));  // two lines: one is wider than the panel
         label(f, o.x, o.y + 186, lab::proj::num(maxDepth_, 2));
       } else if (k == 10) {
         b.comment("the panel of the same depth twice: blue at 0.5, then yellow at 0.5 with the chosen function");
@@ -130,20 +130,20 @@ protected:
         };
         graySquare(0.8f, 0.5f, false);
         graySquare(0.6f, 0.5f, true);
-        label(f, o.x, o.y + 186, "GL_LESS's depths");
+        label(f, o.x, o.y + 186, lab::tr("GL_LESS's depths"));
       } else {
         b.state.depthMask = false;
         b.comment("the panel of glDepthMask (GL_FALSE): blue writes no depth, so red covers all of it");
         square(b, 0.8f, 0.5f, false, blue);
         b.state.depthMask = true;
         square(b, 0.6f, 0.5f, true, red);
-        label(f, o.x, o.y + 186, "blue: mask off");
+        label(f, o.x, o.y + 186, lab::tr("blue: mask off"));
       }
     }
     b.state = ff::State();
-    label(f, 12, 580, "6.2: blue at depth 0.5 (GL_LESS), then red tilted through it (0.2 .. 0.8) with glDepthFunc (test):");
-    label(f, 12, 290, "the test off; glClearDepth (maxDepth); the same square twice (yellow: func); glDepthMask (GL_FALSE); the depths");
-    label(f, 12, 16, "glEnable (GL_DEPTH_TEST) needs GLUT_DEPTH in glutInitDisplayMode and glClear (GL_DEPTH_BUFFER_BIT)");
+    label(f, 12, 580, lab::tr("6.2: blue at depth 0.5 (GL_LESS), then red tilted through it (0.2 .. 0.8) with glDepthFunc (test):"));
+    label(f, 12, 290, lab::tr("the test off; glClearDepth (maxDepth); the same square twice (yellow: func); glDepthMask (GL_FALSE); the depths"));
+    label(f, 12, 16, lab::tr("glEnable (GL_DEPTH_TEST) needs GLUT_DEPTH in glutInitDisplayMode and glClear (GL_DEPTH_BUFFER_BIT)"));
   }
 
 private:

@@ -23,8 +23,8 @@ class Equations : public KitScene {
 public:
   Equations() : KitScene(Still) {}
   void declare(lab::ParamList& l) override {
-    l.color("source", src_, "S");
-    l.color("destination", dst_, "D");
+    l.color("source", src_, "S: the source colour");
+    l.color("destination", dst_, "D: the destination colour");
     l.choice("equation", equation_, equationChoices(), LAB_TEXT("the big cell's glBlendEquation (factors GL_ONE, GL_ONE)"));
     l.color("constant", constant_, "glBlendColor (the separate example uses GL_CONSTANT_COLOR)");
   }
@@ -113,12 +113,12 @@ protected:
     auto c4 = [](const lab::Color& c) {
       return "(" + num(c[0], 2) + ", " + num(c[1], 2) + ", " + num(c[2], 2) + ", " + num(c[3], 2) + ")";
     };
-    label(f, 12, 620, "6.1: the equations (factors GL_ONE, GL_ONE; MIN and MAX with GL_ZERO, GL_ZERO, which they ignore)");
+    label(f, 12, 620, lab::tr("6.1: the equations (factors GL_ONE, GL_ONE; MIN and MAX with GL_ZERO, GL_ZERO, which they ignore)"));
     label(f, 12, 602, "S = " + c4(src_) + "   D = " + c4(dst_));
-    label(f, 12, 386, "glEnable (GL_COLOR_LOGIC_OP); glLogicOp (op): bits of S and D, blending off (the notes' GL_LOGIC_OP)");
+    label(f, 12, 386, lab::tr("glEnable (GL_COLOR_LOGIC_OP); glLogicOp (op): bits of S and D, blending off (the notes' GL_LOGIC_OP)"));
     label(f, 660, 556, "glBlendEquation (" + lab::ff::enumName("equation", unsigned(equation_)) + ")");
-    label(f, 660, 440, "glBlendFuncSeparate (GL_CONSTANT_COLOR,");
-    label(f, 660, 426, "  GL_ONE_MINUS_CONSTANT_COLOR, GL_ONE, GL_ZERO)");
+    label(f, 660, 440, lab::tr("glBlendFuncSeparate (GL_CONSTANT_COLOR,"));
+    label(f, 660, 426, lab::tr("  GL_ONE_MINUS_CONSTANT_COLOR, GL_ONE, GL_ZERO)"));
     label(f, 660, 412, "glBlendColor " + c4(constant_));
   }
 

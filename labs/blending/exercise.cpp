@@ -49,8 +49,8 @@ protected:
     using lab::proj::num;
     label(f, 12, 460, std::string("6.4.1: glBlendFunc (") + (swap_ ? "GL_ONE_MINUS_SRC_ALPHA, GL_SRC_ALPHA" : "GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA") + ")",
           {1, 1, 1, 1});
-    label(f, 12, 442, "green: 0.5 (0, 1, 0) + 0.5 (0, 0, 0) = (0, 0.5, 0)", {1, 1, 1, 1});
-    label(f, 12, 424, "red:   0.5 (1, 0, 0) + 0.5 (0, 0.5, 0) = (0.5, 0.25, 0)", {1, 1, 1, 1});
+    label(f, 12, 442, lab::tr("green: 0.5 (0, 1, 0) + 0.5 (0, 0, 0) = (0, 0.5, 0)"), {1, 1, 1, 1});
+    label(f, 12, 424, lab::tr("red:   0.5 (1, 0, 0) + 0.5 (0, 0.5, 0) = (0.5, 0.25, 0)"), {1, 1, 1, 1});
     label(f, 12, 20, "the overlap, as stored: (" + std::to_string(p.r) + ", " + std::to_string(p.g) + ", " + std::to_string(p.b) + ") / 255",
           {1, 1, 1, 1});
   }

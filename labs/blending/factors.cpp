@@ -131,9 +131,9 @@ protected:
     b.state.blend = false;
     // Column numbers, the colours, the formula.
     for (size_t j = 0; j < fs.size(); ++j) label(f, kX + kW * float(j) + 18, kTop + 6, std::to_string(j + 1));
-    label(f, kX + kW * 14 + 4, kTop - kH * 8, "source");
-    label(f, kX + kW * 14 + 8, kTop - kH * 8 - 14, "only");
-    label(f, 12, kTop + 6, "Fs (rows) \\ Fd (columns):");
+    label(f, kX + kW * 14 + 4, kTop - kH * 8, lab::tr("source"));
+    label(f, kX + kW * 14 + 8, kTop - kH * 8 - 14, lab::tr("only"));
+    label(f, 12, kTop + 6, lab::tr("Fs (rows) \\ Fd (columns):"));
     char s[200];
     using lab::proj::num;
     auto c4t = [](const lab::Color& c) {
@@ -144,14 +144,14 @@ protected:
     label(f, 12, 680, s);
     label(f, 12, 662, "S = " + c4t(src_) + "   D = " + c4t(dst_) + "   constant = " + c4t(constant_));
     if (equation_ == int(gl::Min) || equation_ == int(gl::Max))
-      label(f, 12, 644, "MIN and MAX ignore the factors: every cell is the same", {0.8f, 0, 0, 1});
+      label(f, 12, 644, lab::tr("MIN and MAX ignore the factors: every cell is the same"), {0.8f, 0, 0, 1});
     b.comment("the source colour S, unblended");
     rect(b, 700, 635, 40, 22, color(src_));
     b.comment("the destination colour D, unblended");
     rect(b, 750, 635, 40, 22, color(dst_));
     label(f, 700, 622, "S");
     label(f, 750, 622, "D");
-    label(f, 12, 30, "columns 1-15 in the rows' order; each cell: D around, the blended S inside");
+    label(f, 12, 30, lab::tr("columns 1-15 in the rows' order; each cell: D around, the blended S inside"));
   }
 
 private:

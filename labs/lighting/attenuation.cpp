@@ -38,8 +38,8 @@ public:
     label(f, 20, 575, b, kWhite);
     // What d is: GL takes each vertex's own distance to the light; the numbers below take the
     // point of each sphere nearest the lamp (its brightest), not its centre.
-    label(f, 20, 557, "d: from the lamp (yellow) to each sphere's nearest point, where it is brightest;", kWhite);
-    label(f, 20, 539, "GL attenuates every vertex by its own distance, so each sphere darkens away from the lamp", kWhite);
+    label(f, 20, 557, lab::tr("d: from the lamp (yellow) to each sphere's nearest point, where it is brightest;"), kWhite);
+    label(f, 20, 539, lab::tr("GL attenuates every vertex by its own distance, so each sphere darkens away from the lamp"), kWhite);
     for (int i = 0; i < 5; ++i) {
       const glm::vec3 c(centre(i), 0, 0);
       const float d = glm::length(glm::vec3(s.lights[0].position) - c) - 0.55f;  // to the nearest point

@@ -32,7 +32,7 @@ public:
     return s;
   }
   void labels(const Setup&, lab::Frame& f) const override {
-    label(f, 20, 575, "GL_EMISSION = 0, 0.2, 0.45, 0.8 x colour: added to the colour, lights nothing else", kWhite);
+    label(f, 20, 575, lab::tr("GL_EMISSION = 0, 0.2, 0.45, 0.8 x colour: added to the colour, lights nothing else"), kWhite);
   }
 
 private:

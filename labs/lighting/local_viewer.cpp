@@ -29,8 +29,8 @@ public:
     return s;
   }
   void labels(const Setup&, lab::Frame& f) const override {
-    label(f, 20, 575, local_ ? "GL_LIGHT_MODEL_LOCAL_VIEWER = GL_TRUE: V points from each vertex to the eye"
-                             : "GL_LIGHT_MODEL_LOCAL_VIEWER = GL_FALSE: V = (0, 0, 1) everywhere", kWhite);
+    label(f, 20, 575, local_ ? lab::tr("GL_LIGHT_MODEL_LOCAL_VIEWER = GL_TRUE: V points from each vertex to the eye")
+                             : lab::tr("GL_LIGHT_MODEL_LOCAL_VIEWER = GL_FALSE: V = (0, 0, 1) everywhere"), kWhite);
   }
 
 private:

@@ -29,7 +29,7 @@ public:
     return s;
   }
   void labels(const Setup&, lab::Frame& f) const override {
-    label(f, 20, 575, "GL_SHININESS 5, 20, 60, 128 (across); GL_SPECULAR 1.0, 0.5, 0.15 (down)", kWhite);
+    label(f, 20, 575, lab::tr("GL_SHININESS 5, 20, 60, 128 (across); GL_SPECULAR 1.0, 0.5, 0.15 (down)"), kWhite);
   }
 
 private:

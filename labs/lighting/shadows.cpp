@@ -37,7 +37,7 @@ public:
     return s;
   }
   void labels(const Setup&, lab::Frame& f) const override {
-    label(f, 20, 575, "planar shadows: each object again through M = (p . l) I - l p^T, unlit (5.5)", kWhite);
+    label(f, 20, 575, lab::tr("planar shadows: each object again through M = (p . l) I - l p^T, unlit (5.5)"), kWhite);
   }
 
 private:

@@ -36,7 +36,7 @@ public:
     std::snprintf(b, sizeof b, "spot: cutoff %g degrees, exponent %g, direction (%g, %g, %g)", double(cutoff_),
                   double(exponent_), double(direction_[0]), double(direction_[1]), double(direction_[2]));
     label(f, 20, 575, b, kWhite);
-    label(f, 20, 557, "0 outside the cone; (v_obj . v_light)^exponent inside", kWhite);
+    label(f, 20, 557, lab::tr("0 outside the cone; (v_obj . v_light)^exponent inside"), kWhite);
   }
 
 private:

@@ -38,9 +38,9 @@ public:
     return s;
   }
   void labels(const Setup&, lab::Frame& f) const override {
-    label(f, 20, 575, twoSide_ ? "GL_LIGHT_MODEL_TWO_SIDE = GL_TRUE: back faces use GL_BACK and -n"
-                               : "GL_LIGHT_MODEL_TWO_SIDE = GL_FALSE: back faces lit like front faces", kWhite);
-    label(f, 20, 557, "front material orange, back material blue", kWhite);
+    label(f, 20, 575, twoSide_ ? lab::tr("GL_LIGHT_MODEL_TWO_SIDE = GL_TRUE: back faces use GL_BACK and -n")
+                               : lab::tr("GL_LIGHT_MODEL_TWO_SIDE = GL_FALSE: back faces lit like front faces"), kWhite);
+    label(f, 20, 557, lab::tr("front material orange, back material blue"), kWhite);
   }
 
 private:

@@ -64,8 +64,8 @@ private:
   void labels(lab::Frame& f) const {
     label(f, 20, 6, kGlEndNote, {0.6f, 0.1f, 0.1f, 1});
     auto modeName = [](int m) { return m == kModeFill ? "GL_FILL" : m == kModeLine ? "GL_LINE" : "GL_POINT"; };
-    label(f, 40, 375, "vertices listed counter-clockwise");
-    label(f, 440, 375, "vertices listed clockwise");
+    label(f, 40, 375, lab::tr("vertices listed counter-clockwise"));
+    label(f, 440, 375, lab::tr("vertices listed clockwise"));
     std::string s = std::string("glFrontFace(") + (p_.frontFace == kCCW ? "GL_CCW" : "GL_CW") + ")  glPolygonMode(GL_FRONT, " +
                     modeName(p_.frontMode) + ")  glPolygonMode(GL_BACK, " + modeName(p_.backMode) + ")";
     label(f, 20, 40, s);

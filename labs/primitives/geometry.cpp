@@ -130,16 +130,16 @@ private:
     std::vector<V2> poly;
     for (const auto& p : kTurnPolygon) poly.push_back({p[0], p[1]});
     auto t = turns(poly);
-    label(f, 820, 470, "exercise 2.4.5");
-    label(f, 820, 454, convex(poly) ? "convex" : "not convex", {0.2f, 0.2f, 0.6f, 1});
+    label(f, 820, 470, lab::tr("exercise 2.4.5"));
+    label(f, 820, 454, convex(poly) ? lab::tr("convex") : lab::tr("not convex"), {0.2f, 0.2f, 0.6f, 1});
     for (size_t i = 0; i < poly.size(); ++i)
       label(f, 840 + float(poly[i].x) * 18 + 6, 270 + float(poly[i].y) * 20 + 5, "P" + std::to_string(i + 1));
-    label(f, 820, 250, "green: a left turn", {0, 0.5f, 0, 1});
-    label(f, 820, 234, "red: a right turn", {0.8f, 0, 0, 1});
-    label(f, 20, 170, "2.1.1: [AB] and [CD] meet <=> A, B lie on both sides of CD and C, D on both sides of AB:");
-    label(f, 20, 152, "f(M) f(N) < 0 for f(x, y) = alpha x + beta y + gamma, the line's equation.  Products 0: a point on the line.");
-    label(f, 20, 120, "Exercise 2.4.1: A, B, C, D all satisfy y = x - 2: the sign test gives 0 four times, and [AB] lies inside [CD].");
-    label(f, 20, 88, "2.1.2: a turn at P_i is the sign of (P_i - P_i-1) x (P_i+1 - P_i); a convex polygon turns one way only.");
+    label(f, 820, 250, lab::tr("green: a left turn"), {0, 0.5f, 0, 1});
+    label(f, 820, 234, lab::tr("red: a right turn"), {0.8f, 0, 0, 1});
+    label(f, 20, 170, lab::tr("2.1.1: [AB] and [CD] meet <=> A, B lie on both sides of CD and C, D on both sides of AB:"));
+    label(f, 20, 152, lab::tr("f(M) f(N) < 0 for f(x, y) = alpha x + beta y + gamma, the line's equation.  Products 0: a point on the line."));
+    label(f, 20, 120, lab::tr("Exercise 2.4.1: A, B, C, D all satisfy y = x - 2: the sign test gives 0 four times, and [AB] lies inside [CD]."));
+    label(f, 20, 88, lab::tr("2.1.2: a turn at P_i is the sign of (P_i - P_i-1) x (P_i+1 - P_i); a convex polygon turns one way only."));
   }
 
   GeometryParams p_;

@@ -154,14 +154,14 @@ private:
     };
     rules(20, darts[0], "a dart: simple but not convex");
     rules(510, stars[0], "a pentagram: every turn left, but not simple");
-    label(f, 20, 464, "GL_POLYGON as given");
-    label(f, 255, 464, pieces_ ? "convex pieces: GL_TRIANGLES" : "GL_POLYGON again (the mistake)");
-    label(f, 510, 464, "GL_POLYGON as given");
-    label(f, 745, 464, pieces_ ? "5 GL_TRIANGLES + 1 GL_POLYGON" : "GL_POLYGON again (the mistake)");
-    label(f, 20, 100, "GL draws GL_POLYGON right only when all three rules hold. For these two the left-hand pictures are Mesa's own");
-    label(f, 20, 82, "(llvmpipe and softpipe cut the polygon into a fan of triangles from P1: the dart's notch is filled, the star");
-    label(f, 20, 64, "keeps only part of its points); another GL may fill them differently. The right-hand pictures are GL's promise:");
-    label(f, 20, 46, "convex pieces, the dart cut along P2 P4 from the vertex where it turns right, the star as five tips and a pentagon.");
+    label(f, 20, 464, lab::tr("GL_POLYGON as given"));
+    label(f, 255, 464, pieces_ ? lab::tr("convex pieces: GL_TRIANGLES") : lab::tr("GL_POLYGON again (the mistake)"));
+    label(f, 510, 464, lab::tr("GL_POLYGON as given"));
+    label(f, 745, 464, pieces_ ? lab::tr("5 GL_TRIANGLES + 1 GL_POLYGON") : lab::tr("GL_POLYGON again (the mistake)"));
+    label(f, 20, 100, lab::tr("GL draws GL_POLYGON right only when all three rules hold. For these two the left-hand pictures are Mesa's own"));
+    label(f, 20, 82, lab::tr("(llvmpipe and softpipe cut the polygon into a fan of triangles from P1: the dart's notch is filled, the star"));
+    label(f, 20, 64, lab::tr("keeps only part of its points); another GL may fill them differently. The right-hand pictures are GL's promise:"));
+    label(f, 20, 46, lab::tr("convex pieces, the dart cut along P2 P4 from the vertex where it turns right, the star as five tips and a pentagon."));
   }
 
   bool pieces_ = true, outline_ = true;

@@ -54,21 +54,21 @@ private:
     // Example 2.1: A1..A4 at z = 1.
     Plane sq = planeThrough({1, 1, 1}, {-1, 1, 1}, {-1, -1, 1});
     if (p_.reversed) sq = planeThrough({1, -1, 1}, {-1, -1, 1}, {-1, 1, 1});
-    label(f, 30, 375, p_.reversed ? "Example 2.1 reversed: A4 A3 A2 A1" : "Example 2.1: A1 A2 A3 A4 (z = 1)");
+    label(f, 30, 375, p_.reversed ? lab::tr("Example 2.1 reversed: A4 A3 A2 A1") : lab::tr("Example 2.1: A1 A2 A3 A4 (z = 1)"));
     label(f, 30, 359, "plane " + equation(sq) + ",  N = " + fmt(sq.normal()));
     label(f, 30, 343, "(0,0,2): " + std::string(sideName(side(sq, {0, 0, 2}))) + ",  (0,0,0): " + sideName(side(sq, {0, 0, 0})));
     // Exercise 2.4.8: A, B, C in z = 0 and the point (-1, 2, 6).
     V3 A{2, 3, 0}, B{5, 4, 0}, C{0, 8, 0};
     Plane tri = p_.reversed ? planeThrough(A, C, B) : planeThrough(A, B, C);
-    label(f, 430, 375, p_.reversed ? "exercise 2.4.8: A C B" : "exercise 2.4.8: A B C");
+    label(f, 430, 375, p_.reversed ? lab::tr("exercise 2.4.8: A C B") : lab::tr("exercise 2.4.8: A B C"));
     label(f, 430, 359, "plane " + equation(tri) + ",  N = " + fmt(tri.normal()));
     label(f, 430, 343, "pi(-1,2,6) = " + fmt(tri({-1, 2, 6})) + ": " + sideName(side(tri, {-1, 2, 6})));
-    label(f, 30, 40, "Seen from +z (the viewer of gluOrtho2D): front faces are filled, back faces drawn as lines.");
-    label(f, 30, 22, "A counter-clockwise listing puts N = (A, B, C) towards the viewer: the front (right-hand rule, 2.1.3).");
+    label(f, 30, 40, lab::tr("Seen from +z (the viewer of gluOrtho2D): front faces are filled, back faces drawn as lines."));
+    label(f, 30, 22, lab::tr("A counter-clockwise listing puts N = (A, B, C) towards the viewer: the front (right-hand rule, 2.1.3)."));
     const char* sqNames[4] = {"A1", "A2", "A3", "A4"};
     const float sqx[4] = {1, -1, -1, 1}, sqy[4] = {1, 1, -1, -1};
     for (int i = 0; i < 4; ++i) label(f, 200 + sqx[i] * 110 + (sqx[i] > 0 ? 6 : -22), 200 + sqy[i] * 110 + (sqy[i] > 0 ? 4 : -14), sqNames[i]);
-    label(f, 418, 136, "(-1, 2, 6)");
+    label(f, 418, 136, lab::tr("(-1, 2, 6)"));
     const char* triNames[3] = {"A", "B", "C"};
     V3 tp[3] = {A, B, C};
     for (int i = 0; i < 3; ++i) label(f, 460 + float(tp[i].x) * 50 + 6, 80 + float(tp[i].y) * 30 + 2, triNames[i]);

@@ -41,7 +41,7 @@ private:
     const char* names[4] = {"checker", "diagonal", "halftone", "letter F"};
     label(f, 20, 375, std::string("glPolygonStipple(") + names[p_.pattern % 4] + "): a 32x32 mask fixed to the window, " +
                                  (p_.enabled ? "enabled" : "disabled"));
-    label(f, 20, 20, "first byte = bottom row, most significant bit = leftmost pixel");
+    label(f, 20, 20, lab::tr("first byte = bottom row, most significant bit = leftmost pixel"));
   }
 
   PolygonStippleParams p_;

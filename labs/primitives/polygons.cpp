@@ -91,15 +91,15 @@ private:
     // Exercise 2.4.16: 40 vertices between glBegin(GL_TRIANGLES) and glEnd().
     const auto& ex = kPolyPanels[7];
     const lab::AssemblyCount forty = lab::countPrimitives(kTriangles, 40);
-    label(f, float(ex.x) + 8, float(ex.y) + 180, "40 vertices in GL_TRIANGLES:");
+    label(f, float(ex.x) + 8, float(ex.y) + 180, lab::tr("40 vertices in GL_TRIANGLES:"));
     label(f, float(ex.x) + 8, float(ex.y) + 160,
         "40 = 3 x " + std::to_string(forty.triangles) + " + " + std::to_string(forty.unused));
     label(f, float(ex.x) + 8, float(ex.y) + 140,
         "-> " + std::to_string(forty.triangles) + " triangles, " + std::to_string(forty.unused) + " vertex unused");
     label(f, float(ex.x) + 8, float(ex.y) + 110, "polygon mode: " +
         std::string(p_.mode == kModeFill ? "GL_FILL" : p_.mode == kModeLine ? "GL_LINE" : "GL_POINT"));
-    label(f, float(ex.x) + 8, float(ex.y) + 90, "glShadeModel(GL_FLAT): one colour");
-    label(f, float(ex.x) + 8, float(ex.y) + 74, "per primitive");
+    label(f, float(ex.x) + 8, float(ex.y) + 90, lab::tr("glShadeModel(GL_FLAT): one colour"));
+    label(f, float(ex.x) + 8, float(ex.y) + 74, lab::tr("per primitive"));
   }
 
   PolygonsParams p_;

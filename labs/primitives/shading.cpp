@@ -55,8 +55,8 @@ private:
   void labels(lab::Frame& f) const {
     label(f, 20, 6, kGlEndNote, {0.6f, 0.1f, 0.1f, 1});
     label(f, 20, 335, p_.shade == kFlat
-        ? "glShadeModel(GL_FLAT): each primitive takes the colour of its provoking vertex"
-        : "glShadeModel(GL_SMOOTH): colours are interpolated across each primitive (affine interpolation)");
+        ? lab::tr("glShadeModel(GL_FLAT): each primitive takes the colour of its provoking vertex")
+        : lab::tr("glShadeModel(GL_SMOOTH): colours are interpolated across each primitive (affine interpolation)"));
     const char* names[4] = {"GL_LINE_STRIP: P(i+1)", "GL_TRIANGLE_STRIP: P(i+2)", "GL_QUADS: P(4i)", "GL_POLYGON: P1"};
     for (int i = 0; i < 4; ++i) label(f, 20.0f + 220.0f * float(i), 30, names[i]);
   }

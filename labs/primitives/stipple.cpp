@@ -63,9 +63,9 @@ protected:
 private:
   // The scene's text, in design units.
   void labels(lab::Frame& f) const {
-    label(f, 20, 400, "glLineStipple(factor, pattern): bit 0 first");
-    label(f, 330, 400, "GL_LINE_STRIP (counter runs on)");
-    label(f, 570, 400, "GL_LINES (restarts each segment)");
+    label(f, 20, 400, lab::tr("glLineStipple(factor, pattern): bit 0 first"));
+    label(f, 330, 400, lab::tr("GL_LINE_STRIP (counter runs on)"));
+    label(f, 570, 400, lab::tr("GL_LINES (restarts each segment)"));
     for (int r = 0; r < 6; ++r) {
       const int factor = r == 5 ? p_.factor : kStippleRows[r].factor;
       const int pattern = r == 5 ? p_.pattern : kStippleRows[r].pattern;

@@ -83,8 +83,8 @@ protected:
 private:
   // The scene's text, in design units: the call each cell makes for its first point.
   void labels(lab::Frame& f) const {
-    label(f, 20, 576, "2.3.1: glVertex{2,3,4}{s,i,f,d}[v]: 24 forms, each cell its own viewport with gluOrtho2D (30, 110, 70, 160),");
-    label(f, 20, 558, "each drawing Example 2.2's (50, 100), (70, 80), (90, 150). 2 coordinates: z = 0, w = 1; 3: w = 1; 4: (2x, 2y, 0, w).");
+    label(f, 20, 576, lab::tr("2.3.1: glVertex{2,3,4}{s,i,f,d}[v]: 24 forms, each cell its own viewport with gluOrtho2D (30, 110, 70, 160),"));
+    label(f, 20, 558, lab::tr("each drawing Example 2.2's (50, 100), (70, 80), (90, 150). 2 coordinates: z = 0, w = 1; 3: w = 1; 4: (2x, 2y, 0, w)."));
     for (int row = 0; row < 4; ++row) {
       for (int col = 0; col < 6; ++col) {
         const glm::ivec4 r = viewport(row, col);
@@ -102,8 +102,8 @@ private:
       label(f, 4, float(kTop - kCellH * row - 76), std::string(1, kTypes[row]), {0.6f, 0.1f, 0.1f, 1});
     label(f, 20, 30, std::string("types: s ") + kTypeNames[0] + ", i " + kTypeNames[1] + ", f " + kTypeNames[2] + ", d " + kTypeNames[3] +
                          "; v: the coordinates from an array (const GLshort p1[] = {50, 100}; glVertex2sv (p1);)");
-    label(f, 20, 12, w_ == 2 ? "Every cell the same: the form changes the call, not the vertex."
-                             : "w != 2: the four-coordinate cells' points move to (2x / w, 2y / w).",
+    label(f, 20, 12, w_ == 2 ? lab::tr("Every cell the same: the form changes the call, not the vertex.")
+                             : lab::tr("w != 2: the four-coordinate cells' points move to (2x / w, 2y / w)."),
           w_ == 2 ? lab::Color{0, 0, 0, 1} : lab::Color{0.8f, 0, 0, 1});
   }
 

@@ -71,7 +71,7 @@ protected:
     label(f, 10, 782, "Proposition 8.1 (ii): every conic (8.1) is, after an affine change of coordinates and a constant "
                       "factor, one of these nine");
     if (lambda().isZero()) {
-      label(f, 10, 740, "lambda = 0: every coefficient 0 is no equation of degree 2; any other lambda (-4 .. 4) draws the table",
+      label(f, 10, 740, lab::tr("lambda = 0: every coefficient 0 is no equation of degree 2; any other lambda (-4 .. 4) draws the table"),
             {0.8f, 0, 0, 1});
       return;
     }
@@ -105,11 +105,11 @@ protected:
       if (inv.R != form.R || inv.r != form.r || type != form.name)
         line("computed: " + type + "!", {0.8f, 0, 0, 1});
       if (!cn::realPointsExist(k)) {
-        line("no real point:", {0.7f, 0.1f, 0.1f, 1});
-        line("the set is empty", {0.7f, 0.1f, 0.1f, 1});
+        line(lab::tr("no real point:"), {0.7f, 0.1f, 0.1f, 1});
+        line(lab::tr("the set is empty"), {0.7f, 0.1f, 0.1f, 1});
       } else if (form.R == 2 && form.r == 2 && form.a22 > 0) {
-        line("one real point:", {0.3f, 0.3f, 0.3f, 1});
-        line("the origin", {0.3f, 0.3f, 0.3f, 1});
+        line(lab::tr("one real point:"), {0.3f, 0.3f, 0.3f, 1});
+        line(lab::tr("the origin"), {0.3f, 0.3f, 0.3f, 1});
       }
     }
     label(f, 10, 8, "Each form's numbers are computed from its own A; the equation times lambda has lambda^2 delta and "

@@ -67,7 +67,7 @@ protected:
     b.view().clear = true;
     b.view().clearColor = {1, 1, 1, 1};
     if (!valid()) {
-      label(f, 650, 620, "(a11, a12, a22) = (0, 0, 0): not a conic (the equation has degree < 2)", {0.8f, 0, 0, 1});
+      label(f, 650, 620, lab::tr("(a11, a12, a22) = (0, 0, 0): not a conic (the equation has degree < 2)"), {0.8f, 0, 0, 1});
       return;
     }
     const cn::Equation e = equation();
@@ -83,9 +83,9 @@ protected:
     line(e.text());
     y -= 6;
     const auto aRows = matrixRows(e.a()), ARows = matrixRows(e.A);
-    line("a =");
+    line(lab::tr("a ="));
     for (const auto& r : aRows) line("  " + r);
-    line("A =");
+    line(lab::tr("A ="));
     for (const auto& r : ARows) line("  " + r);
     y -= 6;
     line("delta = det a = " + inv.delta.str());
@@ -101,22 +101,22 @@ protected:
       y -= 6;
       const bool agree = ex.notesDelta == inv.delta && ex.notesBigDelta == inv.Delta && ex.notesR == inv.r && ex.notesBigR == inv.R;
       const lab::Color col = agree ? lab::Color{0.1f, 0.5f, 0.1f, 1} : lab::Color{0.8f, 0, 0, 1};
-      line("the notes print:", col);
+      line(lab::tr("the notes print:"), col);
       line("  " + ex.notes, col);
-      line(agree ? "(the same)" : "(a misprint: the printed equation gives", col);
-      if (!agree) line(" the numbers above, det a and det A)", col);
+      line(agree ? lab::tr("(the same)") : lab::tr("(a misprint: the printed equation gives"), col);
+      if (!agree) line(lab::tr(" the numbers above, det a and det A)"), col);
     }
     if (affine_) {  // Proposition 8.1 (i) corrected: the numbers after an affine change
       const cn::Equation moved = cn::affineChange(e, lab::proj::ints({{2, 1}, {0, 1}}), {0, 1});
       const cn::Invariants after = cn::invariants(moved);
       const lab::Color col{0.55f, 0.2f, 0.1f, 1};
       y -= 6;
-      line("after x1 = 2 x1' + x2', x2 = x2' + 1 (det M = 2):", col);
+      line(lab::tr("after x1 = 2 x1' + x2', x2 = x2' + 1 (det M = 2):"), col);
       line("  delta' = " + after.delta.str() + " = det(M)^2 delta", col);
       line("  Delta' = " + after.Delta.str() + " = det(M)^2 Delta", col);
       line("  r' = " + std::to_string(after.r) + ", R' = " + std::to_string(after.R) + ", " + cn::type(cn::canonical(moved)) + ": the same", col);
-      line("8.1 (i) says all four stay: only r, R, the", col);
-      line("sign of delta and Delta = 0 or not do", col);
+      line(lab::tr("8.1 (i) says all four stay: only r, R, the"), col);
+      line(lab::tr("sign of delta and Delta = 0 or not do"), col);
     }
     char s[120];
     std::snprintf(s, sizeof s, "view: [%s, %s] x [%s, %s], grid 1", lab::proj::num(c.x - half_, 2).c_str(),

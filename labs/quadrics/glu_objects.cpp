@@ -133,8 +133,8 @@ protected:
       label(f, x + 10, y + 330, kCalls[k]);
     }
     // What the notes write differently (8.1.2).
-    label(f, 10, 342, "notes: GLU_OUTSIDE / GLU_INSIDE belong to gluQuadricOrientation, not gluQuadricNormals", {0.6f, 0.1f, 0.1f, 1});
-    label(f, 510, 10, "notes: the sector is gluPartialDisk, not a 7-argument gluDisk", {0.6f, 0.1f, 0.1f, 1});
+    label(f, 10, 342, lab::tr("notes: GLU_OUTSIDE / GLU_INSIDE belong to gluQuadricOrientation, not gluQuadricNormals"), {0.6f, 0.1f, 0.1f, 1});
+    label(f, 510, 10, lab::tr("notes: the sector is gluPartialDisk, not a 7-argument gluDisk"), {0.6f, 0.1f, 0.1f, 1});
   }
 private:
   Objects o_;
@@ -176,8 +176,8 @@ protected:
     }
     const char* names[4] = {"gluSphere", "gluCylinder", "gluDisk", "gluPartialDisk"};
     for (int k = 0; k < 4; ++k) label(f, 250.0f * float(k) + 120, 686, names[k]);
-    label(f, 10, 686, "8.1.2", {0.4f, 0.4f, 0.4f, 1});
-    label(f, 10, 6, "GLU_SILHOUETTE leaves out the edges between coplanar faces: a disk keeps only its circles", {0.35f, 0.35f, 0.35f, 1});
+    label(f, 10, 686, lab::tr("8.1.2"), {0.4f, 0.4f, 0.4f, 1});
+    label(f, 10, 6, lab::tr("GLU_SILHOUETTE leaves out the edges between coplanar faces: a disk keeps only its circles"), {0.35f, 0.35f, 0.35f, 1});
   }
 
 private:

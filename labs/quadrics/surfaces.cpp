@@ -79,7 +79,7 @@ protected:
     b.view().clear = true;
     b.view().clearColor = {0.97f, 0.97f, 0.97f, 1};
     if (!valid()) {
-      label(f, 590, 620, "a = 0: not a quadric (the equation has degree < 2)", {0.8f, 0, 0, 1});
+      label(f, 590, 620, lab::tr("a = 0: not a quadric (the equation has degree < 2)"), {0.8f, 0, 0, 1});
       return;
     }
     const cn::Equation e = equation();
@@ -102,9 +102,9 @@ protected:
     }
     line(text);
     y -= 6;
-    line("a =");
+    line(lab::tr("a ="));
     for (const auto& r : matrixRows(e.a())) line("  " + r);
-    line("A =");
+    line(lab::tr("A ="));
     for (const auto& r : matrixRows(e.A)) line("  " + r);
     y -= 6;
     line("det a = " + inv.delta.str() + ",  det A = " + inv.Delta.str());
@@ -114,8 +114,8 @@ protected:
     line("type: " + type, {0.1f, 0.25f, 0.85f, 1});
     line("canonical: " + canon);
     line("here: " + k.form(), {0.8f, 0.4f, 0, 1});
-    if (!cn::realPointsExist(k)) line("no real points: nothing to draw", {0.8f, 0, 0, 1});
-    line("outside (the gradient's side): orange; inside: blue", {0.4f, 0.4f, 0.4f, 1});
+    if (!cn::realPointsExist(k)) line(lab::tr("no real points: nothing to draw"), {0.8f, 0, 0, 1});
+    line(lab::tr("outside (the gradient's side): orange; inside: blue"), {0.4f, 0.4f, 0.4f, 1});
   }
 
 private:

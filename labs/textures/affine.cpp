@@ -60,7 +60,7 @@ public:
     const glm::dvec2 st = m({point_[0], point_[1]});
     char b[160];
     std::snprintf(b, sizeof b, "(%g, %g) -> (s, t) = (%.4g, %.4g)", double(point_[0]), double(point_[1]), st.x, st.y);
-    label(f, 20, 575, "exercise 7.4.2: (8,7) -> (0.2,0.4), (6,11) -> (0.6,0.8), (13,13) -> (0.2,0.2)", kWhite);
+    label(f, 20, 575, lab::tr("exercise 7.4.2: (8,7) -> (0.2,0.4), (6,11) -> (0.6,0.8), (13,13) -> (0.2,0.2)"), kWhite);
     label(f, 20, 557, b, kWhite);
     const glm::vec2 p = toScreen({point_[0], point_[1]});
     // The marker and the point it marks, one label (the "+" centred on the point).
@@ -80,11 +80,11 @@ public:
       const double want = k == 0 ? 0.3 : 0.4, from = k == 0 ? tex[1].x : tex[1].y, to = k == 0 ? tex[2].x : tex[2].y;
       const double lambda = (want - from) / (to - from);
       const glm::vec2 q = toScreen(glm::vec2(model[1] + lambda * (model[2] - model[1])));
-      label(f, q.x + (k == 0 ? -6 : -44), q.y + (k == 0 ? 20 : 12), k == 0 ? "s = 0.3" : "t = 0.4", {1, 0.45f, 0.45f, 1});
+      label(f, q.x + (k == 0 ? -6 : -44), q.y + (k == 0 ? 20 : 12), k == 0 ? lab::tr("s = 0.3") : lab::tr("t = 0.4"), {1, 0.45f, 0.45f, 1});
     }
     const bool theExercises = point_[0] == 10 && point_[1] == 11;
-    label(f, 20, 40, theExercises ? "red lines: s = 0.3 and t = 0.4 in the texture; the point sits where they cross"
-                                  : "red lines: s = 0.3 and t = 0.4 in the texture, where the exercise's (10, 11) lands", kWhite);
+    label(f, 20, 40, theExercises ? lab::tr("red lines: s = 0.3 and t = 0.4 in the texture; the point sits where they cross")
+                                  : lab::tr("red lines: s = 0.3 and t = 0.4 in the texture, where the exercise's (10, 11) lands"), kWhite);
   }
 
 private:

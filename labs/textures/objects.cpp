@@ -33,15 +33,15 @@ public:
     return s;
   }
   void labels(const Setup&, lab::Frame& f) const override {
-    label(f, 40, 560, "GLuint names[3]; glGenTextures(3, names);  glBindTexture(GL_TEXTURE_2D, names[i]); glTexImage2D(...)", kWhite);
-    label(f, 40, 540, "glDeleteTextures(1, &names[1]);  glGenTextures(1, &names[1]): the freed name may come back", kWhite);
-    label(f, 40, 225, "names[0]: red", kWhite);
-    label(f, 230, 225, "deleted green; new: blue", kWhite);
-    label(f, 420, 225, "names[2]: 8x8 texels", kWhite);
-    label(f, 610, 225, "names[0] again,", kWhite);
-    label(f, 610, 209, "s, t to 2: repeated", kWhite);
-    label(f, 40, 150, "Each object keeps its own texels, wrap and filter rules; binding switches between them", kWhite);
-    label(f, 40, 132, "without uploading anything again (7.3.1).", kWhite);
+    label(f, 40, 560, lab::tr("GLuint names[3]; glGenTextures(3, names);  glBindTexture(GL_TEXTURE_2D, names[i]); glTexImage2D(...)"), kWhite);
+    label(f, 40, 540, lab::tr("glDeleteTextures(1, &names[1]);  glGenTextures(1, &names[1]): the freed name may come back"), kWhite);
+    label(f, 40, 225, lab::tr("names[0]: red"), kWhite);
+    label(f, 230, 225, lab::tr("deleted green; new: blue"), kWhite);
+    label(f, 420, 225, lab::tr("names[2]: 8x8 texels"), kWhite);
+    label(f, 610, 225, lab::tr("names[0] again,"), kWhite);
+    label(f, 610, 209, lab::tr("s, t to 2: repeated"), kWhite);
+    label(f, 40, 150, lab::tr("Each object keeps its own texels, wrap and filter rules; binding switches between them"), kWhite);
+    label(f, 40, 132, lab::tr("without uploading anything again (7.3.1)."), kWhite);
   }
 };
 

@@ -45,8 +45,8 @@ public:
     return s;
   }
   void labels(const Setup&, lab::Frame& f) const override {
-    label(f, 20, 575, "gluSphere with gluQuadricTexture(GL_TRUE), lit, GL_MODULATE", kWhite);
-    label(f, 20, 557, "red band: t = 0.5 (the equator); blue line: s = 0 (the seam)", kWhite);
+    label(f, 20, 575, lab::tr("gluSphere with gluQuadricTexture(GL_TRUE), lit, GL_MODULATE"), kWhite);
+    label(f, 20, 557, lab::tr("red band: t = 0.5 (the equator); blue line: s = 0 (the seam)"), kWhite);
   }
 
 private:

@@ -34,15 +34,15 @@ public:
     return s;
   }
   void labels(const Setup&, lab::Frame& f) const override {
-    label(f, 20, 560, "s, t from -0.5 to 1.5 over 4 x 4 texels; border colour magenta", kWhite);
+    label(f, 20, 560, lab::tr("s, t from -0.5 to 1.5 over 4 x 4 texels; border colour magenta"), kWhite);
     const char* names[5] = {"GL_REPEAT", "GL_MIRRORED_", "GL_CLAMP_TO_", "GL_CLAMP_TO_", "GL_CLAMP"};
     const char* names2[5] = {"", "REPEAT", "EDGE", "BORDER", "(core: see below)"};
     for (int i = 0; i < 5; ++i) {
       label(f, 20.0f + 156.0f * float(i), 370, names[i], kWhite);
       label(f, 20.0f + 156.0f * float(i), 354, names2[i], kWhite);
     }
-    label(f, 20, 150, "GL_CLAMP left the core profile: the shader clamps (s, t) to [0, 1] and samples", kWhite);
-    label(f, 20, 132, "with GL_CLAMP_TO_BORDER (linear: half border at the edge) or _TO_EDGE (nearest).", kWhite);
+    label(f, 20, 150, lab::tr("GL_CLAMP left the core profile: the shader clamps (s, t) to [0, 1] and samples"), kWhite);
+    label(f, 20, 132, lab::tr("with GL_CLAMP_TO_BORDER (linear: half border at the edge) or _TO_EDGE (nearest)."), kWhite);
   }
 
 private:

@@ -108,7 +108,7 @@ protected:
     using lab::proj::num;
     char t[200];
     const float x = 600;
-    label(f, x, 582, "3.3: the matrix stack (the modelling part)");
+    label(f, x, 582, lab::tr("3.3: the matrix stack (the modelling part)"));
     std::snprintf(t, sizeof t, "base %s, shoulder %s, elbow %s, finger +-%s degrees", num(a.base, 1).c_str(),
                   num(a.shoulder, 1).c_str(), num(a.elbow, 1).c_str(), num(a.finger, 1).c_str());
     label(f, x, 564, t);
@@ -136,13 +136,13 @@ protected:
     const glm::dvec4 o(0, 0, 0, 1);
     label(f, x, 308, "elbow " + str(glm::dvec3(elbowFrame(a) * o), 2) + " (orange)", {0.7f, 0.35f, 0, 1});
     label(f, x, 292, "wrist " + str(glm::dvec3(wristFrame(a) * o), 2) + " (cyan)", {0, 0.45f, 0.65f, 1});
-    label(f, x, 276, "finger 1's tip (magenta)", {0.6f, 0, 0.6f, 1});
-    matrixLabel(f, x, 248, "the wrist's frame M = Ry Tb Rz(s) Tu Rz(e) Tf:", wristFrame(a));
-    label(f, x, 150, "top-down (local frames): each call moves the");
-    label(f, x, 134, "  frame the next parts are drawn in;");
-    label(f, x, 112, "bottom-up (global): the same calls act on the");
-    label(f, x, 96, "  vertices, the one written last first.");
-    label(f, 12, 20, animate_ ? "animated by the clock; drag to orbit" : "drag to orbit");
+    label(f, x, 276, lab::tr("finger 1's tip (magenta)"), {0.6f, 0, 0.6f, 1});
+    matrixLabel(f, x, 248, lab::tr("the wrist's frame M = Ry Tb Rz(s) Tu Rz(e) Tf:"), wristFrame(a));
+    label(f, x, 150, lab::tr("top-down (local frames): each call moves the"));
+    label(f, x, 134, lab::tr("  frame the next parts are drawn in;"));
+    label(f, x, 112, lab::tr("bottom-up (global): the same calls act on the"));
+    label(f, x, 96, lab::tr("  vertices, the one written last first."));
+    label(f, 12, 20, animate_ ? lab::tr("animated by the clock; drag to orbit") : lab::tr("drag to orbit"));
   }
 
 private:

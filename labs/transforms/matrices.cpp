@@ -102,32 +102,32 @@ protected:
 
     // The numbers: the call, its matrix, and the vertex (1, 1, 1) through it.
     const glm::dmat4 m = matrix();
-    label(f, 620, 575, "3.2: one map, one 4x4 matrix (homogeneous coordinates)");
+    label(f, 620, 575, lab::tr("3.2: one map, one 4x4 matrix (homogeneous coordinates)"));
     label(f, 620, 545, callText());
-    matrixLabel(f, 620, 520, "its matrix (what GL multiplies the modelview by):", m);
+    matrixLabel(f, 620, 520, lab::tr("its matrix (what GL multiplies the modelview by):"), m);
     if (kind_ == Rotate) {
       const glm::dvec3 u = glm::normalize(v(axis_));
       label(f, 620, 430, "u = axis / |axis| = " + str(u) + ";");
-      label(f, 620, 412, "R = u u^T (1 - cos) + cos I + sin [u]x");
+      label(f, 620, 412, lab::tr("R = u u^T (1 - cos) + cos I + sin [u]x"));
     } else if (kind_ == Affine) {
-      label(f, 620, 430, "x -> a x + b: a = the 3x3 block, b = the last column;");
-      label(f, 620, 412, "glMultMatrixf reads the 16 numbers column by column");
+      label(f, 620, 430, lab::tr("x -> a x + b: a = the 3x3 block, b = the last column;"));
+      label(f, 620, 412, lab::tr("glMultMatrixf reads the 16 numbers column by column"));
     } else if (kind_ == Translate) {
-      label(f, 620, 430, "a translation is not linear in R^3 (3.2), but it is one");
-      label(f, 620, 412, "4x4 matrix in homogeneous coordinates");
+      label(f, 620, 430, lab::tr("a translation is not linear in R^3 (3.2), but it is one"));
+      label(f, 620, 412, lab::tr("4x4 matrix in homogeneous coordinates"));
     }
     const glm::dvec4 p(1, 1, 1, 1), q = m * p;
-    label(f, 620, 380, "the vertex (1, 1, 1):");
+    label(f, 620, 380, lab::tr("the vertex (1, 1, 1):"));
     label(f, 620, 362, "  before (cyan)    " + str(p), {0, 0.45f, 0.65f, 1});
     label(f, 620, 344, "  after (magenta)  M p = " + str(q), {0.6f, 0, 0.6f, 1});
-    label(f, 620, 314, "the corners (1, 0, 0), (0, 1, 0), (0, 0, 1) go to the");
-    label(f, 620, 296, "first three columns plus the last:");
+    label(f, 620, 314, lab::tr("the corners (1, 0, 0), (0, 1, 0), (0, 0, 1) go to the"));
+    label(f, 620, 296, lab::tr("first three columns plus the last:"));
     for (int k = 0; k < 3; ++k) {
       glm::dvec4 e(0, 0, 0, 1);
       e[k] = 1;
       label(f, 620, 278 - 18 * float(k), "  " + str(glm::dvec3(e)) + " -> " + str(glm::dvec3(m * e)));
     }
-    label(f, 12, 20, "grey: the unit cube [0, 1]^3; coloured: its image. Drag to orbit.");
+    label(f, 12, 20, lab::tr("grey: the unit cube [0, 1]^3; coloured: its image. Drag to orbit."));
   }
 
 private:

@@ -107,18 +107,18 @@ protected:
 
     using lab::proj::describe;
     using lab::proj::image;
-    label(f, 12, 580, "Example 3.2: the real points of x1 + x2 - x3 + 2 = 0");
-    label(f, 12, 562, "(orange grid) go to infinity; P, Q real, R at infinity");
-    matrixLabel(f, 12, 120, "A =", a);
-    label(f, 12, 30, "drag to orbit this camera");
-    label(f, 512, 580, "glMultMatrixf (A), the same glVertex calls:");
+    label(f, 12, 580, lab::tr("Example 3.2: the real points of x1 + x2 - x3 + 2 = 0"));
+    label(f, 12, 562, lab::tr("(orange grid) go to infinity; P, Q real, R at infinity"));
+    matrixLabel(f, 12, 120, lab::tr("A ="), a);
+    label(f, 12, 30, lab::tr("drag to orbit this camera"));
+    label(f, 512, 580, lab::tr("glMultMatrixf (A), the same glVertex calls:"));
     label(f, 512, 562, "P' = " + describe(image(kA, kP)), {0.6f, 0, 0.6f, 1});
     label(f, 512, 544, "Q' = " + describe(image(kA, kQ)), {0.7f, 0.35f, 0, 1});
-    label(f, 512, 526, "R' = [-1, 5, 1, -2] = [1/2, -5/2, -1/2, 1], a real point:", {0, 0.45f, 0.65f, 1});
-    label(f, 512, 508, "  (1/2, -5/2, -1/2); its w < 0 is clipped by GL, so R is", {0, 0.45f, 0.65f, 1});
-    label(f, 512, 490, "  sent as [-1, 1, -2, 0] (the same point): A gives w = 2", {0, 0.45f, 0.65f, 1});
-    label(f, 512, 48, "the segment PQ ends at infinity: its image is a ray to Q'");
-    label(f, 512, 30, transpose_ ? "A TRANSPOSED: rows passed where GL reads columns" : "the cube's image: a projectively distorted box");
+    label(f, 512, 526, lab::tr("R' = [-1, 5, 1, -2] = [1/2, -5/2, -1/2, 1], a real point:"), {0, 0.45f, 0.65f, 1});
+    label(f, 512, 508, lab::tr("  (1/2, -5/2, -1/2); its w < 0 is clipped by GL, so R is"), {0, 0.45f, 0.65f, 1});
+    label(f, 512, 490, lab::tr("  sent as [-1, 1, -2, 0] (the same point): A gives w = 2"), {0, 0.45f, 0.65f, 1});
+    label(f, 512, 48, lab::tr("the segment PQ ends at infinity: its image is a ray to Q'"));
+    label(f, 512, 30, transpose_ ? lab::tr("A TRANSPOSED: rows passed where GL reads columns") : lab::tr("the cube's image: a projectively distorted box"));
   }
 
 private:

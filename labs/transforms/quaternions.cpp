@@ -186,7 +186,7 @@ protected:
     using lab::proj::num;
     char s[200];
     const glm::dvec3 u = glm::normalize(axis());
-    label(f, 12, 582, "1. q v q* = glRotatef (a, u)");
+    label(f, 12, 582, lab::tr("1. q v q* = glRotatef (a, u)"));
     std::snprintf(s, sizeof s, "a = %s, u = %s", num(angle_).c_str(), str(u, 3).c_str());
     label(f, 12, 150, s);
     label(f, 12, 132, "q = " + qq.str(3));
@@ -198,29 +198,29 @@ protected:
     for (size_t i = 0; i < 3; ++i) label(f, 12, 112 - 16 * float(i), rows[i]);
     std::snprintf(s, sizeof s, "= glRotatef's matrix (largest difference %.0e)", worst);
     label(f, 12, 58, s);
-    label(f, 12, 40, "left: glRotatef; right: glMultMatrixf (q)");
+    label(f, 12, 40, lab::tr("left: glRotatef; right: glMultMatrixf (q)"));
 
-    label(f, 345, 582, "2. slerp (blue) against Euler angles (red)");
+    label(f, 345, 582, lab::tr("2. slerp (blue) against Euler angles (red)"));
     std::snprintf(s, sizeof s, "t = %s; from (%s, %s, %s) to (%s, %s, %s)", num(tt, 2).c_str(), num(e0.yaw).c_str(),
                   num(e0.pitch).c_str(), num(e0.roll).c_str(), num(e1.yaw).c_str(), num(e1.pitch).c_str(), num(e1.roll).c_str());
     label(f, 345, 150, s);
     const quat::Quat qs = quat::slerp(q0, q1, tt);
     label(f, 345, 132, "slerp = " + qs.str(3));
-    label(f, 345, 114, "slerp: one axis, constant speed (magenta)");
-    label(f, 345, 96, "Euler lerp: a detour (orange)");
+    label(f, 345, 114, lab::tr("slerp: one axis, constant speed (magenta)"));
+    label(f, 345, 96, lab::tr("Euler lerp: a detour (orange)"));
     std::snprintf(s, sizeof s, "angle between q0 and q1: %s degrees", num(2 * glm::degrees(std::acos(std::min(1.0, std::fabs(quat::dot(q0, q1))))), 1).c_str());
     label(f, 345, 78, s);
 
-    label(f, 678, 582, "3. Euler angles: gimbal lock");
+    label(f, 678, 582, lab::tr("3. Euler angles: gimbal lock"));
     std::snprintf(s, sizeof s, "yaw %s, pitch %s, roll %s", num(g.yaw).c_str(), num(g.pitch).c_str(), num(g.roll).c_str());
     label(f, 678, 150, s);
-    label(f, 678, 132, "glRotatef (yaw, 0,1,0); (pitch, 1,0,0);");
-    label(f, 678, 116, "glRotatef (roll, 0, 0, 1)");
+    label(f, 678, 132, lab::tr("glRotatef (yaw, 0,1,0); (pitch, 1,0,0);"));
+    label(f, 678, 116, lab::tr("glRotatef (roll, 0, 0, 1)"));
     const bool locked = std::fabs(std::fabs(g.pitch) - 90) < 0.5;
-    label(f, 678, 96, locked ? "pitch = 90: the roll ring (blue) lies in" : "at pitch = 90 the roll ring (blue) would lie");
-    label(f, 678, 80, locked ? "the yaw ring's plane (green): yaw and roll" : "in the yaw ring's plane (green): yaw and");
-    label(f, 678, 64, locked ? "turn about one axis; a freedom is lost" : "roll would turn about one axis");
-    label(f, 678, 40, "drag to orbit the cameras");
+    label(f, 678, 96, locked ? lab::tr("pitch = 90: the roll ring (blue) lies in") : lab::tr("at pitch = 90 the roll ring (blue) would lie"));
+    label(f, 678, 80, locked ? lab::tr("the yaw ring's plane (green): yaw and roll") : lab::tr("in the yaw ring's plane (green): yaw and"));
+    label(f, 678, 64, locked ? lab::tr("turn about one axis; a freedom is lost") : lab::tr("roll would turn about one axis"));
+    label(f, 678, 40, lab::tr("drag to orbit the cameras"));
   }
 
 private:

@@ -147,7 +147,7 @@ protected:
                     lab::view::depthResolution(p, 40));
       label(f, x, 60, s);
     }
-    label(f, 12, 30, "4.2.3: a small dnear packs the whole scene into the last sliver of depth: keep dnear as large as the scene allows");
+    label(f, 12, 30, lab::tr("4.2.3: a small dnear packs the whole scene into the last sliver of depth: keep dnear as large as the scene allows"));
   }
 
 private:

@@ -47,8 +47,8 @@ protected:
     std::snprintf(s, sizeof s, "%s: phi = %s, L = %s; projectors at %s degrees to the plane", name, num(angle_).c_str(),
                   num(factor_).c_str(), num(lab::view::projectorAngle(factor_), 1).c_str());
     label(f, 12, 130, s);
-    matrixLabel(f, 12, 110, "the shear (glMultMatrixf after glOrtho):", lab::view::obliqueShear(angle_, factor_));
-    matrixLabel(f, 512, 110, "glOrtho x shear:", c.projection.matrix());
+    matrixLabel(f, 12, 110, lab::tr("the shear (glMultMatrixf after glOrtho):"), lab::view::obliqueShear(angle_, factor_));
+    matrixLabel(f, 512, 110, lab::tr("glOrtho x shear:"), c.projection.matrix());
   }
 
 private:

@@ -69,12 +69,12 @@ protected:
   void explain(const CameraSpec& c, lab::Frame& f) const override {
     const glm::dmat4 m = c.projection.matrix();
     if (!c.projection.invalid().empty()) return;
-    matrixLabel(f, 12, 110, call_ ? "glFrustum's matrix (a perspective: not (4.1))" : "(4.1), the normalisation (= glOrtho's matrix):", m);
+    matrixLabel(f, 12, 110, call_ ? lab::tr("glFrustum's matrix (a perspective: not (4.1))") : lab::tr("(4.1), the normalisation (= glOrtho's matrix):"), m);
     char s[160];
     std::snprintf(s, sizeof s, "z_near = -dnear = %s, z_far = -dfar = %s", lab::proj::num(-near_).c_str(), lab::proj::num(-far_).c_str());
     label(f, 12, 130, s);
-    if (normalised_) label(f, 512, 40, "normalised: the box is now the cube [-1, 1]^3 (purple)");
-    else label(f, 512, 40, "equal cubes, equal sizes: projectors are parallel");
+    if (normalised_) label(f, 512, 40, lab::tr("normalised: the box is now the cube [-1, 1]^3 (purple)"));
+    else label(f, 512, 40, lab::tr("equal cubes, equal sizes: projectors are parallel"));
   }
 
 private:

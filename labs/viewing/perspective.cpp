@@ -50,7 +50,7 @@ protected:
     char s[220];
     if (mode_ == Persp) {
       const lab::view::FrustumArgs a = lab::view::perspectiveFrustum(theta_, aspect_, near_, far_);
-      label(f, 12, 130, "= the symmetric frustum: ywmax = dnear tan(theta/2), xwmax = aspect ywmax:");
+      label(f, 12, 130, lab::tr("= the symmetric frustum: ywmax = dnear tan(theta/2), xwmax = aspect ywmax:"));
       std::snprintf(s, sizeof s, "  glFrustum (%s, %s, %s, %s, %s, %s)", num(a.left).c_str(), num(a.right).c_str(), num(a.bottom).c_str(),
                     num(a.top).c_str(), num(a.zNear).c_str(), num(a.zFar).c_str());
       label(f, 12, 112, s);
@@ -62,11 +62,11 @@ protected:
                       num(near_).c_str(), num(far_).c_str());
         label(f, 12, 130, s);
       } else {
-        label(f, 12, 130, "asymmetric (xwmin != -xwmax or ywmin != -ywmax):");
-        label(f, 12, 112, "  no gluPerspective call gives this volume");
+        label(f, 12, 130, lab::tr("asymmetric (xwmin != -xwmax or ywmin != -ywmax):"));
+        label(f, 12, 112, lab::tr("  no gluPerspective call gives this volume"));
       }
     } else {
-      label(f, 12, 130, "glOrtho with the same numbers: a box, no foreshortening");
+      label(f, 12, 130, lab::tr("glOrtho with the same numbers: a box, no foreshortening"));
     }
     // Foreshortening: the on-screen height of each cube's front edge, by the matrices.
     const lab::view::ViewFrame fr = lab::view::lookAtFrame(c.eye, c.ref, c.up);
@@ -79,7 +79,7 @@ protected:
       label(f, 12, y, s);
       y -= 18;
     }
-    matrixLabel(f, 512, 110, "the projection matrix:", c.projection.matrix());
+    matrixLabel(f, 512, 110, lab::tr("the projection matrix:"), c.projection.matrix());
   }
 
 private:

@@ -166,7 +166,7 @@ void ViewingScene::build(Builder& b, lab::Frame& f) const {
   outside(b, c, fr, bad.empty());
 
   // ---- The shared numbers.
-  label(f, 12, 582, "the camera's view:");
+  label(f, 12, 582, lab::tr("the camera's view:"));
   char s[220];
   std::snprintf(s, sizeof s, "gluLookAt (%s, %s, %s,  %s, %s, %s,  %s, %s, %s);", num(c.eye.x).c_str(), num(c.eye.y).c_str(),
                 num(c.eye.z).c_str(), num(c.ref.x).c_str(), num(c.ref.y).c_str(), num(c.ref.z).c_str(), num(c.up.x).c_str(),
@@ -174,12 +174,12 @@ void ViewingScene::build(Builder& b, lab::Frame& f) const {
   label(f, 12, 564, s);
   label(f, 12, 546, c.projection.text());
   if (!bad.empty()) {
-    label(f, 12, 300, "nothing is drawn:", {0.8f, 0, 0, 1});
+    label(f, 12, 300, lab::tr("nothing is drawn:"), {0.8f, 0, 0, 1});
     label(f, 12, 282, bad, {0.8f, 0, 0, 1});
   }
-  label(f, 512, 582, "outside: P0 (black), Pref (orange), u v n (red green blue),");
-  label(f, 512, 564, "the view volume: near face orange, far face purple");
-  label(f, 512, 20, "drag to orbit the observer");
+  label(f, 512, 582, lab::tr("outside: P0 (black), Pref (orange), u v n (red green blue),"));
+  label(f, 512, 564, lab::tr("the view volume: near face orange, far face purple"));
+  label(f, 512, 20, lab::tr("drag to orbit the observer"));
   explain(c, f);
 }
 
