@@ -1,5 +1,7 @@
 #include "common/math/geometry.hpp"
 
+#include "common/i18n/i18n.hpp"  // LAB_TEXT only: lab::math translates nothing
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -17,13 +19,14 @@ std::string fmt(const V3& v) { return "(" + fmt(v.x) + ", " + fmt(v.y) + ", " + 
 
 const char* relationName(Relation r) {
   switch (r) {
-    case Relation::Disjoint: return "disjoint";
-    case Relation::Crossing: return "crossing";
-    case Relation::Touching: return "touching";
-    case Relation::CollinearOverlap: return "collinear-overlap";
-    case Relation::CollinearDisjoint: return "collinear-disjoint";
-    case Relation::Parallel: return "parallel";
-    case Relation::Skew: return "skew";
+    // The answers' identifiers (--json); marked for the catalogue, where a picture shows them.
+    case Relation::Disjoint: return LAB_TEXT("disjoint");
+    case Relation::Crossing: return LAB_TEXT("crossing");
+    case Relation::Touching: return LAB_TEXT("touching");
+    case Relation::CollinearOverlap: return LAB_TEXT("collinear-overlap");
+    case Relation::CollinearDisjoint: return LAB_TEXT("collinear-disjoint");
+    case Relation::Parallel: return LAB_TEXT("parallel");
+    case Relation::Skew: return LAB_TEXT("skew");
   }
   return "?";
 }
@@ -207,9 +210,9 @@ std::string equation(const Plane& pl) { return linearForm({pl.A, pl.B, pl.C, pl.
 
 const char* sideName(Side s) {
   switch (s) {
-    case Side::Front: return "front";
-    case Side::Back: return "back";
-    case Side::On: return "on the plane";
+    case Side::Front: return LAB_TEXT("front");
+    case Side::Back: return LAB_TEXT("back");
+    case Side::On: return LAB_TEXT("on the plane");
   }
   return "?";
 }

@@ -62,7 +62,7 @@ protected:
 private:
   // The scene's text, in design units.
   void labels(lab::Frame& f) const {
-    label(f, 20, 6, kGlEndNote, {0.6f, 0.1f, 0.1f, 1});
+    label(f, 20, 6, lab::tr(kGlEndNote), {0.6f, 0.1f, 0.1f, 1});
     auto modeName = [](int m) { return m == kModeFill ? "GL_FILL" : m == kModeLine ? "GL_LINE" : "GL_POINT"; };
     label(f, 40, 375, lab::tr("vertices listed counter-clockwise"));
     label(f, 440, 375, lab::tr("vertices listed clockwise"));
@@ -71,7 +71,7 @@ private:
     label(f, 20, 40, s);
     label(f, 20, 20, p_.cull ? std::string("glEnable(GL_CULL_FACE); glCullFace(") +
                                          (p_.cullFace == kFront ? "GL_FRONT" : p_.cullFace == kBack ? "GL_BACK" : "GL_FRONT_AND_BACK") + ")"
-                                    : std::string("GL_CULL_FACE disabled"));
+                                    : std::string(lab::tr("GL_CULL_FACE disabled")));
   }
 
   FacesParams p_;

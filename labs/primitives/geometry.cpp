@@ -102,17 +102,17 @@ private:
       const auto& c = kSegmentCases[i];
       const float ox = 10.0f + 200.0f * float(i);
       Intersection r = intersect2d({c.a[0], c.a[1]}, {c.b[0], c.b[1]}, {c.c[0], c.c[1]}, {c.d[0], c.d[1]});
-      label(f, ox + 6, 470, c.title);
-      label(f, ox + 6, 454, relationName(r.relation), {0.2f, 0.2f, 0.6f, 1});
+      label(f, ox + 6, 470, lab::tr(c.title));
+      label(f, ox + 6, 454, lab::tr(relationName(r.relation)), {0.2f, 0.2f, 0.6f, 1});
       char b[80];
       std::snprintf(b, sizeof b, "f_CD(A) f_CD(B) = %s", fmt(r.fA * r.fB).c_str());
       label(f, ox + 6, 250, b, {0.3f, 0.3f, 0.3f, 1});
       std::snprintf(b, sizeof b, "f_AB(C) f_AB(D) = %s", fmt(r.fC * r.fD).c_str());
       label(f, ox + 6, 234, b, {0.3f, 0.3f, 0.3f, 1});
       if (r.relation == Relation::CollinearOverlap)
-        label(f, ox + 6, 218, "common: " + fmt(V2(r.overlapFrom)) + "-" + fmt(V2(r.overlapTo)), {0.3f, 0.3f, 0.3f, 1});
+        label(f, ox + 6, 218, lab::fill(lab::tr("common: {}-{}"), {fmt(V2(r.overlapFrom)), fmt(V2(r.overlapTo))}), {0.3f, 0.3f, 0.3f, 1});
       else if (r.intersects)
-        label(f, ox + 6, 218, "point " + fmt(V2(r.point)), {0.3f, 0.3f, 0.3f, 1});
+        label(f, ox + 6, 218, lab::fill(lab::tr("point {}"), {fmt(V2(r.point))}), {0.3f, 0.3f, 0.3f, 1});
       const char* names[4] = {"A", "B", "C", "D"};
       const double* pts[4] = {c.a, c.b, c.c, c.d};
       // One label a point: a common endpoint is named once, "B = C".

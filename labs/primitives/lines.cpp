@@ -54,7 +54,7 @@ protected:
 private:
   // The scene's text, in design units.
   void labels(lab::Frame& f) const {
-    label(f, 20, 6, kGlEndNote, {0.6f, 0.1f, 0.1f, 1});
+    label(f, 20, 6, lab::tr(kGlEndNote), {0.6f, 0.1f, 0.1f, 1});
     const char* names[3] = {"GL_LINES", "GL_LINE_STRIP", "GL_LINE_LOOP"};
     for (int panel = 0; panel < 3; ++panel) {
       const float ox = 10.0f + 300.0f * float(panel), oy = 60;
@@ -64,11 +64,14 @@ private:
             {0.3f, 0.3f, 0.3f, 1});
     }
     const int n = p_.vertices;
-    char b[200];
-    std::snprintf(b, sizeof b, "%d vertices: GL_LINES draws %d segment%s%s, GL_LINE_STRIP %d, GL_LINE_LOOP %d.  %s, width %g",
-                  n, n / 2, n / 2 == 1 ? "" : "s", n % 2 ? " (the last vertex stays alone)" : "", n - 1, n,
-                  p_.shade == kFlat ? "GL_FLAT" : "GL_SMOOTH", double(p_.width));
-    label(f, 20, 25, b);
+    char width[32];
+    std::snprintf(width, sizeof width, "%g", double(p_.width));
+    const auto k = [](int v) { return std::to_string(v); };
+    const char* pattern = n / 2 == 1 ? (n % 2 ? LAB_TEXT("{} vertices: GL_LINES draws {} segment (the last vertex stays alone), GL_LINE_STRIP {}, GL_LINE_LOOP {}.  {}, width {}")
+                                              : LAB_TEXT("{} vertices: GL_LINES draws {} segment, GL_LINE_STRIP {}, GL_LINE_LOOP {}.  {}, width {}"))
+                                     : (n % 2 ? LAB_TEXT("{} vertices: GL_LINES draws {} segments (the last vertex stays alone), GL_LINE_STRIP {}, GL_LINE_LOOP {}.  {}, width {}")
+                                              : LAB_TEXT("{} vertices: GL_LINES draws {} segments, GL_LINE_STRIP {}, GL_LINE_LOOP {}.  {}, width {}"));
+    label(f, 20, 25, lab::fill(lab::tr(pattern), {k(n), k(n / 2), k(n - 1), k(n), p_.shade == kFlat ? "GL_FLAT" : "GL_SMOOTH", width}));
   }
 
   LinesParams p_;

@@ -139,21 +139,22 @@ private:
       const auto cross = selfCrossings(v);
       const auto t = turns(v);
       label(f, x, 490, title);
-      label(f, x, 190, "1 coplanar: rank of (2.1) = " + std::to_string(coplanarityRank(v3)) + " (every z = 0): kept", kGrey);
-      label(f, x, 172, cross.empty() ? std::string("2 no self-intersection: no two edges meet: kept")
-                                     : "2 no self-intersection: " + std::to_string(cross.size()) + " crossings, [P" +
-                                           std::to_string(cross[0].i + 1) + "P" + std::to_string(cross[0].i + 2) + "] x [P" +
-                                           std::to_string(cross[0].j + 1) + "P" + std::to_string(cross[0].j + 2) + "] first: broken",
+      label(f, x, 190, lab::fill(lab::tr("1 coplanar: rank of (2.1) = {} (every z = 0): kept"), {std::to_string(coplanarityRank(v3))}), kGrey);
+      const auto P = [](size_t k) { return "P" + std::to_string(k); };
+      label(f, x, 172, cross.empty() ? std::string(lab::tr("2 no self-intersection: no two edges meet: kept"))
+                                     : lab::fill(lab::tr("2 no self-intersection: {} crossings, [{}{}] x [{}{}] first: broken"),
+                                                 {std::to_string(cross.size()), P(cross[0].i + 1), P(cross[0].i + 2), P(cross[0].j + 1),
+                                                  P(cross[0].j + 2)}),
             cross.empty() ? kGrey : kRed);
       std::string right;
       for (size_t i = 0; i < t.size(); ++i)
         if (t[i] == Turn::Right) right += (right.empty() ? "P" : ", P") + std::to_string(i + 1);
-      label(f, x, 154, convex(v) ? std::string("3 convex: every turn the same way: kept (rule 2 still fails)")
-                                 : "3 convex: a right turn at " + right + ": broken",
+      label(f, x, 154, convex(v) ? std::string(lab::tr("3 convex: every turn the same way: kept (rule 2 still fails)"))
+                                 : lab::fill(lab::tr("3 convex: a right turn at {}: broken"), {right}),
             convex(v) ? kGrey : kRed);
     };
-    rules(20, darts[0], "a dart: simple but not convex");
-    rules(510, stars[0], "a pentagram: every turn left, but not simple");
+    rules(20, darts[0], lab::tr("a dart: simple but not convex"));
+    rules(510, stars[0], lab::tr("a pentagram: every turn left, but not simple"));
     label(f, 20, 464, lab::tr("GL_POLYGON as given"));
     label(f, 255, 464, pieces_ ? lab::tr("convex pieces: GL_TRIANGLES") : lab::tr("GL_POLYGON again (the mistake)"));
     label(f, 510, 464, lab::tr("GL_POLYGON as given"));

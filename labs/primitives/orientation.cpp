@@ -55,8 +55,8 @@ private:
     Plane sq = planeThrough({1, 1, 1}, {-1, 1, 1}, {-1, -1, 1});
     if (p_.reversed) sq = planeThrough({1, -1, 1}, {-1, -1, 1}, {-1, 1, 1});
     label(f, 30, 375, p_.reversed ? lab::tr("Example 2.1 reversed: A4 A3 A2 A1") : lab::tr("Example 2.1: A1 A2 A3 A4 (z = 1)"));
-    label(f, 30, 359, "plane " + equation(sq) + ",  N = " + fmt(sq.normal()));
-    label(f, 30, 343, "(0,0,2): " + std::string(sideName(side(sq, {0, 0, 2}))) + ",  (0,0,0): " + sideName(side(sq, {0, 0, 0})));
+    label(f, 30, 359, lab::fill(lab::tr("plane {},  N = {}"), {equation(sq), fmt(sq.normal())}));
+    label(f, 30, 343, "(0,0,2): " + lab::tr(std::string(sideName(side(sq, {0, 0, 2})))) + ",  (0,0,0): " + lab::tr(std::string(sideName(side(sq, {0, 0, 0})))));
     // Exercise 2.4.8: A, B, C in z = 0 and the point (-1, 2, 6).
     V3 A{2, 3, 0}, B{5, 4, 0}, C{0, 8, 0};
     Plane tri = p_.reversed ? planeThrough(A, C, B) : planeThrough(A, B, C);

@@ -46,9 +46,9 @@ protected:
 private:
   // The scene's text, in design units.
   void labels(lab::Frame& f) const {
-    label(f, 20, 6, kGlEndNote, {0.6f, 0.1f, 0.1f, 1});
-    label(f, 20, 335, "Example 2.2: glVertex2i(50,100), (70,80), (90,150)" +
-                                std::string(p_.vectorForm ? " as glVertex2iv" : ""));
+    label(f, 20, 6, lab::tr(kGlEndNote), {0.6f, 0.1f, 0.1f, 1});
+    label(f, 20, 335, p_.vectorForm ? lab::tr("Example 2.2: glVertex2i(50,100), (70,80), (90,150) as glVertex2iv")
+                                    : lab::tr("Example 2.2: glVertex2i(50,100), (70,80), (90,150)"));
     label(f, 20, 40, lab::tr("glPointSize(1) ... glPointSize(10); the three points use point_size"));
     for (int i = 1; i <= 10; ++i) label(f, 200 + 40 * i - 4, 250, std::to_string(i));
   }

@@ -37,10 +37,11 @@ protected:
 private:
   // The scene's text, in design units.
   void labels(lab::Frame& f) const {
-    label(f, 20, 6, kGlEndNote, {0.6f, 0.1f, 0.1f, 1});
-    const char* names[4] = {"checker", "diagonal", "halftone", "letter F"};
-    label(f, 20, 375, std::string("glPolygonStipple(") + names[p_.pattern % 4] + "): a 32x32 mask fixed to the window, " +
-                                 (p_.enabled ? "enabled" : "disabled"));
+    label(f, 20, 6, lab::tr(kGlEndNote), {0.6f, 0.1f, 0.1f, 1});
+    const char* names[4] = {LAB_TEXT("checker"), LAB_TEXT("diagonal"), LAB_TEXT("halftone"), LAB_TEXT("letter F")};
+    label(f, 20, 375, lab::fill(p_.enabled ? lab::tr("glPolygonStipple({}): a 32x32 mask fixed to the window, enabled")
+                                           : lab::tr("glPolygonStipple({}): a 32x32 mask fixed to the window, disabled"),
+                                {lab::tr(names[p_.pattern % 4])}));
     label(f, 20, 20, lab::tr("first byte = bottom row, most significant bit = leftmost pixel"));
   }
 

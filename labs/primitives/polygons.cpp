@@ -72,7 +72,7 @@ protected:
 private:
   // The scene's text, in design units.
   void labels(lab::Frame& f) const {
-    label(f, 20, 6, kGlEndNote, {0.6f, 0.1f, 0.1f, 1});
+    label(f, 20, 6, lab::tr(kGlEndNote), {0.6f, 0.1f, 0.1f, 1});
     for (const auto& panel : kPolyPanels) {
       label(f, float(panel.x) + 8, float(panel.y) + 228, panel.name);
       if (panel.mode < 0) continue;
@@ -83,9 +83,10 @@ private:
       // The same assembly rules the renderer draws with (common/assembly).
       const lab::AssemblyCount c = lab::countPrimitives(unsigned(panel.mode), n);
       const bool quads = panel.mode == kQuads || panel.mode == kQuadStrip;
-      std::string b = std::to_string(n) + " vertices: " + std::to_string(c.polygons) +
-                      (quads ? " quads" : panel.mode == kPolygon ? " polygon" : " triangles");
-      if (c.unused) b += ", " + std::to_string(c.unused) + " unused";
+      std::string b = lab::fill(quads ? lab::tr("{} vertices: {} quads") : panel.mode == kPolygon ? lab::tr("{} vertices: {} polygon")
+                                                                             : lab::tr("{} vertices: {} triangles"),
+                                {std::to_string(n), std::to_string(c.polygons)});
+      if (c.unused) b += ", " + lab::fill(lab::tr("{} unused"), {std::to_string(c.unused)});
       label(f, float(panel.x) + 8, float(panel.y) + 212, b, {0.3f, 0.3f, 0.3f, 1});
     }
     // Exercise 2.4.16: 40 vertices between glBegin(GL_TRIANGLES) and glEnd().
@@ -95,9 +96,9 @@ private:
     label(f, float(ex.x) + 8, float(ex.y) + 160,
         "40 = 3 x " + std::to_string(forty.triangles) + " + " + std::to_string(forty.unused));
     label(f, float(ex.x) + 8, float(ex.y) + 140,
-        "-> " + std::to_string(forty.triangles) + " triangles, " + std::to_string(forty.unused) + " vertex unused");
-    label(f, float(ex.x) + 8, float(ex.y) + 110, "polygon mode: " +
-        std::string(p_.mode == kModeFill ? "GL_FILL" : p_.mode == kModeLine ? "GL_LINE" : "GL_POINT"));
+        lab::fill(lab::tr("-> {} triangles, {} vertex unused"), {std::to_string(forty.triangles), std::to_string(forty.unused)}));
+    label(f, float(ex.x) + 8, float(ex.y) + 110,
+          lab::fill(lab::tr("polygon mode: {}"), {p_.mode == kModeFill ? "GL_FILL" : p_.mode == kModeLine ? "GL_LINE" : "GL_POINT"}));
     label(f, float(ex.x) + 8, float(ex.y) + 90, lab::tr("glShadeModel(GL_FLAT): one colour"));
     label(f, float(ex.x) + 8, float(ex.y) + 74, lab::tr("per primitive"));
   }

@@ -26,12 +26,12 @@ const std::array<float, 3> kLineColors[8] = {{1, 0, 0}, {0, 0.6f, 0}, {0, 0, 1},
                                              {0.6f, 0, 0.8f}, {0, 0.6f, 0.7f}, {0.5f, 0.5f, 0}, {0.8f, 0, 0.4f}};
 
 // ---- stipple --------------------------------------------------------------------------------
-const StippleRow kStippleRows[6] = {{1, 0x00FF, "dashes of 8"},
-                                    {2, 0x00FF, "factor 2 doubles each bit"},
-                                    {1, 0x0C0F, "the course's dash-dot"},
-                                    {3, 0x0C0F, "... times 3"},
-                                    {1, 0xAAAA, "every other pixel"},
-                                    {0, 0, "the parameters 'factor' and 'pattern'"}};
+const StippleRow kStippleRows[6] = {{1, 0x00FF, LAB_TEXT("dashes of 8")},
+                                    {2, 0x00FF, LAB_TEXT("factor 2 doubles each bit")},
+                                    {1, 0x0C0F, LAB_TEXT("the course's dash-dot")},
+                                    {3, 0x0C0F, LAB_TEXT("... times 3")},
+                                    {1, 0xAAAA, LAB_TEXT("every other pixel")},
+                                    {0, 0, LAB_TEXT("the parameters 'factor' and 'pattern'")}};
 
 // ---- shading --------------------------------------------------------------------------------
 
@@ -99,10 +99,10 @@ std::array<uint8_t, 128> stipplePattern(int which) {
 
 // ---- geometry -------------------------------------------------------------------------------
 const SegmentCase kSegmentCases[4] = {
-    {"a crossing", {1, 1}, {9, 7}, {1, 8}, {8, 1}},
-    {"exercise 2.4.1", {3, 1}, {5, 3}, {10, 8}, {1, -1}},
-    {"parallel segments", {1, 2}, {8, 6}, {2, 0}, {9, 4}},
-    {"a common endpoint", {1, 1}, {5, 5}, {5, 5}, {9, 1}},
+    {LAB_TEXT("a crossing"), {1, 1}, {9, 7}, {1, 8}, {8, 1}},
+    {LAB_TEXT("exercise 2.4.1"), {3, 1}, {5, 3}, {10, 8}, {1, -1}},
+    {LAB_TEXT("parallel segments"), {1, 2}, {8, 6}, {2, 0}, {9, 4}},
+    {LAB_TEXT("a common endpoint"), {1, 1}, {5, 5}, {5, 5}, {9, 1}},
 };
 const double kTurnPolygon[6][2] = {{1, 0}, {4, 0}, {7, 2}, {5, 4}, {8, 6}, {0, 7}};
 

@@ -50,7 +50,7 @@ struct LinesParams {
 // What every listing of 2.3 gets wrong (issue 31): it ends its block with `glEnd;`, which names
 // the function without calling it; the scenes that draw those listings say so, along their bottom
 // (not stipple, whose last row of lines runs there).
-constexpr const char* kGlEndNote = "the notes' `glEnd;` calls nothing (the block stays open): write glEnd ( )";
+constexpr const char* kGlEndNote = LAB_TEXT("the notes' `glEnd;` calls nothing (the block stays open): write glEnd ( )");
 extern const Point2 kLineVertices[8];
 extern const std::array<float, 3> kLineColors[8];
 

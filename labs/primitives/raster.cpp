@@ -76,15 +76,21 @@ protected:
 private:
   // The scene's text, in pixels: the grid is laid out for the frame's own size.
   void labels(lab::Frame& f) const {
-    const char* names[3] = {"variant 1: the direct equation y = m x + n", "variant 2: DDA (y += m, then round)",
-                            "variant 3: Bresenham (integer decision parameter)"};
-    char b[160];
-    if (p_.circle) std::snprintf(b, sizeof b, "exercise 2.4.13: midpoint circle, r = %d, p0 = 1 - r, eight-way symmetry", p_.radius);
-    else std::snprintf(b, sizeof b, "%s from (%d,%d) to (%d,%d)", names[p_.algorithm % 3], p_.x0, p_.y0, p_.x1, p_.y1);
-    f.label(16, float(f.height) - 24, b);
+    const char* names[3] = {LAB_TEXT("variant 1: the direct equation y = m x + n"), LAB_TEXT("variant 2: DDA (y += m, then round)"),
+                            LAB_TEXT("variant 3: Bresenham (integer decision parameter)")};
+    const auto n = [](long v) { return std::to_string(v); };
+    if (p_.circle)
+      f.label(16, float(f.height) - 24,
+              lab::fill(lab::tr("exercise 2.4.13: midpoint circle, r = {}, p0 = 1 - r, eight-way symmetry"), {n(p_.radius)}));
+    else
+      f.label(16, float(f.height) - 24,
+              lab::fill(lab::tr("{} from ({},{}) to ({},{})"), {lab::tr(names[p_.algorithm % 3]), n(p_.x0), n(p_.y0), n(p_.x1), n(p_.y1)}));
     auto px = rasterPixels(p_);
-    std::snprintf(b, sizeof b, "%zu pixels selected (red); the ideal %s in black", px.size(), p_.circle ? "circle" : "segment");
-    f.label(16, float(f.height) - 42, b, {0.3f, 0.3f, 0.3f, 1});
+    f.label(16, float(f.height) - 42,
+            lab::fill(p_.circle ? lab::tr("{} pixels selected (red); the ideal circle in black")
+                                : lab::tr("{} pixels selected (red); the ideal segment in black"),
+                      {n(long(px.size()))}),
+            {0.3f, 0.3f, 0.3f, 1});
     // Pixel coordinates along the grid's bottom and left edges (every other one when cells are small).
     const GridView g = rasterGrid(p_, f.width, f.height);
     const int every = g.cell >= 28 ? 1 : g.cell >= 14 ? 2 : 5;
@@ -103,7 +109,7 @@ private:
               {0.4f, 0.4f, 0.4f, 1});
     }
     if (!p_.circle && p_.x0 == 10 && p_.y0 == 20 && p_.x1 == 20 && p_.y1 == 28)
-      f.label(16, 10, "the course's figure 2.2: (10, 20) to (20, 28)", {0.3f, 0.3f, 0.3f, 1});
+      f.label(16, 10, lab::tr("the course's figure 2.2: (10, 20) to (20, 28)"), {0.3f, 0.3f, 0.3f, 1});
   }
 
   RasterParams p_;

@@ -53,7 +53,7 @@ protected:
 private:
   // The scene's text, in design units.
   void labels(lab::Frame& f) const {
-    label(f, 20, 6, kGlEndNote, {0.6f, 0.1f, 0.1f, 1});
+    label(f, 20, 6, lab::tr(kGlEndNote), {0.6f, 0.1f, 0.1f, 1});
     label(f, 20, 335, p_.shade == kFlat
         ? lab::tr("glShadeModel(GL_FLAT): each primitive takes the colour of its provoking vertex")
         : lab::tr("glShadeModel(GL_SMOOTH): colours are interpolated across each primitive (affine interpolation)"));

@@ -71,7 +71,7 @@ private:
       const int pattern = r == 5 ? p_.pattern : kStippleRows[r].pattern;
       const float y = 350.0f - 62.0f * float(r);
       label(f, 20, y + 4, "(" + std::to_string(factor) + ", " + hex4(pattern) + ")");
-      label(f, 20, y - 12, kStippleRows[r].note, {0.35f, 0.35f, 0.35f, 1});
+      label(f, 20, y - 12, lab::tr(kStippleRows[r].note), {0.35f, 0.35f, 0.35f, 1});
     }
   }
 

@@ -100,8 +100,9 @@ private:
     }
     for (int row = 0; row < 4; ++row)
       label(f, 4, float(kTop - kCellH * row - 76), std::string(1, kTypes[row]), {0.6f, 0.1f, 0.1f, 1});
-    label(f, 20, 30, std::string("types: s ") + kTypeNames[0] + ", i " + kTypeNames[1] + ", f " + kTypeNames[2] + ", d " + kTypeNames[3] +
-                         "; v: the coordinates from an array (const GLshort p1[] = {50, 100}; glVertex2sv (p1);)");
+    label(f, 20, 30, lab::fill(lab::tr("types: s {}, i {}, f {}, d {}; v: the coordinates from an array (const GLshort p1[] = {50, 100}; "
+                                       "glVertex2sv (p1);)"),
+                               {kTypeNames[0], kTypeNames[1], kTypeNames[2], kTypeNames[3]}));
     label(f, 20, 12, w_ == 2 ? lab::tr("Every cell the same: the form changes the call, not the vertex.")
                              : lab::tr("w != 2: the four-coordinate cells' points move to (2x / w, 2y / w)."),
           w_ == 2 ? lab::Color{0, 0, 0, 1} : lab::Color{0.8f, 0, 0, 1});
