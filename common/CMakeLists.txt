@@ -105,7 +105,7 @@ add_custom_command(OUTPUT "${_font}"
   COMMAND "${CMAKE_COMMAND}" -DIN=${LAB_UNICODE_FONT} -DNAME=kUnicodeFont -DWHAT=DejaVuSans.ttf -DOUT=${_font} -P "${CMAKE_SOURCE_DIR}/cmake/EmbedBytes.cmake"
   DEPENDS "${LAB_UNICODE_FONT}" "${CMAKE_SOURCE_DIR}/cmake/EmbedBytes.cmake" COMMENT "DejaVu Sans, built in")
 
-add_library(lab_common STATIC app/app.cpp app/cli.cpp app/window_loop.cpp app/params.cpp app/text.cpp app/platform.cpp "${_font}")
+add_library(lab_common STATIC app/app.cpp app/cli.cpp app/window_loop.cpp app/params.cpp app/text.cpp app/platform.cpp app/glossary.cpp "${_font}")
 add_library(lab::common ALIAS lab_common)
 target_compile_definitions(lab_common PRIVATE LAB_PROJECT_VERSION="${PROJECT_VERSION}")
 target_compile_options(lab_common PRIVATE -Wall -Wextra)

@@ -57,7 +57,7 @@ struct RunConfig {
 struct Request {
   std::string scene, size, windowSize, backend = "auto", exercise, example, exportGlut;
   std::vector<std::string> sets;
-  bool listScenes = false, listParams = false, listExercises = false, json = false, printGl = false, version = false;
+  bool listScenes = false, listParams = false, listExercises = false, json = false, printGl = false, version = false, glossary = false;
   std::vector<std::string> given;  // the long name of every option given ("--scene", ...)
 };
 

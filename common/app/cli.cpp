@@ -13,6 +13,7 @@
 
 #include "common/app/app.hpp"
 #include "common/i18n/i18n.hpp"
+#include "common/app/glossary.hpp"
 #include "common/app/keys.hpp"
 #include "common/gl/gpu.hpp"
 
@@ -165,6 +166,7 @@ struct Parser {
     needValue.push_back(app.add_option("--example", req.example, tr("Worked answer to a numbered example of the course, e.g. 2.1")));
     app.add_flag("--json", req.json, tr("With --exercise/--example: print {id, question, answer, steps} as JSON"));
     app.add_flag("--list-exercises", req.listExercises, tr("The exercises and examples this chapter answers"));
+    app.add_flag("--glossary", req.glossary, tr("The notes' Romanian terms with their English and GL names, and where each is shown (Markdown)"));
     app.add_flag("--print-gl", req.printGl, tr("Print the scene's fixed-function code (the course's calls) for the current parameters"));
     // --render-list is taken by runChapter before this parser; listed here for --help.
     app.add_option("--render-list", renderList,
@@ -314,6 +316,11 @@ bool answerInformational(const RunConfig& cfg, const Request& req) {
     const std::string root = shaderRoot();
     std::cout << cfg.chapter << " (gl-course-labs " << LAB_PROJECT_VERSION << ")\nshaders: "
               << (root.empty() ? "compiled into the program" : root) << "\n";
+    return true;
+  }
+  if (req.glossary) {
+    refuseWith(req, "--glossary", {});
+    std::cout << glossaryMarkdown();
     return true;
   }
   if (req.listScenes) refuseWith(req, "--list-scenes", {"--legacy"});

@@ -92,6 +92,11 @@ const char* tr(const char* msgid) {
 }
 std::string tr(const std::string& msgid) { return tr(msgid.c_str()); }
 
+std::string romanianOf(const std::string& msgid) {
+  const auto it = romanian().find(msgid);
+  return it == romanian().end() ? msgid : it->second;
+}
+
 std::string fill(const std::string& pattern, std::initializer_list<std::string> values) {
   std::string out;
   auto v = values.begin();

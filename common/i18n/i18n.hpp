@@ -30,6 +30,8 @@ std::string chooseLanguage(int argc, char** argv);
 // string with no entry). The pointer stays valid for the program's life.
 const char* tr(const char* msgid);
 std::string tr(const std::string& msgid);
+// The Romanian of msgid whatever the language chosen (the glossary pairs both), or msgid.
+std::string romanianOf(const std::string& msgid);
 // A translated pattern with its values: each "{}" replaced by the next value, in order (the words
 // around a number move with the language; the number keeps its C-locale form).
 std::string fill(const std::string& pattern, std::initializer_list<std::string> values);
