@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/i18n/i18n.hpp"
 #include "common/math/assembly.hpp"
 #include "common/math/geometry.hpp"
 #include "common/math/raster.hpp"
@@ -20,9 +21,9 @@ static Json vec(const V3& v) { return Json::array({v.x, v.y, v.z}); }
 static std::vector<std::string> intersectionSteps2d(const V2& A, const V2& B, const V2& C, const V2& D, const Intersection& r) {
   Line2 cd = lineThrough(C, D), ab = lineThrough(A, B);
   std::vector<std::string> s;
-  s.push_back("Line CD: f(x, y) = " + linearForm({cd.alpha, cd.beta, cd.gamma}, {"x", "y"}));
+  s.push_back(lab::fill(lab::tr("Line CD: f(x, y) = {}"), {linearForm({cd.alpha, cd.beta, cd.gamma}, {"x", "y"})}));
   s.push_back("  f(A) = " + fmt(r.fA) + ", f(B) = " + fmt(r.fB) + ", f(A) f(B) = " + fmt(r.fA * r.fB));
-  s.push_back("Line AB: g(x, y) = " + linearForm({ab.alpha, ab.beta, ab.gamma}, {"x", "y"}));
+  s.push_back(lab::fill(lab::tr("Line AB: g(x, y) = {}"), {linearForm({ab.alpha, ab.beta, ab.gamma}, {"x", "y"})}));
   s.push_back("  g(C) = " + fmt(r.fC) + ", g(D) = " + fmt(r.fD) + ", g(C) g(D) = " + fmt(r.fC * r.fD));
   return s;
 }
@@ -32,9 +33,9 @@ LAB_EXERCISE("2.4.1", "Let A = (3, 1), B = (5, 3), C = (10, 8), D = (1, -1). Do 
   Intersection r = intersect2d(A, B, C, D);
   Answer a;
   a.steps = intersectionSteps2d(A, B, C, D, r);
-  a.steps.push_back("All four products are 0: A, B, C, D lie on one line (y = x - 2), so the sign test of 2.1.1 cannot decide;");
-  a.steps.push_back("compare positions along the line instead: with A + t (B - A), C is at t = 3.5 and D at t = -1, so [AB] (t in [0, 1]) lies inside [CD].");
-  a.steps.push_back("The segments intersect in a whole segment: [AB] itself, from " + fmt(V2(r.overlapFrom)) + " to " + fmt(V2(r.overlapTo)) + ".");
+  a.steps.push_back(lab::tr("All four products are 0: A, B, C, D lie on one line (y = x - 2), so the sign test of 2.1.1 cannot decide;"));
+  a.steps.push_back(lab::tr("compare positions along the line instead: with A + t (B - A), C is at t = 3.5 and D at t = -1, so [AB] (t in [0, 1]) lies inside [CD]."));
+  a.steps.push_back(lab::fill(lab::tr("The segments intersect in a whole segment: [AB] itself, from {} to {}."), {fmt(V2(r.overlapFrom)), fmt(V2(r.overlapTo))}));
   a.answer = Json{{"intersect", r.intersects}, {"relation", relationName(r.relation)},
                   {"intersection", Json::array({vec(V2(r.overlapFrom)), vec(V2(r.overlapTo))})}};
   return a;
@@ -44,15 +45,15 @@ LAB_EXERCISE("2.4.2", "Let A = (1, 2, 3), B = (3, 2, 5), C = (8, 6, 2), D = (-1,
   const V3 A{1, 2, 3}, B{3, 2, 5}, C{8, 6, 2}, D{-1, 0, 3};
   Intersection r = intersect3d(A, B, C, D);
   Answer a;
-  a.steps.push_back("Variant 2 of 2.1.1: look for t, s in [0, 1] with (1 - t) A + t B = (1 - s) C + s D.");
+  a.steps.push_back(lab::tr("Variant 2 of 2.1.1: look for t, s in [0, 1] with (1 - t) A + t B = (1 - s) C + s D."));
   a.steps.push_back("(1 - t) A + t B = (1 + 2t, 2, 3 + 2t);  (1 - s) C + s D = (8 - 9s, 6 - 6s, 2 + s).");
   // Solve the x and y equations, then test z: computed, not typed.
   const double s = (6.0 - 2.0) / 6.0;              // y: 2 = 6 - 6s
   const double t = ((8 - 9 * s) - 1) / 2.0;         // x: 1 + 2t = 8 - 9s
   const V3 onAB = (1 - t) * A + t * B, onCD = (1 - s) * C + s * D;
-  a.steps.push_back("y: 2 = 6 - 6s gives s = " + fmt(s) + ";  x: 1 + 2t = 8 - 9s gives t = " + fmt(t) + ".");
-  a.steps.push_back("z: 3 + 2t = " + fmt(onAB.z) + " but 2 + s = " + fmt(onCD.z) + ": the third equation fails.");
-  a.steps.push_back(std::string("So the supporting lines do not meet (they are ") + relationName(r.relation) + "): no intersection.");
+  a.steps.push_back(lab::fill(lab::tr("y: 2 = 6 - 6s gives s = {};  x: 1 + 2t = 8 - 9s gives t = {}."), {fmt(s), fmt(t)}));
+  a.steps.push_back(lab::fill(lab::tr("z: 3 + 2t = {} but 2 + s = {}: the third equation fails."), {fmt(onAB.z), fmt(onCD.z)}));
+  a.steps.push_back(lab::fill(lab::tr("So the supporting lines do not meet (they are {}): no intersection."), {lab::tr(relationName(r.relation))}));
   a.answer = Json{{"intersect", r.intersects}, {"relation", relationName(r.relation)}};
   return a;
 }
@@ -78,12 +79,13 @@ LAB_EXERCISE("2.4.5", "Determine the turns of the polygon P1P2P3P4P5P6 with P1 =
   const size_t n = P.size();
   for (size_t i = 0; i < n; ++i) {
     double z = turn(P[(i + n - 1) % n], P[i], P[(i + 1) % n]);
-    const char* name = t[i] == Turn::Left ? "left" : t[i] == Turn::Right ? "right" : "straight";
-    a.steps.push_back("at P" + std::to_string(i + 1) + ": (P" + std::to_string(i + 1) + " - P" + std::to_string((i + n - 1) % n + 1) +
-                      ") x (P" + std::to_string((i + 1) % n + 1) + " - P" + std::to_string(i + 1) + ") has z = " + fmt(z) + ": " + name);
+    const char* name = t[i] == Turn::Left ? LAB_TEXT("left") : t[i] == Turn::Right ? LAB_TEXT("right") : LAB_TEXT("straight");
+    const auto P_ = [](size_t k) { return std::to_string(k); };
+    a.steps.push_back(lab::fill(lab::tr("at P{}: (P{} - P{}) x (P{} - P{}) has z = {}: {}"),
+                                {P_(i + 1), P_(i + 1), P_((i + n - 1) % n + 1), P_((i + 1) % n + 1), P_(i + 1), fmt(z), lab::tr(name)}));
     turnsJson.push_back(name);
   }
-  a.steps.push_back(std::string("The polygon is ") + (convex(P) ? "convex." : "not convex: it turns right at P4 and left everywhere else."));
+  a.steps.push_back(convex(P) ? lab::tr("The polygon is convex.") : lab::tr("The polygon is not convex: it turns right at P4 and left everywhere else."));
   a.answer = Json{{"turns", turnsJson}, {"convex", convex(P)}};
   return a;
 }
@@ -92,17 +94,19 @@ LAB_EXERCISE("2.4.6", "Let P1 = (2, 3, 5), P2 = (3, 4, 6), P3 = (0, 3, 4), P4 = 
   const V3 P1{2, 3, 5}, P2{3, 4, 6}, P3{0, 3, 4}, P4{3, 2, 5};
   Plane pl = planeThrough(P1, P2, P3);
   Answer a;
-  a.steps.push_back("Plane of P1P2P3 by the determinants of 2.1.3: A = " + fmt(pl.A) + ", B = " + fmt(pl.B) + ", C = " + fmt(pl.C) + ", D = " + fmt(pl.D) + ": " + equation(pl) + ".");
-  a.steps.push_back("pi(P4) = " + fmt(pl(P4)) + ": P4 is in the plane of the triangle (the four points are coplanar, rank " +
-                    std::to_string(coplanarityRank({P1, P2, P3, P4})) + ").");
+  a.steps.push_back(lab::fill(lab::tr("Plane of P1P2P3 by the determinants of 2.1.3: A = {}, B = {}, C = {}, D = {}: {}."),
+                              {fmt(pl.A), fmt(pl.B), fmt(pl.C), fmt(pl.D), equation(pl)}));
+  a.steps.push_back(lab::fill(lab::tr("pi(P4) = {}: P4 is in the plane of the triangle (the four points are coplanar, rank {})."),
+                              {fmt(pl(P4)), std::to_string(coplanarityRank({P1, P2, P3, P4}))}));
   // Inside or outside: P4 = P1 + a (P2 - P1) + b (P3 - P1).
   const V3 u = P2 - P1, v = P3 - P1, w = P4 - P1;
   const double uu = glm::dot(u, u), uv = glm::dot(u, v), vv = glm::dot(v, v), wu = glm::dot(w, u), wv = glm::dot(w, v);
   const double den = uu * vv - uv * uv;
   const double al = (vv * wu - uv * wv) / den, be = (uu * wv - uv * wu) / den;
   const bool inside = al >= 0 && be >= 0 && al + be <= 1;
-  a.steps.push_back("P4 = P1 + a (P2 - P1) + b (P3 - P1) with a = " + fmt(al) + ", b = " + fmt(be) + ": " +
-                    (inside ? "inside the triangle." : "a, b < 0, so P4 is outside the triangle (beyond the vertex P1)."));
+  a.steps.push_back(lab::fill(inside ? lab::tr("P4 = P1 + a (P2 - P1) + b (P3 - P1) with a = {}, b = {}: inside the triangle.")
+                                     : lab::tr("P4 = P1 + a (P2 - P1) + b (P3 - P1) with a = {}, b = {}: a, b < 0, so P4 is outside the triangle (beyond the vertex P1)."),
+                              {fmt(al), fmt(be)}));
   a.answer = Json{{"pi_P4", pl(P4)}, {"side", sideName(side(pl, P4))}, {"coplanar", true}, {"inside_triangle", inside},
                   {"barycentric", Json::array({1 - al - be, al, be})}};
   return a;
@@ -113,9 +117,9 @@ LAB_EXERCISE("2.4.8", "Let A = (2, 3, 0), B = (5, 4, 0), C = (0, 8, 0). In which
   Plane abc = planeThrough(A, B, C), acb = planeThrough(A, C, B);
   const bool abcFront = side(abc, P) == Side::Front;
   Answer a;
-  a.steps.push_back("Order A, B, C: " + equation(abc) + ", pi(-1, 2, 6) = " + fmt(abc(P)) + " (" + sideName(side(abc, P)) + ").");
-  a.steps.push_back("Order A, C, B: " + equation(acb) + ", pi(-1, 2, 6) = " + fmt(acb(P)) + " (" + sideName(side(acb, P)) + ").");
-  a.steps.push_back(std::string("So give them as ") + (abcFront ? "A, B, C" : "A, C, B") + " (or a cyclic shift of it): counter-clockwise seen from the point.");
+  a.steps.push_back(lab::fill(lab::tr("Order A, B, C: {}, pi(-1, 2, 6) = {} ({})."), {equation(abc), fmt(abc(P)), lab::tr(sideName(side(abc, P)))}));
+  a.steps.push_back(lab::fill(lab::tr("Order A, C, B: {}, pi(-1, 2, 6) = {} ({})."), {equation(acb), fmt(acb(P)), lab::tr(sideName(side(acb, P)))}));
+  a.steps.push_back(lab::fill(lab::tr("So give them as {} (or a cyclic shift of it): counter-clockwise seen from the point."), {abcFront ? "A, B, C" : "A, C, B"}));
   a.answer = Json{{"order", abcFront ? Json::array({"A", "B", "C"}) : Json::array({"A", "C", "B"})},
                   {"pi", abcFront ? abc(P) : acb(P)}};
   return a;
@@ -127,10 +131,10 @@ LAB_EXERCISE("2.4.9", "Let A = (-1, 0, 1), B = (1, 0, 1), C = (1, 0, -1), D = (-
   const V3 up{0, 1, 0};
   const bool forward = glm::dot(abcd.normal(), up) > 0;
   Answer a;
-  a.steps.push_back("(The notes print D = (-1, -0, -1); -0 is 0.)");
-  a.steps.push_back("Order A, B, C, D: N = " + fmt(abcd.normal()) + ", N . (0, 1, 0) = " + fmt(glm::dot(abcd.normal(), up)) + ".");
-  a.steps.push_back("Order A, D, C, B: N = " + fmt(adcb.normal()) + ", N . (0, 1, 0) = " + fmt(glm::dot(adcb.normal(), up)) + ".");
-  a.steps.push_back(std::string("The front faces +Oy for the order ") + (forward ? "A, B, C, D" : "A, D, C, B") + ".");
+  a.steps.push_back(lab::tr("(The notes print D = (-1, -0, -1); -0 is 0.)"));
+  a.steps.push_back(lab::fill(lab::tr("Order A, B, C, D: N = {}, N . (0, 1, 0) = {}."), {fmt(abcd.normal()), fmt(glm::dot(abcd.normal(), up))}));
+  a.steps.push_back(lab::fill(lab::tr("Order A, D, C, B: N = {}, N . (0, 1, 0) = {}."), {fmt(adcb.normal()), fmt(glm::dot(adcb.normal(), up))}));
+  a.steps.push_back(lab::fill(lab::tr("The front faces +Oy for the order {}."), {forward ? "A, B, C, D" : "A, D, C, B"}));
   Json order = Json::array();
   for (const char* c : forward ? std::vector<const char*>{"A", "B", "C", "D"} : std::vector<const char*>{"A", "D", "C", "B"}) order.push_back(c);
   a.answer = Json{{"order", order}, {"normal", vec(forward ? abcd.normal() : adcb.normal())}};
@@ -147,17 +151,19 @@ LAB_EXERCISE("2.4.10", "DDA selects 11 pixels (endpoints included) and only two 
     for (size_t i = 1; i < px.size(); ++i) sameRow += px[i].y == px[i - 1].y;
     if (px.size() == 11 && sameRow == 1) found = dy;
   }
-  a.steps.push_back("11 pixels with |m| < 1 means 10 steps along Ox: dx = 10. A DDA pixel moves up at most one row per step, so the");
-  a.steps.push_back("pixels cover dy + 1 rows; exactly two sharing a row means 11 = (dy + 1) + 1, so dy = " + std::to_string(found) +
-                    " and m = dy / dx = " + fmt(found / 10.0) + " (checked by running DDA for every dy from 0 to 10).");
-  a.steps.push_back("Example: M0 = (0, 0), M_End = (10, " + std::to_string(found) + "). DDA: x_(k+1) = x_k + 1, y_(k+1) = y_k + m, pixel (x_k, round(y_k)):");
+  a.steps.push_back(lab::tr("11 pixels with |m| < 1 means 10 steps along Ox: dx = 10. A DDA pixel moves up at most one row per step, so the"));
+  a.steps.push_back(lab::fill(lab::tr("pixels cover dy + 1 rows; exactly two sharing a row means 11 = (dy + 1) + 1, so dy = {} and m = dy / dx = {} "
+                                      "(checked by running DDA for every dy from 0 to 10)."),
+                              {std::to_string(found), fmt(found / 10.0)}));
+  a.steps.push_back(lab::fill(lab::tr("Example: M0 = (0, 0), M_End = (10, {}). DDA: x_(k+1) = x_k + 1, y_(k+1) = y_k + m, pixel (x_k, round(y_k)):"),
+                              {std::to_string(found)}));
   std::vector<raster::Step> steps;
   raster::lineDDA(0, 0, 10, found, &steps);
   Json table = Json::array();
   for (const auto& s : steps) {
     char b[96];
-    std::snprintf(b, sizeof b, "  k = %2d   y_k = %6.3f   pixel (%d, %d)", s.k, s.exact, s.pixel.x, s.pixel.y);
-    a.steps.push_back(b);
+    std::snprintf(b, sizeof b, "  k = %2d   y_k = %6.3f   ", s.k, s.exact);
+    a.steps.push_back(b + lab::fill(lab::tr("pixel ({}, {})"), {std::to_string(s.pixel.x), std::to_string(s.pixel.y)}));
     table.push_back(Json::array({s.pixel.x, s.pixel.y}));
   }
   a.answer = Json{{"slope", found / 10.0}, {"M0", Json::array({0, 0})}, {"MEnd", Json::array({10, found})},
@@ -173,20 +179,22 @@ LAB_EXERCISE("2.4.11", "Bresenham's initial decision parameter is p0 = 2 and the
   std::vector<raster::Step> steps;
   raster::lineBresenham(0, 0, dx, dy, &steps);
   Answer a;
-  a.steps.push_back("p0 = 2 dy - dx and m = dy / dx = 0.6: 2 (0.6 dx) - dx = 0.2 dx = 2, so dx = " + std::to_string(dx) + ", dy = " + std::to_string(dy) + ".");
-  a.steps.push_back("p0 = 2 >= 0: the next pixel moves up and p1 = p0 + 2 dy - 2 dx = 2 + " + std::to_string(2 * dy) + " - " +
-                    std::to_string(2 * dx) + " = " + std::to_string(steps[1].decision) + ".");
-  a.steps.push_back("Example: M0 = (0, 0), M_End = (" + std::to_string(dx) + ", " + std::to_string(dy) + "). Steps (p_k chooses pixel k+1):");
+  a.steps.push_back(lab::fill(lab::tr("p0 = 2 dy - dx and m = dy / dx = 0.6: 2 (0.6 dx) - dx = 0.2 dx = 2, so dx = {}, dy = {}."),
+                              {std::to_string(dx), std::to_string(dy)}));
+  a.steps.push_back(lab::fill(lab::tr("p0 = 2 >= 0: the next pixel moves up and p1 = p0 + 2 dy - 2 dx = 2 + {} - {} = {}."),
+                              {std::to_string(2 * dy), std::to_string(2 * dx), std::to_string(steps[1].decision)}));
+  a.steps.push_back(lab::fill(lab::tr("Example: M0 = (0, 0), M_End = ({}, {}). Steps (p_k chooses pixel k+1):"), {std::to_string(dx), std::to_string(dy)}));
   Json ps = Json::array(), px = Json::array();
   for (size_t i = 0; i < steps.size(); ++i) {
     const auto& s = steps[i];
-    char b[128];
+    char k[32], d[48];
+    std::snprintf(k, sizeof k, "  k = %2d   ", s.k);
+    std::snprintf(d, sizeof d, "   p_%d = %3ld  ", s.k, s.decision);
+    const std::string pixel = lab::fill(lab::tr("pixel ({}, {})"), {std::to_string(s.pixel.x), std::to_string(s.pixel.y)});
     if (i + 1 < steps.size())
-      std::snprintf(b, sizeof b, "  k = %2d   pixel (%d, %d)   p_%d = %3ld  %s", s.k, s.pixel.x, s.pixel.y, s.k, s.decision,
-                    s.decision < 0 ? "< 0: same row, p += 2dy" : ">= 0: next row, p += 2dy - 2dx");
+      a.steps.push_back(k + pixel + d + (s.decision < 0 ? lab::tr("< 0: same row, p += 2dy") : lab::tr(">= 0: next row, p += 2dy - 2dx")));
     else
-      std::snprintf(b, sizeof b, "  k = %2d   pixel (%d, %d)   (the end point)", s.k, s.pixel.x, s.pixel.y);
-    a.steps.push_back(b);
+      a.steps.push_back(k + pixel + "   " + lab::tr("(the end point)"));
     if (i + 1 < steps.size()) ps.push_back((long long)s.decision);
     px.push_back(Json::array({s.pixel.x, s.pixel.y}));
   }
@@ -199,8 +207,8 @@ LAB_EXERCISE("2.4.15", "Which source code makes a graphics primitive yellow?") {
   Answer a;
   // Additive RGB: yellow is full red plus full green, no blue.
   const double yellow[3] = {1.0, 1.0, 0.0};
-  a.steps.push_back("In RGB, yellow = red + green: (1, 0, 0) + (0, 1, 0) = (1, 1, 0), with no blue.");
-  a.steps.push_back("Set it before the vertices: glColor3f(1.0, 1.0, 0.0); (or glColor3ub(255, 255, 0);)");
+  a.steps.push_back(lab::tr("In RGB, yellow = red + green: (1, 0, 0) + (0, 1, 0) = (1, 1, 0), with no blue."));
+  a.steps.push_back(lab::tr("Set it before the vertices: glColor3f(1.0, 1.0, 0.0); (or glColor3ub(255, 255, 0);)"));
   a.answer = Json{{"code", "glColor3f(1.0, 1.0, 0.0);"}, {"rgb", Json::array({yellow[0], yellow[1], yellow[2]})}};
   return a;
 }
@@ -208,9 +216,9 @@ LAB_EXERCISE("2.4.15", "Which source code makes a graphics primitive yellow?") {
 LAB_EXERCISE("2.4.16", "How many triangles are drawn when 40 distinct vertices are listed between glBegin(GL_TRIANGLES) and glEnd()?") {
   auto c = countPrimitives(legacy_mode::Triangles, 40);
   Answer a;
-  a.steps.push_back("GL_TRIANGLES takes the vertices three at a time: [P(3k+1) P(3k+2) P(3k+3)].");
-  a.steps.push_back("40 = 3 x " + std::to_string(c.triangles) + " + " + std::to_string(c.unused) + ": " + std::to_string(c.triangles) +
-                    " triangles, and the last " + std::to_string(c.unused) + " vertex belongs to none.");
+  a.steps.push_back(lab::tr("GL_TRIANGLES takes the vertices three at a time: [P(3k+1) P(3k+2) P(3k+3)]."));
+  a.steps.push_back(lab::fill(lab::tr("40 = 3 x {} + {}: {} triangles, and the last {} vertex belongs to none."),
+                              {std::to_string(c.triangles), std::to_string(c.unused), std::to_string(c.triangles), std::to_string(c.unused)}));
   a.answer = Json{{"triangles", c.triangles}, {"unused_vertices", c.unused}};
   return a;
 }
@@ -223,19 +231,20 @@ LAB_EXAMPLE("1.1", "The course's first program (1.1): what it draws, and the sli
     touching += std::abs(points[i + 1][0] - points[i][0]) <= 1 && std::abs(points[i + 1][1] - points[i][1]) <= 1;
   const auto strip = countPrimitives(legacy_mode::LineStrip, 4), lines = countPrimitives(legacy_mode::Lines, 4);
   Answer a;
-  a.steps.push_back("init: glClearColor (1.0, 1.0, 1.0, 0.0) makes the background white; gluOrtho2D (0, 1200, 0, 700) in a "
-                    "1200 x 700 window makes one unit one pixel, (0, 0) the bottom-left corner.");
-  a.steps.push_back("desen, blue: GL_POINTS over 7 vertices draws " + std::to_string(countPrimitives(legacy_mode::Points, 7).points) +
-                    " points, one pixel each (glPointSize 1): (20, 20) ... (24, 24) touch corner to corner (" +
-                    std::to_string(touching) + " neighbouring pairs), a short diagonal; (27, 27) and (100, 100) stand apart.");
-  a.steps.push_back("red: GL_LINE_STRIP over 4 vertices joins each to the next: " + std::to_string(strip.lines) +
-                    " segments, a broken line from (0, 0) to (255, 290).");
-  a.steps.push_back("green: GL_LINES over 4 vertices takes them in pairs: " + std::to_string(lines.lines) +
-                    " separate segments, (400, 400)-(600, 500) and (700, 520)-(655, 690).");
-  a.steps.push_back("The slip: main calls glClearColor (GL_COLOR_BUFFER_BIT), one argument where glClearColor takes four "
-                    "(gcc: too few arguments): glClear (GL_COLOR_BUFFER_BIT) was meant, and it belongs at the start of desen, "
-                    "which never clears the window. main is declared void; C and C++ want int main.");
-  a.steps.push_back("Corrected (labgrade run accepts `void main`, and says so): the picture is primitives --scene intro's.");
+  a.steps.push_back(lab::tr("init: glClearColor (1.0, 1.0, 1.0, 0.0) makes the background white; gluOrtho2D (0, 1200, 0, 700) in a "
+                            "1200 x 700 window makes one unit one pixel, (0, 0) the bottom-left corner."));
+  a.steps.push_back(lab::fill(lab::tr("desen, blue: GL_POINTS over 7 vertices draws {} points, one pixel each (glPointSize 1): (20, 20) ... (24, 24) "
+                                      "touch corner to corner ({} neighbouring pairs), a short diagonal; (27, 27) and (100, 100) stand apart."),
+                              {std::to_string(countPrimitives(legacy_mode::Points, 7).points), std::to_string(touching)}));
+  a.steps.push_back(lab::fill(lab::tr("red: GL_LINE_STRIP over 4 vertices joins each to the next: {} segments, a broken line from (0, 0) to (255, 290)."),
+                              {std::to_string(strip.lines)}));
+  a.steps.push_back(lab::fill(lab::tr("green: GL_LINES over 4 vertices takes them in pairs: {} separate segments, (400, 400)-(600, 500) and "
+                                      "(700, 520)-(655, 690)."),
+                              {std::to_string(lines.lines)}));
+  a.steps.push_back(lab::tr("The slip: main calls glClearColor (GL_COLOR_BUFFER_BIT), one argument where glClearColor takes four "
+                            "(gcc: too few arguments): glClear (GL_COLOR_BUFFER_BIT) was meant, and it belongs at the start of desen, "
+                            "which never clears the window. main is declared void; C and C++ want int main."));
+  a.steps.push_back(lab::tr("Corrected (labgrade run accepts `void main`, and says so): the picture is primitives --scene intro's."));
   a.answer = Json{{"points", 7}, {"touching_pairs", touching}, {"line_strip_segments", strip.lines},
                   {"lines_segments", lines.lines}, {"window", {1200, 700}},
                   {"slip", "glClearColor (GL_COLOR_BUFFER_BIT) in main: glClear (GL_COLOR_BUFFER_BIT) was meant"}};
@@ -245,14 +254,14 @@ LAB_EXAMPLE("1.1", "The course's first program (1.1): what it draws, and the sli
 LAB_EXAMPLE("2.2", "Two listings draw the same points (50, 100), (70, 80), (90, 150): glVertex2i with the coordinates, and glVertex2iv with int arrays.") {
   const int p[3][2] = {{50, 100}, {70, 80}, {90, 150}};
   Answer a;
-  a.steps.push_back("I: glVertex2i (x, y) passes the two coordinates; II: int p1[] = {x, y}; glVertex2iv (p1) passes their "
-                    "address: the suffix 2 is the number of components, i the type (GLint), v a vector (an array).");
+  a.steps.push_back(lab::tr("I: glVertex2i (x, y) passes the two coordinates; II: int p1[] = {x, y}; glVertex2iv (p1) passes their "
+                            "address: the suffix 2 is the number of components, i the type (GLint), v a vector (an array)."));
   std::string same;
   for (const auto& q : p) same += (same.empty() ? "" : ", ") + std::string("(") + std::to_string(q[0]) + ", " + std::to_string(q[1]) + ")";
-  a.steps.push_back("Both send the vertices " + same + " with z = 0 and w = 1 (a 2-component glVertex fills in z = 0, w = 1): "
-                    "the same " + std::to_string(countPrimitives(legacy_mode::Points, 3).points) + " points.");
-  a.steps.push_back("The notes end both blocks with `glEnd;`, which names glEnd without calling it: write glEnd ( ) "
-                    "(primitives --scene points draws listing II, `--set vector_form=true`).");
+  a.steps.push_back(lab::fill(lab::tr("Both send the vertices {} with z = 0 and w = 1 (a 2-component glVertex fills in z = 0, w = 1): the same {} points."),
+                              {same, std::to_string(countPrimitives(legacy_mode::Points, 3).points)}));
+  a.steps.push_back(lab::tr("The notes end both blocks with `glEnd;`, which names glEnd without calling it: write glEnd ( ) "
+                            "(primitives --scene points draws listing II, `--set vector_form=true`)."));
   a.answer = Json{{"points", {{50, 100}, {70, 80}, {90, 150}}}, {"equivalent", true}};
   return a;
 }
@@ -263,8 +272,8 @@ LAB_EXAMPLE("2.1", "The polygon (A1, A2, A3, A4) with A1 = (1, 1, 1), A2 = (-1, 
   Answer a;
   a.steps.push_back("A = |y1 z1 1; y2 z2 1; y3 z3 1| = " + fmt(pl.A) + ",  B = -|x1 z1 1; x2 z2 1; x3 z3 1| = " + fmt(pl.B) + ",");
   a.steps.push_back("C = |x1 y1 1; x2 y2 1; x3 y3 1| = " + fmt(pl.C) + ",  D = -|x1 y1 z1; x2 y2 z2; x3 y3 z3| = " + fmt(pl.D) + ".");
-  a.steps.push_back("The plane: " + equation(pl) + ", normal N = " + fmt(pl.normal()) + " (along +Oz). The notes print the same values.");
-  a.steps.push_back("pi(0, 0, 2) = " + fmt(pl({0, 0, 2})) + " > 0: in front;  pi(0, 0, 0) = " + fmt(pl({0, 0, 0})) + " < 0: behind.");
+  a.steps.push_back(lab::fill(lab::tr("The plane: {}, normal N = {} (along +Oz). The notes print the same values."), {equation(pl), fmt(pl.normal())}));
+  a.steps.push_back(lab::fill(lab::tr("pi(0, 0, 2) = {} > 0: in front;  pi(0, 0, 0) = {} < 0: behind."), {fmt(pl({0, 0, 2})), fmt(pl({0, 0, 0}))}));
   a.answer = Json{{"A", pl.A}, {"B", pl.B}, {"C", pl.C}, {"D", pl.D}, {"normal", vec(pl.normal())},
                   {"point_0_0_2", sideName(side(pl, {0, 0, 2}))}, {"origin", sideName(side(pl, {0, 0, 0}))}};
   return a;

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <random>
 
+#include "common/i18n/i18n.hpp"
 #include "common/app/scene.hpp"
 #include "common/math/geometry.hpp"
 #include "common/math/projective.hpp"
@@ -51,61 +52,62 @@ Json json(const std::vector<raster::Pixel>& px) {
 
 LAB_EXERCISE("2.4.3", "Show that conditions (2.1) and (2.2) are equivalent. What does it mean geometrically when the equality in (2.1) becomes an inequality?") {
   Answer a;
-  a.steps.push_back("(2.1): rank [1 ... 1; x_P1 ... x_PN; y_P1 ... y_PN; z_P1 ... z_PN] = 3. Subtract column 1 from every other "
-                    "column (the rank does not change): the columns become (1, P1) and (0, P1Pi), i = 2..N.");
-  a.steps.push_back("The first row is now (1, 0, ..., 0), so the rank is 1 + rank [P1P2 ... P1PN] = 1 + dim <P1P2, ..., P1PN>: "
-                    "rank 3 in (2.1) exactly when the dimension in (2.2) is 2.");
+  a.steps.push_back(lab::tr("(2.1): rank [1 ... 1; x_P1 ... x_PN; y_P1 ... y_PN; z_P1 ... z_PN] = 3. Subtract column 1 from every other "
+                    "column (the rank does not change): the columns become (1, P1) and (0, P1Pi), i = 2..N."));
+  a.steps.push_back(lab::tr("The first row is now (1, 0, ..., 0), so the rank is 1 + rank [P1P2 ... P1PN] = 1 + dim <P1P2, ..., P1PN>: "
+                    "rank 3 in (2.1) exactly when the dimension in (2.2) is 2."));
   // On the chapter's own points: exercise 2.4.6's four points (coplanar) and Example 2.1's square
   // with the point (0, 0, 2) (not coplanar).
   Json cases = Json::array();
   const std::vector<std::pair<std::string, std::vector<V3>>> sets = {
-      {"2.4.6's P1..P4", {{2, 3, 5}, {3, 4, 6}, {0, 3, 4}, {3, 2, 5}}},
-      {"Example 2.1's A1, A2, A3 and (0, 0, 2)", {{1, 1, 1}, {-1, 1, 1}, {-1, -1, 1}, {0, 0, 2}}}};
+      {LAB_TEXT("2.4.6's P1..P4"), {{2, 3, 5}, {3, 4, 6}, {0, 3, 4}, {3, 2, 5}}},
+      {LAB_TEXT("Example 2.1's A1, A2, A3 and (0, 0, 2)"), {{1, 1, 1}, {-1, 1, 1}, {-1, -1, 1}, {0, 0, 2}}}};
   for (const auto& [name, pts] : sets) {
     const proj::Mat m = matrix21(pts);
     const int rank = proj::eliminate(m, {}).rank(), dim = dim22(pts);
     const proj::Rational det = proj::det(m);
     const Plane pl = planeThrough(pts[0], pts[1], pts[2]);
     const double pi4 = pl(pts[3]);
-    a.steps.push_back(name + ": rank (2.1) = " + std::to_string(rank) + ", dim (2.2) = " + std::to_string(dim) +
-                      "; the 4 x 4 determinant = " + det.str() + ", the plane of the first three at the fourth: pi = " + fmt(pi4) +
-                      (det.isZero() && pi4 == 0 ? " (both 0: the fourth point is on the plane)"
-                       : det.value() == pi4 || det.value() == -pi4 ? " (the same up to sign: the determinant is the plane equation)" : ""));
+    a.steps.push_back(lab::fill(lab::tr("{}: rank (2.1) = {}, dim (2.2) = {}; the 4 x 4 determinant = {}, the plane of the first three at the fourth: pi = {}"),
+                                {lab::tr(name), std::to_string(rank), std::to_string(dim), det.str(), fmt(pi4)}) +
+                      (det.isZero() && pi4 == 0 ? std::string(" ") + lab::tr("(both 0: the fourth point is on the plane)")
+                       : det.value() == pi4 || det.value() == -pi4 ? std::string(" ") + lab::tr("(the same up to sign: the determinant is the plane equation)") : std::string()));
     cases.push_back(Json{{"points", name}, {"rank_2_1", rank}, {"dim_2_2", dim}, {"det", det.value()},
                          {"plane_value", pi4}});
   }
-  a.steps.push_back("An inequality: rank 4 (dim 3): the points are not coplanar; for four points the determinant is not 0, and its "
+  a.steps.push_back(lab::tr("An inequality: rank 4 (dim 3): the points are not coplanar; for four points the determinant is not 0, and its "
                     "sign tells on which side of the plane of the first three the fourth lies: the front (pi > 0) or the back "
-                    "(pi < 0) of 2.1.3. Rank < 3 (dim < 2) instead: the points are collinear (or all equal): no plane at all.");
+                    "(pi < 0) of 2.1.3. Rank < 3 (dim < 2) instead: the points are collinear (or all equal): no plane at all."));
   a.answer = Json{{"equivalent", true}, {"cases", cases}};
   return a;
 }
 
 LAB_EXERCISE("2.4.7", "For three non-collinear points P1, P2, P3, expand the determinant of (2.1) into A x + B y + C z + D = 0 and check that P1P2 x P2P3 = (A, B, C).") {
   Answer a;
-  a.steps.push_back("Let A = y1 (z2 - z3) + y2 (z3 - z1) + y3 (z1 - z2), and cyclically B = z1 (x2 - x3) + z2 (x3 - x1) + "
+  a.steps.push_back(lab::tr("Let A = y1 (z2 - z3) + y2 (z3 - z1) + y3 (z1 - z2), and cyclically B = z1 (x2 - x3) + z2 (x3 - x1) + "
                     "z3 (x1 - x2), C = x1 (y2 - y3) + x2 (y3 - y1) + x3 (y1 - y2), D = -det [x1 x2 x3; y1 y2 y3; z1 z2 z3] "
                     "(2.1.3's determinants, with the sign that makes the front counter-clockwise), and pi(x, y, z) = A x + B y + "
-                    "C z + D.");
-  a.steps.push_back("Expanding det [1 1 1 1; x x1 x2 x3; y y1 y2 y3; z z1 z2 z3] along its first column, the coefficient of x is "
+                    "C z + D."));
+  a.steps.push_back(lab::tr("Expanding det [1 1 1 1; x x1 x2 x3; y y1 y2 y3; z z1 z2 z3] along its first column, the coefficient of x is "
                     "(-1)^(2+1) det [1 1 1; y1 y2 y3; z1 z2 z3] = -A: with the point (x, y, z) in the first column the "
                     "determinant is -pi(x, y, z). With the point in the last column, det [1 1 1 1; x1 x2 x3 x; y1 y2 y3 y; "
-                    "z1 z2 z3 z] (three column swaps away), it is +pi(x, y, z), and its coefficients are A, B, C, D.");
+                    "z1 z2 z3 z] (three column swaps away), it is +pi(x, y, z), and its coefficients are A, B, C, D."));
   // Example 2.1's square and the point (0, 0, 2): the two determinants, computed.
   const V3 E1{1, 1, 1}, E2{-1, 1, 1}, E3{-1, -1, 1}, Q{0, 0, 2};
   auto column = [](const V3& p) { return glm::dvec4(1, p.x, p.y, p.z); };
   const double first = glm::determinant(glm::dmat4(column(Q), column(E1), column(E2), column(E3)));
   const double last = glm::determinant(glm::dmat4(column(E1), column(E2), column(E3), column(Q)));
   const Plane ex21 = planeThrough(E1, E2, E3);
-  a.steps.push_back("Example 2.1's A1, A2, A3 with the point (0, 0, 2): the point first gives " + fmt(first) + ", the point last " +
-                    fmt(last) + "; the plane is " + equation(ex21) + ", and pi(0, 0, 2) = " + fmt(ex21(Q)) + ".");
-  a.steps.push_back("P1P2 x P2P3 has first coordinate (y2 - y1)(z3 - z2) - (z2 - z1)(y3 - y2) = y2 z3 - y2 z2 - y1 z3 + y1 z2 - z2 y3 + "
+  a.steps.push_back(lab::fill(lab::tr("Example 2.1's A1, A2, A3 with the point (0, 0, 2): the point first gives {}, the point last {}; the plane is {}, "
+                                      "and pi(0, 0, 2) = {}."),
+                              {fmt(first), fmt(last), equation(ex21), fmt(ex21(Q))}));
+  a.steps.push_back(lab::tr("P1P2 x P2P3 has first coordinate (y2 - y1)(z3 - z2) - (z2 - z1)(y3 - y2) = y2 z3 - y2 z2 - y1 z3 + y1 z2 - z2 y3 + "
                     "z2 y2 + z1 y3 - z1 y2 = y1 (z2 - z3) + y2 (z3 - z1) + y3 (z1 - z2) = A (the y2 z2 terms cancel); B and C "
-                    "follow by the cyclic change x -> y -> z -> x.");
+                    "follow by the cyclic change x -> y -> z -> x."));
   const V3 P1{2, 3, 5}, P2{3, 4, 6}, P3{0, 3, 4};
   const Plane pl = planeThrough(P1, P2, P3);
   const V3 c = glm::cross(P2 - P1, P3 - P2);
-  a.steps.push_back("On exercise 2.4.6's P1, P2, P3: (A, B, C) = " + fmt(pl.normal()) + ", P1P2 x P2P3 = " + fmt(c) + ".");
+  a.steps.push_back(lab::fill(lab::tr("On exercise 2.4.6's P1, P2, P3: (A, B, C) = {}, P1P2 x P2P3 = {}."), {fmt(pl.normal()), fmt(c)}));
   // And on many integer triples: exact in double for these sizes.
   std::mt19937 rng(7);
   std::uniform_int_distribution<int> d(-50, 50);
@@ -116,7 +118,7 @@ LAB_EXERCISE("2.4.7", "For three non-collinear points P1, P2, P3, expand the det
     ++checked;
     agree += planeThrough(a1, a2, a3).normal() == glm::cross(a2 - a1, a3 - a2);
   }
-  a.steps.push_back("And on " + std::to_string(checked) + " random non-collinear integer triples: equal " + std::to_string(agree) + " times.");
+  a.steps.push_back(lab::fill(lab::tr("And on {} random non-collinear integer triples: equal {} times."), {std::to_string(checked), std::to_string(agree)}));
   a.answer = Json{{"ABC", Json::array({pl.A, pl.B, pl.C})}, {"cross", Json::array({c.x, c.y, c.z})},
                   {"random_checked", checked}, {"random_equal", agree},
                   {"example_2_1_point_first", first}, {"example_2_1_point_last", last}};
@@ -135,28 +137,32 @@ LAB_EXERCISE("2.4.12", "a) How do DDA and Bresenham run from right to left? b) W
     std::sort(q.begin(), q.end(), less);
     return p == q;
   };
-  a.steps.push_back("a) From right to left the major coordinate decreases: DDA takes x_(k+1) = x_k - 1, y_(k+1) = y_k - m; Bresenham "
+  a.steps.push_back(lab::tr("a) From right to left the major coordinate decreases: DDA takes x_(k+1) = x_k - 1, y_(k+1) = y_k - m; Bresenham "
                     "keeps its integer test with dx = x_End - x_0 < 0 handled by stepping -1 (or simply swaps the two end points and "
-                    "runs left to right).");
-  a.steps.push_back("Figure 2.2's segment from (20, 28) to (10, 20): DDA " + pixels(rtlD) + (sameSet(ltrD, rtlD) ? " (the same pixels as left to right)" : " (differs from left to right at a tie)") + ".");
-  a.steps.push_back("Bresenham " + pixels(rtlB) + (sameSet(ltrB, rtlB) ? " (the same pixels as left to right)" : " (differs from left to right where the decision is 0: the tie goes the other way)") + ".");
+                    "runs left to right)."));
+  a.steps.push_back(lab::fill(sameSet(ltrD, rtlD) ? lab::tr("Figure 2.2's segment from (20, 28) to (10, 20): DDA {} (the same pixels as left to right).")
+                                                  : lab::tr("Figure 2.2's segment from (20, 28) to (10, 20): DDA {} (differs from left to right at a tie)."),
+                              {pixels(rtlD)}));
+  a.steps.push_back(lab::fill(sameSet(ltrB, rtlB) ? lab::tr("Bresenham {} (the same pixels as left to right).")
+                                                  : lab::tr("Bresenham {} (differs from left to right where the decision is 0: the tie goes the other way)."),
+                              {pixels(rtlB)}));
   j["right_to_left_dda_same"] = sameSet(ltrD, rtlD);
   j["right_to_left_bresenham_same"] = sameSet(ltrB, rtlB);
   // b) Steep: (10, 10) - (14, 20): dx = 4 < dy = 10.
   std::vector<raster::Step> sd, sb;
   const auto dda = raster::lineDDA(10, 10, 14, 20, &sd), bres = raster::lineBresenham(10, 10, 14, 20, &sb);
-  a.steps.push_back("b) 0 < dx < dy: the roles of x and y swap: y steps by 1, DDA adds 1/m = dx / dy to x and rounds it; Bresenham "
-                    "uses p_0 = 2 dx - dy, p < 0: same column, p += 2 dx; else next column, p += 2 dx - 2 dy.");
-  a.steps.push_back("On (10, 10) - (14, 20): dx = 4, dy = 10, 1/m = 0.4, p_0 = 2*4 - 10 = -2.");
+  a.steps.push_back(lab::tr("b) 0 < dx < dy: the roles of x and y swap: y steps by 1, DDA adds 1/m = dx / dy to x and rounds it; Bresenham "
+                    "uses p_0 = 2 dx - dy, p < 0: same column, p += 2 dx; else next column, p += 2 dx - 2 dy."));
+  a.steps.push_back(lab::tr("On (10, 10) - (14, 20): dx = 4, dy = 10, 1/m = 0.4, p_0 = 2*4 - 10 = -2."));
   for (size_t k = 0; k < sd.size(); ++k) {
     char b[160];
     std::snprintf(b, sizeof b, "  k = %2zu   DDA x = %5.2f -> (%d, %d)   Bresenham p = %3ld -> (%d, %d)", k, sd[k].exact, sd[k].pixel.x,
                   sd[k].pixel.y, sb[k].decision, sb[k].pixel.x, sb[k].pixel.y);
     a.steps.push_back(b);
   }
-  a.steps.push_back("The other cases: the eight octants by the sign of dx, the sign of dy and |m| < 1 or > 1 (and the special "
+  a.steps.push_back(lab::tr("The other cases: the eight octants by the sign of dx, the sign of dy and |m| < 1 or > 1 (and the special "
                     "cases dx = 0, dy = 0, |m| = 1). Each reduces to the first octant (0 < dy < dx) by swapping x and y when "
-                    "|m| > 1 and by stepping -1 instead of +1 along an axis whose difference is negative.");
+                    "|m| > 1 and by stepping -1 instead of +1 along an axis whose difference is negative."));
   j["steep_dda"] = json(dda);
   j["steep_bresenham"] = json(bres);
   j["octants"] = 8;
@@ -169,24 +175,24 @@ LAB_EXERCISE("2.4.13", "Explain how Bresenham's method adapts to other curves (c
   const int r = 5;
   std::vector<raster::Step> oct;
   raster::circleMidpoint(0, 0, r, &oct);
-  a.steps.push_back("Bresenham's idea: step along the major axis and decide the other coordinate by the sign of an integer decision "
+  a.steps.push_back(lab::tr("Bresenham's idea: step along the major axis and decide the other coordinate by the sign of an integer decision "
                     "parameter: the curve's implicit function F at the midpoint between the two candidate pixels, updated by "
-                    "increments.");
-  a.steps.push_back("Circle: F(x, y) = x^2 + y^2 - r^2. In the octant from (0, r) while x <= y, x steps by 1 and y stays or drops by "
+                    "increments."));
+  a.steps.push_back(lab::tr("Circle: F(x, y) = x^2 + y^2 - r^2. In the octant from (0, r) while x <= y, x steps by 1 and y stays or drops by "
                     "1: p_0 = F(1, r - 1/2) = 5/4 - r, taken as 1 - r in integers; p < 0: keep y, p += 2 x_(k+1) + 1; else y -= 1, "
-                    "p += 2 x_(k+1) + 1 - 2 y_(k+1). The other seven octants are mirror images (x, y) -> (+-x, +-y), (+-y, +-x).");
-  a.steps.push_back("For r = 5:");
+                    "p += 2 x_(k+1) + 1 - 2 y_(k+1). The other seven octants are mirror images (x, y) -> (+-x, +-y), (+-y, +-x)."));
+  a.steps.push_back(lab::tr("For r = 5:"));
   Json table = Json::array();
   for (const auto& s : oct) {
     char b[96];
-    std::snprintf(b, sizeof b, "  k = %d   pixel (%d, %d)   p = %ld", s.k, s.pixel.x, s.pixel.y, s.decision);
-    a.steps.push_back(b);
+    std::snprintf(b, sizeof b, "   p = %ld", s.decision);
+    a.steps.push_back("  k = " + std::to_string(s.k) + "   " + lab::fill(lab::tr("pixel ({}, {})"), {std::to_string(s.pixel.x), std::to_string(s.pixel.y)}) + b);
     table.push_back(Json::array({s.pixel.x, s.pixel.y, (long long)s.decision}));
   }
-  a.steps.push_back("Ellipse: F(x, y) = b^2 x^2 + a^2 y^2 - a^2 b^2. Only the four quadrants are symmetric, so each quadrant has two "
+  a.steps.push_back(lab::tr("Ellipse: F(x, y) = b^2 x^2 + a^2 y^2 - a^2 b^2. Only the four quadrants are symmetric, so each quadrant has two "
                     "regions: while the slope is above -1 (2 b^2 x < 2 a^2 y) x steps by 1 with p_0 = b^2 - a^2 b + a^2 / 4; then y "
                     "steps by -1 with a second decision parameter started at the last point of region 1. The same increments idea "
-                    "gives parabolas and other conics.");
+                    "gives parabolas and other conics."));
   a.answer = Json{{"radius", r}, {"octant", table}};
   return a;
 }
@@ -216,19 +222,22 @@ LAB_EXERCISE("2.4.14", "Show the difference in robustness and efficiency of the 
     pixelsLong += q.size();
     for (size_t i = 0; i < p.size() && i < q.size(); ++i) differ += !(p[i] == q[i]);
   }
-  char s[240];
-  a.steps.push_back("Efficiency, on 10,000 random segments of up to 500 pixels (this run; compare ratios, not times):");
-  std::snprintf(s, sizeof s, "  direct %.2f ms, DDA %.2f ms, Bresenham %.2f ms: DDA / Bresenham = %.2f, direct / Bresenham = %.2f", ms[0],
-                ms[1], ms[2], ms[1] / ms[2], ms[0] / ms[2]);
-  a.steps.push_back(s);
-  a.steps.push_back("  The direct equation multiplies at every step; DDA adds a float and rounds; Bresenham adds integers and tests a "
+  a.steps.push_back(lab::tr("Efficiency, on 10,000 random segments of up to 500 pixels (this run; compare ratios, not times):"));
+  const auto f2 = [](double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.2f", v);
+    return std::string(b);
+  };
+  a.steps.push_back(lab::fill(lab::tr("  direct {} ms, DDA {} ms, Bresenham {} ms: DDA / Bresenham = {}, direct / Bresenham = {}"),
+                              {f2(ms[0]), f2(ms[1]), f2(ms[2]), f2(ms[1] / ms[2]), f2(ms[0] / ms[2])}));
+  a.steps.push_back(lab::tr("  The direct equation multiplies at every step; DDA adds a float and rounds; Bresenham adds integers and tests a "
                     "sign. The ratios move with the machine (bench/bench_lines measures them with Google Benchmark); what does not "
-                    "move is that Bresenham needs no floating point at all.");
-  std::snprintf(s, sizeof s, "Robustness: %d segments of about 100,000 pixels each (%zu pixels): DDA's pixel differs from Bresenham's "
-                             "exact integer choice %zu times.", longSegments, pixelsLong, differ);
-  a.steps.push_back(s);
-  a.steps.push_back("  DDA adds m to y at each step, so the rounding error of m (and of every sum) accumulates over a long segment "
-                    "and can flip a pixel near a tie; Bresenham's integer decision parameter is exact on every length.");
+                    "move is that Bresenham needs no floating point at all."));
+  a.steps.push_back(lab::fill(lab::tr("Robustness: {} segments of about 100,000 pixels each ({} pixels): DDA's pixel differs from Bresenham's "
+                                      "exact integer choice {} times."),
+                              {std::to_string(longSegments), std::to_string(pixelsLong), std::to_string(differ)}));
+  a.steps.push_back(lab::tr("  DDA adds m to y at each step, so the rounding error of m (and of every sum) accumulates over a long segment "
+                    "and can flip a pixel near a tie; Bresenham's integer decision parameter is exact on every length."));
   a.answer = Json{{"segments", 10000},
                   {"pixels", Json::array({(long long)total[0], (long long)total[1], (long long)total[2]})},
                   {"ms", Json::array({ms[0], ms[1], ms[2]})}, {"long_pixels", (long long)pixelsLong},
