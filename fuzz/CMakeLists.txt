@@ -30,4 +30,4 @@ target_link_libraries(fuzz_assignment PRIVATE lab_grade)
 target_link_libraries(fuzz_metadata PRIVATE lab_grade)
 # The parameter parser without the GL framework around it (as unit_tests does).
 target_sources(fuzz_set PRIVATE "${CMAKE_SOURCE_DIR}/common/app/params.cpp")
-target_link_libraries(fuzz_set PRIVATE lab::math)
+target_link_libraries(fuzz_set PRIVATE lab::math lab::i18n)  # params.cpp words its errors through tr()

@@ -88,8 +88,8 @@ void applySets(SceneSlot& slot, const std::vector<std::string>& sets, bool stric
       if (strict) {
         std::string keys;
         for (const auto& q : slot.params.all()) keys += (keys.empty() ? "" : ", ") + q.key;
-        throw UsageError("unknown parameter '" + key + "' for scene " + slot.info->name +
-                         " (allowed: " + (keys.empty() ? "none" : keys) + ")");
+        throw UsageError(fill(tr("unknown parameter '{}' for scene {} (allowed: {})"),
+                              {key, slot.info->name, keys.empty() ? std::string(tr("none")) : keys}));
       }
       continue;
     }
@@ -354,24 +354,24 @@ static void checkScreenshotPath(RunConfig& cfg) {
   if (dir.empty()) dir = ".";
   if (!cfg.screenshotDir) {
     if (cfg.scenes.size() > 1)
-      throw UsageError("--screenshot '" + cfg.screenshot + "' names one file but " +
-                       std::to_string(cfg.scenes.size()) + " scenes are chosen (end the path with / for a folder)");
+      throw UsageError(fill(tr("--screenshot '{}' names one file but {} scenes are chosen (end the path with / for a folder)"),
+                            {cfg.screenshot, std::to_string(cfg.scenes.size())}));
     if (u8path(cfg.screenshot).extension() != ".png")
-      throw UsageError("--screenshot '" + cfg.screenshot + "' must end in .png (or / for a folder)");
+      throw UsageError(fill(tr("--screenshot '{}' must end in .png (or / for a folder)"), {cfg.screenshot}));
     std::error_code ec;
-    if (fs::is_directory(u8path(cfg.screenshot), ec)) throw UsageError("--screenshot '" + cfg.screenshot + "' is a folder (end it with /)");
+    if (fs::is_directory(u8path(cfg.screenshot), ec)) throw UsageError(fill(tr("--screenshot '{}' is a folder (end it with /)"), {cfg.screenshot}));
   }
   std::error_code ec;
   if (cfg.screenshotDir && !fs::exists(dir, ec)) {
     fs::create_directories(dir, ec);
-    if (ec) throw UsageError("cannot create screenshot folder '" + u8string(dir) + "': " + ec.message());
+    if (ec) throw UsageError(fill(tr("cannot create screenshot folder '{}': {}"), {u8string(dir), ec.message()}));
   }
-  if (!fs::is_directory(dir, ec)) throw UsageError("screenshot folder '" + u8string(dir) + "' does not exist");
+  if (!fs::is_directory(dir, ec)) throw UsageError(fill(tr("screenshot folder '{}' does not exist"), {u8string(dir)}));
   // Tried for real (a file created and removed), as root too, where access() says yes to
   // /sys and /proc: the error is the only line, before any context opens.
   const std::string first = screenshotPathFor(cfg, cfg.scenes.front());
   if (const std::string why = checkWritable(first); !why.empty())
-    throw UsageError("cannot write --screenshot '" + first + "': " + why);
+    throw UsageError(fill(tr("cannot write --screenshot '{}': {}"), {first, why}));
 }
 
 // The GL's largest framebuffer: every chosen scene must fit (checked once, whichever context).
@@ -471,7 +471,9 @@ static int runOnce(int argc, char** argv, const char* chapter, const char* title
   cfg.chapter = chapter;
   cfg.title = title;
   auto fail = [&](int code, const std::string& msg) {
-    std::cerr << chapter << ": error: " << printable(msg) << "\n";
+    // "error:" in the language the command line chose ("eroare:"); labgrade renders with --lang en
+    // and reads the English word (tools/class_references.cpp).
+    std::cerr << chapter << ": " << tr("error:") << " " << printable(msg) << "\n";
     return code;
   };
   try {

@@ -62,13 +62,12 @@ void parseSize(const std::string& text, int& w, int& h) {
   static const std::regex re(R"((\d{1,6})x(\d{1,6}))");
   std::smatch m;
   if (!std::regex_match(text, m, re))
-    throw UsageError("invalid size '" + text + "' (expected WxH, e.g. 1200x700, each 1.." +
-                     std::to_string(kMaxRenderSide) + ")");
+    throw UsageError(fill(tr("invalid size '{}' (expected WxH, e.g. 1200x700, each 1..{})"), {text, std::to_string(kMaxRenderSide)}));
   w = std::stoi(m[1]);
   h = std::stoi(m[2]);
   if (w < 1 || h < 1 || w > kMaxRenderSide || h > kMaxRenderSide)
-    throw UsageError("invalid size '" + text + "' (each side must be 1.." + std::to_string(kMaxRenderSide) +
-                     ": a larger picture takes gigabytes and minutes on a laptop)");
+    throw UsageError(fill(tr("invalid size '{}' (each side must be 1..{}: a larger picture takes gigabytes and minutes on a laptop)"),
+                          {text, std::to_string(kMaxRenderSide)}));
 }
 
 Json exerciseJson(const ExerciseInfo& e, const Answer& a) {
@@ -185,14 +184,14 @@ void checkFramesAndTime(const Parser& p, RunConfig& cfg) {
     errno = 0;
     const long long n = std::strtoll(p.framesText.c_str(), &end, 10);
     if (*end || errno || n < 1 || n > kMaxFrames || !std::isdigit(static_cast<unsigned char>(p.framesText[0])))
-      throw UsageError("invalid frame count '" + p.framesText + "' (allowed: whole numbers 1.." + std::to_string(kMaxFrames) + ")");
+      throw UsageError(fill(tr("invalid frame count '{}' (allowed: whole numbers 1..{})"), {p.framesText, std::to_string(kMaxFrames)}));
     cfg.frames = int(n);
     cfg.framesGiven = true;
   }
   if (p.timeOpt->count()) {
     char* end = nullptr;
     const double t = std::strtod(p.timeText.c_str(), &end);
-    if (*end || !(t >= 0 && t <= 1e6)) throw UsageError("invalid time '" + p.timeText + "' (allowed: 0..1000000 seconds)");
+    if (*end || !(t >= 0 && t <= 1e6)) throw UsageError(fill(tr("invalid time '{}' (allowed: 0..1000000 seconds)"), {p.timeText}));
     cfg.time = t;
   }
 }
@@ -211,8 +210,8 @@ void checkBackend(const std::string& backend, RunConfig& cfg) {
   else if (backend == "egl") cfg.backend = Backend::EGL;
   else if (backend == "osmesa")
     throw UsageError("backend 'osmesa' is not in this build (configured without OSMesa; allowed: auto, window, egl)");
-  else throw UsageError("unknown backend '" + backend + "' (allowed: " + backendChoices() + ")");
-  if (cfg.backend == Backend::Window && cfg.headless) throw UsageError("--backend window contradicts --headless");
+  else throw UsageError(fill(tr("unknown backend '{}' (allowed: {})"), {backend, backendChoices()}));
+  if (cfg.backend == Backend::Window && cfg.headless) throw UsageError(tr("--backend window contradicts --headless"));
   const std::string twin = backendName(legacyBackend());
   // The twin draws in the build's compatibility context; a window (asked for by name) shows it.
   if (cfg.legacy && cfg.backend != Backend::Auto && cfg.backend != Backend::Window && cfg.backend != legacyBackend())
@@ -226,7 +225,7 @@ void refuseWith(const Request& req, const char* what, std::initializer_list<cons
   for (const std::string& o : req.given) {
     if (o == what || o == "--help" || o == "--lang") continue;  // --lang: the language it prints in
     if (std::find_if(allowed.begin(), allowed.end(), [&](const char* x) { return o == x; }) != allowed.end()) continue;
-    throw UsageError(o + " means nothing with " + what + " (it only prints; give it alone)");
+    throw UsageError(fill(tr("{} means nothing with {} (it only prints; give it alone)"), {o, what}));
   }
 }
 
@@ -260,8 +259,8 @@ void answerExercise(const Request& req) {
     if (e.id == id) { printExercise(e, req.json); return; }
     known += (known.empty() ? "" : ", ") + e.id;
   }
-  throw UsageError(std::string("unknown ") + (isExample ? "example" : "exercise") + " '" + id +
-                   "' (allowed: " + (known.empty() ? "none in this chapter" : known + ", all") + ")");
+  const std::string allowed = known.empty() ? std::string(tr("none in this chapter")) : known + ", all";
+  throw UsageError(fill(isExample ? tr("unknown example '{}' (allowed: {})") : tr("unknown exercise '{}' (allowed: {})"), {id, allowed}));
 }
 
 }  // namespace
@@ -283,7 +282,7 @@ bool parseCommandLine(int argc, char** argv, RunConfig& cfg, Request& req) {
     if (o->count() > 0) req.given.push_back(o->get_name());  // "--long" (the first long name)
   for (const CLI::Option* o : p.needValue)
     for (const std::string& r : o->results())
-      if (r.empty()) throw UsageError("empty value for " + o->get_name() + " (it needs one; see --help)");
+      if (r.empty()) throw UsageError(fill(tr("empty value for {} (it needs one; see --help)"), {o->get_name()}));
   checkFramesAndTime(p, cfg);
   // A scene key that the shared table already uses would never reach the scene.
   for (const auto& info : sceneRegistry())
@@ -293,8 +292,8 @@ bool parseCommandLine(int argc, char** argv, RunConfig& cfg, Request& req) {
   if (!req.windowSize.empty()) {
     parseSize(req.windowSize, cfg.windowWidth, cfg.windowHeight);
     if (cfg.windowWidth < 800 || cfg.windowHeight < 560)
-      throw UsageError("invalid --window-size '" + req.windowSize + "' (at least 800x560: the panel and a scene beside it)");
-    if (cfg.headless) throw UsageError("--window-size sizes the window; with --headless, --size sets the picture's size");
+      throw UsageError(fill(tr("invalid --window-size '{}' (at least 800x560: the panel and a scene beside it)"), {req.windowSize}));
+    if (cfg.headless) throw UsageError(tr("--window-size sizes the window; with --headless, --size sets the picture's size"));
   }
   if (!req.size.empty()) {
     parseSize(req.size, cfg.width, cfg.height);
@@ -302,15 +301,15 @@ bool parseCommandLine(int argc, char** argv, RunConfig& cfg, Request& req) {
   }
   for (const auto& kv : req.sets) {
     const size_t eq = kv.find('=');
-    if (eq == std::string::npos || eq == 0) throw UsageError("invalid --set '" + kv + "' (expected KEY=VALUE; see --list-params)");
-    if (eq + 1 == kv.size()) throw UsageError("empty value in --set '" + kv + "' (expected KEY=VALUE; see --list-params)");
+    if (eq == std::string::npos || eq == 0) throw UsageError(fill(tr("invalid --set '{}' (expected KEY=VALUE; see --list-params)"), {kv}));
+    if (eq + 1 == kv.size()) throw UsageError(fill(tr("empty value in --set '{}' (expected KEY=VALUE; see --list-params)"), {kv}));
   }
   cfg.sets = req.sets;
   return true;
 }
 
 bool answerInformational(const RunConfig& cfg, const Request& req) {
-  if (given(req, "--exercise") && given(req, "--example")) throw UsageError("--exercise and --example: one at a time");
+  if (given(req, "--exercise") && given(req, "--example")) throw UsageError(tr("--exercise and --example: one at a time"));
   if (req.version) {
     refuseWith(req, "--version", {});
     const std::string root = shaderRoot();
@@ -342,7 +341,7 @@ bool answerInformational(const RunConfig& cfg, const Request& req) {
     answerExercise(req);
     return true;
   }
-  if (req.json) throw UsageError("--json goes with --exercise or --example");
+  if (req.json) throw UsageError(tr("--json goes with --exercise or --example"));
   return false;
 }
 
@@ -364,9 +363,9 @@ void chooseScenes(RunConfig& cfg, const Request& req) {
   } else {
     for (auto* s : ordered)
       if (s->name == scene) chosen.push_back(s);
-    if (chosen.empty()) throw UsageError("unknown scene '" + scene + "' (allowed: " + sceneNames(false) + ", all)");
+    if (chosen.empty()) throw UsageError(fill(tr("unknown scene '{}' (allowed: {}, all)"), {scene, sceneNames(false)}));
     if (cfg.legacy && !chosen.front()->legacy)
-      throw UsageError("scene '" + scene + "' has no legacy twin (scenes with one: " + sceneNames(true) + ")");
+      throw UsageError(fill(tr("scene '{}' has no legacy twin (scenes with one: {})"), {scene, sceneNames(true)}));
   }
   if (chosen.empty()) throw UsageError("no scene of this chapter has a legacy twin");
   for (auto* info : chosen) {
@@ -382,7 +381,7 @@ void chooseScenes(RunConfig& cfg, const Request& req) {
     for (auto& s : cfg.scenes) any = any || s.params.find(key);
     if (!any) {
       if (cfg.scenes.size() == 1) applySets(cfg.scenes.front(), {kv}, true);
-      throw UsageError("unknown parameter '" + key + "' (no chosen scene has it; see --list-params)");
+      throw UsageError(fill(tr("unknown parameter '{}' (no chosen scene has it; see --list-params)"), {key}));
     }
   }
 }

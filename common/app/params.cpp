@@ -1,5 +1,7 @@
 #include "common/app/params.hpp"
 
+#include "common/i18n/i18n.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -135,12 +137,12 @@ static std::vector<std::string> splitComma(const std::string& s) {
 }
 
 std::string Param::assign(const std::string& text) {
-  if (text.empty()) return "empty value for " + key + " (allowed: " + rangeText() + ")";
+  if (text.empty()) return fill(tr("empty value for {} (allowed: {})"), {key, rangeText()});
   if (type == Type::Text) {
     *static_cast<std::string*>(ptr) = text;
     return "";
   }
-  const std::string bad = "invalid value '" + text + "' for " + key + " (allowed: " + rangeText() + ")";
+  const std::string bad = fill(tr("invalid value '{}' for {} (allowed: {})"), {text, key, rangeText()});
   switch (type) {
     case Type::Bool: {
       // Exactly the two words listed: a typed "yes" or "TRUE" would look like it worked.

@@ -73,6 +73,13 @@ for exe in "$@"; do
     [ "$e" != "$r" ] || no "$ch --help: not translated: $e"
     [ "$(echo "$e" | awk '{print $1}')" = "$(echo "$r" | awk '{print $1}')" ] || no "$ch --help: another option on line $line: $r"
   done
+  # A mistake's one line in Romanian, the same exit status; English by default.
+  err="$(env -u LANGUAGE -u LC_ALL -u LC_MESSAGES LANG=C "$exe" --lang ro --scene nu_exista 2>&1 >/dev/null)"; rc=$?
+  [ $rc = 2 ] && echo "$err" | grep -q "^$ch: eroare: scenă necunoscută 'nu_exista' (permise: " || no "$ch --lang ro --scene nu_exista: exit $rc, $err"
+  err="$(env -u LANGUAGE -u LC_ALL -u LC_MESSAGES LANG=C "$exe" --scene nu_exista 2>&1 >/dev/null)"
+  echo "$err" | grep -q "^$ch: error: unknown scene 'nu_exista' (allowed: " || no "$ch --scene nu_exista in English: $err"
+  err="$(env -u LANGUAGE -u LC_ALL -u LC_MESSAGES LANG=ro_RO.UTF-8 "$exe" --frames x 2>&1 >/dev/null)"; rc=$?
+  [ $rc = 2 ] && [ "$err" = "$ch: eroare: număr de cadre greșit 'x' (permise: numere întregi 1..10000)" ] || no "$ch LANG=ro --frames x: exit $rc, $err"
   rm -f /tmp/lang_en.$$ /tmp/lang_ro.$$ /tmp/lang_out.$$
 done
 [ $fail = 0 ] && echo "every chapter's --list-scenes, --list-exercises, --list-params and --help in Romanian with --lang ro and LANG=ro_RO.UTF-8"
