@@ -110,9 +110,7 @@ void writeHtml(const fs::path& out, const std::vector<Row>& rows, size_t student
                                               ".failure{margin:16px 0 32px}.legend span{padding:0 6px}");
   char secs[32];
   std::snprintf(secs, sizeof secs, "%.2f", seconds);
-  const auto span = [](const char* verdict, int k) {
-    return "<span class=\"" + std::string(verdict) + "\">" + std::to_string(k) + " " + verdictWord(verdict) + "</span>";
-  };
+  const auto span = verdictCount;
   h += "<p>" + fill(tr("{} files from {} students: {}, {}, {} (graded in {} s)."),
                     {std::to_string(rows.size()), std::to_string(students), span("pass", n.pass), span("fail", n.fail),
                      span("error", n.error), secs}) + "</p>\n";

@@ -104,10 +104,7 @@ std::string classPart(const Page& p) {
     passN += r.verdict == "pass"; failN += r.verdict == "fail"; errorN += r.verdict == "error"; missingN += r.verdict == "missing";
   }
   std::string h;
-  // The words in the language chosen (labgrade --lang ro); the verdicts' CSS classes stay English.
-  const auto span = [](const char* verdict, int n) {
-    return "<span class=\"" + std::string(verdict) + "\">" + std::to_string(n) + " " + verdictWord(verdict) + "</span>";
-  };
+  const auto span = verdictCount;
   h += "<div class=\"class\">\n<p>" +
        fill(tr("{} students x {} tasks: {}, {}, {}, {}; {} files score nothing."),
             {std::to_string(c.students.size()), std::to_string(a.tasks.size()), span("pass", passN), span("fail", failN),

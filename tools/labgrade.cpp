@@ -142,9 +142,8 @@ int main(int argc, char** argv) {
   app.get_formatter()->label("Usage", tr("Usage"));
   app.get_formatter()->label("OPTIONS", tr("OPTIONS"));
   app.get_formatter()->label("SUBCOMMAND", tr("SUBCOMMAND"));
-  app.get_formatter()->label("SUBCOMMANDS", tr("SUBCOMMANDS"));
+  app.get_formatter()->label("SUBCOMMANDS", tr("SUBCOMMANDS"));  // CLI11 writes it when several may be given
   app.get_formatter()->label("Positionals", tr("Positionals"));
-  app.get_formatter()->label("POSITIONALS", tr("POSITIONALS"));
   app.get_formatter()->label("REQUIRED", tr("REQUIRED"));
   app.option_defaults()->group(tr("Options"));
   app.set_help_flag("-h,--help", tr("Print this help and exit"));

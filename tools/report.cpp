@@ -171,6 +171,10 @@ std::string verdictWord(const std::string& verdict) {
   return verdict;
 }
 
+std::string verdictCount(const std::string& verdict, int count) {
+  return "<span class=\"" + verdict + "\">" + std::to_string(count) + " " + verdictWord(verdict) + "</span>";
+}
+
 std::string headings(std::initializer_list<std::string> cells) {
   std::string h;
   for (const std::string& c : cells) h += "<th>" + htmlEscape(c) + "</th>";

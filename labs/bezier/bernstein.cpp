@@ -73,11 +73,11 @@ protected:
     b.begin(gl::Lines);
     b.vertex2f(t_, -0.05f); b.vertex2f(t_, 1.08f);
     b.end();
-    label(f, 30, 20, lab::tr("t = 0"), {0.4f, 0.4f, 0.4f, 1});
-    label(f, 640, 20, lab::tr("t = 1"), {0.4f, 0.4f, 0.4f, 1});
+    label(f, 30, 20, "t = 0", {0.4f, 0.4f, 0.4f, 1});
+    label(f, 640, 20, "t = 1", {0.4f, 0.4f, 0.4f, 1});
     float y = 570;
     auto line = [&](const std::string& s, lab::Color c = {0, 0, 0, 1}) { label(f, 700, y, s, c); y -= 18; };
-    line(lab::tr("B_i^n(t) = C(n, i) t^i (1 - t)^(n - i)"));
+    line("B_i^n(t) = C(n, i) t^i (1 - t)^(n - i)");
     line("n = " + std::to_string(n_) + ", t = " + lab::proj::num(t_, 3));
     y -= 8;
     double sum = 0;

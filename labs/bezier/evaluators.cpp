@@ -95,7 +95,7 @@ protected:
     b.evaluator(sv);
     b.transform.clear();
     b.state = ff::State();
-    label(f, 520, 570, lab::tr("glMap2f: GL_MAP2_VERTEX_3 (4 x 4), glEnable (GL_AUTO_NORMAL)"));
+    label(f, 520, 570, "glMap2f: GL_MAP2_VERTEX_3 (4 x 4), glEnable (GL_AUTO_NORMAL)");
     label(f, 520, 40, "glMapGrid2f (" + std::to_string(grid_) + ", 0.0, 1.0, " + std::to_string(grid_) + ", 0.0, 1.0); glEvalMesh2 (GL_FILL, ...)");
   }
 

@@ -176,7 +176,7 @@ protected:
         drawPolygon(b, closed);
         drawCurve(b, closed, 100, kCurve);
         dot(b, closed.front(), kPoint, 11);
-        label(f, o.x + 2, o.y + 228, lab::tr("b_3 = b_0: b(0) = b(1) = b_0 (magenta)"), {0.3f, 0.3f, 0.3f, 1});
+        label(f, o.x + 2, o.y + 228, "b_3 = b_0: b(0) = b(1) = b_0 (magenta)", {0.3f, 0.3f, 0.3f, 1});
       } else if (v == 2) {
         basePlane(b);
         drawHull(b, pts);
@@ -241,7 +241,7 @@ protected:
     label(f, 416, 182, lab::tr("from its control polygon (grey); the dark dots are the same curve"));
     label(f, 416, 164, lab::tr("computed from the property's other side, on the CPU."));
     label(f, 416, 128, "b_0 = (1, 1), b_1 = (" + num(b1_[0], 2) + ", " + num(b1_[1], 2) + "), b_2 = (7, 6), b_3 = (8, 1)", {0.3f, 0.3f, 0.3f, 1});
-    label(f, 416, 110, lab::tr("(vi): b~ = (0, 3), (3, 0), (6, 1), (9, 4)"), {0.3f, 0.3f, 0.3f, 1});
+    label(f, 416, 110, "(vi): b~ = (0, 3), (3, 0), (6, 1), (9, 4)", {0.3f, 0.3f, 0.3f, 1});
   }
 
 private:

@@ -257,7 +257,7 @@ protected:
     using lab::proj::num;
     float y = 620;
     auto line = [&](const std::string& t, lab::Color c = {0, 0, 0, 1}) { label(f, 650, y, t, c); y -= 17; };
-    line(lab::tr("s(u, v) = sum_i sum_j B_i^m(u) B_j^n(v) b_ij"));
+    line("s(u, v) = sum_i sum_j B_i^m(u) B_j^n(v) b_ij");
     line("m = " + std::to_string(nt.size() - 1) + ", n = " + std::to_string(nt[0].size() - 1) + ": a " +
          std::to_string(nt.size()) + " x " + std::to_string(nt[0].size()) + " net");
     y -= 6;
@@ -275,7 +275,7 @@ protected:
     }
     y -= 6;
     line(lab::tr("corners: s(0,0) = b00, s(0,1) = b0n,"));
-    line(lab::tr("         s(1,0) = bm0, s(1,1) = bmn"));
+    line("         s(1,0) = bm0, s(1,1) = bmn");
     line(lab::tr("red: the boundary curves, the Bezier"), kBoundary);
     line(lab::tr("curves of the net's outer rows / columns"), kBoundary);
     line(lab::tr("grey: the net; orange: the side ds/du x ds/dv"), {0.4f, 0.4f, 0.4f, 1});

@@ -107,7 +107,7 @@ protected:
         b.comment("the panel cleared to depth " + ff::cNumber(maxDepth_) + ": what is farther is never drawn");
         square(b, 0.8f, 0.5f, false, blue);
         square(b, 0.6f, 0.5f, true, red);
-        label(f, o.x, o.y + 200, lab::tr("glClearDepth"));  // two lines: one is wider than the panel
+        label(f, o.x, o.y + 200, "glClearDepth");  // two lines: one is wider than the panel
         label(f, o.x, o.y + 186, lab::proj::num(maxDepth_, 2));
       } else if (k == 10) {
         b.comment("the panel of the same depth twice: blue at 0.5, then yellow at 0.5 with the chosen function");

@@ -117,8 +117,8 @@ protected:
     label(f, 12, 602, "S = " + c4(src_) + "   D = " + c4(dst_));
     label(f, 12, 386, lab::tr("glEnable (GL_COLOR_LOGIC_OP); glLogicOp (op): bits of S and D, blending off (the notes' GL_LOGIC_OP)"));
     label(f, 660, 556, "glBlendEquation (" + lab::ff::enumName("equation", unsigned(equation_)) + ")");
-    label(f, 660, 440, lab::tr("glBlendFuncSeparate (GL_CONSTANT_COLOR,"));
-    label(f, 660, 426, lab::tr("  GL_ONE_MINUS_CONSTANT_COLOR, GL_ONE, GL_ZERO)"));
+    label(f, 660, 440, "glBlendFuncSeparate (GL_CONSTANT_COLOR,");
+    label(f, 660, 426, "  GL_ONE_MINUS_CONSTANT_COLOR, GL_ONE, GL_ZERO)");
     label(f, 660, 412, "glBlendColor " + c4(constant_));
   }
 

@@ -81,7 +81,7 @@ protected:
     side(b, f, 1, true, true);
     label(f, 12, 540, std::string("left: opaque first, then ") + (frontToBack_ ? "front to back" : "back to front") +
                           (mask_ ? ", depth mask ON" : ", glDepthMask (GL_FALSE)"));
-    label(f, 12, 522, lab::tr("glBlendFunc (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)"));
+    label(f, 12, 522, "glBlendFunc (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)");
     label(f, 512, 540, lab::tr("right: front to back, depth mask on: where the"));
     label(f, 512, 522, lab::tr("blue square is behind the red one it is rejected"));
     const glm::vec4 l = predicted(mask_, frontToBack_), r = predicted(true, true);

@@ -61,8 +61,8 @@ protected:
       label(f, x + 12, 580, modeName(kModes[k]) + ": " + lab::fog::formula(kModes[k]));
       label(f, x + 12, 20, lab::tr("f(z), z = 0 .. 20 (blue: the cubes)"));
       // The f axis's ends, left of the plot's frame (f = 1 at the top, 0 at the bottom).
-      label(f, x + 23, 153, lab::tr("1"), {0.3f, 0.3f, 0.3f, 1});
-      label(f, x + 23, 45, lab::tr("0"), {0.3f, 0.3f, 0.3f, 1});
+      label(f, x + 23, 153, "1", {0.3f, 0.3f, 0.3f, 1});
+      label(f, x + 23, 45, "0", {0.3f, 0.3f, 0.3f, 1});
     }
     char s[200];
     using lab::proj::num;

@@ -30,7 +30,7 @@ public:
     label(f, 20, 575, lab::tr("GL_LIGHT0 and the material with their defaults (5.1, 5.3)"), kWhite);
     label(f, 20, 557, lab::tr("light: position (0,0,1,0), diffuse = specular = (1,1,1,1)"), kWhite);
     label(f, 20, 539, lab::tr("material: ambient 0.2, diffuse 0.8, no specular; model ambient 0.2"), kWhite);
-    label(f, 20, 20, perFragment_ ? lab::tr("per fragment (Phong)") : lab::tr("per vertex (Gouraud), as fixed-function GL"), kWhite);
+    label(f, 20, 20, perFragment_ ? "per fragment (Phong)" : lab::tr("per vertex (Gouraud), as fixed-function GL"), kWhite);
   }
 
 private:

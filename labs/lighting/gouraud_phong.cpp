@@ -36,8 +36,8 @@ public:
   void labels(const Setup&, lab::Frame& f) const override {
     label(f, 20, 575, perFragment_ ? lab::tr("per fragment (Phong): the normal is interpolated, formula 5.1 at every pixel")
                                    : lab::tr("per vertex (Gouraud): formula 5.1 at the vertices, colours interpolated"), kWhite);
-    label(f, 120, 120, lab::tr("10 x 8"), kWhite);
-    label(f, 520, 120, lab::tr("48 x 32"), kWhite);
+    label(f, 120, 120, "10 x 8", kWhite);
+    label(f, 520, 120, "48 x 32", kWhite);
   }
 
 protected:

@@ -57,7 +57,7 @@ public:
     label(f, 20, 570, lab::tr("GL_SINGLE_COLOR (GL's default)"), kWhite);
     label(f, 20, 552, lab::tr("(emission + ambient + diffuse + specular) x texel"), kWhite);
     label(f, 20, 534, lab::tr("the highlight takes the square's colour"), kWhite);
-    label(f, 520, 570, sep ? lab::tr("GL_SEPARATE_SPECULAR_COLOR") : lab::tr("GL_SINGLE_COLOR (the right half too)"), kWhite);
+    label(f, 520, 570, sep ? "GL_SEPARATE_SPECULAR_COLOR" : lab::tr("GL_SINGLE_COLOR (the right half too)"), kWhite);
     label(f, 520, 552, sep ? lab::tr("(emission + ambient + diffuse) x texel + specular") : lab::tr("(emission + ambient + diffuse + specular) x texel"), kWhite);
     label(f, 520, 534, sep ? lab::tr("the highlight stays white on every square") : lab::tr("the same picture as the left"), kWhite);
     label(f, 20, 14, lab::tr("glLightModeli (GL_LIGHT_MODEL_COLOR_CONTROL, ...): 5.2; the texture modulates the lit colour (GL_MODULATE, 7.3)"), kWhite);

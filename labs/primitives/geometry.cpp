@@ -131,7 +131,7 @@ private:
     for (const auto& p : kTurnPolygon) poly.push_back({p[0], p[1]});
     auto t = turns(poly);
     label(f, 820, 470, lab::tr("exercise 2.4.5"));
-    label(f, 820, 454, convex(poly) ? lab::tr("convex") : lab::tr("not convex"), {0.2f, 0.2f, 0.6f, 1});
+    label(f, 820, 454, convex(poly) ? "convex" : lab::tr("not convex"), {0.2f, 0.2f, 0.6f, 1});
     for (size_t i = 0; i < poly.size(); ++i)
       label(f, 840 + float(poly[i].x) * 18 + 6, 270 + float(poly[i].y) * 20 + 5, "P" + std::to_string(i + 1));
     label(f, 820, 250, lab::tr("green: a left turn"), {0, 0.5f, 0, 1});

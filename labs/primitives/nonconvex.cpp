@@ -158,7 +158,7 @@ private:
     label(f, 20, 464, lab::tr("GL_POLYGON as given"));
     label(f, 255, 464, pieces_ ? lab::tr("convex pieces: GL_TRIANGLES") : lab::tr("GL_POLYGON again (the mistake)"));
     label(f, 510, 464, lab::tr("GL_POLYGON as given"));
-    label(f, 745, 464, pieces_ ? lab::tr("5 GL_TRIANGLES + 1 GL_POLYGON") : lab::tr("GL_POLYGON again (the mistake)"));
+    label(f, 745, 464, pieces_ ? "5 GL_TRIANGLES + 1 GL_POLYGON" : lab::tr("GL_POLYGON again (the mistake)"));
     label(f, 20, 100, lab::tr("GL draws GL_POLYGON right only when all three rules hold. For these two the left-hand pictures are Mesa's own"));
     label(f, 20, 82, lab::tr("(llvmpipe and softpipe cut the polygon into a fan of triangles from P1: the dart's notch is filled, the star"));
     label(f, 20, 64, lab::tr("keeps only part of its points); another GL may fill them differently. The right-hand pictures are GL's promise:"));

@@ -68,7 +68,7 @@ private:
     const char* sqNames[4] = {"A1", "A2", "A3", "A4"};
     const float sqx[4] = {1, -1, -1, 1}, sqy[4] = {1, 1, -1, -1};
     for (int i = 0; i < 4; ++i) label(f, 200 + sqx[i] * 110 + (sqx[i] > 0 ? 6 : -22), 200 + sqy[i] * 110 + (sqy[i] > 0 ? 4 : -14), sqNames[i]);
-    label(f, 418, 136, lab::tr("(-1, 2, 6)"));
+    label(f, 418, 136, "(-1, 2, 6)");
     const char* triNames[3] = {"A", "B", "C"};
     V3 tp[3] = {A, B, C};
     for (int i = 0; i < 3; ++i) label(f, 460 + float(tp[i].x) * 50 + 6, 80 + float(tp[i].y) * 30 + 2, triNames[i]);

@@ -83,9 +83,9 @@ protected:
     line(e.text());
     y -= 6;
     const auto aRows = matrixRows(e.a()), ARows = matrixRows(e.A);
-    line(lab::tr("a ="));
+    line("a =");
     for (const auto& r : aRows) line("  " + r);
-    line(lab::tr("A ="));
+    line("A =");
     for (const auto& r : ARows) line("  " + r);
     y -= 6;
     line("delta = det a = " + inv.delta.str());

@@ -176,7 +176,7 @@ protected:
     }
     const char* names[4] = {"gluSphere", "gluCylinder", "gluDisk", "gluPartialDisk"};
     for (int k = 0; k < 4; ++k) label(f, 250.0f * float(k) + 120, 686, names[k]);
-    label(f, 10, 686, lab::tr("8.1.2"), {0.4f, 0.4f, 0.4f, 1});
+    label(f, 10, 686, "8.1.2", {0.4f, 0.4f, 0.4f, 1});
     label(f, 10, 6, lab::tr("GLU_SILHOUETTE leaves out the edges between coplanar faces: a disk keeps only its circles"), {0.35f, 0.35f, 0.35f, 1});
   }
 

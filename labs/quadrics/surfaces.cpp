@@ -102,9 +102,9 @@ protected:
     }
     line(text);
     y -= 6;
-    line(lab::tr("a ="));
+    line("a =");
     for (const auto& r : matrixRows(e.a())) line("  " + r);
-    line(lab::tr("A ="));
+    line("A =");
     for (const auto& r : matrixRows(e.A)) line("  " + r);
     y -= 6;
     line("det a = " + inv.delta.str() + ",  det A = " + inv.Delta.str());

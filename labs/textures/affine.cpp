@@ -80,7 +80,7 @@ public:
       const double want = k == 0 ? 0.3 : 0.4, from = k == 0 ? tex[1].x : tex[1].y, to = k == 0 ? tex[2].x : tex[2].y;
       const double lambda = (want - from) / (to - from);
       const glm::vec2 q = toScreen(glm::vec2(model[1] + lambda * (model[2] - model[1])));
-      label(f, q.x + (k == 0 ? -6 : -44), q.y + (k == 0 ? 20 : 12), k == 0 ? lab::tr("s = 0.3") : lab::tr("t = 0.4"), {1, 0.45f, 0.45f, 1});
+      label(f, q.x + (k == 0 ? -6 : -44), q.y + (k == 0 ? 20 : 12), k == 0 ? "s = 0.3" : "t = 0.4", {1, 0.45f, 0.45f, 1});
     }
     const bool theExercises = point_[0] == 10 && point_[1] == 11;
     label(f, 20, 40, theExercises ? lab::tr("red lines: s = 0.3 and t = 0.4 in the texture; the point sits where they cross")

@@ -38,8 +38,8 @@ public:
   }
   void labels(const Setup&, lab::Frame& f) const override {
     label(f, 60, 575, lab::tr("magnification: 8 x 8 texels on 240 x 240 pixels"), kWhite);
-    label(f, 60, 280, lab::tr("GL_NEAREST"), kWhite);
-    label(f, 340, 280, lab::tr("GL_LINEAR"), kWhite);
+    label(f, 60, 280, "GL_NEAREST", kWhite);
+    label(f, 340, 280, "GL_LINEAR", kWhite);
     label(f, 60, 225, lab::tr("minification: 3 x 128 texels (2-texel squares) on 100 pixels"), kWhite);
     const char* names[4] = {"GL_NEAREST", "GL_LINEAR", "GL_NEAREST_MIPMAP_", "GL_LINEAR_MIPMAP_"};
     const char* names2[4] = {"", "", "NEAREST", "LINEAR"};

@@ -33,7 +33,7 @@ public:
     return s;
   }
   void labels(const Setup&, lab::Frame& f) const override {
-    label(f, 40, 560, lab::tr("GLuint names[3]; glGenTextures(3, names);  glBindTexture(GL_TEXTURE_2D, names[i]); glTexImage2D(...)"), kWhite);
+    label(f, 40, 560, "GLuint names[3]; glGenTextures(3, names);  glBindTexture(GL_TEXTURE_2D, names[i]); glTexImage2D(...)", kWhite);
     label(f, 40, 540, lab::tr("glDeleteTextures(1, &names[1]);  glGenTextures(1, &names[1]): the freed name may come back"), kWhite);
     label(f, 40, 225, lab::tr("names[0]: red"), kWhite);
     label(f, 230, 225, lab::tr("deleted green; new: blue"), kWhite);

@@ -43,8 +43,8 @@ public:
     char b[200];
     std::snprintf(b, sizeof b, "an image file (%d x %d): %s", file_.width, file_.height, image_.empty() ? "bricks.png" : image_.c_str());
     label(f, 420, 95, b, kWhite);
-    label(f, 28, 112, lab::tr("(0,0)"), {0.8f, 0.8f, 0.8f, 1});
-    label(f, 366, 466, lab::tr("(1,1)"), {0.8f, 0.8f, 0.8f, 1});
+    label(f, 28, 112, "(0,0)", {0.8f, 0.8f, 0.8f, 1});
+    label(f, 366, 466, "(1,1)", {0.8f, 0.8f, 0.8f, 1});
   }
 
 private:

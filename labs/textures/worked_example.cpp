@@ -48,10 +48,10 @@ public:
   void labels(const Setup&, lab::Frame& f) const override {
     label(f, 100, 575, lab::tr("ABCD is 600 x 200 (1:3); the texture 64 x 32; content in rows 0..21 (xi = 64/3 = 21.33)"), kWhite);
     label(f, 100, 557, lab::tr("(0,0) -> A, (1,0) -> B, (1,2/3) -> C, (0,2/3) -> D: the circle stays round"), kWhite);
-    label(f, 80, 315, lab::tr("A"), {0.8f, 0.8f, 0.8f, 1});
-    label(f, 708, 315, lab::tr("B"), {0.8f, 0.8f, 0.8f, 1});
-    label(f, 708, 535, lab::tr("C"), {0.8f, 0.8f, 0.8f, 1});
-    label(f, 80, 535, lab::tr("D"), {0.8f, 0.8f, 0.8f, 1});
+    label(f, 80, 315, "A", {0.8f, 0.8f, 0.8f, 1});
+    label(f, 708, 315, "B", {0.8f, 0.8f, 0.8f, 1});
+    label(f, 708, 535, "C", {0.8f, 0.8f, 0.8f, 1});
+    label(f, 80, 535, "D", {0.8f, 0.8f, 0.8f, 1});
     label(f, 100, 285, lab::tr("the whole texture, t up to 1: squashed, and the black rows show"), kWhite);
   }
 };

@@ -63,7 +63,7 @@ protected:
       label(f, x, 544, ts ? lab::tr("M = T S: x -> S x + t (scale first)") : lab::tr("M = S T: x -> S (x + t) (translate first)"));
       const glm::dmat4 m = ts ? T() * S() : S() * T();
       matrixLabel(f, x, 120, "", m);
-      label(f, x, 120, ts ? lab::tr("T S =") : lab::tr("S T ="));
+      label(f, x, 120, ts ? "T S =" : "S T =");
       label(f, x, 30, "(1, 1, 1) -> " + str(glm::dvec3(m * p)) + " (magenta)", {0.6f, 0, 0.6f, 1});
     }
     label(f, 12, 10, lab::tr("3.2: the call written last acts first on the vertices (3.4.4)"));

@@ -108,7 +108,7 @@ protected:
     if (kind_ == Rotate) {
       const glm::dvec3 u = glm::normalize(v(axis_));
       label(f, 620, 430, "u = axis / |axis| = " + str(u) + ";");
-      label(f, 620, 412, lab::tr("R = u u^T (1 - cos) + cos I + sin [u]x"));
+      label(f, 620, 412, "R = u u^T (1 - cos) + cos I + sin [u]x");
     } else if (kind_ == Affine) {
       label(f, 620, 430, lab::tr("x -> a x + b: a = the 3x3 block, b = the last column;"));
       label(f, 620, 412, lab::tr("glMultMatrixf reads the 16 numbers column by column"));

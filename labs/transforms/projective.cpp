@@ -109,7 +109,7 @@ protected:
     using lab::proj::image;
     label(f, 12, 580, lab::tr("Example 3.2: the real points of x1 + x2 - x3 + 2 = 0"));
     label(f, 12, 562, lab::tr("(orange grid) go to infinity; P, Q real, R at infinity"));
-    matrixLabel(f, 12, 120, lab::tr("A ="), a);
+    matrixLabel(f, 12, 120, "A =", a);
     label(f, 12, 30, lab::tr("drag to orbit this camera"));
     label(f, 512, 580, lab::tr("glMultMatrixf (A), the same glVertex calls:"));
     label(f, 512, 562, "P' = " + describe(image(kA, kP)), {0.6f, 0, 0.6f, 1});

@@ -186,7 +186,7 @@ protected:
     using lab::proj::num;
     char s[200];
     const glm::dvec3 u = glm::normalize(axis());
-    label(f, 12, 582, lab::tr("1. q v q* = glRotatef (a, u)"));
+    label(f, 12, 582, "1. q v q* = glRotatef (a, u)");
     std::snprintf(s, sizeof s, "a = %s, u = %s", num(angle_).c_str(), str(u, 3).c_str());
     label(f, 12, 150, s);
     label(f, 12, 132, "q = " + qq.str(3));
@@ -214,8 +214,8 @@ protected:
     label(f, 678, 582, lab::tr("3. Euler angles: gimbal lock"));
     std::snprintf(s, sizeof s, "yaw %s, pitch %s, roll %s", num(g.yaw).c_str(), num(g.pitch).c_str(), num(g.roll).c_str());
     label(f, 678, 150, s);
-    label(f, 678, 132, lab::tr("glRotatef (yaw, 0,1,0); (pitch, 1,0,0);"));
-    label(f, 678, 116, lab::tr("glRotatef (roll, 0, 0, 1)"));
+    label(f, 678, 132, "glRotatef (yaw, 0,1,0); (pitch, 1,0,0);");
+    label(f, 678, 116, "glRotatef (roll, 0, 0, 1)");
     const bool locked = std::fabs(std::fabs(g.pitch) - 90) < 0.5;
     label(f, 678, 96, locked ? lab::tr("pitch = 90: the roll ring (blue) lies in") : lab::tr("at pitch = 90 the roll ring (blue) would lie"));
     label(f, 678, 80, locked ? lab::tr("the yaw ring's plane (green): yaw and roll") : lab::tr("in the yaw ring's plane (green): yaw and"));
