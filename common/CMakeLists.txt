@@ -21,7 +21,7 @@ add_library(lab_math STATIC
 add_library(lab::math ALIAS lab_math)
 target_include_directories(lab_math PUBLIC "${CMAKE_SOURCE_DIR}")
 target_compile_options(lab_math PRIVATE -Wall -Wextra)
-target_link_libraries(lab_math PUBLIC glm::glm)
+target_link_libraries(lab_math PUBLIC glm::glm lab::i18n)
 
 add_library(lab_compare STATIC image/compare.cpp image/image.cpp image/files.cpp image/texture_file.cpp)
 add_library(lab::compare ALIAS lab_compare)

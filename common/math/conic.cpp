@@ -1,5 +1,8 @@
 #include "common/math/conic.hpp"
 
+#include "common/i18n/i18n.hpp"  // the worked steps' words; the types stay English (they are identities)
+#include "common/math/geometry.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -164,7 +167,8 @@ Centres centres(const Equation& e, std::vector<std::string>* steps) {
   for (int i = 0; i < e.n; ++i) system.push_back(Vec(e.A[size_t(i)].begin(), e.A[size_t(i)].end()));
   const auto el = eliminate(system, unknowns(e.n, true));
   if (steps) {
-    steps->push_back("The centres solve a x + b = 0 (the first " + std::to_string(e.n) + " rows of A, the last column as the constant):");
+    steps->push_back(lab::fill(lab::tr("The centres solve a x + b = 0 (the first {} rows of A, the last column as the constant):"),
+                               {std::to_string(e.n)}));
     for (const std::string& s : el.steps) steps->push_back(s);
   }
   if (std::find(el.pivots.begin(), el.pivots.end(), e.n) != el.pivots.end()) {
@@ -180,6 +184,49 @@ Centres centres(const Equation& e, std::vector<std::string>* steps) {
   else if (c.dimension == 1) c.text = "the line " + p + " + s " + lab::proj::str(c.directions[0], "(", ")");
   else c.text = "the plane " + p + " + s " + lab::proj::str(c.directions[0], "(", ")") + " + t " + lab::proj::str(c.directions[1], "(", ")");
   return c;
+}
+
+std::string centresInWords(const Centres& c) {
+  if (c.dimension < 0) return lab::tr("none (the system is incompatible)");
+  const std::string p = lab::proj::str(c.point, "(", ")");
+  if (c.dimension == 0) return lab::fill(lab::tr("the point {}"), {p});
+  const std::string d0 = lab::proj::str(c.directions[0], "(", ")");
+  if (c.dimension == 1) return lab::fill(lab::tr("the line {} + s {}"), {p, d0});
+  return lab::fill(lab::tr("the plane {} + s {} + t {}"), {p, d0, lab::proj::str(c.directions[1], "(", ")")});
+}
+
+std::string typeWithArticle(const std::string& type) {
+  // withArticle's English, each one a message of its own: Romanian nouns have genders.
+  static const char* const kWith[][2] = {
+      {"ellipse", LAB_TEXT("an ellipse")},
+      {"imaginary ellipse", LAB_TEXT("an imaginary ellipse")},
+      {"hyperbola", LAB_TEXT("a hyperbola")},
+      {"parabola", LAB_TEXT("a parabola")},
+      {"double point", LAB_TEXT("a double point")},
+      {"secant lines", LAB_TEXT("a pair of secant lines")},
+      {"parallel lines", LAB_TEXT("a pair of parallel lines")},
+      {"imaginary parallel lines", LAB_TEXT("a pair of imaginary parallel lines")},
+      {"double line", LAB_TEXT("a double line")},
+      {"ellipsoid", LAB_TEXT("an ellipsoid")},
+      {"hyperboloid of one sheet", LAB_TEXT("a hyperboloid of one sheet")},
+      {"hyperboloid of two sheets", LAB_TEXT("a hyperboloid of two sheets")},
+      {"imaginary ellipsoid", LAB_TEXT("an imaginary ellipsoid")},
+      {"elliptic paraboloid", LAB_TEXT("an elliptic paraboloid")},
+      {"hyperbolic paraboloid", LAB_TEXT("a hyperbolic paraboloid")},
+      {"imaginary cone", LAB_TEXT("an imaginary cone")},
+      {"cone", LAB_TEXT("a cone")},
+      {"elliptic cylinder", LAB_TEXT("an elliptic cylinder")},
+      {"hyperbolic cylinder", LAB_TEXT("a hyperbolic cylinder")},
+      {"imaginary cylinder", LAB_TEXT("an imaginary cylinder")},
+      {"parabolic cylinder", LAB_TEXT("a parabolic cylinder")},
+      {"secant planes", LAB_TEXT("a pair of secant planes")},
+      {"parallel planes", LAB_TEXT("a pair of parallel planes")},
+      {"imaginary parallel planes", LAB_TEXT("a pair of imaginary parallel planes")},
+      {"double plane", LAB_TEXT("a double plane")},
+  };
+  for (const auto& w : kWith)
+    if (type == w[0]) return lab::tr(w[1]);
+  return lab::geo::withArticle(type);
 }
 
 Canonical canonical(const Equation& e) {
@@ -260,35 +307,35 @@ std::string type(const Canonical& c, std::string* form) {
   };
   if (c.n == 2) {
     if (R == 3 && r == 2) {
-      if (pos == 2) return name("ellipse", "x1^2 + x2^2 - 1 = 0");
-      if (neg == 2) return name("imaginary ellipse", "-x1^2 - x2^2 - 1 = 0");
-      return name("hyperbola", "x1^2 - x2^2 - 1 = 0");
+      if (pos == 2) return name(LAB_TEXT("ellipse"), "x1^2 + x2^2 - 1 = 0");
+      if (neg == 2) return name(LAB_TEXT("imaginary ellipse"), "-x1^2 - x2^2 - 1 = 0");
+      return name(LAB_TEXT("hyperbola"), "x1^2 - x2^2 - 1 = 0");
     }
-    if (R == 3 && r == 1) return name("parabola", "x1^2 - 2 x2 = 0");
-    if (R == 2 && r == 2) return (pos == 2 || neg == 2) ? name("double point", "x1^2 + x2^2 = 0") : name("secant lines", "x1^2 - x2^2 = 0");
-    if (R == 2 && r == 1) return pos == 1 ? name("parallel lines", "x1^2 - 1 = 0") : name("imaginary parallel lines", "-x1^2 - 1 = 0");
-    return name("double line", "x1^2 = 0");
+    if (R == 3 && r == 1) return name(LAB_TEXT("parabola"), "x1^2 - 2 x2 = 0");
+    if (R == 2 && r == 2) return (pos == 2 || neg == 2) ? name(LAB_TEXT("double point"), "x1^2 + x2^2 = 0") : name(LAB_TEXT("secant lines"), "x1^2 - x2^2 = 0");
+    if (R == 2 && r == 1) return pos == 1 ? name(LAB_TEXT("parallel lines"), "x1^2 - 1 = 0") : name(LAB_TEXT("imaginary parallel lines"), "-x1^2 - 1 = 0");
+    return name(LAB_TEXT("double line"), "x1^2 = 0");
   }
   if (R == 4 && r == 3) {
-    if (pos == 3) return name("ellipsoid", "x1^2 + x2^2 + x3^2 - 1 = 0");
-    if (pos == 2) return name("hyperboloid of one sheet", "x1^2 + x2^2 - x3^2 - 1 = 0");
-    if (pos == 1) return name("hyperboloid of two sheets", "x1^2 - x2^2 - x3^2 - 1 = 0");
-    return name("imaginary ellipsoid", "-x1^2 - x2^2 - x3^2 - 1 = 0");
+    if (pos == 3) return name(LAB_TEXT("ellipsoid"), "x1^2 + x2^2 + x3^2 - 1 = 0");
+    if (pos == 2) return name(LAB_TEXT("hyperboloid of one sheet"), "x1^2 + x2^2 - x3^2 - 1 = 0");
+    if (pos == 1) return name(LAB_TEXT("hyperboloid of two sheets"), "x1^2 - x2^2 - x3^2 - 1 = 0");
+    return name(LAB_TEXT("imaginary ellipsoid"), "-x1^2 - x2^2 - x3^2 - 1 = 0");
   }
   if (R == 4 && r == 2)
-    return (pos == 2 || neg == 2) ? name("elliptic paraboloid", "x1^2 + x2^2 - 2 x3 = 0")
-                                  : name("hyperbolic paraboloid", "x1^2 - x2^2 - 2 x3 = 0");
+    return (pos == 2 || neg == 2) ? name(LAB_TEXT("elliptic paraboloid"), "x1^2 + x2^2 - 2 x3 = 0")
+                                  : name(LAB_TEXT("hyperbolic paraboloid"), "x1^2 - x2^2 - 2 x3 = 0");
   if (R == 3 && r == 3)
-    return (pos == 3 || neg == 3) ? name("imaginary cone", "x1^2 + x2^2 + x3^2 = 0") : name("cone", "x1^2 + x2^2 - x3^2 = 0");
+    return (pos == 3 || neg == 3) ? name(LAB_TEXT("imaginary cone"), "x1^2 + x2^2 + x3^2 = 0") : name(LAB_TEXT("cone"), "x1^2 + x2^2 - x3^2 = 0");
   if (R == 3 && r == 2) {
-    if (pos == 2) return name("elliptic cylinder", "x1^2 + x2^2 - 1 = 0");
-    if (pos == 1) return name("hyperbolic cylinder", "x1^2 - x2^2 - 1 = 0");
-    return name("imaginary cylinder", "-x1^2 - x2^2 - 1 = 0");
+    if (pos == 2) return name(LAB_TEXT("elliptic cylinder"), "x1^2 + x2^2 - 1 = 0");
+    if (pos == 1) return name(LAB_TEXT("hyperbolic cylinder"), "x1^2 - x2^2 - 1 = 0");
+    return name(LAB_TEXT("imaginary cylinder"), "-x1^2 - x2^2 - 1 = 0");
   }
-  if (R == 3 && r == 1) return name("parabolic cylinder", "x1^2 - 2 x2 = 0");
-  if (R == 2 && r == 2) return (pos == 2 || neg == 2) ? name("double line", "x1^2 + x2^2 = 0") : name("secant planes", "x1^2 - x2^2 = 0");
-  if (R == 2 && r == 1) return pos == 1 ? name("parallel planes", "x1^2 - 1 = 0") : name("imaginary parallel planes", "-x1^2 - 1 = 0");
-  return name("double plane", "x1^2 = 0");
+  if (R == 3 && r == 1) return name(LAB_TEXT("parabolic cylinder"), "x1^2 - 2 x2 = 0");
+  if (R == 2 && r == 2) return (pos == 2 || neg == 2) ? name(LAB_TEXT("double line"), "x1^2 + x2^2 = 0") : name(LAB_TEXT("secant planes"), "x1^2 - x2^2 = 0");
+  if (R == 2 && r == 1) return pos == 1 ? name(LAB_TEXT("parallel planes"), "x1^2 - 1 = 0") : name(LAB_TEXT("imaginary parallel planes"), "-x1^2 - 1 = 0");
+  return name(LAB_TEXT("double plane"), "x1^2 = 0");
 }
 
 bool realPointsExist(const Canonical& c) {

@@ -63,6 +63,8 @@ struct Centres {
   std::string text;                   // "the point (1, -1/2)", "the line (0, 0) + s (1, -1)", "none"
 };
 Centres centres(const Equation& e, std::vector<std::string>* steps = nullptr);
+// The centres in the language of the run (text is English: it is the answer's JSON).
+std::string centresInWords(const Centres& c);
 
 // The affine canonical form (numerical): x = origin + sum z_i axes_i + w linearAxis + sum f_j free_j.
 struct Canonical {
@@ -90,6 +92,9 @@ Canonical canonical(const Equation& e);
 // "double line" (two imaginary planes meeting in a real line), "parallel planes", "imaginary
 // parallel planes", "double plane". `canonicalForm` gets the table's canonical equation.
 std::string type(const Canonical& c, std::string* canonicalForm = nullptr);
+// "an ellipse", "a pair of secant lines": lab::geo::withArticle of a type, in the language of the run
+// (type() itself stays English: it is an identity; lab::tr(type) names it in a label).
+std::string typeWithArticle(const std::string& type);
 bool realPointsExist(const Canonical& c);
 
 // The real curve of a conic inside the square [centre - half, centre + half]^2: polylines whose

@@ -1,5 +1,7 @@
 #include "common/math/projective.hpp"
 
+#include "common/i18n/i18n.hpp"  // the worked steps' words
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -100,7 +102,7 @@ static std::string coef(const Rational& f) { return f == 1 ? "" : (f.d == 1 ? f.
 Elimination eliminate(Mat a, const std::vector<std::string>& unknowns) {
   Elimination e;
   const size_t rowsN = a.size(), cols = a.empty() ? 0 : a[0].size();
-  std::string header = "unknowns";
+  std::string header = lab::tr("unknowns");
   for (const std::string& u : unknowns) header += " " + u;
   e.steps.push_back(header + ":\n" + str(a));
   size_t r = 0;
@@ -192,13 +194,13 @@ Vec affine(const Vec& p) {
 std::string describe(const Vec& p) {
   if (atInfinity(p)) {
     Vec dir(p.begin(), p.end() - 1);
-    return str(p) + ", a point at infinity (the direction " + str(dir, "(", ")") + ")";
+    return lab::fill(lab::tr("{}, a point at infinity (the direction {})"), {str(p), str(dir, "(", ")")});
   }
   Vec scaled;
   for (const Rational& x : p) scaled.push_back(x / p.back());
   std::string s = str(p);
   if (p.back() != 1) s += " = " + str(scaled);
-  return s + ", the real point " + str(affine(p), "(", ")");
+  return lab::fill(lab::tr("{}, the real point {}"), {s, str(affine(p), "(", ")")});
 }
 
 // ---- matrices --------------------------------------------------------------------------------

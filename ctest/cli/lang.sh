@@ -51,16 +51,15 @@ for exe in "$@"; do
       echo "FAIL $ch --list-params: another parameter or default: $r" ;; esac
   done > /tmp/lang_out.$$
   if [ -s /tmp/lang_out.$$ ]; then cat /tmp/lang_out.$$; fail=1; fi
-  # --exercise all: the worked steps too, in the chapters done (issue 32; the others still English):
-  # as many lines as in English, and no English word left outside the answers' JSON keys.
-  case "$ch" in primitives)
-    xen="$(env -u LANGUAGE -u LC_ALL -u LC_MESSAGES LANG=C "$exe" --exercise all | grep -v ' ms')"
-    xro="$(env -u LANGUAGE -u LC_ALL -u LC_MESSAGES LANG=C "$exe" --lang ro --exercise all | grep -v ' ms')"
-    [ "$(echo "$xen" | wc -l)" = "$(echo "$xro" | wc -l)" ] || no "$ch --exercise all: another number of lines in Romanian"
-    left="$(echo "$xro" | grep -v '^Răspuns:' | grep -E -w 'the|and|is|of|with|to|from|by|in the' | head -3)"
-    [ -z "$left" ] || no "$ch --lang ro --exercise all: English left: $left"
-    ;;
-  esac
+  # --exercise all and --example all: the worked steps too, in every chapter: as many lines as in
+  # English, and no English word left outside the answers' JSON (the "Răspuns:" line).
+  for what in exercise example; do
+    xen="$(env -u LANGUAGE -u LC_ALL -u LC_MESSAGES LANG=C "$exe" --$what all | grep -v ' ms')"
+    xro="$(env -u LANGUAGE -u LC_ALL -u LC_MESSAGES LANG=C "$exe" --lang ro --$what all | grep -v ' ms')"
+    [ "$(echo "$xen" | wc -l)" = "$(echo "$xro" | wc -l)" ] || no "$ch --$what all: another number of lines in Romanian"
+    left="$(echo "$xro" | grep -v '^Răspuns:' | grep -E -w 'the|and|is|of|with|to|from|by|at|on|so|which|that|not|gives' | head -3)"
+    [ -z "$left" ] || no "$ch --lang ro --$what all: English left: $left"
+  done
   # --help: every option's description translated, the usage line and the key help too.
   henv="$(env -u LANGUAGE -u LC_ALL -u LC_MESSAGES LANG=C "$exe" --help)"
   hro="$(env -u LANGUAGE -u LC_ALL -u LC_MESSAGES LANG=C "$exe" --lang ro --help)"

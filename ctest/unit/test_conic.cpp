@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "common/math/conic.hpp"
+#include "common/math/geometry.hpp"
 
 using namespace lab::conic;
 using lab::proj::Rational;
@@ -82,6 +83,21 @@ TEST(Conic, EveryTypeOfProposition81) {
                                              Rational(-3) * e.A[0][2], Rational(-3) * e.A[1][2], Rational(-3) * e.A[2][2]));
     EXPECT_EQ(type(scaled), name) << "times -3: " << e.text();  // the equation times a constant
   }
+}
+
+// typeWithArticle's table (one message per type, for Romanian's genders) says in English what
+// withArticle says, for every type Proposition 8.1 names, conics and quadrics, except where
+// withArticle's rule (a plural takes "a pair of") misreads "sheets"; an unknown name falls back to
+// withArticle.
+TEST(Conic, TypeWithArticleIsWithArticleInEnglish) {
+  for (const char* t : {"ellipse", "imaginary ellipse", "hyperbola", "parabola", "double point", "secant lines", "parallel lines",
+                        "imaginary parallel lines", "double line", "ellipsoid", "hyperboloid of one sheet",
+                        "imaginary ellipsoid", "elliptic paraboloid", "hyperbolic paraboloid", "imaginary cone", "cone",
+                        "elliptic cylinder", "hyperbolic cylinder", "imaginary cylinder", "parabolic cylinder", "secant planes",
+                        "parallel planes", "imaginary parallel planes", "double plane", "unheard-of curves"})
+    EXPECT_EQ(typeWithArticle(t), lab::geo::withArticle(t)) << t;
+  EXPECT_EQ(typeWithArticle("hyperboloid of two sheets"), "a hyperboloid of two sheets");
+  EXPECT_EQ(typeWithArticle("secant lines"), "a pair of secant lines");
 }
 
 // Proposition 8.1 (i) as printed says delta, Delta, r, R do not change under an affine change of

@@ -3,6 +3,7 @@
 // table, and what the notes print (example (ii) as printed gives delta = 4, Delta = -40, not 12
 // and -140). Computed by common/math/conic with exact fractions.
 #include "common/app/scene.hpp"
+#include "common/i18n/i18n.hpp"
 #include "common/math/geometry.hpp"
 #include "labs/quadrics/quadrics.hpp"
 
@@ -18,9 +19,9 @@ Answer solve(const ConicExample& ex) {
   Answer a;
   const cn::Equation& e = ex.equation;
   const auto& A = e.A;
-  a.steps.push_back("The equation: " + e.text() + ", so a11 = " + A[0][0].str() + ", a12 = " + A[0][1].str() + ", a22 = " + A[1][1].str() +
-                    ", a13 = " + A[0][2].str() + ", a23 = " + A[1][2].str() + ", a33 = " + A[2][2].str() +
-                    " (a12, a13, a23 are half the coefficients of x1 x2, x1, x2).");
+  a.steps.push_back(fill(tr("The equation: {}, so a11 = {}, a12 = {}, a22 = {}, a13 = {}, a23 = {}, a33 = {} (a12, a13, a23 are half "
+                            "the coefficients of x1 x2, x1, x2)."),
+                         {e.text(), A[0][0].str(), A[0][1].str(), A[1][1].str(), A[0][2].str(), A[1][2].str(), A[2][2].str()}));
   std::string ma = "a =", mA = "A =";
   for (const auto& r : matrixRows(e.a())) ma += "\n  " + r;
   for (const auto& r : matrixRows(e.A)) mA += "\n  " + r;
@@ -29,21 +30,24 @@ Answer solve(const ConicExample& ex) {
   const cn::Invariants inv = cn::invariants(e);
   a.steps.push_back("delta = det a = a11 a22 - a12^2 = " + p(A[0][0]) + "*" + p(A[1][1]) + " - " + p(A[0][1]) + "^2 = " + inv.delta.str() + ".");
   const Rational m1 = A[1][1] * A[2][2] - A[1][2] * A[2][1], m2 = A[1][0] * A[2][2] - A[1][2] * A[2][0], m3 = A[1][0] * A[2][1] - A[1][1] * A[2][0];
-  a.steps.push_back("Delta = det A along the first row = a11 (a22 a33 - a23^2) - a12 (a12 a33 - a23 a13) + a13 (a12 a23 - a22 a13) = " +
-                    p(A[0][0]) + "*" + p(m1) + " - " + p(A[0][1]) + "*" + p(m2) + " + " + p(A[0][2]) + "*" + p(m3) + " = " +
-                    inv.Delta.str() + ".");
-  a.steps.push_back("r = rank a = " + std::to_string(inv.r) + ", R = rank A = " + std::to_string(inv.R) +
-                    (inv.Delta.isZero() ? " (Delta = 0: a degenerate conic)" : " (Delta != 0: a non-degenerate conic)") + ".");
+  a.steps.push_back(fill(tr("Delta = det A along the first row = a11 (a22 a33 - a23^2) - a12 (a12 a33 - a23 a13) + a13 (a12 a23 - a22 a13) = {}."),
+                         {p(A[0][0]) + "*" + p(m1) + " - " + p(A[0][1]) + "*" + p(m2) + " + " + p(A[0][2]) + "*" + p(m3) + " = " +
+                          inv.Delta.str()}));
+  a.steps.push_back(fill(inv.Delta.isZero() ? tr("r = rank a = {}, R = rank A = {} (Delta = 0: a degenerate conic).")
+                                            : tr("r = rank a = {}, R = rank A = {} (Delta != 0: a non-degenerate conic)."),
+                         {std::to_string(inv.r), std::to_string(inv.R)}));
   const cn::Centres c = cn::centres(e, &a.steps);
-  a.steps.push_back("Centres: " + c.text + (inv.delta.isZero() ? " (delta = 0: no unique centre)." : " (delta != 0: a unique centre)."));
+  a.steps.push_back(fill(inv.delta.isZero() ? tr("Centres: {} (delta = 0: no unique centre).") : tr("Centres: {} (delta != 0: a unique centre)."),
+                         {cn::centresInWords(c)}));
   const cn::Canonical k = cn::canonical(e);
   std::string canon;
   const std::string type = cn::type(k, &canon);
-  a.steps.push_back("Proposition 8.1, row R = " + std::to_string(inv.R) + ", r = " + std::to_string(inv.r) +
-                    ": the canonical form " + canon + ", " + lab::geo::withArticle(type) + " (the eigenvalues of a and the completed squares give " +
-                    k.form() + ").");
+  a.steps.push_back(fill(tr("Proposition 8.1, row R = {}, r = {}: the canonical form {}, {} (the eigenvalues of a and the completed "
+                            "squares give {})."),
+                         {std::to_string(inv.R), std::to_string(inv.r), canon, cn::typeWithArticle(type), k.form()}));
   const bool agree = ex.notesDelta == inv.delta && ex.notesBigDelta == inv.Delta && ex.notesR == inv.r && ex.notesBigR == inv.R;
-  a.steps.push_back(std::string("The notes print ") + ex.notes + (agree ? ": the same." : ": a misprint; the equation as printed gives the numbers above."));
+  a.steps.push_back(fill(agree ? tr("The notes print {}: the same.") : tr("The notes print {}: a misprint; the equation as printed gives the numbers above."),
+                         {ex.notes}));
   Json j = Json::object();
   j["delta"] = inv.delta.value();
   j["Delta"] = inv.Delta.value();
