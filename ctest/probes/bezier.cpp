@@ -36,3 +36,5 @@ TEST(BezierProbes, AMovedPointOrTheWrongDegreeIsNotFound) {
   EXPECT_GE(missedMoved, 6);
   EXPECT_GE(missedDegree, 10);
 }
+
+LAB_LABELS_IN_ROMANIAN_TEST()

@@ -26,3 +26,5 @@ TEST(BlendingProbes, Exercise641OverlapAndTheSwappedFactors) {
   const blend::Pixel p = blend::blendPixel(f, {1, 0, 0, 0.4f}, blend::blendPixel(f, {0, 1, 0, 0.4f}, {0, 0, 0, 255}));
   EXPECT_FALSE(lab::test::found(c->reference, at, {p.r / 255.0f, p.g / 255.0f, p.b / 255.0f, 1}));
 }
+
+LAB_LABELS_IN_ROMANIAN_TEST()

@@ -198,3 +198,5 @@ TEST(LightingProbes, SeparateSpecularIsAddedAfterTheTexel) {
   }
   EXPECT_GT(highlightDiffers, 3) << "too few probes where the separate specular colour shows";
 }
+
+LAB_LABELS_IN_ROMANIAN_TEST()

@@ -172,3 +172,5 @@ TEST(PrimitivesProbes, EveryScenesProbesAreInTheirReferences) {
   EXPECT_EQ(scenes, 13);
   EXPECT_EQ(probes, 24 * 3);
 }
+
+LAB_LABELS_IN_ROMANIAN_TEST()

@@ -9,8 +9,12 @@
 
 #include <cmath>
 #include <memory>
+#include <set>
+#include <string>
+#include <vector>
 #include <utility>
 
+#include "common/i18n/i18n.hpp"
 #include "common/kit/kit.hpp"
 #include "common/image/image.hpp"
 #include "ctest/unit/scene_registry.hpp"
@@ -86,5 +90,65 @@ inline std::pair<int, int> probeEveryScene(const std::string& chapter, int level
   }
   return {scenes, probes};
 }
+
+// Issue 32: the labels of every scene at its defaults, in the language given ("en" or "ro").
+inline std::vector<std::pair<std::string, std::string>> everyLabel(const std::string& lang) {
+  setLanguage(lang);
+  std::vector<std::pair<std::string, std::string>> out;  // (scene, text)
+  for (const auto& info : sceneRegistry()) {
+    ParamList params;
+    auto scene = makeScene(info.name, params);
+    if (!scene) continue;
+    Frame f;
+    f.width = info.width;
+    f.height = info.height;
+    (void)dynamic_cast<kit::KitScene*>(scene.get())->describe(f);
+    for (const Label& l : f.labels) out.push_back({info.name, l.text});
+  }
+  setLanguage("en");
+  return out;
+}
+
+// The English words of a label (lower-case words only, so GL_LINE or glPointSize are not words):
+// the little words every English sentence has, and the scenes' own nouns and verbs.
+inline std::vector<std::string> englishWords(const std::string& text) {
+  static const std::set<std::string> kEnglish = {
+      "the", "and", "of", "with", "to", "from", "by", "at", "on", "is", "not", "its", "then", "here", "where", "each", "every",
+      "after", "before", "left", "right", "now", "same", "first", "last", "point", "points", "line", "lines", "colour", "light",
+      "texture", "drag", "select", "rotate", "scale", "drawn", "gives", "type", "centre", "none", "again", "there", "which",
+      "that", "this", "one", "two", "three", "computed", "classified", "reversed", "closed", "animated", "overlap", "stored",
+      "opaque", "front", "back", "blue", "red", "green", "grey", "dots", "rank", "canonical", "next", "move", "terms", "add",
+      "as", "for", "in", "or", "but", "into", "over", "under", "behind", "only", "both", "all", "no", "than", "has", "have",
+      "when", "while", "about", "between", "inside", "outside", "draws", "shows", "shown", "means", "degrees", "face", "faces",
+      "edge", "high", "wide", "near", "far", "step", "units", "length", "angle", "turn", "orange", "yellow", "black", "white",
+      "pale", "dark", "purple", "default", "defaults", "off", "example", "shift", "notes", "print", "curve", "surface",
+      "net", "window", "depth", "blend", "fog", "lit", "lighting", "direction", "directional", "positional",
+      "cube", "square", "triangle", "polygon", "image", "file", "texels", "bar", "rows", "columns", "matrix", "frame"};
+  std::vector<std::string> found;
+  std::string w;
+  for (size_t i = 0; i <= text.size(); ++i) {
+    const char c = i < text.size() ? text[i] : ' ';
+    if ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_' || (unsigned char)c >= 0x80) {
+      w += c;
+      continue;
+    }
+    if (kEnglish.count(w)) found.push_back(w);
+    w.clear();
+  }
+  return found;
+}
+
+// In Romanian no label of any scene keeps an English word; the same check finds English words in
+// the English labels (so it can fail).
+#define LAB_LABELS_IN_ROMANIAN_TEST()                                                                     \
+  TEST(Labels, RomanianHasNoEnglishWord) {                                                                \
+    int english = 0;                                                                                      \
+    for (const auto& [scene, text] : lab::test::everyLabel("en")) english += !lab::test::englishWords(text).empty(); \
+    EXPECT_GT(english, 0) << "the English labels have English words: the check sees them";               \
+    for (const auto& [scene, text] : lab::test::everyLabel("ro")) {                                       \
+      const auto w = lab::test::englishWords(text);                                                       \
+      EXPECT_TRUE(w.empty()) << scene << ": '" << text << "' keeps the English '" << w[0] << "'";          \
+    }                                                                                                     \
+  }
 
 }  // namespace lab::test

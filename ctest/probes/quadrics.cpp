@@ -47,3 +47,5 @@ TEST(QuadricsProbes, EveryPresetsSolutionsLieOnItsDrawnCurve) {
     }
   }
 }
+
+LAB_LABELS_IN_ROMANIAN_TEST()

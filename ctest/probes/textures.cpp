@@ -48,3 +48,5 @@ TEST(TexturesProbes, WorkedExampleUsesTwoThirdsOfTheTexture) {
   EXPECT_EQ(pixel(img, 400, 255), glm::ivec3(0, 0, 0));
   EXPECT_NE(pixel(img, 400, 180), glm::ivec3(0, 0, 0));
 }
+
+LAB_LABELS_IN_ROMANIAN_TEST()

@@ -60,3 +60,5 @@ TEST(TransformsProbes, PointsAtInfinityLandOnTheVanishingPoint) {
   }
   EXPECT_LT(last, 0.05);  // about 1800 / s pixels
 }
+
+LAB_LABELS_IN_ROMANIAN_TEST()

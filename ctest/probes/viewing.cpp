@@ -66,3 +66,5 @@ TEST(ViewingProbes, NoFrameNoPicture) {
   for (const Label& l : f.labels) said = said || l.text.find("V is parallel to N") != std::string::npos;
   EXPECT_TRUE(said);
 }
+
+LAB_LABELS_IN_ROMANIAN_TEST()

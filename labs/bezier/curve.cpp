@@ -86,10 +86,10 @@ protected:
     float y = 580;
     auto line = [&](const std::string& s, lab::Color c = {0, 0, 0, 1}) { label(f, 680, y, s, c); y -= 17; };
     using lab::proj::num;
-    line("n = " + std::to_string(pts.size() - 1) + (reversed_ ? " (reversed)" : "") + (closed_ ? " (closed)" : ""));
+    line("n = " + std::to_string(pts.size() - 1) + (reversed_ ? lab::tr(" (reversed)") : "") + (closed_ ? lab::tr(" (closed)") : ""));
     for (size_t i = 0; i < pts.size(); ++i) line("b" + std::to_string(i) + " = (" + num(pts[i].x, 2) + ", " + num(pts[i].y, 2) + ")", kPolygon);
     y -= 6;
-    line("t = " + num(t, 3) + (animate_ ? " (animated)" : ""));
+    line("t = " + num(t, 3) + (animate_ ? lab::tr(" (animated)") : ""));
     const auto levels = bz::casteljau(polygon(pts), t);
     for (size_t r = 1; r < levels.size(); ++r) {
       std::string s = "r = " + std::to_string(r) + ":";
@@ -103,10 +103,10 @@ protected:
     line(lab::tr("the curve stays in the hull (pale blue)"));
     if (reversed_) {
       const P2 fwd = at(std::vector<P2>(pts.rbegin(), pts.rend()), 1 - t);
-      line("reversed: b~(t) = b(1 - t) = (" + num(fwd.x, 4) + ", " + num(fwd.y, 4) + ")");
+      line(lab::fill(lab::tr("reversed: b~(t) = b(1 - t) = ({}, {})"), {num(fwd.x, 4), num(fwd.y, 4)}));
     }
     if (closed_) line(lab::tr("closed polygon: b(0) = b(1), a closed curve"));
-    label(f, 20, 70, "N: select the next point (now b" + std::to_string(sel) + "), drag: move it", {0.4f, 0.4f, 0.4f, 1});
+    label(f, 20, 70, lab::fill(lab::tr("N: select the next point (now b{}), drag: move it"), {std::to_string(sel)}), {0.4f, 0.4f, 0.4f, 1});
     label(f, 20, 52, lab::tr("green, orange, ...: de Casteljau's levels b_i^r(t) (8.2.1); magenta: b_0^n(t) = b(t)"), {0.4f, 0.4f, 0.4f, 1});
   }
 

@@ -141,10 +141,10 @@ protected:
   void build(Builder& b, lab::Frame& f) const override {
     const std::vector<P2> pts = base();
     using lab::proj::num;
-    std::string titles[kViews] = {"(i) degree <= n", "(ii) a closed polygon: a closed curve",
-                                  "(iii) inside the convex hull", "(iv) an affine change of parameter",
-                                  "(v) affine invariance: curve of tau(b_i) = tau(curve)", "(vi) barycentric combinations",
-                                  "(vii) reversed: b~(t) = b(1 - t)"};
+    std::string titles[kViews] = {lab::tr("(i) degree <= n"), lab::tr("(ii) a closed polygon: a closed curve"),
+                                  lab::tr("(iii) inside the convex hull"), lab::tr("(iv) an affine change of parameter"),
+                                  lab::tr("(v) affine invariance: curve of tau(b_i) = tau(curve)"),
+                                  lab::tr("(vi) barycentric combinations"), lab::tr("(vii) reversed: b~(t) = b(1 - t)")};
     for (int v = 0; v < kViews; ++v) {
       const glm::vec2 o = corner(v);
       newView(b, f, o.x, o.y, 384, 224);
@@ -166,8 +166,8 @@ protected:
         const std::string px = polynomial(cx, &dx), py = polynomial(cy, &dy);
         polynomial(powerBasis(coordinate(line(), 0)), &lx);
         polynomial(powerBasis(coordinate(line(), 1)), &ly);
-        titles[0] = "(i) degree <= n = 3: " + std::to_string(std::max(dx, dy)) + " here, " + std::to_string(std::max(lx, ly)) +
-                    " for the line below";
+        titles[0] = lab::fill(lab::tr("(i) degree <= n = 3: {} here, {} for the line below"),
+                              {std::to_string(std::max(dx, dy)), std::to_string(std::max(lx, ly))});
         label(f, o.x + 2, o.y + 228, "x = " + px + ", y = " + py, {0.3f, 0.3f, 0.3f, 1});
       } else if (v == 1) {
         std::vector<P2> closed = pts;
@@ -193,9 +193,9 @@ protected:
           b.comment("b^[alpha, beta](u) at u = alpha + t (beta - alpha), t = 0, 0.1, ..., 1");
           dots(b, image);
         }
-        label(f, o.x + 2, o.y + 228, intervalOk() ? "dots: b^[" + num(alpha_, 2) + ", " + num(beta_, 2) + "](phi(t)), phi(t) = " +
-                                                        num(alpha_, 2) + " + " + num(beta_ - alpha_, 2) + " t"
-                                                  : "alpha = beta: no interval (choose beta != alpha)",
+        label(f, o.x + 2, o.y + 228, intervalOk() ? lab::fill(lab::tr("dots: b^[{}, {}](phi(t)), phi(t) = {} + {} t"),
+                                                                  {num(alpha_, 2), num(beta_, 2), num(alpha_, 2), num(beta_ - alpha_, 2)})
+                                                  : std::string(lab::tr("alpha = beta: no interval (choose beta != alpha)")),
               intervalOk() ? lab::Color{0.3f, 0.3f, 0.3f, 1} : lab::Color{0.8f, 0, 0, 1});
       } else if (v == 4) {
         std::vector<P2> moved;
@@ -208,8 +208,8 @@ protected:
         for (int k = 0; k <= 10; ++k) image.push_back(tau(at(pts, k / 10.0)));
         b.comment("tau(b(t)) for t = 0, 0.1, ..., 1: the original curve's points, moved");
         dots(b, image);
-        label(f, o.x + 2, o.y + 228, "tau: rotate " + num(angle_, 1) + ", scale (" + num(sx_, 2) + ", " + num(sy_, 2) +
-                                         "), shift (" + num(tx_, 2) + ", " + num(ty_, 2) + ")", {0.3f, 0.3f, 0.3f, 1});
+        label(f, o.x + 2, o.y + 228, lab::fill(lab::tr("tau: rotate {}, scale ({}, {}), shift ({}, {})"),
+                                               {num(angle_, 1), num(sx_, 2), num(sy_, 2), num(tx_, 2), num(ty_, 2)}), {0.3f, 0.3f, 0.3f, 1});
       } else if (v == 5) {
         const std::vector<P2> b2 = other(), m = mix();
         basePlane(b);
@@ -223,7 +223,7 @@ protected:
         for (int k = 0; k <= 10; ++k) image.push_back((1.0 - a_) * at(pts, k / 10.0) + double(a_) * at(b2, k / 10.0));
         b.comment("(1 - a) b(t) + a b~(t) for t = 0, 0.1, ..., 1");
         dots(b, image);
-        label(f, o.x + 2, o.y + 228, "a = " + num(a_, 2) + "; grey: b, b~; dots: (1 - a) b + a b~", {0.3f, 0.3f, 0.3f, 1});
+        label(f, o.x + 2, o.y + 228, lab::fill(lab::tr("a = {}; grey: b, b~; dots: (1 - a) b + a b~"), {num(a_, 2)}), {0.3f, 0.3f, 0.3f, 1});
       } else {
         std::vector<P2> rev(pts.rbegin(), pts.rend());
         basePlane(b);

@@ -258,8 +258,8 @@ protected:
     float y = 620;
     auto line = [&](const std::string& t, lab::Color c = {0, 0, 0, 1}) { label(f, 650, y, t, c); y -= 17; };
     line("s(u, v) = sum_i sum_j B_i^m(u) B_j^n(v) b_ij");
-    line("m = " + std::to_string(nt.size() - 1) + ", n = " + std::to_string(nt[0].size() - 1) + ": a " +
-         std::to_string(nt.size()) + " x " + std::to_string(nt[0].size()) + " net");
+    line(lab::fill(lab::tr("m = {}, n = {}: a {} x {} net"), {std::to_string(nt.size() - 1), std::to_string(nt[0].size() - 1),
+                                                                std::to_string(nt.size()), std::to_string(nt[0].size())}));
     y -= 6;
     for (size_t i = 0; i < nt.size() && i < 6; ++i) {
       std::string r;

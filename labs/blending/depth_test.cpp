@@ -114,7 +114,7 @@ protected:
         square(b, 0.8f, 0.5f, false, blue);
         b.state.depthFunc = unsigned(func_);
         square(b, 0.5f, 0.5f, false, yellow);
-        label(f, o.x, o.y + 186, "again: " + name("func", unsigned(func_)));
+        label(f, o.x, o.y + 186, lab::fill(lab::tr("again: {}"), {name("func", unsigned(func_))}));
       } else if (k == 12) {
         // The GL_LESS panel again, every vertex coloured by its own depth (exact here: glOrtho
         // makes depth linear across each square): what the depth buffer holds after it.

@@ -19,6 +19,10 @@ namespace blending {
 
 namespace gl = lab::ff::gl;
 
+// The big cell's title; the other cells' are GL names, shown as they are.
+const char* const kChosen = LAB_TEXT("the chosen one");
+const char* const kSeparate = LAB_TEXT("separate");
+
 class Equations : public KitScene {
 public:
   Equations() : KitScene(Still) {}
@@ -60,7 +64,7 @@ public:
     big.blend = true;
     big.blendEquation = unsigned(equation_);
     big.blendDstRGB = big.blendDstAlpha = gl::One;
-    c.push_back({660, 470, big, "the chosen one"});
+    c.push_back({660, 470, big, kChosen});
     ff::State sep;
     sep.blend = true;
     sep.blendSrcRGB = gl::ConstantColor;
@@ -68,7 +72,7 @@ public:
     sep.blendSrcAlpha = gl::One;
     sep.blendDstAlpha = gl::Zero;
     sep.blendColor = color(constant_);
-    c.push_back({800, 470, sep, "separate"});
+    c.push_back({800, 470, sep, kSeparate});
     return c;
   }
   static lab::blend::Pixel predict(const ff::State& s, const glm::vec4& S, const lab::blend::Pixel& D) {
@@ -105,7 +109,7 @@ protected:
         label(f, c.x, c.y - 14, c.title.substr(0, cut + 1));
         label(f, c.x, c.y - 28, c.title.substr(cut + 1));
       } else {
-        label(f, c.x, c.y - 14, c.title);
+        label(f, c.x, c.y - 14, c.title == kChosen || c.title == kSeparate ? std::string(lab::tr(c.title)) : c.title);
       }
       if (c.state.logicOp) label(f, c.x, c.y - 28, lab::blend::logicFormula(c.state.logicOpMode));
     }

@@ -51,7 +51,7 @@ protected:
           {1, 1, 1, 1});
     label(f, 12, 442, lab::tr("green: 0.5 (0, 1, 0) + 0.5 (0, 0, 0) = (0, 0.5, 0)"), {1, 1, 1, 1});
     label(f, 12, 424, lab::tr("red:   0.5 (1, 0, 0) + 0.5 (0, 0.5, 0) = (0.5, 0.25, 0)"), {1, 1, 1, 1});
-    label(f, 12, 20, "the overlap, as stored: (" + std::to_string(p.r) + ", " + std::to_string(p.g) + ", " + std::to_string(p.b) + ") / 255",
+    label(f, 12, 20, lab::fill(lab::tr("the overlap, as stored: ({}, {}, {}) / 255"), {std::to_string(p.r), std::to_string(p.g), std::to_string(p.b)}),
           {1, 1, 1, 1});
   }
 

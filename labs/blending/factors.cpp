@@ -134,15 +134,15 @@ protected:
     label(f, kX + kW * 14 + 4, kTop - kH * 8, lab::tr("source"));
     label(f, kX + kW * 14 + 8, kTop - kH * 8 - 14, lab::tr("only"));
     label(f, 12, kTop + 6, lab::tr("Fs (rows) \\ Fd (columns):"));
-    char s[200];
     using lab::proj::num;
     auto c4t = [](const lab::Color& c) {
       return "(" + num(c[0], 2) + ", " + num(c[1], 2) + ", " + num(c[2], 2) + ", " + num(c[3], 2) + ")";
     };
-    std::snprintf(s, sizeof s, "6.1: %s, Fs S %s Fd D, clamped to [0, 1]", name("equation", unsigned(equation_)).c_str(),
-                  equation_ == int(gl::FuncSubtract) ? "-" : equation_ == int(gl::FuncReverseSubtract) ? "(reversed) -" : "+");
-    label(f, 12, 680, s);
-    label(f, 12, 662, "S = " + c4t(src_) + "   D = " + c4t(dst_) + "   constant = " + c4t(constant_));
+    label(f, 12, 680, lab::fill(lab::tr("6.1: {}, Fs S {} Fd D, clamped to [0, 1]"),
+                                {name("equation", unsigned(equation_)), equation_ == int(gl::FuncSubtract)          ? "-"
+                                                                         : equation_ == int(gl::FuncReverseSubtract) ? lab::tr("(reversed) -")
+                                                                                                                     : "+"}));
+    label(f, 12, 662, lab::fill(lab::tr("S = {}   D = {}   constant = {}"), {c4t(src_), c4t(dst_), c4t(constant_)}));
     if (equation_ == int(gl::Min) || equation_ == int(gl::Max))
       label(f, 12, 644, lab::tr("MIN and MAX ignore the factors: every cell is the same"), {0.8f, 0, 0, 1});
     b.comment("the source colour S, unblended");

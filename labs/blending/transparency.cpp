@@ -79,16 +79,17 @@ protected:
   void build(Builder& b, lab::Frame& f) const override {
     side(b, f, 0, mask_, frontToBack_);
     side(b, f, 1, true, true);
-    label(f, 12, 540, std::string("left: opaque first, then ") + (frontToBack_ ? "front to back" : "back to front") +
-                          (mask_ ? ", depth mask ON" : ", glDepthMask (GL_FALSE)"));
+    label(f, 12, 540, lab::fill(lab::tr("left: opaque first, then {}{}"),
+                              {frontToBack_ ? lab::tr("front to back") : lab::tr("back to front"),
+                               mask_ ? lab::tr(", depth mask ON") : ", glDepthMask (GL_FALSE)"}));
     label(f, 12, 522, "glBlendFunc (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)");
     label(f, 512, 540, lab::tr("right: front to back, depth mask on: where the"));
     label(f, 512, 522, lab::tr("blue square is behind the red one it is rejected"));
     const glm::vec4 l = predicted(mask_, frontToBack_), r = predicted(true, true);
     using lab::proj::num;
-    label(f, 12, 38, "where blue pierces red, at (0.3, 0.5, 1): (" + num(l.r, 3) + ", " + num(l.g, 3) + ", " + num(l.b, 3) + ")");
+    label(f, 12, 38, lab::fill(lab::tr("where blue pierces red, at (0.3, 0.5, 1): ({}, {}, {})"), {num(l.r, 3), num(l.g, 3), num(l.b, 3)}));
     label(f, 12, 20, mask_ && !frontToBack_ ? lab::tr("the depth mask on: red is rejected there") : lab::tr("both squares blend there"));
-    label(f, 512, 38, "there: (" + num(r.r, 3) + ", " + num(r.g, 3) + ", " + num(r.b, 3) + ")");
+    label(f, 512, 38, lab::fill(lab::tr("there: ({}, {}, {})"), {num(r.r, 3), num(r.g, 3), num(r.b, 3)}));
   }
 
 private:

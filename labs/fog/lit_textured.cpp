@@ -98,20 +98,17 @@ protected:
     b.transform.clear();
     b.state = ff::State();
 
-    char s[200];
     using lab::proj::num;
-    std::snprintf(s, sizeof s, "%s, density %s, start 2, end 25: after the texture and the lighting", modeName(unsigned(mode_)).c_str(),
-                  num(density_, 3).c_str());
-    label(f, 12, 580, s);
+    label(f, 12, 580, lab::fill(lab::tr("{}, density {}, start 2, end 25: after the texture and the lighting"),
+                                {modeName(unsigned(mode_)), num(density_, 3)}));
     label(f, 612, 580, lab::tr("the defaults: GL_EXP, density 1,"));
     label(f, 612, 562, lab::tr("start 0, end 1, colour (0, 0, 0, 0)"));
     const std::string f3 = num(lab::fog::factor(gl::Exp, 3, 1, 0, 1), 4);  // e^-3, computed once for both labels
-    std::snprintf(s, sizeof s, "6.4.2: f(3) = e^-3 = %s at the nearest face", f3.c_str());
-    label(f, 612, 536, s);
+    label(f, 612, 536, lab::fill(lab::tr("6.4.2: f(3) = e^-3 = {} at the nearest face"), {f3}));
     label(f, 612, 518, lab::tr("(f = 1 means no fog; f -> 0 is all fog)"));
     // On the face those numbers are about: the nearest cube's front face, 3 units from the eye.
     label(f, 812, 282, lab::tr("this face: z = 3,"), {1, 1, 1, 1});
-    label(f, 812, 264, "its colour x " + f3, {1, 1, 1, 1});
+    label(f, 812, 264, lab::fill(lab::tr("its colour x {}"), {f3}), {1, 1, 1, 1});
   }
 
 private:

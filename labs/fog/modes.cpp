@@ -64,11 +64,9 @@ protected:
       label(f, x + 23, 153, "1", {0.3f, 0.3f, 0.3f, 1});
       label(f, x + 23, 45, "0", {0.3f, 0.3f, 0.3f, 1});
     }
-    char s[200];
     using lab::proj::num;
-    std::snprintf(s, sizeof s, "6.3, formula 6.2: C = f Ci + (1 - f) Cf; density %s, start %s, end %s, colour (%s, %s, %s)", num(density_, 3).c_str(),
-                  num(start_).c_str(), num(end_).c_str(), num(color_[0], 2).c_str(), num(color_[1], 2).c_str(), num(color_[2], 2).c_str());
-    label(f, 12, 186, s);
+    label(f, 12, 186, lab::fill(lab::tr("6.3, formula 6.2: C = f Ci + (1 - f) Cf; density {}, start {}, end {}, colour ({}, {}, {})"),
+                                {num(density_, 3), num(start_), num(end_), num(color_[0], 2), num(color_[1], 2), num(color_[2], 2)}));
   }
 
 private:

@@ -34,8 +34,8 @@ public:
   }
   void labels(const Setup& s, lab::Frame& f) const override {
     char b[160];
-    std::snprintf(b, sizeof b, "attenuation = 1 / (%g + %g d + %g d^2)", double(a0_), double(a1_), double(a2_));
-    label(f, 20, 575, b, kWhite);
+    std::snprintf(b, sizeof b, "1 / (%g + %g d + %g d^2)", double(a0_), double(a1_), double(a2_));
+    label(f, 20, 575, lab::fill(lab::tr("attenuation = {}"), {b}), kWhite);
     // What d is: GL takes each vertex's own distance to the light; the numbers below take the
     // point of each sphere nearest the lamp (its brightest), not its centre.
     label(f, 20, 557, lab::tr("d: from the lamp (yellow) to each sphere's nearest point, where it is brightest;"), kWhite);

@@ -37,7 +37,7 @@ public:
     return s;
   }
   void labels(const Setup&, lab::Frame& f) const override {
-    label(f, 20, 575, std::to_string(count_) + " coloured point lights: their terms add up (formula 5.1's sum)", kWhite);
+    label(f, 20, 575, lab::fill(lab::tr("{} coloured point lights: their terms add up (formula 5.1's sum)"), {std::to_string(count_)}), kWhite);
   }
 
 private:

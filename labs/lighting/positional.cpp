@@ -30,7 +30,7 @@ public:
     const glm::vec4 p = s.lights[0].position;
     char b[120];
     std::snprintf(b, sizeof b, "GL_POSITION (%g, %g, %g, %g): %s", double(p.x), double(p.y), double(p.z), double(p.w),
-                  p.w == 0 ? "directional, the same direction everywhere" : "positional, a point between the spheres");
+                  p.w == 0 ? lab::tr("directional, the same direction everywhere") : lab::tr("positional, a point between the spheres"));
     label(f, 20, 575, b, kWhite);
   }
 

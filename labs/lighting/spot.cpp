@@ -32,10 +32,15 @@ public:
     return s;
   }
   void labels(const Setup&, lab::Frame& f) const override {
-    char b[160];
-    std::snprintf(b, sizeof b, "spot: cutoff %g degrees, exponent %g, direction (%g, %g, %g)", double(cutoff_),
-                  double(exponent_), double(direction_[0]), double(direction_[1]), double(direction_[2]));
-    label(f, 20, 575, b, kWhite);
+    auto g = [](float v) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%g", double(v));
+      return std::string(b);
+    };
+    label(f, 20, 575,
+          lab::fill(lab::tr("spot: cutoff {} degrees, exponent {}, direction ({}, {}, {})"),
+                    {g(cutoff_), g(exponent_), g(direction_[0]), g(direction_[1]), g(direction_[2])}),
+          kWhite);
     label(f, 20, 557, lab::tr("0 outside the cone; (v_obj . v_light)^exponent inside"), kWhite);
   }
 

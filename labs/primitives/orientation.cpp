@@ -61,8 +61,8 @@ private:
     V3 A{2, 3, 0}, B{5, 4, 0}, C{0, 8, 0};
     Plane tri = p_.reversed ? planeThrough(A, C, B) : planeThrough(A, B, C);
     label(f, 430, 375, p_.reversed ? lab::tr("exercise 2.4.8: A C B") : lab::tr("exercise 2.4.8: A B C"));
-    label(f, 430, 359, "plane " + equation(tri) + ",  N = " + fmt(tri.normal()));
-    label(f, 430, 343, "pi(-1,2,6) = " + fmt(tri({-1, 2, 6})) + ": " + sideName(side(tri, {-1, 2, 6})));
+    label(f, 430, 359, lab::fill(lab::tr("plane {},  N = {}"), {equation(tri), fmt(tri.normal())}));
+    label(f, 430, 343, "pi(-1,2,6) = " + fmt(tri({-1, 2, 6})) + ": " + lab::tr(sideName(side(tri, {-1, 2, 6}))));
     label(f, 30, 40, lab::tr("Seen from +z (the viewer of gluOrtho2D): front faces are filled, back faces drawn as lines."));
     label(f, 30, 22, lab::tr("A counter-clockwise listing puts N = (A, B, C) towards the viewer: the front (right-hand rule, 2.1.3)."));
     const char* sqNames[4] = {"A1", "A2", "A3", "A4"};

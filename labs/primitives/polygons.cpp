@@ -74,7 +74,7 @@ private:
   void labels(lab::Frame& f) const {
     label(f, 20, 6, lab::tr(kGlEndNote), {0.6f, 0.1f, 0.1f, 1});
     for (const auto& panel : kPolyPanels) {
-      label(f, float(panel.x) + 8, float(panel.y) + 228, panel.name);
+      label(f, float(panel.x) + 8, float(panel.y) + 228, panel.mode == -2 ? lab::tr(panel.name) : panel.name);  // the others: GL names
       if (panel.mode < 0) continue;
       auto v = polygonVertices(panel.mode, p_.extra, panel.x, panel.y);
       for (size_t i = 0; i < v.size(); ++i)

@@ -40,7 +40,7 @@ const PolyPanel kPolyPanels[8] = {
     {kTriangles, "GL_TRIANGLES", 10, 270},   {kTriangleStrip, "GL_TRIANGLE_STRIP", 260, 270},
     {kTriangleFan, "GL_TRIANGLE_FAN", 510, 270}, {kQuads, "GL_QUADS", 760, 270},
     {kQuadStrip, "GL_QUAD_STRIP", 10, 20},    {kPolygon, "GL_POLYGON", 260, 20},
-    {-1, "glRect", 510, 20},                   {-2, "exercise 2.4.16", 760, 20}};
+    {-1, "glRect", 510, 20},                   {-2, LAB_TEXT("exercise 2.4.16"), 760, 20}};
 
 std::vector<Point2> polygonVertices(int mode, int extra, int ox, int oy) {
   std::vector<Point2> v;

@@ -68,8 +68,8 @@ public:
 
 protected:
   void build(Builder& b, lab::Frame& f) const override {
-    label(f, 10, 782, "Proposition 8.1 (ii): every conic (8.1) is, after an affine change of coordinates and a constant "
-                      "factor, one of these nine");
+    label(f, 10, 782, lab::tr("Proposition 8.1 (ii): every conic (8.1) is, after an affine change of coordinates and a constant "
+                              "factor, one of these nine"));
     if (lambda().isZero()) {
       label(f, 10, 740, lab::tr("lambda = 0: every coefficient 0 is no equation of degree 2; any other lambda (-4 .. 4) draws the table"),
             {0.8f, 0, 0, 1});
@@ -91,7 +91,7 @@ protected:
       const std::string type = cn::type(k);
       float y = o.y + 218;
       auto line = [&](const std::string& s, lab::Color c = {0, 0, 0, 1}) { label(f, o.x + 226, y, s, c); y -= 17; };
-      const std::string name = form.name;  // a long name on two lines, clear of the next cell's view
+      const std::string name = lab::tr(form.name);  // a long name on two lines, clear of the next cell's view
       const size_t cut = name.size() > 20 ? name.rfind(' ') : std::string::npos;
       line(std::to_string(i + 1) + ". " + name.substr(0, cut), kCurve);
       if (cut != std::string::npos) line("   " + name.substr(cut + 1), kCurve);
@@ -99,11 +99,11 @@ protected:
       y -= 6;
       line("R = " + std::to_string(inv.R) + ", r = " + std::to_string(inv.r));
       line("delta = " + inv.delta.str() + ", Delta = " + inv.Delta.str());
-      line("centre: " + (cn::centres(e).dimension == 0 ? std::string("a point") : cn::centres(e).dimension == 1 ? "a line" : "none"),
-           kCentre);
+      const int dim = cn::centres(e).dimension;
+      line(dim == 0 ? lab::tr("centre: a point") : dim == 1 ? lab::tr("centre: a line") : lab::tr("centre: none"), kCentre);
       y -= 6;
       if (inv.R != form.R || inv.r != form.r || type != form.name)
-        line("computed: " + type + "!", {0.8f, 0, 0, 1});
+        line(lab::fill(lab::tr("computed: {}!"), {lab::tr(type)}), {0.8f, 0, 0, 1});
       if (!cn::realPointsExist(k)) {
         line(lab::tr("no real point:"), {0.7f, 0.1f, 0.1f, 1});
         line(lab::tr("the set is empty"), {0.7f, 0.1f, 0.1f, 1});
@@ -112,8 +112,9 @@ protected:
         line(lab::tr("the origin"), {0.3f, 0.3f, 0.3f, 1});
       }
     }
-    label(f, 10, 8, "Each form's numbers are computed from its own A; the equation times lambda has lambda^2 delta and "
-                    "lambda^3 Delta: only r, R and signs name the type", {0.3f, 0.3f, 0.3f, 1});
+    label(f, 10, 8, lab::tr("Each form's numbers are computed from its own A; the equation times lambda has lambda^2 delta and "
+                            "lambda^3 Delta: only r, R and signs name the type"),
+          {0.3f, 0.3f, 0.3f, 1});
   }
 
 private:

@@ -79,7 +79,7 @@ protected:
     const std::string type = cn::type(k, &canon);
     float y = 620;
     auto line = [&](const std::string& s, lab::Color col = {0, 0, 0, 1}) { label(f, 650, y, s, col); y -= 17; };
-    line(preset_ > 0 ? "8.1.1 example " + conicExamples()[size_t(preset_ - 1)].id.substr(6) + ":" : "(8.1):");
+    line(preset_ > 0 ? lab::fill(lab::tr("8.1.1 example {}:"), {conicExamples()[size_t(preset_ - 1)].id.substr(6)}) : "(8.1):");
     line(e.text());
     y -= 6;
     const auto aRows = matrixRows(e.a()), ARows = matrixRows(e.A);
@@ -90,12 +90,12 @@ protected:
     y -= 6;
     line("delta = det a = " + inv.delta.str());
     line("Delta = det A = " + inv.Delta.str());
-    line("r = rank a = " + std::to_string(inv.r) + ",  R = rank A = " + std::to_string(inv.R));
-    line("centre: " + cn::centres(e).text, kCentre);
+    line(lab::fill(lab::tr("r = rank a = {},  R = rank A = {}"), {std::to_string(inv.r), std::to_string(inv.R)}));
+    line(lab::fill(lab::tr("centre: {}"), {cn::centresInWords(cn::centres(e))}), kCentre);
     y -= 6;
-    line("type (Proposition 8.1): " + type, kCurve);
-    line("canonical: " + canon);
-    line("here: " + k.form(), kCanonical);
+    line(lab::fill(lab::tr("type (Proposition 8.1): {}"), {lab::tr(type)}), kCurve);
+    line(lab::fill(lab::tr("canonical: {}"), {canon}));
+    line(lab::fill(lab::tr("here: {}"), {k.form()}), kCanonical);
     if (preset_ > 0) {
       const ConicExample& ex = conicExamples()[size_t(preset_ - 1)];
       y -= 6;
@@ -114,14 +114,14 @@ protected:
       line(lab::tr("after x1 = 2 x1' + x2', x2 = x2' + 1 (det M = 2):"), col);
       line("  delta' = " + after.delta.str() + " = det(M)^2 delta", col);
       line("  Delta' = " + after.Delta.str() + " = det(M)^2 Delta", col);
-      line("  r' = " + std::to_string(after.r) + ", R' = " + std::to_string(after.R) + ", " + cn::type(cn::canonical(moved)) + ": the same", col);
+      line(lab::fill(lab::tr("  r' = {}, R' = {}, {}: the same"), {std::to_string(after.r), std::to_string(after.R), lab::tr(cn::type(cn::canonical(moved)))}), col);
       line(lab::tr("8.1 (i) says all four stay: only r, R, the"), col);
       line(lab::tr("sign of delta and Delta = 0 or not do"), col);
     }
-    char s[120];
-    std::snprintf(s, sizeof s, "view: [%s, %s] x [%s, %s], grid 1", lab::proj::num(c.x - half_, 2).c_str(),
-                  lab::proj::num(c.x + half_, 2).c_str(), lab::proj::num(c.y - half_, 2).c_str(), lab::proj::num(c.y + half_, 2).c_str());
-    label(f, 650, 28, s, {0.4f, 0.4f, 0.4f, 1});
+    label(f, 650, 28,
+          lab::fill(lab::tr("view: [{}, {}] x [{}, {}], grid 1"), {lab::proj::num(c.x - half_, 2), lab::proj::num(c.x + half_, 2),
+                                                                    lab::proj::num(c.y - half_, 2), lab::proj::num(c.y + half_, 2)}),
+          {0.4f, 0.4f, 0.4f, 1});
   }
 
 private:

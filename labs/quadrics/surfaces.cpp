@@ -35,10 +35,10 @@ protected:
       const cn::Invariants inv = cn::invariants(table[i].equation);
       std::string canon;
       const std::string type = cn::type(cn::canonical(table[i].equation), &canon);
-      label(f, x + 8, y + 246, table[i].name + " (r = " + std::to_string(inv.r) + ", R = " + std::to_string(inv.R) + ")");
+      label(f, x + 8, y + 246, lab::fill("{} (r = {}, R = {})", {lab::tr(table[i].name), std::to_string(inv.r), std::to_string(inv.R)}));
       label(f, x + 8, y + 230, table[i].equation.text(), {0.2f, 0.2f, 0.6f, 1});
-      if (type != table[i].name) label(f, x + 8, y + 8, "classified as " + type + "!", {0.8f, 0, 0, 1});
-      if (!table[i].note.empty()) label(f, x + 8, y + 8, table[i].note, {0.7f, 0.1f, 0.1f, 1});
+      if (type != table[i].name) label(f, x + 8, y + 8, lab::fill(lab::tr("classified as {}!"), {lab::tr(type)}), {0.8f, 0, 0, 1});
+      if (!table[i].note.empty()) label(f, x + 8, y + 8, lab::tr(table[i].note), {0.7f, 0.1f, 0.1f, 1});
     }
   }
 
@@ -108,12 +108,12 @@ protected:
     for (const auto& r : matrixRows(e.A)) line("  " + r);
     y -= 6;
     line("det a = " + inv.delta.str() + ",  det A = " + inv.Delta.str());
-    line("r = rank a = " + std::to_string(inv.r) + ",  R = rank A = " + std::to_string(inv.R));
-    line("centre: " + cn::centres(e).text, {0.6f, 0, 0.6f, 1});
+    line(lab::fill(lab::tr("r = rank a = {},  R = rank A = {}"), {std::to_string(inv.r), std::to_string(inv.R)}));
+    line(lab::fill(lab::tr("centre: {}"), {cn::centresInWords(cn::centres(e))}), {0.6f, 0, 0.6f, 1});
     y -= 6;
-    line("type: " + type, {0.1f, 0.25f, 0.85f, 1});
-    line("canonical: " + canon);
-    line("here: " + k.form(), {0.8f, 0.4f, 0, 1});
+    line(lab::fill(lab::tr("type: {}"), {lab::tr(type)}), {0.1f, 0.25f, 0.85f, 1});
+    line(lab::fill(lab::tr("canonical: {}"), {canon}));
+    line(lab::fill(lab::tr("here: {}"), {k.form()}), {0.8f, 0.4f, 0, 1});
     if (!cn::realPointsExist(k)) line(lab::tr("no real points: nothing to draw"), {0.8f, 0, 0, 1});
     line(lab::tr("outside (the gradient's side): orange; inside: blue"), {0.4f, 0.4f, 0.4f, 1});
   }

@@ -32,9 +32,9 @@ public:
     return s;
   }
   void labels(const Setup&, lab::Frame& f) const override {
-    char b[160];
-    std::snprintf(b, sizeof b, "glTexSubImage2D(GL_TEXTURE_2D, 0, %d, %d, 8, 4, ...) on a 32 x 32 texture", x_, y_);
-    label(f, 40, 560, b, kWhite);
+    label(f, 40, 560, lab::fill(lab::tr("glTexSubImage2D(GL_TEXTURE_2D, 0, {}, {}, 8, 4, ...) on a 32 x 32 texture"),
+                                {std::to_string(x_), std::to_string(y_)}),
+          kWhite);
     label(f, 40, 540, lab::tr("(0, 0) is the bottom-left texel; the block's first row (red) is its bottom row"), kWhite);
     label(f, 170, 50, "(0,0)", {0.8f, 0.8f, 0.8f, 1});
   }

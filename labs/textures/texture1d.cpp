@@ -33,10 +33,10 @@ public:
     return s;
   }
   void labels(const Setup&, lab::Frame& f) const override {
-    label(f, 60, 575, "glTexImage1D: " + std::to_string(texels_) + " texels; glTexCoord1f(s) at each end of the bar", kWhite);
-    const char* names[4] = {"s from 0 to 1", "s from -1 to 2, GL_REPEAT", "s from -1 to 2, GL_CLAMP_TO_EDGE",
-                            "s from -1 to 2, GL_CLAMP (border: black)"};
-    for (int i = 0; i < 4; ++i) label(f, 60, 540.0f - 120.0f * float(i), names[i], kWhite);
+    label(f, 60, 575, lab::fill(lab::tr("glTexImage1D: {} texels; glTexCoord1f(s) at each end of the bar"), {std::to_string(texels_)}), kWhite);
+    const char* names[4] = {LAB_TEXT("s from 0 to 1"), LAB_TEXT("s from -1 to 2, GL_REPEAT"), LAB_TEXT("s from -1 to 2, GL_CLAMP_TO_EDGE"),
+                            LAB_TEXT("s from -1 to 2, GL_CLAMP (border: black)")};
+    for (int i = 0; i < 4; ++i) label(f, 60, 540.0f - 120.0f * float(i), lab::tr(names[i]), kWhite);
     for (int i = 1; i < 4; ++i)
       for (float sv : {-1.0f, 0.0f, 1.0f, 2.0f}) {
         char b[16];

@@ -40,9 +40,10 @@ public:
   void labels(const Setup&, lab::Frame& f) const override {
     label(f, 40, 560, lab::tr("glTexImage2D: (s, t) in [0, 1] x [0, 1]; glTexCoord2f before each glVertex"), kWhite);
     label(f, 40, 95, lab::tr("a checkerboard made in code (64 x 64)"), kWhite);
-    char b[200];
-    std::snprintf(b, sizeof b, "an image file (%d x %d): %s", file_.width, file_.height, image_.empty() ? "bricks.png" : image_.c_str());
-    label(f, 420, 95, b, kWhite);
+    label(f, 420, 95,
+          lab::fill(lab::tr("an image file ({} x {}): {}"),
+                    {std::to_string(file_.width), std::to_string(file_.height), image_.empty() ? "bricks.png" : image_}),
+          kWhite);
     label(f, 28, 112, "(0,0)", {0.8f, 0.8f, 0.8f, 1});
     label(f, 366, 466, "(1,1)", {0.8f, 0.8f, 0.8f, 1});
   }

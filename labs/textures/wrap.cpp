@@ -36,7 +36,7 @@ public:
   void labels(const Setup&, lab::Frame& f) const override {
     label(f, 20, 560, lab::tr("s, t from -0.5 to 1.5 over 4 x 4 texels; border colour magenta"), kWhite);
     const char* names[5] = {"GL_REPEAT", "GL_MIRRORED_", "GL_CLAMP_TO_", "GL_CLAMP_TO_", "GL_CLAMP"};
-    const char* names2[5] = {"", "REPEAT", "EDGE", "BORDER", "(core: see below)"};
+    const char* names2[5] = {"", "REPEAT", "EDGE", "BORDER", lab::tr("(core: see below)")};
     for (int i = 0; i < 5; ++i) {
       label(f, 20.0f + 156.0f * float(i), 370, names[i], kWhite);
       label(f, 20.0f + 156.0f * float(i), 354, names2[i], kWhite);

@@ -106,27 +106,26 @@ protected:
 
     // ---- The numbers: the code with its stack depths, each joint's position, the wrist's frame.
     using lab::proj::num;
-    char t[200];
     const float x = 600;
     label(f, x, 582, lab::tr("3.3: the matrix stack (the modelling part)"));
-    std::snprintf(t, sizeof t, "base %s, shoulder %s, elbow %s, finger +-%s degrees", num(a.base, 1).c_str(),
-                  num(a.shoulder, 1).c_str(), num(a.elbow, 1).c_str(), num(a.finger, 1).c_str());
-    label(f, x, 564, t);
-    const char* code[] = {"glPushMatrix ();                       depth 1",
-                          "  glRotatef (base, 0, 1, 0);     the base",
+    label(f, x, 564, lab::fill(lab::tr("base {}, shoulder {}, elbow {}, finger +-{} degrees"),
+                               {num(a.base, 1), num(a.shoulder, 1), num(a.elbow, 1), num(a.finger, 1)}));
+    // The code as a listing, its comments in the reader's language (each line one message).
+    const char* code[] = {lab::tr("glPushMatrix ();                       depth 1"),
+                          lab::tr("  glRotatef (base, 0, 1, 0);     the base"),
                           "  glTranslatef (0, 0.4, 0);",
-                          "  glRotatef (shoulder, 0, 0, 1); upper arm",
+                          lab::tr("  glRotatef (shoulder, 0, 0, 1); upper arm"),
                           "  glTranslatef (2.2, 0, 0);",
-                          "  glRotatef (elbow, 0, 0, 1);    forearm",
-                          "  glTranslatef (1.8, 0, 0);      the wrist",
-                          "  glPushMatrix ();                     depth 2",
-                          "    glRotatef (finger, 0, 0, 1); finger 1",
-                          forgetPop_ ? "  (no glPopMatrix: finger 2 inherits finger 1)" : "  glPopMatrix ();                      depth 1",
-                          forgetPop_ ? "  glPushMatrix ();                     depth 3" : "  glPushMatrix ();                     depth 2",
-                          "    glRotatef (-finger, 0, 0, 1); finger 2",
+                          lab::tr("  glRotatef (elbow, 0, 0, 1);    forearm"),
+                          lab::tr("  glTranslatef (1.8, 0, 0);      the wrist"),
+                          lab::tr("  glPushMatrix ();                     depth 2"),
+                          lab::tr("    glRotatef (finger, 0, 0, 1); finger 1"),
+                          forgetPop_ ? lab::tr("  (no glPopMatrix: finger 2 inherits finger 1)") : lab::tr("  glPopMatrix ();                      depth 1"),
+                          forgetPop_ ? lab::tr("  glPushMatrix ();                     depth 3") : lab::tr("  glPushMatrix ();                     depth 2"),
+                          lab::tr("    glRotatef (-finger, 0, 0, 1); finger 2"),
                           "  glPopMatrix ();",
-                          forgetPop_ ? "  glPopMatrix ();   the missing pop, too late" : "",
-                          "glPopMatrix ();                        depth 0"};
+                          forgetPop_ ? lab::tr("  glPopMatrix ();   the missing pop, too late") : "",
+                          lab::tr("glPopMatrix ();                        depth 0")};
     float y = 540;
     for (const char* line : code) {
       if (!*line) continue;
@@ -134,8 +133,8 @@ protected:
       y -= 16;
     }
     const glm::dvec4 o(0, 0, 0, 1);
-    label(f, x, 308, "elbow " + str(glm::dvec3(elbowFrame(a) * o), 2) + " (orange)", {0.7f, 0.35f, 0, 1});
-    label(f, x, 292, "wrist " + str(glm::dvec3(wristFrame(a) * o), 2) + " (cyan)", {0, 0.45f, 0.65f, 1});
+    label(f, x, 308, lab::fill(lab::tr("elbow {} (orange)"), {str(glm::dvec3(elbowFrame(a) * o), 2)}), {0.7f, 0.35f, 0, 1});
+    label(f, x, 292, lab::fill(lab::tr("wrist {} (cyan)"), {str(glm::dvec3(wristFrame(a) * o), 2)}), {0, 0.45f, 0.65f, 1});
     label(f, x, 276, lab::tr("finger 1's tip (magenta)"), {0.6f, 0, 0.6f, 1});
     matrixLabel(f, x, 248, lab::tr("the wrist's frame M = Ry Tb Rz(s) Tu Rz(e) Tf:"), wristFrame(a));
     label(f, x, 150, lab::tr("top-down (local frames): each call moves the"));

@@ -108,20 +108,17 @@ protected:
     // ---- The numbers.
     char t[200];
     label(f, 12, 580, lab::tr("3.1: parallel lines meet at their common point at infinity"));
-    std::snprintf(t, sizeof t, "direction of the rails: [%s, 0, %s, 0] (X0 = 0)", lab::proj::num(d.x).c_str(),
-                  lab::proj::num(d.z).c_str());
-    label(f, 12, 562, t);
+    label(f, 12, 562, lab::fill(lab::tr("direction of the rails: [{}, 0, {}, 0] (X0 = 0)"), {lab::proj::num(d.x), lab::proj::num(d.z)}));
     const glm::dvec2 vp = windowOf(b.frame().views[0], glm::dvec4(d, 0));
-    std::snprintf(t, sizeof t, "vanishing point (magenta) at pixel (%.0f, %.0f)", vp.x, vp.y);
-    label(f, 12, 544, t);
+    std::snprintf(t, sizeof t, "%.0f, %.0f", vp.x, vp.y);
+    label(f, 12, 544, lab::fill(lab::tr("vanishing point (magenta) at pixel ({})"), {t}));
     label(f, 12, 40, lab::tr("a real point [X1, X2, X3, X0], X0 != 0, is (X1/X0, X2/X0, X3/X0);"));
     label(f, 12, 22, lab::tr("[1, 2, 3, -5] = [2, 4, 6, -10]: proportional vectors name one point"));
     label(f, 612, 580, lab::tr("Example 3.1: d:  x1 - x2 - x3 - 4 = 0"));
     label(f, 612, 562, lab::tr("               3x1 - x2 + x3 + 2 = 0"));
     label(f, 612, 544, lab::tr("homogenised, with X0 = 0: [1, 2, -1, 0]"));
-    std::snprintf(t, sizeof t, "drawn as [%s, %s, %s, 0] (lambda = %s):", lab::proj::num(lambda_).c_str(),
-                  lab::proj::num(2 * lambda_).c_str(), lab::proj::num(-lambda_).c_str(), lab::proj::num(lambda_).c_str());
-    label(f, 612, 526, t);
+    label(f, 612, 526, lab::fill(lab::tr("drawn as [{}, {}, {}, 0] (lambda = {}):"),
+                                 {lab::proj::num(lambda_), lab::proj::num(2 * lambda_), lab::proj::num(-lambda_), lab::proj::num(lambda_)}));
     label(f, 612, 508, lab::tr("the same point (orange), whatever lambda"));
     label(f, 612, 40, lab::tr("GL draws only lambda > 0: [-1, -2, 1, 0] names the"));
     label(f, 612, 22, lab::tr("same point, but lies behind the eye (clip w < 0)"));

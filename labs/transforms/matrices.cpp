@@ -69,15 +69,15 @@ protected:
     char t[160];
     switch (kind_) {
       case Translate: std::snprintf(t, sizeof t, "glTranslatef (%s, %s, %s)", num(t_[0]).c_str(), num(t_[1]).c_str(), num(t_[2]).c_str()); break;
-      case RotateX: std::snprintf(t, sizeof t, "glRotatef (%s, 1, 0, 0): about Ox1", num(angle_).c_str()); break;
-      case RotateY: std::snprintf(t, sizeof t, "glRotatef (%s, 0, 1, 0): about Ox2", num(angle_).c_str()); break;
-      case RotateZ: std::snprintf(t, sizeof t, "glRotatef (%s, 0, 0, 1): about Ox3", num(angle_).c_str()); break;
+      case RotateX: return lab::fill(lab::tr("glRotatef ({}, 1, 0, 0): about Ox1"), {num(angle_)});
+      case RotateY: return lab::fill(lab::tr("glRotatef ({}, 0, 1, 0): about Ox2"), {num(angle_)});
+      case RotateZ: return lab::fill(lab::tr("glRotatef ({}, 0, 0, 1): about Ox3"), {num(angle_)});
       case Rotate:
         std::snprintf(t, sizeof t, "glRotatef (%s, %s, %s, %s)", num(angle_).c_str(), num(axis_[0]).c_str(),
                       num(axis_[1]).c_str(), num(axis_[2]).c_str());
         break;
       case Scale: std::snprintf(t, sizeof t, "glScalef (%s, %s, %s)", num(s_[0]).c_str(), num(s_[1]).c_str(), num(s_[2]).c_str()); break;
-      default: std::snprintf(t, sizeof t, "glMultMatrixf (M_f): the affine map (3.1)"); break;
+      default: return lab::tr("glMultMatrixf (M_f): the affine map (3.1)");
     }
     return t;
   }
@@ -107,7 +107,7 @@ protected:
     matrixLabel(f, 620, 520, lab::tr("its matrix (what GL multiplies the modelview by):"), m);
     if (kind_ == Rotate) {
       const glm::dvec3 u = glm::normalize(v(axis_));
-      label(f, 620, 430, "u = axis / |axis| = " + str(u) + ";");
+      label(f, 620, 430, lab::fill(lab::tr("u = axis / |axis| = {};"), {str(u)}));
       label(f, 620, 412, "R = u u^T (1 - cos) + cos I + sin [u]x");
     } else if (kind_ == Affine) {
       label(f, 620, 430, lab::tr("x -> a x + b: a = the 3x3 block, b = the last column;"));
@@ -118,8 +118,8 @@ protected:
     }
     const glm::dvec4 p(1, 1, 1, 1), q = m * p;
     label(f, 620, 380, lab::tr("the vertex (1, 1, 1):"));
-    label(f, 620, 362, "  before (cyan)    " + str(p), {0, 0.45f, 0.65f, 1});
-    label(f, 620, 344, "  after (magenta)  M p = " + str(q), {0.6f, 0, 0.6f, 1});
+    label(f, 620, 362, lab::fill(lab::tr("  before (cyan)    {}"), {str(p)}), {0, 0.45f, 0.65f, 1});
+    label(f, 620, 344, lab::fill(lab::tr("  after (magenta)  M p = {}"), {str(q)}), {0.6f, 0, 0.6f, 1});
     label(f, 620, 314, lab::tr("the corners (1, 0, 0), (0, 1, 0), (0, 0, 1) go to the"));
     label(f, 620, 296, lab::tr("first three columns plus the last:"));
     for (int k = 0; k < 3; ++k) {

@@ -196,20 +196,19 @@ protected:
       for (int r = 0; r < 4; ++r) worst = std::max(worst, std::fabs(mq[c][r] - mr[c][r]));
     const auto rows = lab::proj::rows(mq, 3);
     for (size_t i = 0; i < 3; ++i) label(f, 12, 112 - 16 * float(i), rows[i]);
-    std::snprintf(s, sizeof s, "= glRotatef's matrix (largest difference %.0e)", worst);
-    label(f, 12, 58, s);
+    std::snprintf(s, sizeof s, "%.0e", worst);
+    label(f, 12, 58, lab::fill(lab::tr("= glRotatef's matrix (largest difference {})"), {s}));
     label(f, 12, 40, lab::tr("left: glRotatef; right: glMultMatrixf (q)"));
 
     label(f, 345, 582, lab::tr("2. slerp (blue) against Euler angles (red)"));
-    std::snprintf(s, sizeof s, "t = %s; from (%s, %s, %s) to (%s, %s, %s)", num(tt, 2).c_str(), num(e0.yaw).c_str(),
-                  num(e0.pitch).c_str(), num(e0.roll).c_str(), num(e1.yaw).c_str(), num(e1.pitch).c_str(), num(e1.roll).c_str());
-    label(f, 345, 150, s);
+    label(f, 345, 150, lab::fill(lab::tr("t = {}; from ({}, {}, {}) to ({}, {}, {})"),
+                                 {num(tt, 2), num(e0.yaw), num(e0.pitch), num(e0.roll), num(e1.yaw), num(e1.pitch), num(e1.roll)}));
     const quat::Quat qs = quat::slerp(q0, q1, tt);
     label(f, 345, 132, "slerp = " + qs.str(3));
     label(f, 345, 114, lab::tr("slerp: one axis, constant speed (magenta)"));
     label(f, 345, 96, lab::tr("Euler lerp: a detour (orange)"));
-    std::snprintf(s, sizeof s, "angle between q0 and q1: %s degrees", num(2 * glm::degrees(std::acos(std::min(1.0, std::fabs(quat::dot(q0, q1))))), 1).c_str());
-    label(f, 345, 78, s);
+    label(f, 345, 78, lab::fill(lab::tr("angle between q0 and q1: {} degrees"),
+                                {num(2 * glm::degrees(std::acos(std::min(1.0, std::fabs(quat::dot(q0, q1))))), 1)}));
 
     label(f, 678, 582, lab::tr("3. Euler angles: gimbal lock"));
     std::snprintf(s, sizeof s, "yaw %s, pitch %s, roll %s", num(g.yaw).c_str(), num(g.pitch).c_str(), num(g.roll).c_str());

@@ -136,16 +136,14 @@ protected:
       b.flush();
       using lab::proj::num;
       const float x = 12 + 500.0f * float(side);
-      char s[200];
-      std::snprintf(s, sizeof s, "gluPerspective (50, 1, %s, %s): window depth, black 0 .. white 1", num(n, 2).c_str(), num(far_).c_str());
-      label(f, x, 100, s);
+      label(f, x, 100, lab::fill(lab::tr("gluPerspective (50, 1, {}, {}): window depth, black 0 .. white 1"), {num(n, 2), num(far_)}));
       const glm::dmat4 p = lab::view::perspective(50, 1, n, far_);
-      std::snprintf(s, sizeof s, "depth at d = 5: %s, d = 20: %s, d = 40: %s", num(lab::view::windowDepth(p, 5), 4).c_str(),
-                    num(lab::view::windowDepth(p, 20), 4).c_str(), num(lab::view::windowDepth(p, 40), 4).c_str());
-      label(f, x, 80, s);
-      std::snprintf(s, sizeof s, "one 24-bit depth step: %.2g units at d = 5, %.2g at d = 40", lab::view::depthResolution(p, 5),
-                    lab::view::depthResolution(p, 40));
-      label(f, x, 60, s);
+      label(f, x, 80, lab::fill(lab::tr("depth at d = 5: {}, d = 20: {}, d = 40: {}"),
+                                {num(lab::view::windowDepth(p, 5), 4), num(lab::view::windowDepth(p, 20), 4), num(lab::view::windowDepth(p, 40), 4)}));
+      char g5[32], g40[32];
+      std::snprintf(g5, sizeof g5, "%.2g", lab::view::depthResolution(p, 5));
+      std::snprintf(g40, sizeof g40, "%.2g", lab::view::depthResolution(p, 40));
+      label(f, x, 60, lab::fill(lab::tr("one 24-bit depth step: {} units at d = 5, {} at d = 40"), {g5, g40}));
     }
     label(f, 12, 30, lab::tr("4.2.3: a small dnear packs the whole scene into the last sliver of depth: keep dnear as large as the scene allows"));
   }

@@ -48,16 +48,14 @@ protected:
     label(f, 12, 490, "n = N / |N| = " + str(fr.n, 3), {0.1f, 0.2f, 0.85f, 1});
     label(f, 12, 472, "u = V x n / |V x n| = " + str(fr.u, 3), {0.85f, 0.1f, 0.1f, 1});
     label(f, 12, 454, "v = n x u = " + str(fr.v, 3), {0.1f, 0.5f, 0.1f, 1});
-    char s[200];
-    std::snprintf(s, sizeof s, "the notes' u = V x n / |V| = %s, length %s", str(fr.uNotes, 3).c_str(), num(fr.uNotesLength, 4).c_str());
-    label(f, 12, 430, s);
+    label(f, 12, 430, lab::fill(lab::tr("the notes' u = V x n / |V| = {}, length {}"), {str(fr.uNotes, 3), num(fr.uNotesLength, 4)}));
     label(f, 12, 412, fr.uNotesLength > 0.9999 ? lab::tr("  (a unit vector: V is perpendicular to N)")
                                               : lab::tr("  (not a unit vector: V is not perpendicular to N)"));
     const glm::dmat4 rt = lab::view::viewingMatrix(fr, c.eye);
     // In the observer's view, below the view volume: clear of the camera view's axes and ground.
     matrixLabel(f, 512, 176, lab::tr("R T (4.1) = what gluLookAt builds:"), rt);
     const glm::dvec4 ref = rt * glm::dvec4(c.ref, 1);
-    label(f, 512, 40, "Pref in viewing coordinates: " + str(glm::dvec3(ref), 3) + " = (0, 0, -|N|)");
+    label(f, 512, 40, lab::fill(lab::tr("Pref in viewing coordinates: {} = (0, 0, -|N|)"), {str(glm::dvec3(ref), 3)}));
   }
 
 private:

@@ -42,11 +42,9 @@ protected:
   }
   void explain(const CameraSpec& c, lab::Frame& f) const override {
     using lab::proj::num;
-    const char* name = factor_ == 1 ? "cavalier" : factor_ == 0.5f ? "cabinet" : factor_ == 0 ? "orthographic (L = 0)" : "oblique";
-    char s[200];
-    std::snprintf(s, sizeof s, "%s: phi = %s, L = %s; projectors at %s degrees to the plane", name, num(angle_).c_str(),
-                  num(factor_).c_str(), num(lab::view::projectorAngle(factor_), 1).c_str());
-    label(f, 12, 130, s);
+    const char* name = factor_ == 1 ? lab::tr("cavalier") : factor_ == 0.5f ? lab::tr("cabinet") : factor_ == 0 ? lab::tr("orthographic (L = 0)") : lab::tr("oblique");
+    label(f, 12, 130, lab::fill(lab::tr("{}: phi = {}, L = {}; projectors at {} degrees to the plane"),
+                                {name, num(angle_), num(factor_), num(lab::view::projectorAngle(factor_), 1)}));
     matrixLabel(f, 12, 110, lab::tr("the shear (glMultMatrixf after glOrtho):"), lab::view::obliqueShear(angle_, factor_));
     matrixLabel(f, 512, 110, lab::tr("glOrtho x shear:"), c.projection.matrix());
   }

@@ -75,8 +75,7 @@ protected:
     for (const glm::dvec3& cube : kCubes) {
       const glm::dvec4 a = pv * glm::dvec4(cube + glm::dvec3(1, 0, 1), 1), b = pv * glm::dvec4(cube + glm::dvec3(1, 1, 1), 1);
       const double h = (b.y / b.w - a.y / a.w) * 0.5 * 600, depth = glm::dot(c.eye - (cube + glm::dvec3(1, 0.5, 1)), fr.n);
-      std::snprintf(s, sizeof s, "cube at depth %s: its front edge %s px high", num(depth, 2).c_str(), num(h, 1).c_str());
-      label(f, 12, y, s);
+      label(f, 12, y, lab::fill(lab::tr("cube at depth {}: its front edge {} px high"), {num(depth, 2), num(h, 1)}));
       y -= 18;
     }
     matrixLabel(f, 512, 110, lab::tr("the projection matrix:"), c.projection.matrix());
