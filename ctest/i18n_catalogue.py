@@ -18,13 +18,17 @@ def msgids(path):
     text = open(path, encoding="utf-8").read()
     out = {}
     for block in text.split("\n\n"):
-        m = re.search(r'^msgid ((?:"(?:[^"\\]|\\.)*"\s*)+)msgstr ((?:"(?:[^"\\]|\\.)*"\s*)+)', block, re.M | re.S)
+        m = re.search(r'^msgid ((?:"(?:[^"\\]|\\.)*"\s*)+)(?:msgid_plural (?:"(?:[^"\\]|\\.)*"\s*)+)?msgstr', block, re.M | re.S)
         if not m:
             continue
         if re.search(r"^#, .*fuzzy", block, re.M):
             fails.append(f"{os.path.basename(path)}: a fuzzy entry: {block[:80]!r}")
         mid = "".join(re.findall(r'"((?:[^"\\]|\\.)*)"', m.group(1)))
-        out[mid] = "".join(re.findall(r'"((?:[^"\\]|\\.)*)"', m.group(2)))
+        # msgstr, or a plural message's msgstr[0] .. msgstr[n]: each form must be there (an empty
+        # form is an untranslated message)
+        forms = re.findall(r'^msgstr(?:\[\d+\])? ((?:"(?:[^"\\]|\\.)*"\s*)+)', block, re.M | re.S)
+        texts = ["".join(re.findall(r'"((?:[^"\\]|\\.)*)"', f)) for f in forms]
+        out[mid] = "\n".join(texts) if all(texts) else ""
     return out
 
 
@@ -55,6 +59,12 @@ if empty:
 cedilla = [v for v in romanian.values() if re.search("[\u015e\u015f\u0162\u0163]", v)]
 if cedilla:
     fails.append(f"cedilla s / t (U+015E/F, U+0162/3) instead of comma below (U+0218/9, U+021A/B): {cedilla[:2]}")
+# lab::plural picks Romanian's forms by the formula written in common/i18n/i18n.cpp: it must be
+# the header's Plural-Forms (msgfmt uses the header's; the program uses its own).
+header_rule = re.search(r"Plural-Forms: nplurals=3; plural=(.*?);\\n", open(po, encoding="utf-8").read())
+code = open(os.path.join(root, "common", "i18n", "i18n.cpp"), encoding="utf-8").read()
+if not header_rule or f"plural={header_rule.group(1)}, the header of po/ro.po" not in code:
+    fails.append("po/ro.po's Plural-Forms is not the rule common/i18n/i18n.cpp's romanianPluralForm states")
 for f in fails:
     print("FAIL", f)
 if not fails:

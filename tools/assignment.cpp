@@ -348,7 +348,11 @@ int cmdAssignment(const std::string& file, const std::string& student, bool json
   char pts[32];
   std::snprintf(pts, sizeof pts, "%g", total);
   // In the language chosen (labgrade --lang ro): an instructor hands it out as it is.
-  std::cout << "# " << fill(tr("{} - {} ({} tasks, {} points)"), {a.name, student, std::to_string(a.tasks.size()), pts}) << "\n";
+  const long long whole = total == std::floor(total) ? (long long)total : 2;  // a fraction takes the plural ("2.5 points")
+  std::cout << "# "
+            << fill("{} - {} ({}, {})", {a.name, student, plural("{} task", "{} tasks", (long long)a.tasks.size()),
+                                              plural("{} point", "{} points", whole, pts)})
+            << "\n";
   std::cout << "# " << fill(tr("The programs are in {}: run each line in an empty folder with them on your PATH"), {shellWord(binDir)}) << "\n"
             << "# " << fill(tr("(export PATH={}:\"$PATH\"), then hand in the files it writes."), {shellWord(binDir)}) << "\n";
   for (const Task& t : a.tasks) {

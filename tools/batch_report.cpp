@@ -111,9 +111,9 @@ void writeHtml(const fs::path& out, const std::vector<Row>& rows, size_t student
   char secs[32];
   std::snprintf(secs, sizeof secs, "%.2f", seconds);
   const auto span = verdictCount;
-  h += "<p>" + fill(tr("{} files from {} students: {}, {}, {} (graded in {} s)."),
-                    {std::to_string(rows.size()), std::to_string(students), span("pass", n.pass), span("fail", n.fail),
-                     span("error", n.error), secs}) + "</p>\n";
+  h += "<p>" + fill(tr("{} from {}: {}, {}, {} (graded in {} s)."),
+                    {plural("{} file", "{} files", (long long)rows.size()), plural("{} student", "{} students", students), span("pass", n.pass),
+                     span("fail", n.fail), span("error", n.error), secs}) + "</p>\n";
   h += "<p>" + fill(tr("Scores are out of the files each student submitted, not out of what was asked: grade with {} for that."),
                     {"<code>labgrade batch --assignment FILE</code>"}) + "</p>\n";
   h += "<h2>" + std::string(tr("Students")) + "</h2>\n<table><tr>" +
@@ -183,9 +183,9 @@ void writeReports(const BatchOptions& opt, const std::vector<Row>& rows, size_t 
   writeHtml(out, rows, students, seconds);
   const Counts n(pointers(rows));
   std::cout << "labgrade: "
-            << fill(tr("{} files, {} pass, {} fail, {} error; wrote {}, grades.json, junit.xml, results.json, report.html"),
-                    {std::to_string(rows.size()), std::to_string(n.pass), std::to_string(n.fail), std::to_string(n.error),
-                     (out / "grades.csv").string()})
+            << fill(tr("{}, {}, {}, {}; wrote {}, grades.json, junit.xml, results.json, report.html"),
+                    {plural("{} file", "{} files", (long long)rows.size()), verdictPhrase("pass", n.pass), verdictPhrase("fail", n.fail),
+                     verdictPhrase("error", n.error), (out / "grades.csv").string()})
             << "\nlabgrade: " << tr("scores are out of the files submitted; to score out of what was asked, grade with --assignment FILE")
             << "\n";
 }

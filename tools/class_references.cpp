@@ -171,7 +171,7 @@ References renderReferences(const Assignment& a, const std::vector<std::string>&
     }
   });
   if (!opt.quiet)
-    std::cerr << "labgrade: " << fill(tr("{} references (one per variant) in {}"), {std::to_string(refs.variants.size()), cache.string()}) << "\n";
+    std::cerr << "labgrade: " << fill(tr("{} (one per variant) in {}"), {plural("{} reference", "{} references", (long long)refs.variants.size()), cache.string()}) << "\n";
   return refs;
 }
 

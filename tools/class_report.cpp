@@ -106,12 +106,13 @@ std::string classPart(const Page& p) {
   std::string h;
   const auto span = verdictCount;
   h += "<div class=\"class\">\n<p>" +
-       fill(tr("{} students x {} tasks: {}, {}, {}, {}; {} files score nothing."),
-            {std::to_string(c.students.size()), std::to_string(a.tasks.size()), span("pass", passN), span("fail", failN),
-             span("error", errorN), span("missing", missingN), std::to_string(c.extras.size())}) + " " +
+       fill(tr("{} x {}: {}, {}, {}, {}; {}."),
+            {plural("{} student", "{} students", (long long)c.students.size()), plural("{} task", "{} tasks", (long long)a.tasks.size()),
+             span("pass", passN), span("fail", failN), span("error", errorN), span("missing", missingN),
+             plural("{} file scores nothing", "{} files score nothing", (long long)c.extras.size())}) + " " +
        (c.roster.empty() ? std::string(tr("No roster: the students are the folders handed in."))
-                         : fill(tr("Roster: {}, {} students."), {htmlEscape(fs::path(c.rosterPath).filename().string()),
-                                                                 std::to_string(c.roster.size())})) +
+                         : fill(tr("Roster: {}, {}."), {htmlEscape(fs::path(c.rosterPath).filename().string()),
+                                                         plural("{} student", "{} students", (long long)c.roster.size())})) +
        " " + tr("Each student's name links to their own section, which can be shown alone.") + "</p>\n";
   h += "<h2>" + std::string(tr("Students")) + "</h2>\n<table><tr>" +
        headings({tr("student"), tr("score"), tr("of"), verdictWord("fail"), verdictWord("error"), verdictWord("missing")}) + "</tr>\n";
@@ -204,10 +205,11 @@ void printSummary(const Assignment& a, const Class& c, const std::vector<Result>
   int pass = 0, fail = 0, error = 0, missing = 0;
   for (const Result& r : rows) { pass += r.verdict == "pass"; fail += r.verdict == "fail"; error += r.verdict == "error"; missing += r.verdict == "missing"; }
   std::cout << "labgrade: "
-            << fill(tr("{}: {} students x {} tasks, {} pass, {} fail, {} error, {} missing, {} extra files; wrote {}, totals.csv, extras.csv, "
-                       "results.json, report.html"),
-                    {a.name, std::to_string(c.students.size()), std::to_string(a.tasks.size()), std::to_string(pass), std::to_string(fail),
-                     std::to_string(error), std::to_string(missing), std::to_string(c.extras.size()), (fs::path(opt.out) / "grades.csv").string()})
+            << fill(tr("{}: {} x {}, {}, {}, {}, {}, {}; wrote {}, totals.csv, extras.csv, results.json, report.html"),
+                    {a.name, plural("{} student", "{} students", (long long)c.students.size()),
+                     plural("{} task", "{} tasks", (long long)a.tasks.size()), verdictPhrase("pass", pass), verdictPhrase("fail", fail),
+                     verdictPhrase("error", error), verdictPhrase("missing", missing),
+                     plural("{} extra file", "{} extra files", (long long)c.extras.size()), (fs::path(opt.out) / "grades.csv").string()})
             << "\n";
   for (const std::string& n : c.rosterNotes) std::cout << "labgrade: " << n << "\n";
   if (c.roster.empty())
@@ -217,8 +219,9 @@ void printSummary(const Assignment& a, const Class& c, const std::vector<Result>
               << "\n";
   else
     std::cout << "labgrade: "
-              << fill(tr("roster {}: {} students, {} with a folder"),
-                      {oneLine(c.rosterPath, 200), std::to_string(c.roster.size()), std::to_string(c.withFolder.size())})
+              << fill(tr("roster {}: {}, {} with a folder"),
+                      {oneLine(c.rosterPath, 200), plural("{} student", "{} students", (long long)c.roster.size()),
+                       std::to_string(c.withFolder.size())})
               << "\n";
 }
 

@@ -369,7 +369,7 @@ std::vector<Result> bestRows(const Class& c, const Assignment& a, std::map<std::
         if (list.size() > 1) {
           std::string others;
           for (size_t i = 1; i < list.size(); ++i) others += (i > 1 ? ", " : "") + list[i].file + " (" + report::verdictWord(list[i].verdict) + ")";
-          best.reason += "; " + fill(tr("submitted {} times, counted once (the best); also: {}"), {std::to_string(list.size()), others});
+          best.reason += "; " + fill(tr("submitted {}, counted once (the best); also: {}"), {plural("{} time", "{} times", (long long)list.size()), others});
         }
       }
       best.flags.insert(best.flags.begin(), flags.begin(), flags.end());

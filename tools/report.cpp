@@ -171,8 +171,17 @@ std::string verdictWord(const std::string& verdict) {
   return verdict;
 }
 
+std::string verdictPhrase(const std::string& verdict, int count) {
+  if (verdict == "pass") return plural("{} pass", "{} pass", count);
+  if (verdict == "fail") return plural("{} fail", "{} fail", count);
+  if (verdict == "error") return plural("{} error", "{} error", count);
+  if (verdict == "missing") return plural("{} missing", "{} missing", count);
+  if (verdict == "warn") return plural("{} warn", "{} warn", count);
+  return std::to_string(count) + " " + verdict;
+}
+
 std::string verdictCount(const std::string& verdict, int count) {
-  return "<span class=\"" + verdict + "\">" + std::to_string(count) + " " + verdictWord(verdict) + "</span>";
+  return "<span class=\"" + verdict + "\">" + verdictPhrase(verdict, count) + "</span>";
 }
 
 std::string headings(std::initializer_list<std::string> cells) {

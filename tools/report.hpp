@@ -63,8 +63,10 @@ std::string htmlHead(const std::string& title, const std::string& css);
 // A verdict ("pass", "fail", "error", "missing", "warn") as a report page shows it, in the
 // language chosen; the CSV and JSON files keep the English word (other tools read them).
 std::string verdictWord(const std::string& verdict);
-// "<span class="fail">3 fail</span>": a count of one verdict in a page's summary, its word in the
-// language chosen, its CSS class English.
+// "3 fail": a count of one verdict, its word in the language chosen and in the form the number
+// takes ("1 eroare", "3 erori", "20 de erori"); any other verdict as "3 <verdict>".
+std::string verdictPhrase(const std::string& verdict, int count);
+// "<span class="fail">3 fail</span>": verdictPhrase in a page's summary, its CSS class English.
 std::string verdictCount(const std::string& verdict, int count);
 // A table's header cells: <th>text</th> each, escaped.
 std::string headings(std::initializer_list<std::string> cells);

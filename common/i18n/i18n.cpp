@@ -5,6 +5,7 @@
 #include <cstring>
 #include <stdexcept>
 #include <unordered_map>
+#include <vector>
 
 namespace lab {
 
@@ -23,7 +24,10 @@ const std::unordered_map<std::string, std::string>& romanian() {
     std::unordered_map<std::string, std::string> t;
     readMo(std::string(reinterpret_cast<const char*>(kRomanianMo), kRomanianMoSize),
            [](const std::string& id, const std::string& str, void* user) {
-             if (!id.empty() && !str.empty()) (*static_cast<std::unordered_map<std::string, std::string>*>(user))[id] = str;
+             // A plural entry's id is "singular\0plural", its text the forms joined by \0: kept
+             // under the singular (tr() of it gives the first form).
+             if (!id.empty() && !str.empty())
+               (*static_cast<std::unordered_map<std::string, std::string>*>(user))[id.substr(0, id.find('\0'))] = str;
            },
            &t);
     return t;
@@ -110,6 +114,34 @@ std::string fill(const std::string& pattern, std::initializer_list<std::string> 
     at = hole + 2;
   }
   return out;
+}
+
+int romanianPluralForm(long long n) {
+  // plural=(n==1 ? 0 : (n==0 || (n%100 > 0 && n%100 < 20)) ? 1 : 2), the header of po/ro.po.
+  if (n < 0) n = -n;
+  if (n == 1) return 0;
+  return (n == 0 || (n % 100 > 0 && n % 100 < 20)) ? 1 : 2;
+}
+
+std::string plural(const char* singular, const char* pluralForm, long long n) {
+  return plural(singular, pluralForm, n, std::to_string(n));
+}
+
+std::string plural(const char* singular, const char* pluralForm, long long n, const std::string& shown) {
+  std::string pattern = n == 1 ? singular : pluralForm;
+  if (current() == "ro") {
+    const auto it = romanian().find(singular);
+    if (it != romanian().end()) {
+      std::vector<std::string> forms(1);  // the catalogue's forms, in Plural-Forms' order
+      for (char c : it->second) {
+        if (c == '\0') forms.emplace_back();
+        else forms.back().push_back(c);
+      }
+      const size_t form = size_t(romanianPluralForm(n));
+      if (form < forms.size() && !forms[form].empty()) pattern = forms[form];
+    }
+  }
+  return fill(pattern, {shown});
 }
 
 bool readMo(const std::string& b, void (*entry)(const std::string&, const std::string&, void*), void* user) {

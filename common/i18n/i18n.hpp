@@ -36,6 +36,16 @@ std::string romanianOf(const std::string& msgid);
 // around a number move with the language; the number keeps its C-locale form).
 std::string fill(const std::string& pattern, std::initializer_list<std::string> values);
 
+// A count with its noun in the current language: plural("{} student", "{} students", n) fills n
+// into the form its number takes, as ngettext picks it: English 1 / other; Romanian (po/ro.po's
+// Plural-Forms) "1 student", "2 studenți" (0 and 2..19 after each hundred), "20 de studenți".
+// xgettext reads it as an ngettext (keyword plural:1,2).
+std::string plural(const char* singular, const char* pluralForm, long long n);
+// The same form for n, with `shown` filled in instead of n ("2.5 points": the form of 2).
+std::string plural(const char* singular, const char* pluralForm, long long n, const std::string& shown);
+// Which of Romanian's three forms a number takes (0, 1, 2): po/ro.po's Plural-Forms formula.
+int romanianPluralForm(long long n);
+
 // The catalogue's entries (msgid -> msgstr) as read from a .mo file's bytes; false on a file that
 // is not one (a test's own bytes, the built-in catalogue).
 bool readMo(const std::string& bytes, void (*entry)(const std::string& id, const std::string& str, void*), void* user);

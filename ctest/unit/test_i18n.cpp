@@ -2,6 +2,9 @@
 // catalogue read from msgfmt's .mo bytes, and tr() answering in the language set.
 #include <gtest/gtest.h>
 
+#include <utility>
+#include <vector>
+
 #include <map>
 #include <string>
 
@@ -43,6 +46,26 @@ TEST(I18n, TrAnswersInTheLanguageSet) {
   EXPECT_STREQ(lab::tr("Usage"), "Usage");
   EXPECT_THROW(lab::setLanguage("fr"), std::invalid_argument);
   EXPECT_EQ(lab::language(), "en");
+}
+
+// Counts take the form their number asks for: English 1 / other; Romanian (Plural-Forms of
+// po/ro.po) 1 student, 2..19 studenți (and 0, and 101..119 ...), 20 de studenți (and 100, 120).
+TEST(I18n, PluralFormsFollowTheNumber) {
+  for (const auto& [n, form] : std::vector<std::pair<long long, int>>{
+           {1, 0}, {0, 1}, {2, 1}, {19, 1}, {20, 2}, {21, 2}, {99, 2}, {100, 2}, {101, 1}, {119, 1}, {120, 2}, {-1, 0}, {-5, 1}})
+    EXPECT_EQ(lab::romanianPluralForm(n), form) << n;
+  EXPECT_EQ(lab::plural("{} file", "{} files", 1), "1 file");
+  EXPECT_EQ(lab::plural("{} file", "{} files", 0), "0 files");
+  EXPECT_EQ(lab::plural("{} file", "{} files", 3), "3 files");
+  lab::setLanguage("ro");
+  EXPECT_EQ(lab::plural("{} student", "{} students", 1), "1 student");
+  EXPECT_EQ(lab::plural("{} student", "{} students", 3), "3 studenți");
+  EXPECT_EQ(lab::plural("{} student", "{} students", 20), "20 de studenți");
+  EXPECT_EQ(lab::plural("{} student", "{} students", 112), "112 studenți");
+  EXPECT_EQ(lab::plural("{} error", "{} error", 2), "2 erori");
+  EXPECT_EQ(lab::plural("no such {}", "no such {}s", 2), "no such 2s");  // no entry: the English forms
+  EXPECT_STREQ(lab::tr("{} file"), "{} fișier");                       // tr of a plural's msgid: its first form
+  lab::setLanguage("en");
 }
 
 TEST(I18n, ReadsMoBytesInEitherOrderAndRefusesOthers) {
