@@ -40,7 +40,7 @@ namespace {
 
 std::string where(const toml::node& n) {
   const auto& s = n.source();
-  return s.begin.line ? " (line " + std::to_string(s.begin.line) + ")" : "";
+  return s.begin.line ? fill(tr(" (line {})"), {std::to_string(s.begin.line)}) : "";
 }
 
 // A TOML value as the text --set takes: strings as they are, numbers and booleans written out.
@@ -53,7 +53,7 @@ std::string valueText(const std::string& file, const std::string& ctx, const tom
     std::snprintf(buf, sizeof buf, "%g", f->get());
     return buf;
   }
-  fail(file, ctx + ": a value must be a string, a number or a boolean" + where(n));
+  fail(file, fill(tr("{}: a value must be a string, a number or a boolean{}"), {ctx, where(n)}));
 }
 
 }  // namespace
@@ -112,73 +112,73 @@ Assignment parseAssignment(const std::string& text, const std::string& path) {
   Assignment a;
   a.path = path;
   if (text.size() > kMaxAssignmentBytes)
-    fail(path, "the file is " + std::to_string(text.size()) + " bytes (allowed: at most 1 MB)");
+    fail(path, fill(tr("the file is {} bytes (allowed: at most 1 MB)"), {std::to_string(text.size())}));
   toml::table doc;
   try {
     doc = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
-    fail(path, "line " + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
+    fail(path, fill(tr("line {}: {}"), {std::to_string(e.source().begin.line), std::string(e.description())}));
   }
   for (const auto& [k, v] : doc)
-    if (k != "assignment" && k != "task") fail(path, "unknown key '" + std::string(k.str()) + "'" + where(v) + " (allowed: [assignment], [[task]])");
+    if (k != "assignment" && k != "task") fail(path, fill(tr("unknown key '{}'{} (allowed: [assignment], [[task]])"), {std::string(k.str()), where(v)}));
   const toml::table* head = doc["assignment"].as_table();
-  if (!head) fail(path, "no [assignment] table (it needs name and seed)");
+  if (!head) fail(path, tr("no [assignment] table (it needs name and seed)"));
   for (const auto& [k, v] : *head)
     if (k != "name" && k != "seed" && k != "roster")
-      fail(path, "[assignment]: unknown key '" + std::string(k.str()) + "'" + where(v) + " (allowed: name, seed, roster)");
+      fail(path, fill(tr("[assignment]: unknown key '{}'{} (allowed: name, seed, roster)"), {std::string(k.str()), where(v)}));
   if (const toml::node* r = head->get("roster")) {
     const auto v = r->value<std::string>();
-    if (!v || v->empty()) fail(path, "[assignment]: roster must be a file name such as \"students.csv\" (relative to this file)");
+    if (!v || v->empty()) fail(path, tr("[assignment]: roster must be a file name such as \"students.csv\" (relative to this file)"));
     const fs::path rp(*v);
     a.roster = rp.is_absolute() ? rp.string() : (fs::path(path).parent_path() / rp).string();
   }
   const auto name = (*head)["name"].value<std::string>();
   const auto seed = (*head)["seed"].value<std::string>();
-  if (!name || name->empty()) fail(path, "[assignment]: name must be a non-empty string");
-  if (!seed) fail(path, "[assignment]: seed must be a string (variants are drawn from it)");
+  if (!name || name->empty()) fail(path, tr("[assignment]: name must be a non-empty string"));
+  if (!seed) fail(path, tr("[assignment]: seed must be a string (variants are drawn from it)"));
   a.name = *name;
   a.seed = *seed;
   const toml::array* tasks = doc["task"].as_array();
-  if (!tasks || tasks->empty()) fail(path, "no [[task]] entries");
+  if (!tasks || tasks->empty()) fail(path, tr("no [[task]] entries"));
   std::set<std::string> names;
   std::map<std::string, std::string> sources;  // source file -> the task that asks for it
   double total = 0;
   for (const toml::node& node : *tasks) {
     const toml::table* t = node.as_table();
-    if (!t) fail(path, "a [[task]] must be a table" + where(node));
+    if (!t) fail(path, fill(tr("a [[task]] must be a table{}"), {where(node)}));
     Task task;
     const auto tname = (*t)["name"].value<std::string>();
-    if (!tname || tname->empty()) fail(path, "a task" + where(node) + " has no name");
+    if (!tname || tname->empty()) fail(path, fill(tr("a task{} has no name"), {where(node)}));
     task.name = *tname;
-    const std::string ctx = "task '" + task.name + "'";
-    if (!names.insert(task.name).second) fail(path, ctx + ": the name is used twice (task names are unique)");
+    const std::string ctx = fill(tr("task '{}'"), {task.name});
+    if (!names.insert(task.name).second) fail(path, fill(tr("{}: the name is used twice (task names are unique)"), {ctx}));
     for (const auto& [k, v] : *t) {
       const std::string key(k.str());
       if (key != "name" && key != "points" && key != "chapter" && key != "scene" && key != "size" && key != "set" &&
           key != "vary" && key != "source" && key != "frames" && key != "keys")
-        fail(path, ctx + ": unknown key '" + key + "'" + where(v) +
-                       " (allowed: name, points, chapter, scene, size, set, vary, source, frames, keys)");
+        fail(path, fill(tr("{}: unknown key '{}'{} (allowed: name, points, chapter, scene, size, set, vary, source, frames, keys)"),
+                        {ctx, key, where(v)}));
     }
     if (const auto p = (*t)["points"].value<double>(); p && std::isfinite(*p) && *p > 0 && *p <= kMaxPoints) task.points = *p;
-    else fail(path, ctx + ": points must be a number above 0 and at most 1000000");
+    else fail(path, fill(tr("{}: points must be a number above 0 and at most 1000000"), {ctx}));
     total += task.points;
-    if (total > kMaxTotal) fail(path, ctx + ": the tasks' points add up to more than 1000000000");
+    if (total > kMaxTotal) fail(path, fill(tr("{}: the tasks' points add up to more than 1000000000"), {ctx}));
     const auto ch = (*t)["chapter"].value<std::string>(), sc = (*t)["scene"].value<std::string>();
-    if (!ch || ch->empty()) fail(path, ctx + ": chapter must be a string (a chapter executable: primitives, lighting, ...)");
-    if (!sc || sc->empty()) fail(path, ctx + ": scene must be a string");
+    if (!ch || ch->empty()) fail(path, fill(tr("{}: chapter must be a string (a chapter executable: primitives, lighting, ...)"), {ctx}));
+    if (!sc || sc->empty()) fail(path, fill(tr("{}: scene must be a string"), {ctx}));
     task.chapter = *ch;
     task.scene = *sc;
     // One scene: a task's screenshot is one file ("all" or a list would ask for many).
     if (task.scene == "all" || task.scene.find_first_of(", \t") != std::string::npos)
-      fail(path, ctx + ": scene '" + report::oneLine(task.scene, 60) + "' must name one scene (not \"all\" or a list: one task per scene)");
+      fail(path, fill(tr("{}: scene '{}' must name one scene (not \"all\" or a list: one task per scene)"), {ctx, report::oneLine(task.scene, 60)}));
     if (std::none_of(std::begin(kChapters), std::end(kChapters), [&](const char* c) { return task.chapter == c; })) {
       std::string list;
       for (const char* c : kChapters) list += std::string(list.empty() ? "" : ", ") + c;
-      fail(path, ctx + ": unknown chapter '" + report::oneLine(task.chapter, 60) + "' (allowed: " + list + ")");
+      fail(path, fill(tr("{}: unknown chapter '{}' (allowed: {})"), {ctx, report::oneLine(task.chapter, 60), list}));
     }
     if (const toml::node* s = t->get("size")) {
       const auto v = s->value<std::string>();
-      if (!v) fail(path, ctx + ": size must be a string such as \"800x600\"");
+      if (!v) fail(path, fill(tr("{}: size must be a string such as \"800x600\""), {ctx}));
       task.size = *v;
     }
     if (const toml::node* s = t->get("source")) {
@@ -186,41 +186,42 @@ Assignment parseAssignment(const std::string& text, const std::string& path) {
       if (!v || v->empty() || v->find_first_of("/\\") != std::string::npos || (*v)[0] == '.' ||
           std::any_of(v->begin(), v->end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; }) ||
           !grade::isProgramSource(fs::path(*v).extension().string()))
-        fail(path, ctx + ": source '" + report::oneLine(v ? *v : "", 60) +
-                       "' must be a plain file name ending in .c, .cpp, .cc or .cxx, such as \"lab1.c\" (no folder, no leading dot)");
+        fail(path, fill(tr("{}: source '{}' must be a plain file name ending in .c, .cpp, .cc or .cxx, such as \"lab1.c\" (no folder, "
+                           "no leading dot)"),
+                        {ctx, report::oneLine(v ? *v : "", 60)}));
       if (const auto [it, fresh] = sources.emplace(*v, task.name); !fresh)
-        fail(path, ctx + ": source '" + *v + "' is also task '" + it->second + "''s (each task has a file of its own)");
+        fail(path, fill(tr("{}: source '{}' is also task '{}''s (each task has a file of its own)"), {ctx, *v, it->second}));
       task.source = *v;
     }
     if (const toml::node* s = t->get("frames")) {
       const auto v = s->value<int64_t>();
-      if (!v || *v < 0 || *v > 3600) fail(path, ctx + ": frames must be a whole number 0..3600");
-      if (task.source.empty()) fail(path, ctx + ": frames is for a program task (source = \"...\")");
+      if (!v || *v < 0 || *v > 3600) fail(path, fill(tr("{}: frames must be a whole number 0..3600"), {ctx}));
+      if (task.source.empty()) fail(path, fill(tr("{}: frames is for a program task (source = \"...\")"), {ctx}));
       task.frames = int(*v);
     }
     if (const toml::node* s = t->get("keys")) {
       const auto v = s->value<std::string>();
-      if (!v) fail(path, ctx + ": keys must be a string of key presses");
-      if (task.source.empty()) fail(path, ctx + ": keys is for a program task (source = \"...\")");
+      if (!v) fail(path, fill(tr("{}: keys must be a string of key presses"), {ctx}));
+      if (task.source.empty()) fail(path, fill(tr("{}: keys is for a program task (source = \"...\")"), {ctx}));
       if (const std::string bad = grade::checkKeys(*v); !bad.empty()) fail(path, ctx + ": " + bad);
       task.keys = *v;
     }
     if (const toml::node* s = t->get("set")) {
       const toml::table* st = s->as_table();
-      if (!st) fail(path, ctx + ": set must be a table { key = \"value\", ... }");
+      if (!st) fail(path, fill(tr("{}: set must be a table { key = \"value\", ... }"), {ctx}));
       for (const auto& [k, v] : *st) task.set.push_back({std::string(k.str()), valueText(path, ctx + ": set." + std::string(k.str()), v)});
     }
     if (const toml::node* s = t->get("vary")) {
       const toml::table* vt = s->as_table();
-      if (!vt) fail(path, ctx + ": vary must be a table { key = [\"a\", \"b\"], ... }");
+      if (!vt) fail(path, fill(tr("{}: vary must be a table { key = [\"a\", \"b\"], ... }"), {ctx}));
       for (const auto& [k, v] : *vt) {
         const std::string key(k.str());
         const toml::array* list = v.as_array();
-        if (!list || list->empty()) fail(path, ctx + ": vary." + key + " must be a non-empty list of values");
+        if (!list || list->empty()) fail(path, fill(tr("{}: vary.{} must be a non-empty list of values"), {ctx, key}));
         std::vector<std::string> values;
         for (const toml::node& x : *list) values.push_back(valueText(path, ctx + ": vary." + key, x));
         for (const auto& [sk, sv] : task.set)
-          if (sk == key) fail(path, ctx + ": '" + key + "' is both in set and in vary");
+          if (sk == key) fail(path, fill(tr("{}: '{}' is both in set and in vary"), {ctx, key}));
         task.vary.push_back({key, values});
       }
     }
@@ -231,18 +232,18 @@ Assignment parseAssignment(const std::string& text, const std::string& path) {
 
 Assignment loadAssignment(const std::string& path, const std::string& binDir) {
   std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) fail(path, "not a readable file");
+  if (!fs::is_regular_file(path, ec)) fail(path, tr("not a readable file"));
   if (const auto size = fs::file_size(path, ec); !ec && size > kMaxAssignmentBytes)
-    fail(path, "the file is " + std::to_string(size) + " bytes (allowed: at most 1 MB)");
+    fail(path, fill(tr("the file is {} bytes (allowed: at most 1 MB)"), {std::to_string(size)}));
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();
-  if (!in) fail(path, "not a readable file");
+  if (!in) fail(path, tr("not a readable file"));
   Assignment a = parseAssignment(text.str(), path);
   for (const Task& task : a.tasks) {
     const std::string exe = (fs::path(binDir) / task.chapter).string();
     if (access(exe.c_str(), X_OK) != 0)
-      fail(path, "task '" + task.name + "': unknown chapter '" + task.chapter + "' (no program " + exe + ")");
+      fail(path, fill(tr("task '{}': unknown chapter '{}' (no program {})"), {task.name, task.chapter, exe}));
   }
   // The chapter itself says whether it knows the scene and takes each value: one run per task
   // (every --set is checked as it is read, so each value of a vary list is given in turn; the
@@ -383,12 +384,12 @@ int cmdGradescopeBundle(const std::string& file, const std::string& out, const s
   const Assignment a = loadAssignment(file, binDir);  // a bad file is refused before anything is written
   std::error_code ec;
   if (fs::exists(out, ec) && !fs::is_empty(out, ec))
-    throw std::invalid_argument("--out '" + out + "' is not empty (the bundle is made in a new folder)");
+    throw std::invalid_argument(fill(tr("--out '{}' is not empty (the bundle is made in a new folder)"), {out}));
   const fs::path o(out), src(sourceDir);
   if (!fs::is_regular_file(src / "tools" / "gradescope" / "setup.sh", ec))
-    throw std::runtime_error("the suite's source is not at '" + sourceDir + "' (tools/gradescope/setup.sh is missing)");
+    throw std::runtime_error(fill(tr("the suite's source is not at '{}' (tools/gradescope/setup.sh is missing)"), {sourceDir}));
   fs::create_directories(o / "suite", ec);
-  if (ec) throw std::invalid_argument("cannot create --out '" + out + "': " + ec.message());
+  if (ec) throw std::invalid_argument(fill(tr("cannot create --out '{}': {}"), {out, ec.message()}));
   // The suite: what git tracks (no build output, no .git), or the source folders as they are.
   // git and tar are started with an argument vector: no shell reads the paths.
   auto tool = [](const char* name) {
@@ -421,10 +422,10 @@ int cmdGradescopeBundle(const std::string& file, const std::string& out, const s
       text += line + "\n";
     }
     if (!parseAssignment(text, file).roster.empty())
-      throw std::invalid_argument(file + ": the roster must be one line, roster = \"FILE\", for a Gradescope bundle");
+      throw std::invalid_argument(fill(tr("{}: the roster must be one line, roster = \"FILE\", for a Gradescope bundle"), {file}));
     std::ofstream(o / "assignment.toml", std::ios::binary) << text;
   }
-  if (ec) throw std::runtime_error("cannot write the bundle into '" + out + "': " + ec.message());
+  if (ec) throw std::runtime_error(fill(tr("cannot write the bundle into '{}': {}"), {out, ec.message()}));
   std::set<std::string> chapters;
   for (const Task& t : a.tasks) chapters.insert(t.chapter);
   std::string list;

@@ -71,14 +71,14 @@ struct StopOnSignals {
 void checkOptions(const BatchOptions& opt) {
   std::error_code ec;
   if (!fs::is_directory(opt.submissions, ec))
-    throw std::invalid_argument("--submissions '" + opt.submissions + "' is not a folder");
+    throw std::invalid_argument(fill(tr("--submissions '{}' is not a folder"), {opt.submissions}));
   if (!fs::is_directory(opt.references, ec))
-    throw std::invalid_argument("--references '" + opt.references + "' is not a folder");
+    throw std::invalid_argument(fill(tr("--references '{}' is not a folder"), {opt.references}));
   if (isInside(opt.out, opt.submissions))
     throw std::invalid_argument("--out '" + opt.out + "' is inside --submissions (it would be graded next time)");
-  if (opt.jobs < 0 || opt.jobs > 256) throw std::invalid_argument("--jobs " + std::to_string(opt.jobs) + " (allowed: 1..256)");
+  if (opt.jobs < 0 || opt.jobs > 256) throw std::invalid_argument(fill(tr("--jobs {} (allowed: 1..256)"), {std::to_string(opt.jobs)}));
   fs::create_directories(fs::path(opt.out) / "diffs", ec);
-  if (ec) throw std::invalid_argument("cannot create --out '" + opt.out + "': " + ec.message());
+  if (ec) throw std::invalid_argument(fill(tr("cannot create --out '{}': {}"), {opt.out, ec.message()}));
 }
 
 // References: <chapter>/<scene>.png, shared by every worker; their headers now, their pixels

@@ -30,7 +30,7 @@ namespace {
 int readOrFail(const std::string& path, Image& img, std::string& note) {
   ReadResult r = readImage(path, img);
   if (!r.ok) {
-    std::cerr << "labgrade: error: cannot read '" << path << "': " << r.error << "\n";
+    std::cerr << "labgrade: " << tr("error:") << " " << fill(tr("cannot read '{}': {}"), {path, r.error}) << "\n";
     return 3;
   }
   note = r.note;
@@ -43,17 +43,18 @@ int cmdCompare(const std::string& ref, const std::string& test, const std::strin
   if (tolerance.empty()) tolerance = CompareOptions::fileFor(ref);
   if (!tolerance.empty()) {
     std::string e = opt.load(tolerance);
-    if (!e.empty()) { std::cerr << "labgrade: error: " << e << "\n"; return 2; }
+    if (!e.empty()) { std::cerr << "labgrade: " << tr("error:") << " " << e << "\n"; return 2; }
   }
   if (!diff.empty() && fs::path(diff).extension() != ".png") {
-    std::cerr << "labgrade: error: --diff '" << diff << "' must end in .png\n";
+    std::cerr << "labgrade: " << tr("error:") << " " << fill(tr("--diff '{}' must end in .png"), {diff}) << "\n";
     return 2;
   }
   if (!diff.empty()) {  // the diff must never overwrite what it compares
     std::error_code ec;
     for (const std::string& in : {ref, test})
       if (fs::weakly_canonical(diff, ec) == fs::weakly_canonical(in, ec)) {
-        std::cerr << "labgrade: error: --diff '" << diff << "' is the file '" << in << "' being compared (choose another path)\n";
+        std::cerr << "labgrade: " << tr("error:") << " "
+                  << fill(tr("--diff '{}' is the file '{}' being compared (choose another path)"), {diff, in}) << "\n";
         return 2;
       }
   }
@@ -63,7 +64,7 @@ int cmdCompare(const std::string& ref, const std::string& test, const std::strin
   for (const auto& [path, img] : {std::pair<const std::string&, Image&>{ref, a}, {test, b}}) {
     const ReadResult pr = probeImage(path, img);
     if (!pr.ok) {
-      std::cerr << "labgrade: error: cannot read '" << path << "': " << pr.error << "\n";
+      std::cerr << "labgrade: " << tr("error:") << " " << fill(tr("cannot read '{}': {}"), {path, pr.error}) << "\n";
       return 3;
     }
   }
@@ -77,14 +78,14 @@ int cmdCompare(const std::string& ref, const std::string& test, const std::strin
     const auto labels = a.metadata.find("lab:labels");
     if (labels != a.metadata.end())
       if (const std::string e = parseBoxes(labels->second, boxes); !e.empty()) {
-        std::cerr << "labgrade: error: cannot read the lab:labels of '" << ref << "': " << e << "\n";
+        std::cerr << "labgrade: " << tr("error:") << " " << fill(tr("cannot read the lab:labels of '{}': {}"), {ref, e}) << "\n";
         return 3;
       }
   }
   CompareResult r = ignoreLabels ? compareProgramPicture(a, b, opt) : compareImages(a, b, opt);
   if (!diff.empty() && r.verdict != CompareResult::Verdict::Pass && !r.sizeMismatch) {
     std::string e = writePng(diff, diffImage(a, b, r), PngSpeed::Fast);
-    if (!e.empty()) { std::cerr << "labgrade: error: " << e << "\n"; return 2; }
+    if (!e.empty()) { std::cerr << "labgrade: " << tr("error:") << " " << e << "\n"; return 2; }
   }
   if (json) {
     Json j = toJson(r);
@@ -135,7 +136,7 @@ int cmdIdentical(const std::string& pa, const std::string& pb) {
 int main(int argc, char** argv) {
   // The language first (--lang, else the environment as gettext reads it): the help is in it.
   if (const std::string e = chooseLanguage(argc, argv); !e.empty()) {
-    std::cerr << "labgrade: error: " << e << "\n";
+    std::cerr << "labgrade: " << tr("error:") << " " << e << "\n";
     return 2;
   }
   CLI::App app{tr("labgrade: compare screenshots with reference images, and grade a class folder"), "labgrade"};
@@ -212,7 +213,7 @@ int main(int argc, char** argv) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help (of a subcommand too)
     std::string msg = e.what();
     std::replace(msg.begin(), msg.end(), '\n', ' ');
-    std::cerr << "labgrade: error: " << msg << " (see --help)\n";
+    std::cerr << "labgrade: " << tr("error:") << " " << fill(tr("{} (see --help)"), {msg}) << "\n";
     return 2;
   }
   try {
@@ -259,10 +260,10 @@ int main(int argc, char** argv) {
       return cmdAssignment(assignmentFile, student, assignmentJson, ec ? "." : self.parent_path().string());
     }
   } catch (const std::invalid_argument& e) {
-    std::cerr << "labgrade: error: " << e.what() << "\n";
+    std::cerr << "labgrade: " << tr("error:") << " " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "labgrade: error: " << e.what() << "\n";
+    std::cerr << "labgrade: " << tr("error:") << " " << e.what() << "\n";
     return 3;
   }
   return 2;

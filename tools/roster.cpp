@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/i18n/i18n.hpp"
 #include "tools/grade.hpp"
 #include "tools/report.hpp"
 
@@ -63,8 +64,8 @@ size_t distance(const std::string& a, const std::string& b) {
 
 std::vector<RosterEntry> loadRoster(const std::string& path) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) fail(path, "the roster is not a readable file");
-  if (std::filesystem::file_size(path, ec) > (4u << 20)) fail(path, "the roster is larger than 4 MB");
+  if (!std::filesystem::is_regular_file(path, ec)) fail(path, tr("the roster is not a readable file"));
+  if (std::filesystem::file_size(path, ec) > (4u << 20)) fail(path, tr("the roster is larger than 4 MB"));
   std::ifstream in(path, std::ios::binary);
   std::vector<std::string> lines;
   for (std::string l; std::getline(in, l);) lines.push_back(l);
@@ -85,24 +86,24 @@ std::vector<RosterEntry> loadRoster(const std::string& path) {
       e.id = sc < int(f.size()) ? trim(f[size_t(sc)]) : "";
       if (nc >= 0 && nc < int(f.size())) e.name = trim(f[size_t(nc)]);
       if (ec2 >= 0 && ec2 < int(f.size())) e.email = trim(f[size_t(ec2)]);
-      if (e.id.empty()) fail(path, "line " + std::to_string(i + 1) + " has no student id");
+      if (e.id.empty()) fail(path, fill(tr("line {} has no student id"), {std::to_string(i + 1)}));
       roster.push_back(e);
     }
   } else {  // one id per line
     if (lines.size() == 1 && lines[0].find(',') != std::string::npos)
-      fail(path, "a CSV roster needs a header row with a 'student' column");
+      fail(path, tr("a CSV roster needs a header row with a 'student' column"));
     for (size_t i = 0; i < lines.size(); ++i) {
       const std::string id = trim(lines[i]);
       if (id.empty() || id[0] == '#') continue;
       if (id.find(',') != std::string::npos)
-        fail(path, "line " + std::to_string(i + 1) + " holds a comma: a CSV roster needs a header row with a 'student' column");
+        fail(path, fill(tr("line {} holds a comma: a CSV roster needs a header row with a 'student' column"), {std::to_string(i + 1)}));
       roster.push_back({id, "", ""});
     }
   }
-  if (roster.empty()) fail(path, "the roster lists no student");
+  if (roster.empty()) fail(path, tr("the roster lists no student"));
   std::map<std::string, size_t> seen;
   for (size_t i = 0; i < roster.size(); ++i)
-    if (!seen.emplace(roster[i].id, i).second) fail(path, "student '" + oneLine(roster[i].id, 80) + "' is listed twice");
+    if (!seen.emplace(roster[i].id, i).second) fail(path, fill(tr("student '{}' is listed twice"), {oneLine(roster[i].id, 80)}));
   return roster;
 }
 

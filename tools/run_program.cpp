@@ -21,6 +21,8 @@
 
 #include "tools/run_program.hpp"
 
+#include "common/i18n/i18n.hpp"
+
 #include "tools/grade.hpp"
 #include "tools/jail.hpp"
 #include "tools/report.hpp"
@@ -338,7 +340,7 @@ const char* const kKeyNames[] = {"<up>", "<down>", "<left>", "<right>", "<pgup>"
                                  "<f11>", "<f12>", "<esc>", "<space>", "<enter>", "<tab>", "<lt>", nullptr};
 
 std::string checkKeys(const std::string& keys) {
-  if (keys.size() > 1000) return "keys: " + std::to_string(keys.size()) + " characters (allowed: at most 1000)";
+  if (keys.size() > 1000) return fill(tr("keys: {} characters (allowed: at most 1000)"), {std::to_string(keys.size())});
   for (size_t i = 0; i < keys.size(); ++i) {
     if (keys[i] != '<') continue;
     size_t j = i + 1;
@@ -350,8 +352,7 @@ std::string checkKeys(const std::string& keys) {
     if (!known) {
       std::string names;
       for (const char* const* k = kKeyNames; *k; ++k) names += std::string(names.empty() ? "" : " ") + *k;
-      return "unknown key name '" + oneLine(keys.substr(i, j - i + 1), 40) + "' (allowed, in any case: " + names +
-             ", or a character)";
+      return fill(tr("unknown key name '{}' (allowed, in any case: {}, or a character)"), {oneLine(keys.substr(i, j - i + 1), 40), names});
     }
     i = j;
   }
@@ -364,9 +365,9 @@ RunResult runStudentProgram(const RunOptions& o) {
   const fs::path program(o.program);
   const std::string ext = program.extension().string();
   if (!isProgramSource(ext))
-    throw std::invalid_argument("program '" + oneLine(o.program) + "' must be C or C++ source (.c, .cpp, .cc, .cxx)");
+    throw std::invalid_argument(fill(tr("program '{}' must be C or C++ source (.c, .cpp, .cc, .cxx)"), {oneLine(o.program)}));
   std::error_code ec;
-  if (!fs::is_regular_file(program, ec)) throw std::invalid_argument("program '" + oneLine(o.program) + "' is not a readable file");
+  if (!fs::is_regular_file(program, ec)) throw std::invalid_argument(fill(tr("program '{}' is not a readable file"), {oneLine(o.program)}));
   if (fs::file_size(program, ec) > (4u << 20)) throw std::invalid_argument("program '" + oneLine(o.program) + "' is larger than 4 MB");
   if ((o.width != 0 || o.height != 0) && (o.width < 1 || o.height < 1 || o.width > kRunMaxSide || o.height > kRunMaxSide))
     throw std::invalid_argument("size " + std::to_string(o.width) + "x" + std::to_string(o.height) + " is outside 1x1..4096x4096");
@@ -376,7 +377,7 @@ RunResult runStudentProgram(const RunOptions& o) {
     throw std::invalid_argument("time limit " + std::to_string(o.wallSeconds) + " s is outside 1..20");
   if (const std::string bad = checkKeys(o.keys); !bad.empty()) throw std::invalid_argument(bad);
   if (findTool("bwrap").empty())
-    throw std::invalid_argument("bubblewrap (bwrap) is not installed: student programs run only in its sandbox (apt install bubblewrap)");
+    throw std::invalid_argument(tr("bubblewrap (bwrap) is not installed: student programs run only in its sandbox (apt install bubblewrap)"));
   if (!fs::exists(fs::path(o.binDir) / "lab-jail", ec))
     throw std::runtime_error("lab-jail is missing beside labgrade in " + o.binDir + " (build first)");
   const fs::path glutLib = fs::path(o.binDir) / ".." / "lib" / "liblabglut.a";
@@ -532,9 +533,9 @@ bool runForRow(const RunOptions& o, Image& picture, std::string& reason, std::ve
 
 int cmdRun(const RunOptions& o, const std::string& screenshot, bool quiet) {
   if (fs::path(screenshot).extension() != ".png")
-    throw std::invalid_argument("--screenshot '" + screenshot + "' must end in .png");
+    throw std::invalid_argument(fill(tr("--screenshot '{}' must end in .png"), {screenshot}));
   if (const std::string why = checkWritable(screenshot); !why.empty())
-    throw std::invalid_argument("cannot write --screenshot '" + screenshot + "': " + why);
+    throw std::invalid_argument(fill(tr("cannot write --screenshot '{}': {}"), {screenshot, why}));
   RunResult r = runStudentProgram(o);
   if (r.status != 0) {
     // Still one line: what went wrong, then the habit that may be why (a `glEnd;`).

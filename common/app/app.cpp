@@ -288,22 +288,22 @@ static void printOrExport(RunConfig& cfg, const Request& req) {
     // One file, or a folder receiving <scene>.c for each scene (as --screenshot does).
     const bool toFolder = endsInSeparator(exportGlut);
     if (!toFolder && cfg.scenes.size() != 1)
-      throw UsageError("--export-glut FILE.c writes one scene (choose it with --scene, or give a folder ending in /)");
+      throw UsageError(tr("--export-glut FILE.c writes one scene (choose it with --scene, or give a folder ending in /)"));
     std::error_code ec;
     auto pathFor = [&](const SceneSlot& s) { return toFolder ? exportGlut + s.info->name + ".c" : exportGlut; };
     if (toFolder) {
-      if (!fs::is_directory(u8path(exportGlut), ec)) throw UsageError("--export-glut folder '" + exportGlut + "' does not exist");
+      if (!fs::is_directory(u8path(exportGlut), ec)) throw UsageError(fill(tr("--export-glut folder '{}' does not exist"), {exportGlut}));
     } else {
       const fs::path out = u8path(exportGlut);
       const std::string ext = u8string(out.extension());
       if (ext != ".c" && ext != ".cpp" && ext != ".cc")
-        throw UsageError("--export-glut '" + exportGlut + "' must end in .c, .cc or .cpp (or / for a folder)");
+        throw UsageError(fill(tr("--export-glut '{}' must end in .c, .cc or .cpp (or / for a folder)"), {exportGlut}));
       const fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
-      if (!fs::is_directory(dir, ec)) throw UsageError("--export-glut folder '" + u8string(dir) + "' does not exist");
+      if (!fs::is_directory(dir, ec)) throw UsageError(fill(tr("--export-glut folder '{}' does not exist"), {u8string(dir)}));
     }
     for (const auto& s : cfg.scenes)
       if (const std::string why = checkWritable(pathFor(s)); !why.empty())
-        throw UsageError("cannot write --export-glut '" + pathFor(s) + "': " + why);
+        throw UsageError(fill(tr("cannot write --export-glut '{}': {}"), {pathFor(s), why}));
     for (auto& s : cfg.scenes) {
       const std::string path = pathFor(s);
       Frame f = frameOf(s);
@@ -383,8 +383,8 @@ static void checkGlLimits(const RunConfig& cfg) {
   const int lw = std::min(maxDims[0], maxRb), lh = std::min(maxDims[1], maxRb);
   for (auto& s : cfg.scenes)
     if (s.width > lw || s.height > lh)
-      throw UsageError("size " + std::to_string(s.width) + "x" + std::to_string(s.height) + " is beyond this GL's limit " +
-                       std::to_string(lw) + "x" + std::to_string(lh) + " (GL_MAX_VIEWPORT_DIMS / GL_MAX_RENDERBUFFER_SIZE)");
+      throw UsageError(fill(tr("size {}x{} is beyond this GL's limit {}x{} (GL_MAX_VIEWPORT_DIMS / GL_MAX_RENDERBUFFER_SIZE)"),
+                            {std::to_string(s.width), std::to_string(s.height), std::to_string(lw), std::to_string(lh)}));
 }
 
 // A window (there is a display): the scene at its own size beside the panel's column.
@@ -425,9 +425,9 @@ static int renderOffscreen(RunConfig& cfg, Backend want) {
     cfg.screenshotDir = true;
     std::error_code ec;
     fs::create_directories(u8path(cfg.screenshot), ec);
-    if (ec) throw UsageError("cannot create '" + cfg.screenshot + "': " + ec.message());
+    if (ec) throw UsageError(fill(tr("cannot create '{}': {}"), {cfg.screenshot, ec.message()}));
     const std::string first = screenshotPathFor(cfg, cfg.scenes.front());
-    if (const std::string why = checkWritable(first); !why.empty()) throw UsageError("cannot write '" + first + "': " + why);
+    if (const std::string why = checkWritable(first); !why.empty()) throw UsageError(fill(tr("cannot write '{}': {}"), {first, why}));
   }
   if (cfg.legacy) {
     std::cerr << prog << ": backend " << backendName(legacyBackend()) << " (compatibility profile: the legacy twin)\n";
@@ -496,7 +496,7 @@ static int runOnce(int argc, char** argv, const char* chapter, const char* title
     Backend want = cfg.backend;
     if (want == Backend::Auto) want = (!cfg.headless && !cfg.legacy && display) ? Backend::Window : defaultHeadless();
     if (want == Backend::Window) {
-      if (!display) throw UsageError("--backend window needs a display (DISPLAY is not set; use --headless)");
+      if (!display) throw UsageError(tr("--backend window needs a display (DISPLAY is not set; use --headless)"));
       return showWindow(cfg);
     }
     return renderOffscreen(cfg, want);

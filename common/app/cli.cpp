@@ -202,21 +202,22 @@ void checkBackend(const std::string& backend, RunConfig& cfg) {
 #ifdef _WIN32
   else if (backend == "hidden") cfg.backend = Backend::Hidden;
   else if (backend == "osmesa" || backend == "egl")
-    throw UsageError("backend '" + backend + "' is not in the Windows build (Windows has no " +
-                     (backend == "egl" ? "EGL" : "OSMesa") + "; headless renders use a hidden window; allowed: " +
-                     backendChoices() + ")");
+    throw UsageError(fill(tr("backend '{}' is not in the Windows build (Windows has no {}; headless renders use a hidden window; "
+                             "allowed: {})"),
+                          {backend, backend == "egl" ? "EGL" : "OSMesa", backendChoices()}));
 #endif
   else if (backend == "osmesa" && haveOSMesa()) cfg.backend = Backend::OSMesa;
   else if (backend == "egl") cfg.backend = Backend::EGL;
   else if (backend == "osmesa")
-    throw UsageError("backend 'osmesa' is not in this build (configured without OSMesa; allowed: auto, window, egl)");
+    throw UsageError(tr("backend 'osmesa' is not in this build (configured without OSMesa; allowed: auto, window, egl)"));
   else throw UsageError(fill(tr("unknown backend '{}' (allowed: {})"), {backend, backendChoices()}));
   if (cfg.backend == Backend::Window && cfg.headless) throw UsageError(tr("--backend window contradicts --headless"));
   const std::string twin = backendName(legacyBackend());
   // The twin draws in the build's compatibility context; a window (asked for by name) shows it.
   if (cfg.legacy && cfg.backend != Backend::Auto && cfg.backend != Backend::Window && cfg.backend != legacyBackend())
-    throw UsageError("--legacy draws in " + twin + "'s compatibility context; --backend " + backend +
-                     " cannot carry it (allowed with --legacy: auto, window, " + twin + ")");
+    throw UsageError(fill(tr("--legacy draws in {}'s compatibility context; --backend {} cannot carry it (allowed with --legacy: "
+                             "auto, window, {})"),
+                          {twin, backend, twin}));
 }
 
 // The informational flags answer alone: anything else given with them would mean nothing (and
@@ -347,7 +348,7 @@ bool answerInformational(const RunConfig& cfg, const Request& req) {
 
 void chooseScenes(RunConfig& cfg, const Request& req) {
   auto ordered = orderedScenes();
-  if (ordered.empty()) throw UsageError("this chapter has no scenes yet");
+  if (ordered.empty()) throw UsageError(tr("this chapter has no scenes yet"));
   std::vector<const SceneInfo*> chosen;
   const std::string& scene = req.scene;
   if (scene.empty()) {
@@ -367,7 +368,7 @@ void chooseScenes(RunConfig& cfg, const Request& req) {
     if (cfg.legacy && !chosen.front()->legacy)
       throw UsageError(fill(tr("scene '{}' has no legacy twin (scenes with one: {})"), {scene, sceneNames(true)}));
   }
-  if (chosen.empty()) throw UsageError("no scene of this chapter has a legacy twin");
+  if (chosen.empty()) throw UsageError(tr("no scene of this chapter has a legacy twin"));
   for (auto* info : chosen) {
     SceneSlot slot;
     slot.info = info;

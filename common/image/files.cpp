@@ -1,4 +1,5 @@
 #include "common/image/files.hpp"
+#include "common/i18n/i18n.hpp"
 
 #include <cerrno>
 #include <cstring>
@@ -83,7 +84,7 @@ std::string writeFileAtomic(const std::string& utf8, const std::function<std::st
   const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
   std::string tmp;
   FILE* f = createTemp(dir, tmp);
-  if (!f) return "cannot write to folder '" + u8string(dir) + "': " + std::strerror(errno);
+  if (!f) return fill(tr("cannot write to folder '{}': {}"), {u8string(dir), std::strerror(errno)});
   std::string e = write(f);
   if (std::fclose(f) != 0 && e.empty()) e = std::strerror(errno);
   std::error_code ec;
@@ -93,7 +94,7 @@ std::string writeFileAtomic(const std::string& utf8, const std::function<std::st
     e = ec.message();
   }
   fs::remove(u8path(tmp), ec);
-  return "cannot write '" + utf8 + "': " + e;
+  return fill(tr("cannot write '{}': {}"), {utf8, e});
 }
 
 std::string writeFileAtomic(const std::string& utf8, const std::string& bytes) {

@@ -1,4 +1,5 @@
 #include "common/image/image.hpp"
+#include "common/i18n/i18n.hpp"
 
 #include <jpeglib.h>
 #include <png.h>
@@ -93,21 +94,20 @@ std::string formatOf(const unsigned char* b, size_t n) {
 std::string pathProblem(const std::string& path) {
   std::error_code ec;
   const auto st = std::filesystem::symlink_status(u8path(path), ec);
-  if (ec || !std::filesystem::exists(st)) return "not a readable file";
-  if (std::filesystem::is_symlink(st)) return "a symbolic link (submit the file itself)";
-  if (std::filesystem::is_directory(st)) return "a folder, not an image file";
-  if (!std::filesystem::is_regular_file(st)) return "not a regular file (a FIFO, socket or device)";
-  if (const std::string why = readProblem(path); !why.empty()) return "cannot read: " + why;
+  if (ec || !std::filesystem::exists(st)) return tr("not a readable file");
+  if (std::filesystem::is_symlink(st)) return tr("a symbolic link (submit the file itself)");
+  if (std::filesystem::is_directory(st)) return tr("a folder, not an image file");
+  if (!std::filesystem::is_regular_file(st)) return tr("not a regular file (a FIFO, socket or device)");
+  if (const std::string why = readProblem(path); !why.empty()) return fill(tr("cannot read: {}"), {why});
   return "";
 }
 
 // The header's checks, shared by both formats: "" or why the file is refused.
 std::string sizeProblem(long long w, long long h, int channels) {
-  if (w <= 0 || h <= 0 || channels <= 0) return "image has no pixels";
-  if (channels > 4) return std::to_string(channels) + " channels (1 to 4 allowed)";
+  if (w <= 0 || h <= 0 || channels <= 0) return tr("image has no pixels");
+  if (channels > 4) return fill(tr("{} channels (1 to 4 allowed)"), {std::to_string(channels)});
   if (w > kMaxImageSide || h > kMaxImageSide || w * h > kMaxImagePixels)
-    return "absurd dimensions " + std::to_string(w) + "x" + std::to_string(h) + " (at most " +
-           std::to_string(kMaxImageSide) + " per side)";
+    return fill(tr("absurd dimensions {}x{} (at most {} per side)"), {std::to_string(w), std::to_string(h), std::to_string(kMaxImageSide)});
   return "";
 }
 
@@ -196,7 +196,7 @@ ReadResult readPng(FILE* f, bool pixels, Image& out) {
     png_destroy_read_struct(&png, &info, nullptr);
     out = Image();
     r.ok = false;
-    r.error = std::string(pixels ? "truncated or corrupt image data" : "a damaged PNG header") + " (" + errors.message + ")";
+    r.error = std::string(pixels ? tr("truncated or corrupt image data") : tr("a damaged PNG header")) + " (" + errors.message + ")";
     return r;
   }
   const PngStep step = pngDecode(png, info, f, pixels, out, r, rows, channels, depth);
@@ -232,7 +232,7 @@ JpegStep jpegDecode(jpeg_decompress_struct& cinfo, FILE* f, bool pixels, Image& 
   jpeg_read_header(&cinfo, TRUE);
   channels = cinfo.num_components;
   if (cinfo.jpeg_color_space == JCS_CMYK || cinfo.jpeg_color_space == JCS_YCCK) {
-    r.error = "a CMYK JPEG (RGB or grey allowed)";
+    r.error = tr("a CMYK JPEG (RGB or grey allowed)");
     return JpegStep::Refused;
   }
   r.error = sizeProblem(cinfo.image_width, cinfo.image_height, channels);
@@ -279,7 +279,7 @@ ReadResult readJpeg(FILE* f, bool pixels, Image& out) {
     jpeg_destroy_decompress(&cinfo);
     out = Image();
     r.ok = false;
-    r.error = std::string(pixels ? "truncated or corrupt image data" : "a damaged JPEG header") + " (" + errors.message + ")";
+    r.error = std::string(pixels ? tr("truncated or corrupt image data") : tr("a damaged JPEG header")) + " (" + errors.message + ")";
     return r;
   }
   jpeg_create_decompress(&cinfo);
@@ -300,9 +300,9 @@ ReadResult readStream(FILE* f, bool pixels, Image& out) {
   const std::string fmt = formatOf(head, n);
   if (fmt == "png") return readPng(f, pixels, out);
   if (fmt == "jpeg") return readJpeg(f, pixels, out);
-  r.error = n == 0 ? "an empty file, not a PNG (PNG or JPEG allowed)"
-            : fmt.empty() ? "not an image file (PNG or JPEG allowed)"
-                          : "a " + fmt + " file, not a PNG (PNG or JPEG allowed)";
+  r.error = n == 0 ? std::string(tr("an empty file, not a PNG (PNG or JPEG allowed)"))
+            : fmt.empty() ? std::string(tr("not an image file (PNG or JPEG allowed)"))
+                          : fill(tr("a {} file, not a PNG (PNG or JPEG allowed)"), {fmt});
   return r;
 }
 
@@ -313,7 +313,7 @@ ReadResult readAny(const std::string& path, bool pixels, Image& out) {
   r.error = pathProblem(path);
   if (!r.error.empty()) return r;
   File file(path, "rb");
-  if (!file.f) { r.error = std::string("cannot read: ") + std::strerror(errno); return r; }
+  if (!file.f) { r.error = fill(tr("cannot read: {}"), {std::strerror(errno)}); return r; }
   return readStream(file.f, pixels, out);
 }
 
@@ -323,7 +323,7 @@ ReadResult readImage(const std::string& path, Image& out) { return readAny(path,
 ReadResult readImageBytes(const std::string& bytes, Image& out) {
   out = Image();
   ReadResult r;
-  if (bytes.empty()) { r.error = "an empty file, not a PNG (PNG or JPEG allowed)"; return r; }
+  if (bytes.empty()) { r.error = tr("an empty file, not a PNG (PNG or JPEG allowed)"); return r; }
 #ifdef _WIN32
   FILE* f = std::tmpfile();  // Windows has no fmemopen
   if (f && (std::fwrite(bytes.data(), 1, bytes.size(), f) != bytes.size() || std::fseek(f, 0, SEEK_SET) != 0)) {
@@ -407,14 +407,14 @@ std::string checkWritable(const std::string& path) {
   const fs::path target = u8path(path);
   const fs::path dir = folderOf(target);
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) return "folder '" + u8string(dir) + "' does not exist";
+  if (!fs::is_directory(dir, ec)) return fill(tr("folder '{}' does not exist"), {u8string(dir)});
   const long most = nameMax(dir);
   const size_t len = u8string(target.filename()).size();
   if (len > size_t(most))
-    return "its name has " + std::to_string(len) + " characters (at most " + std::to_string(most) + ")";
+    return fill(tr("its name has {} characters (at most {})"), {std::to_string(len), std::to_string(most)});
   std::string tmp;
   FILE* f = createTemp(dir, tmp);
-  if (!f) return "cannot create a file in '" + u8string(dir) + "': " + std::strerror(errno);
+  if (!f) return fill(tr("cannot create a file in '{}': {}"), {u8string(dir), std::strerror(errno)});
   std::fclose(f);
   fs::remove(u8path(tmp), ec);
   return "";

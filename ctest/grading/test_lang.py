@@ -71,6 +71,18 @@ bad = run([labgrade, "--lang", "fr", "assignment", path, "--student", "ioana"], 
 check(bad.returncode == 2 and bad.stdout == "" and bad.stderr.strip() == "labgrade: error: invalid --lang 'fr' (allowed: en, ro)",
       f"--lang fr: exit {bad.returncode}, {bad.stderr.strip()!r}")
 
+# A mistake in the assignment file is told in Romanian with --lang ro, with the same exit status
+# and the same line number; English by default.
+badfile = os.path.join(work, "bad.toml")
+open(badfile, "w").write('[assignment]\nname = "x"\nseed = "s"\n\n[[task]]\nname = "t"\npoints = 1\nchapter = "primitives"\n'
+                         'scene = "intro"\ncolour = "red"\n')
+ben = run([labgrade, "assignment", badfile, "--student", "ioana"], C)
+bro = run([labgrade, "--lang", "ro", "assignment", badfile, "--student", "ioana"], C)
+check(ben.returncode != 0 and ben.returncode == bro.returncode, f"a bad assignment file: exit {ben.returncode} and {bro.returncode}")
+check("task 't': unknown key 'colour' (line 10) (allowed: name, points" in ben.stderr, f"in English: {ben.stderr.strip()!r}")
+check("sarcina 't': cheie necunoscută 'colour' (linia 10) (permise: name, points" in bro.stderr and "eroare" in bro.stderr,
+      f"in Romanian: {bro.stderr.strip()!r}")
+
 # A student on a Romanian machine runs the sheet's lines: the pictures pass, graded on a Romanian
 # machine too (a fresh cache: the references are rendered here, with --lang en).
 ioana = os.path.join(work, "class", "ioana")
