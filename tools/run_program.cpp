@@ -112,12 +112,13 @@ const char* const kGlutShapes =
 // `function` is missing, either from labgrade's GLUT or from the program itself.
 std::string undefinedMessage(const std::string& function) {
   if (function.compare(0, 4, "glut") == 0)
-    return "uses " + function + ", which labgrade's GLUT does not provide (its shapes, as glutSolid... and glutWire...: " +
-           kGlutShapes + "; its text, as glutBitmapString and glutStrokeString in the GLUT_BITMAP_* and GLUT_STROKE_* fonts; "
-           "docs/instructors.md, under labgrade run, says what else it has)";
+    return fill(tr("uses {}, which labgrade's GLUT does not provide (its shapes, as glutSolid... and glutWire...: {}; its text, as "
+                   "glutBitmapString and glutStrokeString in the GLUT_BITMAP_* and GLUT_STROKE_* fonts; docs/instructors.md, under "
+                   "labgrade run, says what else it has)"),
+                {function, kGlutShapes});
   if (function.compare(0, 2, "gl") == 0)
-    return "uses " + function + ", which is not a GL or GLU function of OpenGL 2.1 that this machine provides";
-  return "calls " + function + ", which the program never defines (a misspelt name, or a function not written yet)";
+    return fill(tr("uses {}, which is not a GL or GLU function of OpenGL 2.1 that this machine provides"), {function});
+  return fill(tr("calls {}, which the program never defines (a misspelt name, or a function not written yet)"), {function});
 }
 
 // A compiler's first error as one line: "NAME:LINE: error: MESSAGE", the jail's paths taken out.
@@ -153,7 +154,7 @@ std::string compileMessage(const std::string& output, const std::string& name) {
     }
     if (first.empty() && !line.empty()) first = line;
   }
-  return name + ": does not compile: " + (first.empty() ? "the compiler said nothing" : first);
+  return fill(tr("{}: does not compile: {}"), {name, first.empty() ? std::string(tr("the compiler said nothing")) : first});
 }
 
 // The course's `void main (...)` made `int main (...)`, everything else as it was (so the
@@ -198,16 +199,16 @@ std::string lastLine(const std::string& output) {
 
 std::string describeRunFailure(const JailResult& r, const Report& rep, int wallSeconds) {
   const std::string last = lastLine(r.output);
-  const std::string printed = last.empty() ? "" : " (its last line: " + last + ")";
+  const std::string printed = last.empty() ? "" : fill(tr(" (its last line: {})"), {last});
   if (r.timedOut)
-    return "no picture after " + std::to_string(wallSeconds) + " s: stopped (a callback that never returns to the loop?)";
-  if (r.outputOverflow) return "printed more than 1 MB to stdout / stderr: stopped";
-  if (r.memoryLimit) return "used more than 4 GB of memory (all its processes together): stopped";
-  if (r.signal == SIGXCPU) return "used more than " + std::to_string(kRunCpuSeconds) + " s of CPU time: stopped";
-  if (r.signal == SIGXFSZ) return "wrote a file larger than 64 MB: stopped";
-  if (r.signal) return "crashed: " + signalName(r.signal) + printed;
+    return fill(tr("no picture after {} s: stopped (a callback that never returns to the loop?)"), {std::to_string(wallSeconds)});
+  if (r.outputOverflow) return tr("printed more than 1 MB to stdout / stderr: stopped");
+  if (r.memoryLimit) return tr("used more than 4 GB of memory (all its processes together): stopped");
+  if (r.signal == SIGXCPU) return fill(tr("used more than {} s of CPU time: stopped"), {std::to_string(kRunCpuSeconds)});
+  if (r.signal == SIGXFSZ) return tr("wrote a file larger than 64 MB: stopped");
+  if (r.signal) return fill(tr("crashed: {}"), {signalName(r.signal)}) + printed;
   if (!rep.fault.empty()) return rep.fault + printed;
-  return "exited with status " + std::to_string(r.exitCode) + " before its picture was taken" + printed;
+  return fill(tr("exited with status {} before its picture was taken"), {std::to_string(r.exitCode)}) + printed;
 }
 
 // What to do when the sandbox itself cannot start, in a line of ours.
@@ -324,7 +325,7 @@ CompareResult compareProgramPicture(const Image& ref, const Image& picture, Comp
       if (referenceBad) *referenceBad = true;
       CompareResult bad;
       bad.verdict = CompareResult::Verdict::Fail;
-      bad.reason = "the reference's lab:labels cannot be read: " + err;
+      bad.reason = fill(tr("the reference's lab:labels cannot be read: {}"), {err});
       return bad;
     }
   }
@@ -468,24 +469,25 @@ RunResult runStudentProgram(const RunOptions& o) {
                         crc == crc32(crc32(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(p.picture.data()), uInt(p.picture.size()));
     if (!proven || rep.drawn <= 0) {
       res.status = 3;
-      res.message = name + ": the program drew nothing: its picture did not come from GL (" +
-                    (!proven ? std::string("the picture handed back is not the one labgrade's GLUT wrote")
-                             : std::string("no fragment was drawn from the window's creation to the picture")) + ")";
+      res.message = fill(tr("{}: the program drew nothing: its picture did not come from GL ({})"),
+                         {name, !proven ? std::string(tr("the picture handed back is not the one labgrade's GLUT wrote"))
+                                        : std::string(tr("no fragment was drawn from the window's creation to the picture"))});
       return res;
     }
   }
   const ReadResult rr = readImageBytes(p.picture, res.picture);
   if (!rr.ok) {
     res.status = 3;
-    res.message = oneLine(name + ": its picture could not be read: " + rr.error);
+    res.message = oneLine(fill(tr("{}: its picture could not be read: {}"), {name, rr.error}));
     return res;
   }
   if ((o.width && (res.picture.width != o.width || res.picture.height != o.height)) ||
       res.picture.width > kRunMaxSide || res.picture.height > kRunMaxSide) {
     res.status = 3;
-    res.message = name + ": its picture is " + std::to_string(res.picture.width) + "x" + std::to_string(res.picture.height) +
-                  (o.width ? ", not the " + std::to_string(o.width) + "x" + std::to_string(o.height) + " asked for"
-                           : ", larger than 4096x4096");
+    const std::string size = std::to_string(res.picture.width) + "x" + std::to_string(res.picture.height);
+    res.message = o.width ? fill(tr("{}: its picture is {}, not the {} asked for"),
+                                 {name, size, std::to_string(o.width) + "x" + std::to_string(o.height)})
+                          : fill(tr("{}: its picture is {}, larger than 4096x4096"), {name, size});
     return res;
   }
   // The grader's facts, never the program's: no metadata of its own survives.
@@ -508,7 +510,7 @@ RunResult runStudentProgram(const RunOptions& o) {
     md["lab:flags"] = f;
   }
   res.status = 0;
-  res.message = name + ": " + md["lab:size"] + ", " + std::to_string(o.frames) + " frames, " + renderer;
+  res.message = name + ": " + md["lab:size"] + ", " + plural("{} frame", "{} frames", o.frames) + ", " + renderer;
   return res;
 }
 
@@ -517,7 +519,7 @@ bool runForRow(const RunOptions& o, Image& picture, std::string& reason, std::ve
   try {
     RunResult run = runStudentProgram(o);
     if (run.status != 0) {
-      reason = (run.status == 2 ? "does not compile: " : "no picture: ") + run.message;
+      reason = fill(run.status == 2 ? tr("does not compile: {}") : tr("no picture: {}"), {run.message});
       if (!run.why.empty()) reason += "; " + run.why;
       return false;
     }
@@ -526,7 +528,7 @@ bool runForRow(const RunOptions& o, Image& picture, std::string& reason, std::ve
     if (why) *why = run.why;
     return true;
   } catch (const std::exception& e) {
-    reason = oneLine(std::string("cannot run the program: ") + e.what());
+    reason = oneLine(fill(tr("cannot run the program: {}"), {e.what()}));
     return false;
   }
 }
