@@ -37,4 +37,4 @@ TEST(BezierProbes, AMovedPointOrTheWrongDegreeIsNotFound) {
   EXPECT_GE(missedDegree, 10);
 }
 
-LAB_LABELS_IN_ROMANIAN_TEST()
+LAB_LABELS_IN_ROMANIAN_TEST(BezierProbes)

@@ -27,4 +27,4 @@ TEST(BlendingProbes, Exercise641OverlapAndTheSwappedFactors) {
   EXPECT_FALSE(lab::test::found(c->reference, at, {p.r / 255.0f, p.g / 255.0f, p.b / 255.0f, 1}));
 }
 
-LAB_LABELS_IN_ROMANIAN_TEST()
+LAB_LABELS_IN_ROMANIAN_TEST(BlendingProbes)

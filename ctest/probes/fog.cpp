@@ -30,4 +30,4 @@ TEST(FogProbes, TheWrongDensityIsNotFound) {
   EXPECT_GE(missed, 3);  // the nearest faces differ by several levels; the farthest are all fog either way
 }
 
-LAB_LABELS_IN_ROMANIAN_TEST()
+LAB_LABELS_IN_ROMANIAN_TEST(FogProbes)

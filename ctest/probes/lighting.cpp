@@ -199,4 +199,4 @@ TEST(LightingProbes, SeparateSpecularIsAddedAfterTheTexel) {
   EXPECT_GT(highlightDiffers, 3) << "too few probes where the separate specular colour shows";
 }
 
-LAB_LABELS_IN_ROMANIAN_TEST()
+LAB_LABELS_IN_ROMANIAN_TEST(LightingProbes)

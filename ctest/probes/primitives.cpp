@@ -173,4 +173,4 @@ TEST(PrimitivesProbes, EveryScenesProbesAreInTheirReferences) {
   EXPECT_EQ(probes, 24 * 3);
 }
 
-LAB_LABELS_IN_ROMANIAN_TEST()
+LAB_LABELS_IN_ROMANIAN_TEST(PrimitivesProbes)

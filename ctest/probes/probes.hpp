@@ -139,9 +139,9 @@ inline std::vector<std::string> englishWords(const std::string& text) {
 }
 
 // In Romanian no label of any scene keeps an English word; the same check finds English words in
-// the English labels (so it can fail).
-#define LAB_LABELS_IN_ROMANIAN_TEST()                                                                     \
-  TEST(Labels, RomanianHasNoEnglishWord) {                                                                \
+// the English labels (so it can fail). SUITE: the chapter's probes suite (FogProbes, ...).
+#define LAB_LABELS_IN_ROMANIAN_TEST(SUITE)                                                                \
+  TEST(SUITE, RomanianLabelsHaveNoEnglishWord) {                                                          \
     int english = 0;                                                                                      \
     for (const auto& [scene, text] : lab::test::everyLabel("en")) english += !lab::test::englishWords(text).empty(); \
     EXPECT_GT(english, 0) << "the English labels have English words: the check sees them";               \

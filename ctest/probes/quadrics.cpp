@@ -48,4 +48,4 @@ TEST(QuadricsProbes, EveryPresetsSolutionsLieOnItsDrawnCurve) {
   }
 }
 
-LAB_LABELS_IN_ROMANIAN_TEST()
+LAB_LABELS_IN_ROMANIAN_TEST(QuadricsProbes)

@@ -49,4 +49,4 @@ TEST(TexturesProbes, WorkedExampleUsesTwoThirdsOfTheTexture) {
   EXPECT_NE(pixel(img, 400, 180), glm::ivec3(0, 0, 0));
 }
 
-LAB_LABELS_IN_ROMANIAN_TEST()
+LAB_LABELS_IN_ROMANIAN_TEST(TexturesProbes)

@@ -61,4 +61,4 @@ TEST(TransformsProbes, PointsAtInfinityLandOnTheVanishingPoint) {
   EXPECT_LT(last, 0.05);  // about 1800 / s pixels
 }
 
-LAB_LABELS_IN_ROMANIAN_TEST()
+LAB_LABELS_IN_ROMANIAN_TEST(TransformsProbes)

@@ -67,4 +67,4 @@ TEST(ViewingProbes, NoFrameNoPicture) {
   EXPECT_TRUE(said);
 }
 
-LAB_LABELS_IN_ROMANIAN_TEST()
+LAB_LABELS_IN_ROMANIAN_TEST(ViewingProbes)
