@@ -161,6 +161,17 @@ Invariants invariants(const Equation& e) {
   return inv;
 }
 
+// The centres in words: English (the answers' JSON, Centres::text) or in the language of the run.
+static std::string centresText(const Centres& c, bool translated) {
+  auto say = [&](const char* english) { return std::string(translated ? lab::tr(english) : english); };
+  if (c.dimension < 0) return say(LAB_TEXT("none (the system is incompatible)"));
+  const std::string p = lab::proj::str(c.point, "(", ")");
+  if (c.dimension == 0) return lab::fill(say(LAB_TEXT("the point {}")), {p});
+  const std::string d0 = lab::proj::str(c.directions[0], "(", ")");
+  if (c.dimension == 1) return lab::fill(say(LAB_TEXT("the line {} + s {}")), {p, d0});
+  return lab::fill(say(LAB_TEXT("the plane {} + s {} + t {}")), {p, d0, lab::proj::str(c.directions[1], "(", ")")});
+}
+
 Centres centres(const Equation& e, std::vector<std::string>* steps) {
   Centres c;
   Mat system;  // a x + b = 0 as the rows (a_i1 .. a_in | a_i,n+1)
@@ -172,28 +183,18 @@ Centres centres(const Equation& e, std::vector<std::string>* steps) {
     for (const std::string& s : el.steps) steps->push_back(s);
   }
   if (std::find(el.pivots.begin(), el.pivots.end(), e.n) != el.pivots.end()) {
-    c.text = "none (the system is incompatible)";
+    c.text = centresText(c, false);
     return c;
   }
   c.point.assign(size_t(e.n), Rational(0));
   for (size_t row = 0; row < el.pivots.size(); ++row) c.point[size_t(el.pivots[row])] = -el.reduced[row][size_t(e.n)];
   c.directions = lab::proj::nullSpace(e.a());
   c.dimension = int(c.directions.size());
-  const std::string p = lab::proj::str(c.point, "(", ")");
-  if (c.dimension == 0) c.text = "the point " + p;
-  else if (c.dimension == 1) c.text = "the line " + p + " + s " + lab::proj::str(c.directions[0], "(", ")");
-  else c.text = "the plane " + p + " + s " + lab::proj::str(c.directions[0], "(", ")") + " + t " + lab::proj::str(c.directions[1], "(", ")");
+  c.text = centresText(c, false);
   return c;
 }
 
-std::string centresInWords(const Centres& c) {
-  if (c.dimension < 0) return lab::tr("none (the system is incompatible)");
-  const std::string p = lab::proj::str(c.point, "(", ")");
-  if (c.dimension == 0) return lab::fill(lab::tr("the point {}"), {p});
-  const std::string d0 = lab::proj::str(c.directions[0], "(", ")");
-  if (c.dimension == 1) return lab::fill(lab::tr("the line {} + s {}"), {p, d0});
-  return lab::fill(lab::tr("the plane {} + s {} + t {}"), {p, d0, lab::proj::str(c.directions[1], "(", ")")});
-}
+std::string centresInWords(const Centres& c) { return centresText(c, true); }
 
 std::string typeWithArticle(const std::string& type) {
   // withArticle's English, each one a message of its own: Romanian nouns have genders.
