@@ -47,7 +47,10 @@ add_test(NAME i18n.chapters COMMAND sh "${T}/cli/lang.sh" ${_chapter_exes})
 # Every scene rendered in Romanian (and in English): no label cut off at the edge, none over another.
 add_test(NAME i18n.labels_fit COMMAND Python3::Interpreter "${T}/i18n_labels.py" "${W}/labels-fit" ${_chapter_exes})
 add_test(NAME i18n.glossary COMMAND Python3::Interpreter "${T}/i18n_glossary.py" "${CMAKE_SOURCE_DIR}" ${_chapter_exes})
-set_tests_properties(i18n.catalogue i18n.chapters i18n.labels_fit i18n.glossary PROPERTIES LABELS "cli;i18n")
+# The printed code (--print-gl, the panel's code view, --export-glut) with Romanian comments and the
+# same statements as in English; gcc reads every Romanian export.
+add_test(NAME i18n.code COMMAND Python3::Interpreter "${T}/i18n_code.py" "${W}/i18n-code" ${_chapter_exes})
+set_tests_properties(i18n.catalogue i18n.chapters i18n.labels_fit i18n.glossary i18n.code PROPERTIES LABELS "cli;i18n")
 
 # Bad input: one line naming the value and what is allowed, exit 2 (3 for runtime failures),
 # and no file written.

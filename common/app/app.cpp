@@ -307,7 +307,7 @@ static void printOrExport(RunConfig& cfg, const Request& req) {
     for (auto& s : cfg.scenes) {
       const std::string path = pathFor(s);
       Frame f = frameOf(s);
-      std::string header = s.info->section + ": " + s.info->description + "\n" + cfg.chapter + " --scene " + s.info->name;
+      std::string header = s.info->section + ": " + tr(s.info->description) + "\n" + cfg.chapter + " --scene " + s.info->name;
       for (const auto& kv : cfg.sets) header += " --set " + kv;
       // An animated scene (its frame changes with the clock) is exported as one frame, and says so.
       Frame later = f;
@@ -316,8 +316,9 @@ static void printOrExport(RunConfig& cfg, const Request& req) {
       if (ff::printGl(now, s.width, s.height) != ff::printGl(s.scene->describe(later), s.width, s.height)) {
         char t[64];
         std::snprintf(t, sizeof t, "%g", f.time);
-        header += std::string("\nOne frame of an animation: the scene at t = ") + t + " s (--time T exports another; the chapter's "
-                  "window animates it)";
+        header += "\n" + fill(tr("One frame of an animation: the scene at t = {} s (--time T exports another; the chapter's "
+                                  "window animates it)"),
+                               {t});
       }
       // The notes name their section where a program starts drawing: an export whose comments do
       // not name the scene's section gets it on its first comment.

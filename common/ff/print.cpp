@@ -11,6 +11,7 @@
 #include "common/ff/emitter.hpp"
 #include "common/ff/procedures.hpp"
 #include "common/ff/walk.hpp"
+#include "common/i18n/i18n.hpp"
 
 namespace lab::ff {
 
@@ -111,8 +112,8 @@ const std::map<std::string, std::vector<Name>>& names() {
 
 std::string texelsArray(const std::string& name, const tex::Texels& t) {
   std::ostringstream o;
-  o << "static const GLubyte " << name << "[" << t.rgba.size() << "] = {  /* " << t.width << " x " << t.height
-    << " RGBA texels, bottom row first */";
+  o << "static const GLubyte " << name << "[" << t.rgba.size() << "] = {  /* "
+    << fill(tr("{} x {} RGBA texels, bottom row first"), {std::to_string(t.width), std::to_string(t.height)}) << " */";
   // Data, not computation (an image file's texels): as many to a line as fit in 116 columns.
   size_t col = 200;
   for (size_t i = 0; i < t.rgba.size(); ++i) {
@@ -145,7 +146,7 @@ public:
   void endFrame() override {
     if (quadric_) line("gluDeleteQuadric (quadric);");
     if (!restore.empty()) {
-      line("/* GL's initial state again: the next redraw starts from it, as this one did */");
+      line(std::string("/* ") + tr("GL's initial state again: the next redraw starts from it, as this one did") + " */");
       display += restore;
     }
     line("glFlush ( );");
@@ -203,11 +204,11 @@ public:
         const std::string n = fresh("matrix");
         std::string list;
         for (size_t i = 0; i < 16; ++i) list += (i ? ", " : "") + f(i);
-        const std::string one = "GLfloat " + n + "[16] = {" + list + "};  /* column by column */";
+        const std::string one = "GLfloat " + n + "[16] = {" + list + "};  /* " + tr("column by column") + " */";
         if (pad(indent_).size() + one.size() <= kColumns) {
           line(one);
         } else {  // one column of the matrix per line
-          line("GLfloat " + n + "[16] = {  /* column by column */");
+          line("GLfloat " + n + "[16] = {  /* " + tr("column by column") + " */");
           for (size_t c = 0; c < 4; ++c)
             line("    " + f(4 * c) + ", " + f(4 * c + 1) + ", " + f(4 * c + 2) + ", " + f(4 * c + 3) + (c < 3 ? "," : ""));
           line("};");
@@ -266,7 +267,7 @@ public:
   }
   void polygonStipple(const std::array<uint8_t, 128>& m) override {
     const std::string n = fresh("mask");
-    std::string s = "GLubyte " + n + "[128] = {  /* 32 rows of 32 bits, bottom row first */";
+    std::string s = "GLubyte " + n + "[128] = {  /* " + tr("32 rows of 32 bits, bottom row first") + " */";
     for (size_t i = 0; i < 128; ++i) {
       char b[8];
       std::snprintf(b, sizeof b, "0x%02X", unsigned(m[i]));
@@ -318,7 +319,7 @@ public:
       std::string c = p.call;
       const size_t at = c.find("TEXELS");
       if (at == std::string::npos) throw std::logic_error("texture procedure " + p.name + " does not say TEXELS");
-      return line(c.replace(at, 6, name) + ";  /* level 0, computed */");
+      return line(c.replace(at, 6, name) + ";  /* " + tr("level 0, computed") + " */");
     }
     define(halveProcedure());
     call("halve", {name, previous, ints(prev.width), ints(prev.height)});
@@ -402,7 +403,8 @@ public:
     const Vertex* prev = nullptr;  // a current attribute is written again only when it changes
     for (const Vertex& v : b.vertices) {
       if (++shown > maxVertices_) {
-        line("/* ... " + std::to_string(b.vertices.size() - maxVertices_) + " more vertices (--export-glut writes them all) */");
+        line("/* ... " + plural("{} more vertex (--export-glut writes them all)", "{} more vertices (--export-glut writes them all)",
+                                  (long long)(b.vertices.size() - maxVertices_)) + " */");
         break;
       }
       if ((b.attribs & Immediate::Color) && (!prev || prev->color != v.color)) color(v.color);
@@ -513,12 +515,12 @@ private:
   static constexpr size_t kLoopFrom = 64;  // blocks of more vertices than this become a loop
   static constexpr size_t kColumns = 116;  // printed lines fit in 120 columns
   void vertexLoop(const Immediate& b) {
-    struct Column { const char* call; int size; const char* what; };
+    struct Column { const char* call; int size; const char* what; };  // what: in the run's language
     std::vector<Column> cols;
-    if (b.attribs & Immediate::Color) cols.push_back({"glColor4fv", 4, "colour r g b a"});
-    if (b.attribs & Immediate::Normal) cols.push_back({"glNormal3fv", 3, "normal x y z"});
-    if (b.attribs & Immediate::TexCoord1) cols.push_back({"glTexCoord1fv", 1, "texture s"});
-    if (b.attribs & Immediate::TexCoord2) cols.push_back({"glTexCoord2fv", 2, "texture s t"});
+    if (b.attribs & Immediate::Color) cols.push_back({"glColor4fv", 4, tr("colour r g b a")});
+    if (b.attribs & Immediate::Normal) cols.push_back({"glNormal3fv", 3, tr("normal x y z")});
+    if (b.attribs & Immediate::TexCoord1) cols.push_back({"glTexCoord1fv", 1, tr("texture s")});
+    if (b.attribs & Immediate::TexCoord2) cols.push_back({"glTexCoord2fv", 2, tr("texture s t")});
     const std::string ps = std::to_string(b.positionSize);
     static const char* const xyzw[] = {"", "x", "x y", "x y z", "x y z w"};
     const std::string vertexCall = "glVertex" + ps + (b.integer ? "iv" : "fv");
@@ -530,13 +532,13 @@ private:
     }
     const int positionAt = width;
     width += b.positionSize;
-    what += std::string("position ") + xyzw[b.positionSize];
+    what += fill(tr("position {}"), {xyzw[b.positionSize]});
     const std::string name = "mesh" + std::to_string(meshes.size() + 1);
     // Integer positions keep their type: a GLint array, its own loop call (glVertex2iv).
     const bool intRows = b.integer && cols.empty();
     std::string a = std::string("static const ") + (intRows ? "GLint " : "GLfloat ") + name + "[" +
-                    std::to_string(b.vertices.size()) + "][" + std::to_string(width) + "] = {  /* one row per vertex: " +
-                    what + " */\n";
+                    std::to_string(b.vertices.size()) + "][" + std::to_string(width) + "] = {  /* " +
+                    fill(tr("one row per vertex: {}"), {what}) + " */\n";
     for (const Vertex& v : b.vertices) {
       std::vector<std::string> row;
       if (b.attribs & Immediate::Color) for (int k = 0; k < 4; ++k) row.push_back(num(v.color[k]));
@@ -549,7 +551,7 @@ private:
       a += "},\n";
     }
     meshes.push_back(a + "};\n");
-    line("for (int i = 0; i < " + std::to_string(b.vertices.size()) + "; i++) {  /* the rows of " + name + " */");
+    line("for (int i = 0; i < " + std::to_string(b.vertices.size()) + "; i++) {  /* " + fill(tr("the rows of {}"), {name}) + " */");
     ++indent_;
     int at = 0;
     for (const Column& c : cols) {
@@ -613,6 +615,77 @@ private:
 
 }  // namespace
 
+// A comment's text as its words: the lines between /* and */ stripped, a continuation line's
+// leading "*" dropped, joined by single spaces (po/code_comments.py reads them the same way).
+static std::string commentWords(const std::string& body) {
+  std::string words;
+  std::istringstream in(body);
+  bool first = true;
+  for (std::string l; std::getline(in, l); first = false) {
+    auto strip = [](std::string& t) {
+      const size_t a = t.find_first_not_of(" \t\r"), b = t.find_last_not_of(" \t\r");
+      t = a == std::string::npos ? std::string() : t.substr(a, b - a + 1);
+    };
+    strip(l);
+    if (!first && !l.empty() && l[0] == '*') {
+      l.erase(0, 1);
+      strip(l);
+    }
+    if (!l.empty()) words += (words.empty() ? "" : " ") + l;
+  }
+  return words;
+}
+
+std::string translateComments(const std::string& code) {
+  std::string out;
+  size_t at = 0;
+  for (size_t open; (open = code.find("/*", at)) != std::string::npos;) {
+    const size_t close = code.find("*/", open + 2);
+    if (close == std::string::npos) break;
+    out += code.substr(at, open - at);
+    at = close + 2;
+    const std::string body = code.substr(open + 2, close - open - 2);
+    const std::string words = commentWords(body);
+    const std::string said = words.empty() ? words : tr(words);
+    if (said == words) {  // no translation (English): the comment as written
+      out += code.substr(open, at - open);
+      continue;
+    }
+    // Wrapped as the original: at its column, continuation lines " * " under its "/*", as wide
+    // as its widest line (a one-line comment stays one line up to 120 columns, else wraps at 116).
+    auto chars = [](const std::string& w) {  // columns: UTF-8 characters, not bytes
+      size_t n = 0;
+      for (unsigned char c : w) n += (c & 0xC0) != 0x80;
+      return n;
+    };
+    const size_t lineStart = open == 0 ? 0 : code.rfind('\n', open - 1) + 1;
+    const size_t column = open - lineStart;
+    size_t width = 116;
+    const bool oneLine = body.find('\n') == std::string::npos;
+    if (oneLine && column + 3 + chars(said) + 3 <= 120) width = 120;  // "/* " + words + " */"
+    if (!oneLine) {
+      width = 100;
+      std::istringstream lines(code.substr(lineStart, at - lineStart));
+      for (std::string l; std::getline(lines, l);) width = std::max(width, l.size());
+    }
+    std::string row = "/*";
+    size_t used = column + 2;
+    bool empty = true;
+    std::istringstream in(said);
+    for (std::string word; in >> word; empty = false) {
+      if (!empty && used + 1 + chars(word) + 3 > width) {  // + 3: room for the closing " */"
+        out += row + "\n";
+        row = std::string(column, ' ') + " *";
+        used = column + 2;
+      }
+      row += " " + word;
+      used += 1 + chars(word);
+    }
+    out += row + " */";
+  }
+  return out + code.substr(at);
+}
+
 std::string cNumber(float x) { return num(x); }
 std::string cDouble(double x) { return num(x); }
 
@@ -632,8 +705,8 @@ std::string printGl(const FrameDesc& f, int width, int height) {
   walk(f, p, width, height);
   std::string s;
   if (p.textureCount) s += "GLuint texture[" + std::to_string(p.textureCount) + "];\n";
-  if (!p.init.empty()) s += "/* once, in init () */\n" + p.init;
-  s += "/* every frame, in the display function */\n" + p.display;
+  if (!p.init.empty()) s += std::string("/* ") + tr("once, in init ()") + " */\n" + p.init;
+  s += std::string("/* ") + tr("every frame, in the display function") + " */\n" + p.display;
   return s;
 }
 
@@ -658,16 +731,16 @@ std::string exportGlut(const FrameDesc& frame, int width, int height, const Expo
     }
     out << " * " << l << "\n";
   }
-  out << " * Build (C99 or C++):\n"
+  out << " * " << tr("Build (C99 or C++):") << "\n"
       << " *   Linux:   cc prog.c -o prog -lglut -lGLU -lGL -lm\n"
       << " *   Windows: gcc prog.c -o prog.exe -Ifreeglut/include -Lfreeglut/lib -lfreeglut -lopengl32 -lglu32\n"
-      << " *            (the freeglut folder of gl-course-labs-win64.zip; freeglut/bin/libfreeglut.dll beside prog.exe)\n"
-      << " */\n";
+      << " *            " << tr("(the freeglut folder of gl-course-labs-win64.zip; freeglut/bin/libfreeglut.dll beside prog.exe)")
+      << "\n */\n";
   bool maths = false;  // a function that calls exp, sqrt, sin, ... needs <math.h>
   for (const auto& f : p.functions)
     for (const char* m : {"exp (", "sqrt (", "sin (", "cos (", "pow (", "fabs ("}) maths = maths || f.second.find(m) != std::string::npos;
   out << "#include <GL/freeglut.h>\n"
-      << "#include <GL/glext.h>  /* OpenGL's names after 1.1: Windows' own gl.h stops at 1.1 */\n";
+      << "#include <GL/glext.h>  /* " << tr("OpenGL's names after 1.1: Windows' own gl.h stops at 1.1") << " */\n";
   if (maths) out << "#include <math.h>\n";
   out << "\n";
   // Calls newer than OpenGL 1.1, which is all that Windows' opengl32 exports: each is a pointer
@@ -683,7 +756,7 @@ std::string exportGlut(const FrameDesc& frame, int width, int height, const Expo
     for (const auto& f : p.functions) used = used || f.second.find(call) != std::string::npos;
     if (!used) continue;
     if (lookups.empty())
-      out << "/* Newer than OpenGL 1.1 (all that Windows' opengl32 exports): looked up in init (). */\n";
+      out << "/* " << tr("Newer than OpenGL 1.1 (all that Windows' opengl32 exports): looked up in init ().") << " */\n";
     out << "static " << l.type << " lab_" << l.name << ";\n"
         << "#define " << l.name << " lab_" << l.name << "\n";
     lookups += std::string("    lab_") + l.name + " = (" + l.type + ") glutGetProcAddress (\"" + l.name + "\");\n";
@@ -691,17 +764,20 @@ std::string exportGlut(const FrameDesc& frame, int width, int height, const Expo
   if (!lookups.empty()) out << "\n";
   for (const auto& a : p.arrays)
     if (p.computed.count(a.first))
-      out << "static GLubyte " << a.first << "[" << a.second.rgba.size() << "];  /* " << a.second.width << " x "
-          << a.second.height << " RGBA texels, bottom row first: computed in init () */\n";
+      out << "static GLubyte " << a.first << "[" << a.second.rgba.size() << "];  /* "
+          << fill(tr("{} x {} RGBA texels, bottom row first: computed in init ()"),
+                  {std::to_string(a.second.width), std::to_string(a.second.height)})
+          << " */\n";
     else
       out << texelsArray(a.first, a.second) << "\n";
   if (!p.computed.empty()) out << "\n";
   for (const auto& m : p.meshes) out << m << "\n";
-  for (const std::string& f : p.functionOrder) out << p.functions.at(f) << "\n";
+  for (const std::string& f : p.functionOrder) out << translateComments(p.functions.at(f)) << "\n";
   if (p.textureCount) out << "GLuint texture[" << p.textureCount << "];\n\n";
   out << "void init (void)\n{\n" << lookups << p.init << "}\n\n";
   if (!p.reshape.empty())
-    out << "/* The window's size, at its first showing and each time it changes: the viewport and the projection */\n"
+    out << "/* " << tr("The window's size, at its first showing and each time it changes: the viewport and the projection")
+        << " */\n"
         << "void reshape (int w, int h)\n{\n"
         << "    glViewport (0, 0, w, h);\n"
         << p.reshape << "}\n\n";

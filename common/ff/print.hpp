@@ -24,6 +24,12 @@ std::string exportGlut(const FrameDesc& frame, int width, int height, const Expo
 std::string cNumber(float x);
 std::string cDouble(double x);  // the same for a double: the shortest text strtod reads back exactly
 
+// C code's comments in the run's language (issue 32): each /* ... */ whose words (its lines
+// stripped, a continuation's leading "*" dropped, joined by spaces) have a translation, rewritten
+// and wrapped as it was; the rest as written. The definitions an export writes go through it (their
+// comments are messages: po/code_comments.py).
+std::string translateComments(const std::string& code);
+
 // GL names, for printing and for the panel.
 std::string enumName(const char* context, unsigned value);
 

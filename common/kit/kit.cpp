@@ -64,7 +64,7 @@ void axes (float length)
 void axes(Builder& b, float length, float width) {
   const float saved = b.state.lineWidth;
   b.state.lineWidth = width;
-  b.commentIfNone("the axes x (red), y (green) and z (blue), " + ff::cNumber(length) + " long");
+  b.commentIfNone(lab::fill(lab::tr("the axes x (red), y (green) and z (blue), {} long"), {ff::cNumber(length)}));
   b.begin(gl::Lines);
   b.color(0.85f, 0.1f, 0.1f); b.vertex3f(0, 0, 0); b.vertex3f(length, 0, 0);
   b.color(0.1f, 0.6f, 0.1f); b.vertex3f(0, 0, 0); b.vertex3f(0, length, 0);
@@ -81,7 +81,7 @@ void cube(Builder& b, bool ghost) {
                                      {0.9f, 0.4f, 0.45f}, {0.6f, 0.85f, 0.6f}, {0.35f, 0.7f, 0.4f}};
   static const int edges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6}, {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
   if (!ghost) {
-    b.commentIfNone("the unit cube [0, 1]^3: opposite faces in two shades of one colour (x pink, y green, z blue)");
+    b.commentIfNone(lab::tr("the unit cube [0, 1]^3: opposite faces in two shades of one colour (x pink, y green, z blue)"));
     b.begin(gl::Quads);
     for (int f = 0; f < 6; ++f) {
       b.color(colors[f][0], colors[f][1], colors[f][2]);
@@ -94,7 +94,7 @@ void cube(Builder& b, bool ghost) {
   // and nothing can fight it.
   const bool mask = b.state.depthMask;
   b.state.depthMask = false;
-  b.commentIfNone("the unit cube's 12 edges, grey, writing no depth");
+  b.commentIfNone(lab::tr("the unit cube's 12 edges, grey, writing no depth"));
   b.begin(gl::Lines);
   b.color(0.6f, 0.6f, 0.6f);
   for (const auto& e : edges)
@@ -108,9 +108,9 @@ void marker(Builder& b, const glm::vec4& p, const lab::Color& c, float size) {
   b.state.depthTest = false;
   b.state.pointSize = size;
   b.color(c[0], c[1], c[2]);
-  b.commentIfNone(p.w == 1 ? "a marker at (" + ff::cNumber(p.x) + ", " + ff::cNumber(p.y) + ", " + ff::cNumber(p.z) + ")"
-                           : "a marker at the point [" + ff::cNumber(p.x) + ", " + ff::cNumber(p.y) + ", " + ff::cNumber(p.z) +
-                                 ", " + ff::cNumber(p.w) + "]");
+  b.commentIfNone(p.w == 1 ? lab::fill(lab::tr("a marker at ({}, {}, {})"), {ff::cNumber(p.x), ff::cNumber(p.y), ff::cNumber(p.z)})
+                           : lab::fill(lab::tr("a marker at the point [{}, {}, {}, {}]"),
+                                       {ff::cNumber(p.x), ff::cNumber(p.y), ff::cNumber(p.z), ff::cNumber(p.w)}));
   b.begin(gl::Points);
   if (p.w == 1) b.vertex3f(p.x, p.y, p.z);
   else b.vertex4f(p.x, p.y, p.z, p.w);
@@ -124,8 +124,8 @@ void grid(Builder& b, int n, float cell, const lab::Color& c) {
   b.state.depthMask = false;
   const float h = float(n) * cell / 2;
   b.color(c[0], c[1], c[2]);
-  b.commentIfNone("the ground: " + std::to_string(n) + " x " + std::to_string(n) + " cells of side " + ff::cNumber(cell) +
-                  " in the plane y = 0, writing no depth");
+  b.commentIfNone(lab::fill(lab::tr("the ground: {} x {} cells of side {} in the plane y = 0, writing no depth"),
+                            {std::to_string(n), std::to_string(n), ff::cNumber(cell)}));
   b.begin(gl::Lines);
   for (int i = 0; i <= n; ++i) {
     const float t = -h + float(i) * cell;

@@ -8,6 +8,8 @@
 #include <map>
 #include <string>
 
+#include "common/ff/print.hpp"
+#include "common/ff/procedures.hpp"
 #include "common/i18n/i18n.hpp"
 
 namespace {
@@ -95,4 +97,45 @@ TEST(I18n, ReadsMoBytesInEitherOrderAndRefusesOthers) {
   std::string cut = mo(false);
   cut.resize(40);  // the tables point past the end
   EXPECT_FALSE(lab::readMo(cut, none, nullptr));
+}
+
+// The C code an export writes keeps its statements and speaks the run's language in its comments
+// (lab::ff::translateComments; the comments are catalogue messages: po/code_comments.py).
+TEST(I18n, CodeCommentsAreTranslatedAndTheCodeIsNot) {
+  const std::string halve = lab::ff::halveProcedure().definition;
+  const std::string floor = "    glNormal3f (0.0, 1.0, 0.0);  /* the floor faces up */\n    glBegin (GL_QUADS);\n";
+  const std::string unknown = "int n;  /* no message says this */\n";
+  EXPECT_EQ(lab::ff::translateComments(halve), halve);  // English: as written
+  EXPECT_EQ(lab::ff::translateComments(floor), floor);
+  lab::setLanguage("ro");
+  EXPECT_EQ(lab::ff::translateComments(floor), "    glNormal3f (0.0, 1.0, 0.0);  /* podeaua privește în sus */\n    glBegin (GL_QUADS);\n");
+  EXPECT_EQ(lab::ff::translateComments(unknown), unknown);  // no translation: as written
+  const std::string ro = lab::ff::translateComments(halve);
+  EXPECT_EQ(ro.find("/* Nivelul mipmap următor: fiecare texel e media (rotunjită) a celor 2 x 2 texeli de deasupra lui. */\n"), 0u) << ro;
+  EXPECT_EQ(ro.substr(ro.find("*/")), halve.substr(halve.find("*/")));  // the function itself unchanged
+  // A long comment is wrapped under its "/*", each line within the original's width.
+  const std::string block = "/* The next mipmap level: each texel the mean (rounded) of the 2 x 2 texels above it. */";
+  const std::string wide = lab::ff::translateComments("                        x = 1;  " + block);
+  EXPECT_EQ(wide,  // 134 columns on one line: wrapped at 116, its continuation under the "/*"
+            "                        x = 1;  /* Nivelul mipmap următor: fiecare texel e media (rotunjită) a celor 2 x 2 texeli\n"
+            "                                 * de deasupra lui. */");
+  EXPECT_EQ(lab::ff::translateComments("        x = 1;  " + block),  // 118 columns: one line still
+            "        x = 1;  /* Nivelul mipmap următor: fiecare texel e media (rotunjită) a celor 2 x 2 texeli de deasupra lui. */");
+  EXPECT_EQ(lab::ff::translateComments("x = 1;  " + block),
+            "x = 1;  /* Nivelul mipmap următor: fiecare texel e media (rotunjită) a celor 2 x 2 texeli de deasupra lui. */");
+  const std::string ground = lab::ff::translateComments(
+      "/* The ground (5.4): the square -half..half of the plane y = 0, cut into n x n quads, each\n"
+      " * counter-clockwise seen from above. GL lights the vertices only (Gouraud), so a light's cone\n"
+      " * or its falloff shows on a floor cut this finely, and not on one big quad. */\nvoid ground (float half, int n)\n");
+  EXPECT_EQ(ground.find("/* Solul (5.4): pătratul -half..half al planului y = 0"), 0u) << ground;
+  EXPECT_NE(ground.find("\n * "), std::string::npos) << ground;
+  EXPECT_NE(ground.find(" */\nvoid ground (float half, int n)\n"), std::string::npos) << ground;
+  for (size_t b = 0, e; b < ground.size(); b = e + 1) {
+    e = ground.find('\n', b);
+    if (e == std::string::npos) e = ground.size();
+    size_t chars = 0;  // UTF-8 characters, not bytes
+    for (size_t i = b; i < e; ++i) chars += (static_cast<unsigned char>(ground[i]) & 0xC0) != 0x80;
+    EXPECT_LE(chars, 100u) << ground.substr(b, e - b);
+  }
+  lab::setLanguage("en");
 }

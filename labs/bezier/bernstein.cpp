@@ -40,14 +40,14 @@ protected:
     newView(b, f, 30, 40, 640, 540);
     b.view().projection = {ff::ortho2D(-0.05, 1.05, -0.06, 1.1)};
     b.color(0.85f, 0.85f, 0.85f);
-    b.comment("the grid of tenths over [0, 1] x [0, 1]");
+    b.comment(lab::tr("the grid of tenths over [0, 1] x [0, 1]"));
     b.begin(gl::Lines);
     for (int k = 0; k <= 10; ++k) {
       b.vertex2f(k / 10.0f, 0); b.vertex2f(k / 10.0f, 1);
       b.vertex2f(0, k / 10.0f); b.vertex2f(1, k / 10.0f);
     }
     b.end();
-    b.comment("the sum of the B_i^n at t = 0, 1/40, ..., 1: 1 every time (black dots)");
+    b.comment(lab::tr("the sum of the B_i^n at t = 0, 1/40, ..., 1: 1 every time (black dots)"));
     b.state.pointSize = 4;
     b.color(0, 0, 0);
     b.begin(gl::Points);
@@ -69,7 +69,7 @@ protected:
     }
     b.state.lineWidth = 1;
     b.color(0.4f, 0.4f, 0.4f);
-    b.comment("the chosen t: a vertical line through every B_i^n(t)");
+    b.comment(lab::tr("the chosen t: a vertical line through every B_i^n(t)"));
     b.begin(gl::Lines);
     b.vertex2f(t_, -0.05f); b.vertex2f(t_, 1.08f);
     b.end();

@@ -42,8 +42,8 @@ std::shared_ptr<const ff::Procedure> curveProcedure(const std::vector<P2>& pts, 
   for (const P2& p : pts) h = lab::fnv1a(&p, sizeof p, h);
   char name[32];
   std::snprintf(name, sizeof name, "points_%08x", unsigned(h ^ (h >> 32)));
-  std::string def = "/* a curve's control points b_0 .. b_" + std::to_string(pts.size() - 1) + " (8.2.1) */\nstatic const double " +
-                    name + "[" + std::to_string(pts.size()) + "][2] = {\n";
+  std::string def = "/* " + lab::fill(lab::tr("a curve's control points b_0 .. b_{} (8.2.1)"), {std::to_string(pts.size() - 1)}) +
+                    " */\nstatic const double " + name + "[" + std::to_string(pts.size()) + "][2] = {\n";
   for (const P2& p : pts) def += "    {" + ff::cDouble(p.x) + ", " + ff::cDouble(p.y) + "},\n";
   def += "};\n";
   return std::make_shared<const ff::Procedure>(ff::Procedure{
@@ -72,7 +72,7 @@ void plane(Builder& b, double x0, double x1, double y0, double y1) {
   b.state = ff::State();
   b.view().projection = {ff::ortho2D(x0, x1, y0, y1)};
   b.color(0.9f, 0.9f, 0.9f);
-  b.commentIfNone("the unit grid (light grey)");
+  b.commentIfNone(lab::tr("the unit grid (light grey)"));
   b.begin(gl::Lines);
   // Grid lines strictly inside the view: one on its very edge is half clipped, and two
   // rasterizers may disagree about which half.
@@ -80,7 +80,7 @@ void plane(Builder& b, double x0, double x1, double y0, double y1) {
   for (double g = std::floor(y0) + 1; g < y1; ++g) { b.vertex2f(float(x0), float(g)); b.vertex2f(float(x1), float(g)); }
   b.end();
   b.color(0.6f, 0.6f, 0.6f);
-  b.comment("the axes x and y (grey)");
+  b.comment(lab::tr("the axes x and y (grey)"));
   b.begin(gl::Lines);
   b.vertex2f(float(x0), 0); b.vertex2f(float(x1), 0);
   b.vertex2f(0, float(y0)); b.vertex2f(0, float(y1));
@@ -90,7 +90,7 @@ void plane(Builder& b, double x0, double x1, double y0, double y1) {
 void drawHull(Builder& b, const std::vector<P2>& pts) {
   const std::vector<P2> h = lab::geo::convexHull(pts);
   if (h.size() < 3) return;
-  b.comment("the convex hull of the control points (8.2.1 (iii))");
+  b.comment(lab::tr("the convex hull of the control points (8.2.1 (iii))"));
   b.color(0.88f, 0.92f, 1.0f);
   b.begin(gl::Polygon);
   for (const P2& p : h) b.vertex2f(float(p.x), float(p.y));
@@ -101,7 +101,7 @@ void dot(Builder& b, P2 p, const lab::Color& c, float size) {
   const float saved = b.state.pointSize;
   b.state.pointSize = size;
   b.color(c[0], c[1], c[2]);
-  b.commentIfNone("the point (" + ff::cNumber(float(p.x)) + ", " + ff::cNumber(float(p.y)) + ")");
+  b.commentIfNone(lab::fill(lab::tr("the point ({}, {})"), {ff::cNumber(float(p.x)), ff::cNumber(float(p.y))}));
   b.begin(gl::Points);
   b.vertex2f(float(p.x), float(p.y));
   b.end();
@@ -109,13 +109,13 @@ void dot(Builder& b, P2 p, const lab::Color& c, float size) {
 }
 
 void drawPolygon(Builder& b, const std::vector<P2>& pts) {
-  b.comment("the control polygon (b0, ..., bn)");
+  b.comment(lab::tr("the control polygon (b0, ..., bn)"));
   b.color(kPolygon[0], kPolygon[1], kPolygon[2]);
   b.begin(gl::LineStrip);
   for (const P2& p : pts) b.vertex2f(float(p.x), float(p.y));
   b.end();
   b.state.pointSize = 7;
-  b.comment("the control points b0, ..., bn");
+  b.comment(lab::tr("the control points b0, ..., bn"));
   b.begin(gl::Points);
   for (const P2& p : pts) b.vertex2f(float(p.x), float(p.y));
   b.end();
@@ -124,7 +124,7 @@ void drawPolygon(Builder& b, const std::vector<P2>& pts) {
 
 void drawCurve(Builder& b, const std::vector<P2>& pts, int segments, const lab::Color& c, float width) {
   const bz::Polygon<double> poly = polygon(pts);
-  b.comment("the Bezier curve (8.2.1), " + std::to_string(segments) + " chords, each point by de Casteljau's algorithm");
+  b.comment(lab::fill(lab::tr("the Bezier curve (8.2.1), {} chords, each point by de Casteljau's algorithm"), {std::to_string(segments)}));
   b.state.lineWidth = width;
   b.color(c[0], c[1], c[2]);
   b.begin(gl::LineStrip);
@@ -141,7 +141,7 @@ void drawCasteljau(Builder& b, const std::vector<P2>& pts, double t) {
   const auto levels = bz::casteljau(polygon(pts), t);
   for (size_t r = 1; r < levels.size(); ++r) {
     const lab::Color c = levelColour(int(r));
-    b.comment("de Casteljau level r = " + std::to_string(r) + ": b_i^" + std::to_string(r) + "(t)");
+    b.comment(lab::fill(lab::tr("de Casteljau level r = {}: b_i^{}(t)"), {std::to_string(r), std::to_string(r)}));
     b.color(c[0], c[1], c[2]);
     if (levels[r].size() > 1) {
       b.begin(gl::LineStrip);
@@ -150,7 +150,7 @@ void drawCasteljau(Builder& b, const std::vector<P2>& pts, double t) {
     }
     b.state.pointSize = r + 1 == levels.size() ? 11 : 6;
     if (r + 1 == levels.size()) b.color(kPoint[0], kPoint[1], kPoint[2]);
-    b.comment(r + 1 == levels.size() ? "the last level: the curve's point b(t)" : "its points");
+    b.comment(r + 1 == levels.size() ? lab::tr("the last level: the curve's point b(t)") : lab::tr("its points"));
     b.begin(gl::Points);
     for (const auto& p : levels[r]) b.vertex2f(float(p[0]), float(p[1]));
     b.end();

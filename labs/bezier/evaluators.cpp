@@ -56,7 +56,7 @@ protected:
       for (int i = 0; i <= segments_; ++i) ev.coords.push_back({float(i) / float(segments_), 0});
     }
     b.state.lineWidth = 3;
-    b.comment(mode_ == 1 ? "glEvalCoord1f (i / n) for i = 0 .. n inside glBegin (GL_LINE_STRIP)" : "glMapGrid1f (n, 0, 1) + glEvalMesh1 (GL_LINE, 0, n)");
+    b.comment(mode_ == 1 ? lab::tr("glEvalCoord1f (i / n) for i = 0 .. n inside glBegin (GL_LINE_STRIP)") : "glMapGrid1f (n, 0, 1) + glEvalMesh1 (GL_LINE, 0, n)");
     b.evaluator(ev);
     b.state = ff::State();
     label(f, 20, 430, lab::tr("glMap1f: GL_MAP1_VERTEX_3 (order 4) + GL_MAP1_COLOR_4 (order 2)"));

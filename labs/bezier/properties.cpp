@@ -157,9 +157,9 @@ protected:
         const auto cx = powerBasis(coordinate(pts, 0)), cy = powerBasis(coordinate(pts, 1));
         std::vector<P2> image;
         for (int k = 0; k <= 10; ++k) image.push_back({horner(cx, k / 10.0), horner(cy, k / 10.0)});
-        b.comment("(x(t), y(t)) from the power-basis polynomials, t = 0, 0.1, ..., 1 (Horner)");
+        b.comment(lab::tr("(x(t), y(t)) from the power-basis polynomials, t = 0, 0.1, ..., 1 (Horner)"));
         dots(b, image);
-        b.comment("evenly spaced collinear control points: a curve of degree 1 < n = 3");
+        b.comment(lab::tr("evenly spaced collinear control points: a curve of degree 1 < n = 3"));
         drawPolygon(b, line());
         drawCurve(b, line(), 100, kCurve);
         int dx = 0, dy = 0, lx = 0, ly = 0;
@@ -190,7 +190,7 @@ protected:
         if (intervalOk()) {
           std::vector<P2> image;
           for (int k = 0; k <= 10; ++k) image.push_back(onInterval(pts, alpha_, beta_, alpha_ + k / 10.0 * (beta_ - alpha_)));
-          b.comment("b^[alpha, beta](u) at u = alpha + t (beta - alpha), t = 0, 0.1, ..., 1");
+          b.comment(lab::tr("b^[alpha, beta](u) at u = alpha + t (beta - alpha), t = 0, 0.1, ..., 1"));
           dots(b, image);
         }
         label(f, o.x + 2, o.y + 228, intervalOk() ? lab::fill(lab::tr("dots: b^[{}, {}](phi(t)), phi(t) = {} + {} t"),
@@ -201,27 +201,27 @@ protected:
         std::vector<P2> moved;
         for (const P2& p : pts) moved.push_back(tau(p));
         plane(b, -6, 12, -4.5, 6);
-        b.comment("tau(b_i): the moved control polygon, and its curve (wide)");
+        b.comment(lab::tr("tau(b_i): the moved control polygon, and its curve (wide)"));
         drawPolygon(b, moved);
         wideCurve(b, moved);
         std::vector<P2> image;
         for (int k = 0; k <= 10; ++k) image.push_back(tau(at(pts, k / 10.0)));
-        b.comment("tau(b(t)) for t = 0, 0.1, ..., 1: the original curve's points, moved");
+        b.comment(lab::tr("tau(b(t)) for t = 0, 0.1, ..., 1: the original curve's points, moved"));
         dots(b, image);
         label(f, o.x + 2, o.y + 228, lab::fill(lab::tr("tau: rotate {}, scale ({}, {}), shift ({}, {})"),
                                                {num(angle_, 1), num(sx_, 2), num(sy_, 2), num(tx_, 2), num(ty_, 2)}), {0.3f, 0.3f, 0.3f, 1});
       } else if (v == 5) {
         const std::vector<P2> b2 = other(), m = mix();
         basePlane(b);
-        b.comment("b (the base polygon's curve) and b~ (the second polygon's), thin");
+        b.comment(lab::tr("b (the base polygon's curve) and b~ (the second polygon's), thin"));
         drawCurve(b, pts, 100, kPolygon, 1);
         drawCurve(b, b2, 100, kPolygon, 1);
-        b.comment("the combined polygon (1 - a) b_i + a b~_i and its curve (wide)");
+        b.comment(lab::tr("the combined polygon (1 - a) b_i + a b~_i and its curve (wide)"));
         drawPolygon(b, m);
         wideCurve(b, m);
         std::vector<P2> image;
         for (int k = 0; k <= 10; ++k) image.push_back((1.0 - a_) * at(pts, k / 10.0) + double(a_) * at(b2, k / 10.0));
-        b.comment("(1 - a) b(t) + a b~(t) for t = 0, 0.1, ..., 1");
+        b.comment(lab::tr("(1 - a) b(t) + a b~(t) for t = 0, 0.1, ..., 1"));
         dots(b, image);
         label(f, o.x + 2, o.y + 228, lab::fill(lab::tr("a = {}; grey: b, b~; dots: (1 - a) b + a b~"), {num(a_, 2)}), {0.3f, 0.3f, 0.3f, 1});
       } else {
@@ -231,7 +231,7 @@ protected:
         wideCurve(b, rev);
         std::vector<P2> image;
         for (int k = 0; k <= 10; ++k) image.push_back(at(pts, 1 - k / 10.0));
-        b.comment("b(1 - t) for t = 0, 0.1, ..., 1 (the original polygon's curve)");
+        b.comment(lab::tr("b(1 - t) for t = 0, 0.1, ..., 1 (the original polygon's curve)"));
         dots(b, image);
         label(f, o.x + 2, o.y + 228, lab::tr("wide: the curve of (b_3, b_2, b_1, b_0)"), {0.3f, 0.3f, 0.3f, 1});
       }

@@ -175,7 +175,7 @@ protected:
     b.transform = {ff::rotate(-90, 1, 0, 0)};
     // The surface: a 24 x 24 grid of points s(u, v) with the normal ds/du x ds/dv.
     const int N = 24;
-    b.comment("the surface s(u, v) on a 24 x 24 grid, normals ds/du x ds/dv");
+    b.comment(lab::tr("the surface s(u, v) on a 24 x 24 grid, normals ds/du x ds/dv"));
     b.state.depthTest = true;
     b.state.lighting = true;
     b.state.front.ambient = {0.4f, 0.28f, 0.15f, 1};
@@ -211,7 +211,7 @@ protected:
           "domeSurface (" + std::to_string(m_) + ", " + std::to_string(n_) + ", " + ff::cNumber(lift_) + ", " + ff::cNumber(twist_) + ")", {}}));
     b.state.lighting = false;
     // The net: its rows and columns, and its points.
-    b.comment("the Bezier net (control polyhedron): rows and columns");
+    b.comment(lab::tr("the Bezier net (control polyhedron): rows and columns"));
     b.color(0.3f, 0.3f, 0.3f);
     for (const auto& row : nt) {
       b.begin(gl::LineStrip);
@@ -224,13 +224,13 @@ protected:
       b.end();
     }
     b.state.pointSize = 7;
-    b.comment("the control points b_ij");
+    b.comment(lab::tr("the control points b_ij"));
     b.begin(gl::Points);
     for (const auto& row : nt)
       for (const auto& p : row) b.vertex3f(float(p[0]), float(p[1]), float(p[2]));
     b.end();
     // The boundary curves, over everything.
-    b.comment("the boundary curves s(0, .), s(1, .), s(., 0), s(., 1): Bezier curves of the outer rows and columns");
+    b.comment(lab::tr("the boundary curves s(0, .), s(1, .), s(., 0), s(., 1): Bezier curves of the outer rows and columns"));
     b.state.depthTest = false;
     b.state.lineWidth = 3;
     b.color(kBoundary[0], kBoundary[1], kBoundary[2]);
@@ -247,7 +247,7 @@ protected:
     const P3 s = p3(bz::surface(nt, double(u_), double(v_)));
     b.state.pointSize = 11;
     b.color(kPoint[0], kPoint[1], kPoint[2]);
-    b.comment("the point s(u, v) at the chosen (u, v)");
+    b.comment(lab::tr("the point s(u, v) at the chosen (u, v)"));
     b.begin(gl::Points);
     b.vertex3f(float(s.x), float(s.y), float(s.z));
     b.end();

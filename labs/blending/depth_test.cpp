@@ -71,9 +71,9 @@ protected:
   static void square(Builder& b, float s, float d, bool tilt, const glm::vec3& c) {
     b.color(c.r, c.g, c.b);
     const float dl = tilt ? d - 0.31f : d, dr = tilt ? d + 0.29f : d;
-    b.commentIfNone(tilt ? "a square tilted in depth, " + ff::cNumber(dl) + " on the left to " + ff::cNumber(dr) +
-                               " on the right, through the one drawn before"
-                         : "a square at window depth " + ff::cNumber(d));
+    b.commentIfNone(tilt ? lab::fill(lab::tr("a square tilted in depth, {} on the left to {} on the right, through the one drawn before"),
+                                   {ff::cNumber(dl), ff::cNumber(dr)})
+                         : lab::fill(lab::tr("a square at window depth {}"), {ff::cNumber(d)}));
     b.begin(gl::Quads);
     // Not symmetric about d: the depth equals d between two pixel centres, never on one, so that
     // GL_EQUAL / GL_NOTEQUAL do not hang on the last bit of the interpolation.
@@ -92,25 +92,25 @@ protected:
       b.state = ff::State();
       b.state.depthTest = k != 8;
       if (k < 8) {
-        b.comment("the panel of " + name("func", kFuncs[k]) + ": first the blue square at depth 0.5, with GL_LESS");
+        b.comment(lab::fill(lab::tr("the panel of {}: first the blue square at depth 0.5, with GL_LESS"), {name("func", kFuncs[k])}));
         square(b, 0.8f, 0.5f, false, blue);
         b.state.depthFunc = kFuncs[k];
         square(b, 0.6f, 0.5f, true, red);
         label(f, o.x, o.y + 186, name("func", kFuncs[k]));
       } else if (k == 8) {
-        b.comment("the panel without the depth test: blue, then red over it wherever it is drawn");
+        b.comment(lab::tr("the panel without the depth test: blue, then red over it wherever it is drawn"));
         square(b, 0.8f, 0.5f, false, blue);
         square(b, 0.6f, 0.5f, true, red);
         label(f, o.x, o.y + 186, lab::tr("test off"));
       } else if (k == 9) {
         b.view().clearDepth = maxDepth_;
-        b.comment("the panel cleared to depth " + ff::cNumber(maxDepth_) + ": what is farther is never drawn");
+        b.comment(lab::fill(lab::tr("the panel cleared to depth {}: what is farther is never drawn"), {ff::cNumber(maxDepth_)}));
         square(b, 0.8f, 0.5f, false, blue);
         square(b, 0.6f, 0.5f, true, red);
         label(f, o.x, o.y + 200, "glClearDepth");  // two lines: one is wider than the panel
         label(f, o.x, o.y + 186, lab::proj::num(maxDepth_, 2));
       } else if (k == 10) {
-        b.comment("the panel of the same depth twice: blue at 0.5, then yellow at 0.5 with the chosen function");
+        b.comment(lab::tr("the panel of the same depth twice: blue at 0.5, then yellow at 0.5 with the chosen function"));
         square(b, 0.8f, 0.5f, false, blue);
         b.state.depthFunc = unsigned(func_);
         square(b, 0.5f, 0.5f, false, yellow);
@@ -120,7 +120,7 @@ protected:
         // makes depth linear across each square): what the depth buffer holds after it.
         auto graySquare = [&](float sz, float d, bool tilt) {
           const float dl = tilt ? d - 0.31f : d, dr = tilt ? d + 0.29f : d;
-          b.comment(tilt ? "the tilted square, each vertex grey by its own depth" : "the blue square, grey by its depth (0.5)");
+          b.comment(tilt ? lab::tr("the tilted square, each vertex grey by its own depth") : lab::tr("the blue square, grey by its depth (0.5)"));
           b.begin(gl::Quads);
           b.color(dl, dl, dl); b.vertex3f(-sz, -sz, -dl);
           b.color(dr, dr, dr); b.vertex3f(sz, -sz, -dr);
@@ -133,7 +133,7 @@ protected:
         label(f, o.x, o.y + 186, lab::tr("GL_LESS's depths"));
       } else {
         b.state.depthMask = false;
-        b.comment("the panel of glDepthMask (GL_FALSE): blue writes no depth, so red covers all of it");
+        b.comment(lab::tr("the panel of glDepthMask (GL_FALSE): blue writes no depth, so red covers all of it"));
         square(b, 0.8f, 0.5f, false, blue);
         b.state.depthMask = true;
         square(b, 0.6f, 0.5f, true, red);

@@ -40,6 +40,10 @@ public:
     ff::State state;
     std::string title;
   };
+  // A cell's title as shown: the big cells' words in the run's language, the GL names as they are.
+  static std::string title(const Cell& c) {
+    return c.title == kChosen || c.title == kSeparate ? std::string(lab::tr(c.title)) : c.title;
+  }
   std::vector<Cell> cells() const {
     std::vector<Cell> c;
     for (size_t k = 0; k < equations().size(); ++k) {
@@ -96,10 +100,10 @@ protected:
     flat(b, designWidth(), designHeight());
     for (const Cell& c : cells()) {
       b.state = ff::State();
-      b.comment(c.title + ": the destination D, drawn first");
+      b.comment(lab::fill(lab::tr("{}: the destination D, drawn first"), {title(c)}));
       rect(b, c.x, c.y, 100, 70, color(dst_));
       b.state = c.state;
-      b.comment(c.title + ": the source S over D, combined by it");
+      b.comment(lab::fill(lab::tr("{}: the source S over D, combined by it"), {title(c)}));
       rect(b, c.x + 15, c.y + 12, 70, 46, color(src_));
       b.state = ff::State();
       // A title wider than its cell is cut after an underscore onto a second line (REVERSE_ /
@@ -109,7 +113,7 @@ protected:
         label(f, c.x, c.y - 14, c.title.substr(0, cut + 1));
         label(f, c.x, c.y - 28, c.title.substr(cut + 1));
       } else {
-        label(f, c.x, c.y - 14, c.title == kChosen || c.title == kSeparate ? std::string(lab::tr(c.title)) : c.title);
+        label(f, c.x, c.y - 14, title(c));
       }
       if (c.state.logicOp) label(f, c.x, c.y - 28, lab::blend::logicFormula(c.state.logicOpMode));
     }

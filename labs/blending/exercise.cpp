@@ -41,7 +41,7 @@ protected:
     const lab::blend::Func fn = func();
     b.state.blendSrcRGB = b.state.blendSrcAlpha = fn.srcRGB;
     b.state.blendDstRGB = b.state.blendDstAlpha = fn.dstRGB;
-    b.comment("the green square first, then the red one");
+    b.comment(lab::tr("the green square first, then the red one"));
     rect(b, 100, 60, 300, 260, {0, 1, 0, alpha_});
     rect(b, 240, 160, 300, 260, {1, 0, 0, alpha_});
     b.state = ff::State();

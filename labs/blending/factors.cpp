@@ -98,8 +98,8 @@ protected:
     flat(b, designWidth(), designHeight());
     const auto& fs = factors();
     const size_t table = b.mark();
-    b.comment("the table: D in each cell, then S blended over it, with the source factor of its row and the destination "
-              "factor of its column");
+    b.comment(lab::tr("the table: D in each cell, then S blended over it, with the source factor of its row and the destination "
+                      "factor of its column"));
     for (size_t i = 0; i < fs.size(); ++i) {
       const float y = kTop - kH * float(i + 1);
       label(f, 12, y + 13, name("blend", fs[i]));
@@ -145,9 +145,9 @@ protected:
     label(f, 12, 662, lab::fill(lab::tr("S = {}   D = {}   constant = {}"), {c4t(src_), c4t(dst_), c4t(constant_)}));
     if (equation_ == int(gl::Min) || equation_ == int(gl::Max))
       label(f, 12, 644, lab::tr("MIN and MAX ignore the factors: every cell is the same"), {0.8f, 0, 0, 1});
-    b.comment("the source colour S, unblended");
+    b.comment(lab::tr("the source colour S, unblended"));
     rect(b, 700, 635, 40, 22, color(src_));
-    b.comment("the destination colour D, unblended");
+    b.comment(lab::tr("the destination colour D, unblended"));
     rect(b, 750, 635, 40, 22, color(dst_));
     label(f, 700, 622, "S");
     label(f, 750, 622, "D");

@@ -51,12 +51,14 @@ protected:
     b.view().view = {ff::lookAt({0, 0, 8}, {0, 0, 0}, {0, 1, 0})};
     b.state = ff::State();
     b.state.depthTest = true;
-    b.comment("opaque first: a cube behind the squares, to one side");
+    b.comment(lab::tr("opaque first: a cube behind the squares, to one side"));
     b.transform = {ff::translate(0.6, -2, -3), ff::rotate(30, 0, 1, 0), ff::scale(1.6, 1.6, 1.6)};
     cube(b, false);
     b.transform.clear();
-    b.comment(std::string("the translucent squares, ") + (frontToBack ? "front to back" : "back to front") +
-              (mask ? ", depth mask on" : ", glDepthMask (GL_FALSE)"));
+    b.comment(frontToBack ? (mask ? lab::tr("the translucent squares, front to back, depth mask on")
+                                   : lab::tr("the translucent squares, front to back, glDepthMask (GL_FALSE)"))
+                          : (mask ? lab::tr("the translucent squares, back to front, depth mask on")
+                                  : lab::tr("the translucent squares, back to front, glDepthMask (GL_FALSE)")));
     b.state.blend = true;
     b.state.blendSrcRGB = b.state.blendSrcAlpha = gl::SrcAlpha;
     b.state.blendDstRGB = b.state.blendDstAlpha = gl::OneMinusSrcAlpha;

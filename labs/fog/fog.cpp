@@ -67,13 +67,13 @@ void plot(Builder& b, const ff::Fog& fog, double zMax) {
   b.state = ff::State();
   b.view().projection = {ff::ortho2D(-0.05 * zMax, 1.05 * zMax, -0.1, 1.1)};
   b.color(0.6f, 0.6f, 0.6f);
-  b.comment("the plot's frame: z from 0 to " + ff::cNumber(float(zMax)) + " across, f from 0 to 1 up");
+  b.comment(lab::fill(lab::tr("the plot's frame: z from 0 to {} across, f from 0 to 1 up"), {ff::cNumber(float(zMax))}));
   b.begin(gl::LineLoop);
   b.vertex2f(0, 0); b.vertex2f(float(zMax), 0); b.vertex2f(float(zMax), 1); b.vertex2f(0, 1);
   b.end();
   b.state.lineWidth = 2;
   b.color(0.1f, 0.1f, 0.1f);
-  b.comment("the fog factor f(z) of " + ff::enumName("fogmode", fog.mode) + " (formula 6.2), 100 chords");
+  b.comment(lab::fill(lab::tr("the fog factor f(z) of {} (formula 6.2), 100 chords"), {ff::enumName("fogmode", fog.mode)}));
   b.begin(gl::LineStrip);
   for (int k = 0; k <= 100; ++k) {
     const double z = zMax * k / 100.0;
@@ -87,7 +87,7 @@ void plot(Builder& b, const ff::Fog& fog, double zMax) {
   b.state.lineWidth = 1;
   b.state.pointSize = 6;
   b.color(0.35f, 0.45f, 0.9f);
-  b.comment("each cube's f at its distance from the eye: how much of its own colour it keeps");
+  b.comment(lab::tr("each cube's f at its distance from the eye: how much of its own colour it keeps"));
   b.begin(gl::Points);
   for (const glm::dvec2& c : cubes()) {
     const double d = eyeDistance(faceCentre(c));

@@ -54,7 +54,7 @@ protected:
     b.state.depthTest = true;
     b.state.fog = true;
     b.state.fogParams = fog;
-    b.comment("the ground: a checkerboard texture, GL_MODULATE, then fog");
+    b.comment(lab::tr("the ground: a checkerboard texture, GL_MODULATE, then fog"));
     b.state.texture = 0;
     b.color(1, 1, 1);
     b.begin(gl::Quads);
@@ -64,7 +64,7 @@ protected:
     b.texCoord2(0, 24); b.vertex3f(-6, -0.01f, -40);
     b.end();
     b.state.texture = -1;
-    b.comment("lit spheres (light 0, its defaults), then fog");
+    b.comment(lab::tr("lit spheres (light 0, its defaults), then fog"));
     b.state.lighting = true;
     b.view().lights[0].enabled = true;
     b.state.front.diffuse = {0.9f, 0.5f, 0.2f, 1};
@@ -88,7 +88,7 @@ protected:
     // Straight down -z from (0, 1, 6): the cube's front face (z = 3) is 3 units away.
     b.view().projection = {ff::perspective(40, 0.6667, 0.5, 60)};
     b.view().view = {ff::lookAt({0, 1, 6}, {0, 1, 0}, {0, 1, 0})};
-    b.comment("glEnable (GL_FOG) and nothing else: GL_EXP, density 1, colour (0, 0, 0, 0)");
+    b.comment(lab::tr("glEnable (GL_FOG) and nothing else: GL_EXP, density 1, colour (0, 0, 0, 0)"));
     b.state.depthTest = true;
     b.state.fog = true;
     for (double x : {0.0, -1.6}) {

@@ -52,7 +52,7 @@ protected:
       const float x = 1000.0f / 3 * float(k);
       newView(b, f, x, 200, 1000.0f / 3, 360);
       camera(b.view(), (1000.0 / 3) / 360.0);
-      b.comment("the row of cubes, fogged with " + modeName(kModes[k]));
+      b.comment(lab::fill(lab::tr("the row of cubes, fogged with {}"), {modeName(kModes[k])}));
       row(b, fog(kModes[k]));
       newView(b, f, x + 20, 40, 1000.0f / 3 - 40, 130);
       b.view().clear = true;

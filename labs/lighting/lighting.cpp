@@ -100,25 +100,39 @@ static lab::ff::Geometry geometry(const Object& o) {
   return q;
 }
 
-// What an exported program's comment says of an object: its shape, where it stands, its material.
+// What an exported program's comment says of an object: its shape and where it stands ...
+static std::string shapeOf(const Object& o) {
+  using lab::ff::cNumber;
+  using lab::fill;
+  using lab::tr;
+  const glm::vec3 at(o.model[3]);
+  const bool moved = at != glm::vec3(0);
+  const std::string where = "(" + cNumber(at.x) + ", " + cNumber(at.y) + ", " + cNumber(at.z) + ")";
+  switch (o.kind) {
+    case Object::Sphere:
+      return moved ? fill(tr("a sphere of radius {} at {}"), {cNumber(o.radius), where}) : fill(tr("a sphere of radius {}"), {cNumber(o.radius)});
+    case Object::Cylinder:
+      return moved ? fill(tr("a cylinder {} high at {}"), {cNumber(o.height), where}) : fill(tr("a cylinder {} high"), {cNumber(o.height)});
+    case Object::Disk:
+      return moved ? fill(tr("a disk of radius {} at {}"), {cNumber(o.radius), where}) : fill(tr("a disk of radius {}"), {cNumber(o.radius)});
+    case Object::Grid: break;
+  }
+  return fill(tr("the ground: a square of side {} in {} x {} quads, normal +y, so that light varies across it"),
+              {cNumber(2 * o.radius), std::to_string(o.stacks), std::to_string(o.stacks)});
+}
+
+// ... and its material.
 static std::string describeObject(const Object& o) {
   using lab::ff::cNumber;
-  if (!o.comment.empty()) return o.comment;
+  using lab::fill;
+  using lab::tr;
+  if (!o.comment.empty()) return tr(o.comment);
+  if (o.kind == Object::Grid) return shapeOf(o);
   auto rgb = [](const glm::vec4& c) { return "(" + cNumber(c.r) + ", " + cNumber(c.g) + ", " + cNumber(c.b) + ")"; };
-  std::string what;
-  switch (o.kind) {
-    case Object::Sphere: what = "a sphere of radius " + cNumber(o.radius); break;
-    case Object::Cylinder: what = "a cylinder " + cNumber(o.height) + " high"; break;
-    case Object::Disk: what = "a disk of radius " + cNumber(o.radius); break;
-    case Object::Grid: return "the ground: a square of side " + cNumber(2 * o.radius) + " in " + std::to_string(o.stacks) + " x " +
-                              std::to_string(o.stacks) + " quads, normal +y, so that light varies across it";
-  }
-  const glm::vec3 at(o.model[3]);
-  if (at != glm::vec3(0)) what += " at (" + cNumber(at.x) + ", " + cNumber(at.y) + ", " + cNumber(at.z) + ")";
-  what += ": diffuse " + rgb(o.front.diffuse);
+  std::string what = fill(tr("{}: diffuse {}"), {shapeOf(o), rgb(o.front.diffuse)});
   if (o.front.specular != glm::vec4(0, 0, 0, 1))
-    what += ", specular " + rgb(o.front.specular) + ", shininess " + cNumber(o.front.shininess);
-  if (o.front.emission != glm::vec4(0, 0, 0, 1)) what += ", emission " + rgb(o.front.emission);
+    what += fill(tr(", specular {}, shininess {}"), {rgb(o.front.specular), cNumber(o.front.shininess)});
+  if (o.front.emission != glm::vec4(0, 0, 0, 1)) what += fill(tr(", emission {}"), {rgb(o.front.emission)});
   return what;
 }
 
@@ -176,9 +190,8 @@ lab::ff::FrameDesc describe(const Setup& s, const lab::Frame& f) {
     const glm::mat4 shadow = shadowMatrix(s.shadowPlane, s.lights[size_t(s.shadowLight)].position);
     for (const Object& o : s.objects)
       if (o.kind != Object::Grid) {
-        const std::string what = describeObject(o);  // its shape and place, before the material
         object(o, {ff::multMatrix(shadow)}, st,
-               "the shadow of " + what.substr(0, what.find(':')) + ": flattened onto the ground by the shadow matrix, unlit");
+               lab::fill(lab::tr("the shadow of {}: flattened onto the ground by the shadow matrix, unlit"), {shapeOf(o)}));
       }
   }
   litPass(false);

@@ -44,7 +44,7 @@ public:
     o.texture = 0;
     // gluSphere's poles along z: turned to stand upright, then by `angle` about y.
     o.model = glm::rotate(glm::rotate(glm::mat4(1), glm::radians(angle_), glm::vec3(0, 1, 0)), glm::radians(-90.0f), glm::vec3(1, 0, 0));
-    o.comment = "the sphere of radius 1.5 with the checkerboard, white diffuse and specular, shininess 40";
+    o.comment = LAB_TEXT("the sphere of radius 1.5 with the checkerboard, white diffuse and specular, shininess 40");
     s.objects.push_back(o);
     LightModel single = s.model, right = s.model;
     single.separateSpecular = false;

@@ -37,22 +37,22 @@ protected:
     b.state.lineWidth = 2;
     b.state.pointSize = 6;
     b.color(0.2f, 0.45f, 0.85f);
-    b.comment("the left square, its vertices counter-clockwise: a front face (GL_CCW)");
+    b.comment(lab::tr("the left square, its vertices counter-clockwise: a front face (GL_CCW)"));
     b.begin(gl::Polygon);  // counter-clockwise
     b.vertex2i(60, 100); b.vertex2i(300, 100); b.vertex2i(300, 330); b.vertex2i(60, 330);
     b.end();
     b.color(0.85f, 0.35f, 0.2f);
-    b.comment("a triangle on it, counter-clockwise too");
+    b.comment(lab::tr("a triangle on it, counter-clockwise too"));
     b.begin(gl::Triangles);
     b.vertex2i(120, 150); b.vertex2i(250, 150); b.vertex2i(185, 280);
     b.end();
     b.color(0.2f, 0.45f, 0.85f);
-    b.comment("the right square, its vertices clockwise: a back face (GL_CCW)");
+    b.comment(lab::tr("the right square, its vertices clockwise: a back face (GL_CCW)"));
     b.begin(gl::Polygon);  // clockwise
     b.vertex2i(460, 100); b.vertex2i(460, 330); b.vertex2i(700, 330); b.vertex2i(700, 100);
     b.end();
     b.color(0.85f, 0.35f, 0.2f);
-    b.comment("a triangle on it, clockwise too");
+    b.comment(lab::tr("a triangle on it, clockwise too"));
     b.begin(gl::Triangles);
     b.vertex2i(520, 150); b.vertex2i(585, 280); b.vertex2i(650, 150);
     b.end();

@@ -32,7 +32,7 @@ protected:
         b.color(0.85f, 0.85f, 0.85f);
         auto ext = [&](const double* p, const double* q) {
           V2 d = glm::normalize(V2(q[0] - p[0], q[1] - p[1]));
-          b.comment("case " + std::to_string(i + 1) + ": the line through a segment, 3 units past its ends (light grey)");
+          b.comment(lab::fill(lab::tr("case {}: the line through a segment, 3 units past its ends (light grey)"), {std::to_string(i + 1)}));
           b.begin(gl::Lines);
           vtx(p[0] - 3 * d.x, p[1] - 3 * d.y);
           vtx(p[0], p[1]);
@@ -45,28 +45,28 @@ protected:
       }
       b.state.lineWidth = 3;
       b.color(0.1f, 0.3f, 0.9f);
-      b.comment("case " + std::to_string(i + 1) + ": the segment [AB] (blue, 3 px)");
+      b.comment(lab::fill(lab::tr("case {}: the segment [AB] (blue, 3 px)"), {std::to_string(i + 1)}));
       b.begin(gl::Lines); vtx(c.a[0], c.a[1]); vtx(c.b[0], c.b[1]); b.end();
       b.state.lineWidth = 1;
       b.color(0.9f, 0.4f, 0.1f);
-      b.comment("case " + std::to_string(i + 1) + ": the segment [CD] (orange)");
+      b.comment(lab::fill(lab::tr("case {}: the segment [CD] (orange)"), {std::to_string(i + 1)}));
       b.begin(gl::Lines); vtx(c.c[0], c.c[1]); vtx(c.d[0], c.d[1]); b.end();
       Intersection r = intersect2d({c.a[0], c.a[1]}, {c.b[0], c.b[1]}, {c.c[0], c.c[1]}, {c.d[0], c.d[1]});
       if (r.relation == Relation::CollinearOverlap) {
         // The common part of two collinear segments is itself a segment.
         b.state.lineWidth = 5;
         b.color(0.8f, 0, 0.6f);
-        b.comment("their common part: collinear segments overlap in a segment (magenta)");
+        b.comment(lab::tr("their common part: collinear segments overlap in a segment (magenta)"));
         b.begin(gl::Lines); vtx(r.overlapFrom.x, r.overlapFrom.y); vtx(r.overlapTo.x, r.overlapTo.y); b.end();
         b.state.lineWidth = 1;
       } else if (r.intersects) {
         b.state.pointSize = 9;
         b.color(0.8f, 0, 0.6f);
-        b.comment("their intersection point (magenta)");
+        b.comment(lab::tr("their intersection point (magenta)"));
         b.begin(gl::Points); vtx(r.point.x, r.point.y); b.end();
       }
       b.state.pointSize = 5;
-      b.comment("the endpoints A, B (blue) and C, D (orange)");
+      b.comment(lab::tr("the endpoints A, B (blue) and C, D (orange)"));
       b.begin(gl::Points);
       b.color(0.1f, 0.3f, 0.9f); vtx(c.a[0], c.a[1]); vtx(c.b[0], c.b[1]);
       b.color(0.9f, 0.4f, 0.1f); vtx(c.c[0], c.c[1]); vtx(c.d[0], c.d[1]);
@@ -78,12 +78,12 @@ protected:
     const auto t = turns(poly);
     b.state.lineWidth = 2;
     b.color(0.2f, 0.2f, 0.2f);
-    b.comment("exercise 2.4.5: the polygon");
+    b.comment(lab::tr("exercise 2.4.5: the polygon"));
     b.begin(gl::LineLoop);
     for (const auto& q : poly) b.vertex2f(float(840 + q.x * 18), float(270 + q.y * 20));
     b.end();
     b.state.pointSize = 9;
-    b.comment("its vertices: green where the boundary turns left, red where it turns right");
+    b.comment(lab::tr("its vertices: green where the boundary turns left, red where it turns right"));
     b.begin(gl::Points);
     for (size_t i = 0; i < poly.size(); ++i) {
       if (t[i] == Turn::Left) b.color(0, 0.65f, 0);

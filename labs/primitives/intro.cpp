@@ -23,19 +23,19 @@ protected:
     b.state.pointSize = p_.pointSize;
     // The seven points, at the course's own coordinates (one unit = one pixel), blue.
     b.color(0, 0, 1);
-    b.comment("seven points, blue (the notes: culoarea punctelor: albastru)");
+    b.comment(lab::tr("seven points, blue (the notes: culoarea punctelor: albastru)"));
     b.begin(gl::Points);
     for (auto [x, y] : {std::pair{20, 20}, {21, 21}, {22, 22}, {23, 23}, {24, 24}, {27, 27}, {100, 100}}) b.vertex2i(x, y);
     b.end();
     // The broken line: consecutive vertices joined, red.
     b.color(1, 0, 0);
-    b.comment("a broken line: each vertex joined to the next, red");
+    b.comment(lab::tr("a broken line: each vertex joined to the next, red"));
     b.begin(gl::LineStrip);
     for (auto [x, y] : {std::pair{0, 0}, {200, 100}, {300, 120}, {255, 290}}) b.vertex2i(x, y);
     b.end();
     // Separate segments: vertices taken in pairs, green.
     b.color(0, 1, 0);
-    b.comment("separate segments: the vertices taken in pairs, green");
+    b.comment(lab::tr("separate segments: the vertices taken in pairs, green"));
     b.begin(gl::Lines);
     for (auto [x, y] : {std::pair{400, 400}, {600, 500}, {700, 520}, {655, 690}}) b.vertex2i(x, y);
     b.end();

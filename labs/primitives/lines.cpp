@@ -31,9 +31,10 @@ protected:
     const unsigned modes[3] = {gl::Lines, gl::LineStrip, gl::LineLoop};
     for (int panel = 0; panel < 3; ++panel) {
       const int ox = 10 + 300 * panel, oy = 60;
-      static const char* const how[3] = {"vertices taken in pairs, each pair a segment", "each vertex joined to the next",
-                                         "each vertex joined to the next, the last to the first"};
-      b.comment(lab::ff::enumName("mode", modes[panel]) + ": " + how[panel]);
+      static const char* const how[3] = {LAB_TEXT("vertices taken in pairs, each pair a segment"),
+                                         LAB_TEXT("each vertex joined to the next"),
+                                         LAB_TEXT("each vertex joined to the next, the last to the first")};
+      b.comment(lab::ff::enumName("mode", modes[panel]) + ": " + lab::tr(how[panel]));
       b.begin(modes[panel]);
       for (int i = 0; i < p_.vertices; ++i) {
         b.color(kLineColors[i][0], kLineColors[i][1], kLineColors[i][2]);
@@ -43,7 +44,7 @@ protected:
       // The vertices themselves, as 5-pixel grey points, so the lone one shows too.
       b.state.pointSize = 5;
       b.color(0.45f, 0.45f, 0.45f);
-      b.comment("the same vertices as grey points, so that one left over shows too");
+      b.comment(lab::tr("the same vertices as grey points, so that one left over shows too"));
       b.begin(gl::Points);
       for (int i = 0; i < p_.vertices; ++i) b.vertex2i(ox + kLineVertices[i].x, oy + kLineVertices[i].y);
       b.end();

@@ -69,20 +69,20 @@ protected:
     const std::vector<V2> darts[2] = {dartAt(kDartX[0], kDartY), dartAt(kDartX[1], kDartY)};
     const std::vector<V2> stars[2] = {pentagramAt(kStarX[0], kStarY, kStarR), pentagramAt(kStarX[1], kStarY, kStarR)};
     auto vtx = [&](V2 p) { b.vertex2f(float(p.x), float(p.y)); };
-    auto polygon = [&](const std::vector<V2>& v, const std::string& what) {
+    auto polygon = [&](const std::vector<V2>& v, const char* what) {
       b.color(0.55f, 0.7f, 0.95f);
-      b.comment(what);
+      b.comment(lab::tr(what));
       b.begin(gl::Polygon);
       for (const auto& p : v) vtx(p);
       b.end();
     };
     // Left of each pair: the polygon as given, one GL_POLYGON (the picture GL does not promise).
-    polygon(darts[0], "the dart as one GL_POLYGON: not convex, so its pixels are the implementation's (Mesa: a fan from P1)");
-    polygon(stars[0], "the pentagram as one GL_POLYGON: its edges cross, so its pixels are the implementation's");
+    polygon(darts[0], LAB_TEXT("the dart as one GL_POLYGON: not convex, so its pixels are the implementation's (Mesa: a fan from P1)"));
+    polygon(stars[0], LAB_TEXT("the pentagram as one GL_POLYGON: its edges cross, so its pixels are the implementation's"));
     // Right: the same outlines in convex pieces, drawn alike by every GL.
     if (pieces_) {
       const auto& d = darts[1];
-      b.comment("the dart in two convex pieces, cut along P2 P4 from its reflex vertex: (P1 P2 P4), (P2 P3 P4)");
+      b.comment(lab::tr("the dart in two convex pieces, cut along P2 P4 from its reflex vertex: (P1 P2 P4), (P2 P3 P4)"));
       b.begin(gl::Triangles);
       b.color(0.95f, 0.7f, 0.3f); vtx(d[0]); vtx(d[1]); vtx(d[3]);
       b.color(0.5f, 0.8f, 0.5f); vtx(d[1]); vtx(d[2]); vtx(d[3]);
@@ -90,7 +90,7 @@ protected:
       const auto& s = stars[1];
       const auto q = innerPentagon(s, {kStarX[1], kStarY});
       b.color(0.95f, 0.7f, 0.3f);
-      b.comment("the pentagram's five tips: each vertex with the two crossings next to it (GL_TRIANGLES)");
+      b.comment(lab::tr("the pentagram's five tips: each vertex with the two crossings next to it (GL_TRIANGLES)"));
       b.begin(gl::Triangles);
       for (const auto& tip : s) {
         std::vector<V2> near = q;  // the two crossings nearest the tip are its triangle's base
@@ -99,18 +99,18 @@ protected:
       }
       b.end();
       b.color(0.5f, 0.8f, 0.5f);
-      b.comment("the pentagram's inner pentagon, its five crossings in order: convex, so one GL_POLYGON");
+      b.comment(lab::tr("the pentagram's inner pentagon, its five crossings in order: convex, so one GL_POLYGON"));
       b.begin(gl::Polygon);
       for (const auto& p : q) vtx(p);
       b.end();
     } else {
-      polygon(darts[1], "the dart again as one GL_POLYGON (the mistake: no convex pieces)");
-      polygon(stars[1], "the pentagram again as one GL_POLYGON (the mistake: no convex pieces)");
+      polygon(darts[1], LAB_TEXT("the dart again as one GL_POLYGON (the mistake: no convex pieces)"));
+      polygon(stars[1], LAB_TEXT("the pentagram again as one GL_POLYGON (the mistake: no convex pieces)"));
     }
     if (outline_) {
       b.color(0.1f, 0.1f, 0.1f);
       for (const auto* v : {&darts[0], &darts[1], &stars[0], &stars[1]}) {
-        b.comment("the outline P1 P2 ... P1 the polygon was given by");
+        b.comment(lab::tr("the outline P1 P2 ... P1 the polygon was given by"));
         b.begin(gl::LineLoop);
         for (const auto& p : *v) vtx(p);
         b.end();

@@ -25,15 +25,13 @@ protected:
     b.state.polygonBack = gl::Line;
     b.state.lineWidth = 2;
     b.color(0.25f, 0.5f, 0.85f);
-    b.comment(p_.reversed ? "Example 2.1's square listed A4 A3 A2 A1: clockwise seen from +z, a back face, outlined"
-                          : "Example 2.1's square A1 A2 A3 A4: counter-clockwise seen from +z, a front face, filled");
+    b.comment(p_.reversed ? lab::tr("Example 2.1's square listed A4 A3 A2 A1: clockwise seen from +z, a back face, outlined") : lab::tr("Example 2.1's square A1 A2 A3 A4: counter-clockwise seen from +z, a front face, filled"));
     b.begin(gl::Polygon);  // A1 A2 A3 A4 (or reversed)
     if (!p_.reversed) { b.vertex2i(310, 310); b.vertex2i(90, 310); b.vertex2i(90, 90); b.vertex2i(310, 90); }
     else { b.vertex2i(310, 90); b.vertex2i(90, 90); b.vertex2i(90, 310); b.vertex2i(310, 310); }
     b.end();
     b.color(0.85f, 0.45f, 0.15f);
-    b.comment(p_.reversed ? "exercise 2.4.8's triangle listed A C B: a back face, outlined"
-                          : "exercise 2.4.8's triangle A B C: a front face, filled");
+    b.comment(p_.reversed ? lab::tr("exercise 2.4.8's triangle listed A C B: a back face, outlined") : lab::tr("exercise 2.4.8's triangle A B C: a front face, filled"));
     b.begin(gl::Triangles);  // A B C (or A C B)
     b.vertex2i(560, 170);
     if (!p_.reversed) { b.vertex2i(710, 200); b.vertex2i(460, 320); }
@@ -42,7 +40,7 @@ protected:
     b.state.polygonBack = gl::Fill;
     b.state.pointSize = 7;
     b.color(0, 0, 0);
-    b.comment("the point (-1, 2, 6), whose side of the triangle's plane pi tells");
+    b.comment(lab::tr("the point (-1, 2, 6), whose side of the triangle's plane pi tells"));
     b.begin(gl::Points); b.vertex2i(410, 140); b.end();
     labels(f);
   }

@@ -24,8 +24,7 @@ protected:
     // Example 2.2: (50,100), (70,80), (90,150), shifted right by 100 so the labels fit.
     b.state.pointSize = p_.pointSize;
     b.color(0, 0, 0);
-    b.comment(p_.vectorForm ? "Example 2.2 II: int p1[] = {150, 100}; glVertex2iv (p1); ... gives these vertices"
-                            : "Example 2.2: three points, (50, 100), (70, 80), (90, 150), moved right by 100");
+    b.comment(p_.vectorForm ? lab::tr("Example 2.2 II: int p1[] = {150, 100}; glVertex2iv (p1); ... gives these vertices") : lab::tr("Example 2.2: three points, (50, 100), (70, 80), (90, 150), moved right by 100"));
     b.begin(gl::Points);
     b.vertex2i(150, 100);
     b.vertex2i(170, 80);
@@ -35,7 +34,7 @@ protected:
     b.color(0, 0, 1);
     for (int i = 1; i <= 10; ++i) {
       b.state.pointSize = float(i);
-      b.comment("glPointSize (" + std::to_string(i) + "): a point " + std::to_string(i) + " pixels wide");
+      b.comment(lab::fill(lab::tr("glPointSize ({}): a point {} pixels wide"), {std::to_string(i), std::to_string(i)}));
       b.begin(gl::Points);
       b.vertex2i(200 + 40 * i, 220);
       b.end();

@@ -24,12 +24,12 @@ protected:
     b.state.polygonPattern = stipplePattern(p_.pattern);
     b.state.polygonStipple = p_.enabled;
     b.color(0.15f, 0.35f, 0.75f);
-    b.comment("a pentagon, filled through the 32 x 32 stipple pattern when it is on");
+    b.comment(lab::tr("a pentagon, filled through the 32 x 32 stipple pattern when it is on"));
     b.begin(gl::Polygon);
     b.vertex2i(60, 60); b.vertex2i(280, 60); b.vertex2i(330, 200); b.vertex2i(170, 340); b.vertex2i(30, 210);
     b.end();
     b.color(0.8f, 0.3f, 0.1f);
-    b.comment("a rectangle (glRecti): the same pattern, fixed to the window, not to the shape");
+    b.comment(lab::tr("a rectangle (glRecti): the same pattern, fixed to the window, not to the shape"));
     b.recti(360, 60, 600, 340);
     labels(f);
   }

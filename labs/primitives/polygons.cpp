@@ -39,7 +39,7 @@ protected:
       b.state.polygonFront = b.state.polygonBack = unsigned(p_.mode);
       if (panel.mode == -1) {  // glRect: a GL_POLYGON of four vertices
         colour(3);
-        b.comment("glRect: one rectangle, a polygon of four vertices");
+        b.comment(lab::tr("glRect: one rectangle, a polygon of four vertices"));
         b.recti(panel.x + 40, panel.y + 40, panel.x + 200, panel.y + 160);
         continue;
       }
@@ -50,8 +50,8 @@ protected:
       std::vector<int> colours(size_t(n), 0);
       const auto count = lab::countPrimitives(unsigned(panel.mode), n);
       for (int k = 0; k < count.polygons; ++k) colours[size_t(lab::provokingVertex(unsigned(panel.mode), k, n))] = k % 6;
-      b.comment(lab::ff::enumName("mode", unsigned(panel.mode)) + " over " + std::to_string(n) + " vertices: " +
-                std::to_string(count.polygons) + " polygons, each in its provoking vertex's colour");
+      b.comment(lab::fill(lab::tr("{} over {} vertices: {} polygons, each in its provoking vertex's colour"),
+                          {lab::ff::enumName("mode", unsigned(panel.mode)), std::to_string(n), std::to_string(count.polygons)}));
       b.begin(unsigned(panel.mode));
       for (int i = 0; i < n; ++i) {
         colour(colours[size_t(i)]);
@@ -61,7 +61,7 @@ protected:
       // Every vertex as a grey dot, the leftovers included.
       b.state.polygonFront = b.state.polygonBack = gl::Fill;
       b.color(0.25f, 0.25f, 0.25f);
-      b.comment("the same vertices as grey dots, the ones no polygon uses included");
+      b.comment(lab::tr("the same vertices as grey dots, the ones no polygon uses included"));
       b.begin(gl::Points);
       for (const auto& q : v) b.vertex2i(q.x, q.y);
       b.end();

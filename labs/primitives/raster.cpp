@@ -35,12 +35,12 @@ protected:
     // The selected pixels, each a magnified cell (glRect).
     b.color(0.95f, 0.25f, 0.2f);
     for (const auto& px : rasterPixels(p_)) {
-      b.comment("pixel (" + std::to_string(px.x) + ", " + std::to_string(px.y) + "), chosen by the algorithm: one magnified cell");
+      b.comment(lab::fill(lab::tr("pixel ({}, {}), chosen by the algorithm: one magnified cell"), {std::to_string(px.x), std::to_string(px.y)}));
       b.rect(cx(px.x), cy(px.y), cx(px.x) + float(g.cell), cy(px.y) + float(g.cell));
     }
     // The grid lines, on pixel centres.
     b.color(0.75f, 0.75f, 0.75f);
-    b.comment("the pixel grid: lines through the pixels' centres");
+    b.comment(lab::tr("the pixel grid: lines through the pixels' centres"));
     b.begin(gl::Lines);
     for (int i = 0; i <= g.cols; ++i) {
       b.vertex2f(cx(g.firstX + i) + 0.5f, cy(g.firstY));
@@ -56,7 +56,7 @@ protected:
     b.state.lineWidth = 2;
     const float h = float(g.cell) * 0.5f;
     if (p_.circle) {
-      b.comment("the ideal circle the pixels approximate");
+      b.comment(lab::tr("the ideal circle the pixels approximate"));
       b.begin(gl::LineLoop);
       for (int k = 0; k < 96; ++k) {
         const double a = 2 * M_PI * k / 96;
@@ -64,7 +64,7 @@ protected:
       }
       b.end();
     } else {
-      b.comment("the ideal segment the pixels approximate");
+      b.comment(lab::tr("the ideal segment the pixels approximate"));
       b.begin(gl::Lines);
       b.vertex2f(cx(p_.x0) + h, cy(p_.y0) + h);
       b.vertex2f(cx(p_.x1) + h, cy(p_.y1) + h);

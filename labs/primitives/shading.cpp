@@ -28,21 +28,21 @@ protected:
     auto M = [&] { b.color(0.8f, 0, 0.8f); };
     auto C = [&] { b.color(0, 0.7f, 0.8f); };
     // Flat: a segment takes its 2nd vertex's colour, a triangle its 3rd, a quad its 4th, a polygon its 1st.
-    b.comment("a line strip: in GL_FLAT each segment takes its second vertex's colour");
+    b.comment(lab::tr("a line strip: in GL_FLAT each segment takes its second vertex's colour"));
     b.begin(gl::LineStrip);
     R(); b.vertex2i(20, 80); G(); b.vertex2i(80, 280); B(); b.vertex2i(140, 80); Y(); b.vertex2i(200, 280);
     b.end();
-    b.comment("a triangle strip: in GL_FLAT each triangle takes its third vertex's colour");
+    b.comment(lab::tr("a triangle strip: in GL_FLAT each triangle takes its third vertex's colour"));
     b.begin(gl::TriangleStrip);
     R(); b.vertex2i(240, 80); G(); b.vertex2i(240, 280); B(); b.vertex2i(320, 80);
     Y(); b.vertex2i(320, 280); M(); b.vertex2i(400, 80); C(); b.vertex2i(400, 280);
     b.end();
-    b.comment("two quads: in GL_FLAT each takes its fourth vertex's colour");
+    b.comment(lab::tr("two quads: in GL_FLAT each takes its fourth vertex's colour"));
     b.begin(gl::Quads);
     R(); b.vertex2i(460, 80); G(); b.vertex2i(560, 80); B(); b.vertex2i(560, 180); Y(); b.vertex2i(460, 180);
     M(); b.vertex2i(470, 200); C(); b.vertex2i(570, 200); R(); b.vertex2i(570, 290); G(); b.vertex2i(470, 290);
     b.end();
-    b.comment("a polygon: in GL_FLAT it takes its first vertex's colour");
+    b.comment(lab::tr("a polygon: in GL_FLAT it takes its first vertex's colour"));
     b.begin(gl::Polygon);
     R(); b.vertex2i(720, 70); G(); b.vertex2i(840, 130); B(); b.vertex2i(850, 240); Y(); b.vertex2i(740, 300);
     M(); b.vertex2i(660, 190);

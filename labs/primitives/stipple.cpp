@@ -40,14 +40,14 @@ protected:
       const float y = 350.0f - 62.0f * float(r);
       char pattern[96];
       std::snprintf(pattern, sizeof pattern, "glLineStipple (%d, 0x%04X)", b.state.stippleFactor, unsigned(b.state.stipplePattern));
-      b.comment(std::string(pattern) + ", one GL_LINE_STRIP: the pattern runs on from segment to segment");
+      b.comment(lab::fill(lab::tr("{}, one GL_LINE_STRIP: the pattern runs on from segment to segment"), {pattern}));
       b.begin(gl::LineStrip);
       b.vertex2f(330, y);
       b.vertex2f(410, y);
       b.vertex2f(460, y - 25);
       b.vertex2f(540, y - 25);
       b.end();
-      b.comment(std::string(pattern) + ", three GL_LINES: the pattern starts again with each segment");
+      b.comment(lab::fill(lab::tr("{}, three GL_LINES: the pattern starts again with each segment"), {pattern}));
       b.begin(gl::Lines);
       b.vertex2f(570, y);
       b.vertex2f(650, y);

@@ -44,7 +44,7 @@ protected:
     b.frame().governs = lab::ff::governs::PointSize;
     ortho2D(b, 1000, 600);  // the frame's first view: the cells' frames, in design units
     b.color(0.85f, 0.85f, 0.85f);
-    b.comment("the 24 cells' frames (light grey), one per glVertex form");
+    b.comment(lab::tr("the 24 cells' frames (light grey), one per glVertex form"));
     b.begin(gl::Lines);
     for (int row = 0; row < 4; ++row)
       for (int col = 0; col < 6; ++col) {
@@ -66,8 +66,9 @@ protected:
         const float w = size == 4 ? float(w_) : 1;
         b.state.pointSize = pointSize_;
         b.color(0.1f, 0.2f, 0.8f);
-        b.comment(std::string("Example 2.2's points by glVertex") + std::to_string(size) + kTypes[row] + (vector ? "v" : "") +
-                  (size == 4 ? ": x and y doubled, w = " + std::to_string(w_) : std::string()));
+        const std::string call = "glVertex" + std::to_string(size) + kTypes[row] + (vector ? "v" : "");
+        b.comment(size == 4 ? lab::fill(lab::tr("Example 2.2's points by {}: x and y doubled, w = {}"), {call, std::to_string(w_)})
+                            : lab::fill(lab::tr("Example 2.2's points by {}"), {call}));
         b.begin(gl::Points);
         b.vertexForm(kTypes[row], vector);
         for (const auto& p : kExample22) {

@@ -71,21 +71,24 @@ void place(Builder& b, const ff::Quadric& q, double yaw, double pitch, double as
   }
   if (q.style.texture) b.state.texture = 0;  // the frame's checker (GL_MODULATE)
   using ff::cNumber;
-  const std::string parts = std::to_string(q.slices) + " slices around z, " + std::to_string(q.stacks);
-  switch (q.kind) {
-    case ff::Quadric::Sphere: b.commentIfNone("the sphere of radius " + cNumber(float(q.radius)) + ": " + parts + " stacks"); break;
+    switch (q.kind) {
+    case ff::Quadric::Sphere: b.commentIfNone(lab::fill(lab::tr("the sphere of radius {}: {} slices around z, {} stacks"),
+                                 {cNumber(float(q.radius)), std::to_string(q.slices), std::to_string(q.stacks)}));
+      break;
     case ff::Quadric::Cylinder:
-      b.commentIfNone("the cylinder from radius " + cNumber(float(q.radius)) + " at z = 0 to " + cNumber(float(q.topRadius)) +
-                      " at z = " + cNumber(float(q.height)) + ": " + parts + " stacks");
+      b.commentIfNone(lab::fill(lab::tr("the cylinder from radius {} at z = 0 to {} at z = {}: {} slices around z, {} stacks"),
+                                {cNumber(float(q.radius)), cNumber(float(q.topRadius)), cNumber(float(q.height)),
+                                 std::to_string(q.slices), std::to_string(q.stacks)}));
       break;
     case ff::Quadric::Disk:
-      b.commentIfNone("the disk between radii " + cNumber(float(q.innerRadius)) + " and " + cNumber(float(q.radius)) + ": " +
-                      std::to_string(q.slices) + " slices, " + std::to_string(q.stacks) + " loops");
+      b.commentIfNone(lab::fill(lab::tr("the disk between radii {} and {}: {} slices, {} loops"),
+                                {cNumber(float(q.innerRadius)), cNumber(float(q.radius)), std::to_string(q.slices),
+                                 std::to_string(q.stacks)}));
       break;
     default:
-      b.commentIfNone("the partial disk from " + cNumber(float(q.startAngle)) + " degrees (from +y, clockwise), sweeping " +
-                      cNumber(float(q.sweepAngle)) + ": " + std::to_string(q.slices) + " slices, " + std::to_string(q.stacks) +
-                      " loops");
+      b.commentIfNone(lab::fill(lab::tr("the partial disk from {} degrees (from +y, clockwise), sweeping {}: {} slices, {} loops"),
+                                {cNumber(float(q.startAngle)), cNumber(float(q.sweepAngle)), std::to_string(q.slices),
+                                 std::to_string(q.stacks)}));
   }
   b.quadric(q);
   b.transform.clear();
@@ -169,7 +172,7 @@ protected:
         newView(b, f, x + 3, y + 3, 244, 200);
         b.view().clear = true;
         b.view().clearColor = {0.97f, 0.97f, 0.97f, 1};
-        b.comment(std::string(kCalls[k]) + " drawn with " + name);
+        b.comment(lab::fill(lab::tr("{} drawn with {}"), {kCalls[k], name}));
         place(b, o.make(k), yaw_, pitch_, 244.0 / 200.0, styles[row] == glu::Fill);
         label(f, x + 8, y + 210, name, row == 0 ? lab::Color{0.1f, 0.3f, 0.8f, 1} : lab::Color{0, 0, 0, 1});
       }

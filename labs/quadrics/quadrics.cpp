@@ -48,7 +48,7 @@ void drawConic(Builder& b, const cn::Equation& e, glm::dvec2 c, double half, dou
   b.view().projection = {ff::ortho2D(c.x - half, c.x + half, c.y - half, c.y + half)};
   // The unit grid (light grey) and the axes x1, x2 (dark grey) where they cross the square.
   b.color(0.88f, 0.88f, 0.88f);
-  b.comment("the unit grid (light grey)");
+  b.comment(lab::tr("the unit grid (light grey)"));
   b.begin(gl::Lines);
   for (double g = std::ceil(c.x - half); g <= c.x + half; ++g) {
     b.vertex2f(float(g), float(c.y - half)); b.vertex2f(float(g), float(c.y + half));
@@ -58,14 +58,14 @@ void drawConic(Builder& b, const cn::Equation& e, glm::dvec2 c, double half, dou
   }
   b.end();
   b.color(0.45f, 0.45f, 0.45f);
-  b.comment("the axes x1 and x2 (dark grey)");
+  b.comment(lab::tr("the axes x1 and x2 (dark grey)"));
   b.begin(gl::Lines);
   b.vertex2f(float(c.x - half), 0); b.vertex2f(float(c.x + half), 0);
   b.vertex2f(0, float(c.y - half)); b.vertex2f(0, float(c.y + half));
   b.end();
   const cn::Canonical k = cn::canonical(e);
   // The canonical frame: the axes of the squares (and the parabola's axis) from the new origin.
-  b.comment("the canonical frame (orange): the eigenvectors of a from the centre / vertex");
+  b.comment(lab::tr("the canonical frame (orange): the eigenvectors of a from the centre / vertex"));
   b.color(kCanonical[0], kCanonical[1], kCanonical[2]);
   b.begin(gl::Lines);
   std::vector<glm::dvec3> frame = k.axes;
@@ -89,7 +89,7 @@ void drawConic(Builder& b, const cn::Equation& e, glm::dvec2 c, double half, dou
       t0 = std::max(t0, std::min(a, z));
       t1 = std::min(t1, std::max(a, z));
     }
-    b.comment("the line of centres (magenta, dashed)");
+    b.comment(lab::tr("the line of centres (magenta, dashed)"));
     b.state.lineStipple = true;
     b.state.stipplePattern = 0x0F0F;
     b.color(kCentre[0], kCentre[1], kCentre[2]);
@@ -100,7 +100,7 @@ void drawConic(Builder& b, const cn::Equation& e, glm::dvec2 c, double half, dou
     b.state.lineStipple = false;
   }
   const cn::Curve curve = cn::curve(k, c, half, tolerance);
-  b.comment("the real points of " + e.text() + ": " + cn::type(k));
+  b.comment(lab::fill(lab::tr("the real points of {}: {}"), {e.text(), lab::tr(cn::type(k))}));
   b.state.lineWidth = 2;
   b.color(kCurve[0], kCurve[1], kCurve[2]);
   for (const auto& piece : curve.pieces) {
@@ -116,7 +116,7 @@ void drawConic(Builder& b, const cn::Equation& e, glm::dvec2 c, double half, dou
     b.end();
   }
   if (centres.dimension == 0) {
-    b.comment("the centre (magenta)");
+    b.comment(lab::tr("the centre (magenta)"));
     b.state.pointSize = 8;
     b.color(kCentre[0], kCentre[1], kCentre[2]);
     b.begin(gl::Points);
@@ -205,7 +205,7 @@ void drawQuadric(Builder& b, const cn::Equation& e, double half, int resolution)
   b.state = ff::State();
   b.state.depthTest = true;
   b.color(0.7f, 0.7f, 0.7f);
-  b.comment("the box |x1|, |x2|, |x3| <= " + ff::cNumber(float(half)) + " that cuts the surface: its 12 edges, grey");
+  b.comment(lab::fill(lab::tr("the box |x1|, |x2|, |x3| <= {} that cuts the surface: its 12 edges, grey"), {ff::cNumber(float(half))}));
   b.begin(gl::Lines);
   const float h = float(half);
   for (int a = 0; a < 3; ++a)
@@ -220,7 +220,7 @@ void drawQuadric(Builder& b, const cn::Equation& e, double half, int resolution)
   b.end(std::make_shared<const ff::Procedure>(ff::Procedure{"box", kBox, "box (" + ff::cNumber(h) + ")", {}}));
   axes(b, float(std::round(600.0 * half) / 1000), 2);  // 0.6 of the cube's half side, to 3 places (0.96)
   if (!s.positions.empty()) {
-    b.comment(e.text() + ": " + cn::type(k));
+    b.comment(e.text() + ": " + lab::tr(cn::type(k)));
     b.state.lighting = true;
     b.state.front.ambient = {0.45f, 0.3f, 0.15f, 1};
     b.state.front.diffuse = {0.95f, 0.6f, 0.25f, 1};
@@ -246,14 +246,14 @@ void drawQuadric(Builder& b, const cn::Equation& e, double half, int resolution)
     b.state.lineWidth = 4;
     b.state.pointSize = 10;
     b.color(kCurve[0], kCurve[1], kCurve[2]);
-    b.comment("the surface's real lines (where it is only lines)");
+    b.comment(lab::tr("the surface's real lines (where it is only lines)"));
     for (const auto& l : s.lines) {
       b.begin(gl::LineStrip);
       for (const glm::dvec3& p : l) b.vertex3f(float(p.x), float(p.y), float(p.z));
       b.end();
     }
     if (!s.points.empty()) {
-      b.comment("the surface's real points (where it is only points)");
+      b.comment(lab::tr("the surface's real points (where it is only points)"));
       b.begin(gl::Points);
       for (const glm::dvec3& p : s.points) b.vertex3f(float(p.x), float(p.y), float(p.z));
       b.end();

@@ -216,7 +216,7 @@ std::shared_ptr<const ff::Procedure> surfaceProcedure(const cn::Equation& e, con
     if (p.nu > 96 || p.nv > 96) return nullptr;  // beyond the C grid's size: the vertices are written out
   std::string name;
   for (char c : type) name += c == ' ' ? '_' : c;
-  std::string d = "/* " + e.text() + ": " + type + ", cut by the cube |x_i| <= " + exact(half) + " */\n";
+  std::string d = "/* " + lab::fill(lab::tr("{}: {}, cut by the cube |x_i| <= {}"), {e.text(), lab::tr(type), exact(half)}) + " */\n";
   d += "void " + name + " (void)\n{\n";
   std::string q = "static const Quadric q = {{";
   for (int i = 0; i < 4; ++i) {

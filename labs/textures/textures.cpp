@@ -34,8 +34,9 @@ lab::ff::FrameDesc describe(const Setup& s, const lab::Frame& f) {
     q.slices = 48;
     q.stacks = 32;
     dr.geometry = q;
-    dr.comment = "the globe: a lit sphere of radius 2, its texture coordinates from GLU (gluQuadricTexture), turned " +
-                 ff::cNumber(s.sphereAngle) + " degrees about y";
+    dr.comment = lab::fill(lab::tr("the globe: a lit sphere of radius 2, its texture coordinates from GLU (gluQuadricTexture), "
+                                   "turned {} degrees about y"),
+                           {ff::cNumber(s.sphereAngle)});
     v.draws.push_back(dr);
     d.views.push_back(v);
   }
@@ -58,11 +59,13 @@ lab::ff::FrameDesc describe(const Setup& s, const lab::Frame& f) {
     dr.geometry = b;
     auto pt = [](glm::vec2 p) { return "(" + ff::cNumber(p.x) + ", " + ff::cNumber(p.y) + ")"; };
     const std::string& name = s.textures[size_t(q.texture)].name;
-    dr.comment = !q.comment.empty() ? q.comment
-                                    : "the texture " + (name.empty() ? std::to_string(q.texture + 1) : name) + " on the rectangle " +
-                                          pt(q.corners[0]) + " - " + pt(q.corners[2]) + ", (s, t) from " +
-                                          (oneD ? ff::cNumber(q.texcoords[0].x) : pt(q.texcoords[0])) + " to " +
-                                          (oneD ? ff::cNumber(q.texcoords[2].x) : pt(q.texcoords[2]));
+    dr.comment = !q.comment.empty()
+                     ? lab::tr(q.comment)
+                     : lab::fill(oneD ? lab::tr("the texture {} on the rectangle {} - {}, s from {} to {}")
+                                      : lab::tr("the texture {} on the rectangle {} - {}, (s, t) from {} to {}"),
+                                 {name.empty() ? std::to_string(q.texture + 1) : name, pt(q.corners[0]), pt(q.corners[2]),
+                                  oneD ? ff::cNumber(q.texcoords[0].x) : pt(q.texcoords[0]),
+                                  oneD ? ff::cNumber(q.texcoords[2].x) : pt(q.texcoords[2])});
     flat.draws.push_back(dr);
   }
   d.views.push_back(flat);

@@ -42,7 +42,7 @@ protected:
     axes(b, 4);
     const ff::MatrixOp t = ff::translate(t_[0], t_[1], t_[2]), s = ff::scale(s_[0], s_[1], s_[2]);
     const bool translateFirstInCode = which == 0 || swap_;
-    b.comment(translateFirstInCode ? "written: translate, then scale; applied: scale first" : "written: scale, then translate; applied: translate first");
+    b.comment(translateFirstInCode ? lab::tr("written: translate, then scale; applied: scale first") : lab::tr("written: scale, then translate; applied: translate first"));
     b.transform = translateFirstInCode ? ff::Transform{t, s} : ff::Transform{s, t};
     cube(b, false);
     marker(b, {1, 1, 1, 1}, kMagenta);

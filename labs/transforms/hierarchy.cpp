@@ -72,7 +72,7 @@ protected:
     grid(b, 10, 1, {0.87f, 0.87f, 0.87f, 1});
     axes(b, 1.5f);
 
-    b.comment("the base, turned about Ox2");
+    b.comment(lab::tr("the base, turned about Ox2"));
     b.pushMatrix();                                      // depth 1
     b.rotate(a.base, 0, 1, 0);
     b.pushMatrix();
@@ -80,16 +80,16 @@ protected:
     b.translate(-0.5, 0, -0.5);
     cube(b, false);
     b.popMatrix();
-    b.comment("the upper arm: up to the shoulder, turned about the local Ox3");
+    b.comment(lab::tr("the upper arm: up to the shoulder, turned about the local Ox3"));
     b.translate(0, 0.4, 0);
     b.rotate(a.shoulder, 0, 0, 1);
     segment(b, kUpper, 0.4);
-    b.comment("the forearm, in the upper arm's frame: moved to the elbow, turned");
+    b.comment(lab::tr("the forearm, in the upper arm's frame: moved to the elbow, turned"));
     b.translate(kUpper, 0, 0);
     b.rotate(a.elbow, 0, 0, 1);
     marker(b, {0, 0, 0, 1}, kOrange);
     segment(b, kFore, 0.3);
-    b.comment("the wrist: two sibling fingers, each from the wrist's frame");
+    b.comment(lab::tr("the wrist: two sibling fingers, each from the wrist's frame"));
     b.translate(kFore, 0, 0);
     marker(b, {0, 0, 0, 1}, kCyan);
     b.pushMatrix();                                      // depth 2

@@ -61,7 +61,7 @@ protected:
     setCamera(b.view(), railCamera(), 1.0);
     b.state.depthTest = true;
     const glm::dvec3 d = direction(), across(-d.z, 0, d.x);  // across the rails, in the ground plane
-    b.comment("two rails: from a real point [x1, 0, x3, 1] to their common point at infinity [d1, 0, d3, 0]");
+    b.comment(lab::tr("two rails: from a real point [x1, 0, x3, 1] to their common point at infinity [d1, 0, d3, 0]"));
     b.state.lineWidth = 3;
     b.color(0.25f, 0.25f, 0.3f);
     b.begin(gl::Lines);
@@ -72,7 +72,7 @@ protected:
     }
     b.end();
     b.state.lineWidth = 2;
-    b.comment("sleepers: equal lengths, shorter with distance");
+    b.comment(lab::tr("sleepers: equal lengths, shorter with distance"));
     b.color(0.55f, 0.4f, 0.25f);
     b.begin(gl::Lines);
     for (int k = 0; k < 24; ++k) {
@@ -83,7 +83,7 @@ protected:
     }
     b.end();
     b.state.lineWidth = 1;
-    b.comment("the vanishing point: glVertex4f with X0 = 0");
+    b.comment(lab::tr("the vanishing point: glVertex4f with X0 = 0"));
     marker(b, glm::vec4(glm::vec3(d), 0), kMagenta, 11);
 
     // ---- Right: Example 3.1's line d and a parallel line, towards [1, 2, -1, 0].
@@ -92,7 +92,7 @@ protected:
     b.view().clearColor = {0.96f, 0.96f, 0.93f, 1};
     setCamera(b.view(), lineCamera(), 400.0 / 600.0);
     b.state.lineWidth = 2;
-    b.comment("d through (0, -1, -3), and its parallel through (2, -1, -3), to [1, 2, -1, 0]");
+    b.comment(lab::tr("d through (0, -1, -3), and its parallel through (2, -1, -3), to [1, 2, -1, 0]"));
     b.begin(gl::Lines);
     b.color(0.8f, 0.35f, 0.1f);
     b.vertex3f(0, -1, -3);

@@ -87,14 +87,14 @@ protected:
     setCamera(b.view(), Camera::orbit(yaw_, pitch_, 11, {0.5, 0.5, 0.5}), 1.0);
     b.state.depthTest = true;
     grid(b, 10, 1, {0.88f, 0.88f, 0.88f, 1});
-    b.comment("the unit cube where it is, as a grey ghost");
+    b.comment(lab::tr("the unit cube where it is, as a grey ghost"));
     cube(b, true);
     axes(b, 3);
-    b.comment("the cube moved by one call");
+    b.comment(lab::tr("the cube moved by one call"));
     b.transform = {call()};
     cube(b, false);
     b.transform.clear();
-    b.comment("the vertex (1, 1, 1) before and after, over everything");
+    b.comment(lab::tr("the vertex (1, 1, 1) before and after, over everything"));
     marker(b, {1, 1, 1, 1}, kCyan);
     b.transform = {call()};
     marker(b, {1, 1, 1, 1}, kMagenta);

@@ -58,7 +58,7 @@ protected:
     b.state.depthTest = true;
     cube(b, false);
     if (!imageSide) {
-      b.comment("the real points that A sends to infinity: the plane x1 + x2 - x3 + 2 = 0");
+      b.comment(lab::tr("the real points that A sends to infinity: the plane x1 + x2 - x3 + 2 = 0"));
       b.color(1, 0.75f, 0.45f);
       b.begin(gl::Lines);
       for (int i = 0; i <= 6; ++i) {
@@ -69,7 +69,7 @@ protected:
       }
       b.end();
     }
-    b.comment("the segment from P to Q");
+    b.comment(lab::tr("the segment from P to Q"));
     b.state.lineWidth = 2;
     b.color(0.3f, 0.3f, 0.3f);
     b.begin(gl::Lines);
@@ -100,7 +100,7 @@ protected:
     setCamera(b.view(), right, 500.0 / 600.0);
     // glMultMatrixf reads 16 numbers column by column: A's columns, not the rows the notes print.
     const glm::dmat4 a = toGlm(kA);
-    b.comment(transpose_ ? "A's rows passed as columns: this is A transposed" : "T_A: every vertex X becomes A X");
+    b.comment(transpose_ ? lab::tr("A's rows passed as columns: this is A transposed") : lab::tr("T_A: every vertex X becomes A X"));
     b.transform = {ff::multMatrix(glm::mat4(transpose_ ? glm::transpose(a) : a))};
     content(b, true);
     b.transform.clear();

@@ -71,7 +71,7 @@ protected:
     b.popMatrix();
     b.state.lineWidth = 2;
     b.color(0.1f, 0.2f, 0.85f);
-    b.comment("the object's tip: a blue stick along its z axis");
+    b.comment(lab::tr("the object's tip: a blue stick along its z axis"));
     b.begin(gl::Lines);
     b.vertex3f(0, 0, 0);
     b.vertex3f(0, 0, float(kTip));
@@ -87,7 +87,7 @@ protected:
   }
   static void circle(Builder& b, float r, int plane, const lab::Color& c) {  // plane: the axis it is normal to
     b.color(c[0], c[1], c[2]);
-    b.commentIfNone(std::string("a gimbal ring of radius ") + lab::ff::cNumber(r) + ", normal to the " + "xyz"[plane] + " axis");
+    b.commentIfNone(lab::fill(lab::tr("a gimbal ring of radius {}, normal to the {} axis"), {lab::ff::cNumber(r), std::string(1, "xyz"[plane])}));
     b.begin(gl::LineLoop);
     for (int k = 0; k < 72; ++k) {
       const float a = float(k) * 6.2831853f / 72, u = r * std::cos(a), v = r * std::sin(a);
@@ -117,7 +117,7 @@ protected:
     object(b, false);
     marker(b, {0.5f, 0.5f, 0.5f, 1}, kMagenta);
     b.popMatrix();
-    b.comment("glMultMatrixf (the matrix of v -> q v q*)");
+    b.comment(lab::tr("glMultMatrixf (the matrix of v -> q v q*)"));
     b.pushMatrix();
     b.translate(1.1, 0, 0);
     b.multMatrix(glm::mat4(quat::matrix(qq)));
@@ -133,7 +133,7 @@ protected:
     circle(b, float(kTip), 2, {0.8f, 0.8f, 0.8f, 1});
     const quat::Euler e0 = euler(euler0_), e1 = euler(euler1_);
     const quat::Quat q0 = quat::fromEuler(e0), q1 = quat::fromEuler(e1);
-    b.comment("the tip's path: slerp (blue) and Euler angles interpolated (red), 40 steps each");
+    b.comment(lab::tr("the tip's path: slerp (blue) and Euler angles interpolated (red), 40 steps each"));
     b.state.lineWidth = 2;
     for (int path = 0; path < 2; ++path) {
       b.color(path ? 0.85f : 0.15f, 0.2f, path ? 0.15f : 0.85f);
@@ -146,7 +146,7 @@ protected:
       b.end();
     }
     b.state.lineWidth = 1;
-    b.comment("the object at slerp (q0, q1, t), and the Euler point");
+    b.comment(lab::tr("the object at slerp (q0, q1, t), and the Euler point"));
     b.pushMatrix();
     b.multMatrix(glm::mat4(quat::matrix(quat::slerp(q0, q1, tt))));
     b.scale(0.6, 0.6, 1);
@@ -168,7 +168,7 @@ protected:
     // ---- 3. Gimbal lock.
     camera(b, f, 2, 7);
     const quat::Euler g = euler(gimbal_);
-    b.comment("three gimbals: yaw about Ox2, then pitch about the turned Ox1, then roll");
+    b.comment(lab::tr("three gimbals: yaw about Ox2, then pitch about the turned Ox1, then roll"));
     b.pushMatrix();
     b.rotate(g.yaw, 0, 1, 0);
     b.state.lineWidth = 3;

@@ -131,7 +131,7 @@ protected:
       b.view().clearColor = {0.55f, 0.75f, 0.95f, 1};
       b.view().projection = {ff::perspective(50, 1, n, far_)};
       b.view().view = {ff::lookAt({0, 3, 6}, {0, 0, -10}, {0, 1, 0})};
-      b.comment("every vertex coloured by the window depth gluPerspective and gluLookAt give it");
+      b.comment(lab::tr("every vertex coloured by the window depth gluPerspective and gluLookAt give it"));
       scene(b, n);
       b.flush();
       using lab::proj::num;

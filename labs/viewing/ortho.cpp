@@ -48,7 +48,7 @@ protected:
     if (!normalised_ || !valid) return ViewingScene::outside(b, c, fr, valid);
     // The outside view in normalised coordinates: the world through P (R T), and the cube.
     setCamera(b.view(), Camera::orbit(yaw_, pitch_, 7, {0, 0, 0}, 45), 500.0 / 600.0);
-    b.comment("the world after glOrtho's matrix (4.1) and R T: inside the cube [-1, 1]^3 is what is kept");
+    b.comment(lab::tr("the world after glOrtho's matrix (4.1) and R T: inside the cube [-1, 1]^3 is what is kept"));
     world(b, {ff::multMatrix(glm::mat4(c.projection.matrix() * lab::view::viewingMatrix(fr, c.eye)))});
     b.state.lineWidth = 2;
     b.color(0.55f, 0.2f, 0.7f);

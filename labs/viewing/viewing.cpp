@@ -93,7 +93,7 @@ std::vector<Probe> ViewingScene::probes(const lab::Frame& f) const {
 void ViewingScene::outside(Builder& b, const CameraSpec& c, const lab::view::ViewFrame& fr, bool valid) const {
   setCamera(b.view(), Camera::orbit(yaw_, pitch_, outsideDistance_, outsideTarget_, 45), 500.0 / 600.0);
   world(b);
-  b.comment("the camera: P0 (black), Pref (orange) and the line of sight");
+  b.comment(lab::tr("the camera: P0 (black), Pref (orange) and the line of sight"));
   b.state.lineWidth = 1;
   b.color(0.2f, 0.2f, 0.2f);
   b.begin(gl::Lines);
@@ -103,7 +103,7 @@ void ViewingScene::outside(Builder& b, const CameraSpec& c, const lab::view::Vie
   marker(b, glm::vec4(glm::vec3(c.eye), 1), {0, 0, 0, 1}, 9);
   marker(b, glm::vec4(glm::vec3(c.ref), 1), kOrange, 9);
   if (fr.ok) {
-    b.comment("the viewing frame at P0: u (red), v (green), n (blue)");
+    b.comment(lab::tr("the viewing frame at P0: u (red), v (green), n (blue)"));
     b.state.lineWidth = 3;
     b.begin(gl::Lines);
     const glm::dvec3 axesOf[3] = {fr.u, fr.v, fr.n};
@@ -118,7 +118,7 @@ void ViewingScene::outside(Builder& b, const CameraSpec& c, const lab::view::Vie
     b.state.lineWidth = 1;
   }
   if (valid) {
-    b.comment("the view volume: the cube [-1, 1]^3 pulled back by (P (R T))^-1 = (R T)^-1 P^-1");
+    b.comment(lab::tr("the view volume: the cube [-1, 1]^3 pulled back by (P (R T))^-1 = (R T)^-1 P^-1"));
     const glm::dmat4 V = lab::view::viewingMatrix(fr, c.eye), P = c.projection.matrix();
     b.transform = {ff::multMatrix(glm::mat4(glm::inverse(V))), ff::multMatrix(glm::mat4(glm::inverse(P)))};
     b.state.lineWidth = 2;
@@ -155,7 +155,7 @@ void ViewingScene::build(Builder& b, lab::Frame& f) const {
   if (bad.empty()) {
     b.view().projection = c.projection.calls();
     b.view().view = {ff::lookAt(c.eye, c.ref, c.up)};
-    b.comment("the world, seen by the camera");
+    b.comment(lab::tr("the world, seen by the camera"));
     world(b);
   }
 
