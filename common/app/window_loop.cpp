@@ -145,8 +145,9 @@ struct CodeView {
     return out;
   }
   void update(SceneSlot& s, const Frame& frame) {
-    if (defaultsOf != s.info->name) {
-      defaultsOf = s.info->name;
+    // The language is part of both keys: the comments are in it (the panel's switch changes it).
+    if (defaultsOf != s.info->name + "|" + language()) {
+      defaultsOf = s.info->name + "|" + language();
       defaults.clear();
       try {  // a fresh scene with its own defaults: no --set, no panel changes
         std::unique_ptr<Scene> fresh = s.info->make();
@@ -158,7 +159,7 @@ struct CodeView {
       } catch (const std::exception&) {
       }
     }
-    const std::string k = s.info->name + "|" + s.params.summary() + "|" + std::to_string(frame.time);
+    const std::string k = s.info->name + "|" + s.params.summary() + "|" + std::to_string(frame.time) + "|" + language();
     if (k == key) return;
     key = k;
     lines.clear();
