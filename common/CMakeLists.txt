@@ -104,8 +104,18 @@ set(_font "${CMAKE_BINARY_DIR}/generated/unicode_font.cpp")
 add_custom_command(OUTPUT "${_font}"
   COMMAND "${CMAKE_COMMAND}" -DIN=${LAB_UNICODE_FONT} -DNAME=kUnicodeFont -DWHAT=DejaVuSans.ttf -DOUT=${_font} -P "${CMAKE_SOURCE_DIR}/cmake/EmbedBytes.cmake"
   DEPENDS "${LAB_UNICODE_FONT}" "${CMAKE_SOURCE_DIR}/cmake/EmbedBytes.cmake" COMMENT "DejaVu Sans, built in")
+# Its monospace sibling, for the lines whose columns must line up (a code listing, a matrix's rows,
+# the panel's code view): ProggyClean, the English font, is monospace; DejaVu Sans is not.
+find_file(LAB_UNICODE_MONO_FONT DejaVuSansMono.ttf PATHS /usr/share/fonts/truetype/dejavu NO_DEFAULT_PATH NO_CMAKE_FIND_ROOT_PATH)
+if(NOT LAB_UNICODE_MONO_FONT)
+  message(FATAL_ERROR "DejaVuSansMono.ttf not found in /usr/share/fonts/truetype/dejavu: install Debian's fonts-dejavu-core package (scripts/install-deps.sh does)")
+endif()
+set(_mono "${CMAKE_BINARY_DIR}/generated/unicode_mono_font.cpp")
+add_custom_command(OUTPUT "${_mono}"
+  COMMAND "${CMAKE_COMMAND}" -DIN=${LAB_UNICODE_MONO_FONT} -DNAME=kUnicodeMonoFont -DWHAT=DejaVuSansMono.ttf -DOUT=${_mono} -P "${CMAKE_SOURCE_DIR}/cmake/EmbedBytes.cmake"
+  DEPENDS "${LAB_UNICODE_MONO_FONT}" "${CMAKE_SOURCE_DIR}/cmake/EmbedBytes.cmake" COMMENT "DejaVu Sans Mono, built in")
 
-add_library(lab_common STATIC app/app.cpp app/cli.cpp app/window_loop.cpp app/params.cpp app/text.cpp app/platform.cpp app/glossary.cpp "${_font}")
+add_library(lab_common STATIC app/app.cpp app/cli.cpp app/window_loop.cpp app/params.cpp app/text.cpp app/platform.cpp app/glossary.cpp "${_font}" "${_mono}")
 add_library(lab::common ALIAS lab_common)
 target_compile_definitions(lab_common PRIVATE LAB_PROJECT_VERSION="${PROJECT_VERSION}")
 target_compile_options(lab_common PRIVATE -Wall -Wextra)

@@ -23,6 +23,7 @@ struct Label {
   float x = 0, y = 0;
   std::string text;
   Color color{0, 0, 0, 1};
+  bool monospace = false;  // code or a matrix's rows: its columns line up (common/app/text.hpp)
 };
 
 // What a scene sees of the frame it draws: the offscreen size and the fixed-step clock.
@@ -36,6 +37,10 @@ struct Frame {
   // "D" is not a word).
   void label(float x, float y, std::string text, Color color = {0, 0, 0, 1}) {
     labels.push_back({x, y, std::move(text), color});
+  }
+  // A line of a listing (code, a matrix's rows) in a font of fixed width, so its columns line up.
+  void codeLabel(float x, float y, std::string text, Color color = {0, 0, 0, 1}) {
+    labels.push_back({x, y, std::move(text), color, true});
   }
 };
 

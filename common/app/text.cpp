@@ -9,9 +9,11 @@
 
 namespace lab {
 
-// DejaVu Sans, built in (generated from fonts-dejavu-core by cmake/EmbedBytes.cmake).
+// DejaVu Sans and DejaVu Sans Mono, built in (generated from fonts-dejavu-core by cmake/EmbedBytes.cmake).
 extern const unsigned char kUnicodeFont[];
 extern const unsigned long kUnicodeFontSize;
+extern const unsigned char kUnicodeMonoFont[];
+extern const unsigned long kUnicodeMonoFontSize;
 
 const unsigned short* unicodeGlyphRanges() {
   static const unsigned short ranges[] = {
@@ -27,12 +29,13 @@ const unsigned short* unicodeGlyphRanges() {
   return ranges;
 }
 
-ImFont* addUnicodeFont(ImFontAtlas& atlas, float pixels) {
+ImFont* addUnicodeFont(ImFontAtlas& atlas, float pixels, bool monospace) {
   ImFontConfig cfg;
   cfg.FontDataOwnedByAtlas = false;  // the bytes are the program's own, never freed
   cfg.OversampleH = cfg.OversampleV = 1;
   cfg.PixelSnapH = true;
-  return atlas.AddFontFromMemoryTTF(const_cast<unsigned char*>(kUnicodeFont), int(kUnicodeFontSize), pixels, &cfg,
+  unsigned char* bytes = const_cast<unsigned char*>(monospace ? kUnicodeMonoFont : kUnicodeFont);
+  return atlas.AddFontFromMemoryTTF(bytes, int(monospace ? kUnicodeMonoFontSize : kUnicodeFontSize), pixels, &cfg,
                                     unicodeGlyphRanges());
 }
 
@@ -57,29 +60,35 @@ struct Font {
   ImFont* font = nullptr;
   unsigned char* alpha = nullptr;
   int w = 0, h = 0;
-  explicit Font(bool unicode) {
+  enum Kind { Pixel, Unicode, UnicodeMono };
+  explicit Font(Kind kind) {
     ImFontConfig cfg;
     cfg.OversampleH = cfg.OversampleV = 1;
     cfg.PixelSnapH = true;
-    font = unicode ? addUnicodeFont(atlas, kLabelHeight) : atlas.AddFontDefault(&cfg);
+    font = kind == Pixel ? atlas.AddFontDefault(&cfg) : addUnicodeFont(atlas, kLabelHeight, kind == UnicodeMono);
     atlas.GetTexDataAsAlpha8(&alpha, &w, &h);
   }
   // The glyph of code point cp, or none (FindGlyphNoFallback: a missing letter is not drawn as '?').
   const ImFontGlyph* glyph(unsigned cp) const { return cp > 0xFFFF ? nullptr : font->FindGlyphNoFallback(ImWchar(cp)); }
 };
-// English: ProggyClean, as every reference was drawn; Romanian: DejaVu Sans.
-Font& font() {
+// English: ProggyClean (of fixed width), as every reference was drawn; Romanian: DejaVu Sans, or
+// DejaVu Sans Mono for a monospace label.
+Font& font(bool monospace) {
   if (language() == "ro") {
-    static Font unicode(true);
+    if (monospace) {
+      static Font mono(Font::UnicodeMono);
+      return mono;
+    }
+    static Font unicode(Font::Unicode);
     return unicode;
   }
-  static Font pixel(false);
+  static Font pixel(Font::Pixel);
   return pixel;
 }
 }  // namespace
 
-std::vector<unsigned> missingGlyphs(const std::string& text) {
-  Font& f = font();
+std::vector<unsigned> missingGlyphs(const std::string& text, bool monospace) {
+  Font& f = font(monospace);
   std::vector<unsigned> out;
   for (size_t i = 0; i < text.size();) {
     const unsigned cp = nextCodePoint(text, i);
@@ -88,8 +97,8 @@ std::vector<unsigned> missingGlyphs(const std::string& text) {
   return out;
 }
 
-float labelWidth(const std::string& text) {
-  Font& f = font();
+float labelWidth(const std::string& text, bool monospace) {
+  Font& f = font(monospace);
   float w = 0;
   for (size_t i = 0; i < text.size();)
     if (const ImFontGlyph* g = f.glyph(nextCodePoint(text, i))) w += g->AdvanceX;
@@ -97,9 +106,9 @@ float labelWidth(const std::string& text) {
 }
 
 std::vector<Box> drawLabels(Image& img, const std::vector<Label>& labels, std::vector<std::string>* outside) {
-  Font& f = font();
   std::vector<Box> boxes;
   for (const auto& l : labels) {
+    Font& f = font(l.monospace);
     Box box;
     box.x0 = img.width; box.y0 = img.height;
     float penX = std::round(l.x);

@@ -195,6 +195,7 @@ public:
     ImGuiIO& io = ImGui::GetIO();
     if (io.Fonts->Fonts.empty()) io.Fonts->AddFontDefault();
     romanianFont_ = addUnicodeFont(*io.Fonts, 13.0f);
+    romanianMonoFont_ = addUnicodeFont(*io.Fonts, 13.0f, true);  // the code view's, its columns aligned
     while (!window_.shouldClose()) {
       window_.poll();
       handleKeys();
@@ -386,7 +387,9 @@ private:
     for (const auto& l : frame_.labels) {
       float px = (float(at.dx) + l.x * at.scale) / sx;
       float py = (float(at.wh - at.dy) - l.y * at.scale) / sy - size * 0.8f;
-      dl->AddText(ImGui::GetFont(), size, ImVec2(px, py),
+      // A listing's line or a matrix's row in Romanian: DejaVu Sans Mono, as drawLabels draws it.
+      ImFont* font = l.monospace && language() == "ro" && romanianMonoFont_ ? romanianMonoFont_ : ImGui::GetFont();
+      dl->AddText(font, size, ImVec2(px, py),
                   ImGui::ColorConvertFloat4ToU32(ImVec4(l.color[0], l.color[1], l.color[2], l.color[3])), l.text.c_str());
     }
   }
@@ -452,10 +455,13 @@ private:
       // Wrapped at the column's edge (a long call continues on the next line), not cut off.
       ImGui::BeginChild("code", ImVec2(0, ImGui::GetTextLineHeightWithSpacing() * 18), true);
       ImGui::PushTextWrapPos(0.0f);
+      const bool mono = language() == "ro" && romanianMonoFont_;  // English: ProggyClean, monospace too
+      if (mono) ImGui::PushFont(romanianMonoFont_);
       for (const auto& [text, changed] : code_.lines) {
         if (changed) ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.3f, 1.0f), "* %s", text.c_str());
         else ImGui::Text("  %s", text.c_str());
       }
+      if (mono) ImGui::PopFont();
       ImGui::PopTextWrapPos();
       ImGui::EndChild();
     }
@@ -488,7 +494,8 @@ private:
   CodeView code_;
   size_t current_ = 0;
   bool panel_ = true, showLegacy_;
-  ImFont* romanianFont_ = nullptr;  // DejaVu Sans in the window's atlas
+  ImFont* romanianFont_ = nullptr;      // DejaVu Sans in the window's atlas
+  ImFont* romanianMonoFont_ = nullptr;  // DejaVu Sans Mono
   std::string message_;
   std::unique_ptr<Framebuffer> fb_;
   std::unique_ptr<ff::ModernRenderer> modern_;  // the scene's renderer (its caches), made when it starts

@@ -152,10 +152,14 @@ void KitScene::label(lab::Frame& f, float x, float y, const std::string& text, l
   f.label(x * float(f.width) / designWidth(), y * float(f.height) / designHeight(), text, c);
 }
 
+void KitScene::codeLabel(lab::Frame& f, float x, float y, const std::string& text, lab::Color c) const {
+  f.codeLabel(x * float(f.width) / designWidth(), y * float(f.height) / designHeight(), text, c);
+}
+
 void KitScene::matrixLabel(lab::Frame& f, float x, float y, const std::string& title, const glm::dmat4& m) const {
   label(f, x, y, title);
   const auto r = lab::proj::rows(m, 3);
-  for (size_t i = 0; i < r.size(); ++i) label(f, x, y - 15 * float(i + 1), r[i]);
+  for (size_t i = 0; i < r.size(); ++i) codeLabel(f, x, y - 15 * float(i + 1), r[i]);  // its columns aligned
 }
 
 void KitScene::newView(Builder& b, const lab::Frame& f, float x, float y, float w, float h) const {

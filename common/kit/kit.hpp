@@ -95,6 +95,8 @@ protected:
   // A label at (x, y) in design units (origin bottom-left), scaled with the frame: the one way a
   // scene places its text.
   void label(lab::Frame& f, float x, float y, const std::string& text, lab::Color c = {0, 0, 0, 1}) const;
+  // The same, in a font of fixed width: a line of a code listing or of a matrix, columns aligned.
+  void codeLabel(lab::Frame& f, float x, float y, const std::string& text, lab::Color c = {0, 0, 0, 1}) const;
   // A 4x4 matrix as four label rows under a title, the first row at y.
   void matrixLabel(lab::Frame& f, float x, float y, const std::string& title, const glm::dmat4& m) const;
   // The view rectangle (x, y, w, h) in pixels of a design-unit rectangle.

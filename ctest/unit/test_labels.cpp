@@ -58,8 +58,9 @@ TEST(Labels, TheRomanianFontHasEveryLetterOfTheCatalogue) {
                           [](const std::string&, const std::string& str, void* user) {
                             auto& s = *static_cast<Seen*>(user);
                             ++s.entries;
-                            for (unsigned cp : lab::missingGlyphs(str))
-                              if (s.missing.size() < 200) s.missing += std::to_string(cp) + " in \"" + str.substr(0, 40) + "\"; ";
+                            for (bool mono : {false, true})  // DejaVu Sans and DejaVu Sans Mono
+                              for (unsigned cp : lab::missingGlyphs(str, mono))
+                                if (s.missing.size() < 200) s.missing += std::to_string(cp) + " in \"" + str.substr(0, 40) + "\"; ";
                           },
                           &seen));
   EXPECT_GT(seen.entries, 300);
@@ -90,4 +91,28 @@ TEST(Labels, CommaBelowAndBreveAreDrawn) {
   lab::Box en;
   drawn("Ab", &en);
   EXPECT_FLOAT_EQ(lab::labelWidth("Ab"), 14.0f);  // ProggyClean: 7 px a letter
+}
+
+// A monospace label (a code listing's line, a matrix's row) keeps its columns in Romanian too:
+// DejaVu Sans Mono, every letter as wide as every other; DejaVu Sans is proportional. English
+// draws both with ProggyClean (7 px a letter), as every reference was drawn.
+TEST(Labels, MonospaceLabelsKeepTheirColumnsInRomanian) {
+  English restore;
+  lab::setLanguage("ro");
+  EXPECT_LT(lab::labelWidth("iiii"), lab::labelWidth("MMMM"));  // proportional
+  EXPECT_FLOAT_EQ(lab::labelWidth("iiii", true), lab::labelWidth("MMMM", true));
+  EXPECT_FLOAT_EQ(lab::labelWidth("\xC8\x99\xC8\x9B\xC4\x83 ", true), lab::labelWidth("abcd", true));  // ș ț ă and a space
+  EXPECT_GT(lab::labelWidth("glPopMatrix ();", true), 0.0f);
+  auto inkWidth = [](bool mono) {  // the drawn box of "iiii", white 200 x 30 image
+    lab::Image img;
+    img.width = 200;
+    img.height = 30;
+    img.pixels.assign(200 * 30 * 4, 255);
+    const lab::Box b = lab::drawLabels(img, {lab::Label{5, 10, "iiii", {0, 0, 0, 1}, mono}})[0];
+    return b.x1 - b.x0;
+  };
+  EXPECT_GT(inkWidth(true), inkWidth(false));  // monospace i's take a full cell each
+  lab::setLanguage("en");
+  EXPECT_FLOAT_EQ(lab::labelWidth("iiii", true), 28.0f);
+  EXPECT_FLOAT_EQ(lab::labelWidth("iiii"), 28.0f);
 }

@@ -129,7 +129,7 @@ protected:
     float y = 540;
     for (const char* line : code) {
       if (!*line) continue;
-      label(f, x, y, line, {0.15f, 0.15f, 0.45f, 1});
+      codeLabel(f, x, y, line, {0.15f, 0.15f, 0.45f, 1});
       y -= 16;
     }
     const glm::dvec4 o(0, 0, 0, 1);
