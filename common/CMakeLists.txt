@@ -93,27 +93,25 @@ add_library(lab::i18n ALIAS lab_i18n)
 target_compile_options(lab_i18n PRIVATE -Wall -Wextra)
 target_include_directories(lab_i18n PUBLIC "${CMAKE_SOURCE_DIR}")
 
-# The labels' and the panel's font in Romanian (issue 32): ImGui's built-in ProggyClean has no
+# The labels' and the panel's fonts in Romanian (issue 32): ImGui's built-in ProggyClean has no
 # ă â î ș ț; DejaVu Sans (Debian fonts-dejavu-core, its licence allows embedding; the Windows zip carries it)
-# has them all, and is built into every program, the Windows build's too.
-find_file(LAB_UNICODE_FONT DejaVuSans.ttf PATHS /usr/share/fonts/truetype/dejavu NO_DEFAULT_PATH NO_CMAKE_FIND_ROOT_PATH)
-if(NOT LAB_UNICODE_FONT)
-  message(FATAL_ERROR "DejaVuSans.ttf not found in /usr/share/fonts/truetype/dejavu: install Debian's fonts-dejavu-core package (scripts/install-deps.sh does)")
-endif()
+# has them all, and is built into every program, the Windows build's too; and its monospace sibling,
+# DejaVu Sans Mono, for the lines whose columns must line up (a code listing, a matrix's rows, the
+# panel's code view): ProggyClean, the English font, is monospace; DejaVu Sans is not.
+# lab_embed_font(OUT FILE NAME): FILE from fonts-dejavu-core as the C++ array lab::NAME, in OUT.
+function(lab_embed_font out file name)
+  find_file(_path_${name} ${file} PATHS /usr/share/fonts/truetype/dejavu NO_DEFAULT_PATH NO_CMAKE_FIND_ROOT_PATH)
+  if(NOT _path_${name})
+    message(FATAL_ERROR "${file} not found in /usr/share/fonts/truetype/dejavu: install Debian's fonts-dejavu-core package (scripts/install-deps.sh does)")
+  endif()
+  add_custom_command(OUTPUT "${out}"
+    COMMAND "${CMAKE_COMMAND}" -DIN=${_path_${name}} -DNAME=${name} -DWHAT=${file} -DOUT=${out} -P "${CMAKE_SOURCE_DIR}/cmake/EmbedBytes.cmake"
+    DEPENDS "${_path_${name}}" "${CMAKE_SOURCE_DIR}/cmake/EmbedBytes.cmake" COMMENT "${file}, built in")
+endfunction()
 set(_font "${CMAKE_BINARY_DIR}/generated/unicode_font.cpp")
-add_custom_command(OUTPUT "${_font}"
-  COMMAND "${CMAKE_COMMAND}" -DIN=${LAB_UNICODE_FONT} -DNAME=kUnicodeFont -DWHAT=DejaVuSans.ttf -DOUT=${_font} -P "${CMAKE_SOURCE_DIR}/cmake/EmbedBytes.cmake"
-  DEPENDS "${LAB_UNICODE_FONT}" "${CMAKE_SOURCE_DIR}/cmake/EmbedBytes.cmake" COMMENT "DejaVu Sans, built in")
-# Its monospace sibling, for the lines whose columns must line up (a code listing, a matrix's rows,
-# the panel's code view): ProggyClean, the English font, is monospace; DejaVu Sans is not.
-find_file(LAB_UNICODE_MONO_FONT DejaVuSansMono.ttf PATHS /usr/share/fonts/truetype/dejavu NO_DEFAULT_PATH NO_CMAKE_FIND_ROOT_PATH)
-if(NOT LAB_UNICODE_MONO_FONT)
-  message(FATAL_ERROR "DejaVuSansMono.ttf not found in /usr/share/fonts/truetype/dejavu: install Debian's fonts-dejavu-core package (scripts/install-deps.sh does)")
-endif()
 set(_mono "${CMAKE_BINARY_DIR}/generated/unicode_mono_font.cpp")
-add_custom_command(OUTPUT "${_mono}"
-  COMMAND "${CMAKE_COMMAND}" -DIN=${LAB_UNICODE_MONO_FONT} -DNAME=kUnicodeMonoFont -DWHAT=DejaVuSansMono.ttf -DOUT=${_mono} -P "${CMAKE_SOURCE_DIR}/cmake/EmbedBytes.cmake"
-  DEPENDS "${LAB_UNICODE_MONO_FONT}" "${CMAKE_SOURCE_DIR}/cmake/EmbedBytes.cmake" COMMENT "DejaVu Sans Mono, built in")
+lab_embed_font("${_font}" DejaVuSans.ttf kUnicodeFont)
+lab_embed_font("${_mono}" DejaVuSansMono.ttf kUnicodeMonoFont)
 
 add_library(lab_common STATIC app/app.cpp app/cli.cpp app/window_loop.cpp app/params.cpp app/text.cpp app/platform.cpp app/glossary.cpp "${_font}" "${_mono}")
 add_library(lab::common ALIAS lab_common)
