@@ -50,7 +50,9 @@ add_test(NAME i18n.glossary COMMAND Python3::Interpreter "${T}/i18n_glossary.py"
 # The printed code (--print-gl, the panel's code view, --export-glut) with Romanian comments and the
 # same statements as in English; gcc reads every Romanian export.
 add_test(NAME i18n.code COMMAND Python3::Interpreter "${T}/i18n_code.py" "${W}/i18n-code" ${_chapter_exes})
-set_tests_properties(i18n.catalogue i18n.chapters i18n.labels_fit i18n.glossary i18n.code PROPERTIES LABELS "cli;i18n")
+# The answer's line in Romanian: every key and value of the answers translated; --json's answers unchanged.
+add_test(NAME i18n.answers COMMAND Python3::Interpreter "${T}/i18n_answers.py" "${CMAKE_SOURCE_DIR}" ${_chapter_exes})
+set_tests_properties(i18n.catalogue i18n.chapters i18n.labels_fit i18n.glossary i18n.code i18n.answers PROPERTIES LABELS "cli;i18n")
 
 # Bad input: one line naming the value and what is allowed, exit 2 (3 for runtime failures),
 # and no file written.

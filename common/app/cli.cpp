@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <iostream>
 #include <regex>
 #include <sstream>
@@ -81,19 +82,43 @@ Json exerciseJson(const ExerciseInfo& e, const Answer& a) {
 
 // An answer as a student reads it (--json keeps the JSON): "intersect: true; relation: skew",
 // a list of numbers as a tuple "(3, 1)", numbers in their shortest form, strings bare.
+// A word of the answers' JSON (a key, a string value) in the run's language (issue 32): the
+// exercises mark them LAB_TEXT where they write them (the JSON, --json, keeps the English
+// identities the tests compare); a value made from a pattern around numbers ("the point (-1, 1)",
+// common/math/conic.cpp's centres) is matched back to its pattern and filled in Romanian.
+std::string answerWord(const std::string& english) {
+  if (language() == "en") return english;
+  static const char* const kPatterns[] = {"the point {}", "the line {} + s {}", "the plane {} + s {} + t {}"};
+  for (const char* p : kPatterns) {
+    std::string re;  // the pattern as a regular expression: each {} one group
+    for (const char* c = p; *c; ++c)
+      if (c[0] == '{' && c[1] == '}') re += "(.+?)", ++c;
+      else if (std::strchr("\\^$.|?*+()[]{}", *c)) re += std::string("\\") + *c;
+      else re += *c;
+    std::smatch m;
+    if (!std::regex_match(english, m, std::regex(re))) continue;
+    std::string out = tr(p);
+    for (size_t g = 1; g < m.size(); ++g)
+      if (const size_t at = out.find("{}"); at != std::string::npos) out.replace(at, 2, m[g].str());
+    return out;
+  }
+  return tr(english);
+}
+
 std::string answerText(const Json& j) {
   std::string s;
   if (j.is_object()) {
-    for (const auto& [key, value] : j.items()) s += (s.empty() ? "" : "; ") + key + ": " + answerText(value);
+    for (const auto& [key, value] : j.items()) s += (s.empty() ? "" : "; ") + answerWord(key) + ": " + answerText(value);
     return s;
   }
   if (j.is_array()) {
-    if (j.empty()) return "none";
+    if (j.empty()) return tr("none");
     const bool numbers = std::all_of(j.begin(), j.end(), [](const Json& x) { return x.is_number(); });
     for (const Json& x : j) s += (s.empty() ? "" : ", ") + answerText(x);
     return numbers ? "(" + s + ")" : "[" + s + "]";
   }
-  if (j.is_string()) return j.get<std::string>();
+  if (j.is_string()) return answerWord(j.get<std::string>());
+  if (j.is_boolean()) return j.get<bool>() ? tr("true") : tr("false");  // the JSON's own words in English
   return dumpJson(j);
 }
 

@@ -52,12 +52,13 @@ for exe in "$@"; do
   done > /tmp/lang_out.$$
   if [ -s /tmp/lang_out.$$ ]; then cat /tmp/lang_out.$$; fail=1; fi
   # --exercise all and --example all: the worked steps too, in every chapter: as many lines as in
-  # English, and no English word left outside the answers' JSON (the "Răspuns:" line).
+  # English, and no English word left, the answer's line ("Răspuns:") included (i18n.answers
+  # checks its keys and values one by one).
   for what in exercise example; do
     xen="$(env -u LANGUAGE -u LC_ALL -u LC_MESSAGES LANG=C "$exe" --$what all | grep -v ' ms')"
     xro="$(env -u LANGUAGE -u LC_ALL -u LC_MESSAGES LANG=C "$exe" --lang ro --$what all | grep -v ' ms')"
     [ "$(echo "$xen" | wc -l)" = "$(echo "$xro" | wc -l)" ] || no "$ch --$what all: another number of lines in Romanian"
-    left="$(echo "$xro" | grep -v '^Răspuns:' | grep -E -w 'the|and|is|of|with|to|from|by|at|on|so|which|that|not|gives' | head -3)"
+    left="$(echo "$xro" | grep -E -w 'the|and|is|of|with|to|from|by|at|on|so|which|that|not|gives' | head -3)"
     [ -z "$left" ] || no "$ch --lang ro --$what all: English left: $left"
   done
   # --help: every option's description translated, the usage line and the key help too.

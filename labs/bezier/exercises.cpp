@@ -67,10 +67,10 @@ LAB_EXAMPLE("8.2.1-curve", "The control polygon b0 = (1, 0), b1 = (1, 1), b2 = (
   a.steps.push_back(bernsteinSteps(b, Q(1, 4)));
   a.steps.push_back(tr("The notes print b(1/3) = (8/9, 2/3) and b(1/4) = (15/16, 1/2): the same."));
   Json j = Json::object();
-  j["form"] = "(1 - t^2, 2t)";
+  j[LAB_TEXT("form")] = "(1 - t^2, 2t)";
   j["b(1/3)"] = json(bz::curve(b, Q(1, 3)));
   j["b(1/4)"] = json(bz::curve(b, Q(1, 4)));
-  j["closed_form_checked"] = same;
+  j[LAB_TEXT("closed_form_checked")] = same;
   a.answer = j;
   return a;
 }
@@ -92,9 +92,9 @@ LAB_EXAMPLE("8.2.1-surface", "The bilinear net b00 = (0, 0, 0), b01 = (1, 0, 0),
                             : tr("Checked against the double sum and against de Casteljau on a 7 x 7 grid of (u, v): NOT equal.")));
   a.steps.push_back(fill(tr("For example s(1/2, 1/3) = {} = (1/3, 1/2, 1/6)."), {pt(bz::surface(net, Q(1, 2), Q(1, 3)))}));
   Json j = Json::object();
-  j["form"] = "(v, u, uv)";
+  j[LAB_TEXT("form")] = "(v, u, uv)";
   j["s(1/2,1/3)"] = json(bz::surface(net, Q(1, 2), Q(1, 3)));
-  j["checked"] = same;
+  j[LAB_TEXT("checked")] = same;
   a.answer = j;
   return a;
 }
@@ -114,9 +114,9 @@ LAB_EXERCISE("8.3.1", "The control polygon b0 = (1, 1), b2 = (2, 0), b3 = (0, 0)
   a.steps.push_back(tr("(Equally: x = 1 means 2t - 3t^2 = 0, t = 0 or t = 2/3, where y = 1 or 1/9, never 1/3.)"));
   Json j = Json::object();
   j["b(1/3)"] = json(bz::curve(b, Q(1, 3)));
-  j["on_curve"] = false;
-  j["t_for_y"] = t;
-  j["x_there"] = x;
+  j[LAB_TEXT("on_curve")] = false;
+  j[LAB_TEXT("t_for_y")] = t;
+  j[LAB_TEXT("x_there")] = x;
   a.answer = j;
   return a;
 }

@@ -23,7 +23,7 @@ LAB_EXERCISE("6.4.1", "With glBlendFunc (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA), 
                             "`blending --scene exercise` shows it)."),
                          {std::to_string(p.r), std::to_string(p.g), std::to_string(p.b)}));
   a.answer = Json{{"rgb", Json::array({double(D2.r), double(D2.g), double(D2.b)})}, {"alpha", double(D2.a)},
-                  {"stored", Json::array({int(p.r), int(p.g), int(p.b)})}};
+                  {LAB_TEXT("stored"), Json::array({int(p.r), int(p.g), int(p.b)})}};
   return a;
 }
 

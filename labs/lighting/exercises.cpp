@@ -57,7 +57,7 @@ LAB_EXERCISE("5.6.3", "Find the diffuse term at the vertex (2, 3, 4) with GL_DIF
   a.steps.push_back(fill(tr("L = (light - vertex) / |light - vertex| = (1, 1, -1) / sqrt(3) = {}."), {str(Lvec)}));
   a.steps.push_back(fill(tr("L . n = -1 / sqrt(3) = {} <= 0: the light is below the surface's tangent plane."), {fmt(t.nDotL)}));
   a.steps.push_back(tr("So the diffuse term is 0 (whatever the light's diffuse colour; GL_LIGHT0's default is (1, 1, 1))."));
-  a.answer = Json{{"diffuse_term", vec(t.diffuse)}, {"L_dot_n", t.nDotL}};
+  a.answer = Json{{LAB_TEXT("diffuse_term"), vec(t.diffuse)}, {LAB_TEXT("L_dot_n"), t.nDotL}};
   return a;
 }
 

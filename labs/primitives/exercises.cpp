@@ -36,8 +36,8 @@ LAB_EXERCISE("2.4.1", "Let A = (3, 1), B = (5, 3), C = (10, 8), D = (1, -1). Do 
   a.steps.push_back(lab::tr("All four products are 0: A, B, C, D lie on one line (y = x - 2), so the sign test of 2.1.1 cannot decide;"));
   a.steps.push_back(lab::tr("compare positions along the line instead: with A + t (B - A), C is at t = 3.5 and D at t = -1, so [AB] (t in [0, 1]) lies inside [CD]."));
   a.steps.push_back(lab::fill(lab::tr("The segments intersect in a whole segment: [AB] itself, from {} to {}."), {fmt(V2(r.overlapFrom)), fmt(V2(r.overlapTo))}));
-  a.answer = Json{{"intersect", r.intersects}, {"relation", relationName(r.relation)},
-                  {"intersection", Json::array({vec(V2(r.overlapFrom)), vec(V2(r.overlapTo))})}};
+  a.answer = Json{{LAB_TEXT("intersect"), r.intersects}, {LAB_TEXT("relation"), relationName(r.relation)},
+                  {LAB_TEXT("intersection"), Json::array({vec(V2(r.overlapFrom)), vec(V2(r.overlapTo))})}};
   return a;
 }
 
@@ -54,7 +54,7 @@ LAB_EXERCISE("2.4.2", "Let A = (1, 2, 3), B = (3, 2, 5), C = (8, 6, 2), D = (-1,
   a.steps.push_back(lab::fill(lab::tr("y: 2 = 6 - 6s gives s = {};  x: 1 + 2t = 8 - 9s gives t = {}."), {fmt(s), fmt(t)}));
   a.steps.push_back(lab::fill(lab::tr("z: 3 + 2t = {} but 2 + s = {}: the third equation fails."), {fmt(onAB.z), fmt(onCD.z)}));
   a.steps.push_back(lab::fill(lab::tr("So the supporting lines do not meet (they are {}): no intersection."), {lab::tr(relationName(r.relation))}));
-  a.answer = Json{{"intersect", r.intersects}, {"relation", relationName(r.relation)}};
+  a.answer = Json{{LAB_TEXT("intersect"), r.intersects}, {LAB_TEXT("relation"), relationName(r.relation)}};
   return a;
 }
 
@@ -86,7 +86,7 @@ LAB_EXERCISE("2.4.5", "Determine the turns of the polygon P1P2P3P4P5P6 with P1 =
     turnsJson.push_back(name);
   }
   a.steps.push_back(convex(P) ? lab::tr("The polygon is convex.") : lab::tr("The polygon is not convex: it turns right at P4 and left everywhere else."));
-  a.answer = Json{{"turns", turnsJson}, {"convex", convex(P)}};
+  a.answer = Json{{LAB_TEXT("turns"), turnsJson}, {LAB_TEXT("convex"), convex(P)}};
   return a;
 }
 
@@ -107,8 +107,8 @@ LAB_EXERCISE("2.4.6", "Let P1 = (2, 3, 5), P2 = (3, 4, 6), P3 = (0, 3, 4), P4 = 
   a.steps.push_back(lab::fill(inside ? lab::tr("P4 = P1 + a (P2 - P1) + b (P3 - P1) with a = {}, b = {}: inside the triangle.")
                                      : lab::tr("P4 = P1 + a (P2 - P1) + b (P3 - P1) with a = {}, b = {}: a, b < 0, so P4 is outside the triangle (beyond the vertex P1)."),
                               {fmt(al), fmt(be)}));
-  a.answer = Json{{"pi_P4", pl(P4)}, {"side", sideName(side(pl, P4))}, {"coplanar", true}, {"inside_triangle", inside},
-                  {"barycentric", Json::array({1 - al - be, al, be})}};
+  a.answer = Json{{LAB_TEXT("pi_P4"), pl(P4)}, {LAB_TEXT("side"), sideName(side(pl, P4))}, {LAB_TEXT("coplanar"), true}, {LAB_TEXT("inside_triangle"), inside},
+                  {LAB_TEXT("barycentric"), Json::array({1 - al - be, al, be})}};
   return a;
 }
 
@@ -120,7 +120,7 @@ LAB_EXERCISE("2.4.8", "Let A = (2, 3, 0), B = (5, 4, 0), C = (0, 8, 0). In which
   a.steps.push_back(lab::fill(lab::tr("Order A, B, C: {}, pi(-1, 2, 6) = {} ({})."), {equation(abc), fmt(abc(P)), lab::tr(sideName(side(abc, P)))}));
   a.steps.push_back(lab::fill(lab::tr("Order A, C, B: {}, pi(-1, 2, 6) = {} ({})."), {equation(acb), fmt(acb(P)), lab::tr(sideName(side(acb, P)))}));
   a.steps.push_back(lab::fill(lab::tr("So give them as {} (or a cyclic shift of it): counter-clockwise seen from the point."), {abcFront ? "A, B, C" : "A, C, B"}));
-  a.answer = Json{{"order", abcFront ? Json::array({"A", "B", "C"}) : Json::array({"A", "C", "B"})},
+  a.answer = Json{{LAB_TEXT("order"), abcFront ? Json::array({"A", "B", "C"}) : Json::array({"A", "C", "B"})},
                   {"pi", abcFront ? abc(P) : acb(P)}};
   return a;
 }
@@ -137,7 +137,7 @@ LAB_EXERCISE("2.4.9", "Let A = (-1, 0, 1), B = (1, 0, 1), C = (1, 0, -1), D = (-
   a.steps.push_back(lab::fill(lab::tr("The front faces +Oy for the order {}."), {forward ? "A, B, C, D" : "A, D, C, B"}));
   Json order = Json::array();
   for (const char* c : forward ? std::vector<const char*>{"A", "B", "C", "D"} : std::vector<const char*>{"A", "D", "C", "B"}) order.push_back(c);
-  a.answer = Json{{"order", order}, {"normal", vec(forward ? abcd.normal() : adcb.normal())}};
+  a.answer = Json{{LAB_TEXT("order"), order}, {LAB_TEXT("normal"), vec(forward ? abcd.normal() : adcb.normal())}};
   return a;
 }
 
@@ -166,8 +166,8 @@ LAB_EXERCISE("2.4.10", "DDA selects 11 pixels (endpoints included) and only two 
     a.steps.push_back(b + lab::fill(lab::tr("pixel ({}, {})"), {std::to_string(s.pixel.x), std::to_string(s.pixel.y)}));
     table.push_back(Json::array({s.pixel.x, s.pixel.y}));
   }
-  a.answer = Json{{"slope", found / 10.0}, {"M0", Json::array({0, 0})}, {"MEnd", Json::array({10, found})},
-                  {"pixels", table}};
+  a.answer = Json{{LAB_TEXT("slope"), found / 10.0}, {"M0", Json::array({0, 0})}, {"MEnd", Json::array({10, found})},
+                  {LAB_TEXT("pixels"), table}};
   return a;
 }
 
@@ -199,7 +199,7 @@ LAB_EXERCISE("2.4.11", "Bresenham's initial decision parameter is p0 = 2 and the
     px.push_back(Json::array({s.pixel.x, s.pixel.y}));
   }
   a.answer = Json{{"p1", (long long)steps[1].decision}, {"M0", Json::array({0, 0})}, {"MEnd", Json::array({dx, dy})},
-                  {"decisions", ps}, {"pixels", px}};
+                  {LAB_TEXT("decisions"), ps}, {LAB_TEXT("pixels"), px}};
   return a;
 }
 
@@ -209,7 +209,7 @@ LAB_EXERCISE("2.4.15", "Which source code makes a graphics primitive yellow?") {
   const double yellow[3] = {1.0, 1.0, 0.0};
   a.steps.push_back(lab::tr("In RGB, yellow = red + green: (1, 0, 0) + (0, 1, 0) = (1, 1, 0), with no blue."));
   a.steps.push_back(lab::tr("Set it before the vertices: glColor3f(1.0, 1.0, 0.0); (or glColor3ub(255, 255, 0);)"));
-  a.answer = Json{{"code", "glColor3f(1.0, 1.0, 0.0);"}, {"rgb", Json::array({yellow[0], yellow[1], yellow[2]})}};
+  a.answer = Json{{LAB_TEXT("code"), "glColor3f(1.0, 1.0, 0.0);"}, {"rgb", Json::array({yellow[0], yellow[1], yellow[2]})}};
   return a;
 }
 
@@ -219,7 +219,7 @@ LAB_EXERCISE("2.4.16", "How many triangles are drawn when 40 distinct vertices a
   a.steps.push_back(lab::tr("GL_TRIANGLES takes the vertices three at a time: [P(3k+1) P(3k+2) P(3k+3)]."));
   a.steps.push_back(lab::fill(lab::tr("40 = 3 x {} + {}: {} triangles, and the last {} vertex belongs to none."),
                               {std::to_string(c.triangles), std::to_string(c.unused), std::to_string(c.triangles), std::to_string(c.unused)}));
-  a.answer = Json{{"triangles", c.triangles}, {"unused_vertices", c.unused}};
+  a.answer = Json{{LAB_TEXT("triangles"), c.triangles}, {LAB_TEXT("unused_vertices"), c.unused}};
   return a;
 }
 
@@ -245,9 +245,9 @@ LAB_EXAMPLE("1.1", "The course's first program (1.1): what it draws, and the sli
                             "(gcc: too few arguments): glClear (GL_COLOR_BUFFER_BIT) was meant, and it belongs at the start of desen, "
                             "which never clears the window. main is declared void; C and C++ want int main."));
   a.steps.push_back(lab::tr("Corrected (labgrade run accepts `void main`, and says so): the picture is primitives --scene intro's."));
-  a.answer = Json{{"points", 7}, {"touching_pairs", touching}, {"line_strip_segments", strip.lines},
-                  {"lines_segments", lines.lines}, {"window", {1200, 700}},
-                  {"slip", "glClearColor (GL_COLOR_BUFFER_BIT) in main: glClear (GL_COLOR_BUFFER_BIT) was meant"}};
+  a.answer = Json{{LAB_TEXT("points"), 7}, {LAB_TEXT("touching_pairs"), touching}, {LAB_TEXT("line_strip_segments"), strip.lines},
+                  {LAB_TEXT("lines_segments"), lines.lines}, {LAB_TEXT("window"), {1200, 700}},
+                  {LAB_TEXT("slip"), LAB_TEXT("glClearColor (GL_COLOR_BUFFER_BIT) in main: glClear (GL_COLOR_BUFFER_BIT) was meant")}};
   return a;
 }
 
@@ -262,7 +262,7 @@ LAB_EXAMPLE("2.2", "Two listings draw the same points (50, 100), (70, 80), (90, 
                               {same, std::to_string(countPrimitives(legacy_mode::Points, 3).points)}));
   a.steps.push_back(lab::tr("The notes end both blocks with `glEnd;`, which names glEnd without calling it: write glEnd ( ) "
                             "(primitives --scene points draws listing II, `--set vector_form=true`)."));
-  a.answer = Json{{"points", {{50, 100}, {70, 80}, {90, 150}}}, {"equivalent", true}};
+  a.answer = Json{{LAB_TEXT("points"), {{50, 100}, {70, 80}, {90, 150}}}, {LAB_TEXT("equivalent"), true}};
   return a;
 }
 
@@ -274,8 +274,8 @@ LAB_EXAMPLE("2.1", "The polygon (A1, A2, A3, A4) with A1 = (1, 1, 1), A2 = (-1, 
   a.steps.push_back("C = |x1 y1 1; x2 y2 1; x3 y3 1| = " + fmt(pl.C) + ",  D = -|x1 y1 z1; x2 y2 z2; x3 y3 z3| = " + fmt(pl.D) + ".");
   a.steps.push_back(lab::fill(lab::tr("The plane: {}, normal N = {} (along +Oz). The notes print the same values."), {equation(pl), fmt(pl.normal())}));
   a.steps.push_back(lab::fill(lab::tr("pi(0, 0, 2) = {} > 0: in front;  pi(0, 0, 0) = {} < 0: behind."), {fmt(pl({0, 0, 2})), fmt(pl({0, 0, 0}))}));
-  a.answer = Json{{"A", pl.A}, {"B", pl.B}, {"C", pl.C}, {"D", pl.D}, {"normal", vec(pl.normal())},
-                  {"point_0_0_2", sideName(side(pl, {0, 0, 2}))}, {"origin", sideName(side(pl, {0, 0, 0}))}};
+  a.answer = Json{{"A", pl.A}, {"B", pl.B}, {"C", pl.C}, {"D", pl.D}, {LAB_TEXT("normal"), vec(pl.normal())},
+                  {LAB_TEXT("point_0_0_2"), sideName(side(pl, {0, 0, 2}))}, {LAB_TEXT("origin"), sideName(side(pl, {0, 0, 0}))}};
   return a;
 }
 

@@ -72,13 +72,13 @@ LAB_EXERCISE("2.4.3", "Show that conditions (2.1) and (2.2) are equivalent. What
                                 {lab::tr(name), std::to_string(rank), std::to_string(dim), det.str(), fmt(pi4)}) +
                       (det.isZero() && pi4 == 0 ? std::string(" ") + lab::tr("(both 0: the fourth point is on the plane)")
                        : det.value() == pi4 || det.value() == -pi4 ? std::string(" ") + lab::tr("(the same up to sign: the determinant is the plane equation)") : std::string()));
-    cases.push_back(Json{{"points", name}, {"rank_2_1", rank}, {"dim_2_2", dim}, {"det", det.value()},
-                         {"plane_value", pi4}});
+    cases.push_back(Json{{LAB_TEXT("points"), name}, {LAB_TEXT("rank_2_1"), rank}, {LAB_TEXT("dim_2_2"), dim}, {"det", det.value()},
+                         {LAB_TEXT("plane_value"), pi4}});
   }
   a.steps.push_back(lab::tr("An inequality: rank 4 (dim 3): the points are not coplanar; for four points the determinant is not 0, and its "
                     "sign tells on which side of the plane of the first three the fourth lies: the front (pi > 0) or the back "
                     "(pi < 0) of 2.1.3. Rank < 3 (dim < 2) instead: the points are collinear (or all equal): no plane at all."));
-  a.answer = Json{{"equivalent", true}, {"cases", cases}};
+  a.answer = Json{{LAB_TEXT("equivalent"), true}, {LAB_TEXT("cases"), cases}};
   return a;
 }
 
@@ -119,9 +119,9 @@ LAB_EXERCISE("2.4.7", "For three non-collinear points P1, P2, P3, expand the det
     agree += planeThrough(a1, a2, a3).normal() == glm::cross(a2 - a1, a3 - a2);
   }
   a.steps.push_back(lab::fill(lab::tr("And on {} random non-collinear integer triples: equal {} times."), {std::to_string(checked), std::to_string(agree)}));
-  a.answer = Json{{"ABC", Json::array({pl.A, pl.B, pl.C})}, {"cross", Json::array({c.x, c.y, c.z})},
-                  {"random_checked", checked}, {"random_equal", agree},
-                  {"example_2_1_point_first", first}, {"example_2_1_point_last", last}};
+  a.answer = Json{{"ABC", Json::array({pl.A, pl.B, pl.C})}, {LAB_TEXT("cross"), Json::array({c.x, c.y, c.z})},
+                  {LAB_TEXT("random_checked"), checked}, {LAB_TEXT("random_equal"), agree},
+                  {LAB_TEXT("example_2_1_point_first"), first}, {LAB_TEXT("example_2_1_point_last"), last}};
   return a;
 }
 
@@ -146,8 +146,8 @@ LAB_EXERCISE("2.4.12", "a) How do DDA and Bresenham run from right to left? b) W
   a.steps.push_back(lab::fill(sameSet(ltrB, rtlB) ? lab::tr("Bresenham {} (the same pixels as left to right).")
                                                   : lab::tr("Bresenham {} (differs from left to right where the decision is 0: the tie goes the other way)."),
                               {pixels(rtlB)}));
-  j["right_to_left_dda_same"] = sameSet(ltrD, rtlD);
-  j["right_to_left_bresenham_same"] = sameSet(ltrB, rtlB);
+  j[LAB_TEXT("right_to_left_dda_same")] = sameSet(ltrD, rtlD);
+  j[LAB_TEXT("right_to_left_bresenham_same")] = sameSet(ltrB, rtlB);
   // b) Steep: (10, 10) - (14, 20): dx = 4 < dy = 10.
   std::vector<raster::Step> sd, sb;
   const auto dda = raster::lineDDA(10, 10, 14, 20, &sd), bres = raster::lineBresenham(10, 10, 14, 20, &sb);
@@ -163,9 +163,9 @@ LAB_EXERCISE("2.4.12", "a) How do DDA and Bresenham run from right to left? b) W
   a.steps.push_back(lab::tr("The other cases: the eight octants by the sign of dx, the sign of dy and |m| < 1 or > 1 (and the special "
                     "cases dx = 0, dy = 0, |m| = 1). Each reduces to the first octant (0 < dy < dx) by swapping x and y when "
                     "|m| > 1 and by stepping -1 instead of +1 along an axis whose difference is negative."));
-  j["steep_dda"] = json(dda);
-  j["steep_bresenham"] = json(bres);
-  j["octants"] = 8;
+  j[LAB_TEXT("steep_dda")] = json(dda);
+  j[LAB_TEXT("steep_bresenham")] = json(bres);
+  j[LAB_TEXT("octants")] = 8;
   a.answer = j;
   return a;
 }
@@ -193,7 +193,7 @@ LAB_EXERCISE("2.4.13", "Explain how Bresenham's method adapts to other curves (c
                     "regions: while the slope is above -1 (2 b^2 x < 2 a^2 y) x steps by 1 with p_0 = b^2 - a^2 b + a^2 / 4; then y "
                     "steps by -1 with a second decision parameter started at the last point of region 1. The same increments idea "
                     "gives parabolas and other conics."));
-  a.answer = Json{{"radius", r}, {"octant", table}};
+  a.answer = Json{{LAB_TEXT("radius"), r}, {LAB_TEXT("octant"), table}};
   return a;
 }
 
@@ -238,10 +238,10 @@ LAB_EXERCISE("2.4.14", "Show the difference in robustness and efficiency of the 
                               {std::to_string(longSegments), std::to_string(pixelsLong), std::to_string(differ)}));
   a.steps.push_back(lab::tr("  DDA adds m to y at each step, so the rounding error of m (and of every sum) accumulates over a long segment "
                     "and can flip a pixel near a tie; Bresenham's integer decision parameter is exact on every length."));
-  a.answer = Json{{"segments", 10000},
-                  {"pixels", Json::array({(long long)total[0], (long long)total[1], (long long)total[2]})},
-                  {"ms", Json::array({ms[0], ms[1], ms[2]})}, {"long_pixels", (long long)pixelsLong},
-                  {"dda_differs", (long long)differ}};
+  a.answer = Json{{LAB_TEXT("segments"), 10000},
+                  {LAB_TEXT("pixels"), Json::array({(long long)total[0], (long long)total[1], (long long)total[2]})},
+                  {"ms", Json::array({ms[0], ms[1], ms[2]})}, {LAB_TEXT("long_pixels"), (long long)pixelsLong},
+                  {LAB_TEXT("dda_differs"), (long long)differ}};
   return a;
 }
 

@@ -51,16 +51,16 @@ Answer solve(const ConicExample& ex) {
   Json j = Json::object();
   j["delta"] = inv.delta.value();
   j["Delta"] = inv.Delta.value();
-  j["delta_text"] = inv.delta.str();
-  j["Delta_text"] = inv.Delta.str();
+  j[LAB_TEXT("delta_text")] = inv.delta.str();
+  j[LAB_TEXT("Delta_text")] = inv.Delta.str();
   j["r"] = inv.r;
   j["R"] = inv.R;
-  j["type"] = type;
-  j["centre"] = c.text;
+  j[LAB_TEXT("type")] = type;
+  j[LAB_TEXT("centre")] = c.text;
   Json pt = Json::array();
   for (const Rational& x : c.point) pt.push_back(x.value());
-  j["centre_point"] = pt;
-  j["notes_agree"] = agree;
+  j[LAB_TEXT("centre_point")] = pt;
+  j[LAB_TEXT("notes_agree")] = agree;
   a.answer = j;
   return a;
 }

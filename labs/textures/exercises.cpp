@@ -26,13 +26,13 @@ LAB_EXERCISE("7.4.1", "What happens to a 1D texture when texture coordinates out
     const int rep = tex::nearestIndex(tex::Repeat, s, n), clamp = tex::nearestIndex(tex::Clamp, s, n);
     a.steps.push_back(fill(tr("  s = {}:  GL_REPEAT -> texel {} (s - floor(s) = {});  GL_CLAMP -> texel {}"),
                            {pf("%4.1f", s), std::to_string(rep), pf("%.1f", s - std::floor(s)), std::to_string(clamp)}));
-    table.push_back(Json{{"s", std::round(double(s) * 1000) / 1000}, {"repeat", rep}, {"clamp", clamp}});
+    table.push_back(Json{{"s", std::round(double(s) * 1000) / 1000}, {LAB_TEXT("repeat"), rep}, {LAB_TEXT("clamp"), clamp}});
   }
   a.steps.push_back(tr("GL_REPEAT (the default) ignores the integer part: the texture repeats along the primitive."));
   a.steps.push_back(tr("GL_CLAMP clamps s to [0, 1]: the end texels stretch to the ends (with GL_LINEAR, blended half with the border)."));
   a.steps.push_back(tr("(The scene texture1d shows both, and GL_CLAMP_TO_EDGE.)"));
-  a.answer = Json{{"repeat", "fractional part of s: the texture repeats"},
-                  {"clamp", "s clamped to [0, 1]: edge texels stretched"}, {"texel_for_s", table}};
+  a.answer = Json{{LAB_TEXT("repeat"), LAB_TEXT("fractional part of s: the texture repeats")},
+                  {LAB_TEXT("clamp"), LAB_TEXT("s clamped to [0, 1]: edge texels stretched")}, {LAB_TEXT("texel_for_s"), table}};
   return a;
 }
 
@@ -67,8 +67,8 @@ LAB_EXAMPLE("7.3.3", "How can a texture cover a rectangle ABCD with sides in rat
                          {std::to_string(rows - 1), std::to_string(rows), pf("%.4g", xi)}));
   a.steps.push_back(fill(tr("The top of the content is at t = xi / h_T = {} = 2/3."), {pf("%.4g", tTop)}));
   a.steps.push_back(tr("So (0,0) -> A, (1,0) -> B, (1,2/3) -> C, (0,2/3) -> D. (The notes round xi to 21, then fill 22 rows: 22 = ceil(21.33).)"));
-  a.answer = Json{{"texture", Json::array({lT, hT})}, {"xi", xi}, {"rows", rows},
-                  {"texcoords", Json::array({Json::array({0, 0}), Json::array({1, 0}), Json::array({1, tTop}), Json::array({0, tTop})})}};
+  a.answer = Json{{LAB_TEXT("texture"), Json::array({lT, hT})}, {"xi", xi}, {LAB_TEXT("rows"), rows},
+                  {LAB_TEXT("texcoords"), Json::array({Json::array({0, 0}), Json::array({1, 0}), Json::array({1, tTop}), Json::array({0, tTop})})}};
   return a;
 }
 

@@ -86,7 +86,7 @@ LAB_EXAMPLE("3.2", "Apply T_A (Example 3.2's matrix A) to P = [1, 1, 1, 1], Q = 
   a.steps.push_back(tr("The notes print [4, 3, 0, 3] = [4/3, 1, 0, 1], [8, 20, 0, 0] and [-1, 5, 1, -2] = [1/2, -5/2, -1/2, 1]: all "
                        "three agree. (Where the notes say such maps send real points to 'puncte imaginare', they mean points at "
                        "infinity.)"));
-  j["plane_to_infinity"] = json(kA[3]);
+  j[LAB_TEXT("plane_to_infinity")] = json(kA[3]);
   a.answer = j;
   return a;
 }
@@ -159,8 +159,8 @@ LAB_EXERCISE("3.4.3", "For Example 3.2's T_A, give more real points sent to infi
   a.steps.push_back(fill(tr("A 2-dimensional space of vectors is a projective line: the locus has dimension {}. It is the line at "
                             "infinity of the planes parallel to x1 + x2 - x3 = 0 (among them the plane sent to infinity)."),
                          {std::to_string(dim)}));
-  a.answer = Json{{"real_to_infinity", toInf}, {"infinity_to_real", toReal},
-                  {"kept_at_infinity_basis", json(Mat(basis.begin(), basis.end()))}, {"dimension", dim}};
+  a.answer = Json{{LAB_TEXT("real_to_infinity"), toInf}, {LAB_TEXT("infinity_to_real"), toReal},
+                  {LAB_TEXT("kept_at_infinity_basis"), json(Mat(basis.begin(), basis.end()))}, {LAB_TEXT("dimension"), dim}};
   return a;
 }
 
@@ -179,7 +179,7 @@ LAB_EXERCISE("3.4.4", "Find the matrix of the composition of the translation by 
   const Vec p = ints({1, 1, 1, 1});
   a.steps.push_back(fill(tr("They differ: (1, 1, 1) goes to {} under S T but to {} under T S. Matrix products do not commute."),
                          {str(affine(image(st, p)), "(", ")"), str(affine(image(ts, p)), "(", ")")}));
-  a.answer = Json{{"translate_then_scale", json(st)}, {"scale_then_translate", json(ts)}};
+  a.answer = Json{{LAB_TEXT("translate_then_scale"), json(st)}, {LAB_TEXT("scale_then_translate"), json(ts)}};
   return a;
 }
 

@@ -88,8 +88,8 @@ LAB_EXERCISE("4.3.4", "Why does glFrustum need six parameters and gluPerspective
   a.steps.push_back(fill(tr("For {}"), {s}));
   std::snprintf(s, sizeof s, "%.1e", diff);
   a.steps.push_back(fill(tr("The two matrices agree (largest difference {})."), {s}));
-  a.answer = Json{{"frustum_parameters", 6}, {"perspective_parameters", 4}, {"fixed_by_symmetry", 2},
-                  {"example_frustum", Json::array({fr.left, fr.right, fr.bottom, fr.top, fr.zNear, fr.zFar})}};
+  a.answer = Json{{LAB_TEXT("frustum_parameters"), 6}, {LAB_TEXT("perspective_parameters"), 4}, {LAB_TEXT("fixed_by_symmetry"), 2},
+                  {LAB_TEXT("example_frustum"), Json::array({fr.left, fr.right, fr.bottom, fr.top, fr.zNear, fr.zFar})}};
   return a;
 }
 
