@@ -110,10 +110,16 @@ const std::map<std::string, std::vector<Name>>& names() {
   return t;
 }
 
+// The number a "W x H texels" takes its noun's form from: the last one, H (Romanian says "8 x 8
+// texeli", "128 x 64 de texeli"), or W for a single row ("8 x 1 texels").
+static long long texelCount(int w, int h) { return h == 1 ? w : h; }
+
 std::string texelsArray(const std::string& name, const tex::Texels& t) {
   std::ostringstream o;
   o << "static const GLubyte " << name << "[" << t.rgba.size() << "] = {  /* "
-    << fill(tr("{} x {} RGBA texels, bottom row first"), {std::to_string(t.width), std::to_string(t.height)}) << " */";
+    << plural("{} RGBA texel, bottom row first", "{} RGBA texels, bottom row first", texelCount(t.width, t.height),
+              std::to_string(t.width) + " x " + std::to_string(t.height))
+    << " */";
   // Data, not computation (an image file's texels): as many to a line as fit in 116 columns.
   size_t col = 200;
   for (size_t i = 0; i < t.rgba.size(); ++i) {
@@ -765,8 +771,9 @@ std::string exportGlut(const FrameDesc& frame, int width, int height, const Expo
   for (const auto& a : p.arrays)
     if (p.computed.count(a.first))
       out << "static GLubyte " << a.first << "[" << a.second.rgba.size() << "];  /* "
-          << fill(tr("{} x {} RGBA texels, bottom row first: computed in init ()"),
-                  {std::to_string(a.second.width), std::to_string(a.second.height)})
+          << plural("{} RGBA texel, bottom row first: computed in init ()", "{} RGBA texels, bottom row first: computed in init ()",
+                    texelCount(a.second.width, a.second.height),
+                    std::to_string(a.second.width) + " x " + std::to_string(a.second.height))
           << " */\n";
     else
       out << texelsArray(a.first, a.second) << "\n";

@@ -124,8 +124,8 @@ void grid(Builder& b, int n, float cell, const lab::Color& c) {
   b.state.depthMask = false;
   const float h = float(n) * cell / 2;
   b.color(c[0], c[1], c[2]);
-  b.commentIfNone(lab::fill(lab::tr("the ground: {} x {} cells of side {} in the plane y = 0, writing no depth"),
-                            {std::to_string(n), std::to_string(n), ff::cNumber(cell)}));
+  b.commentIfNone(lab::fill(lab::tr("the ground: {} of side {} in the plane y = 0, writing no depth"),
+                            {lab::plural("{} cell", "{} cells", n, std::to_string(n) + " x " + std::to_string(n)), ff::cNumber(cell)}));
   b.begin(gl::Lines);
   for (int i = 0; i <= n; ++i) {
     const float t = -h + float(i) * cell;

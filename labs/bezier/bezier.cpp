@@ -124,7 +124,8 @@ void drawPolygon(Builder& b, const std::vector<P2>& pts) {
 
 void drawCurve(Builder& b, const std::vector<P2>& pts, int segments, const lab::Color& c, float width) {
   const bz::Polygon<double> poly = polygon(pts);
-  b.comment(lab::fill(lab::tr("the Bezier curve (8.2.1), {} chords, each point by de Casteljau's algorithm"), {std::to_string(segments)}));
+  b.comment(lab::fill(lab::tr("the Bezier curve (8.2.1), {}, each point by de Casteljau's algorithm"),
+                      {lab::plural("{} chord", "{} chords", segments)}));
   b.state.lineWidth = width;
   b.color(c[0], c[1], c[2]);
   b.begin(gl::LineStrip);

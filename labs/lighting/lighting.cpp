@@ -117,8 +117,8 @@ static std::string shapeOf(const Object& o) {
       return moved ? fill(tr("a disk of radius {} at {}"), {cNumber(o.radius), where}) : fill(tr("a disk of radius {}"), {cNumber(o.radius)});
     case Object::Grid: break;
   }
-  return fill(tr("the ground: a square of side {} in {} x {} quads, normal +y, so that light varies across it"),
-              {cNumber(2 * o.radius), std::to_string(o.stacks), std::to_string(o.stacks)});
+  return fill(tr("the ground: a square of side {} in {}, normal +y, so that light varies across it"),
+              {cNumber(2 * o.radius), lab::plural("{} quad", "{} quads", o.stacks, std::to_string(o.stacks) + " x " + std::to_string(o.stacks))});
 }
 
 // ... and its material.

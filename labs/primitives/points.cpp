@@ -34,7 +34,7 @@ protected:
     b.color(0, 0, 1);
     for (int i = 1; i <= 10; ++i) {
       b.state.pointSize = float(i);
-      b.comment(lab::fill(lab::tr("glPointSize ({}): a point {} pixels wide"), {std::to_string(i), std::to_string(i)}));
+      b.comment(lab::fill(lab::tr("glPointSize ({}): a point {} wide"), {std::to_string(i), lab::plural("{} pixel", "{} pixels", i)}));
       b.begin(gl::Points);
       b.vertex2i(200 + 40 * i, 220);
       b.end();

@@ -50,8 +50,9 @@ protected:
       std::vector<int> colours(size_t(n), 0);
       const auto count = lab::countPrimitives(unsigned(panel.mode), n);
       for (int k = 0; k < count.polygons; ++k) colours[size_t(lab::provokingVertex(unsigned(panel.mode), k, n))] = k % 6;
-      b.comment(lab::fill(lab::tr("{} over {} vertices: {} polygons, each in its provoking vertex's colour"),
-                          {lab::ff::enumName("mode", unsigned(panel.mode)), std::to_string(n), std::to_string(count.polygons)}));
+      b.comment(lab::fill(lab::tr("{} over {}: {}, each in its provoking vertex's colour"),
+                          {lab::ff::enumName("mode", unsigned(panel.mode)), lab::plural("{} vertex", "{} vertices", n),
+                           lab::plural("{} polygon", "{} polygons", count.polygons)}));
       b.begin(unsigned(panel.mode));
       for (int i = 0; i < n; ++i) {
         colour(colours[size_t(i)]);

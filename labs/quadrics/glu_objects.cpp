@@ -71,24 +71,24 @@ void place(Builder& b, const ff::Quadric& q, double yaw, double pitch, double as
   }
   if (q.style.texture) b.state.texture = 0;  // the frame's checker (GL_MODULATE)
   using ff::cNumber;
-    switch (q.kind) {
-    case ff::Quadric::Sphere: b.commentIfNone(lab::fill(lab::tr("the sphere of radius {}: {} slices around z, {} stacks"),
-                                 {cNumber(float(q.radius)), std::to_string(q.slices), std::to_string(q.stacks)}));
+  // The counts with their nouns (Romanian: "8 felii", "48 de felii").
+  const std::string slices = lab::plural("{} slice", "{} slices", q.slices);
+  const std::string stacks = lab::plural("{} stack", "{} stacks", q.stacks), loops = lab::plural("{} loop", "{} loops", q.stacks);
+  switch (q.kind) {
+    case ff::Quadric::Sphere:
+      b.commentIfNone(lab::fill(lab::tr("the sphere of radius {}: {} around z, {}"), {cNumber(float(q.radius)), slices, stacks}));
       break;
     case ff::Quadric::Cylinder:
-      b.commentIfNone(lab::fill(lab::tr("the cylinder from radius {} at z = 0 to {} at z = {}: {} slices around z, {} stacks"),
-                                {cNumber(float(q.radius)), cNumber(float(q.topRadius)), cNumber(float(q.height)),
-                                 std::to_string(q.slices), std::to_string(q.stacks)}));
+      b.commentIfNone(lab::fill(lab::tr("the cylinder from radius {} at z = 0 to {} at z = {}: {} around z, {}"),
+                                {cNumber(float(q.radius)), cNumber(float(q.topRadius)), cNumber(float(q.height)), slices, stacks}));
       break;
     case ff::Quadric::Disk:
-      b.commentIfNone(lab::fill(lab::tr("the disk between radii {} and {}: {} slices, {} loops"),
-                                {cNumber(float(q.innerRadius)), cNumber(float(q.radius)), std::to_string(q.slices),
-                                 std::to_string(q.stacks)}));
+      b.commentIfNone(lab::fill(lab::tr("the disk between radii {} and {}: {}, {}"),
+                                {cNumber(float(q.innerRadius)), cNumber(float(q.radius)), slices, loops}));
       break;
     default:
-      b.commentIfNone(lab::fill(lab::tr("the partial disk from {} degrees (from +y, clockwise), sweeping {}: {} slices, {} loops"),
-                                {cNumber(float(q.startAngle)), cNumber(float(q.sweepAngle)), std::to_string(q.slices),
-                                 std::to_string(q.stacks)}));
+      b.commentIfNone(lab::fill(lab::tr("the partial disk from {} degrees (from +y, clockwise), sweeping {}: {}, {}"),
+                                {cNumber(float(q.startAngle)), cNumber(float(q.sweepAngle)), slices, loops}));
   }
   b.quadric(q);
   b.transform.clear();
