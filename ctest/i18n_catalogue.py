@@ -59,6 +59,11 @@ if empty:
 cedilla = [v for v in romanian.values() if re.search("[\u015e\u015f\u0162\u0163]", v)]
 if cedilla:
     fails.append(f"cedilla s / t (U+015E/F, U+0162/3) instead of comma below (U+0218/9, U+021A/B): {cedilla[:2]}")
+# "{de}" (Romanian's "de" after 20 and more, lab::fill) stands right after a number's hole, "{} {de}pixeli",
+# and only in a translation.
+de = [v for v in romanian.values() if re.search(r"(?<!\{\} )\{de\}", v)] + [k for k in template if "{de}" in k]
+if de:
+    fails.append(f"{{de}} that does not follow a '{{}} ' in a translation, or in a msgid: {de[:2]}")
 # lab::plural picks Romanian's forms by the formula written in common/i18n/i18n.cpp: it must be
 # the header's Plural-Forms (msgfmt uses the header's; the program uses its own).
 header_rule = re.search(r"Plural-Forms: nplurals=3; plural=(.*?);\\n", open(po, encoding="utf-8").read())

@@ -101,17 +101,35 @@ std::string romanianOf(const std::string& msgid) {
   return it == romanian().end() ? msgid : it->second;
 }
 
+// Romanian puts "de" between a number and its noun from 20 on ("20 de pixeli", "101 pixeli"): the
+// form romanianPluralForm calls 2. Only a whole number says so (a "2.5" or a name does not).
+static bool takesDe(const std::string& value) {
+  const size_t digits = value.size() - (!value.empty() && value[0] == '-');
+  if (digits == 0 || digits > 18 || value.find_first_not_of("0123456789", value.size() - digits) != std::string::npos) return false;
+  return romanianPluralForm(std::stoll(value)) == 2;
+}
+
 std::string fill(const std::string& pattern, std::initializer_list<std::string> values) {
-  std::string out;
+  std::string out, last;
   auto v = values.begin();
   for (size_t at = 0; at < pattern.size();) {
-    const size_t hole = pattern.find("{}", at);
-    if (hole == std::string::npos || v == values.end()) {
+    const size_t brace = pattern.find('{', at);
+    if (brace == std::string::npos) {
       out += pattern.substr(at);
       break;
     }
-    out += pattern.substr(at, hole - at) + *v++;
-    at = hole + 2;
+    out += pattern.substr(at, brace - at);
+    if (pattern.compare(brace, 2, "{}") == 0 && v != values.end()) {
+      last = *v++;
+      out += last;
+      at = brace + 2;
+    } else if (pattern.compare(brace, 4, "{de}") == 0) {  // a translation's "{} {de}pixeli"
+      if (takesDe(last)) out += "de ";
+      at = brace + 4;
+    } else {
+      out += '{';  // a brace of the text itself ("int p1[] = {150, 100}"), or a hole with no value left
+      at = brace + 1;
+    }
   }
   return out;
 }

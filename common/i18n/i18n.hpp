@@ -33,7 +33,9 @@ std::string tr(const std::string& msgid);
 // The Romanian of msgid whatever the language chosen (the glossary pairs both), or msgid.
 std::string romanianOf(const std::string& msgid);
 // A translated pattern with its values: each "{}" replaced by the next value, in order (the words
-// around a number move with the language; the number keeps its C-locale form).
+// around a number move with the language; the number keeps its C-locale form). A translation
+// writes "{de}" where Romanian needs "de" after a whole number of 20 or more ("{} {de}pixeli":
+// "19 pixeli", "20 de pixeli", "101 pixeli"); it is empty after any other value.
 std::string fill(const std::string& pattern, std::initializer_list<std::string> values);
 
 // A count with its noun in the current language: plural("{} student", "{} students", n) fills n

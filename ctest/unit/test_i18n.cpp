@@ -139,3 +139,14 @@ TEST(I18n, CodeCommentsAreTranslatedAndTheCodeIsNot) {
   }
   lab::setLanguage("en");
 }
+
+// Romanian's "de" after a number from 20 on, written "{de}" in a translation (fill).
+TEST(I18n, FillPutsDeAfterTwentyAndMore) {
+  for (const auto& [n, said] : std::vector<std::pair<std::string, std::string>>{
+           {"1", "1 pixel"}, {"19", "19 pixeli"}, {"20", "20 de pixeli"}, {"100", "100 de pixeli"}, {"101", "101 pixeli"},
+           {"119", "119 pixeli"}, {"120", "120 de pixeli"}, {"2.5", "2.5 pixeli"}, {"-40", "-40 de pixeli"}, {"x", "x pixeli"}})
+    EXPECT_EQ(lab::fill(n == "1" ? "{} pixel" : "{} {de}pixeli", {n}), said) << n;
+  EXPECT_EQ(lab::fill("{} {de}pixeli din {} {de}desenați", {"3", "2000"}), "3 pixeli din 2000 de desenați");
+  EXPECT_EQ(lab::fill("int p1[] = {150, 100}; {}", {"x"}), "int p1[] = {150, 100}; x");  // the text's own braces
+  EXPECT_EQ(lab::fill("{} and {}", {"a"}), "a and {}");                                 // a hole with no value left
+}
