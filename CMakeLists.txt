@@ -25,6 +25,23 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 
+# Faster rebuilds (CI's fresh clones above all): ccache where it is installed (scripts/install-deps.sh
+# installs it), for every build, the MinGW one included; the same sources in build/ and
+# build-no-osmesa/ compile once (cmake/ccache-launcher.sh). -DLAB_CCACHE=OFF turns it off.
+find_program(LAB_CCACHE_PROGRAM ccache)
+option(LAB_CCACHE "Compile through ccache when it is installed" ON)
+if(LAB_CCACHE AND LAB_CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_C_COMPILER_LAUNCHER "${CMAKE_SOURCE_DIR}/cmake/ccache-launcher.sh")
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CMAKE_SOURCE_DIR}/cmake/ccache-launcher.sh")
+endif()
+# LLVM's lld links the Linux programs where it is installed (a test binary links in about a third of
+# GNU ld's time); -DLAB_LLD=OFF keeps the default linker.
+find_program(LAB_LLD_PROGRAM ld.lld)
+option(LAB_LLD "Link with lld when it is installed" ON)
+if(LAB_LLD AND LAB_LLD_PROGRAM AND NOT WIN32 AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_link_options(-fuse-ld=lld)
+endif()
+
 if(WIN32)
   include(cmake/DepsWindows.cmake)
 else()

@@ -6,6 +6,7 @@ set -euo pipefail
 
 PACKAGES=(
   build-essential cmake pkg-config python3
+  ccache lld              # faster builds: every build compiles through ccache, links with lld (issue 45)
   libglfw3-dev            # window backend
   libosmesa6-dev          # headless backend (core 3.3); optional (LAB_WITH_OSMESA)
   libegl-dev libegl-mesa0 libgl1-mesa-dri   # headless EGL (surfaceless / device)

@@ -32,7 +32,7 @@ sed 's/$/\r/' docs/README-windows.txt >"$dir/README-windows.txt"
 cp "$prefix"/include/GL/freeglut*.h "$dir/freeglut/include/GL/"
 cp "$prefix/lib/libfreeglut.dll.a" "$dir/freeglut/lib/"
 x86_64-w64-mingw32-strip --strip-unneeded -o "$dir/freeglut/bin/libfreeglut.dll" "$prefix/bin/libfreeglut.dll"
-cp "$prefix/../src/freeglut/COPYING" "$dir/freeglut/COPYING.txt"
+cp "$prefix/share/doc/freeglut/COPYING" "$dir/freeglut/COPYING.txt"
 # The programs carry DejaVu Sans and DejaVu Sans Mono (the Romanian labels and panel): their licence
 # (one for both: fonts-dejavu-core's copyright) goes with them.
 sed 's/$/\r/' /usr/share/doc/fonts-dejavu-core/copyright >"$dir/DejaVu-font-licence.txt"

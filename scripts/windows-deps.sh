@@ -7,18 +7,21 @@
 #   sources (compiled by the lab build itself). The header-only GLM, CLI11 and nlohmann-json are copied from
 #   their -dev packages. Nothing is downloaded from anywhere but Debian's archive.
 #
-#   scripts/windows-deps.sh [PREFIX-DIR]      (default build-windows-deps/ in the checkout)
+#   scripts/windows-deps.sh               the machine's cache, linked as build-windows-deps/
+#   scripts/windows-deps.sh PREFIX-DIR    build into that folder (no cache)
 #
-# Idempotent: a library already built into the prefix is skipped (delete the folder to rebuild).
+# The cache (issue 45): every clone on the machine shares one build of the libraries, in
+#   ${XDG_CACHE_HOME:-$HOME/.cache}/gl-course-labs/windows-deps/KEY/
+# where KEY is a checksum of this script, the MinGW toolchain file, the cross compiler's version and
+# the installed versions of the Debian packages whose sources are built (libglfw3-dev, libpng-dev,
+# ...: one source package each). An entry is used only when its MANIFEST (the SHA-256 of every file
+# in it, written last) still matches; a changed, partial or tampered entry is built again, in a
+# temporary folder renamed into place. A folder not owned by the user, or writable by others, is
+# refused. build-windows-deps/ in the checkout is a link to the entry (what CMakePresets.json names).
 # Needs root (or sudo) the first time: it installs mingw-w64, wine (/usr/bin/wine) with wine64 and libz-mingw-w64-dev, and
 # adds a deb-src entry for bookworm main (/etc/apt/sources.list.d/lab-deb-src.sources) if none.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-deps="${1:-$root/build-windows-deps}"
-mkdir -p "$deps"
-deps="$(cd "$deps" && pwd)"
-prefix="$deps/prefix"
-src="$deps/src"
 toolchain="$root/cmake/toolchain-mingw64.cmake"
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
@@ -36,6 +39,47 @@ if [ ${#missing[@]} -gt 0 ]; then
   $SUDO apt-get update -qq
   $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
+
+# ---- where: the given folder, or the machine's cache entry for this key ----------------------
+manifest() { (cd "$1" && find . -path ./MANIFEST -prune -o -type f -print0 | LC_ALL=C sort -z | xargs -0 sha256sum); }
+cache_entry=""
+if [ $# -ge 1 ]; then
+  mkdir -p "$1"
+  deps="$(cd "$1" && pwd)"
+else
+  key="$( { sha256sum "$root/scripts/windows-deps.sh" "$toolchain" | cut -d' ' -f1
+            x86_64-w64-mingw32-gcc-posix -dumpfullversion
+            dpkg-query -W -f='${Package} ${Version}\n' libglfw3-dev libpng-dev libjpeg62-turbo-dev \
+              freeglut3-dev libimgui-dev libglm-dev libcli11-dev nlohmann-json3-dev libz-mingw-w64-dev
+          } | sha256sum | cut -c1-16)"
+  cache="${XDG_CACHE_HOME:-$HOME/.cache}/gl-course-labs/windows-deps"
+  mkdir -p "$cache"
+  for d in "$cache" "$cache/.."; do
+    if [ "$(stat -c %u "$d")" != "$(id -u)" ] || [ -n "$(find "$d" -maxdepth 0 -perm -o+w)" ]; then
+      echo "windows-deps: refusing the cache folder $d: not owned by $(id -un), or writable by others" >&2
+      exit 1
+    fi
+  done
+  cache_entry="$cache/$key"
+  link="$root/build-windows-deps"
+  # A checkout from before the cache has the folder itself: the link replaces it.
+  if [ -d "$link" ] && [ ! -L "$link" ]; then rm -rf "$link"; fi
+  # One clone builds an entry at a time; another waits, then finds it complete.
+  exec 9>"$cache/$key.lock"
+  flock 9
+  if [ -e "$cache_entry/MANIFEST" ] && manifest "$cache_entry" 2>/dev/null | cmp -s - "$cache_entry/MANIFEST"; then
+    say "cached build $key (checked against its MANIFEST): $cache_entry"
+    ln -sfn "$cache_entry" "$link.tmp" && mv -T "$link.tmp" "$link"
+    exit 0
+  fi
+  [ -e "$cache_entry" ] && say "cache entry $key is incomplete or changed: building it again"
+  # Built in place (the libraries' CMake and pkg-config files name their prefix), MANIFEST last.
+  rm -rf "$cache_entry"
+  deps="$cache_entry"
+  mkdir -p "$deps"
+fi
+prefix="$deps/prefix"
+src="$deps/src"
 
 # ---- Debian's source packages ---------------------------------------------------------------
 # (package, folder): the folder is the unpacked source, patches applied.
@@ -101,4 +145,14 @@ mkdir -p "$prefix/include"
 for h in glm CLI nlohmann; do
   [ -d "$prefix/include/$h" ] || cp -r "/usr/include/$h" "$prefix/include/$h"
 done
+# freeglut's licence goes into the zip (scripts/package-windows.sh)
+mkdir -p "$prefix/share/doc/freeglut"
+cp "$src/freeglut/COPYING" "$prefix/share/doc/freeglut/COPYING"
+if [ -n "$cache_entry" ]; then
+  # Only the prefix is kept: the sources and the build folders were only needed to make it.
+  mv "$deps"/build-*.log "$prefix/" 2>/dev/null || true
+  rm -rf "$deps/build" "$deps/src"
+  manifest "$deps" >"$cache/$key.manifest.tmp" && mv "$cache/$key.manifest.tmp" "$deps/MANIFEST"
+  ln -sfn "$cache_entry" "$link.tmp" && mv -T "$link.tmp" "$link"
+fi
 say "done: $prefix"

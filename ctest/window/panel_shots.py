@@ -12,7 +12,7 @@ a person to look at; the 1280x720 window once more in Romanian (--lang ro: OUT_D
   - the panel's colours read as the code writes them (0..1): `--list-params` of a scene with a
     colour gives 0..1 numbers, and the capture holds the panel (no colour widget as 0..255 is
     checked by eye in the kept pictures).
-Skips (77) without xvfb-run.
+One Xvfb for all of them; F12 and the capture are polled, not waited for. Skips (77) without xvfb-run.
 
   panel_shots.py SOURCE_DIR OUT_DIR CHAPTER_EXE...
 """
@@ -20,6 +20,7 @@ import os
 import shutil
 import subprocess
 import sys
+import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "grading"))
 from gradecheck import check, finish, rows as png_rows, text_chunks  # noqa: E402
@@ -28,6 +29,12 @@ src, out, exes = sys.argv[1], sys.argv[2], [os.path.abspath(e) for e in sys.argv
 if not shutil.which("xvfb-run"):
     print("xvfb-run is not installed")
     sys.exit(77)
+# One X server for all 27 windows (issue 45: an xvfb-run per window and fixed waits took 147 s):
+# the script runs itself again under xvfb-run once.
+if os.environ.get("LAB_PANEL_SHOTS_X") != "1":
+    env = dict(os.environ, LAB_PANEL_SHOTS_X="1")
+    sys.exit(subprocess.run(["xvfb-run", "-a", "-s", "-screen 0 1600x1000x24", sys.executable, os.path.abspath(__file__)]
+                            + sys.argv[1:], env=env).returncode)
 shutil.rmtree(out, ignore_errors=True)
 os.makedirs(out)
 tools = os.path.join(out, "tools")
@@ -45,6 +52,40 @@ def count(rows, ch, x1, pred):
 amber = lambda r, g, b: r > 220 and 180 < g < 235 and 30 < b < 110   # kMessageColour (1, 0.85, 0.3)
 green = lambda r, g, b: 110 < r < 160 and g > 220 and 110 < b < 160  # kSceneKeyColour (0.55, 0.95, 0.55)
 
+
+def shoot(exe, lang, size, work, shot):
+    """The window, F12 pressed (again each second) until the picture is saved (a loaded machine opens windows
+    slowly; 40 s at most), then the screen read back until the panel shows the message (5 s at most):
+    polling, not fixed waits. The last capture stays in SHOT."""
+    log = open(os.path.join(work, "log.txt"), "w")
+    p = subprocess.Popen([exe, "--lang", lang, "--window-size", size, "--frames", "10000"], cwd=work,
+                         stdout=log, stderr=subprocess.STDOUT)
+    try:
+        shots = os.path.join(work, "screenshots")
+        saved = lambda: os.path.isdir(shots) and os.listdir(shots)
+        deadline = time.monotonic() + 40
+        while time.monotonic() < deadline and not saved() and p.poll() is None:
+            time.sleep(0.2)
+            if subprocess.run([xkey, "F12"], stderr=subprocess.DEVNULL).returncode == 0:
+                for _ in range(10):  # a press reached the window: a second for its picture
+                    if saved():
+                        break
+                    time.sleep(0.1)
+        deadline = time.monotonic() + 5
+        while p.poll() is None:
+            time.sleep(0.3)
+            subprocess.run([xcapture, "0", "0", "1600", "1000", shot])
+            if not os.path.exists(shot) or time.monotonic() > deadline:
+                break
+            w, h, ch, rows = png_rows(shot)
+            if count(rows, ch, 330, amber) > 40:
+                break
+    finally:
+        p.kill()
+        p.wait()
+        log.close()
+
+
 for exe, (size, lang) in [(e, s) for e in exes for s in (("1280x720", "en"), ("800x560", "en"), ("1280x720", "ro"))]:
     chapter = os.path.basename(exe)
     name = f"{chapter}-{size}" if lang == "en" else f"{chapter}-{lang}"
@@ -54,12 +95,7 @@ for exe, (size, lang) in [(e, s) for e in exes for s in (("1280x720", "en"), ("8
     work = os.path.join(out, name)
     os.makedirs(work)
     shot = os.path.join(out, f"{name}.png")
-    # F12 once a second until the picture is saved (a loaded machine opens windows slowly), then
-    # a second for the panel to show the message, then the screen.
-    script = (f"'{exe}' --lang {lang} --window-size {size} --frames 10000 > log.txt 2>&1 & p=$!; i=0; "
-              f"while [ $i -lt 40 ] && [ -z \"$(ls screenshots 2>/dev/null)\" ]; do sleep 1; '{xkey}' F12 2>/dev/null; "
-              f"i=$((i + 1)); done; sleep 1.5; '{xcapture}' 0 0 1600 1000 '{shot}'; kill $p; wait $p 2>/dev/null; true")
-    subprocess.run(["xvfb-run", "-a", "-s", "-screen 0 1600x1000x24", "sh", "-c", script], cwd=work, timeout=120)
+    shoot(exe, lang, size, work, shot)
     saved = sorted(os.listdir(os.path.join(work, "screenshots"))) if os.path.isdir(os.path.join(work, "screenshots")) else []
     want = f"{chapter}-{scene}-001.png"
     english = os.path.join(out, f"{chapter}-{size}.png")
