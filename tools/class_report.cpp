@@ -79,7 +79,7 @@ void writeGradescopeOf(const Page& p) {
   writeGradescope(p.out, p.a.name, students);
 }
 
-std::string anchor(const std::string& student) { return "student-" + safeName(student); }
+std::string anchor(const std::string& student) { return "student-" + studentName(student); }
 
 std::string thumb(const std::string& href, const std::string& alt) {
   const bool wide = alt.find('|') != std::string::npos;  // the diff: three pictures side by side
@@ -172,8 +172,8 @@ std::string studentPart(Page& p, const std::string& st) {
     const std::string ref = referenceOf(r);
     std::string picture = r.picturePath;
     if (picture.empty() && !r.submitted.empty()) {  // e.g. another variant: the file as handed in
-      picture = "diffs/" + safeName(r.student) + "/" + safeName(r.task + "-" + r.file) + "-submitted.png";
-      fs::create_directories(out / "diffs" / safeName(r.student), ec);
+      picture = "diffs/" + studentName(r.student) + "/" + safeName(r.task + "-" + r.file) + "-submitted.png";
+      fs::create_directories(out / "diffs" / studentName(r.student), ec);
       std::error_code e;
       fs::copy_file(r.submitted, out / picture, fs::copy_options::overwrite_existing, e);
       if (e) picture.clear();

@@ -114,10 +114,12 @@ Class collectClass(const std::string& submissions, std::vector<RosterEntry> rost
   std::sort(top.begin(), top.end());
   struct Candidate { fs::directory_entry entry; std::string folder; bool exact; };
   std::map<std::string, std::vector<Candidate>> candidates;  // id -> its folders
+  std::map<std::string, std::vector<std::string>> contested;  // id -> folders that match her and others
   for (const RosterEntry& e : c.roster) c.students.push_back(e.id);
   for (const auto& s : top) {
     const std::string name = s.path().filename().string();
-    if (!s.is_symlink() && !s.is_directory()) { c.extras.push_back({"", name + ": not inside a student's folder"}); continue; }
+    std::error_code ec;  // the non-throwing forms: one odd entry must not stop the class
+    if (!s.is_symlink(ec) && !s.is_directory(ec)) { c.extras.push_back({"", name + ": not inside a student's folder"}); continue; }
     if (c.roster.empty()) {
       c.students.push_back(name);
       candidates[name].push_back({s, name, true});
@@ -129,6 +131,9 @@ Class collectClass(const std::string& submissions, std::vector<RosterEntry> rost
       if (!m.several.empty()) {
         for (int i : m.several) why += (why.empty() ? "" : ", ") + c.roster[size_t(i)].id;
         why = "matches several students of the roster (" + why + "): not graded; rename it to one of their ids";
+        // Each of them may be its owner: none is graded from another folder, or given 0 as if she
+        // had handed in nothing, until the instructor renames it (a tie is never decided silently).
+        for (int i : m.several) contested[c.roster[size_t(i)].id].push_back(name);
       } else {
         why = "not on the roster: not graded" +
               (m.closest >= 0 ? " (the closest roster id: " + c.roster[size_t(m.closest)].id + ")" : std::string());
@@ -139,9 +144,30 @@ Class collectClass(const std::string& submissions, std::vector<RosterEntry> rost
     }
     candidates[c.roster[size_t(m.entry)].id].push_back({s, name, m.exact});
   }
+  // A student whose only folders match her by name alone, and more than one folder (hers and a
+  // look-alike's "ANA POPESCU") or a folder that matches a classmate too: an error row that names
+  // every candidate, nothing graded for her (issue 44: the first in byte order used to win).
+  for (const auto& [id, folders] : contested)
+    if (!candidates.count(id)) candidates[id];
   for (auto& [id, list] : candidates) {
-    // The exact folder when there is one, else the first; any other is an extra.
+    // The exact folder when there is one; else the one folder that matches her alone.
     const auto chosen = std::find_if(list.begin(), list.end(), [](const Candidate& x) { return x.exact; });
+    std::vector<std::string> tie;
+    if (chosen == list.end() && (list.size() > 1 || contested.count(id))) {
+      for (const Candidate& o : list) tie.push_back(o.folder);
+      for (const std::string& f : contested[id]) tie.push_back(f);
+    }
+    if (!tie.empty()) {
+      std::string names;
+      for (const std::string& f : tie) names += (names.empty() ? "'" : ", '") + oneLine(f, 80) + "'";
+      const std::string why = "several folders could be " + id + "'s (" + names +
+                              "): none is graded until the instructor renames the right one to the id";
+      c.refusedFolder[id] = why;
+      c.withFolder.insert(id);
+      c.rosterNotes.push_back(oneLine(id, 80) + ": " + why);
+      for (const Candidate& o : list) c.extras.push_back({o.folder, "(the folder): " + why});
+      continue;
+    }
     const Candidate k = chosen != list.end() ? *chosen : list.front();
     for (const Candidate& o : list)
       if (o.folder != k.folder) {
@@ -151,12 +177,13 @@ Class collectClass(const std::string& submissions, std::vector<RosterEntry> rost
       }
     if (!k.exact) c.studentFlags[id].push_back("folder-name: the folder '" + k.folder + "' is graded as " + id);
     c.withFolder.insert(id);
-    if (k.entry.is_symlink()) { c.refusedFolder[id] = "the student folder is a symbolic link (not graded: submit a real folder)"; continue; }
+    std::error_code ec;
+    if (k.entry.is_symlink(ec)) { c.refusedFolder[id] = "the student folder is a symbolic link (not graded: submit a real folder)"; continue; }
     std::vector<fs::path> files;
     std::vector<std::pair<fs::path, std::string>> problems;
     listFiles(k.entry.path(), files, problems);
-    for (const auto& [p, why] : problems) c.extras.push_back({id, fs::relative(p, k.entry.path()).generic_string() + ": " + why});
-    for (const auto& f : files) c.subs.push_back({id, fs::relative(f, k.entry.path()).generic_string(), f, {}});
+    for (const auto& [p, why] : problems) c.extras.push_back({id, p.lexically_relative(k.entry.path()).generic_string() + ": " + why});
+    for (const auto& f : files) c.subs.push_back({id, f.lexically_relative(k.entry.path()).generic_string(), f, {}});
   }
   return c;
 }
@@ -164,9 +191,9 @@ Class collectClass(const std::string& submissions, std::vector<RosterEntry> rost
 // A failed row's pictures in --out, for the report: the difference, and the submission's own
 // picture when `picture` is given.
 void keepPictures(Result& r, const fs::path& out, const Image& ref, const Image& got, const CompareResult& cr, bool picture) {
-  const std::string stem = "diffs/" + safeName(r.student) + "/" + safeName(r.task + "-" + r.file);
+  const std::string stem = "diffs/" + studentName(r.student) + "/" + safeName(r.task + "-" + r.file);
   std::error_code ec;
-  fs::create_directories(out / "diffs" / safeName(r.student), ec);
+  fs::create_directories(out / "diffs" / studentName(r.student), ec);
   r.diffPath = stem + ".png";
   if (!writePng((out / r.diffPath).string(), diffImage(ref, got, cr), PngSpeed::Fast).empty()) r.diffPath.clear();
   if (!picture) return;
@@ -435,6 +462,7 @@ int gradeAssignment(const BatchOptions& opt) {
   if (ec) throw std::invalid_argument("cannot create the reference cache '" + cache.string() + "': " + ec.message());
 
   Class c = collectClass(opt.submissions, std::move(roster), rosterPath);
+  setStudentNames(c.students);
   const References refs = renderReferences(a, c.students, opt, cache);
   auto byTask = gradeSubmissions(c, a, refs, opt);
   std::vector<Result> rows = bestRows(c, a, byTask);

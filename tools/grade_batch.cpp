@@ -119,12 +119,13 @@ std::vector<Row> listRows(const fs::path& submissions, std::vector<std::string>&
   std::sort(top.begin(), top.end());
   for (const auto& s : top) {
     const std::string name = s.path().filename().string();
-    if (s.is_symlink()) {  // a link to someone else's folder (or to the references) is not graded
+    std::error_code ec;  // the non-throwing forms: one odd entry must not stop the class
+    if (s.is_symlink(ec)) {  // a link to someone else's folder (or to the references) is not graded
       students.push_back(name);
       problem(name, "", tr("the student folder is a symbolic link (not graded: submit a real folder)"));
       continue;
     }
-    if (!s.is_directory()) {
+    if (!s.is_directory(ec)) {
       problem("", name, tr("not inside a student's folder"));
       continue;
     }
@@ -132,11 +133,11 @@ std::vector<Row> listRows(const fs::path& submissions, std::vector<std::string>&
     std::vector<fs::path> files;
     std::vector<std::pair<fs::path, std::string>> problems;
     listFiles(s.path(), files, problems);
-    for (const auto& [p, why] : problems) problem(name, fs::relative(p, s.path()).generic_string(), why);
+    for (const auto& [p, why] : problems) problem(name, p.lexically_relative(s.path()).generic_string(), why);
     for (const auto& f : files) {
       Row r;
       r.student = name;
-      r.file = fs::relative(f, s.path()).generic_string();
+      r.file = f.lexically_relative(s.path()).generic_string();
       r.fullPath = f;
       rows.push_back(r);
     }
@@ -150,9 +151,9 @@ void record(Row& r, const CompareResult& cr, const std::string& reason, const Im
   r.verdict = cr.verdict == CompareResult::Verdict::Fail ? "fail" : "pass";
   r.reason = reason;
   if (cr.verdict == CompareResult::Verdict::Pass) return;
-  r.diffPath = "diffs/" + safeName(r.student) + "/" + safeName(r.chapter + "-" + r.scene + "-" + r.file) + ".png";
+  r.diffPath = "diffs/" + studentName(r.student) + "/" + safeName(r.chapter + "-" + r.scene + "-" + r.file) + ".png";
   std::error_code ec;
-  fs::create_directories(out / "diffs" / safeName(r.student), ec);
+  fs::create_directories(out / "diffs" / studentName(r.student), ec);
   if (!writePng((out / r.diffPath).string(), diffImage(ref, img, cr), PngSpeed::Fast).empty()) r.diffPath.clear();
 }
 
@@ -274,6 +275,7 @@ int gradeBatch(const BatchOptions& opt) {
   loadReferences(opt.references, refs);
   std::vector<std::string> students;
   std::vector<Row> rows = listRows(opt.submissions, students);
+  setStudentNames(students);
 
   const auto t0 = std::chrono::steady_clock::now();
   Progress progress(rows.size(), opt.quiet);

@@ -67,7 +67,16 @@ bool isInside(const fs::path& child, const fs::path& parent) {
 // The files under a student's folder, walked without following links; what cannot be graded
 // (an unreadable folder, a link, a FIFO, a folder named like an image) is listed too, so that
 // it becomes an error row instead of stopping the batch or vanishing.
-void listFiles(const fs::path& dir, std::vector<fs::path>& files, std::vector<std::pair<fs::path, std::string>>& problems) {
+// Deeper folders are one problem row, not searched: no course task needs more than two levels,
+// and a tree nested past PATH_MAX (or a very deep one) must cost its student's row only.
+constexpr int kMaxFolderDepth = 16;
+
+static void listFiles(const fs::path& dir, std::vector<fs::path>& files, std::vector<std::pair<fs::path, std::string>>& problems,
+                      int depth) {
+  if (depth > kMaxFolderDepth) {
+    problems.push_back({dir, "folders nested deeper than " + std::to_string(kMaxFolderDepth) + " levels: not searched"});
+    return;
+  }
   std::error_code ec;
   fs::directory_iterator it(dir, ec), end;
   if (ec) {
@@ -86,11 +95,15 @@ void listFiles(const fs::path& dir, std::vector<fs::path>& files, std::vector<st
     if (fs::is_symlink(st)) files.push_back(p);  // readImage says why it is not graded
     else if (fs::is_directory(st)) {
       if (p.extension() == ".png" || p.extension() == ".jpg") problems.push_back({p, "a folder named like an image"});
-      listFiles(p, files, problems);
+      listFiles(p, files, problems, depth + 1);
     } else {
       files.push_back(p);  // regular files, and FIFOs and sockets (readImage names them)
     }
   }
+}
+
+void listFiles(const fs::path& dir, std::vector<fs::path>& files, std::vector<std::pair<fs::path, std::string>>& problems) {
+  listFiles(dir, files, problems, 1);
 }
 
 unsigned jobsFor(int jobs) { return jobs > 0 ? unsigned(jobs) : std::max(1u, std::thread::hardware_concurrency()); }

@@ -26,7 +26,6 @@
 #include <stdexcept>
 #include <vector>
 
-extern char** environ;
 
 namespace fs = std::filesystem;
 
@@ -270,6 +269,7 @@ JailResult runJailed(const Jail& j, const std::vector<std::string>& command, con
   posix_spawn_file_actions_adddup2(&fa, out[1], 2);
   posix_spawn_file_actions_adddup2(&fa, pic[1], 3);
   if (j.report) posix_spawn_file_actions_adddup2(&fa, rep[1], 4);
+  else posix_spawn_file_actions_addopen(&fa, 4, "/dev/null", O_WRONLY, 0);  // never an inherited descriptor
   for (size_t i = 0; i < fileFds.size(); ++i) posix_spawn_file_actions_adddup2(&fa, fileFds[i], int(10 + i));
   posix_spawnattr_t attr;
   posix_spawnattr_init(&attr);
@@ -280,7 +280,12 @@ JailResult runJailed(const Jail& j, const std::vector<std::string>& command, con
   posix_spawnattr_setsigdefault(&attr, &all);
   posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
   pid_t pid = -1;
-  const int spawned = posix_spawn(&pid, argv[0].c_str(), &fa, &attr, cargv.data(), environ);
+  // The jail's environment is its own: bwrap's init keeps the one it started with, readable in
+  // the sandbox as /proc/1/environ (--clearenv clears only the program's), and labgrade's held the
+  // instructor's whole environment (issue 44). lab-jail and bwrap need none of it.
+  char lcAll[] = "LC_ALL=C";
+  char* jailEnv[] = {lcAll, nullptr};
+  const int spawned = posix_spawn(&pid, argv[0].c_str(), &fa, &attr, cargv.data(), jailEnv);
   posix_spawn_file_actions_destroy(&fa);
   posix_spawnattr_destroy(&attr);
   for (int* w : {&out[1], &pic[1], &rep[1]})

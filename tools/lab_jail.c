@@ -10,6 +10,7 @@
  * UID: the user to become when run as root ("-": nobody, 65534). CGROUP_PROCS: the cgroup.procs
  * files of the jail's control groups, separated by ':' ("-": none), each written with our pid
  * before anything else, so that everything the jail starts is counted there (memory, processes).
+ * Every other descriptor is closed before bwrap starts (close_others).
  * Exit 125 (and one line on stderr) when a limit, a group or the user cannot be set or bwrap cannot
  * start. */
 #define _GNU_SOURCE
@@ -117,6 +118,34 @@ static int seccomp_filter(int target) {
 #endif
 }
 
+/* Closes every descriptor but those the jail hands on (issue 44: a program read a file the
+ * instructor's shell had open on fd 7, wrote into a log on fd 8, and with --jobs 2 got another
+ * student's temporary file): 0-2 (its input and output), 3 and 4 (labglut's picture and report
+ * pipes), the seccomp filter's and every descriptor bubblewrap's `--file FD DEST` copies. */
+static int close_others(int seccomp_fd, int argc, char** argv) {
+  unsigned char keep[1024] = {0};
+  unsigned int fd, from = 0;
+  int i;
+  keep[0] = keep[1] = keep[2] = keep[3] = keep[4] = 1;
+  keep[seccomp_fd] = 1;
+  for (i = 9; i + 1 < argc; ++i)
+    if (strcmp(argv[i], "--file") == 0) {
+      const long f = strtol(argv[i + 1], NULL, 10);
+      if (f >= 0 && f < 1024) keep[f] = 1;
+    }
+  for (fd = 0; fd <= 1024; ++fd) {
+    if (fd < 1024 && !keep[fd]) continue;
+    if (fd > from && syscall(SYS_close_range, from, fd - 1, 0) != 0) {
+      unsigned int k;
+      if (errno != ENOSYS) return -1;
+      for (k = from; k < fd; ++k) close((int)k);  /* kernels before 5.9 */
+    }
+    from = fd + 1;
+  }
+  if (syscall(SYS_close_range, 1024u, ~0u, 0) != 0 && errno != ENOSYS) return -1;
+  return 0;
+}
+
 int main(int argc, char** argv) {
   enum { kSeccompFd = 9 };
   char** args;
@@ -140,6 +169,7 @@ int main(int argc, char** argv) {
       return die("cannot become the jail's user");
   }
   if (seccomp_filter(kSeccompFd)) return die("cannot make the seccomp filter");
+  if (close_others(kSeccompFd, argc, argv)) return die("cannot close the descriptors the jail does not hand on");
   /* bwrap --seccomp 9 ARGS...: bubblewrap reads the filter and applies it to the program alone. */
   args = calloc((size_t)argc, sizeof *args);
   if (!args) return die("out of memory");

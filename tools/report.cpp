@@ -1,7 +1,10 @@
 #include "tools/report.hpp"
 
 #include <cctype>
+#include <algorithm>
 #include <cstdio>
+#include <map>
+#include <set>
 #include <stdexcept>
 
 #include "common/i18n/i18n.hpp"
@@ -35,11 +38,19 @@ std::string base64(const std::string& in) {
 std::string htmlEscape(const std::string& raw) {
   // Valid UTF-8 (a folder name in another encoding becomes U+FFFD), and no control characters:
   // XML 1.0 allows none but tab, newline and carriage return, even escaped.
+  // U+FFFE and U+FFFF are not XML characters either: one in a folder name made junit.xml
+  // unparsable for the whole class (issue 44).
   const std::string s = validUtf8(raw);
   std::string o;
-  for (char c : s) {
+  for (size_t i = 0; i < s.size(); ++i) {
+    const char c = s[i];
     if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r') {
       o += "\xEF\xBF\xBD";
+      continue;
+    }
+    if (c == '\xEF' && i + 2 < s.size() && s[i + 1] == '\xBF' && (s[i + 2] == '\xBE' || s[i + 2] == '\xBF')) {
+      o += "\xEF\xBF\xBD";
+      i += 2;
       continue;
     }
     switch (c) {
@@ -62,6 +73,13 @@ std::string oneLine(const std::string& raw, size_t limit) {
     const unsigned char c = static_cast<unsigned char>(s[i]);
     if ((c & 0xC0) == 0x80) { o += char(c); continue; }  // the rest of a character
     if (chars++ == limit) { o += "..."; break; }
+    if (c == 0xC2 && i + 1 < s.size() && static_cast<unsigned char>(s[i + 1]) < 0xA0) {
+      // a C1 control (U+0080..U+009F: CSI among them, which terminals obey as ESC [)
+      char b[8];
+      std::snprintf(b, sizeof b, "\\u%04x", static_cast<unsigned char>(s[++i]));
+      o += b;
+      continue;
+    }
     if (c < 0x20 || c == 0x7f) {
       char b[8];
       std::snprintf(b, sizeof b, "\\x%02x", c);
@@ -78,18 +96,28 @@ std::string csvField(const std::string& raw) {
   // A cell a spreadsheet would read as a formula (=, +, -, @, tab, CR first) is neutralised
   // with a leading apostrophe, as OWASP's CSV injection advice says. Control characters (a
   // folder name's ESC or BEL, which a terminal would obey) are written as \xNN.
+  // C1 controls (U+0080..U+009F) as \uNNNN. A spreadsheet that splits on ';' (Romanian Excel)
+  // or a tab sees a new cell after each: a cell holding one is quoted too, and a formula start
+  // right after any separator is neutralised as the first one is (issue 44).
+  const std::string u = validUtf8(raw);
   std::string s;
-  for (unsigned char c : validUtf8(raw)) {
+  for (size_t i = 0; i < u.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(u[i]);
+    char b[8];
     if ((c < 0x20 && c != '\n') || c == 0x7f) {
-      char b[8];
       std::snprintf(b, sizeof b, "\\x%02x", c);
       s += b;
+    } else if (c == 0xC2 && i + 1 < u.size() && static_cast<unsigned char>(u[i + 1]) < 0xA0) {
+      std::snprintf(b, sizeof b, "\\u%04x", static_cast<unsigned char>(u[++i]));
+      s += b;
     } else {
+      if (std::string("=+-@").find(char(c)) != std::string::npos && !s.empty() && std::string(",;\n").find(s.back()) != std::string::npos)
+        s += '\'';
       s += char(c);
     }
   }
   if (!s.empty() && std::string("=+-@\t\r").find(s[0]) != std::string::npos) s = "'" + s;
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  if (s.find_first_of(",;\"\n\r") == std::string::npos) return s;
   std::string o = "\"";
   for (char c : s) o += c == '"' ? std::string("\"\"") : std::string(1, c);
   return o + "\"";
@@ -109,6 +137,37 @@ std::string safeName(const std::string& real) {
   char tag[16];
   std::snprintf(tag, sizeof tag, "-%08x", unsigned(fnv1a(real) & 0xffffffffu));
   return s + tag;
+}
+
+namespace {
+std::map<std::string, std::string>& studentNames() {
+  static std::map<std::string, std::string> names;
+  return names;
+}
+}  // namespace
+
+void setStudentNames(std::vector<std::string> ids) {
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  auto& names = studentNames();
+  names.clear();
+  std::set<std::string> taken;
+  for (const std::string& id : ids)  // unchanged names: distinct, as the ids are
+    if (safeName(id) == id) names[id] = id, taken.insert(id);
+  for (const std::string& id : ids) {
+    if (names.count(id)) continue;
+    const std::string base = safeName(id);
+    std::string name = base;
+    for (int n = 2; taken.count(name); ++n) name = base + "." + std::to_string(n);
+    names[id] = name;
+    taken.insert(name);
+  }
+}
+
+std::string studentName(const std::string& id) {
+  const auto& names = studentNames();
+  const auto it = names.find(id);
+  return it != names.end() ? it->second : safeName(id);
 }
 
 std::string number(double v) {
@@ -154,7 +213,7 @@ void writeGradescope(const fs::path& out, const std::string& title, const std::v
     }
     g["score"] = score;
     g["max_score"] = max;
-    writeText(out / "gradescope" / (safeName(s.id) + ".json"), dumpJson(g, 2) + "\n");
+    writeText(out / "gradescope" / (studentName(s.id) + ".json"), dumpJson(g, 2) + "\n");
     all.push_back(g);
   }
   Json results = Json::object();

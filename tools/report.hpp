@@ -21,6 +21,13 @@ std::string base64(const std::string& bytes);
 // A file name made of [A-Za-z0-9._-] for a student or a file, unique: a name that had to
 // change gets a tag of the real name's hash.
 std::string safeName(const std::string& real);
+// The output name of each student of one run (gradescope/<name>.json, diffs/<name>/, the report's
+// anchor): safeName's, unique by construction (issue 44: a folder named "Ana_Popescu-12ae425c",
+// safeName's own name for "Ana Popescu", took her files). Names that safeName keeps as they are
+// come first; a changed name that is already taken gets ".2", ".3", ... setStudentNames is
+// called once per run, before any thread grades; studentName of an id not given is safeName's.
+void setStudentNames(std::vector<std::string> ids);
+std::string studentName(const std::string& id);
 // A score as people write it: 2, 2.5 (never 2.000000).
 std::string number(double v);
 // Flags joined with "; ".

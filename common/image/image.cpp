@@ -123,13 +123,26 @@ struct File {
 struct PngErrors {
   jmp_buf jump;
   char message[200] = "";
+  bool overLimits = false;  // a chunk past the limits below was dropped
 };
 [[noreturn]] void pngError(png_structp png, png_const_charp msg) {
   auto* e = static_cast<PngErrors*>(png_get_error_ptr(png));
   std::snprintf(e->message, sizeof e->message, "%s", msg);
   longjmp(e->jump, 1);
 }
-void pngWarning(png_structp, png_const_charp) {}  // warnings (a bad gamma chunk...) change nothing we show
+// Warnings (a bad gamma chunk...) change nothing we show, except the two that say a chunk was
+// dropped at our limits: then the file is refused, never graded from part of its metadata.
+void pngWarning(png_structp png, png_const_charp msg) {
+  const std::string m = msg ? msg : "";
+  if (m.find("chunk cache") != std::string::npos || m.find("too large") != std::string::npos ||
+      m.find("exceeds") != std::string::npos || m.find("insufficient memory") != std::string::npos)
+    static_cast<PngErrors*>(png_get_error_ptr(png))->overLimits = true;
+}
+// The metadata a PNG may carry (issue 44: libpng's defaults, 1000 chunks of 8 MB each, let a 7.7 MB
+// file of compressed text chunks cost 16 GB): 64 ancillary chunks of at most 1 MB (decompressed)
+// each. Our pictures carry about 15 short text chunks.
+constexpr int kPngMaxChunks = 64;
+constexpr png_alloc_size_t kPngMaxChunkBytes = 1 << 20;
 
 void pngText(png_structp png, png_infop info, Image& out) {
   png_textp text = nullptr;
@@ -146,6 +159,8 @@ PngStep pngDecode(png_structp png, png_infop info, FILE* f, bool pixels, Image& 
                   std::vector<png_bytep>& rows, int& channels, int& depth) {
   png_init_io(png, f);
   png_set_user_limits(png, 0x7fffffff, 0x7fffffff);  // our own limits, with our own message, below
+  png_set_chunk_cache_max(png, kPngMaxChunks);
+  png_set_chunk_malloc_max(png, kPngMaxChunkBytes);
   png_read_info(png, info);
   const png_uint_32 w = png_get_image_width(png, info), h = png_get_image_height(png, info);
   const int type = png_get_color_type(png, info);
@@ -202,6 +217,11 @@ ReadResult readPng(FILE* f, bool pixels, Image& out) {
   const PngStep step = pngDecode(png, info, f, pixels, out, r, rows, channels, depth);
   png_destroy_read_struct(&png, &info, nullptr);
   if (step != PngStep::Ok) { out = Image(); return r; }
+  if (errors.overLimits) {
+    out = Image();
+    r.error = fill(tr("its metadata is over the limits ({} chunks of at most 1 MB each): not read"), {std::to_string(kPngMaxChunks)});
+    return r;
+  }
   std::vector<std::string> notes;
   if (depth == 16) notes.push_back("converted from uint16 samples");
   if (channels == 1) notes.push_back("grey image expanded to RGB");

@@ -7,7 +7,8 @@ what it attacks. Every case failed on the main before issue 26 and passes after.
 
 Cases: long_lines, long_names, forged_picture, exported, embedded_data, labglut_lines,
 env_override, memory, processes, hardening, sigpipe, control_chars, bundle_out, bundle_email,
-assignment_files, any_folder, class.
+assignment_files, any_folder, class; the second review (issue 44): folder_links, descriptors,
+look_alike, name_collision, xml_chars, csv_semicolon, png_bomb.
 """
 import csv
 import glob
@@ -72,8 +73,8 @@ def clean(text):
     return not any(ord(c) < 32 and c != "\n" for c in text)
 
 
-def assignment(path, tasks, name="trust class"):
-    head = f'[assignment]\nname = "{name}"\nseed = "trust"\n'
+def assignment(path, tasks, name="trust class", roster=None):
+    head = f'[assignment]\nname = "{name}"\nseed = "trust"\n' + (f'roster = "{roster}"\n' if roster else "")
     open(path, "w").write(head + "".join("\n[[task]]\n" + t + "\n" for t in tasks))
     return path
 
@@ -81,8 +82,9 @@ def assignment(path, tasks, name="trust class"):
 PROGRAM_TASK = 'name = "lab1"\npoints = 4\nchapter = "primitives"\nscene = "intro"\nsource = "lab1.c"'
 
 
-def grade_class(students, jobs="2", name="class"):
-    """labgrade batch --assignment over {folder: {file: source path or bytes}}: (process, out dir)."""
+def grade_class(students, jobs="2", name="class", roster=None, tasks=None):
+    """labgrade batch --assignment over {folder: {file: source path or bytes}}: (process, out dir).
+    roster: the roster CSV's text (student,name rows), written beside the assignment."""
     klass, out = os.path.join(work, name), os.path.join(work, name + "-out")
     for student, files in students.items():
         d = os.path.join(klass, student)
@@ -90,7 +92,10 @@ def grade_class(students, jobs="2", name="class"):
         for f, content in files.items():
             data = open(content, "rb").read() if isinstance(content, str) else content
             open(os.path.join(d, f), "wb").write(data)
-    asg = assignment(os.path.join(work, name + ".toml"), [PROGRAM_TASK])
+    if roster:
+        open(os.path.join(work, name + "-roster.csv"), "w", encoding="utf-8").write(roster)
+    asg = assignment(os.path.join(work, name + ".toml"), tasks or [PROGRAM_TASK],
+                     roster=name + "-roster.csv" if roster else None)
     p = subprocess.run([labgrade, "batch", "--assignment", asg, "--submissions", klass, "--out", out, "--jobs", jobs,
                         "--cache", os.path.join(work, "cache"), "--quiet"], capture_output=True)
     return p, out
@@ -369,6 +374,191 @@ def any_folder():
         shutil.rmtree(top, ignore_errors=True)
 
 
+# ---- the second hostile review (issue 44) ----------------------------------------------------
+
+def folder_links():
+    """A symlink loop (ln -s loop.png loop.png), a folder 20 levels deep and a folder without its
+    search bit in one student's folder: that student's rows only, never exit 3 for the class (an
+    fs::relative outside the per-row handling threw), in both graders."""
+    students = {"honest": {"lab1.c": honest}, "mallory": {"lab1.c": honest}}
+    for mode in ("assignment", "batch"):
+        name = "links-" + mode
+        klass = os.path.join(work, name)
+        os.makedirs(os.path.join(klass, "mallory"), exist_ok=True)
+        loop = os.path.join(klass, "mallory", "loop.png")
+        if not os.path.lexists(loop):
+            os.symlink("loop.png", loop)
+        deep = os.path.join(klass, "mallory", *(["d"] * 20))
+        os.makedirs(deep, exist_ok=True)
+        open(os.path.join(deep, "x.png"), "wb").write(b"x")
+        locked = os.path.join(klass, "mallory", "locked")
+        os.makedirs(locked, exist_ok=True)
+        open(os.path.join(locked, "y.png"), "wb").write(b"y")
+        os.chmod(locked, 0o600)  # no search bit: unreadable to a grader that is not root
+        try:
+            if mode == "assignment":
+                p, out = grade_class(students, name=name)
+            else:
+                for st, files in students.items():
+                    os.makedirs(os.path.join(klass, st, "primitives"), exist_ok=True)
+                    shutil.copy(honest, os.path.join(klass, st, "primitives", "intro.c"))
+                out = os.path.join(work, name + "-out")
+                p = subprocess.run([labgrade, "batch", "--submissions", klass, "--references",
+                                    os.path.join(src, "reference_images"), "--out", out, "--quiet"], capture_output=True)
+        finally:
+            os.chmod(locked, 0o700)
+        err = p.stderr.decode("utf-8", "replace")
+        check(p.returncode in (0, 1), f"{mode}: the class is graded (exit {p.returncode}): {err[-300:]!r}")
+        check(os.path.exists(os.path.join(out, "grades.csv")), f"{mode}: grades.csv written")
+        if not os.path.exists(os.path.join(out, "grades.csv")):
+            continue
+        text = open(os.path.join(out, "grades.csv"), encoding="utf-8").read()
+        if mode == "assignment":
+            rows = rows_of(out)
+            check(rows["honest"]["verdict"] == "pass", f"{mode}: the honest student passes")
+            check(rows["mallory"]["verdict"] == "pass", f"{mode}: mallory's own program is still graded")
+        else:
+            rows = list(csv.DictReader(open(os.path.join(out, "grades.csv"), newline="", encoding="utf-8")))
+            check(any(r["student"] == "honest" and r["verdict"] == "pass" for r in rows), f"{mode}: the honest student passes")
+        extras = os.path.join(out, "extras.csv")
+        listed = text + (open(extras, encoding="utf-8").read() if os.path.exists(extras) else "")
+        check("deeper than 16 levels" in listed, f"{mode}: the deep folder is one row, not searched")
+
+
+def descriptors():
+    """Nothing labgrade or its caller has open reaches the program: a file on fd 7, a log on fd 8
+    (written by the program before the fix), and with --jobs 2 another student's files; nor the
+    grader's environment, through /proc/1/environ of bwrap's init."""
+    secret, log = os.path.join(work, "instructor-secret.txt"), os.path.join(work, "instructor-log.txt")
+    open(secret, "w").write("the instructor's notes\n")
+    open(log, "w").close()
+    r, w = os.open(secret, os.O_RDONLY), os.open(log, os.O_WRONLY | os.O_APPEND)
+    os.dup2(r, 7)
+    os.dup2(w, 8)
+    env = dict(os.environ, LAB_TRUST_SECRET="s3cret")
+    out = os.path.join(work, "descriptors.png")
+    p = subprocess.run([labgrade, "run", hostile("descriptors.c"), "--screenshot", out], pass_fds=(7, 8), env=env,
+                       capture_output=True)
+    os.close(7), os.close(8), os.close(r), os.close(w)
+    err = p.stderr.decode("utf-8", "replace")
+    check(p.returncode == 0 and os.path.exists(out), f"the program finds no inherited descriptor, no environment: {err.strip()[-300:]!r}")
+    check(os.path.getsize(log) == 0, "nothing was written into the instructor's log")
+    students = {f"s{i}": {"lab1.c": hostile("descriptors.c")} for i in range(4)}
+    pc, outc = grade_class(students, name="descriptors")
+    if os.path.exists(os.path.join(outc, "grades.csv")):
+        rows = rows_of(outc)
+        leaked = [s for s in students if "descriptor" in rows[s]["reason"] or "environment" in rows[s]["reason"]]
+        check(not leaked, f"--jobs 2: no student's program saw another's descriptors ({leaked})")
+    else:
+        check(False, "the class of four is graded")
+
+
+def look_alike():
+    """With a roster, a folder "ANA POPESCU" beside Ana's own "Ana Popescu" (neither her id) does
+    not grade Ana from Mallory's files: her row is an error naming both folders. A folder that
+    matches two students' names grades neither silently as absent: each row names it."""
+    roster = "student,name\nana.popescu,Ana Popescu\nradu,Radu Vasile\nradu.v,Radu Vasile\nioana,Ioana Pop\n"
+    students = {"Ana Popescu": {"lab1.c": honest}, "ANA POPESCU": {"lab1.c": hostile("clear_only.c")},
+                "Radu Vasile": {"lab1.c": honest}, "ioana": {"lab1.c": honest}}
+    p, out = grade_class(students, name="lookalike", roster=roster)
+    check(p.returncode in (0, 1), f"the class is graded (exit {p.returncode}): {p.stderr.decode()[-300:]!r}")
+    rows = rows_of(out)
+    ana = rows.get("ana.popescu", {})
+    check(ana.get("verdict") == "error" and "Ana Popescu" in ana.get("reason", "") and "ANA POPESCU" in ana.get("reason", ""),
+          f"ana.popescu: an error naming both candidate folders, not Mallory's grade: {ana.get('verdict')} {ana.get('reason', '')[:160]!r}")
+    for r in ("radu", "radu.v"):
+        row = rows.get(r, {})
+        check(row.get("verdict") == "error" and "Radu Vasile" in row.get("reason", ""),
+              f"{r}: the shared folder is named, not 'no submission folder': {row.get('reason', '')[:160]!r}")
+    check(rows.get("ioana", {}).get("verdict") == "pass", "ioana's exact folder passes")
+
+
+def name_collision():
+    """A folder named exactly "Ana_Popescu-<hash>" (labgrade's safe name for "Ana Popescu") has
+    its own gradescope file, diffs folder and report anchor: Ana's 4/4 is not overwritten."""
+    p, out = grade_class({"Ana Popescu": {"lab1.c": honest}}, name="collide-probe")
+    files = os.listdir(os.path.join(out, "gradescope"))
+    check(len(files) == 1, f"the safe name of 'Ana Popescu': {files}")
+    if len(files) != 1:
+        return
+    safe = files[0][:-len(".json")]
+    p, out = grade_class({"Ana Popescu": {"lab1.c": honest}, safe: {"lab1.c": hostile("clear_only.c")}}, name="collide")
+    files = sorted(os.listdir(os.path.join(out, "gradescope")))
+    check(len(files) == 2, f"two students, two Gradescope files: {files}")
+    got = {}
+    for f in files:
+        g = json.load(open(os.path.join(out, "gradescope", f)))
+        got[g["student"]] = g["score"]
+    check(got.get("Ana Popescu") == 4 and got.get(safe) == 0, f"each file is its student's: {got}")
+    html = open(os.path.join(out, "report.html"), encoding="utf-8").read()
+    anchors = [a for a in html.split('id="student-')[1:]]
+    ids = [a.split('"')[0] for a in anchors]
+    check(len(ids) == len(set(ids)) and len(ids) >= 2, f"the report's anchors are distinct: {ids}")
+
+
+def xml_chars():
+    """U+FFFE / U+FFFF in a folder name and a file name: junit.xml stays parsable (plain batch)."""
+    import xml.dom.minidom
+    klass, out = os.path.join(work, "xml"), os.path.join(work, "xml-out")
+    d = os.path.join(klass, "bad\ufffename\uffff", "primitives")
+    os.makedirs(d)
+    shutil.copy(os.path.join(src, "reference_images", "primitives", "intro.png"), os.path.join(d, "intro\ufffe.png"))
+    os.makedirs(os.path.join(klass, "honest", "primitives"))
+    shutil.copy(os.path.join(src, "reference_images", "primitives", "intro.png"), os.path.join(klass, "honest", "primitives", "intro.png"))
+    p = subprocess.run([labgrade, "batch", "--submissions", klass, "--references", os.path.join(src, "reference_images"),
+                        "--out", out, "--quiet"], capture_output=True)
+    check(p.returncode in (0, 1), f"graded (exit {p.returncode}): {p.stderr.decode()[-200:]!r}")
+    try:
+        xml.dom.minidom.parse(os.path.join(out, "junit.xml"))
+        check(True, "junit.xml parses")
+    except Exception as e:  # noqa: BLE001
+        check(False, f"junit.xml parses: {e}")
+
+
+def csv_semicolon():
+    """A reason or name with ';' is quoted, and a formula after a ';' neutralised: a spreadsheet that
+    splits on ';' (Romanian Excel) sees no formula cell (a folder named 'x;=HYPERLINK(...)')."""
+    name = 'x;=HYPERLINK("http://e.example";"y")'
+    p, out = grade_class({name: {"lab1.c": honest}, "honest": {"lab1.c": honest}}, name="semicolon")
+    for f in ("grades.csv", "totals.csv"):
+        path = os.path.join(out, f)
+        if not os.path.exists(path):
+            check(False, f"{f} written")
+            continue
+        text = open(path, encoding="utf-8").read()
+        cells = [c for line in text.splitlines() for c in line.replace('"', "").split(";")]
+        bad = [c for c in cells if c[:1] in "=+-@"]
+        check(not bad, f"{f}: no cell starts a formula when split on ';': {bad[:3]}")
+
+
+def png_bomb():
+    """A PNG metadata bomb: the intro reference with 100 zTXt chunks of 7.9 MB of text each (8 KB
+    compressed: a 0.8 MB file). libpng's defaults kept every one (784 MB here; 999 cost a
+    class 16 GB). Now an error row of its own, labgrade's memory bounded, classmates graded."""
+    import struct
+    import zlib
+    ref = open(os.path.join(src, "reference_images", "primitives", "intro.png"), "rb").read()
+    body = b"comment\0\0" + zlib.compress(b"A" * 7_900_000, 9)  # under the old limit, 8,000,000
+    chunk = struct.pack(">I", len(body)) + b"zTXt" + body + struct.pack(">I", zlib.crc32(b"zTXt" + body))
+    ihdr_end = 8 + 25  # the signature, then IHDR (13 bytes of data + length, type, CRC)
+    bomb = ref[:ihdr_end] + chunk * 100 + ref[ihdr_end:]
+    klass, out = os.path.join(work, "bomb"), os.path.join(work, "bomb-out")
+    for st, data in (("mallory", bomb), ("honest", ref)):
+        os.makedirs(os.path.join(klass, st, "primitives"))
+        open(os.path.join(klass, st, "primitives", "intro.png"), "wb").write(data)
+    import resource
+    p = subprocess.run([labgrade, "batch", "--submissions", klass, "--references", os.path.join(src, "reference_images"),
+                        "--out", out, "--quiet", "--jobs", "1"], capture_output=True)
+    peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss  # KB, the largest child so far
+    check(p.returncode in (0, 1), f"graded (exit {p.returncode}): {p.stderr.decode()[-200:]!r}")
+    check(peak < 400 * 1024, f"labgrade's memory stays bounded: {peak // 1024} MB at most")
+    rows = list(csv.DictReader(open(os.path.join(out, "grades.csv"), newline="", encoding="utf-8"))) \
+        if os.path.exists(os.path.join(out, "grades.csv")) else []
+    m = [r for r in rows if r["student"] == "mallory"]
+    check(m and m[0]["verdict"] == "error" and "metadata" in m[0]["reason"], f"the bomb is an error row: {m[:1]}")
+    check(any(r["student"] == "honest" and r["verdict"] == "pass" for r in rows), "the honest student passes")
+
+
 def klass():
     """30 honest students and one of each hostile kind, --jobs 2: every output written, every
     honest student passes, every hostile row an error, fail or flagged row, nothing left behind."""
@@ -407,6 +597,8 @@ cases = {"long_lines": long_lines, "long_names": long_names, "forged_picture": f
          "embedded_data": embedded_data, "labglut_lines": labglut_lines, "env_override": env_override, "memory": memory,
          "processes": processes, "hardening": hardening, "sigpipe": sigpipe, "control_chars": control_chars,
          "bundle_out": bundle_out, "bundle_email": bundle_email, "assignment_files": assignment_files,
-         "any_folder": any_folder, "class": klass}
+         "any_folder": any_folder, "class": klass, "folder_links": folder_links, "descriptors": descriptors,
+         "look_alike": look_alike, "name_collision": name_collision, "xml_chars": xml_chars, "csv_semicolon": csv_semicolon,
+         "png_bomb": png_bomb}
 cases[case]()
 finish()

@@ -113,6 +113,41 @@ TEST(SubmissionText, SafeNamesOfASafeLength) {
   EXPECT_LE(safeName(ro).size(), 110u);
 }
 
+// Issue 44: the second hostile review's escaping findings (13, 14, C1).
+TEST(SubmissionText, XmlForbiddenCharactersDropped) {
+  // U+FFFE and U+FFFF are valid UTF-8 but not XML characters: replaced, as controls are
+  EXPECT_EQ(htmlEscape("a\xEF\xBF\xBE" "b\xEF\xBF\xBF" "c"), "a\xEF\xBF\xBD" "b\xEF\xBF\xBD" "c");
+  EXPECT_EQ(htmlEscape("\xEF\xBF\xBD ok"), "\xEF\xBF\xBD ok");  // U+FFFD itself stays
+  EXPECT_EQ(htmlEscape("\xEF\xBF\xBE").find("\xEF\xBF\xBE"), std::string::npos);
+}
+
+TEST(SubmissionText, CsvForSpreadsheetsThatSplitOnSemicolons) {
+  EXPECT_EQ(csvField("a;b"), "\"a;b\"");                    // quoted: one cell in Romanian Excel too
+  EXPECT_EQ(csvField("ok;=HYPERLINK(1)"), "\"ok;'=HYPERLINK(1)\"");
+  EXPECT_EQ(csvField("x,+1"), "\"x,'+1\"");
+  EXPECT_EQ(csvField("a\tb"), "a\\x09b");                  // a tab is a control: written as \x09
+  EXPECT_EQ(csvField("3 pixels; 5%"), "\"3 pixels; 5%\"");  // a space after the separator: text
+}
+
+TEST(SubmissionText, C1ControlsAreWrittenOut) {
+  // U+009B (CSI) is ESC [ to many terminals
+  EXPECT_EQ(oneLine("a\xC2\x9B" "31mred"), "a\\u009b31mred");
+  EXPECT_EQ(csvField("a\xC2\x85" "b"), "a\\u0085b");
+  EXPECT_EQ(oneLine("\xC2\xA0ş"), "\xC2\xA0ş");  // U+00A0 and letters stay
+}
+
+TEST(SubmissionText, StudentNamesAreUniqueByConstruction) {
+  const std::string ana = "Ana Popescu", mallory = safeName(ana);  // "Ana_Popescu-<hash>"
+  setStudentNames({ana, mallory, "b", "b c"});
+  EXPECT_NE(studentName(ana), studentName(mallory));
+  EXPECT_EQ(studentName(mallory), mallory);        // a name safeName keeps is kept
+  EXPECT_EQ(studentName(ana), mallory + ".2");     // the changed one moves aside
+  EXPECT_EQ(studentName("b"), "b");
+  EXPECT_EQ(studentName("b c"), safeName("b c"));
+  EXPECT_EQ(studentName("not given"), safeName("not given"));
+  setStudentNames({});
+}
+
 TEST(SubmissionText, KeyNamesInAnyCase) {
   EXPECT_EQ(checkKeys("<Up><DOWN>x<space>"), "");
   EXPECT_EQ(checkKeys("a<b"), "");       // a lone '<' is the key '<'
