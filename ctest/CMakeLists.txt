@@ -43,7 +43,7 @@ set(_chapter_exes "")
 foreach(ch IN LISTS LAB_CHAPTERS)
   list(APPEND _chapter_exes $<TARGET_FILE:${ch}>)
 endforeach()
-add_test(NAME i18n.chapters COMMAND sh "${T}/cli/lang.sh" ${_chapter_exes})
+add_test(NAME i18n.chapters COMMAND Python3::Interpreter "${T}/cli/lang.py" ${_chapter_exes})
 # Every scene rendered in Romanian (and in English): no label cut off at the edge, none over another.
 add_test(NAME i18n.labels_fit COMMAND Python3::Interpreter "${T}/i18n_labels.py" "${W}/labels-fit" ${_chapter_exes})
 add_test(NAME i18n.glossary COMMAND Python3::Interpreter "${T}/i18n_glossary.py" "${CMAKE_SOURCE_DIR}" ${_chapter_exes})
@@ -104,6 +104,10 @@ set_tests_properties(cli.size_newline PROPERTIES PASS_REGULAR_EXPRESSION "invali
 # --legacy.
 if(LAB_HAVE_OSMESA)
   lab_bad_input(legacy_backend_osmesa 2 ${P} --legacy --backend osmesa --screenshot out.png)
+  # The OSMesa build where OSMesa cannot be loaded (Mesa 25.1+): auto falls back to EGL.
+  add_test(NAME cli.osmesa_unloadable COMMAND "${T}/cli/osmesa_unloadable.sh" ${P} $<TARGET_FILE:labgrade>
+           "${LAB_REFERENCE_ROOT}/primitives/intro.png" "${W}/osmesa-unloadable")
+  set_tests_properties(cli.osmesa_unloadable PROPERTIES LABELS "cli" PASS_REGULAR_EXPRESSION "ok: auto fell back to EGL")
 else()
   lab_bad_input(backend_osmesa_absent 2 ${P} --headless --backend osmesa --screenshot out.png)
 endif()

@@ -14,6 +14,7 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <map>
 #include <stdexcept>
@@ -25,10 +26,14 @@ namespace lab {
 
 #if LAB_HAVE_OSMESA
 bool haveOSMesa() { return true; }
+static bool osmesaLoads();
+// auto: OSMesa where the build has it and the library loads, else EGL: a build made with OSMesa
+// still renders on a machine whose Mesa has none (25.1 and later), as `auto` promises.
+Backend defaultHeadless() { return osmesaLoads() ? Backend::OSMesa : Backend::EGL; }
 #else
 bool haveOSMesa() { return false; }
+Backend defaultHeadless() { return Backend::EGL; }
 #endif
-Backend defaultHeadless() { return haveOSMesa() ? Backend::OSMesa : Backend::EGL; }
 // Both builds: the twin's gl* and GLU's gl* calls go through GLVND's libOpenGL, which dispatches
 // to the current EGL (or GLX) context; OSMesa's contexts are not GLVND's.
 Backend legacyBackend() { return Backend::EGL; }
@@ -95,7 +100,10 @@ const OSMesaApi& osmesa() {
   static const OSMesaApi api = [] {
     OSMesaApi a;
     void* lib = nullptr;
-    for (const char* name : {"libOSMesa.so.8", "libOSMesa.so"})
+    // LAB_OSMESA_LIBRARY names another libOSMesa (or, as the tests do, one that does not exist: a
+    // machine without OSMesa).
+    const char* chosen = std::getenv("LAB_OSMESA_LIBRARY");
+    for (const char* name : {chosen ? chosen : "libOSMesa.so.8", chosen ? chosen : "libOSMesa.so"})
       if ((lib = dlopen(name, RTLD_NOW | RTLD_LOCAL))) break;
     if (!lib) {
       const char* why = dlerror();
@@ -117,6 +125,7 @@ const OSMesaApi& osmesa() {
 }
 OSMesaContext g_osmesaCurrent = nullptr;  // the OSMesa context we made current, if any
 }  // namespace
+static bool osmesaLoads() { return osmesa().error.empty(); }
 
 static void releaseOSMesaCurrent() {
   if (!g_osmesaCurrent) return;
