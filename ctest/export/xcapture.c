@@ -31,18 +31,29 @@ static unsigned char* grab(Display* d, int x, int y, int w, int h) {
   return rgb;
 }
 
+/* Unfiltered rows at zlib level 1: the tests' Python reader (gradecheck.rows) then only inflates
+ * and slices; unfiltering 1600x1000 pixels byte by byte in Python took seconds a capture. */
 static int writePng(const char* path, int w, int h, const unsigned char* rgb) {
-  png_image out;
-  memset(&out, 0, sizeof out);
-  out.version = PNG_IMAGE_VERSION;
-  out.width = (png_uint_32)w;
-  out.height = (png_uint_32)h;
-  out.format = PNG_FORMAT_RGB;
-  if (!png_image_write_to_file(&out, path, 0, rgb, 0, NULL)) {
-    fprintf(stderr, "xcapture: cannot write %s: %s\n", path, out.message);
+  FILE* f = fopen(path, "wb");
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
+  png_infop info = png ? png_create_info_struct(png) : NULL;
+  int y;
+  if (!f || !info || setjmp(png_jmpbuf(png))) {
+    fprintf(stderr, "xcapture: cannot write %s\n", path);
+    if (png) png_destroy_write_struct(&png, info ? &info : NULL);
+    if (f) fclose(f);
     return 3;
   }
-  return 0;
+  png_init_io(png, f);
+  png_set_IHDR(png, info, (png_uint_32)w, (png_uint_32)h, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
+  png_set_compression_level(png, 1);
+  png_write_info(png, info);
+  for (y = 0; y < h; ++y) png_write_row(png, rgb + (size_t)y * (size_t)w * 3);
+  png_write_end(png, info);
+  png_destroy_write_struct(&png, &info);
+  return fclose(f) == 0 ? 0 : 3;
 }
 
 static int find(Display* d, int x, int y, const char* expectedPath, const char* outPath) {

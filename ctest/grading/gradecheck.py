@@ -70,6 +70,10 @@ def rows(png):
     for row in range(h):
         f = raw[row * (stride + 1)]
         line = bytearray(raw[row * (stride + 1) + 1:(row + 1) * (stride + 1)])
+        if f == 0:  # unfiltered (xcapture's rows): nothing to undo, the fast path
+            out.append(line)
+            prev = line
+            continue
         for k in range(stride):
             a = line[k - ch] if k >= ch else 0
             b = prev[k]
