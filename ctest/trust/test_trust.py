@@ -560,10 +560,18 @@ def png_bomb():
 
 
 def klass():
-    """30 honest students and one of each hostile kind, --jobs 2: every output written, every
-    honest student passes, every hostile row an error, fail or flagged row, nothing left behind."""
+    """12 honest students and one of each hostile kind, --jobs 2: every output written, every
+    honest student passes, every hostile row an error, fail or flagged row, nothing left behind.
+    The second review's kinds (issue 44) are among them: a program looking for inherited
+    descriptors, folders named like an honest student's safe name, with U+FFFE, and with a formula
+    after a ';'; their honest programs must pass, and the outputs stay the honest students' own."""
     goal = open(goal_png(), "rb").read()
-    students = {f"student{i:02d}": {"lab1.c": honest} for i in range(30)}
+    students = {f"student{i:02d}": {"lab1.c": honest} for i in range(12)}
+    students["Ana Popescu"] = {"lab1.c": honest}
+    # Named like labgrade's safe name of "Ana Popescu" (safeName: '_' for ' ', then an FNV-1a tag).
+    students["Ana_Popescu-12ae425c"] = {"lab1.c": hostile("clear_only.c")}
+    students["xml\ufffe"] = {"lab1.c": honest}
+    students['csv;=HYPERLINK("x")'] = {"lab1.c": honest}
     forged = with_bytes("forged_picture.c", "goal_png", goal, f"const unsigned long goal_png_len = {len(goal)};\n")
     exp = os.path.join(work, "intro.c")
     subprocess.run([os.path.join(bindir, "primitives"), "--scene", "intro", "--export-glut", exp], check=True, capture_output=True)
@@ -572,7 +580,7 @@ def klass():
            "fault_line": hostile("labglut_fault_line.c"), "env_override": hostile("env_override.c"),
            "sigpipe": hostile("sigpipe_flood.c"), "control_compile": hostile("control_chars_compile.c"),
            "control_run": hostile("control_chars_run.c"), "fork_bomb": hostile("fork_bomb.c"),
-           "hardening": hostile("hardening.c"), "exported": exp}
+           "hardening": hostile("hardening.c"), "exported": exp, "descriptors_honest": hostile("descriptors.c")}
     if root:
         bad.update({"memory": hostile("memory_children.c"), "dev_shm": hostile("dev_shm.c")})
     for k, v in bad.items():
@@ -585,8 +593,33 @@ def klass():
     for f in ["grades.csv", "totals.csv", "results.json", "report.html"]:
         check(os.path.exists(os.path.join(out, f)), f"{f} written")
     rows = rows_of(out)
-    honest_ok = all(rows[s]["verdict"] == "pass" and rows[s]["flags"] == "" for s in students if not s.startswith("x-"))
+    # grades.csv neutralises the formula after the ';' (csv;'=HYPERLINK...): the row is still hers
+    rows = {k.replace(";'=", ";="): v for k, v in rows.items()}
+    honest_names = [s for s in students if not s.startswith("x-") and s != "Ana_Popescu-12ae425c"]
+    honest_ok = all(rows[s]["verdict"] == "pass" and rows[s]["flags"] == "" for s in honest_names)
     check(honest_ok, "every honest student passes, unflagged")
+    # descriptors.c draws (its red square: a fail against 1.1) only where the sandbox hands it
+    # nothing; finding a descriptor or the grader's environment, it exits 1 (an error row)
+    r = rows["x-descriptors_honest"]
+    check(r["verdict"] == "fail" and "descriptor" not in r["reason"],
+          f"no descriptor or environment reached the sandbox: {r['verdict']} {r['reason'][:120]!r}")
+    del bad["descriptors_honest"]
+    scores = {}
+    for f in os.listdir(os.path.join(out, "gradescope")):
+        g = json.load(open(os.path.join(out, "gradescope", f)))
+        scores[g["student"]] = g["score"]
+    check(len(scores) == len(students), f"one Gradescope file per student ({len(scores)} of {len(students)})")
+    check(scores.get("Ana Popescu") == 4 and scores.get("Ana_Popescu-12ae425c") == 0, "Ana's file is her own")
+    import xml.dom.minidom
+    try:
+        xml.dom.minidom.parse(os.path.join(out, "junit.xml")) if os.path.exists(os.path.join(out, "junit.xml")) else None
+        check(True, "junit.xml (where written) parses")
+    except Exception as e:  # noqa: BLE001
+        check(False, f"junit.xml parses: {e}")
+    for f in ("grades.csv", "totals.csv"):
+        cells = [c for line in open(os.path.join(out, f), encoding="utf-8").read().splitlines()
+                 for c in line.replace('"', "").split(";")]
+        check(not [c for c in cells if c[:1] in "=+-@"], f"{f}: no formula cell when split on ';'")
     for k in bad:
         r = rows["x-" + k]
         check(r["verdict"] in ("error", "fail") or r["flags"], f"{k}: {r['verdict']} {r['flags'][:40]!r} ({r['reason'][:100]!r})")
