@@ -150,6 +150,12 @@ add_test(NAME window.panel_shots COMMAND Python3::Interpreter "${T}/window/panel
          $<TARGET_FILE:primitives> $<TARGET_FILE:transforms> $<TARGET_FILE:viewing> $<TARGET_FILE:lighting>
          $<TARGET_FILE:blending> $<TARGET_FILE:fog> $<TARGET_FILE:textures> $<TARGET_FILE:quadrics> $<TARGET_FILE:bezier>)
 set_tests_properties(window.panel_shots PROPERTIES LABELS "image;cli" SKIP_RETURN_CODE 77 TIMEOUT 600)
+# Every chapter's window through the keys a student presses (issue 46): Right through every scene,
+# L, Right, Left, L, L, Tab, R, F12, a resize, Esc; and from --legacy.
+add_test(NAME window.key_sequence COMMAND Python3::Interpreter "${T}/window/key_sequence.py" "${CMAKE_SOURCE_DIR}" "${W}/keys"
+         $<TARGET_FILE:primitives> $<TARGET_FILE:transforms> $<TARGET_FILE:viewing> $<TARGET_FILE:lighting>
+         $<TARGET_FILE:blending> $<TARGET_FILE:fog> $<TARGET_FILE:textures> $<TARGET_FILE:quadrics> $<TARGET_FILE:bezier>)
+set_tests_properties(window.key_sequence PROPERTIES LABELS "image;cli" SKIP_RETURN_CODE 77 TIMEOUT 600)
 # The legacy twin shown in a window: its EGL compatibility context and the window's GLX
 # context take turns on one thread, each released before the other is made current (it crashed in
 # the window's swap when they did not). The window shows the same pixels as the offscreen twin.

@@ -400,8 +400,9 @@ static int showWindow(RunConfig& cfg) {
   std::cerr << prog << ": backend window, renderer " << window->renderer << "\n";
   checkGlLimits(cfg);
   // A window given one scene shows the whole chapter, starting there, so the scene keys
-  // walk through every scene; with --frames it renders just the chosen ones.
-  if (cfg.scenes.size() == 1 && !cfg.framesGiven && !cfg.legacy) {
+  // walk through every scene; with --frames it renders just the chosen ones. --legacy too: it
+  // showed one scene only ("scene 1/1", issue 46); scenes without a twin show the modern picture.
+  if (cfg.scenes.size() == 1 && !cfg.framesGiven) {
     const std::string first = cfg.scenes.front().info->name;
     cfg.scenes.clear();
     for (auto* info : orderedScenes()) {

@@ -232,7 +232,18 @@ private:
   };
   float shownScale_ = 1;  // the picture's scale in the window, last frame
 
+  // The twin's context goes first: its destructor makes it current to free its framebuffer and
+  // leaves no context current, so the window's is made current again before any GL object of
+  // the new scene is made (issue 46: L, then Right, made the next scene's programs in no context:
+  // GL_INVALID_VALUE in glUseProgram, exit 3).
+  void dropTwin() {
+    if (!legacyCtx_) return;
+    legacyCtx_.reset();
+    window_.makeCurrent();
+  }
+
   void startScene(size_t i) {
+    dropTwin();
     current_ = i;
     SceneSlot& s = cfg_.scenes[current_];
     if (!s.scene) {
@@ -240,15 +251,21 @@ private:
       s.scene->prepare();
     }
     fb_ = std::make_unique<Framebuffer>(s.width, s.height);
-    legacyCtx_.reset();
     modern_ = std::make_unique<ff::ModernRenderer>();
     checkGl("initialising the scene");
     frameIndex_ = 0;
     if (showLegacy_ && !s.info->legacy) showLegacy_ = false;
+    showTitle();
+  }
+
+  // "primitives - lines (2.3.3) [legacy]": the scene, and whether the twin is shown (L changes it).
+  void showTitle() {
+    const SceneSlot& s = cfg_.scenes[current_];
     window_.setTitle(cfg_.chapter + " - " + s.info->name + " (" + s.info->section + ")" + (showLegacy_ ? " [legacy]" : ""));
   }
 
   void switchScene(size_t i) {
+    dropTwin();
     cfg_.scenes[current_].scene.reset();
     modern_.reset();
     startScene(i);
@@ -276,8 +293,12 @@ private:
       case Action::Quit: window_.requestClose(); break;
       case Action::TogglePanel: panel_ = !panel_; break;
       case Action::ToggleLegacy:
-        if (slot.info->legacy) showLegacy_ = !showLegacy_;
-        else message_ = fill(tr("scene {} has no legacy twin"), {slot.info->name});
+        if (slot.info->legacy) {
+          showLegacy_ = !showLegacy_;
+          showTitle();
+        } else {
+          message_ = fill(tr("scene {} has no legacy twin"), {slot.info->name});
+        }
         break;
       case Action::ReloadShaders:
         message_ = tr("shaders reloaded");

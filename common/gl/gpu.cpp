@@ -210,9 +210,21 @@ Program::Program(const std::string& vertexFile, const std::string& fragmentFile,
   live().push_back(this);
 }
 
+// A program deleted while it is current lives on until another is used, and its name is then
+// gone: ImGui's backend, which saves the current program and restores it after drawing the panel,
+// restored a dead name (issue 46: L, then Right, deleted the scene's program while the twin was
+// shown; GL_INVALID_VALUE in glUseProgram). So one that is current is unbound first.
+static void deleteProgram(GLuint id) {
+  if (!id) return;
+  GLint current = 0;
+  glGetIntegerv(GL_CURRENT_PROGRAM, &current);
+  if (GLuint(current) == id) glUseProgram(0);
+  glDeleteProgram(id);
+}
+
 Program& Program::operator=(Program&& o) noexcept {
   if (this == &o) return *this;
-  if (id_) glDeleteProgram(id_);
+  deleteProgram(id_);
   auto& l = live();
   l.erase(std::remove(l.begin(), l.end(), &o), l.end());
   l.erase(std::remove(l.begin(), l.end(), this), l.end());
@@ -228,13 +240,13 @@ Program& Program::operator=(Program&& o) noexcept {
 Program::~Program() {
   auto& l = live();
   l.erase(std::remove(l.begin(), l.end(), this), l.end());
-  if (id_) glDeleteProgram(id_);
+  deleteProgram(id_);
 }
 
 std::string Program::reload() {
   try {
     GLuint fresh = buildProgram(vs_, fs_, defines_);
-    glDeleteProgram(id_);
+    deleteProgram(id_);
     id_ = fresh;
     locations_.clear();
     return "";

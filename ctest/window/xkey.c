@@ -1,10 +1,15 @@
 /* xkey KEYSYM: presses and releases one key (an X keysym name: F12, Tab, Right) in the largest
  * mapped top-level window of the X screen ($DISPLAY), as synthetic events (XSendEvent): the panel
  * test presses F12 in a chapter's window under Xvfb, where no window manager gives focus.
+ * xkey --resize W H: resizes that window instead; xkey --title prints its title (the key-sequence
+ * test).
  *   cc xkey.c -o xkey -lX11 */
 #include <X11/Xlib.h>
 #include <X11/Xutil.h>
+#include <X11/keysym.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 
 int main(int argc, char** argv) {
   Display* d;
@@ -13,8 +18,9 @@ int main(int argc, char** argv) {
   long bestArea = 0;
   KeySym sym;
   XKeyEvent e;
-  if (argc != 2) {
-    fprintf(stderr, "usage: xkey KEYSYM (F12, Tab, Right, ...)\n");
+  int resize = argc == 4 && strcmp(argv[1], "--resize") == 0, title = argc == 2 && strcmp(argv[1], "--title") == 0;
+  if (argc != 2 && !resize) {
+    fprintf(stderr, "usage: xkey KEYSYM (F12, Tab, Right, ...) | xkey --resize W H | xkey --title\n");
     return 2;
   }
   d = XOpenDisplay(NULL);
@@ -22,7 +28,7 @@ int main(int argc, char** argv) {
     fprintf(stderr, "xkey: cannot open the display\n");
     return 1;
   }
-  sym = XStringToKeysym(argv[1]);
+  sym = resize || title ? XK_space : XStringToKeysym(argv[1]);
   if (sym == NoSymbol) {
     fprintf(stderr, "xkey: '%s' is not a keysym name\n", argv[1]);
     return 2;
@@ -39,6 +45,21 @@ int main(int argc, char** argv) {
   if (!best) {
     fprintf(stderr, "xkey: no mapped window\n");
     return 1;
+  }
+  if (title) {
+    char* name = NULL;
+    if (XFetchName(d, best, &name) && name) {
+      printf("%s\n", name);
+      XFree(name);
+    }
+    XCloseDisplay(d);
+    return 0;
+  }
+  if (resize) {
+    XResizeWindow(d, best, (unsigned)atoi(argv[2]), (unsigned)atoi(argv[3]));
+    XFlush(d);
+    XCloseDisplay(d);
+    return 0;
   }
   e.display = d;
   e.window = best;

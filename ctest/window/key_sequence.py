@@ -1,0 +1,116 @@
+#!/usr/bin/env python3
+"""Every chapter's window driven through the keys a student presses (issue 46: L, then Right, killed
+the window with GL_INVALID_VALUE in glUseProgram; L twice, then Right, with an empty shader
+error): Right through every scene, L, Right, Left, L, L, Tab, R, F12, a resize, Esc; and the
+same from `--legacy`. After each key the program must still run; L puts "[legacy]" in the title
+and takes it away again; F12 saves a picture; Esc ends it with status 0 and nothing on stderr
+says error. One Xvfb for all (the script runs itself again under xvfb-run). Skips (77) without
+xvfb-run.
+
+  key_sequence.py SOURCE_DIR OUT_DIR CHAPTER_EXE...
+"""
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "grading"))
+from gradecheck import check, finish  # noqa: E402
+
+src, out, exes = sys.argv[1], sys.argv[2], [os.path.abspath(e) for e in sys.argv[3:]]
+if not shutil.which("xvfb-run"):
+    print("xvfb-run is not installed")
+    sys.exit(77)
+if os.environ.get("LAB_KEY_SEQUENCE_X") != "1":
+    env = dict(os.environ, LAB_KEY_SEQUENCE_X="1")
+    sys.exit(subprocess.run(["xvfb-run", "-a", "-e", os.path.join(out + "-xvfb.log"), "-s", "-screen 0 1600x1000x24",
+                             sys.executable, os.path.abspath(__file__)]
+                            + sys.argv[1:], env=env).returncode)
+shutil.rmtree(out, ignore_errors=True)
+os.makedirs(out)
+xkey = os.path.join(out, "xkey")
+subprocess.run(["cc", os.path.join(src, "ctest", "window", "xkey.c"), "-o", xkey, "-lX11"], check=True)
+
+
+def title():
+    return subprocess.run([xkey, "--title"], capture_output=True, text=True).stdout.strip()
+
+
+def drive(exe, extra, name):
+    chapter = os.path.basename(exe)
+    work = os.path.join(out, name)
+    os.makedirs(work)
+    scenes = len(subprocess.run([exe, "--list-scenes"], capture_output=True, text=True, check=True).stdout.splitlines())
+    log = open(os.path.join(work, "log.txt"), "w+")
+    # no --frames: a window given --frames renders just the chosen scene; this one walks them all
+    p = subprocess.Popen([exe, *extra], cwd=work, stdout=log, stderr=subprocess.STDOUT)
+    what = f"{name}"
+    try:
+        deadline = time.monotonic() + 30
+        while time.monotonic() < deadline and p.poll() is None and not title():
+            time.sleep(0.1)
+        check(p.poll() is None and title(), f"{what}: the window opened ({title()!r})")
+        legacy_start = "[legacy]" in title()
+
+        def press(key, pause=0.25):
+            if p.poll() is not None:
+                return False
+            subprocess.run([xkey, key], stderr=subprocess.DEVNULL)
+            time.sleep(pause)
+            return p.poll() is None
+
+        def scene_title():
+            return title().split(" (")[0]
+
+        first = scene_title()
+        seen = {first}
+        alive = True
+        for _ in range(scenes - 1):
+            before = scene_title()
+            alive = alive and press("Right", 0.05)
+            for _ in range(40):  # the next scene's title, within 2 s
+                if scene_title() != before or p.poll() is not None:
+                    break
+                time.sleep(0.05)
+            seen.add(scene_title())
+        alive = alive and press("Right", 0.3)  # once more: back to the first scene
+        check(scene_title() == first, f"{what}: Right after the last scene shows the first again ({scene_title()!r})")
+        check(alive, f"{what}: Right through its {scenes} scenes: still running")
+        check(len(seen) == scenes, f"{what}: Right shows each of its {scenes} scenes ({len(seen)} titles seen)")
+        if "--legacy" in extra:
+            check(legacy_start, f"{what}: the title says [legacy] from the start")
+        # the first scene again: it has a legacy twin in every chapter
+        before = "[legacy]" in title()
+        after = press("l") and "[legacy]" in title()
+        check(after != before, f"{what}: L switches the twin and the title says so ({title()!r})")
+        for key in ["Right", "Left", "l", "l", "Right", "Left", "Tab", "r", "F12"]:
+            check(press(key), f"{what}: {key} (after L): still running")
+        subprocess.run([xkey, "--resize", "900", "640"])
+        time.sleep(0.4)
+        check(p.poll() is None, f"{what}: a resize: still running")
+        check(press("Tab"), f"{what}: Tab: still running")
+        subprocess.run([xkey, "Escape"], stderr=subprocess.DEVNULL)
+        try:
+            rc = p.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            rc = "still running 10 s after Esc"
+        check(rc == 0, f"{what}: Esc ends it with status 0 ({rc})")
+        shots = os.listdir(os.path.join(work, "screenshots")) if os.path.isdir(os.path.join(work, "screenshots")) else []
+        check(len(shots) == 1, f"{what}: F12 saved one picture ({shots})")
+        log.seek(0)
+        text = log.read()
+        bad = [l for l in text.splitlines() if "error" in l.lower()]
+        check(not bad, f"{what}: no error on its output ({bad[:2]})")
+    finally:
+        if p.poll() is None:
+            p.kill()
+        p.wait()
+        log.close()
+
+
+for exe in exes:
+    drive(exe, [], os.path.basename(exe))
+# From --legacy: the twin first, every scene still reachable (it showed "scene 1/1").
+drive(exes[0], ["--legacy", "--backend", "window"], os.path.basename(exes[0]) + "-legacy")
+finish()
