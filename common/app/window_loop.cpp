@@ -190,8 +190,8 @@ public:
     // When the window is given several scenes (--scene all) it shows them all; otherwise it
     // shows the whole chapter, starting at the chosen one, so Left / Right walk through every scene.
     startScene(cfg_.firstScene);
-    // Two fonts in the window's atlas, made before its first frame: ProggyClean (English, as
-    // before) and DejaVu Sans for Romanian (ă â î ș ț), the panel's language switch picks one.
+    // Fonts in the window's atlas, made before its first frame: ProggyClean (English labels and
+    // code, as before) and DejaVu Sans (ă â î ș ț: the panel in both languages, Romanian labels).
     ImGuiIO& io = ImGui::GetIO();
     if (io.Fonts->Fonts.empty()) io.Fonts->AddFontDefault();
     romanianFont_ = addUnicodeFont(*io.Fonts, 13.0f);
@@ -209,7 +209,12 @@ public:
       if (romanian) ImGui::PushFont(romanianFont_);
       drawLabels(at);
       shownScale_ = at.scale;
+      // The panel is DejaVu Sans in English too: its language switch says "Română" in both
+      // (ProggyClean has no ă: it read "Român?", issue 46).
+      const bool unicodePanel = panel_ && !romanian && romanianFont_;
+      if (unicodePanel) ImGui::PushFont(romanianFont_);
       if (panel_) drawPanel(s);
+      if (unicodePanel) ImGui::PopFont();
       if (romanian) ImGui::PopFont();
       window_.imguiRender();
       window_.swap();
@@ -476,7 +481,7 @@ private:
       // Wrapped at the column's edge (a long call continues on the next line), not cut off.
       ImGui::BeginChild("code", ImVec2(0, ImGui::GetTextLineHeightWithSpacing() * 18), true);
       ImGui::PushTextWrapPos(0.0f);
-      const bool mono = language() == "ro" && romanianMonoFont_;  // English: ProggyClean, monospace too
+      const bool mono = romanianMonoFont_ != nullptr;  // DejaVu Sans Mono in both languages: the panel is DejaVu Sans
       if (mono) ImGui::PushFont(romanianMonoFont_);
       for (const auto& [text, changed] : code_.lines) {
         if (changed) ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.3f, 1.0f), "* %s", text.c_str());

@@ -9,6 +9,7 @@ a person to look at; the 1280x720 window once more in Romanian (--lang ro: OUT_D
   - a scene with keys of its own shows them too: green text (kSceneKeyColour);
   - in Romanian, F12's picture records lab:lang = ro and the panel is not the English one (its pixels
     differ; its words are checked by eye in the kept pictures, its letters by Labels.* unit tests);
+    both panels draw the language switch's "Română" alike (DejaVu Sans in both: ProggyClean has no ă);
   - the panel's colours read as the code writes them (0..1): `--list-params` of a scene with a
     colour gives 0..1 numbers, and the capture holds the panel (no colour widget as 0..255 is
     checked by eye in the kept pictures).
@@ -51,6 +52,25 @@ def count(rows, ch, x1, pred):
 
 amber = lambda r, g, b: r > 220 and 180 < g < 235 and 30 < b < 110   # kMessageColour (1, 0.85, 0.3)
 green = lambda r, g, b: 110 < r < 160 and g > 220 and 110 < b < 160  # kSceneKeyColour (0.55, 0.95, 0.55)
+
+
+def last_word(rows, ch, y0, y1):
+    """The rightmost word of text (light pixels, gaps under 6 columns) left of x = 330 in rows
+    y0..y1: its rows of bytes, or None."""
+    lit = [any(max(rows[y][ch * x:ch * x + 3]) > 150 for y in range(y0, y1)) for x in range(330)]
+    xs = [x for x in range(330) if lit[x]]
+    if not xs:
+        return None
+    end = start = xs[-1]
+    while start > 0 and any(lit[max(0, start - 6):start]):
+        start -= 1
+    return [rows[y][ch * start:ch * (end + 1)] for y in range(y0, y1)]
+
+
+def find_block(rows, ch, y0, block):
+    """Whether block (rows of bytes, same channels) appears in rows from y0 on, at any x < 330."""
+    width = len(block[0]) // ch
+    return any(all(rows[y0 + i][ch * x:ch * (x + width)] == b for i, b in enumerate(block)) for x in range(0, 330 - width))
 
 
 def shoot(exe, lang, size, work, shot):
@@ -114,7 +134,13 @@ for exe, (size, lang) in [(e, s) for e in exes for s in (("1280x720", "en"), ("8
     if lang != "en" and os.path.exists(english):
         _, _, ech, erows = png_rows(english)
         same = sum(1 for y in range(min(len(rows), len(erows))) if rows[y][:ch * 330] == erows[y][:ech * 330])
-        check(same < len(rows) * 0.8, f"{chapter}: the panel is not the English one ({same} of {len(rows)} rows the same)")
+        check(same < len(rows) * 0.95, f"{chapter}: the panel is not the English one ({same} of {len(rows)} rows the same)")
+        # The language switch's last word, "Română", is the same in both panels: the same pixels
+        # (at another x) when both are DejaVu Sans (issue 46: the English panel was ProggyClean,
+        # which has no ă, and showed "Român?").
+        block = last_word(rows, ch, 24, 48)
+        found = block is not None and find_block(erows, ech, 24, block)
+        check(found, f"{chapter}: the English panel's language switch draws 'Română' as the Romanian panel does")
     if has_keys:
         g = count(rows, ch, 330, green)
         check(g > 40, f"{chapter}: the panel shows {scene}'s own keys ({g} green pixels)")
