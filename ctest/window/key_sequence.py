@@ -4,8 +4,7 @@ the window with GL_INVALID_VALUE in glUseProgram; L twice, then Right, with an e
 error): Right through every scene, L, Right, Left, L, L, Tab, R, F12, a resize, Esc; and the
 same from `--legacy`. After each key the program must still run; L puts "[legacy]" in the title
 and takes it away again; F12 saves a picture; Esc ends it with status 0 and nothing on stderr
-says error. One Xvfb for all (the script runs itself again under xvfb-run). Skips (77) without
-xvfb-run.
+says error. One Xvfb of its own for all (ctest/window/xserver.py). Skips (77) without Xvfb.
 
   key_sequence.py SOURCE_DIR OUT_DIR CHAPTER_EXE...
 """
@@ -16,17 +15,13 @@ import sys
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "grading"))
+import xserver  # noqa: E402
 from gradecheck import check, finish  # noqa: E402
 
 src, out, exes = sys.argv[1], sys.argv[2], [os.path.abspath(e) for e in sys.argv[3:]]
-if not shutil.which("xvfb-run"):
-    print("xvfb-run is not installed")
+if not xserver.available():
+    print("Xvfb is not installed")
     sys.exit(77)
-if os.environ.get("LAB_KEY_SEQUENCE_X") != "1":
-    env = dict(os.environ, LAB_KEY_SEQUENCE_X="1")
-    sys.exit(subprocess.run(["xvfb-run", "-a", "-e", os.path.join(out + "-xvfb.log"), "-s", "-screen 0 1600x1000x24",
-                             sys.executable, os.path.abspath(__file__)]
-                            + sys.argv[1:], env=env).returncode)
 shutil.rmtree(out, ignore_errors=True)
 os.makedirs(out)
 xkey = os.path.join(out, "xkey")
@@ -35,6 +30,14 @@ subprocess.run(["cc", os.path.join(src, "ctest", "window", "xkey.c"), "-o", xkey
 
 def title():
     return subprocess.run([xkey, "--title"], capture_output=True, text=True).stdout.strip()
+
+
+def wait_until(cond, seconds):
+    """Polls cond every 50 ms for up to `seconds` (a loaded machine, or a sanitizer build, is slow)."""
+    deadline = time.monotonic() + seconds
+    while not cond() and time.monotonic() < deadline:
+        time.sleep(0.05)
+    return cond()
 
 
 def drive(exe, extra, name):
@@ -47,9 +50,7 @@ def drive(exe, extra, name):
     p = subprocess.Popen([exe, *extra], cwd=work, stdout=log, stderr=subprocess.STDOUT)
     what = f"{name}"
     try:
-        deadline = time.monotonic() + 30
-        while time.monotonic() < deadline and p.poll() is None and not title():
-            time.sleep(0.1)
+        wait_until(lambda: p.poll() is not None or title(), 60)
         check(p.poll() is None and title(), f"{what}: the window opened ({title()!r})")
         legacy_start = "[legacy]" in title()
 
@@ -69,12 +70,10 @@ def drive(exe, extra, name):
         for _ in range(scenes - 1):
             before = scene_title()
             alive = alive and press("Right", 0.05)
-            for _ in range(40):  # the next scene's title, within 2 s
-                if scene_title() != before or p.poll() is not None:
-                    break
-                time.sleep(0.05)
+            wait_until(lambda: scene_title() != before or p.poll() is not None, 15)  # the next scene's title
             seen.add(scene_title())
-        alive = alive and press("Right", 0.3)  # once more: back to the first scene
+        alive = alive and press("Right", 0.05)  # once more: back to the first scene
+        wait_until(lambda: scene_title() == first or p.poll() is not None, 15)
         check(scene_title() == first, f"{what}: Right after the last scene shows the first again ({scene_title()!r})")
         check(alive, f"{what}: Right through its {scenes} scenes: still running")
         check(len(seen) == scenes, f"{what}: Right shows each of its {scenes} scenes ({len(seen)} titles seen)")
@@ -82,19 +81,22 @@ def drive(exe, extra, name):
             check(legacy_start, f"{what}: the title says [legacy] from the start")
         # the first scene again: it has a legacy twin in every chapter
         before = "[legacy]" in title()
-        after = press("l") and "[legacy]" in title()
-        check(after != before, f"{what}: L switches the twin and the title says so ({title()!r})")
+        press("l", 0.05)
+        after = wait_until(lambda: ("[legacy]" in title()) != before and p.poll() is None, 15)
+        check(after, f"{what}: L switches the twin and the title says so ({title()!r})")
         for key in ["Right", "Left", "l", "l", "Right", "Left", "Tab", "r", "F12"]:
             check(press(key), f"{what}: {key} (after L): still running")
         subprocess.run([xkey, "--resize", "900", "640"])
         time.sleep(0.4)
         check(p.poll() is None, f"{what}: a resize: still running")
         check(press("Tab"), f"{what}: Tab: still running")
+        shots_dir = os.path.join(work, "screenshots")
+        wait_until(lambda: os.path.isdir(shots_dir) and os.listdir(shots_dir), 15)  # F12's picture, written
         subprocess.run([xkey, "Escape"], stderr=subprocess.DEVNULL)
         try:
-            rc = p.wait(timeout=10)
+            rc = p.wait(timeout=30)
         except subprocess.TimeoutExpired:
-            rc = "still running 10 s after Esc"
+            rc = "still running 30 s after Esc"
         check(rc == 0, f"{what}: Esc ends it with status 0 ({rc})")
         shots = os.listdir(os.path.join(work, "screenshots")) if os.path.isdir(os.path.join(work, "screenshots")) else []
         check(len(shots) == 1, f"{what}: F12 saved one picture ({shots})")
@@ -109,8 +111,9 @@ def drive(exe, extra, name):
         log.close()
 
 
-for exe in exes:
-    drive(exe, [], os.path.basename(exe))
-# From --legacy: the twin first, every scene still reachable (it showed "scene 1/1").
-drive(exes[0], ["--legacy", "--backend", "window"], os.path.basename(exes[0]) + "-legacy")
+with xserver.own_display():
+    for exe in exes:
+        drive(exe, [], os.path.basename(exe))
+    # From --legacy: the twin first, every scene still reachable (it showed "scene 1/1").
+    drive(exes[0], ["--legacy", "--backend", "window"], os.path.basename(exes[0]) + "-legacy")
 finish()

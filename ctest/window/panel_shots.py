@@ -13,7 +13,8 @@ a person to look at; the 1280x720 window once more in Romanian (--lang ro: OUT_D
   - the panel's colours read as the code writes them (0..1): `--list-params` of a scene with a
     colour gives 0..1 numbers, and the capture holds the panel (no colour widget as 0..255 is
     checked by eye in the kept pictures).
-One Xvfb for all of them; F12 and the capture are polled, not waited for. Skips (77) without xvfb-run.
+One Xvfb of its own for all (ctest/window/xserver.py); F12 and the capture are polled, not waited for.
+Skips (77) without Xvfb.
 
   panel_shots.py SOURCE_DIR OUT_DIR CHAPTER_EXE...
 """
@@ -24,18 +25,13 @@ import sys
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "grading"))
+import xserver  # noqa: E402
 from gradecheck import check, finish, rows as png_rows, text_chunks  # noqa: E402
 
 src, out, exes = sys.argv[1], sys.argv[2], [os.path.abspath(e) for e in sys.argv[3:]]
-if not shutil.which("xvfb-run"):
-    print("xvfb-run is not installed")
+if not xserver.available():
+    print("Xvfb is not installed")
     sys.exit(77)
-# One X server for all 27 windows (issue 45: an xvfb-run per window and fixed waits took 147 s):
-# the script runs itself again under xvfb-run once.
-if os.environ.get("LAB_PANEL_SHOTS_X") != "1":
-    env = dict(os.environ, LAB_PANEL_SHOTS_X="1")
-    sys.exit(subprocess.run(["xvfb-run", "-a", "-s", "-screen 0 1600x1000x24", sys.executable, os.path.abspath(__file__)]
-                            + sys.argv[1:], env=env).returncode)
 shutil.rmtree(out, ignore_errors=True)
 os.makedirs(out)
 tools = os.path.join(out, "tools")
@@ -106,44 +102,47 @@ def shoot(exe, lang, size, work, shot):
         log.close()
 
 
-for exe, (size, lang) in [(e, s) for e in exes for s in (("1280x720", "en"), ("800x560", "en"), ("1280x720", "ro"))]:
-    chapter = os.path.basename(exe)
-    name = f"{chapter}-{size}" if lang == "en" else f"{chapter}-{lang}"
-    scene = subprocess.run([exe, "--list-scenes"], capture_output=True, text=True, check=True).stdout.split()[0]
-    params = subprocess.run([exe, "--scene", scene, "--list-params"], capture_output=True, text=True, check=True).stdout
-    has_keys = any(line.startswith("  key ") or "-drag: " in line for line in params.splitlines())
-    work = os.path.join(out, name)
-    os.makedirs(work)
-    shot = os.path.join(out, f"{name}.png")
-    shoot(exe, lang, size, work, shot)
-    saved = sorted(os.listdir(os.path.join(work, "screenshots"))) if os.path.isdir(os.path.join(work, "screenshots")) else []
-    want = f"{chapter}-{scene}-001.png"
-    english = os.path.join(out, f"{chapter}-{size}.png")
-    chapter = f"{chapter} at {size}" + ("" if lang == "en" else f" in {lang}")
-    check(saved[:1] == [want], f"{chapter}: F12 saved screenshots/{want}: {saved}")
-    if saved[:1] == [want]:
-        check(open(os.path.join(work, "screenshots", want), "rb").read(8) == b"\x89PNG\r\n\x1a\n", f"{chapter}: {want} is a PNG")
-        lab_lang = text_chunks(os.path.join(work, "screenshots", want)).get("lab:lang")
-        check(lab_lang == lang, f"{chapter}: the picture records lab:lang = {lang}: {lab_lang}")
-    if not os.path.exists(shot):
-        check(False, f"{chapter}: the window was captured")
-        continue
-    w, h, ch, rows = png_rows(shot)
-    a = count(rows, ch, 330, amber)
-    check(a > 40, f"{chapter}: the panel shows F12's message without scrolling ({a} amber pixels)")
-    if lang != "en" and os.path.exists(english):
-        _, _, ech, erows = png_rows(english)
-        same = sum(1 for y in range(min(len(rows), len(erows))) if rows[y][:ch * 330] == erows[y][:ech * 330])
-        check(same < len(rows) * 0.95, f"{chapter}: the panel is not the English one ({same} of {len(rows)} rows the same)")
-        # The language switch's last word, "Română", is the same in both panels: the same pixels
-        # (at another x) when both are DejaVu Sans (issue 46: the English panel was ProggyClean,
-        # which has no ă, and showed "Român?").
-        block = last_word(rows, ch, 24, 48)
-        found = block is not None and find_block(erows, ech, 24, block)
-        check(found, f"{chapter}: the English panel's language switch draws 'Română' as the Romanian panel does")
-    if has_keys:
-        g = count(rows, ch, 330, green)
-        check(g > 40, f"{chapter}: the panel shows {scene}'s own keys ({g} green pixels)")
+# One X server of its own for all 27 windows (issue 45: an xvfb-run per window and fixed waits took
+# 147 s; ctest/window/xserver.py).
+with xserver.own_display():
+    for exe, (size, lang) in [(e, s) for e in exes for s in (("1280x720", "en"), ("800x560", "en"), ("1280x720", "ro"))]:
+        chapter = os.path.basename(exe)
+        name = f"{chapter}-{size}" if lang == "en" else f"{chapter}-{lang}"
+        scene = subprocess.run([exe, "--list-scenes"], capture_output=True, text=True, check=True).stdout.split()[0]
+        params = subprocess.run([exe, "--scene", scene, "--list-params"], capture_output=True, text=True, check=True).stdout
+        has_keys = any(line.startswith("  key ") or "-drag: " in line for line in params.splitlines())
+        work = os.path.join(out, name)
+        os.makedirs(work)
+        shot = os.path.join(out, f"{name}.png")
+        shoot(exe, lang, size, work, shot)
+        saved = sorted(os.listdir(os.path.join(work, "screenshots"))) if os.path.isdir(os.path.join(work, "screenshots")) else []
+        want = f"{chapter}-{scene}-001.png"
+        english = os.path.join(out, f"{chapter}-{size}.png")
+        chapter = f"{chapter} at {size}" + ("" if lang == "en" else f" in {lang}")
+        check(saved[:1] == [want], f"{chapter}: F12 saved screenshots/{want}: {saved}")
+        if saved[:1] == [want]:
+            check(open(os.path.join(work, "screenshots", want), "rb").read(8) == b"\x89PNG\r\n\x1a\n", f"{chapter}: {want} is a PNG")
+            lab_lang = text_chunks(os.path.join(work, "screenshots", want)).get("lab:lang")
+            check(lab_lang == lang, f"{chapter}: the picture records lab:lang = {lang}: {lab_lang}")
+        if not os.path.exists(shot):
+            check(False, f"{chapter}: the window was captured")
+            continue
+        w, h, ch, rows = png_rows(shot)
+        a = count(rows, ch, 330, amber)
+        check(a > 40, f"{chapter}: the panel shows F12's message without scrolling ({a} amber pixels)")
+        if lang != "en" and os.path.exists(english):
+            _, _, ech, erows = png_rows(english)
+            same = sum(1 for y in range(min(len(rows), len(erows))) if rows[y][:ch * 330] == erows[y][:ech * 330])
+            check(same < len(rows) * 0.95, f"{chapter}: the panel is not the English one ({same} of {len(rows)} rows the same)")
+            # The language switch's last word, "Română", is the same in both panels: the same pixels
+            # (at another x) when both are DejaVu Sans (issue 46: the English panel was ProggyClean,
+            # which has no ă, and showed "Român?").
+            block = last_word(rows, ch, 24, 48)
+            found = block is not None and find_block(erows, ech, 24, block)
+            check(found, f"{chapter}: the English panel's language switch draws 'Română' as the Romanian panel does")
+        if has_keys:
+            g = count(rows, ch, 330, green)
+            check(g > 40, f"{chapter}: the panel shows {scene}'s own keys ({g} green pixels)")
 
 # Colours as the code writes them: a colour parameter's value and range in 0..1.
 lit = next((e for e in exes if os.path.basename(e) == "lighting"), None)

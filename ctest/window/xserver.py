@@ -1,0 +1,48 @@
+"""An X server of a test's own: Xvfb started with -displayfd, which picks a free display number
+and says which, so that two tests started at once never share one (two `xvfb-run -a` started
+together can pick the same number: the second server fails, and its clients then meet the first
+test's server, or none once it ends).
+
+    with own_display("1600x1000x24"):   # DISPLAY is set inside
+        ...
+"""
+import contextlib
+import os
+import shutil
+import subprocess
+
+
+def available():
+    return shutil.which("Xvfb") is not None
+
+
+@contextlib.contextmanager
+def own_display(screen="1600x1000x24"):
+    r, w = os.pipe()
+    server = subprocess.Popen(["Xvfb", "-displayfd", str(w), "-screen", "0", screen, "-nolisten", "tcp"],
+                              pass_fds=(w,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    os.close(w)
+    number = b""
+    with os.fdopen(r, "rb") as f:
+        while not number.endswith(b"\n"):
+            c = f.read(1)
+            if not c:
+                break
+            number += c
+    old = os.environ.get("DISPLAY")
+    try:
+        if not number.strip():
+            raise RuntimeError("Xvfb did not start")
+        os.environ["DISPLAY"] = ":" + number.decode().strip()
+        yield os.environ["DISPLAY"]
+    finally:
+        if old is None:
+            os.environ.pop("DISPLAY", None)
+        else:
+            os.environ["DISPLAY"] = old
+        server.terminate()
+        try:
+            server.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            server.kill()
+            server.wait()
