@@ -354,8 +354,9 @@ int cmdAssignment(const std::string& file, const std::string& student, bool json
             << fill("{} - {} ({}, {})", {a.name, student, plural("{} task", "{} tasks", (long long)a.tasks.size()),
                                               plural("{} point", "{} points", whole, pts)})
             << "\n";
-  std::cout << "# " << fill(tr("The programs are in {}: run each line in an empty folder with them on your PATH"), {shellWord(binDir)}) << "\n"
-            << "# " << fill(tr("(export PATH={}:\"$PATH\"), then hand in the files it writes."), {shellWord(binDir)}) << "\n";
+  // Where the student's programs are, not the instructor's build folder (issue 46).
+  std::cout << "# " << tr("Run each line in an empty folder, with the course's programs on your PATH (the folder of the") << "\n"
+            << "# " << tr("Windows zip's .exe files, or a build's bin/ folder), then hand in the files it writes.") << "\n";
   for (const Task& t : a.tasks) {
     std::snprintf(pts, sizeof pts, "%g", t.points);
     const KeyValues params = parametersFor(a, t, student);

@@ -72,6 +72,7 @@ struct Class {
   std::map<std::string, std::vector<std::string>> studentFlags;  // id -> flags on each of its rows
   std::map<std::string, std::string> refusedFolder;             // id -> why its folder is not graded
   std::set<std::string> withFolder;                             // ids whose folder was found
+  int folders = 0, strangers = 0;  // student folders, and those of nobody on the roster
 };
 
 // grades.csv, totals.csv, extras.csv, gradescope/ and results.json, report.html, and the

@@ -217,7 +217,13 @@ void printSummary(const Assignment& a, const Class& c, const std::vector<Result>
               << fill(tr("no roster: the students are the folders in {} (a student with no folder is not listed; --roster FILE lists everyone)"),
                       {oneLine(opt.submissions, 200)})
               << "\n";
-  else
+  else if (c.folders > 0 && 2 * c.strangers > c.folders)
+    std::cout << "labgrade: "
+              << fill(tr("warning: {} of {} folders are of nobody on the roster {}: is it this class's roster, and is its "
+                         "'student' column the ids the folders are named by?"),
+                      {std::to_string(c.strangers), std::to_string(c.folders), oneLine(c.rosterPath, 200)})
+              << "\n";
+  if (!c.roster.empty())
     std::cout << "labgrade: "
               << fill(tr("roster {}: {}, {} with a folder"),
                       {oneLine(c.rosterPath, 200), plural("{} student", "{} students", (long long)c.roster.size()),

@@ -126,6 +126,8 @@ Class collectClass(const std::string& submissions, std::vector<RosterEntry> rost
       continue;
     }
     const FolderMatch m = matchFolder(c.roster, name);
+    ++c.folders;
+    if (m.entry < 0 && m.several.empty()) ++c.strangers;
     if (m.entry < 0) {
       std::string why;
       if (!m.several.empty()) {
@@ -454,7 +456,8 @@ int gradeAssignment(const BatchOptions& opt) {
   const Assignment a = loadAssignment(opt.assignment, opt.binDir);
   // The roster (--roster, else the assignment's own), read before --out is made: a bad one leaves nothing behind.
   const std::string rosterPath = !opt.roster.empty() ? opt.roster : a.roster;
-  std::vector<RosterEntry> roster = rosterPath.empty() ? std::vector<RosterEntry>{} : loadRoster(rosterPath);
+  std::vector<std::string> rosterNotes;
+  std::vector<RosterEntry> roster = rosterPath.empty() ? std::vector<RosterEntry>{} : loadRoster(rosterPath, &rosterNotes);
   const fs::path out(opt.out), cache(opt.cache.empty() ? defaultCache() : opt.cache);
   fs::create_directories(out / "diffs", ec);
   if (ec) throw std::invalid_argument("cannot create --out '" + opt.out + "': " + ec.message());
@@ -462,6 +465,7 @@ int gradeAssignment(const BatchOptions& opt) {
   if (ec) throw std::invalid_argument("cannot create the reference cache '" + cache.string() + "': " + ec.message());
 
   Class c = collectClass(opt.submissions, std::move(roster), rosterPath);
+  c.rosterNotes.insert(c.rosterNotes.begin(), rosterNotes.begin(), rosterNotes.end());
   setStudentNames(c.students);
   const References refs = renderReferences(a, c.students, opt, cache);
   auto byTask = gradeSubmissions(c, a, refs, opt);

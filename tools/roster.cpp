@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <stdexcept>
 
 #include "common/i18n/i18n.hpp"
+#include "common/image/files.hpp"
 #include "tools/grade.hpp"
 #include "tools/report.hpp"
 
@@ -18,8 +20,9 @@ namespace {
 
 [[noreturn]] void fail(const std::string& file, const std::string& what) { throw std::invalid_argument(file + ": " + what); }
 
-// One CSV record's fields (RFC 4180: quotes, doubled quotes, commas inside quotes).
-std::vector<std::string> csvRecord(const std::string& line) {
+// One CSV record's fields (RFC 4180: quotes, doubled quotes, separators inside quotes). The
+// separator is the header's: ',' or, as Excel writes CSV in a Romanian locale, ';' (or a tab).
+std::vector<std::string> csvRecord(const std::string& line, char sep = ',') {
   std::vector<std::string> out(1);
   bool quoted = false;
   for (size_t i = 0; i < line.size(); ++i) {
@@ -30,10 +33,46 @@ std::vector<std::string> csvRecord(const std::string& line) {
       else out.back() += c;
     } else if (c == '"') {
       quoted = true;
-    } else if (c == ',') {
+    } else if (c == sep) {
       out.emplace_back();
     } else {
       out.back() += c;
+    }
+  }
+  return out;
+}
+
+// The separator a header row uses: the most frequent of ',', ';' and tab outside quotes (',' when
+// none: a one-column file).
+char separatorOf(const std::string& header) {
+  int n[3] = {0, 0, 0};
+  bool quoted = false;
+  for (char c : header) {
+    if (c == '"') quoted = !quoted;
+    else if (!quoted) n[0] += c == ',', n[1] += c == ';', n[2] += c == '\t';
+  }
+  if (n[1] > n[0] && n[1] >= n[2]) return ';';
+  if (n[2] > n[0] && n[2] > n[1]) return '\t';
+  return ',';
+}
+
+// Windows-1250, what Excel in a Romanian Windows saves as "CSV" (ş ţ ă â î as single bytes):
+// the code points of bytes 0x80..0xFF (U+FFFD where the code page has none).
+const char16_t kCp1250[128] = {0x20AC,0xFFFD,0x201A,0xFFFD,0x201E,0x2026,0x2020,0x2021,0xFFFD,0x2030,0x0160,0x2039,0x015A,0x0164,0x017D,0x0179,0xFFFD,0x2018,0x2019,0x201C,0x201D,0x2022,0x2013,0x2014,0xFFFD,0x2122,0x0161,0x203A,0x015B,0x0165,0x017E,0x017A,0x00A0,0x02C7,0x02D8,0x0141,0x00A4,0x0104,0x00A6,0x00A7,0x00A8,0x00A9,0x015E,0x00AB,0x00AC,0x00AD,0x00AE,0x017B,0x00B0,0x00B1,0x02DB,0x0142,0x00B4,0x00B5,0x00B6,0x00B7,0x00B8,0x0105,0x015F,0x00BB,0x013D,0x02DD,0x013E,0x017C,0x0154,0x00C1,0x00C2,0x0102,0x00C4,0x0139,0x0106,0x00C7,0x010C,0x00C9,0x0118,0x00CB,0x011A,0x00CD,0x00CE,0x010E,0x0110,0x0143,0x0147,0x00D3,0x00D4,0x0150,0x00D6,0x00D7,0x0158,0x016E,0x00DA,0x0170,0x00DC,0x00DD,0x0162,0x00DF,0x0155,0x00E1,0x00E2,0x0103,0x00E4,0x013A,0x0107,0x00E7,0x010D,0x00E9,0x0119,0x00EB,0x011B,0x00ED,0x00EE,0x010F,0x0111,0x0144,0x0148,0x00F3,0x00F4,0x0151,0x00F6,0x00F7,0x0159,0x016F,0x00FA,0x0171,0x00FC,0x00FD,0x0163,0x02D9};
+
+std::string fromCp1250(const std::string& s) {
+  std::string out;
+  for (unsigned char c : s) {
+    const unsigned cp = c < 0x80 ? c : kCp1250[c - 0x80];
+    if (cp < 0x80) {
+      out += char(cp);
+    } else if (cp < 0x800) {
+      out += char(0xC0 | cp >> 6);
+      out += char(0x80 | (cp & 0x3F));
+    } else {
+      out += char(0xE0 | cp >> 12);
+      out += char(0x80 | ((cp >> 6) & 0x3F));
+      out += char(0x80 | (cp & 0x3F));
     }
   }
   return out;
@@ -62,26 +101,41 @@ size_t distance(const std::string& a, const std::string& b) {
 
 }  // namespace
 
-std::vector<RosterEntry> loadRoster(const std::string& path) {
+std::vector<RosterEntry> loadRoster(const std::string& path, std::vector<std::string>* notes) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) fail(path, tr("the roster is not a readable file"));
   if (std::filesystem::file_size(path, ec) > (4u << 20)) fail(path, tr("the roster is larger than 4 MB"));
   std::ifstream in(path, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // The encoding as Excel saves it: UTF-8 with a BOM, UTF-8, or (not UTF-8) Windows-1250.
+  if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) {
+    text = text.substr(3);
+  } else if (validUtf8(text) != text) {
+    text = fromCp1250(text);
+    if (notes) notes->push_back(fill(tr("roster {}: not UTF-8, read as Windows-1250 (Excel's 'CSV' in a Romanian Windows); check the names with diacritics"), {oneLine(path, 200)}));
+  }
   std::vector<std::string> lines;
-  for (std::string l; std::getline(in, l);) lines.push_back(l);
-  if (!lines.empty() && lines[0].compare(0, 3, "\xEF\xBB\xBF") == 0) lines[0] = lines[0].substr(3);  // a spreadsheet's BOM
+  {
+    std::istringstream is(text);
+    for (std::string l; std::getline(is, l);) lines.push_back(l);
+  }
   std::vector<RosterEntry> roster;
-  std::vector<std::string> head = lines.empty() ? std::vector<std::string>{} : csvRecord(lines[0]);
+  const char sep = lines.empty() ? ',' : separatorOf(lines[0]);
+  std::vector<std::string> head = lines.empty() ? std::vector<std::string>{} : csvRecord(lines[0], sep);
   for (auto& h : head) h = lowerAscii(trim(h));
   const auto col = [&](const char* name) {
     const auto it = std::find(head.begin(), head.end(), name);
     return it == head.end() ? -1 : int(it - head.begin());
   };
   const int sc = col("student"), nc = col("name"), ec2 = col("email");
+  if (sc < 0 && head.size() > 1)  // a header of several columns, none of them 'student'
+    fail(path, fill(tr("its header row '{}' has no 'student' column (the column of the students' ids; name and email are optional)"),
+                    {oneLine(lines[0], 120)}));
   if (sc >= 0) {  // CSV
+    if (notes && sep != ',') notes->push_back(fill(tr("roster {}: columns separated by '{}'"), {oneLine(path, 200), sep == ';' ? ";" : "tab"}));
     for (size_t i = 1; i < lines.size(); ++i) {
       if (trim(lines[i]).empty()) continue;
-      const auto f = csvRecord(lines[i]);
+      const auto f = csvRecord(lines[i], sep);
       RosterEntry e;
       e.id = sc < int(f.size()) ? trim(f[size_t(sc)]) : "";
       if (nc >= 0 && nc < int(f.size())) e.name = trim(f[size_t(nc)]);
@@ -147,6 +201,23 @@ std::string foldName(const std::string& s) {
   return out;
 }
 
+std::string nameWords(const std::string& s) {
+  std::vector<std::string> words(1);
+  for (char c : s) {
+    if (c == ' ' || c == '_' || c == '-' || c == '.' || c == '\t' || c == ',') {
+      if (!words.back().empty()) words.emplace_back();
+    } else {
+      words.back() += c;
+    }
+  }
+  if (words.back().empty()) words.pop_back();
+  for (auto& w : words) w = foldName(w);
+  std::sort(words.begin(), words.end());
+  std::string out;
+  for (const auto& w : words) out += (out.empty() ? "" : " ") + w;
+  return out;
+}
+
 std::string lowerAscii(std::string s) {
   for (auto& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
   return s;
@@ -160,9 +231,11 @@ FolderMatch matchFolder(const std::vector<RosterEntry>& roster, const std::strin
       m.exact = true;
       return m;
     }
-  const std::string f = foldName(folder);
+  const std::string f = foldName(folder), words = nameWords(folder);
   for (size_t i = 0; i < roster.size(); ++i)
-    if (!f.empty() && (foldName(roster[i].id) == f || (!roster[i].name.empty() && foldName(roster[i].name) == f)))
+    if (!f.empty() && (foldName(roster[i].id) == f || (!roster[i].name.empty() && foldName(roster[i].name) == f) ||
+                       // surname first, as the catalogue lists names ("Bîrsan Ana-Maria", "Popa_Andrei")
+                       (!roster[i].name.empty() && words.find(' ') != std::string::npos && nameWords(roster[i].name) == words)))
       m.several.push_back(int(i));
   if (m.several.size() == 1) {
     m.entry = m.several.front();

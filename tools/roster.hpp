@@ -15,11 +15,17 @@ struct RosterEntry {
 // file of one id per line (blank lines and lines starting with '#' skipped). Throws
 // std::invalid_argument with one line naming the file and the problem (no ids, an id twice, a
 // row without an id, a file over 4 MB).
-std::vector<RosterEntry> loadRoster(const std::string& path);
+// As Excel saves it, too: columns separated by ';' (a Romanian locale) or a tab, UTF-8 with or
+// without a BOM, or Windows-1250; a header of several columns without `student` is refused. What
+// was guessed (the separator, the encoding) is added to notes, for the summary.
+std::vector<RosterEntry> loadRoster(const std::string& path, std::vector<std::string>* notes = nullptr);
 
 // A name as students write it, for matching: case folded, diacritics removed (ş ș -> s, ă â -> a,
 // é -> e, ...), spaces, dots, underscores and hyphens dropped. "Ana Popescu " -> "anapopescu".
 std::string foldName(const std::string& s);
+// A name's words folded and sorted, for a name in either order: "Bîrsan Ana-Maria" and
+// "Ana-Maria Bîrsan" -> "ana birsan maria".
+std::string nameWords(const std::string& s);
 // ASCII letters in lower case, everything else as it is ("Lab1.C" -> "lab1.c"): file names and
 // CSV headers compared as Windows compares them.
 std::string lowerAscii(std::string s);

@@ -291,7 +291,11 @@ static void printOrExport(RunConfig& cfg, const Request& req) {
       throw UsageError(tr("--export-glut FILE.c writes one scene (choose it with --scene, or give a folder ending in /)"));
     std::error_code ec;
     auto pathFor = [&](const SceneSlot& s) { return toFolder ? exportGlut + s.info->name + ".c" : exportGlut; };
-    if (toFolder) {
+    if (toFolder) {  // made where missing, as --screenshot DIR/ is (issue 46)
+      if (!fs::exists(u8path(exportGlut), ec)) {
+        fs::create_directories(u8path(exportGlut), ec);
+        if (ec) throw UsageError(fill(tr("cannot create --export-glut folder '{}': {}"), {exportGlut, ec.message()}));
+      }
       if (!fs::is_directory(u8path(exportGlut), ec)) throw UsageError(fill(tr("--export-glut folder '{}' does not exist"), {exportGlut}));
     } else {
       const fs::path out = u8path(exportGlut);

@@ -47,7 +47,8 @@ def sheet(student, *extra):
 p = sheet("alice")
 lines = p.stdout.splitlines()
 check(p.returncode == 0 and lines[0] == "# Lab 2: primitives - alice (2 tasks, 5 points)", f"the sheet's title: {lines[:1]}")
-check(lines[1].startswith("# The programs are in ") and lines[2].startswith("# (export PATH="), f"where the programs are: {lines[1:3]}")
+check(lines[1].startswith("# Run each line in an empty folder, with the course's programs on your PATH") and
+      "Windows zip" in lines[2], f"where the programs are, for a student: {lines[1:3]}")
 check(lines[3:5] == ["# first-program (2 points): submit first-program.png as this line writes it, labels and all (no --no-labels)",
                      "primitives --headless --lang en --scene intro --screenshot first-program.png"], f"task 1: {lines[3:5]}")
 stip = [l for l in lines if "--scene stipple" in l]

@@ -79,7 +79,9 @@ def hand_in(folder, student, screenshot=True, source=None, name="lab1.c"):
 # ---- the task sheet ------------------------------------------------------------------------------
 s = sheet("ana.popescu")
 lines = s.stdout.splitlines()
-check(s.returncode == 0 and lines[1].startswith("# The programs are in " + bindir), f"the sheet says where the programs are: {lines[1:2]}")
+# where a student finds the programs, never the instructor's build folder (issue 46)
+check(s.returncode == 0 and lines[1].startswith("# Run each line") and bindir not in s.stdout,
+      f"the sheet says where a student's programs are, not the instructor's {bindir}: {lines[1:3]}")
 goal = [l for l in lines if "goal-lab1.png" in l]
 check(len(goal) == 1 and goal[0].startswith("# primitives ") and "--no-labels" in goal[0], f"the program task's goal is a comment, without labels: {goal}")
 empty = os.path.join(work, "sheet-run")
@@ -178,6 +180,42 @@ open(ids, "w").write("# one id per line\nana.popescu\nradu\n\n")
 p = subprocess.run([labgrade, "batch", "--assignment", plain, "--roster", ids, "--submissions", os.path.join(work, "class"), "--out",
                     os.path.join(work, "out5"), "--cache", os.path.join(work, "cache"), "--quiet"], capture_output=True, text=True)
 check("2 students, 2 with a folder" in p.stdout, f"a plain list of ids is a roster too: {p.stdout.strip()[-120:]!r}")
+
+# ---- the same roster as Excel saves it in a Romanian locale (issue 46) ----------------------------
+# ';' between columns, UTF-8 with a BOM, CRLF; then Windows-1250 with no BOM: the same 4 students
+# (the old reader took the header for a student and every folder for a stranger: all 0, no word).
+excel = os.path.join(work, "excel.csv")
+rows_text = open(os.path.join(work, "students.csv"), encoding="utf-8").read().replace(",", ";").replace("\n", "\r\n")
+open(excel, "wb").write(b"\xef\xbb\xbf" + rows_text.encode("utf-8"))
+cp1250 = os.path.join(work, "excel-1250.csv")
+open(cp1250, "wb").write(rows_text.replace("Ş", "\u015e").encode("cp1250"))
+for name, path, note in [("';', BOM", excel, "separated by ';'"), ("Windows-1250", cp1250, "Windows-1250")]:
+    p = subprocess.run([labgrade, "batch", "--assignment", plain, "--roster", path, "--submissions", os.path.join(work, "class"),
+                        "--out", os.path.join(work, "out-" + os.path.basename(path)), "--cache", os.path.join(work, "cache"),
+                        "--quiet"], capture_output=True, text=True)
+    check("4 students, 3 with a folder" in p.stdout and note in p.stdout,
+          f"an Excel roster ({name}) is the same roster, and the summary says how it was read: {p.stdout.strip()[-300:]!r}")
+# Surname first, as the catalogue lists names: "Popescu Ana" is ana.popescu's folder.
+surname = os.path.join(work, "class-surname")
+shutil.copytree(os.path.join(work, "class", "Ana Popescu"), os.path.join(surname, "Popescu Ana"))
+p = subprocess.run([labgrade, "batch", "--assignment", plain, "--roster", os.path.join(work, "students.csv"), "--submissions",
+                    surname, "--out", os.path.join(work, "out-surname"), "--cache", os.path.join(work, "cache"), "--quiet"],
+                   capture_output=True, text=True)
+check("4 students, 1 with a folder" in p.stdout, f"a surname-first folder is its student's: {p.stdout.strip()[-200:]!r}")
+# A roster whose header has no 'student' column: one line, exit 2 (it read as one id per line).
+noid = os.path.join(work, "noid.csv")
+open(noid, "w").write("id;name\nana.popescu;Ana Popescu\n")
+p = subprocess.run([labgrade, "batch", "--assignment", plain, "--roster", noid, "--submissions", os.path.join(work, "class"),
+                    "--out", os.path.join(work, "out-noid"), "--quiet"], capture_output=True, text=True)
+check(p.returncode == 2 and "no 'student' column" in p.stderr and len(p.stderr.strip().splitlines()) == 1,
+      f"a header without 'student': one line, exit 2: {p.stderr.strip()!r}")
+# Most folders of nobody on the roster: the summary warns.
+strangers = os.path.join(work, "strangers.csv")
+open(strangers, "w").write("student,name\nx1,X One\nx2,X Two\n")
+p = subprocess.run([labgrade, "batch", "--assignment", plain, "--roster", strangers, "--submissions", os.path.join(work, "class"),
+                    "--out", os.path.join(work, "out-strangers"), "--cache", os.path.join(work, "cache"), "--quiet"],
+                   capture_output=True, text=True)
+check("folders are of nobody on the roster" in p.stdout, f"most folders strangers: a warning: {p.stdout.strip()[-200:]!r}")
 
 # ---- a Gradescope bundle grades one student: its copy of the assignment has no roster -----------
 bundle = os.path.join(work, "bundle")

@@ -56,14 +56,14 @@ TEST(Roster, MatchesAFolderToOneStudent) {
 
 namespace {
 // The roster of a file holding `text`, the file removed whatever loadRoster does.
-std::vector<RosterEntry> rosterOf(const std::string& name, const std::string& text) {
+std::vector<RosterEntry> rosterOf(const std::string& name, const std::string& text, std::vector<std::string>* notes = nullptr) {
   const fs::path p = fs::temp_directory_path() / ("grade-text-" + std::to_string(::getpid()) + "-" + name);
   std::ofstream(p, std::ios::binary) << text;
   struct Remove {
     fs::path p;
     ~Remove() { std::error_code ec; fs::remove(p, ec); }
   } remove{p};
-  return loadRoster(p.string());
+  return loadRoster(p.string(), notes);
 }
 }  // namespace
 
@@ -83,6 +83,48 @@ TEST(Roster, ReadsACsvOrAListOfIds) {
   EXPECT_THROW(rosterOf("e.txt", "# nobody\n\n"), std::invalid_argument);          // empty
   EXPECT_THROW(rosterOf("f.csv", "id,name\nana,Ana\n"), std::invalid_argument);    // no student column
   EXPECT_THROW(loadRoster("/nonexistent/roster.csv"), std::invalid_argument);
+}
+
+// Issue 46: rosters as Excel saves them in a Romanian locale, and names surname first.
+TEST(Roster, ReadsExcelsRomanianCsv) {
+  std::vector<std::string> notes;
+  // ';' between columns, a BOM, CRLF, a ';' inside quotes
+  auto semi = rosterOf("s.csv", "\xEF\xBB\xBFstudent;name;email\r\nana.popescu;\"Popescu; Ana\";a@x\r\nradu;Radu Vasile;\r\n", &notes);
+  ASSERT_EQ(semi.size(), 2u);
+  EXPECT_EQ(semi[0].id, "ana.popescu");
+  EXPECT_EQ(semi[0].name, "Popescu; Ana");
+  EXPECT_EQ(semi[1].name, "Radu Vasile");
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("separated by ';'"), std::string::npos);
+  // a tab
+  auto tab = rosterOf("t.csv", "student\tname\nana\tAna\n");
+  ASSERT_EQ(tab.size(), 1u);
+  EXPECT_EQ(tab[0].name, "Ana");
+  // Windows-1250: "Ştefănescu" as Excel writes it (Ş 0xAA, ă 0xE3), said in a note
+  notes.clear();
+  auto cp = rosterOf("w.csv", "student;name\nioana;Ioana \xAAtef\xE3nescu\n", &notes);
+  ASSERT_EQ(cp.size(), 1u);
+  EXPECT_EQ(cp[0].name, "Ioana \xC5\x9E" "tef\xC4\x83nescu");
+  EXPECT_EQ(notes.size(), 2u);  // the encoding and the separator
+  // a header of several columns, none 'student': one line, not a class of "student;name" ids
+  try {
+    rosterOf("h.csv", "id;name\nana;Ana\n");
+    ADD_FAILURE() << "a header without 'student' was read";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("has no 'student' column"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Roster, NamesInEitherOrder) {
+  const std::vector<RosterEntry> r = {{"ana.birsan", "Ana-Maria Bîrsan", ""}, {"andrei.popa", "Andrei Popa", ""},
+                                      {"ion", "Ion Ion", ""}};
+  EXPECT_EQ(nameWords("Bîrsan Ana-Maria"), "ana birsan maria");
+  EXPECT_EQ(matchFolder(r, "Bîrsan Ana-Maria").entry, 0);  // surname first, as the catalogue lists it
+  EXPECT_EQ(matchFolder(r, "BIRSAN_ANA_MARIA").entry, 0);
+  EXPECT_EQ(matchFolder(r, "Popa_Andrei").entry, 1);
+  EXPECT_FALSE(matchFolder(r, "Popa_Andrei").exact);
+  EXPECT_EQ(matchFolder(r, "Popa").entry, -1);  // one word is not a name
+  EXPECT_EQ(matchFolder(r, "Ion Ion").entry, 2);
 }
 
 TEST(SubmissionText, OneCleanLine) {
