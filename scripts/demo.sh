@@ -14,7 +14,7 @@ if [ ! -f "$root/labs/$chapter/CMakeLists.txt" ]; then
   echo "demo: no chapter '$chapter' (allowed: $(cd "$root/labs" && ls -d */ | tr -d / | tr '\n' ' '))" >&2
   exit 2
 fi
-"$root/scripts/install-deps.sh"
+"$root/scripts/install-deps.sh" --run   # what a chapter needs: no test tools (install-deps.sh)
 t0=$(date +%s)
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLAB_BUILD_TESTS=OFF -DLAB_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$build" -j"$(nproc)" --target "$chapter"
