@@ -20,6 +20,7 @@ struct BatchOptions {
   std::string binDir;      // the chapter programs (labgrade's own folder)
   int jobs = 0;  // 0: one per core
   int timeLimit = 20;  // seconds of wall time a submitted program may run (labgrade run's limit)
+  int compileLimit = 30;  // seconds its compiler may take (labgrade run's --compile-limit)
   bool quiet = false;
 };
 

@@ -232,6 +232,7 @@ Result gradeProgram(const Submission& sub, const Task& t, const Variant& v, cons
   ro.keys = t.keys;
   ro.binDir = opt.binDir;
   ro.wallSeconds = opt.timeLimit;
+  ro.compileSeconds = opt.compileLimit;
   Image picture;
   std::string why;  // a `glEnd;` that can explain a failing picture
   if (!runForRow(ro, picture, r.reason, &r.flags, &why)) {
@@ -337,6 +338,26 @@ std::map<std::pair<std::string, std::string>, std::vector<Result>> gradeSubmissi
                                                                                     const References& refs, const BatchOptions& opt) {
   std::map<std::pair<std::string, std::string>, std::vector<Result>> byTask;  // (student, task)
   std::mutex m;
+  // One program per task per student is built (issue 44: 8 case variants of lab1.c were all
+  // built): the exact name, else the first in order; another is an extra.
+  std::map<std::pair<std::string, std::string>, size_t> chosen;  // (student, task) -> index in c.subs
+  for (size_t i = 0; i < c.subs.size(); ++i)
+    for (const Task& t : a.tasks) {
+      const Submission& sub = c.subs[i];
+      if (t.source.empty() || lowerAscii(t.source) != lowerAscii(sub.file)) continue;
+      auto [it, added] = chosen.emplace(std::make_pair(sub.student, t.name), i);
+      if (!added && sub.file == t.source && c.subs[it->second].file != t.source) it->second = i;
+    }
+  std::set<size_t> skipped;
+  for (size_t i = 0; i < c.subs.size(); ++i)
+    for (const Task& t : a.tasks) {
+      const Submission& sub = c.subs[i];
+      if (t.source.empty() || lowerAscii(t.source) != lowerAscii(sub.file)) continue;
+      const size_t k = chosen.at({sub.student, t.name});
+      if (k == i) continue;
+      skipped.insert(i);
+      c.extras.push_back({sub.student, sub.file + ": " + fill(tr("another program for task {} ('{}' is graded): not built"), {t.name, c.subs[k].file})});
+    }
   auto gradeOne = [&](Submission& sub) {
     for (const Task& t : a.tasks)
       if (!t.source.empty() && (t.source == sub.file || lowerAscii(t.source) == lowerAscii(sub.file))) {
@@ -358,6 +379,7 @@ std::map<std::pair<std::string, std::string>, std::vector<Result>> gradeSubmissi
     byTask[{r.student, r.task}].push_back(r);
   };
   parallelFor(c.subs.size(), opt.jobs, [&](size_t j) {
+    if (skipped.count(j)) return;
     // One submission can cost only its own row, whatever goes wrong in grading it.
     try {
       gradeOne(c.subs[j]);

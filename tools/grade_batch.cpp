@@ -175,6 +175,7 @@ void gradeProgram(Row& r, References& refs, const BatchOptions& opt) {
   ro.height = ref.height;
   ro.binDir = opt.binDir;
   ro.wallSeconds = opt.timeLimit;
+  ro.compileSeconds = opt.compileLimit;
   Image img;
   std::string why;  // a `glEnd;` that can explain a failing picture
   if (!runForRow(ro, img, r.reason, &r.flags, &why)) return;
@@ -276,6 +277,18 @@ int gradeBatch(const BatchOptions& opt) {
   std::vector<std::string> students;
   std::vector<Row> rows = listRows(opt.submissions, students);
   setStudentNames(students);
+  // One program per student and scene is built (issue 44: 40 copies of a program in subfolders
+  // were all built): the first in order; another is an error row that names it.
+  std::map<std::pair<std::string, std::string>, std::string> firstProgram;  // (student, chapter/scene) -> file
+  for (Row& r : rows) {
+    if (r.fullPath.empty() || !isProgramSource(r.fullPath.extension().string())) continue;
+    const fs::path rel(r.file);
+    const std::string key = rel.parent_path().filename().string() + "/" + rel.stem().string();
+    auto [it, added] = firstProgram.emplace(std::make_pair(r.student, key), r.file);
+    if (added) continue;
+    r.reason = fill(tr("another program for {} ('{}' is graded): not built"), {key, it->second});
+    r.fullPath.clear();
+  }
 
   const auto t0 = std::chrono::steady_clock::now();
   Progress progress(rows.size(), opt.quiet);

@@ -174,6 +174,7 @@ int main(int argc, char** argv) {
   batch->add_option("--out", bo.out, tr("where grades.csv, grades.json, junit.xml, results.json, report.html go"))->required();
   batch->add_option("--jobs", bo.jobs, tr("worker threads (default: one per core)"));
   batch->add_option("--time-limit", bo.timeLimit, tr("seconds of wall time each submitted program (<chapter>/<scene>.c) may run, 1..20 (default 20)"));
+  batch->add_option("--compile-limit", bo.compileLimit, tr("seconds each submitted program's compiler may take, 1..120 (default 30)"));
   batch->add_flag("--quiet", bo.quiet, tr("no progress lines"));
   std::string assignmentFile, student;
   bool assignmentJson = false;
@@ -191,11 +192,12 @@ int main(int argc, char** argv) {
   run->add_option("--keys", ro.keys, tr("key presses sent before the first display: characters, or (in any case) <up> <down> <left> <right> <pgup> <pgdn> <home> <end> <f1>..<f12> <esc> <space> <enter> <tab> <lt>"));
   run->add_option("--screenshot", runShot, tr("where the picture goes (PNG, with the source's sha256, compiler, renderer, size, frames)"))->required();
   run->add_option("--time-limit", ro.wallSeconds, tr("seconds of wall time the program may run, 1..20 (default 20)"));
+  run->add_option("--compile-limit", ro.compileSeconds, tr("seconds the compiler may take, 1..120 (default 30)"));
   run->add_flag("--quiet", runQuiet, tr("no line on success"));
   run->footer("Exit: 0 a picture, 2 bad options or the program does not compile (one line: file, line, the compiler's message), "
               "3 it gave no picture (a crash, a limit, exit () before the picture, a picture that did not come from GL). "
               "Sandbox: bubblewrap, no network, nothing of the host but /usr read-only, a private 256 MB /tmp and 64 MB /dev/shm, "
-              "a seccomp filter; limits: 20 s wall (--time-limit), 30 s CPU, 4 GB memory and 64 processes for the whole sandbox "
+              "a seccomp filter; limits: 30 s to compile (--compile-limit), 20 s wall (--time-limit), 30 s CPU, 4 GB memory and 64 processes for the whole sandbox "
               "(as root), 64 MB files, 1 MB of output. Flags (evidence, not verdicts): exported, embedded-data.");
   std::string bundleFile, bundleOut;
   auto* bundle = app.add_subcommand("gradescope-bundle", tr("Make a Gradescope autograder (setup.sh, run_autograder, the suite) for an assignment"));
@@ -230,6 +232,8 @@ int main(int argc, char** argv) {
         throw std::invalid_argument("invalid --frames '" + std::to_string(ro.frames) + "' (allowed: 0..3600)");
       if (ro.wallSeconds < 1 || ro.wallSeconds > kRunWallSeconds)
         throw std::invalid_argument("invalid --time-limit '" + std::to_string(ro.wallSeconds) + "' (allowed: 1..20)");
+      if (ro.compileSeconds < 1 || ro.compileSeconds > kCompileMaxSeconds)
+        throw std::invalid_argument("invalid --compile-limit '" + std::to_string(ro.compileSeconds) + "' (allowed: 1..120)");
       std::error_code ec;
       const fs::path self = fs::read_symlink("/proc/self/exe", ec);
       ro.binDir = ec ? "." : self.parent_path().string();
@@ -238,6 +242,8 @@ int main(int argc, char** argv) {
     if (*batch) {
       if (bo.timeLimit < 1 || bo.timeLimit > kRunWallSeconds)
         throw std::invalid_argument("invalid --time-limit '" + std::to_string(bo.timeLimit) + "' (allowed: 1..20)");
+      if (bo.compileLimit < 1 || bo.compileLimit > kCompileMaxSeconds)
+        throw std::invalid_argument("invalid --compile-limit '" + std::to_string(bo.compileLimit) + "' (allowed: 1..120)");
       if (!bo.roster.empty() && bo.assignment.empty())
         throw std::invalid_argument("--roster goes with --assignment FILE (a roster lists who must hand in an assignment's tasks)");
       if (bo.assignment.empty() && bo.references.empty())

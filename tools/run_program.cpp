@@ -376,6 +376,8 @@ RunResult runStudentProgram(const RunOptions& o) {
     throw std::invalid_argument("frames " + std::to_string(o.frames) + " is outside 0..3600");
   if (o.wallSeconds < 1 || o.wallSeconds > kRunWallSeconds)
     throw std::invalid_argument("time limit " + std::to_string(o.wallSeconds) + " s is outside 1..20");
+  if (o.compileSeconds < 1 || o.compileSeconds > kCompileMaxSeconds)
+    throw std::invalid_argument("compile limit " + std::to_string(o.compileSeconds) + " s is outside 1..120");
   if (const std::string bad = checkKeys(o.keys); !bad.empty()) throw std::invalid_argument(bad);
   if (findTool("bwrap").empty())
     throw std::invalid_argument(tr("bubblewrap (bwrap) is not installed: student programs run only in its sandbox (apt install bubblewrap)"));
@@ -403,8 +405,8 @@ RunResult runStudentProgram(const RunOptions& o) {
                  {"#include <GL/glut.h>\n", "/work/include/gl/glut.h"},
                  {readBytes(glutLib), "/work/lib/liblabglut.a"}};
   build.chdir = "/tmp";
-  build.wallSeconds = kCompileWallSeconds;
-  build.cpuSeconds = kCompileWallSeconds;
+  build.wallSeconds = o.compileSeconds;
+  build.cpuSeconds = o.compileSeconds;
   // sh runs the compiler, then hands the program back on descriptor 3.
   std::vector<std::string> cc = {"/usr/bin/sh", "-c", "\"$@\" && exec cat /tmp/program >&3", "sh", compiler};
   if (isCxx(ext)) cc.push_back("-std=gnu++17");
@@ -420,7 +422,7 @@ RunResult runStudentProgram(const RunOptions& o) {
   if (c.timedOut || c.signal || c.exitCode != 0 || binary.empty()) {
     res.status = 2;
     res.output = c.output;
-    if (c.timedOut) res.message = name + ": compiling took more than " + std::to_string(kCompileWallSeconds) + " s";
+    if (c.timedOut) res.message = name + ": compiling took more than " + std::to_string(o.compileSeconds) + " s (--compile-limit)";
     else if ((c.output.find("bwrap:") != std::string::npos || c.output.find("lab-jail:") != std::string::npos) &&
              c.output.find("/work/src/") == std::string::npos)
       throw std::runtime_error("the sandbox did not start: " + oneLine(c.output.substr(0, c.output.find('\n'))) +
@@ -516,6 +518,14 @@ RunResult runStudentProgram(const RunOptions& o) {
 
 bool runForRow(const RunOptions& o, Image& picture, std::string& reason, std::vector<std::string>* flags,
                std::string* why) {
+  // A submitted program is the file itself: a link could reach anywhere on the host, the
+  // instructor's own solution outside the class folder included (issue 44), as screenshots' links
+  // are refused.
+  std::error_code ec;
+  if (fs::is_symlink(fs::symlink_status(o.program, ec))) {
+    reason = tr("the program is a symbolic link (not graded: submit the file itself)");
+    return false;
+  }
   try {
     RunResult run = runStudentProgram(o);
     if (run.status != 0) {

@@ -17,6 +17,7 @@ struct RunOptions {
   std::string keys;         // key presses sent before the first display (labglut.c's names)
   std::string binDir;       // labgrade's folder: liblabglut.a is in ../lib
   int wallSeconds = 20;     // the run's wall-clock limit, 1..kRunWallSeconds
+  int compileSeconds = 30;  // the compiler's wall-clock and CPU limit, 1..kCompileMaxSeconds (--compile-limit)
 };
 
 // Exit statuses, as `labgrade run` returns them: 0 a picture, 2 the program does not compile (or
@@ -36,7 +37,7 @@ struct RunResult {
 };
 
 // The limits a program runs under, said in --help and in the messages.
-constexpr int kRunWallSeconds = 20, kRunCpuSeconds = 30, kCompileWallSeconds = 60;
+constexpr int kRunWallSeconds = 20, kRunCpuSeconds = 30, kCompileMaxSeconds = 120;
 constexpr long long kRunMemoryBytes = 4ll << 30, kRunFileBytes = 64ll << 20, kRunOutputBytes = 1 << 20;
 constexpr int kRunProcesses = 64, kRunMaxFrames = 3600, kRunMaxSide = 4096;
 

@@ -8,7 +8,7 @@ what it attacks. Every case failed on the main before issue 26 and passes after.
 Cases: long_lines, long_names, forged_picture, exported, embedded_data, labglut_lines,
 env_override, memory, processes, hardening, sigpipe, control_chars, bundle_out, bundle_email,
 assignment_files, any_folder, class; the second review (issue 44): folder_links, descriptors,
-look_alike, name_collision, xml_chars, csv_semicolon, png_bomb.
+look_alike, name_collision, xml_chars, csv_semicolon, png_bomb, source_link, many_programs.
 """
 import csv
 import glob
@@ -531,6 +531,65 @@ def csv_semicolon():
         check(not bad, f"{f}: no cell starts a formula when split on ';': {bad[:3]}")
 
 
+def source_link():
+    """A program that is a symbolic link to a file outside the class (the instructor's solution):
+    never graded, in plain batch and against an assignment (plain batch followed it and passed)."""
+    solution = os.path.join(work, "solutions", "primitives", "intro.c")  # named as the scene's program
+    os.makedirs(os.path.dirname(solution))
+    shutil.copy(honest, solution)
+    klass, out = os.path.join(work, "links"), os.path.join(work, "links-out")
+    os.makedirs(os.path.join(klass, "mallory", "primitives"))
+    os.symlink(solution, os.path.join(klass, "mallory", "primitives", "intro.c"))
+    os.makedirs(os.path.join(klass, "honest", "primitives"))
+    shutil.copy(honest, os.path.join(klass, "honest", "primitives", "intro.c"))
+    p = subprocess.run([labgrade, "batch", "--submissions", klass, "--references", os.path.join(src, "reference_images"),
+                        "--out", out, "--quiet"], capture_output=True)
+    rows = list(csv.DictReader(open(os.path.join(out, "grades.csv"), newline="", encoding="utf-8"))) \
+        if os.path.exists(os.path.join(out, "grades.csv")) else []
+    m = [r for r in rows if r["student"] == "mallory"]
+    check(m and m[0]["verdict"] != "pass" and "symbolic link" in m[0]["reason"], f"plain batch: the link is not graded: {m[:1]}")
+    check(any(r["student"] == "honest" and r["verdict"] == "pass" for r in rows), "plain batch: the honest student passes")
+    d = os.path.join(work, "links-class", "mallory")
+    os.makedirs(d)
+    os.symlink(solution, os.path.join(d, "lab1.c"))
+    p, out = grade_class({"honest": {"lab1.c": honest}}, name="links-class")
+    r = rows_of(out)
+    check(r["mallory"]["verdict"] != "pass" and "symbolic link" in r["mallory"]["reason"],
+          f"assignment: the link is not graded: {r['mallory']['verdict']} {r['mallory']['reason'][:100]!r}")
+    check(r["honest"]["verdict"] == "pass", "assignment: the honest student passes")
+
+
+def many_programs():
+    """One student's 8 case variants of lab1.c (assignment) and 5 copies of primitives/intro.c in
+    subfolders (plain batch): one program each is built, the others are listed, never built; the
+    compile limit is --compile-limit's (1..120, default 30), not a fixed 60 s."""
+    variants = ["lab1.c", "Lab1.c", "LAB1.C", "lab1.C", "Lab1.C", "LAB1.c", "lAb1.c", "laB1.c"]
+    p, out = grade_class({"mallory": {v: honest for v in variants}, "honest": {"lab1.c": honest}}, name="many")
+    rows = rows_of(out)
+    check(rows["mallory"]["verdict"] == "pass", f"the exact lab1.c is graded: {rows['mallory']['reason'][:100]!r}")
+    extras = open(os.path.join(out, "extras.csv"), encoding="utf-8").read() if os.path.exists(os.path.join(out, "extras.csv")) else ""
+    check(extras.count("another program for task lab1") == 7, f"the other 7 are listed, not built ({extras.count('another program')})")
+    klass, bout = os.path.join(work, "copies"), os.path.join(work, "copies-out")
+    for i in range(5):
+        d = os.path.join(klass, "mallory", f"copy{i}", "primitives")
+        os.makedirs(d)
+        shutil.copy(honest, os.path.join(d, "intro.c"))
+    p = subprocess.run([labgrade, "batch", "--submissions", klass, "--references", os.path.join(src, "reference_images"),
+                        "--out", bout, "--quiet"], capture_output=True)
+    brows = list(csv.DictReader(open(os.path.join(bout, "grades.csv"), newline="", encoding="utf-8"))) \
+        if os.path.exists(os.path.join(bout, "grades.csv")) else []
+    built = [r for r in brows if r["verdict"] == "pass"]
+    others = [r for r in brows if "another program for primitives/intro" in r["reason"]]
+    check(len(built) == 1 and len(others) == 4, f"plain batch: one copy built, 4 listed ({len(built)}, {len(others)})")
+    for bad in ["0", "121", "x"]:
+        p = subprocess.run([labgrade, "run", honest, "--compile-limit", bad, "--screenshot", os.path.join(work, "cl.png")],
+                           capture_output=True, text=True)
+        check(p.returncode == 2 and len(p.stderr.strip().splitlines()) == 1, f"--compile-limit {bad}: one line, exit 2: {p.stderr.strip()!r}")
+    p = subprocess.run([labgrade, "run", honest, "--compile-limit", "20", "--screenshot", os.path.join(work, "cl.png")],
+                       capture_output=True, text=True)
+    check(p.returncode == 0, f"--compile-limit 20: a picture ({p.stderr.strip()[-100:]!r})")
+
+
 def png_bomb():
     """A PNG metadata bomb: the intro reference with 100 zTXt chunks of 7.9 MB of text each (8 KB
     compressed: a 0.8 MB file). libpng's defaults kept every one (784 MB here; 999 cost a
@@ -632,6 +691,6 @@ cases = {"long_lines": long_lines, "long_names": long_names, "forged_picture": f
          "bundle_out": bundle_out, "bundle_email": bundle_email, "assignment_files": assignment_files,
          "any_folder": any_folder, "class": klass, "folder_links": folder_links, "descriptors": descriptors,
          "look_alike": look_alike, "name_collision": name_collision, "xml_chars": xml_chars, "csv_semicolon": csv_semicolon,
-         "png_bomb": png_bomb}
+         "png_bomb": png_bomb, "source_link": source_link, "many_programs": many_programs}
 cases[case]()
 finish()
