@@ -52,7 +52,9 @@ def drive(exe, extra, name):
     try:
         wait_until(lambda: p.poll() is not None or title(), 60)
         check(p.poll() is None and title(), f"{what}: the window opened ({title()!r})")
-        legacy_start = "[legacy]" in title()
+        # the window is made with the scene's name; the loop's first frame sets the full title
+        wait_until(lambda: "(" in title() or p.poll() is not None, 15)
+        legacy_start = wait_until(lambda: "[legacy]" in title(), 15) if "--legacy" in extra else "[legacy]" in title()
 
         def press(key, pause=0.25):
             if p.poll() is not None:

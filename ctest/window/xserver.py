@@ -1,7 +1,7 @@
 """An X server of a test's own: Xvfb started with -displayfd, which picks a free display number
 and says which, so that two tests started at once never share one (two `xvfb-run -a` started
 together can pick the same number: the second server fails, and its clients then meet the first
-test's server, or none once it ends).
+test's server, or none once it ends), and -noreset.
 
     with own_display("1600x1000x24"):   # DISPLAY is set inside
         ...
@@ -19,7 +19,9 @@ def available():
 @contextlib.contextmanager
 def own_display(screen="1600x1000x24"):
     r, w = os.pipe()
-    server = subprocess.Popen(["Xvfb", "-displayfd", str(w), "-screen", "0", screen, "-nolisten", "tcp"],
+    # -noreset: by default the server resets when its last client leaves (one chapter's window
+    # closed, the next not yet open), and a connection made during the reset fails.
+    server = subprocess.Popen(["Xvfb", "-displayfd", str(w), "-screen", "0", screen, "-nolisten", "tcp", "-noreset"],
                               pass_fds=(w,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     os.close(w)
     number = b""
