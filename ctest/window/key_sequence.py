@@ -9,7 +9,6 @@ says error. One Xvfb of its own for all (ctest/window/xserver.py). Skips (77) wi
   key_sequence.py SOURCE_DIR OUT_DIR CHAPTER_EXE...
 """
 import os
-import shutil
 import subprocess
 import sys
 import time
@@ -18,14 +17,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import xserver  # noqa: E402
 from gradecheck import check, finish  # noqa: E402
 
-src, out, exes = sys.argv[1], sys.argv[2], [os.path.abspath(e) for e in sys.argv[3:]]
-if not xserver.available():
-    print("Xvfb is not installed")
-    sys.exit(77)
-shutil.rmtree(out, ignore_errors=True)
-os.makedirs(out)
-xkey = os.path.join(out, "xkey")
-subprocess.run(["cc", os.path.join(src, "ctest", "window", "xkey.c"), "-o", xkey, "-lX11"], check=True)
+src, out, exes, xkey = xserver.window_test(sys.argv)
 
 
 def title():

@@ -19,7 +19,6 @@ Skips (77) without Xvfb.
   panel_shots.py SOURCE_DIR OUT_DIR CHAPTER_EXE...
 """
 import os
-import shutil
 import subprocess
 import sys
 import time
@@ -28,16 +27,8 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import xserver  # noqa: E402
 from gradecheck import check, finish, rows as png_rows, text_chunks  # noqa: E402
 
-src, out, exes = sys.argv[1], sys.argv[2], [os.path.abspath(e) for e in sys.argv[3:]]
-if not xserver.available():
-    print("Xvfb is not installed")
-    sys.exit(77)
-shutil.rmtree(out, ignore_errors=True)
-os.makedirs(out)
-tools = os.path.join(out, "tools")
-os.makedirs(tools)
-xkey, xcapture = os.path.join(tools, "xkey"), os.path.join(tools, "xcapture")
-subprocess.run(["cc", os.path.join(src, "ctest", "window", "xkey.c"), "-o", xkey, "-lX11"], check=True)
+src, out, exes, xkey = xserver.window_test(sys.argv)
+xcapture = os.path.join(out, "tools", "xcapture")
 subprocess.run(["cc", os.path.join(src, "ctest", "export", "xcapture.c"), "-o", xcapture, "-lX11", "-lpng"], check=True)
 
 

@@ -10,6 +10,7 @@ import contextlib
 import os
 import shutil
 import subprocess
+import sys
 
 
 def available():
@@ -48,3 +49,18 @@ def own_display(screen="1600x1000x24"):
         except subprocess.TimeoutExpired:
             server.kill()
             server.wait()
+
+
+def window_test(argv):
+    """The window tests' common start: SOURCE_DIR OUT_DIR CHAPTER_EXE... from argv, skip (77)
+    without Xvfb, OUT_DIR made empty, ctest/window/xkey.c built into OUT_DIR/tools/xkey.
+    Returns (source dir, out dir, chapter programs, xkey)."""
+    src, out, exes = argv[1], argv[2], [os.path.abspath(e) for e in argv[3:]]
+    if not available():
+        print("Xvfb is not installed")
+        sys.exit(77)
+    shutil.rmtree(out, ignore_errors=True)
+    os.makedirs(os.path.join(out, "tools"))
+    xkey = os.path.join(out, "tools", "xkey")
+    subprocess.run(["cc", os.path.join(src, "ctest", "window", "xkey.c"), "-o", xkey, "-lX11"], check=True)
+    return src, out, exes, xkey
