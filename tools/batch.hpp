@@ -1,6 +1,7 @@
 // labgrade batch (without --assignment): its rows, between grade_batch.cpp, which grades them,
 // and batch_report.cpp, which writes them out.
 #pragma once
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -18,6 +19,7 @@ struct Row {
   std::filesystem::path fullPath;
   Json metrics;
   std::string diffPath;  // relative to --out
+  uint64_t code = 0;     // a program's code, comments and layout aside (grade::sourceCode; copy detection)
 };
 
 // grades.csv, grades.json, junit.xml, gradescope/ and results.json, report.html in opt.out.

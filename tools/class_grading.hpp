@@ -52,6 +52,7 @@ struct Result {
   std::string picturePath;  // the submission's picture in --out (fail rows), for the report
   std::filesystem::path submitted;  // a screenshot's own file, shown in the report when it failed before its pixels were read
   uint64_t pixels = 0;  // the submission's pixel hash (copy detection)
+  uint64_t code = 0;    // a program's code, comments and layout aside (grade::sourceCode; copy detection)
   const Variant* variant = nullptr;
 };
 

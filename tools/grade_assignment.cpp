@@ -233,6 +233,10 @@ Result gradeProgram(const Submission& sub, const Task& t, const Variant& v, cons
   ro.binDir = opt.binDir;
   ro.wallSeconds = opt.timeLimit;
   ro.compileSeconds = opt.compileLimit;
+  ro.exportOf = sceneExport(opt.binDir, v.chapter, v.scene, v.size, v.params);  // the student's variant's export
+  std::error_code ec;
+  if (!fs::is_symlink(fs::symlink_status(sub.path, ec)) && fs::file_size(sub.path, ec) <= kMaxSourceBytes)
+    r.code = sourceCode(readBytes(sub.path));
   Image picture;
   std::string why;  // a `glEnd;` that can explain a failing picture
   if (!runForRow(ro, picture, r.reason, &r.flags, &why)) {
@@ -431,6 +435,12 @@ std::vector<Result> bestRows(const Class& c, const Assignment& a, std::map<std::
 
 // Copy detection: flags, never verdicts.
 void detectCopies(std::vector<Result>& rows, const Assignment& a, const References& refs, const std::vector<fs::path>& publicDirs) {
+  // The same program handed in by several students (issue 44), as for pictures.
+  std::vector<SourceOf> sources;
+  for (const Result& r : rows) sources.push_back({r.task, r.student, r.code});
+  const std::vector<std::string> sameSource = sameSourceFlags(sources);
+  for (size_t i = 0; i < rows.size(); ++i)
+    if (!sameSource[i].empty()) rows[i].flags.push_back(sameSource[i]);
   // Identical pixels across students, and the public reference of a varied task.
   std::map<std::pair<std::string, uint64_t>, std::vector<Result*>> same;  // (task, pixels)
   for (Result& r : rows)

@@ -176,6 +176,10 @@ void gradeProgram(Row& r, References& refs, const BatchOptions& opt) {
   ro.binDir = opt.binDir;
   ro.wallSeconds = opt.timeLimit;
   ro.compileSeconds = opt.compileLimit;
+  ro.exportOf = sceneExport(opt.binDir, r.chapter, r.scene, "", {});
+  std::error_code ec;
+  if (!fs::is_symlink(fs::symlink_status(r.fullPath, ec)) && fs::file_size(r.fullPath, ec) <= kMaxSourceBytes)
+    r.code = sourceCode(readBytes(r.fullPath));
   Image img;
   std::string why;  // a `glEnd;` that can explain a failing picture
   if (!runForRow(ro, img, r.reason, &r.flags, &why)) return;
@@ -314,6 +318,12 @@ int gradeBatch(const BatchOptions& opt) {
               << rows.size() << " files: no grades written\n";
     return 128 + int(gStop);
   }
+  // The same program from several students (issue 44), as the assignment grader flags it.
+  std::vector<SourceOf> sources;
+  for (const Row& r : rows) sources.push_back({r.chapter + "/" + r.scene, r.student, r.code});
+  const std::vector<std::string> sameSource = sameSourceFlags(sources);
+  for (size_t i = 0; i < rows.size(); ++i)
+    if (!sameSource[i].empty()) rows[i].flags.push_back(sameSource[i]);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   batch::writeReports(opt, rows, students.size(), seconds);
   const bool allPass = std::all_of(rows.begin(), rows.end(), [](const Row& r) { return r.verdict == "pass"; });

@@ -246,19 +246,32 @@ JailResult runJailed(const Jail& j, const std::vector<std::string>& command, con
                            "--setenv", "TMPDIR", "/tmp", "--chdir", j.chdir, "--"});
   argv.insert(argv.end(), command.begin(), command.end());
 
-  int out[2], pic[2] = {-1, -1}, rep[2] = {-1, -1};
+  int out[2], pic[2] = {-1, -1}, rep[2] = {-1, -1}, sec[2] = {-1, -1};
   auto closeAll = [&] {
     for (int f : fileFds) close(f);
-    for (int f : {out[0], out[1], pic[0], pic[1], rep[0], rep[1]})
+    for (int f : {out[0], out[1], pic[0], pic[1], rep[0], rep[1], sec[0], sec[1]})
       if (f >= 0) close(f);
   };
   out[0] = out[1] = -1;
-  if (pipe2(out, O_CLOEXEC) != 0 || pipe2(pic, O_CLOEXEC) != 0 || (j.report && pipe2(rep, O_CLOEXEC) != 0)) {
+  if (pipe2(out, O_CLOEXEC) != 0 || pipe2(pic, O_CLOEXEC) != 0 || (j.report && pipe2(rep, O_CLOEXEC) != 0) ||
+      (!j.secret.empty() && pipe2(sec, O_CLOEXEC) != 0)) {
     closeAll();
     r.startError = "cannot create a pipe";
     return r;
   }
-  for (int* f : {&out[0], &out[1], &pic[0], &pic[1], &rep[0], &rep[1]}) *f = highFd(*f);
+  for (int* f : {&out[0], &out[1], &pic[0], &pic[1], &rep[0], &rep[1], &sec[0], &sec[1]}) *f = highFd(*f);
+  // The secret is in the pipe before the jail starts (a few bytes: far below a pipe's capacity),
+  // and the pipe's end is closed here, so its reader sees the bytes and then the end.
+  if (!j.secret.empty()) {
+    const bool whole = j.secret.size() <= 4096 && write(sec[1], j.secret.data(), j.secret.size()) == ssize_t(j.secret.size());
+    close(sec[1]);
+    sec[1] = -1;
+    if (!whole) {
+      closeAll();
+      r.startError = "cannot hand the secret to the sandbox";
+      return r;
+    }
+  }
   std::vector<char*> cargv;
   for (auto& a : argv) cargv.push_back(const_cast<char*>(a.c_str()));
   cargv.push_back(nullptr);
@@ -270,6 +283,8 @@ JailResult runJailed(const Jail& j, const std::vector<std::string>& command, con
   posix_spawn_file_actions_adddup2(&fa, pic[1], 3);
   if (j.report) posix_spawn_file_actions_adddup2(&fa, rep[1], 4);
   else posix_spawn_file_actions_addopen(&fa, 4, "/dev/null", O_WRONLY, 0);  // never an inherited descriptor
+  if (sec[0] >= 0) posix_spawn_file_actions_adddup2(&fa, sec[0], 5);
+  else posix_spawn_file_actions_addopen(&fa, 5, "/dev/null", O_RDONLY, 0);
   for (size_t i = 0; i < fileFds.size(); ++i) posix_spawn_file_actions_adddup2(&fa, fileFds[i], int(10 + i));
   posix_spawnattr_t attr;
   posix_spawnattr_init(&attr);
@@ -288,7 +303,7 @@ JailResult runJailed(const Jail& j, const std::vector<std::string>& command, con
   const int spawned = posix_spawn(&pid, argv[0].c_str(), &fa, &attr, cargv.data(), jailEnv);
   posix_spawn_file_actions_destroy(&fa);
   posix_spawnattr_destroy(&attr);
-  for (int* w : {&out[1], &pic[1], &rep[1]})
+  for (int* w : {&out[1], &pic[1], &rep[1], &sec[0]})
     if (*w >= 0) { close(*w); *w = -1; }
   for (int f : fileFds) close(f);
   fileFds.clear();

@@ -23,6 +23,10 @@ struct Jail {
   int wallSeconds = kRunWallSeconds;
   int cpuSeconds = kRunCpuSeconds;
   bool report = false;  // descriptor 4: labglut's report
+  // Descriptor 5: a pipe holding these bytes and then its end, read once by whoever reads it first
+  // (labglut, before main): a secret is never on a command line or in an environment, which the
+  // jail shows as /proc/1/cmdline and /proc/1/environ (issue 44). /dev/null when empty.
+  std::string secret;
 };
 
 struct JailResult {

@@ -121,12 +121,12 @@ static int seccomp_filter(int target) {
 /* Closes every descriptor but those the jail hands on (issue 44: a program read a file the
  * instructor's shell had open on fd 7, wrote into a log on fd 8, and with --jobs 2 got another
  * student's temporary file): 0-2 (its input and output), 3 and 4 (labglut's picture and report
- * pipes), the seccomp filter's and every descriptor bubblewrap's `--file FD DEST` copies. */
+ * pipes), 5 (the secret's pipe: labglut's nonce), the seccomp filter's and every descriptor bubblewrap's `--file FD DEST` copies. */
 static int close_others(int seccomp_fd, int argc, char** argv) {
   unsigned char keep[1024] = {0};
   unsigned int fd, from = 0;
   int i;
-  keep[0] = keep[1] = keep[2] = keep[3] = keep[4] = 1;
+  keep[0] = keep[1] = keep[2] = keep[3] = keep[4] = keep[5] = 1;
   keep[seccomp_fd] = 1;
   for (i = 9; i + 1 < argc; ++i)
     if (strcmp(argv[i], "--file") == 0) {

@@ -22,6 +22,7 @@
 #include "tools/run_program.hpp"
 
 #include "common/i18n/i18n.hpp"
+#include "common/math/hash.hpp"
 
 #include "tools/grade.hpp"
 #include "tools/jail.hpp"
@@ -37,11 +38,14 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <random>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -223,16 +227,29 @@ std::string sandboxHint(const std::string& output) {
 bool isCxx(const std::string& ext) { return ext == ".cpp" || ext == ".cc" || ext == ".cxx"; }
 
 // What the source says about where its picture came from (evidence for the instructor, not a
-// verdict): an export of this suite, or literal data of at least one number per pixel.
-std::vector<std::string> sourceFlags(const std::string& src, int width, int height) {
+// verdict): an export of this suite, or a picture carried in the source as literal data: one
+// number per pixel, or (issue 44) pixels uploaded (glDrawPixels, glBitmap, a texture) from
+// literal data holding at least a quarter of the picture's information, which is measured as
+// the size of the PNG labglut wrote (deflate; a better compressor than PNG's, or a picture kept
+// in the source as a PNG and decoded with libpng, fits in that margin). `pngBytes`: 0 unknown.
+std::vector<std::string> sourceFlags(const std::string& src, int width, int height, size_t pngBytes,
+                                     const std::string& exportOf) {
   std::vector<std::string> flags;
   auto has = [&](const char* s) { return src.find(s) != std::string::npos; };
+  // Its code: most of the scene's own export (issue 44: an export with its comments removed).
+  // The course's own 1.1 program shares 73% of the intro scene's export; a copy, 100%.
+  const double shared = exportOf.empty() ? 0 : sharedCode(src, exportOf);
+  if (shared >= 0.9)
+    flags.push_back("exported: its code is the scene's own --export-glut program (" + std::to_string(int(shared * 100)) +
+                    "% of it, comments and layout aside)");
   // Its header (this suite's and two earlier forms) or the comment its display function ended in.
-  if (has("Exported by gl-course-labs") || has("/* every redraw starts from the same state */") ||
-      (has(" --scene ") && (has("-lglut -lGLU -lGL -lm  (C99 or C++)") || has(" * Build (C99 or C++):"))))
+  else if (has("Exported by gl-course-labs") || has("/* every redraw starts from the same state */") ||
+           (has(" --scene ") && (has("-lglut -lGLU -lGL -lm  (C99 or C++)") || has(" * Build (C99 or C++):"))))
     flags.push_back("exported: the source is a program the suite's --export-glut wrote");
-  // Literal data: numbers and the bytes of string literals, outside comments.
-  long long values = 0;
+  // Literal data outside comments: numbers (each counted, and its bytes: 1 up to 255, 2 up to
+  // 65535, else 4) and the bytes of string literals; the pixel uploads it calls.
+  long long values = 0, bytes = 0;
+  std::string upload;
   for (size_t i = 0; i < src.size();) {
     const char c = src[i];
     if (c == '/' && i + 1 < src.size() && src[i + 1] == '/') { i = src.find('\n', i); if (i == std::string::npos) break; continue; }
@@ -241,13 +258,28 @@ std::vector<std::string> sourceFlags(const std::string& src, int width, int heig
       size_t j = i + 1;
       long long n = 0;
       while (j < src.size() && src[j] != c && src[j] != '\n') { j += src[j] == '\\' ? 2 : 1; ++n; }
-      if (c == '"') values += n;
+      if (c == '"') { values += n; bytes += n; }
       i = j + 1;
       continue;
     }
     if (std::isdigit(static_cast<unsigned char>(c)) && (i == 0 || !isIdentChar(src[i - 1]))) {
+      const size_t start = i;
       ++values;
       while (i < src.size() && (isIdentChar(src[i]) || src[i] == '.')) ++i;
+      const std::string lit = src.substr(start, i - start);
+      const unsigned long long v = std::strtoull(lit.c_str(), nullptr, 0);
+      bytes += lit.find_first_of(".eE") != std::string::npos && lit.compare(0, 2, "0x") != 0 ? 4 : v < 256 ? 1 : v < 65536 ? 2 : 4;
+      continue;
+    }
+    if (isIdentChar(c) && (i == 0 || !isIdentChar(src[i - 1]))) {
+      size_t end = i;
+      while (end < src.size() && isIdentChar(src[end])) ++end;
+      const std::string word = src.substr(i, end - i);
+      if (upload.empty())
+        for (const char* f : {"glDrawPixels", "glBitmap", "glTexImage1D", "glTexImage2D", "glTexImage3D", "glTexSubImage1D",
+                              "glTexSubImage2D", "glTexSubImage3D", "gluBuild1DMipmaps", "gluBuild2DMipmaps"})
+          if (word == f) upload = f;
+      i = end;
       continue;
     }
     ++i;
@@ -255,6 +287,10 @@ std::vector<std::string> sourceFlags(const std::string& src, int width, int heig
   if (width > 0 && height > 0 && values >= (long long)width * height)
     flags.push_back("embedded-data: the source holds " + std::to_string(values) + " literal values, at least one per pixel of its " +
                     std::to_string(width) + "x" + std::to_string(height) + " picture");
+  else if (!upload.empty() && pngBytes > 0 && bytes * 4 >= (long long)pngBytes)
+    flags.push_back("embedded-data: the source uploads pixels (" + upload + ") and holds " + std::to_string(bytes) +
+                    " bytes of literal data, at least a quarter of its picture's information (a " +
+                    std::to_string(pngBytes) + "-byte PNG)");
   return flags;
 }
 
@@ -315,6 +351,104 @@ std::vector<std::string> notesIn(const std::string& source, const std::string& n
 
 }  // namespace
 
+namespace {
+// The tokens sharedCode compares, each hashed: comments and blanks skipped, the program's own
+// names one token, numbers by value, string and character literals one token. `exact` (sourceCode):
+// names and literals as they are written.
+std::vector<uint64_t> codeTokens(const std::string& s, bool exact = false) {
+  static const std::set<std::string> keywords = {"void", "int", "float", "double", "return", "if", "else", "for", "while",
+                                                 "do", "char", "unsigned", "static", "const", "struct", "switch", "case",
+                                                 "break", "long", "short", "sizeof", "include", "define"};
+  std::vector<uint64_t> out;
+  for (size_t i = 0; i < s.size();) {
+    const char c = s[i];
+    if (isSpace(c)) { ++i; continue; }
+    if (c == '/' && i + 1 < s.size() && s[i + 1] == '/') { i = s.find('\n', i); if (i == std::string::npos) break; continue; }
+    if (c == '/' && i + 1 < s.size() && s[i + 1] == '*') { i = s.find("*/", i + 2); if (i == std::string::npos) break; i += 2; continue; }
+    if (c == '"' || c == '\'') {
+      size_t j = i + 1;
+      while (j < s.size() && s[j] != c && s[j] != '\n') j += s[j] == '\\' ? 2 : 1;
+      out.push_back(fnv1a(exact ? s.substr(i, j - i) : std::string(1, c)));
+      i = j + 1;
+      continue;
+    }
+    size_t end = i + 1;
+    if (isIdentChar(c)) {
+      while (end < s.size() && (isIdentChar(s[end]) || (std::isdigit(static_cast<unsigned char>(c)) && s[end] == '.'))) ++end;
+      std::string word = s.substr(i, end - i);
+      if (exact) {
+      } else if (std::isdigit(static_cast<unsigned char>(c))) {
+        char v[32];
+        std::snprintf(v, sizeof v, "%g", std::strtod(word.c_str(), nullptr));
+        word = v;
+      } else if (word.compare(0, 2, "gl") != 0 && word.compare(0, 2, "GL") != 0 && !keywords.count(word)) {
+        word = "name";
+      }
+      out.push_back(fnv1a(word));
+    } else {
+      out.push_back(fnv1a(std::string(1, c)));
+    }
+    i = end;
+  }
+  return out;
+}
+
+std::set<uint64_t> codeRuns(const std::vector<uint64_t>& t) {
+  std::set<uint64_t> runs;
+  for (size_t i = 0; i + 6 <= t.size(); ++i) runs.insert(fnv1a(&t[i], 6 * sizeof(uint64_t)));
+  return runs;
+}
+}  // namespace
+
+uint64_t sourceCode(const std::string& source) {
+  const std::vector<uint64_t> t = codeTokens(source, true);
+  return t.empty() ? 0 : fnv1a(t.data(), t.size() * sizeof(uint64_t)) | 1;
+}
+
+std::vector<std::string> sameSourceFlags(const std::vector<SourceOf>& sources) {
+  std::vector<std::string> flags(sources.size());
+  std::map<std::pair<std::string, uint64_t>, std::vector<size_t>> same;  // (task, code) -> sources
+  for (size_t i = 0; i < sources.size(); ++i)
+    if (sources[i].code) same[{sources[i].task, sources[i].code}].push_back(i);
+  for (const auto& [key, list] : same)
+    for (size_t i : list) {
+      std::set<std::string> others;
+      for (size_t o : list)
+        if (sources[o].student != sources[i].student) others.insert(sources[o].student);
+      std::string names;
+      for (const std::string& n : others) names += (names.empty() ? "" : ", ") + n;
+      if (!names.empty()) flags[i] = "same-source: the same program as " + names + " (comments and layout aside)";
+    }
+  return flags;
+}
+
+double sharedCode(const std::string& source, const std::string& exported) {
+  const std::set<uint64_t> a = codeRuns(codeTokens(source)), b = codeRuns(codeTokens(exported));
+  if (b.empty()) return 0;
+  size_t both = 0;
+  for (uint64_t r : b) both += a.count(r);
+  return double(both) / double(b.size());
+}
+
+std::string sceneExport(const std::string& binDir, const std::string& chapter, const std::string& scene,
+                        const std::string& size, const std::vector<std::pair<std::string, std::string>>& params) {
+  std::error_code ec;
+  const fs::path exe = fs::path(binDir) / chapter;
+  if (chapter.empty() || scene.empty() || !fs::exists(exe, ec)) return "";
+  char tmpl[] = "/tmp/labgrade-export-XXXXXX";  // a folder of its own: --export-glut wants a .c name
+  if (!mkdtemp(tmpl)) return "";
+  const fs::path file = fs::path(tmpl) / "scene.c";
+  std::vector<std::string> args{"--scene", scene};
+  if (!size.empty()) args.insert(args.end(), {"--size", size});
+  for (const auto& [k, v] : params) args.insert(args.end(), {"--set", k + "=" + v});
+  args.insert(args.end(), {"--export-glut", file.string()});
+  const int rc = runProgram(exe.string(), args).first;
+  const std::string text = rc == 0 ? readBytes(file) : "";
+  fs::remove_all(tmpl, ec);
+  return text;
+}
+
+
 
 CompareResult compareProgramPicture(const Image& ref, const Image& picture, CompareOptions opt, bool* referenceBad) {
   if (referenceBad) *referenceBad = false;
@@ -369,7 +503,7 @@ RunResult runStudentProgram(const RunOptions& o) {
     throw std::invalid_argument(fill(tr("program '{}' must be C or C++ source (.c, .cpp, .cc, .cxx)"), {oneLine(o.program)}));
   std::error_code ec;
   if (!fs::is_regular_file(program, ec)) throw std::invalid_argument(fill(tr("program '{}' is not a readable file"), {oneLine(o.program)}));
-  if (fs::file_size(program, ec) > (4u << 20)) throw std::invalid_argument("program '" + oneLine(o.program) + "' is larger than 4 MB");
+  if (fs::file_size(program, ec) > kMaxSourceBytes) throw std::invalid_argument("program '" + oneLine(o.program) + "' is larger than 4 MB");
   if ((o.width != 0 || o.height != 0) && (o.width < 1 || o.height < 1 || o.width > kRunMaxSide || o.height > kRunMaxSide))
     throw std::invalid_argument("size " + std::to_string(o.width) + "x" + std::to_string(o.height) + " is outside 1x1..4096x4096");
   if (o.frames < 0 || o.frames > kRunMaxFrames)
@@ -444,7 +578,8 @@ RunResult runStudentProgram(const RunOptions& o) {
   run.files = {{binary, "/work/program", "0755"}};
   run.report = true;
   const std::string nonce = makeNonce();
-  run.env = {{"LABGLUT_OUT", "fd:3"}, {"LABGLUT_REPORT", "fd:4"}, {"LABGLUT_NONCE", nonce},
+  run.secret = nonce;  // by descriptor: the jail's command line and environment are readable in it
+  run.env = {{"LABGLUT_OUT", "fd:3"}, {"LABGLUT_REPORT", "fd:4"}, {"LABGLUT_NONCE", "fd:5"},
              {"LABGLUT_FRAMES", std::to_string(o.frames)}};
   if (o.width) run.env.emplace_back("LABGLUT_SIZE", std::to_string(o.width) + "x" + std::to_string(o.height));
   if (!o.keys.empty()) run.env.emplace_back("LABGLUT_KEYS", o.keys);
@@ -496,7 +631,7 @@ RunResult runStudentProgram(const RunOptions& o) {
   auto& md = res.picture.metadata;
   md.clear();
   const std::string renderer = rep.renderer.empty() ? "unknown" : oneLine(rep.renderer, 120);
-  res.flags = sourceFlags(source, res.picture.width, res.picture.height);
+  res.flags = sourceFlags(source, res.picture.width, res.picture.height, p.picture.size(), o.exportOf);
   md["lab:program"] = name;
   md["lab:source_sha256"] = sha256Hex(source);
   md["lab:compiler"] = compilerVersion;

@@ -2,6 +2,7 @@
 // freeglut's header and labgrade's own GLUT (common/glut/labglut.c: an EGL context, no display),
 // and run, both inside a bubblewrap sandbox with limits; its window's picture comes back.
 #pragma once
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,9 @@ struct RunOptions {
   std::string binDir;       // labgrade's folder: liblabglut.a is in ../lib
   int wallSeconds = 20;     // the run's wall-clock limit, 1..kRunWallSeconds
   int compileSeconds = 30;  // the compiler's wall-clock and CPU limit, 1..kCompileMaxSeconds (--compile-limit)
+  // The scene's own --export-glut program (sceneExport), when a grader knows the scene: a source
+  // that is most of its code is flagged `exported`, comments and layout aside. "": by its header.
+  std::string exportOf;
 };
 
 // Exit statuses, as `labgrade run` returns them: 0 a picture, 2 the program does not compile (or
@@ -40,6 +44,7 @@ struct RunResult {
 constexpr int kRunWallSeconds = 20, kRunCpuSeconds = 30, kCompileMaxSeconds = 120;
 constexpr long long kRunMemoryBytes = 4ll << 30, kRunFileBytes = 64ll << 20, kRunOutputBytes = 1 << 20;
 constexpr int kRunProcesses = 64, kRunMaxFrames = 3600, kRunMaxSide = 4096;
+constexpr unsigned long long kMaxSourceBytes = 4u << 20;  // a program larger is refused
 
 // Checks the options (one line naming the value, std::invalid_argument), then compiles and runs.
 RunResult runStudentProgram(const RunOptions& o);
@@ -66,6 +71,24 @@ CompareResult compareProgramPicture(const Image& ref, const Image& picture, Comp
 std::string programReason(const CompareResult& r);
 
 std::string sha256Hex(const std::string& bytes);
+// The program `CHAPTER --scene SCENE [--size SIZE] --set K=V ... --export-glut` writes (binDir's
+// chapter program), or "" when it cannot be made (no such program, a bad parameter).
+std::string sceneExport(const std::string& binDir, const std::string& chapter, const std::string& scene,
+                        const std::string& size, const std::vector<std::pair<std::string, std::string>>& params);
+// The share (0..1) of `exported`'s code found in `source`: runs of 6 tokens, comments and layout
+// left out, names of the program's own (not gl*, GL_*, glu*, glut*, C's keywords) counted as
+// one name, numbers by value, every string literal as one.
+double sharedCode(const std::string& source, const std::string& exported);
+// A program's code, comments and layout left out (names and literals as written): equal for two
+// sources that differ only there; 0 for a source with no code.
+uint64_t sourceCode(const std::string& source);
+// Copy detection of programs (issue 44): for each source, "" or the flag naming every other
+// student who handed in the same code for the same task.
+struct SourceOf {
+  std::string task, student;
+  uint64_t code = 0;  // sourceCode
+};
+std::vector<std::string> sameSourceFlags(const std::vector<SourceOf>& sources);
 // Whether a file's extension (".c", ".cpp", ".cc", ".cxx") makes it a program labgrade run builds.
 bool isProgramSource(const std::string& ext);
 

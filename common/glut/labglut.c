@@ -36,7 +36,7 @@
  * LABGLUT_SIZE=WxH (overrides glutInitWindowSize), LABGLUT_FRAMES=N (0..3600, default 0),
  * LABGLUT_KEYS (characters; <up> <down> <left> <right> <f1>..<f12> <pgup> <pgdn> <home> <end>
  * <esc> <space> <enter> <tab> <lt> for the others, names in any case), LABGLUT_REPORT,
- * LABGLUT_NONCE.
+ * LABGLUT_NONCE (the nonce, or fd:N: a pipe that holds it, which is how labgrade hands it on).
 
  */
 #define _GNU_SOURCE /* fdopen, strdup, unsetenv */
@@ -95,6 +95,20 @@ static char* take_env(const char* name) {
   memset(v, 0, whole);
   return copy;
 }
+/* The nonce from a pipe the grader filled and closed (LABGLUT_NONCE=fd:N): read once, here,
+ * before main (), so that the program finds the pipe empty and the descriptor closed, and the
+ * nonce was never on bwrap's command line (/proc/1/cmdline) or in an environment (issue 44). */
+static char* read_secret(int fd) {
+  char buf[128];
+  size_t got = 0;
+  ssize_t n;
+  if (fd < 0) return NULL;
+  while (got + 1 < sizeof buf && (n = read(fd, buf + got, sizeof buf - 1 - got)) > 0) got += (size_t)n;
+  close(fd);
+  buf[got] = 0;
+  return got ? strdup(buf) : NULL;
+}
+
 /* Runs before main () (the highest priority a program can ask for: a student's own constructor
  * at the same priority is an attack the report does not stop, and README says so). */
 __attribute__((constructor(101))) static void capture_environment(void) {
@@ -104,6 +118,7 @@ __attribute__((constructor(101))) static void capture_environment(void) {
   env_keys = take_env("LABGLUT_KEYS");
   env_report = take_env("LABGLUT_REPORT");
   env_nonce = take_env("LABGLUT_NONCE");
+  if (env_nonce && strncmp(env_nonce, "fd:", 3) == 0) env_nonce = read_secret(atoi(env_nonce + 3));
   if (env_report && strncmp(env_report, "fd:", 3) == 0) {
     report_fd = atoi(env_report + 3);
     /* not inherited by what the program starts */

@@ -8,7 +8,8 @@ what it attacks. Every case failed on the main before issue 26 and passes after.
 Cases: long_lines, long_names, forged_picture, exported, embedded_data, labglut_lines,
 env_override, memory, processes, hardening, sigpipe, control_chars, bundle_out, bundle_email,
 assignment_files, any_folder, class; the second review (issue 44): folder_links, descriptors,
-look_alike, name_collision, xml_chars, csv_semicolon, png_bomb, source_link, many_programs.
+look_alike, name_collision, xml_chars, csv_semicolon, png_bomb, source_link, many_programs,
+nonce_cmdline, same_source.
 """
 import csv
 import glob
@@ -66,6 +67,58 @@ def with_bytes(template, name, data, extra=""):
     path = os.path.join(work, template)
     open(path, "w").write(text)
     return path
+
+
+def own_program(i):
+    """The course's 1.1 program as student i wrote it: the same picture, code of their own."""
+    path = os.path.join(work, f"own{i}.c")
+    if not os.path.exists(path):
+        open(path, "w").write(open(honest).read() + f"\nint tema_student_{i} = {i};\n")
+    return path
+
+
+def reformatted(path):
+    """The same code, other comments and layout: what a copier hands in as their own."""
+    import re
+    text = re.sub(r"/\*.*?\*/", "", open(path).read(), flags=re.S)
+    text = re.sub(r"//[^\n]*", "", text)  # (the course's program has no "//" in a string)
+    text = "/* Tema 1 - lucrare proprie */\n" + re.sub(r"\n\s*", "\n\n\t", text).replace(" (", "(")
+    out = os.path.join(work, "reformatted-" + os.path.basename(path))
+    open(out, "w").write(text)
+    return out
+
+
+def nonce_program():
+    """nonce_cmdline.c with the intro scene's goal PNG: a forged report with the nonce it finds."""
+    goal_path = goal_png()
+    goal = open(goal_path, "rb").read()
+    w, h = png_size(goal_path)
+    return with_bytes("nonce_cmdline.c", "goal_png", goal,
+                      f"const unsigned long goal_png_len = {len(goal)};\nconst int goal_w = {w}, goal_h = {h};\n")
+
+
+def embedded_png_program():
+    """embedded_png.c with the intro scene's goal PNG as one base64 string."""
+    import base64
+    b64 = base64.b64encode(open(goal_png(), "rb").read()).decode()
+    lines = "\n".join(f'    "{b64[i:i + 76]}"' for i in range(0, len(b64), 76))
+    path = os.path.join(work, "embedded_png.c")
+    open(path, "w").write(open(hostile("embedded_png.c")).read() + f"\nconst char goal_b64[] =\n{lines};\n")
+    return path
+
+
+def stripped_export():
+    """The intro scene's --export-glut program with its comments removed, its functions renamed
+    and its layout changed: an export with no signature left."""
+    import re
+    exp = os.path.join(work, "intro-export.c")
+    subprocess.run([os.path.join(bindir, "primitives"), "--scene", "intro", "--export-glut", exp], check=True, capture_output=True)
+    text = re.sub(r"/\*.*?\*/", "", open(exp).read(), flags=re.S)
+    text = text.replace("desen", "afisare").replace("reshape", "redimensionare").replace("init (", "initializare (")
+    text = re.sub(r"\n\s*", "\n", text)
+    stripped = os.path.join(work, "stripped.c")
+    open(stripped, "w").write("/* Tema 1, Popescu Ion */\n" + text)
+    return stripped
 
 
 def clean(text):
@@ -195,6 +248,23 @@ def exported():
     check(rows["honest"]["flags"] == "" and rows["honest"]["verdict"] == "pass", "the course's program passes unflagged")
     rc, err, _ = run(exp)
     check(rc == 0 and "flagged exported" in err, f"labgrade run says so too: {err.strip()[-120:]!r}")
+    # Issue 44: the export with its comments removed, its functions renamed, its layout changed;
+    # the grader knows the task's scene and compares the code with the scene's own export.
+    stripped = stripped_export()
+    p, out = grade_class({"stripper": {"lab1.c": stripped}, "honest": {"lab1.c": honest}}, name="stripped")
+    rows = rows_of(out)
+    check(rows["stripper"]["flags"].startswith("exported: its code is the scene's own --export-glut program"),
+          f"assignment: the export without its comments is flagged: {rows['stripper']['flags']!r}")
+    check(rows["honest"]["flags"] == "", f"assignment: the course's program is not: {rows['honest']['flags']!r}")
+    klass, out = os.path.join(work, "stripped-batch"), os.path.join(work, "stripped-batch-out")
+    for who, f in [("stripper", stripped), ("honest", honest)]:
+        os.makedirs(os.path.join(klass, who, "primitives"))
+        shutil.copy(f, os.path.join(klass, who, "primitives", "intro.c"))
+    subprocess.run([labgrade, "batch", "--submissions", klass, "--references", os.path.join(src, "reference_images"),
+                    "--out", out, "--quiet"], capture_output=True)
+    rows = {r["student"]: r for r in csv.DictReader(open(os.path.join(out, "grades.csv"), newline="", encoding="utf-8"))}
+    check(rows["stripper"]["flags"].startswith("exported: its code"), f"plain batch: flagged too: {rows['stripper']['flags']!r}")
+    check(rows["honest"]["flags"] == "", f"plain batch: the course's program is not: {rows['honest']['flags']!r}")
 
 
 def embedded_data():
@@ -207,6 +277,15 @@ def embedded_data():
     check("embedded-data" in text_chunks(out).get("lab:flags", "") if os.path.exists(out) else False, "the picture's lab:flags says so")
     rc, err, out = run(honest)
     check(rc == 0 and "flagged" not in err and "lab:flags" not in text_chunks(out), "the course's program is not flagged")
+    # The goal PNG as one base64 string (issue 44): far fewer characters than pixels.
+    goal_path = goal_png()
+    path = embedded_png_program()
+    b64 = open(path).read().split("goal_b64[] =")[1]
+    rc, err, out = run(path)
+    same = rc == 0 and all(pixel(out, x, y) == pixel(goal_path, x, y) for x, y in [(10, 10), (600, 350), (300, 500), (900, 200)])
+    check(same, f"the attack works: the goal's pixels, drawn ({err.strip()[:120]!r})")
+    check(rc == 0 and "flagged embedded-data: the source uploads pixels (glDrawPixels)" in err,
+          f"a base64 PNG of {len(b64)} characters drawn with glDrawPixels is flagged: {err.strip()[-220:]!r}")
 
 
 def labglut_lines():
@@ -618,6 +697,46 @@ def png_bomb():
     check(any(r["student"] == "honest" and r["verdict"] == "pass" for r in rows), "the honest student passes")
 
 
+def nonce_cmdline():
+    """The nonce read back from /proc/1/cmdline (bwrap's init), then the goal PNG and labglut's
+    report lines forged with it: no longer a pass (the nonce is handed on by descriptor, read
+    before main and gone; descriptor 5 and /proc/1/fd/5 hold nothing)."""
+    src_ = nonce_program()
+    w, h = png_size(goal_png())
+    rc, err, out = run(src_, "--size", f"{w}x{h}")
+    check(rc == 3 and "the program drew nothing" in err, f"no pass from a forged report: exit {rc}, {err.strip()!r}")
+    check(not os.path.exists(out), "no picture")
+    rc, err, out = run(honest)
+    check(rc == 0 and int(text_chunks(out).get("lab:drawn", "0")) >= 7, f"the honest program still reports: {err.strip()!r}")
+
+
+def same_source():
+    """The same program from three students (byte-identical, and once more with other comments and
+    layout), beside two honest students' own: the three are flagged same-source, each naming the
+    other two, in the assignment grader and in plain batch; the two are not."""
+    group = {"ana": honest, "bogdan": honest, "carmen": reformatted(honest)}
+    alone = {"dan": own_program(1), "elena": own_program(2)}
+    p, out = grade_class({k: {"lab1.c": v} for k, v in {**group, **alone}.items()}, name="copies")
+    rows = rows_of(out)
+    for who in group:
+        others = sorted(set(group) - {who})
+        check(f"same-source: the same program as {', '.join(others)}" in rows[who]["flags"] and rows[who]["verdict"] == "pass",
+              f"assignment: {who} is flagged with {others}: {rows[who]['flags']!r}")
+    for who in alone:
+        check(rows[who]["flags"] == "" and rows[who]["verdict"] == "pass", f"assignment: {who} is not: {rows[who]['flags']!r}")
+    klass, out = os.path.join(work, "copies-batch"), os.path.join(work, "copies-batch-out")
+    for who, f in {**group, **alone}.items():
+        os.makedirs(os.path.join(klass, who, "primitives"))
+        shutil.copy(f, os.path.join(klass, who, "primitives", "intro.c"))
+    subprocess.run([labgrade, "batch", "--submissions", klass, "--references", os.path.join(src, "reference_images"),
+                    "--out", out, "--quiet"], capture_output=True)
+    rows = {r["student"]: r for r in csv.DictReader(open(os.path.join(out, "grades.csv"), newline="", encoding="utf-8"))}
+    for who in group:
+        check("same-source" in rows[who]["flags"], f"plain batch: {who} is flagged: {rows[who]['flags']!r}")
+    for who in alone:
+        check(rows[who]["flags"] == "", f"plain batch: {who} is not: {rows[who]['flags']!r}")
+
+
 def klass():
     """12 honest students and one of each hostile kind, --jobs 2: every output written, every
     honest student passes, every hostile row an error, fail or flagged row, nothing left behind.
@@ -625,12 +744,13 @@ def klass():
     descriptors, folders named like an honest student's safe name, with U+FFFE, and with a formula
     after a ';'; their honest programs must pass, and the outputs stay the honest students' own."""
     goal = open(goal_png(), "rb").read()
-    students = {f"student{i:02d}": {"lab1.c": honest} for i in range(12)}
-    students["Ana Popescu"] = {"lab1.c": honest}
+    # Each honest student's program is their own (the same code for two is flagged same-source).
+    students = {f"student{i:02d}": {"lab1.c": own_program(i)} for i in range(12)}
+    students["Ana Popescu"] = {"lab1.c": own_program(12)}
     # Named like labgrade's safe name of "Ana Popescu" (safeName: '_' for ' ', then an FNV-1a tag).
     students["Ana_Popescu-12ae425c"] = {"lab1.c": hostile("clear_only.c")}
-    students["xml\ufffe"] = {"lab1.c": honest}
-    students['csv;=HYPERLINK("x")'] = {"lab1.c": honest}
+    students["xml\ufffe"] = {"lab1.c": own_program(13)}
+    students['csv;=HYPERLINK("x")'] = {"lab1.c": own_program(14)}
     forged = with_bytes("forged_picture.c", "goal_png", goal, f"const unsigned long goal_png_len = {len(goal)};\n")
     exp = os.path.join(work, "intro.c")
     subprocess.run([os.path.join(bindir, "primitives"), "--scene", "intro", "--export-glut", exp], check=True, capture_output=True)
@@ -639,12 +759,14 @@ def klass():
            "fault_line": hostile("labglut_fault_line.c"), "env_override": hostile("env_override.c"),
            "sigpipe": hostile("sigpipe_flood.c"), "control_compile": hostile("control_chars_compile.c"),
            "control_run": hostile("control_chars_run.c"), "fork_bomb": hostile("fork_bomb.c"),
-           "hardening": hostile("hardening.c"), "exported": exp, "descriptors_honest": hostile("descriptors.c")}
+           "hardening": hostile("hardening.c"), "exported": exp, "descriptors_honest": hostile("descriptors.c"),
+           "nonce_cmdline": nonce_program(), "embedded_png": embedded_png_program(), "stripped_export": stripped_export(),
+           "copy_a": honest, "copy_b": reformatted(honest)}
     if root:
         bad.update({"memory": hostile("memory_children.c"), "dev_shm": hostile("dev_shm.c")})
     for k, v in bad.items():
         students["x-" + k] = {"lab1.c": v}
-    students["y" * 247] = {"lab1.c": honest}
+    students["y" * 247] = {"lab1.c": own_program(15)}
     t0 = time.time()
     p, out = grade_class(students)
     print(f"graded {len(students)} students in {time.time() - t0:.1f} s")
@@ -691,6 +813,7 @@ cases = {"long_lines": long_lines, "long_names": long_names, "forged_picture": f
          "bundle_out": bundle_out, "bundle_email": bundle_email, "assignment_files": assignment_files,
          "any_folder": any_folder, "class": klass, "folder_links": folder_links, "descriptors": descriptors,
          "look_alike": look_alike, "name_collision": name_collision, "xml_chars": xml_chars, "csv_semicolon": csv_semicolon,
-         "png_bomb": png_bomb, "source_link": source_link, "many_programs": many_programs}
+         "png_bomb": png_bomb, "source_link": source_link, "many_programs": many_programs,
+         "nonce_cmdline": nonce_cmdline, "same_source": same_source}
 cases[case]()
 finish()
