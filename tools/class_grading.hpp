@@ -42,6 +42,9 @@ References renderReferences(const Assignment& a, const std::vector<std::string>&
                             const std::filesystem::path& cache);
 // Where rendered references are kept when --cache is not given.
 std::string defaultCache();
+// "" when labgrade may trust the reference cache `dir`: a folder (not a link) of this user's,
+// writable by no one else; else why not (issue 44).
+std::string checkCache(const std::filesystem::path& dir);
 
 // One graded (student, task).
 struct Result {

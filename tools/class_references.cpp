@@ -5,6 +5,8 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
+#include <cstring>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -15,6 +17,7 @@
 #include "common/i18n/i18n.hpp"
 #include "tools/class_grading.hpp"
 #include "tools/report.hpp"
+#include "tools/run_program.hpp"
 
 namespace fs = std::filesystem;
 
@@ -44,18 +47,40 @@ std::string renderFailed(const Variant& v, const std::string& err) {
          (err.empty() ? "" : ": " + err) + ")";
 }
 
+// A cached reference is used only when it is this user's regular file (no link) and its
+// checksum file says its SHA-256 and its key (issue 44: a cache another user could write to was
+// trusted as it was); anything else is rendered again.
+bool ownRegularFile(const fs::path& p) {
+  struct stat st {};
+  return lstat(p.c_str(), &st) == 0 && S_ISREG(st.st_mode) && st.st_uid == geteuid() && !(st.st_mode & 002);
+}
+std::string sumLine(const std::string& pngBytes, const std::string& key) { return sha256Hex(pngBytes) + " " + key + "\n"; }
+fs::path sumOf(const Variant& v, const fs::path& cache) { return cache / (v.key + ".sha256"); }
+bool cachedIntact(const Variant& v, const fs::path& cache) {
+  const fs::path png = v.path, sum = sumOf(v, cache);
+  return ownRegularFile(png) && ownRegularFile(sum) && readBytes(sum) == sumLine(readBytes(png), v.key);
+}
+// The checksum of a reference just rendered into the cache (written whole, then renamed).
+void keepSum(const Variant& v, const fs::path& cache, const std::string& tag) {
+  const fs::path sum = sumOf(v, cache), tmp = cache / ("." + v.key + "." + tag + ".sha256");
+  { std::ofstream(tmp, std::ios::binary) << sumLine(readBytes(v.path), v.key); }
+  std::error_code ec;
+  fs::rename(tmp, sum, ec);
+  if (ec) fs::remove(tmp, ec);
+}
+
 // Renders the variants of one chapter that are not in the cache yet, all with one process of the
 // chapter program (--render-list: Mesa's driver is loaded and a context made once, most of a
 // small render's time), then reads every variant's picture.
 void renderChapter(const std::vector<Variant*>& vs, const std::string& binDir, const fs::path& cache) {
   std::error_code ec;
   std::vector<Variant*> missing;
-  for (Variant* v : vs) {
-    v->path = (cache / (v->key + ".png")).string();
-    if (!fs::exists(v->path, ec)) missing.push_back(v);
-  }
   static std::atomic<int> lists{0};  // a name of its own for each list of this process
   const std::string tag = std::to_string(getpid()) + "-" + std::to_string(lists++);
+  for (Variant* v : vs) {
+    v->path = (cache / (v->key + ".png")).string();
+    if (!cachedIntact(*v, cache)) missing.push_back(v);
+  }
   auto tmpOf = [&](const Variant& v) { return (cache / ("." + v.key + "." + tag + ".png")).string(); };
   // A list line is split at blanks: a cache folder with blanks in its name renders one by one.
   const std::string where = cache.string();
@@ -90,6 +115,7 @@ void renderChapter(const std::vector<Variant*>& vs, const std::string& binDir, c
         }
         fs::rename(tmpOf(v), v.path, ec);
         if (ec) v.error = "cannot keep the reference in " + where + ": " + ec.message();
+        else keepSum(v, cache, tag);
       }
     } else {
       for (Variant* v : missing) {
@@ -101,6 +127,7 @@ void renderChapter(const std::vector<Variant*>& vs, const std::string& binDir, c
         }
         fs::rename(tmpOf(*v), v->path, ec);
         if (ec) v->error = "cannot keep the reference in " + where + ": " + ec.message();
+        else keepSum(*v, cache, tag);
       }
     }
   }
@@ -145,7 +172,18 @@ std::vector<std::vector<Variant*>> renderLists(std::map<std::string, Variant>& v
 std::string defaultCache() {
   if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return (fs::path(x) / "labgrade").string();
   if (const char* h = std::getenv("HOME"); h && *h) return (fs::path(h) / ".cache" / "labgrade").string();
-  return (fs::temp_directory_path() / "labgrade-cache").string();
+  // Without either, a folder of this user's own name in the shared temporary folder: another
+  // user who made it first is refused by checkCache, not trusted.
+  return (fs::temp_directory_path() / ("labgrade-cache-" + std::to_string(geteuid()))).string();
+}
+
+std::string checkCache(const fs::path& dir) {
+  struct stat st {};
+  if (lstat(dir.c_str(), &st) != 0) return std::string("cannot read it: ") + std::strerror(errno);
+  if (!S_ISDIR(st.st_mode)) return "it is not a folder (a symbolic link is not followed)";
+  if (st.st_uid != geteuid()) return "another user owns it";
+  if (st.st_mode & 022) return "others can write to it";
+  return "";
 }
 
 References renderReferences(const Assignment& a, const std::vector<std::string>& students, const BatchOptions& opt,

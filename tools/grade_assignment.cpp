@@ -491,10 +491,14 @@ int gradeAssignment(const BatchOptions& opt) {
   std::vector<std::string> rosterNotes;
   std::vector<RosterEntry> roster = rosterPath.empty() ? std::vector<RosterEntry>{} : loadRoster(rosterPath, &rosterNotes);
   const fs::path out(opt.out), cache(opt.cache.empty() ? defaultCache() : opt.cache);
+  // Made here: this user's alone, whatever the umask (checkCache refuses a folder others can write to).
+  if (fs::create_directories(cache, ec)) fs::permissions(cache, fs::perms::owner_all, ec);
+  if (ec) throw std::invalid_argument("cannot create the reference cache '" + cache.string() + "': " + ec.message());
+  if (const std::string why = checkCache(cache); !why.empty())
+    throw std::invalid_argument("the reference cache '" + cache.string() + "' cannot be trusted: " + why +
+                                " (--cache DIR: a folder of your own)");
   fs::create_directories(out / "diffs", ec);
   if (ec) throw std::invalid_argument("cannot create --out '" + opt.out + "': " + ec.message());
-  fs::create_directories(cache, ec);
-  if (ec) throw std::invalid_argument("cannot create the reference cache '" + cache.string() + "': " + ec.message());
 
   Class c = collectClass(opt.submissions, std::move(roster), rosterPath);
   c.rosterNotes.insert(c.rosterNotes.begin(), rosterNotes.begin(), rosterNotes.end());

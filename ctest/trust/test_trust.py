@@ -9,7 +9,7 @@ Cases: long_lines, long_names, forged_picture, exported, embedded_data, labglut_
 env_override, memory, processes, hardening, sigpipe, control_chars, bundle_out, bundle_email,
 assignment_files, any_folder, class; the second review (issue 44): folder_links, descriptors,
 look_alike, name_collision, xml_chars, csv_semicolon, png_bomb, source_link, many_programs,
-nonce_cmdline, same_source.
+nonce_cmdline, same_source, cache_trust.
 """
 import csv
 import glob
@@ -737,6 +737,65 @@ def same_source():
         check(rows[who]["flags"] == "", f"plain batch: {who} is not: {rows[who]['flags']!r}")
 
 
+def cache_trust():
+    """The reference cache (issue 44): a planted reference (another scene's picture under a variant's
+    name, or a link to it) is rendered again, never graded against; a cache folder that others can
+    write to, or another user's, is refused in one line before anything is written; without HOME
+    and XDG_CACHE_HOME the cache is a folder of the user's own name in the temporary folder."""
+    cache = os.path.join(work, "cache")
+    p, out = grade_class({"honest": {"lab1.c": honest}}, name="cache1")
+    check(p.returncode == 0 and rows_of(out)["honest"]["verdict"] == "pass", "first run: the honest student passes")
+    pngs = [f for f in os.listdir(cache) if f.startswith("primitives-intro-") and f.endswith(".png")]
+    check(len(pngs) == 1 and os.path.exists(os.path.join(cache, pngs[0][:-4] + ".sha256")),
+          f"one intro reference, with its checksum: {sorted(os.listdir(cache))}")
+    planted = goal_png("lines")  # another scene's picture, the same size
+    for how in ("file", "link"):
+        target = os.path.join(cache, pngs[0])
+        os.remove(target)
+        if how == "file":
+            shutil.copy(planted, target)
+        else:
+            os.symlink(planted, target)
+        p, out = grade_class({"honest": {"lab1.c": honest}}, name="cache-" + how)
+        r = rows_of(out)["honest"] if os.path.exists(os.path.join(out, "grades.csv")) else {"verdict": "none", "reason": ""}
+        check(r["verdict"] == "pass", f"a planted reference ({how}) is rendered again: {r['verdict']} {r['reason'][:100]!r}")
+        check(not os.path.islink(target), f"{how}: the cache holds a reference of its own again")
+    open_cache = os.path.join(work, "open-cache")
+    os.makedirs(open_cache)
+    os.chmod(open_cache, 0o777)
+    for folder, why in [(open_cache, "others can write to it")] + ([(None, "another user owns it")] if root else []):
+        if folder is None:
+            folder = os.path.join(work, "nobodys-cache")
+            os.makedirs(folder)
+            os.chown(folder, 65534, 65534)
+        out = os.path.join(work, "refused-out")
+        asg = assignment(os.path.join(work, "cache.toml"), [PROGRAM_TASK])
+        os.makedirs(os.path.join(work, "cache-class", "ana"), exist_ok=True)
+        shutil.copy(honest, os.path.join(work, "cache-class", "ana", "lab1.c"))
+        p = subprocess.run([labgrade, "batch", "--assignment", asg, "--submissions", os.path.join(work, "cache-class"),
+                            "--out", out, "--cache", folder, "--quiet"], capture_output=True)
+        err = p.stderr.decode().strip()
+        check(p.returncode == 2 and len(err.splitlines()) == 1 and why in err and folder in err,
+              f"a cache folder where {why}: exit 2, one line: {p.returncode} {err!r}")
+        check(not os.path.exists(out), "nothing written")
+    # Neither HOME nor XDG_CACHE_HOME: TMPDIR/labgrade-cache-UID, refused when made by someone else.
+    tmp = os.path.join(work, "tmp")
+    os.makedirs(tmp)
+    env = {k: v for k, v in os.environ.items() if k not in ("HOME", "XDG_CACHE_HOME")}
+    env["TMPDIR"] = tmp
+    own = os.path.join(tmp, f"labgrade-cache-{os.geteuid()}")
+    os.makedirs(own)
+    os.chmod(own, 0o777)
+    p = subprocess.run([labgrade, "batch", "--assignment", asg, "--submissions", os.path.join(work, "cache-class"),
+                        "--out", os.path.join(work, "tmp-out"), "--quiet"], capture_output=True, env=env)
+    check(p.returncode == 2 and own in p.stderr.decode(), f"the temporary folder's cache made open: refused ({p.stderr.decode().strip()!r})")
+    os.chmod(own, 0o700)
+    p = subprocess.run([labgrade, "batch", "--assignment", asg, "--submissions", os.path.join(work, "cache-class"),
+                        "--out", os.path.join(work, "tmp-out"), "--quiet"], capture_output=True, env=env)
+    check(p.returncode == 0 and any(f.endswith(".sha256") for f in os.listdir(own)),
+          f"the user's own: used ({p.returncode} {p.stderr.decode().strip()[-120:]!r})")
+
+
 def klass():
     """12 honest students and one of each hostile kind, --jobs 2: every output written, every
     honest student passes, every hostile row an error, fail or flagged row, nothing left behind.
@@ -814,6 +873,7 @@ cases = {"long_lines": long_lines, "long_names": long_names, "forged_picture": f
          "any_folder": any_folder, "class": klass, "folder_links": folder_links, "descriptors": descriptors,
          "look_alike": look_alike, "name_collision": name_collision, "xml_chars": xml_chars, "csv_semicolon": csv_semicolon,
          "png_bomb": png_bomb, "source_link": source_link, "many_programs": many_programs,
-         "nonce_cmdline": nonce_cmdline, "same_source": same_source}
+         "nonce_cmdline": nonce_cmdline, "same_source": same_source,
+         "cache_trust": cache_trust}
 cases[case]()
 finish()
