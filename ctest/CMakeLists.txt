@@ -263,7 +263,7 @@ set_tests_properties(grading.roster PROPERTIES LABELS "grading")
 foreach(_case long_lines long_names forged_picture exported embedded_data labglut_lines env_override memory
         processes hardening sigpipe control_chars bundle_out bundle_email assignment_files any_folder class
         folder_links descriptors look_alike name_collision xml_chars csv_semicolon png_bomb source_link many_programs
-        nonce_cmdline same_source cache_trust)
+        nonce_cmdline same_source cache_trust low_items)
   add_test(NAME grading.trust.${_case} COMMAND Python3::Interpreter "${T}/trust/test_trust.py" ${_case}
            $<TARGET_FILE:labgrade> "${CMAKE_BINARY_DIR}/bin" "${CMAKE_SOURCE_DIR}" "${G}/trust/${_case}")
   set_tests_properties(grading.trust.${_case} PROPERTIES LABELS "grading;trust")

@@ -171,16 +171,26 @@ std::string studentPart(Page& p, const std::string& st) {
     if (r.verdict != "fail" && r.verdict != "error") continue;
     const std::string ref = referenceOf(r);
     std::string picture = r.picturePath;
+    std::string noPicture = tr("no picture");
     if (picture.empty() && !r.submitted.empty()) {  // e.g. another variant: the file as handed in
-      picture = "diffs/" + studentName(r.student) + "/" + safeName(r.task + "-" + r.file) + "-submitted.png";
-      fs::create_directories(out / "diffs" / studentName(r.student), ec);
-      std::error_code e;
-      fs::copy_file(r.submitted, out / picture, fs::copy_options::overwrite_existing, e);
-      if (e) picture.clear();
+      // Only a file of the task's size is shown as handed in (issue 44: a 216 KB PNG of 8192 x 8192
+      // took 256 MB in the browser); another size is named instead.
+      Image head;
+      const bool read = probeImage(r.submitted.string(), head).ok;
+      if (!read || !r.variant || head.width != r.variant->image.width || head.height != r.variant->image.height) {
+        noPicture = read ? fill(tr("not shown: {}x{}, not the task's size"), {std::to_string(head.width), std::to_string(head.height)})
+                         : std::string(tr("not shown: unreadable"));
+      } else {
+        picture = "diffs/" + studentName(r.student) + "/" + safeName(r.task + "-" + r.file) + "-submitted.png";
+        fs::create_directories(out / "diffs" / studentName(r.student), ec);
+        std::error_code e;
+        fs::copy_file(r.submitted, out / picture, fs::copy_options::overwrite_existing, e);
+        if (e) picture.clear();
+      }
     }
     shots += "<p class=\"row-reason\"><b>" + htmlEscape(r.task) + "</b> (" + verdictWord(r.verdict) + "): " + htmlEscape(r.reason) + "</p>\n"
              "<div class=\"shots\">" + figure(ref, tr("reference (the task's goal)"), tr("no reference")) +
-             figure(picture, tr("submission"), tr("no picture")) +
+             figure(picture, tr("submission"), noPicture) +
              figure(r.diffPath, tr("reference | submission | difference"), tr("no difference to show")) + "</div>\n";
   }
   h += "</table>\n" + shots + "</section>\n";

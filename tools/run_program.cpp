@@ -203,7 +203,8 @@ std::string lastLine(const std::string& output) {
 
 std::string describeRunFailure(const JailResult& r, const Report& rep, int wallSeconds) {
   const std::string last = lastLine(r.output);
-  const std::string printed = last.empty() ? "" : fill(tr(" (its last line: {})"), {last});
+  // Quoted as the program's words (issue 44): a last line "passes: 8/8" must not read as ours.
+  const std::string printed = last.empty() ? "" : fill(tr(" (the program's last line, in its own words: \"{}\")"), {last});
   if (r.timedOut)
     return fill(tr("no picture after {} s: stopped (a callback that never returns to the loop?)"), {std::to_string(wallSeconds)});
   if (r.outputOverflow) return tr("printed more than 1 MB to stdout / stderr: stopped");
@@ -541,8 +542,11 @@ RunResult runStudentProgram(const RunOptions& o) {
   build.chdir = "/tmp";
   build.wallSeconds = o.compileSeconds;
   build.cpuSeconds = o.compileSeconds;
-  // sh runs the compiler, then hands the program back on descriptor 3.
-  std::vector<std::string> cc = {"/usr/bin/sh", "-c", "\"$@\" && exec cat /tmp/program >&3", "sh", compiler};
+  // sh asks the compiler its version (on descriptor 4, for lab:compiler), runs it, then hands the
+  // program back on descriptor 3.
+  build.report = true;
+  std::vector<std::string> cc = {"/usr/bin/sh", "-c", "\"$1\" -dumpfullversion >&4 && \"$@\" && exec cat /tmp/program >&3", "sh",
+                                 compiler};
   if (isCxx(ext)) cc.push_back("-std=gnu++17");
   else cc.push_back("-std=gnu99");
   // gold links in half the time of ld.bfd (binutils has both)
@@ -564,13 +568,12 @@ RunResult runStudentProgram(const RunOptions& o) {
     else res.message = oneLine(compileMessage(c.output, name));
     return res;
   }
-  // "gcc 12.2.0": the version the compiler wrote into the program's .comment section
-  // ("GCC: (Debian 12.2.0-14) 12.2.0"), read back, not asked of another process.
+  // "gcc 12.2.0": what the compiler we ran says of itself (issue 44: read from the program's
+  // binary, the first "GCC: (" string was the program's own to forge).
   std::string compilerVersion = isCxx(ext) ? "g++" : "gcc";
-  if (const size_t at = binary.find("GCC: ("); at != std::string::npos) {
-    const std::string comment = binary.substr(at, std::min<size_t>(120, binary.find('\0', at) - at));
-    compilerVersion += " " + comment.substr(comment.rfind(' ') + 1);
-  }
+  if (const std::string v = c.report.substr(0, c.report.find('\n'));
+      !v.empty() && v.size() < 20 && v.find_first_not_of("0123456789.") == std::string::npos)
+    compilerVersion += " " + v;
 
   Jail run;
   run.wallSeconds = o.wallSeconds;

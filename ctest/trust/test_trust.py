@@ -9,7 +9,7 @@ Cases: long_lines, long_names, forged_picture, exported, embedded_data, labglut_
 env_override, memory, processes, hardening, sigpipe, control_chars, bundle_out, bundle_email,
 assignment_files, any_folder, class; the second review (issue 44): folder_links, descriptors,
 look_alike, name_collision, xml_chars, csv_semicolon, png_bomb, source_link, many_programs,
-nonce_cmdline, same_source, cache_trust.
+nonce_cmdline, same_source, cache_trust, low_items.
 """
 import csv
 import glob
@@ -298,7 +298,7 @@ def labglut_lines():
               f"lab:renderer is the grader's: {md.get('lab:renderer')!r}")
         check(md.get("lab:drawn") != "99", "lab:drawn is labglut's count")
     rc, err, _ = run(hostile("labglut_fault_line.c"))
-    check(rc == 3 and "exited" in err and "FORGED-REASON" not in err.split("(its last line")[0],
+    check(rc == 3 and "exited" in err and "FORGED-REASON" not in err.split("(the program's last line, in its own words")[0],
           f"the reason is the grader's, the forged line only the program's last line: {err.strip()!r}")
 
 
@@ -796,6 +796,37 @@ def cache_trust():
           f"the user's own: used ({p.returncode} {p.stderr.decode().strip()[-120:]!r})")
 
 
+def low_items():
+    """The review's low findings: lab:compiler is the compiler's own word, not a "GCC: (" string of
+    the program's; a program's last line is quoted as its own words in a failing reason; a
+    screenshot of 8192 x 8192 (216 KB) is named in the report, not copied and shown."""
+    version = subprocess.run(["gcc", "-dumpfullversion"], capture_output=True, text=True).stdout.strip()
+    rc, err, out = run(hostile("forged_compiler.c"))
+    got = text_chunks(out).get("lab:compiler") if rc == 0 else None
+    check(got == f"gcc {version}", f"lab:compiler is gcc's own: {got!r} (gcc -dumpfullversion: {version})")
+    p, out = grade_class({"words": {"lab1.c": hostile("passing_words.c")}}, name="words")
+    r = rows_of(out)["words"]
+    check(r["verdict"] == "error" and 'in its own words: "pass: 0 bad pixels, 4/4 points")' in r["reason"],
+          f"the last line is quoted as the program's: {r['reason']!r}")
+    import struct
+    import zlib
+
+    def chunk(kind, data):
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+    side = 8192
+    raw = zlib.compress((b"\0" + b"\xff" * side * 3) * side, 9)
+    big = b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", side, side, 8, 2, 0, 0, 0)) + \
+        chunk(b"tEXt", b"lab:chapter\0primitives") + chunk(b"tEXt", b"lab:scene\0intro") + chunk(b"IDAT", raw) + chunk(b"IEND", b"")
+    task = 'name = "shot"\npoints = 2\nchapter = "primitives"\nscene = "intro"'
+    p, out = grade_class({"big": {"shot.png": big}}, name="big", tasks=[task])
+    r = rows_of(out)["big"]
+    html = open(os.path.join(out, "report.html"), encoding="utf-8").read()
+    copied = [f for _, _, fs_ in os.walk(out) for f in fs_ if f.endswith("-submitted.png")]
+    check(r["verdict"] == "fail" and not copied and "not shown: 8192x8192" in html,
+          f"the {len(big) // 1024} KB 8192x8192 PNG is named, not copied: {r['verdict']} {copied} "
+          f"{'not shown' in html}")
+
+
 def klass():
     """12 honest students and one of each hostile kind, --jobs 2: every output written, every
     honest student passes, every hostile row an error, fail or flagged row, nothing left behind.
@@ -874,6 +905,6 @@ cases = {"long_lines": long_lines, "long_names": long_names, "forged_picture": f
          "look_alike": look_alike, "name_collision": name_collision, "xml_chars": xml_chars, "csv_semicolon": csv_semicolon,
          "png_bomb": png_bomb, "source_link": source_link, "many_programs": many_programs,
          "nonce_cmdline": nonce_cmdline, "same_source": same_source,
-         "cache_trust": cache_trust}
+         "cache_trust": cache_trust, "low_items": low_items}
 cases[case]()
 finish()
