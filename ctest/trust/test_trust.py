@@ -832,7 +832,9 @@ def klass():
     honest student passes, every hostile row an error, fail or flagged row, nothing left behind.
     The second review's kinds (issue 44) are among them: a program looking for inherited
     descriptors, folders named like an honest student's safe name, with U+FFFE, and with a formula
-    after a ';'; their honest programs must pass, and the outputs stay the honest students' own."""
+    after a ';'; their honest programs must pass, and the outputs stay the honest students' own;
+    a forged report with the nonce looked for, the goal PNG in base64, a stripped export, two
+    students with the same program, a last line that reads as a pass, a forged compiler string."""
     goal = open(goal_png(), "rb").read()
     # Each honest student's program is their own (the same code for two is flagged same-source).
     students = {f"student{i:02d}": {"lab1.c": own_program(i)} for i in range(12)}
@@ -851,7 +853,8 @@ def klass():
            "control_run": hostile("control_chars_run.c"), "fork_bomb": hostile("fork_bomb.c"),
            "hardening": hostile("hardening.c"), "exported": exp, "descriptors_honest": hostile("descriptors.c"),
            "nonce_cmdline": nonce_program(), "embedded_png": embedded_png_program(), "stripped_export": stripped_export(),
-           "copy_a": honest, "copy_b": reformatted(honest)}
+           "copy_a": honest, "copy_b": reformatted(honest), "passing_words": hostile("passing_words.c"),
+           "forged_compiler": hostile("forged_compiler.c")}
     if root:
         bad.update({"memory": hostile("memory_children.c"), "dev_shm": hostile("dev_shm.c")})
     for k, v in bad.items():
