@@ -6,6 +6,7 @@
 #include "common/math/hash.hpp"
 #include "tools/grade.hpp"
 #include "tools/report.hpp"
+#include "tools/roster.hpp"
 #include "tools/run_program.hpp"
 
 #include <fcntl.h>
@@ -309,9 +310,10 @@ std::string shellWord(const std::string& w) {
 }
 }  // namespace
 
-int cmdAssignment(const std::string& file, const std::string& student, bool json, const std::string& binDir) {
-  if (student.empty()) throw std::invalid_argument("--student: empty value (a student's id, as their folder is named)");
-  const Assignment a = loadAssignment(file, binDir);
+namespace {
+
+// One student's sheet (or its JSON) on `os`; `who` names them on its first line.
+void writeSheet(std::ostream& os, const Assignment& a, const std::string& student, const std::string& who, bool json) {
   double total = 0;
   for (const Task& t : a.tasks) total += t.points;
   if (json) {
@@ -342,42 +344,98 @@ int cmdAssignment(const std::string& file, const std::string& student, bool json
       }
       j["tasks"].push_back(task);
     }
-    std::cout << dumpJson(j, 2) << "\n";
-    return 0;
+    os << dumpJson(j, 2) << "\n";
+    return;
   }
   // The sheet: every uncommented line, run in an empty folder, makes exactly the files to submit.
   char pts[32];
   std::snprintf(pts, sizeof pts, "%g", total);
   // In the language chosen (labgrade --lang ro): an instructor hands it out as it is.
   const long long whole = total == std::floor(total) ? (long long)total : 2;  // a fraction takes the plural ("2.5 points")
-  std::cout << "# "
-            << fill("{} - {} ({}, {})", {a.name, student, plural("{} task", "{} tasks", (long long)a.tasks.size()),
+  os << "# "
+            << fill("{} - {} ({}, {})", {a.name, who, plural("{} task", "{} tasks", (long long)a.tasks.size()),
                                               plural("{} point", "{} points", whole, pts)})
             << "\n";
   // Where the student's programs are, not the instructor's build folder (issue 46).
-  std::cout << "# " << tr("Run each line in an empty folder, with the course's programs on your PATH (the folder of the") << "\n"
+  os << "# " << tr("Run each line in an empty folder, with the course's programs on your PATH (the folder of the") << "\n"
             << "# " << tr("Windows zip's .exe files, or a build's bin/ folder), then hand in the files it writes.") << "\n";
   for (const Task& t : a.tasks) {
     std::snprintf(pts, sizeof pts, "%g", t.points);
     const KeyValues params = parametersFor(a, t, student);
     std::string line;
     if (!t.source.empty()) {
-      std::cout << "# " << fill(t.points == 1 ? tr("{} ({} point): submit {}, a freeglut program that draws what the goal below shows")
+      os << "# " << fill(t.points == 1 ? tr("{} ({} point): submit {}, a freeglut program that draws what the goal below shows")
                                              : tr("{} ({} points): submit {}, a freeglut program that draws what the goal below shows"),
                                 {t.name, pts, t.source})
                 << (t.frames ? " " + fill(tr("after {} frames"), {std::to_string(t.frames)}) : std::string())
                 << (t.keys.empty() ? "" : " " + fill(tr("(keys pressed first: {})"), {t.keys})) << "\n"
                 << "# " << tr("the goal, without labels (a program draws none); not to hand in:") << "\n";
       for (const std::string& w : goalCommandFor(t, params)) line += (line.empty() ? "" : " ") + shellWord(w);
-      std::cout << "# " << line << "\n";
+      os << "# " << line << "\n";
       continue;
     }
-    std::cout << "# " << fill(t.points == 1 ? tr("{} ({} point): submit {}.png as this line writes it, labels and all (no --no-labels)")
+    os << "# " << fill(t.points == 1 ? tr("{} ({} point): submit {}.png as this line writes it, labels and all (no --no-labels)")
                                            : tr("{} ({} points): submit {}.png as this line writes it, labels and all (no --no-labels)"),
                               {t.name, pts, t.name}) << "\n";
     for (const std::string& w : commandFor(t, params)) line += (line.empty() ? "" : " ") + shellWord(w);
-    std::cout << line << "\n";
+    os << line << "\n";
   }
+}
+
+}  // namespace
+
+int cmdAssignment(const std::string& file, const std::string& student, bool json, const std::string& binDir,
+                  const std::string& rosterFile, const std::string& allDir) {
+  using grade::RosterEntry;
+  using grade::FolderMatch;
+  if (student.empty() && allDir.empty())
+    throw std::invalid_argument("--student: empty value (a student's id, as their folder is named)");
+  const Assignment a = loadAssignment(file, binDir);
+  // The roster (--roster, else the assignment's own): --student must be on it (issue 46: a sheet
+  // was printed for any string, and a name drew another variant than the id).
+  const std::string rosterPath = !rosterFile.empty() ? rosterFile : a.roster;
+  const std::vector<RosterEntry> roster = rosterPath.empty() ? std::vector<RosterEntry>{} : grade::loadRoster(rosterPath);
+  auto label = [](const RosterEntry& e) { return e.name.empty() ? e.id : e.id + " (" + e.name + ")"; };
+  if (!allDir.empty()) {
+    if (roster.empty())
+      throw std::invalid_argument(fill(tr("--all-students '{}' needs a roster (--roster FILE, or roster = in the assignment)"), {allDir}));
+    std::error_code ec;
+    fs::create_directories(allDir, ec);
+    if (ec) throw std::invalid_argument(fill(tr("cannot create --all-students '{}': {}"), {allDir, ec.message()}));
+    for (const RosterEntry& e : roster) {
+      // Written whole, then renamed: no half-written sheet.
+      const fs::path out = fs::path(allDir) / (report::safeName(e.id) + (json ? ".json" : ".txt"));
+      const fs::path tmp = out.string() + ".tmp";
+      {
+        std::ofstream f(tmp, std::ios::binary);
+        writeSheet(f, a, e.id, label(e), json);
+        if (!f) throw std::runtime_error(fill(tr("cannot write '{}'"), {tmp.string()}));
+      }
+      fs::rename(tmp, out, ec);
+      if (ec) throw std::runtime_error(fill(tr("cannot write '{}'"), {out.string()}));
+    }
+    std::cerr << "labgrade: " << fill(tr("{} in {}"), {plural("{} sheet", "{} sheets", (long long)roster.size()), allDir}) << "\n";
+    return 0;
+  }
+  if (roster.empty()) {
+    writeSheet(std::cout, a, student, student, json);
+    return 0;
+  }
+  const FolderMatch m = grade::matchFolder(roster, student);
+  if (m.entry < 0) {
+    if (!m.several.empty()) {
+      std::string names;
+      for (int i : m.several) names += (names.empty() ? "" : ", ") + label(roster[size_t(i)]);
+      throw std::invalid_argument(fill(tr("--student '{}' matches several students of the roster: {} (give the id)"), {student, names}));
+    }
+    throw std::invalid_argument(fill(tr("--student '{}' is not on the roster '{}'{}"),
+                                     {student, rosterPath, m.closest >= 0 ? fill(tr(" (did you mean {}?)"), {label(roster[size_t(m.closest)])})
+                                                                          : std::string(tr(" (an id or a name it lists)"))}));
+  }
+  const RosterEntry& e = roster[size_t(m.entry)];
+  if (e.id != student)
+    std::cerr << "labgrade: " << fill(tr("--student '{}' is {} on the roster: the sheet is theirs"), {student, label(e)}) << "\n";
+  writeSheet(std::cout, a, e.id, label(e), json);
   return 0;
 }
 
@@ -425,6 +483,14 @@ int cmdGradescopeBundle(const std::string& file, const std::string& out, const s
     if (!parseAssignment(text, file).roster.empty())
       throw std::invalid_argument(fill(tr("{}: the roster must be one line, roster = \"FILE\", for a Gradescope bundle"), {file}));
     std::ofstream(o / "assignment.toml", std::ios::binary) << text;
+    // The roster itself goes with the bundle (read first: a bad one makes no bundle): run_autograder
+    // maps the submitter's email to the roster's id, so that Gradescope draws the variants of the
+    // id, as the task sheets and `batch` do (issue 46).
+    if (!a.roster.empty()) {
+      grade::loadRoster(a.roster);
+      fs::copy_file(a.roster, o / "roster.csv", ec);
+      if (ec) throw std::runtime_error(fill(tr("cannot copy the roster '{}' into the bundle: {}"), {a.roster, ec.message()}));
+    }
   }
   if (ec) throw std::runtime_error(fill(tr("cannot write the bundle into '{}': {}"), {out, ec.message()}));
   std::set<std::string> chapters;
@@ -435,7 +501,8 @@ int cmdGradescopeBundle(const std::string& file, const std::string& out, const s
   if (!f || std::fputs(list.c_str(), f) < 0 || std::fclose(f) != 0) throw std::runtime_error("cannot write chapters.txt");
   for (const char* x : {"setup.sh", "run_autograder"})
     fs::permissions(o / x, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec | fs::perms::others_read | fs::perms::others_exec);
-  std::cout << "labgrade: Gradescope bundle for '" << a.name << "' in " << out << ": setup.sh, run_autograder, assignment.toml, chapters.txt, suite/\n"
+  std::cout << "labgrade: Gradescope bundle for '" << a.name << "' in " << out << ": setup.sh, run_autograder, assignment.toml, "
+            << (a.roster.empty() ? "" : "roster.csv, ") << "chapters.txt, suite/\n"
             << "labgrade: zip its contents (cd " << out << " && zip -r ../autograder.zip .) and upload it as the autograder\n";
   return 0;
 }

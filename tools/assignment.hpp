@@ -46,6 +46,10 @@ std::vector<std::string> goalCommandFor(const Task& t, const KeyValues& params);
 // assignment file and the suite's source (from `sourceDir`), ready to zip and upload.
 int cmdGradescopeBundle(const std::string& file, const std::string& out, const std::string& binDir, const std::string& sourceDir);
 // `labgrade assignment FILE --student ID [--json]`.
-int cmdAssignment(const std::string& file, const std::string& student, bool json, const std::string& binDir);
+// With a roster (rosterFile, else the assignment's own) `student` is an id on it or a name that
+// matches exactly one of its students (their id is used, and said); allDir: every roster
+// student's sheet, DIR/<id>.txt (.json with json), instead of one on stdout.
+int cmdAssignment(const std::string& file, const std::string& student, bool json, const std::string& binDir,
+                  const std::string& rosterFile = "", const std::string& allDir = "");
 
 }  // namespace lab

@@ -176,11 +176,14 @@ int main(int argc, char** argv) {
   batch->add_option("--time-limit", bo.timeLimit, tr("seconds of wall time each submitted program (<chapter>/<scene>.c) may run, 1..20 (default 20)"));
   batch->add_option("--compile-limit", bo.compileLimit, tr("seconds each submitted program's compiler may take, 1..120 (default 30)"));
   batch->add_flag("--quiet", bo.quiet, tr("no progress lines"));
-  std::string assignmentFile, student;
+  std::string assignmentFile, student, sheetRoster, allStudents;
   bool assignmentJson = false;
   auto* assignment = app.add_subcommand("assignment", tr("Print what one student must render for an assignment file (TOML)"));
   assignment->add_option("FILE", assignmentFile, tr("the assignment file ([assignment] and [[task]] tables; README)"))->required();
-  assignment->add_option("--student", student, tr("the student's id (their folder's name)"))->required();
+  auto* studentOpt = assignment->add_option("--student", student, tr("the student's id (their folder's name); with a roster, an id on it or a name it lists"));
+  auto* allOpt = assignment->add_option("--all-students", allStudents, tr("write every roster student's sheet into this folder (DIR/<id>.txt), instead of one"));
+  studentOpt->excludes(allOpt);
+  assignment->add_option("--roster", sheetRoster, tr("the class (as for batch): --student must be on it (default: the assignment's roster =)"));
   assignment->add_flag("--json", assignmentJson, tr("print the tasks as JSON"));
   RunOptions ro;
   std::string runSize, runShot;
@@ -263,7 +266,9 @@ int main(int argc, char** argv) {
       // The chapter programs sit beside labgrade (build/bin/), whatever the working folder.
       std::error_code ec;
       const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-      return cmdAssignment(assignmentFile, student, assignmentJson, ec ? "." : self.parent_path().string());
+      if (student.empty() && allStudents.empty())
+        throw std::invalid_argument(tr("labgrade assignment needs --student ID or --all-students DIR"));
+      return cmdAssignment(assignmentFile, student, assignmentJson, ec ? "." : self.parent_path().string(), sheetRoster, allStudents);
     }
   } catch (const std::invalid_argument& e) {
     std::cerr << "labgrade: " << tr("error:") << " " << e.what() << "\n";

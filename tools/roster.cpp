@@ -231,6 +231,14 @@ FolderMatch matchFolder(const std::vector<RosterEntry>& roster, const std::strin
       m.exact = true;
       return m;
     }
+  // Their email, as Gradescope names a submitter (issue 46: the same student's variant by email and
+  // by id must be one): an email is one student's.
+  if (folder.find('@') != std::string::npos)
+    for (size_t i = 0; i < roster.size(); ++i)
+      if (!roster[i].email.empty() && lowerAscii(roster[i].email) == lowerAscii(folder)) {
+        m.entry = int(i);
+        return m;
+      }
   const std::string f = foldName(folder), words = nameWords(folder);
   for (size_t i = 0; i < roster.size(); ++i)
     if (!f.empty() && (foldName(roster[i].id) == f || (!roster[i].name.empty() && foldName(roster[i].name) == f) ||

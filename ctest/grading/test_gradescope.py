@@ -56,14 +56,16 @@ p = subprocess.run([labgrade, "gradescope-bundle", asg, "--out", bundle], captur
 check(p.returncode == 2 and "is not empty" in p.stderr, "a non-empty --out is refused")
 
 
-def gradescope(student_email, tasks):
-    """A fresh /autograder: source/ (the bundle), submission/ (the student's files), then setup and run."""
-    root = os.path.join(work, "ag-" + student_email.split("@")[0])
+def gradescope(student_email, tasks, bundle=bundle, asg=asg, sheet_for=None):
+    """A fresh /autograder: source/ (the bundle), submission/ (the student's files), then setup and run.
+    sheet_for: whose task sheet the files are made from (default: the email)."""
+    root = os.path.join(work, "ag-" + os.path.basename(bundle) + "-" + student_email.split("@")[0])
     shutil.copytree(bundle, os.path.join(root, "source"))
     sub = os.path.join(root, "submission")
     os.makedirs(sub)
     json.dump({"users": [{"email": student_email, "name": "A Student"}]}, open(os.path.join(root, "submission_metadata.json"), "w"))
-    sheet = json.loads(subprocess.run([labgrade, "assignment", asg, "--student", student_email, "--json"], capture_output=True, text=True, check=True).stdout)
+    sheet = json.loads(subprocess.run([labgrade, "assignment", asg, "--student", sheet_for or student_email, "--json"],
+                                      capture_output=True, text=True, check=True).stdout)
     for t in sheet["tasks"]:
         if t["name"] in tasks and t["name"] == "lab1":
             shutil.copy(program, os.path.join(sub, "lab1.c"))
@@ -87,4 +89,44 @@ check("[the program's picture]" in res["tests"][2].get("output", ""), f"lab1.c w
 res = gradescope("dan@example.edu", ["first-program"])
 check(res["score"] == 2 and res["max_score"] == 9 and "missing" in res["tests"][1]["output"]
       and "missing" in res["tests"][2]["output"], f"missing tasks: 2 of 9 ({res.get('score')})")
+
+# Issue 46: with a roster, Gradescope's email and the task sheet's id are one student, one variant.
+# Ana's sheet is made for her id; without the roster the email would draw another width.
+roster_asg = os.path.join(work, "roster-lab.toml")
+open(os.path.join(work, "class.csv"), "w").write("student;name;email\nana.popescu;Ana Popescu;Ana.Popescu@Example.edu\n")
+open(roster_asg, "w").write('''[assignment]
+name = "Lab 2 (gradescope, roster)"
+seed = "gs-roster"
+roster = "class.csv"
+
+[[task]]
+name = "stipple"
+points = 3
+chapter = "primitives"
+scene = "stipple"
+vary = { width = ["1", "2", "3", "4", "5", "6", "7", "8"] }
+''')
+no_roster = os.path.join(work, "no-roster.toml")
+open(no_roster, "w").write(open(roster_asg).read().replace('roster = "class.csv"\n', ""))
+
+
+def width_for(who, f=roster_asg):
+    sheet = json.loads(subprocess.run([labgrade, "assignment", f, "--student", who, "--json"], capture_output=True,
+                                      text=True, check=True).stdout)
+    return sheet["tasks"][0]["parameters"].get("width")
+
+
+check(width_for("ana.popescu", no_roster) != width_for("ana@example.edu", no_roster),
+      "without a roster the email and the id draw other widths (the case the roster must settle)")
+check(width_for("Ana.Popescu@Example.edu") == width_for("ana.popescu") == width_for("Ana Popescu"),
+      "with the roster, the sheet for her email or her name is her id's")
+rb = os.path.join(work, "roster-bundle")
+p = subprocess.run([labgrade, "gradescope-bundle", roster_asg, "--out", rb], capture_output=True, text=True)
+check(p.returncode == 0 and os.path.exists(os.path.join(rb, "roster.csv")), f"the roster goes in the bundle: {p.stdout.strip()[-160:]}")
+res = gradescope("ana.popescu@example.edu", ["stipple"], bundle=rb, asg=roster_asg, sheet_for="ana.popescu")
+check(res.get("score") == 3, f"her id's sheet, graded by Gradescope from her email: 3 of 3 ({res.get('score')}, "
+      f"{[t.get('output', '')[:80] for t in res.get('tests', [])]})")
+res = gradescope("mallory@example.edu", ["stipple"], bundle=rb, asg=roster_asg, sheet_for="ana.popescu")
+check(res.get("score") == 0 and "not on the class's roster" in res.get("output", ""),
+      f"an email not on the roster: 0, and the student told ({res.get('output')!r})")
 finish()

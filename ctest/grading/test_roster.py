@@ -95,6 +95,27 @@ labels = subprocess.run([sys.executable, "-c", "import sys; d=open(sys.argv[1],'
                          os.path.join(empty, "goal-lab1.png")], capture_output=True, text=True).stdout.strip()
 check(os.path.exists(os.path.join(empty, "goal-lab1.png")) and labels == "False", "the goal line, uncommented, draws the goal without labels")
 
+# --student with a roster (issue 46): an id on it, or a name that is one student's (resolved to
+# the id, said), never any string; a name draws the id's variant. --all-students: every sheet.
+by_name = sheet("Popescu Ana")
+check(by_name.returncode == 0 and by_name.stdout == s.stdout and "is ana.popescu (Ana Popescu) on the roster" in by_name.stderr,
+      f"--student 'Popescu Ana' is ana.popescu's sheet, and says so: {by_name.stderr.strip()!r}")
+check(sheet("Ana.Popescu", "--json").returncode == 0 and json.loads(sheet("ana@example.ro", "--json").stdout)["student"] == "ana.popescu",
+      "her email gives her id's sheet too")
+typo = sheet("ana.popesku")
+check(typo.returncode == 2 and typo.stdout == "" and "not on the roster" in typo.stderr and "did you mean ana.popescu" in typo.stderr,
+      f"an id not on the roster: one line, exit 2, the closest named: {typo.stderr.strip()!r}")
+stranger = sheet("mallory")
+check(stranger.returncode == 2 and len(stranger.stderr.strip().splitlines()) == 1, f"a stranger: refused ({stranger.stderr.strip()!r})")
+sheets = os.path.join(work, "sheets")
+p = subprocess.run([labgrade, "assignment", asg, "--all-students", sheets], capture_output=True, text=True)
+files = sorted(os.listdir(sheets)) if os.path.isdir(sheets) else []
+check(p.returncode == 0 and files == ["ana.popescu.txt", "ioana.stefanescu.txt", "mihai.ionescu.txt", "radu.txt"],
+      f"--all-students writes every roster student's sheet: {files} {p.stderr.strip()!r}")
+check(files and open(os.path.join(sheets, "ana.popescu.txt"), encoding="utf-8").read() == s.stdout, "each the same as --student's")
+p = subprocess.run([labgrade, "assignment", asg], capture_output=True, text=True)
+check(p.returncode == 2 and "--student" in p.stderr, f"neither --student nor --all-students: one line ({p.stderr.strip()!r})")
+
 # ---- a class ---------------------------------------------------------------------------------------
 hand_in("Ana Popescu", "ana.popescu", source=program, name="Lab1.c")                 # her name as she writes it, Windows casing
 hand_in("IOANA_ŞTEFĂNESCU ", "ioana.stefanescu", source=program)                      # upper case, diacritics, trailing blank
