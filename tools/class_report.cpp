@@ -1,5 +1,6 @@
 // labgrade batch --assignment's files: grades.csv, totals.csv, extras.csv, Gradescope's JSON,
 // report.html, and the summary on stdout.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -83,8 +84,17 @@ std::string anchor(const std::string& student) { return "student-" + studentName
 
 std::string thumb(const std::string& href, const std::string& alt) {
   const bool wide = alt.find('|') != std::string::npos;  // the diff: three pictures side by side
-  return "<a href=\"" + htmlEscape(href) + "\"><img class=\"" + std::string(wide ? "thumb wide" : "thumb") + "\" loading=\"lazy\" alt=\"" +
-         htmlEscape(alt) + "\" src=\"" + htmlEscape(href) + "\"></a>";
+  const std::string img = "<img class=\"" + std::string(wide ? "thumb wide" : "thumb") + "\" loading=\"lazy\" alt=\"" + htmlEscape(alt) +
+                          "\" src=\"" + htmlEscape(href) + "\">";
+  // An embedded picture (a feedback page) is not a link: browsers do not open data: URLs.
+  return href.compare(0, 5, "data:") == 0 ? img : "<a href=\"" + htmlEscape(href) + "\">" + img + "</a>";
+}
+
+// A feedback page's picture: the file in --out as a data: URL, so that the page is one file.
+std::string embedded(const fs::path& out, const std::string& href) {
+  if (href.empty()) return "";
+  const std::string bytes = grade::readBytes(out / href);
+  return bytes.empty() ? "" : "data:image/png;base64," + base64(bytes);
 }
 
 std::string figure(const std::string& href, const std::string& caption, const std::string& missing) {
@@ -153,8 +163,31 @@ std::string classPart(const Page& p) {
 
 // One student's section (report.html#student-<id> shows it alone): each task's row, and for
 // every fail and error its reference, the submission and the difference as thumbnails.
-std::string studentPart(Page& p, const std::string& st) {
+// feedback: the page handed to the student (issue 46): pictures embedded, no flags (evidence for
+// the instructor, naming classmates), every other student's id and name in a reason replaced.
+std::string studentPart(Page& p, const std::string& st, bool feedback = false) {
   const fs::path& out = p.out;
+  auto pic = [&](const std::string& href) { return feedback ? embedded(out, href) : href; };
+  auto words = [&](std::string text) {
+    if (!feedback) return text;
+    std::vector<std::string> others;
+    for (const std::string& o : p.c.students)
+      if (o != st) others.push_back(o);
+    for (const auto& e : p.c.roster)
+      if (e.id != st && !e.name.empty()) others.push_back(e.name);
+    for (const auto& [who, file] : p.c.extras)
+      if (who != st) others.push_back(who);
+    std::sort(others.begin(), others.end(), [](const std::string& x, const std::string& y) { return x.size() > y.size(); });
+    // Each name becomes a mark first (no name is found inside another's replacement), then the words.
+    const std::string mark = "\x01";
+    for (const std::string& o : others)
+      for (size_t at = 0; !o.empty() && o.find(mark) == std::string::npos && (at = text.find(o, at)) != std::string::npos;
+           at += mark.size())
+        text.replace(at, o.size(), mark);
+    const std::string instead = tr("another student");
+    for (size_t at = 0; (at = text.find(mark, at)) != std::string::npos; at += instead.size()) text.replace(at, mark.size(), instead);
+    return text;
+  };
   std::error_code ec;
   auto referenceOf = [&](const Result& r) { return p.referenceOf(r); };
   auto rowsOf = [&](const std::string& s) -> const std::vector<Result>& { return p.rowsOf(s); };
@@ -162,12 +195,13 @@ std::string studentPart(Page& p, const std::string& st) {
   std::string h;
   h += "<section class=\"student\" id=\"" + htmlEscape(anchor(st)) + "\"><h3>" +
        fill(tr("{}: {} of {}"), {htmlEscape(st), number(total(st).first), number(total(st).second)}) + "</h3>\n<table><tr>" +
-       headings({tr("task"), tr("file"), tr("verdict"), tr("score"), tr("reason"), tr("flags")}) + "</tr>\n";
+       (feedback ? headings({tr("task"), tr("file"), tr("verdict"), tr("score"), tr("reason")})
+                 : headings({tr("task"), tr("file"), tr("verdict"), tr("score"), tr("reason"), tr("flags")})) + "</tr>\n";
   std::string shots;
   for (const Result& r : rowsOf(st)) {
     h += "<tr><td>" + htmlEscape(r.task) + "</td><td>" + htmlEscape(r.file) + "</td><td class=\"" + r.verdict + "\">" + verdictWord(r.verdict) +
-         "</td><td>" + number(r.score) + "/" + number(r.max) + "</td><td>" + htmlEscape(r.reason) + "</td><td>" + htmlEscape(joined(r.flags)) +
-         "</td></tr>\n";
+         "</td><td>" + number(r.score) + "/" + number(r.max) + "</td><td>" + htmlEscape(words(r.reason)) + "</td>" +
+         (feedback ? "" : "<td>" + htmlEscape(joined(r.flags)) + "</td>") + "</tr>\n";
     if (r.verdict != "fail" && r.verdict != "error") continue;
     const std::string ref = referenceOf(r);
     std::string picture = r.picturePath;
@@ -188,21 +222,37 @@ std::string studentPart(Page& p, const std::string& st) {
         if (e) picture.clear();
       }
     }
-    shots += "<p class=\"row-reason\"><b>" + htmlEscape(r.task) + "</b> (" + verdictWord(r.verdict) + "): " + htmlEscape(r.reason) + "</p>\n"
-             "<div class=\"shots\">" + figure(ref, tr("reference (the task's goal)"), tr("no reference")) +
-             figure(picture, tr("submission"), noPicture) +
-             figure(r.diffPath, tr("reference | submission | difference"), tr("no difference to show")) + "</div>\n";
+    shots += "<p class=\"row-reason\"><b>" + htmlEscape(r.task) + "</b> (" + verdictWord(r.verdict) + "): " + htmlEscape(words(r.reason)) + "</p>\n"
+             "<div class=\"shots\">" + figure(pic(ref), tr("reference (the task's goal)"), tr("no reference")) +
+             figure(pic(picture), tr("submission"), noPicture) +
+             figure(pic(r.diffPath), tr("reference | submission | difference"), tr("no difference to show")) + "</div>\n";
   }
   h += "</table>\n" + shots + "</section>\n";
   return h;
 }
 
+const char* const kStudentCss =
+    ".student{border-top:2px solid #ddd;margin-top:24px}.shots{display:flex;gap:12px;align-items:flex-start;margin:4px 0 18px}"
+    ".shots figure{margin:0}.shots figcaption{font-size:12px;color:#555}.thumb{max-width:220px;max-height:160px;border:1px solid #999}"
+    ".thumb.wide{max-width:480px}.nopic{width:220px;height:120px;border:1px dashed #999;display:flex;align-items:center;"
+    "justify-content:center;color:#777;font-size:13px}.row-reason{font-size:14px;margin:2px 0 4px}";
+
+// feedback/<name>.html: one student's rows, reasons and pictures in one self-contained file, in
+// the report's language: the page to hand to that student (report.html is the whole class's).
+void writeFeedback(Page& p) {
+  std::error_code ec;
+  fs::create_directories(p.out / "feedback", ec);
+  for (const std::string& st : p.c.students) {
+    std::string h = htmlHead(p.a.name + " - " + st, kStudentCss);
+    h += "<p>" + htmlEscape(fill(tr("Your feedback for {}: each task, its verdict and why; for each one that failed, the goal, "
+                                    "your picture and where they differ."), {p.a.name})) + "</p>\n";
+    h += studentPart(p, st, true) + "</body></html>\n";
+    writeText(p.out / "feedback" / (studentName(st) + ".html"), h);
+  }
+}
+
 void writeHtml(Page& p) {
-  std::string h = htmlHead(p.a.name,
-      ".student{border-top:2px solid #ddd;margin-top:24px}.shots{display:flex;gap:12px;align-items:flex-start;margin:4px 0 18px}"
-      ".shots figure{margin:0}.shots figcaption{font-size:12px;color:#555}.thumb{max-width:220px;max-height:160px;border:1px solid #999}"
-      ".thumb.wide{max-width:480px}.nopic{width:220px;height:120px;border:1px dashed #999;display:flex;align-items:center;"
-      "justify-content:center;color:#777;font-size:13px}.row-reason{font-size:14px;margin:2px 0 4px}"
+  std::string h = htmlHead(p.a.name, std::string(kStudentCss) +
       "body:has(.student:target) .class,body:has(.student:target) .student:not(:target){display:none}");
   h += classPart(p);
   h += "</table>\n</div>\n<h2 class=\"class\">" + std::string(tr("Each student")) + "</h2>\n";
@@ -215,7 +265,7 @@ void printSummary(const Assignment& a, const Class& c, const std::vector<Result>
   int pass = 0, fail = 0, error = 0, missing = 0;
   for (const Result& r : rows) { pass += r.verdict == "pass"; fail += r.verdict == "fail"; error += r.verdict == "error"; missing += r.verdict == "missing"; }
   std::cout << "labgrade: "
-            << fill(tr("{}: {} x {}, {}, {}, {}, {}, {}; wrote {}, totals.csv, extras.csv, results.json, report.html"),
+            << fill(tr("{}: {} x {}, {}, {}, {}, {}, {}; wrote {}, totals.csv, extras.csv, results.json, report.html, feedback/"),
                     {a.name, plural("{} student", "{} students", (long long)c.students.size()),
                      plural("{} task", "{} tasks", (long long)a.tasks.size()), verdictPhrase("pass", pass), verdictPhrase("fail", fail),
                      verdictPhrase("error", error), verdictPhrase("missing", missing),
@@ -248,6 +298,7 @@ void writeReports(const Assignment& a, const Class& c, const std::vector<Result>
   writeCsvs(p);
   writeGradescopeOf(p);
   writeHtml(p);
+  writeFeedback(p);
   printSummary(a, c, rows, opt);
 }
 

@@ -7,6 +7,7 @@
 // a missing task scores 0, a task submitted twice counts once (the better), extra files score
 // nothing. Copy detection adds flags, not verdicts.
 #include <algorithm>
+#include <cstdlib>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -54,23 +55,48 @@ std::string colourName(double r, double g, double b) {
   return tr(best);  // in the language chosen
 }
 
-// The comparator's figures in a student's words: the colours where the pictures differ.
-// "where they differ (1204 pixels, around (310, 220) from the top left), the submission is magenta where the
-// reference is red: bluer".
+// The comparator's figures in a student's words (issue 46: the words first, and what a student
+// sees: a missing drawing, an extra one, a wrong colour). Each differing pixel is one of three:
+// the submission shows the reference's background there (the drawing is missing), the
+// reference shows its background (the submission draws more), or both draw other colours.
+// "the red drawing of the reference is missing (847 pixels, around (310, 220) from the top left)".
 std::string plainWords(const Image& ref, const Image& test, const CompareResult& cr) {
   if (cr.mask.size() != size_t(ref.width) * size_t(ref.height) || test.width != ref.width || test.height != ref.height) return "";
+  // The reference's background: its most frequent colour.
+  std::map<uint32_t, long long> count;
+  for (int y = 0; y < ref.height; y += 2)
+    for (int x = 0; x < ref.width; x += 2) {
+      const uint8_t* a = ref.at(x, y);
+      ++count[uint32_t(a[0]) << 16 | uint32_t(a[1]) << 8 | a[2]];
+    }
+  uint32_t bg = 0;
+  long long most = -1;
+  for (const auto& [c, n] : count)
+    if (n > most) { most = n; bg = c; }
+  auto isBackground = [&](const uint8_t* p) {
+    const int d[3] = {int(p[0]) - int(bg >> 16), int(p[1]) - int((bg >> 8) & 255), int(p[2]) - int(bg & 255)};
+    return std::abs(d[0]) + std::abs(d[1]) + std::abs(d[2]) < 48;
+  };
   double sr[3] = {0, 0, 0}, st[3] = {0, 0, 0};
-  long long n = 0, sx = 0, sy = 0;
+  long long n = 0, sx = 0, sy = 0, missing = 0, extra = 0;
   for (int y = 0; y < ref.height; ++y)
     for (int x = 0; x < ref.width; ++x) {
       if (cr.mask[size_t(y) * size_t(ref.width) + size_t(x)] < 2) continue;
       const uint8_t *a = ref.at(x, y), *b = test.at(x, y);
       for (int c = 0; c < 3; ++c) { sr[c] += a[c]; st[c] += b[c]; }
       ++n; sx += x; sy += y;
+      const bool refBg = isBackground(a), testBg = isBackground(b);
+      missing += !refBg && testBg;
+      extra += refBg && !testBg;
     }
   if (n == 0) return "";
   for (int c = 0; c < 3; ++c) { sr[c] /= double(n); st[c] /= double(n); }
   const std::string want = colourName(sr[0], sr[1], sr[2]), got = colourName(st[0], st[1], st[2]);
+  const std::string where = fill(tr("{} pixels, around ({}, {}) from the top left"),
+                                 {std::to_string(n), std::to_string(sx / n), std::to_string(sy / n)});
+  if (10 * missing >= 6 * n) return fill(tr("the {} drawing of the reference is missing ({})"), {want, where});
+  if (10 * extra >= 6 * n) return fill(tr("the submission draws {} where the reference has only its background ({})"), {got, where});
+  if (want != got) return fill(tr("the submission is {} where the reference is {} ({})"), {got, want, where});
   std::string how;
   static const char* more[3] = {LAB_TEXT("redder"), LAB_TEXT("greener"), LAB_TEXT("bluer")};
   static const char* less[3] = {LAB_TEXT("less red"), LAB_TEXT("less green"), LAB_TEXT("less blue")};
@@ -79,14 +105,8 @@ std::string plainWords(const Image& ref, const Image& test, const CompareResult&
     if (d > 40) how += (how.empty() ? std::string() : " " + std::string(tr("and")) + " ") + tr(more[c]);
     if (d < -40) how += (how.empty() ? std::string() : " " + std::string(tr("and")) + " ") + tr(less[c]);
   }
-  const std::string where = std::to_string(n), x = std::to_string(sx / n), y = std::to_string(sy / n);
-  std::string w = want == got
-      ? fill(tr("where they differ ({} pixels, around ({}, {}) from the top left), the submission is {} as the reference is, but not "
-                "the same {}"), {where, x, y, got, want})
-      : fill(tr("where they differ ({} pixels, around ({}, {}) from the top left), the submission is {} where the reference is {}"),
-             {where, x, y, got, want});
-  if (!how.empty()) w += ": " + how;
-  return w;
+  return how.empty() ? fill(tr("the submission is {} as the reference is, but not the same {} ({})"), {got, want, where})
+                     : fill(tr("the submission is {} as the reference is, but {} ({})"), {got, how, where});
 }
 
 // The public references, for copy detection only (never graded against): the repository's
@@ -250,7 +270,8 @@ Result gradeProgram(const Submission& sub, const Task& t, const Variant& v, cons
   r.pixels = pixelHash(picture);
   r.score = r.verdict == "pass" ? t.points : 0;
   if (r.verdict != "fail") return r;
-  if (const std::string w = plainWords(v.image, picture, cr); !w.empty()) r.reason += "; " + fill(tr("in words: {}"), {w});
+  // The words first, then the numbers (issue 46).
+  if (const std::string w = plainWords(v.image, picture, cr); !w.empty()) r.reason = w + "; " + r.reason;
   if (!why.empty()) r.reason += "; " + why;
   keepPictures(r, opt.out, v.image, picture, cr, true);
   return r;
@@ -306,7 +327,7 @@ Result gradeScreenshot(Submission& sub, const Task& t, const References& refs, c
     r.pixels = pixelHash(sub.image);
     if (r.verdict == "fail") {
       editedMetadata(r, sub.image, v, refs);
-      if (const std::string w = plainWords(v.image, sub.image, cr); !w.empty()) r.reason += "; " + fill(tr("in words: {}"), {w});
+      if (const std::string w = plainWords(v.image, sub.image, cr); !w.empty()) r.reason = w + "; " + r.reason;
       if (const std::string l = languageNote(sub.image); !l.empty()) r.reason += "; " + l;
       keepPictures(r, out, v.image, sub.image, cr, true);
     }

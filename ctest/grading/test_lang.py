@@ -113,7 +113,7 @@ check(rows.get("stipple", {}).get("verdict") == "fail" and "its labels are in an
 r, rows = grade("in-romanian-ro", "--lang", "ro")
 reason = rows.get("stipple", {}).get("reason", "")
 check("etichetele ei sunt în altă limbă (lab:lang = ro)" in reason, f"with --lang ro, the reason's note is Romanian: {reason[-160:]}")
-check("pixeli greșiți" in reason and "în cuvinte: unde diferă" in reason,
+check("pixeli greșiți" in reason and reason.startswith(("lucrarea predată", "desenul")),
       f"with --lang ro, the comparator's figures and the words are Romanian: {reason[:120]}")
 check(rows.get("stipple", {}).get("verdict") == "fail", "grades.csv keeps the English verdict (tools read it)")
 html = open(os.path.join(work, "in-romanian-ro", "report.html"), encoding="utf-8").read()

@@ -170,6 +170,13 @@ check("<h2>Flags</h2>" in html and "file-name: expected lab1.c; found Lab1.c" in
 wrong = os.path.join(work, "wrong.c")
 open(wrong, "w").write(open(program).read().replace("glColor3f (1.0, 0.0, 0.0);", "glColor3f (1.0, 0.0, 1.0);"))
 d = hand_in("radu", "radu", screenshot=False, source=wrong)
+# The course's program without its red line strip (issue 46: "white where the reference is red:
+# greener and bluer"): the words say the red drawing is missing.
+text = open(program).read()
+strip = text.index("glBegin (GL_LINE_STRIP);")
+no_strip = os.path.join(work, "no_strip.c")
+open(no_strip, "w").write(text[:strip] + text[text.index("glEnd ( );", strip) + len("glEnd ( );"):])
+hand_in("ioana.stefanescu", "ioana.stefanescu", screenshot=False, source=no_strip)
 subprocess.run([os.path.join(bindir, "primitives"), "--headless", "--scene", "stipple", "--set", "pattern=0x5555",
                 "--screenshot", os.path.join(d, "stipple.png")], check=True, capture_output=True)
 out2 = os.path.join(work, "out2")
@@ -177,14 +184,36 @@ subprocess.run([labgrade, "batch", "--assignment", asg, "--submissions", os.path
                 "--cache", os.path.join(work, "cache"), "--quiet"], capture_output=True, text=True)
 rows = list(csv.DictReader(open(os.path.join(out2, "grades.csv"), encoding="utf-8")))
 r = row("radu", "lab1")
-check(r and r["verdict"] == "fail" and "the submission is magenta where the reference is red" in r["reason"],
-      f"the reason in words: {r and r['reason'][-160:]!r}")
+check(r and r["verdict"] == "fail" and r["reason"].startswith("the submission is magenta where the reference is red ("),
+      f"the reason in words, first: {r and r['reason'][:160]!r}")
+r = row("ioana.stefanescu", "lab1")
+check(r and r["verdict"] == "fail" and r["reason"].startswith("the red drawing of the reference is missing ("),
+      f"a missing line strip, in words first: {r and r['reason'][:160]!r}")
 html = open(os.path.join(out2, "report.html"), encoding="utf-8").read()
 section = html.split('id="student-radu"')[1].split("</section>")[0]
 imgs = [x.split('"')[0] for x in section.split('<img class="')[1:]]
 srcs = [x.split('src="')[1].split('"')[0] for x in section.split("<img ")[1:]]
 check(len(srcs) == 6 and all(os.path.isfile(os.path.join(out2, s)) for s in srcs),
       f"radu's two failures: reference, submission and difference each, files that exist: {srcs}")
+
+# Per-student feedback (issue 46): feedback/<id>.html for every roster student, their rows only,
+# pictures embedded (one file to hand out), no flags, no other student's id, name or folder.
+fb = os.path.join(out2, "feedback")
+files = sorted(os.listdir(fb)) if os.path.isdir(fb) else []
+check(files == ["ana.popescu.html", "ioana.stefanescu.html", "mihai.ionescu.html", "radu.html"], f"one feedback page each: {files}")
+others = {"ana.popescu": "Ana Popescu", "ioana.stefanescu": "Ioana Ştefănescu", "mihai.ionescu": "Mihai Ionescu", "radu": "Radu Vasile",
+          "Ana Popescu ": "", "IOANA_ŞTEFĂNESCU": "", "mihai.ionscu2": "", "a.stranger": ""}
+for f in files:
+    me = f[:-5]
+    page = open(os.path.join(fb, f), encoding="utf-8").read()
+    leaked = [k for k, v in others.items() if k != me and v != others.get(me) and (k in page or (v and v in page))]
+    check(not leaked, f"{f}: no other student's id, name or folder ({leaked})")
+    check("<h2>Flags</h2>" not in page and "folder-name" not in page, f"{f}: no flags (the instructor's evidence)")
+srcs = [x.split('src="')[1].split('"')[0] for x in open(os.path.join(fb, "radu.html"), encoding="utf-8").read().split("<img ")[1:]]
+check(len(srcs) == 6 and all(x.startswith("data:image/png;base64,") for x in srcs),
+      f"radu's page: his two failures' six pictures, embedded ({[x[:30] for x in srcs]})")
+page = open(os.path.join(fb, "radu.html"), encoding="utf-8").read()
+check("the submission is magenta where the reference is red" in page and "ana.popescu" not in page, "his reasons, in words")
 
 # ---- no roster: the summary says so --------------------------------------------------------------
 plain = os.path.join(work, "plain.toml")
