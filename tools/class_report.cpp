@@ -53,15 +53,28 @@ struct Page {
   }
 };
 
-void writeCsvs(const Page& p) {
-  Csv grades({"student", "task", "chapter", "scene", "file", "verdict", "score", "max_score", "reason", "flags"});
-  for (const Result& r : p.rows)
-    grades.row({r.student, r.task, r.chapter, r.scene, r.file, r.verdict, number(r.score), number(r.max), r.reason, joined(r.flags)});
+// grades.csv and totals.csv for the catalogue (issue 46): the roster's name and email beside each
+// id, the students in the roster's order; with --csv-excel, ';', a BOM and decimal commas.
+void writeCsvs(const Page& p, bool excel) {
+  std::map<std::string, const grade::RosterEntry*> who;
+  for (const auto& e : p.c.roster) who[e.id] = &e;
+  auto name = [&](const std::string& s) { return who.count(s) ? who.at(s)->name : std::string(); };
+  auto email = [&](const std::string& s) { return who.count(s) ? who.at(s)->email : std::string(); };
+  auto num = [&](double v) {
+    std::string t = number(v);
+    if (excel) std::replace(t.begin(), t.end(), '.', ',');
+    return t;
+  };
+  Csv grades({"student", "name", "email", "task", "chapter", "scene", "file", "verdict", "score", "max_score", "reason", "flags"}, excel);
+  for (const std::string& s : p.c.students)
+    for (const Result& r : p.rowsOf(s))
+      grades.row({r.student, name(s), email(s), r.task, r.chapter, r.scene, r.file, r.verdict, num(r.score), num(r.max), r.reason,
+                  joined(r.flags)});
   writeText(p.out / "grades.csv", grades.text());
-  Csv totals({"student", "score", "max_score"});
-  for (const auto& [s, sc] : p.totals) totals.row({s, number(sc.first), number(sc.second)});
+  Csv totals({"student", "name", "email", "score", "max_score"}, excel);
+  for (const std::string& s : p.c.students) totals.row({s, name(s), email(s), num(p.total(s).first), num(p.total(s).second)});
   writeText(p.out / "totals.csv", totals.text());
-  Csv extras({"student", "file", "reason"});
+  Csv extras({"student", "file", "reason"}, excel);
   for (const auto& [s, what] : p.c.extras) {
     const size_t cut = what.find(": ");
     extras.row({s, what.substr(0, cut), cut == std::string::npos ? "" : what.substr(cut + 2)});
@@ -295,7 +308,7 @@ void printSummary(const Assignment& a, const Class& c, const std::vector<Result>
 
 void writeReports(const Assignment& a, const Class& c, const std::vector<Result>& rows, const BatchOptions& opt) {
   Page p(a, c, rows, opt.out);
-  writeCsvs(p);
+  writeCsvs(p, opt.csvExcel);
   writeGradescopeOf(p);
   writeHtml(p);
   writeFeedback(p);

@@ -176,6 +176,7 @@ int main(int argc, char** argv) {
   batch->add_option("--time-limit", bo.timeLimit, tr("seconds of wall time each submitted program (<chapter>/<scene>.c) may run, 1..20 (default 20)"));
   batch->add_option("--compile-limit", bo.compileLimit, tr("seconds each submitted program's compiler may take, 1..120 (default 30)"));
   batch->add_flag("--quiet", bo.quiet, tr("no progress lines"));
+  batch->add_flag("--csv-excel", bo.csvExcel, tr("with --assignment: grades.csv and totals.csv as Excel in a Romanian locale opens them (';' between columns, a UTF-8 BOM, decimal commas)"));
   std::string assignmentFile, student, sheetRoster, allStudents;
   bool assignmentJson = false;
   auto* assignment = app.add_subcommand("assignment", tr("Print what one student must render for an assignment file (TOML)"));

@@ -186,13 +186,14 @@ void writeText(const fs::path& p, const std::string& text) {
   if (const std::string e = writeFileAtomic(u8string(p), text); !e.empty()) throw std::runtime_error(e);
 }
 
-Csv::Csv(const std::vector<std::string>& header) {
-  for (size_t i = 0; i < header.size(); ++i) text_ += (i ? "," : "") + header[i];
+Csv::Csv(const std::vector<std::string>& header, bool excel) : sep_(excel ? ';' : ',') {
+  if (excel) text_ = "\xEF\xBB\xBF";
+  for (size_t i = 0; i < header.size(); ++i) text_ += (i ? std::string(1, sep_) : "") + header[i];
   text_ += "\n";
 }
 
 void Csv::row(const std::vector<std::string>& cells) {
-  for (size_t i = 0; i < cells.size(); ++i) text_ += (i ? "," : "") + csvField(cells[i]);
+  for (size_t i = 0; i < cells.size(); ++i) text_ += (i ? std::string(1, sep_) : "") + csvField(cells[i]);
   text_ += "\n";
 }
 

@@ -40,12 +40,15 @@ void writeText(const std::filesystem::path& p, const std::string& text);
 // A CSV table: a header line, then rows whose cells go through csvField.
 class Csv {
 public:
-  explicit Csv(const std::vector<std::string>& header);
+  // excel (--csv-excel): ';' between cells and a UTF-8 BOM first, as Excel in a Romanian locale
+  // opens a file in columns and with ș ă right; ',' and no BOM otherwise (for scripts).
+  explicit Csv(const std::vector<std::string>& header, bool excel = false);
   void row(const std::vector<std::string>& cells);
   const std::string& text() const { return text_; }
 
 private:
   std::string text_;
+  char sep_ = ',';
 };
 
 // Gradescope's format: one test per graded item, out of its points.

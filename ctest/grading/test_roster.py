@@ -245,6 +245,24 @@ for name, path, note in [("';', BOM", excel, "separated by ';'"), ("Windows-1250
                         "--quiet"], capture_output=True, text=True)
     check("4 students, 3 with a folder" in p.stdout and note in p.stdout,
           f"an Excel roster ({name}) is the same roster, and the summary says how it was read: {p.stdout.strip()[-300:]!r}")
+# The CSVs for the catalogue (issue 46): the roster's name and email beside each id, the roster's
+# order (here not the ids' order), and with --csv-excel ';', a BOM and decimal commas.
+catalogue = os.path.join(work, "catalogue.csv")
+open(catalogue, "w", encoding="utf-8").write("student,name,email\nradu,Radu Vasile,radu@example.ro\n"
+                                            "ioana.stefanescu,Ioana Ştefănescu,\nana.popescu,Ana Popescu,ana@example.ro\n")
+for flag, sep, bom in [([], ",", b""), (["--csv-excel"], ";", b"\xef\xbb\xbf")]:
+    o = os.path.join(work, "out-catalogue" + "".join(flag))
+    subprocess.run([labgrade, "batch", "--assignment", plain, "--roster", catalogue, "--submissions", os.path.join(work, "class"),
+                    "--out", o, "--cache", os.path.join(work, "cache"), "--quiet", *flag], capture_output=True)
+    raw = open(os.path.join(o, "totals.csv"), "rb").read()
+    head = bom + f"student{sep}name{sep}email{sep}score{sep}max_score\r\n".encode()
+    check(raw.startswith(head) or raw.startswith(head.replace(b"\r\n", b"\n")), f"totals.csv{' '.join(flag)}: its bytes start {raw[:60]!r}")
+    t = list(csv.DictReader(raw.decode("utf-8-sig").splitlines(), delimiter=sep))
+    check([r["student"] for r in t] == ["radu", "ioana.stefanescu", "ana.popescu"] and t[1]["name"] == "Ioana Ştefănescu"
+          and t[2]["email"] == "ana@example.ro", f"totals.csv{' '.join(flag)}: roster order, names (ş right) and emails: {t}")
+    g = list(csv.DictReader(open(os.path.join(o, "grades.csv"), "rb").read().decode("utf-8-sig").splitlines(), delimiter=sep))
+    check(g and g[0]["student"] == "radu" and g[0]["name"] == "Radu Vasile" and "email" in g[0],
+          f"grades.csv{' '.join(flag)}: the same columns and order")
 # Surname first, as the catalogue lists names: "Popescu Ana" is ana.popescu's folder.
 surname = os.path.join(work, "class-surname")
 shutil.copytree(os.path.join(work, "class", "Ana Popescu"), os.path.join(surname, "Popescu Ana"))
