@@ -21,6 +21,7 @@ namespace lab::cls {
 struct Variant {
   std::string chapter, scene, size;
   KeyValues params;
+  std::string lang = "en";  // its labels' language (a screenshot made in Romanian is graded against one in Romanian)
   std::string key;   // the cache key
   std::string path;  // the rendered PNG
   Image image;
@@ -33,12 +34,19 @@ struct References {
   std::map<std::string, Variant> variants;                             // key -> variant
   std::map<std::pair<std::string, std::string>, std::string> variantOf;  // (student, task) -> key
   std::map<std::string, std::string> publicOf;                         // task -> key of the scene's defaults
+  // (student, task) -> the key of their variant with labels in another language (issue 46: a right
+  // screenshot made in a Romanian window failed against the English reference): where one of
+  // their screenshots says lab:lang ro.
+  std::map<std::pair<std::string, std::string>, std::string> localOf;
   const Variant& of(const std::string& student, const std::string& task) const { return variants.at(variantOf.at({student, task})); }
 };
 // The variants of every (student, task), and each task's default render (copy detection),
 // rendered into `cache` where they are not there yet (one chapter process per list of variants,
 // the lists in parallel), then read.
-References renderReferences(const Assignment& a, const std::vector<std::string>& students, const BatchOptions& opt,
+struct Class;
+// Every variant the class's students need (their screenshots' languages among them), rendered
+// or taken from the cache.
+References renderReferences(const Assignment& a, const Class& c, const BatchOptions& opt,
                             const std::filesystem::path& cache);
 // Where rendered references are kept when --cache is not given.
 std::string defaultCache();

@@ -34,8 +34,8 @@ std::string hex(uint64_t h) {
 // The chapter program's arguments that render `v` into `out`.
 std::vector<std::string> renderArgs(const Variant& v, const std::string& out) {
   // --lang en: the references' labels in English, as the task sheet's lines render them, whatever
-  // the grading machine's language.
-  std::vector<std::string> args{"--headless", "--lang", "en", "--scene", v.scene};
+  // the grading machine's language; another language only for a student whose screenshot has it.
+  std::vector<std::string> args{"--headless", "--lang", v.lang, "--scene", v.scene};
   if (!v.size.empty()) args.insert(args.end(), {"--size", v.size});
   for (const auto& [k, val] : v.params) args.insert(args.end(), {"--set", k + "=" + val});
   args.insert(args.end(), {"--screenshot", out});
@@ -141,8 +141,8 @@ void renderChapter(const std::vector<Variant*>& vs, const std::string& binDir, c
 
 // The cache key of a task's variant: what the picture depends on, the chapter program's build
 // included (a rebuilt program renders its references anew).
-std::string keyOf(const Task& t, const KeyValues& p, const std::string& binDir) {
-  std::string k = t.chapter + '\0' + t.scene + '\0' + t.size;
+std::string keyOf(const Task& t, const KeyValues& p, const std::string& binDir, const std::string& lang = "en") {
+  std::string k = t.chapter + '\0' + t.scene + '\0' + t.size + (lang == "en" ? "" : '\0' + std::string("lang=") + lang);
   for (const auto& [pk, pv] : p) k += '\0' + pk + '=' + pv;
   struct stat st {};
   const std::string exe = (fs::path(binDir) / t.chapter).string();
@@ -186,16 +186,28 @@ std::string checkCache(const fs::path& dir) {
   return "";
 }
 
-References renderReferences(const Assignment& a, const std::vector<std::string>& students, const BatchOptions& opt,
-                            const fs::path& cache) {
+References renderReferences(const Assignment& a, const Class& c, const BatchOptions& opt, const fs::path& cache) {
   References refs;
-  auto add = [&](const Task& t, const KeyValues& p) {
-    const std::string k = keyOf(t, p, opt.binDir);
-    if (!refs.variants.count(k)) refs.variants[k] = Variant{t.chapter, t.scene, t.size, p, k, "", {}, "", ""};
+  auto add = [&](const Task& t, const KeyValues& p, const std::string& lang = "en") {
+    const std::string k = keyOf(t, p, opt.binDir, lang);
+    if (!refs.variants.count(k)) refs.variants[k] = Variant{t.chapter, t.scene, t.size, p, lang, k, "", {}, "", ""};
     return k;
   };
-  for (const std::string& s : students)
+  for (const std::string& s : c.students)
     for (const Task& t : a.tasks) refs.variantOf[{s, t.name}] = add(t, parametersFor(a, t, s));
+  // A screenshot made in another language the suite speaks: its student's screenshot tasks get a
+  // reference in that language too (the interface's language never costs marks).
+  // (Each screenshot's header is read here for it, before the references are rendered in one go.)
+  for (const Submission& sub : c.subs) {
+    if (lowerAscii(sub.path.extension().string()) != ".png") continue;
+    Image head;
+    if (!probeImage(sub.path.string(), head).ok) continue;
+    const auto it = head.metadata.find("lab:lang");
+    if (it == head.metadata.end() || it->second == "en" || !knownLanguage(it->second)) continue;
+    for (const Task& t : a.tasks)
+      if (t.source.empty() && !refs.localOf.count({sub.student, t.name}))
+        refs.localOf[{sub.student, t.name}] = add(t, parametersFor(a, t, sub.student), it->second);
+  }
   // The public reference's variant (the scene at its defaults), for copy detection.
   for (const Task& t : a.tasks) refs.publicOf[t.name] = add(t, {});
   const std::vector<std::vector<Variant*>> todo = renderLists(refs.variants, jobsFor(opt.jobs));

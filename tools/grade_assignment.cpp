@@ -303,7 +303,12 @@ void editedMetadata(Result& r, const Image& got, const Variant& v, const Referen
 
 // A screenshot graded against the student's variant of `t`; sub.image holds its header.
 Result gradeScreenshot(Submission& sub, const Task& t, const References& refs, const fs::path& out) {
-  const Variant& v = refs.of(sub.student, t.name);
+  // Against the reference in the screenshot's own language when it has one the suite speaks.
+  const auto lang = sub.image.metadata.find("lab:lang");
+  const auto local = refs.localOf.find({sub.student, t.name});
+  const bool inItsLanguage = lang != sub.image.metadata.end() && local != refs.localOf.end() &&
+                             refs.variants.at(local->second).lang == lang->second;
+  const Variant& v = inItsLanguage ? refs.variants.at(local->second) : refs.of(sub.student, t.name);
   Result r = resultFor(sub, t, v);
   r.submitted = sub.path;
   if (const std::string want = t.name + ".png"; sub.file != want && lowerAscii(sub.file) == lowerAscii(want))
@@ -328,7 +333,7 @@ Result gradeScreenshot(Submission& sub, const Task& t, const References& refs, c
     if (r.verdict == "fail") {
       editedMetadata(r, sub.image, v, refs);
       if (const std::string w = plainWords(v.image, sub.image, cr); !w.empty()) r.reason = w + "; " + r.reason;
-      if (const std::string l = languageNote(sub.image); !l.empty()) r.reason += "; " + l;
+      if (const std::string l = inItsLanguage ? "" : languageNote(sub.image); !l.empty()) r.reason += "; " + l;
       keepPictures(r, out, v.image, sub.image, cr, true);
     }
   }
@@ -524,7 +529,7 @@ int gradeAssignment(const BatchOptions& opt) {
   Class c = collectClass(opt.submissions, std::move(roster), rosterPath);
   c.rosterNotes.insert(c.rosterNotes.begin(), rosterNotes.begin(), rosterNotes.end());
   setStudentNames(c.students);
-  const References refs = renderReferences(a, c.students, opt, cache);
+  const References refs = renderReferences(a, c, opt, cache);
   auto byTask = gradeSubmissions(c, a, refs, opt);
   std::vector<Result> rows = bestRows(c, a, byTask);
   detectCopies(rows, a, refs, publicDirs);

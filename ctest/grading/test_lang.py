@@ -103,16 +103,40 @@ r, rows = grade("ro-machine", "--lang", "en")
 check(r.returncode == 0 and [rows.get(t, {}).get("verdict") for t in ("first-program", "stipple")] == ["pass", "pass"],
       f"graded on a Romanian machine, the sheet's pictures pass: exit {r.returncode}, {[(t, x['verdict'], x['reason'][:80]) for t, x in rows.items()]}")
 
-# The same task rendered in Romanian: its labels are another font and other words.
+# The same task rendered in Romanian (issue 46): its labels are another font and other words, and
+# the picture is right: it is graded against the reference in Romanian, and passes.
 stip = [c for c in commands if "--scene stipple" in c][0]
 r = run(shlex.split(stip.replace("--lang en", "--lang ro")), RO, cwd=ioana)
 r, rows = grade("in-romanian", "--lang", "en")
 reason = rows.get("stipple", {}).get("reason", "")
-check(rows.get("stipple", {}).get("verdict") == "fail" and "its labels are in another language (lab:lang = ro)" in reason
-      and "--lang en" in reason, f"a picture in Romanian fails, and says why: {reason[-220:]}")
+check(rows.get("stipple", {}).get("verdict") == "pass" and "another language" not in reason,
+      f"a right picture in Romanian passes (its reference is rendered in Romanian): {rows.get('stipple', {}).get('verdict')} {reason[-220:]}")
+# A wrong picture in Romanian: its own screenshot with a black bar painted over the patterns (the
+# metadata kept): a fail on its pixels, its reason in Romanian, no note about the language.
+def paint_bar(png):
+    import struct
+    import zlib
+    from gradecheck import rows as png_rows
+    w, h, ch, lines = png_rows(png)
+    for y in range(h // 3, h // 3 + 40):
+        lines[y][:w * ch] = bytes([0, 0, 0, 255][:ch]) * w
+    d = open(png, "rb").read()
+    i, keep = 8, b""
+    while i < len(d):
+        n = struct.unpack(">I", d[i:i + 4])[0]
+        if d[i + 4:i + 8] not in (b"IDAT", b"IEND"):
+            keep += d[i:i + 12 + n]
+        i += 12 + n
+    idat = zlib.compress(b"".join(b"\0" + bytes(line) for line in lines))
+    chunk = struct.pack(">I", len(idat)) + b"IDAT" + idat + struct.pack(">I", zlib.crc32(b"IDAT" + idat))
+    open(png, "wb").write(d[:8] + keep + chunk + struct.pack(">I", 0) + b"IEND" + struct.pack(">I", zlib.crc32(b"IEND")))
+
+
+paint_bar(os.path.join(ioana, "stipple.png"))
 r, rows = grade("in-romanian-ro", "--lang", "ro")
 reason = rows.get("stipple", {}).get("reason", "")
-check("etichetele ei sunt în altă limbă (lab:lang = ro)" in reason, f"with --lang ro, the reason's note is Romanian: {reason[-160:]}")
+check(rows.get("stipple", {}).get("verdict") == "fail" and "altă limbă" not in reason,
+      f"a wrong picture in Romanian fails on its pixels, not its language: {reason[-160:]}")
 check("pixeli greșiți" in reason and reason.startswith(("lucrarea predată", "desenul")),
       f"with --lang ro, the comparator's figures and the words are Romanian: {reason[:120]}")
 check(rows.get("stipple", {}).get("verdict") == "fail", "grades.csv keeps the English verdict (tools read it)")
@@ -121,5 +145,5 @@ for want in ('<html lang="ro">', "<h2>Studenți</h2>", "<h2>Sarcini</h2>", "<h2>
              "<th>punctaj</th>", ">picat</td>", "1 picat</span>", "referința (ținta sarcinii)"):
     check(want in html, f"the Romanian report has {want}")
 english = open(os.path.join(work, "in-romanian", "report.html"), encoding="utf-8").read()
-check('<html lang="en">' in english and "<h2>Students</h2>" in english and ">fail</td>" in english, "--lang en: the report is English")
+check('<html lang="en">' in english and "<h2>Students</h2>" in english and ">pass</td>" in english, "--lang en: the report is English")
 finish()
