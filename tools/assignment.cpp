@@ -60,7 +60,7 @@ std::string valueText(const std::string& file, const std::string& ctx, const tom
 }  // namespace
 
 std::pair<int, std::string> grade::runProgram(const std::string& exe, const std::vector<std::string>& args,
-                                              std::string* allErr) {
+                                              std::string* allErr, bool withStdout) {
   int pipeFd[2];
   // Close-on-exec: a program started by another thread meanwhile must not hold our pipe open.
   if (pipe2(pipeFd, O_CLOEXEC) != 0) return {-1, "cannot create a pipe"};
@@ -73,7 +73,8 @@ std::pair<int, std::string> grade::runProgram(const std::string& exe, const std:
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, pipeFd[1], 2);  // stderr into the pipe
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  if (withStdout) posix_spawn_file_actions_adddup2(&actions, pipeFd[1], 1);
+  else posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
   pid_t pid = -1;
   const int spawned = posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
@@ -231,6 +232,42 @@ Assignment parseAssignment(const std::string& text, const std::string& path) {
   return a;
 }
 
+namespace {
+// Two spellings of one parameter value: "0x00FF" and "0x00ff", "1" and "1.0".
+bool sameValue(const std::string& a, const std::string& b) {
+  if (grade::lowerAscii(a) == grade::lowerAscii(b)) return true;
+  char *ea = nullptr, *eb = nullptr;
+  const double x = a.compare(0, 2, "0x") == 0 ? double(std::strtoll(a.c_str(), &ea, 16)) : std::strtod(a.c_str(), &ea);
+  const double y = b.compare(0, 2, "0x") == 0 ? double(std::strtoll(b.c_str(), &eb, 16)) : std::strtod(b.c_str(), &eb);
+  return !a.empty() && !b.empty() && *ea == 0 && *eb == 0 && x == y;
+}
+
+// A vary list holding the scene's default, where every fixed parameter is at its default too:
+// the students drawn it have the public reference's picture as their goal, so handing in the
+// public file is not flagged (issue 46). `listing`: the chapter's --list-params ("  name  default
+// range  help" lines). "" or the warning.
+std::string defaultInVary(const Task& t, const std::string& listing) {
+  std::map<std::string, std::string> defaults;
+  std::istringstream lines(listing);
+  for (std::string l; std::getline(lines, l);) {
+    if (l.compare(0, 2, "  ") != 0 || l.size() < 3 || l[2] == ' ') continue;
+    std::istringstream w(l);
+    std::string name, value;
+    if (w >> name >> value) defaults[name] = value;
+  }
+  for (const auto& [k, v] : t.set)
+    if (!defaults.count(k) || !sameValue(defaults.at(k), v)) return "";
+  for (const auto& [k, values] : t.vary)
+    for (const std::string& v : values)
+      if (defaults.count(k) && sameValue(defaults.at(k), v))
+        return fill(tr("task '{}': vary {} holds {}, the scene's default: the students who draw it have the public reference "
+                       "(reference_images/{}/{}.png) as their goal, and handing that file in is not flagged; leave the "
+                       "default out of the list"),
+                    {t.name, k, v, t.chapter, t.scene});
+  return "";
+}
+}  // namespace
+
 Assignment loadAssignment(const std::string& path, const std::string& binDir) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) fail(path, tr("not a readable file"));
@@ -250,7 +287,7 @@ Assignment loadAssignment(const std::string& path, const std::string& binDir) {
   // (every --set is checked as it is read, so each value of a vary list is given in turn; the
   // last one wins, and each was checked on the way), the tasks in parallel, the first error in
   // the file's order reported.
-  std::vector<std::string> errors(a.tasks.size());
+  std::vector<std::string> errors(a.tasks.size()), warnings(a.tasks.size());
   std::atomic<size_t> next{0};
   auto work = [&] {
     for (size_t i = next++; i < a.tasks.size(); i = next++) {
@@ -261,8 +298,10 @@ Assignment loadAssignment(const std::string& path, const std::string& binDir) {
       for (const auto& [k, values] : task.vary)
         for (const std::string& v : values) args.insert(args.end(), {"--set", k + "=" + v});
       args.push_back("--list-params");
-      const auto [rc, err] = grade::runProgram((fs::path(binDir) / task.chapter).string(), args);
+      std::string listing;
+      const auto [rc, err] = grade::runProgram((fs::path(binDir) / task.chapter).string(), args, &listing, true);
       if (rc != 0) errors[i] = "task '" + task.name + "': " + (err.empty() ? task.chapter + " refused it (exit " + std::to_string(rc) + ")" : err);
+      else warnings[i] = defaultInVary(task, listing);
     }
   };
   std::vector<std::thread> pool;
@@ -270,6 +309,8 @@ Assignment loadAssignment(const std::string& path, const std::string& binDir) {
   for (auto& t : pool) t.join();
   for (const std::string& e : errors)
     if (!e.empty()) fail(path, e);
+  for (const std::string& w : warnings)
+    if (!w.empty()) a.warnings.push_back(w);
   return a;
 }
 
@@ -397,6 +438,7 @@ int cmdAssignment(const std::string& file, const std::string& student, bool json
   const std::vector<RosterEntry> roster = rosterPath.empty() ? std::vector<RosterEntry>{} : grade::loadRoster(rosterPath);
   auto label = [](const RosterEntry& e) { return e.name.empty() ? e.id : e.id + " (" + e.name + ")"; };
   if (!allDir.empty()) {
+    for (const std::string& w : a.warnings) std::cerr << "labgrade: " << tr("warning:") << " " << w << "\n";
     if (roster.empty())
       throw std::invalid_argument(fill(tr("--all-students '{}' needs a roster (--roster FILE, or roster = in the assignment)"), {allDir}));
     std::error_code ec;
@@ -441,6 +483,7 @@ int cmdAssignment(const std::string& file, const std::string& student, bool json
 
 int cmdGradescopeBundle(const std::string& file, const std::string& out, const std::string& binDir, const std::string& sourceDir) {
   const Assignment a = loadAssignment(file, binDir);  // a bad file is refused before anything is written
+  for (const std::string& w : a.warnings) std::cerr << "labgrade: " << tr("warning:") << " " << w << "\n";
   std::error_code ec;
   if (fs::exists(out, ec) && !fs::is_empty(out, ec))
     throw std::invalid_argument(fill(tr("--out '{}' is not empty (the bundle is made in a new folder)"), {out}));

@@ -27,6 +27,7 @@ struct Assignment {
   std::string path, name, seed;
   std::string roster;  // [assignment] roster = "students.csv": the path, made relative to the file's folder
   std::vector<Task> tasks;
+  std::vector<std::string> warnings;  // what loadAssignment found doubtful, a line each (a vary list holding the default)
 };
 
 // Only the file's own checks (TOML, keys, types, names, sizes): no program is started. What

@@ -285,6 +285,7 @@ void printSummary(const Assignment& a, const Class& c, const std::vector<Result>
                      plural("{} extra file", "{} extra files", (long long)c.extras.size()), (fs::path(opt.out) / "grades.csv").string()})
             << "\n";
   for (const std::string& n : c.rosterNotes) std::cout << "labgrade: " << n << "\n";
+  for (const std::string& w : a.warnings) std::cout << "labgrade: " << tr("warning:") << " " << w << "\n";
   if (c.roster.empty())
     std::cout << "labgrade: "
               << fill(tr("no roster: the students are the folders in {} (a student with no folder is not listed; --roster FILE lists everyone)"),

@@ -42,8 +42,9 @@ std::string parameterDifference(const std::string& got, const std::string& want)
 std::string languageNote(const Image& submitted);
 // Runs exe with args: its exit status and the message of its first stderr line (the part after
 // "error: "); allErr, when given, receives the whole of stderr.
+// withStdout: stdout goes into allErr too (a program's listing, e.g. --list-params).
 std::pair<int, std::string> runProgram(const std::string& exe, const std::vector<std::string>& args,
-                                       std::string* allErr = nullptr);
+                                       std::string* allErr = nullptr, bool withStdout = false);
 std::string readBytes(const std::filesystem::path& p);
 bool isInside(const std::filesystem::path& child, const std::filesystem::path& parent);
 // The files under a student's folder (links not followed), and what cannot be graded there.

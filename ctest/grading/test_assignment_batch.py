@@ -151,7 +151,7 @@ p = subprocess.run([labgrade, "batch", "--assignment", asg, "--submissions", sub
 check(p.returncode == 1, f"exit 1 (not everything passed): {p.returncode} {p.stderr.strip()[-300:]}")
 rows = list(csv.DictReader(open(os.path.join(out, "grades.csv"), encoding="utf-8")))
 check(len(rows) == 9 * 3, f"one row per (student, task): {len(rows)}")
-check(list(rows[0].keys()) == ["student", "task", "chapter", "scene", "file", "verdict", "score", "max_score", "reason", "flags"], "the columns")
+check(list(rows[0].keys()) == ["student", "name", "email", "task", "chapter", "scene", "file", "verdict", "score", "max_score", "reason", "flags"], "the columns")
 
 
 def row(s, t):

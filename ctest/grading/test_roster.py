@@ -108,13 +108,22 @@ check(typo.returncode == 2 and typo.stdout == "" and "not on the roster" in typo
 stranger = sheet("mallory")
 check(stranger.returncode == 2 and len(stranger.stderr.strip().splitlines()) == 1, f"a stranger: refused ({stranger.stderr.strip()!r})")
 sheets = os.path.join(work, "sheets")
-p = subprocess.run([labgrade, "assignment", asg, "--all-students", sheets], capture_output=True, text=True)
+p = p_all = subprocess.run([labgrade, "assignment", asg, "--all-students", sheets], capture_output=True, text=True)
 files = sorted(os.listdir(sheets)) if os.path.isdir(sheets) else []
 check(p.returncode == 0 and files == ["ana.popescu.txt", "ioana.stefanescu.txt", "mihai.ionescu.txt", "radu.txt"],
       f"--all-students writes every roster student's sheet: {files} {p.stderr.strip()!r}")
 check(files and open(os.path.join(sheets, "ana.popescu.txt"), encoding="utf-8").read() == s.stdout, "each the same as --student's")
 p = subprocess.run([labgrade, "assignment", asg], capture_output=True, text=True)
 check(p.returncode == 2 and "--student" in p.stderr, f"neither --student nor --all-students: one line ({p.stderr.strip()!r})")
+# A vary list holding the scene's default (pattern 0x00FF; issue 46): whoever draws it has the public
+# reference as their goal, so the instructor is warned when the assignment is read; without the
+# default, no warning.
+check("warning: task 'stipple': vary pattern holds 0x00FF, the scene's default" in p_all.stderr,
+      f"--all-students warns of the default in a vary list: {p_all.stderr.strip()[-200:]!r}")
+no_default = os.path.join(work, "no-default.toml")
+open(no_default, "w").write(open(asg).read().replace('"0x00FF", ', ""))
+p = subprocess.run([labgrade, "assignment", no_default, "--all-students", os.path.join(work, "sheets-nd")], capture_output=True, text=True)
+check(p.returncode == 0 and "warning" not in p.stderr, f"without the default, no warning: {p.stderr.strip()!r}")
 
 # ---- a class ---------------------------------------------------------------------------------------
 hand_in("Ana Popescu", "ana.popescu", source=program, name="Lab1.c")                 # her name as she writes it, Windows casing
@@ -127,6 +136,7 @@ out = os.path.join(work, "out")
 p = subprocess.run([labgrade, "batch", "--assignment", asg, "--submissions", os.path.join(work, "class"), "--out", out,
                     "--cache", os.path.join(work, "cache"), "--quiet"], capture_output=True, text=True)
 check(p.returncode == 1, f"graded (exit 1: not all pass): {p.stderr.strip()[-300:]}")
+check("warning: task 'stipple': vary pattern holds 0x00FF" in p.stdout, "the class's summary warns of it too")
 rows = list(csv.DictReader(open(os.path.join(out, "grades.csv"), encoding="utf-8")))
 
 
