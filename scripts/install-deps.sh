@@ -4,6 +4,7 @@
 #   scripts/install-deps.sh          everything: build, test and grade (what CI and scripts/test.sh use)
 #   scripts/install-deps.sh --run    what building and running a chapter needs (scripts/demo.sh): no
 #                                    test tools, no browser, no clang, no Xvfb (issue 46)
+#   scripts/install-deps.sh --grade  that and what grading needs: the sandbox (scripts/build-grader.sh)
 # (as root, or with sudo available)
 set -euo pipefail
 
@@ -40,10 +41,13 @@ TEST_PACKAGES=(
   libx11-dev              # ctest/export/xcapture.c reads a freeglut window back from Xvfb
   clang libclang-rt-14-dev   # bench/fuzz.sh: libFuzzer targets (fuzz/)
 )
+# Grading a class (labgrade, scripts/build-grader.sh): the chapters and the sandbox.
+GRADE_PACKAGES=(bubblewrap ccache lld)
 case "${1:-}" in
   --run) PACKAGES=("${RUN_PACKAGES[@]}") ;;
+  --grade) PACKAGES=("${RUN_PACKAGES[@]}" "${GRADE_PACKAGES[@]}") ;;
   "") PACKAGES=("${RUN_PACKAGES[@]}" "${TEST_PACKAGES[@]}") ;;
-  *) echo "install-deps: unknown option '$1' (allowed: --run, or nothing for everything)" >&2; exit 2 ;;
+  *) echo "install-deps: unknown option '$1' (allowed: --run, --grade, or nothing for everything)" >&2; exit 2 ;;
 esac
 
 missing=()
