@@ -62,7 +62,7 @@ function(lab_bad_input name code)
 endfunction()
 set(P $<TARGET_FILE:primitives>)
 # The cases that need nothing made first: ctest/cli/bad_input.cases, one line each.
-file(STRINGS "${T}/cli/bad_input.cases" _cases)
+file(STRINGS "${T}/cli/bad_input.cases" _cases ENCODING UTF-8)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${T}/cli/bad_input.cases")
 foreach(_case IN LISTS _cases)
   if(_case MATCHES "^#" OR _case STREQUAL "")

@@ -83,21 +83,6 @@ std::string trim(const std::string& s) {
   return a == std::string::npos ? "" : s.substr(a, b - a + 1);
 }
 
-// Levenshtein distance, for "did you mean".
-size_t distance(const std::string& a, const std::string& b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diag = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
 
 }  // namespace
 
@@ -257,7 +242,7 @@ FolderMatch matchFolder(const std::vector<RosterEntry>& roster, const std::strin
     for (const std::string& s : {roster[i].id, roster[i].name}) {
       if (s.empty()) continue;
       const std::string g = foldName(s);
-      const size_t d = distance(f, g), allowed = std::max<size_t>(1, std::min(f.size(), g.size()) / 4);
+      const size_t d = editDistance(f, g), allowed = std::max<size_t>(1, std::min(f.size(), g.size()) / 4);
       if (d <= allowed && d < best) {
         best = d;
         m.closest = int(i);

@@ -257,8 +257,20 @@ void refuseWith(const Request& req, const char* what, std::initializer_list<cons
 
 bool given(const Request& req, const char* name) { return std::find(req.given.begin(), req.given.end(), name) != req.given.end(); }
 
+// Which chapter answers a numbered exercise or example of the notes, by its section (COURSE.md):
+// "5.6.1" -> lighting. "" for a number of no section the suite has.
+std::string chapterOfSection(const std::string& id) {
+  static const std::pair<const char*, const char*> prefixes[] = {
+      {"6.4.1", "blending"}, {"6.4.2", "fog"}, {"6.3", "fog"}, {"8.1", "quadrics"}, {"8.2", "bezier"}, {"8.3", "bezier"},
+      {"1.", "primitives"}, {"2.", "primitives"}, {"3.", "transforms"}, {"4.", "viewing"}, {"5.", "lighting"},
+      {"6.", "blending"}, {"7.", "textures"}};
+  for (const auto& [prefix, chapter] : prefixes)
+    if (id.compare(0, std::strlen(prefix), prefix) == 0) return chapter;
+  return "";
+}
+
 // --exercise ID / --example ID (or all).
-void answerExercise(const Request& req) {
+void answerExercise(const Request& req, const std::string& chapter) {
   const bool isExample = req.exercise.empty();
   const std::string id = isExample ? req.example : req.exercise;
   if (id == "all") {  // every exercise (or example) of the chapter; with --json, one array
@@ -285,24 +297,61 @@ void answerExercise(const Request& req) {
     if (e.id == id) { printExercise(e, req.json); return; }
     known += (known.empty() ? "" : ", ") + e.id;
   }
+  // Another chapter's number (issue 46: primitives --exercise 5.6.1): say whose it is.
+  if (const std::string owner = chapterOfSection(id); !owner.empty() && owner != chapter)
+    throw UsageError(fill(isExample ? tr("{} is an example of {}, not of {}: run {} --example {}")
+                                    : tr("{} is an exercise of {}, not of {}: run {} --exercise {}"),
+                          {id, owner, chapter, owner, id}));
   const std::string allowed = known.empty() ? std::string(tr("none in this chapter")) : known + ", all";
   throw UsageError(fill(isExample ? tr("unknown example '{}' (allowed: {})") : tr("unknown exercise '{}' (allowed: {})"), {id, allowed}));
 }
 
 }  // namespace
 
+// CLI11's own messages in our words and the language chosen (issue 46), for the errors a student
+// meets: an option without its value, a value that is not a number, two options that exclude
+// each other; anything else as CLI11 says it.
+static std::string parseErrorMessage(const CLI::ParseError& e, const CLI::App& app) {
+  std::string msg = e.what();
+  std::replace(msg.begin(), msg.end(), '\n', ' ');
+  const std::string kind = e.get_name();
+  const std::string first = msg.substr(0, msg.find_first_of(": "));
+  if (kind == "ArgumentMismatch" && first.compare(0, 2, "--") == 0) return fill(tr("{} needs a value (see --help)"), {first});
+  if (kind == "ConversionError" && msg.find(" = ") != std::string::npos) {
+    const size_t at = msg.find(": "), eq = msg.find(" = ");
+    if (at != std::string::npos && at < eq)
+      return fill(tr("invalid value '{}' for {} (see --help)"), {msg.substr(eq + 3), msg.substr(at + 2, eq - at - 2)});
+  }
+  if (kind == "ExcludesError" && msg.find(" excludes ") != std::string::npos)
+    return fill(tr("{} and {}: one at a time (see --help)"), {first, msg.substr(msg.find(" excludes ") + 10)});
+  (void)app;
+  return msg + " " + tr("(see --help)");
+}
+
 bool parseCommandLine(int argc, char** argv, RunConfig& cfg, Request& req) {
   if (const std::string e = chooseLanguage(argc, argv); !e.empty()) throw UsageError(e);
   Parser p(cfg, req);
+  // What CLI11 would call "extras" is checked here, in argv's order and our words (issue 46: "The
+  // following arguments were not expected: lines --secne", the value before its option).
+  p.app.allow_extras();
   try {
     p.app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
     std::cout << p.app.help();
     return false;
   } catch (const CLI::ParseError& e) {
-    std::string msg = e.what();
-    std::replace(msg.begin(), msg.end(), '\n', ' ');
-    throw UsageError(msg + " (see --help)");
+    throw UsageError(parseErrorMessage(e, p.app));
+  }
+  if (const std::vector<std::string> rest = p.app.remaining(); !rest.empty()) {
+    const auto opt = std::find_if(rest.begin(), rest.end(), [](const std::string& a) { return a.size() > 1 && a[0] == '-'; });
+    if (opt == rest.end()) throw UsageError(fill(tr("unexpected argument '{}' (every option starts with --; see --help)"), {rest.front()}));
+    const std::string name = opt->substr(0, opt->find('='));
+    std::vector<std::string> names;
+    for (const CLI::Option* o : p.app.get_options())
+      for (const std::string& l : o->get_lnames()) names.push_back("--" + l);
+    const std::string near = closestWord(name, names);
+    throw UsageError(near.empty() ? fill(tr("unknown option '{}' (see --help)"), {name})
+                                  : fill(tr("unknown option '{}': did you mean {}? (see --help)"), {name, near}));
   }
   for (const CLI::Option* o : p.app.get_options())
     if (o->count() > 0) req.given.push_back(o->get_name());  // "--long" (the first long name)
@@ -364,7 +413,7 @@ bool answerInformational(const RunConfig& cfg, const Request& req) {
     return true;
   }
   if (!req.exercise.empty() || !req.example.empty()) {
-    answerExercise(req);
+    answerExercise(req, cfg.chapter);
     return true;
   }
   if (req.json) throw UsageError(tr("--json goes with --exercise or --example"));
@@ -389,7 +438,13 @@ void chooseScenes(RunConfig& cfg, const Request& req) {
   } else {
     for (auto* s : ordered)
       if (s->name == scene) chosen.push_back(s);
-    if (chosen.empty()) throw UsageError(fill(tr("unknown scene '{}' (allowed: {}, all)"), {scene, sceneNames(false)}));
+    if (chosen.empty()) {
+      std::vector<std::string> names{"all"};
+      for (auto* s : ordered) names.push_back(s->name);
+      if (const std::string near = closestWord(scene, names); !near.empty())
+        throw UsageError(fill(tr("unknown scene '{}': did you mean {}? (allowed: {}, all)"), {scene, near, sceneNames(false)}));
+      throw UsageError(fill(tr("unknown scene '{}' (allowed: {}, all)"), {scene, sceneNames(false)}));
+    }
     if (cfg.legacy && !chosen.front()->legacy)
       throw UsageError(fill(tr("scene '{}' has no legacy twin (scenes with one: {})"), {scene, sceneNames(true)}));
   }

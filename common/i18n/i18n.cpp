@@ -1,5 +1,6 @@
 #include "common/i18n/i18n.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -191,6 +192,33 @@ bool readMo(const std::string& b, void (*entry)(const std::string&, const std::s
     entry(id, str, user);
   }
   return true;
+}
+
+size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diag = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string closestWord(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  size_t bestD = std::string::npos;
+  for (const std::string& c : candidates) {
+    const size_t shorter = std::min(word.size(), c.size());
+    const size_t allowed = std::max<size_t>(shorter >= 6 ? 2 : 1, shorter / 4);
+    const size_t d = editDistance(word, c);
+    if (d <= allowed && d < bestD) { bestD = d; best = c; }
+  }
+  return best;
 }
 
 }  // namespace lab

@@ -8,6 +8,7 @@
 #pragma once
 #include <initializer_list>
 #include <string>
+#include <vector>
 
 namespace lab {
 
@@ -51,6 +52,12 @@ int romanianPluralForm(long long n);
 // The catalogue's entries (msgid -> msgstr) as read from a .mo file's bytes; false on a file that
 // is not one (a test's own bytes, the built-in catalogue).
 bool readMo(const std::string& bytes, void (*entry)(const std::string& id, const std::string& str, void*), void* user);
+
+// "Did you mean ...?" (issue 46): Levenshtein's distance of two words (bytes), and the candidate
+// closest to `word` when it is close (at most a quarter of the shorter's length, at least 1, 2 for
+// words of 6 or more), else "". A student's typo, an instructor's roster id.
+size_t editDistance(const std::string& a, const std::string& b);
+std::string closestWord(const std::string& word, const std::vector<std::string>& candidates);
 
 }  // namespace lab
 
