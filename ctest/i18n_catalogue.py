@@ -70,6 +70,13 @@ header_rule = re.search(r"Plural-Forms: nplurals=3; plural=(.*?);\\n", open(po, 
 code = open(os.path.join(root, "common", "i18n", "i18n.cpp"), encoding="utf-8").read()
 if not header_rule or f"plural={header_rule.group(1)}, the header of po/ro.po" not in code:
     fails.append("po/ro.po's Plural-Forms is not the rule common/i18n/i18n.cpp's romanianPluralForm states")
+# A translation that is another message's (issue 49: separate_specular's angle read "(x, y, z) al
+# sursei punctuale", shadows' light "sfera rotită ... (grade)"): the marks a msgid carries into its
+# Romanian unchanged must be there, and no mark the msgid lacks.
+marks = {"(x, y, z)": "(x, y, z)", "(degrees)": "(grade)"}
+swapped = [k for k, v in romanian.items() for en, ro in marks.items() if (en in k) != (ro in v) and v]
+if swapped:
+    fails.append(f"a translation that does not match its msgid's (x, y, z) / (degrees): {swapped[:3]}")
 for f in fails:
     print("FAIL", f)
 if not fails:
