@@ -1,6 +1,7 @@
 // labgrade batch --assignment's files: grades.csv, totals.csv, extras.csv, Gradescope's JSON,
 // report.html, and the summary on stdout.
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -191,14 +192,30 @@ std::string studentPart(Page& p, const std::string& st, bool feedback = false) {
     for (const auto& [who, file] : p.c.extras)
       if (who != st) others.push_back(who);
     std::sort(others.begin(), others.end(), [](const std::string& x, const std::string& y) { return x.size() > y.size(); });
-    // Each name becomes a mark first (no name is found inside another's replacement), then the words.
-    const std::string mark = "\x01";
-    for (const std::string& o : others)
-      for (size_t at = 0; !o.empty() && o.find(mark) == std::string::npos && (at = text.find(o, at)) != std::string::npos;
-           at += mark.size())
-        text.replace(at, o.size(), mark);
-    const std::string instead = tr("another student");
-    for (size_t at = 0; (at = text.find(mark, at)) != std::string::npos; at += instead.size()) text.replace(at, mark.size(), instead);
+    // Whole words only (a short id "ana" is not the start of "ana.popescu"), the page's own student
+    // kept (marked first), each other name a mark, then the words: no name is found inside
+    // another's replacement.
+    auto part = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-' || (c & 0x80); };
+    auto mark = [&](const std::string& name, const std::string& with) {
+      for (size_t at = 0; !name.empty() && (at = text.find(name, at)) != std::string::npos;) {
+        const bool whole = (at == 0 || !part(text[at - 1])) && (at + name.size() == text.size() || !part(text[at + name.size()]));
+        if (!whole) { ++at; continue; }
+        text.replace(at, name.size(), with);
+        at += with.size();
+      }
+    };
+    const grade::RosterEntry* self = nullptr;
+    for (const auto& e : p.c.roster)
+      if (e.id == st) self = &e;
+    mark(st, "\x02");
+    if (self && !self->name.empty()) mark(self->name, "\x03");
+    for (const std::string& o : others) mark(o, "\x01");
+    auto unmark = [&](const std::string& m, const std::string& with) {
+      for (size_t at = 0; (at = text.find(m, at)) != std::string::npos; at += with.size()) text.replace(at, m.size(), with);
+    };
+    unmark("\x01", tr("another student"));
+    unmark("\x02", st);
+    if (self) unmark("\x03", self->name);
     return text;
   };
   std::error_code ec;

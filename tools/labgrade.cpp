@@ -250,6 +250,8 @@ int main(int argc, char** argv) {
         throw std::invalid_argument("invalid --compile-limit '" + std::to_string(bo.compileLimit) + "' (allowed: 1..120)");
       if (!bo.roster.empty() && bo.assignment.empty())
         throw std::invalid_argument("--roster goes with --assignment FILE (a roster lists who must hand in an assignment's tasks)");
+      if (bo.csvExcel && bo.assignment.empty())
+        throw std::invalid_argument("--csv-excel goes with --assignment FILE (its grades.csv and totals.csv are the catalogue's)");
       if (bo.assignment.empty() && bo.references.empty())
         throw std::invalid_argument("batch needs --references DIR (or --assignment FILE)");
       std::error_code ec;

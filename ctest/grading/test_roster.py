@@ -224,6 +224,17 @@ check(len(srcs) == 6 and all(x.startswith("data:image/png;base64,") for x in src
       f"radu's page: his two failures' six pictures, embedded ({[x[:30] for x in srcs]})")
 page = open(os.path.join(fb, "radu.html"), encoding="utf-8").read()
 check("the submission is magenta where the reference is red" in page and "ana.popescu" not in page, "his reasons, in words")
+# Whole words: a classmate whose id is the start of another's ("ana" beside "ana.popescu") is
+# replaced where it is a word of its own, and never inside the page's own student's id.
+short = os.path.join(work, "short-ids.csv")
+open(short, "w", encoding="utf-8").write("student,name\nana.popescu,Ana Popescu\nana,Ana Ionescu\nradu,Radu Vasile\n")
+o = os.path.join(work, "out-short")
+subprocess.run([labgrade, "batch", "--assignment", asg, "--roster", short, "--submissions", os.path.join(work, "class"),
+                "--out", o, "--cache", os.path.join(work, "cache"), "--quiet"], capture_output=True)
+mine = open(os.path.join(o, "feedback", "ana.popescu.html"), encoding="utf-8").read() if os.path.exists(os.path.join(o, "feedback", "ana.popescu.html")) else ""
+check("ana.popescu: " in mine and "another student.popescu" not in mine, "her own id stays whole on her page")
+theirs = open(os.path.join(o, "feedback", "ana.html"), encoding="utf-8").read() if os.path.exists(os.path.join(o, "feedback", "ana.html")) else ""
+check(theirs and "ana.popescu" not in theirs and "Ana Popescu" not in theirs, "and a classmate's page names neither her id nor her name")
 
 # ---- no roster: the summary says so --------------------------------------------------------------
 plain = os.path.join(work, "plain.toml")
