@@ -236,7 +236,7 @@ Result resultFor(const Submission& sub, const Task& t, const Variant& v) {
 }
 
 // A program task's source: built and run (labgrade run) at the variant's size, its picture graded.
-Result gradeProgram(const Submission& sub, const Task& t, const Variant& v, const BatchOptions& opt) {
+Result gradeProgram(const Submission& sub, const Task& t, const Variant& v, const BatchOptions& opt, SceneExports& exports) {
   Result r = resultFor(sub, t, v);
   if (t.source != sub.file) r.flags.push_back(fill(tr("file-name: expected {}; found {}"), {t.source, sub.file}));
   if (!v.error.empty()) {
@@ -253,13 +253,10 @@ Result gradeProgram(const Submission& sub, const Task& t, const Variant& v, cons
   ro.binDir = opt.binDir;
   ro.wallSeconds = opt.timeLimit;
   ro.compileSeconds = opt.compileLimit;
-  ro.exportOf = sceneExport(opt.binDir, v.chapter, v.scene, v.size, v.params);  // the student's variant's export
-  std::error_code ec;
-  if (!fs::is_symlink(fs::symlink_status(sub.path, ec)) && fs::file_size(sub.path, ec) <= kMaxSourceBytes)
-    r.code = sourceCode(readBytes(sub.path));
+  ro.exportOf = exports.of(v.chapter, v.scene, v.size, v.params);  // the student's variant's export
   Image picture;
   std::string why;  // a `glEnd;` that can explain a failing picture
-  if (!runForRow(ro, picture, r.reason, &r.flags, &why)) {
+  if (!runForRow(ro, picture, r.reason, &r.flags, &why, &r.code)) {
     r.verdict = "error";
     return r;
   }
@@ -388,10 +385,11 @@ std::map<std::pair<std::string, std::string>, std::vector<Result>> gradeSubmissi
       skipped.insert(i);
       c.extras.push_back({sub.student, sub.file + ": " + fill(tr("another program for task {} ('{}' is graded): not built"), {t.name, c.subs[k].file})});
     }
+  SceneExports exports(opt.binDir);  // each variant's export made once, for the `exported` flag
   auto gradeOne = [&](Submission& sub) {
     for (const Task& t : a.tasks)
       if (!t.source.empty() && (t.source == sub.file || lowerAscii(t.source) == lowerAscii(sub.file))) {
-        Result r = gradeProgram(sub, t, refs.of(sub.student, t.name), opt);
+        Result r = gradeProgram(sub, t, refs.of(sub.student, t.name), opt, exports);
         std::lock_guard<std::mutex> l(m);
         byTask[{r.student, r.task}].push_back(r);
         return;

@@ -158,7 +158,7 @@ void record(Row& r, const CompareResult& cr, const std::string& reason, const Im
 }
 
 // A program: <chapter>/<scene>.c, run at the scene's size (labgrade run), its picture graded.
-void gradeProgram(Row& r, References& refs, const BatchOptions& opt) {
+void gradeProgram(Row& r, References& refs, const BatchOptions& opt, SceneExports& exports) {
   fs::path rel(r.file);
   const std::string key = rel.parent_path().filename().string() + "/" + rel.stem().string();
   if (!refs.count(key)) {
@@ -176,13 +176,10 @@ void gradeProgram(Row& r, References& refs, const BatchOptions& opt) {
   ro.binDir = opt.binDir;
   ro.wallSeconds = opt.timeLimit;
   ro.compileSeconds = opt.compileLimit;
-  ro.exportOf = sceneExport(opt.binDir, r.chapter, r.scene, "", {});
-  std::error_code ec;
-  if (!fs::is_symlink(fs::symlink_status(r.fullPath, ec)) && fs::file_size(r.fullPath, ec) <= kMaxSourceBytes)
-    r.code = sourceCode(readBytes(r.fullPath));
+  ro.exportOf = exports.of(r.chapter, r.scene, "", {});
   Image img;
   std::string why;  // a `glEnd;` that can explain a failing picture
-  if (!runForRow(ro, img, r.reason, &r.flags, &why)) return;
+  if (!runForRow(ro, img, r.reason, &r.flags, &why, &r.code)) return;
   if (std::string e = decodePixels(ref); !e.empty()) { r.reason = e; return; }
   bool referenceBad = false;
   CompareResult cr = compareProgramPicture(ref.image, img, ref.options, &referenceBad);
@@ -295,6 +292,7 @@ int gradeBatch(const BatchOptions& opt) {
   }
 
   const auto t0 = std::chrono::steady_clock::now();
+  SceneExports exports(opt.binDir);  // each scene's export made once, for the `exported` flag
   Progress progress(rows.size(), opt.quiet);
   parallelFor(
       rows.size(), opt.jobs,
@@ -303,7 +301,7 @@ int gradeBatch(const BatchOptions& opt) {
         // One submission can cost only its own row, whatever goes wrong in grading it.
         try {
           if (!r.fullPath.empty()) {
-            if (isProgramSource(r.fullPath.extension().string())) gradeProgram(r, refs, opt);
+            if (isProgramSource(r.fullPath.extension().string())) gradeProgram(r, refs, opt, exports);
             else gradeScreenshot(r, refs, opt);
           }
         } catch (const std::exception& e) {

@@ -36,6 +36,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdlib>
@@ -106,6 +107,57 @@ std::string makeNonce() {
 
 bool isIdentChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
 bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
+
+// A C or C++ source as the readers of a student's program see it (the flags, the notes, the
+// code compared for copies and exports): comments and blanks left out; each token its kind, its
+// text, where it starts and its line. A name runs over letters, digits and '_'; a number starts
+// with a digit and runs over those and '.'; a string or character literal ends at its quote or
+// the line's end. No regular expression: a submission's text is hostile.
+struct CToken {
+  enum Kind { Name, Number, String, Char, Punct } kind;
+  std::string text;
+  size_t at;
+  int line;
+};
+std::vector<CToken> cTokens(const std::string& s) {
+  std::vector<CToken> out;
+  int line = 1;
+  for (size_t i = 0; i < s.size();) {
+    const char c = s[i];
+    if (c == '\n') { ++line; ++i; continue; }
+    if (isSpace(c)) { ++i; continue; }
+    if (c == '/' && i + 1 < s.size() && s[i + 1] == '/') { i = s.find('\n', i); if (i == std::string::npos) break; continue; }
+    if (c == '/' && i + 1 < s.size() && s[i + 1] == '*') {
+      const size_t end = s.find("*/", i + 2);
+      const size_t stop = end == std::string::npos ? s.size() : end + 2;
+      line += int(std::count(s.begin() + long(i), s.begin() + long(stop), '\n'));
+      i = stop;
+      continue;
+    }
+    size_t end = i + 1;
+    CToken::Kind kind = CToken::Punct;
+    if (c == '"' || c == '\'') {
+      while (end < s.size() && s[end] != c && s[end] != '\n') end += s[end] == '\\' ? 2 : 1;
+      end = std::min(end + 1, s.size());
+      kind = c == '"' ? CToken::String : CToken::Char;
+    } else if (isIdentChar(c)) {
+      const bool number = std::isdigit(static_cast<unsigned char>(c)) != 0;
+      while (end < s.size() && (isIdentChar(s[end]) || (number && s[end] == '.'))) ++end;
+      kind = number ? CToken::Number : CToken::Name;
+    }
+    out.push_back({kind, s.substr(i, end - i), i, line});
+    i = end;
+  }
+  return out;
+}
+
+// The characters of a string literal's token, an escape's backslash and the next character counted
+// as one (the embedded-data flag's measure).
+long long literalLength(const std::string& quoted) {
+  long long n = 0;
+  for (size_t j = 1; j < quoted.size() && quoted[j] != quoted[0]; j += quoted[j] == '\\' ? 2 : 1) ++n;
+  return n;
+}
 
 // The shapes labgrade's GLUT draws (common/glut/labglut_shapes.c and labglut_teapot.c; ctest/run/test_run.py
 // checks the list).
@@ -251,39 +303,20 @@ std::vector<std::string> sourceFlags(const std::string& src, int width, int heig
   // 65535, else 4) and the bytes of string literals; the pixel uploads it calls.
   long long values = 0, bytes = 0;
   std::string upload;
-  for (size_t i = 0; i < src.size();) {
-    const char c = src[i];
-    if (c == '/' && i + 1 < src.size() && src[i + 1] == '/') { i = src.find('\n', i); if (i == std::string::npos) break; continue; }
-    if (c == '/' && i + 1 < src.size() && src[i + 1] == '*') { i = src.find("*/", i + 2); if (i == std::string::npos) break; i += 2; continue; }
-    if (c == '"' || c == '\'') {
-      size_t j = i + 1;
-      long long n = 0;
-      while (j < src.size() && src[j] != c && src[j] != '\n') { j += src[j] == '\\' ? 2 : 1; ++n; }
-      if (c == '"') { values += n; bytes += n; }
-      i = j + 1;
-      continue;
-    }
-    if (std::isdigit(static_cast<unsigned char>(c)) && (i == 0 || !isIdentChar(src[i - 1]))) {
-      const size_t start = i;
+  for (const CToken& t : cTokens(src)) {
+    if (t.kind == CToken::String) {
+      const long long n = literalLength(t.text);
+      values += n;
+      bytes += n;
+    } else if (t.kind == CToken::Number) {
       ++values;
-      while (i < src.size() && (isIdentChar(src[i]) || src[i] == '.')) ++i;
-      const std::string lit = src.substr(start, i - start);
-      const unsigned long long v = std::strtoull(lit.c_str(), nullptr, 0);
-      bytes += lit.find_first_of(".eE") != std::string::npos && lit.compare(0, 2, "0x") != 0 ? 4 : v < 256 ? 1 : v < 65536 ? 2 : 4;
-      continue;
+      const unsigned long long v = std::strtoull(t.text.c_str(), nullptr, 0);
+      bytes += t.text.find_first_of(".eE") != std::string::npos && t.text.compare(0, 2, "0x") != 0 ? 4 : v < 256 ? 1 : v < 65536 ? 2 : 4;
+    } else if (t.kind == CToken::Name && upload.empty()) {
+      for (const char* f : {"glDrawPixels", "glBitmap", "glTexImage1D", "glTexImage2D", "glTexImage3D", "glTexSubImage1D",
+                            "glTexSubImage2D", "glTexSubImage3D", "gluBuild1DMipmaps", "gluBuild2DMipmaps"})
+        if (t.text == f) upload = f;
     }
-    if (isIdentChar(c) && (i == 0 || !isIdentChar(src[i - 1]))) {
-      size_t end = i;
-      while (end < src.size() && isIdentChar(src[end])) ++end;
-      const std::string word = src.substr(i, end - i);
-      if (upload.empty())
-        for (const char* f : {"glDrawPixels", "glBitmap", "glTexImage1D", "glTexImage2D", "glTexImage3D", "glTexSubImage1D",
-                              "glTexSubImage2D", "glTexSubImage3D", "gluBuild1DMipmaps", "gluBuild2DMipmaps"})
-          if (word == f) upload = f;
-      i = end;
-      continue;
-    }
-    ++i;
   }
   if (width > 0 && height > 0 && values >= (long long)width * height)
     flags.push_back("embedded-data: the source holds " + std::to_string(values) + " literal values, at least one per pixel of its " +
@@ -303,44 +336,22 @@ std::vector<std::string> sourceFlags(const std::string& src, int width, int heig
 // the first three are named, the rest counted.
 std::vector<std::string> notesIn(const std::string& source, const std::string& name, std::string& why) {
   std::vector<std::string> notes;
-  int line = 1, glEnds = 0;
+  int glEnds = 0;
   bool voidMain = false;
-  for (size_t i = 0; i < source.size(); ++i) {
-    const char c = source[i];
-    if (c == '\n') { ++line; continue; }
-    if (c == '/' && i + 1 < source.size() && source[i + 1] == '/') {  // a line comment
-      while (i + 1 < source.size() && source[i + 1] != '\n') ++i;
-      continue;
+  const std::vector<CToken> tokens = cTokens(source);
+  for (size_t k = 0; k < tokens.size(); ++k) {
+    const CToken& t = tokens[k];
+    if (t.kind != CToken::Name) continue;
+    if (t.text == "glEnd" && k + 1 < tokens.size() && tokens[k + 1].text == ";" && ++glEnds <= 3) {
+      notes.push_back(name + ":" + std::to_string(t.line) +
+                      ": `glEnd;` names glEnd without calling it (the notes' 2.3 listings print it so): the block is "
+                      "never closed; write `glEnd ( );`");
+      why += (why.empty() ? "" : "; ") + notes.back();
     }
-    if (c == '/' && i + 1 < source.size() && source[i + 1] == '*') {  // a block comment
-      for (i += 2; i + 1 < source.size() && !(source[i] == '*' && source[i + 1] == '/'); ++i)
-        if (source[i] == '\n') ++line;
-      ++i;
-      continue;
-    }
-    if (c == '"' || c == '\'') {  // a literal
-      for (++i; i < source.size() && source[i] != c && source[i] != '\n'; ++i)
-        if (source[i] == '\\') ++i;
-      continue;
-    }
-    if (isIdentChar(c) && (i == 0 || !isIdentChar(source[i - 1]))) {
-      size_t end = i;
-      while (end < source.size() && isIdentChar(source[end])) ++end;
-      const std::string word = source.substr(i, end - i);
-      size_t k = end;
-      while (k < source.size() && (source[k] == ' ' || source[k] == '\t')) ++k;
-      if (word == "glEnd" && k < source.size() && source[k] == ';' && ++glEnds <= 3) {
-        notes.push_back(name + ":" + std::to_string(line) +
-                        ": `glEnd;` names glEnd without calling it (the notes' 2.3 listings print it so): the block is "
-                        "never closed; write `glEnd ( );`");
-        why += (why.empty() ? "" : "; ") + notes.back();
-      }
-      if (word == "void" && !voidMain && intMain(source.substr(i, std::min<size_t>(40, source.size() - i))).compare(0, 3, "int") == 0) {
-        voidMain = true;
-        notes.push_back(name + ":" + std::to_string(line) +
-                        ": `void main` (as in the notes' 1.1) is run as `int main`: C and C++ want main to return int");
-      }
-      i = end - 1;
+    if (t.text == "void" && !voidMain && intMain(source.substr(t.at, std::min<size_t>(40, source.size() - t.at))).compare(0, 3, "int") == 0) {
+      voidMain = true;
+      notes.push_back(name + ":" + std::to_string(t.line) +
+                      ": `void main` (as in the notes' 1.1) is run as `int main`: C and C++ want main to return int");
     }
   }
   if (glEnds > 3) {
@@ -353,43 +364,27 @@ std::vector<std::string> notesIn(const std::string& source, const std::string& n
 }  // namespace
 
 namespace {
-// The tokens sharedCode compares, each hashed: comments and blanks skipped, the program's own
-// names one token, numbers by value, string and character literals one token. `exact` (sourceCode):
-// names and literals as they are written.
+// The tokens sharedCode compares (cTokens), each hashed: the program's own names one token,
+// numbers by value, string and character literals one token. `exact` (sourceCode): names and
+// literals as they are written.
 std::vector<uint64_t> codeTokens(const std::string& s, bool exact = false) {
   static const std::set<std::string> keywords = {"void", "int", "float", "double", "return", "if", "else", "for", "while",
                                                  "do", "char", "unsigned", "static", "const", "struct", "switch", "case",
                                                  "break", "long", "short", "sizeof", "include", "define"};
   std::vector<uint64_t> out;
-  for (size_t i = 0; i < s.size();) {
-    const char c = s[i];
-    if (isSpace(c)) { ++i; continue; }
-    if (c == '/' && i + 1 < s.size() && s[i + 1] == '/') { i = s.find('\n', i); if (i == std::string::npos) break; continue; }
-    if (c == '/' && i + 1 < s.size() && s[i + 1] == '*') { i = s.find("*/", i + 2); if (i == std::string::npos) break; i += 2; continue; }
-    if (c == '"' || c == '\'') {
-      size_t j = i + 1;
-      while (j < s.size() && s[j] != c && s[j] != '\n') j += s[j] == '\\' ? 2 : 1;
-      out.push_back(fnv1a(exact ? s.substr(i, j - i) : std::string(1, c)));
-      i = j + 1;
-      continue;
+  for (const CToken& t : cTokens(s)) {
+    std::string word = t.text;
+    if (exact) {
+    } else if (t.kind == CToken::String || t.kind == CToken::Char) {
+      word = t.text.substr(0, 1);
+    } else if (t.kind == CToken::Number) {
+      char v[32];
+      std::snprintf(v, sizeof v, "%g", std::strtod(t.text.c_str(), nullptr));
+      word = v;
+    } else if (t.kind == CToken::Name && word.compare(0, 2, "gl") != 0 && word.compare(0, 2, "GL") != 0 && !keywords.count(word)) {
+      word = "name";
     }
-    size_t end = i + 1;
-    if (isIdentChar(c)) {
-      while (end < s.size() && (isIdentChar(s[end]) || (std::isdigit(static_cast<unsigned char>(c)) && s[end] == '.'))) ++end;
-      std::string word = s.substr(i, end - i);
-      if (exact) {
-      } else if (std::isdigit(static_cast<unsigned char>(c))) {
-        char v[32];
-        std::snprintf(v, sizeof v, "%g", std::strtod(word.c_str(), nullptr));
-        word = v;
-      } else if (word.compare(0, 2, "gl") != 0 && word.compare(0, 2, "GL") != 0 && !keywords.count(word)) {
-        word = "name";
-      }
-      out.push_back(fnv1a(word));
-    } else {
-      out.push_back(fnv1a(std::string(1, c)));
-    }
-    i = end;
+    out.push_back(fnv1a(word));
   }
   return out;
 }
@@ -431,25 +426,29 @@ double sharedCode(const std::string& source, const std::string& exported) {
   return double(both) / double(b.size());
 }
 
-std::string sceneExport(const std::string& binDir, const std::string& chapter, const std::string& scene,
-                        const std::string& size, const std::vector<std::pair<std::string, std::string>>& params) {
+std::string SceneExports::of(const std::string& chapter, const std::string& scene, const std::string& size,
+                             const std::vector<std::pair<std::string, std::string>>& params) {
   std::error_code ec;
-  const fs::path exe = fs::path(binDir) / chapter;
+  const fs::path exe = fs::path(binDir_) / chapter;
   if (chapter.empty() || scene.empty() || !fs::exists(exe, ec)) return "";
-  char tmpl[] = "/tmp/labgrade-export-XXXXXX";  // a folder of its own: --export-glut wants a .c name
-  if (!mkdtemp(tmpl)) return "";
-  const fs::path file = fs::path(tmpl) / "scene.c";
   std::vector<std::string> args{"--scene", scene};
   if (!size.empty()) args.insert(args.end(), {"--size", size});
   for (const auto& [k, v] : params) args.insert(args.end(), {"--set", k + "=" + v});
+  std::string key = chapter;
+  for (const std::string& a : args) key += '\0' + a;
+  {
+    std::lock_guard<std::mutex> l(m_);
+    if (const auto it = made_.find(key); it != made_.end()) return it->second;
+  }
+  char tmpl[] = "/tmp/labgrade-export-XXXXXX";  // a folder of its own: --export-glut wants a .c name
+  if (!mkdtemp(tmpl)) return "";
+  const fs::path file = fs::path(tmpl) / "scene.c";
   args.insert(args.end(), {"--export-glut", file.string()});
-  const int rc = runProgram(exe.string(), args).first;
-  const std::string text = rc == 0 ? readBytes(file) : "";
+  const std::string text = runProgram(exe.string(), args).first == 0 ? readBytes(file) : "";
   fs::remove_all(tmpl, ec);
-  return text;
+  std::lock_guard<std::mutex> l(m_);
+  return made_.emplace(key, text).first->second;
 }
-
-
 
 CompareResult compareProgramPicture(const Image& ref, const Image& picture, CompareOptions opt, bool* referenceBad) {
   if (referenceBad) *referenceBad = false;
@@ -525,6 +524,7 @@ RunResult runStudentProgram(const RunOptions& o) {
 
   RunResult res;
   const std::string source = readBytes(program);
+  res.code = sourceCode(source);
   const std::string name = oneLine(program.filename().string(), 120);
   res.notes = notesIn(source, name, res.why);  // said whatever happens next: they may be why
   const std::string safe = std::string("program") + ext;  // the jail's name for it: no odd characters
@@ -655,7 +655,7 @@ RunResult runStudentProgram(const RunOptions& o) {
 }
 
 bool runForRow(const RunOptions& o, Image& picture, std::string& reason, std::vector<std::string>* flags,
-               std::string* why) {
+               std::string* why, uint64_t* code) {
   // A submitted program is the file itself: a link could reach anywhere on the host, the
   // instructor's own solution outside the class folder included (issue 44), as screenshots' links
   // are refused.
@@ -666,6 +666,7 @@ bool runForRow(const RunOptions& o, Image& picture, std::string& reason, std::ve
   }
   try {
     RunResult run = runStudentProgram(o);
+    if (code) *code = run.code;
     if (run.status != 0) {
       reason = fill(run.status == 2 ? tr("does not compile: {}") : tr("no picture: {}"), {run.message});
       if (!run.why.empty()) reason += "; " + run.why;

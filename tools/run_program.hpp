@@ -3,6 +3,8 @@
 // and run, both inside a bubblewrap sandbox with limits; its window's picture comes back.
 #pragma once
 #include <cstdint>
+#include <map>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -37,7 +39,7 @@ struct RunResult {
   std::vector<std::string> notes;
   // Those that can make the picture wrong (the `glEnd;`s), joined: a failure's line and a failing
   // row's reason end with them. "" when there are none.
-  std::string why;
+  std::string why;  uint64_t code = 0;  // sourceCode of the source, once it was read (copy detection), whatever came next
 };
 
 // The limits a program runs under, said in --help and in the messages.
@@ -51,8 +53,9 @@ RunResult runStudentProgram(const RunOptions& o);
 // For a grader's row (labgrade batch): the program's picture, or false with the row's reason
 // ("does not compile: ...", "no picture: ...", "cannot run the program: ..."). Never throws.
 // `why`: RunResult::why, for a row whose picture then fails.
+// `code`: the source's sourceCode when it was read (0 for a link or an option refused first).
 bool runForRow(const RunOptions& o, Image& picture, std::string& reason, std::vector<std::string>* flags = nullptr,
-               std::string* why = nullptr);
+               std::string* why = nullptr, uint64_t* code = nullptr);
 // The key names --keys and a task's keys take, in any case (labglut.c reads the same list).
 extern const char* const kKeyNames[];
 // "" when every <name> in `keys` is one of kKeyNames (a '<' that starts no <word> is the key '<')
@@ -72,9 +75,19 @@ std::string programReason(const CompareResult& r);
 
 std::string sha256Hex(const std::string& bytes);
 // The program `CHAPTER --scene SCENE [--size SIZE] --set K=V ... --export-glut` writes (binDir's
-// chapter program), or "" when it cannot be made (no such program, a bad parameter).
-std::string sceneExport(const std::string& binDir, const std::string& chapter, const std::string& scene,
-                        const std::string& size, const std::vector<std::pair<std::string, std::string>>& params);
+// chapter program), or "" when it cannot be made (no such program, a bad parameter): each made
+// once per grading run (students of one variant share it), from any worker thread.
+class SceneExports {
+public:
+  explicit SceneExports(std::string binDir) : binDir_(std::move(binDir)) {}
+  std::string of(const std::string& chapter, const std::string& scene, const std::string& size,
+                 const std::vector<std::pair<std::string, std::string>>& params);
+
+private:
+  std::string binDir_;
+  std::mutex m_;
+  std::map<std::string, std::string> made_;  // the command's words, joined -> the program
+};
 // The share (0..1) of `exported`'s code found in `source`: runs of 6 tokens, comments and layout
 // left out, names of the program's own (not gl*, GL_*, glu*, glut*, C's keywords) counted as
 // one name, numbers by value, every string literal as one.
