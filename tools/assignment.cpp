@@ -438,9 +438,9 @@ int cmdAssignment(const std::string& file, const std::string& student, bool json
   const std::vector<RosterEntry> roster = rosterPath.empty() ? std::vector<RosterEntry>{} : grade::loadRoster(rosterPath);
   auto label = [](const RosterEntry& e) { return e.name.empty() ? e.id : e.id + " (" + e.name + ")"; };
   if (!allDir.empty()) {
-    for (const std::string& w : a.warnings) std::cerr << "labgrade: " << tr("warning:") << " " << w << "\n";
     if (roster.empty())
       throw std::invalid_argument(fill(tr("--all-students '{}' needs a roster (--roster FILE, or roster = in the assignment)"), {allDir}));
+    for (const std::string& w : a.warnings) std::cerr << "labgrade: " << tr("warning:") << " " << w << "\n";
     std::error_code ec;
     fs::create_directories(allDir, ec);
     if (ec) throw std::invalid_argument(fill(tr("cannot create --all-students '{}': {}"), {allDir, ec.message()}));

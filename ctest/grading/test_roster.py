@@ -239,6 +239,11 @@ check(theirs and "ana.popescu" not in theirs and "Ana Popescu" not in theirs, "a
 # ---- no roster: the summary says so --------------------------------------------------------------
 plain = os.path.join(work, "plain.toml")
 open(plain, "w").write(open(asg).read().replace('roster = "students.csv"\n', ""))
+# --all-students without a roster: one line (not the default's warning first), exit 2, no folder.
+p = subprocess.run([labgrade, "assignment", plain, "--all-students", os.path.join(work, "no-roster-sheets")],
+                   capture_output=True, text=True)
+check(p.returncode == 2 and len(p.stderr.strip().splitlines()) == 1 and "needs a roster" in p.stderr
+      and not os.path.exists(os.path.join(work, "no-roster-sheets")), f"--all-students without a roster: one line ({p.stderr.strip()!r})")
 p = subprocess.run([labgrade, "batch", "--assignment", plain, "--submissions", os.path.join(work, "class"), "--out",
                     os.path.join(work, "out3"), "--cache", os.path.join(work, "cache"), "--quiet"], capture_output=True, text=True)
 check("no roster: the students are the folders" in p.stdout, f"without a roster, the summary says so: {p.stdout.strip()[-200:]!r}")
