@@ -79,6 +79,12 @@ endif()
 # labgrade's GLUT draws GLUT's bitmap fonts from the X11 fonts GLUT's were made from
 # (common/glut/labglut_fonts.py): misc-fixed 8x13 and 9x15, Adobe Helvetica and Times at 75 dpi.
 if(NOT WIN32)
+  # Debian's python3 (install-deps.sh) where it is there: the build and the tests use its standard
+  # library only, and it starts in 20 ms where a version manager's shim found first on PATH (pyenv's)
+  # takes 250 ms, paid by about 150 tests and the Python scripts they start.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the build and the tests run (Debian's by default)")
+  endif()
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
   set(LAB_GLUT_FONTS "")
   foreach(_font "fixed_8x13=misc/8x13" "fixed_9x15=misc/9x15" "helvetica_10=75dpi/helvR10" "helvetica_12=75dpi/helvR12"

@@ -187,7 +187,7 @@ add_test(NAME cli.list_exercises_in_notes_order COMMAND ${P} --list-exercises)
 set_tests_properties(cli.list_exercises_in_notes_order PROPERTIES LABELS "cli;primitives" PASS_REGULAR_EXPRESSION
   "^--example 1\\.1 .*\n--example 2\\.1 .*\n--example 2\\.2 .*\n--exercise 2\\.4\\.1 .*\n--exercise 2\\.4\\.2 .*\n--exercise 2\\.4\\.3 .*\n--exercise 2\\.4\\.4 .*--exercise 2\\.4\\.15 .*\n--exercise 2\\.4\\.16 [^\n]*\n$")
 # --exercise all --json: one array with every exercise --list-exercises names, in its order.
-add_test(NAME cli.exercise_all COMMAND python3 "${T}/cli/exercise_all.py" ${P})
+add_test(NAME cli.exercise_all COMMAND Python3::Interpreter "${T}/cli/exercise_all.py" ${P})
 set_tests_properties(cli.exercise_all PROPERTIES LABELS "cli;exercises" PASS_REGULAR_EXPRESSION "same-ids")
 # The help text lists the shared keys; --list-scenes prints one line per scene.
 add_test(NAME cli.help COMMAND ${P} --help)
