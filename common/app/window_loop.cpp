@@ -11,6 +11,7 @@
 #include <ctime>
 #include <filesystem>
 #include <iostream>
+#include <thread>
 
 #include "common/app/app.hpp"
 #include "common/ff/legacy.hpp"
@@ -202,6 +203,7 @@ public:
       applyDrags();
       SceneSlot& s = cfg_.scenes[current_];
       const double t0 = nowMs();
+      const auto frameStart = std::chrono::steady_clock::now();
       const GLuint source = drawScene(s);
       const Placement at = present(source, s);
       window_.imguiNewFrame();
@@ -220,6 +222,11 @@ public:
       window_.swap();
       frameMs_.push_back(nowMs() - t0);
       if (cfg_.benchmark) stats_.ms.push_back(frameMs_.back());
+      // At most 60 frames a second, the clock's own rate (frame i shows T + i/60): where the swap
+      // does not wait for the display (Xvfb, Wine, a driver with vsync off) the loop drew as fast as
+      // the CPU allows, animations ran fast and a laptop's cores stayed busy (1.4 cores for lighting
+      // on llvmpipe). --benchmark is not paced: it measures the frame.
+      if (!cfg_.benchmark) std::this_thread::sleep_until(frameStart + std::chrono::microseconds(16667));
       ++frameIndex_;
       if (cfg_.framesGiven && frameIndex_ >= cfg_.frames && !nextAfterFrames(s)) break;
     }

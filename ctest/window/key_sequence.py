@@ -48,7 +48,7 @@ def drive(exe, extra, name):
         wait_until(lambda: "(" in title() or p.poll() is not None, 15)
         legacy_start = wait_until(lambda: "[legacy]" in title(), 15) if "--legacy" in extra else "[legacy]" in title()
 
-        def press(key, pause=0.25):
+        def press(key, pause=0.15):  # several frames at 60 fps, so each key has its own
             if p.poll() is not None:
                 return False
             subprocess.run([xkey, key], stderr=subprocess.DEVNULL)

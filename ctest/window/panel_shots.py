@@ -33,8 +33,10 @@ subprocess.run(["cc", os.path.join(src, "ctest", "export", "xcapture.c"), "-o", 
 
 
 def count(rows, ch, x1, pred):
-    """Pixels left of x1 whose (r, g, b) satisfy pred."""
-    return sum(1 for row in rows for x in range(0, x1) if pred(row[ch * x], row[ch * x + 1], row[ch * x + 2]))
+    """Pixels left of x1 whose (r, g, b) satisfy pred, which needs a channel over 220 (amber's red,
+    green's green): rows with none are skipped whole (max in C, not a pixel loop in Python)."""
+    return sum(1 for row in rows if any(max(row[c:ch * x1:ch]) > 220 for c in range(3))
+               for x in range(0, x1) if pred(row[ch * x], row[ch * x + 1], row[ch * x + 2]))
 
 
 amber = lambda r, g, b: r > 220 and 180 < g < 235 and 30 < b < 110   # kMessageColour (1, 0.85, 0.3)
