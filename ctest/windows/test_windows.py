@@ -19,6 +19,7 @@ Environment (set by ctest/CMakeLists.txt): LAB_WIN_BIN (build-windows/bin), LAB_
 LAB_LINUX_BIN (build/bin), LAB_REFS, LAB_SOURCE_DIR, LAB_WIN_OUT (where this writes).
 """
 import fcntl
+import hashlib
 import json
 import os
 import re
@@ -331,10 +332,42 @@ def freeglut_dir():
     return os.path.join(d, "gl-course-labs-win64", "freeglut")
 
 
+def precompiled(compiler, fg):
+    """`compiler` (its argv, flags included) with an include folder first that holds GL/freeglut.h
+    precompiled by it: every export's `#include <GL/freeglut.h>` (its first line of
+    code) reads it instead of parsing <windows.h> again, 0.35 s of each MinGW C compile and 0.9 s of
+    each C++ one. gcc uses it only where the flags match (-Winvalid-pch with -Werror: an unusable one
+    fails the compile); it is made again when the compiler, its flags or any header it read changed
+    (the key hashes each one's path, size and time), once per key for every case of a test run."""
+    lang = "c++-header" if "c++" in " ".join(compiler) else "c-header"
+    header = os.path.join(fg, "include", "GL", "freeglut.h") if "mingw" in compiler[0] else "/usr/include/GL/freeglut.h"
+    bare = [a for i, a in enumerate(compiler) if a != "-x" and (i == 0 or compiler[i - 1] != "-x")]  # one -x: the header's
+    deps = subprocess.run(bare + ["-x", lang, "-M", header], capture_output=True, text=True)
+    if deps.returncode != 0:
+        fail("%s -M %s: %s" % (" ".join(compiler), header, deps.stderr))
+    key = hashlib.sha256(repr(compiler).encode())
+    for f in sorted(set(deps.stdout.replace("\\\n", " ").split()[1:]) | {shutil.which(compiler[0])}):
+        st = os.stat(f)
+        key.update(("%s %d %d\n" % (f, st.st_size, st.st_mtime_ns)).encode())
+    d = os.path.join(OUT, "pch", key.hexdigest()[:16])
+    gch = os.path.join(d, "GL", "freeglut.h.gch")
+    os.makedirs(os.path.dirname(gch), exist_ok=True)
+    with open(os.path.join(d, "lock"), "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if not os.path.exists(gch):
+            r = subprocess.run(bare + ["-Wall", "-Werror", "-x", lang, header, "-o", gch + ".part"], capture_output=True,
+                               text=True)
+            if r.returncode != 0:
+                fail("GL/freeglut.h does not compile with %s: %s" % (" ".join(compiler), r.stderr))
+            os.replace(gch + ".part", gch)
+    return [compiler[0], "-I" + d, "-Winvalid-pch"] + compiler[1:]  # its folder first: searched before the header's
+
+
 def build_export(src, target, fg, lang="c"):
     cmd = ([MINGW, "-std=c99", "-pedantic"] if lang == "c" else ["x86_64-w64-mingw32-g++-posix", "-x", "c++"])
-    cmd += ["-Wall", "-Werror", src, "-o", target, "-I" + os.path.join(fg, "include"), "-L" + os.path.join(fg, "lib"),
-            "-lfreeglut", "-lopengl32", "-lglu32"]
+    cmd += ["-I" + os.path.join(fg, "include")]
+    cmd = precompiled(cmd, fg) + ["-Wall", "-Werror", src, "-o", target, "-L" + os.path.join(fg, "lib"),
+                                   "-lfreeglut", "-lopengl32", "-lglu32"]
     r = subprocess.run(cmd, capture_output=True, text=True)
     if r.returncode != 0:
         fail("the exported program does not build with MinGW-w64 (%s): %s" % (" ".join(cmd), r.stderr))
@@ -364,9 +397,11 @@ def export(ch):
     if os.path.exists("/usr/include/GL/freeglut.h"):
         compilers += [["cc", "-std=c99", "-pedantic"], ["c++", "-x", "c++"]]
     files = sorted(os.listdir(every))
+    headers = [precompiled(c, fg) for c in compilers]
     for f in files:
-        for c in compilers:
-            cr = subprocess.run(c + ["-Wall", "-Werror", "-fsyntax-only", os.path.join(every, f)], capture_output=True, text=True)
+        for c in headers:
+            cr = subprocess.run(c + ["-Wall", "-Werror", "-fsyntax-only", os.path.join(every, f)], capture_output=True,
+                                text=True)
             if cr.returncode != 0:
                 fail("%s does not compile with %s: %s" % (f, " ".join(c), cr.stderr))
     print("ok: all %d exports of %s compile with %s" % (len(files), ch, ", ".join(c[0] + (" (C++)" if "c++" in c else "") for c in compilers)))
