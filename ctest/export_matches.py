@@ -9,6 +9,7 @@ labels). Every exported scene must be a row, and every row must pass.
   export_matches.py CHAPTER_EXE LABGRADE REFERENCES WORK_DIR
 """
 import csv
+import json
 import os
 import re
 import shutil
@@ -88,7 +89,7 @@ print("longest: " + ", ".join(f"{n}.c {c} lines" for c, n in sorted(sizes, rever
 
 out = os.path.join(work, "graded")
 p = subprocess.run([labgrade, "batch", "--submissions", os.path.join(work, "class"), "--references", refs,
-                    "--out", out, "--quiet"], capture_output=True, text=True)
+                    "--out", out, "--quiet", "--pictures"], capture_output=True, text=True)
 print(p.stderr.strip().splitlines()[-1] if p.stderr.strip() else "(labgrade printed nothing)")
 check(p.returncode == 0, f"labgrade batch: exit {p.returncode} (0: every program passed)")
 rows = list(csv.DictReader(open(os.path.join(out, "grades.csv"), encoding="utf-8")))
@@ -102,7 +103,11 @@ for r in rows:
 # A window is redrawn (uncovered, resized): every program draws the same picture the second and the
 # third time, from the state its display function leaves (issue 30: no glPushAttrib; the display
 # function ends by putting back what its first calls assume). Each program with an idle callback
-# that asks for a redraw, three redraws later, against its first picture.
+# that asks for a redraw, three redraws later, against its first picture: the one batch drew and
+# kept (--pictures, named in grades.json; the idle callback changes nothing before the first display).
+first = {os.path.basename(r["file"])[:-2]: os.path.join(out, r["picture"])
+         for r in json.load(open(os.path.join(out, "grades.json"), encoding="utf-8"))["rows"] if r.get("picture")}
+check(sorted(first) == exported, f"batch --pictures kept each program's picture: {sorted(first)}")
 redraw = os.path.join(work, "redraw")
 os.makedirs(redraw)
 for name in exported:
@@ -111,13 +116,11 @@ for name in exported:
     check(hook in src, f"{name}.c: main registers desen")
     prog = os.path.join(redraw, name + ".c")
     open(prog, "w", encoding="utf-8").write(src.replace(hook, hook + "    glutIdleFunc (glutPostRedisplay);\n"))
-    pics = []
-    for frames in ("0", "3"):
-        pic = os.path.join(redraw, f"{name}-{frames}.png")
-        r = subprocess.run([labgrade, "run", prog, "--frames", frames, "--screenshot", pic, "--quiet"], capture_output=True,
-                           text=True)
-        check(r.returncode == 0, f"{name}.c redrawn, --frames {frames}: exit {r.returncode} {r.stderr[-200:]!r}")
-        pics.append(pic)
-    r = subprocess.run([labgrade, "compare", pics[0], pics[1]], capture_output=True, text=True)
-    check("max diff 0/0/0" in r.stdout, f"{name}.c: the fourth picture is the first: {r.stdout.strip()[:120]}")
+    fourth = os.path.join(redraw, f"{name}-3.png")
+    r = subprocess.run([labgrade, "run", prog, "--frames", "3", "--screenshot", fourth, "--quiet"], capture_output=True,
+                       text=True)
+    check(r.returncode == 0, f"{name}.c redrawn, --frames 3: exit {r.returncode} {r.stderr[-200:]!r}")
+    if name in first and r.returncode == 0:
+        r = subprocess.run([labgrade, "compare", first[name], fourth], capture_output=True, text=True)
+        check("max diff 0/0/0" in r.stdout, f"{name}.c: the fourth picture is the first: {r.stdout.strip()[:120]}")
 finish()

@@ -19,6 +19,7 @@ struct Row {
   std::filesystem::path fullPath;
   Json metrics;
   std::string diffPath;  // relative to --out
+  std::string picturePath;  // --pictures: the program's picture, relative to --out
   uint64_t code = 0;     // a program's code, comments and layout aside (grade::sourceCode; copy detection)
 };
 

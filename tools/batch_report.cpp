@@ -59,6 +59,7 @@ void writeJson(const fs::path& out, const BatchOptions& opt, const std::vector<R
     j["matched_by"] = r.matchedBy;
     if (!r.flags.empty()) j["flags"] = joined(r.flags);
     if (!r.diffPath.empty()) j["diff"] = r.diffPath;
+    if (!r.picturePath.empty()) j["picture"] = r.picturePath;
     if (!r.metrics.is_null()) j["metrics"] = r.metrics;
     arr.push_back(j);
   }

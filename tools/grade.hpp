@@ -22,6 +22,7 @@ struct BatchOptions {
   int timeLimit = 20;  // seconds of wall time a submitted program may run (labgrade run's limit)
   int compileLimit = 30;  // seconds its compiler may take (labgrade run's --compile-limit)
   bool quiet = false;
+  bool pictures = false;  // --pictures: every program's picture kept in pictures/ (grades.json: "picture")
   bool csvExcel = false;  // --csv-excel: grades.csv and totals.csv with ';', a BOM and decimal commas
 };
 

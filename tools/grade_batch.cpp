@@ -180,6 +180,12 @@ void gradeProgram(Row& r, References& refs, const BatchOptions& opt, SceneExport
   Image img;
   std::string why;  // a `glEnd;` that can explain a failing picture
   if (!runForRow(ro, img, r.reason, &r.flags, &why, &r.code)) return;
+  if (opt.pictures) {  // what the program drew, pass or fail: pictures/<student>/<chapter>-<scene>-<file>.png
+    r.picturePath = "pictures/" + studentName(r.student) + "/" + safeName(r.chapter + "-" + r.scene + "-" + r.file) + ".png";
+    std::error_code ec;
+    fs::create_directories(fs::path(opt.out) / "pictures" / studentName(r.student), ec);
+    if (!writePng((fs::path(opt.out) / r.picturePath).string(), img, PngSpeed::Fast).empty()) r.picturePath.clear();
+  }
   if (std::string e = decodePixels(ref); !e.empty()) { r.reason = e; return; }
   bool referenceBad = false;
   CompareResult cr = compareProgramPicture(ref.image, img, ref.options, &referenceBad);

@@ -176,6 +176,7 @@ int main(int argc, char** argv) {
   batch->add_option("--time-limit", bo.timeLimit, tr("seconds of wall time each submitted program (<chapter>/<scene>.c) may run, 1..20 (default 20)"));
   batch->add_option("--compile-limit", bo.compileLimit, tr("seconds each submitted program's compiler may take, 1..120 (default 30)"));
   batch->add_flag("--quiet", bo.quiet, tr("no progress lines"));
+  batch->add_flag("--pictures", bo.pictures, tr("keep every program's picture, passing or not, in pictures/<student>/ (grades.json names each)"));
   batch->add_flag("--csv-excel", bo.csvExcel, tr("with --assignment: grades.csv and totals.csv as Excel in a Romanian locale opens them (';' between columns, a UTF-8 BOM, decimal commas)"));
   std::string assignmentFile, student, sheetRoster, allStudents;
   bool assignmentJson = false;
@@ -250,6 +251,8 @@ int main(int argc, char** argv) {
         throw std::invalid_argument("invalid --compile-limit '" + std::to_string(bo.compileLimit) + "' (allowed: 1..120)");
       if (!bo.roster.empty() && bo.assignment.empty())
         throw std::invalid_argument("--roster goes with --assignment FILE (a roster lists who must hand in an assignment's tasks)");
+      if (bo.pictures && !bo.assignment.empty())
+        throw std::invalid_argument("--pictures goes without --assignment (its report keeps a failing program's picture beside the diff)");
       if (bo.csvExcel && bo.assignment.empty())
         throw std::invalid_argument("--csv-excel goes with --assignment FILE (its grades.csv and totals.csv are the catalogue's)");
       if (bo.assignment.empty() && bo.references.empty())
