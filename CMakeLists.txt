@@ -18,6 +18,9 @@ endif()
 option(LAB_EMBED_SHADERS "Compile shaders/ into the programs (else they read the source tree's)" ${WIN32})
 
 set(CMAKE_CXX_STANDARD 17)
+# build/compile_commands.json: for editors (clangd), and for template.new_scene, which compiles a
+# scene made by scripts/new-scene.sh with its chapter's own flags.
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -80,10 +83,9 @@ add_subdirectory(labs/textures)
 add_subdirectory(labs/quadrics)
 add_subdirectory(labs/bezier)
 
-if(WIN32)
-  include(cmake/WindowsRelease.cmake OPTIONAL)
-endif()
 if(LAB_BUILD_TESTS)
+  # The template a new scene starts from (scripts/new-scene.sh), built so that it always compiles.
+  add_subdirectory(labs/_template)
   add_subdirectory(ctest)
   add_subdirectory(fuzz)
 endif()

@@ -488,6 +488,21 @@ add_test(NAME model.panel_follows_scene COMMAND "${T}/cli/screenshot_metadata.sh
          --scene spot --set cutoff=20)
 set_tests_properties(model.panel_follows_scene PROPERTIES LABELS "model;lighting" PASS_REGULAR_EXPRESSION "[^_]cutoff=20 " FAIL_REGULAR_EXPRESSION "spot_cutoff")
 
+# ---- template: the scene a new one starts from (labs/_template/scene.cpp, scene_template) --------
+# Checked as a chapter's scene is: its twin agrees (smooth and flat), its export is the course's
+# shape and compiles; its words are in the po template and ro.po (i18n.catalogue). And
+# scripts/new-scene.sh, run in a scratch copy: everything it lists, and the scene compiles.
+foreach(_shade GL_SMOOTH GL_FLAT)
+  add_test(NAME template.twin_agrees.${_shade} COMMAND "${T}/twin_agrees.sh" $<TARGET_FILE:labgrade> $<TARGET_FILE:scene_template>
+           "${W}/template" template shade=${_shade})
+  set_tests_properties(template.twin_agrees.${_shade} PROPERTIES LABELS "template;image" PASS_REGULAR_EXPRESSION "^PASS")
+endforeach()
+add_test(NAME template.export COMMAND "${T}/export_compiles.sh" $<TARGET_FILE:scene_template> "${W}/template-export" template)
+set_tests_properties(template.export PROPERTIES LABELS "template;model" SKIP_RETURN_CODE 77)
+add_test(NAME template.new_scene COMMAND Python3::Interpreter "${T}/template/new_scene.py" "${CMAKE_SOURCE_DIR}" "${CMAKE_BINARY_DIR}"
+         "${W}/new-scene")
+set_tests_properties(template.new_scene PROPERTIES LABELS "template;cli")
+
 # ---- windows: the Windows build (scripts/package-windows.sh) under Wine -----------------------
 # Each case skips with one line where wine, MinGW-w64 or the Windows build is missing; .ci/run
 # builds the release first, so there they all run. One Xvfb screen and one Wine prefix serve them
