@@ -4,7 +4,7 @@
 #                         primitive assembly, GLU's quadrics, formula 5.1, texture rules,
 #                         Bézier evaluation, chapter 3's projective space, matrices and
 #                         quaternions, chapter 4's viewing and projections, chapter 6's
-#                         blending and fog): GLM only
+#                         blending and fog): GLM and lab::i18n only
 #   image/  lab::compare  image files, the comparator, JSON (nlohmann), texture files: the grader's core, no GL
 #   ff/     lab::model    the fixed-function model, its walk, the builder and the printer: GL-free
 #           lab::ff       its two GL emitters: the modern renderer (core profile) and the legacy twin
@@ -54,7 +54,8 @@ add_library(lab::gl ALIAS lab_gl)
 target_include_directories(lab_gl PUBLIC "${CMAKE_SOURCE_DIR}")
 target_compile_definitions(lab_gl PRIVATE LAB_SHADER_ROOT_DEFAULT="${LAB_SHADER_ROOT}")
 target_compile_options(lab_gl PRIVATE -Wall -Wextra)
-target_link_libraries(lab_gl PUBLIC glad glm::glm PRIVATE glfw PkgConfig::EGL PkgConfig::IMGUI ${CMAKE_DL_LIBS})
+# lab::compare: u8path (image/files.hpp) for the shader files' names.
+target_link_libraries(lab_gl PUBLIC glad glm::glm PRIVATE lab::compare glfw PkgConfig::EGL PkgConfig::IMGUI ${CMAKE_DL_LIBS})
 if(LAB_HAVE_OSMESA)
   # Its header only: context_headless.cpp opens libOSMesa with dlopen when an OSMesa context is
   # asked for (linked, its LLVM cost every process 60 ms at start).

@@ -15,7 +15,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -28,7 +27,6 @@
 #include <iostream>
 #include <set>
 #include <stdexcept>
-#include <thread>
 #include <toml++/toml.h>
 
 namespace lab {
@@ -268,7 +266,7 @@ std::string defaultInVary(const Task& t, const std::string& listing) {
 }
 }  // namespace
 
-Assignment loadAssignment(const std::string& path, const std::string& binDir) {
+Assignment loadAssignment(const std::string& path, const std::string& binDir, int jobs) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) fail(path, tr("not a readable file"));
   if (const auto size = fs::file_size(path, ec); !ec && size > kMaxAssignmentBytes)
@@ -288,25 +286,19 @@ Assignment loadAssignment(const std::string& path, const std::string& binDir) {
   // last one wins, and each was checked on the way), the tasks in parallel, the first error in
   // the file's order reported.
   std::vector<std::string> errors(a.tasks.size()), warnings(a.tasks.size());
-  std::atomic<size_t> next{0};
-  auto work = [&] {
-    for (size_t i = next++; i < a.tasks.size(); i = next++) {
-      const Task& task = a.tasks[i];
-      std::vector<std::string> args{"--scene", task.scene};
-      if (!task.size.empty()) args.insert(args.end(), {"--size", task.size});
-      for (const auto& [k, v] : task.set) args.insert(args.end(), {"--set", k + "=" + v});
-      for (const auto& [k, values] : task.vary)
-        for (const std::string& v : values) args.insert(args.end(), {"--set", k + "=" + v});
-      args.push_back("--list-params");
-      std::string listing;
-      const auto [rc, err] = grade::runProgram((fs::path(binDir) / task.chapter).string(), args, &listing, true);
-      if (rc != 0) errors[i] = "task '" + task.name + "': " + (err.empty() ? task.chapter + " refused it (exit " + std::to_string(rc) + ")" : err);
-      else warnings[i] = defaultInVary(task, listing);
-    }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned i = 0; i < std::max(1u, std::thread::hardware_concurrency()); ++i) pool.emplace_back(work);
-  for (auto& t : pool) t.join();
+  grade::parallelFor(a.tasks.size(), jobs, [&](size_t i) {
+    const Task& task = a.tasks[i];
+    std::vector<std::string> args{"--scene", task.scene};
+    if (!task.size.empty()) args.insert(args.end(), {"--size", task.size});
+    for (const auto& [k, v] : task.set) args.insert(args.end(), {"--set", k + "=" + v});
+    for (const auto& [k, values] : task.vary)
+      for (const std::string& v : values) args.insert(args.end(), {"--set", k + "=" + v});
+    args.push_back("--list-params");
+    std::string listing;
+    const auto [rc, err] = grade::runProgram((fs::path(binDir) / task.chapter).string(), args, &listing, true);
+    if (rc != 0) errors[i] = "task '" + task.name + "': " + (err.empty() ? task.chapter + " refused it (exit " + std::to_string(rc) + ")" : err);
+    else warnings[i] = defaultInVary(task, listing);
+  });
   for (const std::string& e : errors)
     if (!e.empty()) fail(path, e);
   for (const std::string& w : warnings)

@@ -33,9 +33,10 @@ struct Assignment {
 // Only the file's own checks (TOML, keys, types, names, sizes): no program is started. What
 // the fuzz target feeds with arbitrary text.
 Assignment parseAssignment(const std::string& text, const std::string& path);
-// Reads and checks the file; the chapter executables are looked up in `binDir`. Throws
+// Reads and checks the file; the chapter executables are looked up in `binDir` and run on `jobs`
+// workers (grade::parallelFor; 0: one per core), one per task. Throws
 // std::invalid_argument with one line naming the file, the task and the problem.
-Assignment loadAssignment(const std::string& path, const std::string& binDir);
+Assignment loadAssignment(const std::string& path, const std::string& binDir, int jobs = 0);
 // The parameters a student renders a task with: `set`, then one value of each `vary` list.
 KeyValues parametersFor(const Assignment& a, const Task& t, const std::string& student);
 // The command line a student runs: "primitives --headless --scene stipple --size 800x600

@@ -509,7 +509,7 @@ int gradeAssignment(const BatchOptions& opt) {
   if (isInside(opt.out, opt.submissions))
     throw std::invalid_argument("--out '" + opt.out + "' is inside --submissions (it would be graded next time)");
   const std::vector<fs::path> publicDirs = publicFolders(opt);
-  const Assignment a = loadAssignment(opt.assignment, opt.binDir);
+  const Assignment a = loadAssignment(opt.assignment, opt.binDir, opt.jobs);
   // The roster (--roster, else the assignment's own), read before --out is made: a bad one leaves nothing behind.
   const std::string rosterPath = !opt.roster.empty() ? opt.roster : a.roster;
   std::vector<std::string> rosterNotes;

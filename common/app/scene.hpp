@@ -47,7 +47,7 @@ struct Frame {
 // A scene-specific key: pressing it cycles a choice, toggles a bool or steps an int/float
 // parameter. Data only, so the help text and the panel list it automatically.
 struct SceneKey {
-  int key;            // a key code from common/keys.hpp (letters are their upper-case ASCII)
+  int key;            // a key code from common/app/keys.hpp (letters are their upper-case ASCII)
   std::string param;  // the parameter it changes
   std::string help;
   double step = 1;    // for Int / Float parameters

@@ -59,7 +59,6 @@ public:
   void multMatrix(const glm::mat4& m) { matrix(ff::multMatrix(m)); }
   void matrix(MatrixOp op);
   void flush();
-  int stackDepth() const { return depth_; }  // pushes not yet popped
 
 private:
   void vertex(glm::vec4 p, int size, bool integer);

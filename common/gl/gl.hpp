@@ -2,6 +2,6 @@
 // build time. (Legacy-twin files include <GL/gl.h> instead and never this header.)
 #pragma once
 #ifdef LAB_LEGACY_TU
-#error "legacy-twin files draw with <GL/gl.h>; they must not include common/gl.hpp"
+#error "legacy-twin files draw with <GL/gl.h>; they must not include common/gl/gl.hpp"
 #endif
 #include <glad/gl.h>

@@ -1,6 +1,6 @@
 // The students' language (issue 32): every user-visible string goes through tr(); the English
 // text is the msgid, po/ro.po holds the Romanian (the source of truth), compiled by msgfmt at
-// build time into the .mo catalogue that is built into every program (cmake/EmbedCatalogue.cmake),
+// build time into the .mo catalogue that is built into every program (cmake/EmbedBytes.cmake),
 // so that a program needs no file and no installed locale to speak Romanian (the Windows zip
 // neither). po/gl-course-labs.pot is what xgettext extracts (keywords tr, LAB_TEXT, LAB_SCENE:4,
 // LAB_MAIN:1: po/extract.sh); the tests fail when it is out of date or ro.po is incomplete.

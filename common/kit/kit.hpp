@@ -79,7 +79,7 @@ public:
     return {{0, "yaw", "pitch", -0.4, LAB_TEXT("orbit the camera")}};
   }
   // The points a test predicts (for the current parameters and a frame of this size): the CPU
-  // probes of ctest/unit/probes.hpp. A scene whose pixels are probed otherwise has none.
+  // probes of ctest/probes/probes.hpp. A scene whose pixels are probed otherwise has none.
   virtual std::vector<Probe> probes(const lab::Frame&) const { return {}; }
 
 protected:

@@ -4,7 +4,7 @@
 // per enabled light (common/ff/modern.cpp writes it). As in Mesa's own fixed-function programs,
 // what does not vary per vertex is computed once on the CPU: the products of the light's and
 // the material's colours, emission + global ambient, the unit direction and half vector of a
-// directional light, the cosine of the spot cutoff. Its CPU twin is common/lighting.cpp.
+// directional light, the cosine of the spot cutoff. Its CPU twin is common/math/lighting.cpp.
 struct FFLight {
   vec4 position;       // eye coordinates (a point light: w != 0)
   vec3 direction;      // a directional light: unit vector towards it (VP)
