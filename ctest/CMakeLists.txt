@@ -39,6 +39,9 @@ endforeach()
 # The students' language (issue 32): the catalogue complete and current, and every chapter's
 # --list-scenes and --help in Romanian with --lang ro or a Romanian locale.
 add_test(NAME i18n.catalogue COMMAND Python3::Interpreter "${T}/i18n_catalogue.py" "${CMAKE_SOURCE_DIR}")
+# The course's terms (po/terms.tsv, issue 49): no forbidden word in ro.po, every English term in the notes' word.
+add_test(NAME i18n.terms COMMAND Python3::Interpreter "${T}/i18n_terms.py" "${CMAKE_SOURCE_DIR}")
+set_tests_properties(i18n.terms PROPERTIES LABELS "i18n;unit")
 set(_chapter_exes "")
 foreach(ch IN LISTS LAB_CHAPTERS)
   list(APPEND _chapter_exes $<TARGET_FILE:${ch}>)

@@ -33,7 +33,8 @@ check(len(rows) >= 40, f"{len(rows)} terms")
 terms = {r[0][4:-2]: r[1] for r in rows}
 for t, en in [("șablon de desenare", "stipple"), ("evantai", "fan"), ("față / spate", "front / back face"),
               ("sens trigonometric", "counter-clockwise"), ("elipsă vidă", "imaginary ellipse"), ("amestecare", "blending"),
-              ("ceață", "fog"), ("poliedru de control", "control net"), ("versor", "unit vector")]:
+              ("ceață", "fog"), ("rețea Bézier (poliedru de control)", "control net"), ("mod de trasare", "shading model"),
+              ("versor", "unit vector")]:
     check(terms.get(t) == en, f"{t} -> {en}: {terms.get(t)}")
 scenes = {}
 for exe in exes:

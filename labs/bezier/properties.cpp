@@ -142,7 +142,7 @@ protected:
     const std::vector<P2> pts = base();
     using lab::proj::num;
     std::string titles[kViews] = {lab::tr("(i) degree <= n"), lab::tr("(ii) a closed polygon: a closed curve"),
-                                  lab::tr("(iii) inside the convex hull"), lab::tr("(iv) an affine change of parameter"),
+                                  lab::tr("(iii) in the convex hull (its ends on its boundary)"), lab::tr("(iv) an affine change of parameter"),
                                   lab::tr("(v) affine invariance: curve of tau(b_i) = tau(curve)"),
                                   lab::tr("(vi) barycentric combinations"), lab::tr("(vii) reversed: b~(t) = b(1 - t)")};
     for (int v = 0; v < kViews; ++v) {
