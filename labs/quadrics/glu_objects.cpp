@@ -135,8 +135,8 @@ protected:
       place(b, o_.make(k), yaw_, pitch_, 490.0 / 310.0, o_.style.drawStyle == glu::Fill);
       label(f, x + 10, y + 330, kCalls[k]);
     }
-    // What the notes write differently (8.1.2).
-    label(f, 10, 342, lab::tr("notes: GLU_OUTSIDE / GLU_INSIDE belong to gluQuadricOrientation, not gluQuadricNormals"), {0.6f, 0.1f, 0.1f, 1});
+    // What the notes write differently (8.1.2): inside the lower views, clear of their calls above.
+    label(f, 12, 298, lab::tr("notes: GLU_OUTSIDE / GLU_INSIDE belong to gluQuadricOrientation, not gluQuadricNormals"), {0.6f, 0.1f, 0.1f, 1});
     label(f, 510, 10, lab::tr("notes: the sector is gluPartialDisk, not a 7-argument gluDisk"), {0.6f, 0.1f, 0.1f, 1});
   }
 private:
