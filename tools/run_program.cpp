@@ -552,7 +552,10 @@ RunResult runStudentProgram(const RunOptions& o) {
   // gold links in half the time of ld.bfd (binutils has both)
   for (const char* a : {"-O0", "-pipe", "-fuse-ld=gold", "-fdiagnostics-plain-output", "-fmax-errors=5", "-I/work/include"})
     cc.push_back(a);
-  cc.insert(cc.end(), {"/work/src/" + safe, "-o", "/tmp/program", "/work/lib/liblabglut.a", "-lEGL", "-lOpenGL",
+  // -lGL, as freeglut programs link: GLVND's libGL has every name the machine's GL has, the ARB and
+  // EXT aliases older programs call (glActiveTextureARB, glFogCoordfEXT) among them; libOpenGL has
+  // the core names only. Both dispatch to the current context, labglut's EGL one.
+  cc.insert(cc.end(), {"/work/src/" + safe, "-o", "/tmp/program", "/work/lib/liblabglut.a", "-lEGL", "-lGL",
                        "-lGLU", "-lpng", "-lz", "-lm"});
   JailResult c = runJailed(build, cc, o.binDir);
   if (!c.started) throw std::runtime_error(c.startError);

@@ -76,6 +76,14 @@ sha = hashlib.sha256(open(fixed, "rb").read()).hexdigest()
 check(md.get("lab:source_sha256") == sha and md.get("lab:compiler", "").startswith("gcc ") and os.environ.get("GALLIUM_DRIVER", "llvmpipe") in md.get("lab:renderer", "")
       and md.get("lab:size") == "1200x700" and md.get("lab:frames") == "0", f"metadata: {md}")
 
+# ---- GL's suffixed names (issue 51): linked as freeglut programs are (-lGL), with every alias -------
+suffixed = os.path.join(here, "programs", "suffixed.c")
+p, out = run(suffixed, out=os.path.join(work, "suffixed.png"))
+# The red quad under fog coordinate 1 (glFogCoordfEXT): the fog colour, green; white around it.
+check(p.returncode == 0 and pixel(out, 40, 30) == (0, 255, 0) and pixel(out, 5, 5) == (255, 255, 255),
+      f"glActiveTextureARB, glMultiTexCoord2fARB, glPointParameterfvEXT, glFogCoordfEXT, glMultiDrawElementsEXT: "
+      f"the program runs and its fog coordinate reached GL ({p.stderr.strip()[-200:]!r})")
+
 # ---- frames and keys ----------------------------------------------------------------------------
 animated = os.path.join(here, "programs", "animated.c")
 p, out = run(animated, "--frames", "30", out=os.path.join(work, "anim30.png"))
