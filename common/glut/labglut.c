@@ -59,6 +59,9 @@ static int fcntl_cloexec(int fd) { return fcntl(fd, F_SETFD, FD_CLOEXEC); }
 
 /* ---- the window and its callbacks ------------------------------------------------------------ */
 static int width = 300, height = 300, size_forced;
+/* What the program asked for, for glutGet's GLUT_INIT_* answers; the window's cursor. */
+static unsigned int init_mode = GLUT_RGBA | GLUT_SINGLE | GLUT_DEPTH;
+static int init_width = 300, init_height = 300, init_x = -1, init_y = -1, cursor = GLUT_CURSOR_INHERIT;
 static void (*display)(void);
 static void (*reshape)(int, int);
 static void (*keyboard)(unsigned char, int, int);
@@ -202,11 +205,16 @@ void glutInit(int* argc, char** argv) {
     atexit(at_exit);
   }
 }
-void glutInitDisplayMode(unsigned int mode) { (void)mode; }
-void glutInitWindowPosition(int x, int y) { (void)x; (void)y; }
+void glutInitDisplayMode(unsigned int mode) { init_mode = mode; }
+void glutInitWindowPosition(int x, int y) {
+  init_x = x;
+  init_y = y;
+}
 void glutInitWindowSize(int w, int h) {
   if (size_forced) return;
   if (w < 1 || h < 1 || w > 8192 || h > 8192) fault("glutInitWindowSize outside 1..8192");
+  init_width = w;
+  init_height = h;
   width = w;
   height = h;
 }
@@ -273,7 +281,7 @@ void glutReshapeWindow(int w, int h) { (void)w; (void)h; }  /* the window keeps 
 void glutFullScreen(void) {}
 void glutShowWindow(void) {}
 void glutHideWindow(void) {}
-void glutSetCursor(int cursor) { (void)cursor; }
+void glutSetCursor(int c) { cursor = c; }
 
 void glutDisplayFunc(void (*f)(void)) { display = f; }
 void glutReshapeFunc(void (*f)(int, int)) { reshape = f; }
@@ -301,19 +309,53 @@ void glutPostRedisplay(void) { redisplay = 1; }
 void glutSwapBuffers(void) {}  /* one buffer: what was drawn is what the window shows */
 int glutGetModifiers(void) { return 0; }
 
+/* The window's true answers: an RGBA8 colour buffer with a 24-bit depth and an 8-bit stencil buffer
+ * (glutCreateWindow's renderbuffers), no accumulation buffer, no multisampling, no stereo, one
+ * buffer shown whatever the mode asked (GLUT_WINDOW_DOUBLEBUFFER says what was asked, as freeglut's
+ * window has it). Anything else: 0, as freeglut gives for what it does not know. */
 int glutGet(GLenum what) {
   switch (what) {
     case GLUT_ELAPSED_TIME: return (int)now_ms;
     case GLUT_WINDOW_WIDTH: case GLUT_SCREEN_WIDTH: return width;
     case GLUT_WINDOW_HEIGHT: case GLUT_SCREEN_HEIGHT: return height;
-    case GLUT_WINDOW_X: case GLUT_WINDOW_Y: return 0;
-    case GLUT_WINDOW_DOUBLEBUFFER: return 0;
+    case GLUT_WINDOW_X: return init_x < 0 ? 0 : init_x;
+    case GLUT_WINDOW_Y: return init_y < 0 ? 0 : init_y;
+    case GLUT_WINDOW_DOUBLEBUFFER: return (init_mode & GLUT_DOUBLE) != 0;
+    case GLUT_WINDOW_RGBA: return 1;
+    case GLUT_WINDOW_BUFFER_SIZE: return 32;
     case GLUT_WINDOW_DEPTH_SIZE: return 24;
     case GLUT_WINDOW_STENCIL_SIZE: return 8;
     case GLUT_WINDOW_RED_SIZE: case GLUT_WINDOW_GREEN_SIZE: case GLUT_WINDOW_BLUE_SIZE: case GLUT_WINDOW_ALPHA_SIZE:
       return 8;
-    default: return 0;
+    case GLUT_WINDOW_CURSOR: return cursor;
+    case GLUT_INIT_DISPLAY_MODE: return (int)init_mode;
+    case GLUT_DISPLAY_MODE_POSSIBLE: return 1;
+    case GLUT_INIT_WINDOW_WIDTH: return init_width;
+    case GLUT_INIT_WINDOW_HEIGHT: return init_height;
+    case GLUT_INIT_WINDOW_X: return init_x;
+    case GLUT_INIT_WINDOW_Y: return init_y;
+    default: return 0;  /* accumulation sizes, samples, stereo, colour map, children, menus */
   }
+}
+
+/* The devices of a window under a display: a keyboard and a three-button mouse, keys repeating. */
+int glutDeviceGet(GLenum what) {
+  switch (what) {
+    case GLUT_HAS_KEYBOARD: case GLUT_HAS_MOUSE: return 1;
+    case GLUT_NUM_MOUSE_BUTTONS: return 3;
+    case GLUT_DEVICE_KEY_REPEAT: return GLUT_KEY_REPEAT_ON;
+    default: return 0;  /* no spaceball, dials, tablet or joystick; key repeat not ignored */
+  }
+}
+
+/* Whether the context's GL has the extension: a whole name of GL_EXTENSIONS, as freeglut looks. */
+int glutExtensionSupported(const char* name) {
+  const char* all = egl_context != EGL_NO_CONTEXT ? (const char*)glGetString(GL_EXTENSIONS) : NULL;
+  const size_t n = name ? strlen(name) : 0;
+  if (!all || n == 0 || strchr(name, ' ')) return 0;
+  for (const char* p = all; (p = strstr(p, name)) != NULL; p += n)
+    if ((p == all || p[-1] == ' ') && (p[n] == ' ' || p[n] == '\0')) return 1;
+  return 0;
 }
 
 

@@ -84,6 +84,13 @@ check(p.returncode == 0 and pixel(out, 40, 30) == (0, 255, 0) and pixel(out, 5, 
       f"glActiveTextureARB, glMultiTexCoord2fARB, glPointParameterfvEXT, glFogCoordfEXT, glMultiDrawElementsEXT: "
       f"the program runs and its fog coordinate reached GL ({p.stderr.strip()[-200:]!r})")
 
+# glutGet's true answers, glutDeviceGet, glutExtensionSupported (issue 51): four squares, green each.
+queries = os.path.join(here, "programs", "queries.c")
+p, out = run(queries, out=os.path.join(work, "queries.png"))
+answers = [pixel(out, 17 + 20 * i, 40 - 1 - 17) if p.returncode == 0 else None for i in range(4)]
+check(answers == [(0, 255, 0)] * 4, f"glutGet (window, init values), glutDeviceGet and glutExtensionSupported answer as the "
+      f"window is (green: right; red: wrong): {answers} {p.stderr.strip()[-200:]!r}")
+
 # ---- frames and keys ----------------------------------------------------------------------------
 animated = os.path.join(here, "programs", "animated.c")
 p, out = run(animated, "--frames", "30", out=os.path.join(work, "anim30.png"))
