@@ -195,6 +195,7 @@ int main(int argc, char** argv) {
   run->add_option("--size", runSize, tr("the window's size WxH, 1..4096 (default: the program's glutInitWindowSize)"));
   run->add_option("--frames", ro.frames, tr("frames after the first display, 0..3600, on a 60 Hz virtual clock (idle, timers, glutPostRedisplay)"));
   run->add_option("--keys", ro.keys, tr("key presses sent before the first display: characters, or (in any case) <up> <down> <left> <right> <pgup> <pgdn> <home> <end> <f1>..<f12> <esc> <space> <enter> <tab> <lt>"));
+  run->add_option("--menu", ro.menu, tr("a menu entry chosen after the keys, before the first display, as a click would: its label or place in the menu on the right button (else the left, the middle), '/' into a submenu (\"Colour/Red\", \"2/1\"); again for another"));
   run->add_option("--screenshot", runShot, tr("where the picture goes (PNG, with the source's sha256, compiler, renderer, size, frames)"))->required();
   run->add_option("--time-limit", ro.wallSeconds, tr("seconds of wall time the program may run, 1..20 (default 20)"));
   run->add_option("--compile-limit", ro.compileSeconds, tr("seconds the compiler may take, 1..120 (default 30)"));

@@ -513,6 +513,11 @@ RunResult runStudentProgram(const RunOptions& o) {
   if (o.compileSeconds < 1 || o.compileSeconds > kCompileMaxSeconds)
     throw std::invalid_argument("compile limit " + std::to_string(o.compileSeconds) + " s is outside 1..120");
   if (const std::string bad = checkKeys(o.keys); !bad.empty()) throw std::invalid_argument(bad);
+  if (o.menu.size() > 20) throw std::invalid_argument(fill(tr("--menu given {} times (allowed: at most 20)"), {std::to_string(o.menu.size())}));
+  for (const std::string& m : o.menu)
+    if (m.empty() || m.size() > 200 || std::any_of(m.begin(), m.end(), [](char c) { return static_cast<unsigned char>(c) < 32; }))
+      throw std::invalid_argument(fill(tr("invalid --menu '{}' (allowed: 1..200 characters, entries by label or place, '/' into a submenu)"),
+                                       {oneLine(m, 60)}));
   if (findTool("bwrap").empty())
     throw std::invalid_argument(tr("bubblewrap (bwrap) is not installed: student programs run only in its sandbox (apt install bubblewrap)"));
   if (!fs::exists(fs::path(o.binDir) / "lab-jail", ec))
@@ -589,6 +594,7 @@ RunResult runStudentProgram(const RunOptions& o) {
              {"LABGLUT_FRAMES", std::to_string(o.frames)}};
   if (o.width) run.env.emplace_back("LABGLUT_SIZE", std::to_string(o.width) + "x" + std::to_string(o.height));
   if (!o.keys.empty()) run.env.emplace_back("LABGLUT_KEYS", o.keys);
+  if (!o.menu.empty()) run.env.emplace_back("LABGLUT_MENU", joined(o.menu, "\n"));
   for (const char* v : {"GALLIUM_DRIVER", "LP_NUM_THREADS"})  // the rasterizer the suite chose
     if (const char* s = std::getenv(v)) run.env.emplace_back(v, s);
   JailResult p = runJailed(run, {"/work/program"}, o.binDir);
@@ -647,6 +653,7 @@ RunResult runStudentProgram(const RunOptions& o) {
   md["lab:frames"] = std::to_string(o.frames);
   md["lab:drawn"] = std::to_string(rep.drawn);
   if (!o.keys.empty()) md["lab:keys"] = o.keys;
+  if (!o.menu.empty()) md["lab:menu"] = joined(o.menu, "; ");
   if (!res.flags.empty()) {
     std::string f;
     for (const auto& x : res.flags) f += (f.empty() ? "" : "; ") + x;

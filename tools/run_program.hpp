@@ -18,6 +18,7 @@ struct RunOptions {
   int width = 0, height = 0;  // 0: the program's own glutInitWindowSize (GLUT's 300x300 without)
   int frames = 0;           // frames after the first display, on a virtual 60 Hz clock
   std::string keys;         // key presses sent before the first display (labglut.c's names)
+  std::vector<std::string> menu;  // menu entries chosen after the keys, before the first display ("Colour/Red", "2/1")
   std::string binDir;       // labgrade's folder: liblabglut.a is in ../lib
   int wallSeconds = 20;     // the run's wall-clock limit, 1..kRunWallSeconds
   int compileSeconds = 30;  // the compiler's wall-clock and CPU limit, 1..kCompileMaxSeconds (--compile-limit)

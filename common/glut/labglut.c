@@ -69,7 +69,7 @@ static void (*special)(int, int, int);
 static void (*idle)(void);
 static const char* out_path;
 /* The environment as it was before main (): see capture_environment. */
-static char *env_out, *env_size, *env_frames, *env_keys, *env_report, *env_nonce;
+static char *env_out, *env_size, *env_frames, *env_keys, *env_menu, *env_report, *env_nonce;
 static int report_fd = -1;
 static GLuint drawn_query;
 static EGLDisplay egl_display = EGL_NO_DISPLAY;
@@ -119,6 +119,7 @@ __attribute__((constructor(101))) static void capture_environment(void) {
   env_size = take_env("LABGLUT_SIZE");
   env_frames = take_env("LABGLUT_FRAMES");
   env_keys = take_env("LABGLUT_KEYS");
+  env_menu = take_env("LABGLUT_MENU");
   env_report = take_env("LABGLUT_REPORT");
   env_nonce = take_env("LABGLUT_NONCE");
   if (env_nonce && strncmp(env_nonce, "fd:", 3) == 0) env_nonce = read_secret(atoi(env_nonce + 3));
@@ -309,6 +310,120 @@ void glutPostRedisplay(void) { redisplay = 1; }
 void glutSwapBuffers(void) {}  /* one buffer: what was drawn is what the window shows */
 int glutGetModifiers(void) { return 0; }
 
+/* ---- menus: GLUT's pop-up menus, which never open in a graded run; LABGLUT_MENU (labgrade run
+ * --menu) chooses entries before the first display, as a click would ------------------------------ */
+#define MAX_MENUS 64
+#define MAX_ITEMS 64
+struct menu_item { char label[128]; int value, submenu; };
+struct menu { void (*callback)(int); int used, count; struct menu_item items[MAX_ITEMS]; };
+static struct menu menus[MAX_MENUS + 1];  /* ids 1..MAX_MENUS */
+static int current_menu, attached[3];     /* the menu on the left, middle and right button */
+static struct menu* menu_of(int id) { return id >= 1 && id <= MAX_MENUS && menus[id].used ? &menus[id] : NULL; }
+static void set_item(struct menu_item* it, const char* label, int value, int submenu) {
+  snprintf(it->label, sizeof it->label, "%s", label ? label : "");
+  it->value = value;
+  it->submenu = submenu;
+}
+int glutCreateMenu(void (*callback)(int)) {
+  int id;
+  for (id = 1; id <= MAX_MENUS && menus[id].used; ++id) {}
+  if (id > MAX_MENUS) fault("more than 64 menus (glutCreateMenu)");
+  memset(&menus[id], 0, sizeof menus[id]);
+  menus[id].used = 1;
+  menus[id].callback = callback;
+  return current_menu = id;
+}
+void glutDestroyMenu(int id) {
+  int b;
+  if (!menu_of(id)) return;
+  menus[id].used = 0;
+  for (b = 0; b < 3; ++b) if (attached[b] == id) attached[b] = 0;
+  if (current_menu == id) current_menu = 0;
+}
+int glutGetMenu(void) { return current_menu; }
+void glutSetMenu(int id) { if (menu_of(id)) current_menu = id; }
+static struct menu_item* add_item(void) {
+  struct menu* m = menu_of(current_menu);
+  if (!m) return NULL;
+  if (m->count == MAX_ITEMS) fault("more than 64 entries in a menu (glutAddMenuEntry)");
+  return &m->items[m->count++];
+}
+void glutAddMenuEntry(const char* label, int value) {
+  struct menu_item* it = add_item();
+  if (it) set_item(it, label, value, 0);
+}
+void glutAddSubMenu(const char* label, int submenu) {
+  struct menu_item* it = add_item();
+  if (it) set_item(it, label, 0, submenu);
+}
+static struct menu_item* item_of(int item) {
+  struct menu* m = menu_of(current_menu);
+  return m && item >= 1 && item <= m->count ? &m->items[item - 1] : NULL;
+}
+void glutChangeToMenuEntry(int item, const char* label, int value) {
+  struct menu_item* it = item_of(item);
+  if (it) set_item(it, label, value, 0);
+}
+void glutChangeToSubMenu(int item, const char* label, int submenu) {
+  struct menu_item* it = item_of(item);
+  if (it) set_item(it, label, 0, submenu);
+}
+void glutRemoveMenuItem(int item) {
+  struct menu* m = menu_of(current_menu);
+  if (!item_of(item)) return;
+  memmove(&m->items[item - 1], &m->items[item], sizeof m->items[0] * (size_t)(m->count - item));
+  --m->count;
+}
+void glutAttachMenu(int button) { if (button >= 0 && button < 3) attached[button] = current_menu; }
+void glutDetachMenu(int button) { if (button >= 0 && button < 3) attached[button] = 0; }
+void glutMenuStatusFunc(void (*f)(int, int, int)) { (void)f; }  /* the menu never opens */
+void glutMenuStateFunc(void (*f)(int)) { (void)f; }
+void glutSetMenuFont(int id, void* font) { (void)id; (void)font; }
+
+/* One LABGLUT_MENU line, "Colour/Red" or "2/1": from the menu on the right button (else the left,
+ * the middle), each step an entry's label or its 1-based place, submenus descended; the last
+ * entry's value goes to its menu's callback, that menu current meanwhile, as freeglut does. */
+static void choose_menu(const char* path) {
+  int id = attached[GLUT_RIGHT_BUTTON] ? attached[GLUT_RIGHT_BUTTON] : attached[GLUT_LEFT_BUTTON] ? attached[GLUT_LEFT_BUTTON]
+                                                                                                   : attached[GLUT_MIDDLE_BUTTON];
+  char step[128], why[300];
+  const char* p = path;
+  if (!menu_of(id)) fault("--menu: the program attaches no menu to a mouse button (glutAttachMenu)");
+  for (;;) {
+    struct menu* m = menu_of(id);
+    const char* slash = strchr(p, '/');
+    size_t n = slash ? (size_t)(slash - p) : strlen(p);
+    int k, found = 0;
+    char extra;
+    snprintf(step, sizeof step, "%.*s", (int)(n < sizeof step ? n : sizeof step - 1), p);
+    for (k = 0; k < m->count && !found; ++k) if (strcmp(m->items[k].label, step) == 0) found = k + 1;
+    if (!found && sscanf(step, "%d%c", &k, &extra) == 1 && k >= 1 && k <= m->count) found = k;
+    if (!found) {
+      snprintf(why, sizeof why, "--menu '%.100s': the menu has no entry '%.100s' (%d entries)", path, step, m->count);
+      fault(why);
+    }
+    if (m->items[found - 1].submenu) {
+      if (!slash) {
+        snprintf(why, sizeof why, "--menu '%.100s': '%.100s' opens a submenu: name one of its entries after a '/'", path, step);
+        fault(why);
+      }
+      id = m->items[found - 1].submenu;
+      if (!menu_of(id)) fault("--menu: a submenu that was destroyed");
+      p = slash + 1;
+      continue;
+    }
+    if (slash) {
+      snprintf(why, sizeof why, "--menu '%.100s': '%.100s' is an entry, not a submenu", path, step);
+      fault(why);
+    }
+    current_menu = id;
+    phase = "the menu callback";
+    if (m->callback) m->callback(m->items[found - 1].value);
+    count_gl_errors();
+    return;
+  }
+}
+
 /* The window's true answers: an RGBA8 colour buffer with a 24-bit depth and an 8-bit stencil buffer
  * (glutCreateWindow's renderbuffers), no accumulation buffer, no multisampling, no stereo, one
  * buffer shown whatever the mode asked (GLUT_WINDOW_DOUBLEBUFFER says what was asked, as freeglut's
@@ -334,7 +449,8 @@ int glutGet(GLenum what) {
     case GLUT_INIT_WINDOW_HEIGHT: return init_height;
     case GLUT_INIT_WINDOW_X: return init_x;
     case GLUT_INIT_WINDOW_Y: return init_y;
-    default: return 0;  /* accumulation sizes, samples, stereo, colour map, children, menus */
+    case GLUT_MENU_NUM_ITEMS: return menu_of(current_menu) ? menu_of(current_menu)->count : 0;
+    default: return 0;  /* accumulation sizes, samples, stereo, colour map, children */
   }
 }
 
@@ -503,6 +619,14 @@ void glutMainLoop(void) {
     if (is_special && special) special(code, width / 2, height / 2);
     if (!is_special && keyboard) keyboard((unsigned char)code, width / 2, height / 2);
     count_gl_errors();
+  }
+  /* Then each menu choice, a line each (labgrade run --menu, in order). */
+  for (const char* m = env_menu; m && *m;) {
+    const char* end = strchr(m, '\n');
+    char line[512];
+    snprintf(line, sizeof line, "%.*s", (int)(end ? end - m : (long)strlen(m)), m);
+    choose_menu(line);
+    m = end ? end + 1 : m + strlen(m);
   }
   redisplay = 0;
   call_display();

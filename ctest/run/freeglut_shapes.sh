@@ -1,7 +1,8 @@
 #!/bin/sh
 # freeglut_shapes.sh LABGRADE OUTDIR SOURCE_DIR: ctest/run/programs/shapes.c (freeglut's solids,
 # lit), teapot.c (its teapot) and their wire twins (Wire for Solid), fonts.c (its seven bitmap
-# fonts), strokes.c (its two stroke fonts), each built against real freeglut and shown in a window
+# fonts), strokes.c (its two stroke fonts), suffixed.c (GL's ARB / EXT names), menus.c (GLUT menus,
+# closed), each built against real freeglut and shown in a window
 # under Xvfb, read back from the screen, and run by `labgrade run`: the two pictures must agree
 # within the comparator's tolerance; and a program with no display callback, which both must
 # stop. Skips (77) without xvfb-run, freeglut3-dev or bubblewrap.
@@ -18,9 +19,13 @@ for p in shapes teapot; do
   sed -e 's/glutSolid/glutWire/g' -e 's/glEnable (GL_DEPTH_TEST)/glDisable (GL_DEPTH_TEST)/' "$src/ctest/run/programs/$p.c" >"$out/$p-wire.c"
 done
 status=0
-cp "$src/ctest/run/programs/fonts.c" "$out/fonts.c"
-cp "$src/ctest/run/programs/strokes.c" "$out/strokes.c"
-for kind in shapes-solid shapes-wire teapot-solid teapot-wire fonts strokes; do
+for p in fonts strokes suffixed menus; do cp "$src/ctest/run/programs/$p.c" "$out/$p.c"; done
+# Each program with its window's size (all at 100, 100): suffixed.c calls GL's ARB / EXT names,
+# menus.c builds GLUT menus that stay closed (issue 51).
+for entry in shapes-solid:640x480 shapes-wire:640x480 teapot-solid:640x480 teapot-wire:640x480 fonts:640x480 strokes:640x480 \
+             suffixed:80x60 menus:120x50; do
+  kind="${entry%%:*}"
+  size="${entry#*:}"
   cc "$out/$kind.c" -o "$out/$kind" -lglut -lGLU -lGL -lm || { echo "$kind.c does not build against freeglut"; exit 1; }
   "$grade" run "$out/$kind.c" --screenshot "$out/$kind-labgrade.png" 2>"$out/$kind-run.txt" ||
     { echo "labgrade run $kind.c failed: $(cat "$out/$kind-run.txt")"; exit 1; }
@@ -31,7 +36,7 @@ for kind in shapes-solid shapes-wire teapot-solid teapot-wire fonts strokes; do
     while [ \$i -lt 50 ]; do
       i=\$((i + 1))
       sleep 0.2
-      '$out/xcapture' 100 100 640 480 '$out/$kind-freeglut.png' &&
+      '$out/xcapture' 100 100 ${size%x*} ${size#*x} '$out/$kind-freeglut.png' &&
         '$grade' compare '$out/$kind-freeglut.png' '$out/$kind-labgrade.png' --diff '$out/$kind-diff.png' >'$out/$kind.txt' && { ok=0; break; }
     done
     kill \$pid 2>/dev/null

@@ -91,6 +91,24 @@ answers = [pixel(out, 17 + 20 * i, 40 - 1 - 17) if p.returncode == 0 else None f
 check(answers == [(0, 255, 0)] * 4, f"glutGet (window, init values), glutDeviceGet and glutExtensionSupported answer as the "
       f"window is (green: right; red: wrong): {answers} {p.stderr.strip()[-200:]!r}")
 
+# GLUT menus (issue 51): built, never opened; --menu chooses entries by label or place, '/' into a submenu.
+menus = os.path.join(here, "programs", "menus.c")
+for args, left, right, what in [([], (128, 128, 128), (255, 255, 255), "no --menu: the grey square, as before any click"),
+                                (["--menu", "Colour/Green"], (0, 255, 0), (255, 255, 255), "--menu Colour/Green (a renamed entry)"),
+                                (["--menu", "1/1"], (255, 0, 0), (255, 255, 255), "--menu 1/1: entries by place"),
+                                (["--menu", "Shape/2", "--menu", "Colour/Red"], (255, 0, 0), (255, 0, 0), "two --menu, in order")]:
+    p, out = run(menus, *args, out=os.path.join(work, "menus.png"))
+    got = (pixel(out, 30, 25), pixel(out, 80, 25)) if p.returncode == 0 else p.stderr.strip()
+    check(got == (left, right), f"{what}: {got}")
+for choice, told in [("Colour/Yellow", "no entry 'Yellow' (2 entries)"), ("Colour", "opens a submenu"),
+                     ("Shape/Wide/x", "is an entry, not a submenu")]:
+    p, out = run(menus, "--menu", choice, out=os.path.join(work, "menus-bad.png"))
+    check(p.returncode == 3 and told in p.stderr and p.stderr.count("\n") == 1, f"--menu {choice}: exit 3, '{told}' ({p.stderr.strip()!r})")
+p, out = run(menus, "--menu", "Colour\tRed", out=os.path.join(work, "menus-ctl.png"))
+check(p.returncode == 2 and "invalid --menu" in p.stderr and not os.path.exists(out), f"--menu with a tab: exit 2, one line ({p.stderr.strip()!r})")
+p, out = run(fixed, "--menu", "1", out=os.path.join(work, "menus-none.png"))
+check(p.returncode == 3 and "attaches no menu" in p.stderr, f"--menu for a program without menus: said ({p.stderr.strip()!r})")
+
 # ---- frames and keys ----------------------------------------------------------------------------
 animated = os.path.join(here, "programs", "animated.c")
 p, out = run(animated, "--frames", "30", out=os.path.join(work, "anim30.png"))

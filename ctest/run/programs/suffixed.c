@@ -37,6 +37,7 @@ void display (void)
 int main (int argc, char** argv)
 {
     glutInit (&argc, argv);
+    glutInitWindowPosition (100, 100);
     glutInitWindowSize (80, 60);
     glutCreateWindow ("suffixed names");
     glClearColor (1, 1, 1, 1);
