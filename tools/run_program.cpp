@@ -74,6 +74,7 @@ namespace {
 // without the nonce (a program that writes to descriptor 4 itself) are not labglut's.
 struct Report {
   std::string renderer, fault, picture;
+  std::string glErrors;  // "COUNT 0xFIRST WHERE": the GL errors the program raised before its picture
   long long drawn = -1;
   bool forged = false;  // a line that is not labglut's
 };
@@ -93,6 +94,7 @@ Report parseReport(const std::string& text, const std::string& nonce) {
     else if (kind == "fault") r.fault = value;
     else if (kind == "drawn") r.drawn = std::atoll(value.c_str());
     else if (kind == "picture") r.picture = value;
+    else if (kind == "glerrors") r.glErrors = value;
   }
   return r;
 }
@@ -618,9 +620,13 @@ RunResult runStudentProgram(const RunOptions& o) {
                         crc == crc32(crc32(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(p.picture.data()), uInt(p.picture.size()));
     if (!proven || rep.drawn <= 0) {
       res.status = 3;
-      res.message = fill(tr("{}: the program drew nothing: its picture did not come from GL ({})"),
-                         {name, !proven ? std::string(tr("the picture handed back is not the one labgrade's GLUT wrote"))
-                                        : std::string(tr("no fragment was drawn from the window's creation to the picture"))});
+      // Not a forgery when nothing was drawn: a program may wait for a key or a menu choice.
+      res.message = !proven ? fill(tr("{}: the program drew nothing: its picture did not come from GL ({})"),
+                                   {name, tr("the picture handed back is not the one labgrade's GLUT wrote")})
+                            : fill(tr("{}: the program drew nothing but the clear colour before its picture was taken (no fragment from "
+                                      "the window's creation to the picture); a program that waits for a key or a menu choice draws "
+                                      "with --keys or --menu"),
+                                   {name});
       return res;
     }
   }
@@ -658,6 +664,35 @@ RunResult runStudentProgram(const RunOptions& o) {
     std::string f;
     for (const auto& x : res.flags) f += (f.empty() ? "" : "; ") + x;
     md["lab:flags"] = f;
+  }
+  // GL errors: GL refused those calls, so the picture may lack what they asked for. Said on
+  // success (a note) and at the end of a failing row's reason (why).
+  {
+    long long count = 0;
+    unsigned first = 0;
+    char where[160] = "";
+    if (std::sscanf(rep.glErrors.c_str(), "%lld %x %159[^\n]", &count, &first, where) >= 2 && count > 0) {
+      static const std::map<unsigned, const char*> names = {
+          {0x0500, "GL_INVALID_ENUM"}, {0x0501, "GL_INVALID_VALUE"}, {0x0502, "GL_INVALID_OPERATION"},
+          {0x0503, "GL_STACK_OVERFLOW"}, {0x0504, "GL_STACK_UNDERFLOW"}, {0x0505, "GL_OUT_OF_MEMORY"},
+          {0x0506, "GL_INVALID_FRAMEBUFFER_OPERATION"}};
+      char hex[16];
+      std::snprintf(hex, sizeof hex, "0x%04X", first);
+      const std::string error = names.count(first) ? names.at(first) : hex;
+      // labglut's words for where the program was (its `phase`), in the reader's language.
+      static const char* const phases[] = {LAB_TEXT("main"), LAB_TEXT("the display callback"), LAB_TEXT("the reshape callback"),
+                                           LAB_TEXT("the keyboard callback"), LAB_TEXT("the special-key callback"),
+                                           LAB_TEXT("a timer callback"), LAB_TEXT("the idle callback"), LAB_TEXT("the menu callback"),
+                                           LAB_TEXT("the loop")};
+      std::string at = where;
+      for (const char* ph : phases)
+        if (at == ph) at = tr(ph);
+      const std::string said = fill(tr("{} raised {} (the first: {} in {}): GL refused those calls, so the picture may lack what they asked for"),
+                                    {name, plural("{} GL error", "{} GL errors", count), error, at});
+      res.notes.push_back(said);
+      res.why += (res.why.empty() ? "" : "; ") + said;
+      md["lab:gl_errors"] = std::to_string(count) + " (" + error + ")";
+    }
   }
   res.status = 0;
   res.message = name + ": " + md["lab:size"] + ", " + plural("{} frame", "{} frames", o.frames) + ", " + renderer;

@@ -156,7 +156,8 @@ static void fault(const char* why) {
 /* GL errors: a few are the student's to see in the picture; a flood (more than 1000) means the
  * program calls GL where nothing it asks for can happen. Each error is counted as it happens,
  * through the debug output (glGetError keeps one flag per kind of error, however many). */
-static GLenum last_error;
+static GLenum last_error, first_error;
+static const char* first_phase;  /* where the first one was raised */
 static void flood_check(void) {
   if (gl_errors > 1000) {
     char b[160];
@@ -168,13 +169,17 @@ static void GLAPIENTRY on_gl_message(GLenum source, GLenum type, GLuint id, GLen
                                      const GLchar* message, const void* user) {
   (void)source; (void)severity; (void)length; (void)message; (void)user;
   if (type != GL_DEBUG_TYPE_ERROR) return;
+  if (gl_errors == 0) first_phase = phase;  /* its kind: glGetError's flag, read after this callback */
   ++gl_errors;
   last_error = id;
 }
 static void count_gl_errors(void) {
   GLenum e;
   int n = 0;
-  while ((e = glGetError()) != GL_NO_ERROR && n++ < 16) last_error = e;  /* the flags, cleared */
+  while ((e = glGetError()) != GL_NO_ERROR && n++ < 16) {  /* the flags, cleared */
+    last_error = e;
+    if (!first_error) first_error = e;
+  }
   flood_check();
 }
 
@@ -585,6 +590,9 @@ static void write_window(const char* out) {
   }
   snprintf(line, sizeof line, "%u", (unsigned)drawn);
   report("drawn", line);
+  /* The GL errors the program raised before the picture: how many, the first and where. */
+  snprintf(line, sizeof line, "%ld 0x%04X %s", gl_errors, (unsigned)first_error, first_phase ? first_phase : "main");
+  report("glerrors", line);
   snprintf(line, sizeof line, "%d %d %lu %08lx", width, height, (unsigned long)png_size,
            (unsigned long)crc32(crc32(0L, Z_NULL, 0), png, (uInt)png_size));
   report("picture", line);

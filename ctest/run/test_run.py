@@ -109,6 +109,15 @@ check(p.returncode == 2 and "invalid --menu" in p.stderr and not os.path.exists(
 p, out = run(fixed, "--menu", "1", out=os.path.join(work, "menus-none.png"))
 check(p.returncode == 3 and "attaches no menu" in p.stderr, f"--menu for a program without menus: said ({p.stderr.strip()!r})")
 
+# GL errors are said (issue 51): a note on success with their count, the first and where, and lab:gl_errors.
+p, out = run(os.path.join(here, "programs", "gl_errors.c"), out=os.path.join(work, "gl_errors.png"))
+said = [l for l in p.stderr.splitlines() if "GL errors" in l]
+check(p.returncode == 0 and len(said) == 1 and "raised 2 GL errors (the first: GL_INVALID_OPERATION in the display callback)" in said[0]
+      and text_chunks(out).get("lab:gl_errors") == "2 (GL_INVALID_OPERATION)", f"GL errors said: {p.stderr.strip()!r}")
+p, out = run(fixed, out=os.path.join(work, "no_gl_errors.png"))
+check(p.returncode == 0 and "GL error" not in p.stderr and "lab:gl_errors" not in text_chunks(out),
+      f"a program without GL errors: nothing said ({p.stderr.strip()!r})")
+
 # ---- frames and keys ----------------------------------------------------------------------------
 animated = os.path.join(here, "programs", "animated.c")
 p, out = run(animated, "--frames", "30", out=os.path.join(work, "anim30.png"))
