@@ -498,7 +498,13 @@ std::string checkKeys(const std::string& keys) {
 
 bool isProgramSource(const std::string& ext) { return ext == ".c" || isCxx(ext); }
 
-RunResult runStudentProgram(const RunOptions& o) {
+// The options checked (one line naming the value: std::invalid_argument) and the tools found: the
+// compiler for the program's language and labgrade's GLUT.
+struct RunTools {
+  std::string compiler;
+  fs::path glutLib;
+};
+static RunTools checkRunOptions(const RunOptions& o) {
   const fs::path program(o.program);
   const std::string ext = program.extension().string();
   if (!isProgramSource(ext))
@@ -524,11 +530,52 @@ RunResult runStudentProgram(const RunOptions& o) {
     throw std::invalid_argument(tr("bubblewrap (bwrap) is not installed: student programs run only in its sandbox (apt install bubblewrap)"));
   if (!fs::exists(fs::path(o.binDir) / "lab-jail", ec))
     throw std::runtime_error("lab-jail is missing beside labgrade in " + o.binDir + " (build first)");
-  const fs::path glutLib = fs::path(o.binDir) / ".." / "lib" / "liblabglut.a";
-  if (!fs::exists(glutLib, ec)) throw std::runtime_error("labgrade's GLUT is missing: " + glutLib.string() + " (build first)");
-  const std::string compiler = findTool(isCxx(ext) ? "g++" : "gcc");
-  if (compiler.empty()) throw std::runtime_error(std::string("no ") + (isCxx(ext) ? "g++" : "gcc") + " to compile with");
+  RunTools t;
+  t.glutLib = fs::path(o.binDir) / ".." / "lib" / "liblabglut.a";
+  if (!fs::exists(t.glutLib, ec)) throw std::runtime_error("labgrade's GLUT is missing: " + t.glutLib.string() + " (build first)");
+  t.compiler = findTool(isCxx(ext) ? "g++" : "gcc");
+  if (t.compiler.empty()) throw std::runtime_error(std::string("no ") + (isCxx(ext) ? "g++" : "gcc") + " to compile with");
+  return t;
 
+}
+
+// GL errors ("COUNT 0xFIRST WHERE", labglut's report): GL refused those calls, so the picture may
+// lack what they asked for. Said on success (a note, lab:gl_errors) and at the end of a failing
+// row's reason (why).
+static void glErrorNote(const std::string& report, const std::string& name, RunResult& res, std::map<std::string, std::string>& md) {
+  long long count = 0;
+  unsigned first = 0;
+  char where[160] = "";
+  if (std::sscanf(report.c_str(), "%lld %x %159[^\n]", &count, &first, where) >= 2 && count > 0) {
+    static const std::map<unsigned, const char*> names = {
+        {0x0500, "GL_INVALID_ENUM"}, {0x0501, "GL_INVALID_VALUE"}, {0x0502, "GL_INVALID_OPERATION"},
+        {0x0503, "GL_STACK_OVERFLOW"}, {0x0504, "GL_STACK_UNDERFLOW"}, {0x0505, "GL_OUT_OF_MEMORY"},
+        {0x0506, "GL_INVALID_FRAMEBUFFER_OPERATION"}};
+    char hex[16];
+    std::snprintf(hex, sizeof hex, "0x%04X", first);
+    const std::string error = names.count(first) ? names.at(first) : hex;
+    // labglut's words for where the program was (its `phase`), in the reader's language.
+    static const char* const phases[] = {LAB_TEXT("main"), LAB_TEXT("the display callback"), LAB_TEXT("the reshape callback"),
+                                         LAB_TEXT("the keyboard callback"), LAB_TEXT("the special-key callback"),
+                                         LAB_TEXT("a timer callback"), LAB_TEXT("the idle callback"), LAB_TEXT("the menu callback"),
+                                         LAB_TEXT("the loop")};
+    std::string at = where;
+    for (const char* ph : phases)
+      if (at == ph) at = tr(ph);
+    const std::string said = fill(tr("{} raised {} (the first: {} in {}): GL refused those calls, so the picture may lack what they asked for"),
+                                  {name, plural("{} GL error", "{} GL errors", count), error, at});
+    res.notes.push_back(said);
+    res.why += (res.why.empty() ? "" : "; ") + said;
+    md["lab:gl_errors"] = std::to_string(count) + " (" + error + ")";
+  }
+}
+
+RunResult runStudentProgram(const RunOptions& o) {
+  const RunTools tools = checkRunOptions(o);
+  const fs::path program(o.program);
+  const std::string ext = program.extension().string();
+  const std::string& compiler = tools.compiler;
+  const fs::path& glutLib = tools.glutLib;
   RunResult res;
   const std::string source = readBytes(program);
   res.code = sourceCode(source);
@@ -665,35 +712,7 @@ RunResult runStudentProgram(const RunOptions& o) {
     for (const auto& x : res.flags) f += (f.empty() ? "" : "; ") + x;
     md["lab:flags"] = f;
   }
-  // GL errors: GL refused those calls, so the picture may lack what they asked for. Said on
-  // success (a note) and at the end of a failing row's reason (why).
-  {
-    long long count = 0;
-    unsigned first = 0;
-    char where[160] = "";
-    if (std::sscanf(rep.glErrors.c_str(), "%lld %x %159[^\n]", &count, &first, where) >= 2 && count > 0) {
-      static const std::map<unsigned, const char*> names = {
-          {0x0500, "GL_INVALID_ENUM"}, {0x0501, "GL_INVALID_VALUE"}, {0x0502, "GL_INVALID_OPERATION"},
-          {0x0503, "GL_STACK_OVERFLOW"}, {0x0504, "GL_STACK_UNDERFLOW"}, {0x0505, "GL_OUT_OF_MEMORY"},
-          {0x0506, "GL_INVALID_FRAMEBUFFER_OPERATION"}};
-      char hex[16];
-      std::snprintf(hex, sizeof hex, "0x%04X", first);
-      const std::string error = names.count(first) ? names.at(first) : hex;
-      // labglut's words for where the program was (its `phase`), in the reader's language.
-      static const char* const phases[] = {LAB_TEXT("main"), LAB_TEXT("the display callback"), LAB_TEXT("the reshape callback"),
-                                           LAB_TEXT("the keyboard callback"), LAB_TEXT("the special-key callback"),
-                                           LAB_TEXT("a timer callback"), LAB_TEXT("the idle callback"), LAB_TEXT("the menu callback"),
-                                           LAB_TEXT("the loop")};
-      std::string at = where;
-      for (const char* ph : phases)
-        if (at == ph) at = tr(ph);
-      const std::string said = fill(tr("{} raised {} (the first: {} in {}): GL refused those calls, so the picture may lack what they asked for"),
-                                    {name, plural("{} GL error", "{} GL errors", count), error, at});
-      res.notes.push_back(said);
-      res.why += (res.why.empty() ? "" : "; ") + said;
-      md["lab:gl_errors"] = std::to_string(count) + " (" + error + ")";
-    }
-  }
+  glErrorNote(rep.glErrors, name, res, md);
   res.status = 0;
   res.message = name + ": " + md["lab:size"] + ", " + plural("{} frame", "{} frames", o.frames) + ", " + renderer;
   return res;
