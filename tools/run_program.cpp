@@ -504,6 +504,20 @@ struct RunTools {
   std::string compiler;
   fs::path glutLib;
 };
+// Why a compile gave no program, one line: the limit, the compiler's first error (a header of the
+// program's own named as not coming with it), or the sandbox that did not start (thrown).
+static std::string compileFailure(const JailResult& c, const std::string& name, int limit) {
+  if (c.timedOut) return name + ": compiling took more than " + std::to_string(limit) + " s (--compile-limit)";
+  if ((c.output.find("bwrap:") != std::string::npos || c.output.find("lab-jail:") != std::string::npos) &&
+      c.output.find("/work/src/") == std::string::npos)
+    throw std::runtime_error("the sandbox did not start: " + oneLine(c.output.substr(0, c.output.find('\n'))) + sandboxHint(c.output));
+  std::string message = oneLine(compileMessage(c.output, name));
+  // A header of the student's own (#include "jitter.h"): only the one source comes to the sandbox.
+  if (message.find(": error: ") != std::string::npos && message.find("No such file or directory") != std::string::npos)
+    message += tr(" (labgrade run takes one source file: a header or data file of the program's own does not come with it)");
+  return message;
+}
+
 static RunTools checkRunOptions(const RunOptions& o) {
   const fs::path program(o.program);
   const std::string ext = program.extension().string();
@@ -617,12 +631,7 @@ RunResult runStudentProgram(const RunOptions& o) {
   if (c.timedOut || c.signal || c.exitCode != 0 || binary.empty()) {
     res.status = 2;
     res.output = c.output;
-    if (c.timedOut) res.message = name + ": compiling took more than " + std::to_string(o.compileSeconds) + " s (--compile-limit)";
-    else if ((c.output.find("bwrap:") != std::string::npos || c.output.find("lab-jail:") != std::string::npos) &&
-             c.output.find("/work/src/") == std::string::npos)
-      throw std::runtime_error("the sandbox did not start: " + oneLine(c.output.substr(0, c.output.find('\n'))) +
-                               sandboxHint(c.output));
-    else res.message = oneLine(compileMessage(c.output, name));
+    res.message = compileFailure(c, name, o.compileSeconds);
     return res;
   }
   // "gcc 12.2.0": what the compiler we ran says of itself (issue 44: read from the program's

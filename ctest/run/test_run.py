@@ -118,6 +118,13 @@ p, out = run(fixed, out=os.path.join(work, "no_gl_errors.png"))
 check(p.returncode == 0 and "GL error" not in p.stderr and "lab:gl_errors" not in text_chunks(out),
       f"a program without GL errors: nothing said ({p.stderr.strip()!r})")
 
+# One source file (issue 51): a header of the program's own is missing in the sandbox, and it says so.
+own_header = os.path.join(work, "own_header.c")
+open(own_header, "w").write('#include <GL/glut.h>\n#include "jitter.h"\nint main (void) { return 0; }\n')
+p, out = run(own_header)
+check(p.returncode == 2 and one_line(p) and "own_header.c:2: error: jitter.h: No such file or directory" in p.stderr
+      and "takes one source file" in p.stderr, f"#include \"jitter.h\": one line, and that one file is taken ({p.stderr.strip()!r})")
+
 # ---- frames and keys ----------------------------------------------------------------------------
 animated = os.path.join(here, "programs", "animated.c")
 p, out = run(animated, "--frames", "30", out=os.path.join(work, "anim30.png"))
