@@ -11,24 +11,15 @@ import re
 import sys
 
 root = sys.argv[1]
+sys.dont_write_bytecode = True  # nothing written into the source tree
+sys.path.insert(0, os.path.join(root, "po"))
+import pofile  # noqa: E402  (po/refresh.py reads the catalogue so too)
 IDENT = re.compile(r"[\w.]*[._][\w.]*|\bgl\w+|\bglu\w+")  # GL_CLAMP_TO_BORDER, light0.ambient, gluQuadricNormals
-
-
-def unquote(lines):
-    return "".join(bytes(s, "utf-8").decode("unicode_escape").encode("latin-1").decode("utf-8")
-                   for s in re.findall(r'"((?:[^"\\]|\\.)*)"', lines))
 
 
 def entries(text):
     """(msgid, [msgstr, ...]) of each translated message of a .po text (plural forms: each msgstr[i])."""
-    out = []
-    for block in text.split("\n\n"):
-        mid = re.search(r'^msgid ((?:".*"\n?)+)', block, re.M)
-        if not mid or not unquote(mid.group(1)):
-            continue
-        strs = [unquote(s) for s in re.findall(r'^msgstr(?:\[\d\])? ((?:".*"\n?)+)', block, re.M)]
-        out.append((unquote(mid.group(1)), [s for s in strs if s]))
-    return out
+    return [(mid, [f for f in forms if f]) for _, mid, _, forms in pofile.entries(text) if mid]
 
 
 def terms():

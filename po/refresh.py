@@ -4,37 +4,14 @@ translation it has and leaving new messages empty (msgstr ""), which i18n.catalo
 until they are translated. The same as msgmerge --no-fuzzy-matching, without its line wrapping,
 so that a diff shows one line per message. A plural message (lab::plural, an ngettext) keeps
 msgid_plural and gets Romanian's three forms, msgstr[0] .. msgstr[2] (the header's Plural-Forms)."""
-import re
+import os
 import sys
 
+sys.dont_write_bytecode = True  # nothing written beside the catalogue
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from pofile import FORMS, entries  # noqa: E402
+
 root = sys.argv[1] if len(sys.argv) > 1 else "."
-FORMS = 3  # nplurals in po/ro.po's header
-STR = r'((?:"(?:[^"\\]|\\.)*"\s*)+)'
-
-
-def joined(quoted):
-    return "".join(re.findall(r'"((?:[^"\\]|\\.)*)"', quoted))
-
-
-def entries(text):
-    """(comments, msgid, msgid_plural or None, [msgstr forms]) for each block."""
-    out = []
-    for block in text.strip().split("\n\n"):
-        m = re.search(r"^msgid " + STR, block, re.M | re.S)
-        if not m:
-            continue
-        comments = [l for l in block.split("\n") if l.startswith("#")]
-        mid = joined(m.group(1))
-        p = re.search(r"^msgid_plural " + STR, block, re.M | re.S)
-        if p:
-            forms = {int(k): joined(v) for k, v in re.findall(r"^msgstr\[(\d+)\] " + STR, block, re.M | re.S)}
-            out.append((comments, mid, joined(p.group(1)), [forms.get(k, "") for k in range(FORMS)]))
-        else:
-            s = re.search(r"^msgstr " + STR, block, re.M | re.S)
-            out.append((comments, mid, None, [joined(s.group(1)) if s else ""]))
-    return out
-
-
 po_path, pot_path = f"{root}/po/ro.po", f"{root}/po/gl-course-labs.pot"
 po = open(po_path, encoding="utf-8").read()
 header = po[: po.index("\n\n", po.index('msgid ""')) + 1]
