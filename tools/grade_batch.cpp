@@ -145,16 +145,22 @@ std::vector<Row> listRows(const fs::path& submissions, std::vector<std::string>&
   return rows;
 }
 
+// A picture of the row's kept in --out: KIND/<student>/<chapter>-<scene>-<file>.png (diffs, pictures).
+// The path relative to --out, "" where it could not be written.
+std::string keepPicture(const Row& r, const fs::path& out, const std::string& kind, const Image& img) {
+  const std::string rel = kind + "/" + studentName(r.student) + "/" + safeName(r.chapter + "-" + r.scene + "-" + r.file) + ".png";
+  std::error_code ec;
+  fs::create_directories(out / kind / studentName(r.student), ec);
+  return writePng((out / rel).string(), img, PngSpeed::Fast).empty() ? rel : "";
+}
+
 // The comparison's outcome on the row, and the diff image where the pictures differ.
 void record(Row& r, const CompareResult& cr, const std::string& reason, const Image& ref, const Image& img, const fs::path& out) {
   r.metrics = toJson(cr);
   r.verdict = cr.verdict == CompareResult::Verdict::Fail ? "fail" : "pass";
   r.reason = reason;
   if (cr.verdict == CompareResult::Verdict::Pass) return;
-  r.diffPath = "diffs/" + studentName(r.student) + "/" + safeName(r.chapter + "-" + r.scene + "-" + r.file) + ".png";
-  std::error_code ec;
-  fs::create_directories(out / "diffs" / studentName(r.student), ec);
-  if (!writePng((out / r.diffPath).string(), diffImage(ref, img, cr), PngSpeed::Fast).empty()) r.diffPath.clear();
+  r.diffPath = keepPicture(r, out, "diffs", diffImage(ref, img, cr));
 }
 
 // A program: <chapter>/<scene>.c, run at the scene's size (labgrade run), its picture graded.
@@ -180,12 +186,7 @@ void gradeProgram(Row& r, References& refs, const BatchOptions& opt, SceneExport
   Image img;
   std::string why;  // a `glEnd;` that can explain a failing picture
   if (!runForRow(ro, img, r.reason, &r.flags, &why, &r.code)) return;
-  if (opt.pictures) {  // what the program drew, pass or fail: pictures/<student>/<chapter>-<scene>-<file>.png
-    r.picturePath = "pictures/" + studentName(r.student) + "/" + safeName(r.chapter + "-" + r.scene + "-" + r.file) + ".png";
-    std::error_code ec;
-    fs::create_directories(fs::path(opt.out) / "pictures" / studentName(r.student), ec);
-    if (!writePng((fs::path(opt.out) / r.picturePath).string(), img, PngSpeed::Fast).empty()) r.picturePath.clear();
-  }
+  if (opt.pictures) r.picturePath = keepPicture(r, opt.out, "pictures", img);  // what it drew, pass or fail
   if (std::string e = decodePixels(ref); !e.empty()) { r.reason = e; return; }
   bool referenceBad = false;
   CompareResult cr = compareProgramPicture(ref.image, img, ref.options, &referenceBad);

@@ -203,7 +203,6 @@ public:
       applyDrags();
       SceneSlot& s = cfg_.scenes[current_];
       const double t0 = nowMs();
-      const auto frameStart = std::chrono::steady_clock::now();
       const GLuint source = drawScene(s);
       const Placement at = present(source, s);
       window_.imguiNewFrame();
@@ -226,7 +225,8 @@ public:
       // does not wait for the display (Xvfb, Wine, a driver with vsync off) the loop drew as fast as
       // the CPU allows, animations ran fast and a laptop's cores stayed busy (1.4 cores for lighting
       // on llvmpipe). --benchmark is not paced: it measures the frame.
-      if (!cfg_.benchmark) std::this_thread::sleep_until(frameStart + std::chrono::microseconds(16667));
+      if (!cfg_.benchmark)
+        std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(1000.0 / 60 - (nowMs() - t0)));
       ++frameIndex_;
       if (cfg_.framesGiven && frameIndex_ >= cfg_.frames && !nextAfterFrames(s)) break;
     }

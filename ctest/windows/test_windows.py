@@ -332,6 +332,9 @@ def freeglut_dir():
     return os.path.join(d, "gl-course-labs-win64", "freeglut")
 
 
+_precompiled = {}  # compiler argv -> its argv with the PCH folder: each made (or found) once a process
+
+
 def precompiled(compiler, fg):
     """`compiler` (its argv, flags included) with an include folder first that holds GL/freeglut.h
     precompiled by it: every export's `#include <GL/freeglut.h>` (its first line of
@@ -339,6 +342,8 @@ def precompiled(compiler, fg):
     each C++ one. gcc uses it only where the flags match (-Winvalid-pch with -Werror: an unusable one
     fails the compile); it is made again when the compiler, its flags or any header it read changed
     (the key hashes each one's path, size and time), once per key for every case of a test run."""
+    if tuple(compiler) in _precompiled:
+        return _precompiled[tuple(compiler)]
     lang = "c++-header" if "c++" in " ".join(compiler) else "c-header"
     header = os.path.join(fg, "include", "GL", "freeglut.h") if "mingw" in compiler[0] else "/usr/include/GL/freeglut.h"
     bare = [a for i, a in enumerate(compiler) if a != "-x" and (i == 0 or compiler[i - 1] != "-x")]  # one -x: the header's
@@ -360,7 +365,8 @@ def precompiled(compiler, fg):
             if r.returncode != 0:
                 fail("GL/freeglut.h does not compile with %s: %s" % (" ".join(compiler), r.stderr))
             os.replace(gch + ".part", gch)
-    return [compiler[0], "-I" + d, "-Winvalid-pch"] + compiler[1:]  # its folder first: searched before the header's
+    _precompiled[tuple(compiler)] = [compiler[0], "-I" + d, "-Winvalid-pch"] + compiler[1:]  # its folder first
+    return _precompiled[tuple(compiler)]
 
 
 def build_export(src, target, fg, lang="c"):
