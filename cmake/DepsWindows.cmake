@@ -53,14 +53,8 @@ find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
 
 # Dear ImGui 1.86 (Debian's source) with its GLFW and OpenGL 3 backends, compiled here.
-set(IMGUI_INCLUDEDIR "${_p}/src/imgui")
-add_library(lab_imgui STATIC
-  ${IMGUI_INCLUDEDIR}/imgui.cpp ${IMGUI_INCLUDEDIR}/imgui_draw.cpp ${IMGUI_INCLUDEDIR}/imgui_tables.cpp
-  ${IMGUI_INCLUDEDIR}/imgui_widgets.cpp ${IMGUI_INCLUDEDIR}/imgui_demo.cpp
-  ${IMGUI_INCLUDEDIR}/backends/imgui_impl_glfw.cpp ${IMGUI_INCLUDEDIR}/backends/imgui_impl_opengl3.cpp)
-target_include_directories(lab_imgui SYSTEM PUBLIC "${IMGUI_INCLUDEDIR}" "${IMGUI_INCLUDEDIR}/backends")
-target_link_libraries(lab_imgui PUBLIC glfw opengl32)
-add_library(PkgConfig::IMGUI ALIAS lab_imgui)
+include("${CMAKE_CURRENT_LIST_DIR}/ImGuiFromSource.cmake")
+lab_imgui_from_source("${_p}" opengl32)
 
 find_package(Threads REQUIRED)
 find_program(GLAD_EXECUTABLE glad)

@@ -38,21 +38,8 @@ cp "$prefix/share/doc/freeglut/COPYING" "$dir/freeglut/COPYING.txt"
 sed 's/$/\r/' /usr/share/doc/fonts-dejavu-core/copyright >"$dir/DejaVu-font-licence.txt"
 
 mkdir -p "$(dirname "$out")"
-# Python's zipfile (no zip package needed), entries sorted and dated 2000-01-01: the zip adds no
-# date of its own (the linker still stamps each .exe and the DLL with its build time).
-python3 - "$stage" "$out.tmp" <<'EOF'
-import os, sys, zipfile
-stage, target = sys.argv[1], sys.argv[2]
-with zipfile.ZipFile(target, "w", zipfile.ZIP_DEFLATED, compresslevel=9) as z:
-    for base, dirs, files in os.walk(stage):
-        dirs.sort()
-        for name in sorted(files):
-            path = os.path.join(base, name)
-            info = zipfile.ZipInfo(os.path.relpath(path, stage), (2000, 1, 1, 0, 0, 0))
-            info.compress_type = zipfile.ZIP_DEFLATED
-            info.external_attr = 0o644 << 16
-            with open(path, "rb") as f:
-                z.writestr(info, f.read(), compresslevel=9)
-EOF
+# Entries sorted and dated 2000-01-01: the zip adds no date of its own (the linker still stamps
+# each .exe and the DLL with its build time).
+python3 scripts/zipdir.py "$dir" "$out.tmp"
 mv "$out.tmp" "$out"
 say "wrote $out ($(du -h "$out" | cut -f1), $(( $(date +%s) - start )) s)"
