@@ -9,13 +9,21 @@ option(LAB_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(LAB_WITH_OSMESA "Use OSMesa for headless renders and the legacy twins (where Mesa still has it)" ON)
 # The Windows build (cmake --preset windows, MinGW-w64): the nine chapters alone, with their
 # shaders compiled in; labgrade, the tests and the benchmarks are Linux programs (README).
-if(WIN32)
+# The web build (cmake --preset web, Emscripten) likewise: the chapters, as WebAssembly.
+if(WIN32 OR EMSCRIPTEN)
   set(LAB_BUILD_TESTS OFF CACHE BOOL "" FORCE)
   set(LAB_BUILD_BENCHMARKS OFF CACHE BOOL "" FORCE)
   set(LAB_WITH_OSMESA OFF CACHE BOOL "" FORCE)
+endif()
+if(WIN32)
   add_compile_definitions(_USE_MATH_DEFINES)  # M_PI in MinGW's <cmath> (strict C++17)
 endif()
-option(LAB_EMBED_SHADERS "Compile shaders/ into the programs (else they read the source tree's)" ${WIN32})
+if(WIN32 OR EMSCRIPTEN)
+  set(_embed ON)
+else()
+  set(_embed OFF)
+endif()
+option(LAB_EMBED_SHADERS "Compile shaders/ into the programs (else they read the source tree's)" ${_embed})
 
 set(CMAKE_CXX_STANDARD 17)
 # build/compile_commands.json: for editors (clangd), and for template.new_scene, which compiles a
@@ -45,12 +53,16 @@ if(LAB_LLD AND LAB_LLD_PROGRAM AND NOT WIN32 AND CMAKE_CXX_COMPILER_ID MATCHES "
   add_link_options(-fuse-ld=lld)
 endif()
 
-if(WIN32)
+if(EMSCRIPTEN)
+  include(cmake/DepsWeb.cmake)
+elseif(WIN32)
   include(cmake/DepsWindows.cmake)
 else()
   include(cmake/Deps.cmake)
 endif()
-include(cmake/Glad.cmake)
+if(NOT EMSCRIPTEN)  # WebGL 2's calls are Emscripten's own (<GLES3/gl3.h>), not loaded
+  include(cmake/Glad.cmake)
+endif()
 include(cmake/AddLab.cmake)
 
 # Where the programs find their shaders: configured at build time, overridable at run time by
@@ -64,7 +76,7 @@ add_subdirectory(common)
 if(NOT LAB_EMBED_SHADERS)
   install(DIRECTORY "${LAB_SHADER_ROOT}/" DESTINATION share/gl-course-labs/shaders)
 endif()
-if(NOT WIN32)
+if(NOT WIN32 AND NOT EMSCRIPTEN)
   add_subdirectory(tools)
 endif()
 

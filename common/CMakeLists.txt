@@ -34,8 +34,11 @@ add_library(lab::model ALIAS lab_model)
 target_compile_options(lab_model PRIVATE -Wall -Wextra)
 target_link_libraries(lab_model PUBLIC lab::math)
 
-# Headless contexts: EGL and OSMesa on Linux; a hidden GLFW window on Windows (context_hidden.cpp).
-if(WIN32)
+# Headless contexts: EGL and OSMesa on Linux; a hidden GLFW window on Windows (context_hidden.cpp);
+# a WebGL 2 context on the page's canvas in a browser (context_web.cpp).
+if(EMSCRIPTEN)
+  add_library(lab_gl STATIC gl/gpu.cpp gl/context_web.cpp gl/context_window.cpp)
+elseif(WIN32)
   add_library(lab_gl STATIC gl/gpu.cpp gl/context_hidden.cpp gl/context_window.cpp gl/twin_framebuffer.cpp)
 else()
   add_library(lab_gl STATIC gl/gpu.cpp gl/context_headless.cpp gl/context_window.cpp gl/twin_framebuffer.cpp)
@@ -55,7 +58,10 @@ target_include_directories(lab_gl PUBLIC "${CMAKE_SOURCE_DIR}")
 target_compile_definitions(lab_gl PRIVATE LAB_SHADER_ROOT_DEFAULT="${LAB_SHADER_ROOT}")
 target_compile_options(lab_gl PRIVATE -Wall -Wextra)
 # lab::compare: u8path (image/files.hpp) for the shader files' names.
-target_link_libraries(lab_gl PUBLIC glad glm::glm PRIVATE lab::compare glfw PkgConfig::EGL PkgConfig::IMGUI ${CMAKE_DL_LIBS})
+target_link_libraries(lab_gl PUBLIC glm::glm PRIVATE lab::compare glfw PkgConfig::EGL PkgConfig::IMGUI ${CMAKE_DL_LIBS})
+if(NOT EMSCRIPTEN)  # the GL loader; WebGL 2's calls are Emscripten's own
+  target_link_libraries(lab_gl PUBLIC glad)
+endif()
 if(LAB_HAVE_OSMESA)
   # Its header only: context_headless.cpp opens libOSMesa with dlopen when an OSMesa context is
   # asked for (linked, its LLVM cost every process 60 ms at start).
@@ -65,7 +71,12 @@ endif()
 # Debian's libimgui puts the GLFW / OpenGL 3 backend headers in imgui/backends/.
 target_include_directories(lab_gl SYSTEM PRIVATE "${IMGUI_INCLUDEDIR}/backends")
 
-add_library(lab_ff STATIC ff/modern.cpp ff/modern_programs.cpp ff/modern_assembly.cpp ff/legacy.cpp)
+# A browser has no fixed-function GL: there the twin is legacy_web.cpp, which says so.
+if(EMSCRIPTEN)
+  add_library(lab_ff STATIC ff/modern.cpp ff/modern_programs.cpp ff/modern_assembly.cpp ff/legacy_web.cpp)
+else()
+  add_library(lab_ff STATIC ff/modern.cpp ff/modern_programs.cpp ff/modern_assembly.cpp ff/legacy.cpp)
+endif()
 add_library(lab::ff ALIAS lab_ff)
 # The legacy twin's emitter is fixed-function code: <GL/gl.h> and <GL/glu.h>, never glad.
 set_source_files_properties(ff/legacy.cpp PROPERTIES COMPILE_DEFINITIONS LAB_LEGACY_TU=1)
@@ -131,7 +142,7 @@ add_library(lab::kit ALIAS lab_kit)
 target_compile_options(lab_kit PRIVATE -Wall -Wextra)
 target_link_libraries(lab_kit PUBLIC lab::common)
 
-if(NOT WIN32)  # labgrade is a Linux program
+if(NOT WIN32 AND NOT EMSCRIPTEN)  # labgrade is a Linux program
   # labgrade's GLUT (glut/labglut.c): what a student's freeglut program is linked with when
   # `labgrade run` grades it, over an EGL context with no display. A static library in build/lib/,
   # where labgrade finds it (bin/../lib); compiled against freeglut's header for the real signatures.

@@ -532,6 +532,24 @@ endforeach()
 set_tests_properties(${_wtests} PROPERTIES FIXTURES_REQUIRED wine LABELS windows SKIP_RETURN_CODE 77
                      ENVIRONMENT "${_winenv}" TIMEOUT 400)
 
+# ---- web: the web edition (scripts/package-web.sh) in headless Chromium ----------------------
+# Each case skips with one line where Chromium or dist/web/ is missing; .ci/run packages the site
+# first, so there they all run. Each starts its own static server on a free port.
+set(LAB_WEB_SITE "${CMAKE_SOURCE_DIR}/dist/web" CACHE PATH "the web site the web tests serve (scripts/package-web.sh)")
+set(_webenv "LAB_WEB_SITE=${LAB_WEB_SITE}" "LAB_LINUX_BIN=${CMAKE_BINARY_DIR}/bin" "LAB_REFS=${LAB_REFERENCE_ROOT}"
+            "LAB_WEB_OUT=${CMAKE_BINARY_DIR}/test-output/web")
+set(_webt "${T}/web/test_web.py")
+set(_webtests web.lang web.bad_input)
+add_test(NAME web.lang COMMAND Python3::Interpreter "${_webt}" lang)
+add_test(NAME web.bad_input COMMAND Python3::Interpreter "${_webt}" bad_input)
+foreach(ch ${LAB_CHAPTERS})
+  foreach(case scenes exercises)
+    add_test(NAME web.${case}.${ch} COMMAND Python3::Interpreter "${_webt}" ${case} ${ch})
+    list(APPEND _webtests web.${case}.${ch})
+  endforeach()
+endforeach()
+set_tests_properties(${_webtests} PROPERTIES LABELS web SKIP_RETURN_CODE 77 ENVIRONMENT "${_webenv}" TIMEOUT 300)
+
 # cmake --install into a temporary prefix: the installed chapters and labgrade run from another
 # folder, with the shaders installed beside them (and a broken installed shader breaks them).
 add_test(NAME install.prefix COMMAND "${T}/install/test_install.sh" "${CMAKE_BINARY_DIR}" "${LAB_REFERENCE_ROOT}" "${W}/install")

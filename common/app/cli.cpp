@@ -147,6 +147,8 @@ std::string keysHelp() {
 // The backends this build has, as --backend takes them.
 #ifdef _WIN32
 std::string backendChoices() { return "auto, window, hidden"; }
+#elif defined(__EMSCRIPTEN__)
+std::string backendChoices() { return "auto, window, webgl"; }
 #else
 std::string backendChoices() { return haveOSMesa() ? "auto, window, osmesa, egl" : "auto, window, egl"; }
 #endif
@@ -230,6 +232,11 @@ void checkBackend(const std::string& backend, RunConfig& cfg) {
     throw UsageError(fill(tr("backend '{}' is not in the Windows build (Windows has no {}; headless renders use a hidden window; "
                              "allowed: {})"),
                           {backend, backend == "egl" ? "EGL" : "OSMesa", backendChoices()}));
+#endif
+#ifdef __EMSCRIPTEN__  // a browser: its WebGL 2 context, or the window over the page's canvas
+  else if (backend == "webgl") cfg.backend = Backend::WebGL;
+  else if (backend == "osmesa" || backend == "egl" || backend == "hidden")
+    throw UsageError(fill(tr("unknown backend '{}' (allowed: {})"), {backend, backendChoices()}));
 #endif
   else if (backend == "osmesa" && haveOSMesa()) cfg.backend = Backend::OSMesa;
   else if (backend == "egl") cfg.backend = Backend::EGL;

@@ -12,6 +12,9 @@
 #include <filesystem>
 #include <iostream>
 #include <thread>
+#ifdef __EMSCRIPTEN__
+#include <emscripten/emscripten.h>
+#endif
 
 #include "common/app/app.hpp"
 #include "common/ff/legacy.hpp"
@@ -187,7 +190,16 @@ class WindowLoop {
 public:
   WindowLoop(RunConfig& cfg, Window& window) : cfg_(cfg), window_(window), showLegacy_(cfg.legacy) {}
 
+  // Native: the loop runs here until the window closes or --frames is reached.
   int run() {
+    begin();
+    while (!window_.shouldClose() && frame()) {
+    }
+    return finish();
+  }
+
+  // Before the first frame.
+  void begin() {
     // When the window is given several scenes (--scene all) it shows them all; otherwise it
     // shows the whole chapter, starting at the chosen one, so Left / Right walk through every scene.
     startScene(cfg_.firstScene);
@@ -197,39 +209,46 @@ public:
     if (io.Fonts->Fonts.empty()) io.Fonts->AddFontDefault();
     romanianFont_ = addUnicodeFont(*io.Fonts, 13.0f);
     romanianMonoFont_ = addUnicodeFont(*io.Fonts, 13.0f, true);  // the code view's, its columns aligned
-    while (!window_.shouldClose()) {
-      window_.poll();
-      handleKeys();
-      applyDrags();
-      SceneSlot& s = cfg_.scenes[current_];
-      const double t0 = nowMs();
-      const GLuint source = drawScene(s);
-      const Placement at = present(source, s);
-      window_.imguiNewFrame();
-      const bool romanian = language() == "ro" && romanianFont_;
-      if (romanian) ImGui::PushFont(romanianFont_);
-      drawLabels(at);
-      shownScale_ = at.scale;
-      // The panel is DejaVu Sans in English too: its language switch says "Română" in both
-      // (ProggyClean has no ă: it read "Român?", issue 46).
-      const bool unicodePanel = panel_ && !romanian && romanianFont_;
-      if (unicodePanel) ImGui::PushFont(romanianFont_);
-      if (panel_) drawPanel(s);
-      if (unicodePanel) ImGui::PopFont();
-      if (romanian) ImGui::PopFont();
-      window_.imguiRender();
-      window_.swap();
-      frameMs_.push_back(nowMs() - t0);
-      if (cfg_.benchmark) stats_.ms.push_back(frameMs_.back());
-      // At most 60 frames a second, the clock's own rate (frame i shows T + i/60): where the swap
-      // does not wait for the display (Xvfb, Wine, a driver with vsync off) the loop drew as fast as
-      // the CPU allows, animations ran fast and a laptop's cores stayed busy (1.4 cores for lighting
-      // on llvmpipe). --benchmark is not paced: it measures the frame.
-      if (!cfg_.benchmark)
-        std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(1000.0 / 60 - (nowMs() - t0)));
-      ++frameIndex_;
-      if (cfg_.framesGiven && frameIndex_ >= cfg_.frames && !nextAfterFrames(s)) break;
-    }
+  }
+
+  // One frame; false when --frames N was reached and no scene is left.
+  bool frame() {
+    window_.poll();
+    handleKeys();
+    applyDrags();
+    SceneSlot& s = cfg_.scenes[current_];
+    const double t0 = nowMs();
+    const GLuint source = drawScene(s);
+    const Placement at = present(source, s);
+    window_.imguiNewFrame();
+    const bool romanian = language() == "ro" && romanianFont_;
+    if (romanian) ImGui::PushFont(romanianFont_);
+    drawLabels(at);
+    shownScale_ = at.scale;
+    // The panel is DejaVu Sans in English too: its language switch says "Română" in both
+    // (ProggyClean has no ă: it read "Român?", issue 46).
+    const bool unicodePanel = panel_ && !romanian && romanianFont_;
+    if (unicodePanel) ImGui::PushFont(romanianFont_);
+    if (panel_) drawPanel(s);
+    if (unicodePanel) ImGui::PopFont();
+    if (romanian) ImGui::PopFont();
+    window_.imguiRender();
+    window_.swap();
+    frameMs_.push_back(nowMs() - t0);
+    if (cfg_.benchmark) stats_.ms.push_back(frameMs_.back());
+#ifndef __EMSCRIPTEN__  // the browser calls each frame at the display's rate
+    // At most 60 frames a second, the clock's own rate (frame i shows T + i/60): where the swap
+    // does not wait for the display (Xvfb, Wine, a driver with vsync off) the loop drew as fast as
+    // the CPU allows, animations ran fast and a laptop's cores stayed busy (1.4 cores for lighting
+    // on llvmpipe). --benchmark is not paced: it measures the frame.
+    if (!cfg_.benchmark)
+      std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(1000.0 / 60 - (nowMs() - t0)));
+#endif
+    ++frameIndex_;
+    return !(cfg_.framesGiven && frameIndex_ >= cfg_.frames && !nextAfterFrames(s));
+  }
+
+  int finish() {
     cfg_.scenes[current_].scene.reset();
     modern_.reset();
     fb_.reset();
@@ -540,6 +559,26 @@ private:
   std::vector<double> frameMs_;
 };
 
+#ifdef __EMSCRIPTEN__
+// In a browser the page owns the loop: each frame is a callback (requestAnimationFrame), and
+// emscripten_set_main_loop leaves main's stack behind (it unwinds it without destructors), so
+// what the loop keeps is moved to the heap first; the window is already there.
+int runWindow(RunConfig& cfg, Window& window) {
+  auto* loop = new WindowLoop(*new RunConfig(std::move(cfg)), window);
+  loop->begin();
+  emscripten_set_main_loop_arg(
+      [](void* p) {
+        auto* l = static_cast<WindowLoop*>(p);
+        if (!l->frame()) {
+          emscripten_cancel_main_loop();
+          l->finish();
+        }
+      },
+      loop, 0, true);
+  return kExitOk;  // not reached: the browser calls the frames
+}
+#else
 int runWindow(RunConfig& cfg, Window& window) { return WindowLoop(cfg, window).run(); }
+#endif
 
 }  // namespace lab

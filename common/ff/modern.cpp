@@ -56,8 +56,10 @@ void ModernRenderer::Impl::resetGl() {
   glBlendFunc(GL_ONE, GL_ZERO);
   glBlendEquation(GL_FUNC_ADD);
   glBlendColor(0, 0, 0, 0);
+#ifndef LAB_WEBGL  // WebGL 2 has no logic ops (emulated: logicOp below)
   glDisable(GL_COLOR_LOGIC_OP);
   glLogicOp(GL_COPY);
+#endif
   glDisable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
@@ -68,7 +70,9 @@ void ModernRenderer::Impl::resetGl() {
   glDisable(GL_SCISSOR_TEST);
   glDisable(GL_CULL_FACE);
   glFrontFace(GL_CCW);
+#ifndef LAB_WEBGL  // WebGL 2's points always take gl_PointSize
   glEnable(GL_PROGRAM_POINT_SIZE);
+#endif
 }
 
 void ModernRenderer::Impl::endFrame() {
@@ -89,6 +93,13 @@ void ModernRenderer::Impl::section(const std::string& name) {
   inInit_ = false;
 }
 
+void ModernRenderer::Impl::logicOp(unsigned op) {
+  s.logicOpMode = op;
+#ifndef LAB_WEBGL
+  glLogicOp(op);
+#endif
+}
+
 void ModernRenderer::Impl::viewport(int x, int y, int w, int h) {
   vx_ = x; vy_ = y; vw_ = w; vh_ = h;
   glViewport(x, y, w, h);
@@ -104,7 +115,12 @@ void ModernRenderer::Impl::enable(unsigned cap, bool on) {
     case gl::PolygonStippleCap: s.polygonStipple = on; break;
     case gl::FogCap: s.fog = on; break;
     case gl::BlendCap: s.blend = on; gl(GL_BLEND); break;
-    case gl::ColorLogicOp: s.logicOp = on; gl(GL_COLOR_LOGIC_OP); break;
+    case gl::ColorLogicOp:
+      s.logicOp = on;
+#ifndef LAB_WEBGL
+      gl(GL_COLOR_LOGIC_OP);
+#endif
+      break;
     case gl::DepthTest: s.depthTest = on; gl(GL_DEPTH_TEST); break;
     case gl::AlphaTest: s.alphaTest = on; break;
     case gl::ScissorTest: gl(GL_SCISSOR_TEST); break;
@@ -219,19 +235,41 @@ void ModernRenderer::Impl::syncTextures() {
     Emitter::genTexture(c.index, *c.t);
     t.id = creating_;
     t.target = c.t->dim == 1 ? GL_TEXTURE_1D : GL_TEXTURE_2D;
+    const bool linear = c.t->magFilter != tex::Nearest;
+    SamplerRules& r = wraps_[t.id];
+    r = SamplerRules();
+    r.clampS = c.t->wrapS == tex::Clamp;
+    r.clampT = c.t->dim == 2 && c.t->wrapT == tex::Clamp;
+#ifdef LAB_WEBGL
+    // No border colour in WebGL 2: the sampler clamps to the edge, and where the border would show
+    // ff.frag fetches and filters the texels itself (BORDER_S, BORDER_T).
+    r.borderS = c.t->wrapS == tex::ClampToBorder || (r.clampS && linear);
+    r.borderT = c.t->dim == 2 && (c.t->wrapT == tex::ClampToBorder || (r.clampT && linear));
+    r.wrapS = c.t->wrapS;
+    r.wrapT = c.t->dim == 2 ? c.t->wrapT : tex::ClampToEdge;
+    r.linear = linear;
+    r.border = c.t->border;
+    glBindTexture(t.target, t.id);
+    if (r.clampS || c.t->wrapS == tex::ClampToBorder) glTexParameteri(t.target, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    if (r.clampT || (c.t->dim == 2 && c.t->wrapT == tex::ClampToBorder))
+      glTexParameteri(t.target, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+#else
     // GL_CLAMP: the shader clamps the coordinate, the sampler then takes the border (linear
     // filters: half the border colour blends in at the edge, as GL_CLAMP did) or the edge texel.
-    const GLint clamp = c.t->magFilter == tex::Nearest ? GL_CLAMP_TO_EDGE : GL_CLAMP_TO_BORDER;
-    if (c.t->wrapS == tex::Clamp) glTexParameteri(t.target, GL_TEXTURE_WRAP_S, clamp);
-    if (c.t->dim == 2 && c.t->wrapT == tex::Clamp) glTexParameteri(t.target, GL_TEXTURE_WRAP_T, clamp);
-    wraps_[t.id] = {c.t->wrapS == tex::Clamp, c.t->dim == 2 && c.t->wrapT == tex::Clamp};
+    const GLint clamp = linear ? GL_CLAMP_TO_BORDER : GL_CLAMP_TO_EDGE;
+    if (r.clampS) glTexParameteri(t.target, GL_TEXTURE_WRAP_S, clamp);
+    if (r.clampT) glTexParameteri(t.target, GL_TEXTURE_WRAP_T, clamp);
+#endif
   }
   texCallsKey_ = key;
 }
 
+// The model's texture target as GL's (in WebGL 2 a 1D texture is an N x 1 2D one: gl.hpp).
+static GLenum glTarget(unsigned target) { return target == gl::Texture1D ? GL_TEXTURE_1D : GL_TEXTURE_2D; }
+
 void ModernRenderer::Impl::newTexture(int, unsigned target) {
   glGenTextures(1, &creating_);
-  glBindTexture(target, creating_);
+  glBindTexture(glTarget(target), creating_);
 }
 
 void ModernRenderer::Impl::texImage(unsigned target, int level, const tex::Texels& t, const std::string&) {
@@ -240,14 +278,19 @@ void ModernRenderer::Impl::texImage(unsigned target, int level, const tex::Texel
 }
 
 void ModernRenderer::Impl::texSubImage(unsigned target, int x, int y, const tex::Texels& t, const std::string&) {
-  glTexSubImage2D(target, 0, x, y, t.width, t.height, GL_RGBA, GL_UNSIGNED_BYTE, t.rgba.data());
+  glTexSubImage2D(glTarget(target), 0, x, y, t.width, t.height, GL_RGBA, GL_UNSIGNED_BYTE, t.rgba.data());
 }
 
 void ModernRenderer::Impl::texParameter(unsigned target, unsigned pname, const float* v, int n) {
+#ifdef LAB_WEBGL
+  if (n == 4) return;  // the border colour: ff.frag's (syncTextures)
+  if ((pname == gl::TextureWrapS || pname == gl::TextureWrapT) && int(v[0]) == tex::ClampToBorder) return;
+#else
   if (n == 4) return glTexParameterfv(target, pname, v);
+#endif
   // GL_CLAMP is not a core wrap mode: syncTextures sets its stand-in once the filters are known.
   if ((pname == gl::TextureWrapS || pname == gl::TextureWrapT) && int(v[0]) == tex::Clamp) return;
-  glTexParameteri(target, pname, GLint(v[0]));
+  glTexParameteri(glTarget(target), pname, GLint(v[0]));
 }
 
 void ModernRenderer::Impl::bindTexture(unsigned target, int index) {

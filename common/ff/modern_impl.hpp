@@ -102,7 +102,8 @@ struct IndexedMesh {
 struct ProgramEntry {
   Program program;
   GLint modelView = -1, projection = -1, normalMatrix = -1, pointSize = -1;
-  GLint stippleFactor = -1, stipplePattern = -1, polygonRows = -1, texture = -1, envColor = -1;
+  GLint stippleFactor = -1, stipplePattern = -1, polygonRows = -1, texture = -1, envColor = -1, borderColor = -1;
+  GLint dest = -1, srcFactor = -1;  // WebGL 2: the logic op's destination, the source's constant blend factor
   GLint fogColor = -1, fogDensity = -1, fogStart = -1, fogEnd = -1, alphaRef = -1;
   struct FaceLoc { GLint scene, alpha, shininess; } front{}, back{};
   struct LightLoc {
@@ -158,7 +159,7 @@ struct ModernRenderer::Impl : Emitter {
   uint64_t vMatrices_ = 0, vLighting_ = 0, vMaterial_ = 0, vMisc_ = 0;
 
   // ---- caches ----
-  std::map<uint64_t, ProgramEntry> programs_;
+  std::map<std::array<uint64_t, 2>, ProgramEntry> programs_;  // by the state that shapes the code (program())
   std::map<std::tuple<int, double, double, double, double, double, double, int, int, int, int, int, bool>, std::unique_ptr<IndexedMesh>> meshes_;
   // The CPU-assembled vertices of one block and the indices of its primitives: a filled
   // polygon's vertices are stored (and lit) once, however many triangles share them.
@@ -221,10 +222,24 @@ struct ModernRenderer::Impl : Emitter {
   void polygonStipple(const std::array<uint8_t, 128>& m) override { s.polygonPattern = m; ++vMisc_; }
   void texEnv(unsigned pname, const float* v, int) override;
   void fog(unsigned pname, const float* v, int) override;
+#ifdef LAB_WEBGL  // applied at each draw (webglBlend): WebGL 2 refuses some pairs of factors
+  void blendFunc(unsigned a, unsigned b, unsigned c, unsigned d) override {
+    s.blendSrcRGB = a; s.blendDstRGB = b; s.blendSrcAlpha = c; s.blendDstAlpha = d;
+  }
+  void blendEquation(unsigned e) override { s.blendEquation = e; glBlendEquation(e); }
+  void blendColor(const glm::vec4& c) override { s.blendColor = c; glBlendColor(c.r, c.g, c.b, c.a); }
+  // What WebGL 2 lacks of the blend stage, done at each draw: the logic op (ff.frag, LOGIC_OP, on a
+  // copy of the destination so far) and a constant colour factor beside a constant alpha one.
+  bool movesSourceFactor() const;
+  void webglBlend(ProgramEntry& p);
+  GLuint destTex_ = 0;
+  int destW_ = 0, destH_ = 0;
+#else
   void blendFunc(unsigned a, unsigned b, unsigned c, unsigned d) override { glBlendFuncSeparate(a, b, c, d); }
   void blendEquation(unsigned e) override { glBlendEquation(e); }
   void blendColor(const glm::vec4& c) override { glBlendColor(c.r, c.g, c.b, c.a); }
-  void logicOp(unsigned op) override { glLogicOp(op); }
+#endif
+  void logicOp(unsigned op) override;
   void depthFunc(unsigned f) override { glDepthFunc(f); }
   void polygonOffset(float factor, float units) override { glPolygonOffset(factor, units); }
   void depthMask(bool on) override { s.depthMask = on; glDepthMask(on ? GL_TRUE : GL_FALSE); }
@@ -260,7 +275,17 @@ struct ModernRenderer::Impl : Emitter {
   glm::vec4 currentTex_{0, 0, 0, 1};
   bool texOn1D_ = false, texOn2D_ = false;
   GLuint bound1D_ = 0, bound2D_ = 0;
-  std::map<GLuint, std::pair<bool, bool>> wraps_;  // texture -> GL_CLAMP on s, t
+  // What a texture's sampler cannot say, by texture: GL_CLAMP on s, t (the shader clamps the
+  // coordinate); and in WebGL 2, which has no border colour, where one shows (GL_CLAMP_TO_BORDER, or
+  // GL_CLAMP with a linear filter) the wrap modes, filter and colour ff.frag reproduces it with.
+  struct SamplerRules {
+    bool clampS = false, clampT = false;
+    bool borderS = false, borderT = false;
+    int wrapS = 0, wrapT = 0;
+    bool linear = false;
+    glm::vec4 border{0};
+  };
+  std::map<GLuint, SamplerRules> wraps_;
 
   // ---- programs ----
   // Which texture unit target is in force: GL_TEXTURE_2D wins over GL_TEXTURE_1D.

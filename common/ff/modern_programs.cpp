@@ -6,9 +6,12 @@ namespace lab::ff {
 
 ProgramEntry& ModernRenderer::Impl::program(Kind kind, bool cpu, bool stipple) {
   // The key: everything that changes the code.
-  uint64_t k = 0;
+  std::array<uint64_t, 2> k{0, 0};
   int bit = 0;
-  auto put = [&](uint64_t v, int bits) { k |= v << bit; bit += bits; };
+  auto put = [&](uint64_t v, int bits) {  // bit by bit into two words
+    for (int b = 0; b < bits; ++b, ++bit)
+      if (v >> b & 1) k[size_t(bit / 64)] |= uint64_t(1) << (bit % 64);
+  };
   put(cpu, 1);
   const bool lit = s.lighting;
   put(lit, 1);
@@ -34,21 +37,39 @@ ProgramEntry& ModernRenderer::Impl::program(Kind kind, bool cpu, bool stipple) {
   if (target) {
     const unsigned env = s.texEnv;
     put(env == gl::Modulate ? 0 : env == gl::Replace ? 1 : env == gl::Decal ? 2 : env == gl::Blend ? 3 : 4, 3);
-    const auto w = wraps_[target == 1 ? bound1D_ : bound2D_];
-    put(w.first, 1);
-    put(w.second && target == 2, 1);
+    const SamplerRules& w = wraps_[target == 1 ? bound1D_ : bound2D_];
+    put(w.clampS, 1);
+    put(w.clampT && target == 2, 1);
+    put(w.borderS, 1);
+    put(w.borderT, 1);
+    if (w.borderS || w.borderT) {
+      auto mode = [](int m) { return m == tex::Repeat ? 0u : m == tex::MirroredRepeat ? 1u : 2u; };
+      put(mode(w.wrapS), 2);
+      put(mode(w.wrapT), 2);
+      put(w.linear, 1);
+    } else {
+      bit += 5;
+    }
   } else {
-    bit += 5;
+    bit += 12;
   }
   put(s.fog ? (s.fogParams.mode == gl::Linear ? 1 : s.fogParams.mode == gl::Exp ? 2 : 3) : 0, 2);
   put(s.alphaTest && s.alphaFunc != gl::Always ? (s.alphaFunc - gl::Never + 1) : 0, 4);
   put((kind == kLines || kind == kWideLines) && stipple, 1);
   put(kind == kTriangles && stipple, 1);
+#ifdef LAB_WEBGL
+  put(s.logicOp, 1);
+  put(s.logicOp ? s.logicOpMode - 0x1500u : 0, 4);  // GL_CLEAR .. GL_SET
+  put(!s.logicOp && movesSourceFactor(), 1);
+#endif
   auto it = programs_.find(k);
   if (it == programs_.end()) it = programs_.emplace(k, compile(kind, cpu, stipple, target)).first;
   ProgramEntry& p = it->second;
   p.program.use();
   sync(p, cpu, target);
+#ifdef LAB_WEBGL
+  webglBlend(p);
+#endif
   return p;
 }
 
@@ -91,10 +112,26 @@ ProgramEntry ModernRenderer::Impl::compile(Kind kind, bool cpu, bool stipple, in
     char env[16];
     std::snprintf(env, sizeof env, "0x%04X", s.texEnv);
     def("ENV", env);
-    const auto w = wraps_[target == 1 ? bound1D_ : bound2D_];
-    if (w.first) def("CLAMP_S");
-    if (w.second && target == 2) def("CLAMP_T");
+    const SamplerRules& w = wraps_[target == 1 ? bound1D_ : bound2D_];
+    if (w.clampS) def("CLAMP_S");
+    if (w.clampT && target == 2) def("CLAMP_T");
+    if (w.borderS) def("BORDER_S");
+    if (w.borderT) def("BORDER_T");
+    if (w.borderS || w.borderT) {
+      def("WRAP_S", std::to_string(w.wrapS));
+      def("WRAP_T", std::to_string(w.wrapT));
+      if (w.linear) def("LINEAR_FILTER");
+    }
   }
+#ifdef LAB_WEBGL
+  if (s.logicOp) {
+    char op[16];
+    std::snprintf(op, sizeof op, "0x%04X", s.logicOpMode);
+    def("LOGIC_OP", op);
+  } else if (movesSourceFactor()) {
+    def("SRC_FACTOR");
+  }
+#endif
   if (s.fog) {
     char m[16];
     std::snprintf(m, sizeof m, "0x%04X", s.fogParams.mode);
@@ -119,6 +156,9 @@ ProgramEntry ModernRenderer::Impl::compile(Kind kind, bool cpu, bool stipple, in
   p.stipplePattern = loc("uStipplePattern");
   p.polygonRows = loc("uPolygonRows[0]");
   p.texture = loc("uTexture");
+  p.borderColor = loc("uBorderColor");
+  p.dest = loc("uDest");
+  p.srcFactor = loc("uSrcFactor");
   p.envColor = loc("uEnvColor");
   p.fogColor = loc("uFogColor");
   p.fogDensity = loc("uFogDensity");
@@ -144,6 +184,7 @@ ProgramEntry ModernRenderer::Impl::compile(Kind kind, bool cpu, bool stipple, in
   p.lightIndex = slots;
   p.program.use();
   if (p.texture >= 0) glUniform1i(p.texture, 0);
+  if (p.dest >= 0) glUniform1i(p.dest, 1);
   return p;
 }
 
@@ -220,8 +261,70 @@ void ModernRenderer::Impl::sync(ProgramEntry& p, bool cpu, int target) {
     p.misc = vMisc_;
   }
   if (target) {
+    const GLuint id = target == 1 ? bound1D_ : bound2D_;
     glActiveTexture(GL_TEXTURE0);
-    glBindTexture(target == 1 ? GL_TEXTURE_1D : GL_TEXTURE_2D, target == 1 ? bound1D_ : bound2D_);
+    glBindTexture(target == 1 ? GL_TEXTURE_1D : GL_TEXTURE_2D, id);
+    if (p.borderColor >= 0) glUniform4fv(p.borderColor, 1, glm::value_ptr(wraps_[id].border));
   }
 }
+#ifdef LAB_WEBGL
+// WebGL 2 refuses a constant colour factor with a constant alpha one (GL_INVALID_OPERATION: WebGL
+// 2.0, 6.13); GL allows it. The source's factor is then applied in ff.frag (SRC_FACTOR: the source
+// colour times the constant, exactly the blender's product) and the blend takes GL_ONE for it.
+// GL_MIN and GL_MAX ignore the factors: nothing to move.
+bool ModernRenderer::Impl::movesSourceFactor() const {
+  auto colour = [](unsigned f) { return f == gl::ConstantColor || f == gl::OneMinusConstantColor; };
+  auto alpha = [](unsigned f) { return f == gl::ConstantAlpha || f == gl::OneMinusConstantAlpha; };
+  const bool clash = (colour(s.blendSrcRGB) && alpha(s.blendDstRGB)) || (alpha(s.blendSrcRGB) && colour(s.blendDstRGB));
+  return s.blend && clash && s.blendEquation != gl::Min && s.blendEquation != gl::Max;
+}
+
+void ModernRenderer::Impl::webglBlend(ProgramEntry& p) {
+  if (s.logicOp) {
+    // GL: the logic op replaces blending (GL 3.3, 4.1.11). ff.frag combines the fragment with
+    // this draw's destination, copied from the framebuffer first (overlapping primitives of one
+    // draw see the destination from before it).
+    glDisable(GL_BLEND);
+    glActiveTexture(GL_TEXTURE1);
+    if (!destTex_ || destW_ != frameW_ || destH_ != frameH_) {
+      if (!destTex_) glGenTextures(1, &destTex_);
+      glBindTexture(GL_TEXTURE_2D, destTex_);
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, frameW_, frameH_, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+      destW_ = frameW_;
+      destH_ = frameH_;
+    }
+    glBindTexture(GL_TEXTURE_2D, destTex_);
+    glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 0, 0, frameW_, frameH_);
+    glActiveTexture(GL_TEXTURE0);
+    return;
+  }
+  if (!s.blend) {
+    glDisable(GL_BLEND);
+    return;  // the factors are unused
+  }
+  glEnable(GL_BLEND);
+  const bool move = movesSourceFactor();
+  // In the alpha channel a constant colour factor is the constant's alpha: the same as GL's
+  // constant alpha factor, which WebGL 2 takes beside the other.
+  auto alpha = [](unsigned f) {
+    return f == gl::ConstantColor ? gl::ConstantAlpha : f == gl::OneMinusConstantColor ? gl::OneMinusConstantAlpha : f;
+  };
+  // Under GL_MIN / GL_MAX a refused pair is still refused, though unused: GL_ONE stands in.
+  auto legal = [&](unsigned f) {
+    const bool constant = f == gl::ConstantAlpha || f == gl::OneMinusConstantAlpha;
+    return (s.blendEquation == gl::Min || s.blendEquation == gl::Max) && constant ? gl::One : f;
+  };
+  glBlendFuncSeparate(move ? GLenum(GL_ONE) : GLenum(s.blendSrcRGB), legal(s.blendDstRGB), alpha(s.blendSrcAlpha),
+                      alpha(s.blendDstAlpha));
+  if (move && p.srcFactor >= 0) {
+    const glm::vec4& k = s.blendColor;
+    glm::vec3 f = s.blendSrcRGB == gl::ConstantColor ? glm::vec3(k) : s.blendSrcRGB == gl::OneMinusConstantColor ? glm::vec3(1) - glm::vec3(k)
+                : s.blendSrcRGB == gl::ConstantAlpha ? glm::vec3(k.a) : glm::vec3(1 - k.a);
+    glUniform4f(p.srcFactor, f.r, f.g, f.b, 1);
+  }
+}
+#endif
+
 }  // namespace lab::ff

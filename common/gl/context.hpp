@@ -11,7 +11,8 @@
 namespace lab {
 
 // Hidden: Windows' headless backend, a GLFW window never shown, drawing into a framebuffer object.
-enum class Backend { Auto, Window, OSMesa, EGL, Hidden };
+// WebGL: the browser's (a WebGL 2 context on the page's canvas, drawing into a framebuffer object).
+enum class Backend { Auto, Window, OSMesa, EGL, Hidden, WebGL };
 const char* backendName(Backend b);
 
 // Whether this build has OSMesa (CMake LAB_WITH_OSMESA and the library found; it is loaded when
@@ -31,7 +32,7 @@ public:
   std::string renderer, version;
 };
 
-// Headless OpenGL 3.3 core: OSMesa (OSMesaCreateContextAttribs, core profile) or EGL
+// Headless OpenGL 3.3 core (WebGL 2 in a browser): OSMesa (OSMesaCreateContextAttribs, core profile) or EGL
 // (an EGL device where a GPU offers one, else Mesa's surfaceless platform). Loads glad.
 // Returns null and sets `error` when the backend cannot give a 3.3 core context.
 std::unique_ptr<Context> createHeadless(Backend which, std::string& error);

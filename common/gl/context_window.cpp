@@ -9,6 +9,9 @@
 #include <imgui_impl_opengl3.h>
 
 #include <cstdlib>
+#ifdef __EMSCRIPTEN__
+#include <emscripten/emscripten.h>
+#endif
 
 #include "common/gl/context.hpp"
 
@@ -31,7 +34,7 @@ static void onKey(GLFWwindow* w, int key, int, int action, int mods) {
   if (impl && (action == GLFW_PRESS || action == GLFW_REPEAT)) impl->keys.push_back({key, mods});
 }
 
-// Every build's backends by name (this file is compiled on Linux and Windows alike).
+// Every build's backends by name (this file is compiled on Linux, Windows and the web alike).
 const char* backendName(Backend b) {
   switch (b) {
     case Backend::Auto: return "auto";
@@ -39,6 +42,7 @@ const char* backendName(Backend b) {
     case Backend::OSMesa: return "osmesa";
     case Backend::EGL: return "egl";
     case Backend::Hidden: return "hidden";
+    case Backend::WebGL: return "webgl";
   }
   return "?";
 }
@@ -60,8 +64,8 @@ void releaseGlfw() {
 std::string lastGlfwError() { return g_glfwError; }
 
 bool Window::displayAvailable() {
-#ifdef _WIN32
-  return true;  // Windows always has its desktop
+#if defined(_WIN32) || defined(__EMSCRIPTEN__)
+  return true;  // Windows always has its desktop; a page, its canvas
 #endif
   const char* x = std::getenv("DISPLAY");
   const char* wl = std::getenv("WAYLAND_DISPLAY");
@@ -88,10 +92,12 @@ std::unique_ptr<Window> Window::create(int width, int height, const std::string&
   glfwSetKeyCallback(win, onKey);  // ImGui chains to it (install_callbacks = true below)
   glfwMakeContextCurrent(win);
   glfwSwapInterval(1);
+#ifndef LAB_WEBGL  // WebGL 2's calls are Emscripten's own
   if (!gladLoadGL(reinterpret_cast<GLADloadfunc>(glfwGetProcAddress))) {
     error = "glad could not load OpenGL 3.3 core entry points in the window";
     return nullptr;
   }
+#endif
   w->renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
   w->version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
   IMGUI_CHECKVERSION();
@@ -99,7 +105,11 @@ std::unique_ptr<Window> Window::create(int width, int height, const std::string&
   ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini in the student's folder
   ImGui::StyleColorsDark();
   ImGui_ImplGlfw_InitForOpenGL(win, true);
+#ifdef LAB_WEBGL
+  ImGui_ImplOpenGL3_Init("#version 300 es");
+#else
   ImGui_ImplOpenGL3_Init("#version 330 core");
+#endif
   w->impl_->imgui = true;
   return w;
 }
@@ -121,7 +131,20 @@ void Window::makeCurrent() {
 }
 bool Window::shouldClose() const { return glfwWindowShouldClose(impl_->win); }
 void Window::requestClose() { glfwSetWindowShouldClose(impl_->win, GLFW_TRUE); }
+#ifdef __EMSCRIPTEN__
+// The page's size, which the canvas follows (Emscripten's GLFW sets the canvas's own size).
+EM_JS(int, pageWidth, (), { return window.innerWidth; });
+EM_JS(int, pageHeight, (), { return window.innerHeight; });
+void Window::poll() {
+  glfwPollEvents();
+  int w = 0, h = 0;
+  glfwGetWindowSize(impl_->win, &w, &h);
+  if (pageWidth() > 0 && pageHeight() > 0 && (w != pageWidth() || h != pageHeight()))
+    glfwSetWindowSize(impl_->win, pageWidth(), pageHeight());
+}
+#else
 void Window::poll() { glfwPollEvents(); }
+#endif
 void Window::swap() { glfwSwapBuffers(impl_->win); }
 void Window::framebufferSize(int& w, int& h) const { glfwGetFramebufferSize(impl_->win, &w, &h); }
 void Window::setTitle(const std::string& t) { glfwSetWindowTitle(impl_->win, t.c_str()); }

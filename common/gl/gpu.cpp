@@ -58,6 +58,10 @@ static std::string& debugLog() {
   return log;
 }
 
+#ifdef LAB_WEBGL
+// WebGL 2 has no debug output (KHR_debug): glGetError alone names a failing call's kind.
+void installDebugOutput() {}
+#else
 static void GLAD_API_PTR onDebug(GLenum, GLenum type, GLuint, GLenum severity, GLsizei, const GLchar* msg,
                                  const void*) {
   if (type == GL_DEBUG_TYPE_ERROR || severity == GL_DEBUG_SEVERITY_HIGH) {
@@ -72,6 +76,7 @@ void installDebugOutput() {
     glDebugMessageCallback(onDebug, nullptr);
   }
 }
+#endif
 
 std::string takeDebugErrors() {
   std::string s;
@@ -136,11 +141,12 @@ static std::string expandIncludes(const std::string& src, const std::string& pat
   return out;
 }
 
-// Driver logs say "0:12(5): error: ..." (Mesa) or "0(12) : error" (NVIDIA): pull out the line.
+// Driver logs say "0:12(5): error: ..." (Mesa), "0(12) : error" (NVIDIA) or "ERROR: 0:12: ..."
+// (ANGLE, in a browser): pull out the line.
 static std::string firstLine(const std::string& log) {
   std::smatch m;
-  static const std::regex mesa(R"(\d+:(\d+)\(\d+\))"), nv(R"(\d+\((\d+)\))");
-  if (std::regex_search(log, m, mesa) || std::regex_search(log, m, nv)) return m[1];
+  static const std::regex mesa(R"(\d+:(\d+)\(\d+\))"), nv(R"(\d+\((\d+)\))"), angle(R"(ERROR: \d+:(\d+):)");
+  if (std::regex_search(log, m, mesa) || std::regex_search(log, m, nv) || std::regex_search(log, m, angle)) return m[1];
   return "?";
 }
 
@@ -148,11 +154,17 @@ static GLuint compile(GLenum type, const std::string& file, const std::string& d
   std::string path;
   const std::string text = readShader(file, path);
   std::string src = expandIncludes(text, path);
-  if (!defines.empty()) {
-    // Specialisation: the defines go right after #version; #line keeps error lines right.
-    const size_t eol = src.find('\n');
-    if (eol != std::string::npos) src.insert(eol + 1, defines + "#line 2 0\n");
-  }
+  // Specialisation: the defines go right after #version; #line keeps error lines right.
+  const size_t eol = src.find('\n');
+#ifdef LAB_WEBGL
+  // One source for both: GLSL 3.30 core's files, read as GLSL ES 3.00 with its precisions stated
+  // (the files keep to what both languages share; LAB_WEBGL marks what WebGL 2 lacks).
+  if (eol != std::string::npos && src.compare(0, 9, "#version ") == 0)
+    src = "#version 300 es\nprecision highp float;\nprecision highp int;\nprecision highp sampler2D;\n"
+          "#define LAB_WEBGL 1\n" + defines + "#line 2 0\n" + src.substr(eol + 1);
+#else
+  if (!defines.empty() && eol != std::string::npos) src.insert(eol + 1, defines + "#line 2 0\n");
+#endif
   GLuint s = glCreateShader(type);
   const char* p = src.c_str();
   glShaderSource(s, 1, &p, nullptr);

@@ -10,7 +10,7 @@
 // Write text with lab::dumpJson: bytes that are not UTF-8 (a folder name in another encoding)
 // become U+FFFD instead of an exception.
 #pragma once
-#include <charconv>
+#include <cstdio>
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -42,9 +42,13 @@ template <>
 struct JsonSerializer<float, void> : nlohmann::adl_serializer<float, void> {
   template <typename BasicJson>
   static void to_json(BasicJson& j, float v) {
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf - 1, v);  // shortest round-trip form
-    *r.ptr = '\0';
+    // The shortest decimal that reads back as v (what std::to_chars gives; Emscripten's libc++ has
+    // no floating-point to_chars): the fewest significant digits, each count correctly rounded.
+    char buf[32] = "";
+    for (int digits = 1; digits <= 9 && std::isfinite(v); ++digits) {
+      std::snprintf(buf, sizeof buf, "%.*g", digits, double(v));
+      if (std::strtof(buf, nullptr) == v) break;
+    }
     JsonSerializer<double>::to_json(j, std::isfinite(v) ? std::strtod(buf, nullptr) : double(v));
   }
 };

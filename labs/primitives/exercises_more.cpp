@@ -19,6 +19,11 @@ using namespace lab::geo;
 
 namespace {
 
+// An integer in [lo, hi] from the generator's own output, which the standard fixes (unlike
+// std::uniform_int_distribution's mapping, which differs between libstdc++ and libc++): the same
+// random segments natively, on Windows and in a browser. The modulo's bias is below 1e-7.
+int uniformInt(std::mt19937& rng, int lo, int hi) { return lo + int(rng() % uint32_t(hi - lo + 1)); }
+
 // The 4 x N matrix of (2.1): rows 1, x, y, z, exactly.
 proj::Mat matrix21(const std::vector<V3>& p) {
   proj::Mat m(4);
@@ -110,7 +115,7 @@ LAB_EXERCISE("2.4.7", "For three non-collinear points P1, P2, P3, expand the det
   a.steps.push_back(lab::fill(lab::tr("On exercise 2.4.6's P1, P2, P3: (A, B, C) = {}, P1P2 x P2P3 = {}."), {fmt(pl.normal()), fmt(c)}));
   // And on many integer triples: exact in double for these sizes.
   std::mt19937 rng(7);
-  std::uniform_int_distribution<int> d(-50, 50);
+  const auto d = [&](std::mt19937& r) { return uniformInt(r, -50, 50); };
   int checked = 0, agree = 0;
   while (checked < 1000) {
     const V3 a1(d(rng), d(rng), d(rng)), a2(d(rng), d(rng), d(rng)), a3(d(rng), d(rng), d(rng));
@@ -201,7 +206,7 @@ LAB_EXERCISE("2.4.14", "Show the difference in robustness and efficiency of the 
   Answer a;
   // The same random segments for every algorithm: speed as ratios within this run.
   std::mt19937 rng(2024);
-  std::uniform_int_distribution<int> d(0, 500);
+  const auto d = [&](std::mt19937& r) { return uniformInt(r, 0, 500); };
   std::vector<std::array<int, 4>> segs(10000);
   for (auto& s : segs) s = {d(rng), d(rng), d(rng), d(rng)};
   double ms[3];
@@ -228,8 +233,10 @@ LAB_EXERCISE("2.4.14", "Show the difference in robustness and efficiency of the 
     std::snprintf(b, sizeof b, "%.2f", v);
     return std::string(b);
   };
+  // A clock too coarse to see the work (a browser's may be) gives no ratio rather than nan.
+  const auto ratio = [&](double a, double b) { return b > 0 ? f2(a / b) : std::string("-"); };
   a.steps.push_back(lab::fill(lab::tr("  direct {} ms, DDA {} ms, Bresenham {} ms: DDA / Bresenham = {}, direct / Bresenham = {}"),
-                              {f2(ms[0]), f2(ms[1]), f2(ms[2]), f2(ms[1] / ms[2]), f2(ms[0] / ms[2])}));
+                              {f2(ms[0]), f2(ms[1]), f2(ms[2]), ratio(ms[1], ms[2]), ratio(ms[0], ms[2])}));
   a.steps.push_back(lab::tr("  The direct equation multiplies at every step; DDA adds a float and rounds; Bresenham adds integers and tests a "
                     "sign. The ratios move with the machine (bench/bench_lines measures them with Google Benchmark); what does not "
                     "move is that Bresenham needs no floating point at all."));

@@ -31,7 +31,9 @@ in vec4 vTexCoord;
 #ifdef FOG
 in float vFog;
 #endif
-#ifdef LINE_STIPPLE
+#if defined(LINE_STIPPLE) && defined(LAB_WEBGL)
+in vec2 vStipple;  // (s w, w): ff.vert
+#elif defined(LINE_STIPPLE)
 noperspective in float vStipple;
 #endif
 
@@ -40,10 +42,58 @@ noperspective in float vStipple;
 uniform int uStippleFactor, uStipplePattern;
 // glPolygonStipple: row y mod 32, bit x mod 32, in window coordinates.
 uniform int uPolygonRows[32];
-#if TEXTURE == 1
+#ifdef TEXTURE  // (GLSL ES, WebGL 2's, has no 0 for an undefined name in #if)
+#if TEXTURE == 1 && !defined(LAB_WEBGL)
 uniform sampler1D uTexture;
-#elif TEXTURE == 2
+#else  // 2D; in WebGL 2 a 1D texture too, as an N x 1 one
 uniform sampler2D uTexture;
+#endif
+#endif
+#if defined(BORDER_S) || defined(BORDER_T)
+// WebGL 2 has no border colour: where it shows (GL_CLAMP_TO_BORDER; GL_CLAMP with a linear
+// filter), the texels of level 0 are fetched and filtered here, a texel beyond the image on a
+// border axis being the border colour (GL 3.3, 3.8.8 and 3.8.11); the other axis wraps as its
+// mode says. (Level 0 alone: a border with mipmapped minification is not reproduced.)
+uniform vec4 uBorderColor;
+int wrapTexel(int i, int n, int mode) {
+  if (mode == 0x2901) return ((i % n) + n) % n;  // GL_REPEAT
+  if (mode == 0x8370) {                          // GL_MIRRORED_REPEAT
+    int m = ((i % (2 * n)) + 2 * n) % (2 * n);
+    return m < n ? m : 2 * n - 1 - m;
+  }
+  return clamp(i, 0, n - 1);                     // GL_CLAMP_TO_EDGE
+}
+vec4 texelAt(ivec2 ij, ivec2 n) {
+#ifdef BORDER_S
+  if (ij.x < 0 || ij.x >= n.x) return uBorderColor;
+#else
+  ij.x = wrapTexel(ij.x, n.x, WRAP_S);
+#endif
+#ifdef BORDER_T
+  if (ij.y < 0 || ij.y >= n.y) return uBorderColor;
+#else
+  ij.y = wrapTexel(ij.y, n.y, WRAP_T);
+#endif
+  return texelFetch(uTexture, ij, 0);
+}
+vec4 sampleWithBorder(vec2 st) {
+  ivec2 n = textureSize(uTexture, 0);
+#ifdef LINEAR_FILTER  // the four nearest texel centres, weighted by the fractions
+  vec2 u = st * vec2(n) - 0.5;
+  ivec2 i = ivec2(floor(u));
+  vec2 a = fract(u);
+  return mix(mix(texelAt(i, n), texelAt(i + ivec2(1, 0), n), a.x),
+             mix(texelAt(i + ivec2(0, 1), n), texelAt(i + ivec2(1, 1), n), a.x), a.y);
+#else  // GL_NEAREST: the texel the coordinate falls in
+  return texelAt(ivec2(floor(st * vec2(n))), n);
+#endif
+}
+#endif
+#ifdef SRC_FACTOR
+uniform vec4 uSrcFactor;  // WebGL 2: the source's constant blend factor (modern_programs.cpp)
+#endif
+#ifdef LOGIC_OP
+uniform sampler2D uDest;  // WebGL 2: the framebuffer before this draw, for the logic op
 #endif
 uniform vec4 uEnvColor;                   // GL_TEXTURE_ENV_COLOR
 uniform vec4 uFogColor;
@@ -54,7 +104,11 @@ out vec4 fragColor;
 
 void main() {
 #ifdef LINE_STIPPLE
+#ifdef LAB_WEBGL
+  int s = int(floor(vStipple.x / vStipple.y));
+#else
   int s = int(floor(vStipple));
+#endif
   if (((uStipplePattern >> ((s / uStippleFactor) % 16)) & 1) == 0) discard;
 #endif
 #ifdef POLYGON_STIPPLE
@@ -92,7 +146,13 @@ void main() {
 #ifdef CLAMP_T
   st.t = clamp(st.t, 0.0, 1.0);
 #endif
-#if TEXTURE == 1
+#if (defined(BORDER_S) || defined(BORDER_T)) && TEXTURE == 1
+  vec4 t = sampleWithBorder(vec2(st.s, 0.5));
+#elif defined(BORDER_S) || defined(BORDER_T)
+  vec4 t = sampleWithBorder(st.st);
+#elif TEXTURE == 1 && defined(LAB_WEBGL)
+  vec4 t = texture(uTexture, vec2(st.s, 0.5));
+#elif TEXTURE == 1
   vec4 t = texture(uTexture, st.s);
 #else
   vec4 t = texture(uTexture, st.st);
@@ -138,6 +198,49 @@ void main() {
 #elif ALPHA_FUNC == 0x0206
   if (!(c.a >= uAlphaRef)) discard;
 #endif
+#endif
+#ifdef SRC_FACTOR
+  c.rgb *= uSrcFactor.rgb;  // the blender then takes the source with GL_ONE
+#endif
+#ifdef LOGIC_OP
+  // glLogicOp (GL 3.3, 4.1.11): bitwise on the framebuffer's 8-bit values, source s and
+  // destination d; WebGL 2 has no logic ops, so the destination is read here.
+  uvec4 s8 = uvec4(round(clamp(c, 0.0, 1.0) * 255.0));
+  uvec4 d8 = uvec4(round(texelFetch(uDest, ivec2(gl_FragCoord.xy), 0) * 255.0));
+#if LOGIC_OP == 0x1500
+  uvec4 r = uvec4(0u);       // GL_CLEAR
+#elif LOGIC_OP == 0x1501
+  uvec4 r = s8 & d8;         // GL_AND
+#elif LOGIC_OP == 0x1502
+  uvec4 r = s8 & ~d8;        // GL_AND_REVERSE
+#elif LOGIC_OP == 0x1503
+  uvec4 r = s8;              // GL_COPY
+#elif LOGIC_OP == 0x1504
+  uvec4 r = ~s8 & d8;        // GL_AND_INVERTED
+#elif LOGIC_OP == 0x1505
+  uvec4 r = d8;              // GL_NOOP
+#elif LOGIC_OP == 0x1506
+  uvec4 r = s8 ^ d8;         // GL_XOR
+#elif LOGIC_OP == 0x1507
+  uvec4 r = s8 | d8;         // GL_OR
+#elif LOGIC_OP == 0x1508
+  uvec4 r = ~(s8 | d8);      // GL_NOR
+#elif LOGIC_OP == 0x1509
+  uvec4 r = ~(s8 ^ d8);      // GL_EQUIV
+#elif LOGIC_OP == 0x150A
+  uvec4 r = ~d8;             // GL_INVERT
+#elif LOGIC_OP == 0x150B
+  uvec4 r = s8 | ~d8;        // GL_OR_REVERSE
+#elif LOGIC_OP == 0x150C
+  uvec4 r = ~s8;             // GL_COPY_INVERTED
+#elif LOGIC_OP == 0x150D
+  uvec4 r = ~s8 | d8;        // GL_OR_INVERTED
+#elif LOGIC_OP == 0x150E
+  uvec4 r = ~(s8 & d8);      // GL_NAND
+#else
+  uvec4 r = uvec4(255u);     // GL_SET
+#endif
+  c = vec4(r & uvec4(255u)) / 255.0;
 #endif
   fragColor = c;
 }

@@ -49,7 +49,13 @@ out vec4 vTexCoord;
 out float vFog;
 #endif
 #ifdef LINE_STIPPLE
+#ifdef LAB_WEBGL
+// GLSL ES 3.00 has no noperspective: s w and w, both perspective-corrected, divide back to s
+// interpolated linearly in the window (ff.frag).
+out vec2 vStipple;
+#else
 noperspective out float vStipple;  // counted in window pixels, so not perspective-corrected
+#endif
 #endif
 
 void main() {
@@ -72,7 +78,9 @@ void main() {
 #ifdef TEXTURE
   vTexCoord = aTexCoord;
 #endif
-#ifdef LINE_STIPPLE
+#if defined(LINE_STIPPLE) && defined(LAB_WEBGL)
+  vStipple = vec2(aStipple, 1.0) * gl_Position.w;
+#elif defined(LINE_STIPPLE)
   vStipple = aStipple;
 #endif
 #ifdef FOG

@@ -47,7 +47,8 @@ void light(int i, bool positional, bool spotted, bool attenuated, bool back, vec
     spot = s < uLight[i].spotCosCutoff ? 0.0
          : (uLight[i].spotExponent == 0.0 ? 1.0 : pow(max(s, 0.0), uLight[i].spotExponent));
   }
-  FFProducts p = back ? uBackProducts[i] : uFrontProducts[i];
+  FFProducts p = uFrontProducts[i];  // (GLSL ES has no ?: between structures)
+  if (back) p = uBackProducts[i];
   float shininess = back ? uBackFace.shininess : uFrontFace.shininess;
   float nDotL = dot(n, VP);
   vec3 term = p.ambient + max(nDotL, 0.0) * p.diffuse;
