@@ -274,6 +274,40 @@ static int renderHeadless(RunConfig& cfg, Context* ctx) {
 static bool g_keepContext = false;
 static std::unique_ptr<Context> g_keptContext;
 
+std::string exportProgram(const RunConfig& cfg, SceneSlot& s, const std::vector<std::string>& sets, double time) {
+  Frame f;
+  f.width = s.width;
+  f.height = s.height;
+  f.time = time;
+  std::string header = s.info->section + ": " + tr(s.info->description) + "\n" + cfg.chapter + " --scene " + s.info->name;
+  for (const auto& kv : sets) header += " --set " + kv;
+  // An animated scene (its frame changes with the clock) is exported as one frame, and says so.
+  Frame later = f;
+  later.time += 1;
+  ff::FrameDesc now = s.scene->describe(f);
+  if (ff::printGl(now, s.width, s.height) != ff::printGl(s.scene->describe(later), s.width, s.height)) {
+    char t[64];
+    std::snprintf(t, sizeof t, "%g", f.time);
+    header += "\n" + fill(tr("One frame of an animation: the scene at t = {} s (--time T exports another; the chapter's "
+                              "window animates it)"),
+                           {t});
+  }
+  // The notes name their section where a program starts drawing: an export whose comments do
+  // not name the scene's section gets it on its first comment.
+  ff::Draw* first = nullptr;
+  bool named = false;
+  for (ff::View& v : now.views)
+    for (ff::Draw& d : v.draws) {
+      named = named || d.comment.find(s.info->section) != std::string::npos;
+      if (!first && !d.comment.empty()) first = &d;
+    }
+  if (first && !named) first->comment += " (" + s.info->section + ")";
+  ff::ExportOptions o;
+  o.title = cfg.chapter + " " + s.info->name;
+  o.header = header;
+  return ff::exportGlut(now, s.width, s.height, o);
+}
+
 // The fixed-function code, printed (--print-gl) or exported (--export-glut): no context needed.
 static void printOrExport(RunConfig& cfg, const Request& req) {
   auto frameOf = [&](const SceneSlot& s) {
@@ -310,34 +344,7 @@ static void printOrExport(RunConfig& cfg, const Request& req) {
         throw UsageError(fill(tr("cannot write --export-glut '{}': {}"), {pathFor(s), why}));
     for (auto& s : cfg.scenes) {
       const std::string path = pathFor(s);
-      Frame f = frameOf(s);
-      std::string header = s.info->section + ": " + tr(s.info->description) + "\n" + cfg.chapter + " --scene " + s.info->name;
-      for (const auto& kv : cfg.sets) header += " --set " + kv;
-      // An animated scene (its frame changes with the clock) is exported as one frame, and says so.
-      Frame later = f;
-      later.time += 1;
-      ff::FrameDesc now = s.scene->describe(f);
-      if (ff::printGl(now, s.width, s.height) != ff::printGl(s.scene->describe(later), s.width, s.height)) {
-        char t[64];
-        std::snprintf(t, sizeof t, "%g", f.time);
-        header += "\n" + fill(tr("One frame of an animation: the scene at t = {} s (--time T exports another; the chapter's "
-                                  "window animates it)"),
-                               {t});
-      }
-      // The notes name their section where a program starts drawing: an export whose comments do
-      // not name the scene's section gets it on its first comment.
-      ff::Draw* first = nullptr;
-      bool named = false;
-      for (ff::View& v : now.views)
-        for (ff::Draw& d : v.draws) {
-          named = named || d.comment.find(s.info->section) != std::string::npos;
-          if (!first && !d.comment.empty()) first = &d;
-        }
-      if (first && !named) first->comment += " (" + s.info->section + ")";
-      ff::ExportOptions o;
-      o.title = cfg.chapter + " " + s.info->name;
-      o.header = header;
-      const std::string text = ff::exportGlut(now, s.width, s.height, o);
+      const std::string text = exportProgram(cfg, s, cfg.sets, cfg.time);
       // Whole or not at all: a failure leaves no half-written file.
       if (const std::string e = writeFileAtomic(path, text); !e.empty()) throw UsageError(e);
       std::cerr << cfg.chapter << ": " << s.info->name << " -> " << path << "\n";

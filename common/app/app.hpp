@@ -94,6 +94,9 @@ std::string nextScreenshotName(const std::string& dir, const std::string& chapte
 std::string legacyBackendLabel();  // "egl-legacy": the twin's compatibility context
 
 int runWindow(RunConfig& cfg, Window& window);
+// The scene as a complete freeglut program (--export-glut; the web page's export button): its
+// parameters as now, `sets` (KEY=VALUE) named in its header, the frame at `time`.
+std::string exportProgram(const RunConfig& cfg, SceneSlot& s, const std::vector<std::string>& sets, double time);
 
 // Milliseconds on a steady clock, for frame times.
 double nowMs();

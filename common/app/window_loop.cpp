@@ -7,7 +7,9 @@
 #include <algorithm>
 #include <sstream>
 #include <chrono>
+#include <cctype>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <iostream>
@@ -29,6 +31,36 @@
 namespace lab {
 
 namespace {
+
+#ifdef __EMSCRIPTEN__
+// ---- the page (common/web/chapter.html) ------------------------------------------------------
+// Its address follows the scene and the parameters changed, so copying it reproduces the
+// picture; what the window would write into a folder reaches the student as a download.
+EM_JS(void, pageFollow, (const char* query), {
+  history.replaceState(null, "", location.pathname + "?" + UTF8ToString(query));
+  Module.canvas.dataset.address = UTF8ToString(query);  // what the tests read back
+});
+EM_JS(void, pageDownload, (const char* name, const char* path), {
+  const a = document.createElement("a");
+  a.href = URL.createObjectURL(new Blob([FS.readFile(UTF8ToString(path))]));
+  a.download = UTF8ToString(name);
+  a.click();
+  setTimeout(() => URL.revokeObjectURL(a.href), 60000);
+});
+std::string uriComponent(const std::string& text) {  // as JavaScript's encodeURIComponent
+  std::string out;
+  for (unsigned char c : text) {
+    if (std::isalnum(c) || std::strchr("-_.!~*'()", c)) {
+      out += char(c);
+    } else {
+      char hex[4];
+      std::snprintf(hex, sizeof hex, "%%%02X", c);
+      out += hex;
+    }
+  }
+  return out;
+}
+#endif
 
 constexpr float kPanelWidth = 330;  // window units
 // The panel's colours for the scene's own keys and drags, and for the last message (F12's file,
@@ -245,6 +277,9 @@ public:
       std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(1000.0 / 60 - (nowMs() - t0)));
 #endif
     ++frameIndex_;
+#ifdef __EMSCRIPTEN__
+    followAddress(s);
+#endif
     return !(cfg_.framesGiven && frameIndex_ >= cfg_.frames && !nextAfterFrames(s));
   }
 
@@ -256,6 +291,36 @@ public:
   }
 
 private:
+#ifdef __EMSCRIPTEN__
+  // The parameters changed from their defaults, as --set takes them.
+  static std::vector<std::string> changedSets(const SceneSlot& s) {
+    std::vector<std::string> sets;
+    for (const Param& p : s.params.all())
+      if (p.changed()) sets.push_back(p.key + "=" + p.valueText());
+    return sets;
+  }
+  void followAddress(const SceneSlot& s) {
+    std::string q = "scene=" + uriComponent(s.info->name);
+    for (const std::string& kv : changedSets(s)) q += "&set=" + uriComponent(kv);
+    if (language() == "ro") q += "&lang=ro";
+    if (q != address_) pageFollow(q.c_str());
+    address_ = q;
+  }
+  // The panel's export button: the scene as it is now, as --export-glut writes it.
+  void exportToPage(SceneSlot& s) {
+    std::error_code ec;
+    std::filesystem::create_directories("exports", ec);
+    const std::string path = "exports/" + s.info->name + ".c";
+    const std::string text = exportProgram(cfg_, s, changedSets(s), frame_.time);
+    if (const std::string e = writeFileAtomic(path, text); !e.empty()) {
+      message_ = e;
+      return;
+    }
+    pageDownload((s.info->name + ".c").c_str(), path.c_str());
+    message_ = fill(tr("saved {}"), {s.info->name + ".c"});
+  }
+  std::string address_;
+#endif
   // Where the picture landed in the window: its corner (framebuffer pixels), its scale.
   struct Placement {
     int dx = 0, dy = 0, wh = 0;
@@ -324,6 +389,10 @@ private:
       case Action::Quit: window_.requestClose(); break;
       case Action::TogglePanel: panel_ = !panel_; break;
       case Action::ToggleLegacy:
+#ifdef __EMSCRIPTEN__
+        message_ = tr("the legacy twin needs OpenGL's fixed-function pipeline, which a browser does not have");
+        break;
+#endif
         if (slot.info->legacy) {
           showLegacy_ = !showLegacy_;
           showTitle();
@@ -358,6 +427,10 @@ private:
     try {
       saveScreenshot(name, img, slot, cfg_, frame_, showLegacy_ ? legacyBackendLabel() : std::string("window"), window_.renderer, showLegacy_);
       message_ = fill(tr("saved {}"), {u8string(std::filesystem::absolute(u8path(name)))});
+#ifdef __EMSCRIPTEN__
+      pageDownload(u8string(u8path(name).filename()).c_str(), name.c_str());
+      message_ = fill(tr("saved {}"), {u8string(u8path(name).filename())});
+#endif
     } catch (const std::exception& e) {
       message_ = e.what();
     }
@@ -458,6 +531,11 @@ private:
     if (ImGui::RadioButton("English", language() == "en")) setLanguage("en");
     ImGui::SameLine();
     if (ImGui::RadioButton("Rom\xc3\xa2n\xc4\x83", language() == "ro")) setLanguage("ro");
+#ifdef __EMSCRIPTEN__  // F12's picture and --export-glut's program, as downloads
+    if (ImGui::Button(tr("Screenshot (PNG)"))) screenshot(s);
+    ImGui::SameLine();
+    if (ImGui::Button(tr("freeglut program (.c)"))) exportToPage(s);
+#endif
     ImGui::Text("%s  (%s)%s", s.info->name.c_str(), fill(tr("course {}"), {s.info->section}).c_str(),
                 showLegacy_ ? (std::string("  ") + tr("[legacy twin]")).c_str() : "");
     ImGui::TextWrapped("%s", tr(s.info->description).c_str());

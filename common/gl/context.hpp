@@ -84,7 +84,7 @@ public:
 
 private:
   std::unique_ptr<Impl> impl_;
-  int w_, h_;
+  [[maybe_unused]] int w_, h_;  // (a browser has no twin: context_web.cpp keeps them unused)
 };
 
 // GLVND lets a thread have one current context across GLX and EGL: the window makes its own

@@ -8,6 +8,8 @@
 
 #include <stdexcept>
 
+#include "common/i18n/i18n.hpp"
+
 #include "common/gl/context.hpp"
 
 namespace lab {
@@ -60,7 +62,7 @@ std::unique_ptr<Context> createHeadless(Backend which, std::string& error) {
 
 struct LegacyContext::Impl {};
 LegacyContext::LegacyContext(int w, int h) : w_(w), h_(h) {
-  throw std::runtime_error("the legacy twin needs OpenGL's fixed-function pipeline, which a browser does not have");
+  throw std::runtime_error(tr("the legacy twin needs OpenGL's fixed-function pipeline, which a browser does not have"));
 }
 LegacyContext::~LegacyContext() = default;
 void LegacyContext::makeCurrent() {}

@@ -9,6 +9,9 @@ Cases:
   lang           `?lang=ro` draws the Romanian labels: the picture differs from the English one and
                  matches the native Romanian render
   bad_input      a bad `scene=` and a bad `set=` each give one line in <p id="error">
+  window         the page as a student opens it (no `screenshot`): the window over the whole canvas
+                 (the browser's size), its title the tab's, and the address rewritten from the scene
+                 and the parameters changed (what copying the address gives)
 
 The site is dist/web/ (scripts/package-web.sh), served from 127.0.0.1 on a free port by a Python
 http.server this test starts and stops (a page from file:// cannot fetch its .wasm).
@@ -89,16 +92,18 @@ CONSOLE = re.compile(r'INFO:CONSOLE:\d+\] "(.*)", source: ')
 TROUBLE = re.compile(r"^WebGL: |\[\.WebGL-|GL_INVALID|Uncaught|\berror\b", re.I)
 
 
-def page(server, ch, query, budget_ms=60000):
-    """The page's DOM after it ran, and its console lines."""
+def page(server, ch, query, budget_ms=60000, ready=True, size=None):
+    """The page's DOM after it ran (until its title says ready, or for budget_ms of the page's
+    time in window mode), and its console lines."""
     url = "http://127.0.0.1:%d/%s.html?%s" % (server.port, ch, query)
     with tempfile.TemporaryDirectory() as profile:  # its own profile: tests run side by side
         r = subprocess.run([CHROMIUM, "--headless", "--no-sandbox", "--use-angle=swiftshader",
                             "--enable-unsafe-swiftshader", "--user-data-dir=" + profile, "--enable-logging=stderr",
-                            "--v=0", "--virtual-time-budget=%d" % budget_ms, "--dump-dom", url],
+                            "--v=0", "--virtual-time-budget=%d" % budget_ms, "--dump-dom", url] +
+                           (["--window-size=%d,%d" % size] if size else []),
                            capture_output=True, text=True, timeout=180)
     console = [m.group(1) for m in CONSOLE.finditer(r.stderr)]
-    if 'title>ready<' not in r.stdout.replace("<title>", "title>").replace("</title>", "<"):
+    if ready and 'title>ready<' not in r.stdout.replace("<title>", "title>").replace("</title>", "<"):
         fail("%s did not finish (title is not 'ready'); console: %s" % (url, console[-5:]))
     return r.stdout, console
 
@@ -150,8 +155,13 @@ def png_text(data):
     return text
 
 
+# Chromium's performance notes are not complaints: a screenshot reads the pixels back, and when
+# that waits for the GPU Chromium may say so once ("GPU stall due to ReadPixels"), by timing.
+PERFORMANCE_NOTE = re.compile(r"GL Driver Message \(OpenGL, Performance,")
+
+
 def clean_console(console, what):
-    bad = [l for l in console if TROUBLE.search(l)]
+    bad = [l for l in console if TROUBLE.search(l) and not PERFORMANCE_NOTE.search(l)]
     if bad:
         fail("%s: the console shows %s" % (what, bad[:5]))
 
@@ -272,13 +282,35 @@ def bad_input():
             print("ok: ?%-40s -> %s" % (query, error))
 
 
+def window():
+    need("lighting")
+    with Server() as server:
+        dom, console = page(server, "lighting", "scene=spot&set=cutoff=20&lang=ro", budget_ms=3000, ready=False,
+                            size=(1400, 800))
+    clean_console(console, "lighting ?scene=spot&set=cutoff=20&lang=ro (the window)")
+    canvas = re.search(r"<canvas [^>]*>", dom)
+    canvas = canvas.group(0) if canvas else ""
+    attr = lambda name: html.unescape((re.search(r'%s="([^"]*)"' % name, canvas) or [None, ""])[1])
+    title = re.search(r"<title>([^<]*)</title>", dom)
+    if not title or title.group(1) != "lighting - spot (5.4)":
+        fail("the tab's title is %r, not the window's 'lighting - spot (5.4)'" % (title and title.group(1)))
+    if attr("width") != "1400":
+        fail("the window is %s pixels wide in a 1400-pixel browser: it does not follow the page" % attr("width"))
+    want = "scene=spot&set=cutoff%3D20&lang=ro"
+    if attr("data-address") != want:
+        fail("the address became %r, expected %r (the scene, the parameter changed, the language)"
+             % (attr("data-address"), want))
+    print("ok: the window fills the page (%s x %s), titled %r; the address is ?%s"
+          % (attr("width"), attr("height"), title.group(1), want))
+
+
 def main():
     case = sys.argv[1]
     os.makedirs(OUT, exist_ok=True)
     if case in ("scenes", "exercises"):
         {"scenes": scenes, "exercises": exercises}[case](sys.argv[2])
     else:
-        {"lang": lang, "bad_input": bad_input}[case]()
+        {"lang": lang, "bad_input": bad_input, "window": window}[case]()
     return 0
 
 
