@@ -247,7 +247,14 @@ static int renderHeadless(RunConfig& cfg, Context* ctx) {
         double t0 = nowMs();
         fb.bind();
         modern.draw(slot.scene->describe(frame), slot.width, slot.height);
+#ifdef LAB_WEBGL
+        // WebGL's finish returns at once (the browser queues the calls for its GPU process):
+        // reading one pixel back waits for the frame, so the time is the frame's.
+        unsigned char pixel[4];
+        glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel);
+#else
         glFinish();
+#endif
         stats.ms.push_back(nowMs() - t0);
         checkGl(("drawing scene " + slot.info->name).c_str());
         progress(slot, i);

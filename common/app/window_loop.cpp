@@ -39,6 +39,8 @@ namespace {
 EM_JS(void, pageFollow, (const char* query), {
   history.replaceState(null, "", location.pathname + "?" + UTF8ToString(query));
   Module.canvas.dataset.address = UTF8ToString(query);  // what the tests read back
+  // The first frame's time since the page began loading (bench/web_bench.js reads it).
+  if (!Module.canvas.dataset.firstFrameMs) Module.canvas.dataset.firstFrameMs = performance.now().toFixed(0);
 });
 EM_JS(void, pageDownload, (const char* name, const char* path), {
   const a = document.createElement("a");

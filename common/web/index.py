@@ -49,8 +49,11 @@ def main():
         en, ro = scenes(site, ch, "en"), scenes(site, ch, "ro")
         if [s[0] for s in en] != [s[0] for s in ro]:
             sys.exit("index.py: %s lists different scenes in English and Romanian" % ch)
-        body.append('<section><h2><a href="%s.html">%s</a></h2><p>%s</p><div class="scenes">'
-                    % (ch, ch, both(title(site, ch, "en"), title(site, ch, "ro"))))
+        body.append('<section><h2><a href="%s.html">%s</a></h2><p>%s <small>(<a href="%s.html?exercise=all">%s</a>, '
+                    '<a href="%s.html?example=all">%s</a>)</small></p><div class="scenes">'
+                    % (ch, ch, both(title(site, ch, "en"), title(site, ch, "ro")), ch,
+                       both("the worked exercises", "exercițiile rezolvate"), ch,
+                       both("the examples", "exemplele")))
         for (name, section, desc), (_, _, desc_ro) in zip(en, ro):
             picture = "pictures/%s/%s.png" % (ch, name)
             if not os.path.exists(os.path.join(site, picture)):
