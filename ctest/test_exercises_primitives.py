@@ -73,6 +73,15 @@ check("2.4.13 octant", answer("exercise", "2.4.13")["octant"], [[0, 5, -4], [1, 
 a = answer("exercise", "2.4.14")
 check("2.4.14 same pixel counts", (a["pixels"][0] == a["pixels"][1] == a["pixels"][2], a["segments"]), (True, 10000))
 check("2.4.14 times measured", all(t > 0 for t in a["ms"]), True)
+# The operations per pixel, by hand from 2.2: the direct equation multiplies, adds and rounds once
+# (y = m x + n); DDA adds and rounds both coordinates, never multiplies; Bresenham has no floating
+# point: one sign test per step (a segment of n + 1 pixels has n steps) and one or two integer
+# additions besides the major axis's own.
+d, dda, b = a["ops_per_pixel"]
+check("2.4.14 direct per pixel", (d["float_mul"], d["float_add"], d["rounds"], d["sign_tests"]), (1, 1, 1, 0))
+check("2.4.14 DDA per pixel", (dda["float_mul"], dda["float_add"], dda["rounds"], dda["int_add"]), (0, 2, 2, 0))
+check("2.4.14 Bresenham: no floating point", (b["float_mul"], b["float_add"], b["rounds"]), (0, 0, 0))
+check("2.4.14 Bresenham: a test and 2-3 additions a step", (0.98 < b["sign_tests"] < 1, 1.96 < b["int_add"] < 3), (True, True))
 check("2.4.14 long segments", a["long_pixels"] > 5000000 and a["dda_differs"] >= 0, True)
 
 

@@ -18,16 +18,18 @@ const char* algorithmName(Algorithm a) {
   return "?";
 }
 
-std::vector<Pixel> line(Algorithm a, int x0, int y0, int x1, int y1, std::vector<Step>* steps) {
+std::vector<Pixel> line(Algorithm a, int x0, int y0, int x1, int y1, std::vector<Step>* steps, Ops* ops) {
   switch (a) {
-    case Algorithm::Direct: return lineDirect(x0, y0, x1, y1, steps);
-    case Algorithm::DDA: return lineDDA(x0, y0, x1, y1, steps);
-    case Algorithm::Bresenham: return lineBresenham(x0, y0, x1, y1, steps);
+    case Algorithm::Direct: return lineDirect(x0, y0, x1, y1, steps, ops);
+    case Algorithm::DDA: return lineDDA(x0, y0, x1, y1, steps, ops);
+    case Algorithm::Bresenham: return lineBresenham(x0, y0, x1, y1, steps, ops);
   }
   return {};
 }
 
-std::vector<Pixel> lineDirect(int x0, int y0, int x1, int y1, std::vector<Step>* steps) {
+std::vector<Pixel> lineDirect(int x0, int y0, int x1, int y1, std::vector<Step>* steps, Ops* ops) {
+  Ops none;
+  Ops& op = ops ? *ops : none;
   std::vector<Pixel> out;
   const int dx = x1 - x0, dy = y1 - y0;
   const int n = std::max(std::abs(dx), std::abs(dy));
@@ -44,6 +46,10 @@ std::vector<Pixel> lineDirect(int x0, int y0, int x1, int y1, std::vector<Step>*
       int x = x0 + k * sx;
       double y = m * x + c;
       out.push_back({x, roundHalfUp(y)});
+      op.intAdd += 1;  // x0 + k sx (the step k sx, an addition per pixel)
+      op.floatMul += 1;
+      op.floatAdd += 1;
+      op.rounds += 1;
       if (steps) steps->push_back({k, y, 0, out.back()});
     }
   } else {
@@ -54,13 +60,19 @@ std::vector<Pixel> lineDirect(int x0, int y0, int x1, int y1, std::vector<Step>*
       int y = y0 + k * sy;
       double x = x0 + (y - y0) * mi;
       out.push_back({roundHalfUp(x), y});
+      op.intAdd += 2;  // y0 + k sy, y - y0
+      op.floatMul += 1;
+      op.floatAdd += 1;
+      op.rounds += 1;
       if (steps) steps->push_back({k, x, 0, out.back()});
     }
   }
   return out;
 }
 
-std::vector<Pixel> lineDDA(int x0, int y0, int x1, int y1, std::vector<Step>* steps) {
+std::vector<Pixel> lineDDA(int x0, int y0, int x1, int y1, std::vector<Step>* steps, Ops* ops) {
+  Ops none;
+  Ops& op = ops ? *ops : none;
   std::vector<Pixel> out;
   const int dx = x1 - x0, dy = y1 - y0;
   const int n = std::max(std::abs(dx), std::abs(dy));
@@ -73,11 +85,15 @@ std::vector<Pixel> lineDDA(int x0, int y0, int x1, int y1, std::vector<Step>* st
     if (steps) steps->push_back({k, xMajor ? y : x, 0, out.back()});
     x += incX;
     y += incY;
+    op.rounds += 2;
+    op.floatAdd += 2;
   }
   return out;
 }
 
-std::vector<Pixel> lineBresenham(int x0, int y0, int x1, int y1, std::vector<Step>* steps) {
+std::vector<Pixel> lineBresenham(int x0, int y0, int x1, int y1, std::vector<Step>* steps, Ops* ops) {
+  Ops none;
+  Ops& op = ops ? *ops : none;
   std::vector<Pixel> out;
   const int dx = std::abs(x1 - x0), dy = std::abs(y1 - y0);
   const int sx = x1 >= x0 ? 1 : -1, sy = y1 >= y0 ? 1 : -1;
@@ -90,11 +106,15 @@ std::vector<Pixel> lineBresenham(int x0, int y0, int x1, int y1, std::vector<Ste
   for (int k = 0; k < major; ++k) {
     const long pk = p;
     if (xMajor) x += sx; else y += sy;
+    op.intAdd += 1;
+    op.tests += 1;  // the sign of p
     if (p < 0) {
-      p += 2L * minor;
+      p += 2L * minor;  // 2 dy: a constant of the line
+      op.intAdd += 1;
     } else {
       if (xMajor) y += sy; else x += sx;
-      p += 2L * minor - 2L * major;
+      p += 2L * minor - 2L * major;  // 2 dy - 2 dx: a constant too
+      op.intAdd += 2;
     }
     if (steps) steps->push_back({k, 0.0, pk, out.back()});
     out.push_back({x, y});

@@ -225,7 +225,7 @@ def exercises(ch):
         for a in answers:
             if isinstance(a.get("answer"), dict) and "ms" in a["answer"]:
                 a["answer"]["ms"] = "(measured)"
-                a["steps"] = [re.sub(r"[0-9.]+ ms|= [0-9.]+|= -", "(measured)", l) for l in a["steps"]]
+                a["steps"] = [re.sub(r"[0-9.]+ ms|= [0-9.]+|= -|\[[0-9.]+-[0-9.]+\]", "(measured)", l) for l in a["steps"]]
         return answers
     if masked(got) != masked(native.stdout):
         with open(os.path.join(fresh("exercises-" + ch), "web.json"), "w") as f:

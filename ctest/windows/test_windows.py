@@ -244,7 +244,7 @@ def masked(out):
     for a in answers:
         if isinstance(a.get("answer"), dict) and "ms" in a["answer"]:
             a["answer"]["ms"] = "(measured)"
-            a["steps"] = [re.sub(r"[0-9.]+ ms|= [0-9.]+", "(measured)", l) for l in a["steps"]]
+            a["steps"] = [re.sub(r"[0-9.]+ ms|= [0-9.]+|= -|\[[0-9.]+-[0-9.]+\]", "(measured)", l) for l in a["steps"]]
     return answers
 
 

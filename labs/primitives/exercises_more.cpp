@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <algorithm>
 #include <random>
 
 #include "common/i18n/i18n.hpp"
@@ -209,14 +210,32 @@ LAB_EXERCISE("2.4.14", "Show the difference in robustness and efficiency of the 
   const auto d = [&](std::mt19937& r) { return uniformInt(r, 0, 500); };
   std::vector<std::array<int, 4>> segs(10000);
   for (auto& s : segs) s = {d(rng), d(rng), d(rng), d(rng)};
-  double ms[3];
+  // The cost that does not move with the machine: the operations each algorithm performs,
+  // counted beside them (raster::Ops), per pixel over all the segments.
+  raster::Ops ops[3];
   size_t total[3];
   for (int alg = 0; alg < 3; ++alg) {
-    const auto t0 = std::chrono::steady_clock::now();
     size_t n = 0;
-    for (const auto& s : segs) n += raster::line(raster::Algorithm(alg), s[0], s[1], s[2], s[3]).size();
-    ms[alg] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    for (const auto& s : segs) n += raster::line(raster::Algorithm(alg), s[0], s[1], s[2], s[3], nullptr, &ops[alg]).size();
     total[alg] = n;
+  }
+  // And the time, which does: the median of 7 repeats of each (in turns), with its spread.
+  constexpr int kRepeats = 7;
+  std::vector<double> times[3];
+  for (int r = 0; r < kRepeats; ++r)
+    for (int alg = 0; alg < 3; ++alg) {
+      const auto t0 = std::chrono::steady_clock::now();
+      size_t n = 0;
+      for (const auto& s : segs) n += raster::line(raster::Algorithm(alg), s[0], s[1], s[2], s[3]).size();
+      times[alg].push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      if (n != total[alg]) times[alg].back() = -1;  // (the work is used: the compiler cannot drop it)
+    }
+  double ms[3], lo[3], hi[3];
+  for (int alg = 0; alg < 3; ++alg) {
+    std::sort(times[alg].begin(), times[alg].end());
+    ms[alg] = times[alg][kRepeats / 2];
+    lo[alg] = times[alg].front();
+    hi[alg] = times[alg].back();
   }
   // Robustness: long segments, DDA's accumulated floating-point additions against Bresenham's integers.
   size_t differ = 0, pixelsLong = 0;
@@ -227,7 +246,6 @@ LAB_EXERCISE("2.4.14", "Show the difference in robustness and efficiency of the 
     pixelsLong += q.size();
     for (size_t i = 0; i < p.size() && i < q.size(); ++i) differ += !(p[i] == q[i]);
   }
-  a.steps.push_back(lab::tr("Efficiency, on 10,000 random segments of up to 500 pixels (this run; compare ratios, not times):"));
   const auto f2 = [](double v) {
     char b[32];
     std::snprintf(b, sizeof b, "%.2f", v);
@@ -235,8 +253,19 @@ LAB_EXERCISE("2.4.14", "Show the difference in robustness and efficiency of the 
   };
   // A clock too coarse to see the work (a browser's may be) gives no ratio rather than nan.
   const auto ratio = [&](double a, double b) { return b > 0 ? f2(a / b) : std::string("-"); };
-  a.steps.push_back(lab::fill(lab::tr("  direct {} ms, DDA {} ms, Bresenham {} ms: DDA / Bresenham = {}, direct / Bresenham = {}"),
-                              {f2(ms[0]), f2(ms[1]), f2(ms[2]), ratio(ms[1], ms[2]), ratio(ms[0], ms[2])}));
+  a.steps.push_back(lab::tr("Efficiency, on 10,000 random segments of up to 500 pixels: the operations per pixel, counted by the code:"));
+  const char* names[3] = {"direct", "DDA", "Bresenham"};
+  for (int alg = 0; alg < 3; ++alg) {
+    const double px = double(total[alg]);
+    a.steps.push_back(lab::fill(lab::tr("  {}: {} float multiplications, {} float additions, {} roundings, {} integer additions, {} sign tests"),
+                                {names[alg], f2(ops[alg].floatMul / px), f2(ops[alg].floatAdd / px), f2(ops[alg].rounds / px),
+                                 f2(ops[alg].intAdd / px), f2(ops[alg].tests / px)}));
+  }
+  a.steps.push_back(lab::fill(lab::tr("Their time on this machine, the median of {} runs (the spread in brackets; it moves with the machine, the "
+                                      "counts do not): direct {} ms [{}-{}], DDA {} ms [{}-{}], Bresenham {} ms [{}-{}]: DDA / "
+                                      "Bresenham = {}, direct / Bresenham = {}"),
+                              {std::to_string(kRepeats), f2(ms[0]), f2(lo[0]), f2(hi[0]), f2(ms[1]), f2(lo[1]), f2(hi[1]), f2(ms[2]),
+                               f2(lo[2]), f2(hi[2]), ratio(ms[1], ms[2]), ratio(ms[0], ms[2])}));
   a.steps.push_back(lab::tr("  The direct equation multiplies at every step; DDA adds a float and rounds; Bresenham adds integers and tests a "
                     "sign. The ratios move with the machine (bench/bench_lines measures them with Google Benchmark); what does not "
                     "move is that Bresenham needs no floating point at all."));
@@ -245,8 +274,16 @@ LAB_EXERCISE("2.4.14", "Show the difference in robustness and efficiency of the 
                               {std::to_string(longSegments), std::to_string(pixelsLong), std::to_string(differ)}));
   a.steps.push_back(lab::tr("  DDA adds m to y at each step, so the rounding error of m (and of every sum) accumulates over a long segment "
                     "and can flip a pixel near a tie; Bresenham's integer decision parameter is exact on every length."));
+  Json perPixel = Json::array();
+  for (int alg = 0; alg < 3; ++alg) {
+    const double px = double(total[alg]);
+    perPixel.push_back(Json{{LAB_TEXT("float_mul"), ops[alg].floatMul / px}, {LAB_TEXT("float_add"), ops[alg].floatAdd / px},
+                            {LAB_TEXT("rounds"), ops[alg].rounds / px}, {LAB_TEXT("int_add"), ops[alg].intAdd / px},
+                            {LAB_TEXT("sign_tests"), ops[alg].tests / px}});
+  }
   a.answer = Json{{LAB_TEXT("segments"), 10000},
                   {LAB_TEXT("pixels"), Json::array({(long long)total[0], (long long)total[1], (long long)total[2]})},
+                  {LAB_TEXT("ops_per_pixel"), perPixel},
                   {"ms", Json::array({ms[0], ms[1], ms[2]})}, {LAB_TEXT("long_pixels"), (long long)pixelsLong},
                   {LAB_TEXT("dda_differs"), (long long)differ}};
   return a;
