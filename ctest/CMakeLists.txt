@@ -539,8 +539,9 @@ set(LAB_WEB_SITE "${CMAKE_SOURCE_DIR}/dist/web" CACHE PATH "the web site the web
 set(_webenv "LAB_WEB_SITE=${LAB_WEB_SITE}" "LAB_LINUX_BIN=${CMAKE_BINARY_DIR}/bin" "LAB_REFS=${LAB_REFERENCE_ROOT}"
             "LAB_WEB_OUT=${CMAKE_BINARY_DIR}/test-output/web")
 set(_webt "${T}/web/test_web.py")
-set(_webtests web.lang web.bad_input web.window)
+set(_webtests web.lang web.bad_input web.window web.keys)
 add_test(NAME web.window COMMAND Python3::Interpreter "${_webt}" window)
+add_test(NAME web.keys COMMAND Python3::Interpreter "${_webt}" keys)
 add_test(NAME web.lang COMMAND Python3::Interpreter "${_webt}" lang)
 add_test(NAME web.bad_input COMMAND Python3::Interpreter "${_webt}" bad_input)
 foreach(ch ${LAB_CHAPTERS})

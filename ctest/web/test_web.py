@@ -12,6 +12,8 @@ Cases:
   window         the page as a student opens it (no `screenshot`): the window over the whole canvas
                  (the browser's size), its title the tab's, and the address rewritten from the scene
                  and the parameters changed (what copying the address gives)
+  keys           a student's keys and mouse through the DevTools protocol (keys.js, under Node): Right
+                 and Left walk the scenes, L then Right keeps the window going, a drag orbits a camera
 
 The site is dist/web/ (scripts/package-web.sh), served from 127.0.0.1 on a free port by a Python
 http.server this test starts and stops (a page from file:// cannot fetch its .wasm).
@@ -304,13 +306,26 @@ def window():
           % (attr("width"), attr("height"), title.group(1), want))
 
 
+def keys():
+    need("lighting")
+    node = shutil.which("node")
+    if not node:
+        skip("node is not installed (scripts/deps.sh web installs Emscripten, which brings it)")
+    with Server() as server:
+        r = subprocess.run([node, "--experimental-websocket", os.path.join(os.path.dirname(os.path.abspath(__file__)), "keys.js"),
+                            "http://127.0.0.1:%d/" % server.port], capture_output=True, text=True, timeout=240)
+    print(r.stdout.strip())
+    if r.returncode != 0:
+        fail("keys.js: %s" % (r.stdout.strip().splitlines()[-1:] or [r.stderr.strip()[-300:]])[0])
+
+
 def main():
     case = sys.argv[1]
     os.makedirs(OUT, exist_ok=True)
     if case in ("scenes", "exercises"):
         {"scenes": scenes, "exercises": exercises}[case](sys.argv[2])
     else:
-        {"lang": lang, "bad_input": bad_input, "window": window}[case]()
+        {"lang": lang, "bad_input": bad_input, "window": window, "keys": keys}[case]()
     return 0
 
 
