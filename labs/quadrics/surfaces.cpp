@@ -111,7 +111,12 @@ protected:
     line(lab::fill(lab::tr("r = rank a = {},  R = rank A = {}"), {std::to_string(inv.r), std::to_string(inv.R)}));
     line(lab::fill(lab::tr("centre: {}"), {cn::centresInWords(cn::centres(e))}), {0.6f, 0, 0.6f, 1});
     y -= 6;
-    line(lab::fill(lab::tr("type: {}"), {lab::tr(type)}), {0.1f, 0.25f, 0.85f, 1});
+    // x1^2 + x2^2 + x3^2 = 0 is called a cone (imaginary), yet one real point lies on it: say so
+    // beside the point drawn (issue 50).
+    if (type == "imaginary cone")
+      line(lab::fill(lab::tr("type: {}, whose only real point is the centre"), {lab::tr(type)}), {0.1f, 0.25f, 0.85f, 1});
+    else
+      line(lab::fill(lab::tr("type: {}"), {lab::tr(type)}), {0.1f, 0.25f, 0.85f, 1});
     line(lab::fill(lab::tr("canonical: {}"), {canon}));
     line(lab::fill(lab::tr("here: {}"), {k.form()}), {0.8f, 0.4f, 0, 1});
     if (!cn::realPointsExist(k)) line(lab::tr("no real points: nothing to draw"), {0.8f, 0, 0, 1});
