@@ -3,9 +3,10 @@
 //
 // Concept: GL defines GL_POLYGON only for a planar, simple, convex polygon; for any other the
 // pixels are the implementation's. Mesa (llvmpipe and softpipe alike) cuts it into a fan of
-// triangles from P1: the dart's notch gets filled, the pentagram keeps only some of its star.
-// Beside each, the same outline cut into convex pieces (GL_TRIANGLES, and the star's inner
-// pentagon as a GL_POLYGON of its own), which every GL draws the same. The rules are checked by
+// triangles from P1: the dart's notch gets filled, the pentagram keeps its five points and has
+// the two notches beside P1 filled too. Beside each, the same outline cut into convex pieces
+// (GL_TRIANGLES, and the star's inner pentagon as a GL_POLYGON of its own), which every GL draws
+// the same. The rules are checked by
 // common/math/geometry: the rank of matrix (2.1), the sign test of 2.1.1 on every pair of edges
 // that are not neighbours, and the turns (cross products). The pentagram turns left at every
 // vertex: the turn test alone calls it convex, rule 2 is what rejects it.
@@ -161,7 +162,7 @@ private:
     label(f, 745, 464, pieces_ ? "5 GL_TRIANGLES + 1 GL_POLYGON" : lab::tr("GL_POLYGON again (the mistake)"));
     label(f, 20, 100, lab::tr("GL draws GL_POLYGON right only when all three rules hold. For these two the left-hand pictures are Mesa's own"));
     label(f, 20, 82, lab::tr("(llvmpipe and softpipe cut the polygon into a fan of triangles from P1: the dart's notch is filled, the star"));
-    label(f, 20, 64, lab::tr("keeps only part of its points); another GL may fill them differently. The right-hand pictures are GL's promise:"));
+    label(f, 20, 64, lab::tr("keeps its five points and fills the two notches by P1 too); other GLs may differ. On the right, GL's promise:"));
     label(f, 20, 46, lab::tr("convex pieces, the dart cut along P2 P4 from the vertex where it turns right, the star as five tips and a pentagon."));
   }
 
