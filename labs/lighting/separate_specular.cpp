@@ -65,7 +65,9 @@ public:
 
 private:
   int right_ = int(gl::SeparateSpecularColor);
-  float angle_ = 20;
+  // 65: the highlight falls on a dark square, where the two modes part most (at 20 it fell on a
+  // light one, and the scene's point barely showed; issue 50).
+  float angle_ = 65;
 };
 
 LAB_SCENE(SeparateSpecular, "separate_specular", "5.2", "GL_SEPARATE_SPECULAR_COLOR against GL_SINGLE_COLOR on a textured, lit sphere", 1000, 600);
