@@ -5,6 +5,7 @@
 //   const page = await cdp.open();            // Chromium on SwiftShader, one tab
 //   await page.visit(url, "document.title === 'ready'");
 //   await page.key("ArrowRight"); await page.drag(x0, y0, x1, y1); await page.evaluate("...");
+//   await page.allowDownloads(dir);           // F12's screenshot lands in dir
 //   await page.close();
 "use strict";
 const { spawn } = require("child_process");
@@ -51,11 +52,12 @@ async function open({ width = 1400, height = 800 } = {}) {
     }
   });
   let session;
-  const send = (method, params = {}) => {
+  const sendTo = (sessionId, method, params = {}) => {
     const id = nextId++;
-    ws.send(JSON.stringify({ id, method, params, sessionId: session }));
+    ws.send(JSON.stringify({ id, method, params, sessionId }));
     return new Promise((resolve, reject) => waiting.set(id, { resolve, reject }));
   };
+  const send = (method, params = {}) => sendTo(session, method, params);
   const { targetId } = await send("Target.createTarget", { url: "about:blank" });
   session = (await send("Target.attachToTarget", { targetId, flatten: true })).sessionId;
   await send("Page.enable");
@@ -79,6 +81,10 @@ async function open({ width = 1400, height = 800 } = {}) {
       await send("Page.navigate", { url });
       await sleep(100);
       await page.until(condition, limitMs);
+    },
+    // What the page downloads (a screenshot, an export) is saved into dir, under its own name.
+    async allowDownloads(dir) {
+      await sendTo(undefined, "Browser.setDownloadBehavior", { behavior: "allow", downloadPath: dir });
     },
     async key(name) {
       const k = KEYS[name] || { code: "Key" + name.toUpperCase(), keyCode: name.toUpperCase().charCodeAt(0) };

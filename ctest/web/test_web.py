@@ -13,7 +13,8 @@ Cases:
                  (the browser's size), its title the tab's, and the address rewritten from the scene
                  and the parameters changed (what copying the address gives)
   keys           a student's keys and mouse through the DevTools protocol (keys.js, under Node): Right
-                 and Left walk the scenes, L then Right keeps the window going, a drag orbits a camera
+                 and Left walk the scenes, L then Right keeps the window going, a drag orbits a camera,
+                 F12 downloads a PNG that carries lab:scene and passes labgrade compare
 
 The site is dist/web/ (scripts/package-web.sh), served from 127.0.0.1 on a free port by a Python
 http.server this test starts and stops (a page from file:// cannot fetch its .wasm).
@@ -311,12 +312,26 @@ def keys():
     node = shutil.which("node")
     if not node:
         skip("node is not installed (scripts/deps.sh web installs Emscripten, which brings it)")
+    downloads = fresh("keys-downloads")
     with Server() as server:
         r = subprocess.run([node, "--experimental-websocket", os.path.join(os.path.dirname(os.path.abspath(__file__)), "keys.js"),
-                            "http://127.0.0.1:%d/" % server.port], capture_output=True, text=True, timeout=240)
+                            "http://127.0.0.1:%d/" % server.port, downloads], capture_output=True, text=True, timeout=240)
     print(r.stdout.strip())
     if r.returncode != 0:
         fail("keys.js: %s" % (r.stdout.strip().splitlines()[-1:] or [r.stderr.strip()[-300:]])[0])
+    # F12's download is a screenshot like the native window's: its metadata, and its picture graded.
+    pngs = [f for f in os.listdir(downloads) if f.endswith(".png")]
+    if len(pngs) != 1:
+        fail("F12 gave %d PNGs: %s" % (len(pngs), pngs))
+    png = os.path.join(downloads, pngs[0])
+    with open(png, "rb") as f:
+        meta = png_text(f.read())
+    if meta.get("lab:scene") != "spot" or meta.get("lab:chapter", "lighting") != "lighting":
+        fail("F12's %s says lab:scene=%r" % (pngs[0], meta.get("lab:scene")))
+    rc, text = compare(os.path.join(REFS, "lighting", "spot.png"), png)
+    if rc != 0:
+        fail("F12's %s against lighting/spot's reference: %s" % (pngs[0], text))
+    print("ok: F12's %s carries lab:scene=spot and passes labgrade compare: %s" % (pngs[0], text.splitlines()[0]))
 
 
 def main():
