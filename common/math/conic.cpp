@@ -214,7 +214,7 @@ std::string typeWithArticle(const std::string& type) {
       {"imaginary ellipsoid", LAB_TEXT("an imaginary ellipsoid")},
       {"elliptic paraboloid", LAB_TEXT("an elliptic paraboloid")},
       {"hyperbolic paraboloid", LAB_TEXT("a hyperbolic paraboloid")},
-      {"imaginary cone", LAB_TEXT("an imaginary cone (its one real point, the origin)")},
+      {"imaginary cone", LAB_TEXT("an imaginary cone")},
       {"cone", LAB_TEXT("a cone")},
       {"elliptic cylinder", LAB_TEXT("an elliptic cylinder")},
       {"hyperbolic cylinder", LAB_TEXT("a hyperbolic cylinder")},
